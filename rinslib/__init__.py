@@ -1,0 +1,20 @@
+"""rinslib: reproducible companion to Chen et al., "Enhanced Dual-Axis Rotation Modulation
+Scheme for Inertial Navigation Systems Using a 64-Position Approach", Sensors 2026, 26(6),
+1796 (doi:10.3390/s26061796).
+
+Modules
+-------
+rotations   elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
+schemes     schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
+catalogue   the paper's five compared schemes (option1..option5) with provenance
+turntable   trapezoidal turntable motion and the gimbal trajectory
+quadrature  numerical modulation integrals along a gimbal path
+properties  cumulative angle, closure, compensation period, odd symmetry
+"""
+from .catalogue import catalogue, get_scheme, resolve_scheme
+from .schemes import Move, Scheme, parse_sequence, load_scheme_csv
+from .turntable import Trajectory, Turntable
+
+__version__ = "0.1.0"
+__all__ = ["Move", "Scheme", "parse_sequence", "load_scheme_csv", "catalogue", "get_scheme",
+           "resolve_scheme", "Trajectory", "Turntable"]

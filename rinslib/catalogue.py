@@ -1,0 +1,82 @@
+"""The catalogue of the paper's five compared schemes (``data/schemes/option*.csv``).
+
+``get_scheme(name)`` accepts a name (``option1``..``option5``) or an alias
+(``traditional-16``, ``improved-16``, ``redundant-16``, ``32-position``, ``64-position``,
+``o1``...). ``resolve_scheme(spec)`` also accepts a CSV path or an inline sequence string
+(letters or tokens), which is what every command-line option ``--scheme`` takes.
+
+Provenance: only option1 is recovered; options 2 and 4 are reconstructions, options 3 and
+5 provisional placeholders (see each file's header and ``shared/research/schemes.md``).
+"""
+from __future__ import annotations
+
+import os
+from functools import lru_cache
+from pathlib import Path
+
+from .schemes import Scheme, load_scheme_csv
+
+__all__ = ["data_dir", "catalogue", "get_scheme", "resolve_scheme", "scheme_names", "OPTIONS"]
+
+OPTIONS = ("option1", "option2", "option3", "option4", "option5")
+
+
+def data_dir() -> Path:
+    """The project's ``data/`` folder (``RINSLIB_DATA`` overrides it)."""
+    env = os.environ.get("RINSLIB_DATA")
+    return Path(env) if env else Path(__file__).resolve().parent.parent / "data"
+
+
+@lru_cache(maxsize=None)
+def catalogue() -> dict[str, Scheme]:
+    """All catalogue schemes by name, in option order."""
+    folder = data_dir() / "schemes"
+    if not folder.is_dir():
+        raise FileNotFoundError(f"the scheme catalogue folder {folder} does not exist")
+    schemes = [load_scheme_csv(p) for p in sorted(folder.glob("*.csv"))]
+    schemes.sort(key=lambda s: (s.option is None, s.option or 0, s.name))
+    return {s.name: s for s in schemes}
+
+
+def scheme_names() -> list[str]:
+    return list(catalogue())
+
+
+def _lookup(name: str) -> Scheme | None:
+    key = name.strip().lower()
+    for s in catalogue().values():
+        if key == s.name.lower() or key in (a.lower() for a in s.aliases):
+            return s
+    return None
+
+
+def get_scheme(name: str) -> Scheme:
+    """A catalogue scheme by name or alias; ``ValueError`` listing the known names otherwise."""
+    s = _lookup(name) if isinstance(name, str) else None
+    if s is None:
+        known = ", ".join(f"{s.name} ({'/'.join(s.aliases[:1])})" for s in catalogue().values())
+        raise ValueError(f"unknown scheme {name!r}; known schemes: {known}")
+    return s
+
+
+def resolve_scheme(spec, reading: str = "base") -> Scheme:
+    """A :class:`Scheme` from a Scheme, a catalogue name/alias, a CSV path or a sequence.
+
+    ``reading`` applies to inline sequences only (catalogue entries and CSV files carry
+    their own).
+    """
+    if isinstance(spec, Scheme):
+        return spec
+    if not isinstance(spec, str) or not spec.strip():
+        raise ValueError(f"a scheme must be a name, a CSV path or a sequence, got {spec!r}")
+    s = _lookup(spec)
+    if s is not None:
+        return s
+    if spec.lower().endswith(".csv") or Path(spec).is_file():
+        return load_scheme_csv(spec)
+    try:
+        return Scheme.from_sequence(spec, reading=reading, status="user", source="inline sequence")
+    except ValueError as exc:
+        known = ", ".join(scheme_names())
+        raise ValueError(f"{spec!r} is not a known scheme ({known}), a CSV file, or a valid "
+                         f"sequence: {exc}") from None

@@ -1,0 +1,89 @@
+"""Command line: ``python -m rinslib COMMAND ...``.
+
+Commands register themselves in :data:`COMMANDS` (name -> (add_arguments, run)); each
+module that offers a command adds it here. Wherever a command takes ``--scheme`` it
+accepts a catalogue name or alias, a CSV path, or an inline sequence string.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .catalogue import catalogue, resolve_scheme
+
+__all__ = ["main", "COMMANDS", "add_scheme_argument", "emit"]
+
+
+def add_scheme_argument(p: argparse.ArgumentParser, required: bool = True):
+    p.add_argument("--scheme", required=required,
+                   help="catalogue name or alias, CSV file, or inline sequence ('E G F H ...')")
+    p.add_argument("--reading", default="base", choices=["base", "imu", "gimbal"],
+                   help="reading of an inline sequence (default: base)")
+
+
+def emit(obj, as_json: bool, text: str | None = None, out=None):
+    """Print ``obj`` as JSON, or ``text`` (defaults to JSON too)."""
+    out = out or sys.stdout
+    if as_json or text is None:
+        json.dump(obj, out, indent=2)
+        out.write("\n")
+    else:
+        out.write(text.rstrip("\n") + "\n")
+
+
+# -- schemes --------------------------------------------------------------------------------
+def _schemes_args(p):
+    p.add_argument("--json", action="store_true", help="print a JSON list")
+    p.add_argument("--scheme", action="append",
+                   help="show this scheme instead of the catalogue (repeatable)")
+    p.add_argument("--reading", default="base", choices=["base", "imu", "gimbal"])
+
+
+def _schemes_run(args):
+    from .properties import scheme_properties
+
+    schemes = ([resolve_scheme(s, args.reading) for s in args.scheme] if args.scheme
+               else list(catalogue().values()))
+    rows = [scheme_properties(s) for s in schemes]
+    lines = [f"{'name':<9} {'positions':>9} {'max z/y deg':>12} {'closed':>6} {'period':>6} "
+             f"{'odd':>4}  status"]
+    for r in rows:
+        mc = r["max_cumulative_deg"]
+        lines.append(f"{r['name'][:9]:<9} {r['positions']:>9} {mc['z']:>5.0f}/{mc['y']:<6.0f} "
+                     f"{str(r['closed']):>6} {str(r['compensation_period']):>6} "
+                     f"{r['odd_symmetry']:>4}  {r['status']}  ({', '.join(r['aliases'][:1])})")
+    emit(rows, args.json, "\n".join(lines))
+    return 0
+
+
+COMMANDS: dict[str, tuple] = {
+    "schemes": (_schemes_args, _schemes_run, "the scheme catalogue and its properties"),
+}
+
+
+def _register_optional():
+    """Import the modules that add commands (a missing optional module is skipped)."""
+    import importlib
+
+    for mod in ("rinslib.modulation_cli", "rinslib.simulation_cli", "rinslib.errormodel_cli",
+                "rinslib.design_cli"):
+        try:
+            importlib.import_module(mod)
+        except ModuleNotFoundError as exc:
+            if exc.name != mod:
+                raise
+
+
+def main(argv=None) -> int:
+    _register_optional()
+    parser = argparse.ArgumentParser(prog="python -m rinslib", description=__doc__.split("\n")[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    for name, (add, _, help_) in COMMANDS.items():
+        add(sub.add_parser(name, help=help_, description=help_))
+    args = parser.parse_args(argv)
+    try:
+        return COMMANDS[args.command][1](args)
+    except ValueError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2

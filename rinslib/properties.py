@@ -1,0 +1,150 @@
+"""Properties of a scheme computed from its physical gimbal motion.
+
+* :func:`compensation_period` - the smallest block length N (dividing the number of
+  positions) such that every aligned block of N positions cancels, over its stops and over
+  its moves separately, the constant gyro drift (``sum C_stop = 0``, ``sum int C dtheta = 0``)
+  and the scale-factor and installation terms (``sum int C_ij omega_l dt = 0`` for all
+  i, j, l). ``None`` if even the whole cycle does not cancel.
+* :func:`dwell_balance_period` - the same for the dwell orientations alone
+  (``sum over the block's stops of C_p^b = 0``).
+* :func:`odd_symmetries` - the odd-symmetric relations of the cumulative-angle profiles
+  (definition in its docstring), and :func:`odd_symmetry_count`.
+* :func:`scale_factor_residual` - the attitude residual of a unit scale-factor error on all
+  three gyros after each position (Earth rate ignored), the check of ``schemes.md`` section 1.
+
+Tolerances are absolute, 1e-9 in the matrices (entries are O(1) to O(pi)).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .quadrature import move_integrals
+from .schemes import AXES, Scheme
+
+__all__ = ["compensation_period", "dwell_balance_period", "odd_symmetries",
+           "odd_symmetry_count", "scale_factor_residual", "scheme_properties", "OddSymmetry"]
+
+_TOL = 1e-9
+
+
+def _block_sums(x: np.ndarray, n: int) -> np.ndarray:
+    return x.reshape((x.shape[0] // n, n) + x.shape[1:]).sum(axis=1)
+
+
+def _smallest_period(scheme: Scheme, terms) -> int | None:
+    length = scheme.positions
+    for n in range(1, length + 1):
+        if length % n:
+            continue
+        if all(np.abs(_block_sums(t, n)).max() < _TOL for t in terms):
+            return n
+    return None
+
+
+def dwell_balance_period(scheme: Scheme) -> int | None:
+    """Smallest N | positions with ``sum_{stops in block} C_p^b = 0`` for every aligned block."""
+    return _smallest_period(scheme, [scheme.gimbal_path().stop_dcm()])
+
+
+def compensation_period(scheme: Scheme) -> int | None:
+    """Smallest N | positions such that every aligned block of N positions cancels drift
+    (stops and moves), scale-factor and installation terms; ``None`` if none does."""
+    path = scheme.gimbal_path()
+    J, K = move_integrals(path)
+    return _smallest_period(scheme, [path.stop_dcm(), J, K])
+
+
+def scale_factor_residual(scheme: Scheme) -> np.ndarray:
+    """Attitude residual (rad per unit scale factor) after each position, shape (N+1, 3).
+
+    Unit scale-factor error on all three gyros, Earth rate ignored: the residual is
+    ``int C_p^b omega_bp^p dt`` (the sign of ``-int`` dropped; only magnitudes are compared).
+    """
+    _, K = move_integrals(scheme.gimbal_path())
+    per_move = np.einsum("nijj->ni", K)
+    return np.vstack([np.zeros(3), np.cumsum(per_move, axis=0)])
+
+
+@dataclass(frozen=True)
+class OddSymmetry:
+    """An odd-symmetric relation: the profile of ``axis_out`` after position ``center`` is
+    the point reflection of the profile of ``axis_in`` before it, over ``half_width`` moves:
+    ``theta_out(c + j) - theta_out(c) = -(theta_in(c - j) - theta_in(c))``, j = 1..h."""
+
+    axis_in: str
+    axis_out: str
+    center: int
+    half_width: int
+
+    def windows(self) -> tuple[tuple[int, int], tuple[int, int]]:
+        """Position windows ``(c-h, c)`` on ``axis_in`` and ``(c, c+h)`` on ``axis_out``."""
+        c, h = self.center, self.half_width
+        return (c - h, c), (c, c + h)
+
+
+def odd_symmetries(scheme: Scheme, half_width: int | None = None) -> list[OddSymmetry]:
+    """All odd-symmetric relations of a scheme's cumulative-angle profiles.
+
+    **Definition (the project's; the paper gives none).** Let theta_z(k), theta_y(k) be the
+    running sums of the listed angles after k moves (the paper's Figures 2-5). The paper's
+    example "z positions 10-18 are odd-symmetric to y positions 18-26" is read as: the y
+    curve leaving position c = 18 is the point reflection, through the point at c, of the z
+    curve arriving at c, over h = 8 moves:
+    ``theta_y(c+j) - theta_y(c) = -(theta_z(c-j) - theta_z(c))`` for j = 1..h.
+    Relations are counted for the ordered axis pairs (z, y) and (y, z) (across axes) and
+    (z, z), (y, y) (on each axis), at every center c with h <= c <= N - h (the cycle is not
+    wrapped), and only when both windows contain motion on their axis (a relation between
+    two flat segments says nothing). ``half_width`` defaults to N / 8, the paper's ratio
+    (h = 8 for 64 positions).
+    """
+    n = scheme.positions
+    h = max(1, n // 8) if half_width is None else int(half_width)
+    if h < 1:
+        raise ValueError(f"half_width must be >= 1, got {half_width}")
+    theta = scheme.listed_cumulative()
+    out = []
+    for ia, a in enumerate(AXES):
+        for ib, b in enumerate(AXES):
+            for c in range(h, n - h + 1):
+                before = theta[c - h:c, ia] - theta[c, ia]          # j = h..1
+                after = theta[c + 1:c + h + 1, ib] - theta[c, ib]   # j = 1..h
+                if not (np.ptp(theta[c - h:c + 1, ia]) > _TOL and
+                        np.ptp(theta[c:c + h + 1, ib]) > _TOL):
+                    continue
+                if np.allclose(after, -before[::-1], atol=_TOL):
+                    out.append(OddSymmetry(a, b, c, h))
+    return out
+
+
+def odd_symmetry_count(scheme: Scheme, half_width: int | None = None,
+                       cross_axis_only: bool = False) -> int:
+    """Number of relations found by :func:`odd_symmetries`."""
+    rel = odd_symmetries(scheme, half_width)
+    if cross_axis_only:
+        rel = [r for r in rel if r.axis_in != r.axis_out]
+    return len(rel)
+
+
+def scheme_properties(scheme: Scheme) -> dict:
+    """The catalogue's property record of a scheme (degrees at this edge)."""
+    path = scheme.gimbal_path()
+    mc = scheme.max_cumulative()
+    return {
+        "name": scheme.name,
+        "aliases": list(scheme.aliases),
+        "option": scheme.option,
+        "positions": scheme.positions,
+        "reading": scheme.reading,
+        "sequence": scheme.sequence,
+        "max_cumulative_deg": {k: round(float(np.degrees(v)), 9) for k, v in mc.items()},
+        "max_gimbal_deg": {"alpha": round(float(np.degrees(np.abs(path.alpha).max())), 9),
+                           "beta": round(float(np.degrees(np.abs(path.beta).max())), 9)},
+        "closed": scheme.closed(),
+        "compensation_period": compensation_period(scheme),
+        "dwell_balance_period": dwell_balance_period(scheme),
+        "odd_symmetry": odd_symmetry_count(scheme),
+        "status": scheme.status,
+        "source": scheme.source,
+    }

@@ -1,0 +1,50 @@
+"""Numerical quadrature of the modulation integrals along a scheme's gimbal path.
+
+This is the library's independent numerical path for the integrals that
+:mod:`rinslib.modulation` derives in closed form. Along move k the gimbal angle moving
+(alpha for an outer move, beta for an inner one) sweeps ``delta_k`` while the other stays
+fixed. With the turntable rate in p ``omega = theta_dot * u(beta)``, where
+``u = (-sin beta, 0, cos beta)`` for an outer move and ``u = e_y`` for an inner move, the
+per-move integrals are (Gauss-Legendre in the swept angle, exact to rounding for these
+trigonometric polynomials):
+
+``J_k = int C_p^b d|theta|``            (3, 3)   drift term: time integral = J_k / rate
+``K_k[i, j, l] = int C_ij omega_l dt``  (3, 3, 3) scale-factor and installation terms;
+                                         independent of the rate profile.
+
+Units: rad (J), dimensionless (K).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .rotations import gimbal_dcm
+from .schemes import GimbalPath
+
+__all__ = ["move_integrals", "gauss_nodes"]
+
+
+def gauss_nodes(n: int = 24):
+    """Gauss-Legendre nodes and weights on [0, 1]."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * (x + 1.0), 0.5 * w
+
+
+def move_integrals(path: GimbalPath, nodes: int = 24):
+    """Per-move integrals ``J`` (N, 3, 3) and ``K`` (N, 3, 3, 3) of a gimbal path."""
+    s, w = gauss_nodes(nodes)
+    n = path.positions
+    a0, b0 = path.alpha[:-1, None], path.beta[:-1, None]
+    d = path.delta[:, None]
+    outer = (path.axis == 0)[:, None]
+    alpha = a0 + np.where(outer, d * s, 0.0)
+    beta = b0 + np.where(outer, 0.0, d * s)
+    C = gimbal_dcm(alpha, beta)  # (N, q, 3, 3)
+    u = np.where(outer[..., None],
+                 np.stack([-np.sin(beta), np.zeros_like(beta), np.cos(beta)], axis=-1),
+                 np.broadcast_to([0.0, 1.0, 0.0], beta.shape + (3,)))
+    absd = np.abs(path.delta)[:, None, None, None]
+    J = np.einsum("q,nqij->nij", w, C) * absd[..., 0]
+    K = np.einsum("q,nqij,nql->nijl", w, C, u) * path.delta[:, None, None, None]
+    assert J.shape == (n, 3, 3)
+    return J, K

@@ -1,0 +1,399 @@
+"""Rotation schemes as data: moves, readings, parsing, and the physical gimbal path.
+
+A *scheme* is an ordered list of moves. Each move turns the IMU about ``z`` or ``y`` by a
+signed angle and is followed by a stop ("position") of a given dwell. The paper writes
+schemes in letters (``schemes.md`` section 1)::
+
+    A = Z+180, B = Z-180, C = Y+180, D = Y-180, E = Z+90, F = Z-90, G = Y+90, H = Y-90
+
+A letter string is not a motion until it says about which axes its angles are measured.
+:class:`Scheme` therefore carries a *reading*:
+
+``base``
+    rotations about the base-fixed axes (``C_p^b <- R C_p^b``). The project's default for
+    the paper's letter strings. A ``y`` move is realisable only when the inner axis lies
+    along the base ``y`` axis (outer angle alpha = 0 or 180 deg).
+``imu``
+    rotations about the IMU's own current axes (``C_p^b <- C_p^b R``), as PSINS applies
+    its schedules. A ``z`` move is realisable only at inner angle beta = 0 or 180 deg.
+``gimbal``
+    increments of the outer (``z``, alpha) and inner (``y``, beta) gimbal angles; always
+    realisable.
+
+The gimbal is ``C_p^b = Rz(alpha) Ry(beta)`` (outer axis z fixed to the base, inner axis y
+carried by the outer frame, p = b at t = 0). :meth:`Scheme.gimbal_path` turns any reading
+into the physical gimbal increments and rejects moves the gimbal cannot perform;
+:meth:`Scheme.in_reading` rewrites a scheme in another reading without changing the motion.
+
+Angles are radians inside the library; the letter/token notation and CSV files use degrees.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import math
+import re
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+
+from .rotations import gimbal_dcm
+
+__all__ = [
+    "LETTERS", "READINGS", "STATUSES", "Move", "Scheme", "GimbalPath",
+    "parse_sequence", "load_scheme_csv", "scheme_to_csv",
+]
+
+LETTERS: dict[str, tuple[str, float]] = {
+    "A": ("z", 180.0), "B": ("z", -180.0), "C": ("y", 180.0), "D": ("y", -180.0),
+    "E": ("z", 90.0), "F": ("z", -90.0), "G": ("y", 90.0), "H": ("y", -90.0),
+}
+READINGS = ("base", "imu", "gimbal")
+STATUSES = ("recovered", "reconstructed", "provisional", "user")
+AXES = ("z", "y")
+_TOKEN = re.compile(r"^([ZzYy])\s*([+-])\s*(\d+(?:\.\d*)?|\.\d+)$")
+_ANGLE_TOL = 1e-9  # rad, tolerance for "alpha is a multiple of 180 deg"
+
+
+def _finite(value: float, what: str) -> float:
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{what} must be finite, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Move:
+    """One move of a scheme.
+
+    Attributes
+    ----------
+    axis : ``"z"`` or ``"y"``, the axis in the scheme's reading.
+    angle : signed rotation angle (rad), in the scheme's reading.
+    dwell : dwell after the move (s); ``None`` means "the turntable's default dwell".
+    """
+
+    axis: str
+    angle: float
+    dwell: float | None = None
+
+    def __post_init__(self):
+        if self.axis not in AXES:
+            raise ValueError(f"move axis must be 'z' or 'y', got {self.axis!r}")
+        a = _finite(self.angle, "move angle")
+        if a == 0.0:
+            raise ValueError("move angle must be non-zero")
+        object.__setattr__(self, "angle", a)
+        if self.dwell is not None:
+            d = _finite(self.dwell, "move dwell")
+            if d < 0:
+                raise ValueError(f"move dwell must be >= 0 s, got {d}")
+            object.__setattr__(self, "dwell", d)
+
+    @property
+    def angle_deg(self) -> float:
+        return math.degrees(self.angle)
+
+    @property
+    def letter(self) -> str | None:
+        """The paper's letter for this move, or ``None`` if it has none."""
+        for letter, (axis, deg) in LETTERS.items():
+            if axis == self.axis and abs(self.angle_deg - deg) < 1e-9:
+                return letter
+        return None
+
+    @property
+    def token(self) -> str:
+        deg = self.angle_deg
+        text = f"{abs(deg):.10g}"
+        return f"{self.axis.upper()}{'+' if deg > 0 else '-'}{text}"
+
+
+def parse_sequence(text: str) -> list[Move]:
+    """Parse a sequence in letters (``"A D A D ..."``, ``"ADAD"``) or tokens (``"Z+90 Y-180"``).
+
+    Tokens are separated by white space or commas. Raises ``ValueError`` naming the first
+    token that is neither a letter string nor an axis token.
+    """
+    if not isinstance(text, str):
+        raise ValueError(f"a scheme sequence must be a string, got {type(text).__name__}")
+    moves: list[Move] = []
+    for i, tok in enumerate(t for t in re.split(r"[\s,;]+", text.strip()) if t):
+        m = _TOKEN.match(tok)
+        if m:
+            sign = 1.0 if m.group(2) == "+" else -1.0
+            deg = sign * float(m.group(3))
+            if deg == 0:
+                raise ValueError(f"token {i + 1} {tok!r}: zero angle")
+            moves.append(Move(m.group(1).lower(), math.radians(deg)))
+        elif re.fullmatch(r"[A-Ha-h]+", tok) and tok.isupper():
+            for letter in tok:
+                axis, deg = LETTERS[letter]
+                moves.append(Move(axis, math.radians(deg)))
+        else:
+            raise ValueError(
+                f"token {i + 1} {tok!r} is neither a letter A-H nor an axis token like "
+                "'Z+90' or 'Y-180'")
+    if not moves:
+        raise ValueError("empty scheme: the sequence has no moves")
+    return moves
+
+
+@dataclass(frozen=True)
+class GimbalPath:
+    """The physical gimbal motion of a scheme (one cycle).
+
+    Attributes (radians; N = number of moves)
+    ----------
+    axis : int array (N,), 0 = outer (alpha, about base z), 1 = inner (beta).
+    delta : float array (N,), signed gimbal-angle increment of each move.
+    alpha, beta : float arrays (N+1,), unwrapped gimbal angles before move 1 (index 0) and
+        at every position k = 1..N (after move k).
+    """
+
+    axis: np.ndarray
+    delta: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+
+    @property
+    def positions(self) -> int:
+        return len(self.delta)
+
+    def stop_dcm(self) -> np.ndarray:
+        """``C_p^b`` at positions 1..N, shape (N, 3, 3)."""
+        return gimbal_dcm(self.alpha[1:], self.beta[1:])
+
+
+def _multiple_of_pi(angle: float) -> int | None:
+    """Return +1 if angle = 0 mod 2 pi, -1 if angle = pi mod 2 pi, else None."""
+    r = math.remainder(angle, 2 * math.pi)
+    if abs(r) < _ANGLE_TOL:
+        return 1
+    if abs(abs(r) - math.pi) < _ANGLE_TOL:
+        return -1
+    return None
+
+
+@dataclass(frozen=True)
+class Scheme:
+    """A rotation scheme: moves in a reading, with provenance.
+
+    ``status`` is one of ``recovered`` (sequence found in public sources), ``reconstructed``
+    (built from the paper's stated properties), ``provisional`` (a placeholder that meets the
+    stated properties by construction) or ``user``. ``source`` says where it comes from.
+    """
+
+    name: str
+    moves: tuple[Move, ...]
+    reading: str = "base"
+    status: str = "user"
+    source: str = ""
+    aliases: tuple[str, ...] = ()
+    notes: str = ""
+    option: int | None = None
+
+    def __post_init__(self):
+        if not self.moves:
+            raise ValueError(f"scheme {self.name!r} is empty: it has no moves")
+        if self.reading not in READINGS:
+            raise ValueError(f"unknown reading {self.reading!r}; known: {', '.join(READINGS)}")
+        if self.status not in STATUSES:
+            raise ValueError(f"unknown status {self.status!r}; known: {', '.join(STATUSES)}")
+        object.__setattr__(self, "moves", tuple(self.moves))
+        object.__setattr__(self, "aliases", tuple(self.aliases))
+        self.gimbal_path()  # validates realisability
+
+    # -- construction -------------------------------------------------------------------
+    @classmethod
+    def from_sequence(cls, sequence: str, name: str | None = None, reading: str = "base",
+                      **kw) -> "Scheme":
+        """Build a scheme from letters or tokens (see :func:`parse_sequence`)."""
+        return cls(name=name or sequence.strip(), moves=tuple(parse_sequence(sequence)),
+                   reading=reading, **kw)
+
+    # -- views ---------------------------------------------------------------------------
+    @property
+    def positions(self) -> int:
+        return len(self.moves)
+
+    @property
+    def letters(self) -> str | None:
+        """The sequence in the paper's letters, or ``None`` if a move has no letter."""
+        ls = [m.letter for m in self.moves]
+        return None if None in ls else " ".join(ls)
+
+    @property
+    def sequence(self) -> str:
+        """Letters where possible, else axis tokens."""
+        return self.letters or " ".join(m.token for m in self.moves)
+
+    def listed_cumulative(self) -> np.ndarray:
+        """Running sums of the listed z and y angles (rad), shape (N+1, 2), row 0 = 0.
+
+        This is the paper's "cumulative rotation angle" (its Figures 2-5).
+        """
+        inc = np.zeros((self.positions + 1, 2))
+        for k, m in enumerate(self.moves, start=1):
+            inc[k, AXES.index(m.axis)] = m.angle
+        return np.cumsum(inc, axis=0)
+
+    def max_cumulative(self) -> dict[str, float]:
+        """Maximum |running sum| of the listed angles per axis (rad)."""
+        c = np.abs(self.listed_cumulative()).max(axis=0)
+        return {"z": float(c[0]), "y": float(c[1])}
+
+    def gimbal_path(self) -> GimbalPath:
+        """Physical gimbal increments of one cycle, starting from alpha = beta = 0.
+
+        Raises ``ValueError`` naming the position of the first move the gimbal cannot
+        perform in this scheme's reading.
+        """
+        n = self.positions
+        axis = np.zeros(n, dtype=np.int64)
+        delta = np.zeros(n)
+        alpha = np.zeros(n + 1)
+        beta = np.zeros(n + 1)
+        a = b = 0.0
+        for k, m in enumerate(self.moves):
+            if m.axis == "z":
+                if self.reading == "imu":
+                    s = _multiple_of_pi(b)
+                    if s is None:
+                        raise ValueError(
+                            f"scheme {self.name!r}, move {k + 1} ({m.token}): a z rotation "
+                            f"about the IMU axis needs beta = 0 or 180 deg, but beta = "
+                            f"{math.degrees(b) % 360:.6g} deg")
+                    d = s * m.angle
+                else:
+                    d = m.angle
+                axis[k], a = 0, a + d
+            else:
+                if self.reading == "base":
+                    s = _multiple_of_pi(a)
+                    if s is None:
+                        raise ValueError(
+                            f"scheme {self.name!r}, move {k + 1} ({m.token}): a y rotation "
+                            f"about the base axis needs alpha = 0 or 180 deg, but alpha = "
+                            f"{math.degrees(a) % 360:.6g} deg")
+                    d = s * m.angle
+                else:
+                    d = m.angle
+                axis[k], b = 1, b + d
+            delta[k] = d
+            alpha[k + 1], beta[k + 1] = a, b
+        return GimbalPath(axis=axis, delta=delta, alpha=alpha, beta=beta)
+
+    def in_reading(self, reading: str) -> "Scheme":
+        """The same physical motion written in another reading.
+
+        Raises ``ValueError`` if a gimbal move cannot be written as a rotation about the
+        target reading's axes (for example an inner move at alpha = 90 deg in ``base``).
+        """
+        if reading not in READINGS:
+            raise ValueError(f"unknown reading {reading!r}; known: {', '.join(READINGS)}")
+        path = self.gimbal_path()
+        moves = []
+        for k, m in enumerate(self.moves):
+            d = path.delta[k]
+            a, b = path.alpha[k], path.beta[k]
+            if path.axis[k] == 0:
+                s = _multiple_of_pi(b) if reading == "imu" else 1
+            else:
+                s = _multiple_of_pi(a) if reading == "base" else 1
+            if s is None:
+                raise ValueError(
+                    f"scheme {self.name!r}, move {k + 1}: the gimbal move cannot be written "
+                    f"as a rotation about the {reading} axes at alpha = "
+                    f"{math.degrees(a) % 360:.6g} deg, beta = {math.degrees(b) % 360:.6g} deg")
+            moves.append(Move(AXES[path.axis[k]], s * d, m.dwell))
+        return replace(self, moves=tuple(moves), reading=reading,
+                       name=self.name if reading == self.reading else f"{self.name} ({reading})")
+
+    def closed(self) -> bool:
+        """Whether one cycle returns the IMU to its start orientation ``C_p^b = I``."""
+        p = self.gimbal_path()
+        return bool(np.allclose(gimbal_dcm(p.alpha[-1], p.beta[-1]), np.eye(3), atol=1e-9))
+
+    def describe(self) -> str:
+        return (f"{self.name} [{self.status}, {self.positions} positions, reading "
+                f"{self.reading}]: {self.sequence}")
+
+
+# -- CSV ------------------------------------------------------------------------------------
+_HEADER_KEYS = ("name", "option", "aliases", "status", "reading", "source", "notes")
+
+
+def load_scheme_csv(path: str | Path) -> Scheme:
+    """Load a scheme from a CSV file.
+
+    Format: ``# key: value`` header lines (``name``, ``option``, ``aliases`` (comma
+    separated), ``status``, ``reading``, ``source``, ``notes``; repeated keys are joined),
+    then a table with columns ``position,axis,angle_deg[,dwell_s]``, one move per row.
+    Raises ``ValueError`` naming the file and row of any malformed entry.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ValueError(f"cannot read scheme file {path}: {exc.strerror}") from None
+    meta: dict[str, str] = {}
+    body = []
+    for line in text.splitlines():
+        s = line.strip()
+        if s.startswith("#"):
+            key, sep, value = s[1:].partition(":")
+            key = key.strip().lower()
+            if sep and key in _HEADER_KEYS:
+                meta[key] = (meta[key] + " " if key in meta else "") + value.strip()
+        elif s:
+            body.append(line)
+    rows = list(csv.reader(io.StringIO("\n".join(body))))
+    if not rows:
+        raise ValueError(f"{path}: no table (expected a header 'position,axis,angle_deg')")
+    header = [h.strip().lower() for h in rows[0]]
+    for col in ("axis", "angle_deg"):
+        if col not in header:
+            raise ValueError(f"{path}: the table has no column {col!r} (header: {rows[0]})")
+    moves = []
+    for r, row in enumerate(rows[1:], start=2):
+        rec = dict(zip(header, (c.strip() for c in row)))
+        if len(row) != len(header):
+            raise ValueError(f"{path}, table row {r}: expected {len(header)} fields, got {len(row)}")
+        axis = rec["axis"].lower()
+        if axis not in AXES:
+            raise ValueError(f"{path}, table row {r}: axis must be z or y, got {rec['axis']!r}")
+        try:
+            deg = _finite(rec["angle_deg"], "angle_deg")
+            dwell = rec.get("dwell_s") or None
+            moves.append(Move(axis, math.radians(deg), None if dwell is None else
+                              _finite(dwell, "dwell_s")))
+        except ValueError as exc:
+            raise ValueError(f"{path}, table row {r}: {exc}") from None
+    if not moves:
+        raise ValueError(f"{path}: empty scheme (the table has no moves)")
+    aliases = tuple(a.strip() for a in meta.get("aliases", "").split(",") if a.strip())
+    option = int(meta["option"]) if meta.get("option") else None
+    return Scheme(name=meta.get("name", path.stem), moves=tuple(moves),
+                  reading=meta.get("reading", "base"), status=meta.get("status", "user"),
+                  source=meta.get("source", f"file {path.name}"), aliases=aliases,
+                  notes=meta.get("notes", ""), option=option)
+
+
+def scheme_to_csv(scheme: Scheme) -> str:
+    """Serialise a scheme in the format read by :func:`load_scheme_csv`."""
+    out = [f"# name: {scheme.name}"]
+    if scheme.option is not None:
+        out.append(f"# option: {scheme.option}")
+    out += [f"# aliases: {', '.join(scheme.aliases)}", f"# status: {scheme.status}",
+            f"# reading: {scheme.reading}", f"# source: {scheme.source}"]
+    if scheme.notes:
+        out.append(f"# notes: {scheme.notes}")
+    out.append("position,axis,angle_deg,dwell_s")
+    for k, m in enumerate(scheme.moves, start=1):
+        out.append(f"{k},{m.axis},{m.angle_deg:+.10g},{'' if m.dwell is None else m.dwell}")
+    return "\n".join(out) + "\n"

@@ -1,0 +1,202 @@
+"""Dual-axis turntable motion: trapezoidal rate profiles and the gimbal trajectory.
+
+Each move of a scheme is executed with a trapezoidal rate profile (constant angular
+acceleration ``accel`` up to the maximum ``rate``, cruise, symmetric deceleration), or a
+triangular one when the move is too short to reach ``rate`` (|angle| < rate**2 / accel);
+then the turntable dwells. One cycle is ``move 1, dwell 1, ..., move N, dwell N``; the
+schedule repeats, the gimbal angles continuing from where the cycle left them.
+
+Vectorised functions of time give the gimbal angles ``alpha(t)`` (outer, about base z) and
+``beta(t)`` (inner), their rates and accelerations, ``C_p^b(t) = Rz(alpha) Ry(beta)``, and
+the turntable rate seen in p (``schemes.md`` section 1)::
+
+    omega_bp^p = alpha_dot * (-sin beta, 0, cos beta) + beta_dot * (0, 1, 0)
+
+SI units throughout: rad, rad/s, rad/s^2, s.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from .rotations import gimbal_dcm
+from .schemes import Scheme
+
+__all__ = ["Turntable", "Trajectory", "move_duration", "profile_distance"]
+
+
+def _positive(value, what):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be a number, got {value!r}") from None
+    if not math.isfinite(v) or v <= 0:
+        raise ValueError(f"{what} must be a positive finite number, got {value!r}")
+    return v
+
+
+@dataclass(frozen=True)
+class Turntable:
+    """Turntable limits and the default dwell.
+
+    Parameters
+    ----------
+    rate : maximum angular rate (rad/s), > 0.
+    accel : angular acceleration (rad/s^2), > 0.
+    dwell : default dwell after each move (s), >= 0; a move's own dwell overrides it.
+
+    The defaults (10 deg/s, 10 deg/s^2, 60 s) are **assumed** typical FOG RINS values, not
+    the paper's (its values were lost; ``schemes.md`` section 3).
+    """
+
+    rate: float = math.radians(10.0)
+    accel: float = math.radians(10.0)
+    dwell: float = 60.0
+
+    def __post_init__(self):
+        object.__setattr__(self, "rate", _positive(self.rate, "turntable rate"))
+        object.__setattr__(self, "accel", _positive(self.accel, "turntable angular acceleration"))
+        try:
+            d = float(self.dwell)
+        except (TypeError, ValueError):
+            raise ValueError(f"dwell must be a number, got {self.dwell!r}") from None
+        if not math.isfinite(d) or d < 0:
+            raise ValueError(f"dwell must be a finite number >= 0 s, got {self.dwell!r}")
+        object.__setattr__(self, "dwell", d)
+
+    @classmethod
+    def from_degrees(cls, rate_dps: float = 10.0, accel_dps2: float = 10.0,
+                     dwell_s: float = 60.0) -> "Turntable":
+        """Build from degrees per second and degrees per second squared."""
+        return cls(math.radians(_positive(rate_dps, "turntable rate (deg/s)")),
+                   math.radians(_positive(accel_dps2, "turntable acceleration (deg/s^2)")),
+                   dwell_s)
+
+    def move_duration(self, angle) -> np.ndarray | float:
+        """Duration (s) of a move of ``angle`` (rad, either sign)."""
+        return move_duration(angle, self.rate, self.accel)
+
+
+def move_duration(angle, rate, accel):
+    """Duration (s) of a trapezoidal (or triangular) move through ``|angle|`` rad.
+
+    Trapezoid: ``|angle|/rate + rate/accel``; triangle (``|angle| < rate**2/accel``):
+    ``2 sqrt(|angle|/accel)``.
+    """
+    th = np.abs(np.asarray(angle, dtype=float))
+    trap = th >= rate * rate / accel
+    out = np.where(trap, th / rate + rate / accel, 2.0 * np.sqrt(th / accel))
+    return float(out) if out.ndim == 0 else out
+
+
+def profile_distance(tau, angle, rate, accel):
+    """Angle travelled (rad, >= 0), rate (rad/s) and acceleration (rad/s^2) at time ``tau``
+    (s) into a move of magnitude ``|angle|``; arrays broadcast. ``tau`` is clipped to the move.
+    """
+    th = np.abs(np.asarray(angle, dtype=float))
+    tau = np.asarray(tau, dtype=float)
+    peak = np.minimum(rate, np.sqrt(th * accel))  # cruise rate reached
+    t1 = peak / accel
+    T = np.where(th >= rate * rate / accel, th / rate + rate / accel, 2.0 * t1)
+    tau = np.clip(tau, 0.0, T)
+    up = tau < t1
+    down = tau > T - t1
+    s = np.where(up, 0.5 * accel * tau**2,
+                 np.where(down, th - 0.5 * accel * (T - tau) ** 2, 0.5 * peak * t1 + peak * (tau - t1)))
+    w = np.where(up, accel * tau, np.where(down, accel * (T - tau), peak))
+    acc = np.where(up, accel, np.where(down, -accel, 0.0))
+    acc = np.where((tau <= 0) | (tau >= T), 0.0, acc)
+    return s, w, acc
+
+
+class Trajectory:
+    """The turntable's gimbal trajectory for a scheme, repeated cyclically.
+
+    Parameters
+    ----------
+    scheme : the :class:`~rinslib.schemes.Scheme` (any reading; it is converted to gimbal
+        increments, which validates it).
+    turntable : the :class:`Turntable` limits and default dwell.
+
+    Attributes
+    ----------
+    move_start : (N,) start time of each move within the cycle (s).
+    move_time : (N,) duration of each move (s).
+    dwell : (N,) dwell after each move (s).
+    cycle_time : duration of one cycle (s).
+    """
+
+    def __init__(self, scheme: Scheme, turntable: Turntable | None = None):
+        self.scheme = scheme
+        self.turntable = turntable or Turntable()
+        self.path = scheme.gimbal_path()
+        tt = self.turntable
+        self.move_time = np.atleast_1d(tt.move_duration(self.path.delta))
+        self.dwell = np.array([tt.dwell if m.dwell is None else m.dwell for m in scheme.moves])
+        seg = self.move_time + self.dwell
+        self.move_start = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
+        self.stop_start = self.move_start + self.move_time
+        self.cycle_time = float(seg.sum())
+        if self.cycle_time <= 0:
+            raise ValueError("the scheme's cycle has zero duration")
+
+    def __repr__(self):
+        return (f"Trajectory({self.scheme.name!r}, {self.path.positions} moves, "
+                f"cycle {self.cycle_time:.6g} s)")
+
+    @cached_property
+    def _cycle_offset(self):
+        return self.path.alpha[-1], self.path.beta[-1]
+
+    def _locate(self, t):
+        t = np.asarray(t, dtype=float)
+        if not np.all(np.isfinite(t)):
+            raise ValueError("times must be finite")
+        if np.any(t < 0):
+            raise ValueError("times must be >= 0 s")
+        cycle, tc = np.divmod(t, self.cycle_time)
+        k = np.searchsorted(self.move_start, tc, side="right") - 1
+        return cycle, k, tc - self.move_start[k]
+
+    def state(self, t):
+        """Gimbal angles, rates and accelerations at times ``t`` (s, >= 0).
+
+        Returns ``(alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot)``, each shaped
+        like ``t`` (rad, rad/s, rad/s^2). Angles are unwrapped (they accumulate across cycles).
+        """
+        cycle, k, tau = self._locate(t)
+        p, tt = self.path, self.turntable
+        d = p.delta[k]
+        s, w, acc = profile_distance(tau, d, tt.rate, tt.accel)
+        sgn = np.sign(d)
+        outer = p.axis[k] == 0
+        da0, db0 = self._cycle_offset
+        alpha = p.alpha[k] + cycle * da0 + np.where(outer, sgn * s, 0.0)
+        beta = p.beta[k] + cycle * db0 + np.where(outer, 0.0, sgn * s)
+        ad = np.where(outer, sgn * w, 0.0)
+        bd = np.where(outer, 0.0, sgn * w)
+        add = np.where(outer, sgn * acc, 0.0)
+        bdd = np.where(outer, 0.0, sgn * acc)
+        return alpha, beta, ad, bd, add, bdd
+
+    def angles(self, t):
+        """``(alpha, beta)`` at times ``t`` (rad)."""
+        return self.state(t)[:2]
+
+    def dcm(self, t):
+        """``C_p^b(t)``, shape ``t.shape + (3, 3)``."""
+        a, b = self.angles(t)
+        return gimbal_dcm(a, b)
+
+    def omega_p(self, t):
+        """Turntable rate of p relative to b, in p (rad/s), shape ``t.shape + (3,)``."""
+        _, b, ad, bd, _, _ = self.state(t)
+        return np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
+
+    def stop_times(self, cycles: int = 1):
+        """Times (s) at which each stop starts, for ``cycles`` consecutive cycles."""
+        k = np.arange(cycles)[:, None] * self.cycle_time
+        return (k + self.stop_start[None, :]).ravel()
