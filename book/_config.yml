@@ -1,0 +1,31 @@
+title: "rinslib: 64-position rotation modulation, reproduced"
+author: rinslib developers
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: ["_build", "**.ipynb_checkpoints", "notebooks/_build"]
+
+execute:
+  execute_notebooks: cache
+  timeout: 3600
+  allow_errors: false
+  exclude_patterns: []
+
+parse:
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
+
+sphinx:
+  extra_extensions: ["sphinx-mathjax-offline"]
+  config:
+    html_show_copyright: false
+    nb_execution_show_tb: true
+    nb_execution_raise_on_error: true
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  home_page_in_navbar: true
+
+latex:
+  latex_documents:
+    targetname: book.tex
