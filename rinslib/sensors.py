@@ -1,0 +1,301 @@
+"""IMU sensor errors as one value object, SI inside, engineering units at the edge.
+
+Error model (both triads, in the IMU frame p)::
+
+    omega_meas = (I + dK_g + dA_g) omega_true + b_g + n_g,     n_g: ARW, white
+    f_meas     = (I + dK_a + dA_a) f_true     + b_a + n_a,     n_a: VRW, white
+
+``dK = diag(sf_x, sf_y, sf_z)`` (scale-factor errors) and ``dA`` is the off-diagonal
+installation (misalignment) matrix. Six misalignment values are given in the order
+
+    (yz, zy, zx, xz, xy, yx)  ->  dA[1,2], dA[2,1], dA[2,0], dA[0,2], dA[0,1], dA[1,0]
+
+meaning ``output_i += dA[i, j] * input_j`` (``yz``: the y sensor sees the z input).
+
+JSON keys and units (the only place engineering units appear):
+
+=============================  ======================  =======
+key                            meaning                 values
+=============================  ======================  =======
+``gyro_bias_dph``              gyro bias, deg/h        3 (x y z)
+``gyro_sf_ppm``                gyro scale factor, ppm  3
+``gyro_misalignment_arcsec``   gyro installation       6 (order above)
+``accel_bias_ug``              accel bias, ug          3
+``accel_sf_ppm``               accel scale factor      3
+``accel_misalignment_arcsec``  accel installation      6
+``arw_dpsh``                   angle random walk       1, deg/sqrt(h)
+``vrw_ugpshz``                 velocity random walk    1, ug/sqrt(Hz)
+=============================  ======================  =======
+
+A missing key means zero; an unknown key is an error. 1 ug = 1e-6 * 9.80665 m/s^2.
+Presets: ``default`` -- the **assumed** values of ``schemes.md`` section 3 (PSINS
+``imuerrset.m`` "typical inertial grade"; only the 50 ug accelerometer bias is the paper's)
+and ``perfect`` (all zero). SI inside: rad/s, rad, m/s^2, rad/sqrt(s), m/s/sqrt(s).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .earth import G0
+
+__all__ = ["SensorErrors", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "PRESETS",
+           "DEFAULT_PROVENANCE", "load_errors", "misalignment_matrix"]
+
+MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
+MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
+
+DPH = math.radians(1.0) / 3600.0        # deg/h -> rad/s
+PPM = 1e-6
+ARCSEC = math.radians(1.0) / 3600.0     # arcsec -> rad
+UG = 1e-6 * G0                          # ug -> m/s^2
+DPSH = math.radians(1.0) / 60.0         # deg/sqrt(h) -> rad/sqrt(s)
+UGPSHZ = UG                             # ug/sqrt(Hz) -> (m/s^2)/sqrt(Hz) = m/s/sqrt(s)
+
+# key -> (attribute, length, factor to SI)
+_KEYS = {
+    "gyro_bias_dph": ("gyro_bias", 3, DPH),
+    "gyro_sf_ppm": ("gyro_sf", 3, PPM),
+    "gyro_misalignment_arcsec": ("gyro_misalignment", 6, ARCSEC),
+    "accel_bias_ug": ("accel_bias", 3, UG),
+    "accel_sf_ppm": ("accel_sf", 3, PPM),
+    "accel_misalignment_arcsec": ("accel_misalignment", 6, ARCSEC),
+    "arw_dpsh": ("arw", 1, DPSH),
+    "vrw_ugpshz": ("vrw", 1, UGPSHZ),
+}
+
+PRESETS = {
+    "default": {
+        "gyro_bias_dph": [0.01] * 3, "gyro_sf_ppm": [10.0] * 3,
+        "gyro_misalignment_arcsec": [10.0] * 6,
+        "accel_bias_ug": [50.0] * 3, "accel_sf_ppm": [10.0] * 3,
+        "accel_misalignment_arcsec": [10.0] * 6,
+        "arw_dpsh": 0.001, "vrw_ugpshz": 10.0,
+    },
+    "perfect": {},
+}
+
+DEFAULT_PROVENANCE = {
+    "gyro_bias_dph": "assumed (PSINS imuerrset typical inertial grade)",
+    "gyro_sf_ppm": "assumed (PSINS imuerrset)",
+    "gyro_misalignment_arcsec": "assumed (PSINS imuerrset)",
+    "accel_bias_ug": "paper (50 ug; same value on all three axes assumed)",
+    "accel_sf_ppm": "assumed (PSINS imuerrset)",
+    "accel_misalignment_arcsec": "assumed (PSINS imuerrset)",
+    "arw_dpsh": "assumed (PSINS imuerrset)",
+    "vrw_ugpshz": "assumed (PSINS imuerrset)",
+}
+"""Where each ``default`` value comes from (``schemes.md`` section 3)."""
+
+
+def misalignment_matrix(values) -> np.ndarray:
+    """The 3x3 off-diagonal matrix ``dA`` from six values in :data:`MISALIGNMENT_ORDER`."""
+    v = np.asarray(values, dtype=float).reshape(6)
+    m = np.zeros((3, 3))
+    for (i, j), x in zip(MISALIGNMENT_INDEX, v):
+        m[i, j] = x
+    return m
+
+
+def _vector(value, n, key):
+    if n == 1:
+        if isinstance(value, (list, tuple)):
+            if len(value) != 1:
+                raise ValueError(f"error key {key!r} takes one value, got {len(value)}")
+            value = value[0]
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f"error key {key!r} must be a number, got {value!r}")
+        arr = np.array([float(value)])
+    else:
+        if not isinstance(value, (list, tuple, np.ndarray)) or len(value) != n:
+            raise ValueError(f"error key {key!r} must be a list of {n} numbers, got {value!r}")
+        if any(isinstance(x, bool) or not isinstance(x, (int, float, np.floating, np.integer))
+               for x in value):
+            raise ValueError(f"error key {key!r} must be a list of {n} numbers, got {value!r}")
+        arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"error key {key!r} has a non-finite value: {value!r}")
+    return arr
+
+
+@dataclass(frozen=True, eq=False)
+class SensorErrors:
+    """IMU errors in SI units (see the module docstring for the model and the JSON keys).
+
+    Attributes
+    ----------
+    gyro_bias : (3,) rad/s.          gyro_sf : (3,) dimensionless.
+    gyro_misalignment : (6,) rad, order :data:`MISALIGNMENT_ORDER`.
+    accel_bias : (3,) m/s^2.         accel_sf : (3,) dimensionless.
+    accel_misalignment : (6,) rad.
+    arw : angle random walk, rad/sqrt(s) (per-sample angle noise sigma = arw sqrt(dt)).
+    vrw : velocity random walk, m/s/sqrt(s) (per-sample velocity noise sigma = vrw sqrt(dt)).
+    """
+
+    gyro_bias: np.ndarray = None
+    gyro_sf: np.ndarray = None
+    gyro_misalignment: np.ndarray = None
+    accel_bias: np.ndarray = None
+    accel_sf: np.ndarray = None
+    accel_misalignment: np.ndarray = None
+    arw: float = 0.0
+    vrw: float = 0.0
+
+    def __post_init__(self):
+        for attr, n in (("gyro_bias", 3), ("gyro_sf", 3), ("gyro_misalignment", 6),
+                        ("accel_bias", 3), ("accel_sf", 3), ("accel_misalignment", 6)):
+            v = getattr(self, attr)
+            arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
+            if arr.shape != (n,):
+                raise ValueError(f"{attr} must have {n} values, got shape {arr.shape}")
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"{attr} must be finite")
+            arr.setflags(write=False)
+            object.__setattr__(self, attr, arr)
+        for attr in ("arw", "vrw"):
+            v = float(getattr(self, attr))
+            if not math.isfinite(v) or v < 0:
+                raise ValueError(f"{attr} must be a finite number >= 0, got {v!r}")
+            object.__setattr__(self, attr, v)
+
+    # -- construction ---------------------------------------------------------------------
+    @classmethod
+    def from_dict(cls, data: dict) -> "SensorErrors":
+        """From a dict with the JSON keys (engineering units). Missing key = 0; an unknown
+        key raises ``ValueError``."""
+        if not isinstance(data, dict):
+            raise ValueError(f"sensor errors must be a JSON object, got {type(data).__name__}")
+        unknown = sorted(set(data) - set(_KEYS))
+        if unknown:
+            raise ValueError(f"unknown sensor-error key(s) {', '.join(map(repr, unknown))}; "
+                             f"known keys: {', '.join(_KEYS)}")
+        kw = {}
+        for key, (attr, n, factor) in _KEYS.items():
+            if key in data:
+                arr = _vector(data[key], n, key) * factor
+                kw[attr] = float(arr[0]) if n == 1 else arr
+        if kw.get("arw", 0.0) < 0 or kw.get("vrw", 0.0) < 0:
+            raise ValueError("arw_dpsh and vrw_ugpshz must be >= 0")
+        return cls(**kw)
+
+    @classmethod
+    def from_preset(cls, name: str) -> "SensorErrors":
+        """``'default'`` (assumed values, see :data:`DEFAULT_PROVENANCE`) or ``'perfect'``."""
+        if name not in PRESETS:
+            raise ValueError(f"unknown sensor-error preset {name!r}; known: {', '.join(PRESETS)}")
+        return cls.from_dict(PRESETS[name])
+
+    @classmethod
+    def from_json(cls, source) -> "SensorErrors":
+        """From a preset name, a JSON file path, a JSON text or a dict."""
+        if isinstance(source, SensorErrors):
+            return source
+        if isinstance(source, dict):
+            return cls.from_dict(source)
+        if not isinstance(source, (str, Path)):
+            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
+                             f"got {type(source).__name__}")
+        if isinstance(source, str) and source in PRESETS:
+            return cls.from_preset(source)
+        text = str(source)
+        path = Path(text)
+        if not text.lstrip().startswith("{"):
+            if not path.is_file():
+                raise ValueError(f"sensor errors: {text!r} is neither a preset "
+                                 f"({', '.join(PRESETS)}) nor an existing JSON file")
+            text = path.read_text()
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"malformed sensor-error JSON ({source}): {exc}") from None
+        return cls.from_dict(data)
+
+    def to_dict(self) -> dict:
+        """The JSON dict (engineering units, every key present)."""
+        out = {}
+        for key, (attr, n, factor) in _KEYS.items():
+            v = np.atleast_1d(getattr(self, attr)) / factor
+            vals = [float(round(x, 12)) for x in v]
+            out[key] = vals[0] if n == 1 else vals
+        return out
+
+    def to_json(self, path=None, indent: int = 2) -> str:
+        """JSON text; also written to ``path`` if given."""
+        text = json.dumps(self.to_dict(), indent=indent) + "\n"
+        if path is not None:
+            Path(path).write_text(text)
+        return text
+
+    # -- matrices and variants ------------------------------------------------------------
+    def gyro_matrix(self) -> np.ndarray:
+        """``dK_g + dA_g`` (3x3): ``omega_meas = (I + M) omega + b``."""
+        return np.diag(self.gyro_sf) + misalignment_matrix(self.gyro_misalignment)
+
+    def accel_matrix(self) -> np.ndarray:
+        """``dK_a + dA_a`` (3x3): ``f_meas = (I + M) f + b``."""
+        return np.diag(self.accel_sf) + misalignment_matrix(self.accel_misalignment)
+
+    def replace(self, **kw) -> "SensorErrors":
+        """A copy with some SI attributes replaced."""
+        d = {a: getattr(self, a) for a in ("gyro_bias", "gyro_sf", "gyro_misalignment",
+                                            "accel_bias", "accel_sf", "accel_misalignment",
+                                            "arw", "vrw")}
+        d.update(kw)
+        return SensorErrors(**d)
+
+    def deterministic(self) -> "SensorErrors":
+        """The same constant errors without noise."""
+        return self.replace(arw=0.0, vrw=0.0)
+
+    def noise_only(self) -> "SensorErrors":
+        """Only the random walks of this object."""
+        return SensorErrors(arw=self.arw, vrw=self.vrw)
+
+    def scaled(self, factor: float) -> "SensorErrors":
+        """Every value multiplied by ``factor`` (>= 0)."""
+        if factor < 0:
+            raise ValueError("scale factor must be >= 0")
+        return SensorErrors(*(np.asarray(getattr(self, a)) * factor for a in
+                              ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
+                               "accel_sf", "accel_misalignment")),
+                            arw=self.arw * factor, vrw=self.vrw * factor)
+
+    def draw(self, rng: np.random.Generator, mean: "SensorErrors | None" = None) -> "SensorErrors":
+        """Constant errors drawn as ``mean + self * N(0, 1)`` (each value independently; ``self``
+        holds the standard deviations, ``mean`` defaults to zero); noise densities are those
+        of ``mean`` if given, else of ``self``. Used by Monte Carlo case (b)."""
+        out = {}
+        for a in ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
+                  "accel_misalignment"):
+            sd = np.asarray(getattr(self, a))
+            mu = np.zeros_like(sd) if mean is None else np.asarray(getattr(mean, a))
+            out[a] = mu + sd * rng.standard_normal(sd.shape)
+        src = self if mean is None else mean
+        return SensorErrors(**out, arw=src.arw, vrw=src.vrw)
+
+    def is_zero(self) -> bool:
+        return all(not np.any(getattr(self, a)) for a in (
+            "gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
+            "accel_misalignment")) and self.arw == 0 and self.vrw == 0
+
+    def __eq__(self, other):
+        if not isinstance(other, SensorErrors):
+            return NotImplemented
+        return all(np.array_equal(np.atleast_1d(getattr(self, a)), np.atleast_1d(getattr(other, a)))
+                   for a in ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
+                             "accel_sf", "accel_misalignment", "arw", "vrw"))
+
+    def __hash__(self):
+        return hash(self.to_json())
+
+    def __repr__(self):
+        return f"SensorErrors({self.to_dict()})"
+
+
+def load_errors(source) -> SensorErrors:
+    """Alias of :meth:`SensorErrors.from_json` (preset name, path, JSON text, dict)."""
+    return SensorErrors.from_json(source)

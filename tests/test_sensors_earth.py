@@ -1,0 +1,99 @@
+"""SensorErrors (units, JSON, presets, matrices) and the Earth model (WGS-84, PSINS)."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+from rinslib.earth import PSINS, WGS84, Earth, Site
+from rinslib.sensors import (ARCSEC, DPH, DPSH, MISALIGNMENT_INDEX, UG, SensorErrors,
+                             misalignment_matrix)
+
+
+def test_default_preset_units():
+    e = SensorErrors.from_preset("default")
+    assert np.allclose(e.gyro_bias, 0.01 * math.pi / 180 / 3600)
+    assert np.allclose(e.accel_bias, 50e-6 * 9.80665)
+    assert np.allclose(e.gyro_sf, 10e-6) and np.allclose(e.accel_sf, 10e-6)
+    assert np.allclose(e.gyro_misalignment, 10 / 3600 * math.pi / 180)
+    assert math.isclose(e.arw, 0.001 * math.pi / 180 / 60)
+    assert math.isclose(e.vrw, 10e-6 * 9.80665)
+    assert SensorErrors.from_preset("perfect").is_zero()
+
+
+def test_json_roundtrip_and_missing_keys(tmp_path):
+    e = SensorErrors.from_preset("default")
+    path = tmp_path / "e.json"
+    e.to_json(path)
+    assert SensorErrors.from_json(str(path)) == e
+    assert SensorErrors.from_json(e.to_json()) == e
+    only = SensorErrors.from_json({"accel_bias_ug": [0, 50, 0]})
+    assert np.allclose(only.accel_bias, [0, 50 * UG, 0])
+    assert not np.any(only.gyro_bias) and only.arw == 0
+
+
+@pytest.mark.parametrize("bad, msg", [
+    ({"gyro_bias": [1, 2, 3]}, "unknown"),
+    ({"gyro_bias_dph": [1, 2]}, "3 numbers"),
+    ({"gyro_misalignment_arcsec": [1] * 5}, "6 numbers"),
+    ({"arw_dpsh": "x"}, "number"),
+    ({"arw_dpsh": -1}, ">= 0"),
+    ({"accel_bias_ug": [1, float("nan"), 0]}, "non-finite"),
+    ("{not json", "malformed"),
+    ("no_such_preset_or_file", "neither a preset"),
+    ("[1, 2]", "JSON object"),
+])
+def test_bad_error_input(bad, msg):
+    with pytest.raises(ValueError, match=msg):
+        if isinstance(bad, str) and bad.startswith("["):
+            SensorErrors.from_dict(json.loads(bad))
+        else:
+            SensorErrors.from_json(bad)
+
+
+def test_misalignment_order():
+    vals = np.arange(1.0, 7.0)
+    m = misalignment_matrix(vals)
+    assert m[1, 2] == 1 and m[2, 1] == 2 and m[2, 0] == 3
+    assert m[0, 2] == 4 and m[0, 1] == 5 and m[1, 0] == 6
+    assert np.all(np.diag(m) == 0)
+    e = SensorErrors(gyro_sf=[1e-5, 2e-5, 3e-5], gyro_misalignment=vals * ARCSEC)
+    M = e.gyro_matrix()
+    assert np.allclose(np.diag(M), [1e-5, 2e-5, 3e-5])
+    # y gyro sees a z input through dA[1, 2] ("yz")
+    assert math.isclose((M @ [0, 0, 1.0])[1], 1 * ARCSEC)
+    assert len(MISALIGNMENT_INDEX) == 6
+
+
+def test_draw_statistics():
+    sd = SensorErrors.from_preset("default")
+    rng = np.random.default_rng(1)
+    draws = np.array([sd.draw(rng).gyro_bias for _ in range(4000)])
+    assert abs(draws.std() / (0.01 * DPH) - 1) < 0.03
+    assert abs(draws.mean()) < 0.05 * 0.01 * DPH
+
+
+def test_earth_wgs84_values():
+    # equator and pole normal gravity are the Somigliana constants
+    assert math.isclose(WGS84.gravity(0.0), 9.7803253359, rel_tol=1e-12)
+    assert math.isclose(WGS84.gravity(math.pi / 2), 9.8321849378, rel_tol=1e-9)
+    rm, rn = WGS84.radii(0.0)
+    assert math.isclose(rn, 6378137.0) and math.isclose(rm, 6378137.0 * (1 - WGS84.e2))
+    # free-air gradient about -3.086e-6 s^-2
+    dg = (WGS84.gravity(0.6, 1000.0) - WGS84.gravity(0.6, 0.0)) / 1000.0
+    assert abs(dg + 3.086e-6) < 0.01e-6
+    # the PSINS series (an older normal-gravity formula) agrees with Somigliana to < 10 ug
+    lat = np.radians(np.linspace(-80, 80, 17))
+    assert np.max(np.abs(PSINS.gravity(lat, 100) - WGS84.gravity(lat, 100))) < 1e-4
+    assert abs(WGS84.schuler_period(math.radians(34.8)) / 60 - 84.4) < 0.1
+    w = WGS84.omega_ie_n(0.5)
+    assert math.isclose(np.linalg.norm(w), 7.292115e-5)
+
+
+def test_earth_and_site_bad_input():
+    with pytest.raises(ValueError):
+        Earth(a=-1)
+    with pytest.raises(ValueError):
+        Earth(gravity_model="x")
+    with pytest.raises(ValueError):
+        Site.from_degrees(90.0, 0.0)
