@@ -10,6 +10,7 @@ catalogue   the paper's five compared schemes (option1..option5) with provenance
 turntable   trapezoidal turntable motion and the gimbal trajectory
 quadrature  numerical modulation integrals along a gimbal path
 properties  cumulative angle, closure, compensation period, odd symmetry
+modulation  sympy closed forms of the modulated gyro errors, attitude residuals per scheme
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv

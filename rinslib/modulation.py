@@ -1,0 +1,473 @@
+"""Rotation modulation of gyro errors: sympy closed forms and attitude residuals per scheme.
+
+This module is the analytical core of the paper's Sections 2.1 and 4 (Chen et al. 2026).
+
+Sensor model (the paper's Section 2.1, its equations (4)-(5))
+-------------------------------------------------------------
+The gyros and accelerometers measure in the IMU frame p::
+
+    w_out = (I + dKg + dAg) w_ip^p + eps + noise
+    f_out = (I + dKa + dAa) f^p   + bias + noise
+
+``dK = diag(k_x, k_y, k_z)`` are the scale-factor errors (dimensionless) and ``dA`` the
+installation (misalignment) matrix, zero diagonal.
+
+**Convention for dA (project-wide).** ``dA[i, j]`` (i != j) is the small angle (rad) by
+which the sensitive axis i picks up the input along axis j: ``output_i += dA[i, j] *
+input_j``, with a plus sign and no antisymmetry imposed (six independent angles, a
+non-orthogonal sensor triad). The six angles are stored as a 6-vector in the order
+
+    (yz, zy, zx, xz, xy, yx) = (dA[1,2], dA[2,1], dA[2,0], dA[0,2], dA[0,1], dA[1,0])
+
+(:data:`MISALIGNMENT_ORDER`), the order proposed to every module of rinslib (the simulation's
+``rinslib.sensors`` uses the same 6-vector). A "unit installation error" means all six
+angles equal to 1 rad (the paper's "to simplify, let ... be equal"); since the problem is
+linear, any other choice is a combination of the twelve columns of :func:`component_matrix`.
+
+Attitude error (phi-angle, ENU) on a static, level base with b = n
+------------------------------------------------------------------
+``phi_dot = -C_p^b dw^p`` with ``dw^p = (dKg + dAg) w_bp^p + eps``. The paper's idealisation
+is kept: Earth rate is ignored in the residual analysis (``w_ip^p ~ w_bp^p``, the turntable
+rate) and so is the ``phi x w_in^n`` coupling (short horizon). Then per move k
+
+    dphi_k = -int_move C_p^b(t) eps dt - int_move C_p^b(t) (dKg + dAg) w_bp^p(t) dt
+
+and during the dwell after it ``dphi = -C_p^b(stop) eps T_dwell`` (scale factor and
+installation are not excited at rest). With ``C_p^b = Rz(alpha) Ry(beta)`` and the turntable
+rate in p ``w_bp^p = alpha_dot (-sin beta, 0, cos beta) + beta_dot e_y``, an outer move at
+constant rate ``omega`` and sense ``s = +-1`` has ``alpha = alpha_0 + s omega t``,
+``beta = beta_0``; an inner move ``beta = beta_0 + s omega t``, ``alpha = alpha_0``; both last
+``T = theta / omega`` for a swept angle ``theta = |delta|``.
+
+:func:`derive` obtains, with sympy, symbolic in ``(alpha_0, beta_0, theta, s, omega)`` for
+each axis (cached, about 2 s):
+
+``J``  (3, 3)     ``int_0^T C dt``                      (s)      drift: dphi = -J eps
+``K``  (3, 3, 3)  ``K[i,j,l] = int_0^T C_ij w_l dt``    (1)      dphi_i = -sum K[i,j,l] dM[j,l]
+``J2`` (3, 3)     ``int_0^T int_0^t C dtau dt``         (s^2)    for velocity errors
+``K2`` (3, 3, 3)  ``int_0^T int_0^t C_ij w_l dtau dt``  (s)      for velocity errors
+``L``  (2, 3, 3)  ``L[i,j,l] = int_0^T C_ij C_2l dt``   (s)      accelerometer terms, i = E, N
+
+``K`` does not depend on the rate or on the rate profile (``w dt = u d(angle)``); ``J`` does.
+The integrals use ``s**2 = 1``. They are lambdified to numpy (:func:`move_contributions`) and
+checked in the tests against an independent numerical quadrature along
+:class:`rinslib.turntable.Trajectory`.
+
+Normalisation of the residual curves (:func:`residual_curves`, :func:`scheme_metrics`)
+------------------------------------------------------------------------------------
+Unit errors on all three gyros: drift ``eps = (1, 1, 1)`` in units of the rate, so the drift
+residual is in units of ``eps / omega`` (rad per (rad/s of drift per rad/s of turntable
+rate)); scale factor ``dKg = I`` (rad per unit scale factor); installation all six angles 1
+(rad per rad). Residuals are sampled after every position (after the dwell, and
+``dwell = 0`` by default: the paper's rotation-phase idealisation). ``max`` is the maximum of
+``|phi|`` over the positions 0..N of one cycle; ``mean`` the mean of ``|phi|`` over the
+positions 1..N; ``area`` the sum of ``|phi|`` over the positions of the cycle repeated to a
+common rotation horizon (the paper doubles the 16-position curve "to maintain consistency
+with the duration of the 64-position sequence": its 16 moves of 180 deg take half the
+rotation time of 64 moves of 90 deg).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+import sympy as sp
+
+from .catalogue import resolve_scheme
+from .quadrature import gauss_nodes
+from .rotations import gimbal_dcm
+from .schemes import Scheme
+
+__all__ = [
+    "ERRORS", "ERROR_COMPONENTS", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "ClosedForms",
+    "derive", "move_contributions", "MoveContributions", "component_matrix",
+    "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
+    "misalignment_matrix", "profile_residual_curves", "unit_error_vector", "rotation_angle",
+    "metric_summary",
+]
+
+ERRORS = ("drift", "scale", "install")
+MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
+MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
+#: the twelve gyro error components, the columns of :func:`component_matrix`
+ERROR_COMPONENTS = (("eps_x", "eps_y", "eps_z", "k_x", "k_y", "k_z")
+                    + tuple(f"dA_{n}" for n in MISALIGNMENT_ORDER))
+_SLICES = {"drift": slice(0, 3), "scale": slice(3, 6), "install": slice(6, 12)}
+_AXIS_NAMES = ("outer", "inner")
+
+
+def misalignment_matrix(vec) -> np.ndarray:
+    """The 3x3 installation matrix ``dA`` from the 6-vector in :data:`MISALIGNMENT_ORDER`."""
+    v = np.asarray(vec, dtype=float)
+    if v.shape != (6,) or not np.all(np.isfinite(v)):
+        raise ValueError(f"a misalignment vector must be 6 finite numbers "
+                         f"(yz, zy, zx, xz, xy, yx), got {vec!r}")
+    m = np.zeros((3, 3))
+    for val, (i, j) in zip(v, MISALIGNMENT_INDEX):
+        m[i, j] = val
+    return m
+
+
+def unit_error_vector(error: str) -> np.ndarray:
+    """The 12-component unit error of :data:`ERRORS` (ones on its components)."""
+    _check_error(error)
+    e = np.zeros(12)
+    e[_SLICES[error]] = 1.0
+    return e
+
+
+def _check_error(error):
+    if error not in ERRORS:
+        raise ValueError(f"unknown error type {error!r}; known: {', '.join(ERRORS)}")
+
+
+# -- symbolic derivation ---------------------------------------------------------------------
+@dataclass(frozen=True)
+class ClosedForms:
+    """The sympy closed forms of one move (see the module docstring).
+
+    ``symbols`` = (alpha_0, beta_0, theta, s, omega); ``forms[axis][name]`` with axis
+    ``"outer"`` or ``"inner"`` and name in J, K, J2, K2, L (sympy Matrix / nested lists).
+    """
+
+    symbols: tuple
+    forms: dict
+
+    def latex(self, axis: str, name: str, component=None) -> str:
+        """LaTeX of one closed form (or one entry/slice, ``component`` an index tuple)."""
+        f = self.forms[axis][name]
+        if component is not None:
+            f = _index(f, component)
+        if isinstance(f, list):
+            f = sp.Matrix(f)
+        return sp.latex(sp.simplify(f) if not isinstance(f, sp.MatrixBase)
+                        else f.applyfunc(sp.simplify))
+
+
+def _index(f, comp):
+    for c in comp:
+        f = f[c]
+    return f
+
+
+def _rz(a):
+    c, s = sp.cos(a), sp.sin(a)
+    return sp.Matrix([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+
+
+def _ry(a):
+    c, s = sp.cos(a), sp.sin(a)
+    return sp.Matrix([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def _sense_reduce(expr, s):
+    """Apply ``s**2 = 1`` (the sense is +-1)."""
+    expr = sp.expand(expr)
+    return expr.replace(lambda e: e.is_Pow and e.base == s and e.exp.is_Integer,
+                        lambda e: s ** (int(e.exp) % 2))
+
+
+@lru_cache(maxsize=None)
+def derive() -> ClosedForms:
+    """Derive every per-move closed form with sympy (cached; about 2 s the first time).
+
+    Change of variable: the moving gimbal angle ``x = x_0 + s omega t``, so
+    ``int_0^T f dt = (s/omega) int_{x_0}^{x_0 + s theta} f dx`` and
+    ``int_0^T int_0^t f dtau dt = int_0^T (T - tau) f dtau
+    = omega**-2 int (s theta - (x - x_0)) f dx``; ``w dt = u dx``.
+    """
+    a0, b0 = sp.symbols("alpha_0 beta_0", real=True)
+    th = sp.Symbol("theta", positive=True)
+    s = sp.Symbol("s")
+    w = sp.Symbol("omega", positive=True)
+    x = sp.Symbol("x", real=True)
+    forms = {}
+    for axis in _AXIS_NAMES:
+        if axis == "outer":
+            C = _rz(x) * _ry(b0)
+            u = [-sp.sin(b0), sp.Integer(0), sp.cos(b0)]
+            x0 = a0
+        else:
+            C = _rz(a0) * _ry(x)
+            u = [sp.Integer(0), sp.Integer(1), sp.Integer(0)]
+            x0 = b0
+        x1 = x0 + s * th
+
+        def integ(f, weight=None):
+            if f == 0:
+                return sp.Integer(0)
+            g = f if weight is None else weight * f
+            return sp.integrate(g, (x, x0, x1))
+
+        ramp = s * th - (x - x0)
+        J = sp.Matrix(3, 3, lambda i, j: _sense_reduce(s / w * integ(C[i, j]), s))
+        J2 = sp.Matrix(3, 3, lambda i, j: _sense_reduce(integ(C[i, j], ramp) / w**2, s))
+        K = [[[_sense_reduce(integ(C[i, j] * u[l]), s) for l in range(3)] for j in range(3)]
+             for i in range(3)]
+        K2 = [[[_sense_reduce(integ(C[i, j] * u[l], ramp) / w, s) for l in range(3)]
+               for j in range(3)] for i in range(3)]
+        L = [[[_sense_reduce(s / w * integ(C[i, j] * C[2, l]), s) for l in range(3)]
+              for j in range(3)] for i in range(2)]
+        forms[axis] = {"J": J, "K": K, "J2": J2, "K2": K2, "L": L, "C": C, "u": u}
+    return ClosedForms(symbols=(a0, b0, th, s, w), forms=forms)
+
+
+def _flatten(f):
+    if isinstance(f, sp.MatrixBase):
+        return list(f), f.shape
+    arr = np.array(f, dtype=object)
+    return list(arr.ravel()), arr.shape
+
+
+@lru_cache(maxsize=None)
+def _numeric():
+    """Lambdified closed forms: ``fns[axis][name](a0, b0, th, s, w) -> array (..., shape)``."""
+    cf = derive()
+    fns = {}
+    for axis in _AXIS_NAMES:
+        fns[axis] = {}
+        for name in ("J", "K", "J2", "K2", "L"):
+            entries, shape = _flatten(cf.forms[axis][name])
+            f = sp.lambdify(cf.symbols, entries, modules="numpy")
+
+            def run(a0, b0, th, s, w, _f=f, _shape=shape):
+                vals = np.broadcast_arrays(a0, b0, th, s, w, *_f(a0, b0, th, s, w))[5:]
+                out = np.stack([np.asarray(v, dtype=float) for v in vals], axis=-1)
+                return out.reshape(out.shape[:-1] + _shape)
+
+            fns[axis][name] = run
+    return fns
+
+
+@dataclass(frozen=True)
+class MoveContributions:
+    """Closed-form integrals of a batch of moves at constant rate (arrays, leading shape M).
+
+    J (M,3,3) s; K (M,3,3,3) 1; J2 (M,3,3) s^2; K2 (M,3,3,3) s; L (M,2,3,3) s; C_end (M,3,3)
+    the attitude at the stop after the move; duration (M,) s. ``G`` (M,3,12) is the attitude
+    increment of the move per unit of each of the twelve :data:`ERROR_COMPONENTS` (drift
+    in rad/s, others dimensionless/rad), and ``drift``, ``scale``, ``install`` (M,3) the
+    increments for the unit errors of :data:`ERRORS` (``drift`` in rad per rad/s of drift
+    on every gyro; multiply by the drift in rad/s).
+    """
+
+    J: np.ndarray
+    K: np.ndarray
+    J2: np.ndarray
+    K2: np.ndarray
+    L: np.ndarray
+    C_end: np.ndarray
+    duration: np.ndarray
+    G: np.ndarray
+
+    @property
+    def drift(self):
+        return self.G[..., 0:3].sum(axis=-1)
+
+    @property
+    def scale(self):
+        return self.G[..., 3:6].sum(axis=-1)
+
+    @property
+    def install(self):
+        return self.G[..., 6:12].sum(axis=-1)
+
+
+def _gyro_columns(J, K):
+    """(…,3,12) attitude increment per unit error component: -J eps, -K:dM."""
+    cols = [-J[..., :, j] for j in range(3)]
+    cols += [-K[..., :, j, j] for j in range(3)]
+    cols += [-K[..., :, i, j] for (i, j) in MISALIGNMENT_INDEX]
+    return np.stack(cols, axis=-1)
+
+
+def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0) -> MoveContributions:
+    """Closed-form contributions of moves starting at gimbal angles ``(alpha0, beta0)`` (rad).
+
+    ``axis`` 0 / ``"z"`` / ``"outer"`` (alpha moves) or 1 / ``"y"`` / ``"inner"`` (beta moves),
+    ``delta`` the signed gimbal increment (rad, non-zero), ``rate`` the constant turntable
+    rate (rad/s). Arguments broadcast (``axis`` may be an array of 0/1). This is the
+    contribution table the scheme design search uses: the increments of every residual for
+    a gimbal state and a move.
+    """
+    a0, b0, d = (np.asarray(v, dtype=float) for v in (alpha0, beta0, delta))
+    ax = np.asarray(axis)
+    if ax.dtype.kind in "US":
+        ax = np.vectorize(lambda v: {"z": 0, "outer": 0, "y": 1, "inner": 1}.get(v, -1))(ax)
+    ax = np.asarray(ax, dtype=int)
+    a0, b0, d, ax = np.broadcast_arrays(a0, b0, d, ax)
+    if np.any((ax != 0) & (ax != 1)):
+        raise ValueError("move axis must be 0/'z'/'outer' or 1/'y'/'inner'")
+    if not (np.all(np.isfinite(a0)) and np.all(np.isfinite(b0)) and np.all(np.isfinite(d))):
+        raise ValueError("gimbal angles and move increments must be finite")
+    if np.any(d == 0):
+        raise ValueError("move increments must be non-zero")
+    rate = float(rate)
+    if not math.isfinite(rate) or rate <= 0:
+        raise ValueError(f"turntable rate must be a positive finite number (rad/s), got {rate}")
+    fns = _numeric()
+    th, s = np.abs(d), np.sign(d)
+    shape = d.shape
+    out = {"J": np.zeros(shape + (3, 3)), "K": np.zeros(shape + (3, 3, 3)),
+           "J2": np.zeros(shape + (3, 3)), "K2": np.zeros(shape + (3, 3, 3)),
+           "L": np.zeros(shape + (2, 3, 3))}
+    for k, axis_name in enumerate(_AXIS_NAMES):
+        sel = ax == k
+        if not np.any(sel):
+            continue
+        for name in out:
+            out[name][sel] = fns[axis_name][name](a0[sel], b0[sel], th[sel], s[sel], rate)
+    a1 = np.where(ax == 0, a0 + d, a0)
+    b1 = np.where(ax == 1, b0 + d, b0)
+    G = _gyro_columns(out["J"], out["K"])
+    return MoveContributions(C_end=gimbal_dcm(a1, b1), duration=th / rate, G=G, **out)
+
+
+# -- per scheme ----------------------------------------------------------------------------
+def _dwells(scheme: Scheme, dwell) -> np.ndarray:
+    n = scheme.positions
+    if dwell is None:
+        return np.array([0.0 if m.dwell is None else m.dwell for m in scheme.moves])
+    d = np.broadcast_to(np.asarray(dwell, dtype=float), (n,)).copy()
+    if not np.all(np.isfinite(d)) or np.any(d < 0):
+        raise ValueError(f"dwell must be finite and >= 0 s, got {dwell!r}")
+    return d
+
+
+def component_matrix(scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
+    """Per-position attitude increments per unit error component, shape (N, 3, 12).
+
+    Row k holds the increment of move k plus the dwell after it (``dwell`` in s, scalar or
+    per position; ``None`` uses each move's own dwell or 0). Columns are
+    :data:`ERROR_COMPONENTS`; the drift columns are per rad/s of drift.
+    """
+    scheme = resolve_scheme(scheme)
+    p = scheme.gimbal_path()
+    mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
+    G = mc.G.copy()
+    G[..., 0:3] -= mc.C_end * _dwells(scheme, dwell)[:, None, None]
+    return G
+
+
+def residual_components(scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
+    """Cumulative attitude residual after positions 0..N per unit error component,
+    shape (N+1, 3, 12) (row 0 = 0). ``residual @ e`` gives the residual of an error vector."""
+    G = component_matrix(scheme, rate, dwell)
+    return np.concatenate([np.zeros((1, 3, 12)), np.cumsum(G, axis=0)])
+
+
+def residual_curves(scheme, error: str = "drift", rate: float = 1.0, dwell=0.0) -> np.ndarray:
+    """Cumulative attitude residual (rad) after positions 0..N for a unit error, (N+1, 3).
+
+    ``error`` in :data:`ERRORS`. With the default ``rate = 1`` the drift residual is in units
+    of eps/omega (see the module docstring).
+    """
+    _check_error(error)
+    return residual_components(scheme, rate, dwell) @ unit_error_vector(error)
+
+
+def residual_dense(scheme, error: str = "drift", samples: int = 16, rate: float = 1.0,
+                   dwell=0.0):
+    """The residual inside the moves too: ``(x, phi)`` with x the fractional position
+    (0..N; the move k spans k-1..k) and phi (len(x), 3), ``samples`` points per move
+    (the dwell, if any, is lumped at the integer position)."""
+    _check_error(error)
+    scheme = resolve_scheme(scheme)
+    if int(samples) < 1:
+        raise ValueError("samples must be >= 1")
+    p = scheme.gimbal_path()
+    base = residual_curves(scheme, error, rate, dwell)
+    f = np.arange(1, int(samples) + 1) / int(samples)
+    e = unit_error_vector(error)
+    xs, ph = [np.array([0.0])], [base[:1]]
+    for k in range(scheme.positions):
+        mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * f, rate)
+        xs.append(k + f)
+        ph.append(base[k] + mc.G @ e)
+        ph[-1][-1] = base[k + 1]
+    return np.concatenate(xs), np.concatenate(ph)
+
+
+def rotation_angle(scheme) -> float:
+    """Total swept gimbal angle of one cycle (rad): the cycle's rotation time times the rate."""
+    return float(np.abs(resolve_scheme(scheme).gimbal_path().delta).sum())
+
+
+def metric_summary(curve: np.ndarray, repeats: float = 1.0) -> dict:
+    """``max`` (over positions 0..N), ``mean`` (over 1..N) and ``area`` (sum over 1..N times
+    ``repeats``) of ``|curve|`` per column, as float arrays."""
+    a = np.abs(np.asarray(curve, dtype=float))
+    return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0), "area": a[1:].sum(axis=0) * repeats}
+
+
+def scheme_metrics(scheme, errors=ERRORS, rate: float = 1.0, dwell=0.0,
+                   horizon: float | None = None) -> dict:
+    """Max, mean and duration-matched area of the cumulative residual per error and axis.
+
+    Returns ``{error: {"max": (3,), "mean": (3,), "area": (3,), "repeats": r}}``. The
+    area is over ``r = horizon / rotation_angle(scheme)`` cycles (the cycle is replicated,
+    the paper's normalisation; ``horizon`` in rad of swept angle, default one cycle).
+    """
+    scheme = resolve_scheme(scheme)
+    R = residual_components(scheme, rate, dwell)
+    rep = 1.0 if horizon is None else float(horizon) / rotation_angle(scheme)
+    out = {}
+    for err in errors:
+        _check_error(err)
+        m = metric_summary(R @ unit_error_vector(err), rep)
+        m["repeats"] = rep
+        out[err] = m
+    return out
+
+
+# -- acceleration phase (trapezoidal profile), numerically ---------------------------------
+def profile_residual_curves(scheme, turntable, error: str = "drift", nodes: int = 48,
+                            dwell=0.0) -> np.ndarray:
+    """Residual after positions 0..N with the turntable's trapezoidal rate profile (N+1, 3).
+
+    Numerical (Gauss-Legendre in time on each phase: acceleration, cruise, deceleration),
+    unit error as in :func:`residual_curves` but the drift is per rad/s of drift in
+    absolute time (multiply the constant-rate curve at ``rate = turntable.rate`` for
+    comparison). Scale-factor and installation terms do not depend on the profile (w dt = u
+    d angle); they are computed here as a check.
+    """
+    from .turntable import profile_distance
+
+    _check_error(error)
+    scheme = resolve_scheme(scheme)
+    p = scheme.gimbal_path()
+    r, acc = turntable.rate, turntable.accel
+    x, wq = gauss_nodes(nodes)
+    e = unit_error_vector(error)
+    inc = np.zeros((scheme.positions, 3))
+    dw = _dwells(scheme, dwell)
+    for k in range(scheme.positions):
+        d = p.delta[k]
+        th = abs(d)
+        peak = min(r, math.sqrt(th * acc))
+        t1 = peak / acc
+        T = th / r + r / acc if th >= r * r / acc else 2 * t1
+        edges = [0.0, t1, T - t1, T]
+        ts, ws = [], []
+        for lo, hi in zip(edges[:-1], edges[1:]):
+            if hi > lo:
+                ts.append(lo + (hi - lo) * x)
+                ws.append((hi - lo) * wq)
+        t, wt = np.concatenate(ts), np.concatenate(ws)
+        sdist, rate_t, _ = profile_distance(t, d, r, acc)
+        sg = math.copysign(1.0, d)
+        if p.axis[k] == 0:
+            al, be = p.alpha[k] + sg * sdist, np.full_like(t, p.beta[k])
+            om = sg * rate_t[:, None] * np.stack([-np.sin(be), 0 * be, np.cos(be)], axis=-1)
+        else:
+            al, be = np.full_like(t, p.alpha[k]), p.beta[k] + sg * sdist
+            om = sg * rate_t[:, None] * np.array([0.0, 1.0, 0.0])
+        C = gimbal_dcm(al, be)
+        J = np.einsum("q,qij->ij", wt, C)
+        K = np.einsum("q,qij,ql->ijl", wt, C, om)
+        g = _gyro_columns(J, K)
+        g[:, 0:3] -= gimbal_dcm(p.alpha[k + 1], p.beta[k + 1]) * dw[k]
+        inc[k] = g @ e
+    return np.vstack([np.zeros(3), np.cumsum(inc, axis=0)])
