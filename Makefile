@@ -1,14 +1,16 @@
 # rinslib: the two jobs of the README.
 #   make book   - create the environment (.venv) from environment.txt and build the book
 #   make test   - create the environment if needed and run every test (unit + nbval)
-PYTHON ?= python3.11
+PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book book-strict test clean
+.PHONY: env book test clean
 
 $(STAMP): environment.txt pyproject.toml
+	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
+		{ echo "rinslib needs Python >= 3.11 (set PYTHON=...)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -r environment.txt
@@ -18,11 +20,8 @@ $(STAMP): environment.txt pyproject.toml
 
 env: $(STAMP)
 
+# Warnings and cell errors fail the build (-W -n --keep-going), as in CI.
 book: $(STAMP)
-	$(VENV)/bin/jupyter-book build book --keep-going
-	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
-
-book-strict: $(STAMP)
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
