@@ -23,7 +23,7 @@ import numpy as np
 from .quadrature import move_integrals
 from .schemes import AXES, Scheme
 
-__all__ = ["compensation_period", "dwell_balance_period", "odd_symmetries",
+__all__ = ["compensation_period", "dwell_balance_period", "odd_symmetries", "ODD_SYMMETRY_KINDS",
            "odd_symmetry_count", "scale_factor_residual", "scheme_properties", "OddSymmetry"]
 
 _TOL = 1e-9
@@ -67,16 +67,20 @@ def scale_factor_residual(scheme: Scheme) -> np.ndarray:
     return np.vstack([np.zeros(3), np.cumsum(per_move, axis=0)])
 
 
+ODD_SYMMETRY_KINDS = ("point", "mirror", "negated-copy")
+
+
 @dataclass(frozen=True)
 class OddSymmetry:
-    """An odd-symmetric relation: the profile of ``axis_out`` after position ``center`` is
-    the point reflection of the profile of ``axis_in`` before it, over ``half_width`` moves:
-    ``theta_out(c + j) - theta_out(c) = -(theta_in(c - j) - theta_in(c))``, j = 1..h."""
+    """A symmetric relation between the profile of ``axis_in`` over the ``half_width``
+    moves before position ``center`` and the profile of ``axis_out`` over the moves after it
+    (``kind`` as in :func:`odd_symmetries`)."""
 
     axis_in: str
     axis_out: str
     center: int
     half_width: int
+    kind: str = "point"
 
     def windows(self) -> tuple[tuple[int, int], tuple[int, int]]:
         """Position windows ``(c-h, c)`` on ``axis_in`` and ``(c, c+h)`` on ``axis_out``."""
@@ -84,44 +88,55 @@ class OddSymmetry:
         return (c - h, c), (c, c + h)
 
 
-def odd_symmetries(scheme: Scheme, half_width: int | None = None) -> list[OddSymmetry]:
+def odd_symmetries(scheme: Scheme, half_width: int | None = None,
+                   kind: str = "point") -> list[OddSymmetry]:
     """All odd-symmetric relations of a scheme's cumulative-angle profiles.
 
     **Definition (the project's; the paper gives none).** Let theta_z(k), theta_y(k) be the
-    running sums of the listed angles after k moves (the paper's Figures 2-5). The paper's
-    example "z positions 10-18 are odd-symmetric to y positions 18-26" is read as: the y
-    curve leaving position c = 18 is the point reflection, through the point at c, of the z
-    curve arriving at c, over h = 8 moves:
-    ``theta_y(c+j) - theta_y(c) = -(theta_z(c-j) - theta_z(c))`` for j = 1..h.
+    running sums of the listed angles after k moves (the paper's Figures 2-5) and
+    d(k) = theta(k) - theta(k-1) the listed angle of move k on that axis. The paper's example
+    "z positions 10-18 are odd-symmetric to y positions 18-26" is read (``kind="point"``,
+    the default) as: the y curve leaving position c = 18 is the point reflection, through
+    the point at c, of the z curve arriving at c, over h = 8 moves:
+    ``theta_y(c+j) - theta_y(c) = -(theta_z(c-j) - theta_z(c))`` for j = 1..h,
+    i.e. ``d_y(c+j) = d_z(c+1-j)``.
     Relations are counted for the ordered axis pairs (z, y) and (y, z) (across axes) and
     (z, z), (y, y) (on each axis), at every center c with h <= c <= N - h (the cycle is not
     wrapped), and only when both windows contain motion on their axis (a relation between
     two flat segments says nothing). ``half_width`` defaults to N / 8, the paper's ratio
     (h = 8 for 64 positions).
+
+    Two other readings of the prose are offered for comparison: ``kind="mirror"``, the out
+    curve retraces the in curve (``d_out(c+j) = -d_in(c+1-j)``, a reciprocating motion), and
+    ``kind="negated-copy"``, the out window repeats the in window with reversed senses
+    (``d_out(c+j) = -d_in(c-h+j)``).
     """
+    if kind not in ODD_SYMMETRY_KINDS:
+        raise ValueError(f"unknown odd-symmetry kind {kind!r}; known: {', '.join(ODD_SYMMETRY_KINDS)}")
     n = scheme.positions
     h = max(1, n // 8) if half_width is None else int(half_width)
     if h < 1:
         raise ValueError(f"half_width must be >= 1, got {half_width}")
-    theta = scheme.listed_cumulative()
+    d = np.diff(scheme.listed_cumulative(), axis=0)  # (N, 2): d[k-1] is move k
     out = []
     for ia, a in enumerate(AXES):
         for ib, b in enumerate(AXES):
             for c in range(h, n - h + 1):
-                before = theta[c - h:c, ia] - theta[c, ia]          # j = h..1
-                after = theta[c + 1:c + h + 1, ib] - theta[c, ib]   # j = 1..h
-                if not (np.ptp(theta[c - h:c + 1, ia]) > _TOL and
-                        np.ptp(theta[c:c + h + 1, ib]) > _TOL):
+                before = d[c - h:c, ia]   # moves c-h+1 .. c
+                after = d[c:c + h, ib]    # moves c+1 .. c+h
+                if not (np.any(np.abs(before) > _TOL) and np.any(np.abs(after) > _TOL)):
                     continue
-                if np.allclose(after, -before[::-1], atol=_TOL):
-                    out.append(OddSymmetry(a, b, c, h))
+                target = {"point": before[::-1], "mirror": -before[::-1],
+                          "negated-copy": -before}[kind]
+                if np.allclose(after, target, atol=_TOL):
+                    out.append(OddSymmetry(a, b, c, h, kind))
     return out
 
 
 def odd_symmetry_count(scheme: Scheme, half_width: int | None = None,
-                       cross_axis_only: bool = False) -> int:
+                       cross_axis_only: bool = False, kind: str = "point") -> int:
     """Number of relations found by :func:`odd_symmetries`."""
-    rel = odd_symmetries(scheme, half_width)
+    rel = odd_symmetries(scheme, half_width, kind)
     if cross_axis_only:
         rel = [r for r in rel if r.axis_in != r.axis_out]
     return len(rel)

@@ -22,7 +22,7 @@ from .rotations import gimbal_dcm
 from .schemes import Scheme
 
 __all__ = ["sequence_table", "catalogue_table", "readings_table", "scheme_claims_table",
-           "paper_facts", "up_axis"]
+           "paper_facts", "up_axis", "odd_symmetry_definitions_table"]
 
 _AXIS_NAMES = ("x", "y", "z")
 
@@ -120,3 +120,23 @@ def scheme_claims_table() -> pd.DataFrame:
                          f"{max(1, s.positions // 8)}",
                          "verdict": _verdict(c == stated["odd_symmetry"])})
     return pd.DataFrame(rows).sort_values(["claim", "scheme"]).reset_index(drop=True)
+
+
+def odd_symmetry_definitions_table() -> pd.DataFrame:
+    """Odd-symmetry counts of the schemes the paper counts, under each candidate definition
+    (``rinslib.properties.ODD_SYMMETRY_KINDS``), all relations and across axes only, beside
+    the paper's counts."""
+    from .properties import ODD_SYMMETRY_KINDS
+
+    facts = paper_facts()["schemes"]
+    rows = []
+    for name, stated in facts.items():
+        if "odd_symmetry" not in stated:
+            continue
+        s = get_scheme(name)
+        row = {"scheme": f"{name} ({s.status})", "paper": stated["odd_symmetry"]}
+        for kind in ODD_SYMMETRY_KINDS:
+            row[f"{kind}: all"] = odd_symmetry_count(s, kind=kind)
+            row[f"{kind}: across axes"] = odd_symmetry_count(s, kind=kind, cross_axis_only=True)
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("scheme")

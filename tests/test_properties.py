@@ -90,3 +90,17 @@ def test_properties_record_has_the_cli_keys():
                 "compensation_period", "odd_symmetry", "status", "source"):
         assert key in rec
     assert rec["max_cumulative_deg"] == {"z": 180.0, "y": 180.0}
+
+
+def test_alternative_odd_symmetry_definitions():
+    # E E F F: z goes up and comes back -> the second window retraces the first (mirror)
+    back = Scheme.from_sequence("E E F F", reading="gimbal")
+    assert [(r.center, r.kind) for r in odd_symmetries(back, 2, kind="mirror")] == [(2, "mirror")]
+    assert odd_symmetry_count(back, 2, kind="point") == 0
+    # E G F H: each axis repeats its first window with reversed senses (negated copy, z and y)
+    neg = Scheme.from_sequence("E G F H", reading="gimbal")
+    assert odd_symmetry_count(neg, 2, kind="negated-copy") == 2
+    assert odd_symmetry_count(neg, 2, kind="negated-copy", cross_axis_only=True) == 0
+    assert odd_symmetry_count(neg, 2, kind="mirror", cross_axis_only=True) == 2  # z->y and y->z retrace
+    with pytest.raises(ValueError, match="unknown odd-symmetry kind"):
+        odd_symmetries(neg, 2, kind="even")

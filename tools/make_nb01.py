@@ -20,7 +20,7 @@ import rinslib
 from rinslib import catalogue, get_scheme, Scheme
 from rinslib.properties import odd_symmetries, scheme_properties
 from rinslib.reporting import (catalogue_table, readings_table, scheme_claims_table,
-                               sequence_table)
+                               sequence_table, odd_symmetry_definitions_table)
 from rinslib.plotting import scheme_label, scheme_color, use_book_style
 
 use_book_style()
@@ -150,7 +150,16 @@ ax.set_title(f"Odd-symmetric segments, {scheme_label(s5)} (cf. paper Figure 5)",
 plt.show()"""),
 md("""*Figure 1.2 — The cumulative-angle profile of Option 5 with the first cross-axis
 odd-symmetric pair found by the project's definition shaded (cf. the paper's Figure 5,
-whose sequence is not public).*"""),
+whose sequence is not public).*
+
+How much does the count depend on the definition? The table below counts, for the three
+schemes the paper counts, under the default (`point`) and two other readings of the prose:
+`mirror` (the second window retraces the first: a reciprocating motion) and `negated-copy`
+(the second window repeats the first with reversed senses), each for all relations and for
+relations across axes only, at the default half-width N/8. No single definition gives the
+paper's 8, 4 and 12 for the reconstructed schemes — which may say as much about the
+reconstructions as about the definitions, since the paper's sequences are not public."""),
+code("""odd_symmetry_definitions_table()"""),
 md("""## The paper's statements against the computed properties (claims 1-3)
 
 Properties are computed from the physical motion: the compensation period is the smallest
