@@ -11,6 +11,7 @@ turntable   trapezoidal turntable motion and the gimbal trajectory
 quadrature  numerical modulation integrals along a gimbal path
 properties  cumulative angle, closure, compensation period, odd symmetry
 modulation  sympy closed forms of the modulated gyro errors, attitude residuals per scheme
+velocity    east/north velocity errors of rotation modulation (static base, Section 5)
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv

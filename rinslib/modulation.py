@@ -85,7 +85,7 @@ __all__ = [
     "derive", "move_contributions", "MoveContributions", "component_matrix",
     "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
     "misalignment_matrix", "profile_residual_curves", "unit_error_vector", "rotation_angle",
-    "metric_summary",
+    "metric_summary", "combine_components", "COMBINES",
 ]
 
 ERRORS = ("drift", "scale", "install")
@@ -176,7 +176,8 @@ def derive() -> ClosedForms:
     Change of variable: the moving gimbal angle ``x = x_0 + s omega t``, so
     ``int_0^T f dt = (s/omega) int_{x_0}^{x_0 + s theta} f dx`` and
     ``int_0^T int_0^t f dtau dt = int_0^T (T - tau) f dtau
-    = omega**-2 int (s theta - (x - x_0)) f dx``; ``w dt = u dx``.
+    = omega**-2 int (s theta - (x - x_0)) f dx``; ``w dt = u dx``, so the rate terms
+    ``int_0^T (T - tau) C w dtau = (s / omega) int (s theta - (x - x_0)) C u dx``.
     """
     a0, b0 = sp.symbols("alpha_0 beta_0", real=True)
     th = sp.Symbol("theta", positive=True)
@@ -206,7 +207,7 @@ def derive() -> ClosedForms:
         J2 = sp.Matrix(3, 3, lambda i, j: _sense_reduce(integ(C[i, j], ramp) / w**2, s))
         K = [[[_sense_reduce(integ(C[i, j] * u[l]), s) for l in range(3)] for j in range(3)]
              for i in range(3)]
-        K2 = [[[_sense_reduce(integ(C[i, j] * u[l], ramp) / w, s) for l in range(3)]
+        K2 = [[[_sense_reduce(s * integ(C[i, j] * u[l], ramp) / w, s) for l in range(3)]
                for j in range(3)] for i in range(3)]
         L = [[[_sense_reduce(s / w * integ(C[i, j] * C[2, l]), s) for l in range(3)]
               for j in range(3)] for i in range(2)]
@@ -358,14 +359,33 @@ def residual_components(scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
     return np.concatenate([np.zeros((1, 3, 12)), np.cumsum(G, axis=0)])
 
 
-def residual_curves(scheme, error: str = "drift", rate: float = 1.0, dwell=0.0) -> np.ndarray:
+COMBINES = ("sum", "rss")
+
+
+def combine_components(R: np.ndarray, e: np.ndarray, combine: str = "sum") -> np.ndarray:
+    """Combine per-component curves ``R`` (..., c) with the unit vector ``e`` (c,).
+
+    ``sum``: all selected components equal to 1 at once (the paper's "let all be equal");
+    ``rss``: root-sum-square over the selected components, i.e. the standard deviation of
+    the curve for independent zero-mean errors of unit standard deviation (no sign).
+    """
+    if combine == "sum":
+        return R @ e
+    if combine == "rss":
+        return np.sqrt((R[..., e != 0] ** 2).sum(axis=-1))
+    raise ValueError(f"unknown combine {combine!r}; known: {', '.join(COMBINES)}")
+
+
+def residual_curves(scheme, error: str = "drift", rate: float = 1.0, dwell=0.0,
+                    combine: str = "sum") -> np.ndarray:
     """Cumulative attitude residual (rad) after positions 0..N for a unit error, (N+1, 3).
 
     ``error`` in :data:`ERRORS`. With the default ``rate = 1`` the drift residual is in units
-    of eps/omega (see the module docstring).
+    of eps/omega (see the module docstring). ``combine`` see :func:`combine_components`.
     """
     _check_error(error)
-    return residual_components(scheme, rate, dwell) @ unit_error_vector(error)
+    return combine_components(residual_components(scheme, rate, dwell),
+                              unit_error_vector(error), combine)
 
 
 def residual_dense(scheme, error: str = "drift", samples: int = 16, rate: float = 1.0,
@@ -403,7 +423,7 @@ def metric_summary(curve: np.ndarray, repeats: float = 1.0) -> dict:
 
 
 def scheme_metrics(scheme, errors=ERRORS, rate: float = 1.0, dwell=0.0,
-                   horizon: float | None = None) -> dict:
+                   horizon: float | None = None, combine: str = "sum") -> dict:
     """Max, mean and duration-matched area of the cumulative residual per error and axis.
 
     Returns ``{error: {"max": (3,), "mean": (3,), "area": (3,), "repeats": r}}``. The
@@ -416,7 +436,7 @@ def scheme_metrics(scheme, errors=ERRORS, rate: float = 1.0, dwell=0.0,
     out = {}
     for err in errors:
         _check_error(err)
-        m = metric_summary(R @ unit_error_vector(err), rep)
+        m = metric_summary(combine_components(R, unit_error_vector(err), combine), rep)
         m["repeats"] = rep
         out[err] = m
     return out
