@@ -85,7 +85,7 @@ __all__ = [
     "derive", "move_contributions", "MoveContributions", "component_matrix",
     "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
     "misalignment_matrix", "profile_residual_curves", "unit_error_vector", "rotation_angle",
-    "metric_summary", "combine_components", "COMBINES",
+    "metric_summary", "combine_components", "COMBINES", "grid_contributions", "GRID_MOVES",
 ]
 
 ERRORS = ("drift", "scale", "install")
@@ -324,6 +324,27 @@ def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0) -> MoveCon
     b1 = np.where(ax == 1, b0 + d, b0)
     G = _gyro_columns(out["J"], out["K"])
     return MoveContributions(C_end=gimbal_dcm(a1, b1), duration=th / rate, G=G, **out)
+
+
+GRID_MOVES = ((0, 0.5 * math.pi), (0, -0.5 * math.pi), (0, math.pi), (0, -math.pi),
+              (1, 0.5 * math.pi), (1, -0.5 * math.pi), (1, math.pi), (1, -math.pi))
+
+
+def grid_contributions(rate: float = 1.0, moves=GRID_MOVES):
+    """Precomputed contribution table on the 90-degree gimbal grid.
+
+    Returns ``(angles, moves, mc)``: ``angles`` the 4 grid angles (0, 90, 180, 270 deg in
+    rad), ``moves`` the tuple of (axis, delta) (default :data:`GRID_MOVES`: +-90 and +-180
+    deg on each axis) and ``mc`` a :class:`MoveContributions` whose arrays have leading
+    shape (4, 4, len(moves)): ``mc.G[ia, ib, m]`` is the attitude increment (3, 12) of move m
+    from ``alpha = angles[ia]``, ``beta = angles[ib]``. Contributions depend on the gimbal
+    angles modulo 360 deg only, so this table serves any search on the 90-degree grid.
+    """
+    ang = np.arange(4) * 0.5 * math.pi
+    ax = np.array([m[0] for m in moves])
+    d = np.array([m[1] for m in moves], dtype=float)
+    A, B, M = np.meshgrid(ang, ang, np.arange(len(moves)), indexing="ij")
+    return ang, tuple(moves), move_contributions(A, B, ax[M], d[M], rate)
 
 
 # -- per scheme ----------------------------------------------------------------------------

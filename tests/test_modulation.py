@@ -316,3 +316,18 @@ def test_cli_bad_input(capsys):
     assert main(["residuals", "--scheme", "Q Q", "--error", "drift"]) == 2
     assert "error:" in capsys.readouterr().err
     assert main(["velocity", "--scheme", "option1", "--dwell", "-3"]) == 2
+
+
+def test_grid_table_matches_scheme_increments():
+    from rinslib.modulation import component_matrix, grid_contributions
+
+    ang, moves, mc = grid_contributions()
+    assert mc.G.shape == (4, 4, len(moves), 3, 12)
+    s = get_scheme("option5")
+    p = s.gimbal_path()
+    G = component_matrix(s)
+    for k in range(s.positions):
+        ia = int(round(p.alpha[k] / (math.pi / 2))) % 4
+        ib = int(round(p.beta[k] / (math.pi / 2))) % 4
+        m = moves.index((int(p.axis[k]), float(p.delta[k])))
+        assert np.allclose(mc.G[ia, ib, m], G[k], atol=1e-12)
