@@ -39,6 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from .rotations import gimbal_dcm
+from .validation import finite_number, nonnegative_number
 
 __all__ = [
     "LETTERS", "READINGS", "STATUSES", "Move", "Scheme", "GimbalPath",
@@ -54,16 +55,6 @@ STATUSES = ("recovered", "reconstructed", "provisional", "user")
 AXES = ("z", "y")
 _TOKEN = re.compile(r"^([ZzYy])\s*([+-])\s*(\d+(?:\.\d*)?|\.\d+)$")
 _ANGLE_TOL = 1e-9  # rad, tolerance for "alpha is a multiple of 180 deg"
-
-
-def _finite(value: float, what: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{what} must be finite, got {value!r}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -84,15 +75,12 @@ class Move:
     def __post_init__(self):
         if self.axis not in AXES:
             raise ValueError(f"move axis must be 'z' or 'y', got {self.axis!r}")
-        a = _finite(self.angle, "move angle")
+        a = finite_number(self.angle, "move angle")
         if a == 0.0:
             raise ValueError("move angle must be non-zero")
         object.__setattr__(self, "angle", a)
         if self.dwell is not None:
-            d = _finite(self.dwell, "move dwell")
-            if d < 0:
-                raise ValueError(f"move dwell must be >= 0 s, got {d}")
-            object.__setattr__(self, "dwell", d)
+            object.__setattr__(self, "dwell", nonnegative_number(self.dwell, "move dwell (s)"))
 
     @property
     def angle_deg(self) -> float:
@@ -368,10 +356,10 @@ def load_scheme_csv(path: str | Path) -> Scheme:
         if axis not in AXES:
             raise ValueError(f"{path}, table row {r}: axis must be z or y, got {rec['axis']!r}")
         try:
-            deg = _finite(rec["angle_deg"], "angle_deg")
+            deg = finite_number(rec["angle_deg"], "angle_deg")
             dwell = rec.get("dwell_s") or None
             moves.append(Move(axis, math.radians(deg), None if dwell is None else
-                              _finite(dwell, "dwell_s")))
+                              finite_number(dwell, "dwell_s")))
         except ValueError as exc:
             raise ValueError(f"{path}, table row {r}: {exc}") from None
     if not moves:

@@ -24,18 +24,9 @@ import numpy as np
 
 from .rotations import gimbal_dcm
 from .schemes import Scheme
+from .validation import nonnegative_number, positive_number
 
 __all__ = ["Turntable", "Trajectory", "move_duration", "profile_distance"]
-
-
-def _positive(value, what):
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} must be a number, got {value!r}") from None
-    if not math.isfinite(v) or v <= 0:
-        raise ValueError(f"{what} must be a positive finite number, got {value!r}")
-    return v
 
 
 @dataclass(frozen=True)
@@ -57,22 +48,16 @@ class Turntable:
     dwell: float = 60.0
 
     def __post_init__(self):
-        object.__setattr__(self, "rate", _positive(self.rate, "turntable rate"))
-        object.__setattr__(self, "accel", _positive(self.accel, "turntable angular acceleration"))
-        try:
-            d = float(self.dwell)
-        except (TypeError, ValueError):
-            raise ValueError(f"dwell must be a number, got {self.dwell!r}") from None
-        if not math.isfinite(d) or d < 0:
-            raise ValueError(f"dwell must be a finite number >= 0 s, got {self.dwell!r}")
-        object.__setattr__(self, "dwell", d)
+        object.__setattr__(self, "rate", positive_number(self.rate, "turntable rate"))
+        object.__setattr__(self, "accel", positive_number(self.accel, "turntable angular acceleration"))
+        object.__setattr__(self, "dwell", nonnegative_number(self.dwell, "turntable dwell (s)"))
 
     @classmethod
     def from_degrees(cls, rate_dps: float = 10.0, accel_dps2: float = 10.0,
                      dwell_s: float = 60.0) -> "Turntable":
         """Build from degrees per second and degrees per second squared."""
-        return cls(math.radians(_positive(rate_dps, "turntable rate (deg/s)")),
-                   math.radians(_positive(accel_dps2, "turntable acceleration (deg/s^2)")),
+        return cls(math.radians(positive_number(rate_dps, "turntable rate (deg/s)")),
+                   math.radians(positive_number(accel_dps2, "turntable acceleration (deg/s^2)")),
                    dwell_s)
 
     def move_duration(self, angle) -> np.ndarray | float:
