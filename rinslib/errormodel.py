@@ -94,7 +94,7 @@ __all__ = [
     "unit_forcing", "unit_responses", "propagate_reference", "Responses", "noise_covariance",
     "parameter_vector", "noise_levels", "statistics", "Statistics", "expected_abs",
     "table6_expected", "budget", "indicator_scale", "INDICATOR_UNITS", "ARCSEC", "analyse",
-    "equal_cycle_turntable", "sweep", "noise_indicator_var",
+    "equal_cycle_turntable", "sweep", "noise_indicator_var", "cross_validate",
 ]
 
 STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon")
@@ -703,3 +703,30 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
         out["b_max_rms"][i] = np.sqrt(vb).max(axis=0)
         out["cycle_s"][i] = Trajectory(scheme, tt).cycle_time
     return out
+
+
+def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float = 100.0,
+                   turntable: Turntable | None = None, model: ErrorModel | None = None,
+                   output_interval: float = 10.0) -> dict:
+    """The linear model against the nonlinear simulation (``rinslib.montecarlo``) on the
+    same constant error values, noise off, at the simulation's output times.
+
+    Returns ``times``, ``linear`` and ``nonlinear`` (T, 7) in SI (attitude rad), and per
+    indicator ``envelope`` = max_t |nonlinear|, ``max_diff`` = max_t |linear - nonlinear|
+    and ``rel`` = max_diff / envelope (the issue's criterion: below 2 %).
+    """
+    from .montecarlo import SimConfig, simulate_run  # the nonlinear simulation (issue 4)
+
+    model = model or ErrorModel()
+    turntable = turntable or Turntable()
+    det = errors.deterministic()
+    cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate, turntable=turntable,
+                    site=model.site, earth=model.earth, output_interval=output_interval)
+    nonlin = simulate_run(cfg, det)
+    resp = unit_responses(scheme, turntable, times=cfg.times, model=model,
+                          pvec=parameter_vector(det), keep_states=False)
+    lin = resp.Y[..., 0]
+    env = np.abs(nonlin).max(axis=0)
+    diff = np.abs(lin - nonlin).max(axis=0)
+    return {"times": cfg.times, "linear": lin, "nonlinear": nonlin, "envelope": env,
+            "max_diff": diff, "rel": diff / np.where(env > 0, env, 1.0)}

@@ -260,3 +260,17 @@ def test_cli_covariance_and_budget(capsys):
     assert abs(sum(rep["share"]["lat_m"].values()) - 1) < 1e-4
     assert main(["covariance", "--scheme", "nope"]) == 2
     assert main(["covariance", "--scheme", "o1", "--dwell-s", "-3"]) == 2
+
+
+# -- cross-validation with the nonlinear simulation (issue 4) ---------------------------------
+@pytest.mark.parametrize("name", ["option1", "option2", "option3", "option4", "option5"])
+def test_cross_validation_with_nonlinear_simulation(name):
+    """Same constant errors, noise off, reduced size (1.5 h, 20 Hz): the linear model stays
+    within 2 % of the nonlinear simulation's error envelope for every indicator. This is
+    also the check of the model's signs (a sign slip in a C_b^n block would fail it)."""
+    pytest.importorskip("rinslib.montecarlo")
+    from rinslib.errormodel import cross_validate
+
+    x = cross_validate(get_scheme(name), DEFAULT, hours=1.5, imu_rate=20.0)
+    assert np.all(x["envelope"] > 0)
+    assert np.all(x["rel"] < 0.02), dict(zip(INDICATORS, np.round(x["rel"], 4)))
