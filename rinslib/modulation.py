@@ -61,10 +61,10 @@ rate)); scale factor ``dKg = I`` (rad per unit scale factor); installation all s
 (rad per rad). Residuals are sampled after every position (after the dwell, and
 ``dwell = 0`` by default: the paper's rotation-phase idealisation). ``max`` is the maximum of
 ``|phi|`` over the positions 0..N of one cycle; ``mean`` the mean of ``|phi|`` over the
-positions 1..N; ``area`` the sum of ``|phi|`` over the positions of the cycle repeated to a
-common rotation horizon (the paper doubles the 16-position curve "to maintain consistency
-with the duration of the 64-position sequence": its 16 moves of 180 deg take half the
-rotation time of 64 moves of 90 deg).
+positions 1..N; ``area`` the time integral of ``|phi|`` over the cycle repeated to a common
+rotation horizon (the paper doubles the 16-position curve "to maintain consistency with the
+duration of the 64-position sequence": its 16 moves of 180 deg take half the rotation time
+of 64 moves of 90 deg; the 32-position scheme, 32 moves of 90 deg, is doubled too).
 """
 from __future__ import annotations
 
@@ -86,6 +86,8 @@ __all__ = [
     "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
     "misalignment_matrix", "profile_residual_curves", "unit_error_vector", "rotation_angle",
     "metric_summary", "combine_components", "COMBINES", "grid_contributions", "GRID_MOVES",
+    "unit_increment", "residual_table", "component_table", "readings_table", "profile_effect",
+    "profile_effect_table", "claim4_table", "catalogue_horizon", "residual_timeline", "time_area",
 ]
 
 ERRORS = ("drift", "scale", "install")
@@ -284,14 +286,19 @@ def _gyro_columns(J, K):
     return np.stack(cols, axis=-1)
 
 
-def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0) -> MoveContributions:
+_PARTS = ("J", "K", "J2", "K2", "L")
+
+
+def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0,
+                       parts=_PARTS) -> MoveContributions:
     """Closed-form contributions of moves starting at gimbal angles ``(alpha0, beta0)`` (rad).
 
     ``axis`` 0 / ``"z"`` / ``"outer"`` (alpha moves) or 1 / ``"y"`` / ``"inner"`` (beta moves),
     ``delta`` the signed gimbal increment (rad, non-zero), ``rate`` the constant turntable
     rate (rad/s). Arguments broadcast (``axis`` may be an array of 0/1). This is the
     contribution table the scheme design search uses: the increments of every residual for
-    a gimbal state and a move.
+    a gimbal state and a move. ``parts`` limits the closed forms evaluated (J and K are
+    always computed; the others are zero-filled when left out), for speed.
     """
     a0, b0, d = (np.asarray(v, dtype=float) for v in (alpha0, beta0, delta))
     ax = np.asarray(axis)
@@ -319,7 +326,8 @@ def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0) -> MoveCon
         if not np.any(sel):
             continue
         for name in out:
-            out[name][sel] = fns[axis_name][name](a0[sel], b0[sel], th[sel], s[sel], rate)
+            if name in ("J", "K") or name in parts:
+                out[name][sel] = fns[axis_name][name](a0[sel], b0[sel], th[sel], s[sel], rate)
     a1 = np.where(ax == 0, a0 + d, a0)
     b1 = np.where(ax == 1, b0 + d, b0)
     G = _gyro_columns(out["J"], out["K"])
@@ -436,20 +444,154 @@ def rotation_angle(scheme) -> float:
     return float(np.abs(resolve_scheme(scheme).gimbal_path().delta).sum())
 
 
-def metric_summary(curve: np.ndarray, repeats: float = 1.0) -> dict:
-    """``max`` (over positions 0..N), ``mean`` (over 1..N) and ``area`` (sum over 1..N times
-    ``repeats``) of ``|curve|`` per column, as float arrays."""
+def metric_summary(curve: np.ndarray) -> dict:
+    """``max`` (over positions 0..N) and ``mean`` (over 1..N) of ``|curve|`` per column."""
     a = np.abs(np.asarray(curve, dtype=float))
-    return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0), "area": a[1:].sum(axis=0) * repeats}
+    return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0)}
+
+
+def residual_timeline(scheme, rate: float = 1.0, dwell=0.0, samples: int = 32):
+    """The residual per error component as a function of time, move by move and dwell by
+    dwell: a list of segments ``(t, R)`` with ``t`` (m,) s from the cycle start and ``R``
+    (m, 3, 12); ``samples`` (even) intervals per move, 2 per dwell (drift is linear there).
+    """
+    scheme = resolve_scheme(scheme)
+    m = int(samples)
+    if m < 2 or m % 2:
+        raise ValueError(f"samples must be an even number >= 2, got {samples}")
+    p = scheme.gimbal_path()
+    n = scheme.positions
+    dw = _dwells(scheme, dwell)
+    f = np.arange(1, m + 1) / m
+    k = np.repeat(np.arange(n), m)
+    mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * np.tile(f, n), rate)
+    Gf = mc.G.reshape(n, m, 3, 12)
+    end = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
+    segs = []
+    start, t0 = np.zeros((3, 12)), 0.0
+    for j in range(n):
+        T = abs(p.delta[j]) / rate
+        segs.append((t0 + T * np.concatenate([[0.0], f]),
+                     np.concatenate([start[None], start + Gf[j]])))
+        mid = start + Gf[j, -1]
+        t0 += T
+        if dw[j] > 0:
+            slope = np.zeros((3, 12))
+            slope[:, 0:3] = -end.C_end[j]
+            tt = np.array([0.0, 0.5, 1.0]) * dw[j]
+            segs.append((t0 + tt, mid[None] + slope[None] * tt[:, None, None]))
+            mid = mid + slope * dw[j]
+            t0 += dw[j]
+        start = mid
+    return segs
+
+
+def _simpson(t, y):
+    h = (t[-1] - t[0]) / (len(t) - 1)
+    w = np.ones(len(t))
+    w[1:-1:2], w[2:-1:2] = 4.0, 2.0
+    return h / 3.0 * np.tensordot(w, y, axes=(0, 0))
+
+
+def _abs_linear_integral(a, b, T):
+    """int_0^T |a + (b - a) t / T| dt, elementwise."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    same = a * b >= 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = (a * a + b * b) / (2.0 * np.abs(a - b))
+    return T * np.where(same, 0.5 * (np.abs(a) + np.abs(b)), np.nan_to_num(cross))
+
+
+def _exact_area(scheme, e, rate, dwell, grid: int = 64, iters: int = 44):
+    """Exact ``int |phi_i| dt`` over one cycle for the linear combination ``e`` (12,).
+
+    On a move, ``F(tau) = phi_start tau + int_0^tau int_0^t phi_dot`` (the closed forms
+    J2, K2 at the partial angle) is the antiderivative of phi; the zero crossings of each
+    component are bracketed on a grid of ``grid`` points and refined by bisection, then
+    ``int |phi| = sum |F(b) - F(a)|`` between crossings. Dwell segments are linear.
+    """
+    scheme = resolve_scheme(scheme)
+    p = scheme.gimbal_path()
+    n = scheme.positions
+    dw = _dwells(scheme, dwell)
+    base = residual_components(scheme, rate, dwell) @ e          # (n+1, 3) after dwells
+    T = np.abs(p.delta) / rate
+
+    def phi_F(k, f):
+        mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * f, rate,
+                                parts=("J2", "K2"))
+        ph = base[k] + mc.G @ e
+        F = base[k] * (T[k] * f)[..., None] + _gyro_columns(mc.J2, mc.K2) @ e
+        return ph, F
+
+    f = np.arange(1, grid + 1) / grid
+    kk = np.repeat(np.arange(n), grid)
+    mcg = move_contributions(p.alpha[kk], p.beta[kk], p.axis[kk], p.delta[kk] * np.tile(f, n),
+                             rate, parts=())
+    ph = base[kk] + mcg.G @ e
+    ph = np.concatenate([base[:-1, None, :], ph.reshape(n, grid, 3)], axis=1)  # (n, grid+1, 3)
+    fgrid = np.concatenate([[0.0], f])
+    sgn = np.sign(ph)
+    br = np.argwhere(sgn[:, :-1, :] * sgn[:, 1:, :] < 0)           # (k, j, axis)
+    lo, hi = fgrid[br[:, 1]], fgrid[br[:, 1] + 1]
+    slo = sgn[br[:, 0], br[:, 1], br[:, 2]]
+    for _ in range(iters if len(br) else 0):
+        mid = 0.5 * (lo + hi)
+        kb = br[:, 0]
+        mcb = move_contributions(p.alpha[kb], p.beta[kb], p.axis[kb], p.delta[kb] * mid, rate,
+                                 parts=())
+        pm = base[kb] + mcb.G @ e
+        vm = pm[np.arange(len(br)), br[:, 2]]
+        same = np.sign(vm) == slo
+        lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
+    roots = 0.5 * (lo + hi)
+    # evaluate F at every breakpoint of every (move, axis) in one call
+    ks, fs, owners = [], [], []
+    for k in range(n):
+        for i in range(3):
+            sel = (br[:, 0] == k) & (br[:, 2] == i)
+            pts = np.concatenate([np.sort(roots[sel]), [1.0]])
+            ks.append(np.full(len(pts), k))
+            fs.append(pts)
+            owners.append((k, i, len(pts)))
+    _, F = phi_F(np.concatenate(ks), np.concatenate(fs))
+    area = np.zeros(3)
+    pos = 0
+    for k, i, m in owners:
+        Fi = np.concatenate([[0.0], F[pos:pos + m, i]])
+        area[i] += np.abs(np.diff(Fi)).sum()
+        pos += m
+    if np.any(dw > 0):
+        mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate, parts=())
+        end_move = base[:-1] + mc.G @ e
+        area += _abs_linear_integral(end_move, base[1:], dw[:, None]).sum(axis=0)
+    return area
+
+
+def time_area(scheme, error: str = "drift", rate: float = 1.0, dwell=0.0,
+              combine: str = "sum", samples: int = 64) -> np.ndarray:
+    """``int |phi_i(t)| dt`` over one cycle per axis (rad s; with ``rate = 1`` rad times rad
+    of swept angle). ``combine="sum"``: exact (closed-form antiderivative between the zero
+    crossings, see :func:`_exact_area`); ``"rss"``: Simpson's rule on
+    :func:`residual_timeline` with ``samples`` intervals per move."""
+    _check_error(error)
+    e = unit_error_vector(error)
+    if combine == "sum":
+        return _exact_area(scheme, e, rate, dwell)
+    return sum(_simpson(t, np.abs(combine_components(R, e, combine)))
+               for t, R in residual_timeline(scheme, rate, dwell, samples))
 
 
 def scheme_metrics(scheme, errors=ERRORS, rate: float = 1.0, dwell=0.0,
                    horizon: float | None = None, combine: str = "sum") -> dict:
     """Max, mean and duration-matched area of the cumulative residual per error and axis.
 
-    Returns ``{error: {"max": (3,), "mean": (3,), "area": (3,), "repeats": r}}``. The
-    area is over ``r = horizon / rotation_angle(scheme)`` cycles (the cycle is replicated,
-    the paper's normalisation; ``horizon`` in rad of swept angle, default one cycle).
+    Returns ``{error: {"max": (3,), "mean": (3,), "area": (3,), "repeats": r}}``: ``max``
+    and ``mean`` of ``|phi|`` over the positions (see :func:`metric_summary`), ``area`` the
+    time integral ``int |phi| dt`` (:func:`time_area`) over ``r = horizon /
+    rotation_angle(scheme)`` cycles: the cycle is replicated to a common rotation horizon
+    (rad of swept angle; default one cycle), the paper's normalisation ("the cumulative error
+    region of the 16-position should be doubled").
     """
     scheme = resolve_scheme(scheme)
     R = residual_components(scheme, rate, dwell)
@@ -457,7 +599,8 @@ def scheme_metrics(scheme, errors=ERRORS, rate: float = 1.0, dwell=0.0,
     out = {}
     for err in errors:
         _check_error(err)
-        m = metric_summary(combine_components(R, unit_error_vector(err), combine), rep)
+        m = metric_summary(combine_components(R, unit_error_vector(err), combine))
+        m["area"] = time_area(scheme, err, rate, dwell, combine) * rep
         m["repeats"] = rep
         out[err] = m
     return out
@@ -512,3 +655,200 @@ def profile_residual_curves(scheme, turntable, error: str = "drift", nodes: int 
         g[:, 0:3] -= gimbal_dcm(p.alpha[k + 1], p.beta[k + 1]) * dw[k]
         inc[k] = g @ e
     return np.vstack([np.zeros(3), np.cumsum(inc, axis=0)])
+
+
+# -- symbolic unit increments and tables for the book --------------------------------------
+@lru_cache(maxsize=None)
+def unit_increment(axis: str, error: str):
+    """Sympy 3-vector: the attitude increment of one move for a unit error (simplified).
+
+    ``axis`` ``"outer"``/``"inner"``; ``error`` in :data:`ERRORS` (drift: per unit drift on
+    each gyro; the symbols are those of :func:`derive`).
+    """
+    _check_error(error)
+    if axis not in _AXIS_NAMES:
+        raise ValueError(f"axis must be 'outer' or 'inner', got {axis!r}")
+    f = derive().forms[axis]
+    if error == "drift":
+        v = -f["J"] * sp.Matrix([1, 1, 1])
+    elif error == "scale":
+        v = sp.Matrix([-sum(f["K"][i][j][j] for j in range(3)) for i in range(3)])
+    else:
+        v = sp.Matrix([-sum(f["K"][i][j][l] for (j, l) in MISALIGNMENT_INDEX) for i in range(3)])
+    return v.applyfunc(lambda e: sp.factor_terms(sp.trigsimp(e)))
+
+
+def _schemes_list(schemes):
+    from .catalogue import catalogue
+
+    return list(catalogue().values()) if schemes is None else [resolve_scheme(s) for s in schemes]
+
+
+def _pi3(v, digits=3):
+    return " / ".join(f"{abs(x) / math.pi:.{digits}f}π" if abs(x) > 5e-13 else "0" for x in v)
+
+
+def catalogue_horizon(schemes=None) -> float:
+    """The common rotation horizon (rad swept) for duration-matched areas: the longest
+    cycle among ``schemes`` (default the catalogue)."""
+    return max(rotation_angle(s) for s in _schemes_list(schemes))
+
+
+def residual_table(error: str, schemes=None, dwell=0.0, combine: str = "sum"):
+    """pandas DataFrame: max, mean and duration-matched area of |phi| per axis, per scheme
+    (rad; drift in eps/omega), with the status and the number of cycles in the area."""
+    import pandas as pd
+
+    schemes = _schemes_list(schemes)
+    h = catalogue_horizon(schemes)
+    rows = []
+    for s in schemes:
+        m = scheme_metrics(s, (error,), rate=1.0, dwell=dwell, horizon=h, combine=combine)[error]
+        row = {"scheme": _label(s), "positions": s.positions}
+        for key in ("max", "mean", "area"):
+            for a, v in zip("xyz", m[key]):
+                row[f"{key} {a}"] = round(float(v), 4)
+        row["area cycles"] = round(m["repeats"], 3)
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("scheme")
+
+
+def _label(s):
+    from .plotting import scheme_label
+
+    return scheme_label(s)
+
+
+def component_table(schemes=None, dwell=0.0):
+    """pandas DataFrame: max |phi| over the cycle (max over the 3 axes) per unit error
+    component (rows :data:`ERROR_COMPONENTS`) and scheme (columns)."""
+    import pandas as pd
+
+    data = {}
+    for s in _schemes_list(schemes):
+        R = residual_components(s, 1.0, dwell)
+        data[_label(s)] = np.round(np.abs(R).max(axis=(0, 1)), 4)
+    return pd.DataFrame(data, index=list(ERROR_COMPONENTS))
+
+
+def readings_table(sequences=None):
+    """pandas DataFrame: max scale-factor residual (x, y, z) in units of pi for letter
+    strings under the three readings (``schemes.md`` section 1), from the closed forms.
+    Default strings: the sequences of options 1 and 2 of the catalogue."""
+    import pandas as pd
+    from .catalogue import get_scheme
+    from .schemes import READINGS
+
+    if sequences is None:
+        sequences = [get_scheme("option1").sequence, get_scheme("option2").sequence]
+    rows = []
+    for seq in sequences:
+        row = {"string": seq}
+        for rd in ("imu", "base", "gimbal"):
+            assert rd in READINGS
+            try:
+                m = scheme_metrics(Scheme.from_sequence(seq, reading=rd), ("scale",))["scale"]
+                row[rd] = ", ".join(f"{x / math.pi:.4g}" for x in np.round(m["max"], 12))
+            except ValueError as exc:
+                row[rd] = f"not realisable ({exc})"
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("string")
+
+
+def profile_effect(scheme, accels_dps2, rate_dps: float = 10.0, dwell=0.0):
+    """Max over positions and axes of |phi_trapezoid - phi_constant_rate| for a unit drift
+    (rad per rad/s of drift, i.e. seconds), for each angular acceleration (deg/s^2), and
+    the constant-rate maximum for reference. Returns (diff (len(accels),), ref)."""
+    from .turntable import Turntable
+
+    scheme = resolve_scheme(scheme)
+    rate = math.radians(rate_dps)
+    const = residual_curves(scheme, "drift", rate=rate, dwell=dwell)
+    out = []
+    for acc in accels_dps2:
+        tt = Turntable.from_degrees(rate_dps, acc, 0.0)
+        out.append(np.abs(profile_residual_curves(scheme, tt, "drift", dwell=dwell) - const).max())
+    return np.array(out), float(np.abs(const).max())
+
+
+def profile_effect_table(accels_dps2=(1, 2, 5, 10, 20, 50, 100), schemes=None,
+                         rate_dps: float = 10.0):
+    """pandas DataFrame: relative change of the max drift residual (percent of the
+    constant-rate maximum) with the trapezoidal profile, per scheme and acceleration, plus
+    the largest profile change of the scale-factor and installation residuals (rad)."""
+    import pandas as pd
+    from .turntable import Turntable
+
+    rows = []
+    for s in _schemes_list(schemes):
+        d, ref = profile_effect(s, accels_dps2, rate_dps)
+        row = {"scheme": _label(s)}
+        for a, v in zip(accels_dps2, d):
+            row[f"{a:g} deg/s²"] = round(100 * v / ref, 3)
+        tt = Turntable.from_degrees(rate_dps, min(accels_dps2), 0.0)
+        worst = max(np.abs(profile_residual_curves(s, tt, e) - residual_curves(s, e)).max()
+                    for e in ("scale", "install"))
+        row["scale/install change (rad)"] = "< 1e-10" if worst < 1e-10 else f"{worst:.2e}"
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("scheme")
+
+
+def _by_option(schemes):
+    return {s.option: s for s in schemes if s.option is not None}
+
+
+def claim4_table(schemes=None, dwell=0.0):
+    """pandas DataFrame for claim 4 of ``schemes.md`` section 4 (attitude residuals):
+    statement, what the code finds per option, verdict. Roles: 16-position = Option 2
+    (Section 4's Scheme 1, ref [24]) and Option 1 (ref [20], Section 4.4); 32-position =
+    Option 4; 64-position = Option 5. Units of pi (drift in eps/omega)."""
+    import pandas as pd
+
+    schemes = _schemes_list(schemes)
+    by = _by_option(schemes)
+    need = {1, 2, 4, 5}
+    if not need <= set(by):
+        raise ValueError("claim 4 needs options 1, 2, 4 and 5 in the catalogue")
+    h = catalogue_horizon(schemes)
+    met = {o: scheme_metrics(s, rate=1.0, dwell=dwell, horizon=h) for o, s in by.items()}
+    opts = sorted(by)
+    rows = []
+    tol = 1e-9
+    for err in ERRORS:
+        mx = {o: met[o][err]["max"] for o in opts}
+        mean = {o: met[o][err]["mean"] for o in opts}
+        area = {o: met[o][err]["area"] for o in opts}
+        same = np.allclose(mx[4], mx[5], rtol=1e-9, atol=tol)
+        rows.append({"error": err, "statement": "max |phi| (x/y/z) of the 32- and 64-position "
+                     "schemes are equal",
+                     **{f"Option {o}": _pi3(mx[o]) for o in opts},
+                     "verdict": "holds" if same else "does not hold"})
+        parts = []
+        for ref in (2, 1):
+            smaller = [bool(mx[o][k] < mx[ref][k] - tol) for o in (4, 5) for k in (1, 2)]
+            equal = [bool(abs(mx[o][k] - mx[ref][k]) <= tol) for o in (4, 5) for k in (1, 2)]
+            word = ("smaller" if all(smaller) else "equal" if all(equal) else
+                    "larger" if not any(smaller) and not any(equal) else "mixed")
+            parts.append(f"vs Option {ref}: {word}")
+        rows.append({"error": err, "statement": "their max on y and z is smaller than the "
+                     "16-position scheme's", **{f"Option {o}": _pi3(mx[o]) for o in opts},
+                     "verdict": "; ".join(parts)})
+        for name, val in (("mean over positions", mean), ("duration-matched area", area)):
+            best = []
+            for k, a in enumerate("xyz"):
+                lo = min(val[o][k] for o in opts)
+                winners = [o for o in opts if val[o][k] <= lo + 1e-6 * max(1.0, lo)]
+                best.append(f"{a}: " + ",".join(str(o) for o in winners))
+            five_best = all(("5" in b.split(": ")[1].split(",")) for b in best)
+            alone = all(b.split(": ")[1] == "5" for b in best)
+            verdict = ("holds (Option 5 alone smallest on every axis)" if alone else
+                       "partly (Option 5 ties for smallest on every axis)" if five_best else
+                       "does not hold")
+            rows.append({"error": err, "statement": f"64-position has the smallest average "
+                         f"cumulative residual ({name})",
+                         **{f"Option {o}": _pi3(val[o], 2) for o in opts},
+                         "verdict": f"{verdict}; smallest: {'; '.join(best)}"})
+    df = pd.DataFrame(rows)
+    status = {f"Option {o}": by[o].status for o in opts}
+    df.attrs["status"] = status
+    return df

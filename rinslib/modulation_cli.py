@@ -67,9 +67,10 @@ def residuals_report(scheme, error: str, dwell_s: float = 0.0, rate_dps: float =
         "dwell_s": dwell_s, "rate_dps": rate_dps, "omega_dwell_rad": wd,
         "max": xyz(m["max"]), "mean": xyz(m["mean"]),
         "area": xyz(m["area"]), "area_repeats": m["repeats"],
-        "area_note": ("sum of |phi| over the positions of the cycle replicated to the longest "
-                      f"catalogue rotation ({math.degrees(horizon):.0f} deg swept; the paper "
-                      "doubles the 16-position curve)"),
+        "area_note": ("time integral of |phi| (units of the residual times 1/omega) over the "
+                      "cycle replicated to the longest catalogue rotation "
+                      f"({math.degrees(horizon):.0f} deg swept; the paper doubles the "
+                      "16-position curve)"),
         "rotation_deg": math.degrees(rotation_angle(scheme)),
     }
 
@@ -82,9 +83,8 @@ def velocity_report(scheme, source: str = "all", dwell_s: float = 0.0, rate_dps:
 
     scheme = resolve_scheme(scheme)
     wd = math.radians(rate_dps) * dwell_s
-    horizon = _horizon()
     m = velocity_metrics(scheme, sources=(source,), rate=1.0, dwell=wd, g=1.0,
-                         horizon=horizon, combine=combine)[source]
+                         combine=combine)[source]
     en = lambda v: {a: float(round(x, 12)) for a, x in zip(("east", "north"), v)}  # noqa: E731
     unit = ("g/omega per unit error (scale factor 1, misalignment 1 rad)"
             if source not in ("gyro_drift", "accel_bias") else
@@ -95,7 +95,6 @@ def velocity_report(scheme, source: str = "all", dwell_s: float = 0.0, rate_dps:
         "reading": scheme.reading, "error": source, "unit": unit, "combine": combine,
         "dwell_s": dwell_s, "rate_dps": rate_dps, "omega_dwell_rad": wd,
         "max": en(m["max"]), "mean": en(m["mean"]), "final": en(m["final"]),
-        "area": en(m["area"]), "area_repeats": m["repeats"],
         "east": {"max": float(round(m["max"][0], 12)), "mean": float(round(m["mean"][0], 12))},
         "north": {"max": float(round(m["max"][1], 12)), "mean": float(round(m["mean"][1], 12))},
     }

@@ -125,24 +125,21 @@ def velocity_curves(scheme, source: str = "all", rate: float = 1.0, dwell=0.0,
 
 
 def velocity_metrics(scheme, sources=("all",), rate: float = 1.0, dwell=0.0, g: float = 1.0,
-                     horizon: float | None = None, combine: str = "sum") -> dict:
-    """``{source: {"max", "mean", "area", "final", "repeats"}}``, each (2,) = (east, north).
+                     combine: str = "sum") -> dict:
+    """``{source: {"max", "mean", "final"}}``, each (2,) = (east, north).
 
-    ``max`` over positions 0..N of ``|dv|``, ``mean`` over 1..N, ``final`` the value
-    after one cycle (signed for ``combine="sum"``) (non-zero means the error keeps growing cycle after cycle), ``area`` as
-    in :func:`rinslib.modulation.metric_summary` with the cycle repeated to ``horizon``
-    (rad of swept angle).
+    ``max`` over positions 0..N of ``|dv|``, ``mean`` over 1..N, ``final`` the value after
+    one cycle (signed for ``combine="sum"``; non-zero means the error keeps growing cycle
+    after cycle: the velocity error integrates the residual, whose cycle mean need not be 0).
     """
-    from .modulation import metric_summary, rotation_angle
+    from .modulation import metric_summary
 
     scheme = resolve_scheme(scheme)
     V, _ = velocity_components(scheme, rate, dwell, g)
-    rep = 1.0 if horizon is None else float(horizon) / rotation_angle(scheme)
     out = {}
     for src in sources:
         c = combine_components(V, source_vector(src), combine)
-        m = metric_summary(c, rep)
+        m = metric_summary(c)
         m["final"] = c[-1]
-        m["repeats"] = rep
         out[src] = m
     return out

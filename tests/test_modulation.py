@@ -331,3 +331,18 @@ def test_grid_table_matches_scheme_increments():
         ib = int(round(p.beta[k] / (math.pi / 2))) % 4
         m = moves.index((int(p.axis[k]), float(p.delta[k])))
         assert np.allclose(mc.G[ia, ib, m], G[k], atol=1e-12)
+
+
+def test_exact_time_area_matches_fine_simpson():
+    from rinslib.modulation import _simpson, residual_timeline, time_area, unit_error_vector
+
+    for name, err in (("option5", "drift"), ("option4", "install"), ("option1", "scale")):
+        ex = time_area(name, err)
+        e = unit_error_vector(err)
+        si = sum(_simpson(t, np.abs(R @ e)) for t, R in residual_timeline(name, 1.0, 0.0, 1024))
+        assert np.abs(ex - si).max() < 1e-7 * np.abs(ex).max()
+    # dwell segments: |linear| integrated exactly
+    from rinslib.modulation import _abs_linear_integral
+
+    assert _abs_linear_integral(1.0, -1.0, 2.0) == pytest.approx(1.0)
+    assert _abs_linear_integral(1.0, 3.0, 2.0) == pytest.approx(4.0)
