@@ -1,0 +1,185 @@
+"""IMU truth on a static, level base (heading north) with the IMU on the turntable.
+
+Frames (``schemes.md`` section 1): n = ENU at the site, b = right-forward-up carrier with
+``C_b^n = I`` (static, level, heading north), p = IMU frame, ``C_p^b = Rz(alpha) Ry(beta)``
+from :class:`rinslib.turntable.Trajectory`. The IMU sits at the centre of rotation (no lever
+arm; stated assumption). The true inputs in p::
+
+    omega_ip^p(t) = C_b^p(t) omega_ie^n + omega_bp^p(t)          (rad/s)
+    f^p(t)        = C_b^p(t) (0, 0, g(L, h))                       (m/s^2)
+
+(``omega_in^n = omega_ie^n`` on a static base; ``g`` is normal gravity, including the
+centrifugal part, from the :class:`~rinslib.earth.Earth` model).
+
+The IMU outputs increments over each sample interval ``[k dt, (k+1) dt]``::
+
+    dtheta_k = integral omega_ip^p dt,      dv_k = integral f^p dt
+
+The turntable part of ``dtheta`` is integrated exactly (only one gimbal axis moves at a
+time: ``delta alpha (-sin beta, 0, cos beta)`` or ``(0, delta beta, 0)``); the Earth-rate and
+gravity parts by 3-point Gauss-Legendre quadrature per sample (the integrand is smooth
+within a sample except for a jump of the angular acceleration at profile corners, where
+the quadrature error is below 1e-11 rad).
+
+The static-base truth is periodic: after ``k`` cycles with the gimbal back at its start
+angles (mod 360 deg) the increments repeat. :func:`truth_table` returns one period of
+increments; the navigation kernel indexes it modulo its length, so the truth of a 24 h run
+costs one period of computation (about 1 s for a 64-position cycle at 100 Hz).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .earth import DEFAULT_SITE, WGS84, Earth, Site
+from .turntable import Trajectory, Turntable
+
+__all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table", "period_cycles"]
+
+_GL_X = np.array([-math.sqrt(0.6), 0.0, math.sqrt(0.6)])
+_GL_W = np.array([5.0, 8.0, 5.0]) / 9.0
+_TWO_PI = 2.0 * math.pi
+
+
+def _cbp_times(alpha, beta, vec):
+    """``C_b^p vec = Ry(-beta) Rz(-alpha) vec`` for arrays alpha, beta (shape (m,)); vec (3,)."""
+    ca, sa, cb, sb = np.cos(alpha), np.sin(alpha), np.cos(beta), np.sin(beta)
+    # Rz(-alpha) vec
+    x = ca * vec[0] + sa * vec[1]
+    y = -sa * vec[0] + ca * vec[1]
+    z = np.full_like(alpha, vec[2])
+    # Ry(-beta) (x, y, z): [[cb, 0, -sb], [0, 1, 0], [sb, 0, cb]]
+    return np.stack([cb * x - sb * z, y, sb * x + cb * z], axis=-1)
+
+
+def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
+                earth: Earth = WGS84):
+    """True IMU inputs in p at times ``t`` (s): ``(omega_ip_p, f_p)``, each ``t.shape + (3,)``.
+
+    ``trajectory=None`` means a non-rotating IMU (p = b = n).
+    """
+    t = np.asarray(t, dtype=float)
+    flat = t.reshape(-1)
+    w_ie = earth.omega_ie_n(site.lat)
+    f_n = np.array([0.0, 0.0, float(earth.gravity(site.lat, site.h))])
+    if trajectory is None:
+        w = np.broadcast_to(w_ie, flat.shape + (3,)).copy()
+        f = np.broadcast_to(f_n, flat.shape + (3,)).copy()
+    else:
+        a, b, ad, bd, _, _ = trajectory.state(flat)
+        w = _cbp_times(a, b, w_ie) + np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
+        f = _cbp_times(a, b, f_n)
+    return w.reshape(t.shape + (3,)), f.reshape(t.shape + (3,))
+
+
+def period_cycles(trajectory: Trajectory, max_cycles: int = 4) -> int | None:
+    """Smallest number of cycles after which both gimbal angles are back at their start
+    values mod 360 deg (so the truth repeats), or ``None`` within ``max_cycles``."""
+    da, db = trajectory.path.alpha[-1] - trajectory.path.alpha[0], \
+        trajectory.path.beta[-1] - trajectory.path.beta[0]
+    for k in range(1, max_cycles + 1):
+        if abs(math.remainder(k * da, _TWO_PI)) < 1e-9 and abs(math.remainder(k * db, _TWO_PI)) < 1e-9:
+            return k
+    return None
+
+
+@dataclass(frozen=True)
+class TruthTable:
+    """Error-free IMU increments for ``n`` consecutive samples starting at t = 0.
+
+    ``dtheta``, ``dv``: (n, 3) float64 (rad, m/s). ``dt``: sample interval (s).
+    ``periodic``: the increments repeat with period ``n`` samples (index modulo n).
+    """
+
+    dtheta: np.ndarray
+    dv: np.ndarray
+    dt: float
+    periodic: bool
+
+    @property
+    def n(self) -> int:
+        return len(self.dtheta)
+
+
+def _increments(trajectory, t0, dt, site, earth):
+    """Increments for samples starting at times ``t0`` (array)."""
+    m = len(t0)
+    tq = (t0[:, None] + dt * 0.5 * (1.0 + _GL_X)[None, :]).reshape(-1)
+    w_ie = earth.omega_ie_n(site.lat)
+    f_n = np.array([0.0, 0.0, float(earth.gravity(site.lat, site.h))])
+    a, b, *_ = trajectory.state(tq)
+    wq = (_GL_W * 0.5 * dt)[None, :, None]
+    dth = (_cbp_times(a, b, w_ie).reshape(m, 3, 3) * wq).sum(axis=1)
+    dv = (_cbp_times(a, b, f_n).reshape(m, 3, 3) * wq).sum(axis=1)
+    # turntable part, exact: gimbal angles at the sample edges
+    a0, b0, *_ = trajectory.state(t0)
+    a1, b1, *_ = trajectory.state(t0 + dt)
+    dalpha, dbeta = a1 - a0, b1 - b0
+    both = (np.abs(dalpha) > 0) & (np.abs(dbeta) > 0)
+    # outer moves keep beta fixed: beta0 == beta1 unless both moved in this sample
+    dth[:, 0] += -dalpha * np.sin(b0)
+    dth[:, 1] += dbeta
+    dth[:, 2] += dalpha * np.cos(b0)
+    if np.any(both):  # a move boundary with zero dwell inside one sample: fine quadrature
+        idx = np.nonzero(both)[0]
+        sub = 64
+        xs = (np.arange(sub) + 0.5) / sub
+        ts = (t0[idx, None] + dt * xs[None, :]).reshape(-1)
+        _, bs, ads, bds, _, _ = trajectory.state(ts)
+        wbp = np.stack([-ads * np.sin(bs), bds, ads * np.cos(bs)], axis=-1).reshape(len(idx), sub, 3)
+        dth[idx] -= np.stack([-dalpha[idx] * np.sin(b0[idx]), dbeta[idx],
+                              dalpha[idx] * np.cos(b0[idx])], axis=-1)
+        dth[idx] += wbp.mean(axis=1) * dt
+    return dth, dv
+
+
+def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_SITE,
+                earth: Earth = WGS84, n_samples: int | None = None) -> TruthTable:
+    """Error-free increments: one period if the truth is periodic with an integer number of
+    samples, else ``n_samples`` samples (required then).
+
+    ``trajectory=None``: a non-rotating IMU (a one-sample periodic table).
+    """
+    dt = float(dt)
+    if not math.isfinite(dt) or dt <= 0:
+        raise ValueError(f"IMU sample interval must be positive, got {dt!r}")
+    if trajectory is None:
+        return static_truth_table(dt, site, earth)
+    k = period_cycles(trajectory)
+    periodic = False
+    if k is not None:
+        period = k * trajectory.cycle_time / dt
+        if abs(period - round(period)) < 1e-6 and round(period) >= 1:
+            n = int(round(period))
+            periodic = True
+    if not periodic:
+        if n_samples is None:
+            raise ValueError("the truth is not periodic with an integer number of samples "
+                             "(cycle time / dt not an integer, or the gimbal does not return); "
+                             "give n_samples")
+        n = int(n_samples)
+    dth = np.empty((n, 3))
+    dv = np.empty((n, 3))
+    chunk = 200_000
+    for s in range(0, n, chunk):
+        e = min(n, s + chunk)
+        t0 = np.arange(s, e) * dt
+        dth[s:e], dv[s:e] = _increments(trajectory, t0, dt, site, earth)
+    return TruthTable(dth, dv, dt, periodic)
+
+
+def static_truth_table(dt: float, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> TruthTable:
+    """Increments of a non-rotating IMU (p = b = n): constant, a one-sample table."""
+    w, f = true_inputs(None, np.zeros(1), site, earth)
+    return TruthTable(w * dt, f * dt, float(dt), True)
+
+
+@lru_cache(maxsize=16)
+def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=None):
+    """:func:`truth_table` cached on hashable inputs (scheme object, turntable numbers, dt,
+    site, earth), so that the threads of one process build each table once."""
+    traj = None if scheme is None else Trajectory(scheme, Turntable(rate, accel, dwell))
+    return truth_table(traj, dt, site, earth, n_samples)

@@ -1,0 +1,310 @@
+"""Monte Carlo runner of the nonlinear navigation simulation (the paper's Section 6).
+
+Cases
+-----
+``fixed`` (a, default; as the paper's text suggests): the constant sensor errors have the
+    given values in every run; only the noise (ARW, VRW) differs between runs.
+``drawn`` (b): each run draws its constant errors from N(mean, sigma^2) independently per
+    value (``sigma`` a :class:`~rinslib.sensors.SensorErrors` of standard deviations, the
+    mean defaults to zero), plus noise.
+
+Random streams: ``numpy.random.SeedSequence(seed).spawn(runs)`` gives run ``i`` its own
+child; its first 64-bit word keys the in-kernel counter-based noise generator
+(:mod:`rinslib.strapdown`) and a ``numpy.random.Generator`` on the same child draws the
+case-(b) constants. Run ``i`` therefore sees the same random numbers whatever the number of
+threads or workers, the chunking and the run order, and the same run index sees the same
+noise in every scheme (common random numbers, which sharpens the comparison of schemes).
+
+Parallelism: the work is split into tasks (a few runs each) submitted to any
+``concurrent.futures.Executor`` -- by default a thread pool with one thread per local core
+(the numba kernel releases the GIL); a ``dask.distributed`` client's
+``get_executor()`` or a process pool work as well (tasks are plain picklable functions that
+rebuild and cache the truth table on the worker).
+
+Metrics (``metric``): ``max`` = max |x| over the decimated series (default; the paper's
+lost "selection principle" is not known), ``rms`` = root mean square over the series,
+``final`` = the value at the end. Per scheme: mean and standard deviation over the runs.
+"""
+from __future__ import annotations
+
+import math
+import os
+import time
+from concurrent.futures import Executor, ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .earth import DEFAULT_SITE, WGS84, Earth, Site
+from .imu_truth import cached_truth_table
+from .schemes import Scheme
+from .sensors import SensorErrors
+from .strapdown import LANES, MAX_UPDATE_ANGLE, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
+from .turntable import Trajectory, Turntable
+
+__all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
+           "INDICATORS", "compute_metrics", "run_keys", "simulate_batch"]
+
+METRICS = ("max", "rms", "final")
+ARCSEC = math.radians(1.0) / 3600.0
+# JSON/indicator names and the factor from the kernel's SI column to the reported unit
+INDICATORS = {"lat_m": 1.0, "lon_m": 1.0, "ve_mps": 1.0, "vn_mps": 1.0,
+              "roll_arcsec": 1.0 / ARCSEC, "pitch_arcsec": 1.0 / ARCSEC,
+              "yaw_arcsec": 1.0 / ARCSEC}
+
+
+def _check_positive(v, what):
+    try:
+        x = float(v)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be a number, got {v!r}") from None
+    if not math.isfinite(x) or x <= 0:
+        raise ValueError(f"{what} must be positive, got {v!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """One simulation case.
+
+    scheme : the rotation scheme, or ``None`` for a non-rotating IMU (p = b).
+    hours : duration (h) > 0. imu_rate : IMU sample rate (Hz) > 0.
+    turntable : rate / acceleration / default dwell (assumed defaults 10 deg/s,
+        10 deg/s^2, 60 s). site, earth : static site and Earth model.
+    output_interval : decimation of the outputs (s); an even number of IMU samples.
+    The simulated span is ``floor(hours * 3600 / output_interval)`` output intervals.
+    """
+
+    scheme: Scheme | None
+    hours: float = 24.0
+    imu_rate: float = 100.0
+    turntable: Turntable = field(default_factory=Turntable)
+    site: Site = DEFAULT_SITE
+    earth: Earth = WGS84
+    output_interval: float = 10.0
+
+    def __post_init__(self):
+        if self.scheme is not None and not isinstance(self.scheme, Scheme):
+            raise ValueError(f"scheme must be a Scheme or None, got {type(self.scheme).__name__}")
+        object.__setattr__(self, "hours", _check_positive(self.hours, "hours"))
+        object.__setattr__(self, "imu_rate", _check_positive(self.imu_rate, "IMU rate (Hz)"))
+        object.__setattr__(self, "output_interval",
+                           _check_positive(self.output_interval, "output interval (s)"))
+        dec = self.output_interval * self.imu_rate
+        if abs(dec - round(dec)) > 1e-9 or round(dec) % 2 or round(dec) < 2:
+            raise ValueError(f"the output interval ({self.output_interval} s) must be an even "
+                             f"number of IMU samples at {self.imu_rate} Hz")
+        if self.scheme is not None and self.turntable.rate * 2.0 * self.dt > MAX_UPDATE_ANGLE:
+            raise ValueError(f"turntable rate too high for the IMU rate: more than "
+                             f"{MAX_UPDATE_ANGLE} rad per two-sample update")
+        if self.n_out < 1:
+            raise ValueError(f"the run ({self.hours} h) is shorter than one output interval "
+                             f"({self.output_interval} s)")
+
+    @property
+    def dt(self) -> float:
+        return 1.0 / self.imu_rate
+
+    @property
+    def dec(self) -> int:
+        return int(round(self.output_interval * self.imu_rate))
+
+    @property
+    def n_out(self) -> int:
+        return int(math.floor(self.hours * 3600.0 / self.output_interval + 1e-9))
+
+    @property
+    def n_samples(self) -> int:
+        return self.n_out * self.dec
+
+    @property
+    def times(self) -> np.ndarray:
+        """Output times (s): ``(j + 1) * output_interval``."""
+        return (np.arange(self.n_out) + 1.0) * self.output_interval
+
+    def trajectory(self) -> Trajectory | None:
+        return None if self.scheme is None else Trajectory(self.scheme, self.turntable)
+
+    def truth(self):
+        tt = self.turntable
+        return cached_truth_table(self.scheme, tt.rate, tt.accel, tt.dwell, self.dt, self.site,
+                                  self.earth, self.n_samples)
+
+    def encoder_cbp(self) -> np.ndarray:
+        """``C_b^p`` at the output times, (n_out, 3, 3)."""
+        traj = self.trajectory()
+        if traj is None:
+            return np.broadcast_to(np.eye(3), (self.n_out, 3, 3)).copy()
+        return np.ascontiguousarray(np.swapaxes(traj.dcm(self.times), -1, -2))
+
+    def initial_quaternion(self) -> np.ndarray:
+        traj = self.trajectory()
+        cpn = np.eye(3) if traj is None else traj.dcm(np.zeros(1))[0]
+        return dcm_to_quat(cpn)
+
+    def earth_params(self) -> np.ndarray:
+        e = self.earth
+        return np.array([e.a, e.e2, e.omega_ie])
+
+
+def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
+    """Per-run noise keys (uint64) and SeedSequence children from one seed."""
+    children = np.random.SeedSequence(int(seed)).spawn(int(runs))
+    keys = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in children], dtype=np.uint64)
+    return keys, children
+
+
+_PREP_CACHE: dict = {}
+
+
+def _prepared(cfg: SimConfig):
+    """Truth table, encoder table and initial state of a config (cached per process)."""
+    hit = _PREP_CACHE.get(cfg)
+    if hit is None:
+        truth = cfg.truth()
+        hit = (truth, cfg.encoder_cbp(), cfg.initial_quaternion(), cfg.earth_params())
+        if len(_PREP_CACHE) > 8:
+            _PREP_CACHE.clear()
+        _PREP_CACHE[cfg] = hit
+    return hit
+
+
+def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
+    """Navigation runs with the given errors and noise keys (uint64), batched by
+    :data:`~rinslib.strapdown.LANES`: (len(keys), n_out, 7) errors in SI
+    (m, m, m/s, m/s, rad, rad, rad)."""
+    truth, cbp, q0, ep = _prepared(cfg)
+    keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
+    if len(errors_list) != len(keys):
+        raise ValueError("one SensorErrors per key")
+    res = np.empty((len(keys), cfg.n_out, 7))
+    for s in range(0, len(keys), LANES):
+        e = slice(s, min(len(keys), s + LANES))
+        out = np.zeros((e.stop - e.start, cfg.n_out, 7))
+        navigate(truth.dtheta, truth.dv, cfg.n_samples // 2, cfg.dt,
+                 lane_parameters(errors_list[e], cfg.dt), keys[e], cfg.site.lat, cfg.site.lon,
+                 cfg.site.h, q0, ep, cfg.dec, cbp, out)
+        res[e] = out
+    return res
+
+
+def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0) -> np.ndarray:
+    """One navigation run: (n_out, 7) errors in SI (m, m, m/s, m/s, rad, rad, rad)."""
+    return simulate_batch(cfg, [SensorErrors.from_json(errors)], [key])[0]
+
+
+def _task(cfg: SimConfig, errors_list, keys):
+    """Worker task: several runs; returns an array (len(keys), n_out, 7)."""
+    return simulate_batch(cfg, list(errors_list), keys)
+
+
+def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
+    """Per-run indicators (runs, 7) in reporting units (m, m/s, arcsec)."""
+    if metric not in METRICS:
+        raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
+    factors = np.array(list(INDICATORS.values()))
+    x = outputs * factors
+    if metric == "max":
+        return np.abs(x).max(axis=1)
+    if metric == "rms":
+        return np.sqrt((x * x).mean(axis=1))
+    return x[:, -1, :]
+
+
+@dataclass
+class MonteCarloResult:
+    """Outputs of a Monte Carlo run of one scheme.
+
+    outputs : (runs, n_out, 7) SI errors (columns :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
+    times : (n_out,) s. metric : the metric of :meth:`summary` by default.
+    """
+
+    config: SimConfig
+    errors: SensorErrors
+    case: str
+    seed: int
+    outputs: np.ndarray
+    times: np.ndarray
+    metric: str = "max"
+    wall_s: float = 0.0
+
+    @property
+    def runs(self) -> int:
+        return self.outputs.shape[0]
+
+    @property
+    def samples(self) -> int:
+        return self.runs * self.config.n_samples
+
+    @property
+    def samples_per_s(self) -> float:
+        return self.samples / self.wall_s if self.wall_s > 0 else float("nan")
+
+    def indicators(self, metric: str | None = None) -> np.ndarray:
+        return compute_metrics(self.outputs, metric or self.metric)
+
+    def summary(self, metric: str | None = None) -> dict:
+        """``{indicator: {"mean": .., "std": ..}}`` over the runs (std with ddof=1 if runs>1)."""
+        ind = self.indicators(metric)
+        ddof = 1 if ind.shape[0] > 1 else 0
+        return {name: {"mean": float(ind[:, i].mean()), "std": float(ind[:, i].std(ddof=ddof))}
+                for i, name in enumerate(INDICATORS)}
+
+
+def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: int = 50,
+                    seed: int = 0, case: str = "fixed", sigma: SensorErrors | None = None,
+                    executor: Executor | None = None, metric: str = "max",
+                    runs_per_task: int | None = None, progress=None) -> MonteCarloResult:
+    """Monte Carlo of ``runs`` navigation runs of ``cfg``.
+
+    errors : the constant errors (case fixed) or their means (case drawn) plus the noise
+        densities; default the ``default`` preset. sigma : standard deviations of case drawn
+        (default: the magnitudes of ``errors``, with zero mean).
+    executor : any ``concurrent.futures.Executor``; default a thread pool of ``os.cpu_count()``.
+    progress : optional callable ``progress(n_done_runs)`` called as tasks finish.
+    """
+    if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
+        raise ValueError(f"runs must be a positive integer, got {runs!r}")
+    if case not in ("fixed", "drawn"):
+        raise ValueError(f"unknown Monte Carlo case {case!r}; known: fixed, drawn")
+    if metric not in METRICS:
+        raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
+    errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)
+    keys, children = run_keys(seed, runs)
+    if case == "fixed":
+        per_run = [errors] * runs
+    else:
+        sd = sigma if sigma is not None else errors
+        mean = errors if sigma is not None else SensorErrors(arw=errors.arw, vrw=errors.vrw)
+        per_run = [sd.draw(np.random.default_rng(c), mean) for c in children]
+    _prepared(cfg)  # build the truth once in this process (and compile the kernel)
+    own = executor is None
+    if own:
+        executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
+    n_workers = getattr(executor, "_max_workers", None) or os.cpu_count() or 1
+    if runs_per_task is None:  # SIMD batches of <= LANES runs, a multiple of the workers
+        n_tasks = -(-runs // LANES)
+        n_tasks = -(-n_tasks // n_workers) * n_workers
+        runs_per_task = -(-runs // min(n_tasks, runs))
+    runs_per_task = int(runs_per_task)
+    if runs_per_task < 1:
+        raise ValueError("runs_per_task must be >= 1")
+    chunks = [range(s, min(runs, s + runs_per_task)) for s in range(0, runs, runs_per_task)]
+    outputs = np.empty((runs, cfg.n_out, 7))
+    t0 = time.perf_counter()
+    try:
+        futs = {executor.submit(_task, cfg, [per_run[i] for i in ch], keys[list(ch)]): ch
+                for ch in chunks}
+        done = 0
+        from concurrent.futures import as_completed
+        for fut in as_completed(futs):
+            ch = futs[fut]
+            outputs[ch.start:ch.stop] = fut.result()
+            done += len(ch)
+            if progress is not None:
+                progress(done)
+    finally:
+        if own:
+            executor.shutdown()
+    wall = time.perf_counter() - t0
+    return MonteCarloResult(cfg, errors, case, int(seed), outputs, cfg.times, metric, wall)

@@ -1,0 +1,354 @@
+"""Strapdown navigation in ENU (numba kernel) with sensor-error injection.
+
+One call of :func:`navigate` runs up to :data:`LANES` independent navigation solutions side
+by side (the loop over runs is innermost, so LLVM vectorises it: SIMD over runs, one read
+of the shared truth table for all of them) over ``n_steps`` double-samples of IMU
+increments taken cyclically from a truth table (:mod:`rinslib.imu_truth`), injecting the
+sensor errors of :mod:`rinslib.sensors` sample by sample, and writes decimated navigation
+errors. Every run performs exactly the same floating-point operations whatever its lane
+and batch (no fast-math, no FMA contraction), so results are bitwise independent of the
+batching, the thread count and the run order.
+
+Error injection (p frame, per sample of length dt; ``M = dK + dA``)::
+
+    dtheta_meas = (I + M_g) dtheta + b_g dt + arw sqrt(dt) n1,    n1 ~ N(0, I)
+    dv_meas     = (I + M_a) dv     + b_a dt + vrw sqrt(dt) n2,    n2 ~ N(0, I)
+
+Navigation (Savage 1998, two-sample algorithms; PSINS ``cnscl.m``/``insupdate.m``), update
+interval T = 2 dt, samples (a1, v1), (a2, v2)::
+
+    phi      = a1 + a2 + 2/3 a1 x a2                                  (coning)
+    dv_b     = v1 + v2 + 1/2 (a1 + a2) x (v1 + v2)                     (rotation)
+               + 2/3 (a1 x v2 + v1 x a2)                               (sculling)
+    w_in     = w_ie^n(L) + w_en^n,  w_en = (-v_N/(R_M+h), v_E/(R_N+h), v_E tan L/(R_N+h))
+    v^n     += (I - T/2 [w_in x]) C_p^n dv_b + (g^n - (2 w_ie + w_en) x v^n) T
+    q_p^n    = q(-w_in T) * q_p^n * q(phi)     (rotation-vector quaternions by their series,
+                                                exact to 1e-17 for |phi| < 0.05 rad)
+    L       += v_N T/(R_M+h),  lambda += v_E T/((R_N+h) cos L)   (mean velocity of the step)
+
+The vertical channel is held: height fixed at the site height, vertical velocity fixed at
+zero (a free-inertial vertical channel diverges; ``schemes.md`` section 5). sin L, cos L are
+advanced to first order every step and recomputed exactly, with R_M and R_N, at every
+output instant (every ``dec`` samples; 10 s by default), an error below 1e-12 rad/s in the
+Earth rate.
+
+Outputs every ``dec`` samples (times ``(j+1) dec dt``), 7 columns: latitude error (m, north),
+longitude error (m, east), east and north velocity error (m/s), roll, pitch, yaw error
+(rad). The carrier attitude is ``C_b^n = C_p^n C_b^p`` with ``C_b^p`` from the turntable
+encoders (error free); the truth is ``C_b^n = I``. Euler angles (ENU / right-forward-up,
+PSINS ``m2att``): pitch = asin(C[2,1]), roll = atan2(-C[2,0], C[2,2]),
+yaw = atan2(-C[0,1], C[1,1]) (yaw positive anticlockwise seen from above).
+
+Random numbers: a counter-based generator, SplitMix64 (Steele, Lea & Flood 2014; passes
+BigCrush) of ``key + counter * golden``, so sample k of channel c of run r has the same
+variate whatever the thread count or run order. Each 64-bit word gives four 16-bit
+uniforms whose sum is an Irwin-Hall(4) variate, standardised to mean 0 and variance 1
+exactly (to 2e-10); its excess kurtosis is -0.3 and it is bounded at 3.46 sigma. The
+navigation errors are linear functionals of 10^4..10^7 such variates, so by the central
+limit theorem only the (exact) second moments matter; the excess kurtosis of a sum of m
+variates is -0.3/m. Cost: about 1.5 ns per variate instead of about 25 ns for numpy.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["navigate", "navigate_lanes", "lane_parameters", "OUTPUT_COLUMNS", "LANES",
+           "splitmix_normals", "dcm_to_quat", "MAX_UPDATE_ANGLE"]
+
+OUTPUT_COLUMNS = ("lat_m", "lon_m", "ve_mps", "vn_mps", "roll", "pitch", "yaw")
+
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+_M1 = np.uint64(0xBF58476D1CE4E5B9)
+_M2 = np.uint64(0x94D049BB133111EB)
+_S30 = np.uint64(30)
+_S27 = np.uint64(27)
+_S31 = np.uint64(31)
+_S16 = np.uint64(16)
+_S32 = np.uint64(32)
+_S48 = np.uint64(48)
+_MASK16 = np.uint64(0xFFFF)
+N_PAR = 26
+MAX_UPDATE_ANGLE = 0.05  # rad per update: the rotation-vector series is exact to 1e-17 below it
+LANES = 16  # max runs per batch of navigate_lanes (SIMD over runs)
+_NSCALE = math.sqrt(3.0) / 65536.0  # Irwin-Hall(4) of 16-bit uniforms -> unit variance
+_NSHIFT = 2.0 * 65536.0 - 2.0        # sum of (k + 0.5) for k in [0, 65535] has mean 4 * 32767.5
+
+
+@njit(inline="always", nogil=True, cache=True)
+def _splitmix(key, ctr):
+    z = key + ctr * _GOLDEN
+    z = (z ^ (z >> _S30)) * _M1
+    z = (z ^ (z >> _S27)) * _M2
+    return z ^ (z >> _S31)
+
+
+@njit(inline="always", nogil=True, cache=True)
+def _normal(key, ctr):
+    z = _splitmix(key, ctr)
+    s = (float(z & _MASK16) + float((z >> _S16) & _MASK16) + float((z >> _S32) & _MASK16)
+         + float(z >> _S48))
+    return (s - _NSHIFT) * _NSCALE
+
+
+@njit(nogil=True, cache=True)
+def splitmix_normals(key, start, n):
+    """``n`` standard normal variates of stream ``key`` from counter ``start`` (testing)."""
+    out = np.empty(n)
+    k = np.uint64(key)
+    for i in range(n):
+        out[i] = _normal(k, np.uint64(start + i))
+    return out
+
+
+def dcm_to_quat(c):
+    """Unit quaternion (w, x, y, z) of a DCM (Shepperd's method)."""
+    c = np.asarray(c, dtype=float)
+    tr = np.trace(c)
+    if tr > 0:
+        s = 2.0 * math.sqrt(tr + 1.0)
+        q = [0.25 * s, (c[2, 1] - c[1, 2]) / s, (c[0, 2] - c[2, 0]) / s, (c[1, 0] - c[0, 1]) / s]
+    else:
+        i = int(np.argmax(np.diag(c)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = 2.0 * math.sqrt(1.0 + c[i, i] - c[j, j] - c[k, k])
+        q = [0.0] * 4
+        q[0] = (c[k, j] - c[j, k]) / s
+        q[1 + i] = 0.25 * s
+        q[1 + j] = (c[j, i] + c[i, j]) / s
+        q[1 + k] = (c[k, i] + c[i, k]) / s
+    q = np.array(q)
+    return q / np.linalg.norm(q) * (1 if q[0] >= 0 else -1)
+
+
+def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec, cbp_out,
+             out):
+    """Run ``len(keys)`` navigation solutions; see :func:`navigate_lanes` (which this checks
+    and calls). Returns the number of IMU samples per run."""
+    keys = np.ascontiguousarray(keys, dtype=np.uint64).reshape(-1)
+    w = keys.shape[0]
+    if not 1 <= w <= LANES:
+        raise ValueError(f"between 1 and {LANES} runs per call, got {w}")
+    if par.shape != (N_PAR, w) or out.shape[0] != w or out.shape[2] != 7:
+        raise ValueError("inconsistent parameter / output shapes")
+    if dec < 2 or dec % 2:
+        raise ValueError("dec must be an even number of samples >= 2")
+    if cbp_out.shape[0] < out.shape[1]:
+        raise ValueError("cbp_out must cover every output time")
+    return navigate_lanes(np.ascontiguousarray(dth_tab, dtype=float),
+                          np.ascontiguousarray(dv_tab, dtype=float), int(n_steps), float(dt),
+                          np.ascontiguousarray(par, dtype=float), keys, float(lat0), float(lon0),
+                          float(h), np.ascontiguousarray(q0, dtype=float),
+                          np.ascontiguousarray(earth, dtype=float), int(dec),
+                          np.ascontiguousarray(cbp_out, dtype=float), out)
+
+
+def lane_parameters(errors_list, dt):
+    """The (26, W) parameter block of :func:`navigate_lanes` for a list of SensorErrors."""
+    par = np.zeros((N_PAR, len(errors_list)))
+    for i, e in enumerate(errors_list):
+        par[0:9, i] = e.gyro_matrix().reshape(9)
+        par[9:12, i] = np.asarray(e.gyro_bias) * dt
+        par[12:21, i] = e.accel_matrix().reshape(9)
+        par[21:24, i] = np.asarray(e.accel_bias) * dt
+        par[24, i] = e.arw * math.sqrt(dt)
+        par[25, i] = e.vrw * math.sqrt(dt)
+    return par
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec,
+                   cbp_out, out):
+    """:func:`navigate` for W runs at once (lanes), sharing the truth table reads.
+
+    par : (26, W) per-lane parameters: rows 0-8 ``M_g`` (row-major), 9-11 ``b_g dt``,
+        12-20 ``M_a``, 21-23 ``b_a dt``, 24 ``sig_g``, 25 ``sig_a``.
+    keys : (W,) uint64 noise keys. out : (W, n_out, 7).
+    Every lane performs exactly the operations of :func:`navigate` on its own data (same
+    random numbers, same rounding), so a run's result does not depend on its lane or on
+    the other runs of the batch.
+    """
+    a_e, e2, wie = earth[0], earth[1], earth[2]
+    n_tab = dth_tab.shape[0]
+    n_out = out.shape[1]
+    steps_per_out = dec // 2
+    T = 2.0 * dt
+    hT = 0.5 * T
+    c23 = 2.0 / 3.0
+    W = keys.shape[0]
+    if W > LANES:
+        raise ValueError("too many lanes")
+    ST = np.empty((12 + 26) * LANES)
+    for l in range(W):
+        ST[0 * LANES + l] = q0[0]
+        ST[1 * LANES + l] = q0[1]
+        ST[2 * LANES + l] = q0[2]
+        ST[3 * LANES + l] = q0[3]
+        ST[4 * LANES + l] = 0.0
+        ST[5 * LANES + l] = 0.0
+        ST[6 * LANES + l] = lat0
+        ST[7 * LANES + l] = lon0
+        ST[8 * LANES + l] = math.sin(lat0)
+        ST[9 * LANES + l] = math.cos(lat0)
+        w0_ = 1.0 - e2 * math.sin(lat0) ** 2
+        ST[10 * LANES + l] = a_e / math.sqrt(w0_) * (1.0 - e2) / w0_ + h
+        ST[11 * LANES + l] = a_e / math.sqrt(w0_) + h
+        for r in range(26):
+            ST[(12 + r) * LANES + l] = par[r, l]
+    sl0 = math.sin(lat0)
+    w0 = 1.0 - e2 * sl0 * sl0
+    rm_true = a_e * (1.0 - e2) / w0 ** 1.5
+    rn_true = a_e / math.sqrt(w0)
+    idx = 0
+    ctr = np.uint64(0)
+    j = 0
+    count = steps_per_out
+    for step in range(n_steps):
+        i2 = idx + 1
+        if i2 == n_tab:
+            i2 = 0
+        t1x, t1y, t1z = dth_tab[idx, 0], dth_tab[idx, 1], dth_tab[idx, 2]
+        u1x, u1y, u1z = dv_tab[idx, 0], dv_tab[idx, 1], dv_tab[idx, 2]
+        t2x, t2y, t2z = dth_tab[i2, 0], dth_tab[i2, 1], dth_tab[i2, 2]
+        u2x, u2y, u2z = dv_tab[i2, 0], dv_tab[i2, 1], dv_tab[i2, 2]
+        idx = i2 + 1
+        if idx == n_tab:
+            idx = 0
+        c0 = ctr
+        ctr += np.uint64(12)
+        for l in range(W):
+            k = keys[l]
+            sg = ST[36 * LANES + l]
+            sa = ST[37 * LANES + l]
+            a1x = (t1x + ST[12 * LANES + l] * t1x + ST[13 * LANES + l] * t1y + ST[14 * LANES + l] * t1z + ST[21 * LANES + l]
+                   + sg * _normal(k, c0))
+            a1y = (t1y + ST[15 * LANES + l] * t1x + ST[16 * LANES + l] * t1y + ST[17 * LANES + l] * t1z + ST[22 * LANES + l]
+                   + sg * _normal(k, c0 + np.uint64(1)))
+            a1z = (t1z + ST[18 * LANES + l] * t1x + ST[19 * LANES + l] * t1y + ST[20 * LANES + l] * t1z + ST[23 * LANES + l]
+                   + sg * _normal(k, c0 + np.uint64(2)))
+            v1x = (u1x + ST[24 * LANES + l] * u1x + ST[25 * LANES + l] * u1y + ST[26 * LANES + l] * u1z + ST[33 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(3)))
+            v1y = (u1y + ST[27 * LANES + l] * u1x + ST[28 * LANES + l] * u1y + ST[29 * LANES + l] * u1z + ST[34 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(4)))
+            v1z = (u1z + ST[30 * LANES + l] * u1x + ST[31 * LANES + l] * u1y + ST[32 * LANES + l] * u1z + ST[35 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(5)))
+            a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[21 * LANES + l]
+                   + sg * _normal(k, c0 + np.uint64(6)))
+            a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[22 * LANES + l]
+                   + sg * _normal(k, c0 + np.uint64(7)))
+            a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[23 * LANES + l]
+                   + sg * _normal(k, c0 + np.uint64(8)))
+            v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[33 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(9)))
+            v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[34 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(10)))
+            v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[35 * LANES + l]
+                   + sa * _normal(k, c0 + np.uint64(11)))
+            # coning, rotation, sculling
+            px = a1x + a2x + c23 * (a1y * a2z - a1z * a2y)
+            py = a1y + a2y + c23 * (a1z * a2x - a1x * a2z)
+            pz = a1z + a2z + c23 * (a1x * a2y - a1y * a2x)
+            ax, ay, az = a1x + a2x, a1y + a2y, a1z + a2z
+            vx, vy, vz = v1x + v2x, v1y + v2y, v1z + v2z
+            dbx = vx + 0.5 * (ay * vz - az * vy) + c23 * (a1y * v2z - a1z * v2y + v1y * a2z - v1z * a2y)
+            dby = vy + 0.5 * (az * vx - ax * vz) + c23 * (a1z * v2x - a1x * v2z + v1z * a2x - v1x * a2z)
+            dbz = vz + 0.5 * (ax * vy - ay * vx) + c23 * (a1x * v2y - a1y * v2x + v1x * a2y - v1y * a2x)
+            # Earth and transport rate
+            vel_e = ST[4 * LANES + l]
+            vel_n = ST[5 * LANES + l]
+            s_l = ST[8 * LANES + l]
+            c_l = ST[9 * LANES + l]
+            r_m = ST[10 * LANES + l]
+            r_n = ST[11 * LANES + l]
+            wiey, wiez = wie * c_l, wie * s_l
+            wenx = -vel_n / r_m
+            weny = vel_e / r_n
+            wenz = vel_e * s_l / (c_l * r_n)
+            winx, winy, winz = wenx, wiey + weny, wiez + wenz
+            # velocity
+            Qw, Qx, Qy, Qz = ST[0 * LANES + l], ST[1 * LANES + l], ST[2 * LANES + l], ST[3 * LANES + l]
+            ww, xx, yy, zz = Qw * Qw, Qx * Qx, Qy * Qy, Qz * Qz
+            m00 = ww + xx - yy - zz
+            m11 = ww - xx + yy - zz
+            m01 = 2.0 * (Qx * Qy - Qw * Qz)
+            m10 = 2.0 * (Qx * Qy + Qw * Qz)
+            m02 = 2.0 * (Qx * Qz + Qw * Qy)
+            m20 = 2.0 * (Qx * Qz - Qw * Qy)
+            m12 = 2.0 * (Qy * Qz - Qw * Qx)
+            m21 = 2.0 * (Qy * Qz + Qw * Qx)
+            m22 = ww - xx - yy + zz
+            dnx = m00 * dbx + m01 * dby + m02 * dbz
+            dny = m10 * dbx + m11 * dby + m12 * dbz
+            dnz = m20 * dbx + m21 * dby + m22 * dbz
+            dnx2 = dnx - hT * (winy * dnz - winz * dny)
+            dny2 = dny - hT * (winz * dnx - winx * dnz)
+            cz = 2.0 * wiez + wenz
+            ve_new = vel_e + dnx2 + cz * vel_n * T
+            vn_new = vel_n + dny2 - cz * vel_e * T
+            # position
+            dlat = 0.5 * (vel_n + vn_new) * T / r_m
+            ST[7 * LANES + l] += 0.5 * (vel_e + ve_new) * T / (r_n * c_l)
+            ST[6 * LANES + l] += dlat
+            ST[8 * LANES + l] = s_l + c_l * dlat
+            ST[9 * LANES + l] = c_l - s_l * dlat
+            ST[4 * LANES + l] = ve_new
+            ST[5 * LANES + l] = vn_new
+            # attitude q = q(-w_in T) * q * q(phi), rotation-vector quaternions by series
+            n2 = px * px + py * py + pz * pz
+            bw = 1.0 - n2 * (0.125 - n2 * (1.0 / 384.0 - n2 * (1.0 / 46080.0)))
+            bs = 0.5 - n2 * (1.0 / 48.0 - n2 * (1.0 / 3840.0 - n2 * (1.0 / 645120.0)))
+            bx, by, bz = bs * px, bs * py, bs * pz
+            rw = Qw * bw - Qx * bx - Qy * by - Qz * bz
+            rx = Qw * bx + Qx * bw + Qy * bz - Qz * by
+            ry = Qw * by - Qx * bz + Qy * bw + Qz * bx
+            rz = Qw * bz + Qx * by - Qy * bx + Qz * bw
+            ex, ey, ez = -winx * T, -winy * T, -winz * T
+            e2n = ex * ex + ey * ey + ez * ez
+            nw = 1.0 - e2n * 0.125
+            ns = 0.5 - e2n * (1.0 / 48.0)
+            nx, ny, nz = ns * ex, ns * ey, ns * ez
+            Qw = nw * rw - nx * rx - ny * ry - nz * rz
+            Qx = nw * rx + nx * rw + ny * rz - nz * ry
+            Qy = nw * ry - nx * rz + ny * rw + nz * rx
+            Qz = nw * rz + nx * ry - ny * rx + nz * rw
+            qn = 1.0 / math.sqrt(Qw * Qw + Qx * Qx + Qy * Qy + Qz * Qz)
+            ST[0 * LANES + l] = Qw * qn
+            ST[1 * LANES + l] = Qx * qn
+            ST[2 * LANES + l] = Qy * qn
+            ST[3 * LANES + l] = Qz * qn
+        count -= 1
+        if count == 0:
+            count = steps_per_out
+            if j < n_out:
+                for l in range(W):
+                    s_l, c_l = math.sin(ST[6 * LANES + l]), math.cos(ST[6 * LANES + l])
+                    ST[8 * LANES + l] = s_l
+                    ST[9 * LANES + l] = c_l
+                    w_ = 1.0 - e2 * s_l * s_l
+                    rn_ = a_e / math.sqrt(w_)
+                    ST[11 * LANES + l] = rn_ + h
+                    ST[10 * LANES + l] = rn_ * (1.0 - e2) / w_ + h
+                    out[l, j, 0] = (ST[6 * LANES + l] - lat0) * (rm_true + h)
+                    out[l, j, 1] = (ST[7 * LANES + l] - lon0) * (rn_true + h) * math.cos(lat0)
+                    out[l, j, 2] = ST[4 * LANES + l]
+                    out[l, j, 3] = ST[5 * LANES + l]
+                    Qw, Qx, Qy, Qz = ST[0 * LANES + l], ST[1 * LANES + l], ST[2 * LANES + l], ST[3 * LANES + l]
+                    ww, xx, yy, zz = Qw * Qw, Qx * Qx, Qy * Qy, Qz * Qz
+                    cpn = np.empty((3, 3))
+                    cpn[0, 0] = ww + xx - yy - zz
+                    cpn[1, 1] = ww - xx + yy - zz
+                    cpn[2, 2] = ww - xx - yy + zz
+                    cpn[0, 1] = 2.0 * (Qx * Qy - Qw * Qz)
+                    cpn[1, 0] = 2.0 * (Qx * Qy + Qw * Qz)
+                    cpn[0, 2] = 2.0 * (Qx * Qz + Qw * Qy)
+                    cpn[2, 0] = 2.0 * (Qx * Qz - Qw * Qy)
+                    cpn[1, 2] = 2.0 * (Qy * Qz - Qw * Qx)
+                    cpn[2, 1] = 2.0 * (Qy * Qz + Qw * Qx)
+                    cbn = cpn @ cbp_out[j]
+                    out[l, j, 4] = math.atan2(-cbn[2, 0], cbn[2, 2])
+                    out[l, j, 5] = math.asin(min(1.0, max(-1.0, cbn[2, 1])))
+                    out[l, j, 6] = math.atan2(-cbn[0, 1], cbn[1, 1])
+                j += 1
+    return 2 * n_steps
