@@ -1,0 +1,97 @@
+"""Command ``simulate``: Monte Carlo navigation simulation of one scheme.
+
+``python -m rinslib simulate --scheme SCHEME [--hours 24] [--runs 50] [--imu-rate 100]
+[--rate-dps 10] [--accel-dps2 10] [--dwell-s 60] [--imu errors.json] [--seed 0]
+[--metric max|rms|final] [--json] [--out FILE]``
+
+Monte Carlo case (a): the constant errors of ``--imu`` (a JSON file or a preset,
+``default`` or ``perfect``) in every run, independent noise per run. The site is the
+assumed default (34.8 N, 113.6 E, 100 m), the Earth WGS-84, outputs every 10 s. The JSON
+has ``scheme``, ``hours``, ``runs``, ``metric``, ``samples_per_s`` and ``errors``:
+``{lat_m, lon_m, ve_mps, vn_mps, roll_arcsec, pitch_arcsec, yaw_arcsec}``, each
+``{"mean": .., "std": ..}`` over the runs of the chosen metric. A progress bar is shown on
+a terminal (stderr) only.
+"""
+from __future__ import annotations
+
+import json
+import sys
+
+from .catalogue import resolve_scheme
+from .cli import COMMANDS, add_scheme_argument, emit
+from .montecarlo import METRICS, SimConfig, run_monte_carlo
+from .sensors import SensorErrors
+from .turntable import Turntable
+
+__all__ = ["add_arguments", "run"]
+
+
+def add_arguments(p):
+    add_scheme_argument(p)
+    p.add_argument("--hours", type=float, default=24.0, help="duration (h), default 24")
+    p.add_argument("--runs", type=int, default=50, help="Monte Carlo runs, default 50")
+    p.add_argument("--imu-rate", type=float, default=100.0, help="IMU rate (Hz), default 100")
+    p.add_argument("--rate-dps", type=float, default=10.0,
+                   help="turntable rate (deg/s), default 10 (assumed)")
+    p.add_argument("--accel-dps2", type=float, default=10.0,
+                   help="turntable angular acceleration (deg/s^2), default 10 (assumed)")
+    p.add_argument("--dwell-s", type=float, default=60.0,
+                   help="dwell per position (s), default 60 (assumed)")
+    p.add_argument("--imu", default="default",
+                   help="sensor errors: JSON file or preset (default, perfect); default: default")
+    p.add_argument("--seed", type=int, default=0, help="random seed, default 0")
+    p.add_argument("--metric", default="max", choices=METRICS,
+                   help="per-run indicator: max |x| (default), rms or final value")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument("--out", help="also write the JSON to this file")
+
+
+def build(args):
+    """SimConfig and SensorErrors from parsed arguments (``ValueError`` on bad input)."""
+    if args.hours is None or not args.hours > 0:
+        raise ValueError(f"--hours must be positive, got {args.hours}")
+    if args.runs is None or args.runs < 1:
+        raise ValueError(f"--runs must be a positive integer, got {args.runs}")
+    if not args.imu_rate > 0:
+        raise ValueError(f"--imu-rate must be positive, got {args.imu_rate}")
+    scheme = resolve_scheme(args.scheme, args.reading)
+    tt = Turntable.from_degrees(args.rate_dps, args.accel_dps2, args.dwell_s)
+    cfg = SimConfig(scheme, hours=args.hours, imu_rate=args.imu_rate, turntable=tt)
+    return cfg, SensorErrors.from_json(args.imu)
+
+
+def run(args) -> int:
+    cfg, errors = build(args)
+    bar = None
+    progress = None
+    if sys.stderr.isatty():
+        from tqdm import tqdm
+
+        bar = tqdm(total=args.runs, unit="run", file=sys.stderr, desc=cfg.scheme.name)
+        last = [0]
+
+        def progress(n):
+            bar.update(n - last[0])
+            last[0] = n
+    try:
+        res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed, metric=args.metric,
+                              progress=progress)
+    finally:
+        if bar is not None:
+            bar.close()
+    summary = res.summary()
+    obj = {"scheme": cfg.scheme.name, "hours": cfg.hours, "runs": res.runs,
+           "metric": args.metric, "samples_per_s": res.samples_per_s, "errors": summary}
+    if args.out:
+        with open(args.out, "w") as fh:
+            json.dump(obj, fh, indent=2)
+            fh.write("\n")
+    lines = [f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
+             f"{cfg.imu_rate:g} Hz, metric {args.metric}, {res.samples_per_s / 1e6:.1f} M samples/s"]
+    for k, v in summary.items():
+        lines.append(f"  {k:<13} {v['mean']:12.4g} +- {v['std']:.3g}")
+    emit(obj, args.json, "\n".join(lines))
+    return 0
+
+
+COMMANDS["simulate"] = (add_arguments, run, "Monte Carlo navigation simulation of a scheme")
