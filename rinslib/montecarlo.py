@@ -46,6 +46,7 @@ __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "
            "INDICATORS", "compute_metrics", "run_keys", "simulate_batch"]
 
 METRICS = ("max", "rms", "final")
+SIMD_WIDTH = 4  # batches are padded to a multiple of this (the vectorised loop's width)
 ARCSEC = math.radians(1.0) / 3600.0
 # JSON/indicator names and the factor from the kernel's SI column to the reported unit
 INDICATORS = {"lat_m": 1.0, "lon_m": 1.0, "ve_mps": 1.0, "vn_mps": 1.0,
@@ -177,14 +178,21 @@ def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
     keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
     if len(errors_list) != len(keys):
         raise ValueError("one SensorErrors per key")
-    res = np.empty((len(keys), cfg.n_out, 7))
-    for s in range(0, len(keys), LANES):
-        e = slice(s, min(len(keys), s + LANES))
-        out = np.zeros((e.stop - e.start, cfg.n_out, 7))
+    n = len(keys)
+    res = np.empty((n, cfg.n_out, 7))
+    n_batches = -(-n // LANES)
+    size = -(-n // n_batches)
+    for s in range(0, n, size):
+        e = slice(s, min(n, s + size))
+        w = e.stop - e.start
+        pad = -w % SIMD_WIDTH  # fill the SIMD width with dummy lanes (results discarded)
+        errs = list(errors_list[e]) + [errors_list[e.stop - 1]] * pad
+        kk = np.concatenate([keys[e], np.repeat(keys[e.stop - 1:e.stop], pad)])
+        out = np.zeros((w + pad, cfg.n_out, 7))
         navigate(truth.dtheta, truth.dv, cfg.n_samples // 2, cfg.dt,
-                 lane_parameters(errors_list[e], cfg.dt), keys[e], cfg.site.lat, cfg.site.lon,
+                 lane_parameters(errs, cfg.dt), kk, cfg.site.lat, cfg.site.lon,
                  cfg.site.h, q0, ep, cfg.dec, cbp, out)
-        res[e] = out
+        res[e] = out[:w]
     return res
 
 
@@ -282,10 +290,8 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     if own:
         executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
     n_workers = getattr(executor, "_max_workers", None) or os.cpu_count() or 1
-    if runs_per_task is None:  # SIMD batches of <= LANES runs, a multiple of the workers
-        n_tasks = -(-runs // LANES)
-        n_tasks = -(-n_tasks // n_workers) * n_workers
-        runs_per_task = -(-runs // min(n_tasks, runs))
+    if runs_per_task is None:  # one task per worker (each batches its runs for SIMD)
+        runs_per_task = -(-runs // n_workers)
     runs_per_task = int(runs_per_task)
     if runs_per_task < 1:
         raise ValueError("runs_per_task must be >= 1")

@@ -1,0 +1,253 @@
+"""Nonlinear navigation simulation: physics (perfect IMU, Schuler, Earth rate), noise
+statistics, determinism, executors, CLI and bad input (issue 4)."""
+import json
+import math
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from rinslib import get_scheme
+from rinslib.cli import main as cli_main
+from rinslib.earth import WGS84, Site
+from rinslib.imu_truth import true_inputs, truth_table
+from rinslib.montecarlo import (INDICATORS, SimConfig, compute_metrics, run_keys,
+                                run_monte_carlo, simulate_batch, simulate_run)
+from rinslib.sensors import DPH, DPSH, UG, SensorErrors
+from rinslib.strapdown import splitmix_normals
+from rinslib.turntable import Trajectory, Turntable
+
+ARCSEC = math.radians(1) / 3600
+PERFECT = SensorErrors.from_preset("perfect")
+EQUATOR = Site.from_degrees(0.0, 113.6, 100.0)
+
+
+def _indicators(out):
+    return np.abs(out * np.array(list(INDICATORS.values()))).max(axis=0)
+
+
+# ---- truth ---------------------------------------------------------------------------------
+def test_truth_increments_match_fine_quadrature():
+    traj = Trajectory(get_scheme("option5"))
+    tab = truth_table(traj, 0.01)
+    assert tab.periodic and tab.n == round(traj.cycle_time / 0.01)
+    for k in (0, 999, 1000, 6000, 7000, 200001):  # moves, corners, dwells
+        ts = k * 0.01 + (np.arange(4000) + 0.5) / 4000 * 0.01
+        w, f = true_inputs(traj, ts)
+        assert np.allclose(w.mean(0) * 0.01, tab.dtheta[k], rtol=0, atol=1e-15)
+        assert np.allclose(f.mean(0) * 0.01, tab.dv[k], rtol=0, atol=1e-13)
+    # static: Earth rate and gravity magnitudes
+    w, f = true_inputs(None, np.zeros(3))
+    assert np.allclose(np.linalg.norm(w, axis=1), WGS84.omega_ie)
+    assert np.allclose(f[:, 2], WGS84.gravity(Site().lat, Site().h))
+
+
+# ---- physics ---------------------------------------------------------------------------------
+def test_perfect_imu_turning_24h():
+    """Perfect IMU on the turning turntable, 24 h at 100 Hz (option 5, 90-degree moves).
+    Measured: position 5.4 mm, velocity 1.9e-6 m/s, attitude 8e-5 arcsec."""
+    cfg = SimConfig(get_scheme("option5"), hours=24, imu_rate=100)
+    ind = _indicators(simulate_run(cfg, PERFECT))
+    assert max(ind[0], ind[1]) < 0.05           # m      (issue: < 1 m)
+    assert max(ind[2], ind[3]) < 2e-5           # m/s    (issue: < 1e-3)
+    assert max(ind[4:]) < 1e-3                  # arcsec (issue: < 1)
+
+
+def test_perfect_imu_option1_6h():
+    """180-degree moves, 6 h at 100 Hz. Measured: 1.7 mm, 2.6e-6 m/s, 4e-5 arcsec."""
+    cfg = SimConfig(get_scheme("option1"), hours=6, imu_rate=100)
+    ind = _indicators(simulate_run(cfg, PERFECT))
+    assert max(ind[0], ind[1]) < 0.02 and max(ind[2], ind[3]) < 2e-5 and max(ind[4:]) < 1e-3
+
+
+def _schuler(site, hours, errors, rate=10.0):
+    cfg = SimConfig(None, hours=hours, imu_rate=rate, site=site)
+    rm, _ = WGS84.radii(site.lat)
+    R = rm + site.h
+    g = WGS84.gravity(site.lat, site.h)
+    return cfg.times, simulate_run(cfg, errors), R, g, math.sqrt(g / R)
+
+
+def _zero_crossing_period(t, x):
+    s = np.sign(x)
+    i = np.nonzero(s[1:] != s[:-1])[0]
+    tz = t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+    return 2 * np.mean(np.diff(tz))
+
+
+def test_schuler_north_accel_bias():
+    """North accelerometer bias, non-rotating IMU at the equator (no Foucault coupling):
+    latitude error R b/g (1 - cos w_s t) within 1 % of its peak over 3 h (measured 0.04 %);
+    Schuler period 84.4 min within 0.5 %."""
+    bias = 50 * UG
+    t, out, R, g, ws = _schuler(EQUATOR, 3.0, SensorErrors(accel_bias=[0, bias, 0]))
+    ref = R * bias / g * (1 - np.cos(ws * t))
+    assert np.abs(out[:, 0] - ref).max() < 0.01 * (2 * R * bias / g)
+    period = _zero_crossing_period(t, out[:, 3])  # north velocity ~ sin(w_s t)
+    assert abs(period / 60 / 84.4 - 1) < 0.005
+    assert abs(period / (2 * math.pi / ws) - 1) < 0.002
+
+
+def test_schuler_period_default_latitude():
+    t, out, R, g, ws = _schuler(Site(), 5.0, SensorErrors(accel_bias=[0, 50 * UG, 0]))
+    period = _zero_crossing_period(t, out[:, 3])
+    assert abs(period / 60 / 84.4 - 1) < 0.005
+
+
+def test_east_gyro_bias_closed_form_and_24h():
+    """East gyro bias, non-rotating, equator: latitude error
+    -R eps (sin(W t)/W - sin(w_s t)/w_s) within 1 % of the peak over 6 h (measured 0.35 %);
+    over 24 h the Earth-rate (24 h) oscillation: the error returns near zero at 12 h and its
+    daily Fourier amplitude matches R eps / W within 5 %."""
+    eps = 0.01 * DPH
+    W = WGS84.omega_ie
+    t, out, R, g, ws = _schuler(EQUATOR, 24.0, SensorErrors(gyro_bias=[eps, 0, 0]))
+    ref = -R * eps * (np.sin(W * t) / W - np.sin(ws * t) / ws)
+    early = t <= 6 * 3600
+    assert np.abs(out[early, 0] - ref[early]).max() < 0.01 * np.abs(ref[early]).max()
+    peak = R * eps / W
+    i12 = np.argmin(np.abs(t - 12 * 3600))
+    assert abs(out[i12, 0]) < 0.05 * peak
+    day = t <= 86400 - 1e-9
+    amp = 2 * np.mean(out[day, 0] * np.sin(W * t[day]))
+    assert abs(-amp / peak - 1) < 0.05
+
+
+# ---- noise -----------------------------------------------------------------------------------
+def test_normal_generator_moments():
+    z = splitmix_normals(np.uint64(12345), 0, 400_000)
+    assert abs(z.mean()) < 0.01 and abs(z.var() - 1) < 0.01
+    kurt = np.mean(z ** 4) / z.var() ** 2
+    assert abs(kurt - 2.7) < 0.05          # Irwin-Hall(4): excess kurtosis -0.3
+    assert np.abs(z).max() <= 2 * math.sqrt(3) + 1e-9
+    z2 = splitmix_normals(np.uint64(12346), 0, 400_000)
+    assert abs(np.corrcoef(z, z2)[0, 1]) < 0.01
+    assert abs(np.corrcoef(z[:-1], z[1:])[0, 1]) < 0.01
+
+
+def test_noise_spread_matches_random_walk_theory_and_scales():
+    """Noise only, 60 s (Schuler negligible): std over runs of the velocity error = VRW sqrt(t),
+    of the yaw error = ARW sqrt(t); doubling the noise doubles the spread."""
+    cfg = SimConfig(get_scheme("option1"), hours=60 / 3600, imu_rate=10, output_interval=10)
+    t = cfg.times[-1]
+    rv = run_monte_carlo(cfg, SensorErrors(vrw=100 * UG), runs=400, seed=3)
+    sd_v = rv.outputs[:, -1, 2:4].std(axis=0)
+    assert np.all(np.abs(sd_v / (100 * UG * math.sqrt(t)) - 1) < 0.12)
+    base = SensorErrors(arw=0.01 * DPSH, vrw=100 * UG)
+    r1 = run_monte_carlo(cfg, base, runs=400, seed=3)
+    r2 = run_monte_carlo(cfg, base.scaled(2.0), runs=400, seed=3)
+    ratio = r2.outputs[:, -1, :].std(axis=0) / r1.outputs[:, -1, :].std(axis=0)
+    assert np.allclose(ratio, 2.0, rtol=1e-3)
+    cfg0 = SimConfig(None, hours=60 / 3600, imu_rate=10)
+    r0 = run_monte_carlo(cfg0, SensorErrors(arw=0.01 * DPSH), runs=400, seed=4)
+    sd_yaw = r0.outputs[:, -1, 6].std()
+    assert abs(sd_yaw / (0.01 * DPSH * math.sqrt(t)) - 1) < 0.12
+
+
+# ---- determinism and executors --------------------------------------------------------------
+def _small_cfg():
+    return SimConfig(get_scheme("option2"), hours=0.2, imu_rate=20)
+
+
+def test_determinism_threads_chunks_and_order():
+    cfg = _small_cfg()
+    e = SensorErrors.from_preset("default")
+    ref = run_monte_carlo(cfg, e, runs=9, seed=7, executor=ThreadPoolExecutor(1)).outputs
+    for workers, rpt in ((2, None), (3, 1), (2, 4)):
+        with ThreadPoolExecutor(workers) as ex:
+            out = run_monte_carlo(cfg, e, runs=9, seed=7, executor=ex, runs_per_task=rpt).outputs
+        assert np.array_equal(out, ref)
+    keys, _ = run_keys(7, 9)
+    # any batch composition and order: run 5 alone, runs reversed
+    assert np.array_equal(simulate_batch(cfg, [e], keys[5:6])[0], ref[5])
+    rev = simulate_batch(cfg, [e] * 9, keys[::-1])
+    assert np.array_equal(rev[::-1], ref)
+    # a different seed gives different noise
+    other = run_monte_carlo(cfg, e, runs=2, seed=8).outputs
+    assert not np.array_equal(other, ref[:2])
+
+
+def test_case_drawn_is_deterministic_and_varies():
+    cfg = _small_cfg()
+    sd = SensorErrors.from_preset("default").deterministic()
+    a = run_monte_carlo(cfg, sd, runs=4, seed=1, case="drawn")
+    b = run_monte_carlo(cfg, sd, runs=4, seed=1, case="drawn", executor=ThreadPoolExecutor(1))
+    assert np.array_equal(a.outputs, b.outputs)
+    ind = a.indicators()
+    assert np.all(ind.std(axis=0) > 0)
+
+
+def test_dask_local_cluster_executor():
+    distributed = pytest.importorskip("distributed")
+    cfg = _small_cfg()
+    e = SensorErrors.from_preset("default")
+    ref = run_monte_carlo(cfg, e, runs=5, seed=2).outputs
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        out = run_monte_carlo(cfg, e, runs=5, seed=2, executor=client.get_executor(),
+                              runs_per_task=2).outputs
+    assert np.array_equal(out, ref)
+
+
+def test_metrics():
+    out = np.zeros((2, 3, 7))
+    out[0, :, 0] = [1.0, -3.0, 2.0]
+    out[1, :, 6] = [ARCSEC, 0, -2 * ARCSEC]
+    assert np.allclose(compute_metrics(out, "max")[:, [0, 6]], [[3, 0], [0, 2]])
+    assert np.allclose(compute_metrics(out, "final")[:, [0, 6]], [[2, 0], [0, -2]])
+    assert np.allclose(compute_metrics(out, "rms")[0, 0], math.sqrt(14 / 3))
+    with pytest.raises(ValueError, match="metric"):
+        compute_metrics(out, "mean")
+
+
+# ---- CLI and bad input ------------------------------------------------------------------------
+def test_cli_json(tmp_path, capsys):
+    path = tmp_path / "r.json"
+    rc = cli_main(["simulate", "--scheme", "option4", "--hours", "0.1", "--runs", "3",
+                   "--imu-rate", "20", "--json", "--out", str(path), "--metric", "rms"])
+    assert rc == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj == json.loads(path.read_text())
+    assert {"scheme", "hours", "runs", "metric", "samples_per_s", "errors"} <= set(obj)
+    assert obj["scheme"] == "option4" and obj["runs"] == 3 and obj["metric"] == "rms"
+    assert set(obj["errors"]) == {"lat_m", "lon_m", "ve_mps", "vn_mps", "roll_arcsec",
+                                  "pitch_arcsec", "yaw_arcsec"}
+    assert all(set(v) == {"mean", "std"} for v in obj["errors"].values())
+
+
+@pytest.mark.parametrize("argv, msg", [
+    (["--scheme", "nonsense"], "not a known scheme"),
+    (["--scheme", "o1", "--hours", "-1"], "hours"),
+    (["--scheme", "o1", "--hours", "0"], "hours"),
+    (["--scheme", "o1", "--runs", "-2"], "runs"),
+    (["--scheme", "o1", "--imu-rate", "0"], "imu-rate"),
+    (["--scheme", "o1", "--rate-dps", "0"], "rate"),
+    (["--scheme", "o1", "--accel-dps2", "-1"], "acceleration"),
+    (["--scheme", "o1", "--dwell-s", "-1"], "dwell"),
+    (["--scheme", "o1", "--imu", "BAD"], "malformed"),
+    (["--scheme", "o1", "--imu", "UNKNOWN"], "unknown sensor-error key"),
+])
+def test_cli_bad_input(argv, msg, tmp_path, capsys):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    unknown = tmp_path / "unknown.json"
+    unknown.write_text('{"gyro_drift": [1, 2, 3]}')
+    argv = [str(bad) if a == "BAD" else str(unknown) if a == "UNKNOWN" else a for a in argv]
+    assert cli_main(["simulate", "--hours", "0.01", "--runs", "1"] + argv
+                    if "--hours" not in argv else ["simulate", "--runs", "1"] + argv) == 2
+    assert msg in capsys.readouterr().err
+
+
+def test_api_bad_input():
+    s = get_scheme("option1")
+    for kw in ({"hours": -1}, {"imu_rate": 0}, {"imu_rate": float("nan")},
+               {"output_interval": 0.15}, {"hours": 1e-4}):
+        with pytest.raises(ValueError):
+            SimConfig(s, **kw)
+    with pytest.raises(ValueError, match="too high"):
+        SimConfig(s, imu_rate=1.0, turntable=Turntable.from_degrees(10, 10, 60))
+    cfg = SimConfig(s, hours=0.01, imu_rate=20)
+    for kw in ({"runs": 0}, {"runs": -3}, {"runs": 2.5}, {"case": "x"}, {"metric": "x"}):
+        with pytest.raises(ValueError):
+            run_monte_carlo(cfg, PERFECT, **({"runs": 1} | kw))
