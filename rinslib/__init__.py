@@ -12,6 +12,11 @@ quadrature  numerical modulation integrals along a gimbal path
 properties  cumulative angle, closure, compensation period, odd symmetry
 modulation  sympy closed forms of the modulated gyro errors, attitude residuals per scheme
 velocity    east/north velocity errors of rotation modulation (static base, Section 5)
+earth       WGS-84 Earth model value object (radii, gravity, Earth rate), PSINS variant, Site
+sensors     SensorErrors value object (JSON keys, presets default / perfect, SI inside)
+imu_truth   true IMU inputs and periodic increment tables on the turning turntable
+strapdown   numba ENU strapdown kernel (coning, sculling), SIMD over runs, in-kernel noise
+montecarlo  Monte Carlo runner (cases fixed / drawn, any Executor), metrics max / rms / final
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv
