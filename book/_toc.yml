@@ -2,3 +2,5 @@ format: jb-book
 root: intro
 chapters:
   - file: notebooks/01_rotation_schemes
+  - file: notebooks/02_attitude_residuals
+  - file: notebooks/03_velocity_errors

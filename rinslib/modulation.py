@@ -88,6 +88,7 @@ __all__ = [
     "metric_summary", "combine_components", "COMBINES", "grid_contributions", "GRID_MOVES",
     "unit_increment", "residual_table", "component_table", "readings_table", "profile_effect",
     "profile_effect_table", "claim4_table", "catalogue_horizon", "residual_timeline", "time_area",
+    "residual_over_horizon",
 ]
 
 ERRORS = ("drift", "scale", "install")
@@ -852,3 +853,32 @@ def claim4_table(schemes=None, dwell=0.0):
     status = {f"Option {o}": by[o].status for o in opts}
     df.attrs["status"] = status
     return df
+
+
+def residual_over_horizon(scheme, error: str = "drift", horizon: float | None = None,
+                          samples: int = 16, dwell=0.0, combine: str = "sum"):
+    """The residual curve inside the moves over a common rotation horizon, for figures.
+
+    The cycle is repeated (continuing from the gimbal state it ends in) until ``horizon``
+    rad of swept angle (default: :func:`catalogue_horizon`). Returns ``(x, phi)`` with ``x``
+    the swept angle in units of 90 deg (so one unit is one move of a 90-degree scheme) and
+    ``phi`` (len(x), 3). With ``rate = 1`` the swept angle is also the time. Dwell time is
+    not on the x axis (its contribution, if any, is lumped at the positions).
+    """
+    scheme = resolve_scheme(scheme)
+    h = catalogue_horizon() if horizon is None else float(horizon)
+    rot = rotation_angle(scheme)
+    reps = max(1, int(round(h / rot)))
+    big = Scheme(name=scheme.name, moves=scheme.moves * reps, reading=scheme.reading,
+                 status=scheme.status, option=scheme.option, aliases=scheme.aliases)
+    xpos, phi = residual_dense(big, error, samples, 1.0, dwell) if combine == "sum" else (None, None)
+    if combine != "sum":
+        segs = residual_timeline(big, 1.0, 0.0, samples)
+        t = np.concatenate([s[0] for s in segs])
+        R = np.concatenate([s[1] for s in segs])
+        return t / (0.5 * math.pi), combine_components(R, unit_error_vector(error), combine)
+    swept = np.concatenate([[0.0], np.cumsum(np.abs(big.gimbal_path().delta))])
+    k = np.minimum(np.floor(xpos).astype(int), big.positions - 1)
+    frac = xpos - k
+    x = (swept[k] + frac * (swept[k + 1] - swept[k])) / (0.5 * math.pi)
+    return x, phi

@@ -44,7 +44,8 @@ from .modulation import (ERROR_COMPONENTS, combine_components, MISALIGNMENT_INDE
                          _dwells, _gyro_columns, move_contributions)
 
 __all__ = ["VELOCITY_COMPONENTS", "SOURCES", "velocity_components", "velocity_curves",
-           "velocity_metrics", "source_vector"]
+           "velocity_metrics", "source_vector", "velocity_table", "velocity_position_table",
+           "claim5_table", "TABLE_SOURCES", "velocity_over_horizon"]
 
 VELOCITY_COMPONENTS = (tuple(f"gyro_{c}" for c in ERROR_COMPONENTS)
                        + ("bias_x", "bias_y", "bias_z", "ka_x", "ka_y", "ka_z")
@@ -143,3 +144,108 @@ def velocity_metrics(scheme, sources=("all",), rate: float = 1.0, dwell=0.0, g: 
         m["final"] = c[-1]
         out[src] = m
     return out
+
+
+# -- tables for the book -------------------------------------------------------------------
+TABLE_SOURCES = ("gyro_scale", "gyro_install", "accel_scale", "accel_install", "all")
+
+
+def velocity_table(schemes=None, sources=TABLE_SOURCES, dwell=0.0, combine: str = "sum"):
+    """pandas DataFrame (index scheme, source): max, mean and final east/north velocity error
+    of one cycle, normalised (g/omega per unit error; ``dwell`` is omega*T_dwell)."""
+    import pandas as pd
+    from .modulation import _label, _schemes_list
+
+    rows = []
+    for s in _schemes_list(schemes):
+        m = velocity_metrics(s, sources, rate=1.0, dwell=dwell, g=1.0, combine=combine)
+        for src in sources:
+            r = {"scheme": _label(s), "source": src}
+            for key in ("max", "mean", "final"):
+                for a, v in zip(("E", "N"), m[src][key]):
+                    r[f"{key} {a}"] = round(float(v), 4) + 0.0
+            rows.append(r)
+    return pd.DataFrame(rows).set_index(["scheme", "source"])
+
+
+def velocity_position_table(scheme, source: str = "all", dwell=0.0, combine: str = "sum"):
+    """pandas DataFrame: the cumulative east/north velocity error after every position of
+    one cycle (the layout of the paper's Tables 3-5), with the move of each position."""
+    import pandas as pd
+    from .catalogue import resolve_scheme
+
+    s = resolve_scheme(scheme)
+    c = velocity_curves(s, source, rate=1.0, dwell=dwell, g=1.0, combine=combine)
+    moves = [m.letter or m.token for m in s.moves]
+    df = pd.DataFrame({"position": np.arange(1, s.positions + 1), "move": moves,
+                       "east": np.round(c[1:, 0], 4) + 0.0, "north": np.round(c[1:, 1], 4) + 0.0})
+    return df.set_index("position")
+
+
+def claim5_table(schemes=None, dwell=0.0):
+    """pandas DataFrame for claim 5 of ``schemes.md`` section 4 (velocity errors): statement,
+    what the code finds per option, verdict. "Modulates the scale-factor error completely"
+    is read as: the scale-factor velocity error (gyro and accelerometer, each component
+    separately) returns to zero after one cycle, so it does not grow cycle after cycle.
+    "Average cumulative" = mean |dv| over the positions (source ``all``)."""
+    import pandas as pd
+    from .modulation import _by_option, _schemes_list
+
+    schemes = _schemes_list(schemes)
+    by = _by_option(schemes)
+    if not {4, 5} <= set(by):
+        raise ValueError("claim 5 needs options 4 and 5 in the catalogue")
+    opts = sorted(by)
+    rows = []
+    complete = {}
+    cells = {}
+    for o in opts:
+        V, _ = velocity_components(by[o], 1.0, dwell, 1.0)
+        e = source_vector("scale")
+        final = np.abs(V[-1][:, e != 0]).max()
+        peak = np.abs(V[:, :, e != 0]).max()
+        complete[o] = bool(final <= 1e-9 * max(1.0, peak))
+        cells[f"Option {o}"] = (f"final 0 to rounding (peak {peak:.3g})" if complete[o] else
+                                f"final {final:.3g} (peak {peak:.3g})")
+    yes = [o for o in opts if complete[o]]
+    verdict = ("holds" if complete[4] and complete[5] else "does not hold")
+    others = [o for o in yes if o not in (4, 5)]
+    if others and verdict == "holds":
+        verdict += f", but Options {', '.join(map(str, others))} modulate it completely too"
+    rows.append({"statement": "the 32- and 64-position schemes modulate the scale-factor "
+                 "error completely (velocity back to 0 after a cycle)", **cells,
+                 "verdict": verdict})
+    m = {o: velocity_metrics(by[o], ("all",), 1.0, dwell, 1.0)["all"] for o in opts}
+    for k, axis in enumerate(("east", "north")):
+        vals = {o: m[o]["mean"][k] for o in opts}
+        lo = min(vals.values())
+        winners = [o for o in opts if vals[o] <= lo + 1e-9 * max(1.0, lo)]
+        v = ("holds (Option 5 alone smallest)" if winners == [5] else
+             "partly (Option 5 ties for smallest)" if 5 in winners else "does not hold")
+        rows.append({"statement": f"the 64-position scheme has the smallest average cumulative "
+                     f"{axis} velocity error",
+                     **{f"Option {o}": f"{vals[o]:.4g}" for o in opts},
+                     "verdict": f"{v}; smallest: Option {', '.join(map(str, winners))}"})
+    df = pd.DataFrame(rows)
+    df.attrs["status"] = {f"Option {o}": by[o].status for o in opts}
+    return df
+
+
+def velocity_over_horizon(scheme, source: str = "all", horizon: float | None = None,
+                          dwell=0.0, combine: str = "sum"):
+    """East/north velocity error after every position over a common rotation horizon, for
+    figures: the cycle is repeated (continuing from its end state) until ``horizon`` rad of
+    swept angle (default the longest catalogue cycle). Returns ``(x, v)``: ``x`` the swept
+    angle at each position in units of 90 deg, ``v`` (len(x), 2)."""
+    from .catalogue import resolve_scheme
+    from .modulation import catalogue_horizon, rotation_angle
+    from .schemes import Scheme
+
+    s = resolve_scheme(scheme)
+    h = catalogue_horizon() if horizon is None else float(horizon)
+    reps = max(1, int(round(h / rotation_angle(s))))
+    big = Scheme(name=s.name, moves=s.moves * reps, reading=s.reading, status=s.status,
+                 option=s.option, aliases=s.aliases)
+    v = velocity_curves(big, source, 1.0, dwell, 1.0, combine)
+    x = np.concatenate([[0.0], np.cumsum(np.abs(big.gimbal_path().delta))]) / (0.5 * np.pi)
+    return x, v
