@@ -79,6 +79,7 @@ from .catalogue import resolve_scheme
 from .quadrature import gauss_nodes
 from .rotations import gimbal_dcm
 from .schemes import Scheme
+from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER  # the one dA convention
 
 __all__ = [
     "ERRORS", "ERROR_COMPONENTS", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "ClosedForms",
@@ -88,12 +89,10 @@ __all__ = [
     "metric_summary", "combine_components", "COMBINES", "grid_contributions", "GRID_MOVES",
     "unit_increment", "residual_table", "component_table", "readings_table", "profile_effect",
     "profile_effect_table", "claim4_table", "catalogue_horizon", "residual_timeline", "time_area",
-    "residual_over_horizon",
+    "residual_over_horizon", "move_integrals",
 ]
 
 ERRORS = ("drift", "scale", "install")
-MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
-MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
 #: the twelve gyro error components, the columns of :func:`component_matrix`
 ERROR_COMPONENTS = (("eps_x", "eps_y", "eps_z", "k_x", "k_y", "k_z")
                     + tuple(f"dA_{n}" for n in MISALIGNMENT_ORDER))
@@ -354,6 +353,18 @@ def grid_contributions(rate: float = 1.0, moves=GRID_MOVES):
     d = np.array([m[1] for m in moves], dtype=float)
     A, B, M = np.meshgrid(ang, ang, np.arange(len(moves)), indexing="ij")
     return ang, tuple(moves), move_contributions(A, B, ax[M], d[M], rate)
+
+
+def move_integrals(path, rate: float = 1.0):
+    """Closed-form drop-in for :func:`rinslib.quadrature.move_integrals`.
+
+    Returns ``J`` (N, 3, 3) ``= int C_p^b d|theta|`` (rad; the time integral times the rate)
+    and ``K`` (N, 3, 3, 3) ``= int C_ij w_l dt`` for a :class:`~rinslib.schemes.GimbalPath`,
+    with the same conventions as the quadrature module (``rate`` cancels in J).
+    """
+    mc = move_contributions(path.alpha[:-1], path.beta[:-1], path.axis, path.delta, rate,
+                            parts=())
+    return mc.J * rate, mc.K
 
 
 # -- per scheme ----------------------------------------------------------------------------

@@ -346,3 +346,39 @@ def test_exact_time_area_matches_fine_simpson():
 
     assert _abs_linear_integral(1.0, -1.0, 2.0) == pytest.approx(1.0)
     assert _abs_linear_integral(1.0, 3.0, 2.0) == pytest.approx(4.0)
+
+
+def test_move_integrals_drop_in_matches_quadrature_module():
+    from rinslib import modulation
+
+    for name in OPTIONS:
+        p = get_scheme(name).gimbal_path()
+        J0, K0 = move_integrals(p)
+        J1, K1 = modulation.move_integrals(p, rate=0.3)
+        assert np.allclose(J1, J0, atol=1e-12) and np.allclose(K1, K0, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", OPTIONS)
+def test_scale_factor_velocity_returns_to_zero_iff_mean_scale_residual_vanishes(name):
+    """dv_E from gyro SF = -g int phi_y dt, so it closes after a cycle exactly when the
+    time integral of the SF residual phi_y over the cycle is zero."""
+    from rinslib.modulation import residual_timeline, unit_error_vector, _simpson
+
+    s = get_scheme(name)
+    e = unit_error_vector("scale")
+    integral = sum(_simpson(t, R @ e) for t, R in residual_timeline(s, 1.0, 0.0, 32))
+    v = velocity_curves(s, "gyro_scale")
+    assert v[-1, 0] == pytest.approx(-integral[1], abs=1e-9)
+    assert v[-1, 1] == pytest.approx(integral[0], abs=1e-9)
+
+
+def test_claim_tables_are_computed_from_the_catalogue():
+    from rinslib.modulation import claim4_table
+    from rinslib.velocity import claim5_table
+
+    c4 = claim4_table()
+    assert set(c4["error"]) == {"drift", "scale", "install"}
+    assert all(isinstance(v, str) and v for v in c4["verdict"])
+    c5 = claim5_table()
+    assert len(c5) == 3 and "Option 5" in c5.columns
+    assert c5.attrs["status"]["Option 1"] == get_scheme("option1").status
