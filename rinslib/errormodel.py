@@ -95,6 +95,7 @@ __all__ = [
     "parameter_vector", "noise_levels", "statistics", "Statistics", "expected_abs",
     "table6_expected", "budget", "indicator_scale", "INDICATOR_UNITS", "ARCSEC", "analyse",
     "equal_cycle_turntable", "sweep", "noise_indicator_var", "cross_validate",
+    "sensitivity", "ranking", "SCHULER_S", "cycle_residuals",
 ]
 
 STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon")
@@ -730,3 +731,107 @@ def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float 
     diff = np.abs(lin - nonlin).max(axis=0)
     return {"times": cfg.times, "linear": lin, "nonlinear": nonlin, "envelope": env,
             "max_diff": diff, "rel": diff / np.where(env > 0, env, 1.0)}
+
+
+# -- sensitivity to the timing: when does 64 beat 16? ------------------------------------------
+SCHULER_S = 84.4 * 60.0
+
+
+def sensitivity(schemes, values, mode: str = "dwell", errors=None,
+                turntable: Turntable | None = None, hours: float = 24.0,
+                model: ErrorModel | None = None, dt: float = 10.0) -> dict:
+    """Table-6 indicators of every scheme as a function of the turntable timing.
+
+    ``mode``: ``"dwell"`` (``values`` = dwell per stop, s; equal dwell for every scheme),
+    ``"cycle"`` (``values`` = cycle duration, s; each scheme's dwell is set so that its
+    cycle lasts that long, NaN where its moves alone take longer) or ``"rate"`` (``values``
+    = turntable rate, rad/s, with the acceleration and dwell of ``turntable``).
+    Returns ``{"mode", "values", "results": {scheme name: sweep dict}}`` (:func:`sweep`).
+    """
+    from .sensors import SensorErrors
+
+    if mode not in ("dwell", "cycle", "rate"):
+        raise ValueError(f"mode must be 'dwell', 'cycle' or 'rate', got {mode!r}")
+    values = np.asarray(values, dtype=float)
+    if values.ndim != 1 or not np.all(np.isfinite(values)) or np.any(values < 0):
+        raise ValueError("sweep values must be a 1-D array of finite numbers >= 0")
+    base = turntable or Turntable()
+    errors = errors if errors is not None else SensorErrors.from_preset("default")
+    model = model or ErrorModel()
+    results = {}
+    for s in schemes:
+        if mode == "dwell":
+            tts = [Turntable(base.rate, base.accel, v) for v in values]
+        elif mode == "cycle":
+            tts = [equal_cycle_turntable(s, v, base) for v in values]
+        else:
+            tts = [Turntable(v, base.accel, base.dwell) for v in values]
+        results[s.name] = sweep(s, tts, errors, hours, model=model, dt=dt)
+    return {"mode": mode, "values": values, "results": results}
+
+
+def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
+            reference: str = "option1", second: str = "option2") -> dict:
+    """Where the paper's ranking holds along a sensitivity sweep.
+
+    For each sweep value: ``best`` (7 names: the scheme with the lowest indicator),
+    ``candidate_best_all`` (the candidate is lowest in every indicator, the paper's claim
+    6), ``reduction_ref`` and ``reduction_second`` (7,): ``1 - candidate / reference`` per
+    indicator (the paper claims > 60 % vs Option 1 for position and velocity, > 30 % vs
+    Option 2 for longitude, east velocity and yaw); ``beats_pv`` {other scheme: (V,) bool}:
+    the candidate is lower in all four position and velocity indicators.
+    """
+    res = sens["results"]
+    names = list(res)
+    if candidate not in res:
+        raise ValueError(f"candidate {candidate!r} is not in the sweep ({', '.join(names)})")
+    vals = np.stack([res[n][key] for n in names])                   # (S, V, 7)
+    filled = np.where(np.isfinite(vals), vals, np.inf)
+    best_idx = np.argmin(filled, axis=0)                               # (V, 7)
+    best = np.array(names, dtype=object)[best_idx]
+    ci = names.index(candidate)
+    best_all = np.all(best_idx == ci, axis=1) & np.all(np.isfinite(vals[ci]), axis=1)
+    cand = vals[ci]
+    beats_pv = {n: np.all(cand[:, :4] < vals[k][:, :4], axis=1)
+                for k, n in enumerate(names) if k != ci}
+    out = {"names": names, "best": best, "candidate_best_all": best_all, "beats_pv": beats_pv}
+    for label, other in (("reduction_ref", reference), ("reduction_second", second)):
+        if other in res:
+            out[label] = 1.0 - res[candidate][key] / res[other][key]
+    return out
+
+
+def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
+                    model: ErrorModel | None = None, nodes: int = 8) -> dict:
+    """Why a scheme wins: the cycle averages of the modulated forcing and of its integral.
+
+    For a forcing ``u(t)`` periodic with the cycle ``T``, ``r(t) = int_0^t u ds`` is the
+    cumulative residual (attitude for the gyro rows, rad per unit parameter; velocity for
+    the accelerometer rows). Writing ``r = r_mean + r_periodic``, the system responds to
+    ``u = dr/dt`` as to an *initial error* ``-r_mean`` in attitude (``+r_mean`` in velocity)
+    plus the periodic part: a mean heading residual couples with the Earth rate into a
+    bounded 24 h position error of about ``R cos L |r_mean,U|``, a mean tilt into a Schuler
+    oscillation of about ``R |r_mean,EN|``; the periodic part resonates when the cycle is
+    near the Schuler period. Returns ``mean_forcing`` (5, 24) = ``(1/T) int_0^T u``
+    (zero for a cancelling scheme), ``mean_residual`` (5, 24) =
+    ``(1/T) int_0^T (T - s) u(s) ds`` and ``period`` (s), rows
+    ``(gyro E, N, U, accel E, N)`` in n.
+    """
+    turntable = turntable or Turntable()
+    model = model or ErrorModel()
+    traj = Trajectory(scheme, turntable)
+    k = _period_cycles(traj)
+    T = k * traj.cycle_time
+    pieces, dwells = _segments(traj, k, 2.0, 0.2)
+    s, w = gauss_nodes(nodes)
+    L = pieces[:, 1] - pieces[:, 0]
+    tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
+    wq = (L[:, None] * w[None, :]).ravel()
+    U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
+    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
+    a, b = dwells[:, 0], dwells[:, 1]
+    mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
+    # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)
+    wr = (b - a) * (T - 0.5 * (a + b))
+    mean_r = (np.einsum("q,qij->ij", wq * (T - tq), U) + np.einsum("d,dij->ij", wr, Ud)) / T
+    return {"mean_forcing": mean_u, "mean_residual": mean_r, "period": T}

@@ -274,3 +274,69 @@ def test_cross_validation_with_nonlinear_simulation(name):
     x = cross_validate(get_scheme(name), DEFAULT, hours=1.5, imu_rate=20.0)
     assert np.all(x["envelope"] > 0)
     assert np.all(x["rel"] < 0.02), dict(zip(INDICATORS, np.round(x["rel"], 4)))
+
+
+# -- why a scheme wins, sensitivity helpers ---------------------------------------------------
+def test_cycle_residuals_against_fine_quadrature(model):
+    """Cycle means of the forcing and of its integral against a fine trapezoid rule."""
+    from rinslib.errormodel import cycle_residuals, unit_forcing
+    from rinslib.turntable import Trajectory
+
+    s = get_scheme("option2")
+    tt = Turntable.from_degrees(10, 10, 5)
+    c = cycle_residuals(s, tt, model)
+    T = c["period"]
+    t = np.linspace(0.0, T, 200_001)
+    U = unit_forcing(Trajectory(s, tt), model, t)
+    mean_u = np.trapezoid(U, t, axis=0) / T
+    mean_r = np.trapezoid((T - t)[:, None, None] * U, t, axis=0) / T
+    assert np.allclose(c["mean_forcing"], mean_u, atol=1e-6 * np.abs(mean_u).max() + 1e-12)
+    assert np.allclose(c["mean_residual"], mean_r, atol=1e-6 * np.abs(mean_r).max())
+    # a closed, cancelling scheme: the bias forcing averages to zero over the cycle
+    assert np.abs(c["mean_forcing"][:, [0, 1, 2, 12, 13, 14]]).max() < 1e-12
+
+
+def test_cycle_mean_residual_acts_as_initial_error():
+    """Long after the start, the response to the modulated forcing equals (up to the periodic
+    part) the response to an initial error -r_mean: checked for the dominant installation
+    term, every indicator, one-cycle running means."""
+    from rinslib.errormodel import cycle_residuals
+
+    m = ErrorModel()
+    s = get_scheme("option1")
+    tt = Turntable.from_degrees(10, 10, 10)
+    k = PARAMS.index("gyro_mis_yz")
+    c = cycle_residuals(s, tt, m)
+    r_mean = c["mean_residual"][:3, k]
+    step = 8.0                                  # the 464 s cycle is 58 steps
+    t = np.arange(0.0, 6 * 3600.0, step)
+    Y = unit_responses(s, tt, times=t, model=m).Y[:, :, k]
+    # free response to phi(0) = -r_mean, x(t) = V exp(lam t) V^-1 x0
+    lam, V, Vinv = m.modal
+    x0 = np.zeros(7)
+    x0[:3] = -r_mean
+    free = ((m.H @ V) @ (np.exp(np.outer(t, lam)) * (Vinv @ x0)).T).real.T
+    # one-cycle running means remove the periodic part (measured agreement: < 0.7 %)
+    w = int(round(c["period"] / step))
+    for i in range(7):
+        ym = np.convolve(Y[:, i], np.ones(w) / w, mode="valid")
+        fm = np.convolve(free[:, i], np.ones(w) / w, mode="valid")
+        assert np.abs(ym - fm).max() < 0.02 * np.abs(fm).max(), INDICATORS[i]
+
+
+def test_equal_cycle_and_sensitivity(model):
+    from rinslib.errormodel import equal_cycle_turntable, ranking, sensitivity
+
+    s1, s5 = get_scheme("option1"), get_scheme("option5")
+    assert equal_cycle_turntable(s5, 100.0) is None          # moves alone take longer
+    tt = equal_cycle_turntable(s5, 2000.0)
+    from rinslib.turntable import Trajectory
+    assert abs(Trajectory(s5, tt).cycle_time - 2000.0) < 1e-9
+    sens = sensitivity([s1, s5], [100.0, 2000.0], "cycle", DEFAULT, hours=1.0, model=model)
+    assert np.isnan(sens["results"]["option5"]["a_max_rms"][0]).all()
+    assert abs(sens["results"]["option1"]["cycle_s"][1] - 2000.0) < 1e-9
+    rk = ranking(sens)
+    assert not rk["candidate_best_all"][0]                  # infeasible setting never wins
+    assert rk["reduction_ref"].shape == (2, 7)
+    with pytest.raises(ValueError):
+        sensitivity([s1], [10.0], "speed")
