@@ -853,6 +853,7 @@ def _end_states(table, codes, starts):
                     axis=1)
 
 
+@lru_cache(maxsize=None)
 def space_size(positions: int, moves: str = "90", reading: str = "base",
                max_angle_deg: float | None = 180.0, closed: bool = False) -> int:
     """Number of letter sequences of ``positions`` moves that the gimbal can perform within
@@ -1257,9 +1258,10 @@ def save_to_catalogue(scheme, name: str, folder: str | Path | None = None,
     ``fields`` override ``status``, ``source``, ``option``, ``aliases``, ``notes``.
     Refuses to overwrite an existing file unless ``overwrite``.
     """
-    from . import catalogue as cat
-
+    import importlib
     import re
+
+    cat = importlib.import_module("rinslib.catalogue")
 
     if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", name):
         raise ValueError(f"catalogue name must be letters, digits, '-', '_' or '.', got {name!r}")

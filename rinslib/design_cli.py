@@ -1,0 +1,99 @@
+"""Command ``python -m rinslib design``: the constrained scheme search of :mod:`rinslib.design`.
+
+Example: ``python -m rinslib design --positions 64 --moves 90 --max-angle 180 --block 16
+--json``. JSON: ``found`` (number of sequences meeting the constraints; ``found_is`` says
+``exact`` or ``lower bound``), ``searched`` (partial sequences generated), ``space`` (raw
+sequences within the bound), ``seconds``, ``best`` (a list of ``{"sequence", "metrics"}``).
+Infeasible constraints exit with status 2 and a message naming the constraint that fails.
+"""
+from __future__ import annotations
+
+from .cli import COMMANDS, emit
+from .design import OBJECTIVES, Constraints, Infeasible, OPTION3, OPTION5, search
+
+
+def _add(p):
+    p.add_argument("--preset", choices=["option3", "option5"],
+                   help="the documented constraint set of a reconstruction (other options "
+                        "are ignored except --objective, --limit, --top, --json)")
+    p.add_argument("--positions", type=int, help="number of positions (moves) per cycle")
+    p.add_argument("--moves", default="90", help="move set: 90 (E-H), 180 (A-D), both, or "
+                                                 "letters (default 90)")
+    p.add_argument("--reading", default="base", choices=["base", "imu", "gimbal"])
+    p.add_argument("--max-angle", type=float, default=180.0,
+                   help="bound on |listed cumulative angle| per axis, deg (default 180)")
+    p.add_argument("--block", type=int, help="every aligned block of N positions cancels")
+    p.add_argument("--block-cancels", default="full", choices=["full", "dwell"],
+                   help="what each block cancels (default full)")
+    p.add_argument("--block-offset", default="0", choices=["0", "any"],
+                   help="blocks aligned with position 1 (0) or at some cut of the cycle (any)")
+    p.add_argument("--dwell-block", type=int, help="every aligned N-block balances the dwell "
+                                                   "orientations")
+    p.add_argument("--no-closed", action="store_true", help="do not require a closed cycle")
+    p.add_argument("--no-cycle-cancel", action="store_true",
+                   help="do not require cancellation over the whole cycle")
+    p.add_argument("--distinct-stops", action="store_true")
+    p.add_argument("--max-run", type=int, help="at most N consecutive moves about one axis")
+    p.add_argument("--reciprocating", action="store_true",
+                   help="consecutive moves about one axis alternate in sense")
+    p.add_argument("--no-reversal", action="store_true")
+    p.add_argument("--odd", type=int, help="odd-symmetry count exactly N")
+    p.add_argument("--odd-min", type=int)
+    p.add_argument("--odd-max", type=int)
+    p.add_argument("--cross-axis", action="store_true", help="count cross-axis relations only")
+    p.add_argument("--exclude", action="append", default=[],
+                   help="scheme whose blocks (and mirrors) may not appear (repeatable)")
+    p.add_argument("--objective", default="paper", choices=sorted(OBJECTIVES))
+    p.add_argument("--limit", type=int, default=2_000_000,
+                   help="maximum number of complete sequences materialised")
+    p.add_argument("--top", type=int, default=5, help="how many best schemes to print")
+    p.add_argument("--json", action="store_true")
+
+
+def _constraints(args) -> Constraints:
+    if args.preset:
+        return {"option3": OPTION3, "option5": OPTION5}[args.preset]
+    if args.positions is None:
+        raise ValueError("--positions is required (or use --preset)")
+    odd_min, odd_max = args.odd_min, args.odd_max
+    if args.odd is not None:
+        if (odd_min is not None and odd_min != args.odd) or (
+                odd_max is not None and odd_max != args.odd):
+            raise ValueError("contradictory constraints: --odd with a different --odd-min or "
+                             "--odd-max")
+        odd_min = odd_max = args.odd
+    return Constraints(
+        positions=args.positions, moves=args.moves, reading=args.reading,
+        max_angle_deg=args.max_angle, closed=not args.no_closed, block=args.block,
+        block_cancels=args.block_cancels,
+        block_offset=0 if args.block_offset == "0" else "any", dwell_block=args.dwell_block,
+        cycle_cancels=not args.no_cycle_cancel, distinct_stops=args.distinct_stops,
+        max_run=args.max_run, reciprocating=args.reciprocating, no_reversal=args.no_reversal,
+        odd_min=odd_min, odd_max=odd_max, odd_cross_axis_only=args.cross_axis,
+        exclude_blocks_of=tuple(args.exclude))
+
+
+def _run(args) -> int:
+    if args.top < 1:
+        raise ValueError(f"--top must be >= 1, got {args.top}")
+    cons = _constraints(args)
+    try:
+        res = search(cons, objective=args.objective, limit=args.limit)
+    except Infeasible as exc:
+        raise ValueError(str(exc)) from None
+    out = res.to_json(args.top)
+    lines = [f"constraints: {out['constraints']}",
+             f"found {out['found']} ({out['found_is']}) of a raw space of {out['space']} "
+             f"sequences; {out['searched']} partial sequences generated; "
+             f"{out['seconds']:.2f} s",
+             f"objective {args.objective}: {OBJECTIVES[args.objective]}"]
+    for k, b in enumerate(out["best"], start=1):
+        m = b["metrics"]
+        lines.append(f"{k:>3}. {b['sequence']}")
+        lines.append("     max drift x/y/z {:.3f}/{:.3f}/{:.3f}  mean {:.3f}/{:.3f}/{:.3f}".format(
+            *(m[f"{s}_drift_{a}"] for s in ("max", "mean") for a in "xyz")))
+    emit(out, args.json, "\n".join(lines))
+    return 0
+
+
+COMMANDS["design"] = (_add, _run, "constrained search over rotation schemes (issue 6)")
