@@ -382,8 +382,9 @@ class Constraints:
             p.append("odd-symmetric relations present (axis in, axis out, center): " + ", ".join(
                 f"{a}->{b}@{c}" for a, b, c in self.odd_relations))
         if self.exclude_blocks_of:
-            p.append(f"no {self.block}-block is a block of {', '.join(self.exclude_blocks_of)} "
-                     "or of a mirror image of it")
+            p.append(f"no {self.block}-block (aligned, or at a cancelling cut) is a block of "
+                     f"{', '.join(self.exclude_blocks_of)} or of a mirror image or z<->y "
+                     "relabelling of it")
         return "; ".join(p)
 
 
@@ -1411,5 +1412,12 @@ def reconstructed_scheme(result: SearchResult, option: int) -> Scheme:
            "Designing a rotation scheme.")
     notes = ("RECONSTRUCTION, not the paper table: one of several sequences that meet every "
              "stated property; the choice among them is by the stated objective.")
+    if result.constraints.block_offset == "any":
+        off = cancelling_offsets(result.codes[:1], result.constraints.block, result.table)[0]
+        cuts = ", ".join(str(int(o)) for o in np.nonzero(off)[0])
+        notes += (f" Its {result.constraints.block}-position blocks cancel fully when the "
+                  f"repeated cycle is cut after position(s) {cuts} (so the aligned "
+                  "compensation period from position 1 is the whole cycle); the listed "
+                  "cumulative angle stays within the bound from position 1.")
     return result.scheme(0, name=name, status="reconstructed", source=src, option=option,
                          aliases=aliases, notes=notes)
