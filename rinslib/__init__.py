@@ -17,6 +17,7 @@ sensors     SensorErrors value object (JSON keys, presets default / perfect, SI 
 imu_truth   true IMU inputs and periodic increment tables on the turning turntable
 strapdown   numba ENU strapdown kernel (coning, sculling), SIMD over runs, in-kernel noise
 montecarlo  Monte Carlo runner (cases fixed / drawn, any Executor), metrics max / rms / final
+errormodel  linear static-base error model: exact unit responses, Monte Carlo moments, budget, sweeps
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv
