@@ -28,9 +28,11 @@ interval T = 2 dt, samples (a1, v1), (a2, v2)::
 
 The vertical channel is held: height fixed at the site height, vertical velocity fixed at
 zero (a free-inertial vertical channel diverges; ``schemes.md`` section 5). sin L, cos L are
-advanced to first order every step and recomputed exactly, with R_M and R_N, at every
-output instant (every ``dec`` samples; 10 s by default), an error below 1e-12 rad/s in the
-Earth rate.
+advanced to first order every step and recomputed exactly, with 1/(R_M+h), 1/(R_N+h) and
+1/cos L, at every output instant (every ``dec`` samples; 10 s by default): over 10 s the
+latitude moves by < 1e-8 rad, so the Earth and transport rates are exact to < 1e-12 rad/s.
+The quaternion is renormalised every update with 1/sqrt(n) ~ (3 - n)/2 (exact to
+O((n-1)^2) ~ 1e-30). No division or square root remains in the per-sample loop.
 
 Outputs every ``dec`` samples (times ``(j+1) dec dt``), 7 columns: latitude error (m, north),
 longitude error (m, east), east and north velocity error (m/s), roll, pitch, yaw error
@@ -39,14 +41,16 @@ encoders (error free); the truth is ``C_b^n = I``. Euler angles (ENU / right-for
 PSINS ``m2att``): pitch = asin(C[2,1]), roll = atan2(-C[2,0], C[2,2]),
 yaw = atan2(-C[0,1], C[1,1]) (yaw positive anticlockwise seen from above).
 
-Random numbers: a counter-based generator, SplitMix64 (Steele, Lea & Flood 2014; passes
-BigCrush) of ``key + counter * golden``, so sample k of channel c of run r has the same
-variate whatever the thread count or run order. Each 64-bit word gives four 16-bit
-uniforms whose sum is an Irwin-Hall(4) variate, standardised to mean 0 and variance 1
-exactly (to 2e-10); its excess kurtosis is -0.3 and it is bounded at 3.46 sigma. The
-navigation errors are linear functionals of 10^4..10^7 such variates, so by the central
-limit theorem only the (exact) second moments matter; the excess kurtosis of a sum of m
-variates is -0.3/m. Cost: about 1.5 ns per variate instead of about 25 ns for numpy.
+Random numbers: a counter-based generator, the SplitMix64 output function (Steele, Lea &
+Flood 2014; passes BigCrush) of the Weyl value ``key + word * golden``, so variate
+``6 k + c`` (sample k, channel c) of run r is the same whatever the thread count, the
+batching or the run order. Each 64-bit word gives two variates: its eight bytes summed
+four by four (an Irwin-Hall(4) sum of uniform bytes), standardised to mean 0 and variance
+1 exactly. The variate is discrete (1021 levels, step 0.0068 sigma), bounded at 3.45 sigma,
+with excess kurtosis -0.3. The navigation errors are linear functionals of 10^4..10^7
+such variates, so by the central limit theorem only the (exact) second moments matter;
+the excess kurtosis of a sum of m variates is -0.3/m. Cost: about 1 ns per variate per
+lane instead of about 25 ns for numpy's normal generator.
 """
 from __future__ import annotations
 
@@ -63,6 +67,8 @@ OUTPUT_COLUMNS = ("lat_m", "lon_m", "ve_mps", "vn_mps", "roll", "pitch", "yaw")
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)
 _M2 = np.uint64(0x94D049BB133111EB)
+_G = [np.uint64((k * 0x9E3779B97F4A7C15) % 2**64) for k in range(12)]
+_G1, _G2, _G3, _G4, _G5, _G6, _G7, _G8, _G9, _G10, _G11 = _G[1:]
 _S30 = np.uint64(30)
 _S27 = np.uint64(27)
 _S31 = np.uint64(31)
@@ -70,36 +76,47 @@ _S16 = np.uint64(16)
 _S32 = np.uint64(32)
 _S48 = np.uint64(48)
 _MASK16 = np.uint64(0xFFFF)
+_MASK32 = np.uint64(0xFFFFFFFF)
+_B8 = np.uint64(0x00FF00FF00FF00FF)
+_B16 = np.uint64(0x0000FFFF0000FFFF)
+_S8 = np.uint64(8)
+_BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of 4 bytes
 N_PAR = 26
 MAX_UPDATE_ANGLE = 0.05  # rad per update: the rotation-vector series is exact to 1e-17 below it
 LANES = 16  # max runs per batch of navigate_lanes (SIMD over runs)
-_NSCALE = math.sqrt(3.0) / 65536.0  # Irwin-Hall(4) of 16-bit uniforms -> unit variance
-_NSHIFT = 2.0 * 65536.0 - 2.0        # sum of (k + 0.5) for k in [0, 65535] has mean 4 * 32767.5
 
 
 @njit(inline="always", nogil=True, cache=True)
-def _splitmix(key, ctr):
-    z = key + ctr * _GOLDEN
+def _mix(z):
     z = (z ^ (z >> _S30)) * _M1
     z = (z ^ (z >> _S27)) * _M2
     return z ^ (z >> _S31)
 
 
 @njit(inline="always", nogil=True, cache=True)
-def _normal(key, ctr):
-    z = _splitmix(key, ctr)
-    s = (float(z & _MASK16) + float((z >> _S16) & _MASK16) + float((z >> _S32) & _MASK16)
-         + float(z >> _S48))
-    return (s - _NSHIFT) * _NSCALE
+def _normal_pair(z0):
+    """Two normal variates from the Weyl value ``z0 = key + word * golden``: the eight bytes
+    of the mixed word, summed four by four (Irwin-Hall(4) of uniform bytes, by SWAR adds),
+    standardised to mean 0 and variance 1 exactly."""
+    z = _mix(z0)
+    t = (z & _B8) + ((z >> _S8) & _B8)          # four 16-bit sums of two bytes
+    t = (t & _B16) + ((t >> _S16) & _B16)       # two 32-bit sums of four bytes (0..1020)
+    return ((float(t & _MASK32) - 510.0) * _BSCALE, (float(t >> _S32) - 510.0) * _BSCALE)
 
 
 @njit(nogil=True, cache=True)
 def splitmix_normals(key, start, n):
-    """``n`` standard normal variates of stream ``key`` from counter ``start`` (testing)."""
+    """``n`` standard normal variates of stream ``key`` from variate index ``start`` (even):
+    variate ``2 w`` and ``2 w + 1`` come from word ``w``; sample k of a run uses variates
+    ``6 k .. 6 k + 5`` (gyro x y z, accelerometer x y z), exactly as the kernel."""
     out = np.empty(n)
     k = np.uint64(key)
-    for i in range(n):
-        out[i] = _normal(k, np.uint64(start + i))
+    w0 = start // 2
+    for i in range(0, n, 2):
+        a, b = _normal_pair(k + np.uint64(w0 + i // 2) * _GOLDEN)
+        out[i] = a
+        if i + 1 < n:
+            out[i + 1] = b
     return out
 
 
@@ -180,7 +197,11 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
     W = keys.shape[0]
     if W > LANES:
         raise ValueError("too many lanes")
-    ST = np.empty((12 + 26) * LANES)
+    # per-lane state and parameters in one flat array, row k of lane l at ST[k * LANES + l]
+    # (a compile-time row stride lets LLVM prove the rows independent and vectorise):
+    # 0-3 q_p^n, 4-5 v_E v_N, 6-7 L lambda, 8-9 sin L cos L, 10-11 1/(R_M+h) 1/(R_N+h),
+    # 12-37 the parameters ``par``, 38 1/cos L.
+    ST = np.empty((12 + 26 + 1) * LANES)
     for l in range(W):
         ST[0 * LANES + l] = q0[0]
         ST[1 * LANES + l] = q0[1]
@@ -193,8 +214,9 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
         ST[8 * LANES + l] = math.sin(lat0)
         ST[9 * LANES + l] = math.cos(lat0)
         w0_ = 1.0 - e2 * math.sin(lat0) ** 2
-        ST[10 * LANES + l] = a_e / math.sqrt(w0_) * (1.0 - e2) / w0_ + h
-        ST[11 * LANES + l] = a_e / math.sqrt(w0_) + h
+        ST[10 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) * (1.0 - e2) / w0_ + h)
+        ST[11 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) + h)
+        ST[38 * LANES + l] = 1.0 / math.cos(lat0)
         for r in range(26):
             ST[(12 + r) * LANES + l] = par[r, l]
     sl0 = math.sin(lat0)
@@ -217,35 +239,41 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
         if idx == n_tab:
             idx = 0
         c0 = ctr
-        ctr += np.uint64(12)
+        ctr += np.uint64(6)  # six 64-bit words = twelve variates per update
         for l in range(W):
-            k = keys[l]
+            kz = keys[l] + c0 * _GOLDEN
+            n0, n1 = _normal_pair(kz)
+            n2, n3 = _normal_pair(kz + _G1)
+            n4, n5 = _normal_pair(kz + _G2)
+            n6, n7 = _normal_pair(kz + _G3)
+            n8, n9 = _normal_pair(kz + _G4)
+            n10, n11 = _normal_pair(kz + _G5)
             sg = ST[36 * LANES + l]
             sa = ST[37 * LANES + l]
             a1x = (t1x + ST[12 * LANES + l] * t1x + ST[13 * LANES + l] * t1y + ST[14 * LANES + l] * t1z + ST[21 * LANES + l]
-                   + sg * _normal(k, c0))
+                   + sg * n0)
             a1y = (t1y + ST[15 * LANES + l] * t1x + ST[16 * LANES + l] * t1y + ST[17 * LANES + l] * t1z + ST[22 * LANES + l]
-                   + sg * _normal(k, c0 + np.uint64(1)))
+                   + sg * n1)
             a1z = (t1z + ST[18 * LANES + l] * t1x + ST[19 * LANES + l] * t1y + ST[20 * LANES + l] * t1z + ST[23 * LANES + l]
-                   + sg * _normal(k, c0 + np.uint64(2)))
+                   + sg * n2)
             v1x = (u1x + ST[24 * LANES + l] * u1x + ST[25 * LANES + l] * u1y + ST[26 * LANES + l] * u1z + ST[33 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(3)))
+                   + sa * n3)
             v1y = (u1y + ST[27 * LANES + l] * u1x + ST[28 * LANES + l] * u1y + ST[29 * LANES + l] * u1z + ST[34 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(4)))
+                   + sa * n4)
             v1z = (u1z + ST[30 * LANES + l] * u1x + ST[31 * LANES + l] * u1y + ST[32 * LANES + l] * u1z + ST[35 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(5)))
+                   + sa * n5)
             a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[21 * LANES + l]
-                   + sg * _normal(k, c0 + np.uint64(6)))
+                   + sg * n6)
             a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[22 * LANES + l]
-                   + sg * _normal(k, c0 + np.uint64(7)))
+                   + sg * n7)
             a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[23 * LANES + l]
-                   + sg * _normal(k, c0 + np.uint64(8)))
+                   + sg * n8)
             v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[33 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(9)))
+                   + sa * n9)
             v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[34 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(10)))
+                   + sa * n10)
             v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[35 * LANES + l]
-                   + sa * _normal(k, c0 + np.uint64(11)))
+                   + sa * n11)
             # coning, rotation, sculling
             px = a1x + a2x + c23 * (a1y * a2z - a1z * a2y)
             py = a1y + a2y + c23 * (a1z * a2x - a1x * a2z)
@@ -260,12 +288,13 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
             vel_n = ST[5 * LANES + l]
             s_l = ST[8 * LANES + l]
             c_l = ST[9 * LANES + l]
-            r_m = ST[10 * LANES + l]
-            r_n = ST[11 * LANES + l]
+            i_m = ST[10 * LANES + l]  # 1 / (R_M + h)
+            i_n = ST[11 * LANES + l]  # 1 / (R_N + h)
+            i_c = ST[38 * LANES + l]  # 1 / cos L (at the last output instant)
             wiey, wiez = wie * c_l, wie * s_l
-            wenx = -vel_n / r_m
-            weny = vel_e / r_n
-            wenz = vel_e * s_l / (c_l * r_n)
+            wenx = -vel_n * i_m
+            weny = vel_e * i_n
+            wenz = weny * s_l * i_c
             winx, winy, winz = wenx, wiey + weny, wiez + wenz
             # velocity
             Qw, Qx, Qy, Qz = ST[0 * LANES + l], ST[1 * LANES + l], ST[2 * LANES + l], ST[3 * LANES + l]
@@ -288,8 +317,8 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
             ve_new = vel_e + dnx2 + cz * vel_n * T
             vn_new = vel_n + dny2 - cz * vel_e * T
             # position
-            dlat = 0.5 * (vel_n + vn_new) * T / r_m
-            ST[7 * LANES + l] += 0.5 * (vel_e + ve_new) * T / (r_n * c_l)
+            dlat = 0.5 * (vel_n + vn_new) * T * i_m
+            ST[7 * LANES + l] += 0.5 * (vel_e + ve_new) * T * i_n * i_c
             ST[6 * LANES + l] += dlat
             ST[8 * LANES + l] = s_l + c_l * dlat
             ST[9 * LANES + l] = c_l - s_l * dlat
@@ -313,7 +342,8 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
             Qx = nw * rx + nx * rw + ny * rz - nz * ry
             Qy = nw * ry - nx * rz + ny * rw + nz * rx
             Qz = nw * rz + nx * ry - ny * rx + nz * rw
-            qn = 1.0 / math.sqrt(Qw * Qw + Qx * Qx + Qy * Qy + Qz * Qz)
+            # renormalise: 1/sqrt(n) = (3 - n)/2 + O((n - 1)^2), |n - 1| < 1e-15 here
+            qn = 1.5 - 0.5 * (Qw * Qw + Qx * Qx + Qy * Qy + Qz * Qz)
             ST[0 * LANES + l] = Qw * qn
             ST[1 * LANES + l] = Qx * qn
             ST[2 * LANES + l] = Qy * qn
@@ -328,8 +358,9 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
                     ST[9 * LANES + l] = c_l
                     w_ = 1.0 - e2 * s_l * s_l
                     rn_ = a_e / math.sqrt(w_)
-                    ST[11 * LANES + l] = rn_ + h
-                    ST[10 * LANES + l] = rn_ * (1.0 - e2) / w_ + h
+                    ST[10 * LANES + l] = 1.0 / (rn_ * (1.0 - e2) / w_ + h)
+                    ST[11 * LANES + l] = 1.0 / (rn_ + h)
+                    ST[38 * LANES + l] = 1.0 / c_l
                     out[l, j, 0] = (ST[6 * LANES + l] - lat0) * (rm_true + h)
                     out[l, j, 1] = (ST[7 * LANES + l] - lon0) * (rn_true + h) * math.cos(lat0)
                     out[l, j, 2] = ST[4 * LANES + l]

@@ -118,8 +118,9 @@ def test_normal_generator_moments():
     z = splitmix_normals(np.uint64(12345), 0, 400_000)
     assert abs(z.mean()) < 0.01 and abs(z.var() - 1) < 0.01
     kurt = np.mean(z ** 4) / z.var() ** 2
-    assert abs(kurt - 2.7) < 0.05          # Irwin-Hall(4): excess kurtosis -0.3
-    assert np.abs(z).max() <= 2 * math.sqrt(3) + 1e-9
+    assert abs(kurt - 2.7) < 0.05          # Irwin-Hall(4) of bytes: excess kurtosis -0.3
+    assert np.abs(z).max() <= 510 / math.sqrt(4 * (256 ** 2 - 1) / 12) + 1e-12  # 3.45 sigma
+    assert len(np.unique(z)) <= 1021  # sums of four bytes
     z2 = splitmix_normals(np.uint64(12346), 0, 400_000)
     assert abs(np.corrcoef(z, z2)[0, 1]) < 0.01
     assert abs(np.corrcoef(z[:-1], z[1:])[0, 1]) < 0.01
