@@ -7,6 +7,8 @@
   i, j, l). ``None`` if even the whole cycle does not cancel.
 * :func:`dwell_balance_period` - the same for the dwell orientations alone
   (``sum over the block's stops of C_p^b = 0``).
+* :func:`cyclic_compensation_period` - the smallest compensation period when the repeated
+  cycle of a closed scheme may be cut anywhere (blocks aligned after some position).
 * :func:`odd_symmetries` - the odd-symmetric relations of the cumulative-angle profiles
   (definition in its docstring), and :func:`odd_symmetry_count`.
 * :func:`scale_factor_residual` - the attitude residual of a unit scale-factor error on all
@@ -23,7 +25,7 @@ import numpy as np
 from .quadrature import move_integrals
 from .schemes import AXES, Scheme
 
-__all__ = ["compensation_period", "dwell_balance_period", "odd_symmetries", "ODD_SYMMETRY_KINDS",
+__all__ = ["compensation_period", "cyclic_compensation_period", "dwell_balance_period", "odd_symmetries", "ODD_SYMMETRY_KINDS",
            "odd_symmetry_count", "scale_factor_residual", "scheme_properties", "OddSymmetry"]
 
 _TOL = 1e-9
@@ -33,8 +35,13 @@ def _block_sums(x: np.ndarray, n: int) -> np.ndarray:
     return x.reshape((x.shape[0] // n, n) + x.shape[1:]).sum(axis=1)
 
 
-def _smallest_period(scheme: Scheme, terms) -> int | None:
+def _smallest_period(scheme: Scheme, terms, cut: int = 0) -> int | None:
     length = scheme.positions
+    if not isinstance(cut, (int, np.integer)) or not 0 <= cut < length:
+        raise ValueError(f"cut must be an integer position 0..{length - 1}, got {cut!r}")
+    if cut and not scheme.closed():
+        raise ValueError(f"a cut of the cycle needs a closed scheme; {scheme.name!r} is not closed")
+    terms = [np.roll(t, -cut, axis=0) for t in terms]
     for n in range(1, length + 1):
         if length % n:
             continue
@@ -43,17 +50,44 @@ def _smallest_period(scheme: Scheme, terms) -> int | None:
     return None
 
 
-def dwell_balance_period(scheme: Scheme) -> int | None:
-    """Smallest N | positions with ``sum_{stops in block} C_p^b = 0`` for every aligned block."""
-    return _smallest_period(scheme, [scheme.gimbal_path().stop_dcm()])
-
-
-def compensation_period(scheme: Scheme) -> int | None:
-    """Smallest N | positions such that every aligned block of N positions cancels drift
-    (stops and moves), scale-factor and installation terms; ``None`` if none does."""
+def _terms(scheme: Scheme, stops_only: bool):
     path = scheme.gimbal_path()
+    if stops_only:
+        return [path.stop_dcm()]
     J, K = move_integrals(path)
-    return _smallest_period(scheme, [path.stop_dcm(), J, K])
+    return [path.stop_dcm(), J, K]
+
+
+def dwell_balance_period(scheme: Scheme, cut: int = 0) -> int | None:
+    """Smallest N | positions with ``sum_{stops in block} C_p^b = 0`` for every aligned block.
+
+    ``cut``: the blocks are aligned after position ``cut`` of the repeated cycle (a closed
+    scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+    """
+    return _smallest_period(scheme, _terms(scheme, True), cut)
+
+
+def compensation_period(scheme: Scheme, cut: int = 0) -> int | None:
+    """Smallest N | positions such that every aligned block of N positions cancels drift
+    (stops and moves), scale-factor and installation terms; ``None`` if none does.
+
+    ``cut`` as in :func:`dwell_balance_period`.
+    """
+    return _smallest_period(scheme, _terms(scheme, False), cut)
+
+
+def cyclic_compensation_period(scheme: Scheme) -> tuple[int | None, int]:
+    """The smallest compensation period over all cuts of a closed scheme's repeated cycle,
+    and the first cut (position after which the blocks start) that achieves it."""
+    if not scheme.closed():
+        return compensation_period(scheme), 0
+    terms = _terms(scheme, False)
+    best = (None, 0)
+    for cut in range(scheme.positions):
+        n = _smallest_period(scheme, terms, cut)
+        if n is not None and (best[0] is None or n < best[0]):
+            best = (n, cut)
+    return best
 
 
 def scale_factor_residual(scheme: Scheme) -> np.ndarray:
@@ -158,6 +192,7 @@ def scheme_properties(scheme: Scheme) -> dict:
                            "beta": round(float(np.degrees(np.abs(path.beta).max())), 9)},
         "closed": scheme.closed(),
         "compensation_period": compensation_period(scheme),
+        "cyclic_compensation_period": dict(zip(("period", "cut"), cyclic_compensation_period(scheme))),
         "dwell_balance_period": dwell_balance_period(scheme),
         "odd_symmetry": odd_symmetry_count(scheme),
         "status": scheme.status,

@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 
 from .catalogue import catalogue, data_dir, get_scheme
-from .properties import (compensation_period, dwell_balance_period, odd_symmetry_count,
-                         scale_factor_residual)
+from .properties import (compensation_period, cyclic_compensation_period,
+                         dwell_balance_period, odd_symmetry_count, scale_factor_residual)
 from .rotations import gimbal_dcm
 from .schemes import Scheme
 
@@ -105,12 +105,18 @@ def scheme_claims_table() -> pd.DataFrame:
                          f"{stated['max_cumulative_deg']} deg", "code finds": f"{mc:.0f} deg",
                          "verdict": _verdict(abs(mc - stated["max_cumulative_deg"]) < 1e-6)})
         if "compensation_every_positions" in stated:
-            cp, db = compensation_period(s), dwell_balance_period(s)
             n = stated["compensation_every_positions"]
+            cp, db = compensation_period(s), dwell_balance_period(s)
+            ccp, cut = cyclic_compensation_period(s)
+            found = f"aligned from position 1: period {cp} (dwell balance {db})"
+            if ccp != cp:
+                found += f"; cycle cut after position {cut}: period {ccp}"
+            ok = cp is not None and cp <= n
+            verdict = _verdict(ok) if ok or ccp is None or ccp > n else \
+                f"agrees only with the cycle cut after position {cut}"
             rows.append({"claim": 2, "scheme": label,
                          "paper states": f"full compensation every {n} positions",
-                         "code finds": f"compensation period {cp}, dwell balance period {db}",
-                         "verdict": _verdict(cp is not None and cp <= n)})
+                         "code finds": found, "verdict": verdict})
         if "odd_symmetry" in stated:
             c = odd_symmetry_count(s)
             cx = odd_symmetry_count(s, cross_axis_only=True)

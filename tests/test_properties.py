@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from rinslib import Scheme, get_scheme
-from rinslib.properties import (compensation_period, dwell_balance_period, odd_symmetries,
+from rinslib.properties import (compensation_period, cyclic_compensation_period, dwell_balance_period, odd_symmetries,
                                 odd_symmetry_count, scale_factor_residual, scheme_properties)
 from rinslib.quadrature import move_integrals
 from rinslib.rotations import gimbal_dcm
@@ -29,9 +29,23 @@ def test_catalogue_schemes_close_and_cancel_over_their_cycle(name):
     assert s.positions % compensation_period(s) == 0
 
 
-def test_claim2_option5_compensates_every_16():
-    assert compensation_period(get_scheme("option5")) <= 16
-    assert dwell_balance_period(get_scheme("option5")) <= 16
+def test_claim2_option5_compensates_every_16_at_some_cut_of_its_cycle():
+    # the searched reconstruction was constrained so; this checks it with the property code
+    period, cut = cyclic_compensation_period(get_scheme("option5"))
+    assert period <= 16
+    assert compensation_period(get_scheme("option5"), cut=cut) == period
+    assert dwell_balance_period(get_scheme("option5"), cut=cut) <= 16
+
+
+def test_cuts_of_the_cycle():
+    s = get_scheme("option4")
+    assert cyclic_compensation_period(s) == (compensation_period(s), 0)
+    with pytest.raises(ValueError, match="cut must be"):
+        compensation_period(s, cut=32)
+    with pytest.raises(ValueError, match="not closed"):
+        compensation_period(Scheme.from_sequence("E E", reading="gimbal"), cut=1)
+    # a back-and-forth pair never cancels its stops, whatever the cut
+    assert cyclic_compensation_period(Scheme.from_sequence("A B", reading="gimbal")) == (None, 0)
 
 
 def test_move_integrals_against_brute_force_riemann_sum():
