@@ -39,14 +39,14 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .strapdown import LANES, MAX_UPDATE_ANGLE, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
+from .strapdown import LANES, MAX_UPDATE_ANGLE, SIMD_LANES, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
 from .turntable import Trajectory, Turntable
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "INDICATORS", "compute_metrics", "run_keys", "simulate_batch"]
 
 METRICS = ("max", "rms", "final")
-SIMD_WIDTH = 4  # batches are padded to a multiple of this (the vectorised loop's width)
+SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
 ARCSEC = math.radians(1.0) / 3600.0
 # JSON/indicator names and the factor from the kernel's SI column to the reported unit
 INDICATORS = {"lat_m": 1.0, "lon_m": 1.0, "ve_mps": 1.0, "vn_mps": 1.0,

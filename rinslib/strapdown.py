@@ -54,7 +54,10 @@ lane instead of about 25 ns for numpy's normal generator.
 """
 from __future__ import annotations
 
+import contextlib
 import math
+import os
+import threading
 
 import numpy as np
 from numba import njit
@@ -82,6 +85,7 @@ _B16 = np.uint64(0x0000FFFF0000FFFF)
 _S8 = np.uint64(8)
 _BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of 4 bytes
 N_PAR = 26
+SIMD_LANES = 8  # doubles per vector of the compiled kernel (AVX-512); batches pad to it
 MAX_UPDATE_ANGLE = 0.05  # rad per update: the rotation-vector series is exact to 1e-17 below it
 LANES = 16  # max runs per batch of navigate_lanes (SIMD over runs)
 
@@ -140,11 +144,66 @@ def dcm_to_quat(c):
     return q / np.linalg.norm(q) * (1 if q[0] >= 0 else -1)
 
 
+def _c(x, dtype=float):
+    """C-contiguous, writeable array (one numba signature for every call)."""
+    a = np.ascontiguousarray(x, dtype=dtype)
+    return a if a.flags.writeable else a.copy()
+
+
+_COMPILE_LOCK = threading.Lock()
+_COMPILED = False
+
+
+@contextlib.contextmanager
+def _quiet_fd2():
+    """Silence the C-level stderr (LLVM prints optimisation remarks for the loops that a
+    forced vector width cannot vectorise, e.g. those calling sin)."""
+    try:
+        saved = os.dup(2)
+    except OSError:  # no fd 2
+        yield
+        return
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 2)
+            yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def ensure_compiled():
+    """Compile (or load from numba's cache) :func:`navigate_lanes` once per process, with
+    LLVM's vector width forced to ``SIMD_LANES`` doubles: the loop over runs then uses
+    512-bit registers where available (about 1.7 times faster than LLVM's default 256-bit
+    choice on this machine; results are bitwise the same, IEEE operations only). The option
+    is process-global in LLVM, so it is set only around this compilation, under a lock."""
+    global _COMPILED
+    if _COMPILED:
+        return
+    with _COMPILE_LOCK:
+        if _COMPILED:
+            return
+        import llvmlite.binding as llvm
+
+        w = SIMD_LANES
+        with _quiet_fd2():
+            llvm.set_option("rinslib", f"--force-vector-width={w}")
+            try:
+                navigate_lanes(np.zeros((1, 3)), np.zeros((1, 3)), 0, 0.01, np.zeros((N_PAR, 1)),
+                               np.zeros(1, dtype=np.uint64), 0.5, 0.5, 0.0,
+                               np.array([1.0, 0.0, 0.0, 0.0]), np.array([6.4e6, 0.0067, 7e-5]),
+                               2, np.zeros((1, 3, 3)), np.zeros((1, 1, 7)))
+            finally:
+                llvm.set_option("rinslib", "--force-vector-width=0")
+        _COMPILED = True
+
+
 def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec, cbp_out,
              out):
     """Run ``len(keys)`` navigation solutions; see :func:`navigate_lanes` (which this checks
     and calls). Returns the number of IMU samples per run."""
-    keys = np.ascontiguousarray(keys, dtype=np.uint64).reshape(-1)
+    keys = _c(keys, np.uint64).reshape(-1)
     w = keys.shape[0]
     if not 1 <= w <= LANES:
         raise ValueError(f"between 1 and {LANES} runs per call, got {w}")
@@ -154,12 +213,12 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
         raise ValueError("dec must be an even number of samples >= 2")
     if cbp_out.shape[0] < out.shape[1]:
         raise ValueError("cbp_out must cover every output time")
-    return navigate_lanes(np.ascontiguousarray(dth_tab, dtype=float),
-                          np.ascontiguousarray(dv_tab, dtype=float), int(n_steps), float(dt),
-                          np.ascontiguousarray(par, dtype=float), keys, float(lat0), float(lon0),
-                          float(h), np.ascontiguousarray(q0, dtype=float),
-                          np.ascontiguousarray(earth, dtype=float), int(dec),
-                          np.ascontiguousarray(cbp_out, dtype=float), out)
+    if out.dtype != np.float64 or not out.flags.c_contiguous or not out.flags.writeable:
+        raise ValueError("out must be a writeable C-contiguous float64 array")
+    ensure_compiled()
+    return navigate_lanes(_c(dth_tab), _c(dv_tab), int(n_steps), float(dt), _c(par), keys,
+                          float(lat0), float(lon0), float(h), _c(q0), _c(earth), int(dec),
+                          _c(cbp_out), out)
 
 
 def lane_parameters(errors_list, dt):
