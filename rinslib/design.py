@@ -67,8 +67,9 @@ Per error type and IMU axis, the cumulative attitude residual of the rotation ph
 ``scale``: ``sum int C_p^b diag(omega) dt`` (unit: rad per unit scale factor);
 ``install``: ``sum int C_p^b A omega dt`` with all six misalignments 1
 (``A = ones - I``; unit: rad per rad); ``dwell``: ``sum C_stop (1,1,1)`` over the stops
-(unit: eps * T_dwell). ``max`` is over the whole curve (each move sampled at 16 points,
-enough to resolve a quarter-turn sinusoid to < 0.2 %), ``mean`` the average of |residual|
+(unit: eps * T_dwell). ``max`` is over the whole curve (each move sampled
+at the stop exactly and at 7 interior points in single precision: a quarter-turn
+sinusoid is resolved to < 0.5 %), ``mean`` the average of |residual|
 over the stops (positions), as in the paper's position-indexed figures.
 """
 from __future__ import annotations
@@ -90,14 +91,15 @@ __all__ = [
     "check_constraints", "forbidden_blocks", "orbit", "save_to_catalogue", "catalogue_csv",
     "space_size", "codes_to_sequences", "sequences_to_codes", "offset_block_sequences",
     "Infeasible", "cancelling_offsets", "OPTION3", "OPTION5", "OPTION5_DWELL", "reconstruct",
-    "reconstructed_scheme", "RECONSTRUCTION_OBJECTIVE",
+    "reconstructed_scheme", "RECONSTRUCTION_OBJECTIVE", "FIG5_RELATIONS",
+    "option5_interpretations", "dominates", "beyond_paper", "BEYOND_SPACES",
 ]
 
 QUARTER = math.pi / 2
 MOVE_SETS = {"90": "EFGH", "180": "ABCD", "both": "ABCDEFGH"}
 ERROR_TYPES = ("drift", "scale", "install", "dwell")
 AXES3 = ("x", "y", "z")
-_SAMPLES = 16          # samples per move for the "max" metrics
+_SAMPLES = 8           # samples per move for the "max" metrics
 _MASK64 = (1 << 64) - 1
 
 
@@ -579,6 +581,16 @@ def forbidden_blocks(refs, L: int, table: MoveTable, axis_swap: bool = True) -> 
     return out
 
 
+def _block_weights(L: int) -> np.ndarray:
+    return np.random.default_rng(7).integers(1, 2**63, size=L, dtype=np.uint64) | np.uint64(1)
+
+
+def _block_key(blocks: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """A 64-bit linear hash of gimbal-code blocks (n, L) (collisions ~ 2**-64)."""
+    with np.errstate(over="ignore"):
+        return (np.asarray(blocks, dtype=np.uint64) * w).sum(axis=1, dtype=np.uint64)
+
+
 def check_constraints(scheme_or_codes, cons: Constraints, table: MoveTable | None = None,
                       forbidden: set | None = None) -> np.ndarray:
     """Boolean array: which sequences meet every constraint of ``cons`` (vectorised).
@@ -632,14 +644,24 @@ def check_constraints(scheme_or_codes, cons: Constraints, table: MoveTable | Non
         fb = forbidden if forbidden is not None else forbidden_blocks(
             cons.exclude_blocks_of, cons.block, table)
         L = cons.block
-        for i in np.nonzero(ok)[0]:
-            g = _gimbal_codes(table, codes[i:i + 1]).astype(np.uint8)[0]
-            cuts = [0] if offs is None else sorted({0, *np.nonzero(offs[i])[0]})
+        idx = np.nonzero(ok)[0]
+        if len(idx):
+            g = _gimbal_codes(table, codes[idx]).astype(np.uint64)
+            w = _block_weights(L)
+            fkeys = np.array(sorted(_block_key(np.frombuffer(b, np.uint8)[None], w)[0]
+                                    for b in fb), dtype=np.uint64)
+            bad = np.zeros(len(idx), bool)
+            cuts = [0] if offs is None else range(L)
+            for o in cuts:
+                use = np.ones(len(idx), bool) if o == 0 or offs is None else offs[idx, o]
+                if not use.any():
+                    continue
+                r = np.roll(g[use], -o, axis=1).reshape(-1, L)
+                hit = np.isin(_block_key(r, w), fkeys).reshape(-1, N // L).any(axis=1)
+                bad[np.nonzero(use)[0]] |= hit
             # the aligned blocks and those of every cut at which the blocks cancel must all
             # lie outside the family
-            if any(np.roll(g, -o)[k * L:(k + 1) * L].tobytes() in fb
-                   for o in cuts for k in range(N // L)):
-                ok[i] = False
+            ok[idx[bad]] = False
     return ok
 
 
@@ -897,12 +919,13 @@ def metrics_array(codes: np.ndarray, table: MoveTable, chunk: int = 20000) -> di
     for s in range(0, n, chunk):
         c = codes[s:s + chunk]
         A, Bb, _, _ = _walk(table, c)
-        inc = table.resid[A, Bb, c]                    # (k, N, S, 4, 3)
-        end = inc[:, :, -1]                            # (k, N, 4, 3)
+        end = table.resid[A, Bb, c, -1]                # (k, N, 4, 3)
         cum_end = np.cumsum(end, axis=1)
         before = np.concatenate([np.zeros_like(cum_end[:, :1]), cum_end[:, :-1]], axis=1)
-        curve = np.abs(before[:, :, None] + inc)       # (k, N, S, 4, 3)
-        mx[s:s + chunk] = curve.max(axis=(1, 2))
+        mx[s:s + chunk, 3] = np.abs(cum_end[:, :, 3]).max(axis=1)
+        inner = table.resid[:, :, :, :-1, :3].astype(np.float32)[A, Bb, c]  # (k, N, S-1, 3, 3)
+        curve = np.abs(before[:, :, None, :3].astype(np.float32) + inner).max(axis=(1, 2))
+        mx[s:s + chunk, :3] = np.maximum(curve, np.abs(cum_end[:, :, :3]).max(axis=1))
         mn[s:s + chunk] = np.abs(cum_end).mean(axis=1)
     return {"max": mx, "mean": mn}
 
@@ -1048,6 +1071,21 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
         raise ValueError(f"unknown objective {objective!r}; known: {', '.join(OBJECTIVES)}")
     if not isinstance(limit, (int, np.integer)) or limit < 1:
         raise ValueError(f"limit must be a positive integer, got {limit!r}")
+    key = (cons, objective, int(limit), bool(symmetry), source)
+    if key not in _RESULTS:
+        _RESULTS[key] = _search(cons, objective, limit, symmetry, source)
+    res = _RESULTS[key]
+    if not res.found and not _inner and not res.message.startswith(("infeasible", "nothing was found within")):
+        res.message = _diagnose_walk(cons, limit)
+    if not res.found and raise_empty and not _inner:
+        raise Infeasible(res.message)
+    return res
+
+
+_RESULTS: dict = {}
+
+
+def _search(cons, objective, limit, symmetry, source):
     t0 = time.perf_counter()
     table = move_table(cons.moves, cons.reading, source)
     stats = _Stats()
@@ -1158,15 +1196,8 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
                        space_size(N, cons.moves, cons.reading, cons.max_angle_deg),
                        stats.generated, time.perf_counter() - t0, counts, metrics)
     if not found:
-        if truncated:
-            res.message = ("nothing was found within the search limit (the enumeration was "
-                           "truncated); raise the limit")
-        elif _inner:
-            res.message = "nothing was found"
-        else:
-            res.message = _diagnose_walk(cons, limit)
-        if raise_empty:
-            raise Infeasible(res.message)
+        res.message = ("nothing was found within the search limit (the enumeration was "
+                       "truncated); raise the limit" if truncated else "nothing was found")
     return res
 
 
@@ -1421,3 +1452,92 @@ def reconstructed_scheme(result: SearchResult, option: int) -> Scheme:
                   "cumulative angle stays within the bound from position 1.")
     return result.scheme(0, name=name, status="reconstructed", source=src, option=option,
                          aliases=aliases, notes=notes)
+
+
+# ------------------------------------------------------------------------------------------
+# Studies used by the book chapter "Designing a rotation scheme"
+# ------------------------------------------------------------------------------------------
+#: the four relations the paper quotes from its Fig. 5 (axis in, axis out, center)
+FIG5_RELATIONS = (("z", "y", 18), ("z", "y", 17), ("y", "z", 18), ("y", "z", 17))
+
+
+def option5_interpretations(limit: int = 5_000_000) -> list[dict]:
+    """How many 64-position E-H schemes meet each reading of "full error compensation every
+    16 positions", before and after the exclusion of option4's blocks and the odd-symmetry
+    count 12, and with the four Fig. 5 relations."""
+    rows = []
+    readings = {
+        "A: aligned 16-blocks cancel everything": dict(block=16),
+        "B: 16-blocks cancel everything at some cut of the cycle": dict(block=16,
+                                                                       block_offset="any"),
+        "C: aligned 16-blocks balance the dwell orientations, the 64-cycle cancels the rest":
+            dict(block=16, block_cancels="dwell"),
+        "B and C together": dict(block=16, block_offset="any", dwell_block=16),
+    }
+    for name, kw in readings.items():
+        row = {"reading": name}
+        base = search(Constraints(64, "90", **kw), limit=limit, raise_empty=False, _inner=True)
+        row["admissible"] = base.found
+        for label, extra in (("not a permutation", {"exclude_blocks_of": ("option4",)}),
+                             ("not a permutation, odd = 12", {"exclude_blocks_of": ("option4",),
+                                                              "odd_min": 12, "odd_max": 12}),
+                             ("with the 4 Fig. 5 relations", {"odd_relations": FIG5_RELATIONS})):
+            c = Constraints(64, "90", **kw, **extra)
+            row[label] = int(check_constraints(base.codes, c, base.table).sum()) if base.found \
+                else 0
+        rows.append(row)
+    return rows
+
+
+def dominates(m1: dict, m2: dict, types=("drift", "scale", "install"), tol=1e-9) -> bool:
+    """Whether metrics ``m1`` are <= ``m2`` on every max and mean of ``types`` and axes, and
+    < on at least one (Pareto dominance on the paper's own metrics)."""
+    keys = [f"{s}_{t}_{a}" for s in ("max", "mean") for t in types for a in AXES3]
+    le = all(m1[k] <= m2[k] + tol for k in keys)
+    lt = any(m1[k] < m2[k] - tol for k in keys)
+    return le and lt
+
+
+BEYOND_SPACES = {
+    "16 x E-H, cycle cancels": Constraints(16, "90"),
+    "16 x A-D, cycle cancels": Constraints(16, "180"),
+    "32 x E-H, aligned 16-blocks cancel": Constraints(32, "90", block=16),
+    "32 x E-H, aligned 16-blocks dwell-balanced, cycle cancels": Constraints(
+        32, "90", block=16, block_cancels="dwell"),
+    "48 x E-H, aligned 16-blocks cancel": Constraints(48, "90", block=16),
+    "64 x E-H, aligned 16-blocks cancel": Constraints(64, "90", block=16),
+    "64 x E-H, 16-blocks cancel at some cut": Constraints(64, "90", block=16,
+                                                          block_offset="any"),
+    "64 x E-H, aligned 16-blocks dwell-balanced, cycle cancels": Constraints(
+        64, "90", block=16, block_cancels="dwell"),
+}
+
+
+def beyond_paper(reference: Scheme | str = "option5", spaces: dict | None = None,
+                 objective: str = "paper", top: int = 3) -> list[dict]:
+    """Search each space of ``spaces`` (default :data:`BEYOND_SPACES`) for schemes that
+    Pareto-dominate ``reference`` on the max and mean drift, scale-factor and installation
+    residuals; per space: how many were searched, how many dominate, how many are better on
+    ``objective``, and the best ``top`` dominating ones."""
+    from .catalogue import resolve_scheme
+
+    ref = resolve_scheme(reference) if not isinstance(reference, Scheme) else reference
+    mref = scheme_metrics(ref)
+    vref = objective_value({"max": np.array([[[mref[f"max_{t}_{a}"] for a in AXES3]
+                                              for t in ERROR_TYPES]]),
+                            "mean": np.array([[[mref[f"mean_{t}_{a}"] for a in AXES3]
+                                               for t in ERROR_TYPES]])}, objective)[0]
+    out = []
+    for name, cons in (spaces or BEYOND_SPACES).items():
+        r = search(cons, objective=objective, raise_empty=False, _inner=True)
+        v = objective_value(r.metrics, objective) if r.found else np.zeros((0,))
+        dom = [k for k in range(r.found) if dominates(r.metrics_of(k), mref)]
+        if v.ndim == 2 and len(v):
+            better = int(sum(tuple(np.round(x, 9)) < tuple(np.round(vref, 9)) for x in v))
+        else:
+            better = int(np.sum(np.round(v, 9) < np.round(vref, 9)))
+        out.append({"space": name, "positions": cons.positions, "admissible": r.found,
+                    "dominate the reference": len(dom), "better objective": better,
+                    "best": [{"sequence": r.sequences[k], "metrics": r.metrics_of(k)}
+                             for k in dom[:top]]})
+    return out
