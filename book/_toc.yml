@@ -4,4 +4,5 @@ chapters:
   - file: notebooks/01_rotation_schemes
   - file: notebooks/02_attitude_residuals
   - file: notebooks/03_velocity_errors
+  - file: notebooks/04_navigation_simulation
   - file: notebooks/05_error_budget
