@@ -269,6 +269,8 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
         densities; default the ``default`` preset. sigma : standard deviations of case drawn
         (default: the magnitudes of ``errors``, with zero mean).
     executor : any ``concurrent.futures.Executor``; default a thread pool of ``os.cpu_count()``.
+        For a ``dask.distributed`` cluster pass ``client.get_executor()`` and set
+        ``runs_per_task`` (default: runs spread evenly over ``os.cpu_count()`` tasks).
     progress : optional callable ``progress(n_done_runs)`` called as tasks finish.
     """
     if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:

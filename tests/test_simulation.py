@@ -45,7 +45,7 @@ def test_truth_increments_match_fine_quadrature():
 # ---- physics ---------------------------------------------------------------------------------
 def test_perfect_imu_turning_24h():
     """Perfect IMU on the turning turntable, 24 h at 100 Hz (option 5, 90-degree moves).
-    Measured: position 5.4 mm, velocity 1.9e-6 m/s, attitude 8e-5 arcsec."""
+    Measured: position 4.8 mm, velocity 1.7e-6 m/s, attitude 7.8e-5 arcsec."""
     cfg = SimConfig(get_scheme("option5"), hours=24, imu_rate=100)
     ind = _indicators(simulate_run(cfg, PERFECT))
     assert max(ind[0], ind[1]) < 0.05           # m      (issue: < 1 m)
@@ -54,7 +54,7 @@ def test_perfect_imu_turning_24h():
 
 
 def test_perfect_imu_option1_6h():
-    """180-degree moves, 6 h at 100 Hz. Measured: 1.7 mm, 2.6e-6 m/s, 4e-5 arcsec."""
+    """180-degree moves, 6 h at 100 Hz. Measured: 1.4 mm, 2.6e-6 m/s, 4e-5 arcsec."""
     cfg = SimConfig(get_scheme("option1"), hours=6, imu_rate=100)
     ind = _indicators(simulate_run(cfg, PERFECT))
     assert max(ind[0], ind[1]) < 0.02 and max(ind[2], ind[3]) < 2e-5 and max(ind[4:]) < 1e-3
