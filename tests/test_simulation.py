@@ -179,11 +179,12 @@ def test_case_drawn_is_deterministic_and_varies():
 
 
 def test_dask_local_cluster_executor():
+    """Worker processes (tasks pickled, truth rebuilt on the workers): identical results."""
     distributed = pytest.importorskip("distributed")
     cfg = _small_cfg()
     e = SensorErrors.from_preset("default")
     ref = run_monte_carlo(cfg, e, runs=5, seed=2).outputs
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=False,
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
         out = run_monte_carlo(cfg, e, runs=5, seed=2, executor=client.get_executor(),
