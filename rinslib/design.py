@@ -1163,8 +1163,10 @@ def _search(cons, objective, limit, symmetry, source):
     if cons.block_offset == "any":
         if symmetry and len(codes):
             codes = orbit(codes, table)
-        extra = offset_block_sequences(N, L, cons.moves, cons.reading,
-                                       cons.max_angle_deg or 90.0 * B)["sequences"]
+        ob = offset_block_sequences(N, L, cons.moves, cons.reading,
+                                    cons.max_angle_deg or 90.0 * B)
+        extra = ob["sequences"]
+        stats.generated += ob["generated"]
         counts["aligned chains"] = int(len(codes))
         counts["chains cut at an offset"] = len(extra)
         if extra:
@@ -1329,10 +1331,11 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
                        block_cancels=block_cancels, cycle_cancels=False)
     nblk = positions // block
     per, found, offsets = {}, set(), {}
+    stats = _Stats()
     for cz in range(-B, B + 1):
         for cy in range(-B, B + 1):
             st = np.array([[cz % 4, 0, cz, cy]])
-            _, e, c = _blocks_from(table, st, block, cons, block_cancels, _Stats(), False)
+            _, e, c = _blocks_from(table, st, block, cons, block_cancels, stats, False)
             closed = np.all(e == st, axis=1)
             per[(cz, cy)] = int(len(c))
             c = c[closed]
@@ -1363,7 +1366,8 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
                         offsets[o] = offsets.get(o, 0) + 1
     seqs = codes_to_sequences(np.array([np.frombuffer(k, np.uint8) for k in sorted(found)])
                               .reshape(len(found), positions), table.letters) if found else []
-    return {"blocks_per_state": per, "sequences": seqs, "offsets": offsets}
+    return {"blocks_per_state": per, "sequences": seqs, "offsets": offsets,
+            "generated": stats.generated}
 
 
 def cancelling_offsets(codes, L: int, table: MoveTable, which: str = "full") -> np.ndarray:

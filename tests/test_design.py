@@ -13,8 +13,9 @@ from rinslib import get_scheme
 from rinslib.design import (Constraints, Infeasible, _listed, _odd_counts, catalogue_csv,
                             check_constraints, move_table, save_to_catalogue, scheme_metrics,
                             search, sequences_to_codes, space_size)
-from rinslib.properties import (compensation_period, dwell_balance_period,
-                                odd_symmetry_count, scale_factor_residual)
+from rinslib.properties import (compensation_period, cyclic_compensation_period,
+                                dwell_balance_period, odd_symmetry_count,
+                                scale_factor_residual)
 from rinslib.quadrature import move_integrals
 from rinslib.schemes import Scheme, load_scheme_csv
 
@@ -32,6 +33,12 @@ def _meets(s: Scheme, cons: Constraints):
     if cons.block and cons.block_cancels == "full" and cons.block_offset == 0:
         p = compensation_period(s)
         assert p is not None and cons.block % p == 0
+    if cons.block and cons.block_offset == "any":
+        p, _ = cyclic_compensation_period(s)
+        assert p is not None and cons.block % p == 0
+    if cons.dwell_block:
+        p = dwell_balance_period(s)
+        assert p is not None and cons.dwell_block % p == 0
     if cons.block and cons.block_cancels == "dwell":
         p = dwell_balance_period(s)
         assert p is not None and cons.block % p == 0
@@ -185,3 +192,33 @@ def test_cli_json_and_infeasible(capsys):
     assert main(["design", "--positions", "16", "--moves", "180", "--max-run", "1"]) == 2
     err = capsys.readouterr().err
     assert "max_run" in err and "infeasible" in err
+
+
+def test_offset_results_meet_cyclic_compensation():
+    from rinslib.design import offset_block_sequences
+
+    cons = Constraints(32, "90", block=16, block_offset="any")
+    res = search(cons)
+    aligned = search(Constraints(32, "90", block=16))
+    assert set(aligned.sequences) <= set(res.sequences) and res.found > aligned.found
+    for seq in res.sequences[:: max(1, res.found // 25)]:
+        _meets(Scheme.from_sequence(seq), cons)
+    extra = offset_block_sequences(32, 16)["sequences"]
+    assert set(extra) <= set(res.sequences)
+
+
+def test_modulation_source_and_means_agree():
+    modulation = pytest.importorskip("rinslib.modulation")
+    tq = move_table("90", "base", "quadrature")
+    tm = move_table("90", "base", "modulation")
+    v = tq.valid
+    assert np.allclose(tq.J[v], tm.J[v], atol=1e-10)
+    assert np.allclose(tq.K[v], tm.K[v], atol=1e-10)
+    for name in ("option1", "option4"):
+        mine = scheme_metrics(name)
+        theirs = modulation.scheme_metrics(name)
+        for err in ("drift", "scale", "install"):
+            for i, ax in enumerate("xyz"):
+                assert mine[f"mean_{err}_{ax}"] == pytest.approx(theirs[err]["mean"][i], abs=1e-6)
+                # mine is the max over the whole curve, theirs over the stops
+                assert mine[f"max_{err}_{ax}"] >= theirs[err]["max"][i] - 1e-6
