@@ -95,7 +95,7 @@ __all__ = [
     "parameter_vector", "noise_levels", "statistics", "Statistics", "expected_abs",
     "table6_expected", "budget", "indicator_scale", "INDICATOR_UNITS", "ARCSEC", "analyse",
     "equal_cycle_turntable", "sweep", "noise_indicator_var", "cross_validate",
-    "sensitivity", "ranking", "SCHULER_S", "cycle_residuals",
+    "sensitivity", "ranking", "SCHULER_S", "cycle_residuals", "sampled_indicators",
 ]
 
 STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon")
@@ -835,3 +835,52 @@ def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
     wr = (b - a) * (T - 0.5 * (a + b))
     mean_r = (np.einsum("q,qij->ij", wq * (T - tq), U) + np.einsum("d,dij->ij", wr, Ud)) / T
     return {"mean_forcing": mean_u, "mean_residual": mean_r, "period": T}
+
+
+def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0,
+                       case: str = "a", sigma=None, runs: int = 2000, seed: int = 0,
+                       chunk: int = 2000) -> dict:
+    """Sampled Table-6 indicators of the *linear* model: ``E[max_t |y|]`` has no closed form,
+    but runs of the linear model cost almost nothing. The constant errors enter exactly through
+    the unit responses (case a: fixed ``pvec``; case b: ``pvec + sigma * N(0, 1)``), the noise
+    through the exact discrete process ``x_{k+1} = Phi x_k + w_k``, ``w_k ~ N(0, Q_d)``
+    (Van Loan) on the responses' uniform time grid. Returns ``max_mean``, ``max_std`` (7,):
+    mean and standard deviation over the runs of ``max_t |y_i|`` (SI), and ``runs``.
+    """
+    if case not in ("a", "b"):
+        raise ValueError(f"case must be 'a' or 'b', got {case!r}")
+    if isinstance(runs, bool) or int(runs) != runs or runs < 2:
+        raise ValueError(f"runs must be an integer >= 2, got {runs!r}")
+    t = resp.times
+    dt = np.diff(t)
+    if t[0] != 0.0 or len(t) < 2 or np.ptp(dt) > 1e-9 * dt.mean():
+        raise ValueError("sampled indicators need a uniform time grid starting at 0")
+    h = float(dt.mean())
+    p = np.asarray(pvec, dtype=float)
+    if case == "b":
+        if sigma is None:
+            raise ValueError("case 'b' needs sigma (24 values)")
+        sig = np.asarray(sigma, dtype=float)
+    m = resp.model
+    Phi, Qd = van_loan(m.F, m.G @ _noise_qc(arw, vrw) @ m.G.T, h)
+    w, v = np.linalg.eigh(Qd)
+    Lq = v * np.sqrt(np.clip(w, 0.0, None))                             # Qd = Lq Lq^T
+    rng = np.random.default_rng(seed)
+    Y = resp.Y                                                          # (T, 7, 24)
+    HT = m.H.T
+    noisy = arw > 0 or vrw > 0
+    maxima = []
+    for start in range(0, runs, chunk):
+        n = min(chunk, runs - start)
+        draws = np.broadcast_to(p, (n, 24)) if case == "a" else p + sig * rng.standard_normal((n, 24))
+        x = np.zeros((n, 7))
+        mx = np.abs(draws @ Y[0].T)
+        for k in range(1, len(t)):                                      # running maximum
+            y = draws @ Y[k].T
+            if noisy:
+                x = x @ Phi.T + rng.standard_normal((n, 7)) @ Lq.T
+                y += x @ HT
+            np.maximum(mx, np.abs(y), out=mx)
+        maxima.append(mx)
+    mx = np.concatenate(maxima)
+    return {"max_mean": mx.mean(axis=0), "max_std": mx.std(axis=0, ddof=1), "runs": runs}

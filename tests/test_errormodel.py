@@ -340,3 +340,19 @@ def test_equal_cycle_and_sensitivity(model):
     assert rk["reduction_ref"].shape == (2, 7)
     with pytest.raises(ValueError):
         sensitivity([s1], [10.0], "speed")
+
+
+def test_sampled_indicators(resp1):
+    from rinslib.errormodel import sampled_indicators
+
+    # noise off, fixed errors: every run is the mean path
+    s = sampled_indicators(resp1, P_DEFAULT, 0.0, 0.0, "a", runs=4)
+    assert np.allclose(s["max_mean"], np.abs(resp1.response(P_DEFAULT)).max(axis=0))
+    assert np.allclose(s["max_std"], 0.0)
+    # with noise: E max_t |y| lies above the exact lower bound max_t E|y(t)|
+    st = statistics(resp1, P_DEFAULT, DEFAULT.arw, DEFAULT.vrw, "a")
+    low = table6_expected(st)["max_lower"]
+    s = sampled_indicators(resp1, P_DEFAULT, DEFAULT.arw, DEFAULT.vrw, "a", runs=300)
+    assert np.all(s["max_mean"] > low - 3 * s["max_std"] / math.sqrt(300))
+    with pytest.raises(ValueError):
+        sampled_indicators(resp1, P_DEFAULT, case="b")
