@@ -39,7 +39,7 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .strapdown import LANES, MAX_UPDATE_ANGLE, SIMD_LANES, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
+from .strapdown import LANES, MAX_UPDATE_ANGLE, SIMD_LANES, ensure_compiled, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
 from .turntable import Trajectory, Turntable
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
@@ -287,7 +287,8 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
         sd = sigma if sigma is not None else errors
         mean = errors if sigma is not None else SensorErrors(arw=errors.arw, vrw=errors.vrw)
         per_run = [sd.draw(np.random.default_rng(c), mean) for c in children]
-    _prepared(cfg)  # build the truth once in this process (and compile the kernel)
+    _prepared(cfg)  # build the truth once in this process
+    ensure_compiled()  # compile or load the kernel before the clock starts
     own = executor is None
     if own:
         executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
