@@ -452,8 +452,9 @@ def plot_error_curves(results: dict, band: str = "minmax", figsize=(11, 12)):
             ax.plot(t, mean[:, i], color=color, lw=0.8, label=scheme_label(res.config.scheme))
             ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.2, lw=0)
             ax.set_ylabel(INDICATOR_LABELS[k], fontsize=8)
-    for ax in axes[6:8]:
+    for ax in axes[5:7]:  # the lowest panel of each column
         ax.set_xlabel("time (h)")
+        ax.tick_params(labelbottom=True)
     handles, labels = axes[0].get_legend_handles_labels()
     axes[7].axis("off")
     axes[7].legend(handles, labels, loc="center", fontsize=8)
