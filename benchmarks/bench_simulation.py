@@ -143,7 +143,8 @@ def main(argv=None):
     rss = _rss_gb()
     sps = samples / wall
     out = {
-        "samples": samples, "wall_s": round(wall, 2), "samples_per_s": round(sps),
+        "samples": samples, "wall_s": round(wall, 2), "wall_s_each": [round(w, 2) for w in walls],
+        "samples_per_s": round(sps),
         "paper_scale_s": round(PAPER_SAMPLES / sps, 1),
         "paper_scale_kind": "measured" if samples >= PAPER_SAMPLES else
         f"extrapolated from {samples / PAPER_SAMPLES:.1%} of the paper-scale job",
