@@ -987,11 +987,17 @@ def objective_value(metrics: dict, objective: str = "paper") -> np.ndarray:
     return (mx if kind == "max" else mn)[:, t].sum(axis=1)
 
 
-def _rank(values: np.ndarray) -> np.ndarray:
+def _rank(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarray:
+    """Order by the objective (rounded to 1e-9), ties broken by the letter codes
+    (lexicographic), so that the ranking is a total order independent of the input order."""
     v = np.asarray(values)
-    if v.ndim == 1:
-        return np.argsort(np.round(v, 9), kind="stable")
-    return np.lexsort(tuple(np.round(v[:, k], 9) for k in reversed(range(v.shape[1]))))
+    v = v[:, None] if v.ndim == 1 else v
+    keys = []
+    if codes is not None:
+        c = np.asarray(codes)
+        keys += [c[:, k] for k in reversed(range(c.shape[1]))]
+    keys += [np.round(v[:, k], 9) for k in reversed(range(v.shape[1]))]
+    return np.lexsort(tuple(keys))
 
 
 # ------------------------------------------------------------------------------------------
@@ -1073,7 +1079,24 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
         raise ValueError(f"limit must be a positive integer, got {limit!r}")
     key = (cons, objective, int(limit), bool(symmetry), source)
     if key not in _RESULTS:
-        _RESULTS[key] = _search(cons, objective, limit, symmetry, source)
+        loose = replace(cons, odd_min=None, odd_max=None, odd_relations=(),
+                        exclude_blocks_of=())
+        lkey = (loose, objective, int(limit), bool(symmetry), source)
+        base = _RESULTS.get(lkey)
+        if base is not None and base.found_exact and loose != cons:
+            # the extra constraints only filter complete sequences: reuse the cached set
+            t0 = time.perf_counter()
+            ok = (check_constraints(base.codes, cons, base.table) if base.found
+                  else np.zeros(0, bool))
+            counts = dict(base.counts)
+            counts["admissible"] = int(ok.sum())
+            _RESULTS[key] = SearchResult(
+                cons, objective, base.table, base.codes[ok], int(ok.sum()), True, base.space,
+                base.generated, base.seconds + time.perf_counter() - t0, counts,
+                {k: v[ok] for k, v in base.metrics.items()},
+                "" if ok.any() else "nothing was found")
+        else:
+            _RESULTS[key] = _search(cons, objective, limit, symmetry, source)
     res = _RESULTS[key]
     if not res.found and not _inner and not res.message.startswith(("infeasible", "nothing was found within")):
         res.message = _diagnose_walk(cons, limit)
@@ -1191,7 +1214,7 @@ def _search(cons, objective, limit, symmetry, source):
     metrics = {"max": np.zeros((0, 4, 3)), "mean": np.zeros((0, 4, 3))}
     if found:
         metrics = metrics_array(codes, table)
-        order = _rank(objective_value(metrics, objective))
+        order = _rank(objective_value(metrics, objective), codes)
         codes = codes[order]
         metrics = {k: v[order] for k, v in metrics.items()}
     res = SearchResult(cons, objective, table, codes.astype(np.uint8), found, not truncated,

@@ -222,3 +222,16 @@ def test_modulation_source_and_means_agree():
                 assert mine[f"mean_{err}_{ax}"] == pytest.approx(theirs[err]["mean"][i], abs=1e-6)
                 # mine is the max over the whole curve, theirs over the stops
                 assert mine[f"max_{err}_{ax}"] >= theirs[err]["max"][i] - 1e-6
+
+
+def test_cached_filtering_equals_fresh_search():
+    from rinslib import design as D
+
+    cons = Constraints(32, "90", block=16, block_cancels="dwell", odd_min=3)
+    D._RESULTS.clear()
+    fresh = search(cons)
+    D._RESULTS.clear()
+    search(Constraints(32, "90", block=16, block_cancels="dwell"))
+    reused = search(cons)
+    assert fresh.sequences == reused.sequences and fresh.found == reused.found
+    assert np.allclose(fresh.metrics["mean"], reused.metrics["mean"])
