@@ -18,6 +18,7 @@ imu_truth   true IMU inputs and periodic increment tables on the turning turntab
 strapdown   numba ENU strapdown kernel (coning, sculling), SIMD over runs, in-kernel noise
 montecarlo  Monte Carlo runner (cases fixed / drawn, any Executor), metrics max / rms / final
 errormodel  linear static-base error model: exact unit responses, Monte Carlo moments, budget, sweeps
+design      constrained exhaustive search over rotation schemes; reconstructions of options 3 and 5
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv
