@@ -19,6 +19,11 @@ strapdown   numba ENU strapdown kernel (coning, sculling), SIMD over runs, in-ke
 montecarlo  Monte Carlo runner (cases fixed / drawn, any Executor), metrics max / rms / final
 errormodel  linear static-base error model: exact unit responses, Monte Carlo moments, budget, sweeps
 design      constrained exhaustive search over rotation schemes; reconstructions of options 3 and 5
+validation  shared input checks (clear ValueError messages)
+reporting   tables for the book: sequence tables, readings, claims 1-3, paper facts
+plotting    shared figure style; scheme labels that carry the provenance status
+cli         ``python -m rinslib`` (schemes, residuals, velocity, simulate, covariance,
+            budget, design)
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
 from .schemes import Move, Scheme, parse_sequence, load_scheme_csv

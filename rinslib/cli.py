@@ -1,7 +1,8 @@
 """Command line: ``python -m rinslib COMMAND ...``.
 
-Commands register themselves in :data:`COMMANDS` (name -> (add_arguments, run)); each
-module that offers a command adds it here. Wherever a command takes ``--scheme`` it
+Commands live in :data:`COMMANDS` (name -> (add_arguments, run, help)): ``schemes`` here,
+the others in ``modulation_cli`` (residuals, velocity), ``simulation_cli`` (simulate),
+``errormodel_cli`` (covariance, budget) and ``design_cli`` (design), which add themselves. Wherever a command takes ``--scheme`` it
 accepts a catalogue name or alias, a CSV path, or an inline sequence string.
 """
 from __future__ import annotations
@@ -62,21 +63,14 @@ COMMANDS: dict[str, tuple] = {
 }
 
 
-def _register_optional():
-    """Import the modules that add commands (a missing optional module is skipped)."""
-    import importlib
-
-    for mod in ("rinslib.modulation_cli", "rinslib.simulation_cli", "rinslib.errormodel_cli",
-                "rinslib.design_cli"):
-        try:
-            importlib.import_module(mod)
-        except ModuleNotFoundError as exc:
-            if exc.name != mod:
-                raise
+def _register_commands():
+    """Import the modules that add their commands to :data:`COMMANDS` (imported here, not
+    at module level, so that ``rinslib.cli`` itself stays light and free of import cycles)."""
+    from . import design_cli, errormodel_cli, modulation_cli, simulation_cli  # noqa: F401
 
 
 def main(argv=None) -> int:
-    _register_optional()
+    _register_commands()
     parser = argparse.ArgumentParser(prog="python -m rinslib", description=__doc__.split("\n")[0])
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (add, _, help_) in COMMANDS.items():
