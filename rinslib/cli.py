@@ -71,7 +71,10 @@ def _register_commands():
 
 def main(argv=None) -> int:
     _register_commands()
-    parser = argparse.ArgumentParser(prog="python -m rinslib", description=__doc__.split("\n")[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m rinslib",
+        description="rinslib: dual-axis rotation modulation schemes for rotational INS, "
+                    "the companion to Chen et al., Sensors 2026, 26(6), 1796.")
     sub = parser.add_subparsers(dest="command", required=True)
     for name, (add, _, help_) in COMMANDS.items():
         add(sub.add_parser(name, help=help_, description=help_))
