@@ -93,6 +93,7 @@ __all__ = [
     "Infeasible", "cancelling_offsets", "OPTION3", "OPTION5", "OPTION5_DWELL", "reconstruct",
     "reconstructed_scheme", "RECONSTRUCTION_OBJECTIVE", "FIG5_RELATIONS",
     "option5_interpretations", "dominates", "beyond_paper", "BEYOND_SPACES",
+    "linear_indicators",
 ]
 
 QUARTER = math.pi / 2
@@ -1568,3 +1569,28 @@ def beyond_paper(reference: Scheme | str = "option5", spaces: dict | None = None
                     "best": [{"sequence": r.sequences[k], "metrics": r.metrics_of(k)}
                              for k in dom[:top]]})
     return out
+
+
+def linear_indicators(schemes, errors="default", case: str = "b", metric: str = "max_rms",
+                      hours: float = 24.0, turntable=None) -> np.ndarray:
+    """The 24 h indicators of the linear error model (:func:`rinslib.errormodel.analyse`)
+    for each scheme (Scheme, catalogue name or letter string), shape (n, 7), in the order of
+    :data:`rinslib.errormodel.INDICATORS`, SI units (m, m/s, rad).
+
+    ``case`` ``"b"``: constant errors drawn per run with standard deviations ``errors``;
+    ``metric``: a key of :func:`rinslib.errormodel.table6_expected` (default ``max_rms``,
+    the RMS over runs of the indicator curve's maximum-over-time envelope).
+    """
+    from . import errormodel
+    from .catalogue import resolve_scheme
+    from .sensors import SensorErrors
+
+    se = SensorErrors.from_json(errors)
+    out = []
+    for s in schemes:
+        sc = s if isinstance(s, Scheme) else resolve_scheme(s)
+        r = errormodel.analyse(sc, se, turntable=turntable, hours=hours, case=case)
+        if metric not in r["expected"]:
+            raise ValueError(f"unknown metric {metric!r}; known: {', '.join(r['expected'])}")
+        out.append(np.asarray(r["expected"][metric], dtype=float))
+    return np.array(out).reshape(len(out), -1)
