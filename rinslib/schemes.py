@@ -167,6 +167,19 @@ def _multiple_of_pi(angle: float) -> int | None:
     return None
 
 
+def _reading_sign(reading: str, axis: str, alpha: float, beta: float) -> int | None:
+    """The sign s with which a rotation about ``axis`` in ``reading``, made at gimbal angles
+    (alpha, beta), turns its gimbal (increment = s * angle); ``None`` if the gimbal cannot
+    make it. s = +-1 is its own inverse, so it also converts gimbal increments back.
+
+    ``imu``: Rz(a) Ry(b) Rz(t) = Rz(a + t) Ry(b) at b = 0 and Rz(a - t) Ry(b) at b = 180 deg.
+    ``base``: Ry(t) Rz(a) Ry(b) = Rz(a) Ry(b + t) at a = 0 and Rz(a) Ry(b - t) at a = 180 deg.
+    """
+    if axis == "z":
+        return _multiple_of_pi(beta) if reading == "imu" else 1
+    return _multiple_of_pi(alpha) if reading == "base" else 1
+
+
 @dataclass(frozen=True)
 class Scheme:
     """A rotation scheme: moves in a reading, with provenance.
@@ -248,29 +261,17 @@ class Scheme:
         beta = np.zeros(n + 1)
         a = b = 0.0
         for k, m in enumerate(self.moves):
+            s = _reading_sign(self.reading, m.axis, a, b)
+            if s is None:
+                frame, needs, value = (("IMU", "beta", b) if m.axis == "z" else ("base", "alpha", a))
+                raise ValueError(
+                    f"scheme {self.name!r}, move {k + 1} ({m.token}): a {m.axis} rotation about "
+                    f"the {frame} axis needs {needs} = 0 or 180 deg, but {needs} = "
+                    f"{math.degrees(value) % 360:.6g} deg")
+            d = s * m.angle
             if m.axis == "z":
-                if self.reading == "imu":
-                    s = _multiple_of_pi(b)
-                    if s is None:
-                        raise ValueError(
-                            f"scheme {self.name!r}, move {k + 1} ({m.token}): a z rotation "
-                            f"about the IMU axis needs beta = 0 or 180 deg, but beta = "
-                            f"{math.degrees(b) % 360:.6g} deg")
-                    d = s * m.angle
-                else:
-                    d = m.angle
                 axis[k], a = 0, a + d
             else:
-                if self.reading == "base":
-                    s = _multiple_of_pi(a)
-                    if s is None:
-                        raise ValueError(
-                            f"scheme {self.name!r}, move {k + 1} ({m.token}): a y rotation "
-                            f"about the base axis needs alpha = 0 or 180 deg, but alpha = "
-                            f"{math.degrees(a) % 360:.6g} deg")
-                    d = s * m.angle
-                else:
-                    d = m.angle
                 axis[k], b = 1, b + d
             delta[k] = d
             alpha[k + 1], beta[k + 1] = a, b
@@ -289,10 +290,7 @@ class Scheme:
         for k, m in enumerate(self.moves):
             d = path.delta[k]
             a, b = path.alpha[k], path.beta[k]
-            if path.axis[k] == 0:
-                s = _multiple_of_pi(b) if reading == "imu" else 1
-            else:
-                s = _multiple_of_pi(a) if reading == "base" else 1
+            s = _reading_sign(reading, AXES[path.axis[k]], a, b)
             if s is None:
                 raise ValueError(
                     f"scheme {self.name!r}, move {k + 1}: the gimbal move cannot be written "
