@@ -86,7 +86,7 @@ from .quadrature import move_integrals
 from .schemes import LETTERS, GimbalPath, Move, Scheme, scheme_to_csv
 
 __all__ = [
-    "MOVE_SETS", "ERROR_TYPES", "OBJECTIVES", "Constraints", "MoveTable", "move_table",
+    "MOVE_SETS", "ERROR_TYPES", "OBJECTIVES", "VELOCITY_OBJECTIVES", "velocity_array", "Constraints", "MoveTable", "move_table",
     "SearchResult", "search", "scheme_metrics", "metrics_array", "objective_value",
     "check_constraints", "forbidden_blocks", "orbit", "save_to_catalogue", "catalogue_csv",
     "space_size", "codes_to_sequences", "sequences_to_codes", "offset_block_sequences",
@@ -966,7 +966,25 @@ OBJECTIVES = {
     "paper": "lexicographic: the max over (drift, scale, install) first, then the mean (the "
              "paper's Section 4 argument: equal maxima, smallest average)",
     "dwell": "sum over axes of the mean |dwell residual| (stop-orientation balance)",
+    "mean_velocity": "sum over east and north of the mean |velocity error| of Section 5 "
+                     "(rinslib.velocity, all sources, unit errors, g = 1, rate 1)",
+    "max_velocity": "sum over east and north of the max |velocity error| of Section 5",
 }
+VELOCITY_OBJECTIVES = ("mean_velocity", "max_velocity")
+
+
+def velocity_array(codes: np.ndarray, table: MoveTable, reading: str) -> dict:
+    """Section-5 velocity metrics of each sequence (``rinslib.velocity.velocity_metrics``,
+    source ``all``, unit errors summed, g = 1, unit rate): ``{"vmax", "vmean"}``, (n, 2)
+    east/north. A loop over the sequences (about 5 ms each): used only to rank the admissible
+    set when a velocity objective is asked for."""
+    from .velocity import velocity_metrics
+
+    vmax, vmean = np.zeros((len(codes), 2)), np.zeros((len(codes), 2))
+    for k, seq in enumerate(codes_to_sequences(codes, table.letters)):
+        m = velocity_metrics(Scheme.from_sequence(seq, reading=reading))["all"]
+        vmax[k], vmean[k] = np.abs(m["max"]), np.abs(m["mean"])
+    return {"vmax": vmax, "vmean": vmean}
 
 
 def objective_value(metrics: dict, objective: str = "paper") -> np.ndarray:
@@ -983,6 +1001,12 @@ def objective_value(metrics: dict, objective: str = "paper") -> np.ndarray:
                         axis=1)
     if objective == "dwell":
         return mn[:, 3].sum(axis=1)
+    if objective in VELOCITY_OBJECTIVES:
+        key = "vmean" if objective == "mean_velocity" else "vmax"
+        if key not in metrics:
+            raise ValueError(f"objective {objective!r} needs the velocity metrics "
+                             "(design.velocity_array)")
+        return metrics[key].sum(axis=1)
     kind, et = objective.split("_")
     t = ERROR_TYPES.index(et)
     return (mx if kind == "max" else mn)[:, t].sum(axis=1)
@@ -1046,7 +1070,12 @@ class SearchResult:
                                     source=src, **kw)
 
     def metrics_of(self, k: int) -> dict:
-        return _metrics_dict(self.metrics["max"][k], self.metrics["mean"][k])
+        out = _metrics_dict(self.metrics["max"][k], self.metrics["mean"][k])
+        if "vmean" in self.metrics:
+            for key, name in (("vmax", "max"), ("vmean", "mean")):
+                for i, comp in enumerate(("east", "north")):
+                    out[f"{name}_velocity_{comp}"] = round(float(self.metrics[key][k, i]), 6)
+        return out
 
     def best(self, n: int = 5) -> list[dict]:
         return [{"sequence": s, "metrics": self.metrics_of(k)}
@@ -1215,6 +1244,8 @@ def _search(cons, objective, limit, symmetry, source):
     metrics = {"max": np.zeros((0, 4, 3)), "mean": np.zeros((0, 4, 3))}
     if found:
         metrics = metrics_array(codes, table)
+        if objective in VELOCITY_OBJECTIVES:
+            metrics.update(velocity_array(codes, table, cons.reading))
         order = _rank(objective_value(metrics, objective), codes)
         codes = codes[order]
         metrics = {k: v[order] for k, v in metrics.items()}
