@@ -41,6 +41,7 @@ from .schemes import Scheme
 from .sensors import SensorErrors
 from .strapdown import LANES, MAX_UPDATE_ANGLE, SIMD_LANES, ensure_compiled, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
 from .turntable import Trajectory, Turntable
+from .validation import positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "INDICATORS", "compute_metrics", "run_keys", "simulate_batch"]
@@ -52,16 +53,6 @@ ARCSEC = math.radians(1.0) / 3600.0
 INDICATORS = {"lat_m": 1.0, "lon_m": 1.0, "ve_mps": 1.0, "vn_mps": 1.0,
               "roll_arcsec": 1.0 / ARCSEC, "pitch_arcsec": 1.0 / ARCSEC,
               "yaw_arcsec": 1.0 / ARCSEC}
-
-
-def _check_positive(v, what):
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        raise ValueError(f"{what} must be a number, got {v!r}") from None
-    if not math.isfinite(x) or x <= 0:
-        raise ValueError(f"{what} must be positive, got {v!r}")
-    return x
 
 
 @dataclass(frozen=True)
@@ -87,10 +78,10 @@ class SimConfig:
     def __post_init__(self):
         if self.scheme is not None and not isinstance(self.scheme, Scheme):
             raise ValueError(f"scheme must be a Scheme or None, got {type(self.scheme).__name__}")
-        object.__setattr__(self, "hours", _check_positive(self.hours, "hours"))
-        object.__setattr__(self, "imu_rate", _check_positive(self.imu_rate, "IMU rate (Hz)"))
+        object.__setattr__(self, "hours", positive_number(self.hours, "hours"))
+        object.__setattr__(self, "imu_rate", positive_number(self.imu_rate, "IMU rate (Hz)"))
         object.__setattr__(self, "output_interval",
-                           _check_positive(self.output_interval, "output interval (s)"))
+                           positive_number(self.output_interval, "output interval (s)"))
         dec = self.output_interval * self.imu_rate
         if abs(dec - round(dec)) > 1e-9 or round(dec) % 2 or round(dec) < 2:
             raise ValueError(f"the output interval ({self.output_interval} s) must be an even "
