@@ -13,7 +13,8 @@ import sys
 
 from .catalogue import catalogue, resolve_scheme
 
-__all__ = ["main", "COMMANDS", "add_scheme_argument", "emit"]
+__all__ = ["main", "COMMANDS", "add_scheme_argument", "add_case_arguments", "case_from_args",
+           "emit"]
 
 
 def add_scheme_argument(p: argparse.ArgumentParser, required: bool = True):
@@ -21,6 +22,36 @@ def add_scheme_argument(p: argparse.ArgumentParser, required: bool = True):
                    help="catalogue name or alias, CSV file, or inline sequence ('E G F H ...')")
     p.add_argument("--reading", default="base", choices=["base", "imu", "gimbal"],
                    help="reading of an inline sequence (default: base)")
+
+
+def add_case_arguments(p: argparse.ArgumentParser, imu_rate_help: str = "IMU rate (Hz), default 100"):
+    """The simulation case shared by ``simulate``, ``covariance`` and ``budget``: scheme,
+    duration, IMU rate, turntable timing (assumed defaults) and sensor errors."""
+    add_scheme_argument(p)
+    p.add_argument("--hours", type=float, default=24.0, help="duration (h), default 24")
+    p.add_argument("--imu-rate", type=float, default=100.0, help=imu_rate_help)
+    p.add_argument("--rate-dps", type=float, default=10.0,
+                   help="turntable rate (deg/s), default 10 (assumed)")
+    p.add_argument("--accel-dps2", type=float, default=10.0,
+                   help="turntable angular acceleration (deg/s^2), default 10 (assumed)")
+    p.add_argument("--dwell-s", type=float, default=60.0,
+                   help="dwell per position (s), default 60 (assumed)")
+    p.add_argument("--imu", default="default",
+                   help="sensor errors: JSON file or preset (default, perfect); default: default")
+
+
+def case_from_args(args):
+    """``(scheme, turntable, sensor_errors)`` from :func:`add_case_arguments`' options, after
+    checking ``--hours`` and ``--imu-rate`` (``ValueError`` naming the option)."""
+    from .sensors import SensorErrors
+    from .turntable import Turntable
+    from .validation import positive_number
+
+    positive_number(args.hours, "--hours")
+    positive_number(args.imu_rate, "--imu-rate")
+    scheme = resolve_scheme(args.scheme, args.reading)
+    tt = Turntable.from_degrees(args.rate_dps, args.accel_dps2, args.dwell_s)
+    return scheme, tt, SensorErrors.from_json(args.imu)
 
 
 def emit(obj, as_json: bool, text: str | None = None, out=None):

@@ -16,42 +16,21 @@ sampling), so it does not change the result.
 """
 from __future__ import annotations
 
-import math
 
-from .cli import COMMANDS, add_scheme_argument, emit
+from .cli import COMMANDS, add_case_arguments, case_from_args, emit
 
 __all__ = ["covariance_report", "budget_report"]
 
 
 def _common(p):
-    add_scheme_argument(p)
-    p.add_argument("--hours", type=float, default=24.0, help="duration (h), default 24")
-    p.add_argument("--imu", default="default",
-                   help="sensor errors: JSON file or preset (default, perfect); default: default")
-    p.add_argument("--rate-dps", type=float, default=10.0, help="turntable rate (deg/s)")
-    p.add_argument("--accel-dps2", type=float, default=10.0,
-                   help="turntable angular acceleration (deg/s^2)")
-    p.add_argument("--dwell-s", type=float, default=60.0, help="dwell per stop (s)")
-    p.add_argument("--imu-rate", type=float, default=100.0,
-                   help="IMU rate (Hz); accepted for symmetry with simulate, unused (the "
-                        "linear model is continuous)")
+    add_case_arguments(p, imu_rate_help="IMU rate (Hz); accepted for symmetry with simulate, "
+                                        "unused (the linear model is continuous)")
     p.add_argument("--dt", type=float, default=10.0, help="output step (s), default 10")
     p.add_argument("--json", action="store_true", help="print JSON")
 
 
 def _setup(args):
-    from .catalogue import resolve_scheme
-    from .sensors import SensorErrors
-    from .turntable import Turntable
-
-    if not (math.isfinite(args.hours) and args.hours > 0):
-        raise ValueError(f"--hours must be a positive number, got {args.hours}")
-    if not (math.isfinite(args.imu_rate) and args.imu_rate > 0):
-        raise ValueError(f"--imu-rate must be a positive number of Hz, got {args.imu_rate}")
-    scheme = resolve_scheme(args.scheme, args.reading)
-    tt = Turntable.from_degrees(args.rate_dps, args.accel_dps2, args.dwell_s)
-    errors = SensorErrors.from_json(args.imu)
-    return scheme, tt, errors
+    return case_from_args(args)
 
 
 def _indicators(values) -> dict:

@@ -17,28 +17,15 @@ from __future__ import annotations
 import json
 import sys
 
-from .catalogue import resolve_scheme
-from .cli import COMMANDS, add_scheme_argument, emit
+from .cli import COMMANDS, add_case_arguments, case_from_args, emit
 from .montecarlo import METRICS, SimConfig, run_monte_carlo
-from .sensors import SensorErrors
-from .turntable import Turntable
 
 __all__ = ["add_arguments", "run"]
 
 
 def add_arguments(p):
-    add_scheme_argument(p)
-    p.add_argument("--hours", type=float, default=24.0, help="duration (h), default 24")
+    add_case_arguments(p)
     p.add_argument("--runs", type=int, default=50, help="Monte Carlo runs, default 50")
-    p.add_argument("--imu-rate", type=float, default=100.0, help="IMU rate (Hz), default 100")
-    p.add_argument("--rate-dps", type=float, default=10.0,
-                   help="turntable rate (deg/s), default 10 (assumed)")
-    p.add_argument("--accel-dps2", type=float, default=10.0,
-                   help="turntable angular acceleration (deg/s^2), default 10 (assumed)")
-    p.add_argument("--dwell-s", type=float, default=60.0,
-                   help="dwell per position (s), default 60 (assumed)")
-    p.add_argument("--imu", default="default",
-                   help="sensor errors: JSON file or preset (default, perfect); default: default")
     p.add_argument("--seed", type=int, default=0, help="random seed, default 0")
     p.add_argument("--metric", default="max", choices=METRICS,
                    help="per-run indicator: max |x| (default), rms or final value")
@@ -48,16 +35,11 @@ def add_arguments(p):
 
 def build(args):
     """SimConfig and SensorErrors from parsed arguments (``ValueError`` on bad input)."""
-    if args.hours is None or not args.hours > 0:
-        raise ValueError(f"--hours must be positive, got {args.hours}")
     if args.runs is None or args.runs < 1:
         raise ValueError(f"--runs must be a positive integer, got {args.runs}")
-    if not args.imu_rate > 0:
-        raise ValueError(f"--imu-rate must be positive, got {args.imu_rate}")
-    scheme = resolve_scheme(args.scheme, args.reading)
-    tt = Turntable.from_degrees(args.rate_dps, args.accel_dps2, args.dwell_s)
+    scheme, tt, errors = case_from_args(args)
     cfg = SimConfig(scheme, hours=args.hours, imu_rate=args.imu_rate, turntable=tt)
-    return cfg, SensorErrors.from_json(args.imu)
+    return cfg, errors
 
 
 def run(args) -> int:
