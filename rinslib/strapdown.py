@@ -176,7 +176,9 @@ def ensure_compiled():
     """Compile (or load from numba's cache) :func:`navigate_lanes` once per process, with
     LLVM's vector width forced to ``SIMD_LANES`` doubles: the loop over runs then uses
     512-bit registers where available (about 1.7 times faster than LLVM's default 256-bit
-    choice on this machine; results are bitwise the same, IEEE operations only). The option
+    choice, timed by hand once during development on this project's machine and not
+    re-measured by ``benchmarks/bench_simulation.py``; results are bitwise the same, IEEE
+    operations only). The option
     is process-global in LLVM, so it is set only around this compilation, under a lock."""
     global _COMPILED
     if _COMPILED:
