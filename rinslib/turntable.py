@@ -26,7 +26,7 @@ from .rotations import gimbal_dcm
 from .schemes import Scheme
 from .validation import nonnegative_number, positive_number
 
-__all__ = ["Turntable", "Trajectory", "move_duration", "profile_distance"]
+__all__ = ["Turntable", "Trajectory", "move_duration", "move_corners", "profile_distance"]
 
 
 @dataclass(frozen=True)
@@ -65,6 +65,32 @@ class Turntable:
         return move_duration(angle, self.rate, self.accel)
 
 
+def move_corners(angle, rate, accel):
+    """The corners of the rate profile of a move through ``|angle|`` rad.
+
+    Parameters
+    ----------
+    angle : float or array
+        Signed move angle (rad); only its magnitude matters.
+    rate, accel : float
+        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
+
+    Returns
+    -------
+    peak, t_accel, duration : float or array
+        The highest rate reached (rad/s; ``rate`` for a trapezoid, ``sqrt(|angle| accel)``
+        for a triangle), the end of the acceleration phase (s; the deceleration starts at
+        ``duration - t_accel``) and the move's duration (s).
+    """
+    th = np.abs(np.asarray(angle, dtype=float))
+    peak = np.minimum(rate, np.sqrt(th * accel))
+    t_accel = peak / accel
+    duration = np.where(th >= rate * rate / accel, th / rate + rate / accel, 2.0 * t_accel)
+    if duration.ndim == 0:
+        return float(peak), float(t_accel), float(duration)
+    return peak, t_accel, duration
+
+
 def move_duration(angle, rate, accel):
     """Duration (s) of a trapezoidal (or triangular) move through ``|angle|`` rad.
 
@@ -83,9 +109,7 @@ def profile_distance(tau, angle, rate, accel):
     """
     th = np.abs(np.asarray(angle, dtype=float))
     tau = np.asarray(tau, dtype=float)
-    peak = np.minimum(rate, np.sqrt(th * accel))  # cruise rate reached
-    t1 = peak / accel
-    T = np.where(th >= rate * rate / accel, th / rate + rate / accel, 2.0 * t1)
+    peak, t1, T = (np.asarray(x) for x in move_corners(th, rate, accel))
     tau = np.clip(tau, 0.0, T)
     up = tau < t1
     down = tau > T - t1
@@ -133,8 +157,31 @@ class Trajectory:
                 f"cycle {self.cycle_time:.6g} s)")
 
     @cached_property
-    def _cycle_offset(self):
-        return self.path.alpha[-1], self.path.beta[-1]
+    def cycle_increment(self) -> tuple[float, float]:
+        """``(delta_alpha, delta_beta)``: the gimbal angles gained over one cycle (rad)."""
+        p = self.path
+        return float(p.alpha[-1] - p.alpha[0]), float(p.beta[-1] - p.beta[0])
+
+    def period_cycles(self, max_cycles: int = 360) -> int | None:
+        """The number of cycles after which the motion repeats exactly.
+
+        Parameters
+        ----------
+        max_cycles : int
+            Largest number of cycles tried.
+
+        Returns
+        -------
+        int or None
+            The smallest ``k >= 1`` for which ``k`` cycles bring both gimbal angles back to
+            their start values modulo 2 pi (so that every quantity driven by ``C_p^b``
+            repeats with period ``k * cycle_time``), or ``None`` if there is none up to
+            ``max_cycles`` (a scheme that does not close).
+        """
+        for k in range(1, int(max_cycles) + 1):
+            if all(abs(math.remainder(k * x, 2 * math.pi)) < 1e-9 for x in self.cycle_increment):
+                return k
+        return None
 
     def _locate(self, t):
         t = np.asarray(t, dtype=float)
@@ -158,7 +205,7 @@ class Trajectory:
         s, w, acc = profile_distance(tau, d, tt.rate, tt.accel)
         sgn = np.sign(d)
         outer = p.axis[k] == 0
-        da0, db0 = self._cycle_offset
+        da0, db0 = self.cycle_increment
         alpha = p.alpha[k] + cycle * da0 + np.where(outer, sgn * s, 0.0)
         beta = p.beta[k] + cycle * db0 + np.where(outer, 0.0, sgn * s)
         ad = np.where(outer, sgn * w, 0.0)
