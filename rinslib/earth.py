@@ -20,9 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE", "G0"]
+from .units import G0  # standard gravity (m/s^2), used only for ug <-> m/s^2 conversions
 
-G0 = 9.80665  # standard gravity (m/s^2), used only for ug <-> m/s^2 conversions
+__all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE", "G0"]
 
 
 @dataclass(frozen=True)

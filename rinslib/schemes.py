@@ -43,7 +43,7 @@ from .validation import finite_number, nonnegative_number
 
 __all__ = [
     "LETTERS", "READINGS", "STATUSES", "Move", "Scheme", "GimbalPath",
-    "parse_sequence", "load_scheme_csv", "scheme_to_csv",
+    "parse_sequence", "load_scheme_csv", "scheme_to_csv", "reading_sign",
 ]
 
 LETTERS: dict[str, tuple[str, float]] = {
@@ -167,7 +167,7 @@ def _multiple_of_pi(angle: float) -> int | None:
     return None
 
 
-def _reading_sign(reading: str, axis: str, alpha: float, beta: float) -> int | None:
+def reading_sign(reading: str, axis: str, alpha: float, beta: float) -> int | None:
     """The sign s with which a rotation about ``axis`` in ``reading``, made at gimbal angles
     (alpha, beta), turns its gimbal (increment = s * angle); ``None`` if the gimbal cannot
     make it. s = +-1 is its own inverse, so it also converts gimbal increments back.
@@ -261,7 +261,7 @@ class Scheme:
         beta = np.zeros(n + 1)
         a = b = 0.0
         for k, m in enumerate(self.moves):
-            s = _reading_sign(self.reading, m.axis, a, b)
+            s = reading_sign(self.reading, m.axis, a, b)
             if s is None:
                 frame, needs, value = (("IMU", "beta", b) if m.axis == "z" else ("base", "alpha", a))
                 raise ValueError(
@@ -290,7 +290,7 @@ class Scheme:
         for k, m in enumerate(self.moves):
             d = path.delta[k]
             a, b = path.alpha[k], path.beta[k]
-            s = _reading_sign(reading, AXES[path.axis[k]], a, b)
+            s = reading_sign(reading, AXES[path.axis[k]], a, b)
             if s is None:
                 raise ValueError(
                     f"scheme {self.name!r}, move {k + 1}: the gimbal move cannot be written "

@@ -41,20 +41,19 @@ from pathlib import Path
 
 import numpy as np
 
-from .earth import G0
+from .units import ARCSEC, DPH, DPSH, PPM, UG, UGPSHZ
 
 __all__ = ["SensorErrors", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "PRESETS",
            "DEFAULT_PROVENANCE", "load_errors", "misalignment_matrix"]
 
 MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
+"""Names of the six installation (non-orthogonality) terms, in the order of every
+6-vector of misalignments in the library: ``"yz"`` is the sensitivity of the y sensor to the
+rate or specific force along z."""
 MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
+"""``(row, column)`` of each term of :data:`MISALIGNMENT_ORDER` in the 3x3 matrix of
+:func:`misalignment_matrix` (the one owner of this convention)."""
 
-DPH = math.radians(1.0) / 3600.0        # deg/h -> rad/s
-PPM = 1e-6
-ARCSEC = math.radians(1.0) / 3600.0     # arcsec -> rad
-UG = 1e-6 * G0                          # ug -> m/s^2
-DPSH = math.radians(1.0) / 60.0         # deg/sqrt(h) -> rad/sqrt(s)
-UGPSHZ = UG                             # ug/sqrt(Hz) -> (m/s^2)/sqrt(Hz) = m/s/sqrt(s)
 
 # key -> (attribute, length, factor to SI)
 _KEYS = {
