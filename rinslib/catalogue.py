@@ -5,8 +5,8 @@
 ``o1``...). ``resolve_scheme(spec)`` also accepts a CSV path or an inline sequence string
 (letters or tokens), which is what every command-line option ``--scheme`` takes.
 
-Provenance: only option1 is recovered; options 2 and 4 are reconstructions, options 3 and
-5 provisional placeholders (see each file's header and ``shared/research/schemes.md``).
+Provenance: only option1 is recovered; options 2 to 5 are reconstructions (see each file's
+header and the conventions chapter, ``book/conventions.md``, "The five compared schemes").
 """
 from __future__ import annotations
 

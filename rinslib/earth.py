@@ -9,8 +9,8 @@ the free-air series of eq. 4-3; PSINS ``glvs.m`` / ``earth.m`` for the truncated
 (f = 1/298.257, omega_ie = 7.2921151467e-5 rad/s) and its gravity series
 ``g = g0 (1 + 5.27094e-3 sin^2 L + 2.32718e-5 sin^4 L) - 3.086e-6 h``.
 
-``schemes.md`` section 5: the Earth model is a parameter; the simulation and the linear
-error model use the same :class:`Earth` instance, so that a perfect IMU sees no model
+As the conventions chapter says (``book/conventions.md``, "Models and references"), the
+Earth model is a parameter; the simulation and the linear error model use the same :class:`Earth` instance, so that a perfect IMU sees no model
 mismatch.
 """
 from __future__ import annotations
@@ -132,7 +132,7 @@ class Site:
     """A static site: geodetic latitude, longitude (rad) and ellipsoidal height (m).
 
     The default is **assumed**: Zhengzhou (34.8 N, 113.6 E, 100 m), the authors' laboratory
-    city; the paper's coordinates were lost (``schemes.md`` section 3).
+    city; the paper's coordinates were lost (``book/conventions.md``, "Parameters and assumed values").
     """
 
     lat: float = math.radians(34.8)

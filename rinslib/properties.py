@@ -12,7 +12,7 @@
 * :func:`odd_symmetries` - the odd-symmetric relations of the cumulative-angle profiles
   (definition in its docstring), and :func:`odd_symmetry_count`.
 * :func:`scale_factor_residual` - the attitude residual of a unit scale-factor error on all
-  three gyros after each position (Earth rate ignored), the check of ``schemes.md`` section 1.
+  three gyros after each position (Earth rate ignored), the check of the conventions chapter (``book/conventions.md``, "Frames, letters and readings").
 
 Tolerances are absolute, 1e-9 in the matrices (entries are O(1) to O(pi)).
 """

@@ -2,7 +2,7 @@
 
 A *scheme* is an ordered list of moves. Each move turns the IMU about ``z`` or ``y`` by a
 signed angle and is followed by a stop ("position") of a given dwell. The paper writes
-schemes in letters (``schemes.md`` section 1)::
+schemes in letters (the conventions chapter, ``book/conventions.md``, "Frames, letters and readings")::
 
     A = Z+180, B = Z-180, C = Y+180, D = Y-180, E = Z+90, F = Z-90, G = Y+90, H = Y-90
 
@@ -51,7 +51,7 @@ LETTERS: dict[str, tuple[str, float]] = {
     "E": ("z", 90.0), "F": ("z", -90.0), "G": ("y", 90.0), "H": ("y", -90.0),
 }
 READINGS = ("base", "imu", "gimbal")
-STATUSES = ("recovered", "reconstructed", "provisional", "user")
+STATUSES = ("recovered", "reconstructed", "designed", "user")
 AXES = ("z", "y")
 _TOKEN = re.compile(r"^([ZzYy])\s*([+-])\s*(\d+(?:\.\d*)?|\.\d+)$")
 _ANGLE_TOL = 1e-9  # rad, tolerance for "alpha is a multiple of 180 deg"
@@ -184,9 +184,28 @@ def reading_sign(reading: str, axis: str, alpha: float, beta: float) -> int | No
 class Scheme:
     """A rotation scheme: moves in a reading, with provenance.
 
-    ``status`` is one of ``recovered`` (sequence found in public sources), ``reconstructed``
-    (built from the paper's stated properties), ``provisional`` (a placeholder that meets the
-    stated properties by construction) or ``user``. ``source`` says where it comes from.
+    Parameters
+    ----------
+    name : str
+        Short name (``"option5"``, or the user's).
+    moves : tuple of Move
+        The moves of one cycle, in order; each has an axis (``"z"`` or ``"y"``), a signed
+        angle (rad) and an optional own dwell (s).
+    reading : {"base", "imu", "gimbal"}
+        About which axes the angles are measured (the conventions chapter,
+        ``book/conventions.md``, "Frames, letters and readings"); default ``"base"``.
+    status : {"recovered", "reconstructed", "designed", "user"}
+        Provenance class: ``recovered`` (sequence found in public sources),
+        ``reconstructed`` (built from the paper's stated properties), ``designed`` (found by
+        this project's search for its own objectives) or ``user``.
+    source : str
+        Where the sequence comes from.
+    aliases : tuple of str
+        Other names the catalogue accepts.
+    notes : str
+        Free text (reading decisions, caveats).
+    option : int or None
+        The paper's option number (1-5) for catalogue schemes.
     """
 
     name: str

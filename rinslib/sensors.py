@@ -28,7 +28,8 @@ key                            meaning                 values
 =============================  ======================  =======
 
 A missing key means zero; an unknown key is an error. 1 ug = 1e-6 * 9.80665 m/s^2.
-Presets: ``default`` -- the **assumed** values of ``schemes.md`` section 3 (PSINS
+Presets: ``default`` -- the **assumed** values of the conventions chapter (``book/conventions.md``,
+"Parameters and assumed values"; PSINS
 ``imuerrset.m`` "typical inertial grade"; only the 50 ug accelerometer bias is the paper's)
 and ``perfect`` (all zero). SI inside: rad/s, rad, m/s^2, rad/sqrt(s), m/s/sqrt(s).
 """
@@ -88,7 +89,8 @@ DEFAULT_PROVENANCE = {
     "arw_dpsh": "assumed (PSINS imuerrset)",
     "vrw_ugpshz": "assumed (PSINS imuerrset)",
 }
-"""Where each ``default`` value comes from (``schemes.md`` section 3)."""
+"""Where each ``default`` value comes from (``book/conventions.md``,
+"Parameters and assumed values")."""
 
 
 def misalignment_matrix(values) -> np.ndarray:

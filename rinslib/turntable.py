@@ -8,7 +8,7 @@ schedule repeats, the gimbal angles continuing from where the cycle left them.
 
 Vectorised functions of time give the gimbal angles ``alpha(t)`` (outer, about base z) and
 ``beta(t)`` (inner), their rates and accelerations, ``C_p^b(t) = Rz(alpha) Ry(beta)``, and
-the turntable rate seen in p (``schemes.md`` section 1)::
+the turntable rate seen in p (``book/conventions.md``, "Frames, letters and readings")::
 
     omega_bp^p = alpha_dot * (-sin beta, 0, cos beta) + beta_dot * (0, 1, 0)
 
@@ -40,7 +40,7 @@ class Turntable:
     dwell : default dwell after each move (s), >= 0; a move's own dwell overrides it.
 
     The defaults (10 deg/s, 10 deg/s^2, 60 s) are **assumed** typical FOG RINS values, not
-    the paper's (its values were lost; ``schemes.md`` section 3).
+    the paper's (its values were lost; ``book/conventions.md``, "Parameters and assumed values").
     """
 
     rate: float = math.radians(10.0)

@@ -101,7 +101,7 @@ def test_catalogue_has_five_options_with_provenance():
     cat = catalogue()
     assert list(cat) == ["option1", "option2", "option3", "option4", "option5"]
     assert cat["option1"].status == "recovered"
-    assert all(s.status in ("reconstructed", "provisional") for n, s in cat.items() if n != "option1")
+    assert all(s.status == "reconstructed" for n, s in cat.items() if n != "option1")
     assert all(s.source for s in cat.values())
     assert get_scheme("traditional-16").name == "option1"
     assert get_scheme("64-POSITION").name == "option5"
