@@ -2,33 +2,51 @@
 Scheme for Inertial Navigation Systems Using a 64-Position Approach", Sensors 2026, 26(6),
 1796 (doi:10.3390/s26061796).
 
+The user's path
+---------------
+>>> import rinslib
+>>> mine = rinslib.Scheme.from_sequence("E E G G F F H H H H F F G G E E", name="mine")
+>>> ev = rinslib.evaluate(mine, rinslib.Turntable.from_degrees(10, 10, 60))
+>>> ev.to_dict()["linear"]["b"]["max_rms"]["lat_m"]          # doctest: +SKIP
+
+:func:`evaluate` returns one :class:`Evaluation` (properties, residuals, velocity errors,
+the linear model's 24 h statistics, the Monte Carlo on request). Schemes of the catalogue:
+:func:`get_scheme` (``"option1"`` .. ``"option5"`` or an alias), :func:`resolve_scheme`
+(also a CSV file or an inline sequence). Conventions (frames, readings, letters, units,
+provenance): the book's conventions chapter, ``book/conventions.md``.
+
 Modules
 -------
-rotations   elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
-schemes     schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
-catalogue   the paper's five compared schemes (option1..option5) with provenance
-turntable   trapezoidal turntable motion and the gimbal trajectory
-quadrature  numerical modulation integrals along a gimbal path
-properties  cumulative angle, closure, compensation period, odd symmetry
-modulation  sympy closed forms of the modulated gyro errors, attitude residuals per scheme
-velocity    east/north velocity errors of rotation modulation (static base, Section 5)
-earth       WGS-84 Earth model value object (radii, gravity, Earth rate), PSINS variant, Site
-sensors     SensorErrors value object (JSON keys, presets default / perfect, SI inside)
-imu_truth   true IMU inputs and periodic increment tables on the turning turntable
-strapdown   numba ENU strapdown kernel (coning, sculling), SIMD over runs, in-kernel noise
-montecarlo  Monte Carlo runner (cases fixed / drawn, any Executor), metrics max / rms / final
-errormodel  linear static-base error model: exact unit responses, Monte Carlo moments, budget, sweeps
-design      constrained exhaustive search over rotation schemes; reconstructions of options 3 and 5
-validation  shared input checks (clear ValueError messages)
-reporting   tables for the book: sequence tables, readings, claims 1-3, paper facts
-plotting    shared figure style; scheme labels that carry the provenance status
-cli         ``python -m rinslib`` (schemes, residuals, velocity, simulate, covariance,
-            budget, design)
+units        units, the seven indicators, the Monte Carlo case names (one owner each)
+validation   shared input checks (clear ValueError messages)
+rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
+schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
+catalogue    the paper's five compared schemes (option1..option5) with provenance
+properties   cumulative angle, closure, compensation period, odd symmetry
+quadrature   numerical modulation integrals along a gimbal path
+turntable    trapezoidal turntable motion (sole owner of the profile and the cycle period)
+modulation   sympy closed forms of the modulated gyro errors, attitude residuals (Section 4)
+velocity     east/north velocity errors of rotation modulation (static base, Section 5)
+earth        WGS-84 Earth model value object, PSINS variant, Site
+sensors      SensorErrors value object (JSON keys, presets, SI inside)
+imu_truth    true IMU inputs and periodic increment tables on the turning turntable
+strapdown    strapdown navigation (public wrapper of the private numba kernel ``_kernel``)
+montecarlo   Monte Carlo runner (cases a / b, any Executor), metrics max / rms / final
+errormodel   linear static-base error model: exact unit responses, moments, budget
+studies      analyses built on the models: sweeps, rankings, cross-validation
+evaluate     ``evaluate(scheme, ...)``: one result object per scheme
+design       constrained exhaustive search over rotation schemes; reconstructions
+report       tables, claim checks and figures of the book (pandas / matplotlib here only)
+cli          ``python -m rinslib`` (explicit command table, lazy imports)
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme
-from .schemes import Move, Scheme, parse_sequence, load_scheme_csv
+from .earth import DEFAULT_SITE, PSINS, WGS84, Earth, Site
+from .evaluate import Evaluation, evaluate
+from .schemes import Move, Scheme, load_scheme_csv, parse_sequence
+from .sensors import SensorErrors
 from .turntable import Trajectory, Turntable
 
 __version__ = "0.1.0"
 __all__ = ["Move", "Scheme", "parse_sequence", "load_scheme_csv", "catalogue", "get_scheme",
-           "resolve_scheme", "Trajectory", "Turntable"]
+           "resolve_scheme", "Trajectory", "Turntable", "SensorErrors", "Earth", "WGS84",
+           "PSINS", "Site", "DEFAULT_SITE", "evaluate", "Evaluation"]
