@@ -22,14 +22,36 @@ OPTIONS = ("option1", "option2", "option3", "option4", "option5")
 
 
 def data_dir() -> Path:
-    """The project's ``data/`` folder (``RINSLIB_DATA`` overrides it)."""
+    """The project's ``data/`` folder.
+
+    Returns
+    -------
+    pathlib.Path
+        The folder named by the environment variable ``RINSLIB_DATA`` if it is set, else
+        ``data/`` next to the package folder.
+    """
     env = os.environ.get("RINSLIB_DATA")
     return Path(env) if env else Path(__file__).resolve().parent.parent / "data"
 
 
 @lru_cache(maxsize=None)
 def catalogue() -> dict[str, Scheme]:
-    """All catalogue schemes by name, in option order."""
+    """All catalogue schemes (``data_dir() / "schemes" / *.csv``) by name, in option order.
+
+    The result is cached for the life of the process.
+
+    Returns
+    -------
+    dict of str to Scheme
+        Schemes with an option number first (by option), then the others by name.
+
+    Raises
+    ------
+    FileNotFoundError
+        If the folder ``schemes`` of :func:`data_dir` does not exist.
+    ValueError
+        If a scheme file is malformed (:func:`rinslib.schemes.load_scheme_csv`).
+    """
     folder = data_dir() / "schemes"
     if not folder.is_dir():
         raise FileNotFoundError(f"the scheme catalogue folder {folder} does not exist")
@@ -39,6 +61,13 @@ def catalogue() -> dict[str, Scheme]:
 
 
 def scheme_names() -> list[str]:
+    """The names of the catalogue schemes.
+
+    Returns
+    -------
+    list of str
+        The keys of :func:`catalogue`, in option order.
+    """
     return list(catalogue())
 
 
@@ -51,7 +80,25 @@ def _lookup(name: str) -> Scheme | None:
 
 
 def get_scheme(name: str) -> Scheme:
-    """A catalogue scheme by name or alias; ``ValueError`` listing the known names otherwise."""
+    """A catalogue scheme by name or alias.
+
+    Parameters
+    ----------
+    name : str
+        A scheme name (``"option1"`` .. ``"option5"``) or an alias (``"64-position"``,
+        ``"o5"``, ...); case and surrounding white space are ignored.
+
+    Returns
+    -------
+    Scheme
+        The catalogue entry.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` is not a string or names no catalogue scheme; the message lists the
+        known names.
+    """
     s = _lookup(name) if isinstance(name, str) else None
     if s is None:
         known = ", ".join(f"{s.name} ({'/'.join(s.aliases[:1])})" for s in catalogue().values())
@@ -62,8 +109,27 @@ def get_scheme(name: str) -> Scheme:
 def resolve_scheme(spec, reading: str = "base") -> Scheme:
     """A :class:`Scheme` from a Scheme, a catalogue name/alias, a CSV path or a sequence.
 
-    ``reading`` applies to inline sequences only (catalogue entries and CSV files carry
-    their own).
+    Parameters
+    ----------
+    spec : Scheme or str
+        Tried in this order: a :class:`Scheme` (returned as it is), a catalogue name or
+        alias (as :func:`get_scheme`), a CSV path (a name ending in ``.csv`` or an existing
+        file, :func:`rinslib.schemes.load_scheme_csv`), an inline sequence of letters or
+        tokens (:meth:`Scheme.from_sequence`, status ``"user"``).
+    reading : {"base", "imu", "gimbal"}
+        Reading of an inline sequence; catalogue entries and CSV files carry their own.
+
+    Returns
+    -------
+    Scheme
+        The resolved scheme.
+
+    Raises
+    ------
+    ValueError
+        If ``spec`` is not a Scheme or a non-empty string, if a CSV file is unreadable or
+        malformed, or if the string is none of the above (the message lists the catalogue
+        names and the parse error).
     """
     if isinstance(spec, Scheme):
         return spec

@@ -11,7 +11,26 @@ __all__ = ["finite_number", "positive_number", "nonnegative_number"]
 
 
 def finite_number(value, what: str) -> float:
-    """``float(value)``; ``ValueError`` naming ``what`` if it is not a finite number."""
+    """``float(value)``, checked to be a finite number.
+
+    Parameters
+    ----------
+    value : object
+        The input; anything ``float()`` accepts except ``bool``.
+    what : str
+        What the value is, for the error message (e.g. ``"turntable rate"``).
+
+    Returns
+    -------
+    float
+        ``float(value)``.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is a ``bool``, cannot be converted by ``float()``, or is not finite
+        (NaN, +-inf); the message names ``what``.
+    """
     if isinstance(value, bool):
         raise ValueError(f"{what} must be a number, got {value!r}")
     try:
@@ -24,7 +43,25 @@ def finite_number(value, what: str) -> float:
 
 
 def positive_number(value, what: str) -> float:
-    """A finite number > 0, else ``ValueError`` naming ``what``."""
+    """``float(value)``, checked to be a finite number > 0.
+
+    Parameters
+    ----------
+    value : object
+        The input, as for :func:`finite_number`.
+    what : str
+        What the value is, for the error message.
+
+    Returns
+    -------
+    float
+        ``float(value)``, > 0.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a finite number (:func:`finite_number`) or is <= 0.
+    """
     v = finite_number(value, what)
     if v <= 0:
         raise ValueError(f"{what} must be positive, got {value!r}")
@@ -32,7 +69,25 @@ def positive_number(value, what: str) -> float:
 
 
 def nonnegative_number(value, what: str) -> float:
-    """A finite number >= 0, else ``ValueError`` naming ``what``."""
+    """``float(value)``, checked to be a finite number >= 0.
+
+    Parameters
+    ----------
+    value : object
+        The input, as for :func:`finite_number`.
+    what : str
+        What the value is, for the error message.
+
+    Returns
+    -------
+    float
+        ``float(value)``, >= 0.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a finite number (:func:`finite_number`) or is < 0.
+    """
     v = finite_number(value, what)
     if v < 0:
         raise ValueError(f"{what} must be >= 0, got {value!r}")
