@@ -86,40 +86,51 @@ from scipy.special import erf
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .quadrature import gauss_nodes
 from .schemes import Scheme
-from .turntable import Trajectory, Turntable
+from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
+from .turntable import Trajectory, Turntable, move_corners
+from .units import INDICATOR_NAMES, indicator_factors
 
 __all__ = [
-    "STATES", "INDICATORS", "PARAMS", "PARAM_GROUPS", "MIS_ORDER", "ErrorModel",
+    "STATES", "PARAMS", "PARAM_GROUPS", "ErrorModel",
     "system_matrix", "input_matrix", "output_matrix", "discretize", "van_loan",
-    "unit_forcing", "unit_responses", "propagate_reference", "Responses", "noise_covariance",
-    "parameter_vector", "noise_levels", "statistics", "Statistics", "expected_abs",
-    "table6_expected", "budget", "indicator_scale", "INDICATOR_UNITS", "ARCSEC", "analyse",
-    "equal_cycle_turntable", "sweep", "noise_indicator_var", "cross_validate",
-    "sensitivity", "ranking", "SCHULER_S", "cycle_residuals", "sampled_indicators",
+    "unit_forcing", "forcing_period_cycles", "cycle_segments", "unit_responses",
+    "propagate_reference", "Responses", "input_noise_covariance", "noise_covariance",
+    "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
+    "expected_abs", "table6_expected", "budget", "sampled_indicators",
 ]
 
 STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon")
-INDICATORS = ("lat_m", "lon_m", "ve_mps", "vn_mps", "roll_arcsec", "pitch_arcsec", "yaw_arcsec")
-INDICATOR_UNITS = ("m", "m", "m/s", "m/s", "arcsec", "arcsec", "arcsec")
-ARCSEC = math.pi / 180.0 / 3600.0
-MIS_ORDER = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
-_MIS_NAMES = ("yz", "zy", "zx", "xz", "xy", "yx")
+"""The seven error states, SI: misalignment phi (rad, ENU), velocity error (m/s, E and N),
+latitude and longitude error (rad)."""
 PARAMS = tuple(
     [f"{s}_{kind}_{a}" for s in ("gyro",) for kind in ("bias", "sf") for a in "xyz"]
-    + [f"gyro_mis_{m}" for m in _MIS_NAMES]
+    + [f"gyro_mis_{m}" for m in MISALIGNMENT_ORDER]
     + [f"accel_{kind}_{a}" for kind in ("bias", "sf") for a in "xyz"]
-    + [f"accel_mis_{m}" for m in _MIS_NAMES])
+    + [f"accel_mis_{m}" for m in MISALIGNMENT_ORDER])
 """The 24 constant sensor-error parameters, SI: gyro bias (rad/s), scale factor (-),
 installation (rad), the same for the accelerometers (bias in m/s^2)."""
 PARAM_GROUPS = {"gyro bias": slice(0, 3), "gyro scale factor": slice(3, 6),
                 "gyro installation": slice(6, 12), "accel bias": slice(12, 15),
                 "accel scale factor": slice(15, 18), "accel installation": slice(18, 24)}
+"""The six groups of :data:`PARAMS` (name -> slice of the 24-vector)."""
+
+# -- names that moved (kept importable while their callers adapt) --------------------------------
+INDICATORS = INDICATOR_NAMES
+"""Deprecated alias of :data:`rinslib.units.INDICATOR_NAMES` (the seven indicator names)."""
+indicator_scale = indicator_factors
+"""Deprecated alias of :func:`rinslib.units.indicator_factors` (SI -> display factors)."""
+_MOVED_TO_STUDIES = ("analyse", "equal_cycle_turntable", "sweep", "cross_validate",
+                     "sensitivity", "ranking", "cycle_residuals")
 
 
-def indicator_scale() -> np.ndarray:
-    """Factors from the library's SI indicators to the display units of
-    :data:`INDICATOR_UNITS` (1 for m and m/s, rad -> arcsec for attitude)."""
-    return np.array([1, 1, 1, 1, 1 / ARCSEC, 1 / ARCSEC, 1 / ARCSEC])
+def __getattr__(name):
+    """The analyses that moved to :mod:`rinslib.studies` stay reachable as
+    ``rinslib.errormodel.<name>`` (deprecated; import them from :mod:`rinslib.studies`)."""
+    if name in _MOVED_TO_STUDIES:
+        from . import studies
+
+        return getattr(studies, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 # -- the system --------------------------------------------------------------------------------
@@ -251,19 +262,39 @@ def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
         Cr = C[:, 0:3, :] if base == 0 else C[:, 0:2, :]               # n rows E,N(,U)
         U[:, rows, base:base + 3] = Cr                                    # bias
         U[:, rows, base + 3:base + 6] = Cr * vec[:, None, :]              # scale factor
-        for k, (i, j) in enumerate(MIS_ORDER):                            # installation
+        for k, (i, j) in enumerate(MISALIGNMENT_INDEX):                            # installation
             U[:, rows, base + 6 + k] = Cr[:, :, i] * vec[:, j, None]
     return U
 
 
-def _period_cycles(traj: Trajectory, max_cycles: int = 360) -> int:
-    """Smallest k such that k cycles bring alpha and beta back modulo 2 pi."""
-    da, db = traj._cycle_offset
-    for k in range(1, max_cycles + 1):
-        if all(abs(math.remainder(k * x, 2 * math.pi)) < 1e-9 for x in (da, db)):
-            return k
-    raise ValueError("the scheme's cycle does not return the gimbal to its start orientation "
-                     f"within {max_cycles} cycles; the forcing is not periodic")
+def forcing_period_cycles(traj: Trajectory, max_cycles: int = 360) -> int:
+    """Number of scheme cycles in one period of the forcing.
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory of the scheme.
+    max_cycles : int
+        Largest number of cycles tried.
+
+    Returns
+    -------
+    int
+        :meth:`rinslib.turntable.Trajectory.period_cycles`: the smallest ``k`` for which
+        ``k`` cycles bring both gimbal angles back modulo 2 pi, so that ``C_p^n(t)`` and the
+        forcing repeat with period ``k * cycle_time`` (s).
+
+    Raises
+    ------
+    ValueError
+        If the scheme does not close within ``max_cycles`` cycles (the forcing is then not
+        periodic).
+    """
+    k = traj.period_cycles(max_cycles)
+    if k is None:
+        raise ValueError("the scheme's cycle does not return the gimbal to its start "
+                         f"orientation within {max_cycles} cycles; the forcing is not periodic")
+    return k
 
 
 @dataclass
@@ -278,7 +309,32 @@ class _Cycle:
     ends: np.ndarray
 
 
-def _segments(traj: Trajectory, k: int, h_max: float, dtheta_max: float):
+def cycle_segments(traj: Trajectory, k: int, h_max: float = 2.0, dtheta_max: float = 0.2):
+    """The integration segments of ``k`` consecutive cycles of a trajectory.
+
+    Each move is split at the corners of its rate profile (:func:`rinslib.turntable.
+    move_corners`: end of the acceleration, start of the deceleration), where the forcing's
+    derivative jumps, and into pieces of at most ``h_max`` seconds and ``dtheta_max``
+    radians of travel (smooth within a piece: Gauss-Legendre quadrature is accurate there);
+    each dwell with a positive duration is one segment (constant forcing).
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory.
+    k : int
+        Number of cycles from t = 0.
+    h_max : float
+        Longest move piece (s).
+    dtheta_max : float
+        Largest angle travelled in one move piece (rad).
+
+    Returns
+    -------
+    pieces, dwells : numpy.ndarray
+        ``(Np, 2)`` and ``(Nd, 2)`` start and end times (s) of the move pieces and of the
+        dwells.
+    """
     tt = traj.turntable
     pieces, dwells = [], []
     for c in range(k):
@@ -286,9 +342,7 @@ def _segments(traj: Trajectory, k: int, h_max: float, dtheta_max: float):
         for m in range(traj.path.positions):
             t0 = off + traj.move_start[m]
             T = traj.move_time[m]
-            th = abs(traj.path.delta[m])
-            peak = min(tt.rate, math.sqrt(th * tt.accel))
-            t1 = peak / tt.accel
+            peak, t1, _ = move_corners(traj.path.delta[m], tt.rate, tt.accel)
             br = np.unique(np.clip([0.0, t1, T - t1, T], 0.0, T))
             for a, b in zip(br[:-1], br[1:]):
                 L = b - a
@@ -316,9 +370,9 @@ def _int_exp(lam, a, b):
 def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> _Cycle:
     lam, _, Vinv = model.modal
     W = Vinv @ model.G                                                  # (7, 5)
-    k = _period_cycles(traj)
+    k = forcing_period_cycles(traj)
     period = k * traj.cycle_time
-    pieces, dwells = _segments(traj, k, h_max, dtheta_max)
+    pieces, dwells = cycle_segments(traj, k, h_max, dtheta_max)
     s, w = gauss_nodes(nodes)
 
     def modal_forcing(times):
@@ -486,7 +540,7 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
 
 
 # -- noise --------------------------------------------------------------------------------------
-def _noise_qc(arw: float, vrw: float) -> np.ndarray:
+def input_noise_covariance(arw: float, vrw: float) -> np.ndarray:
     """Continuous input noise covariance of ``u`` (5x5): arw^2 (rad^2/s), vrw^2 (m^2/s^3)."""
     return np.diag([arw ** 2] * 3 + [vrw ** 2] * 2)
 
@@ -500,7 +554,7 @@ def noise_covariance(model: ErrorModel, times, arw: float, vrw: float) -> np.nda
     """
     lam, V, Vinv = model.modal
     W = Vinv @ model.G
-    Wq = W @ _noise_qc(arw, vrw) @ W.conj().T
+    Wq = W @ input_noise_covariance(arw, vrw) @ W.conj().T
     mu = lam[:, None] + lam.conj()[None, :]
     t = np.asarray(times, dtype=float)[:, None, None]
     z = mu[None] * t
@@ -640,203 +694,6 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
             "alone_max": np.vstack([alone, extra_max]), "rms_total": np.sqrt(total)}
 
 
-# -- one-call analyses (CLI, book) ---------------------------------------------------------------
-def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
-            case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
-            responses: Responses | None = None) -> dict:
-    """Exact statistics of one scheme for a ``SensorErrors`` ``errors``.
-
-    case ``"a"``: constant errors fixed at ``errors``, noise per run; case ``"b"``:
-    constant errors drawn per run with zero mean and standard deviations ``errors``
-    (``SensorErrors.draw``), plus noise. Returns ``responses``, ``stats``
-    (:class:`Statistics`) and ``expected`` (:func:`table6_expected`), SI units.
-    """
-    p = parameter_vector(errors)
-    arw, vrw = noise_levels(errors)
-    resp = responses or unit_responses(scheme, turntable, hours, model=model, dt=dt)
-    if case == "a":
-        st = statistics(resp, p, arw, vrw, "a")
-    else:
-        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
-    return {"responses": resp, "stats": st, "expected": table6_expected(st)}
-
-
-def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable | None = None):
-    """The turntable (same rate and acceleration) whose uniform dwell makes the scheme's
-    cycle last ``cycle_s`` seconds; ``None`` if the moves alone take longer."""
-    tt = turntable or Turntable()
-    moves = float(np.sum(tt.move_duration(scheme.gimbal_path().delta)))
-    dwell = (cycle_s - moves) / scheme.positions
-    if dwell < 0:
-        return None
-    return Turntable(tt.rate, tt.accel, dwell)
-
-
-def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
-          model: ErrorModel | None = None, dt: float = 10.0) -> dict:
-    """Table-6 indicators of one scheme for each turntable setting (None entries -> NaN).
-
-    Returns arrays (len(turntables), 7), SI: ``a_max_mean`` (max_t |mean| of case a, the
-    noise-free indicator), ``a_max_rms`` (max_t of the exact RMS of case a), ``b_max_rms``
-    (the same for case b: errors drawn with standard deviations ``errors``), and
-    ``cycle_s`` (len,).
-    """
-    model = model or ErrorModel()
-    p = parameter_vector(errors)
-    arw, vrw = noise_levels(errors)
-    n = len(turntables)
-    out = {k: np.full((n, 7), np.nan) for k in ("a_max_mean", "a_max_rms", "b_max_rms")}
-    out["cycle_s"] = np.full(n, np.nan)
-    # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
-    # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
-    tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
-    vn_grid = noise_indicator_var(model, tn, arw, vrw)
-    for i, tt in enumerate(turntables):
-        if tt is None:
-            continue
-        resp = unit_responses(scheme, tt, hours, model=model, dt=dt, keep_states=False)
-        Y = resp.Y
-        mean = Y @ p
-        vn = np.stack([np.interp(resp.times, tn, vn_grid[:, i]) for i in range(7)], axis=1)
-        vb = vn + Y ** 2 @ p ** 2
-        out["a_max_mean"][i] = np.abs(mean).max(axis=0)
-        out["a_max_rms"][i] = np.sqrt(mean ** 2 + vn).max(axis=0)
-        out["b_max_rms"][i] = np.sqrt(vb).max(axis=0)
-        out["cycle_s"][i] = Trajectory(scheme, tt).cycle_time
-    return out
-
-
-def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float = 100.0,
-                   turntable: Turntable | None = None, model: ErrorModel | None = None,
-                   output_interval: float = 10.0) -> dict:
-    """The linear model against the nonlinear simulation (``rinslib.montecarlo``) on the
-    same constant error values, noise off, at the simulation's output times.
-
-    Returns ``times``, ``linear`` and ``nonlinear`` (T, 7) in SI (attitude rad), and per
-    indicator ``envelope`` = max_t |nonlinear|, ``max_diff`` = max_t |linear - nonlinear|
-    and ``rel`` = max_diff / envelope (the issue's criterion: below 2 %).
-    """
-    from .montecarlo import SimConfig, simulate_run  # the nonlinear simulation (issue 4)
-
-    model = model or ErrorModel()
-    turntable = turntable or Turntable()
-    det = errors.deterministic()
-    cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate, turntable=turntable,
-                    site=model.site, earth=model.earth, output_interval=output_interval)
-    nonlin = simulate_run(cfg, det)
-    resp = unit_responses(scheme, turntable, times=cfg.times, model=model,
-                          pvec=parameter_vector(det), keep_states=False)
-    lin = resp.Y[..., 0]
-    env = np.abs(nonlin).max(axis=0)
-    diff = np.abs(lin - nonlin).max(axis=0)
-    return {"times": cfg.times, "linear": lin, "nonlinear": nonlin, "envelope": env,
-            "max_diff": diff, "rel": diff / np.where(env > 0, env, 1.0)}
-
-
-# -- sensitivity to the timing: when does 64 beat 16? ------------------------------------------
-SCHULER_S = 84.4 * 60.0
-
-
-def sensitivity(schemes, values, mode: str = "dwell", errors=None,
-                turntable: Turntable | None = None, hours: float = 24.0,
-                model: ErrorModel | None = None, dt: float = 10.0) -> dict:
-    """Table-6 indicators of every scheme as a function of the turntable timing.
-
-    ``mode``: ``"dwell"`` (``values`` = dwell per stop, s; equal dwell for every scheme),
-    ``"cycle"`` (``values`` = cycle duration, s; each scheme's dwell is set so that its
-    cycle lasts that long, NaN where its moves alone take longer) or ``"rate"`` (``values``
-    = turntable rate, rad/s, with the acceleration and dwell of ``turntable``).
-    Returns ``{"mode", "values", "results": {scheme name: sweep dict}}`` (:func:`sweep`).
-    """
-    from .sensors import SensorErrors
-
-    if mode not in ("dwell", "cycle", "rate"):
-        raise ValueError(f"mode must be 'dwell', 'cycle' or 'rate', got {mode!r}")
-    values = np.asarray(values, dtype=float)
-    if values.ndim != 1 or not np.all(np.isfinite(values)) or np.any(values < 0):
-        raise ValueError("sweep values must be a 1-D array of finite numbers >= 0")
-    base = turntable or Turntable()
-    errors = errors if errors is not None else SensorErrors.from_preset("default")
-    model = model or ErrorModel()
-    results = {}
-    for s in schemes:
-        if mode == "dwell":
-            tts = [Turntable(base.rate, base.accel, v) for v in values]
-        elif mode == "cycle":
-            tts = [equal_cycle_turntable(s, v, base) for v in values]
-        else:
-            tts = [Turntable(v, base.accel, base.dwell) for v in values]
-        results[s.name] = sweep(s, tts, errors, hours, model=model, dt=dt)
-    return {"mode": mode, "values": values, "results": results}
-
-
-def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
-            reference: str = "option1", second: str = "option2") -> dict:
-    """Where the paper's ranking holds along a sensitivity sweep.
-
-    For each sweep value: ``best`` (7 names: the scheme with the lowest indicator),
-    ``candidate_best_all`` (the candidate is lowest in every indicator, the paper's claim
-    6), ``reduction_ref`` and ``reduction_second`` (7,): ``1 - candidate / reference`` per
-    indicator (the paper claims > 60 % vs Option 1 for position and velocity, > 30 % vs
-    Option 2 for longitude, east velocity and yaw); ``beats_pv`` {other scheme: (V,) bool}:
-    the candidate is lower in all four position and velocity indicators.
-    """
-    res = sens["results"]
-    names = list(res)
-    if candidate not in res:
-        raise ValueError(f"candidate {candidate!r} is not in the sweep ({', '.join(names)})")
-    vals = np.stack([res[n][key] for n in names])                   # (S, V, 7)
-    filled = np.where(np.isfinite(vals), vals, np.inf)
-    best_idx = np.argmin(filled, axis=0)                               # (V, 7)
-    best = np.array(names, dtype=object)[best_idx]
-    ci = names.index(candidate)
-    best_all = np.all(best_idx == ci, axis=1) & np.all(np.isfinite(vals[ci]), axis=1)
-    cand = vals[ci]
-    beats_pv = {n: np.all(cand[:, :4] < vals[k][:, :4], axis=1)
-                for k, n in enumerate(names) if k != ci}
-    out = {"names": names, "best": best, "candidate_best_all": best_all, "beats_pv": beats_pv}
-    for label, other in (("reduction_ref", reference), ("reduction_second", second)):
-        if other in res:
-            out[label] = 1.0 - res[candidate][key] / res[other][key]
-    return out
-
-
-def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
-                    model: ErrorModel | None = None, nodes: int = 8) -> dict:
-    """Why a scheme wins: the cycle averages of the modulated forcing and of its integral.
-
-    For a forcing ``u(t)`` periodic with the cycle ``T``, ``r(t) = int_0^t u ds`` is the
-    cumulative residual (attitude for the gyro rows, rad per unit parameter; velocity for
-    the accelerometer rows). Writing ``r = r_mean + r_periodic``, the system responds to
-    ``u = dr/dt`` as to an *initial error* ``-r_mean`` in attitude (``+r_mean`` in velocity)
-    plus the periodic part: a mean heading residual couples with the Earth rate into a
-    bounded 24 h position error of about ``R cos L |r_mean,U|``, a mean tilt into a Schuler
-    oscillation of about ``R |r_mean,EN|``; the periodic part resonates when the cycle is
-    near the Schuler period. Returns ``mean_forcing`` (5, 24) = ``(1/T) int_0^T u``
-    (zero for a cancelling scheme), ``mean_residual`` (5, 24) =
-    ``(1/T) int_0^T (T - s) u(s) ds`` and ``period`` (s), rows
-    ``(gyro E, N, U, accel E, N)`` in n.
-    """
-    turntable = turntable or Turntable()
-    model = model or ErrorModel()
-    traj = Trajectory(scheme, turntable)
-    k = _period_cycles(traj)
-    T = k * traj.cycle_time
-    pieces, dwells = _segments(traj, k, 2.0, 0.2)
-    s, w = gauss_nodes(nodes)
-    L = pieces[:, 1] - pieces[:, 0]
-    tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
-    wq = (L[:, None] * w[None, :]).ravel()
-    U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
-    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
-    a, b = dwells[:, 0], dwells[:, 1]
-    mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
-    # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)
-    wr = (b - a) * (T - 0.5 * (a + b))
-    mean_r = (np.einsum("q,qij->ij", wq * (T - tq), U) + np.einsum("d,dij->ij", wr, Ud)) / T
-    return {"mean_forcing": mean_u, "mean_residual": mean_r, "period": T}
-
-
 def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0,
                        case: str = "a", sigma=None, runs: int = 2000, seed: int = 0,
                        chunk: int = 2000) -> dict:
@@ -862,7 +719,7 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
             raise ValueError("case 'b' needs sigma (24 values)")
         sig = np.asarray(sigma, dtype=float)
     m = resp.model
-    Phi, Qd = van_loan(m.F, m.G @ _noise_qc(arw, vrw) @ m.G.T, h)
+    Phi, Qd = van_loan(m.F, m.G @ input_noise_covariance(arw, vrw) @ m.G.T, h)
     w, v = np.linalg.eigh(Qd)
     Lq = v * np.sqrt(np.clip(w, 0.0, None))                             # Qd = Lq Lq^T
     rng = np.random.default_rng(seed)

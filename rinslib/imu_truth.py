@@ -1,6 +1,6 @@
 """IMU truth on a static, level base (heading north) with the IMU on the turntable.
 
-Frames (``schemes.md`` section 1): n = ENU at the site, b = right-forward-up carrier with
+Frames (the conventions chapter, book/conventions.md, "Frames, letters and readings"): n = ENU at the site, b = right-forward-up carrier with
 ``C_b^n = I`` (static, level, heading north), p = IMU frame, ``C_p^b = Rz(alpha) Ry(beta)``
 from :class:`rinslib.turntable.Trajectory`. The IMU sits at the centre of rotation (no lever
 arm; stated assumption). The true inputs in p::
@@ -37,11 +37,11 @@ import numpy as np
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .turntable import Trajectory, Turntable
 
-__all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table", "period_cycles"]
+__all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table",
+           "cached_truth_table"]
 
 _GL_X = np.array([-math.sqrt(0.6), 0.0, math.sqrt(0.6)])
 _GL_W = np.array([5.0, 8.0, 5.0]) / 9.0
-_TWO_PI = 2.0 * math.pi
 
 
 def _cbp_times(alpha, beta, vec):
@@ -73,17 +73,6 @@ def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
         w = _cbp_times(a, b, w_ie) + np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
         f = _cbp_times(a, b, f_n)
     return w.reshape(t.shape + (3,)), f.reshape(t.shape + (3,))
-
-
-def period_cycles(trajectory: Trajectory, max_cycles: int = 4) -> int | None:
-    """Smallest number of cycles after which both gimbal angles are back at their start
-    values mod 360 deg (so the truth repeats), or ``None`` within ``max_cycles``."""
-    da, db = trajectory.path.alpha[-1] - trajectory.path.alpha[0], \
-        trajectory.path.beta[-1] - trajectory.path.beta[0]
-    for k in range(1, max_cycles + 1):
-        if abs(math.remainder(k * da, _TWO_PI)) < 1e-9 and abs(math.remainder(k * db, _TWO_PI)) < 1e-9:
-            return k
-    return None
 
 
 @dataclass(frozen=True)
@@ -148,7 +137,7 @@ def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_S
         raise ValueError(f"IMU sample interval must be positive, got {dt!r}")
     if trajectory is None:
         return static_truth_table(dt, site, earth)
-    k = period_cycles(trajectory)
+    k = trajectory.period_cycles(max_cycles=4)  # truth tables of more cycles are not kept
     periodic = False
     if k is not None:
         period = k * trajectory.cycle_time / dt

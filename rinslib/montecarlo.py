@@ -39,20 +39,19 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .strapdown import LANES, MAX_UPDATE_ANGLE, SIMD_LANES, ensure_compiled, OUTPUT_COLUMNS, dcm_to_quat, lane_parameters, navigate
+from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, dcm_to_quat, ensure_compiled,
+                        lane_parameters, navigate)
 from .turntable import Trajectory, Turntable
+from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
 from .validation import positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
-           "INDICATORS", "compute_metrics", "run_keys", "simulate_batch"]
+           "compute_metrics", "run_keys", "simulate_batch"]
 
 METRICS = ("max", "rms", "final")
+"""The per-run indicators: max |x| over the run, root mean square over the run, final value."""
 SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
-ARCSEC = math.radians(1.0) / 3600.0
-# JSON/indicator names and the factor from the kernel's SI column to the reported unit
-INDICATORS = {"lat_m": 1.0, "lon_m": 1.0, "ve_mps": 1.0, "vn_mps": 1.0,
-              "roll_arcsec": 1.0 / ARCSEC, "pitch_arcsec": 1.0 / ARCSEC,
-              "yaw_arcsec": 1.0 / ARCSEC}
+_CASE_ALIASES = {"fixed": "a", "drawn": "b"}  # deprecated names of the Monte Carlo cases
 
 
 @dataclass(frozen=True)
@@ -201,8 +200,7 @@ def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
     """Per-run indicators (runs, 7) in reporting units (m, m/s, arcsec)."""
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
-    factors = np.array(list(INDICATORS.values()))
-    x = outputs * factors
+    x = outputs * indicator_factors()
     if metric == "max":
         return np.abs(x).max(axis=1)
     if metric == "rms":
@@ -247,11 +245,11 @@ class MonteCarloResult:
         ind = self.indicators(metric)
         ddof = 1 if ind.shape[0] > 1 else 0
         return {name: {"mean": float(ind[:, i].mean()), "std": float(ind[:, i].std(ddof=ddof))}
-                for i, name in enumerate(INDICATORS)}
+                for i, name in enumerate(INDICATOR_NAMES)}
 
 
 def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: int = 50,
-                    seed: int = 0, case: str = "fixed", sigma: SensorErrors | None = None,
+                    seed: int = 0, case: str = "a", sigma: SensorErrors | None = None,
                     executor: Executor | None = None, metric: str = "max",
                     runs_per_task: int | None = None, progress=None) -> MonteCarloResult:
     """Monte Carlo of ``runs`` navigation runs of ``cfg``.
@@ -266,13 +264,14 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     """
     if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
         raise ValueError(f"runs must be a positive integer, got {runs!r}")
-    if case not in ("fixed", "drawn"):
-        raise ValueError(f"unknown Monte Carlo case {case!r}; known: fixed, drawn")
+    case = _CASE_ALIASES.get(case, case)
+    if case not in MC_CASES:
+        raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
     errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)
     keys, children = run_keys(seed, runs)
-    if case == "fixed":
+    if case == "a":
         per_run = [errors] * runs
     else:
         sd = sigma if sigma is not None else errors
@@ -308,172 +307,3 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
             executor.shutdown()
     wall = time.perf_counter() - t0
     return MonteCarloResult(cfg, errors, case, int(seed), outputs, cfg.times, metric, wall)
-
-
-# ---- reporting helpers for the book ----------------------------------------------------------
-INDICATOR_LABELS = {"lat_m": "latitude error (m)", "lon_m": "longitude error (m)",
-                    "ve_mps": "east velocity error (m/s)", "vn_mps": "north velocity error (m/s)",
-                    "roll_arcsec": "roll error (arcsec)", "pitch_arcsec": "pitch error (arcsec)",
-                    "yaw_arcsec": "yaw error (arcsec)"}
-
-
-def simulation_assumptions(cfg: SimConfig, errors: SensorErrors, runs: int, seed: int,
-                           metric: str = "max", case: str = "fixed"):
-    """Every parameter of a simulation with its value and provenance (paper / assumed /
-    project decision), as a list of ``(parameter, value, provenance)`` rows."""
-    from .sensors import DEFAULT_PROVENANCE, PRESETS
-
-    tt = cfg.turntable
-    is_default = errors == SensorErrors.from_preset("default")
-    rows = [
-        ("Monte Carlo runs", f"{runs}", "paper"),
-        ("initial position, velocity, attitude errors", "0", "paper"),
-        ("duration", f"{cfg.hours:g} h", "paper (24 h experiment; simulation length assumed equal)"),
-        ("Monte Carlo case", {"fixed": "(a) fixed constant errors, independent noise per run",
-                              "drawn": "(b) constant errors drawn per run"}[case],
-         "assumed (the paper's text suggests (a))"),
-        ("random seed", f"{seed} (SeedSequence spawn per run; common random numbers across schemes)",
-         "project decision"),
-        ("indicator per run", {"max": "max |x| over the run", "rms": "RMS over the run",
-                               "final": "final value"}[metric],
-         "assumed (the paper's selection principle was lost)"),
-        ("IMU rate", f"{cfg.imu_rate:g} Hz", "assumed"),
-        ("turntable rate", f"{math.degrees(tt.rate):g} deg/s", "assumed"),
-        ("turntable angular acceleration", f"{math.degrees(tt.accel):g} deg/s^2", "assumed"),
-        ("dwell per position", f"{tt.dwell:g} s", "assumed"),
-        ("site", f"{math.degrees(cfg.site.lat):.4g} N, {math.degrees(cfg.site.lon):.4g} E, "
-                 f"{cfg.site.h:g} m", "assumed (Zhengzhou; the paper's coordinates were lost)"),
-        ("Earth model", cfg.earth.name, "project decision"),
-        ("vertical channel", "held (height and vertical velocity fixed)", "project decision"),
-        ("output decimation", f"every {cfg.output_interval:g} s", "project decision"),
-        ("IMU lever arm", "none (IMU at the centre of rotation)", "assumed"),
-        ("encoder angles", "error free", "assumed"),
-    ]
-    for key, val in errors.to_dict().items():
-        prov = DEFAULT_PROVENANCE[key] if is_default else "user file"
-        if isinstance(val, list):
-            text = ", ".join(f"{v:g}" for v in val)
-        else:
-            text = f"{val:g}"
-        rows.append((f"sensor: {key}", text, prov))
-    return rows
-
-
-def indicator_table(results: dict, metric: str | None = None, fmt: str = "{:.3g} ± {:.2g}"):
-    """A pandas DataFrame: rows = schemes (labelled with status), columns = the seven
-    indicators as ``mean ± std`` over the runs."""
-    import pandas as pd
-
-    from .plotting import scheme_label
-
-    rows = {}
-    for res in results.values():
-        s = res.summary(metric)
-        rows[scheme_label(res.config.scheme)] = {INDICATOR_LABELS[k]: fmt.format(v["mean"], v["std"])
-                                                 for k, v in s.items()}
-    return pd.DataFrame.from_dict(rows, orient="index")
-
-
-def _reduction(res_a, res_b, metric):
-    """Percentage reduction of ``a`` relative to ``b`` per indicator, with a paired standard
-    error (the runs share their random numbers across schemes)."""
-    ia, ib = res_a.indicators(metric), res_b.indicators(metric)
-    red = 100.0 * (1.0 - ia.mean(0) / ib.mean(0))
-    d = ia - ib
-    se = 100.0 * d.std(0, ddof=1) / math.sqrt(d.shape[0]) / ib.mean(0) if d.shape[0] > 1 \
-        else np.zeros(d.shape[1])
-    return red, se
-
-
-def claim6_table(results: dict, metric: str | None = None):
-    """Claim 6 of ``schemes.md`` section 4 checked on the simulation: the 64-position scheme
-    (option5) has the lowest value of every indicator; position and velocity errors > 60 %
-    below option1; longitude, east velocity and yaw > 30 % below option2 and below option4.
-    Returns a pandas DataFrame with one row per sub-claim and indicator."""
-    import pandas as pd
-
-    names = list(INDICATORS)
-    o = {r.config.scheme.name: r for r in results.values()}
-    if not {"option1", "option2", "option4", "option5"} <= set(o):
-        raise ValueError("claim 6 needs option1, option2, option4 and option5")
-    rows = []
-    means = {n: o[n].indicators(metric).mean(0) for n in o}
-    for i, k in enumerate(names):
-        best = min(means, key=lambda n: means[n][i])
-        rows.append({"sub-claim": "option5 lowest of all options", "indicator": k,
-                     "reduction %": np.nan, "± s.e. %": np.nan, "threshold %": np.nan,
-                     "value": f"lowest: {best}",
-                     "verdict": "holds" if best == "option5" else "does not hold"})
-    checks = [("option1", ["lat_m", "lon_m", "ve_mps", "vn_mps"], 60.0),
-              ("option2", ["lon_m", "ve_mps", "yaw_arcsec"], 30.0),
-              ("option4", ["lon_m", "ve_mps", "yaw_arcsec"], 0.0)]
-    for ref, keys, thr in checks:
-        red, se = _reduction(o["option5"], o[ref], metric)
-        for k in keys:
-            i = names.index(k)
-            rows.append({"sub-claim": f"option5 > {thr:g} % below {ref}", "indicator": k,
-                         "reduction %": round(float(red[i]), 1), "± s.e. %": round(float(se[i]), 1),
-                         "threshold %": thr, "value": "",
-                         "verdict": "holds" if red[i] > thr else "does not hold"})
-    return pd.DataFrame(rows)
-
-
-def plot_error_curves(results: dict, band: str = "minmax", figsize=(11, 12)):
-    """Figure 13 analog: the seven error curves against time (h) for every scheme: the mean
-    over the runs and a shaded run-to-run spread (``minmax`` envelope or ``std`` = ±1 sigma).
-    Returns the matplotlib figure."""
-    import matplotlib.pyplot as plt
-
-    from .plotting import scheme_color, scheme_label
-
-    factors = np.array(list(INDICATORS.values()))
-    fig, axes = plt.subplots(4, 2, figsize=figsize, sharex=True)
-    axes = axes.ravel()
-    for res in results.values():
-        x = res.outputs * factors
-        t = res.times / 3600.0
-        mean = x.mean(axis=0)
-        if band == "std":
-            lo, hi = mean - x.std(axis=0), mean + x.std(axis=0)
-        else:
-            lo, hi = x.min(axis=0), x.max(axis=0)
-        color = scheme_color(res.config.scheme)
-        for i, k in enumerate(INDICATORS):
-            ax = axes[i]
-            ax.plot(t, mean[:, i], color=color, lw=0.8, label=scheme_label(res.config.scheme))
-            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.2, lw=0)
-            ax.set_ylabel(INDICATOR_LABELS[k], fontsize=8)
-    for ax in axes[5:7]:  # the lowest panel of each column
-        ax.set_xlabel("time (h)")
-        ax.tick_params(labelbottom=True)
-    handles, labels = axes[0].get_legend_handles_labels()
-    axes[7].axis("off")
-    axes[7].legend(handles, labels, loc="center", fontsize=8)
-    fig.tight_layout()
-    return fig
-
-
-ERROR_GROUPS = {
-    "gyro bias": ("gyro_bias",), "gyro scale factor": ("gyro_sf",),
-    "gyro installation": ("gyro_misalignment",), "accel bias": ("accel_bias",),
-    "accel scale factor": ("accel_sf",), "accel installation": ("accel_misalignment",),
-    "all constant errors": ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
-                            "accel_sf", "accel_misalignment"),
-}
-
-
-def error_source_breakdown(cfg: SimConfig, errors: SensorErrors, indicator: str = "horizontal_m",
-                           metric: str = "max") -> dict:
-    """Noise-free runs of ``cfg`` with one group of constant errors at a time (the groups of
-    :data:`ERROR_GROUPS`, values from ``errors``): ``{group: value}`` of the indicator
-    (``horizontal_m`` = max horizontal position error, or a key of :data:`INDICATORS`)."""
-    errs = []
-    for attrs in ERROR_GROUPS.values():
-        errs.append(SensorErrors(**{a: getattr(errors, a) for a in attrs}))
-    out = simulate_batch(cfg, errs, np.zeros(len(errs), dtype=np.uint64))
-    if indicator == "horizontal_m":
-        h = np.hypot(out[:, :, 0], out[:, :, 1])
-        vals = {"max": h.max(1), "rms": np.sqrt((h * h).mean(1)), "final": h[:, -1]}[metric]
-    else:
-        vals = compute_metrics(out, metric)[:, list(INDICATORS).index(indicator)]
-    return dict(zip(ERROR_GROUPS, (float(v) for v in vals)))

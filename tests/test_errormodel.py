@@ -9,12 +9,13 @@ import pytest
 
 from rinslib import Turntable, get_scheme
 from rinslib.earth import WGS84, Earth, Site
-from rinslib.errormodel import (INDICATORS, PARAMS, ErrorModel, budget, expected_abs,
-                                noise_covariance, noise_indicator_var, parameter_vector,
-                                propagate_reference, statistics, table6_expected,
-                                unit_responses, van_loan, _noise_qc)
+from rinslib.errormodel import (PARAMS, ErrorModel, budget, expected_abs,
+                                input_noise_covariance, noise_covariance, noise_indicator_var,
+                                parameter_vector, propagate_reference, statistics,
+                                table6_expected, unit_responses, van_loan)
 from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
+from rinslib.units import INDICATOR_NAMES as INDICATORS
 
 DEFAULT = SensorErrors.from_preset("default")
 P_DEFAULT = parameter_vector(DEFAULT)
@@ -161,7 +162,7 @@ def test_full_cycle_cancels_constant_terms(model):
 def test_noise_closed_form_matches_van_loan(model):
     arw, vrw = DEFAULT.arw, DEFAULT.vrw
     h = 30.0
-    Qc = model.G @ _noise_qc(arw, vrw) @ model.G.T
+    Qc = model.G @ input_noise_covariance(arw, vrw) @ model.G.T
     Phi, Qd = van_loan(model.F, Qc, h)
     P = np.zeros((7, 7))
     times = np.arange(0, 241) * h
@@ -198,7 +199,7 @@ def test_covariance_against_sampled_monte_carlo_of_same_model(resp1, model):
     # noise: exact discrete simulation with (Phi, Q_d) from Van Loan
     h = 60.0
     arw, vrw = DEFAULT.arw, DEFAULT.vrw
-    Qc = model.G @ _noise_qc(arw, vrw) @ model.G.T
+    Qc = model.G @ input_noise_covariance(arw, vrw) @ model.G.T
     Phi, Qd = van_loan(model.F, Qc, h)
     Lc = np.linalg.cholesky(Qd + 1e-30 * np.eye(7))
     x = np.zeros((n, 7))
@@ -260,86 +261,6 @@ def test_cli_covariance_and_budget(capsys):
     assert abs(sum(rep["share"]["lat_m"].values()) - 1) < 1e-4
     assert main(["covariance", "--scheme", "nope"]) == 2
     assert main(["covariance", "--scheme", "o1", "--dwell-s", "-3"]) == 2
-
-
-# -- cross-validation with the nonlinear simulation (issue 4) ---------------------------------
-@pytest.mark.parametrize("name", ["option1", "option2", "option3", "option4", "option5"])
-def test_cross_validation_with_nonlinear_simulation(name):
-    """Same constant errors, noise off, reduced size (1.5 h, 20 Hz): the linear model stays
-    within 2 % of the nonlinear simulation's error envelope for every indicator. This is
-    also the check of the model's signs (a sign slip in a C_b^n block would fail it)."""
-    pytest.importorskip("rinslib.montecarlo")
-    from rinslib.errormodel import cross_validate
-
-    x = cross_validate(get_scheme(name), DEFAULT, hours=1.5, imu_rate=20.0)
-    assert np.all(x["envelope"] > 0)
-    assert np.all(x["rel"] < 0.02), dict(zip(INDICATORS, np.round(x["rel"], 4)))
-
-
-# -- why a scheme wins, sensitivity helpers ---------------------------------------------------
-def test_cycle_residuals_against_fine_quadrature(model):
-    """Cycle means of the forcing and of its integral against a fine trapezoid rule."""
-    from rinslib.errormodel import cycle_residuals, unit_forcing
-    from rinslib.turntable import Trajectory
-
-    s = get_scheme("option2")
-    tt = Turntable.from_degrees(10, 10, 5)
-    c = cycle_residuals(s, tt, model)
-    T = c["period"]
-    t = np.linspace(0.0, T, 200_001)
-    U = unit_forcing(Trajectory(s, tt), model, t)
-    mean_u = np.trapezoid(U, t, axis=0) / T
-    mean_r = np.trapezoid((T - t)[:, None, None] * U, t, axis=0) / T
-    assert np.allclose(c["mean_forcing"], mean_u, atol=1e-6 * np.abs(mean_u).max() + 1e-12)
-    assert np.allclose(c["mean_residual"], mean_r, atol=1e-6 * np.abs(mean_r).max())
-    # a closed, cancelling scheme: the bias forcing averages to zero over the cycle
-    assert np.abs(c["mean_forcing"][:, [0, 1, 2, 12, 13, 14]]).max() < 1e-12
-
-
-def test_cycle_mean_residual_acts_as_initial_error():
-    """Long after the start, the response to the modulated forcing equals (up to the periodic
-    part) the response to an initial error -r_mean: checked for the dominant installation
-    term, every indicator, one-cycle running means."""
-    from rinslib.errormodel import cycle_residuals
-
-    m = ErrorModel()
-    s = get_scheme("option1")
-    tt = Turntable.from_degrees(10, 10, 10)
-    k = PARAMS.index("gyro_mis_yz")
-    c = cycle_residuals(s, tt, m)
-    r_mean = c["mean_residual"][:3, k]
-    step = 8.0                                  # the 464 s cycle is 58 steps
-    t = np.arange(0.0, 6 * 3600.0, step)
-    Y = unit_responses(s, tt, times=t, model=m).Y[:, :, k]
-    # free response to phi(0) = -r_mean, x(t) = V exp(lam t) V^-1 x0
-    lam, V, Vinv = m.modal
-    x0 = np.zeros(7)
-    x0[:3] = -r_mean
-    free = ((m.H @ V) @ (np.exp(np.outer(t, lam)) * (Vinv @ x0)).T).real.T
-    # one-cycle running means remove the periodic part (measured agreement: < 0.7 %)
-    w = int(round(c["period"] / step))
-    for i in range(7):
-        ym = np.convolve(Y[:, i], np.ones(w) / w, mode="valid")
-        fm = np.convolve(free[:, i], np.ones(w) / w, mode="valid")
-        assert np.abs(ym - fm).max() < 0.02 * np.abs(fm).max(), INDICATORS[i]
-
-
-def test_equal_cycle_and_sensitivity(model):
-    from rinslib.errormodel import equal_cycle_turntable, ranking, sensitivity
-
-    s1, s5 = get_scheme("option1"), get_scheme("option5")
-    assert equal_cycle_turntable(s5, 100.0) is None          # moves alone take longer
-    tt = equal_cycle_turntable(s5, 2000.0)
-    from rinslib.turntable import Trajectory
-    assert abs(Trajectory(s5, tt).cycle_time - 2000.0) < 1e-9
-    sens = sensitivity([s1, s5], [100.0, 2000.0], "cycle", DEFAULT, hours=1.0, model=model)
-    assert np.isnan(sens["results"]["option5"]["a_max_rms"][0]).all()
-    assert abs(sens["results"]["option1"]["cycle_s"][1] - 2000.0) < 1e-9
-    rk = ranking(sens)
-    assert not rk["candidate_best_all"][0]                  # infeasible setting never wins
-    assert rk["reduction_ref"].shape == (2, 7)
-    with pytest.raises(ValueError):
-        sensitivity([s1], [10.0], "speed")
 
 
 def test_sampled_indicators(resp1):

@@ -1,5 +1,5 @@
 """Nonlinear navigation simulation: physics (perfect IMU, Schuler, Earth rate), noise
-statistics, determinism, executors, CLI and bad input (issue 4)."""
+statistics, determinism, executors, CLI and bad input."""
 import json
 import math
 from concurrent.futures import ThreadPoolExecutor
@@ -11,19 +11,19 @@ from rinslib import get_scheme
 from rinslib.cli import main as cli_main
 from rinslib.earth import WGS84, Site
 from rinslib.imu_truth import true_inputs, truth_table
-from rinslib.montecarlo import (INDICATORS, SimConfig, compute_metrics, run_keys,
-                                run_monte_carlo, simulate_batch, simulate_run)
+from rinslib.montecarlo import (SimConfig, compute_metrics, run_keys, run_monte_carlo,
+                                simulate_batch, simulate_run)
 from rinslib.sensors import DPH, DPSH, UG, SensorErrors
 from rinslib.strapdown import splitmix_normals
 from rinslib.turntable import Trajectory, Turntable
+from rinslib.units import ARCSEC, indicator_factors
 
-ARCSEC = math.radians(1) / 3600
 PERFECT = SensorErrors.from_preset("perfect")
 EQUATOR = Site.from_degrees(0.0, 113.6, 100.0)
 
 
 def _indicators(out):
-    return np.abs(out * np.array(list(INDICATORS.values()))).max(axis=0)
+    return np.abs(out * indicator_factors()).max(axis=0)
 
 
 # ---- truth ---------------------------------------------------------------------------------
@@ -168,14 +168,19 @@ def test_determinism_threads_chunks_and_order():
     assert not np.array_equal(other, ref[:2])
 
 
-def test_case_drawn_is_deterministic_and_varies():
+def test_case_b_is_deterministic_and_varies():
     cfg = _small_cfg()
     sd = SensorErrors.from_preset("default").deterministic()
-    a = run_monte_carlo(cfg, sd, runs=4, seed=1, case="drawn")
-    b = run_monte_carlo(cfg, sd, runs=4, seed=1, case="drawn", executor=ThreadPoolExecutor(1))
+    a = run_monte_carlo(cfg, sd, runs=4, seed=1, case="b")
+    b = run_monte_carlo(cfg, sd, runs=4, seed=1, case="b", executor=ThreadPoolExecutor(1))
     assert np.array_equal(a.outputs, b.outputs)
     ind = a.indicators()
     assert np.all(ind.std(axis=0) > 0)
+    # the former case names are deprecated aliases of a and b: the same runs
+    old = run_monte_carlo(cfg, sd, runs=4, seed=1, case="drawn")
+    assert np.array_equal(old.outputs, a.outputs) and old.case == "b"
+    fixed = run_monte_carlo(cfg, sd, runs=2, seed=1, case="fixed")
+    assert np.array_equal(fixed.outputs, run_monte_carlo(cfg, sd, runs=2, seed=1).outputs)
 
 
 def test_dask_local_cluster_executor():
@@ -253,51 +258,3 @@ def test_api_bad_input():
     for kw in ({"runs": 0}, {"runs": -3}, {"runs": 2.5}, {"case": "x"}, {"metric": "x"}):
         with pytest.raises(ValueError):
             run_monte_carlo(cfg, PERFECT, **({"runs": 1} | kw))
-
-
-# ---- reporting helpers ----------------------------------------------------------------------
-def _fake_results(scale):
-    """MonteCarloResult objects with synthetic outputs: option k's errors = scale[k] * ones."""
-    from rinslib.montecarlo import MonteCarloResult
-
-    res = {}
-    rng = np.random.default_rng(0)
-    for k, f in scale.items():
-        cfg = SimConfig(get_scheme(f"option{k}"), hours=0.01, imu_rate=20)
-        out = f * (1 + 0.01 * rng.standard_normal((5, cfg.n_out, 7)))
-        res[f"option{k}"] = MonteCarloResult(cfg, PERFECT, "fixed", 0, out, cfg.times)
-    return res
-
-
-def test_claim6_table_verdicts():
-    from rinslib.montecarlo import claim6_table, indicator_table
-
-    good = claim6_table(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
-    assert (good["verdict"] == "holds").all() and len(good) == 17
-    red = good.loc[good["sub-claim"] == "option5 > 60 % below option1", "reduction %"]
-    assert np.allclose(red, 90.0, atol=0.5)
-    bad = claim6_table(_fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
-    assert (bad.loc[bad["sub-claim"] == "option5 > 60 % below option1", "verdict"]
-            == "does not hold").all()
-    assert (bad.loc[bad["sub-claim"] == "option5 lowest of all options", "verdict"] == "holds").all()
-    tab = indicator_table(_fake_results({1: 1.0, 5: 2.0}))
-    assert tab.shape == (2, 7) and all("Option" in i for i in tab.index)
-
-
-def test_error_source_breakdown_and_assumptions():
-    from rinslib.montecarlo import ERROR_GROUPS, error_source_breakdown, simulation_assumptions
-
-    cfg = SimConfig(get_scheme("option1"), hours=0.5, imu_rate=20)
-    e = SensorErrors.from_preset("default")
-    b = error_source_breakdown(cfg, e)
-    assert set(b) == set(ERROR_GROUPS)
-    perfect = simulate_run(cfg, PERFECT)
-    # equal scale factors keep f vertical: only the algorithm error of the perfect IMU remains
-    assert abs(b["accel scale factor"] - np.hypot(perfect[:, 0], perfect[:, 1]).max()) < 1e-4
-    assert all(v > 0 for k, v in b.items() if k != "accel scale factor")
-    rows = simulation_assumptions(cfg, e, 50, 0)
-    prov = {r[0]: r[2] for r in rows}
-    assert prov["Monte Carlo runs"] == "paper"
-    assert prov["sensor: accel_bias_ug"].startswith("paper")
-    assert prov["sensor: gyro_bias_dph"].startswith("assumed")
-    assert all(p for p in prov.values())

@@ -1,0 +1,295 @@
+"""The numba kernel of the strapdown navigation and its counter-based noise generator
+(private: use :mod:`rinslib.strapdown`, which checks the arguments and compiles the
+kernel with its vector width).
+
+The kernel (:func:`navigate_lanes`) implements the error injection and the two-sample
+navigation algorithms described in :mod:`rinslib.strapdown`, for up to :data:`LANES`
+runs side by side. Every lane performs exactly the same IEEE operations (no fast-math,
+no FMA contraction), so a run's result is bitwise independent of its lane and batch.
+
+Random numbers: a counter-based generator, the SplitMix64 output function (Steele, Lea &
+Flood 2014; passes BigCrush) of the Weyl value ``key + word * golden``, so variate
+``6 k + c`` (sample k, channel c) of run r is the same whatever the thread count, the
+batching or the run order. Each 64-bit word gives two variates: its eight bytes summed
+four by four (an Irwin-Hall(4) sum of uniform bytes), standardised to mean 0 and variance
+1 exactly. The variate is discrete (1021 levels, step 0.0068 sigma), bounded at 3.45 sigma,
+with excess kurtosis -0.3. The navigation errors are linear functionals of 10^4..10^7
+such variates, so by the central limit theorem only the (exact) second moments matter;
+the excess kurtosis of a sum of m variates is -0.3/m. Cost: about 1 ns per variate per
+lane instead of about 25 ns for numpy's normal generator.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["navigate_lanes", "splitmix_normals", "LANES", "N_PAR"]
+
+_GOLDEN = np.uint64(0x9E3779B97F4A7C15)
+_M1 = np.uint64(0xBF58476D1CE4E5B9)
+_M2 = np.uint64(0x94D049BB133111EB)
+_G = [np.uint64((k * 0x9E3779B97F4A7C15) % 2**64) for k in range(12)]
+_G1, _G2, _G3, _G4, _G5, _G6, _G7, _G8, _G9, _G10, _G11 = _G[1:]
+_S30 = np.uint64(30)
+_S27 = np.uint64(27)
+_S31 = np.uint64(31)
+_S16 = np.uint64(16)
+_S32 = np.uint64(32)
+_S48 = np.uint64(48)
+_MASK16 = np.uint64(0xFFFF)
+_MASK32 = np.uint64(0xFFFFFFFF)
+_B8 = np.uint64(0x00FF00FF00FF00FF)
+_B16 = np.uint64(0x0000FFFF0000FFFF)
+_S8 = np.uint64(8)
+_BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of 4 bytes
+N_PAR = 26
+"""Rows of the per-lane parameter block of :func:`navigate_lanes`."""
+LANES = 16
+"""Largest number of runs (lanes) of one :func:`navigate_lanes` call (SIMD over runs)."""
+
+
+@njit(inline="always", nogil=True, cache=True)
+def _mix(z):
+    z = (z ^ (z >> _S30)) * _M1
+    z = (z ^ (z >> _S27)) * _M2
+    return z ^ (z >> _S31)
+
+
+@njit(inline="always", nogil=True, cache=True)
+def _normal_pair(z0):
+    """Two normal variates from the Weyl value ``z0 = key + word * golden``: the eight bytes
+    of the mixed word, summed four by four (Irwin-Hall(4) of uniform bytes, by SWAR adds),
+    standardised to mean 0 and variance 1 exactly."""
+    z = _mix(z0)
+    t = (z & _B8) + ((z >> _S8) & _B8)          # four 16-bit sums of two bytes
+    t = (t & _B16) + ((t >> _S16) & _B16)       # two 32-bit sums of four bytes (0..1020)
+    return ((float(t & _MASK32) - 510.0) * _BSCALE, (float(t >> _S32) - 510.0) * _BSCALE)
+
+
+@njit(nogil=True, cache=True)
+def splitmix_normals(key, start, n):
+    """``n`` standard normal variates of stream ``key`` from variate index ``start`` (even):
+    variate ``2 w`` and ``2 w + 1`` come from word ``w``; sample k of a run uses variates
+    ``6 k .. 6 k + 5`` (gyro x y z, accelerometer x y z), exactly as the kernel."""
+    out = np.empty(n)
+    k = np.uint64(key)
+    w0 = start // 2
+    for i in range(0, n, 2):
+        a, b = _normal_pair(k + np.uint64(w0 + i // 2) * _GOLDEN)
+        out[i] = a
+        if i + 1 < n:
+            out[i + 1] = b
+    return out
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec,
+                   cbp_out, out):
+    """The navigation of W runs at once (lanes), sharing the truth table reads
+    (:func:`rinslib.strapdown.navigate` checks the arguments and calls it).
+
+    par : (26, W) per-lane parameters: rows 0-8 ``M_g`` (row-major), 9-11 ``b_g dt``,
+        12-20 ``M_a``, 21-23 ``b_a dt``, 24 ``sig_g``, 25 ``sig_a``.
+    keys : (W,) uint64 noise keys. out : (W, n_out, 7).
+    Every lane performs exactly the same operations on its own data (same
+    random numbers, same rounding), so a run's result does not depend on its lane or on
+    the other runs of the batch.
+    """
+    a_e, e2, wie = earth[0], earth[1], earth[2]
+    n_tab = dth_tab.shape[0]
+    n_out = out.shape[1]
+    steps_per_out = dec // 2
+    T = 2.0 * dt
+    hT = 0.5 * T
+    c23 = 2.0 / 3.0
+    W = keys.shape[0]
+    if W > LANES:
+        raise ValueError("too many lanes")
+    # per-lane state and parameters in one flat array, row k of lane l at ST[k * LANES + l]
+    # (a compile-time row stride lets LLVM prove the rows independent and vectorise):
+    # 0-3 q_p^n, 4-5 v_E v_N, 6-7 L lambda, 8-9 sin L cos L, 10-11 1/(R_M+h) 1/(R_N+h),
+    # 12-37 the parameters ``par``, 38 1/cos L.
+    ST = np.empty((12 + 26 + 1) * LANES)
+    for l in range(W):
+        ST[0 * LANES + l] = q0[0]
+        ST[1 * LANES + l] = q0[1]
+        ST[2 * LANES + l] = q0[2]
+        ST[3 * LANES + l] = q0[3]
+        ST[4 * LANES + l] = 0.0
+        ST[5 * LANES + l] = 0.0
+        ST[6 * LANES + l] = lat0
+        ST[7 * LANES + l] = lon0
+        ST[8 * LANES + l] = math.sin(lat0)
+        ST[9 * LANES + l] = math.cos(lat0)
+        w0_ = 1.0 - e2 * math.sin(lat0) ** 2
+        ST[10 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) * (1.0 - e2) / w0_ + h)
+        ST[11 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) + h)
+        ST[38 * LANES + l] = 1.0 / math.cos(lat0)
+        for r in range(26):
+            ST[(12 + r) * LANES + l] = par[r, l]
+    sl0 = math.sin(lat0)
+    w0 = 1.0 - e2 * sl0 * sl0
+    rm_true = a_e * (1.0 - e2) / w0 ** 1.5
+    rn_true = a_e / math.sqrt(w0)
+    idx = 0
+    ctr = np.uint64(0)
+    j = 0
+    count = steps_per_out
+    for step in range(n_steps):
+        i2 = idx + 1
+        if i2 == n_tab:
+            i2 = 0
+        t1x, t1y, t1z = dth_tab[idx, 0], dth_tab[idx, 1], dth_tab[idx, 2]
+        u1x, u1y, u1z = dv_tab[idx, 0], dv_tab[idx, 1], dv_tab[idx, 2]
+        t2x, t2y, t2z = dth_tab[i2, 0], dth_tab[i2, 1], dth_tab[i2, 2]
+        u2x, u2y, u2z = dv_tab[i2, 0], dv_tab[i2, 1], dv_tab[i2, 2]
+        idx = i2 + 1
+        if idx == n_tab:
+            idx = 0
+        c0 = ctr
+        ctr += np.uint64(6)  # six 64-bit words = twelve variates per update
+        for l in range(W):
+            kz = keys[l] + c0 * _GOLDEN
+            n0, n1 = _normal_pair(kz)
+            n2, n3 = _normal_pair(kz + _G1)
+            n4, n5 = _normal_pair(kz + _G2)
+            n6, n7 = _normal_pair(kz + _G3)
+            n8, n9 = _normal_pair(kz + _G4)
+            n10, n11 = _normal_pair(kz + _G5)
+            sg = ST[36 * LANES + l]
+            sa = ST[37 * LANES + l]
+            a1x = (t1x + ST[12 * LANES + l] * t1x + ST[13 * LANES + l] * t1y + ST[14 * LANES + l] * t1z + ST[21 * LANES + l]
+                   + sg * n0)
+            a1y = (t1y + ST[15 * LANES + l] * t1x + ST[16 * LANES + l] * t1y + ST[17 * LANES + l] * t1z + ST[22 * LANES + l]
+                   + sg * n1)
+            a1z = (t1z + ST[18 * LANES + l] * t1x + ST[19 * LANES + l] * t1y + ST[20 * LANES + l] * t1z + ST[23 * LANES + l]
+                   + sg * n2)
+            v1x = (u1x + ST[24 * LANES + l] * u1x + ST[25 * LANES + l] * u1y + ST[26 * LANES + l] * u1z + ST[33 * LANES + l]
+                   + sa * n3)
+            v1y = (u1y + ST[27 * LANES + l] * u1x + ST[28 * LANES + l] * u1y + ST[29 * LANES + l] * u1z + ST[34 * LANES + l]
+                   + sa * n4)
+            v1z = (u1z + ST[30 * LANES + l] * u1x + ST[31 * LANES + l] * u1y + ST[32 * LANES + l] * u1z + ST[35 * LANES + l]
+                   + sa * n5)
+            a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[21 * LANES + l]
+                   + sg * n6)
+            a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[22 * LANES + l]
+                   + sg * n7)
+            a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[23 * LANES + l]
+                   + sg * n8)
+            v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[33 * LANES + l]
+                   + sa * n9)
+            v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[34 * LANES + l]
+                   + sa * n10)
+            v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[35 * LANES + l]
+                   + sa * n11)
+            # coning, rotation, sculling
+            px = a1x + a2x + c23 * (a1y * a2z - a1z * a2y)
+            py = a1y + a2y + c23 * (a1z * a2x - a1x * a2z)
+            pz = a1z + a2z + c23 * (a1x * a2y - a1y * a2x)
+            ax, ay, az = a1x + a2x, a1y + a2y, a1z + a2z
+            vx, vy, vz = v1x + v2x, v1y + v2y, v1z + v2z
+            dbx = vx + 0.5 * (ay * vz - az * vy) + c23 * (a1y * v2z - a1z * v2y + v1y * a2z - v1z * a2y)
+            dby = vy + 0.5 * (az * vx - ax * vz) + c23 * (a1z * v2x - a1x * v2z + v1z * a2x - v1x * a2z)
+            dbz = vz + 0.5 * (ax * vy - ay * vx) + c23 * (a1x * v2y - a1y * v2x + v1x * a2y - v1y * a2x)
+            # Earth and transport rate
+            vel_e = ST[4 * LANES + l]
+            vel_n = ST[5 * LANES + l]
+            s_l = ST[8 * LANES + l]
+            c_l = ST[9 * LANES + l]
+            i_m = ST[10 * LANES + l]  # 1 / (R_M + h)
+            i_n = ST[11 * LANES + l]  # 1 / (R_N + h)
+            i_c = ST[38 * LANES + l]  # 1 / cos L (at the last output instant)
+            wiey, wiez = wie * c_l, wie * s_l
+            wenx = -vel_n * i_m
+            weny = vel_e * i_n
+            wenz = weny * s_l * i_c
+            winx, winy, winz = wenx, wiey + weny, wiez + wenz
+            # velocity
+            Qw, Qx, Qy, Qz = ST[0 * LANES + l], ST[1 * LANES + l], ST[2 * LANES + l], ST[3 * LANES + l]
+            ww, xx, yy, zz = Qw * Qw, Qx * Qx, Qy * Qy, Qz * Qz
+            m00 = ww + xx - yy - zz
+            m11 = ww - xx + yy - zz
+            m01 = 2.0 * (Qx * Qy - Qw * Qz)
+            m10 = 2.0 * (Qx * Qy + Qw * Qz)
+            m02 = 2.0 * (Qx * Qz + Qw * Qy)
+            m20 = 2.0 * (Qx * Qz - Qw * Qy)
+            m12 = 2.0 * (Qy * Qz - Qw * Qx)
+            m21 = 2.0 * (Qy * Qz + Qw * Qx)
+            m22 = ww - xx - yy + zz
+            dnx = m00 * dbx + m01 * dby + m02 * dbz
+            dny = m10 * dbx + m11 * dby + m12 * dbz
+            dnz = m20 * dbx + m21 * dby + m22 * dbz
+            dnx2 = dnx - hT * (winy * dnz - winz * dny)
+            dny2 = dny - hT * (winz * dnx - winx * dnz)
+            cz = 2.0 * wiez + wenz
+            ve_new = vel_e + dnx2 + cz * vel_n * T
+            vn_new = vel_n + dny2 - cz * vel_e * T
+            # position
+            dlat = 0.5 * (vel_n + vn_new) * T * i_m
+            ST[7 * LANES + l] += 0.5 * (vel_e + ve_new) * T * i_n * i_c
+            ST[6 * LANES + l] += dlat
+            ST[8 * LANES + l] = s_l + c_l * dlat
+            ST[9 * LANES + l] = c_l - s_l * dlat
+            ST[4 * LANES + l] = ve_new
+            ST[5 * LANES + l] = vn_new
+            # attitude q = q(-w_in T) * q * q(phi), rotation-vector quaternions by series
+            n2 = px * px + py * py + pz * pz
+            bw = 1.0 - n2 * (0.125 - n2 * (1.0 / 384.0 - n2 * (1.0 / 46080.0)))
+            bs = 0.5 - n2 * (1.0 / 48.0 - n2 * (1.0 / 3840.0 - n2 * (1.0 / 645120.0)))
+            bx, by, bz = bs * px, bs * py, bs * pz
+            rw = Qw * bw - Qx * bx - Qy * by - Qz * bz
+            rx = Qw * bx + Qx * bw + Qy * bz - Qz * by
+            ry = Qw * by - Qx * bz + Qy * bw + Qz * bx
+            rz = Qw * bz + Qx * by - Qy * bx + Qz * bw
+            ex, ey, ez = -winx * T, -winy * T, -winz * T
+            e2n = ex * ex + ey * ey + ez * ez
+            nw = 1.0 - e2n * 0.125
+            ns = 0.5 - e2n * (1.0 / 48.0)
+            nx, ny, nz = ns * ex, ns * ey, ns * ez
+            Qw = nw * rw - nx * rx - ny * ry - nz * rz
+            Qx = nw * rx + nx * rw + ny * rz - nz * ry
+            Qy = nw * ry - nx * rz + ny * rw + nz * rx
+            Qz = nw * rz + nx * ry - ny * rx + nz * rw
+            # renormalise: 1/sqrt(n) = (3 - n)/2 + O((n - 1)^2), |n - 1| < 1e-15 here
+            qn = 1.5 - 0.5 * (Qw * Qw + Qx * Qx + Qy * Qy + Qz * Qz)
+            ST[0 * LANES + l] = Qw * qn
+            ST[1 * LANES + l] = Qx * qn
+            ST[2 * LANES + l] = Qy * qn
+            ST[3 * LANES + l] = Qz * qn
+        count -= 1
+        if count == 0:
+            count = steps_per_out
+            if j < n_out:
+                for l in range(W):
+                    s_l, c_l = math.sin(ST[6 * LANES + l]), math.cos(ST[6 * LANES + l])
+                    ST[8 * LANES + l] = s_l
+                    ST[9 * LANES + l] = c_l
+                    w_ = 1.0 - e2 * s_l * s_l
+                    rn_ = a_e / math.sqrt(w_)
+                    ST[10 * LANES + l] = 1.0 / (rn_ * (1.0 - e2) / w_ + h)
+                    ST[11 * LANES + l] = 1.0 / (rn_ + h)
+                    ST[38 * LANES + l] = 1.0 / c_l
+                    out[l, j, 0] = (ST[6 * LANES + l] - lat0) * (rm_true + h)
+                    out[l, j, 1] = (ST[7 * LANES + l] - lon0) * (rn_true + h) * math.cos(lat0)
+                    out[l, j, 2] = ST[4 * LANES + l]
+                    out[l, j, 3] = ST[5 * LANES + l]
+                    Qw, Qx, Qy, Qz = ST[0 * LANES + l], ST[1 * LANES + l], ST[2 * LANES + l], ST[3 * LANES + l]
+                    ww, xx, yy, zz = Qw * Qw, Qx * Qx, Qy * Qy, Qz * Qz
+                    cpn = np.empty((3, 3))
+                    cpn[0, 0] = ww + xx - yy - zz
+                    cpn[1, 1] = ww - xx + yy - zz
+                    cpn[2, 2] = ww - xx - yy + zz
+                    cpn[0, 1] = 2.0 * (Qx * Qy - Qw * Qz)
+                    cpn[1, 0] = 2.0 * (Qx * Qy + Qw * Qz)
+                    cpn[0, 2] = 2.0 * (Qx * Qz + Qw * Qy)
+                    cpn[2, 0] = 2.0 * (Qx * Qz - Qw * Qy)
+                    cpn[1, 2] = 2.0 * (Qy * Qz - Qw * Qx)
+                    cpn[2, 1] = 2.0 * (Qy * Qz + Qw * Qx)
+                    cbn = cpn @ cbp_out[j]
+                    out[l, j, 4] = math.atan2(-cbn[2, 0], cbn[2, 2])
+                    out[l, j, 5] = math.asin(min(1.0, max(-1.0, cbn[2, 1])))
+                    out[l, j, 6] = math.atan2(-cbn[0, 1], cbn[1, 1])
+                j += 1
+    return 2 * n_steps

@@ -1,0 +1,424 @@
+"""Tables, claim checks and figures of the chapter "Navigation simulation".
+
+Built on the nonlinear Monte Carlo simulation (:mod:`rinslib.montecarlo`) and on the
+studies (:mod:`rinslib.studies`); the models compute in SI, the display units (m, m/s,
+arcsec) are applied here with :func:`rinslib.units.indicator_factors`. The functions take
+the dictionaries the chapter builds: ``configs`` ``{name: SimConfig}`` and ``results``
+``{name: MonteCarloResult}``. Claim 6 is the claim of the conventions chapter
+(book/conventions.md, "Claims tested").
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from ..montecarlo import MonteCarloResult, SimConfig, simulate_run
+from ..plotting import scheme_color, scheme_label
+from ..sensors import DEFAULT_PROVENANCE, SensorErrors
+from ..studies import cross_validate, error_source_breakdown
+from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
+
+__all__ = ["INDICATOR_LABELS", "simulation_assumptions", "assumptions_table", "cycle_table",
+           "perfect_imu_table", "cross_validation_table", "run_summary", "indicator_table",
+           "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
+           "breakdown_table", "plot_error_curves"]
+
+INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
+"""Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
+INDICATORS`)."""
+
+_CASE_ALIASES = {"fixed": "a", "drawn": "b"}  # deprecated names of the Monte Carlo cases
+_METRIC_TEXT = {"max": "max |x| over the run", "rms": "RMS over the run",
+                "final": "final value"}
+
+
+def simulation_assumptions(cfg: SimConfig, errors: SensorErrors, runs: int, seed: int,
+                           metric: str = "max", case: str = "a") -> list:
+    """Every parameter of a simulation with its value and provenance.
+
+    Parameters
+    ----------
+    cfg : rinslib.montecarlo.SimConfig
+        The simulation case (duration h, IMU rate Hz, turntable rad/s and rad/s^2 shown in
+        deg/s and deg/s^2, dwell s, site rad shown in deg).
+    errors : rinslib.sensors.SensorErrors
+        The sensor errors; shown in the engineering units of the JSON file format.
+    runs, seed : int
+        Monte Carlo runs and random seed.
+    metric : str
+        Per-run indicator (:data:`rinslib.montecarlo.METRICS`).
+    case : str
+        Monte Carlo case, ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`; the former
+        names ``"fixed"``/``"drawn"`` are accepted as deprecated aliases).
+
+    Returns
+    -------
+    list of tuple
+        ``(parameter, value, provenance)`` rows; provenance is ``paper``, ``assumed``
+        (with the reason) or ``project decision``; sensor rows ``user file`` unless the
+        errors are the ``default`` preset.
+    """
+    case = _CASE_ALIASES.get(case, case)
+    tt = cfg.turntable
+    is_default = errors == SensorErrors.from_preset("default")
+    rows = [
+        ("Monte Carlo runs", f"{runs}", "paper"),
+        ("initial position, velocity, attitude errors", "0", "paper"),
+        ("duration", f"{cfg.hours:g} h", "paper (24 h experiment; simulation length assumed equal)"),
+        ("Monte Carlo case", MC_CASE_DESCRIPTIONS[case],
+         "assumed (the paper's text suggests (a))"),
+        ("random seed", f"{seed} (SeedSequence spawn per run; common random numbers across schemes)",
+         "project decision"),
+        ("indicator per run", _METRIC_TEXT[metric],
+         "assumed (the paper's selection principle was lost)"),
+        ("IMU rate", f"{cfg.imu_rate:g} Hz", "assumed"),
+        ("turntable rate", f"{math.degrees(tt.rate):g} deg/s", "assumed"),
+        ("turntable angular acceleration", f"{math.degrees(tt.accel):g} deg/s^2", "assumed"),
+        ("dwell per position", f"{tt.dwell:g} s", "assumed"),
+        ("site", f"{math.degrees(cfg.site.lat):.4g} N, {math.degrees(cfg.site.lon):.4g} E, "
+                 f"{cfg.site.h:g} m", "assumed (Zhengzhou; the paper's coordinates were lost)"),
+        ("Earth model", cfg.earth.name, "project decision"),
+        ("vertical channel", "held (height and vertical velocity fixed)", "project decision"),
+        ("output decimation", f"every {cfg.output_interval:g} s", "project decision"),
+        ("IMU lever arm", "none (IMU at the centre of rotation)", "assumed"),
+        ("encoder angles", "error free", "assumed"),
+    ]
+    for key, val in errors.to_dict().items():
+        prov = DEFAULT_PROVENANCE[key] if is_default else "user file"
+        if isinstance(val, list):
+            text = ", ".join(f"{v:g}" for v in val)
+        else:
+            text = f"{val:g}"
+        rows.append((f"sensor: {key}", text, prov))
+    return rows
+
+
+def assumptions_table(cfg: SimConfig, errors: SensorErrors, runs: int, seed: int,
+                      metric: str = "max", case: str = "a") -> pd.DataFrame:
+    """:func:`simulation_assumptions` as a DataFrame indexed by parameter.
+
+    Parameters
+    ----------
+    cfg, errors, runs, seed, metric, case
+        As for :func:`simulation_assumptions`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index ``parameter``, columns ``value`` and ``provenance``.
+    """
+    return pd.DataFrame(simulation_assumptions(cfg, errors, runs, seed, metric, case),
+                        columns=["parameter", "value", "provenance"]).set_index("parameter")
+
+
+def cycle_table(configs: dict) -> pd.DataFrame:
+    """Positions and cycle duration of each simulated scheme.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}`` (each with a scheme).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scheme (labelled with its status): ``positions`` and ``cycle (min)``
+        (one cycle of the turntable trajectory, rounded to 0.01 min).
+    """
+    return pd.DataFrame({scheme_label(c.scheme): {
+        "positions": c.scheme.positions,
+        "cycle (min)": round(c.trajectory().cycle_time / 60, 2)} for c in configs.values()}).T
+
+
+def perfect_imu_table(configs: dict) -> pd.DataFrame:
+    """The simulator's own error: one run of a perfect IMU (all errors zero) per scheme.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scheme: the maximum over the run of the horizontal position error (mm),
+        of the east/north velocity errors (m/s) and of the roll/pitch/yaw errors (arcsec),
+        as text with two significant digits.
+    """
+    factors = indicator_factors()
+    rows = {}
+    for cfg in configs.values():
+        x = simulate_run(cfg, SensorErrors.from_preset("perfect")) * factors
+        rows[scheme_label(cfg.scheme)] = {
+            "max horizontal position error (mm)": f"{1e3 * np.hypot(x[:, 0], x[:, 1]).max():.2g}",
+            "max velocity error (m/s)": f"{np.abs(x[:, 2:4]).max():.2g}",
+            "max attitude error (arcsec)": f"{np.abs(x[:, 4:]).max():.2g}"}
+    return pd.DataFrame(rows).T
+
+
+def cross_validation_table(configs: dict, errors: SensorErrors, names=("option1", "option5"),
+                           hours: float = 24.0, imu_rate: float = 100.0,
+                           turntable=None) -> pd.DataFrame:
+    """The linear error model against the nonlinear simulation (:func:`rinslib.studies.
+    cross_validate`), same constant errors, noise off.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}``; the schemes ``names`` are taken from it.
+    errors : rinslib.sensors.SensorErrors
+        The constant errors (the noise is ignored).
+    names : sequence of str
+        The schemes compared.
+    hours, imu_rate : float
+        Duration (h) and IMU rate (Hz) of the nonlinear runs.
+    turntable : rinslib.turntable.Turntable, optional
+        Turntable limits and dwell (default :class:`~rinslib.turntable.Turntable`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per scheme, one column per indicator name: max_t |linear - nonlinear| /
+        max_t |nonlinear| as a percentage with one significant digit.
+    """
+    xv = {}
+    for name in names:
+        r = cross_validate(configs[name].scheme, errors, hours=hours, imu_rate=imu_rate,
+                           turntable=turntable)
+        xv[scheme_label(configs[name].scheme)] = {k: f"{100 * v:.1g} %"
+                                                  for k, v in zip(INDICATOR_NAMES, r["rel"])}
+    return pd.DataFrame(xv).T
+
+
+def run_summary(results: dict) -> list:
+    """One line per Monte Carlo result giving its size, and a total.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}``.
+
+    Returns
+    -------
+    list of str
+        ``"<scheme>: <runs> runs x <h> h x <Hz> Hz = <n> samples"`` per result and
+        ``"total: <n> IMU samples"``.
+    """
+    lines = []
+    for r in results.values():
+        cfg = r.config
+        lines.append(f"{scheme_label(cfg.scheme)}: {r.runs} runs x {cfg.hours:g} h x "
+                     f"{cfg.imu_rate:g} Hz = {r.samples:.3g} samples")
+    lines.append(f"total: {sum(r.samples for r in results.values()):.3g} IMU samples")
+    return lines
+
+
+def indicator_table(results: dict, metric: str | None = None,
+                    fmt: str = "{:.3g} ± {:.2g}") -> pd.DataFrame:
+    """The Table-6 analog: mean ± standard deviation over the runs of each indicator.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}``.
+    metric : str, optional
+        Per-run indicator (:data:`rinslib.montecarlo.METRICS`); default each result's own.
+    fmt : str
+        Format of one cell from (mean, std).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows: schemes (labelled with their status); columns: the seven indicators
+        (:data:`INDICATOR_LABELS`, display units m, m/s, arcsec).
+    """
+    rows = {}
+    for res in results.values():
+        s = res.summary(metric)
+        rows[scheme_label(res.config.scheme)] = {INDICATOR_LABELS[k]: fmt.format(v["mean"], v["std"])
+                                                 for k, v in s.items()}
+    return pd.DataFrame.from_dict(rows, orient="index")
+
+
+def paired_reduction(res_a: MonteCarloResult, res_b: MonteCarloResult, metric: str | None = None):
+    """Percentage reduction of the mean indicators of ``res_a`` relative to ``res_b``.
+
+    Parameters
+    ----------
+    res_a, res_b : rinslib.montecarlo.MonteCarloResult
+        Runs of two schemes with the same seed (common random numbers, so the runs pair).
+    metric : str, optional
+        Per-run indicator; default each result's own.
+
+    Returns
+    -------
+    reduction, standard_error : numpy.ndarray
+        ``100 (1 - mean_a / mean_b)`` per indicator (%, shape (7,)) and its paired standard
+        error (%, from the run-by-run differences; zeros for a single run).
+    """
+    ia, ib = res_a.indicators(metric), res_b.indicators(metric)
+    red = 100.0 * (1.0 - ia.mean(0) / ib.mean(0))
+    d = ia - ib
+    se = 100.0 * d.std(0, ddof=1) / math.sqrt(d.shape[0]) / ib.mean(0) if d.shape[0] > 1 \
+        else np.zeros(d.shape[1])
+    return red, se
+
+
+def claim6_table(results: dict, metric: str | None = None) -> pd.DataFrame:
+    """Claim 6 (book/conventions.md, "Claims tested") checked on the simulation.
+
+    The 64-position scheme (option5) has the lowest value of every indicator; its position
+    and velocity errors are > 60 % below option1's; its longitude, east velocity and yaw
+    errors > 30 % below option2's and below option4's.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}`` holding at least option1, option2, option4 and option5.
+    metric : str, optional
+        Per-run indicator; default each result's own.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per sub-claim and indicator: ``sub-claim``, ``indicator``, ``reduction %``
+        and ``± s.e. %`` (:func:`paired_reduction`, NaN for the "lowest" rows),
+        ``threshold %``, ``value`` and ``verdict`` (``holds`` / ``does not hold``).
+    """
+    names = list(INDICATOR_NAMES)
+    o = {r.config.scheme.name: r for r in results.values()}
+    if not {"option1", "option2", "option4", "option5"} <= set(o):
+        raise ValueError("claim 6 needs option1, option2, option4 and option5")
+    rows = []
+    means = {n: o[n].indicators(metric).mean(0) for n in o}
+    for i, k in enumerate(names):
+        best = min(means, key=lambda n: means[n][i])
+        rows.append({"sub-claim": "option5 lowest of all options", "indicator": k,
+                     "reduction %": np.nan, "± s.e. %": np.nan, "threshold %": np.nan,
+                     "value": f"lowest: {best}",
+                     "verdict": "holds" if best == "option5" else "does not hold"})
+    checks = [("option1", ["lat_m", "lon_m", "ve_mps", "vn_mps"], 60.0),
+              ("option2", ["lon_m", "ve_mps", "yaw_arcsec"], 30.0),
+              ("option4", ["lon_m", "ve_mps", "yaw_arcsec"], 0.0)]
+    for ref, keys, thr in checks:
+        red, se = paired_reduction(o["option5"], o[ref], metric)
+        for k in keys:
+            i = names.index(k)
+            rows.append({"sub-claim": f"option5 > {thr:g} % below {ref}", "indicator": k,
+                         "reduction %": round(float(red[i]), 1), "± s.e. %": round(float(se[i]), 1),
+                         "threshold %": thr, "value": "",
+                         "verdict": "holds" if red[i] > thr else "does not hold"})
+    return pd.DataFrame(rows)
+
+
+def claim6_display(claims: pd.DataFrame) -> pd.DataFrame:
+    """The claim-6 table for display: ``"—"`` where a sub-claim has no reduction.
+
+    Parameters
+    ----------
+    claims : pandas.DataFrame
+        A table of :func:`claim6_table`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The same table as objects with the missing values shown as ``"—"``.
+    """
+    return claims.astype(object).fillna("—")
+
+
+def claim6_verdict(claims: pd.DataFrame, statuses: str = "") -> tuple:
+    """Count of the claim-6 sub-checks that hold and the overall verdict.
+
+    Parameters
+    ----------
+    claims : pandas.DataFrame
+        A table of :func:`claim6_table`.
+    statuses : str
+        The schemes' provenance statuses, appended to the verdict line.
+
+    Returns
+    -------
+    n_hold : int
+        Sub-checks that hold.
+    lines : list of str
+        ``"claim 6 sub-checks that hold: n of N"`` and the overall verdict (``supported``
+        only if every sub-check holds) with ``statuses`` in brackets.
+    """
+    n_hold = int((claims["verdict"] == "holds").sum())
+    return n_hold, [f"claim 6 sub-checks that hold: {n_hold} of {len(claims)}",
+                    "overall verdict in this simulation: "
+                    + ("supported" if n_hold == len(claims) else "not supported")
+                    + f" ({statuses})"]
+
+
+def breakdown_table(configs: dict, errors: SensorErrors, decimals: int = 1) -> pd.DataFrame:
+    """Maximum horizontal position error (m) with one group of constant errors at a time
+    (:func:`rinslib.studies.error_source_breakdown`, noise free), per scheme.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}``.
+    errors : rinslib.sensors.SensorErrors
+        The error values of each group.
+    decimals : int
+        Rounding of the displayed values (m).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows: schemes; columns: the groups of :data:`rinslib.studies.ERROR_GROUPS`.
+    """
+    return pd.DataFrame({scheme_label(c.scheme): error_source_breakdown(c, errors)
+                         for c in configs.values()}).T.round(decimals)
+
+
+def plot_error_curves(results: dict, band: str = "minmax", figsize=(11, 12)):
+    """Figure 13 analog: the seven error curves against time for every scheme.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}``.
+    band : str
+        Run-to-run spread shaded around the mean: ``"minmax"`` (envelope of the runs) or
+        ``"std"`` (±1 standard deviation).
+    figsize : tuple
+        Figure size (inches).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Seven panels (latitude, longitude error in m; east, north velocity error in m/s;
+        roll, pitch, yaw error in arcsec) against time (h), one colour per scheme.
+    """
+    import matplotlib.pyplot as plt
+
+    factors = indicator_factors()
+    fig, axes = plt.subplots(4, 2, figsize=figsize, sharex=True)
+    axes = axes.ravel()
+    for res in results.values():
+        x = res.outputs * factors
+        t = res.times / 3600.0
+        mean = x.mean(axis=0)
+        if band == "std":
+            lo, hi = mean - x.std(axis=0), mean + x.std(axis=0)
+        else:
+            lo, hi = x.min(axis=0), x.max(axis=0)
+        color = scheme_color(res.config.scheme)
+        for i, k in enumerate(INDICATOR_NAMES):
+            ax = axes[i]
+            ax.plot(t, mean[:, i], color=color, lw=0.8, label=scheme_label(res.config.scheme))
+            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.2, lw=0)
+            ax.set_ylabel(INDICATOR_LABELS[k], fontsize=8)
+    for ax in axes[5:7]:  # the lowest panel of each column
+        ax.set_xlabel("time (h)")
+        ax.tick_params(labelbottom=True)
+    handles, labels = axes[0].get_legend_handles_labels()
+    axes[7].axis("off")
+    axes[7].legend(handles, labels, loc="center", fontsize=8)
+    fig.tight_layout()
+    return fig

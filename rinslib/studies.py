@@ -1,0 +1,267 @@
+"""Analyses built on the navigation models: one-call statistics, timing sweeps, the ranking
+of schemes along a sweep, the linear model against the nonlinear simulation, the cycle
+residuals that explain a scheme's errors and the noise-free breakdown by error source.
+
+The models themselves are :mod:`rinslib.errormodel` (the exact linear error model) and
+:mod:`rinslib.montecarlo` (the nonlinear Monte Carlo simulation); this module only combines
+them. Every quantity is SI (m, m/s, rad; turntable rad/s, rad/s^2, s); the display units of
+the book are applied in :mod:`rinslib.report`. The nonlinear simulation is imported inside
+the two functions that run it, so that the linear studies do not load the numba kernel.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .errormodel import (ErrorModel, Responses, cycle_segments, forcing_period_cycles,
+                         noise_indicator_var, noise_levels, parameter_vector, statistics,
+                         table6_expected, unit_forcing, unit_responses)
+from .quadrature import gauss_nodes
+from .schemes import Scheme
+from .sensors import SensorErrors
+from .turntable import Trajectory, Turntable
+from .units import INDICATOR_NAMES, MC_CASES
+
+__all__ = ["analyse", "equal_cycle_turntable", "sweep", "cross_validate", "sensitivity",
+           "ranking", "cycle_residuals", "ERROR_GROUPS", "error_source_breakdown"]
+
+
+def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
+            case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
+            responses: Responses | None = None) -> dict:
+    """Exact statistics of one scheme for a ``SensorErrors`` ``errors``.
+
+    case ``"a"``: constant errors fixed at ``errors``, noise per run; case ``"b"``:
+    constant errors drawn per run with zero mean and standard deviations ``errors``
+    (``SensorErrors.draw``), plus noise. Returns ``responses``, ``stats``
+    (:class:`Statistics`) and ``expected`` (:func:`table6_expected`), SI units.
+    """
+    if case not in MC_CASES:
+        raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
+    p = parameter_vector(errors)
+    arw, vrw = noise_levels(errors)
+    resp = responses or unit_responses(scheme, turntable, hours, model=model, dt=dt)
+    if case == "a":
+        st = statistics(resp, p, arw, vrw, "a")
+    else:
+        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+    return {"responses": resp, "stats": st, "expected": table6_expected(st)}
+
+
+def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable | None = None):
+    """The turntable (same rate and acceleration) whose uniform dwell makes the scheme's
+    cycle last ``cycle_s`` seconds; ``None`` if the moves alone take longer."""
+    tt = turntable or Turntable()
+    moves = float(np.sum(tt.move_duration(scheme.gimbal_path().delta)))
+    dwell = (cycle_s - moves) / scheme.positions
+    if dwell < 0:
+        return None
+    return Turntable(tt.rate, tt.accel, dwell)
+
+
+def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
+          model: ErrorModel | None = None, dt: float = 10.0) -> dict:
+    """Table-6 indicators of one scheme for each turntable setting (None entries -> NaN).
+
+    Returns arrays (len(turntables), 7), SI: ``a_max_mean`` (max_t |mean| of case a, the
+    noise-free indicator), ``a_max_rms`` (max_t of the exact RMS of case a), ``b_max_rms``
+    (the same for case b: errors drawn with standard deviations ``errors``), and
+    ``cycle_s`` (len,).
+    """
+    model = model or ErrorModel()
+    p = parameter_vector(errors)
+    arw, vrw = noise_levels(errors)
+    n = len(turntables)
+    out = {k: np.full((n, 7), np.nan) for k in ("a_max_mean", "a_max_rms", "b_max_rms")}
+    out["cycle_s"] = np.full(n, np.nan)
+    # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
+    # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
+    tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
+    vn_grid = noise_indicator_var(model, tn, arw, vrw)
+    for i, tt in enumerate(turntables):
+        if tt is None:
+            continue
+        resp = unit_responses(scheme, tt, hours, model=model, dt=dt, keep_states=False)
+        Y = resp.Y
+        mean = Y @ p
+        vn = np.stack([np.interp(resp.times, tn, vn_grid[:, i]) for i in range(7)], axis=1)
+        vb = vn + Y ** 2 @ p ** 2
+        out["a_max_mean"][i] = np.abs(mean).max(axis=0)
+        out["a_max_rms"][i] = np.sqrt(mean ** 2 + vn).max(axis=0)
+        out["b_max_rms"][i] = np.sqrt(vb).max(axis=0)
+        out["cycle_s"][i] = Trajectory(scheme, tt).cycle_time
+    return out
+
+
+def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float = 100.0,
+                   turntable: Turntable | None = None, model: ErrorModel | None = None,
+                   output_interval: float = 10.0) -> dict:
+    """The linear model against the nonlinear simulation (``rinslib.montecarlo``) on the
+    same constant error values, noise off, at the simulation's output times.
+
+    Returns ``times``, ``linear`` and ``nonlinear`` (T, 7) in SI (attitude rad), and per
+    indicator ``envelope`` = max_t |nonlinear|, ``max_diff`` = max_t |linear - nonlinear|
+    and ``rel`` = max_diff / envelope (the acceptance criterion: below 2 %).
+    """
+    # the nonlinear simulation, imported here so that the linear studies do not load numba
+    from .montecarlo import SimConfig, simulate_run
+
+    model = model or ErrorModel()
+    turntable = turntable or Turntable()
+    det = errors.deterministic()
+    cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate, turntable=turntable,
+                    site=model.site, earth=model.earth, output_interval=output_interval)
+    nonlin = simulate_run(cfg, det)
+    resp = unit_responses(scheme, turntable, times=cfg.times, model=model,
+                          pvec=parameter_vector(det), keep_states=False)
+    lin = resp.Y[..., 0]
+    env = np.abs(nonlin).max(axis=0)
+    diff = np.abs(lin - nonlin).max(axis=0)
+    return {"times": cfg.times, "linear": lin, "nonlinear": nonlin, "envelope": env,
+            "max_diff": diff, "rel": diff / np.where(env > 0, env, 1.0)}
+
+
+# -- sensitivity to the timing: when does 64 beat 16? ------------------------------------------
+def sensitivity(schemes, values, mode: str = "dwell", errors=None,
+                turntable: Turntable | None = None, hours: float = 24.0,
+                model: ErrorModel | None = None, dt: float = 10.0) -> dict:
+    """Table-6 indicators of every scheme as a function of the turntable timing.
+
+    ``mode``: ``"dwell"`` (``values`` = dwell per stop, s; equal dwell for every scheme),
+    ``"cycle"`` (``values`` = cycle duration, s; each scheme's dwell is set so that its
+    cycle lasts that long, NaN where its moves alone take longer) or ``"rate"`` (``values``
+    = turntable rate, rad/s, with the acceleration and dwell of ``turntable``).
+    Returns ``{"mode", "values", "results": {scheme name: sweep dict}}`` (:func:`sweep`).
+    """
+    if mode not in ("dwell", "cycle", "rate"):
+        raise ValueError(f"mode must be 'dwell', 'cycle' or 'rate', got {mode!r}")
+    values = np.asarray(values, dtype=float)
+    if values.ndim != 1 or not np.all(np.isfinite(values)) or np.any(values < 0):
+        raise ValueError("sweep values must be a 1-D array of finite numbers >= 0")
+    base = turntable or Turntable()
+    errors = errors if errors is not None else SensorErrors.from_preset("default")
+    model = model or ErrorModel()
+    results = {}
+    for s in schemes:
+        if mode == "dwell":
+            tts = [Turntable(base.rate, base.accel, v) for v in values]
+        elif mode == "cycle":
+            tts = [equal_cycle_turntable(s, v, base) for v in values]
+        else:
+            tts = [Turntable(v, base.accel, base.dwell) for v in values]
+        results[s.name] = sweep(s, tts, errors, hours, model=model, dt=dt)
+    return {"mode": mode, "values": values, "results": results}
+
+
+def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
+            reference: str = "option1", second: str = "option2") -> dict:
+    """Where the paper's ranking holds along a sensitivity sweep.
+
+    For each sweep value: ``best`` (7 names: the scheme with the lowest indicator),
+    ``candidate_best_all`` (the candidate is lowest in every indicator, the paper's claim
+    6), ``reduction_ref`` and ``reduction_second`` (7,): ``1 - candidate / reference`` per
+    indicator (the paper claims > 60 % vs Option 1 for position and velocity, > 30 % vs
+    Option 2 for longitude, east velocity and yaw); ``beats_pv`` {other scheme: (V,) bool}:
+    the candidate is lower in all four position and velocity indicators.
+    """
+    res = sens["results"]
+    names = list(res)
+    if candidate not in res:
+        raise ValueError(f"candidate {candidate!r} is not in the sweep ({', '.join(names)})")
+    vals = np.stack([res[n][key] for n in names])                   # (S, V, 7)
+    filled = np.where(np.isfinite(vals), vals, np.inf)
+    best_idx = np.argmin(filled, axis=0)                               # (V, 7)
+    best = np.array(names, dtype=object)[best_idx]
+    ci = names.index(candidate)
+    best_all = np.all(best_idx == ci, axis=1) & np.all(np.isfinite(vals[ci]), axis=1)
+    cand = vals[ci]
+    beats_pv = {n: np.all(cand[:, :4] < vals[k][:, :4], axis=1)
+                for k, n in enumerate(names) if k != ci}
+    out = {"names": names, "best": best, "candidate_best_all": best_all, "beats_pv": beats_pv}
+    for label, other in (("reduction_ref", reference), ("reduction_second", second)):
+        if other in res:
+            out[label] = 1.0 - res[candidate][key] / res[other][key]
+    return out
+
+
+def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
+                    model: ErrorModel | None = None, nodes: int = 8) -> dict:
+    """Why a scheme wins: the cycle averages of the modulated forcing and of its integral.
+
+    For a forcing ``u(t)`` periodic with the cycle ``T``, ``r(t) = int_0^t u ds`` is the
+    cumulative residual (attitude for the gyro rows, rad per unit parameter; velocity for
+    the accelerometer rows). Writing ``r = r_mean + r_periodic``, the system responds to
+    ``u = dr/dt`` as to an *initial error* ``-r_mean`` in attitude (``+r_mean`` in velocity)
+    plus the periodic part: a mean heading residual couples with the Earth rate into a
+    bounded 24 h position error of about ``R cos L |r_mean,U|``, a mean tilt into a Schuler
+    oscillation of about ``R |r_mean,EN|``; the periodic part resonates when the cycle is
+    near the Schuler period. Returns ``mean_forcing`` (5, 24) = ``(1/T) int_0^T u``
+    (zero for a cancelling scheme), ``mean_residual`` (5, 24) =
+    ``(1/T) int_0^T (T - s) u(s) ds`` and ``period`` (s), rows
+    ``(gyro E, N, U, accel E, N)`` in n.
+    """
+    turntable = turntable or Turntable()
+    model = model or ErrorModel()
+    traj = Trajectory(scheme, turntable)
+    k = forcing_period_cycles(traj)
+    T = k * traj.cycle_time
+    pieces, dwells = cycle_segments(traj, k, 2.0, 0.2)
+    s, w = gauss_nodes(nodes)
+    L = pieces[:, 1] - pieces[:, 0]
+    tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
+    wq = (L[:, None] * w[None, :]).ravel()
+    U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
+    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
+    a, b = dwells[:, 0], dwells[:, 1]
+    mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
+    # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)
+    wr = (b - a) * (T - 0.5 * (a + b))
+    mean_r = (np.einsum("q,qij->ij", wq * (T - tq), U) + np.einsum("d,dij->ij", wr, Ud)) / T
+    return {"mean_forcing": mean_u, "mean_residual": mean_r, "period": T}
+
+
+ERROR_GROUPS = {
+    "gyro bias": ("gyro_bias",), "gyro scale factor": ("gyro_sf",),
+    "gyro installation": ("gyro_misalignment",), "accel bias": ("accel_bias",),
+    "accel scale factor": ("accel_sf",), "accel installation": ("accel_misalignment",),
+    "all constant errors": ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
+                            "accel_sf", "accel_misalignment"),
+}
+"""The groups of constant sensor errors of :func:`error_source_breakdown`: group name ->
+the :class:`~rinslib.sensors.SensorErrors` attributes switched on together."""
+
+
+def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizontal_m",
+                           metric: str = "max") -> dict:
+    """Noise-free nonlinear runs with one group of constant errors at a time.
+
+    Parameters
+    ----------
+    cfg : rinslib.montecarlo.SimConfig
+        The simulation case (scheme, duration, IMU rate, turntable, site).
+    errors : rinslib.sensors.SensorErrors
+        The error values; each group of :data:`ERROR_GROUPS` takes its attributes from it,
+        every other error (and the noise) is zero.
+    indicator : str
+        ``"horizontal_m"`` (the horizontal position error ``hypot(lat, lon)``, m) or one of
+        :data:`rinslib.units.INDICATOR_NAMES` (in its display unit: m, m/s or arcsec).
+    metric : str
+        ``"max"`` (max |x| over the run), ``"rms"`` or ``"final"``
+        (:data:`rinslib.montecarlo.METRICS`).
+
+    Returns
+    -------
+    dict
+        ``{group name: value}`` in the order of :data:`ERROR_GROUPS`.
+    """
+    from .montecarlo import compute_metrics, simulate_batch
+
+    errs = []
+    for attrs in ERROR_GROUPS.values():
+        errs.append(SensorErrors(**{a: getattr(errors, a) for a in attrs}))
+    out = simulate_batch(cfg, errs, np.zeros(len(errs), dtype=np.uint64))
+    if indicator == "horizontal_m":
+        h = np.hypot(out[:, :, 0], out[:, :, 1])
+        vals = {"max": h.max(1), "rms": np.sqrt((h * h).mean(1)), "final": h[:, -1]}[metric]
+    else:
+        vals = compute_metrics(out, metric)[:, INDICATOR_NAMES.index(indicator)]
+    return dict(zip(ERROR_GROUPS, (float(v) for v in vals)))

@@ -1,0 +1,131 @@
+"""Tables, claim checks and figures of the chapter "Navigation simulation"
+(rinslib.report.simulation): their content follows from the library's results."""
+import math
+
+import matplotlib
+import numpy as np
+import pytest
+
+matplotlib.use("Agg")
+
+from rinslib import get_scheme  # noqa: E402
+from rinslib.montecarlo import MonteCarloResult, SimConfig, run_monte_carlo, simulate_run  # noqa: E402
+from rinslib.plotting import scheme_label  # noqa: E402
+from rinslib.report import simulation as rs  # noqa: E402
+from rinslib.sensors import SensorErrors  # noqa: E402
+from rinslib.studies import ERROR_GROUPS, cross_validate, error_source_breakdown  # noqa: E402
+from rinslib.units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, indicator_factors  # noqa: E402
+
+PERFECT = SensorErrors.from_preset("perfect")
+DEFAULT = SensorErrors.from_preset("default")
+
+
+def _fake_results(scale):
+    """MonteCarloResult objects with synthetic outputs: option k's errors = scale[k] * ones."""
+    res = {}
+    rng = np.random.default_rng(0)
+    for k, f in scale.items():
+        cfg = SimConfig(get_scheme(f"option{k}"), hours=0.01, imu_rate=20)
+        out = f * (1 + 0.01 * rng.standard_normal((5, cfg.n_out, 7)))
+        res[f"option{k}"] = MonteCarloResult(cfg, PERFECT, "a", 0, out, cfg.times)
+    return res
+
+
+def test_claim6_table_verdicts():
+    good = rs.claim6_table(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
+    assert (good["verdict"] == "holds").all() and len(good) == 17
+    red = good.loc[good["sub-claim"] == "option5 > 60 % below option1", "reduction %"]
+    assert np.allclose(red, 90.0, atol=0.5)
+    bad = rs.claim6_table(_fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
+    assert (bad.loc[bad["sub-claim"] == "option5 > 60 % below option1", "verdict"]
+            == "does not hold").all()
+    assert (bad.loc[bad["sub-claim"] == "option5 lowest of all options", "verdict"] == "holds").all()
+    tab = rs.indicator_table(_fake_results({1: 1.0, 5: 2.0}))
+    assert tab.shape == (2, 7) and all("Option" in i for i in tab.index)
+    with pytest.raises(ValueError, match="claim 6 needs"):
+        rs.claim6_table(_fake_results({1: 1.0, 5: 2.0}))
+
+
+def test_claim6_reductions_display_and_verdict():
+    res = _fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
+    claims = rs.claim6_table(res)
+    red, se = rs.paired_reduction(res["option5"], res["option1"])
+    i = INDICATOR_NAMES.index("lat_m")
+    row = claims[(claims["sub-claim"] == "option5 > 60 % below option1")
+                 & (claims["indicator"] == "lat_m")].iloc[0]
+    assert row["reduction %"] == round(float(red[i]), 1) and row["± s.e. %"] == round(float(se[i]), 1)
+    ia, ib = res["option5"].indicators(), res["option1"].indicators()
+    assert np.allclose(red, 100 * (1 - ia.mean(0) / ib.mean(0)))
+    shown = rs.claim6_display(claims)
+    assert (shown.loc[claims["reduction %"].isna(), "reduction %"] == "—").all()
+    n, lines = rs.claim6_verdict(claims, "statuses")
+    assert n == int((claims["verdict"] == "holds").sum()) and 0 < n < len(claims)
+    assert lines[0] == f"claim 6 sub-checks that hold: {n} of {len(claims)}"
+    assert lines[1] == "overall verdict in this simulation: not supported (statuses)"
+    good = rs.claim6_table(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
+    assert "supported (" in rs.claim6_verdict(good)[1][1] and "not" not in rs.claim6_verdict(good)[1][1]
+
+
+def test_indicator_table_is_the_summary():
+    res = _fake_results({1: 1.0, 5: 2.0})
+    tab = rs.indicator_table(res, "rms")
+    for r in res.values():
+        s = r.summary("rms")
+        row = tab.loc[scheme_label(r.config.scheme)]
+        for k in INDICATOR_NAMES:
+            assert row[rs.INDICATOR_LABELS[k]] == "{:.3g} ± {:.2g}".format(s[k]["mean"], s[k]["std"])
+    lines = rs.run_summary(res)
+    assert len(lines) == 3 and lines[-1] == f"total: {sum(r.samples for r in res.values()):.3g} IMU samples"
+
+
+def test_assumptions_provenance_and_cases():
+    cfg = SimConfig(get_scheme("option1"), hours=0.5, imu_rate=20)
+    rows = rs.simulation_assumptions(cfg, DEFAULT, 50, 0)
+    prov = {r[0]: r[2] for r in rows}
+    assert prov["Monte Carlo runs"] == "paper"
+    assert prov["sensor: accel_bias_ug"].startswith("paper")
+    assert prov["sensor: gyro_bias_dph"].startswith("assumed")
+    assert all(p for p in prov.values())
+    vals = {r[0]: r[1] for r in rows}
+    assert vals["Monte Carlo case"] == MC_CASE_DESCRIPTIONS["a"]
+    rows_b = rs.simulation_assumptions(cfg, DEFAULT, 50, 0, case="b")
+    assert dict((r[0], r[1]) for r in rows_b)["Monte Carlo case"] == MC_CASE_DESCRIPTIONS["b"]
+    assert rs.simulation_assumptions(cfg, DEFAULT, 50, 0, case="drawn") == rows_b
+    tab = rs.assumptions_table(cfg, DEFAULT, 50, 0)
+    assert list(tab.columns) == ["value", "provenance"] and tab.loc["IMU rate", "value"] == "20 Hz"
+    other = rs.simulation_assumptions(cfg, DEFAULT.replace(gyro_sf=np.zeros(3)), 50, 0)
+    assert all(r[2] == "user file" for r in other if r[0].startswith("sensor:"))
+
+
+def test_cycle_perfect_imu_and_cross_validation_tables():
+    configs = {n: SimConfig(get_scheme(n), hours=0.2, imu_rate=20) for n in ("option1", "option5")}
+    cyc = rs.cycle_table(configs)
+    for c in configs.values():
+        row = cyc.loc[scheme_label(c.scheme)]
+        assert row["positions"] == c.scheme.positions
+        assert row["cycle (min)"] == round(c.trajectory().cycle_time / 60, 2)
+    per = rs.perfect_imu_table(configs)
+    x = simulate_run(configs["option1"], PERFECT) * indicator_factors()
+    assert per.loc[scheme_label(configs["option1"].scheme), "max attitude error (arcsec)"] \
+        == f"{np.abs(x[:, 4:]).max():.2g}"
+    xv = rs.cross_validation_table(configs, DEFAULT, hours=0.2, imu_rate=20.0)
+    r = cross_validate(get_scheme("option5"), DEFAULT, hours=0.2, imu_rate=20.0)
+    assert list(xv.columns) == list(INDICATOR_NAMES)
+    assert xv.loc[scheme_label(get_scheme("option5"))].tolist() == [f"{100 * v:.1g} %" for v in r["rel"]]
+
+
+def test_breakdown_table_and_error_curves():
+    cfg = SimConfig(get_scheme("option2"), hours=0.2, imu_rate=20)
+    tab = rs.breakdown_table({"option2": cfg}, DEFAULT)
+    b = error_source_breakdown(cfg, DEFAULT)
+    assert list(tab.columns) == list(ERROR_GROUPS)
+    assert np.array_equal(tab.iloc[0].to_numpy(), np.round(np.array(list(b.values())), 1))
+    res = {"option2": run_monte_carlo(cfg, DEFAULT, runs=2, seed=0)}
+    fig = rs.plot_error_curves(res, band="std")
+    axes = fig.get_axes()
+    assert len(axes) == 8 and axes[0].get_ylabel() == rs.INDICATOR_LABELS["lat_m"]
+    line = axes[6].get_lines()[0]
+    mean = (res["option2"].outputs * indicator_factors()).mean(axis=0)[:, 6]
+    assert np.allclose(line.get_ydata(), mean)
+    assert np.allclose(line.get_xdata(), res["option2"].times / 3600.0)
+    assert math.isclose(float(np.max(line.get_xdata())), 0.2, rel_tol=1e-9)
