@@ -1,6 +1,7 @@
 """Elementary rotation matrices and small frame helpers.
 
-Conventions (project-wide, see the conventions chapter of the book, ``book/conventions.md``, "Frames, letters and readings"):
+Conventions (project-wide, see the conventions chapter of the book, ``book/conventions.md``,
+"Frames, letters and readings"):
 
 * ``rot_z(a)`` and ``rot_y(b)`` are active right-handed rotations by the angle in radians,
   so that ``C_p^b = rot_z(alpha) @ rot_y(beta)`` maps vectors from the IMU frame p to the

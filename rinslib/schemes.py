@@ -2,7 +2,8 @@
 
 A *scheme* is an ordered list of moves. Each move turns the IMU about ``z`` or ``y`` by a
 signed angle and is followed by a stop ("position") of a given dwell. The paper writes
-schemes in letters (the conventions chapter, ``book/conventions.md``, "Frames, letters and readings")::
+schemes in letters (the conventions chapter, ``book/conventions.md``, "Frames, letters and
+readings")::
 
     A = Z+180, B = Z-180, C = Y+180, D = Y-180, E = Z+90, F = Z-90, G = Y+90, H = Y-90
 
@@ -59,13 +60,22 @@ _ANGLE_TOL = 1e-9  # rad, tolerance for "alpha is a multiple of 180 deg"
 
 @dataclass(frozen=True)
 class Move:
-    """One move of a scheme.
+    """One move of a scheme: a rotation about ``z`` or ``y``, then a stop.
 
-    Attributes
+    Parameters
     ----------
-    axis : ``"z"`` or ``"y"``, the axis in the scheme's reading.
-    angle : signed rotation angle (rad), in the scheme's reading.
-    dwell : dwell after the move (s); ``None`` means "the turntable's default dwell".
+    axis : {"z", "y"}
+        The rotation axis, in the scheme's reading.
+    angle : float
+        Signed rotation angle (rad), in the scheme's reading; finite and non-zero.
+    dwell : float or None
+        Dwell after the move (s), >= 0; ``None`` means "the turntable's default dwell".
+
+    Raises
+    ------
+    ValueError
+        If ``axis`` is not ``"z"`` or ``"y"``, ``angle`` is not a finite non-zero number, or
+        ``dwell`` is not a finite number >= 0.
     """
 
     axis: str
@@ -84,11 +94,25 @@ class Move:
 
     @property
     def angle_deg(self) -> float:
+        """The signed angle in degrees.
+
+        Returns
+        -------
+        float
+            ``angle`` (rad) converted to deg.
+        """
         return math.degrees(self.angle)
 
     @property
     def letter(self) -> str | None:
-        """The paper's letter for this move, or ``None`` if it has none."""
+        """The paper's letter for this move (``A`` = Z+180 ... ``H`` = Y-90).
+
+        Returns
+        -------
+        str or None
+            The letter of :data:`LETTERS` with this axis and angle (to 1e-9 deg), or
+            ``None`` if the move has none.
+        """
         for letter, (axis, deg) in LETTERS.items():
             if axis == self.axis and abs(self.angle_deg - deg) < 1e-9:
                 return letter
@@ -96,6 +120,13 @@ class Move:
 
     @property
     def token(self) -> str:
+        """The move as an axis token, e.g. ``"Z+90"`` or ``"Y-180"``.
+
+        Returns
+        -------
+        str
+            Upper-case axis, sign and ``|angle|`` in degrees (up to 10 significant digits).
+        """
         deg = self.angle_deg
         text = f"{abs(deg):.10g}"
         return f"{self.axis.upper()}{'+' if deg > 0 else '-'}{text}"
@@ -104,8 +135,23 @@ class Move:
 def parse_sequence(text: str) -> list[Move]:
     """Parse a sequence in letters (``"A D A D ..."``, ``"ADAD"``) or tokens (``"Z+90 Y-180"``).
 
-    Tokens are separated by white space or commas. Raises ``ValueError`` naming the first
-    token that is neither a letter string nor an axis token.
+    Parameters
+    ----------
+    text : str
+        Tokens separated by white space, commas or semicolons. A token is either a run of
+        upper-case letters A-H (:data:`LETTERS`) or an axis token: ``Z`` or ``Y`` (either
+        case), a sign and an angle in degrees (``"Z+90"``, ``"y-45.5"``).
+
+    Returns
+    -------
+    list of Move
+        The moves in order, angles in rad, ``dwell`` None (the turntable's default).
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not a string, a token has a zero angle, a token is neither a letter
+        string nor an axis token (the first such token is named), or there is no move.
     """
     if not isinstance(text, str):
         raise ValueError(f"a scheme sequence must be a string, got {type(text).__name__}")
@@ -133,14 +179,19 @@ def parse_sequence(text: str) -> list[Move]:
 
 @dataclass(frozen=True)
 class GimbalPath:
-    """The physical gimbal motion of a scheme (one cycle).
+    """The physical gimbal motion of a scheme (one cycle of N moves).
 
-    Attributes (radians; N = number of moves)
+    Built by :meth:`Scheme.gimbal_path`; ``C_p^b = Rz(alpha) Ry(beta)``.
+
+    Parameters
     ----------
-    axis : int array (N,), 0 = outer (alpha, about base z), 1 = inner (beta).
-    delta : float array (N,), signed gimbal-angle increment of each move.
-    alpha, beta : float arrays (N+1,), unwrapped gimbal angles before move 1 (index 0) and
-        at every position k = 1..N (after move k).
+    axis : numpy.ndarray of int, shape (N,)
+        Gimbal axis of each move: 0 = outer (alpha, about base z), 1 = inner (beta).
+    delta : numpy.ndarray of float, shape (N,)
+        Signed gimbal-angle increment of each move (rad).
+    alpha, beta : numpy.ndarray of float, shape (N+1,)
+        Unwrapped outer and inner gimbal angles (rad) before move 1 (index 0) and at every
+        position k = 1..N (after move k).
     """
 
     axis: np.ndarray
@@ -150,10 +201,23 @@ class GimbalPath:
 
     @property
     def positions(self) -> int:
+        """The number of moves (positions) N of the cycle.
+
+        Returns
+        -------
+        int
+            ``len(delta)``.
+        """
         return len(self.delta)
 
     def stop_dcm(self) -> np.ndarray:
-        """``C_p^b`` at positions 1..N, shape (N, 3, 3)."""
+        """The attitude ``C_p^b = Rz(alpha_k) Ry(beta_k)`` at the stops k = 1..N.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (N, 3, 3); maps vectors from the IMU frame p to the carrier frame b.
+        """
         return gimbal_dcm(self.alpha[1:], self.beta[1:])
 
 
@@ -168,12 +232,33 @@ def _multiple_of_pi(angle: float) -> int | None:
 
 
 def reading_sign(reading: str, axis: str, alpha: float, beta: float) -> int | None:
-    """The sign s with which a rotation about ``axis`` in ``reading``, made at gimbal angles
-    (alpha, beta), turns its gimbal (increment = s * angle); ``None`` if the gimbal cannot
-    make it. s = +-1 is its own inverse, so it also converts gimbal increments back.
+    """The reading rule: the sign with which a rotation in ``reading`` turns its gimbal.
+
+    A rotation by ``t`` about ``axis`` in ``reading``, made at gimbal angles (alpha, beta),
+    is the gimbal increment ``s * t`` of alpha (``axis="z"``) or beta (``axis="y"``).
+    s = +-1 is its own inverse, so it also converts gimbal increments back. The identities
+    (the conventions chapter, ``book/conventions.md``, "Frames, letters and readings"):
 
     ``imu``: Rz(a) Ry(b) Rz(t) = Rz(a + t) Ry(b) at b = 0 and Rz(a - t) Ry(b) at b = 180 deg.
     ``base``: Ry(t) Rz(a) Ry(b) = Rz(a) Ry(b + t) at a = 0 and Rz(a) Ry(b - t) at a = 180 deg.
+    A ``z`` rotation in ``base`` and a ``y`` rotation in ``imu`` are always s = +1, and so is
+    every ``gimbal`` rotation.
+
+    Parameters
+    ----------
+    reading : {"base", "imu", "gimbal"}
+        The reading of the rotation.
+    axis : {"z", "y"}
+        The rotation axis in that reading.
+    alpha, beta : float
+        Outer and inner gimbal angles (rad) at which the rotation is made.
+
+    Returns
+    -------
+    int or None
+        +1 or -1, or ``None`` if the gimbal cannot make the rotation (a ``z`` rotation in
+        ``imu`` needs beta = 0 or 180 deg, a ``y`` rotation in ``base`` needs alpha = 0 or
+        180 deg, modulo 360 deg, to 1e-9 rad).
     """
     if axis == "z":
         return _multiple_of_pi(beta) if reading == "imu" else 1
@@ -206,6 +291,12 @@ class Scheme:
         Free text (reading decisions, caveats).
     option : int or None
         The paper's option number (1-5) for catalogue schemes.
+
+    Raises
+    ------
+    ValueError
+        If ``moves`` is empty, ``reading`` or ``status`` is unknown, or a move cannot be
+        performed by the gimbal in this reading (:meth:`gimbal_path`).
     """
 
     name: str
@@ -232,30 +323,81 @@ class Scheme:
     @classmethod
     def from_sequence(cls, sequence: str, name: str | None = None, reading: str = "base",
                       **kw) -> "Scheme":
-        """Build a scheme from letters or tokens (see :func:`parse_sequence`)."""
+        """Build a scheme from letters or tokens.
+
+        Parameters
+        ----------
+        sequence : str
+            Letters or axis tokens, as :func:`parse_sequence` reads them (angles in deg).
+        name : str or None
+            Scheme name; default the stripped ``sequence``.
+        reading : {"base", "imu", "gimbal"}
+            About which axes the angles are measured.
+        **kw
+            Further :class:`Scheme` fields (``status``, ``source``, ``aliases``, ``notes``,
+            ``option``).
+
+        Returns
+        -------
+        Scheme
+            The scheme, every move with the turntable's default dwell.
+
+        Raises
+        ------
+        ValueError
+            If the sequence does not parse or the scheme is invalid (see :class:`Scheme`).
+        """
         return cls(name=name or sequence.strip(), moves=tuple(parse_sequence(sequence)),
                    reading=reading, **kw)
 
     # -- views ---------------------------------------------------------------------------
     @property
     def positions(self) -> int:
+        """The number of moves (positions) N of one cycle.
+
+        Returns
+        -------
+        int
+            ``len(moves)``.
+        """
         return len(self.moves)
 
     @property
     def letters(self) -> str | None:
-        """The sequence in the paper's letters, or ``None`` if a move has no letter."""
+        """The sequence in the paper's letters.
+
+        Returns
+        -------
+        str or None
+            The letters separated by spaces (``"A D A D ..."``), or ``None`` if a move has
+            no letter.
+        """
         ls = [m.letter for m in self.moves]
         return None if None in ls else " ".join(ls)
 
     @property
     def sequence(self) -> str:
-        """Letters where possible, else axis tokens."""
+        """The sequence as text: letters where possible, else axis tokens.
+
+        Returns
+        -------
+        str
+            :attr:`letters`, or the moves' :attr:`Move.token` separated by spaces if a move
+            has no letter.
+        """
         return self.letters or " ".join(m.token for m in self.moves)
 
     def listed_cumulative(self) -> np.ndarray:
-        """Running sums of the listed z and y angles (rad), shape (N+1, 2), row 0 = 0.
+        """Running sums of the listed z and y angles: the paper's "cumulative rotation angle".
 
-        This is the paper's "cumulative rotation angle" (its Figures 2-5).
+        The listed angles are the moves' angles in the scheme's reading (the paper's
+        Figures 2-5), not the physical gimbal angles (:meth:`gimbal_path`).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (N+1, 2), rad; column 0 is z, column 1 is y; row 0 = 0, row k = the sums
+            after move k.
         """
         inc = np.zeros((self.positions + 1, 2))
         for k, m in enumerate(self.moves, start=1):
@@ -263,15 +405,32 @@ class Scheme:
         return np.cumsum(inc, axis=0)
 
     def max_cumulative(self) -> dict[str, float]:
-        """Maximum |running sum| of the listed angles per axis (rad)."""
+        """Maximum absolute cumulative rotation angle per axis.
+
+        Returns
+        -------
+        dict of str to float
+            ``{"z": ..., "y": ...}``, the maximum of ``|listed_cumulative()|`` per axis (rad).
+        """
         c = np.abs(self.listed_cumulative()).max(axis=0)
         return {"z": float(c[0]), "y": float(c[1])}
 
     def gimbal_path(self) -> GimbalPath:
         """Physical gimbal increments of one cycle, starting from alpha = beta = 0.
 
-        Raises ``ValueError`` naming the position of the first move the gimbal cannot
-        perform in this scheme's reading.
+        Each move becomes the increment ``reading_sign(reading, axis, alpha, beta) * angle``
+        of alpha (z moves) or beta (y moves), see :func:`reading_sign`.
+
+        Returns
+        -------
+        GimbalPath
+            Axes, increments (rad) and the gimbal angles at every position (rad).
+
+        Raises
+        ------
+        ValueError
+            Naming the position of the first move the gimbal cannot perform in this
+            scheme's reading.
         """
         n = self.positions
         axis = np.zeros(n, dtype=np.int64)
@@ -299,8 +458,23 @@ class Scheme:
     def in_reading(self, reading: str) -> "Scheme":
         """The same physical motion written in another reading.
 
-        Raises ``ValueError`` if a gimbal move cannot be written as a rotation about the
-        target reading's axes (for example an inner move at alpha = 90 deg in ``base``).
+        Parameters
+        ----------
+        reading : {"base", "imu", "gimbal"}
+            The target reading.
+
+        Returns
+        -------
+        Scheme
+            A copy with the moves (axis, angle in rad, own dwell kept) in ``reading``; its
+            name gets the suffix ``" (<reading>)"`` unless ``reading`` is the scheme's own.
+
+        Raises
+        ------
+        ValueError
+            If ``reading`` is unknown, or a gimbal move cannot be written as a rotation
+            about the target reading's axes (for example an inner move at alpha = 90 deg in
+            ``base``).
         """
         if reading not in READINGS:
             raise ValueError(f"unknown reading {reading!r}; known: {', '.join(READINGS)}")
@@ -320,11 +494,24 @@ class Scheme:
                        name=self.name if reading == self.reading else f"{self.name} ({reading})")
 
     def closed(self) -> bool:
-        """Whether one cycle returns the IMU to its start orientation ``C_p^b = I``."""
+        """Whether one cycle returns the IMU to its start orientation ``C_p^b = I``.
+
+        Returns
+        -------
+        bool
+            True if ``Rz(alpha_N) Ry(beta_N)`` equals the identity to 1e-9 (absolute).
+        """
         p = self.gimbal_path()
         return bool(np.allclose(gimbal_dcm(p.alpha[-1], p.beta[-1]), np.eye(3), atol=1e-9))
 
     def describe(self) -> str:
+        """A one-line description of the scheme.
+
+        Returns
+        -------
+        str
+            ``"<name> [<status>, <N> positions, reading <reading>]: <sequence>"``.
+        """
         return (f"{self.name} [{self.status}, {self.positions} positions, reading "
                 f"{self.reading}]: {self.sequence}")
 
@@ -339,7 +526,24 @@ def load_scheme_csv(path: str | Path) -> Scheme:
     Format: ``# key: value`` header lines (``name``, ``option``, ``aliases`` (comma
     separated), ``status``, ``reading``, ``source``, ``notes``; repeated keys are joined),
     then a table with columns ``position,axis,angle_deg[,dwell_s]``, one move per row.
-    Raises ``ValueError`` naming the file and row of any malformed entry.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The CSV file (UTF-8).
+
+    Returns
+    -------
+    Scheme
+        The scheme, angles converted from deg to rad, dwells in s (an empty ``dwell_s``
+        means the turntable's default). Missing header keys default to the file's stem
+        (name), ``"base"`` (reading), ``"user"`` (status) and ``"file <name>"`` (source).
+
+    Raises
+    ------
+    ValueError
+        If the file cannot be read, or naming the file and row of any malformed entry
+        (missing column, wrong field count, unknown axis, bad angle or dwell, no moves).
     """
     path = Path(path)
     try:
@@ -390,7 +594,19 @@ def load_scheme_csv(path: str | Path) -> Scheme:
 
 
 def scheme_to_csv(scheme: Scheme) -> str:
-    """Serialise a scheme in the format read by :func:`load_scheme_csv`."""
+    """Serialise a scheme in the format read by :func:`load_scheme_csv`.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme to write.
+
+    Returns
+    -------
+    str
+        The CSV text: header lines, then ``position,axis,angle_deg,dwell_s`` rows (angles
+        in deg, up to 10 significant digits; dwell in s, empty for the default dwell).
+    """
     out = [f"# name: {scheme.name}"]
     if scheme.option is not None:
         out.append(f"# option: {scheme.option}")
