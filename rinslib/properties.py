@@ -12,7 +12,8 @@
 * :func:`odd_symmetries` - the odd-symmetric relations of the cumulative-angle profiles
   (definition in its docstring), and :func:`odd_symmetry_count`.
 * :func:`scale_factor_residual` - the attitude residual of a unit scale-factor error on all
-  three gyros after each position (Earth rate ignored), the check of the conventions chapter (``book/conventions.md``, "Frames, letters and readings").
+  three gyros after each position (Earth rate ignored), the check of the conventions
+  chapter (``book/conventions.md``, "Frames, letters and readings").
 
 Tolerances are absolute, 1e-9 in the matrices (entries are O(1) to O(pi)).
 """
@@ -59,26 +60,82 @@ def _terms(scheme: Scheme, stops_only: bool):
 
 
 def dwell_balance_period(scheme: Scheme, cut: int = 0) -> int | None:
-    """Smallest N | positions with ``sum_{stops in block} C_p^b = 0`` for every aligned block.
+    """The dwell balance period: the smallest block length whose stops cancel in attitude.
 
-    ``cut``: the blocks are aligned after position ``cut`` of the repeated cycle (a closed
-    scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+    The smallest n dividing the number of positions N such that every aligned block of n
+    positions has ``sum over its stops of C_p^b = 0`` (to 1e-9, absolute).
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme (any reading; its physical gimbal path is used).
+    cut : int
+        The blocks are aligned after position ``cut`` of the repeated cycle (a closed
+        scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+        An integer 0..N-1; a non-zero cut needs a closed scheme.
+
+    Returns
+    -------
+    int or None
+        The period n (positions), or ``None`` if even the whole cycle does not balance.
+
+    Raises
+    ------
+    ValueError
+        If ``cut`` is not an integer 0..N-1, or is non-zero for a scheme that is not closed
+        (:meth:`rinslib.schemes.Scheme.closed`).
     """
     return _smallest_period(scheme, _terms(scheme, True), cut)
 
 
 def compensation_period(scheme: Scheme, cut: int = 0) -> int | None:
-    """Smallest N | positions such that every aligned block of N positions cancels drift
-    (stops and moves), scale-factor and installation terms; ``None`` if none does.
+    """The compensation period: the smallest block length that cancels every constant term.
 
-    ``cut`` as in :func:`dwell_balance_period`.
+    The smallest n dividing the number of positions N such that every aligned block of n
+    positions cancels, to 1e-9 (absolute), the drift over its stops (``sum C_p^b = 0``) and
+    over its moves (``sum J_k = 0``) and the scale-factor and installation terms
+    (``sum K_k = 0``), with ``J``, ``K`` of :func:`rinslib.quadrature.move_integrals`.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme (any reading; its physical gimbal path is used).
+    cut : int
+        The blocks are aligned after position ``cut`` of the repeated cycle (a closed
+        scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+        An integer 0..N-1; a non-zero cut needs a closed scheme.
+
+    Returns
+    -------
+    int or None
+        The period n (positions), or ``None`` if even the whole cycle does not cancel.
+
+    Raises
+    ------
+    ValueError
+        If ``cut`` is not an integer 0..N-1, or is non-zero for a scheme that is not closed
+        (:meth:`rinslib.schemes.Scheme.closed`).
     """
     return _smallest_period(scheme, _terms(scheme, False), cut)
 
 
 def cyclic_compensation_period(scheme: Scheme) -> tuple[int | None, int]:
-    """The smallest compensation period over all cuts of a closed scheme's repeated cycle,
-    and the first cut (position after which the blocks start) that achieves it."""
+    """The smallest compensation period over all cuts of a closed scheme's repeated cycle.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme (any reading).
+
+    Returns
+    -------
+    period : int or None
+        The smallest :func:`compensation_period` over the cuts 0..N-1 (``None`` if no cut
+        cancels); for a scheme that is not closed, the period without a cut.
+    cut : int
+        The first cut (position after which the blocks start) that achieves it; 0 if the
+        scheme is not closed or no cut cancels.
+    """
     if not scheme.closed():
         return compensation_period(scheme), 0
     terms = _terms(scheme, False)
@@ -91,10 +148,22 @@ def cyclic_compensation_period(scheme: Scheme) -> tuple[int | None, int]:
 
 
 def scale_factor_residual(scheme: Scheme) -> np.ndarray:
-    """Attitude residual (rad per unit scale factor) after each position, shape (N+1, 3).
+    """Attitude residual of a unit gyro scale-factor error after each position.
 
     Unit scale-factor error on all three gyros, Earth rate ignored: the residual is
-    ``int C_p^b omega_bp^p dt`` (the sign of ``-int`` dropped; only magnitudes are compared).
+    ``int C_p^b omega_bp^p dt`` over the moves (the sign of ``-int`` dropped; only
+    magnitudes are compared), the stops adding nothing.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme (any reading).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (N+1, 3), rad per unit scale factor, frame b (x, y, z); row 0 = 0 (start),
+        row k = after move k.
     """
     _, K = move_integrals(scheme.gimbal_path())
     per_move = np.einsum("nijj->ni", K)
@@ -107,8 +176,19 @@ ODD_SYMMETRY_KINDS = ("point", "mirror", "negated-copy")
 @dataclass(frozen=True)
 class OddSymmetry:
     """A symmetric relation between the profile of ``axis_in`` over the ``half_width``
-    moves before position ``center`` and the profile of ``axis_out`` over the moves after it
-    (``kind`` as in :func:`odd_symmetries`)."""
+    moves before position ``center`` and the profile of ``axis_out`` over the moves after it.
+
+    Parameters
+    ----------
+    axis_in, axis_out : {"z", "y"}
+        Axis of the cumulative-angle profile before and after the center.
+    center : int
+        Position c at which the two windows meet.
+    half_width : int
+        Number of moves h in each window.
+    kind : {"point", "mirror", "negated-copy"}
+        The relation, as in :func:`odd_symmetries`.
+    """
 
     axis_in: str
     axis_out: str
@@ -117,7 +197,13 @@ class OddSymmetry:
     kind: str = "point"
 
     def windows(self) -> tuple[tuple[int, int], tuple[int, int]]:
-        """Position windows ``(c-h, c)`` on ``axis_in`` and ``(c, c+h)`` on ``axis_out``."""
+        """The two position windows of the relation.
+
+        Returns
+        -------
+        tuple of two (int, int)
+            ``(c - h, c)`` on ``axis_in`` and ``(c, c + h)`` on ``axis_out`` (positions).
+        """
         c, h = self.center, self.half_width
         return (c - h, c), (c, c + h)
 
@@ -144,6 +230,26 @@ def odd_symmetries(scheme: Scheme, half_width: int | None = None,
     curve retraces the in curve (``d_out(c+j) = -d_in(c+1-j)``, a reciprocating motion), and
     ``kind="negated-copy"``, the out window repeats the in window with reversed senses
     (``d_out(c+j) = -d_in(c-h+j)``).
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme; its listed angles (in its own reading) are used.
+    half_width : int or None
+        The window length h (moves), >= 1; default ``max(1, N // 8)``.
+    kind : {"point", "mirror", "negated-copy"}
+        Which relation to look for (:data:`ODD_SYMMETRY_KINDS`).
+
+    Returns
+    -------
+    list of OddSymmetry
+        Every relation found (windows compared with ``numpy.allclose``, ``atol=1e-9``),
+        ordered by axis pair (z, z), (z, y), (y, z), (y, y), then by center.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown or ``half_width`` < 1.
     """
     if kind not in ODD_SYMMETRY_KINDS:
         raise ValueError(f"unknown odd-symmetry kind {kind!r}; known: {', '.join(ODD_SYMMETRY_KINDS)}")
@@ -169,7 +275,29 @@ def odd_symmetries(scheme: Scheme, half_width: int | None = None,
 
 def odd_symmetry_count(scheme: Scheme, half_width: int | None = None,
                        cross_axis_only: bool = False, kind: str = "point") -> int:
-    """Number of relations found by :func:`odd_symmetries`."""
+    """Number of relations found by :func:`odd_symmetries`.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme.
+    half_width : int or None
+        Window length (moves), as in :func:`odd_symmetries`.
+    cross_axis_only : bool
+        Count only the relations between different axes (z, y) and (y, z).
+    kind : {"point", "mirror", "negated-copy"}
+        The relation, as in :func:`odd_symmetries`.
+
+    Returns
+    -------
+    int
+        The number of relations.
+
+    Raises
+    ------
+    ValueError
+        As :func:`odd_symmetries`.
+    """
     rel = odd_symmetries(scheme, half_width, kind)
     if cross_axis_only:
         rel = [r for r in rel if r.axis_in != r.axis_out]
@@ -177,7 +305,23 @@ def odd_symmetry_count(scheme: Scheme, half_width: int | None = None,
 
 
 def scheme_properties(scheme: Scheme) -> dict:
-    """The catalogue's property record of a scheme (degrees at this edge)."""
+    """The catalogue's property record of a scheme (degrees at this edge).
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The scheme (any reading).
+
+    Returns
+    -------
+    dict
+        JSON-ready record: ``name``, ``aliases``, ``option``, ``positions``, ``reading``,
+        ``sequence``, ``max_cumulative_deg`` (``{"z", "y"}``, listed sums, deg),
+        ``max_gimbal_deg`` (``{"alpha", "beta"}``, maximum ``|gimbal angle|``, deg), ``closed``,
+        ``compensation_period``, ``cyclic_compensation_period`` (``{"period", "cut"}``),
+        ``dwell_balance_period``, ``odd_symmetry`` (:func:`odd_symmetry_count` with its
+        defaults), ``status`` and ``source``; angles rounded to 9 decimals.
+    """
     path = scheme.gimbal_path()
     mc = scheme.max_cumulative()
     return {

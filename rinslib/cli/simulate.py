@@ -14,27 +14,52 @@ a terminal (stderr) only.
 """
 from __future__ import annotations
 
-import json
 import sys
 
-from .cli import COMMANDS, add_case_arguments, case_from_args, emit
-from .montecarlo import METRICS, SimConfig, run_monte_carlo
+from .options import (add_case, add_json, add_out, add_seed, case_from_args, check_choice,
+                      emit, write_json)
 
-__all__ = ["add_arguments", "run"]
+__all__ = ["add_arguments", "build", "simulate_record", "run"]
 
 
-def add_arguments(p):
-    add_case_arguments(p)
+def add_arguments(p) -> None:
+    """Add the options of ``simulate``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    add_case(p)
     p.add_argument("--runs", type=int, default=50, help="Monte Carlo runs, default 50")
-    p.add_argument("--seed", type=int, default=0, help="random seed, default 0")
-    p.add_argument("--metric", default="max", choices=METRICS,
+    add_seed(p)
+    p.add_argument("--metric", default="max",
                    help="per-run indicator: max |x| (default), rms or final value")
-    p.add_argument("--json", action="store_true", help="print JSON")
-    p.add_argument("--out", help="also write the JSON to this file")
+    add_json(p)
+    add_out(p)
 
 
 def build(args):
-    """SimConfig and SensorErrors from parsed arguments (``ValueError`` on bad input)."""
+    """The simulation configuration of the parsed options.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_arguments`.
+
+    Returns
+    -------
+    tuple
+        (:class:`rinslib.montecarlo.SimConfig`, :class:`rinslib.sensors.SensorErrors`);
+        ``ValueError`` naming the option on bad input.
+    """
+    from ..montecarlo import METRICS, SimConfig
+
+    check_choice(args.metric, METRICS, "--metric")
     if args.runs is None or args.runs < 1:
         raise ValueError(f"--runs must be a positive integer, got {args.runs}")
     scheme, tt, errors = case_from_args(args)
@@ -42,7 +67,44 @@ def build(args):
     return cfg, errors
 
 
+def simulate_record(cfg, res, metric: str) -> dict:
+    """The JSON record of ``simulate``.
+
+    Parameters
+    ----------
+    cfg : rinslib.montecarlo.SimConfig
+        The simulated case.
+    res : rinslib.montecarlo.MonteCarloResult
+        Its Monte Carlo result.
+    metric : str
+        The per-run metric (``max``, ``rms`` or ``final``).
+
+    Returns
+    -------
+    dict
+        ``scheme``, ``hours`` (h), ``runs``, ``metric``, ``samples_per_s`` (IMU samples
+        per second of wall time) and ``errors`` (``res.summary()``: mean and standard
+        deviation over the runs per indicator, m, m/s, arcsec).
+    """
+    return {"scheme": cfg.scheme.name, "hours": cfg.hours, "runs": res.runs,
+            "metric": metric, "samples_per_s": res.samples_per_s, "errors": res.summary()}
+
+
 def run(args) -> int:
+    """Run the Monte Carlo simulation and print its summary.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_arguments`.
+
+    Returns
+    -------
+    int
+        Exit status 0 (bad input raises ``ValueError``).
+    """
+    from ..montecarlo import run_monte_carlo
+
     cfg, errors = build(args)
     bar = None
     progress = None
@@ -61,19 +123,12 @@ def run(args) -> int:
     finally:
         if bar is not None:
             bar.close()
-    summary = res.summary()
-    obj = {"scheme": cfg.scheme.name, "hours": cfg.hours, "runs": res.runs,
-           "metric": args.metric, "samples_per_s": res.samples_per_s, "errors": summary}
+    obj = simulate_record(cfg, res, args.metric)
     if args.out:
-        with open(args.out, "w") as fh:
-            json.dump(obj, fh, indent=2)
-            fh.write("\n")
+        write_json(obj, args.out)
     lines = [f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
              f"{cfg.imu_rate:g} Hz, metric {args.metric}, {res.samples_per_s / 1e6:.1f} M samples/s"]
-    for k, v in summary.items():
+    for k, v in obj["errors"].items():
         lines.append(f"  {k:<13} {v['mean']:12.4g} +- {v['std']:.3g}")
     emit(obj, args.json, "\n".join(lines))
     return 0
-
-
-COMMANDS["simulate"] = (add_arguments, run, "Monte Carlo navigation simulation of a scheme")

@@ -1,4 +1,4 @@
-"""Command ``python -m rinslib design``: the constrained scheme search of :mod:`rinslib.design`.
+"""Command ``design``: the constrained scheme search of :mod:`rinslib.design`.
 
 Example: ``python -m rinslib design --positions 64 --moves 90 --max-angle 180 --block 16
 --json``. JSON: ``found`` (number of sequences meeting the constraints; ``found_is`` says
@@ -8,18 +8,33 @@ Infeasible constraints exit with status 2 and a message naming the constraint th
 """
 from __future__ import annotations
 
-from .cli import COMMANDS, emit
-from .design import OBJECTIVES, Constraints, Infeasible, OPTION3, OPTION5, search
+from .options import add_json, add_reading, check_choice, emit
+
+__all__ = ["PRESETS", "add_arguments", "constraints_from_args", "run"]
+
+PRESETS = ("option3", "option5")
+"""The documented constraint sets of the reconstructed options (``--preset``)."""
 
 
-def _add(p):
-    p.add_argument("--preset", choices=["option3", "option5"],
+def add_arguments(p) -> None:
+    """Add the options of ``design``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    p.add_argument("--preset", choices=PRESETS,
                    help="the documented constraint set of a reconstruction (other options "
                         "are ignored except --objective, --limit, --top, --json)")
     p.add_argument("--positions", type=int, help="number of positions (moves) per cycle")
     p.add_argument("--moves", default="90", help="move set: 90 (E-H), 180 (A-D), both, or "
                                                  "letters (default 90)")
-    p.add_argument("--reading", default="base", choices=["base", "imu", "gimbal"])
+    add_reading(p, help="reading of the generated sequences (default: base)")
     p.add_argument("--max-angle", type=float, default=180.0,
                    help="bound on |listed cumulative angle| per axis, deg (default 180)")
     p.add_argument("--block", type=int, help="every aligned block of N positions cancels")
@@ -43,14 +58,32 @@ def _add(p):
     p.add_argument("--cross-axis", action="store_true", help="count cross-axis relations only")
     p.add_argument("--exclude", action="append", default=[],
                    help="scheme whose blocks (and mirrors) may not appear (repeatable)")
-    p.add_argument("--objective", default="paper", choices=sorted(OBJECTIVES))
+    p.add_argument("--objective", default="paper",
+                   help="ranking objective, a name of rinslib.design.OBJECTIVES (default "
+                        "paper; a wrong name lists them)")
     p.add_argument("--limit", type=int, default=2_000_000,
                    help="maximum number of complete sequences materialised")
     p.add_argument("--top", type=int, default=5, help="how many best schemes to print")
-    p.add_argument("--json", action="store_true")
+    add_json(p)
 
 
-def _constraints(args) -> Constraints:
+def constraints_from_args(args):
+    """The :class:`rinslib.design.Constraints` of the parsed options.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_arguments`.
+
+    Returns
+    -------
+    rinslib.design.Constraints
+        The ``--preset`` constraint set, or the one built from the options (angles in
+        deg, as the option); ``ValueError`` without ``--positions`` or with contradictory
+        odd-symmetry bounds.
+    """
+    from ..design import OPTION3, OPTION5, Constraints
+
     if args.preset:
         return {"option3": OPTION3, "option5": OPTION5}[args.preset]
     if args.positions is None:
@@ -73,10 +106,26 @@ def _constraints(args) -> Constraints:
         exclude_blocks_of=tuple(args.exclude))
 
 
-def _run(args) -> int:
+def run(args) -> int:
+    """Run the search and print the best schemes.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_arguments`.
+
+    Returns
+    -------
+    int
+        Exit status 0; bad input and infeasible constraints raise ``ValueError`` (the
+        message names the constraint that fails).
+    """
+    from ..design import OBJECTIVES, Infeasible, search
+
+    check_choice(args.objective, sorted(OBJECTIVES), "--objective")
     if args.top < 1:
         raise ValueError(f"--top must be >= 1, got {args.top}")
-    cons = _constraints(args)
+    cons = constraints_from_args(args)
     try:
         res = search(cons, objective=args.objective, limit=args.limit)
     except Infeasible as exc:
@@ -94,6 +143,3 @@ def _run(args) -> int:
             *(m[f"{s}_drift_{a}"] for s in ("max", "mean") for a in "xyz")))
     emit(out, args.json, "\n".join(lines))
     return 0
-
-
-COMMANDS["design"] = (_add, _run, "constrained search over rotation schemes (issue 6)")

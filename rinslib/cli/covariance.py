@@ -1,0 +1,206 @@
+"""Commands ``covariance`` and ``budget``: the linear error model of one scheme.
+
+``python -m rinslib covariance --scheme S [--hours 24] [--imu errors.json] [--rate-dps 10]
+[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--json]`` prints
+the exact Monte Carlo statistics of the linear error model (:mod:`rinslib.errormodel`):
+``rms_max``, the maximum over the run of the exact RMS of each indicator of the paper's
+Table 6, plus the expected indicators (``expected``; see
+:func:`rinslib.errormodel.table6_expected`).
+
+``python -m rinslib budget --scheme S [...] [--json]`` prints the error budget: the share of
+each sensor-error term in the expected mean square of each indicator, and the indicator
+with that term alone.
+
+Units at this edge: m, m/s, arcsec; deg/s, deg/s^2, s for the turntable. ``--imu-rate`` is
+accepted for symmetry with ``simulate``: the linear model is continuous in time (no IMU
+sampling), so it does not change the result.
+"""
+from __future__ import annotations
+
+from ..units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, MC_CASES
+from .options import add_case, add_json, case_from_args, emit
+
+__all__ = ["covariance_report", "budget_report", "add_covariance_arguments", "run_covariance",
+           "add_budget_arguments", "run_budget"]
+
+
+def _display(values) -> dict:
+    """SI indicator values (7,) -> ``{name: value in display units, rounded to 1e-6}``."""
+    from ..units import indicator_factors
+
+    return {k: float(round(v * s, 6))
+            for k, v, s in zip(INDICATOR_NAMES, values, indicator_factors())}
+
+
+def _default_errors(errors):
+    from ..sensors import SensorErrors
+
+    return errors if errors is not None else SensorErrors.from_preset("default")
+
+
+def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
+                      case: str = "a", dt: float = 10.0) -> dict:
+    """The JSON record of the ``covariance`` command.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme (resolve names with :func:`rinslib.catalogue.resolve_scheme` first).
+    turntable : rinslib.turntable.Turntable, optional
+        Turntable timing (rad/s, rad/s^2, s); the library default if None.
+    errors : rinslib.sensors.SensorErrors, optional
+        Sensor errors (SI); the ``default`` preset if None.
+    hours : float
+        Duration, h.
+    case : str
+        Monte Carlo case of :data:`rinslib.units.MC_CASES`: ``"a"`` (constant errors
+        fixed, noise per run) or ``"b"`` (constant errors drawn per run).
+    dt : float
+        Output step, s.
+
+    Returns
+    -------
+    dict
+        ``scheme``, ``status``, ``hours``, ``case``, ``cycle_s`` (s), ``rms_max`` and
+        ``expected`` (``max_lower_bound``, ``max_abs_mean``, ``final``, ``rms``), each a
+        dict of the seven indicators in m, m/s and arcsec, and ``note``.
+    """
+    from ..errormodel import analyse
+
+    res = analyse(scheme, _default_errors(errors), turntable, hours, case=case, dt=dt)
+    exp = res["expected"]
+    return {
+        "scheme": scheme.name, "status": scheme.status, "hours": hours, "case": case,
+        "cycle_s": round(res["responses"].period, 6),
+        "rms_max": _display(exp["max_rms"]),
+        "expected": {"max_lower_bound": _display(exp["max_lower"]),
+                     "max_abs_mean": _display(exp["max_mean"]),
+                     "final": _display(exp["final"]), "rms": _display(exp["rms"])},
+        "note": "exact moments of the linear error model; E[max_t |x|] has no closed form: "
+                "max_lower_bound = max_t E|x(t)| <= E[max_t |x|]",
+    }
+
+
+def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
+                  dt: float = 10.0) -> dict:
+    """The JSON record of the ``budget`` command.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme (resolve names with :func:`rinslib.catalogue.resolve_scheme` first).
+    turntable : rinslib.turntable.Turntable, optional
+        Turntable timing (rad/s, rad/s^2, s); the library default if None.
+    errors : rinslib.sensors.SensorErrors, optional
+        Sensor errors (SI); the ``default`` preset if None.
+    hours : float
+        Duration, h.
+    dt : float
+        Output step, s.
+
+    Returns
+    -------
+    dict
+        ``scheme``, ``status``, ``hours``, ``share`` (indicator -> term -> share of the
+        expected mean square, 1 in total), ``alone_max`` (term -> indicators with that term
+        alone), ``rms_total`` (indicators, m, m/s, arcsec) and ``note``
+        (:func:`rinslib.errormodel.budget`).
+    """
+    from ..errormodel import budget, noise_levels, parameter_vector, unit_responses
+
+    errors = _default_errors(errors)
+    resp = unit_responses(scheme, turntable, hours, dt=dt, keep_states=False)
+    b = budget(resp, parameter_vector(errors), *noise_levels(errors))
+    share = {ind: {t: float(round(b["share"][k, i], 6)) for k, t in enumerate(b["terms"])}
+             for i, ind in enumerate(INDICATOR_NAMES)}
+    alone = {t: _display(b["alone_max"][k]) for k, t in enumerate(b["terms"])}
+    return {"scheme": scheme.name, "status": scheme.status, "hours": hours,
+            "share": share, "alone_max": alone, "rms_total": _display(b["rms_total"]),
+            "note": "share of each term in E[mean_t y^2] with every constant term an "
+                    "independent zero-mean error of standard deviation |value|"}
+
+
+def add_budget_arguments(p) -> None:
+    """Add the options of ``budget`` (the simulation case and ``--dt``).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    add_case(p, imu_rate_help="IMU rate (Hz); accepted for symmetry with simulate, "
+                              "unused (the linear model is continuous)")
+    p.add_argument("--dt", type=float, default=10.0, help="output step (s), default 10")
+    add_json(p)
+
+
+def add_covariance_arguments(p) -> None:
+    """Add the options of ``covariance`` (those of ``budget`` and ``--case``).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    add_budget_arguments(p)
+    p.add_argument("--case", default="a", choices=MC_CASES,
+                   help="; ".join(MC_CASE_DESCRIPTIONS[c] for c in MC_CASES)
+                   + " (default a; in b the values of --imu are the standard deviations)")
+
+
+def run_covariance(args) -> int:
+    """Print the exact statistics of the linear error model (:func:`covariance_report`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_covariance_arguments`.
+
+    Returns
+    -------
+    int
+        Exit status 0 (bad input raises ``ValueError``).
+    """
+    scheme, tt, errors = case_from_args(args)
+    rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt)
+    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
+             f"cycle {rep['cycle_s']:.0f} s: max over the run of the exact RMS"]
+    for k, v in rep["rms_max"].items():
+        lines.append(f"  {k:<13} {v:12.4g}   (E|x| max >= {rep['expected']['max_lower_bound'][k]:.4g})")
+    emit(rep, args.json, "\n".join(lines))
+    return 0
+
+
+def run_budget(args) -> int:
+    """Print the error budget (:func:`budget_report`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_budget_arguments`.
+
+    Returns
+    -------
+    int
+        Exit status 0 (bad input raises ``ValueError``).
+    """
+    scheme, tt, errors = case_from_args(args)
+    rep = budget_report(scheme, tt, errors, args.hours, args.dt)
+    head = f"{'term':<15}" + "".join(f"{k.split('_')[0]:>8}" for k in INDICATOR_NAMES)
+    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h: share of E[mean y^2] (%)",
+             head]
+    for t in rep["alone_max"]:
+        lines.append(f"{t:<15}" + "".join(f"{100 * rep['share'][k][t]:8.1f}"
+                                          for k in INDICATOR_NAMES))
+    lines.append(f"{'rms total':<15}" + "".join(f"{rep['rms_total'][k]:8.3g}"
+                                                for k in INDICATOR_NAMES))
+    emit(rep, args.json, "\n".join(lines))
+    return 0

@@ -1,0 +1,58 @@
+"""Command ``schemes``: the scheme catalogue and its properties.
+
+``python -m rinslib schemes [--scheme S ...] [--reading base|imu|gimbal] [--json]`` prints
+one row per scheme (:func:`rinslib.properties.scheme_properties`): positions, maximum
+cumulative listed angle per axis (deg), closure, compensation period, odd-symmetry count
+and provenance status. The JSON is the list of those records.
+"""
+from __future__ import annotations
+
+from .options import add_json, add_scheme, emit
+
+__all__ = ["add_arguments", "run"]
+
+
+def add_arguments(p) -> None:
+    """Add the options of ``schemes``.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    add_json(p, "print a JSON list")
+    add_scheme(p, required=False, repeatable=True)
+
+
+def run(args) -> int:
+    """Print the catalogue, or the ``--scheme`` schemes.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_arguments`.
+
+    Returns
+    -------
+    int
+        Exit status 0 (bad input raises ``ValueError``).
+    """
+    from ..catalogue import catalogue, resolve_scheme
+    from ..properties import scheme_properties
+
+    schemes = ([resolve_scheme(s, args.reading) for s in args.scheme] if args.scheme
+               else list(catalogue().values()))
+    rows = [scheme_properties(s) for s in schemes]
+    lines = [f"{'name':<9} {'positions':>9} {'max z/y deg':>12} {'closed':>6} {'period':>6} "
+             f"{'odd':>4}  status"]
+    for r in rows:
+        mc = r["max_cumulative_deg"]
+        lines.append(f"{r['name'][:9]:<9} {r['positions']:>9} {mc['z']:>5.0f}/{mc['y']:<6.0f} "
+                     f"{str(r['closed']):>6} {str(r['compensation_period']):>6} "
+                     f"{r['odd_symmetry']:>4}  {r['status']}  ({', '.join(r['aliases'][:1])})")
+    emit(rows, args.json, "\n".join(lines))
+    return 0
