@@ -33,14 +33,23 @@ __all__ = ["Turntable", "Trajectory", "move_duration", "move_corners", "profile_
 class Turntable:
     """Turntable limits and the default dwell.
 
+    The defaults (10 deg/s, 10 deg/s^2, 60 s) are **assumed** typical FOG RINS values, not
+    the paper's (its values were lost; ``book/conventions.md``, "Parameters and assumed
+    values").
+
     Parameters
     ----------
-    rate : maximum angular rate (rad/s), > 0.
-    accel : angular acceleration (rad/s^2), > 0.
-    dwell : default dwell after each move (s), >= 0; a move's own dwell overrides it.
+    rate : float
+        Maximum angular rate (rad/s), > 0.
+    accel : float
+        Angular acceleration and deceleration (rad/s^2), > 0.
+    dwell : float
+        Default dwell after each move (s), >= 0; a move's own dwell overrides it.
 
-    The defaults (10 deg/s, 10 deg/s^2, 60 s) are **assumed** typical FOG RINS values, not
-    the paper's (its values were lost; ``book/conventions.md``, "Parameters and assumed values").
+    Raises
+    ------
+    ValueError
+        If ``rate`` or ``accel`` is not a finite number > 0, or ``dwell`` not one >= 0.
     """
 
     rate: float = math.radians(10.0)
@@ -55,18 +64,53 @@ class Turntable:
     @classmethod
     def from_degrees(cls, rate_dps: float = 10.0, accel_dps2: float = 10.0,
                      dwell_s: float = 60.0) -> "Turntable":
-        """Build from degrees per second and degrees per second squared."""
+        """Build from degrees per second and degrees per second squared.
+
+        Parameters
+        ----------
+        rate_dps : float
+            Maximum angular rate (deg/s), > 0.
+        accel_dps2 : float
+            Angular acceleration (deg/s^2), > 0.
+        dwell_s : float
+            Default dwell after each move (s), >= 0.
+
+        Returns
+        -------
+        Turntable
+            The limits converted to rad/s and rad/s^2.
+
+        Raises
+        ------
+        ValueError
+            If a value is not a finite number in its range.
+        """
         return cls(math.radians(positive_number(rate_dps, "turntable rate (deg/s)")),
                    math.radians(positive_number(accel_dps2, "turntable acceleration (deg/s^2)")),
                    dwell_s)
 
     def move_duration(self, angle) -> np.ndarray | float:
-        """Duration (s) of a move of ``angle`` (rad, either sign)."""
+        """Duration of a move with this turntable's rate and acceleration.
+
+        Parameters
+        ----------
+        angle : float or array_like
+            Signed move angle (rad); only its magnitude matters.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            The duration (s), :func:`move_duration`; a float for a scalar ``angle``.
+        """
         return move_duration(angle, self.rate, self.accel)
 
 
 def move_corners(angle, rate, accel):
     """The corners of the rate profile of a move through ``|angle|`` rad.
+
+    Trapezoid (``|angle| >= rate**2 / accel``): ``peak = rate``, ``t_accel = rate / accel``,
+    ``duration = |angle| / rate + rate / accel``. Triangle (shorter moves):
+    ``peak = sqrt(|angle| accel)``, ``t_accel = peak / accel``, ``duration = 2 t_accel``.
 
     Parameters
     ----------
@@ -80,7 +124,8 @@ def move_corners(angle, rate, accel):
     peak, t_accel, duration : float or array
         The highest rate reached (rad/s; ``rate`` for a trapezoid, ``sqrt(|angle| accel)``
         for a triangle), the end of the acceleration phase (s; the deceleration starts at
-        ``duration - t_accel``) and the move's duration (s).
+        ``duration - t_accel``) and the move's duration (s). Floats for a scalar
+        ``angle``, arrays of its shape otherwise.
     """
     th = np.abs(np.asarray(angle, dtype=float))
     peak = np.minimum(rate, np.sqrt(th * accel))
@@ -92,10 +137,22 @@ def move_corners(angle, rate, accel):
 
 
 def move_duration(angle, rate, accel):
-    """Duration (s) of a trapezoidal (or triangular) move through ``|angle|`` rad.
+    """Duration of a trapezoidal (or triangular) move through ``|angle|`` rad.
 
     Trapezoid: ``|angle|/rate + rate/accel``; triangle (``|angle| < rate**2/accel``):
     ``2 sqrt(|angle|/accel)``.
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Signed move angle (rad); only its magnitude matters.
+    rate, accel : float
+        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The duration (s); a float for a scalar ``angle``, an array of its shape otherwise.
     """
     th = np.abs(np.asarray(angle, dtype=float))
     trap = th >= rate * rate / accel
@@ -104,8 +161,28 @@ def move_duration(angle, rate, accel):
 
 
 def profile_distance(tau, angle, rate, accel):
-    """Angle travelled (rad, >= 0), rate (rad/s) and acceleration (rad/s^2) at time ``tau``
-    (s) into a move of magnitude ``|angle|``; arrays broadcast. ``tau`` is clipped to the move.
+    """Angle travelled, rate and acceleration at time ``tau`` into a move.
+
+    With ``peak``, ``t1 = t_accel`` and ``T = duration`` of :func:`move_corners`:
+    acceleration phase (``tau < t1``) ``s = accel tau**2 / 2``, ``w = accel tau``; cruise
+    ``s = peak t1 / 2 + peak (tau - t1)``, ``w = peak``; deceleration (``tau > T - t1``)
+    ``s = |angle| - accel (T - tau)**2 / 2``, ``w = accel (T - tau)``.
+
+    Parameters
+    ----------
+    tau : float or array_like
+        Time since the start of the move (s); clipped to ``[0, T]``.
+    angle : float or array_like
+        Signed move angle (rad); only its magnitude matters. Broadcast against ``tau``.
+    rate, accel : float
+        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
+
+    Returns
+    -------
+    s, w, acc : numpy.ndarray
+        Angle travelled (rad, >= 0), rate (rad/s, >= 0) and acceleration (rad/s^2:
+        ``accel``, 0 or ``-accel``; 0 at and outside the ends of the move), all unsigned
+        (in the sense of the move), shape ``broadcast(tau, angle).shape``.
     """
     th = np.abs(np.asarray(angle, dtype=float))
     tau = np.asarray(tau, dtype=float)
@@ -126,16 +203,35 @@ class Trajectory:
 
     Parameters
     ----------
-    scheme : the :class:`~rinslib.schemes.Scheme` (any reading; it is converted to gimbal
+    scheme : Scheme
+        The :class:`~rinslib.schemes.Scheme` (any reading; it is converted to gimbal
         increments, which validates it).
-    turntable : the :class:`Turntable` limits and default dwell.
+    turntable : Turntable or None
+        The :class:`Turntable` limits and default dwell; default ``Turntable()``.
 
     Attributes
     ----------
-    move_start : (N,) start time of each move within the cycle (s).
-    move_time : (N,) duration of each move (s).
-    dwell : (N,) dwell after each move (s).
-    cycle_time : duration of one cycle (s).
+    scheme : Scheme
+        The scheme.
+    turntable : Turntable
+        The turntable used.
+    path : GimbalPath
+        The scheme's physical gimbal path (:meth:`~rinslib.schemes.Scheme.gimbal_path`).
+    move_start : numpy.ndarray, shape (N,)
+        Start time of each move within the cycle (s).
+    move_time : numpy.ndarray, shape (N,)
+        Duration of each move (s).
+    dwell : numpy.ndarray, shape (N,)
+        Dwell after each move (s): the move's own, else the turntable's default.
+    stop_start : numpy.ndarray, shape (N,)
+        Start time of each stop within the cycle (s).
+    cycle_time : float
+        Duration of one cycle (s).
+
+    Raises
+    ------
+    ValueError
+        If the cycle has zero duration.
     """
 
     def __init__(self, scheme: Scheme, turntable: Turntable | None = None):
@@ -158,7 +254,13 @@ class Trajectory:
 
     @cached_property
     def cycle_increment(self) -> tuple[float, float]:
-        """``(delta_alpha, delta_beta)``: the gimbal angles gained over one cycle (rad)."""
+        """The gimbal angles gained over one cycle.
+
+        Returns
+        -------
+        tuple of float
+            ``(delta_alpha, delta_beta)`` (rad), unwrapped.
+        """
         p = self.path
         return float(p.alpha[-1] - p.alpha[0]), float(p.beta[-1] - p.beta[0])
 
@@ -194,10 +296,24 @@ class Trajectory:
         return cycle, k, tc - self.move_start[k]
 
     def state(self, t):
-        """Gimbal angles, rates and accelerations at times ``t`` (s, >= 0).
+        """Gimbal angles, rates and accelerations at times ``t``.
 
-        Returns ``(alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot)``, each shaped
-        like ``t`` (rad, rad/s, rad/s^2). Angles are unwrapped (they accumulate across cycles).
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot : numpy.ndarray
+            Outer and inner gimbal angles (rad), rates (rad/s) and accelerations (rad/s^2),
+            each shaped like ``t`` (numpy scalars for a scalar ``t``). Angles are unwrapped
+            (they accumulate across cycles).
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
         """
         cycle, k, tau = self._locate(t)
         p, tt = self.path, self.turntable
@@ -215,20 +331,82 @@ class Trajectory:
         return alpha, beta, ad, bd, add, bdd
 
     def angles(self, t):
-        """``(alpha, beta)`` at times ``t`` (rad)."""
+        """The gimbal angles at times ``t``.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        alpha, beta : numpy.ndarray
+            Outer and inner gimbal angles (rad, unwrapped), shaped like ``t`` (numpy
+            scalars for a scalar ``t``).
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
+        """
         return self.state(t)[:2]
 
     def dcm(self, t):
-        """``C_p^b(t)``, shape ``t.shape + (3, 3)``."""
+        """The attitude ``C_p^b(t) = Rz(alpha(t)) Ry(beta(t))`` of the IMU frame p in b.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``C_p^b``, shape ``t.shape + (3, 3)``.
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
+        """
         a, b = self.angles(t)
         return gimbal_dcm(a, b)
 
     def omega_p(self, t):
-        """Turntable rate of p relative to b, in p (rad/s), shape ``t.shape + (3,)``."""
+        """Turntable rate of p relative to b, in p.
+
+        ``omega_bp^p = alpha_dot (-sin beta, 0, cos beta) + beta_dot (0, 1, 0)``.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``omega_bp^p`` (rad/s, frame p), shape ``t.shape + (3,)``.
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
+        """
         _, b, ad, bd, _, _ = self.state(t)
         return np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
 
     def stop_times(self, cycles: int = 1):
-        """Times (s) at which each stop starts, for ``cycles`` consecutive cycles."""
+        """Times at which each stop starts, for consecutive cycles from t = 0.
+
+        Parameters
+        ----------
+        cycles : int
+            Number of cycles.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (cycles * N,), the stop start times (s), in order.
+        """
         k = np.arange(cycles)[:, None] * self.cycle_time
         return (k + self.stop_start[None, :]).ravel()
