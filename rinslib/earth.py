@@ -10,8 +10,8 @@ the free-air series of eq. 4-3; PSINS ``glvs.m`` / ``earth.m`` for the truncated
 ``g = g0 (1 + 5.27094e-3 sin^2 L + 2.32718e-5 sin^4 L) - 3.086e-6 h``.
 
 As the conventions chapter says (``book/conventions.md``, "Models and references"), the
-Earth model is a parameter; the simulation and the linear error model use the same :class:`Earth` instance, so that a perfect IMU sees no model
-mismatch.
+Earth model is a parameter; the simulation and the linear error model use the same
+:class:`Earth` instance, so that a perfect IMU sees no model mismatch.
 """
 from __future__ import annotations
 
@@ -27,18 +27,31 @@ __all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE", "G0"]
 
 @dataclass(frozen=True)
 class Earth:
-    """An Earth model.
+    """An Earth model (defaults: WGS-84, NIMA TR8350.2).
 
     Parameters
     ----------
-    a : semi-major axis (m).
-    f : flattening.
-    omega_ie : Earth rotation rate (rad/s).
-    ge, gp : normal gravity at the equator and at the poles (m/s^2), Somigliana.
-    gm : gravitational constant GM (m^3/s^2), for the free-air height correction.
-    gravity_model : ``"somigliana"`` (closed form + second-order free-air series) or
-        ``"psins"`` (the PSINS series above).
-    name : a label.
+    a : float
+        Semi-major axis (m), > 0.
+    f : float
+        Flattening, in [0, 1).
+    omega_ie : float
+        Earth rotation rate (rad/s), > 0.
+    ge, gp : float
+        Normal gravity at the equator and at the poles (m/s^2), > 0 (Somigliana).
+    gm : float
+        Gravitational constant GM (m^3/s^2), > 0, for the free-air height correction.
+    gravity_model : {"somigliana", "psins"}
+        ``"somigliana"`` (closed form + second-order free-air series) or ``"psins"`` (the
+        PSINS series of the module docstring).
+    name : str
+        A label.
+
+    Raises
+    ------
+    ValueError
+        If ``a``, ``omega_ie``, ``ge``, ``gp`` or ``gm`` is not a positive finite number,
+        ``f`` is outside [0, 1), or ``gravity_model`` is unknown.
     """
 
     a: float = 6378137.0
@@ -67,19 +80,41 @@ class Earth:
     # -- derived constants ----------------------------------------------------------------
     @property
     def b(self) -> float:
-        """Semi-minor axis (m)."""
+        """Semi-minor axis.
+
+        Returns
+        -------
+        float
+            ``b = a (1 - f)`` (m).
+        """
         return self.a * (1.0 - self.f)
 
     @property
     def e2(self) -> float:
-        """First eccentricity squared."""
+        """First eccentricity squared.
+
+        Returns
+        -------
+        float
+            ``e^2 = f (2 - f)`` (dimensionless).
+        """
         return self.f * (2.0 - self.f)
 
     # -- geometry -------------------------------------------------------------------------
     def radii(self, lat):
-        """Meridian and prime-vertical radii of curvature ``(R_M, R_N)`` (m) at ``lat`` (rad).
+        """Meridian and prime-vertical radii of curvature.
 
         ``R_N = a / sqrt(1 - e^2 sin^2 L)``, ``R_M = R_N (1 - e^2) / (1 - e^2 sin^2 L)``.
+
+        Parameters
+        ----------
+        lat : float or array_like
+            Geodetic latitude L (rad).
+
+        Returns
+        -------
+        R_M, R_N : float or numpy.ndarray
+            Meridian and prime-vertical radii (m), shaped like ``lat``.
         """
         s2 = np.sin(lat) ** 2
         w = 1.0 - self.e2 * s2
@@ -88,9 +123,26 @@ class Earth:
         return rm, rn
 
     def gravity(self, lat, h=0.0):
-        """Magnitude of normal (plumb-bob) gravity (m/s^2) at latitude ``lat`` (rad) and
-        ellipsoidal height ``h`` (m). It includes the centrifugal part, so a static IMU's
-        specific force in ENU is ``(0, 0, +g)``.
+        """Magnitude of normal (plumb-bob) gravity at latitude ``lat`` and height ``h``.
+
+        It includes the centrifugal part, so a static IMU's specific force in ENU is
+        ``(0, 0, +g)``. ``"somigliana"``: ``g0 = ge (1 + k sin^2 L) / sqrt(1 - e^2 sin^2 L)``
+        with ``k = b gp / (a ge) - 1`` (NIMA TR8350.2 eq. 4-1) and the free-air series
+        ``g = g0 (1 - 2 (1 + f + m - 2 f sin^2 L) h / a + 3 h^2 / a^2)``,
+        ``m = omega_ie^2 a^2 b / GM`` (eq. 4-3). ``"psins"``:
+        ``g = ge (1 + 5.27094e-3 sin^2 L + 2.32718e-5 sin^4 L) - 3.086e-6 h``.
+
+        Parameters
+        ----------
+        lat : float or array_like
+            Geodetic latitude L (rad).
+        h : float or array_like
+            Ellipsoidal height (m).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Normal gravity g (m/s^2), shape ``broadcast(lat, h).shape``.
         """
         s2 = np.sin(lat) ** 2
         if self.gravity_model == "psins":
@@ -103,17 +155,50 @@ class Earth:
                      + 3.0 / self.a ** 2 * h * h)
 
     def omega_ie_n(self, lat):
-        """Earth rate in ENU, ``(0, w cos L, w sin L)`` (rad/s), shape ``lat.shape + (3,)``."""
+        """Earth rate in the navigation frame n (ENU).
+
+        Parameters
+        ----------
+        lat : float or array_like
+            Geodetic latitude L (rad).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``omega_ie^n = (0, omega_ie cos L, omega_ie sin L)`` (rad/s, frame n), shape
+            ``numpy.shape(lat) + (3,)``.
+        """
         lat = np.asarray(lat, dtype=float)
         w = self.omega_ie
         return np.stack([np.zeros_like(lat), w * np.cos(lat), w * np.sin(lat)], axis=-1)
 
     def schuler_period(self, lat, h=0.0) -> float:
-        """Schuler period ``2 pi sqrt(R / g)`` (s) with ``R = sqrt(R_M R_N) + h``."""
+        """Schuler period ``2 pi sqrt(R / g)`` with ``R = sqrt(R_M R_N) + h``.
+
+        Parameters
+        ----------
+        lat : float
+            Geodetic latitude (rad).
+        h : float
+            Ellipsoidal height (m).
+
+        Returns
+        -------
+        float
+            The Schuler period (s), with ``g = gravity(lat, h)``.
+        """
         rm, rn = self.radii(lat)
         return float(2 * math.pi * math.sqrt((math.sqrt(rm * rn) + h) / self.gravity(lat, h)))
 
     def to_dict(self) -> dict:
+        """The model's constants as a plain dict.
+
+        Returns
+        -------
+        dict
+            ``name``, ``a`` (m), ``f``, ``omega_ie`` (rad/s), ``ge``, ``gp`` (m/s^2), ``gm``
+            (m^3/s^2) and ``gravity_model``.
+        """
         return {k: getattr(self, k) for k in
                 ("name", "a", "f", "omega_ie", "ge", "gp", "gm", "gravity_model")}
 
@@ -129,10 +214,26 @@ PSINS = Earth(f=1.0 / 298.257, omega_ie=7.2921151467e-5, ge=9.7803267714,
 
 @dataclass(frozen=True)
 class Site:
-    """A static site: geodetic latitude, longitude (rad) and ellipsoidal height (m).
+    """A static site: geodetic latitude, longitude and ellipsoidal height.
 
     The default is **assumed**: Zhengzhou (34.8 N, 113.6 E, 100 m), the authors' laboratory
-    city; the paper's coordinates were lost (``book/conventions.md``, "Parameters and assumed values").
+    city; the paper's coordinates were lost (``book/conventions.md``, "Parameters and
+    assumed values").
+
+    Parameters
+    ----------
+    lat : float
+        Geodetic latitude (rad), within +-89 deg.
+    lon : float
+        Longitude (rad), east positive.
+    h : float
+        Ellipsoidal height (m).
+
+    Raises
+    ------
+    ValueError
+        If a value is not finite, or ``|lat|`` >= 89 deg (the ENU mechanisation is
+        singular at the poles).
     """
 
     lat: float = math.radians(34.8)
@@ -151,6 +252,25 @@ class Site:
 
     @classmethod
     def from_degrees(cls, lat_deg: float = 34.8, lon_deg: float = 113.6, h: float = 100.0):
+        """Build a site from degrees.
+
+        Parameters
+        ----------
+        lat_deg, lon_deg : float
+            Geodetic latitude and longitude (deg).
+        h : float
+            Ellipsoidal height (m).
+
+        Returns
+        -------
+        Site
+            The site, angles in rad.
+
+        Raises
+        ------
+        ValueError
+            As :class:`Site`.
+        """
         return cls(math.radians(lat_deg), math.radians(lon_deg), h)
 
 
