@@ -74,8 +74,16 @@ def test_indicator_table_is_the_summary():
         row = tab.loc[scheme_label(r.config.scheme)]
         for k in INDICATOR_NAMES:
             assert row[rs.INDICATOR_LABELS[k]] == "{:.3g} ± {:.2g}".format(s[k]["mean"], s[k]["std"])
-    lines = rs.run_summary(res)
-    assert len(lines) == 3 and lines[-1] == f"total: {sum(r.samples for r in res.values()):.3g} IMU samples"
+    total = sum(r.samples for r in res.values())
+    assert rs.samples_total_line(res) == f"total: {total:.3g} IMU samples"
+    r1 = res["option1"]
+    assert rs.samples_total_line(res, per_option=True) == (
+        f"{total:.3g} IMU samples ({r1.runs} runs x {r1.config.hours:g} h x "
+        f"{r1.config.imu_rate:g} Hz per option)")
+    assert rs.run_line(r1) == (f"{scheme_label(r1.config.scheme)}: 5 runs x 0.01 h x 20 Hz = "
+                               f"{r1.samples:.3g} samples")
+    assert rs.scheme_statuses({n: r.config for n, r in res.items()}) == ", ".join(
+        f"Option {r.config.scheme.option} {r.config.scheme.status}" for r in res.values())
 
 
 def test_assumptions_provenance_and_cases():

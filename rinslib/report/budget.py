@@ -405,7 +405,7 @@ RATES = np.radians(np.geomspace(2.0, 40.0, 12))
 
 
 def timing_sweeps(schemes, errors, model: em.ErrorModel | None = None, dwells=DWELLS_S,
-                  cycles=CYCLES_S, rates=RATES) -> dict:
+                  cycles=CYCLES_S, rates=RATES, hours: float = 24.0) -> dict:
     """The three timing sweeps of the chapter (:func:`rinslib.studies.sensitivity`).
 
     Parameters
@@ -417,18 +417,20 @@ def timing_sweeps(schemes, errors, model: em.ErrorModel | None = None, dwells=DW
         Dwell per stop and cycle duration (s).
     rates : array
         Turntable rates (rad/s).
+    hours : float
+        Duration of each setting (h).
 
     Returns
     -------
     dict
         ``{"dwell", "cycle", "rate": sensitivity dict}`` (SI).
     """
-    return {"dwell": sensitivity(schemes, dwells, "dwell", errors, model=model),
-            "cycle": sensitivity(schemes, cycles, "cycle", errors, model=model),
-            "rate": sensitivity(schemes, rates, "rate", errors, model=model)}
+    return {"dwell": sensitivity(schemes, dwells, "dwell", errors, hours=hours, model=model),
+            "cycle": sensitivity(schemes, cycles, "cycle", errors, hours=hours, model=model),
+            "rate": sensitivity(schemes, rates, "rate", errors, hours=hours, model=model)}
 
 
-def sweep_summary(sens: dict, schemes) -> str:
+def sweep_summary(sens: dict, schemes, hours: float = 24.0) -> str:
     """A line giving the size of the sweeps.
 
     Parameters
@@ -436,13 +438,15 @@ def sweep_summary(sens: dict, schemes) -> str:
     sens : dict
         The result of :func:`timing_sweeps`.
     schemes : sequence of rinslib.schemes.Scheme
+    hours : float
+        Duration of each setting (h), as passed to :func:`timing_sweeps`.
 
     Returns
     -------
     str
     """
     return (f"sweeps done: {({k: len(v['values']) for k, v in sens.items()})} settings x "
-            f"{len(schemes)} schemes, 24 h each")
+            f"{len(schemes)} schemes, {hours:g} h each")
 
 
 def _sweep_x(sw: dict, mode: str):

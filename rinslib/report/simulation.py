@@ -21,7 +21,8 @@ from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
 
 __all__ = ["INDICATOR_LABELS", "simulation_assumptions", "assumptions_table", "cycle_table",
-           "perfect_imu_table", "cross_validation_table", "run_summary", "indicator_table",
+           "perfect_imu_table", "cross_validation_table", "scheme_statuses", "run_line",
+           "samples_total_line", "indicator_table",
            "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
            "breakdown_table", "plot_error_curves"]
 
@@ -192,27 +193,60 @@ def cross_validation_table(configs: dict, errors: SensorErrors, names=("option1"
     return pd.DataFrame(xv).T
 
 
-def run_summary(results: dict) -> list:
-    """One line per Monte Carlo result giving its size, and a total.
+def scheme_statuses(configs: dict) -> str:
+    """The provenance status of every simulated scheme, as one line.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}`` (each with a scheme).
+
+    Returns
+    -------
+    str
+        ``"Option 1 recovered, Option 2 reconstructed, ..."``.
+    """
+    return ", ".join(f"Option {c.scheme.option} {c.scheme.status}" for c in configs.values())
+
+
+def run_line(result: MonteCarloResult) -> str:
+    """The size of one Monte Carlo result.
+
+    Parameters
+    ----------
+    result : rinslib.montecarlo.MonteCarloResult
+
+    Returns
+    -------
+    str
+        ``"<scheme label>: <runs> runs x <hours> h x <rate> Hz = <n> samples"``.
+    """
+    cfg = result.config
+    return (f"{scheme_label(cfg.scheme)}: {result.runs} runs x {cfg.hours:g} h x "
+            f"{cfg.imu_rate:g} Hz = {result.samples:.3g} samples")
+
+
+def samples_total_line(results: dict, per_option: bool = False) -> str:
+    """The number of IMU samples of several Monte Carlo results.
 
     Parameters
     ----------
     results : dict
         ``{name: MonteCarloResult}``.
+    per_option : bool
+        ``False``: ``"total: <n> IMU samples"``; ``True``: ``"<n> IMU samples (<runs> runs x
+        <hours> h x <rate> Hz per option)"`` with the size of the first result.
 
     Returns
     -------
-    list of str
-        ``"<scheme>: <runs> runs x <h> h x <Hz> Hz = <n> samples"`` per result and
-        ``"total: <n> IMU samples"``.
+    str
     """
-    lines = []
-    for r in results.values():
-        cfg = r.config
-        lines.append(f"{scheme_label(cfg.scheme)}: {r.runs} runs x {cfg.hours:g} h x "
-                     f"{cfg.imu_rate:g} Hz = {r.samples:.3g} samples")
-    lines.append(f"total: {sum(r.samples for r in results.values()):.3g} IMU samples")
-    return lines
+    total = f"{sum(r.samples for r in results.values()):.3g} IMU samples"
+    if not per_option:
+        return f"total: {total}"
+    r = next(iter(results.values()))
+    return (f"{total} ({r.runs} runs x {r.config.hours:g} h x {r.config.imu_rate:g} Hz "
+            f"per option)")
 
 
 def indicator_table(results: dict, metric: str | None = None,
