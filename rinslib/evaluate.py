@@ -198,6 +198,17 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     Evaluation
         The records described in :class:`Evaluation`; ``to_dict()`` and ``to_frame()``
         give JSON-ready data and a table.
+
+    Raises
+    ------
+    TypeError
+        If ``scheme``, ``turntable``, ``errors`` or ``site`` is not a rinslib
+        :class:`~rinslib.schemes.Scheme`, :class:`~rinslib.turntable.Turntable`,
+        :class:`~rinslib.sensors.SensorErrors` or :class:`~rinslib.earth.Site` (names are
+        not resolved here).
+    ValueError
+        If ``hours`` or ``dt`` is not a finite number > 0, ``section4_dwell_s`` not one
+        >= 0, or ``case`` is not ``"a"`` or ``"b"``.
     """
     from . import errormodel, modulation, velocity
     from .properties import scheme_properties

@@ -94,7 +94,27 @@ DEFAULT_PROVENANCE = {
 
 
 def misalignment_matrix(values) -> np.ndarray:
-    """The 3x3 off-diagonal matrix ``dA`` from six values in :data:`MISALIGNMENT_ORDER`."""
+    """The 3x3 off-diagonal installation matrix ``dA`` from six values.
+
+    ``dA[i, j]`` is the sensitivity of sensor i to the input along j
+    (``output_i += dA[i, j] * input_j``), placed by :data:`MISALIGNMENT_INDEX`.
+
+    Parameters
+    ----------
+    values : array_like
+        Six values in :data:`MISALIGNMENT_ORDER` (``yz, zy, zx, xz, xy, yx``), rad (or any
+        unit, which the matrix keeps).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (3, 3), zero on the diagonal, frame p.
+
+    Raises
+    ------
+    ValueError
+        If ``values`` does not hold exactly six numbers.
+    """
     v = np.asarray(values, dtype=float).reshape(6)
     m = np.zeros((3, 3))
     for (i, j), x in zip(MISALIGNMENT_INDEX, v):
@@ -127,14 +147,35 @@ def _vector(value, n, key):
 class SensorErrors:
     """IMU errors in SI units (see the module docstring for the model and the JSON keys).
 
-    Attributes
+    All vectors are in the IMU frame p (x, y, z); ``None`` means zeros. The arrays are
+    stored read-only.
+
+    Parameters
     ----------
-    gyro_bias : (3,) rad/s.          gyro_sf : (3,) dimensionless.
-    gyro_misalignment : (6,) rad, order :data:`MISALIGNMENT_ORDER`.
-    accel_bias : (3,) m/s^2.         accel_sf : (3,) dimensionless.
-    accel_misalignment : (6,) rad.
-    arw : angle random walk, rad/sqrt(s) (per-sample angle noise sigma = arw sqrt(dt)).
-    vrw : velocity random walk, m/s/sqrt(s) (per-sample velocity noise sigma = vrw sqrt(dt)).
+    gyro_bias : array_like, shape (3,)
+        Gyro bias ``b_g`` (rad/s).
+    gyro_sf : array_like, shape (3,)
+        Gyro scale-factor errors, the diagonal of ``dK_g`` (dimensionless).
+    gyro_misalignment : array_like, shape (6,)
+        Gyro installation terms of ``dA_g`` (rad), order :data:`MISALIGNMENT_ORDER`.
+    accel_bias : array_like, shape (3,)
+        Accelerometer bias ``b_a`` (m/s^2).
+    accel_sf : array_like, shape (3,)
+        Accelerometer scale-factor errors (dimensionless).
+    accel_misalignment : array_like, shape (6,)
+        Accelerometer installation terms (rad), order :data:`MISALIGNMENT_ORDER`.
+    arw : float
+        Angle random walk (rad/sqrt(s)), >= 0: per-sample angle noise sigma
+        ``arw sqrt(dt)``.
+    vrw : float
+        Velocity random walk (m/s/sqrt(s)), >= 0: per-sample velocity noise sigma
+        ``vrw sqrt(dt)``.
+
+    Raises
+    ------
+    ValueError
+        If a vector has the wrong number of values or a non-finite value, or ``arw`` /
+        ``vrw`` is not a finite number >= 0.
     """
 
     gyro_bias: np.ndarray = None
@@ -166,8 +207,25 @@ class SensorErrors:
     # -- construction ---------------------------------------------------------------------
     @classmethod
     def from_dict(cls, data: dict) -> "SensorErrors":
-        """From a dict with the JSON keys (engineering units). Missing key = 0; an unknown
-        key raises ``ValueError``."""
+        """From a dict with the JSON keys (engineering units).
+
+        Parameters
+        ----------
+        data : dict
+            JSON keys of the module docstring (deg/h, ppm, arcsec, ug, deg/sqrt(h),
+            ug/sqrt(Hz)); a missing key means zero.
+
+        Returns
+        -------
+        SensorErrors
+            The errors converted to SI.
+
+        Raises
+        ------
+        ValueError
+            If ``data`` is not a dict, has an unknown key, a value of the wrong length or
+            type or a non-finite one, or a negative random walk.
+        """
         if not isinstance(data, dict):
             raise ValueError(f"sensor errors must be a JSON object, got {type(data).__name__}")
         unknown = sorted(set(data) - set(_KEYS))
@@ -185,14 +243,51 @@ class SensorErrors:
 
     @classmethod
     def from_preset(cls, name: str) -> "SensorErrors":
-        """``'default'`` (assumed values, see :data:`DEFAULT_PROVENANCE`) or ``'perfect'``."""
+        """A preset of :data:`PRESETS`.
+
+        Parameters
+        ----------
+        name : {"default", "perfect"}
+            ``"default"`` (assumed values, see :data:`DEFAULT_PROVENANCE`) or ``"perfect"``
+            (all zero).
+
+        Returns
+        -------
+        SensorErrors
+            The preset in SI.
+
+        Raises
+        ------
+        ValueError
+            If ``name`` is not a preset.
+        """
         if name not in PRESETS:
             raise ValueError(f"unknown sensor-error preset {name!r}; known: {', '.join(PRESETS)}")
         return cls.from_dict(PRESETS[name])
 
     @classmethod
     def from_json(cls, source) -> "SensorErrors":
-        """From a preset name, a JSON file path, a JSON text or a dict."""
+        """From a preset name, a JSON file path, a JSON text or a dict.
+
+        Parameters
+        ----------
+        source : SensorErrors, dict, str or pathlib.Path
+            A :class:`SensorErrors` (returned as it is), a dict (:meth:`from_dict`), a
+            preset name (:meth:`from_preset`), a JSON text (starting with ``{``) or the
+            path of a JSON file.
+
+        Returns
+        -------
+        SensorErrors
+            The errors in SI.
+
+        Raises
+        ------
+        ValueError
+            If ``source`` is of another type, a string is neither a preset nor an existing
+            file nor JSON text, the JSON is malformed, or its content is invalid
+            (:meth:`from_dict`).
+        """
         if isinstance(source, SensorErrors):
             return source
         if isinstance(source, dict):
@@ -216,7 +311,14 @@ class SensorErrors:
         return cls.from_dict(data)
 
     def to_dict(self) -> dict:
-        """The JSON dict (engineering units, every key present)."""
+        """The JSON dict (engineering units, every key present).
+
+        Returns
+        -------
+        dict
+            The JSON keys of the module docstring; lists for the vectors, a float for
+            ``arw_dpsh`` and ``vrw_ugpshz``; each value rounded to 12 decimals.
+        """
         out = {}
         for key, (attr, n, factor) in _KEYS.items():
             v = np.atleast_1d(getattr(self, attr)) / factor
@@ -225,7 +327,20 @@ class SensorErrors:
         return out
 
     def to_json(self, path=None, indent: int = 2) -> str:
-        """JSON text; also written to ``path`` if given."""
+        """The JSON text of :meth:`to_dict`, also written to ``path`` if given.
+
+        Parameters
+        ----------
+        path : str or pathlib.Path or None
+            File to write; ``None`` writes nothing.
+        indent : int
+            JSON indentation.
+
+        Returns
+        -------
+        str
+            The JSON text, with a trailing newline.
+        """
         text = json.dumps(self.to_dict(), indent=indent) + "\n"
         if path is not None:
             Path(path).write_text(text)
@@ -233,15 +348,45 @@ class SensorErrors:
 
     # -- matrices and variants ------------------------------------------------------------
     def gyro_matrix(self) -> np.ndarray:
-        """``dK_g + dA_g`` (3x3): ``omega_meas = (I + M) omega + b``."""
+        """The gyro error matrix ``M = dK_g + dA_g``: ``omega_meas = (I + M) omega + b``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (3, 3), dimensionless (rad for the installation terms), frame p.
+        """
         return np.diag(self.gyro_sf) + misalignment_matrix(self.gyro_misalignment)
 
     def accel_matrix(self) -> np.ndarray:
-        """``dK_a + dA_a`` (3x3): ``f_meas = (I + M) f + b``."""
+        """The accelerometer error matrix ``M = dK_a + dA_a``: ``f_meas = (I + M) f + b``.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (3, 3), dimensionless (rad for the installation terms), frame p.
+        """
         return np.diag(self.accel_sf) + misalignment_matrix(self.accel_misalignment)
 
     def replace(self, **kw) -> "SensorErrors":
-        """A copy with some SI attributes replaced."""
+        """A copy with some SI attributes replaced.
+
+        Parameters
+        ----------
+        **kw
+            New values of attributes (``gyro_bias``, ..., ``arw``, ``vrw``), SI.
+
+        Returns
+        -------
+        SensorErrors
+            The copy.
+
+        Raises
+        ------
+        TypeError
+            If a name is not an attribute.
+        ValueError
+            If a new value is invalid (see :class:`SensorErrors`).
+        """
         d = {a: getattr(self, a) for a in ("gyro_bias", "gyro_sf", "gyro_misalignment",
                                             "accel_bias", "accel_sf", "accel_misalignment",
                                             "arw", "vrw")}
@@ -249,15 +394,43 @@ class SensorErrors:
         return SensorErrors(**d)
 
     def deterministic(self) -> "SensorErrors":
-        """The same constant errors without noise."""
+        """The same constant errors without noise.
+
+        Returns
+        -------
+        SensorErrors
+            A copy with ``arw = vrw = 0``.
+        """
         return self.replace(arw=0.0, vrw=0.0)
 
     def noise_only(self) -> "SensorErrors":
-        """Only the random walks of this object."""
+        """Only the random walks of this object.
+
+        Returns
+        -------
+        SensorErrors
+            Zero constant errors, this object's ``arw`` and ``vrw``.
+        """
         return SensorErrors(arw=self.arw, vrw=self.vrw)
 
     def scaled(self, factor: float) -> "SensorErrors":
-        """Every value multiplied by ``factor`` (>= 0)."""
+        """Every value (constant errors and random walks) multiplied by ``factor``.
+
+        Parameters
+        ----------
+        factor : float
+            The factor, >= 0.
+
+        Returns
+        -------
+        SensorErrors
+            The scaled copy.
+
+        Raises
+        ------
+        ValueError
+            If ``factor`` < 0.
+        """
         if factor < 0:
             raise ValueError("scale factor must be >= 0")
         return SensorErrors(*(np.asarray(getattr(self, a)) * factor for a in
@@ -266,9 +439,23 @@ class SensorErrors:
                             arw=self.arw * factor, vrw=self.vrw * factor)
 
     def draw(self, rng: np.random.Generator, mean: "SensorErrors | None" = None) -> "SensorErrors":
-        """Constant errors drawn as ``mean + self * N(0, 1)`` (each value independently; ``self``
-        holds the standard deviations, ``mean`` defaults to zero); noise densities are those
-        of ``mean`` if given, else of ``self``. Used by Monte Carlo case (b)."""
+        """Constant errors drawn as ``mean + self * N(0, 1)``; used by Monte Carlo case (b).
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+            Source of the standard normal draws (one per constant value, in attribute order
+            ``gyro_bias``, ``gyro_sf``, ``gyro_misalignment``, ``accel_bias``, ``accel_sf``,
+            ``accel_misalignment``).
+        mean : SensorErrors or None
+            Mean values; ``None`` means zero. ``self`` holds the standard deviations.
+
+        Returns
+        -------
+        SensorErrors
+            The drawn constant errors (SI), each value independent; the random walks are
+            those of ``mean`` if given, else of ``self``.
+        """
         out = {}
         for a in ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
                   "accel_misalignment"):
@@ -279,6 +466,13 @@ class SensorErrors:
         return SensorErrors(**out, arw=src.arw, vrw=src.vrw)
 
     def is_zero(self) -> bool:
+        """Whether every error is zero (a perfect IMU).
+
+        Returns
+        -------
+        bool
+            True if all constant errors and both random walks are zero.
+        """
         return all(not np.any(getattr(self, a)) for a in (
             "gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
             "accel_misalignment")) and self.arw == 0 and self.vrw == 0
@@ -298,5 +492,21 @@ class SensorErrors:
 
 
 def load_errors(source) -> SensorErrors:
-    """Alias of :meth:`SensorErrors.from_json` (preset name, path, JSON text, dict)."""
+    """Alias of :meth:`SensorErrors.from_json` (preset name, path, JSON text, dict).
+
+    Parameters
+    ----------
+    source : SensorErrors, dict, str or pathlib.Path
+        As :meth:`SensorErrors.from_json`.
+
+    Returns
+    -------
+    SensorErrors
+        The errors in SI.
+
+    Raises
+    ------
+    ValueError
+        As :meth:`SensorErrors.from_json`.
+    """
     return SensorErrors.from_json(source)
