@@ -1,18 +1,133 @@
-"""The schemes command, as a user runs it."""
+"""The command line ``python -m rinslib``, as a user runs it: every command's JSON record
+against the library function it wraps, the shared option names and their old aliases,
+bad input (one ``error:`` line naming the option, exit status 2), and a light, circle-free
+``rinslib.cli`` (``--help`` imports no numba, sympy or scipy)."""
+import ast
 import json
+import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
-from rinslib.cli import main
+from rinslib import Turntable, get_scheme
+from rinslib.cli import COMMANDS, load_command, main
+from rinslib.units import INDICATOR_NAMES as INDICATORS
+from rinslib.units import indicator_factors
+
+ROOT = Path(__file__).resolve().parents[1]
+HEAVY = ("numba", "sympy", "scipy")
 
 
-def run(*args):
-    p = subprocess.run([sys.executable, "-m", "rinslib", *args], capture_output=True, text=True)
+def run(*args, python_flags=()):
+    p = subprocess.run([sys.executable, *python_flags, "-m", "rinslib", *args],
+                       capture_output=True, text=True, cwd=ROOT)
     return p.returncode, p.stdout, p.stderr
 
 
+def _json(capsys, argv):
+    assert main(argv) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def _imported(stderr: str) -> set[str]:
+    """Module names of a ``python -X importtime`` report."""
+    names = set()
+    for line in stderr.splitlines():
+        if line.startswith("import time:") and line.count("|") == 2:
+            name = line.rsplit("|", 1)[1].strip()
+            if name != "package":
+                names.add(name)
+    return names
+
+
+# ---- the command table, lazy imports, no circle ---------------------------------------------
+def test_every_command_loads_its_entry_points():
+    assert set(COMMANDS) == {"schemes", "residuals", "velocity", "simulate", "covariance",
+                             "budget", "design"}
+    for name, (module, help_) in COMMANDS.items():
+        add, run_ = load_command(name)
+        assert callable(add) and callable(run_) and help_
+        assert add.__module__ == f"rinslib.cli.{module}"
+        assert "issue" not in help_.lower()
+
+
+def test_help_imports_no_numba_sympy_or_scipy():
+    rc, out, err = run("--help", python_flags=("-X", "importtime"))
+    assert rc == 0
+    for name in COMMANDS:
+        assert name in out
+    mods = _imported(err)
+    assert "rinslib.cli" in mods
+    heavy = sorted(m for m in mods if m.split(".")[0] in HEAVY)
+    assert not heavy, f"python -m rinslib --help imports {heavy[:5]}"
+    assert not [m for m in mods if m.startswith("rinslib.cli.")]  # no command module
+
+
+def test_only_the_chosen_command_module_is_imported():
+    rc, out, err = run("schemes", "--json", python_flags=("-X", "importtime"))
+    assert rc == 0 and json.loads(out)
+    cli_mods = {m for m in _imported(err) if m.startswith("rinslib.cli")}
+    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.schemes"}
+
+
+def _module_name(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _rinslib_imports(path: Path) -> set[str]:
+    """The rinslib modules that the file ``path`` imports, at the top or in functions
+    (``from . import x`` counts as ``<package>.x``)."""
+    name = _module_name(path)
+    pkg = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    deps = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = pkg.split(".")
+                base = base[: len(base) - (node.level - 1)]
+            else:
+                base = []
+            target = ".".join(base + ([node.module] if node.module else []))
+            if node.module:
+                deps.add(target)
+            else:
+                deps.update(f"{target}.{a.name}" for a in node.names)
+        elif isinstance(node, ast.Import):
+            deps.update(a.name for a in node.names)
+    return {d for d in deps if d == "rinslib" or d.startswith("rinslib.")}
+
+
+def test_cli_has_no_import_circle():
+    files = sorted((ROOT / "rinslib").rglob("*.py"))
+    graph = {_module_name(p): _rinslib_imports(p) for p in files}
+    cli = {m for m in graph if m == "rinslib.cli" or m.startswith("rinslib.cli.")}
+    # nothing of the library imports the command line (only rinslib/__main__.py does)
+    for m, deps in graph.items():
+        if m not in cli and m != "rinslib.__main__":
+            assert not {d for d in deps if d == "rinslib.cli" or d.startswith("rinslib.cli.")}, m
+    # the command modules import the shared options, never the package that dispatches
+    for m in cli - {"rinslib.cli"}:
+        assert "rinslib.cli" not in graph[m], m
+    assert not graph["rinslib.cli.options"] & cli
+    state = {}
+
+    def visit(m, stack):
+        state[m] = 1
+        for d in sorted(graph[m] & cli):
+            assert state.get(d) != 1, "import circle: " + " -> ".join(stack + [d])
+            if d not in state:
+                visit(d, stack + [d])
+        state[m] = 2
+
+    for m in sorted(cli):
+        if m not in state:
+            visit(m, [m])
+
+
+# ---- schemes --------------------------------------------------------------------------------
 def test_schemes_json_lists_the_five_options_with_properties():
     rc, out, _ = run("schemes", "--json")
     assert rc == 0
@@ -26,6 +141,14 @@ def test_schemes_json_lists_the_five_options_with_properties():
     assert rows[0]["status"] == "recovered"
 
 
+def test_schemes_record_is_scheme_properties(capsys):
+    from rinslib.properties import scheme_properties
+
+    rows = _json(capsys, ["schemes", "--scheme", "option5", "--scheme", "o1", "--json"])
+    assert rows == json.loads(json.dumps([scheme_properties(get_scheme("option5")),
+                                          scheme_properties(get_scheme("option1"))]))
+
+
 def test_schemes_table_and_inline_scheme(capsys):
     assert main(["schemes"]) == 0
     assert "option5" in capsys.readouterr().out
@@ -34,7 +157,8 @@ def test_schemes_table_and_inline_scheme(capsys):
     assert rec["positions"] == 16 and rec["status"] == "user" and rec["closed"]
 
 
-@pytest.mark.parametrize("spec, words", [("option9", "not a known scheme"), ("E G", "alpha = 0 or 180")])
+@pytest.mark.parametrize("spec, words", [("option9", "not a known scheme"),
+                                         ("E G", "alpha = 0 or 180")])
 def test_bad_scheme_is_a_clear_error(spec, words):
     rc, out, err = run("schemes", "--scheme", spec)
     assert rc == 2 and words in err and "Traceback" not in err
@@ -43,3 +167,228 @@ def test_bad_scheme_is_a_clear_error(spec, words):
 def test_unknown_command_or_option():
     rc, _, err = run("schemes", "--colour")
     assert rc == 2 and "unrecognized arguments" in err
+    rc, _, err = run("colour")
+    assert rc == 2 and "invalid choice" in err
+
+
+# ---- residuals and velocity -----------------------------------------------------------------
+def test_cli_residuals_json(capsys):
+    assert main(["residuals", "--scheme", "option1", "--error", "scale", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    for key in ("scheme", "error", "unit", "max", "mean"):
+        assert key in r
+    assert set(r["max"]) == set(r["mean"]) == {"x", "y", "z"}
+    assert r["max"]["z"] == pytest.approx(4 * math.pi)
+
+
+def test_residuals_record_is_scheme_metrics(capsys):
+    from rinslib.catalogue import catalogue
+    from rinslib.modulation import rotation_angle, scheme_metrics
+
+    r = _json(capsys, ["residuals", "--scheme", "option5", "--error", "drift", "--rate-dps",
+                       "4", "--dwell-s", "9", "--json"])
+    assert set(r) == {"scheme", "status", "positions", "reading", "error", "unit", "combine",
+                      "dwell_s", "rate_dps", "omega_dwell_rad", "max", "mean", "area",
+                      "area_repeats", "area_note", "rotation_deg"}
+    wd = math.radians(4.0) * 9.0
+    horizon = max(rotation_angle(s) for s in catalogue().values())
+    m = scheme_metrics(get_scheme("option5"), errors=("drift",), rate=1.0, dwell=wd,
+                       horizon=horizon, combine="sum")["drift"]
+    assert r["omega_dwell_rad"] == wd and r["dwell_s"] == 9.0 and r["rate_dps"] == 4.0
+    assert [r["max"][a] for a in "xyz"] == [float(round(x, 12)) for x in m["max"]]
+    assert [r["mean"][a] for a in "xyz"] == [float(round(x, 12)) for x in m["mean"]]
+    assert r["rotation_deg"] == math.degrees(rotation_angle(get_scheme("option5")))
+
+
+def test_cli_inline_scheme_and_velocity(capsys):
+    assert main(["residuals", "--scheme", "A C B D", "--error", "drift", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["scheme"] == "A C B D" and r["status"] == "user"
+    assert main(["velocity", "--scheme", "option2", "--json"]) == 0
+    v = json.loads(capsys.readouterr().out)
+    assert set(v["max"]) == set(v["mean"]) == {"east", "north"}
+    assert set(v["east"]) == {"max", "mean"}
+    assert main(["velocity", "--scheme", "option2"]) == 0
+    assert "east" in capsys.readouterr().out
+
+
+def test_velocity_record_is_velocity_metrics(capsys):
+    from rinslib.velocity import velocity_metrics
+
+    v = _json(capsys, ["velocity", "--scheme", "option2", "--error", "gyro_scale", "--json"])
+    assert set(v) == {"scheme", "status", "positions", "reading", "error", "unit", "combine",
+                      "dwell_s", "rate_dps", "omega_dwell_rad", "max", "mean", "final",
+                      "east", "north"}
+    m = velocity_metrics(get_scheme("option2"), sources=("gyro_scale",), rate=1.0, dwell=0.0,
+                         g=1.0, combine="sum")["gyro_scale"]
+    for k in ("max", "mean", "final"):
+        assert [v[k]["east"], v[k]["north"]] == [float(round(x, 12)) for x in m[k]]
+    assert v["east"] == {"max": v["max"]["east"], "mean": v["mean"]["east"]}
+
+
+@pytest.mark.parametrize("command, extra", [("residuals", ["--error", "drift"]),
+                                            ("velocity", [])])
+def test_rate_and_dwell_keep_their_old_names_as_hidden_aliases(command, extra, capsys):
+    base = [command, "--scheme", "option3", *extra, "--json"]
+    new = _json(capsys, base + ["--rate-dps", "3", "--dwell-s", "7"])
+    old = _json(capsys, base + ["--rate", "3", "--dwell", "7"])
+    assert new == old and new["rate_dps"] == 3.0 and new["dwell_s"] == 7.0
+    assert new["omega_dwell_rad"] == math.radians(3.0) * 7.0
+    default = _json(capsys, base)
+    assert default["rate_dps"] == 10.0 and default["dwell_s"] == 0.0
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    helptext = capsys.readouterr().out
+    assert "--rate-dps" in helptext and "--dwell-s" in helptext
+    assert "--rate " not in helptext and "--dwell " not in helptext
+
+
+def test_residuals_and_velocity_bad_input(capsys):
+    assert main(["residuals", "--scheme", "Q Q", "--error", "drift"]) == 2
+    assert "error:" in capsys.readouterr().err
+    assert main(["velocity", "--scheme", "option1", "--dwell", "-3"]) == 2
+
+
+# ---- simulate -------------------------------------------------------------------------------
+def test_cli_json(tmp_path, capsys):
+    path = tmp_path / "r.json"
+    rc = main(["simulate", "--scheme", "option4", "--hours", "0.1", "--runs", "3",
+               "--imu-rate", "20", "--json", "--out", str(path), "--metric", "rms"])
+    assert rc == 0
+    obj = json.loads(capsys.readouterr().out)
+    assert obj == json.loads(path.read_text())
+    assert {"scheme", "hours", "runs", "metric", "samples_per_s", "errors"} <= set(obj)
+    assert obj["scheme"] == "option4" and obj["runs"] == 3 and obj["metric"] == "rms"
+    assert set(obj["errors"]) == {"lat_m", "lon_m", "ve_mps", "vn_mps", "roll_arcsec",
+                                  "pitch_arcsec", "yaw_arcsec"}
+    assert all(set(v) == {"mean", "std"} for v in obj["errors"].values())
+
+
+def test_simulate_record_is_run_monte_carlo(capsys):
+    from rinslib.montecarlo import SimConfig, run_monte_carlo
+    from rinslib.sensors import SensorErrors
+
+    obj = _json(capsys, ["simulate", "--scheme", "option2", "--hours", "0.05", "--runs", "2",
+                         "--imu-rate", "20", "--seed", "3", "--dwell-s", "30", "--json"])
+    assert set(obj) == {"scheme", "hours", "runs", "metric", "samples_per_s", "errors"}
+    cfg = SimConfig(get_scheme("option2"), hours=0.05, imu_rate=20.0,
+                    turntable=Turntable.from_degrees(10.0, 10.0, 30.0))
+    res = run_monte_carlo(cfg, SensorErrors.from_preset("default"), runs=2, seed=3,
+                          metric="max")
+    assert obj["errors"] == json.loads(json.dumps(res.summary()))
+    assert obj["metric"] == "max" and obj["hours"] == 0.05
+
+
+@pytest.mark.parametrize("argv, msg", [
+    (["--scheme", "nonsense"], "not a known scheme"),
+    (["--scheme", "o1", "--hours", "-1"], "hours"),
+    (["--scheme", "o1", "--hours", "0"], "hours"),
+    (["--scheme", "o1", "--runs", "-2"], "runs"),
+    (["--scheme", "o1", "--imu-rate", "0"], "imu-rate"),
+    (["--scheme", "o1", "--rate-dps", "0"], "rate"),
+    (["--scheme", "o1", "--accel-dps2", "-1"], "acceleration"),
+    (["--scheme", "o1", "--dwell-s", "-1"], "dwell"),
+    (["--scheme", "o1", "--imu", "BAD"], "malformed"),
+    (["--scheme", "o1", "--imu", "UNKNOWN"], "unknown sensor-error key"),
+])
+def test_simulate_bad_input(argv, msg, tmp_path, capsys):
+    bad = tmp_path / "bad.json"
+    bad.write_text("{not json")
+    unknown = tmp_path / "unknown.json"
+    unknown.write_text('{"gyro_drift": [1, 2, 3]}')
+    argv = [str(bad) if a == "BAD" else str(unknown) if a == "UNKNOWN" else a for a in argv]
+    assert main(["simulate", "--hours", "0.01", "--runs", "1"] + argv
+                if "--hours" not in argv else ["simulate", "--runs", "1"] + argv) == 2
+    assert msg in capsys.readouterr().err
+
+
+# ---- covariance and budget ------------------------------------------------------------------
+def test_cli_covariance_and_budget(capsys):
+    assert main(["covariance", "--scheme", "option2", "--hours", "2", "--json"]) == 0
+    rep = json.loads(capsys.readouterr().out)
+    assert rep["scheme"] == "option2" and rep["hours"] == 2
+    assert set(rep["rms_max"]) == set(INDICATORS)
+    assert main(["budget", "--scheme", "o1", "--hours", "1", "--json"]) == 0
+    rep = json.loads(capsys.readouterr().out)
+    assert abs(sum(rep["share"]["lat_m"].values()) - 1) < 1e-4
+    assert main(["covariance", "--scheme", "nope"]) == 2
+    assert main(["covariance", "--scheme", "o1", "--dwell-s", "-3"]) == 2
+
+
+def test_covariance_record_is_the_linear_model(capsys):
+    from rinslib.sensors import SensorErrors
+    from rinslib.studies import analyse
+
+    rep = _json(capsys, ["covariance", "--scheme", "option3", "--hours", "2", "--case", "b",
+                         "--rate-dps", "6", "--json"])
+    assert set(rep) == {"scheme", "status", "hours", "case", "cycle_s", "rms_max", "expected",
+                        "note"}
+    assert set(rep["expected"]) == {"max_lower_bound", "max_abs_mean", "final", "rms"}
+    res = analyse(get_scheme("option3"), SensorErrors.from_preset("default"),
+                  Turntable.from_degrees(6.0, 10.0, 60.0), 2.0, case="b", dt=10.0)
+    f = indicator_factors()
+    assert list(rep["rms_max"].values()) == [float(round(v * s, 6))
+                                             for v, s in zip(res["expected"]["max_rms"], f)]
+    assert rep["case"] == "b" and rep["cycle_s"] == round(res["responses"].period, 6)
+
+
+def test_budget_record_is_the_error_budget(capsys):
+    from rinslib.errormodel import budget, noise_levels, parameter_vector, unit_responses
+    from rinslib.sensors import SensorErrors
+
+    rep = _json(capsys, ["budget", "--scheme", "option1", "--hours", "1", "--json"])
+    assert set(rep) == {"scheme", "status", "hours", "share", "alone_max", "rms_total", "note"}
+    e = SensorErrors.from_preset("default")
+    resp = unit_responses(get_scheme("option1"), Turntable.from_degrees(10.0, 10.0, 60.0),
+                          1.0, dt=10.0, keep_states=False)
+    b = budget(resp, parameter_vector(e), *noise_levels(e))
+    assert list(rep["alone_max"]) == list(b["terms"])
+    assert list(rep["rms_total"].values()) == [float(round(v * s, 6)) for v, s in
+                                               zip(b["rms_total"], indicator_factors())]
+
+
+# ---- design ---------------------------------------------------------------------------------
+def test_cli_json_and_infeasible(capsys):
+    assert main(["design", "--positions", "32", "--moves", "90", "--block", "16", "--json",
+                 "--top", "2"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["found"] == 64 and out["found_is"] == "exact" and len(out["best"]) == 2
+    assert {"sequence", "metrics"} <= set(out["best"][0])
+    assert main(["design", "--positions", "16", "--moves", "180", "--max-run", "1"]) == 2
+    err = capsys.readouterr().err
+    assert "max_run" in err and "infeasible" in err
+
+
+def test_design_record_is_the_search(capsys):
+    from rinslib.design import Constraints, search
+
+    out = _json(capsys, ["design", "--positions", "32", "--block", "16", "--json", "--top",
+                         "3"])
+    ref = search(Constraints(positions=32, moves="90", block=16)).to_json(3)
+    out.pop("seconds"), ref.pop("seconds")
+    assert out == json.loads(json.dumps(ref))
+
+
+# ---- one error path -------------------------------------------------------------------------
+@pytest.mark.parametrize("argv, option", [
+    (["residuals", "--scheme", "o1", "--error", "drift", "--rate-dps", "0"], "--rate-dps"),
+    (["residuals", "--scheme", "o1", "--error", "drift", "--dwell", "-1"], "--dwell-s"),
+    (["velocity", "--scheme", "o1", "--rate", "-2"], "--rate-dps"),
+    (["velocity", "--scheme", "o1", "--error", "wind"], "--error"),
+    (["simulate", "--scheme", "o1", "--metric", "mean"], "--metric"),
+    (["simulate", "--scheme", "o1", "--runs", "0"], "--runs"),
+    (["simulate", "--scheme", "o1", "--accel-dps2", "0"], "--accel-dps2"),
+    (["covariance", "--scheme", "o1", "--hours", "0"], "--hours"),
+    (["budget", "--scheme", "o1", "--imu-rate", "-5"], "--imu-rate"),
+    (["budget", "--scheme", "o1", "--dwell-s", "-5"], "--dwell-s"),
+    (["design", "--moves", "90"], "--positions"),
+    (["design", "--positions", "16", "--top", "0"], "--top"),
+    (["design", "--positions", "16", "--objective", "beauty"], "--objective"),
+])
+def test_bad_input_is_one_line_naming_the_option(argv, option, capsys):
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    err = captured.err
+    assert captured.out == ""
+    assert err.endswith("\n") and err.count("\n") == 1, err
+    assert err.startswith("error: ") and option in err

@@ -65,7 +65,7 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
         ``expected`` (``max_lower_bound``, ``max_abs_mean``, ``final``, ``rms``), each a
         dict of the seven indicators in m, m/s and arcsec, and ``note``.
     """
-    from ..errormodel import analyse
+    from ..studies import analyse
 
     res = analyse(scheme, _default_errors(errors), turntable, hours, case=case, dt=dt)
     exp = res["expected"]
