@@ -35,7 +35,7 @@ def main(argv=None):
     D.move_table("90"), D.move_table("180")
     rows = [{"case": "contribution tables (E-H and A-D)", "seconds": round(time.perf_counter() - t, 3)}]
     for name, cons in cases(args.quick).items():
-        D._RESULTS.clear()
+        D.clear_search_cache()
         t = time.perf_counter()
         r = D.search(cons, raise_empty=False)
         sec = time.perf_counter() - t

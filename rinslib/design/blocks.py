@@ -1,0 +1,339 @@
+"""Enumeration of admissible blocks by meet in the middle, and blocks cut at an offset.
+
+A block of ``L`` moves is enumerated as all half-blocks from the block's start state and
+all half-blocks from every middle state, joined on ``h_first + h_second = 0`` of the linear
+hashes of :mod:`rinslib.design.movetable` (the cancellation of the block); exactness is then
+re-checked on the integers. A search state is ``(a, b, cz, cy)``: gimbal alpha, beta in
+quarter turns mod 4 and the listed running sums in quarter turns. With ``canonical`` the
+first z move and the first y move have the positive listed sense (the sign-symmetry
+reduction of :func:`rinslib.design.search`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .constraints import Constraints, check_constraints, local_rules_ok
+from .movetable import MoveTable, codes_to_sequences, listed_sums, move_table, walk
+
+__all__ = ["EnumerationStats", "state_key", "blocks_from", "offset_block_sequences"]
+
+
+@dataclass
+class _Paths:
+    a: np.ndarray
+    b: np.ndarray
+    cz: np.ndarray
+    cy: np.ndarray
+    codes: np.ndarray        # (n, l) uint8
+    h: np.ndarray            # uint64, hash of the cancelled terms
+    mask: np.ndarray         # uint16 visited stop orientations (distinct_stops)
+    start: np.ndarray        # index of the start state in the start list
+
+    def __len__(self):
+        return len(self.a)
+
+
+class EnumerationStats:
+    """A counter of the partial sequences an enumeration produced (attribute ``generated``).
+
+    Returns
+    -------
+    EnumerationStats
+        A counter starting at 0.
+    """
+
+    def __init__(self):
+        self.generated = 0
+
+
+def _enumerate(table: MoveTable, starts, length: int, cons: Constraints, which: str,
+               stats: EnumerationStats, canonical: bool = False) -> _Paths:
+    """All admissible paths of ``length`` moves from each start state (a, b, cz, cy).
+
+    Prunes on validity, the listed bound, the local alternation rules, distinct stops,
+    and (``canonical``) the sign-symmetry reduction: the first z move and the first y move
+    have positive listed sense.
+    """
+    st = np.asarray(starts, dtype=np.int64).reshape(-1, 4)
+    n0 = len(st)
+    a, b, cz, cy = (st[:, i].copy() for i in range(4))
+    codes = np.zeros((n0, 0), np.uint8)
+    h = np.zeros(n0, np.uint64)
+    mask = np.zeros(n0, np.int64)
+    start = np.arange(n0)
+    last = np.full(n0, -1, np.int64)         # last letter
+    run = np.zeros(n0, np.int64)
+    lastsign = np.zeros((n0, 2), np.int64)
+    seen = np.zeros((n0, 2), bool)
+    hx = table.h_full if which == "full" else table.h_dwell
+    B = cons.bound
+    nm = len(table.letters)
+    for _ in range(length):
+        parts = []
+        for m in range(nm):
+            ax, q = int(table.laxis[m]), int(table.lq[m])
+            ok = table.valid[a, b, m].copy()
+            if ax == 0:
+                ncz, ncy = cz + q, cy
+                ok &= np.abs(ncz) <= B
+            else:
+                ncz, ncy = cz, cy + q
+                ok &= np.abs(ncy) <= B
+            if cons.no_reversal:
+                lm = np.maximum(last, 0)
+                ok &= ~((last >= 0) & (table.laxis[lm] == ax) & (table.lq[lm] == -q))
+            nrun = np.where((last >= 0) & (table.laxis[np.maximum(last, 0)] == ax), run + 1, 1)
+            if cons.max_run is not None:
+                ok &= nrun <= cons.max_run
+            sgn = 1 if q > 0 else -1
+            if cons.reciprocating:
+                ok &= lastsign[:, ax] != sgn
+            if canonical:
+                ok &= seen[:, ax] | (sgn > 0)
+            nxa, nxb = table.next_a[a, b, m], table.next_b[a, b, m]
+            bit = np.left_shift(1, nxa * 4 + nxb)
+            if cons.distinct_stops:
+                ok &= (mask & bit) == 0
+            idx = np.nonzero(ok)[0]
+            if not len(idx):
+                continue
+            ls = lastsign[idx].copy()
+            ls[:, ax] = sgn
+            se = seen[idx].copy()
+            se[:, ax] = True
+            with np.errstate(over="ignore"):
+                hh = h[idx] + hx[a[idx], b[idx], m]
+            parts.append((nxa[idx], nxb[idx], ncz[idx], ncy[idx],
+                          np.hstack([codes[idx], np.full((len(idx), 1), m, np.uint8)]),
+                          hh, mask[idx] | bit[idx], start[idx], np.full(len(idx), m),
+                          nrun[idx], ls, se))
+        if not parts:
+            return _Paths(*(np.zeros(0, np.int64),) * 4, np.zeros((0, codes.shape[1] + 1),
+                          np.uint8), np.zeros(0, np.uint64), np.zeros(0, np.int64),
+                          np.zeros(0, np.int64))
+        (a, b, cz, cy, codes, h, mask, start, last, run, lastsign,
+         seen) = (np.concatenate(x) for x in zip(*parts))
+        stats.generated += len(a)
+    return _Paths(a, b, cz, cy, codes, h, mask, start)
+
+
+def state_key(a, b, cz, cy, B):
+    """A unique integer key of search states.
+
+    Parameters
+    ----------
+    a, b : array_like
+        Gimbal alpha, beta in quarter turns mod 4.
+    cz, cy : array_like
+        Listed running sums in quarter turns, within ``[-B, B]``.
+    B : int
+        The listed-sum bound in quarter turns.
+
+    Returns
+    -------
+    numpy.ndarray
+        int64 keys ``((a * 4 + b) * W + cz + B) * W + cy + B`` with ``W = 2 B + 1``.
+    """
+    W = 2 * B + 1
+    return ((np.asarray(a) * 4 + np.asarray(b)) * W + (np.asarray(cz) + B)) * W + (
+        np.asarray(cy) + B)
+
+
+def _join(left: _Paths, right: _Paths, B: int, cancel: bool):
+    """Pairs (i, j) with left[i] ending where right[j] starts (and hashes summing to 0)."""
+    lk = state_key(left.a, left.b, left.cz, left.cy, B).astype(np.uint64)
+    rk = right.start.astype(np.uint64)  # right paths start at state index = key of its start
+    P = np.uint64(0x9E3779B97F4A7C15)
+    with np.errstate(over="ignore"):
+        if cancel:
+            lkey = lk * P + left.h
+            rkey = rk * P - right.h
+        else:
+            lkey, rkey = lk, rk
+    order = np.argsort(rkey, kind="stable")
+    rs = rkey[order]
+    lo = np.searchsorted(rs, lkey, "left")
+    hi = np.searchsorted(rs, lkey, "right")
+    cnt = hi - lo
+    li = np.repeat(np.arange(len(left)), cnt)
+    offs = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
+    ri = order[np.repeat(lo, cnt) + offs]
+    return li, ri
+
+
+def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which: str,
+                stats: EnumerationStats, canonical: bool, cancel: bool = True,
+                distinct: bool = False):
+    """All admissible L-blocks from the given start states (meet in the middle).
+
+    Parameters
+    ----------
+    table : MoveTable
+        The move table.
+    start_states : array_like
+        Rows ``(a, b, cz, cy)`` in quarter turns.
+    L : int
+        Block length in moves.
+    cons : Constraints
+        Bound and alternation rules applied within the block.
+    which : str
+        ``"full"`` or ``"dwell"``: the terms the block must cancel.
+    stats : EnumerationStats
+        Counter of the partial sequences produced (updated).
+    canonical : bool
+        Keep only blocks whose first z and first y moves have positive listed sense.
+    cancel : bool
+        Require the block to cancel ``which`` (exact integers).
+    distinct : bool
+        Require the block's 16 stops to be distinct orientations.
+
+    Returns
+    -------
+    tuple
+        ``(start index (n,), end states (n, 4) a, b, cz, cy, codes (n, L) uint8)``.
+    """
+    B = cons.bound
+    l1 = L // 2
+    l2 = L - l1
+    first = _enumerate(table, start_states, l1, cons, which, stats, canonical)
+    # middle states -> enumerate second halves from each distinct middle state
+    mk = state_key(first.a, first.b, first.cz, first.cy, B)
+    umk, inv = np.unique(mk, return_inverse=True)
+    mids = np.stack([first.a, first.b, first.cz, first.cy], axis=1)[
+        np.unique(inv, return_index=True)[1]]
+    # canonical pruning in the second half only where the first half has not seen an axis
+    second = _enumerate(table, mids, l2, replace(cons, distinct_stops=False), which, stats)
+    second.start = umk[second.start]
+    li, ri = _join(first, second, B, cancel)
+    codes = np.hstack([first.codes[li], second.codes[ri]])
+    # local rules across the junction, canonical form, distinct stops, exact cancellation
+    keep = local_rules_ok(table, codes, cons)
+    if canonical:
+        keep &= _canonical(table, codes)
+    st = first.start[li]
+    out_codes = codes[keep]
+    st = st[keep]
+    starts = np.asarray(start_states, dtype=np.int64).reshape(-1, 4)
+    if len(out_codes):
+        ok = np.ones(len(out_codes), bool)
+        if distinct:
+            ok &= _distinct_from(table, out_codes, starts[st])
+        if cancel:
+            ok &= _exact_zero(table, out_codes, starts[st], which)
+        out_codes, st = out_codes[ok], st[ok]
+    e = _end_states(table, out_codes, starts[st])
+    return st, e, out_codes
+
+
+def _canonical(table, codes):
+    codes = np.asarray(codes, dtype=np.int64)
+    ax, q = table.laxis[codes], table.lq[codes]
+    ok = np.ones(len(codes), bool)
+    for axis in (0, 1):
+        on = ax == axis
+        has = on.any(axis=1)
+        first = np.argmax(on, axis=1)
+        ok &= ~has | (q[np.arange(len(codes)), first] > 0)
+    return ok
+
+
+def _exact_zero(table, codes, starts, which):
+    A, Bb, _, _ = walk(table, codes, starts)
+    ints = (table.ints_full if which == "full" else table.ints_dwell)[A, Bb,
+                                                                    codes.astype(np.int64)]
+    return np.all(ints.sum(axis=1) == 0, axis=1)
+
+
+def _distinct_from(table, codes, starts):
+    A, Bb, _, _ = walk(table, codes, starts)
+    c = codes.astype(np.int64)
+    o = table.next_a[A, Bb, c] * 4 + table.next_b[A, Bb, c]
+    o = np.sort(o, axis=1)
+    return np.all(np.diff(o, axis=1) > 0, axis=1)
+
+
+def _end_states(table, codes, starts):
+    if not len(codes):
+        return np.zeros((0, 4), np.int64)
+    _, _, a, b = walk(table, codes, starts)
+    theta = listed_sums(table, codes)
+    return np.stack([a, b, starts[:, 2] + theta[:, -1, 0], starts[:, 3] + theta[:, -1, 1]],
+                    axis=1)
+
+
+def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "90",
+                           reading: str = "base", max_angle_deg: float = 180.0,
+                           block_cancels: str = "full") -> dict:
+    """Sequences whose blocks cancel at a non-zero alignment offset.
+
+    "Every ``block`` positions" need not start at position 1: the repeated cycle may be
+    cut anywhere. This enumerates every chain of cancelling blocks that starts from any
+    listed-sum state ``(cz, cy)`` within the bound, cuts it cyclically at every offset
+    o = 1 .. block-1, reads the result from alpha = beta = 0 with zero listed sums, and
+    keeps those that are realisable, closed and within the bound.
+
+    Parameters
+    ----------
+    positions : int
+        Cycle length in moves.
+    block : int
+        Block length in moves.
+    moves, reading : str
+        Move set and reading.
+    max_angle_deg : float
+        Bound on |listed running sum| per axis (deg).
+    block_cancels : str
+        ``"full"`` or ``"dwell"``.
+
+    Returns
+    -------
+    dict
+        ``blocks_per_state`` ``{(cz, cy): n}`` (listed sums in quarter turns),
+        ``sequences`` (letter strings), ``offsets`` ``{o: n}`` (cut position: count),
+        ``generated`` (partial sequences produced).
+    """
+    table = move_table(moves, reading)
+    B = round(max_angle_deg / 90)
+    cons = Constraints(block, moves, reading, max_angle_deg, closed=False, block=block,
+                       block_cancels=block_cancels, cycle_cancels=False)
+    nblk = positions // block
+    per, found, offsets = {}, set(), {}
+    stats = EnumerationStats()
+    for cz in range(-B, B + 1):
+        for cy in range(-B, B + 1):
+            st = np.array([[cz % 4, 0, cz, cy]])
+            _, e, c = blocks_from(table, st, block, cons, block_cancels, stats, False)
+            closed = np.all(e == st, axis=1)
+            per[(cz, cy)] = int(len(c))
+            c = c[closed]
+            if not len(c):
+                continue
+            idx = np.array(np.meshgrid(*[np.arange(len(c))] * nblk, indexing="ij")).reshape(
+                nblk, -1).T
+            chains = np.hstack([c[idx[:, k]] for k in range(nblk)])
+            for o in range(1, block):
+                rot = np.roll(chains, -o, axis=1)
+                ok = np.zeros(len(rot), bool)
+                valid = np.ones(len(rot), bool)
+                a = np.zeros(len(rot), np.int64)
+                b = np.zeros(len(rot), np.int64)
+                r64 = rot.astype(np.int64)
+                for k in range(positions):
+                    valid &= table.valid[a, b, r64[:, k]]
+                    m = np.where(valid, r64[:, k], 0)
+                    a, b = table.next_a[a, b, m], table.next_b[a, b, m]
+                vi = np.nonzero(valid)[0]
+                if len(vi):
+                    ok[vi] = check_constraints(rot[vi], Constraints(
+                        positions, moves, reading, max_angle_deg, cycle_cancels=False), table)
+                for row in rot[ok]:
+                    key = row.tobytes()
+                    if key not in found:
+                        found.add(key)
+                        offsets[o] = offsets.get(o, 0) + 1
+    seqs = codes_to_sequences(np.array([np.frombuffer(k, np.uint8) for k in sorted(found)])
+                              .reshape(len(found), positions), table.letters) if found else []
+    return {"blocks_per_state": per, "sequences": seqs, "offsets": offsets,
+            "generated": stats.generated}
