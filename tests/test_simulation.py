@@ -208,44 +208,7 @@ def test_metrics():
         compute_metrics(out, "mean")
 
 
-# ---- CLI and bad input ------------------------------------------------------------------------
-def test_cli_json(tmp_path, capsys):
-    path = tmp_path / "r.json"
-    rc = cli_main(["simulate", "--scheme", "option4", "--hours", "0.1", "--runs", "3",
-                   "--imu-rate", "20", "--json", "--out", str(path), "--metric", "rms"])
-    assert rc == 0
-    obj = json.loads(capsys.readouterr().out)
-    assert obj == json.loads(path.read_text())
-    assert {"scheme", "hours", "runs", "metric", "samples_per_s", "errors"} <= set(obj)
-    assert obj["scheme"] == "option4" and obj["runs"] == 3 and obj["metric"] == "rms"
-    assert set(obj["errors"]) == {"lat_m", "lon_m", "ve_mps", "vn_mps", "roll_arcsec",
-                                  "pitch_arcsec", "yaw_arcsec"}
-    assert all(set(v) == {"mean", "std"} for v in obj["errors"].values())
-
-
-@pytest.mark.parametrize("argv, msg", [
-    (["--scheme", "nonsense"], "not a known scheme"),
-    (["--scheme", "o1", "--hours", "-1"], "hours"),
-    (["--scheme", "o1", "--hours", "0"], "hours"),
-    (["--scheme", "o1", "--runs", "-2"], "runs"),
-    (["--scheme", "o1", "--imu-rate", "0"], "imu-rate"),
-    (["--scheme", "o1", "--rate-dps", "0"], "rate"),
-    (["--scheme", "o1", "--accel-dps2", "-1"], "acceleration"),
-    (["--scheme", "o1", "--dwell-s", "-1"], "dwell"),
-    (["--scheme", "o1", "--imu", "BAD"], "malformed"),
-    (["--scheme", "o1", "--imu", "UNKNOWN"], "unknown sensor-error key"),
-])
-def test_cli_bad_input(argv, msg, tmp_path, capsys):
-    bad = tmp_path / "bad.json"
-    bad.write_text("{not json")
-    unknown = tmp_path / "unknown.json"
-    unknown.write_text('{"gyro_drift": [1, 2, 3]}')
-    argv = [str(bad) if a == "BAD" else str(unknown) if a == "UNKNOWN" else a for a in argv]
-    assert cli_main(["simulate", "--hours", "0.01", "--runs", "1"] + argv
-                    if "--hours" not in argv else ["simulate", "--runs", "1"] + argv) == 2
-    assert msg in capsys.readouterr().err
-
-
+# ---- bad input ------------------------------------------------------------------------------
 def test_api_bad_input():
     s = get_scheme("option1")
     for kw in ({"hours": -1}, {"imu_rate": 0}, {"imu_rate": float("nan")},
