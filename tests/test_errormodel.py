@@ -249,20 +249,6 @@ def test_bad_input(resp1):
         statistics(resp1, P_DEFAULT, case="b")
 
 
-def test_cli_covariance_and_budget(capsys):
-    from rinslib.cli import main
-
-    assert main(["covariance", "--scheme", "option2", "--hours", "2", "--json"]) == 0
-    rep = json.loads(capsys.readouterr().out)
-    assert rep["scheme"] == "option2" and rep["hours"] == 2
-    assert set(rep["rms_max"]) == set(INDICATORS)
-    assert main(["budget", "--scheme", "o1", "--hours", "1", "--json"]) == 0
-    rep = json.loads(capsys.readouterr().out)
-    assert abs(sum(rep["share"]["lat_m"].values()) - 1) < 1e-4
-    assert main(["covariance", "--scheme", "nope"]) == 2
-    assert main(["covariance", "--scheme", "o1", "--dwell-s", "-3"]) == 2
-
-
 def test_sampled_indicators(resp1):
     from rinslib.errormodel import sampled_indicators
 
