@@ -6,7 +6,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test clean
+.PHONY: env book test check-book clean
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -28,6 +28,10 @@ book: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest tests notebooks --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
+
+# The built book in headless Chromium (system package; see tools/check_book.py).
+check-book: $(STAMP)
+	$(PY) tools/check_book.py --html book/_build/html
 
 clean:
 	rm -rf book/_build

@@ -1,4 +1,4 @@
-title: "rinslib: 64-position rotation modulation, reproduced"
+title: "rinslib: the 64-position rotation scheme, reproduced"
 author: rinslib developers
 copyright: "2026"
 only_build_toc_files: true
@@ -15,13 +15,19 @@ parse:
 
 sphinx:
   extra_extensions: ["sphinx-mathjax-offline"]
+  local_extensions:
+    rinslib_book: _ext
+  recursive_update: true
   config:
+    html_context:
+      default_mode: light
     html_show_copyright: false
     nb_execution_show_tb: true
     nb_execution_raise_on_error: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
 
 html:
+  favicon: _static/favicon.png
   use_repository_button: false
   use_issues_button: false
   home_page_in_navbar: true
