@@ -26,6 +26,14 @@ sphinx:
     nb_execution_raise_on_error: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
 
+# Publishing a fork: set the repository URL below to the fork's; the GitHub Actions workflow
+# (.github/workflows/book.yml) publishes the built book to that repository's GitHub Pages
+# site (https://OWNER.github.io/REPOSITORY/), whose base URL it derives from it.
+repository:
+  url: https://github.com/rinslib/rinslib
+  branch: main
+  path_to_book: book
+
 html:
   favicon: _static/favicon.png
   use_repository_button: false
