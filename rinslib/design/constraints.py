@@ -143,14 +143,26 @@ class Constraints:
 
     @property
     def bound(self) -> int:
-        """The listed-sum bound in quarter turns (``2 * positions`` when unbounded)."""
+        """The listed-sum bound in quarter turns.
+
+        Returns
+        -------
+        int
+            ``max_angle_deg / 90`` (``2 * positions`` when unbounded).
+        """
         if self.max_angle_deg is None:
             return 2 * self.positions
         return round(float(self.max_angle_deg) / 90.0)
 
     @property
     def block_length(self) -> int:
-        """The block length in positions (the whole cycle without ``block``)."""
+        """The block length.
+
+        Returns
+        -------
+        int
+            ``block`` in positions (the whole cycle without ``block``).
+        """
         return self.block or self.positions
 
     def describe(self) -> str:

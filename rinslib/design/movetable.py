@@ -4,8 +4,8 @@ Every move of the search is a multiple of a quarter turn, so the gimbal state is
 ``(a, b)`` = (alpha, beta) in quarter turns mod 4 and each move's contribution depends only
 on that state and the letter. :func:`move_table` tabulates it once per move set and
 reading: the stop orientation, the drift integral ``J`` and the scale-factor/installation
-tensor ``K`` (:func:`rinslib.quadrature.move_integrals`, or
-:func:`rinslib.modulation.move_integrals` with ``source="modulation"``), the exact integer
+tensor ``K`` (:func:`rinslib.quadrature.move_integrals`, or the closed forms of the
+modulation model, :func:`rinslib.closed_forms.move_integrals`, with ``source="modulation"``), the exact integer
 form ``p + q pi/2`` of every entry, a random 64-bit *linear* hash of the term vectors, and
 the residual increments the metrics sample within each move.
 
@@ -22,7 +22,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..modulation import move_integrals as modulation_move_integrals
+from ..closed_forms import move_integrals as closed_form_move_integrals
 from ..quadrature import move_integrals
 from ..schemes import LETTERS, READINGS, GimbalPath, reading_sign
 
@@ -107,15 +107,35 @@ def _int_decompose(x: np.ndarray, what: str) -> np.ndarray:
 class MoveTable:
     """Precomputed per-``(a, b, letter)`` data (``a, b`` gimbal quarter turns mod 4).
 
-    Arrays indexed ``[a, b, m]`` (m = index of the letter in ``letters``): ``valid``,
-    ``next_a``, ``next_b`` (quarter turns mod 4), ``gdelta`` (gimbal increment, quarter
-    turns, signed), ``stop`` (3, 3) DCM ``C_p^b`` at the stop, ``J`` (3, 3) drift integral
-    (rad per rad/s of rate), ``K`` (3, 3, 3) scale-factor/installation tensor (rad),
-    ``ints_full`` / ``ints_dwell`` (exact integer form ``p, q`` of the term vectors),
-    ``h_full`` / ``h_dwell`` (uint64 linear hashes), ``resid`` (:data:`SAMPLES`, 4, 3)
-    residual increments within the move at fractions 1/8 .. 1 for the error types of
-    :data:`ERROR_TYPES` (``dwell`` only at the end). Per letter: ``laxis`` (0 = z, 1 = y)
-    and ``lq`` (listed quarter turns). Every array is read-only.
+    Arrays are indexed ``[a, b, m]`` (m = index of the letter in ``letters``) and are
+    read-only.
+
+    Attributes
+    ----------
+    letters, reading, source : str
+        The move set's letters, the reading and the contribution source.
+    valid : numpy.ndarray
+        bool (4, 4, nm): whether the gimbal can perform the letter at (a, b).
+    next_a, next_b : numpy.ndarray
+        int64 (4, 4, nm): gimbal state after the move (quarter turns mod 4).
+    gdelta : numpy.ndarray
+        int64 (4, 4, nm): gimbal increment (quarter turns, signed).
+    laxis, lq : numpy.ndarray
+        int64 (nm,): per letter, the listed axis (0 = z, 1 = y) and quarter turns.
+    stop : numpy.ndarray
+        (4, 4, nm, 3, 3): DCM ``C_p^b`` at the stop after the move.
+    J : numpy.ndarray
+        (4, 4, nm, 3, 3): drift integral of the move (rad per rad/s of rate).
+    K : numpy.ndarray
+        (4, 4, nm, 3, 3, 3): scale-factor/installation tensor of the move (rad).
+    ints_full, ints_dwell : numpy.ndarray
+        int64 (4, 4, nm, 90) and (4, 4, nm, 18): the exact integer form ``p, q`` (entry
+        ``p + q pi/2``) of the full (stop, J, K) and the dwell (stop) term vectors.
+    h_full, h_dwell : numpy.ndarray
+        uint64 (4, 4, nm): linear 64-bit hashes of those term vectors.
+    resid : numpy.ndarray
+        (4, 4, nm, :data:`SAMPLES`, 4, 3): residual increments within the move at fractions
+        1/8 .. 1 for the error types of :data:`ERROR_TYPES` (``dwell`` only at the end).
     """
 
     letters: str
@@ -168,7 +188,7 @@ def _move_terms(a: int, b: int, gaxis: int, gq: int, source: str, fraction: floa
     if source == "quadrature":
         J, K = move_integrals(path)
     elif source == "modulation":
-        J, K = modulation_move_integrals(path)
+        J, K = closed_form_move_integrals(path)
     else:
         raise ValueError(f"unknown contribution source {source!r}; use 'quadrature' or "
                          "'modulation'")
@@ -188,7 +208,7 @@ def move_table(moves: str = "90", reading: str = "base", source: str = "quadratu
         ``"base"``, ``"imu"`` or ``"gimbal"``.
     source : str
         ``"quadrature"`` (:func:`rinslib.quadrature.move_integrals`) or ``"modulation"``
-        (:func:`rinslib.modulation.move_integrals`), unit rate (1 rad/s).
+        (the closed forms, :func:`rinslib.closed_forms.move_integrals`), unit rate (1 rad/s).
     seed : int
         Seed of the random odd 64-bit weights of the linear hashes.
 

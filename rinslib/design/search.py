@@ -136,7 +136,13 @@ class SearchResult:
 
     @property
     def sequences(self) -> list[str]:
-        """The ranked admissible sequences as letter strings (``"E E G G ..."``)."""
+        """The ranked admissible sequences.
+
+        Returns
+        -------
+        list of str
+            Letter strings (``"E E G G ..."``), best first.
+        """
         return codes_to_sequences(self.codes, self.table.letters)
 
     def scheme(self, k: int = 0, name: str | None = None, status: str = "user",
