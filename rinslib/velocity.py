@@ -1,5 +1,9 @@
 """Horizontal velocity errors of rotation modulation, per move and cumulative (Section 5).
 
+Physics only: the book's velocity tables and the claim-5 check are in
+:mod:`rinslib.report.velocity`. Every function that takes a scheme takes a
+:class:`rinslib.schemes.Scheme` (resolve names with :func:`rinslib.get_scheme` first).
+
 Simplifications (as the paper's Section 5: "we assume that the carrier remains static"):
 static, level base with b = n (ENU); short horizon, so the Coriolis and Schuler couplings
 (``-(2 w_ie + w_en) x dv``, ``dg``) are dropped; Earth rate ignored in the gyro terms (as in
@@ -16,15 +20,15 @@ so that, east and north,
 with ``phi`` the attitude residual of :mod:`rinslib.modulation` (gyro drift, scale factor,
 installation). The per-move integrals are the closed forms ``L`` (accelerometer), ``J``
 (bias) and the double integrals ``J2``, ``K2`` (attitude coupling) of
-:func:`rinslib.modulation.derive`; during a dwell the attitude is constant, the residual
+:func:`rinslib.closed_forms.derive`; during a dwell the attitude is constant, the residual
 keeps its value (plus the drift's linear growth) and the accelerometer terms are those of
 the stop orientation. At stops with gimbal angles multiples of 90 deg the accelerometer
 scale-factor term vanishes (each sensitive axis is vertical or horizontal).
 
 Error sources (24 unit components: the 12 gyro components of
-:data:`rinslib.modulation.ERROR_COMPONENTS` coupled through gravity, then the accelerometer
+:data:`rinslib.closed_forms.ERROR_COMPONENTS` coupled through gravity, then the accelerometer
 ``bias_x..z``, ``ka_x..z`` and the six ``dAa`` angles in the same
-:data:`~rinslib.modulation.MISALIGNMENT_ORDER`). Groups of :data:`SOURCES`:
+:data:`rinslib.sensors.MISALIGNMENT_ORDER`). Groups of :data:`SOURCES`:
 ``gyro_scale``, ``gyro_install``, ``accel_scale``, ``accel_install``, ``gyro_drift``,
 ``accel_bias``; ``scale`` = gyro + accelerometer scale factor, ``install`` = both
 installation errors, ``all`` = scale + install (the paper "focuses exclusively on the scale
@@ -39,27 +43,43 @@ from __future__ import annotations
 
 import numpy as np
 
-from .catalogue import resolve_scheme
-from .modulation import (ERROR_COMPONENTS, combine_components, MISALIGNMENT_INDEX, MISALIGNMENT_ORDER,
-                         _dwells, _gyro_columns, move_contributions)
+from .closed_forms import ERROR_COMPONENTS, gyro_columns, move_contributions
+from .modulation import (combine_components, dwell_vector, metric_summary, repeat_to_horizon,
+                         require_scheme)
+from .schemes import Scheme
+from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
 
 __all__ = ["VELOCITY_COMPONENTS", "SOURCES", "velocity_components", "velocity_curves",
-           "velocity_metrics", "source_vector", "velocity_table", "velocity_position_table",
-           "claim5_table", "TABLE_SOURCES", "velocity_over_horizon"]
+           "velocity_metrics", "source_vector", "velocity_over_horizon"]
 
 VELOCITY_COMPONENTS = (tuple(f"gyro_{c}" for c in ERROR_COMPONENTS)
                        + ("bias_x", "bias_y", "bias_z", "ka_x", "ka_y", "ka_z")
                        + tuple(f"dAa_{n}" for n in MISALIGNMENT_ORDER))
+"""The 24 unit error components of the velocity error: the 12 gyro components, then the
+accelerometer bias (m/s^2), scale factor (1) and six installation angles (rad)."""
 _GROUPS = {"gyro_drift": range(0, 3), "gyro_scale": range(3, 6), "gyro_install": range(6, 12),
            "accel_bias": range(12, 15), "accel_scale": range(15, 18),
            "accel_install": range(18, 24)}
 SOURCES = tuple(_GROUPS) + ("scale", "install", "all")
+"""Error sources: the six groups of :data:`VELOCITY_COMPONENTS` and their sums ``scale``,
+``install`` and ``all`` (see the module docstring)."""
 _COMBINED = {"scale": ("gyro_scale", "accel_scale"), "install": ("gyro_install", "accel_install"),
              "all": ("gyro_scale", "accel_scale", "gyro_install", "accel_install")}
 
 
 def source_vector(source: str) -> np.ndarray:
-    """24-component unit error vector of a :data:`SOURCES` entry."""
+    """The 24-component unit error vector of an error source.
+
+    Parameters
+    ----------
+    source : str
+        One of :data:`SOURCES`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (24,)
+        Ones on the components of ``source`` (columns :data:`VELOCITY_COMPONENTS`).
+    """
     if source not in SOURCES:
         raise ValueError(f"unknown velocity error source {source!r}; known: {', '.join(SOURCES)}")
     e = np.zeros(24)
@@ -78,21 +98,36 @@ def _accel_columns(J, L, C_end, dwell):
     return np.stack(cols, axis=-1)
 
 
-def velocity_components(scheme, rate: float = 1.0, dwell=0.0, g: float = 1.0):
+def velocity_components(scheme: Scheme, rate: float = 1.0, dwell=0.0, g: float = 1.0):
     """Cumulative east/north velocity error after positions 0..N per unit error component.
 
-    Returns ``(V, Phi)``: ``V`` (N+1, 2, 24) velocity (rows east, north; columns
-    :data:`VELOCITY_COMPONENTS`), ``Phi`` (N+1, 3, 12) the attitude residual used.
-    ``rate`` rad/s, ``dwell`` s (scalar or per position), ``g`` m/s^2.
+    Parameters
+    ----------
+    scheme : Scheme
+        The rotation scheme (N positions).
+    rate : float
+        Constant turntable rate (rad/s).
+    dwell : float, array (N,) or None
+        Dwell after each move (s), see :func:`rinslib.modulation.dwell_vector`.
+    g : float
+        Gravity (m/s^2); 1 gives velocities in units of g.
+
+    Returns
+    -------
+    V : numpy.ndarray, shape (N+1, 2, 24)
+        Velocity error (m/s per unit error; rows east, north of the ENU frame; columns
+        :data:`VELOCITY_COMPONENTS`), row 0 = 0.
+    Phi : numpy.ndarray, shape (N+1, 3, 12)
+        The ENU attitude residual (rad) per unit gyro component used.
     """
-    scheme = resolve_scheme(scheme)
+    require_scheme(scheme)
     p = scheme.gimbal_path()
     n = scheme.positions
-    dw = _dwells(scheme, dwell)
+    dw = dwell_vector(scheme, dwell)
     mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
     T = mc.duration
     G = mc.G                                   # (n, 3, 12) attitude increment of the move
-    G2 = _gyro_columns(mc.J2, mc.K2)           # (n, 3, 12) double integral of phi_dot
+    G2 = gyro_columns(mc.J2, mc.K2)            # (n, 3, 12) double integral of phi_dot
     phi = np.zeros((n + 1, 3, 12))
     psi = np.zeros((n, 3, 12))                 # int phi dt over move + dwell
     for k in range(n):
@@ -112,30 +147,60 @@ def velocity_components(scheme, rate: float = 1.0, dwell=0.0, g: float = 1.0):
     return V, phi
 
 
-def velocity_curves(scheme, source: str = "all", rate: float = 1.0, dwell=0.0,
+def velocity_curves(scheme: Scheme, source: str = "all", rate: float = 1.0, dwell=0.0,
                     g: float = 1.0, combine: str = "sum") -> np.ndarray:
-    """East/north velocity error after positions 0..N for a unit error source, (N+1, 2).
+    """East/north velocity error after positions 0..N for a unit error source.
 
-    ``combine`` as in :func:`rinslib.modulation.combine_components` (``sum``: all
-    components of the source equal to 1; equal accelerometer scale factors on all three
-    axes cancel exactly, ``C I C^T = I``, so use ``rss`` to see the single-axis terms).
+    Parameters
+    ----------
+    scheme : Scheme
+        The rotation scheme (N positions).
+    source : str
+        One of :data:`SOURCES`.
+    rate : float
+        Constant turntable rate (rad/s).
+    dwell : float, array (N,) or None
+        Dwell after each move (s).
+    g : float
+        Gravity (m/s^2).
+    combine : {"sum", "rss"}
+        As in :func:`rinslib.modulation.combine_components` (``sum``: all components of the
+        source equal to 1; equal accelerometer scale factors on all three axes cancel
+        exactly, ``C I C^T = I``, so use ``rss`` to see the single-axis terms).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N+1, 2)
+        East, north velocity error (m/s per unit error), row 0 = 0.
     """
     e = source_vector(source)
     V, _ = velocity_components(scheme, rate, dwell, g)
     return combine_components(V, e, combine)
 
 
-def velocity_metrics(scheme, sources=("all",), rate: float = 1.0, dwell=0.0, g: float = 1.0,
-                     combine: str = "sum") -> dict:
-    """``{source: {"max", "mean", "final"}}``, each (2,) = (east, north).
+def velocity_metrics(scheme: Scheme, sources=("all",), rate: float = 1.0, dwell=0.0,
+                     g: float = 1.0, combine: str = "sum") -> dict:
+    """Max, mean and end-of-cycle velocity error per source.
 
-    ``max`` over positions 0..N of ``|dv|``, ``mean`` over 1..N, ``final`` the value after
-    one cycle (signed for ``combine="sum"``; non-zero means the error keeps growing cycle
-    after cycle: the velocity error integrates the residual, whose cycle mean need not be 0).
+    Parameters
+    ----------
+    scheme : Scheme
+        The rotation scheme (N positions).
+    sources : tuple of str
+        Sources among :data:`SOURCES`.
+    rate, dwell, g, combine
+        As in :func:`velocity_curves` (rad/s, s, m/s^2).
+
+    Returns
+    -------
+    dict
+        ``{source: {"max", "mean", "final"}}``, each (2,) = (east, north) in m/s per unit
+        error: ``max`` over positions 0..N of ``|dv|``, ``mean`` over 1..N, ``final`` the
+        value after one cycle (signed for ``combine="sum"``; non-zero means the error keeps
+        growing cycle after cycle: the velocity error integrates the residual, whose cycle
+        mean need not be 0).
     """
-    from .modulation import metric_summary
-
-    scheme = resolve_scheme(scheme)
+    require_scheme(scheme)
     V, _ = velocity_components(scheme, rate, dwell, g)
     out = {}
     for src in sources:
@@ -146,106 +211,34 @@ def velocity_metrics(scheme, sources=("all",), rate: float = 1.0, dwell=0.0, g: 
     return out
 
 
-# -- tables for the book -------------------------------------------------------------------
-TABLE_SOURCES = ("gyro_scale", "gyro_install", "accel_scale", "accel_install", "all")
+def velocity_over_horizon(scheme: Scheme, source: str, horizon: float, dwell=0.0,
+                          combine: str = "sum"):
+    """East/north velocity error after every position over a common rotation horizon.
 
+    The cycle is repeated (continuing from its end state) by
+    :func:`rinslib.modulation.repeat_to_horizon`; unit rate and g.
 
-def velocity_table(schemes=None, sources=TABLE_SOURCES, dwell=0.0, combine: str = "sum"):
-    """pandas DataFrame (index scheme, source): max, mean and final east/north velocity error
-    of one cycle, normalised (g/omega per unit error; ``dwell`` is omega*T_dwell)."""
-    import pandas as pd
-    from .modulation import _label, _schemes_list
+    Parameters
+    ----------
+    scheme : Scheme
+        The rotation scheme.
+    source : str
+        One of :data:`SOURCES`.
+    horizon : float
+        Common rotation horizon (rad of swept angle), e.g. the longest cycle compared.
+    dwell : float or None
+        Dwell after each move (s; with unit rate, rad of ``omega T_dwell``).
+    combine : {"sum", "rss"}
+        See :func:`velocity_curves`.
 
-    rows = []
-    for s in _schemes_list(schemes):
-        m = velocity_metrics(s, sources, rate=1.0, dwell=dwell, g=1.0, combine=combine)
-        for src in sources:
-            r = {"scheme": _label(s), "source": src}
-            for key in ("max", "mean", "final"):
-                for a, v in zip(("E", "N"), m[src][key]):
-                    r[f"{key} {a}"] = round(float(v), 4) + 0.0
-            rows.append(r)
-    return pd.DataFrame(rows).set_index(["scheme", "source"])
-
-
-def velocity_position_table(scheme, source: str = "all", dwell=0.0, combine: str = "sum"):
-    """pandas DataFrame: the cumulative east/north velocity error after every position of
-    one cycle (the layout of the paper's Tables 3-5), with the move of each position."""
-    import pandas as pd
-    from .catalogue import resolve_scheme
-
-    s = resolve_scheme(scheme)
-    c = velocity_curves(s, source, rate=1.0, dwell=dwell, g=1.0, combine=combine)
-    moves = [m.letter or m.token for m in s.moves]
-    df = pd.DataFrame({"position": np.arange(1, s.positions + 1), "move": moves,
-                       "east": np.round(c[1:, 0], 4) + 0.0, "north": np.round(c[1:, 1], 4) + 0.0})
-    return df.set_index("position")
-
-
-def claim5_table(schemes=None, dwell=0.0):
-    """pandas DataFrame for claim 5 of ``schemes.md`` section 4 (velocity errors): statement,
-    what the code finds per option, verdict. "Modulates the scale-factor error completely"
-    is read as: the scale-factor velocity error (gyro and accelerometer, each component
-    separately) returns to zero after one cycle, so it does not grow cycle after cycle.
-    "Average cumulative" = mean |dv| over the positions (source ``all``)."""
-    import pandas as pd
-    from .modulation import _by_option, _schemes_list
-
-    schemes = _schemes_list(schemes)
-    by = _by_option(schemes)
-    if not {4, 5} <= set(by):
-        raise ValueError("claim 5 needs options 4 and 5 in the catalogue")
-    opts = sorted(by)
-    rows = []
-    complete = {}
-    cells = {}
-    for o in opts:
-        V, _ = velocity_components(by[o], 1.0, dwell, 1.0)
-        e = source_vector("scale")
-        final = np.abs(V[-1][:, e != 0]).max()
-        peak = np.abs(V[:, :, e != 0]).max()
-        complete[o] = bool(final <= 1e-9 * max(1.0, peak))
-        cells[f"Option {o}"] = (f"final 0 to rounding (peak {peak:.3g})" if complete[o] else
-                                f"final {final:.3g} (peak {peak:.3g})")
-    yes = [o for o in opts if complete[o]]
-    verdict = ("holds" if complete[4] and complete[5] else "does not hold")
-    others = [o for o in yes if o not in (4, 5)]
-    if others and verdict == "holds":
-        verdict += f", but Options {', '.join(map(str, others))} modulate it completely too"
-    rows.append({"statement": "the 32- and 64-position schemes modulate the scale-factor "
-                 "error completely (velocity back to 0 after a cycle)", **cells,
-                 "verdict": verdict})
-    m = {o: velocity_metrics(by[o], ("all",), 1.0, dwell, 1.0)["all"] for o in opts}
-    for k, axis in enumerate(("east", "north")):
-        vals = {o: m[o]["mean"][k] for o in opts}
-        lo = min(vals.values())
-        winners = [o for o in opts if vals[o] <= lo + 1e-9 * max(1.0, lo)]
-        v = ("holds (Option 5 alone smallest)" if winners == [5] else
-             "partly (Option 5 ties for smallest)" if 5 in winners else "does not hold")
-        rows.append({"statement": f"the 64-position scheme has the smallest average cumulative "
-                     f"{axis} velocity error",
-                     **{f"Option {o}": f"{vals[o]:.4g}" for o in opts},
-                     "verdict": f"{v}; smallest: Option {', '.join(map(str, winners))}"})
-    df = pd.DataFrame(rows)
-    df.attrs["status"] = {f"Option {o}": by[o].status for o in opts}
-    return df
-
-
-def velocity_over_horizon(scheme, source: str = "all", horizon: float | None = None,
-                          dwell=0.0, combine: str = "sum"):
-    """East/north velocity error after every position over a common rotation horizon, for
-    figures: the cycle is repeated (continuing from its end state) until ``horizon`` rad of
-    swept angle (default the longest catalogue cycle). Returns ``(x, v)``: ``x`` the swept
-    angle at each position in units of 90 deg, ``v`` (len(x), 2)."""
-    from .catalogue import resolve_scheme
-    from .modulation import catalogue_horizon, rotation_angle
-    from .schemes import Scheme
-
-    s = resolve_scheme(scheme)
-    h = catalogue_horizon() if horizon is None else float(horizon)
-    reps = max(1, int(round(h / rotation_angle(s))))
-    big = Scheme(name=s.name, moves=s.moves * reps, reading=s.reading, status=s.status,
-                 option=s.option, aliases=s.aliases)
+    Returns
+    -------
+    x : numpy.ndarray
+        Swept angle at each position in units of 90 deg.
+    v : numpy.ndarray, shape (len(x), 2)
+        East, north velocity error (g/omega per unit error).
+    """
+    big = repeat_to_horizon(scheme, horizon)
     v = velocity_curves(big, source, 1.0, dwell, 1.0, combine)
     x = np.concatenate([[0.0], np.cumsum(np.abs(big.gimbal_path().delta))]) / (0.5 * np.pi)
     return x, v
