@@ -39,6 +39,11 @@ html:
   use_repository_button: false
   use_issues_button: false
   home_page_in_navbar: true
+  extra_footer: |
+    <p>Code under the MIT licence; text and figures under
+    <a href="https://creativecommons.org/licenses/by/4.0/">CC BY 4.0</a>.
+    Companion to Chen et al., <em>Sensors</em> 2026, 26(6), 1796,
+    <a href="https://doi.org/10.3390/s26061796">doi:10.3390/s26061796</a>.</p>
 
 latex:
   latex_documents:
