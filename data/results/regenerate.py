@@ -1,6 +1,7 @@
 """Regenerate the result files in this folder from the library, with their provenance.
 
     .venv/bin/python data/results/regenerate.py        (about 2 minutes on 2 cores)
+    .venv/bin/python data/results/regenerate.py --out-dir /tmp/r --skip simulate
 
 For each catalogue option it runs, through the command line a user would type:
 ``simulate`` (the paper-scale Monte Carlo: 50 runs x 24 h x 100 Hz, metric max |x|),
@@ -11,9 +12,15 @@ written as ``<command>_<option>[_<error>].json``; ``provenance.json`` records th
 commit, the date, the exact commands and the package versions. The book does not read
 these files: it recomputes everything on every build. They are here so that a user can
 compare numbers without running anything, and diff them across versions.
+
+``--out-dir DIR`` writes the files (and ``provenance.json``) to ``DIR`` instead of this
+folder, ``--skip COMMAND`` (repeatable) leaves a command out: together they check that a
+change of the code leaves the stored results unchanged (e.g. ``diff`` against this folder)
+without the paper-scale simulation.
 """
 from __future__ import annotations
 
+import argparse
 import datetime
 import json
 import subprocess
@@ -30,7 +37,16 @@ def _run(args: list[str]) -> dict:
     return json.loads(out)
 
 
-def main() -> int:
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="regenerate data/results")
+    parser.add_argument("--out-dir", type=Path, default=HERE,
+                        help="folder to write to (default: data/results)")
+    parser.add_argument("--skip", action="append", default=[],
+                        choices=["simulate", "covariance", "velocity", "residuals"],
+                        help="leave this command out (repeatable)")
+    opts = parser.parse_args(argv)
+    out_dir = opts.out_dir
+    out_dir.mkdir(parents=True, exist_ok=True)
     sys.path.insert(0, str(ROOT))
     import numpy
     import rinslib
@@ -44,11 +60,12 @@ def main() -> int:
                 (["velocity", "--scheme", option], f"velocity_{option}.json")]
         jobs += [(["residuals", "--scheme", option, "--error", e], f"residuals_{option}_{e}.json")
                  for e in ("drift", "scale", "install")]
+        jobs = [(args, name) for args, name in jobs if args[0] not in opts.skip]
         for args, name in jobs:
             print("python -m rinslib", " ".join(args), "--json", flush=True)
             obj = _run(args)
             obj.setdefault("status", get_scheme(option).status)
-            (HERE / name).write_text(json.dumps(obj, indent=2) + "\n", encoding="utf-8")
+            (out_dir / name).write_text(json.dumps(obj, indent=2) + "\n", encoding="utf-8")
             commands.append({"file": name, "command": "python -m rinslib " + " ".join(args) + " --json"})
     commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
                             cwd=ROOT).stdout.strip()
@@ -63,7 +80,7 @@ def main() -> int:
         "scheme_statuses": {o: get_scheme(o).status for o in OPTIONS},
         "files": commands,
     }
-    (HERE / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n", encoding="utf-8")
+    (out_dir / "provenance.json").write_text(json.dumps(prov, indent=2) + "\n", encoding="utf-8")
     return 0
 
 
