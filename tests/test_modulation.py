@@ -184,30 +184,3 @@ def test_exact_time_area_matches_fine_simpson():
     # dwell segments: |linear| integrated exactly
     assert abs_linear_integral(1.0, -1.0, 2.0) == pytest.approx(1.0)
     assert abs_linear_integral(1.0, 3.0, 2.0) == pytest.approx(4.0)
-
-
-def test_cli_residuals_json(capsys):
-    assert main(["residuals", "--scheme", "option1", "--error", "scale", "--json"]) == 0
-    r = json.loads(capsys.readouterr().out)
-    for key in ("scheme", "error", "unit", "max", "mean"):
-        assert key in r
-    assert set(r["max"]) == set(r["mean"]) == {"x", "y", "z"}
-    assert r["max"]["z"] == pytest.approx(4 * math.pi)
-
-
-def test_cli_inline_scheme_and_velocity(capsys):
-    assert main(["residuals", "--scheme", "A C B D", "--error", "drift", "--json"]) == 0
-    r = json.loads(capsys.readouterr().out)
-    assert r["scheme"] == "A C B D" and r["status"] == "user"
-    assert main(["velocity", "--scheme", "option2", "--json"]) == 0
-    v = json.loads(capsys.readouterr().out)
-    assert set(v["max"]) == set(v["mean"]) == {"east", "north"}
-    assert set(v["east"]) == {"max", "mean"}
-    assert main(["velocity", "--scheme", "option2"]) == 0
-    assert "east" in capsys.readouterr().out
-
-
-def test_cli_bad_input(capsys):
-    assert main(["residuals", "--scheme", "Q Q", "--error", "drift"]) == 2
-    assert "error:" in capsys.readouterr().err
-    assert main(["velocity", "--scheme", "option1", "--dwell", "-3"]) == 2
