@@ -113,9 +113,10 @@ def resolve_scheme(spec, reading: str = "base") -> Scheme:
     ----------
     spec : Scheme or str
         Tried in this order: a :class:`Scheme` (returned as it is), a catalogue name or
-        alias (as :func:`get_scheme`), a CSV path (a name ending in ``.csv`` or an existing
-        file, :func:`rinslib.schemes.load_scheme_csv`), an inline sequence of letters or
-        tokens (:meth:`Scheme.from_sequence`, status ``"user"``).
+        alias (as :func:`get_scheme`), a CSV path (a string ending in ``.csv`` or holding a
+        path separator, :func:`rinslib.schemes.load_scheme_csv`), else an inline sequence
+        of letters or tokens (:meth:`Scheme.from_sequence`, status ``"user"``) of any
+        length. A file in the working directory never takes the place of a sequence.
     reading : {"base", "imu", "gimbal"}
         Reading of an inline sequence; catalogue entries and CSV files carry their own.
 
@@ -138,8 +139,8 @@ def resolve_scheme(spec, reading: str = "base") -> Scheme:
     s = _lookup(spec)
     if s is not None:
         return s
-    if spec.lower().endswith(".csv") or Path(spec).is_file():
-        return load_scheme_csv(spec)
+    if spec.strip().lower().endswith(".csv") or "/" in spec or os.sep in spec:
+        return load_scheme_csv(spec.strip())  # a file only by its name, never by a lookup
     try:
         return Scheme.from_sequence(spec, reading=reading, status="user", source="inline sequence")
     except ValueError as exc:

@@ -54,7 +54,7 @@ LETTERS: dict[str, tuple[str, float]] = {
 READINGS = ("base", "imu", "gimbal")
 STATUSES = ("recovered", "reconstructed", "designed", "user")
 AXES = ("z", "y")
-_TOKEN = re.compile(r"^([ZzYy])\s*([+-])\s*(\d+(?:\.\d*)?|\.\d+)$")
+_TOKEN = re.compile(r"^([ZzYy])\s*([+-])\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+)$")  # ASCII digits
 _ANGLE_TOL = 1e-9  # rad, tolerance for "alpha is a multiple of 180 deg"
 
 
@@ -139,8 +139,9 @@ def parse_sequence(text: str) -> list[Move]:
     ----------
     text : str
         Tokens separated by white space, commas or semicolons. A token is either a run of
-        upper-case letters A-H (:data:`LETTERS`) or an axis token: ``Z`` or ``Y`` (either
-        case), a sign and an angle in degrees (``"Z+90"``, ``"y-45.5"``).
+        letters A-H (:data:`LETTERS`) or an axis token: ``Z`` or ``Y``, a sign and an angle
+        in degrees with ASCII digits (``"Z+90"``, ``"y-45.5"``). Case does not matter, for
+        letters and tokens alike.
 
     Returns
     -------
@@ -164,8 +165,8 @@ def parse_sequence(text: str) -> list[Move]:
             if deg == 0:
                 raise ValueError(f"token {i + 1} {tok!r}: zero angle")
             moves.append(Move(m.group(1).lower(), math.radians(deg)))
-        elif re.fullmatch(r"[A-Ha-h]+", tok) and tok.isupper():
-            for letter in tok:
+        elif re.fullmatch(r"[A-Ha-h]+", tok):
+            for letter in tok.upper():
                 axis, deg = LETTERS[letter]
                 moves.append(Move(axis, math.radians(deg)))
         else:
@@ -309,6 +310,17 @@ class Scheme:
     option: int | None = None
 
     def __post_init__(self):
+        if not isinstance(self.name, str):
+            raise TypeError(f"scheme name must be a string, got {type(self.name).__name__}")
+        if isinstance(self.moves, (str, bytes)) or not hasattr(self.moves, "__iter__"):
+            raise TypeError(f"scheme {self.name!r}: moves must be a sequence of Move objects "
+                            f"(build from letters with Scheme.from_sequence), got "
+                            f"{type(self.moves).__name__}")
+        for k, m in enumerate(self.moves):
+            if not isinstance(m, Move):
+                raise TypeError(f"scheme {self.name!r}: move {k + 1} must be a Move, got "
+                                f"{type(m).__name__} {m!r} (build from letters with "
+                                "Scheme.from_sequence)")
         if not self.moves:
             raise ValueError(f"scheme {self.name!r} is empty: it has no moves")
         if self.reading not in READINGS:
@@ -347,8 +359,8 @@ class Scheme:
         ValueError
             If the sequence does not parse or the scheme is invalid (see :class:`Scheme`).
         """
-        return cls(name=name or sequence.strip(), moves=tuple(parse_sequence(sequence)),
-                   reading=reading, **kw)
+        moves = tuple(parse_sequence(sequence))  # checks the type of ``sequence`` first
+        return cls(name=name or sequence.strip(), moves=moves, reading=reading, **kw)
 
     # -- views ---------------------------------------------------------------------------
     @property
@@ -541,15 +553,24 @@ def load_scheme_csv(path: str | Path) -> Scheme:
 
     Raises
     ------
+    TypeError
+        If ``path`` is not a str or Path.
     ValueError
-        If the file cannot be read, or naming the file and row of any malformed entry
-        (missing column, wrong field count, unknown axis, bad angle or dwell, no moves).
+        If the file cannot be read or is not UTF-8 text, or naming the file (and the row) of
+        any malformed entry: missing column, wrong field count, a ``position`` out of order
+        (rows must be numbered 1, 2, ...), unknown axis, bad angle or dwell, no moves, a
+        non-integer ``# option:``, an unknown ``# reading:`` or ``# status:``, or a move the
+        gimbal cannot make in the reading.
     """
+    if not isinstance(path, (str, Path)):
+        raise TypeError(f"a scheme file path must be a str or Path, got {type(path).__name__}")
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")  # a leading byte-order mark is allowed
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"scheme file {path}: not UTF-8 text (byte {exc.start})") from None
     except OSError as exc:
-        raise ValueError(f"cannot read scheme file {path}: {exc.strerror}") from None
+        raise ValueError(f"cannot read scheme file {path}: {exc.strerror or exc}") from None
     meta: dict[str, str] = {}
     body = []
     for line in text.splitlines():
@@ -573,6 +594,9 @@ def load_scheme_csv(path: str | Path) -> Scheme:
         rec = dict(zip(header, (c.strip() for c in row)))
         if len(row) != len(header):
             raise ValueError(f"{path}, table row {r}: expected {len(header)} fields, got {len(row)}")
+        if "position" in rec and rec["position"] != str(len(moves) + 1):
+            raise ValueError(f"{path}, table row {r}: position must be {len(moves) + 1} (rows "
+                             f"are numbered 1, 2, ... in order), got {rec['position']!r}")
         axis = rec["axis"].lower()
         if axis not in AXES:
             raise ValueError(f"{path}, table row {r}: axis must be z or y, got {rec['axis']!r}")
@@ -586,11 +610,19 @@ def load_scheme_csv(path: str | Path) -> Scheme:
     if not moves:
         raise ValueError(f"{path}: empty scheme (the table has no moves)")
     aliases = tuple(a.strip() for a in meta.get("aliases", "").split(",") if a.strip())
-    option = int(meta["option"]) if meta.get("option") else None
-    return Scheme(name=meta.get("name", path.stem), moves=tuple(moves),
-                  reading=meta.get("reading", "base"), status=meta.get("status", "user"),
-                  source=meta.get("source", f"file {path.name}"), aliases=aliases,
-                  notes=meta.get("notes", ""), option=option)
+    option = None
+    if meta.get("option"):
+        if not re.fullmatch(r"[0-9]+", meta["option"]):
+            raise ValueError(f"{path}: header '# option:' must be a whole number, got "
+                             f"{meta['option']!r}")
+        option = int(meta["option"])
+    try:
+        return Scheme(name=meta.get("name", path.stem), moves=tuple(moves),
+                      reading=meta.get("reading", "base"), status=meta.get("status", "user"),
+                      source=meta.get("source", f"file {path.name}"), aliases=aliases,
+                      notes=meta.get("notes", ""), option=option)
+    except ValueError as exc:
+        raise ValueError(f"{path}: {exc}") from None
 
 
 def scheme_to_csv(scheme: Scheme) -> str:

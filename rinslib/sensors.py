@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import json
 import math
+import numbers
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -122,22 +123,33 @@ def misalignment_matrix(values) -> np.ndarray:
     return m
 
 
+def _is_number(x) -> bool:
+    """A real number (Python or numpy scalar), not a bool."""
+    return isinstance(x, numbers.Real) and not isinstance(x, (bool, np.bool_))
+
+
+def _as_float(x, key) -> float:
+    try:
+        return float(x)
+    except OverflowError:
+        raise ValueError(f"error key {key!r}: a number too large for a float") from None
+
+
 def _vector(value, n, key):
     if n == 1:
         if isinstance(value, (list, tuple)):
             if len(value) != 1:
                 raise ValueError(f"error key {key!r} takes one value, got {len(value)}")
             value = value[0]
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if not _is_number(value):
             raise ValueError(f"error key {key!r} must be a number, got {value!r}")
-        arr = np.array([float(value)])
+        arr = np.array([_as_float(value, key)])
     else:
         if not isinstance(value, (list, tuple, np.ndarray)) or len(value) != n:
             raise ValueError(f"error key {key!r} must be a list of {n} numbers, got {value!r}")
-        if any(isinstance(x, bool) or not isinstance(x, (int, float, np.floating, np.integer))
-               for x in value):
+        if not all(_is_number(x) for x in value):
             raise ValueError(f"error key {key!r} must be a list of {n} numbers, got {value!r}")
-        arr = np.asarray(value, dtype=float)
+        arr = np.array([_as_float(x, key) for x in value])
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"error key {key!r} has a non-finite value: {value!r}")
     return arr

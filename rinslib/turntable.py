@@ -235,6 +235,10 @@ class Trajectory:
     """
 
     def __init__(self, scheme: Scheme, turntable: Turntable | None = None):
+        if not isinstance(scheme, Scheme):
+            raise TypeError(f"a Trajectory needs a rinslib Scheme, got {type(scheme).__name__}")
+        if turntable is not None and not isinstance(turntable, Turntable):
+            raise TypeError(f"turntable must be a rinslib Turntable, got {type(turntable).__name__}")
         self.scheme = scheme
         self.turntable = turntable or Turntable()
         self.path = scheme.gimbal_path()

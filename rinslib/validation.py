@@ -35,6 +35,8 @@ def finite_number(value, what: str) -> float:
         raise ValueError(f"{what} must be a number, got {value!r}")
     try:
         v = float(value)
+    except OverflowError:
+        raise ValueError(f"{what} must be finite, got a number too large for a float") from None
     except (TypeError, ValueError):
         raise ValueError(f"{what} must be a number, got {value!r}") from None
     if not math.isfinite(v):

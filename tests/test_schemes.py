@@ -18,12 +18,15 @@ def test_letters_and_tokens_parse_to_the_same_moves():
     b = parse_sequence("Z+180, Z-180 Y+180 Y-180 Z+90 Z-90 Y+90 Y-90")
     assert a == b
     assert parse_sequence("ADAD") == parse_sequence("A D A D")
+    # one rule for case: letters and tokens alike are read whatever their case
+    assert parse_sequence("a d g h") == parse_sequence("A D G H")
+    assert parse_sequence("z+90 y-90") == parse_sequence("Z+90 Y-90")
     assert [m.letter for m in a] == list("ABCDEFGH")
 
 
 @pytest.mark.parametrize("bad, words", [
     ("", "empty"), ("   ", "empty"), ("A X B", "'X'"), ("Z+0", "zero"), ("Q+90", "Q+90"),
-    ("Z+nan", "Z+nan"), ("ad", "'ad'"),
+    ("Z+nan", "Z+nan"), ("Z+٩٠", "Z+"), ("A I", "'I'"),
 ])
 def test_bad_sequences_are_rejected_with_the_token_named(bad, words):
     with pytest.raises(ValueError, match=words.replace("+", r"\+")):
@@ -150,3 +153,61 @@ def test_malformed_csv(tmp_path, body, words):
 def test_missing_csv_file():
     with pytest.raises(ValueError, match="cannot read"):
         load_scheme_csv("/nonexistent/scheme.csv")
+
+
+# -- hostile input at the scheme boundary ------------------------------------------------------
+_TABLE = "position,axis,angle_deg\n1,z,180\n2,y,-180\n3,z,-180\n4,y,180\n"
+
+
+@pytest.mark.parametrize("content, words", [
+    (b"# option: three\n" + _TABLE.encode(), "option.*whole number.*'three'"),
+    (b"# reading: sideways\n" + _TABLE.encode(), "bad.csv.*unknown reading 'sideways'"),
+    (b"# status: great\n" + _TABLE.encode(), "bad.csv.*unknown status"),
+    (b"# name: x\n\xff\xfe" + _TABLE.encode(), "bad.csv.*not UTF-8"),
+    (b"position,axis,angle_deg\n5,z,180\n5,y,180\n1,z,180\n", "row 2: position must be 1.*'5'"),
+    (b"position,axis,angle_deg\n1,z,180\n3,y,180\n", "row 3: position must be 2.*'3'"),
+])
+def test_malformed_scheme_files_name_the_file_and_the_problem(tmp_path, content, words):
+    f = tmp_path / "bad.csv"
+    f.write_bytes(content)
+    with pytest.raises(ValueError, match=words):
+        load_scheme_csv(f)
+
+
+def test_a_byte_order_mark_before_the_header_is_read(tmp_path):
+    f = tmp_path / "bom.csv"
+    f.write_bytes(b"\xef\xbb\xbf# name: bom\n" + _TABLE.encode())
+    s = load_scheme_csv(f)
+    assert s.name == "bom" and s.sequence == "A D B C"
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: Scheme.from_sequence(None), "must be a string"),
+    (lambda: Scheme.from_sequence(123), "must be a string"),
+    (lambda: Scheme.from_sequence(["A", "B"]), "must be a string"),
+    (lambda: Scheme(name="x", moves=[("z", 1.0)]), "move 1 must be a Move"),
+    (lambda: Scheme(name="x", moves="A B"), "moves must be a sequence of Move"),
+    (lambda: load_scheme_csv(None), "str or Path"),
+])
+def test_api_type_holes_give_clear_errors(call, words):
+    with pytest.raises((TypeError, ValueError), match=words):
+        call()
+
+
+def test_trajectory_needs_a_scheme():
+    from rinslib import Trajectory
+    with pytest.raises(TypeError, match="needs a rinslib Scheme"):
+        Trajectory(None)
+    with pytest.raises(TypeError, match="Turntable"):
+        Trajectory(Scheme.from_sequence("A B"), turntable=(1, 2, 3))
+
+
+def test_long_inline_sequences_and_files_named_like_sequences(tmp_path, monkeypatch):
+    from rinslib import resolve_scheme
+    long = " ".join(["A D A D D A D A B C B C C B C B"] * 40)  # 1,279 bytes
+    assert resolve_scheme(long).positions == 640
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "A B").write_text("# name: impostor\n" + _TABLE)
+    assert resolve_scheme("A B").sequence == "A B"          # the sequence, not the file
+    (tmp_path / "mine.csv").write_text("# name: mine\n" + _TABLE)
+    assert resolve_scheme("mine.csv").name == "mine"        # a .csv name is a file

@@ -97,3 +97,15 @@ def test_earth_and_site_bad_input():
         Earth(gravity_model="x")
     with pytest.raises(ValueError):
         Site.from_degrees(90.0, 0.0)
+
+
+def test_sensor_json_accepts_numpy_scalars_and_refuses_huge_integers():
+    import numpy as np
+    from rinslib.sensors import SensorErrors
+    a = SensorErrors.from_json({"gyro_bias_dph": [np.float32(0.01), np.int64(0), 0.0]})
+    b = SensorErrors.from_json({"gyro_bias_dph": [0.01, 0, 0]})
+    assert np.allclose(a.gyro_bias, b.gyro_bias, rtol=1e-7)
+    with pytest.raises(ValueError, match="gyro_bias_dph.*too large"):
+        SensorErrors.from_json({"gyro_bias_dph": [10 ** 400, 0, 0]})
+    with pytest.raises(ValueError, match="gyro_bias_dph.*list of 3 numbers"):
+        SensorErrors.from_json({"gyro_bias_dph": [True, 0, 0]})
