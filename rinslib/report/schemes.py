@@ -8,6 +8,8 @@
 * :func:`scheme_claims_table` - claims 1-3 of the paper against the computed properties.
 * :func:`odd_symmetry_definitions_table` - odd-symmetry counts under each definition.
 * :func:`paper_facts` - the paper's stated facts (``data/paper_facts.json``).
+* :func:`properties_table`, :func:`odd_symmetry_listing` - the computed properties.
+* :func:`cumulative_angle_figure`, :func:`odd_symmetry_figure` - Figures 1.1 and 1.2.
 * :func:`catalogue_schemes`, :func:`schemes_by_option` - the schemes a table shows (names
   resolved here, at the edge; the models take Scheme objects only).
 """
@@ -27,7 +29,8 @@ from ..schemes import Scheme
 
 __all__ = ["sequence_table", "catalogue_table", "readings_cumulative_table",
            "scheme_claims_table", "paper_facts", "up_axis", "odd_symmetry_definitions_table",
-           "catalogue_schemes", "schemes_by_option"]
+           "catalogue_schemes", "schemes_by_option", "properties_table", "odd_symmetry_listing",
+           "cumulative_angle_figure", "odd_symmetry_figure"]
 
 
 def catalogue_schemes(schemes=None) -> list[Scheme]:
@@ -246,3 +249,139 @@ def odd_symmetry_definitions_table() -> pd.DataFrame:
             row[f"{kind}: across axes"] = odd_symmetry_count(s, kind=kind, cross_axis_only=True)
         rows.append(row)
     return pd.DataFrame(rows).set_index("scheme")
+
+
+def properties_table(schemes=None) -> pd.DataFrame:
+    """The computed properties of each scheme (:func:`rinslib.properties.scheme_properties`).
+
+    Parameters
+    ----------
+    schemes : iterable of Scheme or str, optional
+        Default every catalogue scheme.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index the scheme name; every property of the record except source, sequence and
+        aliases (angles in deg, periods in positions).
+    """
+    from ..properties import scheme_properties
+
+    return pd.DataFrame([{k: v for k, v in scheme_properties(s).items()
+                          if k not in ("source", "sequence", "aliases")}
+                         for s in catalogue_schemes(schemes)]).set_index("name")
+
+
+def odd_symmetry_listing(scheme, limit: int = 12) -> str:
+    """The odd-symmetric relations of a scheme as text (project definition, half-width N/8).
+
+    Parameters
+    ----------
+    scheme : Scheme or str
+        The rotation scheme (names resolved here).
+    limit : int
+        Relations listed; the rest are counted.
+
+    Returns
+    -------
+    str
+        A heading with the count and the half-width, then one line per relation: the
+        positions of the arriving and the leaving profile.
+    """
+    from ..properties import odd_symmetries
+    from .plotting import scheme_label
+
+    s = catalogue_schemes([scheme])[0]
+    rel = odd_symmetries(s)
+    lines = [f"{scheme_label(s)}: {len(rel)} relations with half-width "
+             f"{rel[0].half_width if rel else s.positions // 8}"]
+    for r in rel[:limit]:
+        (a0, a1), (b0, b1) = r.windows()
+        lines.append(f"  {r.axis_in} positions {a0}-{a1}  ->  {r.axis_out} positions {b0}-{b1}")
+    if len(rel) > limit:
+        lines.append(f"  ... and {len(rel) - limit} more")
+    return "\n".join(lines)
+
+
+def cumulative_angle_figure(schemes=None):
+    """Cumulative rotation angle per scheme (the paper's Figures 2-5) and the gimbal angles.
+
+    Parameters
+    ----------
+    schemes : iterable of Scheme or str, optional
+        Default every catalogue scheme.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One row per scheme: left the running sums of the listed z and y angles (deg), right
+        the physical gimbal angles alpha and beta (deg), against the position.
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.ticker import MultipleLocator
+
+    from .plotting import scheme_label
+
+    schemes = catalogue_schemes(schemes)
+    fig, axes = plt.subplots(len(schemes), 2, figsize=(11, 2.3 * len(schemes)))
+    for row, s in zip(axes, schemes):
+        k = np.arange(s.positions + 1)
+        cum = np.degrees(s.listed_cumulative())
+        p = s.gimbal_path()
+        row[0].step(k, cum[:, 0], where="post", label="z (listed sum)")
+        row[0].step(k, cum[:, 1], where="post", label="y (listed sum)", ls="--")
+        row[1].step(k, np.degrees(p.alpha), where="post", label="alpha (outer gimbal)")
+        row[1].step(k, np.degrees(p.beta), where="post", label="beta (inner gimbal)", ls="--")
+        row[0].set_title(scheme_label(s), fontsize=9, loc="left")
+        for ax in row:
+            lo, hi = ax.get_ylim()
+            ax.yaxis.set_major_locator(MultipleLocator(180 if hi - lo <= 1000 else 720))
+            ax.set_xlim(0, s.positions)
+        row[0].set_ylabel("deg")
+    axes[0, 0].legend(loc="upper left", fontsize=8)
+    axes[0, 1].legend(loc="upper left", fontsize=8)
+    axes[-1, 0].set_xlabel("position")
+    axes[-1, 1].set_xlabel("position")
+    fig.suptitle("Cumulative rotation angle per option (cf. paper Figures 2-5)", y=1.0)
+    fig.tight_layout()
+    return fig
+
+
+def odd_symmetry_figure(scheme):
+    """The cumulative-angle profile of a scheme with its first cross-axis odd-symmetric pair.
+
+    Parameters
+    ----------
+    scheme : Scheme or str
+        The rotation scheme (names resolved here).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The listed running sums (deg) against the position, the two windows of the first
+        relation across axes shaded (cf. the paper's Figure 5).
+    """
+    import matplotlib.pyplot as plt
+
+    from ..properties import odd_symmetries
+    from .plotting import scheme_label
+
+    s = catalogue_schemes([scheme])[0]
+    rel = odd_symmetries(s)
+    cum = np.degrees(s.listed_cumulative())
+    k = np.arange(s.positions + 1)
+    fig, ax = plt.subplots(figsize=(11, 3.2))
+    ax.step(k, cum[:, 0], where="post", label="z (listed sum)")
+    ax.step(k, cum[:, 1], where="post", ls="--", label="y (listed sum)")
+    cross = [r for r in rel if r.axis_in != r.axis_out]
+    if cross:
+        r = cross[0]
+        (a0, a1), (b0, b1) = r.windows()
+        ax.axvspan(a0, a1, color="C0", alpha=0.12, label=f"{r.axis_in} {a0}-{a1}")
+        ax.axvspan(b0, b1, color="C1", alpha=0.12, label=f"{r.axis_out} {b0}-{b1}")
+    ax.set_xlabel("position")
+    ax.set_ylabel("deg")
+    ax.set_xlim(0, s.positions)
+    ax.legend(ncol=4, fontsize=8, loc="lower left")
+    ax.set_title(f"Odd-symmetric segments, {scheme_label(s)} (cf. paper Figure 5)", fontsize=10)
+    return fig
