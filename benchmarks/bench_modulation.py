@@ -1,8 +1,8 @@
 """Benchmark: derive every modulation closed form with sympy, lambdify, and evaluate all five
 catalogue schemes (attitude residual metrics for drift / scale / install, velocity metrics).
 
-Usage: ``python benchmarks/bench_modulation.py [--json] [--repeat N]``. Target (issue 3):
-derivation + evaluation of all five schemes < 30 s on the project machine.
+Usage: ``python benchmarks/bench_modulation.py [--json] [--repeat N]``. Target: derivation +
+evaluation of all five schemes < 30 s on the project machine.
 """
 from __future__ import annotations
 
@@ -15,18 +15,19 @@ import numpy as np
 
 def run(repeat: int = 3) -> dict:
     t0 = time.perf_counter()
-    from rinslib import modulation as m  # noqa: F401  (import time counted)
+    from rinslib import closed_forms as cf  # (import time counted)
     from rinslib.catalogue import OPTIONS, get_scheme
+    from rinslib.modulation import scheme_metrics
     from rinslib.velocity import SOURCES, velocity_metrics
     t_import = time.perf_counter() - t0
 
-    m.derive.cache_clear()
-    m._numeric.cache_clear()
+    cf.derive.cache_clear()
+    cf.numeric_forms.cache_clear()
     t0 = time.perf_counter()
-    m.derive()
+    cf.derive()
     t_derive = time.perf_counter() - t0
     t0 = time.perf_counter()
-    m._numeric()
+    cf.numeric_forms()
     t_lambdify = time.perf_counter() - t0
 
     schemes = [get_scheme(n) for n in OPTIONS]
@@ -34,14 +35,14 @@ def run(repeat: int = 3) -> dict:
     for _ in range(max(1, repeat)):
         t0 = time.perf_counter()
         for s in schemes:
-            m.scheme_metrics(s)
+            scheme_metrics(s)
             velocity_metrics(s, sources=SOURCES)
         evals.append(time.perf_counter() - t0)
     t0 = time.perf_counter()
     p = schemes[-1].gimbal_path()
     n_moves = 100_000
     k = np.arange(n_moves) % p.positions
-    m.move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k])
+    cf.move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k])
     t_batch = time.perf_counter() - t0
     total = t_import + t_derive + t_lambdify + evals[0]
     return {
