@@ -392,3 +392,16 @@ def test_bad_input_is_one_line_naming_the_option(argv, option, capsys):
     assert captured.out == ""
     assert err.endswith("\n") and err.count("\n") == 1, err
     assert err.startswith("error: ") and option in err
+
+
+@pytest.mark.parametrize("preset", ["option3", "option5"])
+def test_design_presets_are_the_documented_constraints(preset):
+    import argparse
+
+    import rinslib.design as design
+    from rinslib.cli.design import add_arguments, constraints_from_args
+
+    p = argparse.ArgumentParser()
+    add_arguments(p)
+    cons = constraints_from_args(p.parse_args(["--preset", preset, "--positions", "8"]))
+    assert cons == getattr(design, preset.upper())
