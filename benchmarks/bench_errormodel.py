@@ -23,8 +23,10 @@ import numpy as np
 def run(xval: bool = False) -> dict:
     from rinslib import Turntable, get_scheme
     from rinslib.catalogue import OPTIONS
-    from rinslib.errormodel import (INDICATORS, ErrorModel, noise_levels, parameter_vector,
-                                    statistics, sweep, unit_responses)
+    from rinslib.errormodel import (ErrorModel, noise_levels, parameter_vector, statistics,
+                                    unit_responses)
+    from rinslib.studies import sweep
+    from rinslib.units import INDICATOR_NAMES as INDICATORS
     from rinslib.sensors import SensorErrors
 
     errors = SensorErrors.from_preset("default")
@@ -53,7 +55,7 @@ def run(xval: bool = False) -> dict:
            "sweep_configs": len(schemes) * len(dwells),
            "covariance_all_cpu_s": round(c_cov, 3), "sweep_cpu_s": round(c_sweep, 3)}
     if xval:
-        from rinslib.errormodel import cross_validate
+        from rinslib.studies import cross_validate
 
         t0 = time.perf_counter()
         rel = {}

@@ -34,8 +34,7 @@ import numpy as np
 
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
-from rinslib.imu_truth import cached_truth_table
-from rinslib.montecarlo import SimConfig, _PREP_CACHE, run_monte_carlo, run_keys, simulate_run
+from rinslib.montecarlo import SimConfig, clear_caches, run_keys, run_monte_carlo, simulate_run
 from rinslib.sensors import SensorErrors
 from rinslib.strapdown import splitmix_normals
 
@@ -48,12 +47,10 @@ def _rss_gb():
 
 def bench_mc(hours, runs=50, rate=100.0):
     errors = SensorErrors.from_preset("default")
-    cached_truth_table.cache_clear()
-    _PREP_CACHE.clear()
+    clear_caches()
     # compile / load the kernel outside the timing
     simulate_run(SimConfig(get_scheme("option1"), hours=0.01, imu_rate=rate), errors, 1)
-    cached_truth_table.cache_clear()
-    _PREP_CACHE.clear()
+    clear_caches()
     t0 = time.perf_counter()
     samples = 0
     for name in OPTIONS:

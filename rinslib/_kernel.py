@@ -70,9 +70,25 @@ def _normal_pair(z0):
 
 @njit(nogil=True, cache=True)
 def splitmix_normals(key, start, n):
-    """``n`` standard normal variates of stream ``key`` from variate index ``start`` (even):
-    variate ``2 w`` and ``2 w + 1`` come from word ``w``; sample k of a run uses variates
-    ``6 k .. 6 k + 5`` (gyro x y z, accelerometer x y z), exactly as the kernel."""
+    """Standard normal variates of one noise stream, exactly as the kernel draws them.
+
+    Variates ``2 w`` and ``2 w + 1`` come from word ``w``; sample k of a run uses variates
+    ``6 k .. 6 k + 5`` (gyro x y z, accelerometer x y z).
+
+    Parameters
+    ----------
+    key : int
+        The run's uint64 key.
+    start : int
+        First variate index (even).
+    n : int
+        Number of variates.
+
+    Returns
+    -------
+    numpy.ndarray
+        (n,) variates, mean 0 and variance 1 (discrete, bounded at 3.45 sigma).
+    """
     out = np.empty(n)
     k = np.uint64(key)
     w0 = start // 2
@@ -87,15 +103,45 @@ def splitmix_normals(key, start, n):
 @njit(nogil=True, cache=True, error_model="numpy")
 def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec,
                    cbp_out, out):
-    """The navigation of W runs at once (lanes), sharing the truth table reads
-    (:func:`rinslib.strapdown.navigate` checks the arguments and calls it).
+    """The navigation of W runs at once (lanes), sharing the truth table reads.
 
-    par : (26, W) per-lane parameters: rows 0-8 ``M_g`` (row-major), 9-11 ``b_g dt``,
-        12-20 ``M_a``, 21-23 ``b_a dt``, 24 ``sig_g``, 25 ``sig_a``.
-    keys : (W,) uint64 noise keys. out : (W, n_out, 7).
-    Every lane performs exactly the same operations on its own data (same
-    random numbers, same rounding), so a run's result does not depend on its lane or on
-    the other runs of the batch.
+    :func:`rinslib.strapdown.navigate` checks the arguments and calls it. Every lane performs
+    exactly the same operations on its own data (same random numbers, same rounding), so a
+    run's result does not depend on its lane or on the other runs of the batch.
+
+    Parameters
+    ----------
+    dth_tab, dv_tab : numpy.ndarray
+        (n_tab, 3) error-free IMU increments in p (rad, m/s), read cyclically
+        (:class:`rinslib.imu_truth.TruthTable`).
+    n_steps : int
+        Two-sample updates per run.
+    dt : float
+        IMU sample interval (s).
+    par : numpy.ndarray
+        (26, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`): rows 0-8 ``M_g`` (row-major),
+        9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)``
+        (rad), 25 ``vrw sqrt(dt)`` (m/s).
+    keys : numpy.ndarray
+        (W,) uint64 noise keys.
+    lat0, lon0, h : float
+        Site latitude, longitude (rad) and height (m).
+    q0 : numpy.ndarray
+        Initial quaternion (w, x, y, z) of ``C_p^n``.
+    earth : numpy.ndarray
+        ``(a (m), e^2, omega_ie (rad/s))``.
+    dec : int
+        IMU samples per output (even).
+    cbp_out : numpy.ndarray
+        (>= n_out, 3, 3) encoder ``C_b^p`` at the output times.
+    out : numpy.ndarray
+        (W, n_out, 7) float64, C-contiguous, written in place: latitude, longitude error (m),
+        east, north velocity error (m/s), roll, pitch, yaw error (rad).
+
+    Returns
+    -------
+    int
+        The number of IMU samples per run (``2 n_steps``).
     """
     a_e, e2, wie = earth[0], earth[1], earth[2]
     n_tab = dth_tab.shape[0]

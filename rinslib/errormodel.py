@@ -41,9 +41,9 @@ in p, and reach n through ``C_p^n(t) = C_b^n C_p^b(t) = C_p^b(t)`` (``rinslib.tu
 
 plus white noise (angle and velocity random walk). ``dA[i, j]`` is the installation error
 (output i picks up input j); its six entries are in the order of
-:data:`rinslib.sensors` ``(yz, zy, zx, xz, xy, yx)``. The response is linear in the 24
-parameters (:data:`PARAMS`), so each one's *unit response* is computed once per scheme
-and any error draw is a matrix product.
+:data:`rinslib.sensors.MISALIGNMENT_ORDER` ``(yz, zy, zx, xz, xy, yx)``. The response is
+linear in the 24 parameters (:data:`PARAMS`), so each one's *unit response* is computed
+once per scheme and any error draw is a matrix product.
 
 Exact propagation
 -----------------
@@ -65,18 +65,21 @@ discrete ``(Phi, Q_d)`` for the step-by-step check. With isotropic noise, ``C_p^
 = Q``: rotation cannot modulate white noise, so the noise covariance is the same for every
 scheme.
 
-Outputs (:data:`INDICATORS`, the indicators of the paper's Table 6 and of the
+Outputs (:data:`rinslib.units.INDICATORS`, the indicators of the paper's Table 6 and of the
 ``simulate`` command): latitude and longitude error in metres (``R_M dL``,
 ``R_N cos L dlon``), east and north velocity error (m/s), and roll, pitch, yaw errors. On
 the level north-heading base ``C_b^n = I`` and the Euler errors (pitch about E, roll about
 N, yaw about U, PSINS order ``C_b^n = Rz(yaw) Rx(pitch) Ry(roll)``) are ``-phi_E, -phi_N,
 -phi_U``. Attitude indicators are returned in **radians** by the library; the CLI and the
-book convert to arcsec.
+book convert to arcsec (:func:`rinslib.units.indicator_factors`).
+
+The analyses built on this model (one-call statistics, timing sweeps, rankings, the check
+against the nonlinear simulation, cycle residuals) are in :mod:`rinslib.studies`.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
@@ -133,10 +136,34 @@ def __getattr__(name):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
+def _require_scheme(scheme) -> Scheme:
+    """``scheme`` itself if it is a :class:`~rinslib.schemes.Scheme`, else a TypeError
+    (names are resolved at the edges: :func:`rinslib.catalogue.resolve_scheme`)."""
+    if not isinstance(scheme, Scheme):
+        raise TypeError(f"scheme must be a rinslib.schemes.Scheme, got {type(scheme).__name__} "
+                        "(resolve names with rinslib.catalogue.resolve_scheme)")
+    return scheme
+
+
 # -- the system --------------------------------------------------------------------------------
 def system_matrix(earth: Earth = WGS84, site: Site = DEFAULT_SITE) -> np.ndarray:
-    """The constant 7x7 system matrix ``F`` of the static-base ENU error model (see the
-    module docstring for its derivation and layout)."""
+    """The constant 7x7 system matrix ``F`` of the static-base ENU error model.
+
+    Derivation and layout in the module docstring (PSINS ``etm.m``; Groves 2nd ed. eqs.
+    14.64-14.66, here in ENU, linearised about v = 0 with the vertical channel held).
+
+    Parameters
+    ----------
+    earth : rinslib.earth.Earth
+        Earth model (radii, normal gravity, Earth rate).
+    site : rinslib.earth.Site
+        Static site (latitude rad, longitude rad, height m).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``F`` (7, 7), SI (1/s and the mixed units of :data:`STATES`), ``x_dot = F x + G u``.
+    """
     L, h = site.lat, site.h
     rm, rn = earth.radii(L)
     rm, rn = float(rm) + h, float(rn) + h
@@ -154,8 +181,18 @@ def system_matrix(earth: Earth = WGS84, site: Site = DEFAULT_SITE) -> np.ndarray
 
 
 def input_matrix() -> np.ndarray:
-    """``G`` (7x5): the input ``u = (dw^n (3), df^n_E, df^n_N)`` enters as ``-dw^n`` in
-    phi and ``+df^n`` in dv."""
+    """The input matrix ``G`` (7x5) of ``x_dot = F x + G u``.
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    numpy.ndarray
+        ``G`` (7, 5): the input ``u = (dw^n (3, rad/s), df^n_E, df^n_N (m/s^2))``, all in the
+        navigation frame n (ENU), enters as ``-dw^n`` in phi and ``+df^n`` in dv.
+    """
     G = np.zeros((7, 5))
     G[0:3, 0:3] = -np.eye(3)
     G[3:5, 3:5] = np.eye(2)
@@ -163,7 +200,23 @@ def input_matrix() -> np.ndarray:
 
 
 def output_matrix(earth: Earth = WGS84, site: Site = DEFAULT_SITE) -> np.ndarray:
-    """``H`` (7x7): states -> indicators (m, m, m/s, m/s, rad, rad, rad)."""
+    """The output matrix ``H`` (7x7) from the states to the seven indicators.
+
+    Parameters
+    ----------
+    earth : rinslib.earth.Earth
+        Earth model (radii, normal gravity, Earth rate).
+    site : rinslib.earth.Site
+        Static site (latitude rad, longitude rad, height m).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``H`` (7, 7): latitude and longitude error as north and east distances (m,
+        ``(R_M + h) dL`` and ``(R_N + h) cos L dlon``), east and north velocity error (m/s),
+        roll, pitch, yaw error (rad; ``-phi_N, -phi_E, -phi_U`` on the level north-heading
+        base), in the order of :data:`rinslib.units.INDICATORS`.
+    """
     rm, rn = earth.radii(site.lat)
     H = np.zeros((7, 7))
     H[0, 5] = float(rm) + site.h
@@ -174,9 +227,23 @@ def output_matrix(earth: Earth = WGS84, site: Site = DEFAULT_SITE) -> np.ndarray
 
 
 def discretize(F: np.ndarray, G: np.ndarray, h: float):
-    """``(Phi, Gamma)`` of a step ``h`` (s) with the input held constant: the matrix
-    exponential of the augmented matrix ``[[F, G], [0, 0]] h``; ``Gamma = int_0^h
-    exp(F s) ds G``."""
+    """One step of ``x_dot = F x + G u`` with the input held constant.
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        System matrix (n, n), 1/s.
+    G : numpy.ndarray
+        Input matrix (n, m).
+    h : float
+        Step (s).
+
+    Returns
+    -------
+    Phi, Gamma : numpy.ndarray
+        ``Phi = exp(F h)`` (n, n) and ``Gamma = int_0^h exp(F s) ds G`` (n, m, s), from the
+        matrix exponential of the augmented matrix ``[[F, G], [0, 0]] h``.
+    """
     n, m = G.shape
     A = np.zeros((n + m, n + m))
     A[:n, :n], A[:n, n:] = F, G
@@ -185,8 +252,22 @@ def discretize(F: np.ndarray, G: np.ndarray, h: float):
 
 
 def van_loan(F: np.ndarray, Qc: np.ndarray, h: float):
-    """Van Loan's method: ``(Phi, Q_d)`` with ``Q_d = int_0^h exp(F s) Qc exp(F^T s) ds``
-    for the continuous noise covariance ``Qc`` (state space, units^2/s)."""
+    """Van Loan's method (Van Loan 1978) for the discrete process noise.
+
+    Parameters
+    ----------
+    F : numpy.ndarray
+        System matrix (n, n), 1/s.
+    Qc : numpy.ndarray
+        Continuous noise covariance in state space (n, n), units^2/s.
+    h : float
+        Step (s).
+
+    Returns
+    -------
+    Phi, Q_d : numpy.ndarray
+        ``Phi = exp(F h)`` and ``Q_d = int_0^h exp(F s) Qc exp(F^T s) ds`` (n, n), units^2.
+    """
     n = F.shape[0]
     A = np.zeros((2 * n, 2 * n))
     A[:n, :n], A[:n, n:], A[n:, n:] = -F, Qc, F.T
@@ -201,6 +282,25 @@ class ErrorModel:
 
     ``F = V diag(lam) V^-1``; the decomposition is taken on ``D^-1 F D`` with the
     velocity states scaled by ``sqrt(R g)`` (balancing), which keeps ``V`` well conditioned.
+
+    Parameters
+    ----------
+    earth : rinslib.earth.Earth
+        Earth model (default WGS-84).
+    site : rinslib.earth.Site
+        Static site (default :data:`rinslib.earth.DEFAULT_SITE`).
+
+    Attributes
+    ----------
+    F, G, H : numpy.ndarray
+        :func:`system_matrix`, :func:`input_matrix`, :func:`output_matrix`.
+    gravity : float
+        Normal gravity at the site (m/s^2).
+    omega_ie_n : numpy.ndarray
+        Earth rate in n (ENU), rad/s, shape (3,).
+    modal : tuple
+        ``(lam, V, Vinv)``: eigenvalues (1/s, complex, ordered by imaginary then real part)
+        and the eigenvector matrix and its inverse.
     """
 
     earth: Earth = WGS84
@@ -208,27 +308,66 @@ class ErrorModel:
 
     @cached_property
     def F(self) -> np.ndarray:
+        """The system matrix ``F`` (7, 7), :func:`system_matrix`.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         return system_matrix(self.earth, self.site)
 
     @cached_property
     def G(self) -> np.ndarray:
+        """The input matrix ``G`` (7, 5), :func:`input_matrix`.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         return input_matrix()
 
     @cached_property
     def H(self) -> np.ndarray:
+        """The output matrix ``H`` (7, 7), :func:`output_matrix`.
+
+        Returns
+        -------
+        numpy.ndarray
+        """
         return output_matrix(self.earth, self.site)
 
     @cached_property
     def gravity(self) -> float:
+        """Normal gravity at the site.
+
+        Returns
+        -------
+        float
+            ``g(L, h)`` (m/s^2).
+        """
         return float(self.earth.gravity(self.site.lat, self.site.h))
 
     @cached_property
     def omega_ie_n(self) -> np.ndarray:
+        """The Earth rate in the navigation frame.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(0, w_ie cos L, w_ie sin L)`` in ENU (rad/s).
+        """
         return np.asarray(self.earth.omega_ie_n(self.site.lat), dtype=float)
 
     @cached_property
     def modal(self):
-        """``(lam, V, Vinv)`` with ``F = V diag(lam) Vinv``."""
+        """The modal decomposition of ``F``.
+
+        Returns
+        -------
+        lam, V, Vinv : numpy.ndarray
+            Eigenvalues (7,) (1/s, complex), eigenvectors (7, 7) and inverse, with
+            ``F = V diag(lam) Vinv``.
+        """
         s = math.sqrt(float(self.earth.radii(self.site.lat)[0]) * self.gravity)
         d = np.array([1, 1, 1, s, s, 1, 1.0])
         Fs = self.F * d[None, :] / d[:, None]
@@ -240,7 +379,18 @@ class ErrorModel:
         return lam, V, Vinv
 
     def periods(self) -> np.ndarray:
-        """Oscillation periods (s) of the modes with positive frequency, ascending."""
+        """Oscillation periods of the modes with a positive frequency.
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        numpy.ndarray
+            Periods (s), ascending: the two Schuler modes split by the Foucault coupling (about
+            81.7 and 87.3 min at 34.8 deg N), then the Earth-rate mode (one sidereal day).
+        """
         lam = self.modal[0]
         w = np.sort(lam.imag[lam.imag > 1e-12])
         return 2 * np.pi / w[::-1]
@@ -248,10 +398,26 @@ class ErrorModel:
 
 # -- forcing along the turntable trajectory --------------------------------------------------
 def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
-    """The input ``u`` (len(t), 5, 24) of every unit sensor-error parameter at times ``t``.
+    """The input ``u`` of every unit sensor-error parameter along the trajectory.
 
     ``u = (C_p^n dw^p, (C_p^n df^p)_E, (C_p^n df^p)_N)`` for a unit value of each of
-    :data:`PARAMS` (SI), with the true rate and specific force in p along the trajectory.
+    :data:`PARAMS` (SI), with the true rate ``w_ip^p = C_n^p w_ie^n + w_bp^p`` and specific
+    force ``f^p = C_n^p (0, 0, g)`` (static level base, ``C_b^n = I``, ``C_p^n = C_p^b``).
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory (``C_p^b(t)``, ``w_bp^p(t)``).
+    model : ErrorModel
+        Site, gravity and Earth rate.
+    t : array_like
+        Times (s, >= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``U`` (len(t), 5, 24): rows ``(gyro E, N, U (rad/s), accel E, N (m/s^2))`` in n,
+        per unit SI parameter.
     """
     t = np.asarray(t, dtype=float).ravel()
     C = traj.dcm(t)                                         # C_p^n = C_p^b (b = n)
@@ -431,8 +597,26 @@ def _partial(cyc: _Cycle, tau: np.ndarray) -> np.ndarray:
 
 @dataclass
 class Responses:
-    """Unit responses of a scheme: ``Y[t, indicator, parameter]`` (SI indicator units per
-    SI parameter unit) at ``times`` (s), and the states ``X[t, state, parameter]``."""
+    """Unit responses of a scheme to the 24 constant sensor-error parameters.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable
+    model : ErrorModel
+    times : numpy.ndarray
+        Output times (s).
+    X : numpy.ndarray or None
+        States ``X[t, state, parameter]`` (SI state units per SI parameter unit; order
+        :data:`STATES`), or ``None`` when only the indicators were kept.
+    period : float
+        Period of the forcing (s): a whole number of cycles.
+
+    Attributes
+    ----------
+    Y : numpy.ndarray
+        Indicators ``Y[t, indicator, parameter]`` (m, m/s, rad per SI parameter unit).
+    """
 
     scheme: Scheme
     turntable: Turntable
@@ -443,10 +627,28 @@ class Responses:
 
     @cached_property
     def Y(self) -> np.ndarray:
+        """The indicators ``Y = H X`` per unit parameter.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(T, 7, P)``, m, m/s, rad per SI parameter unit.
+        """
         return np.moveaxis(np.tensordot(self.model.H, self.X, axes=(1, 1)), 0, 1)
 
     def response(self, pvec) -> np.ndarray:
-        """Indicators (T, 7) for one parameter vector (SI, length 24)."""
+        """Indicators for given parameter values (superposition of the unit responses).
+
+        Parameters
+        ----------
+        pvec : array_like
+            One parameter vector (P,) or several (K, P), SI (:data:`PARAMS`).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(T, 7)`` or ``(K, T, 7)``: m, m, m/s, m/s, rad, rad, rad.
+        """
         p = np.asarray(pvec, dtype=float)
         if p.shape[-1] != self.X.shape[-1]:
             raise ValueError(f"parameter vector must have {self.X.shape[-1]} entries, got "
@@ -469,14 +671,39 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
                    pvec=None, nodes: int = 8, keep_states: bool = True) -> Responses:
     """Exact responses of the error states to every unit sensor-error parameter.
 
-    ``times`` default: a uniform grid from 0 to ``hours`` with a step close to ``dt`` (s)
-    that divides the scheme's cycle. ``pvec`` (24, P) combines the parameters into P
-    columns first (faster when only a few error vectors are needed). Zero initial errors.
-    ``keep_states=False`` computes the indicators ``Y`` only (``X`` is then ``None``).
+    Modal coordinates, the forcing integrated over one period along the turntable profile
+    and a geometric sum over the periods (module docstring). Zero initial errors.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The rotation scheme (a Scheme object; resolve names with
+        :func:`rinslib.catalogue.resolve_scheme` first).
+    turntable : rinslib.turntable.Turntable, optional
+        Rate (rad/s), acceleration (rad/s^2), dwell (s); default :class:`Turntable`.
+    hours : float
+        Duration (h) of the default time grid.
+    model : ErrorModel, optional
+    dt : float
+        Output step (s) of the default grid, adjusted so that it divides the cycle.
+    times : array_like, optional
+        Output times (s) instead of the default grid.
+    pvec : array_like, optional
+        ``(24, P)``: combine the parameters into P columns first (faster when only a few
+        error vectors are needed).
+    nodes : int
+        Gauss-Legendre nodes per move piece.
+    keep_states : bool
+        ``False`` computes the indicators ``Y`` only (``X`` is then ``None``).
+
+    Returns
+    -------
+    Responses
+        ``X`` (T, 7, P) and ``Y`` (T, 7, P) with P = 24 (or the columns of ``pvec``), SI.
     """
     turntable = turntable or Turntable()
     model = model or ErrorModel()
-    traj = Trajectory(scheme, turntable)
+    traj = Trajectory(_require_scheme(scheme), turntable)
     if pvec is not None:
         pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
     cyc = _build_cycle(traj, model, pvec, nodes=nodes)
@@ -516,12 +743,33 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
 def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
                         hours: float = 1.0, model: ErrorModel | None = None, step: float = 1.0,
                         pvec=None, nodes: int = 8):
-    """Independent step-by-step propagation (for tests): ``x_{k+1} = Phi x_k + sum_q w_q h
-    exp(F h (1 - s_q)) G u(t_k + s_q h)`` with ``Phi = expm(F h)``. Returns ``(times, X)``,
-    X (T, 7, P)."""
+    """Independent step-by-step propagation (the check of :func:`unit_responses`).
+
+    ``x_{k+1} = Phi x_k + sum_q w_q h exp(F h (1 - s_q)) G u(t_k + s_q h)`` with
+    ``Phi = expm(F h)`` and Gauss-Legendre nodes ``s_q`` within each step.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable, optional
+    hours : float
+        Duration (h).
+    model : ErrorModel, optional
+    step : float
+        Step h (s).
+    pvec : array_like, optional
+        ``(24, P)`` parameter combinations (default the 24 unit parameters).
+    nodes : int
+        Gauss-Legendre nodes per step.
+
+    Returns
+    -------
+    times, X : numpy.ndarray
+        Times (T,) (s) and states (T, 7, P), SI.
+    """
     turntable = turntable or Turntable()
     model = model or ErrorModel()
-    traj = Trajectory(scheme, turntable)
+    traj = Trajectory(_require_scheme(scheme), turntable)
     s, w = gauss_nodes(nodes)
     Phi = expm(model.F * step)
     E = np.stack([expm(model.F * step * (1 - sq)) @ model.G * (wq * step)
@@ -541,16 +789,43 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
 
 # -- noise --------------------------------------------------------------------------------------
 def input_noise_covariance(arw: float, vrw: float) -> np.ndarray:
-    """Continuous input noise covariance of ``u`` (5x5): arw^2 (rad^2/s), vrw^2 (m^2/s^3)."""
+    """Continuous covariance of the white input noise ``u`` (5x5).
+
+    Parameters
+    ----------
+    arw : float
+        Angle random walk (rad/sqrt(s)), the same on the three gyros.
+    vrw : float
+        Velocity random walk (m/s/sqrt(s)), the same on the accelerometers.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``diag(arw^2 (x3), vrw^2 (x2))`` (rad^2/s, m^2/s^3). Isotropic, hence unchanged by
+        ``C_p^n``.
+    """
     return np.diag([arw ** 2] * 3 + [vrw ** 2] * 2)
 
 
 def noise_covariance(model: ErrorModel, times, arw: float, vrw: float) -> np.ndarray:
-    """State covariance (T, 7, 7) of the white-noise response at ``times`` (s), zero at 0.
+    """State covariance of the white-noise response, zero at t = 0.
 
     Closed form in modal coordinates: ``P(t) = V M(t) V^H`` with
     ``M_ab = (W Q W^H)_ab int_0^t exp((lam_a + conj lam_b) s) ds``. Isotropic noise is not
     modulated by the rotation, so this holds for every scheme.
+
+    Parameters
+    ----------
+    model : ErrorModel
+    times : array_like
+        Times (s).
+    arw, vrw : float
+        Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``P`` (T, 7, 7), SI state units squared.
     """
     lam, V, Vinv = model.modal
     W = Vinv @ model.G
@@ -566,16 +841,41 @@ def noise_covariance(model: ErrorModel, times, arw: float, vrw: float) -> np.nda
 
 
 def noise_indicator_var(model: ErrorModel, times, arw: float, vrw: float) -> np.ndarray:
-    """Variance (T, 7) of the indicators from the white noise alone (SI, attitude rad^2):
-    ``diag(H P(t) H^T)`` of :func:`noise_covariance`."""
+    """Variance of the indicators from the white noise alone.
+
+    Parameters
+    ----------
+    model : ErrorModel
+    times : array_like
+        Times (s).
+    arw, vrw : float
+        Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``diag(H P(t) H^T)`` (T, 7) of :func:`noise_covariance`: m^2, m^2/s^2, rad^2.
+    """
     P = noise_covariance(model, times, arw, vrw)
     return np.einsum("is,tsr,ir->ti", model.H, P, model.H, optimize=True)
 
 
 # -- sensor errors and statistics ---------------------------------------------------------------
 def parameter_vector(errors) -> np.ndarray:
-    """The 24 SI parameters of :data:`PARAMS` from a ``rinslib.sensors.SensorErrors`` (or
-    any object with the same SI attributes)."""
+    """The 24 SI parameters of :data:`PARAMS` from sensor errors.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors
+        Or any object with the same SI attributes (``gyro_bias`` rad/s, ``gyro_sf`` -,
+        ``gyro_misalignment`` rad in :data:`rinslib.sensors.MISALIGNMENT_ORDER`, the same
+        for the accelerometers with the bias in m/s^2), in the IMU frame p.
+
+    Returns
+    -------
+    numpy.ndarray
+        (24,), SI.
+    """
     parts = []
     for kind in ("gyro", "accel"):
         for attr, n in (("bias", 3), ("sf", 3), ("misalignment", 6)):
@@ -590,7 +890,18 @@ def parameter_vector(errors) -> np.ndarray:
 
 
 def noise_levels(errors) -> tuple[float, float]:
-    """``(arw, vrw)`` in SI (rad/sqrt(s), m/s/sqrt(s)) from a SensorErrors."""
+    """The white-noise densities of sensor errors.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors
+
+    Returns
+    -------
+    arw, vrw : float
+        Angle random walk (rad/sqrt(s)) and velocity random walk (m/s/sqrt(s)), the mean
+        over the axes when given per axis.
+    """
     arw = float(np.mean(np.atleast_1d(errors.arw)))
     vrw = float(np.mean(np.atleast_1d(errors.vrw)))
     if arw < 0 or vrw < 0 or not (math.isfinite(arw) and math.isfinite(vrw)):
@@ -602,7 +913,21 @@ def noise_levels(errors) -> tuple[float, float]:
 class Statistics:
     """Exact mean and variance of the indicators over the Monte Carlo distribution.
 
-    ``mean``, ``var`` (T, 7), SI units (attitude in rad); ``rms = sqrt(mean^2 + var)``.
+    Parameters
+    ----------
+    times : numpy.ndarray
+        Output times (s).
+    mean, var : numpy.ndarray
+        (T, 7), SI (m, m/s, rad and their squares).
+    case : str
+        The Monte Carlo case (:data:`rinslib.units.MC_CASES`).
+
+    Attributes
+    ----------
+    rms : numpy.ndarray
+        ``sqrt(mean^2 + var)`` (T, 7).
+    std : numpy.ndarray
+        ``sqrt(var)`` (T, 7).
     """
 
     times: np.ndarray
@@ -612,10 +937,24 @@ class Statistics:
 
     @property
     def rms(self) -> np.ndarray:
+        """Root mean square over the distribution.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``sqrt(mean^2 + var)`` (T, 7), SI.
+        """
         return np.sqrt(self.mean ** 2 + self.var)
 
     @property
     def std(self) -> np.ndarray:
+        """Standard deviation over the distribution.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``sqrt(var)`` (T, 7), SI.
+        """
         return np.sqrt(self.var)
 
 
@@ -623,11 +962,27 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
                sigma=None) -> Statistics:
     """Mean and variance of the indicators for the simulation's Monte Carlo cases.
 
-    case ``"a"``: the constant errors are fixed at ``pvec`` and the noise is drawn per run:
-    ``mean = Y pvec``, ``var = diag(H P_noise H^T)``.
-    case ``"b"``: the constant errors are drawn per run, independently, with mean ``pvec``
-    (pass zeros for zero-mean draws) and standard deviations ``sigma`` (24,), plus noise:
-    ``var += sum_k sigma_k^2 Y_k^2``.
+    Case ``"a"``: the constant errors are fixed at ``pvec`` and the noise is drawn per run:
+    ``mean = Y pvec``, ``var = diag(H P_noise H^T)``. Case ``"b"``: the constant errors are
+    drawn per run, independently, with mean ``pvec`` (pass zeros for zero-mean draws) and
+    standard deviations ``sigma``, plus noise: ``var += sum_k sigma_k^2 Y_k^2``.
+
+    Parameters
+    ----------
+    resp : Responses
+    pvec : array_like
+        (24,) constant errors (case a) or their means (case b), SI.
+    arw, vrw : float
+        Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+    case : str
+        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
+    sigma : array_like, optional
+        (24,) standard deviations of case b, SI, >= 0.
+
+    Returns
+    -------
+    Statistics
+        Mean and variance (T, 7), SI.
     """
     if case not in ("a", "b"):
         raise ValueError(f"case must be 'a' or 'b', got {case!r}")
@@ -644,7 +999,19 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
 
 
 def expected_abs(mean, std):
-    """``E|x|`` for ``x ~ N(mean, std^2)`` (folded normal), elementwise."""
+    """``E|x|`` for ``x ~ N(mean, std^2)`` (folded normal), elementwise.
+
+    Parameters
+    ----------
+    mean, std : array_like
+        Mean and standard deviation (any unit, broadcast together).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``std sqrt(2/pi) exp(-mean^2 / (2 std^2)) + |mean| erf(|mean| / (std sqrt 2))``;
+        ``|mean|`` where ``std = 0``.
+    """
     mean, std = np.asarray(mean, float), np.asarray(std, float)
     safe = np.where(std > 0, std, 1.0)
     m = np.abs(mean)
@@ -653,13 +1020,23 @@ def expected_abs(mean, std):
 
 
 def table6_expected(st: Statistics) -> dict:
-    """Expected Table-6 indicators per metric, SI (attitude rad), each (7,).
+    """Expected Table-6 indicators per metric.
 
     ``final``: ``E|x(T)|`` exactly (folded normal). ``rms``: ``sqrt(E[mean_t x^2])``, exact
     for the root of the expected mean square, an upper bound of ``E[rms]`` (Jensen).
     ``max``: ``E[max_t |x|]`` has no closed form; ``max_lower = max_t E|x(t)|`` is a lower
     bound and ``max_rms = max_t sqrt(E x(t)^2)`` the CLI's ``rms_max``. When the noise is
     small against the mean (case a), all three max figures coincide with ``max_t |mean|``.
+
+    Parameters
+    ----------
+    st : Statistics
+
+    Returns
+    -------
+    dict
+        ``final``, ``rms``, ``max_lower``, ``max_rms``, ``max_mean``: each (7,), SI (m, m/s,
+        rad).
     """
     eabs = expected_abs(st.mean, st.std)
     return {"final": eabs[-1], "rms": np.sqrt(np.mean(st.mean ** 2 + st.var, axis=0)),
@@ -673,10 +1050,22 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
     Each constant term k is taken as an independent zero-mean error with standard deviation
     ``|pvec_k|``; the noise terms with their levels. Then the expected mean square over the
     run, ``E[mean_t y_i^2] = sum_k pvec_k^2 mean_t Y_ik^2 + mean_t var_noise_i``, splits
-    exactly into the terms' shares (no cross terms). Returns ``terms`` (26 names: the 24
-    :data:`PARAMS`, ``arw``, ``vrw``), ``share`` (26, 7) summing to 1 per indicator,
-    ``alone_max`` (26, 7): max_t |y_i| with that term alone at its value (the RMS curve's
-    maximum for the noise terms), SI units.
+    exactly into the terms' shares (no cross terms).
+
+    Parameters
+    ----------
+    resp : Responses
+    pvec : array_like
+        (24,) the terms' standard deviations, SI.
+    arw, vrw : float
+        Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+
+    Returns
+    -------
+    dict
+        ``terms`` (26 names: the 24 :data:`PARAMS`, ``arw``, ``vrw``), ``share`` (26, 7)
+        summing to 1 per indicator, ``alone_max`` (26, 7): max_t |y_i| with that term alone
+        at its value (the RMS curve's maximum for the noise terms), ``rms_total`` (7,); SI.
     """
     p = np.asarray(pvec, dtype=float)
     Y = resp.Y * p[None, None, :]                                       # (T, 7, 24)
@@ -697,12 +1086,34 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
 def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0,
                        case: str = "a", sigma=None, runs: int = 2000, seed: int = 0,
                        chunk: int = 2000) -> dict:
-    """Sampled Table-6 indicators of the *linear* model: ``E[max_t |y|]`` has no closed form,
-    but runs of the linear model cost almost nothing. The constant errors enter exactly through
-    the unit responses (case a: fixed ``pvec``; case b: ``pvec + sigma * N(0, 1)``), the noise
-    through the exact discrete process ``x_{k+1} = Phi x_k + w_k``, ``w_k ~ N(0, Q_d)``
-    (Van Loan) on the responses' uniform time grid. Returns ``max_mean``, ``max_std`` (7,):
-    mean and standard deviation over the runs of ``max_t |y_i|`` (SI), and ``runs``.
+    """Sampled Table-6 indicators of the *linear* model.
+
+    ``E[max_t |y|]`` has no closed form, but runs of the linear model cost almost nothing.
+    The constant errors enter exactly through the unit responses (case a: fixed ``pvec``;
+    case b: ``pvec + sigma * N(0, 1)``), the noise through the exact discrete process
+    ``x_{k+1} = Phi x_k + w_k``, ``w_k ~ N(0, Q_d)`` (:func:`van_loan`) on the responses'
+    uniform time grid.
+
+    Parameters
+    ----------
+    resp : Responses
+        On a uniform time grid starting at 0.
+    pvec : array_like
+        (24,) constant errors or their means, SI.
+    arw, vrw : float
+        Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+    case : str
+        ``"a"`` or ``"b"``.
+    sigma : array_like, optional
+        (24,) standard deviations of case b, SI.
+    runs, seed, chunk : int
+        Number of runs (>= 2), seed of ``numpy.random.default_rng``, runs per batch.
+
+    Returns
+    -------
+    dict
+        ``max_mean``, ``max_std`` (7,): mean and standard deviation over the runs of
+        ``max_t |y_i|`` (SI), and ``runs``.
     """
     if case not in ("a", "b"):
         raise ValueError(f"case must be 'a' or 'b', got {case!r}")

@@ -57,9 +57,26 @@ def _cbp_times(alpha, beta, vec):
 
 def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
                 earth: Earth = WGS84):
-    """True IMU inputs in p at times ``t`` (s): ``(omega_ip_p, f_p)``, each ``t.shape + (3,)``.
+    """True IMU inputs in the IMU frame p at given times.
 
-    ``trajectory=None`` means a non-rotating IMU (p = b = n).
+    ``omega_ip^p = C_b^p omega_ie^n + omega_bp^p`` and ``f^p = C_b^p (0, 0, g)`` on the
+    static, level, north-heading base (``C_b^n = I``).
+
+    Parameters
+    ----------
+    trajectory : rinslib.turntable.Trajectory or None
+        The turntable trajectory; ``None`` means a non-rotating IMU (p = b = n).
+    t : array_like
+        Times (s, >= 0).
+    site : rinslib.earth.Site
+        Static site (latitude, longitude rad; height m).
+    earth : rinslib.earth.Earth
+        Earth model (Earth rate, normal gravity).
+
+    Returns
+    -------
+    omega_ip_p, f_p : numpy.ndarray
+        Each ``t.shape + (3,)``: angular rate (rad/s) and specific force (m/s^2) in p.
     """
     t = np.asarray(t, dtype=float)
     flat = t.reshape(-1)
@@ -79,8 +96,19 @@ def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
 class TruthTable:
     """Error-free IMU increments for ``n`` consecutive samples starting at t = 0.
 
-    ``dtheta``, ``dv``: (n, 3) float64 (rad, m/s). ``dt``: sample interval (s).
-    ``periodic``: the increments repeat with period ``n`` samples (index modulo n).
+    Parameters
+    ----------
+    dtheta, dv : numpy.ndarray
+        (n, 3) float64 angle (rad) and velocity (m/s) increments in p.
+    dt : float
+        Sample interval (s).
+    periodic : bool
+        The increments repeat with period ``n`` samples (index modulo n).
+
+    Attributes
+    ----------
+    n : int
+        Number of samples.
     """
 
     dtheta: np.ndarray
@@ -90,6 +118,12 @@ class TruthTable:
 
     @property
     def n(self) -> int:
+        """Number of samples of the table.
+
+        Returns
+        -------
+        int
+        """
         return len(self.dtheta)
 
 
@@ -127,10 +161,29 @@ def _increments(trajectory, t0, dt, site, earth):
 
 def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_SITE,
                 earth: Earth = WGS84, n_samples: int | None = None) -> TruthTable:
-    """Error-free increments: one period if the truth is periodic with an integer number of
-    samples, else ``n_samples`` samples (required then).
+    """Error-free IMU increments of a trajectory.
 
-    ``trajectory=None``: a non-rotating IMU (a one-sample periodic table).
+    One period if the truth is periodic with an integer number of samples (the gimbal back
+    at its start angles within 4 cycles, :meth:`rinslib.turntable.Trajectory.period_cycles`),
+    else ``n_samples`` samples.
+
+    Parameters
+    ----------
+    trajectory : rinslib.turntable.Trajectory or None
+        ``None``: a non-rotating IMU (a one-sample periodic table).
+    dt : float
+        Sample interval (s) > 0.
+    site : rinslib.earth.Site
+        Static site (latitude, longitude rad; height m).
+    earth : rinslib.earth.Earth
+        Earth model (Earth rate, normal gravity).
+    n_samples : int, optional
+        Samples to compute when the truth is not periodic (required then).
+
+    Returns
+    -------
+    TruthTable
+        Increments in p (rad, m/s).
     """
     dt = float(dt)
     if not math.isfinite(dt) or dt <= 0:
@@ -161,14 +214,50 @@ def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_S
 
 
 def static_truth_table(dt: float, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> TruthTable:
-    """Increments of a non-rotating IMU (p = b = n): constant, a one-sample table."""
+    """Increments of a non-rotating IMU (p = b = n): constant, a one-sample table.
+
+    Parameters
+    ----------
+    dt : float
+        Sample interval (s).
+    site : rinslib.earth.Site
+        Static site (latitude, longitude rad; height m).
+    earth : rinslib.earth.Earth
+        Earth model (Earth rate, normal gravity).
+
+    Returns
+    -------
+    TruthTable
+        One periodic sample: ``omega_ie^n dt`` (rad) and ``(0, 0, g) dt`` (m/s).
+    """
     w, f = true_inputs(None, np.zeros(1), site, earth)
     return TruthTable(w * dt, f * dt, float(dt), True)
 
 
 @lru_cache(maxsize=16)
 def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=None):
-    """:func:`truth_table` cached on hashable inputs (scheme object, turntable numbers, dt,
-    site, earth), so that the threads of one process build each table once."""
+    """:func:`truth_table` cached on hashable inputs.
+
+    The threads of one process then build each table once.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme or None
+        The scheme (``None``: non-rotating IMU).
+    rate, accel, dwell : float
+        Turntable rate (rad/s), acceleration (rad/s^2) and default dwell (s).
+    dt : float
+        Sample interval (s).
+    site : rinslib.earth.Site
+        Static site (latitude, longitude rad; height m).
+    earth : rinslib.earth.Earth
+        Earth model (Earth rate, normal gravity).
+    n_samples : int, optional
+        As for :func:`truth_table`.
+
+    Returns
+    -------
+    TruthTable
+    """
     traj = None if scheme is None else Trajectory(scheme, Turntable(rate, accel, dwell))
     return truth_table(traj, dt, site, earth, n_samples)

@@ -2,15 +2,20 @@
 
 Cases
 -----
-``fixed`` (a, default; as the paper's text suggests): the constant sensor errors have the
+Named by :data:`rinslib.units.MC_CASES` and described by
+:data:`rinslib.units.MC_CASE_DESCRIPTIONS`:
+
+``"a"`` (default; as the paper's text suggests): the constant sensor errors have the
     given values in every run; only the noise (ARW, VRW) differs between runs.
-``drawn`` (b): each run draws its constant errors from N(mean, sigma^2) independently per
+``"b"``: each run draws its constant errors from N(mean, sigma^2) independently per
     value (``sigma`` a :class:`~rinslib.sensors.SensorErrors` of standard deviations, the
     mean defaults to zero), plus noise.
+The former names ``"fixed"`` and ``"drawn"`` are accepted as deprecated aliases of ``"a"``
+and ``"b"`` (same runs).
 
 Random streams: ``numpy.random.SeedSequence(seed).spawn(runs)`` gives run ``i`` its own
 child; its first 64-bit word keys the in-kernel counter-based noise generator
-(:mod:`rinslib.strapdown`) and a ``numpy.random.Generator`` on the same child draws the
+(:func:`rinslib.strapdown.splitmix_normals`) and a ``numpy.random.Generator`` on the same child draws the
 case-(b) constants. Run ``i`` therefore sees the same random numbers whatever the number of
 threads or workers, the chunking and the run order, and the same run index sees the same
 noise in every scheme (common random numbers, which sharpens the comparison of schemes).
@@ -46,7 +51,7 @@ from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
 from .validation import positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
-           "compute_metrics", "run_keys", "simulate_batch"]
+           "compute_metrics", "run_keys", "simulate_batch", "clear_caches"]
 
 METRICS = ("max", "rms", "final")
 """The per-run indicators: max |x| over the run, root mean square over the run, final value."""
@@ -58,12 +63,42 @@ _CASE_ALIASES = {"fixed": "a", "drawn": "b"}  # deprecated names of the Monte Ca
 class SimConfig:
     """One simulation case.
 
-    scheme : the rotation scheme, or ``None`` for a non-rotating IMU (p = b).
-    hours : duration (h) > 0. imu_rate : IMU sample rate (Hz) > 0.
-    turntable : rate / acceleration / default dwell (assumed defaults 10 deg/s,
-        10 deg/s^2, 60 s). site, earth : static site and Earth model.
-    output_interval : decimation of the outputs (s); an even number of IMU samples.
-    The simulated span is ``floor(hours * 3600 / output_interval)`` output intervals.
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme or None
+        The rotation scheme (a Scheme object), or ``None`` for a non-rotating IMU (p = b).
+    hours : float
+        Duration (h) > 0; the simulated span is ``floor(hours * 3600 / output_interval)``
+        output intervals.
+    imu_rate : float
+        IMU sample rate (Hz) > 0.
+    turntable : rinslib.turntable.Turntable
+        Rate (rad/s), acceleration (rad/s^2), default dwell (s) (assumed defaults 10 deg/s,
+        10 deg/s^2, 60 s).
+    site : rinslib.earth.Site
+        Static site (rad, rad, m).
+    earth : rinslib.earth.Earth
+        Earth model.
+    output_interval : float
+        Decimation of the outputs (s): an even number of IMU samples.
+
+    Attributes
+    ----------
+    dt : float
+        IMU sample interval (s).
+    dec : int
+        IMU samples per output.
+    n_out, n_samples : int
+        Outputs and IMU samples per run.
+    times : numpy.ndarray
+        Output times (s).
+
+    Raises
+    ------
+    ValueError
+        For a non-Scheme scheme, non-positive numbers, an output interval that is not an
+        even number of samples, a turntable too fast for the IMU rate, or a run shorter than
+        one output interval.
     """
 
     scheme: Scheme | None
@@ -94,58 +129,177 @@ class SimConfig:
 
     @property
     def dt(self) -> float:
+        """IMU sample interval.
+
+        Returns
+        -------
+        float
+            ``1 / imu_rate`` (s).
+        """
         return 1.0 / self.imu_rate
 
     @property
     def dec(self) -> int:
+        """IMU samples per output interval.
+
+        Returns
+        -------
+        int
+        """
         return int(round(self.output_interval * self.imu_rate))
 
     @property
     def n_out(self) -> int:
+        """Number of outputs per run.
+
+        Returns
+        -------
+        int
+            ``floor(hours * 3600 / output_interval)``.
+        """
         return int(math.floor(self.hours * 3600.0 / self.output_interval + 1e-9))
 
     @property
     def n_samples(self) -> int:
+        """IMU samples per run.
+
+        Returns
+        -------
+        int
+            ``n_out * dec``.
+        """
         return self.n_out * self.dec
 
     @property
     def times(self) -> np.ndarray:
-        """Output times (s): ``(j + 1) * output_interval``."""
+        """Output times.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(j + 1) * output_interval`` (s), j = 0 .. n_out - 1.
+        """
         return (np.arange(self.n_out) + 1.0) * self.output_interval
 
     def trajectory(self) -> Trajectory | None:
+        """The turntable trajectory of the case.
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        rinslib.turntable.Trajectory or None
+            ``None`` for a non-rotating IMU.
+        """
         return None if self.scheme is None else Trajectory(self.scheme, self.turntable)
 
     def truth(self):
+        """The error-free IMU increments of the case (cached per process).
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        rinslib.imu_truth.TruthTable
+            Increments in p (rad, m/s), one period or ``n_samples`` samples.
+        """
         tt = self.turntable
         return cached_truth_table(self.scheme, tt.rate, tt.accel, tt.dwell, self.dt, self.site,
                                   self.earth, self.n_samples)
 
     def encoder_cbp(self) -> np.ndarray:
-        """``C_b^p`` at the output times, (n_out, 3, 3)."""
+        """The turntable encoder attitude at the output times.
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        numpy.ndarray
+            ``C_b^p`` (n_out, 3, 3) (error-free encoders; the identity without a scheme).
+        """
         traj = self.trajectory()
         if traj is None:
             return np.broadcast_to(np.eye(3), (self.n_out, 3, 3)).copy()
         return np.ascontiguousarray(np.swapaxes(traj.dcm(self.times), -1, -2))
 
     def initial_quaternion(self) -> np.ndarray:
+        """The initial attitude of the navigation.
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        numpy.ndarray
+            Unit quaternion (w, x, y, z) of ``C_p^n(0)`` (no initial error).
+        """
         traj = self.trajectory()
         cpn = np.eye(3) if traj is None else traj.dcm(np.zeros(1))[0]
         return dcm_to_quat(cpn)
 
     def earth_params(self) -> np.ndarray:
+        """The Earth parameters of the kernel.
+
+        Parameters
+        ----------
+        None
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(a (m), e^2, omega_ie (rad/s))``.
+        """
         e = self.earth
         return np.array([e.a, e.e2, e.omega_ie])
 
 
 def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
-    """Per-run noise keys (uint64) and SeedSequence children from one seed."""
+    """Per-run noise keys and random streams from one seed.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of ``numpy.random.SeedSequence``.
+    runs : int
+        Number of runs.
+
+    Returns
+    -------
+    keys : numpy.ndarray
+        (runs,) uint64: the first 64-bit word of each spawned child (the kernel's noise key).
+    children : list of numpy.random.SeedSequence
+        The spawned children (case b draws its constants from them).
+    """
     children = np.random.SeedSequence(int(seed)).spawn(int(runs))
     keys = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in children], dtype=np.uint64)
     return keys, children
 
 
 _PREP_CACHE: dict = {}
+
+
+def clear_caches() -> None:
+    """Forget the truth tables and prepared cases of this process (for timings).
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    None
+        The next run of any case rebuilds its truth table
+        (:func:`rinslib.imu_truth.cached_truth_table`) and its encoder table.
+    """
+    cached_truth_table.cache_clear()
+    _PREP_CACHE.clear()
 
 
 def _prepared(cfg: SimConfig):
@@ -161,9 +315,25 @@ def _prepared(cfg: SimConfig):
 
 
 def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
-    """Navigation runs with the given errors and noise keys (uint64), batched by
-    :data:`~rinslib.strapdown.LANES`: (len(keys), n_out, 7) errors in SI
-    (m, m, m/s, m/s, rad, rad, rad)."""
+    """Navigation runs with given errors and noise keys.
+
+    Batched by :data:`rinslib.strapdown.LANES` runs and padded to the kernel's vector width;
+    every run's result is independent of the batching.
+
+    Parameters
+    ----------
+    cfg : SimConfig
+    errors_list : sequence of rinslib.sensors.SensorErrors
+        One per run, SI.
+    keys : array_like
+        (runs,) uint64 noise keys (:func:`run_keys`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (runs, n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad; columns
+        :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
+    """
     truth, cbp, q0, ep = _prepared(cfg)
     keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
     if len(errors_list) != len(keys):
@@ -187,7 +357,21 @@ def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
 
 
 def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0) -> np.ndarray:
-    """One navigation run: (n_out, 7) errors in SI (m, m, m/s, m/s, rad, rad, rad)."""
+    """One navigation run.
+
+    Parameters
+    ----------
+    cfg : SimConfig
+    errors : rinslib.sensors.SensorErrors or dict
+        The sensor errors (a dict in the JSON format is accepted).
+    key : int
+        Noise key (uint64).
+
+    Returns
+    -------
+    numpy.ndarray
+        (n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad).
+    """
     return simulate_batch(cfg, [SensorErrors.from_json(errors)], [key])[0]
 
 
@@ -197,7 +381,21 @@ def _task(cfg: SimConfig, errors_list, keys):
 
 
 def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
-    """Per-run indicators (runs, 7) in reporting units (m, m/s, arcsec)."""
+    """Per-run indicators in the display units.
+
+    Parameters
+    ----------
+    outputs : numpy.ndarray
+        (runs, n_out, 7) navigation errors, SI.
+    metric : str
+        ``"max"`` (max |x| over the run), ``"rms"`` or ``"final"`` (:data:`METRICS`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (runs, 7) in m, m, m/s, m/s, arcsec, arcsec, arcsec
+        (:func:`rinslib.units.indicator_factors`).
+    """
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
     x = outputs * indicator_factors()
@@ -212,8 +410,29 @@ def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
 class MonteCarloResult:
     """Outputs of a Monte Carlo run of one scheme.
 
-    outputs : (runs, n_out, 7) SI errors (columns :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
-    times : (n_out,) s. metric : the metric of :meth:`summary` by default.
+    Parameters
+    ----------
+    config : SimConfig
+    errors : rinslib.sensors.SensorErrors
+        The errors (case a) or their means (case b).
+    case : str
+        ``"a"`` or ``"b"``.
+    seed : int
+    outputs : numpy.ndarray
+        (runs, n_out, 7) SI errors (columns :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
+    times : numpy.ndarray
+        (n_out,) output times (s).
+    metric : str
+        The metric of :meth:`summary` by default.
+    wall_s : float
+        Wall time of the runs (s).
+
+    Attributes
+    ----------
+    runs, samples : int
+        Runs and IMU samples in total.
+    samples_per_s : float
+        Throughput (IMU samples per second of wall time).
     """
 
     config: SimConfig
@@ -227,21 +446,64 @@ class MonteCarloResult:
 
     @property
     def runs(self) -> int:
+        """Number of runs.
+
+        Returns
+        -------
+        int
+        """
         return self.outputs.shape[0]
 
     @property
     def samples(self) -> int:
+        """IMU samples of all runs.
+
+        Returns
+        -------
+        int
+        """
         return self.runs * self.config.n_samples
 
     @property
     def samples_per_s(self) -> float:
+        """Throughput.
+
+        Returns
+        -------
+        float
+            IMU samples per second of wall time (NaN without a timing).
+        """
         return self.samples / self.wall_s if self.wall_s > 0 else float("nan")
 
     def indicators(self, metric: str | None = None) -> np.ndarray:
+        """Per-run indicators (:func:`compute_metrics`).
+
+        Parameters
+        ----------
+        metric : str, optional
+            Default the result's own metric.
+
+        Returns
+        -------
+        numpy.ndarray
+            (runs, 7) in m, m/s, arcsec.
+        """
         return compute_metrics(self.outputs, metric or self.metric)
 
     def summary(self, metric: str | None = None) -> dict:
-        """``{indicator: {"mean": .., "std": ..}}`` over the runs (std with ddof=1 if runs>1)."""
+        """Mean and standard deviation of each indicator over the runs.
+
+        Parameters
+        ----------
+        metric : str, optional
+            Default the result's own metric.
+
+        Returns
+        -------
+        dict
+            ``{indicator name: {"mean": .., "std": ..}}`` in m, m/s, arcsec (std with ddof=1
+            when there is more than one run).
+        """
         ind = self.indicators(metric)
         ddof = 1 if ind.shape[0] > 1 else 0
         return {name: {"mean": float(ind[:, i].mean()), "std": float(ind[:, i].std(ddof=ddof))}
@@ -254,13 +516,36 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
                     runs_per_task: int | None = None, progress=None) -> MonteCarloResult:
     """Monte Carlo of ``runs`` navigation runs of ``cfg``.
 
-    errors : the constant errors (case fixed) or their means (case drawn) plus the noise
-        densities; default the ``default`` preset. sigma : standard deviations of case drawn
-        (default: the magnitudes of ``errors``, with zero mean).
-    executor : any ``concurrent.futures.Executor``; default a thread pool of ``os.cpu_count()``.
-        For a ``dask.distributed`` cluster pass ``client.get_executor()`` and set
-        ``runs_per_task`` (default: runs spread evenly over ``os.cpu_count()`` tasks).
-    progress : optional callable ``progress(n_done_runs)`` called as tasks finish.
+    Parameters
+    ----------
+    cfg : SimConfig
+    errors : rinslib.sensors.SensorErrors, optional
+        The constant errors (case a) or their means (case b) plus the noise densities, SI;
+        default the ``default`` preset.
+    runs : int
+        Number of runs (>= 1).
+    seed : int
+        Seed of the per-run streams (:func:`run_keys`).
+    case : str
+        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`); ``"fixed"`` and ``"drawn"`` are
+        deprecated aliases of ``"a"`` and ``"b"`` (same runs).
+    sigma : rinslib.sensors.SensorErrors, optional
+        Standard deviations of case b (default: the magnitudes of ``errors``, with zero
+        mean).
+    executor : concurrent.futures.Executor, optional
+        Default a thread pool of ``os.cpu_count()``. For a ``dask.distributed`` cluster pass
+        ``client.get_executor()`` and set ``runs_per_task``.
+    metric : str
+        Default metric of the result (:data:`METRICS`).
+    runs_per_task : int, optional
+        Default: runs spread evenly over the executor's workers.
+    progress : callable, optional
+        ``progress(n_done_runs)``, called as tasks finish.
+
+    Returns
+    -------
+    MonteCarloResult
+        The SI outputs of every run, the case (``"a"`` or ``"b"``) and the wall time.
     """
     if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
         raise ValueError(f"runs must be a positive integer, got {runs!r}")

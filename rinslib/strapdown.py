@@ -73,7 +73,18 @@ kernel is exact to 1e-17 below it."""
 
 
 def dcm_to_quat(c):
-    """Unit quaternion (w, x, y, z) of a DCM (Shepperd's method)."""
+    """Unit quaternion of a direction cosine matrix (Shepperd's method).
+
+    Parameters
+    ----------
+    c : array_like
+        (3, 3) rotation matrix ``C_p^n`` (maps p coordinates to n).
+
+    Returns
+    -------
+    numpy.ndarray
+        (w, x, y, z), unit norm, ``w >= 0``.
+    """
     c = np.asarray(c, dtype=float)
     tr = np.trace(c)
     if tr > 0:
@@ -121,13 +132,23 @@ def _quiet_fd2():
 
 
 def ensure_compiled():
-    """Compile (or load from numba's cache) :func:`navigate_lanes` once per process, with
-    LLVM's vector width forced to ``SIMD_LANES`` doubles: the loop over runs then uses
-    512-bit registers where available (about 1.7 times faster than LLVM's default 256-bit
-    choice, timed by hand once during development on this project's machine and not
+    """Compile (or load from numba's cache) the kernel once per process.
+
+    LLVM's vector width is forced to :data:`SIMD_LANES` doubles: the loop over runs then
+    uses 512-bit registers where available (about 1.7 times faster than LLVM's default
+    256-bit choice, timed by hand once during development on this project's machine and not
     re-measured by ``benchmarks/bench_simulation.py``; results are bitwise the same, IEEE
-    operations only). The option
-    is process-global in LLVM, so it is set only around this compilation, under a lock."""
+    operations only). The option is process-global in LLVM, so it is set only around this
+    compilation, under a lock.
+
+    Parameters
+    ----------
+    None
+
+    Returns
+    -------
+    None
+    """
     global _COMPILED
     if _COMPILED:
         return
@@ -151,8 +172,45 @@ def ensure_compiled():
 
 def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec, cbp_out,
              out):
-    """Run ``len(keys)`` navigation solutions; see :func:`navigate_lanes` (which this checks
-    and calls). Returns the number of IMU samples per run."""
+    """Run ``len(keys)`` navigation solutions side by side (checked wrapper of the kernel).
+
+    Checks the shapes and types, compiles the kernel (:func:`ensure_compiled`) and calls
+    :func:`navigate_lanes` (the numba kernel of ``rinslib._kernel``).
+
+    Parameters
+    ----------
+    dth_tab, dv_tab : numpy.ndarray
+        (n_tab, 3) error-free IMU increments in p (rad, m/s), read cyclically
+        (:class:`rinslib.imu_truth.TruthTable`).
+    n_steps : int
+        Two-sample updates per run.
+    dt : float
+        IMU sample interval (s).
+    par : numpy.ndarray
+        (26, W) per-lane parameters (:func:`lane_parameters`): rows 0-8 ``M_g`` (row-major),
+        9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)``
+        (rad), 25 ``vrw sqrt(dt)`` (m/s).
+    keys : numpy.ndarray
+        (W,) uint64 noise keys.
+    lat0, lon0, h : float
+        Site latitude, longitude (rad) and height (m).
+    q0 : numpy.ndarray
+        Initial quaternion (w, x, y, z) of ``C_p^n``.
+    earth : numpy.ndarray
+        ``(a (m), e^2, omega_ie (rad/s))``.
+    dec : int
+        IMU samples per output (even).
+    cbp_out : numpy.ndarray
+        (>= n_out, 3, 3) encoder ``C_b^p`` at the output times.
+    out : numpy.ndarray
+        (W, n_out, 7) float64, C-contiguous, written in place: latitude, longitude error (m),
+        east, north velocity error (m/s), roll, pitch, yaw error (rad).
+
+    Returns
+    -------
+    int
+        The number of IMU samples per run (``2 n_steps``).
+    """
     keys = _c(keys, np.uint64).reshape(-1)
     w = keys.shape[0]
     if not 1 <= w <= LANES:
@@ -172,7 +230,22 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
 
 
 def lane_parameters(errors_list, dt):
-    """The (26, W) parameter block of :func:`navigate_lanes` for a list of SensorErrors."""
+    """The per-lane parameter block of the kernel for a list of sensor errors.
+
+    Parameters
+    ----------
+    errors_list : sequence of rinslib.sensors.SensorErrors
+        One per lane, SI, in the IMU frame p.
+    dt : float
+        IMU sample interval (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        (26, W): rows 0-8 ``M_g = diag(s_g) + dA_g`` (row-major), 9-11 ``b_g dt`` (rad),
+        12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)``
+        (m/s).
+    """
     par = np.zeros((N_PAR, len(errors_list)))
     for i, e in enumerate(errors_list):
         par[0:9, i] = e.gyro_matrix().reshape(9)

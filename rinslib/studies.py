@@ -25,16 +25,47 @@ __all__ = ["analyse", "equal_cycle_turntable", "sweep", "cross_validate", "sensi
            "ranking", "cycle_residuals", "ERROR_GROUPS", "error_source_breakdown"]
 
 
+def _require_scheme(scheme) -> Scheme:
+    """``scheme`` itself if it is a :class:`~rinslib.schemes.Scheme`, else a TypeError
+    (names are resolved at the edges: :func:`rinslib.catalogue.resolve_scheme`)."""
+    if not isinstance(scheme, Scheme):
+        raise TypeError(f"scheme must be a rinslib.schemes.Scheme, got {type(scheme).__name__} "
+                        "(resolve names with rinslib.catalogue.resolve_scheme)")
+    return scheme
+
+
 def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
             case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
             responses: Responses | None = None) -> dict:
-    """Exact statistics of one scheme for a ``SensorErrors`` ``errors``.
+    """Exact Monte Carlo statistics of one scheme (the linear model's Table 6).
 
-    case ``"a"``: constant errors fixed at ``errors``, noise per run; case ``"b"``:
-    constant errors drawn per run with zero mean and standard deviations ``errors``
-    (``SensorErrors.draw``), plus noise. Returns ``responses``, ``stats``
-    (:class:`Statistics`) and ``expected`` (:func:`table6_expected`), SI units.
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The rotation scheme (a Scheme object).
+    errors : rinslib.sensors.SensorErrors
+        Case ``"a"``: the constant errors, fixed in every run, noise per run; case ``"b"``:
+        the standard deviations of constant errors drawn per run with zero mean
+        (``SensorErrors.draw``), plus noise.
+    turntable : rinslib.turntable.Turntable, optional
+    hours : float
+        Duration (h).
+    case : str
+        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
+    model : rinslib.errormodel.ErrorModel, optional
+    dt : float
+        Output step (s).
+    responses : rinslib.errormodel.Responses, optional
+        Unit responses already computed for this scheme and turntable (reused).
+
+    Returns
+    -------
+    dict
+        ``responses`` (:class:`~rinslib.errormodel.Responses`), ``stats``
+        (:class:`~rinslib.errormodel.Statistics`) and ``expected``
+        (:func:`~rinslib.errormodel.table6_expected`), SI units (m, m/s, rad).
     """
+    _require_scheme(scheme)
     if case not in MC_CASES:
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
     p = parameter_vector(errors)
@@ -48,10 +79,24 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
 
 
 def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable | None = None):
-    """The turntable (same rate and acceleration) whose uniform dwell makes the scheme's
-    cycle last ``cycle_s`` seconds; ``None`` if the moves alone take longer."""
+    """The turntable whose uniform dwell makes the scheme's cycle last ``cycle_s``.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    cycle_s : float
+        Cycle duration wanted (s).
+    turntable : rinslib.turntable.Turntable, optional
+        Rate (rad/s) and acceleration (rad/s^2) kept.
+
+    Returns
+    -------
+    rinslib.turntable.Turntable or None
+        Same rate and acceleration, dwell ``(cycle_s - moves) / positions`` (s); ``None`` if
+        the moves alone take longer than ``cycle_s``.
+    """
     tt = turntable or Turntable()
-    moves = float(np.sum(tt.move_duration(scheme.gimbal_path().delta)))
+    moves = float(np.sum(tt.move_duration(_require_scheme(scheme).gimbal_path().delta)))
     dwell = (cycle_s - moves) / scheme.positions
     if dwell < 0:
         return None
@@ -60,13 +105,32 @@ def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable |
 
 def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
           model: ErrorModel | None = None, dt: float = 10.0) -> dict:
-    """Table-6 indicators of one scheme for each turntable setting (None entries -> NaN).
+    """Table-6 indicators of one scheme for each turntable setting.
 
-    Returns arrays (len(turntables), 7), SI: ``a_max_mean`` (max_t |mean| of case a, the
-    noise-free indicator), ``a_max_rms`` (max_t of the exact RMS of case a), ``b_max_rms``
-    (the same for case b: errors drawn with standard deviations ``errors``), and
-    ``cycle_s`` (len,).
+    The noise variance does not depend on the scheme; it is computed once on a 10 s grid and
+    interpolated linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5).
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntables : sequence of rinslib.turntable.Turntable or None
+        The settings; ``None`` entries give NaN rows.
+    errors : rinslib.sensors.SensorErrors
+        Case a: the fixed values; case b: the standard deviations of the draws.
+    hours : float
+        Duration (h).
+    model : rinslib.errormodel.ErrorModel, optional
+    dt : float
+        Output step (s).
+
+    Returns
+    -------
+    dict
+        Arrays (len(turntables), 7), SI: ``a_max_mean`` (max_t |mean| of case a, the
+        noise-free indicator), ``a_max_rms`` (max_t of the exact RMS of case a),
+        ``b_max_rms`` (the same for case b), and ``cycle_s`` (len,) (s).
     """
+    _require_scheme(scheme)
     model = model or ErrorModel()
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
@@ -95,16 +159,36 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
 def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float = 100.0,
                    turntable: Turntable | None = None, model: ErrorModel | None = None,
                    output_interval: float = 10.0) -> dict:
-    """The linear model against the nonlinear simulation (``rinslib.montecarlo``) on the
-    same constant error values, noise off, at the simulation's output times.
+    """The linear model against the nonlinear simulation on the same constant errors.
 
-    Returns ``times``, ``linear`` and ``nonlinear`` (T, 7) in SI (attitude rad), and per
-    indicator ``envelope`` = max_t |nonlinear|, ``max_diff`` = max_t |linear - nonlinear|
-    and ``rel`` = max_diff / envelope (the acceptance criterion: below 2 %).
+    Noise off, compared at the simulation's output times (:mod:`rinslib.montecarlo`).
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    errors : rinslib.sensors.SensorErrors
+        Only the constant errors are used (``errors.deterministic()``).
+    hours : float
+        Duration (h).
+    imu_rate : float
+        IMU rate of the simulation (Hz).
+    turntable : rinslib.turntable.Turntable, optional
+    model : rinslib.errormodel.ErrorModel, optional
+        Also gives the site and Earth model of the simulation.
+    output_interval : float
+        Output step of the simulation (s).
+
+    Returns
+    -------
+    dict
+        ``times`` (s), ``linear`` and ``nonlinear`` (T, 7) in SI (attitude rad), and per
+        indicator ``envelope`` = max_t |nonlinear|, ``max_diff`` = max_t |linear -
+        nonlinear| and ``rel`` = max_diff / envelope (the acceptance criterion: below 2 %).
     """
     # the nonlinear simulation, imported here so that the linear studies do not load numba
     from .montecarlo import SimConfig, simulate_run
 
+    _require_scheme(scheme)
     model = model or ErrorModel()
     turntable = turntable or Turntable()
     det = errors.deterministic()
@@ -126,17 +210,38 @@ def sensitivity(schemes, values, mode: str = "dwell", errors=None,
                 model: ErrorModel | None = None, dt: float = 10.0) -> dict:
     """Table-6 indicators of every scheme as a function of the turntable timing.
 
-    ``mode``: ``"dwell"`` (``values`` = dwell per stop, s; equal dwell for every scheme),
-    ``"cycle"`` (``values`` = cycle duration, s; each scheme's dwell is set so that its
-    cycle lasts that long, NaN where its moves alone take longer) or ``"rate"`` (``values``
-    = turntable rate, rad/s, with the acceleration and dwell of ``turntable``).
-    Returns ``{"mode", "values", "results": {scheme name: sweep dict}}`` (:func:`sweep`).
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+    values : array_like
+        1-D, finite, >= 0: the swept quantity.
+    mode : str
+        ``"dwell"`` (``values`` = dwell per stop, s; equal dwell for every scheme),
+        ``"cycle"`` (``values`` = cycle duration, s; each scheme's dwell is set so that its
+        cycle lasts that long, NaN where its moves alone take longer) or ``"rate"``
+        (``values`` = turntable rate, rad/s, with the acceleration and dwell of
+        ``turntable``).
+    errors : rinslib.sensors.SensorErrors, optional
+        Default: the ``default`` preset.
+    turntable : rinslib.turntable.Turntable, optional
+        The base setting.
+    hours : float
+        Duration (h).
+    model : rinslib.errormodel.ErrorModel, optional
+    dt : float
+        Output step (s).
+
+    Returns
+    -------
+    dict
+        ``{"mode", "values", "results": {scheme name: sweep dict}}`` (:func:`sweep`, SI).
     """
     if mode not in ("dwell", "cycle", "rate"):
         raise ValueError(f"mode must be 'dwell', 'cycle' or 'rate', got {mode!r}")
     values = np.asarray(values, dtype=float)
     if values.ndim != 1 or not np.all(np.isfinite(values)) or np.any(values < 0):
         raise ValueError("sweep values must be a 1-D array of finite numbers >= 0")
+    schemes = [_require_scheme(s) for s in schemes]
     base = turntable or Turntable()
     errors = errors if errors is not None else SensorErrors.from_preset("default")
     model = model or ErrorModel()
@@ -156,12 +261,27 @@ def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
             reference: str = "option1", second: str = "option2") -> dict:
     """Where the paper's ranking holds along a sensitivity sweep.
 
-    For each sweep value: ``best`` (7 names: the scheme with the lowest indicator),
-    ``candidate_best_all`` (the candidate is lowest in every indicator, the paper's claim
-    6), ``reduction_ref`` and ``reduction_second`` (7,): ``1 - candidate / reference`` per
-    indicator (the paper claims > 60 % vs Option 1 for position and velocity, > 30 % vs
-    Option 2 for longitude, east velocity and yaw); ``beats_pv`` {other scheme: (V,) bool}:
-    the candidate is lower in all four position and velocity indicators.
+    The paper's claim 6 (the conventions chapter, book/conventions.md, "Claims tested"): the
+    candidate is lowest in every indicator, > 60 % below the reference in position and
+    velocity and > 30 % below the second scheme in longitude, east velocity and yaw.
+
+    Parameters
+    ----------
+    sens : dict
+        The result of :func:`sensitivity`.
+    key : str
+        The swept quantity compared (:func:`sweep`), default ``a_max_rms``.
+    candidate, reference, second : str
+        Scheme names.
+
+    Returns
+    -------
+    dict
+        ``names``; ``best`` (V, 7) the scheme with the lowest indicator per setting;
+        ``candidate_best_all`` (V,) bool; ``beats_pv`` {other scheme: (V,) bool}: the
+        candidate is lower in all four position and velocity indicators;
+        ``reduction_ref`` and ``reduction_second`` (V, 7): ``1 - candidate / other``
+        (fractions), when those schemes are in the sweep.
     """
     res = sens["results"]
     names = list(res)
@@ -187,21 +307,33 @@ def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
                     model: ErrorModel | None = None, nodes: int = 8) -> dict:
     """Why a scheme wins: the cycle averages of the modulated forcing and of its integral.
 
-    For a forcing ``u(t)`` periodic with the cycle ``T``, ``r(t) = int_0^t u ds`` is the
+    For a forcing ``u(t)`` periodic with the period ``T``, ``r(t) = int_0^t u ds`` is the
     cumulative residual (attitude for the gyro rows, rad per unit parameter; velocity for
     the accelerometer rows). Writing ``r = r_mean + r_periodic``, the system responds to
     ``u = dr/dt`` as to an *initial error* ``-r_mean`` in attitude (``+r_mean`` in velocity)
     plus the periodic part: a mean heading residual couples with the Earth rate into a
     bounded 24 h position error of about ``R cos L |r_mean,U|``, a mean tilt into a Schuler
     oscillation of about ``R |r_mean,EN|``; the periodic part resonates when the cycle is
-    near the Schuler period. Returns ``mean_forcing`` (5, 24) = ``(1/T) int_0^T u``
-    (zero for a cancelling scheme), ``mean_residual`` (5, 24) =
-    ``(1/T) int_0^T (T - s) u(s) ds`` and ``period`` (s), rows
-    ``(gyro E, N, U, accel E, N)`` in n.
+    near the Schuler period.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable, optional
+    model : rinslib.errormodel.ErrorModel, optional
+    nodes : int
+        Gauss-Legendre nodes per move piece.
+
+    Returns
+    -------
+    dict
+        ``mean_forcing`` (5, 24) = ``(1/T) int_0^T u`` (zero for a cancelling scheme),
+        ``mean_residual`` (5, 24) = ``(1/T) int_0^T (T - s) u(s) ds`` (rad or m/s per SI
+        parameter unit) and ``period`` T (s); rows ``(gyro E, N, U, accel E, N)`` in n.
     """
     turntable = turntable or Turntable()
     model = model or ErrorModel()
-    traj = Trajectory(scheme, turntable)
+    traj = Trajectory(_require_scheme(scheme), turntable)
     k = forcing_period_cycles(traj)
     T = k * traj.cycle_time
     pieces, dwells = cycle_segments(traj, k, 2.0, 0.2)

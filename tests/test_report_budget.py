@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 
 from rinslib import get_scheme  # noqa: E402
 from rinslib import errormodel as em  # noqa: E402
-from rinslib.plotting import scheme_label  # noqa: E402
+from rinslib.report.plotting import scheme_label  # noqa: E402
 from rinslib.report import budget as B  # noqa: E402
 from rinslib.sensors import SensorErrors  # noqa: E402
 from rinslib.studies import cycle_residuals, ranking  # noqa: E402

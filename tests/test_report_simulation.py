@@ -10,7 +10,7 @@ matplotlib.use("Agg")
 
 from rinslib import get_scheme  # noqa: E402
 from rinslib.montecarlo import MonteCarloResult, SimConfig, run_monte_carlo, simulate_run  # noqa: E402
-from rinslib.plotting import scheme_label  # noqa: E402
+from rinslib.report.plotting import scheme_label  # noqa: E402
 from rinslib.report import simulation as rs  # noqa: E402
 from rinslib.sensors import SensorErrors  # noqa: E402
 from rinslib.studies import ERROR_GROUPS, cross_validate, error_source_breakdown  # noqa: E402

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .. import errormodel as em
-from ..plotting import scheme_color, scheme_label
+from .plotting import scheme_color, scheme_label
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
 from ..units import ARCSEC, INDICATOR_NAMES, INDICATORS, SCHULER_PERIOD_S, indicator_factors
 

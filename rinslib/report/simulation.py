@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from ..montecarlo import MonteCarloResult, SimConfig, simulate_run
-from ..plotting import scheme_color, scheme_label
+from .plotting import scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
