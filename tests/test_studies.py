@@ -129,3 +129,13 @@ def test_error_source_breakdown():
     # equal scale factors keep f vertical: only the algorithm error of the perfect IMU remains
     assert abs(b["accel scale factor"] - np.hypot(perfect[:, 0], perfect[:, 1]).max()) < 1e-4
     assert all(v > 0 for k, v in b.items() if k != "accel scale factor")
+
+
+def test_studies_take_scheme_objects_only():
+    for call in (lambda: analyse("option1", DEFAULT, hours=1.0),
+                 lambda: cycle_residuals("option1"),
+                 lambda: equal_cycle_turntable("option5", 2000.0),
+                 lambda: sweep("option1", [None], DEFAULT, hours=1.0),
+                 lambda: sensitivity(["option1"], [10.0], "dwell", DEFAULT, hours=1.0)):
+        with pytest.raises(TypeError, match="resolve_scheme"):
+            call()
