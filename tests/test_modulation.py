@@ -1,9 +1,8 @@
 """Tests of rinslib.modulation: attitude residuals of the catalogue schemes (physical
 cancellation properties, the readings of the conventions chapter, dwell and rate-profile
-effects, exact areas), the input checks, and the CLI."""
+effects, exact areas) and the input checks."""
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
@@ -11,7 +10,6 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
-from rinslib.cli import main
 from rinslib.closed_forms import ERROR_COMPONENTS, move_contributions
 from rinslib.modulation import (abs_linear_integral, profile_residual_curves,
                                 repeat_to_horizon, residual_components, residual_curves,
