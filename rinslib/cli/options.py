@@ -19,8 +19,8 @@ import sys
 from ..validation import nonnegative_number, positive_number
 
 __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case", "add_json",
-           "add_out", "add_seed", "check_choice", "turntable_from_args", "case_from_args",
-           "write_json", "emit"]
+           "add_out", "add_seed", "check_choice", "rate_dwell_from_args", "turntable_from_args",
+           "case_from_args", "write_json", "emit"]
 
 READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
@@ -217,30 +217,41 @@ def check_choice(value: str, choices, option: str) -> str:
     return value
 
 
-def turntable_from_args(args, accel: bool = True):
+def rate_dwell_from_args(args) -> tuple[float, float]:
+    """The checked ``--rate-dps`` and ``--dwell-s`` of :func:`add_turntable`.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``rate_dps`` (deg/s) and ``dwell_s`` (s).
+
+    Returns
+    -------
+    tuple of float
+        ``(rate_dps, dwell_s)``, deg/s and s; ``ValueError`` naming the option if the rate
+        is not positive or the dwell is negative.
+    """
+    return (positive_number(args.rate_dps, RATE_WHAT),
+            nonnegative_number(args.dwell_s, DWELL_WHAT))
+
+
+def turntable_from_args(args):
     """The :class:`rinslib.turntable.Turntable` of :func:`add_turntable`'s options.
 
     Parameters
     ----------
     args : argparse.Namespace
-        With ``rate_dps`` (deg/s), ``dwell_s`` (s) and, if ``accel``, ``accel_dps2``
-        (deg/s^2).
-    accel : bool
-        Whether ``args`` has ``accel_dps2``; without it the result is ``None`` after the
-        checks (the caller uses the rate and dwell directly).
+        With ``rate_dps`` (deg/s), ``accel_dps2`` (deg/s^2) and ``dwell_s`` (s).
 
     Returns
     -------
-    rinslib.turntable.Turntable or None
-        rate and acceleration in rad/s and rad/s^2, dwell in s. ``ValueError`` naming the
+    rinslib.turntable.Turntable
+        Rate and acceleration in rad/s and rad/s^2, dwell in s; ``ValueError`` naming the
         option if the rate or acceleration is not positive or the dwell is negative.
     """
-    rate = positive_number(args.rate_dps, RATE_WHAT)
-    dwell = nonnegative_number(args.dwell_s, DWELL_WHAT)
-    if not accel:
-        return None
     from ..turntable import Turntable
 
+    rate, dwell = rate_dwell_from_args(args)
     return Turntable.from_degrees(rate, positive_number(args.accel_dps2, ACCEL_WHAT), dwell)
 
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 from .options import (add_json, add_scheme, add_turntable, check_choice, emit,
-                      turntable_from_args)
+                      rate_dwell_from_args)
 
 __all__ = ["ERROR_UNITS", "residuals_report", "velocity_report", "add_residuals_arguments",
            "run_residuals", "add_velocity_arguments", "run_velocity"]
@@ -144,7 +144,7 @@ def _add_common(p) -> None:
 def _scheme_and_timing(args):
     from ..catalogue import resolve_scheme
 
-    turntable_from_args(args, accel=False)
+    rate_dwell_from_args(args)
     return resolve_scheme(args.scheme, args.reading)
 
 
