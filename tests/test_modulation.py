@@ -10,12 +10,11 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
-from rinslib.closed_forms import ERROR_COMPONENTS, move_contributions
+from rinslib.closed_forms import ERROR_COMPONENTS, move_contributions, unit_error_vector
 from rinslib.modulation import (abs_linear_integral, profile_residual_curves,
                                 repeat_to_horizon, residual_components, residual_curves,
                                 residual_dense, residual_over_horizon, residual_timeline,
-                                rotation_angle, scheme_metrics, simpson, time_area,
-                                unit_error_vector)
+                                rotation_angle, scheme_metrics, simpson, time_area)
 from rinslib.schemes import Scheme
 from rinslib.sensors import MISALIGNMENT_ORDER, misalignment_matrix
 from rinslib.turntable import Turntable

@@ -11,7 +11,8 @@ from scipy.integrate import solve_ivp
 
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
-from rinslib.modulation import residual_timeline, simpson, unit_error_vector
+from rinslib.closed_forms import unit_error_vector
+from rinslib.modulation import residual_timeline, simpson
 from rinslib.schemes import Scheme
 from rinslib.sensors import misalignment_matrix
 from rinslib.turntable import Trajectory, Turntable
