@@ -91,7 +91,6 @@ from .quadrature import gauss_nodes
 from .schemes import Scheme
 from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
 from .turntable import Trajectory, Turntable, move_corners
-from .units import INDICATOR_NAMES, indicator_factors
 
 __all__ = [
     "STATES", "PARAMS", "PARAM_GROUPS", "ErrorModel",
@@ -116,24 +115,6 @@ PARAM_GROUPS = {"gyro bias": slice(0, 3), "gyro scale factor": slice(3, 6),
                 "gyro installation": slice(6, 12), "accel bias": slice(12, 15),
                 "accel scale factor": slice(15, 18), "accel installation": slice(18, 24)}
 """The six groups of :data:`PARAMS` (name -> slice of the 24-vector)."""
-
-# -- names that moved (kept importable while their callers adapt) --------------------------------
-INDICATORS = INDICATOR_NAMES
-"""Deprecated alias of :data:`rinslib.units.INDICATOR_NAMES` (the seven indicator names)."""
-indicator_scale = indicator_factors
-"""Deprecated alias of :func:`rinslib.units.indicator_factors` (SI -> display factors)."""
-_MOVED_TO_STUDIES = ("analyse", "equal_cycle_turntable", "sweep", "cross_validate",
-                     "sensitivity", "ranking", "cycle_residuals")
-
-
-def __getattr__(name):
-    """The analyses that moved to :mod:`rinslib.studies` stay reachable as
-    ``rinslib.errormodel.<name>`` (deprecated; import them from :mod:`rinslib.studies`)."""
-    if name in _MOVED_TO_STUDIES:
-        from . import studies
-
-        return getattr(studies, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _require_scheme(scheme) -> Scheme:

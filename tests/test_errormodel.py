@@ -265,18 +265,9 @@ def test_sampled_indicators(resp1):
         sampled_indicators(resp1, P_DEFAULT, case="b")
 
 
-def test_scheme_objects_only_and_moved_names():
-    """The model takes Scheme objects (names are resolved at the edges); the analyses that
-    moved to rinslib.studies stay reachable under their former module."""
-    import rinslib.errormodel as em
-    import rinslib.studies as studies
-
+def test_scheme_objects_only():
+    """The model takes Scheme objects (names are resolved at the edges)."""
     with pytest.raises(TypeError, match="resolve_scheme"):
         unit_responses("option1", hours=1.0)
     with pytest.raises(TypeError, match="resolve_scheme"):
         propagate_reference("option1", hours=0.01)
-    for name in ("analyse", "equal_cycle_turntable", "sweep", "cross_validate", "sensitivity",
-                 "ranking", "cycle_residuals"):
-        assert getattr(em, name) is getattr(studies, name)
-    with pytest.raises(AttributeError):
-        em.no_such_name
