@@ -51,12 +51,39 @@ from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
 from .validation import positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
-           "compute_metrics", "run_keys", "simulate_batch", "clear_caches"]
+           "compute_metrics", "run_keys", "simulate_batch", "clear_caches", "case_name",
+           "DEPRECATED_CASE_NAMES"]
 
 METRICS = ("max", "rms", "final")
 """The per-run indicators: max |x| over the run, root mean square over the run, final value."""
 SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
-_CASE_ALIASES = {"fixed": "a", "drawn": "b"}  # deprecated names of the Monte Carlo cases
+DEPRECATED_CASE_NAMES = {"fixed": "a", "drawn": "b"}
+"""The former names of the Monte Carlo cases, accepted as aliases of ``"a"`` and ``"b"``."""
+
+
+def case_name(case: str) -> str:
+    """The Monte Carlo case ``"a"`` or ``"b"`` of a case name.
+
+    Parameters
+    ----------
+    case : str
+        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`), or a deprecated alias of
+        :data:`DEPRECATED_CASE_NAMES` (``"fixed"`` -> ``"a"``, ``"drawn"`` -> ``"b"``).
+
+    Returns
+    -------
+    str
+        ``"a"`` or ``"b"``.
+
+    Raises
+    ------
+    ValueError
+        For any other name.
+    """
+    case = DEPRECATED_CASE_NAMES.get(case, case)
+    if case not in MC_CASES:
+        raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
+    return case
 
 
 @dataclass(frozen=True)
@@ -549,9 +576,7 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     """
     if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
         raise ValueError(f"runs must be a positive integer, got {runs!r}")
-    case = _CASE_ALIASES.get(case, case)
-    if case not in MC_CASES:
-        raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
+    case = case_name(case)
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
     errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)

@@ -11,8 +11,8 @@ from rinslib import get_scheme
 from rinslib.cli import main as cli_main
 from rinslib.earth import WGS84, Site
 from rinslib.imu_truth import true_inputs, truth_table
-from rinslib.montecarlo import (SimConfig, compute_metrics, run_keys, run_monte_carlo,
-                                simulate_batch, simulate_run)
+from rinslib.montecarlo import (SimConfig, case_name, compute_metrics, run_keys,
+                                run_monte_carlo, simulate_batch, simulate_run)
 from rinslib.sensors import DPH, DPSH, UG, SensorErrors
 from rinslib.strapdown import splitmix_normals
 from rinslib.turntable import Trajectory, Turntable
@@ -181,6 +181,9 @@ def test_case_b_is_deterministic_and_varies():
     assert np.array_equal(old.outputs, a.outputs) and old.case == "b"
     fixed = run_monte_carlo(cfg, sd, runs=2, seed=1, case="fixed")
     assert np.array_equal(fixed.outputs, run_monte_carlo(cfg, sd, runs=2, seed=1).outputs)
+    assert [case_name(c) for c in ("a", "b", "fixed", "drawn")] == ["a", "b", "a", "b"]
+    with pytest.raises(ValueError, match="known: a, b"):
+        case_name("c")
 
 
 def test_dask_local_cluster_executor():

@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from ..montecarlo import MonteCarloResult, SimConfig, simulate_run
+from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
 from .plotting import scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
@@ -30,7 +30,6 @@ INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
 INDICATORS`)."""
 
-_CASE_ALIASES = {"fixed": "a", "drawn": "b"}  # deprecated names of the Monte Carlo cases
 _METRIC_TEXT = {"max": "max |x| over the run", "rms": "RMS over the run",
                 "final": "final value"}
 
@@ -61,7 +60,7 @@ def simulation_assumptions(cfg: SimConfig, errors: SensorErrors, runs: int, seed
         (with the reason) or ``project decision``; sensor rows ``user file`` unless the
         errors are the ``default`` preset.
     """
-    case = _CASE_ALIASES.get(case, case)
+    case = case_name(case)
     tt = cfg.turntable
     is_default = errors == SensorErrors.from_preset("default")
     rows = [
