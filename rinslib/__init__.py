@@ -25,7 +25,8 @@ catalogue    the paper's five compared schemes (option1..option5) with provenanc
 properties   cumulative angle, closure, compensation period, odd symmetry
 quadrature   numerical modulation integrals along a gimbal path
 turntable    trapezoidal turntable motion (sole owner of the profile and the cycle period)
-modulation   sympy closed forms of the modulated gyro errors, attitude residuals (Section 4)
+closed_forms sympy closed forms of the per-move modulation integrals
+modulation   attitude residuals of a scheme from the closed forms (Section 4)
 velocity     east/north velocity errors of rotation modulation (static base, Section 5)
 earth        WGS-84 Earth model value object, PSINS variant, Site
 sensors      SensorErrors value object (JSON keys, presets, SI inside)

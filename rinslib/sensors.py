@@ -114,9 +114,14 @@ def misalignment_matrix(values) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``values`` does not hold exactly six numbers.
+        If ``values`` is not six finite numbers (the message names the misalignments).
     """
-    v = np.asarray(values, dtype=float).reshape(6)
+    v = np.asarray(values, dtype=float)
+    if v.shape != (6,):
+        raise ValueError(f"misalignment values must be 6 numbers (yz, zy, zx, xz, xy, yx), "
+                         f"got shape {v.shape}")
+    if not np.all(np.isfinite(v)):
+        raise ValueError("misalignment values must be finite")
     m = np.zeros((3, 3))
     for (i, j), x in zip(MISALIGNMENT_INDEX, v):
         m[i, j] = x

@@ -25,7 +25,9 @@ from functools import cached_property
 import pytest
 
 MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properties",
-           "quadrature", "turntable", "earth", "sensors", "evaluate"]
+           "quadrature", "turntable", "earth", "sensors", "evaluate", "closed_forms",
+           "modulation", "velocity", "report.residuals", "report.velocity", "report.schemes",
+           "report.plotting"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)

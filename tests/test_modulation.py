@@ -152,8 +152,10 @@ def test_bad_inputs_raise_value_error():
         move_contributions(0, 0, 0, 1.0, rate=-1)
     with pytest.raises(ValueError, match="dwell"):
         residual_components(get_scheme("option1"), dwell=-1)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="misalignment"):
         misalignment_matrix([1, 2, 3])
+    with pytest.raises(ValueError, match="misalignment.*finite"):
+        misalignment_matrix([1, 2, 3, 4, 5, float("nan")])
     with pytest.raises(ValueError, match="combine"):
         residual_curves(get_scheme("option1"), "scale", combine="max")
 
