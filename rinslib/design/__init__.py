@@ -41,18 +41,18 @@ Constraints (:class:`Constraints`, each optional)
 Method
 ------
 Each move's contribution depends only on the gimbal state and the move, so it is
-tabulated once per ``(a, b, letter)`` (:class:`MoveTable`, :mod:`.movetable`): the stop orientation, the drift
+tabulated once per ``(a, b, letter)`` (:class:`MoveTable`): the stop orientation, the drift
 integral ``J``, the scale-factor/installation tensor ``K`` (from
-:func:`rinslib.quadrature.move_integrals`, or from :mod:`rinslib.modulation` when
-``source="modulation"``) and the residual increments used by the metrics. For quarter-turn
+:func:`rinslib.quadrature.move_integrals`, or from the closed forms
+:func:`rinslib.closed_forms.move_integrals` when ``source="modulation"``) and the residual increments used by the metrics. For quarter-turn
 moves every entry is exactly ``p + q pi/2`` with small integers ``p, q``; the tables store
 these integers and reduce each term vector to a random 64-bit *linear* hash, so the hash of
 a sequence is the (wrapping) sum of its moves' hashes and "the block cancels" is
 "the block's hash is 0". Blocks are enumerated by **meet in the middle**: all half-blocks
 from the block's start state, all half-blocks from every middle state, joined on
 ``h_first + h_second = 0`` (exactness is then re-checked on the integers). Blocks are chained
-with a backward reachability pruning (a block is only tried if a closed cycle can still be
-completed from its end state). The space is symmetric under z-sense reversal (E<->F, A<->B)
+state by state (partial sequences that end in the same state are merged; with ``closed``
+the last block must return to the start state). The space is symmetric under z-sense reversal (E<->F, A<->B)
 and y-sense reversal (G<->H, C<->D): the search keeps only sequences whose first z move has
 the positive sense and whose first y move has the positive sense (a quarter of the space)
 and expands the orbits at the end, since the odd-symmetry count and the metrics are not
@@ -72,6 +72,7 @@ Per error type and IMU axis, the cumulative attitude residual of the rotation ph
 at the stop exactly and at 7 interior points in single precision: a quarter-turn
 sinusoid is resolved to < 0.5 %), ``mean`` the average of |residual|
 over the stops (positions), as in the paper's position-indexed figures.
+
 Modules
 -------
 ``movetable``    the per-``(a, b, letter)`` move table, codes, gimbal walk, listed sums
@@ -80,6 +81,7 @@ Modules
 ``search``       chaining, :func:`search`, :class:`SearchResult`, :class:`Infeasible`
 ``objectives``   metric arrays, objective values, velocity objectives, ranking
 ``reconstruct``  the reconstructions of Options 3 and 5, catalogue entries
+
 The chapter studies built on the search are in :mod:`rinslib.report.design`.
 """
 from .blocks import EnumerationStats, blocks_from, offset_block_sequences, state_key

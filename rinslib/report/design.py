@@ -11,6 +11,7 @@ resolved here, at the edge.
 """
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
@@ -22,7 +23,7 @@ from ..properties import odd_symmetry_count
 from ..schemes import Scheme
 from ..sensors import SensorErrors
 from ..studies import analyse
-from ..units import indicator_factors
+from ..units import INDICATORS, indicator_factors
 from .plotting import scheme_label
 
 __all__ = ["SIZE_SPACES", "BEYOND_SPACES", "option5_interpretations", "dominates",
@@ -56,8 +57,9 @@ BEYOND_SPACES = {
 }
 """The spaces searched for schemes beyond the paper (:func:`beyond_paper`)."""
 
-_INDICATOR_COLUMNS = ["lat m", "lon m", "vE m/s", "vN m/s", "roll arcsec", "pitch arcsec",
-                      "yaw arcsec"]   # short headers of rinslib.units.INDICATOR_NAMES
+_INDICATOR_COLUMNS = [f"{short} {ind.unit}" for short, ind in zip(
+    ("lat", "lon", "vE", "vN", "roll", "pitch", "yaw"), INDICATORS)]
+"""Short column headers of the seven indicators of :data:`rinslib.units.INDICATORS`."""
 
 
 # ------------------------------------------------------------------------------------------
@@ -398,8 +400,6 @@ def spread_figure(results: dict):
         Three panels (drift, scale, install): max and mean of the sum over x, y, z per
         result (units of :mod:`rinslib.design.objectives`).
     """
-    import matplotlib.pyplot as plt
-
     fig, axes = plt.subplots(1, 3, figsize=(11, 3.6))
     for ax, et in zip(axes, ("drift", "scale", "install")):
         data, labels = [], []
