@@ -211,10 +211,6 @@ class SimConfig:
     def trajectory(self) -> Trajectory | None:
         """The turntable trajectory of the case.
 
-        Parameters
-        ----------
-        None
-
         Returns
         -------
         rinslib.turntable.Trajectory or None
@@ -224,10 +220,6 @@ class SimConfig:
 
     def truth(self):
         """The error-free IMU increments of the case (cached per process).
-
-        Parameters
-        ----------
-        None
 
         Returns
         -------
@@ -240,10 +232,6 @@ class SimConfig:
 
     def encoder_cbp(self) -> np.ndarray:
         """The turntable encoder attitude at the output times.
-
-        Parameters
-        ----------
-        None
 
         Returns
         -------
@@ -258,10 +246,6 @@ class SimConfig:
     def initial_quaternion(self) -> np.ndarray:
         """The initial attitude of the navigation.
 
-        Parameters
-        ----------
-        None
-
         Returns
         -------
         numpy.ndarray
@@ -273,10 +257,6 @@ class SimConfig:
 
     def earth_params(self) -> np.ndarray:
         """The Earth parameters of the kernel.
-
-        Parameters
-        ----------
-        None
 
         Returns
         -------
@@ -314,10 +294,6 @@ _PREP_CACHE: dict = {}
 
 def clear_caches() -> None:
     """Forget the truth tables and prepared cases of this process (for timings).
-
-    Parameters
-    ----------
-    None
 
     Returns
     -------

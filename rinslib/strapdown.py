@@ -141,10 +141,6 @@ def ensure_compiled():
     operations only). The option is process-global in LLVM, so it is set only around this
     compilation, under a lock.
 
-    Parameters
-    ----------
-    None
-
     Returns
     -------
     None

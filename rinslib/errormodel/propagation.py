@@ -1,0 +1,439 @@
+"""Exact propagation of the error model along the turntable trajectory.
+
+The forcing of every unit sensor-error parameter (:func:`unit_forcing`) is periodic with a
+whole number of scheme cycles (:func:`forcing_period_cycles`); one period is integrated in
+the modal coordinates of ``F`` along the rate profile (:func:`cycle_segments`: Gauss-
+Legendre between the profile's corners, analytic during the dwells) and the rest follows
+from a geometric sum (:func:`unit_responses`). :func:`propagate_reference` is the
+independent step-by-step check. See :mod:`rinslib.errormodel` (the public entry point,
+which re-exports every name of this module) for the method and its accuracy.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy.linalg import expm
+
+from ..quadrature import gauss_nodes
+from ..schemes import Scheme
+from ..sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
+from ..turntable import Trajectory, Turntable, move_corners
+from .system import ErrorModel
+
+__all__ = ["PARAMS", "PARAM_GROUPS", "unit_forcing", "forcing_period_cycles",
+           "cycle_segments", "Responses", "unit_responses", "propagate_reference"]
+
+PARAMS = tuple(
+    [f"{s}_{kind}_{a}" for s in ("gyro",) for kind in ("bias", "sf") for a in "xyz"]
+    + [f"gyro_mis_{m}" for m in MISALIGNMENT_ORDER]
+    + [f"accel_{kind}_{a}" for kind in ("bias", "sf") for a in "xyz"]
+    + [f"accel_mis_{m}" for m in MISALIGNMENT_ORDER])
+"""The 24 constant sensor-error parameters, SI: gyro bias (rad/s), scale factor (-),
+installation (rad), the same for the accelerometers (bias in m/s^2)."""
+PARAM_GROUPS = {"gyro bias": slice(0, 3), "gyro scale factor": slice(3, 6),
+                "gyro installation": slice(6, 12), "accel bias": slice(12, 15),
+                "accel scale factor": slice(15, 18), "accel installation": slice(18, 24)}
+"""The six groups of :data:`PARAMS` (name -> slice of the 24-vector)."""
+
+
+def _require_scheme(scheme) -> Scheme:
+    """``scheme`` itself if it is a :class:`~rinslib.schemes.Scheme`, else a TypeError
+    (names are resolved at the edges: :func:`rinslib.catalogue.resolve_scheme`)."""
+    if not isinstance(scheme, Scheme):
+        raise TypeError(f"scheme must be a rinslib.schemes.Scheme, got {type(scheme).__name__} "
+                        "(resolve names with rinslib.catalogue.resolve_scheme)")
+    return scheme
+
+
+# -- forcing along the turntable trajectory --------------------------------------------------
+def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
+    """The input ``u`` of every unit sensor-error parameter along the trajectory.
+
+    ``u = (C_p^n dw^p, (C_p^n df^p)_E, (C_p^n df^p)_N)`` for a unit value of each of
+    :data:`PARAMS` (SI), with the true rate ``w_ip^p = C_n^p w_ie^n + w_bp^p`` and specific
+    force ``f^p = C_n^p (0, 0, g)`` (static level base, ``C_b^n = I``, ``C_p^n = C_p^b``).
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory (``C_p^b(t)``, ``w_bp^p(t)``).
+    model : ErrorModel
+        Site, gravity and Earth rate.
+    t : array_like
+        Times (s, >= 0).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``U`` (len(t), 5, 24): rows ``(gyro E, N, U (rad/s), accel E, N (m/s^2))`` in n,
+        per unit SI parameter.
+    """
+    t = np.asarray(t, dtype=float).ravel()
+    C = traj.dcm(t)                                         # C_p^n = C_p^b (b = n)
+    w = np.einsum("qji,j->qi", C, model.omega_ie_n) + traj.omega_p(t)
+    f = C[:, 2, :] * model.gravity                          # C_n^p (0, 0, g)
+    U = np.zeros((t.size, 5, 24))
+    for base, vec, rows in ((0, w, slice(0, 3)), (12, f, slice(3, 5))):
+        Cr = C[:, 0:3, :] if base == 0 else C[:, 0:2, :]               # n rows E,N(,U)
+        U[:, rows, base:base + 3] = Cr                                    # bias
+        U[:, rows, base + 3:base + 6] = Cr * vec[:, None, :]              # scale factor
+        for k, (i, j) in enumerate(MISALIGNMENT_INDEX):                            # installation
+            U[:, rows, base + 6 + k] = Cr[:, :, i] * vec[:, j, None]
+    return U
+
+
+def forcing_period_cycles(traj: Trajectory, max_cycles: int = 360) -> int:
+    """Number of scheme cycles in one period of the forcing.
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory of the scheme.
+    max_cycles : int
+        Largest number of cycles tried.
+
+    Returns
+    -------
+    int
+        :meth:`rinslib.turntable.Trajectory.period_cycles`: the smallest ``k`` for which
+        ``k`` cycles bring both gimbal angles back modulo 2 pi, so that ``C_p^n(t)`` and the
+        forcing repeat with period ``k * cycle_time`` (s).
+
+    Raises
+    ------
+    ValueError
+        If the scheme does not close within ``max_cycles`` cycles (the forcing is then not
+        periodic).
+    """
+    k = traj.period_cycles(max_cycles)
+    if k is None:
+        raise ValueError("the scheme's cycle does not return the gimbal to its start "
+                         f"orientation within {max_cycles} cycles; the forcing is not periodic")
+    return k
+
+
+@dataclass
+class _Cycle:
+    """Modal input integrals over one period of the forcing."""
+
+    period: float
+    starts: np.ndarray        # (S,) segment starts
+    kind: np.ndarray          # (S,) 0 = move piece, 1 = dwell
+    Icum: np.ndarray          # (S+1, 7, P) cumulative integral at segment starts (+ end)
+    dwell_B: np.ndarray       # (S, 7, P) modal forcing of dwell segments (0 for pieces)
+    ends: np.ndarray
+
+
+def cycle_segments(traj: Trajectory, k: int, h_max: float = 2.0, dtheta_max: float = 0.2):
+    """The integration segments of ``k`` consecutive cycles of a trajectory.
+
+    Each move is split at the corners of its rate profile (:func:`rinslib.turntable.
+    move_corners`: end of the acceleration, start of the deceleration), where the forcing's
+    derivative jumps, and into pieces of at most ``h_max`` seconds and ``dtheta_max``
+    radians of travel (smooth within a piece: Gauss-Legendre quadrature is accurate there);
+    each dwell with a positive duration is one segment (constant forcing).
+
+    Parameters
+    ----------
+    traj : rinslib.turntable.Trajectory
+        The turntable trajectory.
+    k : int
+        Number of cycles from t = 0.
+    h_max : float
+        Longest move piece (s).
+    dtheta_max : float
+        Largest angle travelled in one move piece (rad).
+
+    Returns
+    -------
+    pieces, dwells : numpy.ndarray
+        ``(Np, 2)`` and ``(Nd, 2)`` start and end times (s) of the move pieces and of the
+        dwells.
+    """
+    tt = traj.turntable
+    pieces, dwells = [], []
+    for c in range(k):
+        off = c * traj.cycle_time
+        for m in range(traj.path.positions):
+            t0 = off + traj.move_start[m]
+            T = traj.move_time[m]
+            peak, t1, _ = move_corners(traj.path.delta[m], tt.rate, tt.accel)
+            br = np.unique(np.clip([0.0, t1, T - t1, T], 0.0, T))
+            for a, b in zip(br[:-1], br[1:]):
+                L = b - a
+                if L <= 0:
+                    continue
+                n = max(1, math.ceil(L / h_max), math.ceil(peak * L / dtheta_max))
+                e = np.linspace(a, b, n + 1)
+                pieces.extend(zip(t0 + e[:-1], t0 + e[1:]))
+            if traj.dwell[m] > 0:
+                dwells.append((t0 + T, t0 + T + traj.dwell[m]))
+    return np.array(pieces).reshape(-1, 2), np.array(dwells).reshape(-1, 2)
+
+
+def _int_exp(lam, a, b):
+    """``int_a^b exp(-lam s) ds`` for modes ``lam`` (7,) and intervals (S,) -> (S, 7)."""
+    a = np.asarray(a)[:, None]
+    L = (np.asarray(b) - np.asarray(a)[:, 0])[:, None]
+    z = -lam[None, :] * L
+    small = np.abs(z) < 1e-8
+    zs = np.where(small, 1.0, z)
+    phi1 = np.where(small, 1.0 + z / 2, np.expm1(zs) / zs)
+    return np.exp(-lam[None, :] * a) * L * phi1
+
+
+def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> _Cycle:
+    lam, _, Vinv = model.modal
+    W = Vinv @ model.G                                                  # (7, 5)
+    k = forcing_period_cycles(traj)
+    period = k * traj.cycle_time
+    pieces, dwells = cycle_segments(traj, k, h_max, dtheta_max)
+    s, w = gauss_nodes(nodes)
+
+    def modal_forcing(times):
+        U = unit_forcing(traj, model, times)
+        if pvec is not None:
+            U = U @ pvec
+        return np.moveaxis(np.tensordot(W, U, axes=(1, 1)), 0, 1)
+
+    P = 24 if pvec is None else pvec.shape[-1]
+    # move pieces: Gauss-Legendre
+    L = pieces[:, 1] - pieces[:, 0]
+    tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
+    B = modal_forcing(tq.ravel()).reshape(tq.shape + (7, P))
+    ex = np.exp(-lam[None, None, :] * tq[..., None]) * (L[:, None] * w[None, :])[..., None]
+    piece_int = np.einsum("pqm,pqm...->pm...", ex, B)
+    # dwells: constant forcing, analytic
+    Bd = modal_forcing(dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 7, P))
+    dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd
+    starts = np.concatenate([pieces[:, 0], dwells[:, 0]])
+    ends = np.concatenate([pieces[:, 1], dwells[:, 1]])
+    kind = np.concatenate([np.zeros(len(pieces), int), np.ones(len(dwells), int)])
+    ints = np.concatenate([piece_int, dwell_int])
+    dB = np.concatenate([np.zeros((len(pieces), 7, P), complex), Bd.astype(complex)])
+    o = np.argsort(starts, kind="stable")
+    starts, ends, kind, ints, dB = starts[o], ends[o], kind[o], ints[o], dB[o]
+    Icum = np.concatenate([np.zeros((1, 7, P), complex), np.cumsum(ints, axis=0)])
+    cyc = _Cycle(period, starts, kind, Icum, dB, ends)
+    cyc.traj, cyc.model, cyc.pvec, cyc.nodes = traj, model, pvec, (s, w)
+    cyc.modal_forcing = modal_forcing
+    return cyc
+
+
+def _partial(cyc: _Cycle, tau: np.ndarray) -> np.ndarray:
+    """``int_0^tau exp(-lam s) W u(s) ds`` for tau in [0, period], shape (len, 7, P)."""
+    lam = cyc.model.modal[0]
+    j = np.clip(np.searchsorted(cyc.starts, tau, side="right") - 1, 0, len(cyc.starts) - 1)
+    out = cyc.Icum[j].copy()
+    a = cyc.starts[j]
+    tau_c = np.minimum(tau, cyc.ends[j])
+    dw = cyc.kind[j] == 1
+    if dw.any():
+        out[dw] += _int_exp(lam, a[dw], tau_c[dw])[..., None] * cyc.dwell_B[j[dw]]
+    mv = (~dw) & (tau_c > a)
+    if mv.any():
+        s, w = cyc.nodes
+        L = tau_c[mv] - a[mv]
+        tq = a[mv][:, None] + L[:, None] * s[None, :]
+        B = cyc.modal_forcing(tq.ravel()).reshape(tq.shape + out.shape[1:])
+        ex = np.exp(-lam[None, None, :] * tq[..., None]) * (L[:, None] * w[None, :])[..., None]
+        out[mv] += np.einsum("pqm,pqm...->pm...", ex, B)
+    # tau beyond the last segment end (cannot happen for a closed cycle) keeps Icum
+    full = tau >= cyc.period
+    out[full] = cyc.Icum[-1]
+    return out
+
+
+@dataclass
+class Responses:
+    """Unit responses of a scheme to the 24 constant sensor-error parameters.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable
+    model : ErrorModel
+    times : numpy.ndarray
+        Output times (s).
+    X : numpy.ndarray or None
+        States ``X[t, state, parameter]`` (SI state units per SI parameter unit; order
+        :data:`STATES`), or ``None`` when only the indicators were kept.
+    period : float
+        Period of the forcing (s): a whole number of cycles.
+
+    Attributes
+    ----------
+    Y : numpy.ndarray
+        Indicators ``Y[t, indicator, parameter]`` (m, m/s, rad per SI parameter unit).
+    """
+
+    scheme: Scheme
+    turntable: Turntable
+    model: ErrorModel
+    times: np.ndarray
+    X: np.ndarray
+    period: float
+
+    @cached_property
+    def Y(self) -> np.ndarray:
+        """The indicators ``Y = H X`` per unit parameter.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(T, 7, P)``, m, m/s, rad per SI parameter unit.
+        """
+        return np.moveaxis(np.tensordot(self.model.H, self.X, axes=(1, 1)), 0, 1)
+
+    def response(self, pvec) -> np.ndarray:
+        """Indicators for given parameter values (superposition of the unit responses).
+
+        Parameters
+        ----------
+        pvec : array_like
+            One parameter vector (P,) or several (K, P), SI (:data:`PARAMS`).
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(T, 7)`` or ``(K, T, 7)``: m, m, m/s, m/s, rad, rad, rad.
+        """
+        p = np.asarray(pvec, dtype=float)
+        if p.shape[-1] != self.X.shape[-1]:
+            raise ValueError(f"parameter vector must have {self.X.shape[-1]} entries, got "
+                             f"{p.shape[-1]}")
+        return np.moveaxis(self.Y @ p.T, -1, 0) if p.ndim > 1 else self.Y @ p
+
+
+def _times(hours: float, period_hint: float, dt: float):
+    if not (isinstance(hours, (int, float)) and math.isfinite(hours) and hours > 0):
+        raise ValueError(f"hours must be a positive number, got {hours!r}")
+    if not (math.isfinite(dt) and dt > 0):
+        raise ValueError(f"output step must be positive, got {dt!r}")
+    n = max(1, round(period_hint / dt))
+    step = period_hint / n  # a whole number of output steps per cycle
+    return np.arange(0.0, hours * 3600.0 * (1 + 1e-12), step)
+
+
+def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: float = 24.0,
+                   model: ErrorModel | None = None, dt: float = 10.0, times=None,
+                   pvec=None, nodes: int = 8, keep_states: bool = True) -> Responses:
+    """Exact responses of the error states to every unit sensor-error parameter.
+
+    Modal coordinates, the forcing integrated over one period along the turntable profile
+    and a geometric sum over the periods (module docstring). Zero initial errors.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The rotation scheme (a Scheme object; resolve names with
+        :func:`rinslib.catalogue.resolve_scheme` first).
+    turntable : rinslib.turntable.Turntable, optional
+        Rate (rad/s), acceleration (rad/s^2), dwell (s); default :class:`Turntable`.
+    hours : float
+        Duration (h) of the default time grid.
+    model : ErrorModel, optional
+    dt : float
+        Output step (s) of the default grid, adjusted so that it divides the cycle.
+    times : array_like, optional
+        Output times (s) instead of the default grid.
+    pvec : array_like, optional
+        ``(24, P)``: combine the parameters into P columns first (faster when only a few
+        error vectors are needed).
+    nodes : int
+        Gauss-Legendre nodes per move piece.
+    keep_states : bool
+        ``False`` computes the indicators ``Y`` only (``X`` is then ``None``).
+
+    Returns
+    -------
+    Responses
+        ``X`` (T, 7, P) and ``Y`` (T, 7, P) with P = 24 (or the columns of ``pvec``), SI.
+    """
+    turntable = turntable or Turntable()
+    model = model or ErrorModel()
+    traj = Trajectory(_require_scheme(scheme), turntable)
+    if pvec is not None:
+        pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
+    cyc = _build_cycle(traj, model, pvec, nodes=nodes)
+    if times is None:
+        times = _times(hours, traj.cycle_time, dt)
+    times = np.asarray(times, dtype=float)
+    if times.ndim != 1 or np.any(times < 0) or not np.all(np.isfinite(times)):
+        raise ValueError("times must be a 1-D array of finite values >= 0 s")
+    lam, V, _ = model.modal
+    Tc = cyc.period
+    n = np.floor(times / Tc).astype(int)
+    tau = times - n * Tc
+    ut, inv = np.unique(np.round(tau, 9), return_inverse=True)
+    Itau = _partial(cyc, ut)                                            # (U, 7, P)
+    r = np.exp(-lam * Tc)
+    powers = np.vstack([np.ones(7), np.cumprod(np.tile(r, (n.max() + 1, 1)), axis=0)])
+    S = np.vstack([np.zeros(7), np.cumsum(powers[:-1], axis=0)])        # S_n = sum_{m<n} r^m
+    # z(t) = exp(lam t) S_n I_cycle + exp(lam tau) I(tau); map to states with V, to
+    # indicators with H V. First term: one matmul over modes; second: per distinct tau.
+    a = np.exp(lam[None, :] * times[:, None]) * S[n]                   # (T, 7)
+    zt = np.exp(lam[None, :] * ut[:, None])[..., None] * Itau            # (U, 7, P)
+    Ic = cyc.Icum[-1]
+    P = Ic.shape[-1]
+
+    def states(M):
+        G = (M[:, :, None] * Ic[None, :, :]).transpose(1, 0, 2).reshape(7, -1)
+        first = (a @ G).real.reshape(len(times), M.shape[0], P)
+        second = np.einsum("sm,ump->usp", M, zt, optimize=True).real
+        return first + second[inv]
+
+    X = states(V) if keep_states else None
+    resp = Responses(scheme, turntable, model, times, X, Tc)
+    resp.__dict__["Y"] = states(model.H @ V)
+    return resp
+
+
+def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
+                        hours: float = 1.0, model: ErrorModel | None = None, step: float = 1.0,
+                        pvec=None, nodes: int = 8):
+    """Independent step-by-step propagation (the check of :func:`unit_responses`).
+
+    ``x_{k+1} = Phi x_k + sum_q w_q h exp(F h (1 - s_q)) G u(t_k + s_q h)`` with
+    ``Phi = expm(F h)`` and Gauss-Legendre nodes ``s_q`` within each step.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable, optional
+    hours : float
+        Duration (h).
+    model : ErrorModel, optional
+    step : float
+        Step h (s).
+    pvec : array_like, optional
+        ``(24, P)`` parameter combinations (default the 24 unit parameters).
+    nodes : int
+        Gauss-Legendre nodes per step.
+
+    Returns
+    -------
+    times, X : numpy.ndarray
+        Times (T,) (s) and states (T, 7, P), SI.
+    """
+    turntable = turntable or Turntable()
+    model = model or ErrorModel()
+    traj = Trajectory(_require_scheme(scheme), turntable)
+    s, w = gauss_nodes(nodes)
+    Phi = expm(model.F * step)
+    E = np.stack([expm(model.F * step * (1 - sq)) @ model.G * (wq * step)
+                  for sq, wq in zip(s, w)])                               # (q, 7, 5)
+    nstep = int(round(hours * 3600 / step))
+    tk = np.arange(nstep)[:, None] * step + s[None, :] * step
+    U = unit_forcing(traj, model, tk.ravel())
+    if pvec is not None:
+        U = U @ np.asarray(pvec, dtype=float).reshape(24, -1)
+    U = U.reshape(nstep, len(s), 5, -1)
+    inc = np.einsum("qij,kqj...->ki...", E, U)
+    X = np.zeros((nstep + 1, 7, U.shape[-1]))
+    for k in range(nstep):
+        X[k + 1] = Phi @ X[k] + inc[k]
+    return np.arange(nstep + 1) * step, X
