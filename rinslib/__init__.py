@@ -33,11 +33,14 @@ sensors      SensorErrors value object (JSON keys, presets, SI inside)
 imu_truth    true IMU inputs and periodic increment tables on the turning turntable
 strapdown    strapdown navigation (public wrapper of the private numba kernel ``_kernel``)
 montecarlo   Monte Carlo runner (cases a / b, any Executor), metrics max / rms / final
-errormodel   linear static-base error model: exact unit responses, moments, budget
+errormodel   linear static-base error model (package: system, propagation): exact unit
+             responses, Monte Carlo moments, budget
 studies      analyses built on the models: sweeps, rankings, cross-validation
 evaluate     ``evaluate(scheme, ...)``: one result object per scheme
-design       constrained exhaustive search over rotation schemes; reconstructions
-report       tables, claim checks and figures of the book (pandas / matplotlib here only)
+design       constrained exhaustive search over rotation schemes (package: movetable,
+             constraints, blocks, search, objectives, reconstruct); reconstructions
+report       tables, claim checks, studies and figures of the book, one module per chapter
+             (schemes, residuals, velocity, simulation, budget, design, plotting)
 cli          ``python -m rinslib`` (explicit command table, lazy imports)
 """
 from .catalogue import catalogue, get_scheme, resolve_scheme

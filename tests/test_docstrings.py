@@ -27,7 +27,10 @@ import pytest
 MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properties",
            "quadrature", "turntable", "earth", "sensors", "evaluate", "closed_forms",
            "modulation", "velocity", "report.residuals", "report.velocity", "report.schemes",
-           "report.plotting"]
+           "report.plotting", "errormodel", "errormodel.system", "errormodel.propagation",
+           "studies", "montecarlo", "strapdown", "_kernel", "imu_truth", "report.simulation",
+           "report.budget", "design", "design.movetable", "design.constraints", "design.blocks",
+           "design.search", "design.objectives", "design.reconstruct", "report.design"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)
