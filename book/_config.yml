@@ -21,6 +21,11 @@ sphinx:
   config:
     html_context:
       default_mode: light
+    numfig_format:
+      figure: "Figure %s"
+      table: "Table %s"
+      code-block: "Listing %s"
+      section: "Section %s"
     html_show_copyright: false
     nb_execution_show_tb: true
     nb_execution_raise_on_error: true

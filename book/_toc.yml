@@ -1,5 +1,7 @@
 format: jb-book
 root: intro
+options:
+  numbered: true
 chapters:
   - file: notebooks/01_rotation_schemes
   - file: notebooks/02_attitude_residuals
