@@ -131,9 +131,38 @@ def test_breakdown_table_and_error_curves():
     res = {"option2": run_monte_carlo(cfg, DEFAULT, runs=2, seed=0)}
     fig = rs.plot_error_curves(res, band="std")
     axes = fig.get_axes()
-    assert len(axes) == 8 and axes[0].get_ylabel() == rs.INDICATOR_LABELS["lat_m"]
+    assert len(axes) == 7 and axes[0].get_ylabel() == "latitude (m)"
+    assert axes[0].get_title().startswith("Option 2")
     line = axes[6].get_lines()[0]
     mean = (res["option2"].outputs * indicator_factors()).mean(axis=0)[:, 6]
     assert np.allclose(line.get_ydata(), mean)
     assert np.allclose(line.get_xdata(), res["option2"].times / 3600.0)
     assert math.isclose(float(np.max(line.get_xdata())), 0.2, rel_tol=1e-9)
+
+
+def test_small_multiples_summary_and_display_tables():
+    res = _fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
+    fig = rs.plot_error_curves(res, ("lat_m", "yaw_arcsec"))
+    axes = fig.get_axes()
+    assert len(axes) == 2 * 5 and fig.get_figwidth() <= 7.0
+    # one column per option, shared y scale along a row
+    assert [a.get_title().split("\n")[0] for a in axes[:5]] == [f"Option {k}" for k in range(1, 6)]
+    assert axes[0].get_ylim() == axes[4].get_ylim()
+    out5 = (res["option5"].outputs * indicator_factors()).mean(axis=0)[:, 6]
+    assert np.allclose(axes[9].get_lines()[0].get_ydata(), out5)
+    sfig = rs.plot_indicator_summary(res)
+    ax = sfig.get_axes()[0]
+    lines = [ln for ln in ax.get_lines() if ln.get_marker() not in ("None", "", None)]
+    ratio = res["option5"].indicators().mean(0) / res["option1"].indicators().mean(0)
+    assert any(np.allclose(ln.get_ydata(), ratio) for ln in lines)
+    tab = rs.table6_frame(res)
+    assert tab.shape == (7, 5) and list(tab.index) == list(rs.INDICATOR_LABELS.values())
+    s = res["option3"].summary()["lat_m"]
+    assert tab.loc[rs.INDICATOR_LABELS["lat_m"], scheme_label(res["option3"].config.scheme)] \
+        == f"{rs._num(s['mean'], 3)} ± {rs._num(s['std'], 2)}"
+    assert rs._num(2883.2, 3) == "2880" and rs._num(0.304, 2) == "0.3" and rs._num(1.5e6, 3) == "1.5e+06"
+    html = rs.claim6_html(rs.claim6_table(res)).data
+    assert "<tbody>" in html and "option5 lowest of all options" in html
+    assert "<th>0</th>" not in html  # no 0-based index
+    text = rs.wrap(["x " * 80, "short"], width=40)
+    assert all(len(ln) <= 40 for ln in text.splitlines()) and text.endswith("short")

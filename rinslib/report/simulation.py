@@ -10,25 +10,67 @@ the dictionaries the chapter builds: ``configs`` ``{name: SimConfig}`` and ``res
 from __future__ import annotations
 
 import math
+import textwrap
 
 import numpy as np
 import pandas as pd
 
 from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
-from .plotting import scheme_color, scheme_label
+from .plotting import book_table, scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
 
-__all__ = ["INDICATOR_LABELS", "simulation_assumptions", "assumptions_table", "cycle_table",
+__all__ = ["INDICATOR_LABELS", "html_table", "wrap", "simulation_assumptions", "assumptions_table", "cycle_table",
            "perfect_imu_table", "cross_validation_table", "scheme_statuses", "run_line",
            "samples_total_line", "indicator_table",
            "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
-           "breakdown_table", "plot_error_curves"]
+           "breakdown_table", "plot_error_curves", "table6_frame", "claim6_html",
+           "plot_indicator_summary"]
 
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
 INDICATORS`)."""
+
+def html_table(df: pd.DataFrame, index: bool = True, text_columns=()):
+    """A table for the book: complete, long cells and headers wrapped to the column.
+
+    A thin wrapper of :func:`rinslib.report.plotting.book_table` (the book's table style),
+    for tables whose values are already formatted.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table.
+    index : bool
+        ``False`` hides the index (for a 0-based index beside a claim or a name).
+    text_columns : sequence of str
+        Columns of text, aligned left (numbers are aligned right).
+
+    Returns
+    -------
+    IPython.display.HTML
+    """
+    return book_table(df, index=index, left=text_columns)
+
+
+def wrap(lines, width: int = 88) -> str:
+    """Printed lines wrapped to ``width`` characters (continuations indented by 2).
+
+    Parameters
+    ----------
+    lines : str or sequence of str
+    width : int
+
+    Returns
+    -------
+    str
+    """
+    if isinstance(lines, str):
+        lines = [lines]
+    return "\n".join(textwrap.fill(ln, width, subsequent_indent="  ") if ln else ""
+                     for ln in lines)
+
 
 _METRIC_TEXT = {"max": "max |x| over the run", "rms": "RMS over the run",
                 "final": "final value"}
@@ -127,9 +169,10 @@ def cycle_table(configs: dict) -> pd.DataFrame:
         One row per scheme (labelled with its status): ``positions`` and ``cycle (min)``
         (one cycle of the turntable trajectory, rounded to 0.01 min).
     """
-    return pd.DataFrame({scheme_label(c.scheme): {
-        "positions": c.scheme.positions,
-        "cycle (min)": round(c.trajectory().cycle_time / 60, 2)} for c in configs.values()}).T
+    return pd.DataFrame({"positions": [c.scheme.positions for c in configs.values()],
+                         "cycle (min)": [round(c.trajectory().cycle_time / 60, 2)
+                                         for c in configs.values()]},
+                        index=[scheme_label(c.scheme) for c in configs.values()])
 
 
 def perfect_imu_table(configs: dict) -> pd.DataFrame:
@@ -409,31 +452,102 @@ def breakdown_table(configs: dict, errors: SensorErrors, decimals: int = 1) -> p
                          for c in configs.values()}).T.round(decimals)
 
 
-def plot_error_curves(results: dict, band: str = "minmax", figsize=(11, 12)):
-    """Figure 13 analog: the seven error curves against time for every scheme.
+def _num(x: float, n: int) -> str:
+    """``x`` to ``n`` significant digits, without an exponent below 1e5 (e.g. ``2880``)."""
+    if not np.isfinite(x):
+        return "—"
+    if x == 0 or abs(x) >= 1e5:
+        return f"{x:.{n}g}"
+    return f"{float(f'{x:.{n}g}'):g}"
+
+
+def table6_frame(results: dict, metric: str | None = None) -> pd.DataFrame:
+    """The Table-6 analog for display: indicators as rows, schemes as columns.
 
     Parameters
     ----------
     results : dict
         ``{name: MonteCarloResult}``.
+    metric : str, optional
+        Per-run indicator (:data:`rinslib.montecarlo.METRICS`); default each result's own.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index: the seven indicator labels (:data:`INDICATOR_LABELS`, m, m/s, arcsec);
+        columns: the schemes (labelled with their status); cells ``"mean ± std"`` over the
+        runs, the mean to 3 and the standard deviation to 2 significant digits.
+    """
+    cols = {}
+    for res in results.values():
+        s = res.summary(metric)
+        cols[scheme_label(res.config.scheme)] = {
+            INDICATOR_LABELS[k]: f"{_num(v['mean'], 3)} ± {_num(v['std'], 2)}"
+            for k, v in s.items()}
+    return pd.DataFrame(cols).rename_axis("indicator")
+
+
+def claim6_html(claims: pd.DataFrame):
+    """The claim-6 table for the book: no 0-based index, ``"—"`` where there is no value.
+
+    Parameters
+    ----------
+    claims : pandas.DataFrame
+        A table of :func:`claim6_table`.
+
+    Returns
+    -------
+    IPython.display.HTML
+        :func:`claim6_display` rendered by :func:`html_table` without the index.
+    """
+    shown = claim6_display(claims)
+    shown["threshold %"] = [t if t == "—" else f"{t:g}" for t in shown["threshold %"]]
+    return html_table(shown, index=False, text_columns=("sub-claim", "indicator", "value",
+                                                         "verdict"))
+
+
+_SHORT_LABELS = {"lat_m": "latitude (m)", "lon_m": "longitude (m)", "ve_mps": "east vel. (m/s)",
+                 "vn_mps": "north vel. (m/s)", "roll_arcsec": "roll (arcsec)",
+                 "pitch_arcsec": "pitch (arcsec)", "yaw_arcsec": "yaw (arcsec)"}
+
+
+def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "minmax",
+                      figsize=None):
+    """Figure 13 analog as small multiples: one row per indicator, one column per scheme.
+
+    Each panel shows one scheme's mean error over the runs (line, the scheme's colour) and
+    the run-to-run spread (band); the panels of a row share the y scale, so the schemes are
+    compared by reading along a row, and schemes whose curves nearly coincide (in this
+    simulation Options 1, 2 and 4) stay distinguishable.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}`` (the columns, in this order).
+    indicators : sequence of str
+        The indicator names of the rows (:data:`rinslib.units.INDICATOR_NAMES`).
     band : str
         Run-to-run spread shaded around the mean: ``"minmax"`` (envelope of the runs) or
         ``"std"`` (±1 standard deviation).
-    figsize : tuple
-        Figure size (inches).
+    figsize : tuple, optional
+        Figure size (inches); default 7 in wide, 1.45 in per row.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Seven panels (latitude, longitude error in m; east, north velocity error in m/s;
-        roll, pitch, yaw error in arcsec) against time (h), one colour per scheme.
+        ``len(indicators) x len(results)`` panels against time (h), display units (m, m/s,
+        arcsec); column titles name the option and its status, row labels the indicator.
     """
     import matplotlib.pyplot as plt
 
     factors = indicator_factors()
-    fig, axes = plt.subplots(4, 2, figsize=figsize, sharex=True)
-    axes = axes.ravel()
-    for res in results.values():
+    rows = [INDICATOR_NAMES.index(k) for k in indicators]
+    ncol = len(results)
+    if figsize is None:
+        figsize = (7.0, 0.9 + 1.45 * len(rows))
+    fig, axes = plt.subplots(len(rows), ncol, figsize=figsize, sharex=True, sharey="row",
+                             squeeze=False)
+    for c, res in enumerate(results.values()):
         x = res.outputs * factors
         t = res.times / 3600.0
         mean = x.mean(axis=0)
@@ -442,16 +556,72 @@ def plot_error_curves(results: dict, band: str = "minmax", figsize=(11, 12)):
         else:
             lo, hi = x.min(axis=0), x.max(axis=0)
         color = scheme_color(res.config.scheme)
-        for i, k in enumerate(INDICATOR_NAMES):
-            ax = axes[i]
-            ax.plot(t, mean[:, i], color=color, lw=0.8, label=scheme_label(res.config.scheme))
-            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.2, lw=0)
-            ax.set_ylabel(INDICATOR_LABELS[k], fontsize=8)
-    for ax in axes[5:7]:  # the lowest panel of each column
-        ax.set_xlabel("time (h)")
-        ax.tick_params(labelbottom=True)
-    handles, labels = axes[0].get_legend_handles_labels()
-    axes[7].axis("off")
-    axes[7].legend(handles, labels, loc="center", fontsize=8)
-    fig.tight_layout()
+        scheme = res.config.scheme
+        axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}", fontsize=9)
+        for r, i in enumerate(rows):
+            ax = axes[r, c]
+            ax.plot(t, mean[:, i], color=color, lw=0.9, label=scheme_label(scheme))
+            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.25, lw=0)
+            ax.axhline(0.0, color="0.5", lw=0.5)
+            if c == 0:
+                ax.set_ylabel(_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
+            ax.tick_params(labelsize=9)
+    t_end = float(t[-1])
+    for ax in axes[-1]:
+        ax.set_xlim(0.0, t_end)
+        ticks = [t_end / 4, t_end / 2, 3 * t_end / 4]
+        ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
+        ax.set_xlabel("time (h)", fontsize=9)
+    fig.align_ylabels(axes[:, 0])
+    fig.tight_layout(h_pad=0.4, w_pad=0.3)
+    return fig
+
+
+_MARKERS = ("o", "s", "^", "D", "v", "P", "X")
+
+
+def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = "option1",
+                           figsize=(7.0, 3.4)):
+    """Summary of the Table-6 analog: each scheme's mean indicator relative to a reference.
+
+    Parameters
+    ----------
+    results : dict
+        ``{name: MonteCarloResult}`` including ``ref``.
+    metric : str, optional
+        Per-run indicator; default each result's own.
+    ref : str
+        The reference scheme (ratio 1).
+    figsize : tuple
+        Figure size (inches).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel: for each of the seven indicators (x) the ratio of each scheme's mean over
+        the runs to the reference's (y), with ±1 standard deviation of the runs scaled the same
+        way; one colour and marker per scheme, side by side within an indicator; shared legend
+        below the panel.
+    """
+    import matplotlib.pyplot as plt
+
+    base = results[ref].indicators(metric).mean(axis=0)
+    n = len(results)
+    fig, ax = plt.subplots(figsize=figsize)
+    xs = np.arange(len(INDICATOR_NAMES))
+    for j, res in enumerate(results.values()):
+        ind = res.indicators(metric)
+        off = (j - (n - 1) / 2) * 0.13
+        ax.errorbar(xs + off, ind.mean(axis=0) / base, yerr=ind.std(axis=0, ddof=1) / base
+                    if ind.shape[0] > 1 else None, fmt=_MARKERS[j % len(_MARKERS)], ms=5,
+                    color=scheme_color(res.config.scheme), capsize=2, lw=1,
+                    label=scheme_label(res.config.scheme))
+    ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
+    ax.set_xticks(xs, [_SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES], fontsize=9)
+    ax.set_ylabel(f"mean / mean of {scheme_label(results[ref].config.scheme, short=True)}")
+    ax.set_ylim(bottom=0)
+    ax.grid(axis="x", visible=False)
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=9,
+               frameon=False)
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig
