@@ -52,11 +52,13 @@ def test_scheme_and_model_tables(schemes, model):
     t = B.scheme_table(schemes)
     assert t["positions"].tolist() == [s.positions for s in schemes]
     assert t["status"].tolist() == [s.status for s in schemes]
-    lines = B.system_matrix_lines(model)
-    assert f"{math.degrees(model.site.lat):.1f} deg" in lines[0]
-    assert all(name in lines[1] for name in em.STATES)
+    F = B.system_matrix_frame(model)
+    assert list(F.index) == list(em.STATES) and list(F.columns) == list(em.STATES)
+    assert all(F.iloc[i, j] == (f"{v:.4g}" if v else "0")
+               for (i, j), v in np.ndenumerate(model.F))
+    line = B.mode_periods_line(model)
     per = model.periods()
-    assert f"{per[2] / 3600:.3f} h" in lines[2]
+    assert f"{math.degrees(model.site.lat):.1f} deg" in line and f"{per[2] / 3600:.3f} h" in line
 
 
 def test_linear_table6_is_the_analysis(linear, schemes):
@@ -83,7 +85,7 @@ def test_indicator_estimates(linear, schemes):
     lin = em.sampled_indicators(stats[two[0].name, "a"]["responses"], P,
                                 *em.noise_levels(DEFAULT), "a", runs=20, seed=1)
     m, e = lin["max_mean"][0] * SC[0], lin["max_std"][0] * SC[0] / math.sqrt(20)
-    assert tab.loc[(lab, "linear, 20 runs"), "lat_m"] == f"{B.sig(m)} ± {B.sig(e, 2)}"
+    assert tab.loc[(lab, "linear, 20 runs"), "lat_m"] == f"{B.sig_text(m)} ± {B.sig_text(e, 2)}"
     assert (lab, "nonlinear, 3 runs") in tab.index
     assert est["summary"].startswith(f"linear vs nonlinear runs: median |difference| "
                                      f"{np.median(est['zmax']):.1f} standard errors")
@@ -115,7 +117,7 @@ def test_cross_validation_frame(schemes):
     assert df.index.name == "max |linear - nonlinear| / envelope (%)"
     assert df.columns.tolist() == list(INDICATOR_NAMES)
     fig = B.cross_validation_figure(schemes[:1] * 2, {"option1": xval["option1"]})
-    assert len(fig.get_axes()) == 8
+    assert len(fig.get_axes()) == 8 and fig.get_figwidth() <= 7.0
 
 
 def test_sweeps_figures_and_verdicts(sens, schemes, linear):
@@ -124,22 +126,28 @@ def test_sweeps_figures_and_verdicts(sens, schemes, linear):
     for mode in ("dwell", "cycle", "rate"):
         fig = B.sens_figure(sens, schemes, mode, "x", "log", "t")
         assert len(fig.get_axes()) == 8
-    lines = B.verdicts(sens, "dwell", "{:.0f} s")
+    vt = B.verdict_table(sens)
     rk = ranking(sens["dwell"], "a_max_rms")
     n = int(rk["candidate_best_all"].sum())
-    assert len(lines) == 2 and lines[0].startswith(f"dwell, case a: Option 5 lowest in all 7 "
-                                                   f"indicators at {n}/3 settings")
+    row = vt.loc[("dwell (s)", "a")]
+    assert row["Option 5 lowest in all 7"] == f"{n}/3" and len(vt) == 6
     counts = {nm: int(np.sum(rk["best"][:, :4] == nm)) for nm in rk["names"]}
-    assert lines[0].endswith(", ".join(f"{k} {v}" for k, v in counts.items()))
-    assert " case b: " in lines[1]
-    beats = B.beats_lines(sens)
-    assert beats[0] == "dwell (s):" and len(beats) == 3 * (1 + len(schemes) - 1)
+    assert row["lowest pos./vel. indicator (counts)"] == ", ".join(
+        f"{k} {v}" for k, v in counts.items())
+    assert ("rate (deg/s)", "b") in vt.index
+    beats = B.beats_table(sens)
+    assert len(beats) == 3 * (len(schemes) - 1)
     for other, hit in rk["beats_pv"].items():
         where = ", ".join(f"{v:.0f}" for v in sens["dwell"]["values"][hit]) or "none"
-        assert any(b.startswith(f"  Option 5 below {other} in lat, lon, ve, vn at: {where}")
-                   for b in beats[:3])
+        assert beats.loc[("dwell (s)", other), "case a"] == where
     fig = B.mean_std_figure(schemes, linear[0])
-    assert len(fig.get_axes()) == 4
+    assert len(fig.get_axes()) == 4 * len(schemes) and fig.get_figwidth() <= 7.0
+    assert fig.get_axes()[0].get_ylim() == fig.get_axes()[len(schemes) - 1].get_ylim()
     stats = linear[0]
-    bfig = B.budget_figure(schemes[0], B.budgets(schemes[:1], stats, DEFAULT)["option1"])
-    assert scheme_label(schemes[0]) in bfig.get_axes()[0].get_title()
+    bud = B.budgets(schemes, stats, DEFAULT)
+    bfig = B.budgets_figure(schemes, bud)
+    assert [a.get_title(loc="left") for a in bfig.get_axes()[:len(schemes)]] == \
+        [scheme_label(s) for s in schemes]
+    tabs = B.budget_tables(schemes, bud)
+    assert len(tabs) == 2 * len(schemes) and scheme_label(schemes[0]) in tabs[0].data
+    assert B.sig_text(2883.2) == "2880" and B.sig_text(float("nan")) == "—"

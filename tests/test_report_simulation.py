@@ -164,5 +164,10 @@ def test_small_multiples_summary_and_display_tables():
     html = rs.claim6_html(rs.claim6_table(res)).data
     assert "<tbody>" in html and "option5 lowest of all options" in html
     assert "<th>0</th>" not in html  # no 0-based index
+    import pandas as pd
+    h = rs.html_table(pd.DataFrame({"a": [2883.2, 4.0], "t": ["x", "y"]}), digits=3,
+                      text_columns=("t",)).data
+    assert "<td>2880</td>" in h and "<td>4</td>" in h and 'class="rins-left">x<' in h
+    assert "white-space: normal" in h
     text = rs.wrap(["x " * 80, "short"], width=40)
     assert all(len(ln) <= 40 for ln in text.splitlines()) and text.endswith("short")

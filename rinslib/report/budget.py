@@ -16,17 +16,24 @@ import pandas as pd
 
 from .. import errormodel as em
 from .plotting import scheme_color, scheme_label
+from .simulation import SHORT_LABELS as _SHORT, html_table
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
 from ..units import ARCSEC, INDICATOR_NAMES, INDICATORS, SCHULER_PERIOD_S, indicator_factors
 
-__all__ = ["sig", "scheme_table", "system_matrix_lines", "linear_table6",
+__all__ = ["sig", "sig_text", "POSVEL", "ATTITUDE", "scheme_table",
+           "system_matrix_frame", "mode_periods_line", "budgets_figure", "budget_tables",
+           "verdict_table", "beats_table", "linear_table6",
            "indicator_estimates", "mean_std_figure", "budgets", "budget_frame",
-           "budget_figure", "residual_table", "cross_validations", "cross_validation_frame",
+           "residual_table", "cross_validations", "cross_validation_frame",
            "cross_validation_figure", "DWELLS_S", "CYCLES_S", "RATES", "timing_sweeps",
-           "sweep_summary", "sens_figure", "verdicts", "beats_lines"]
+           "sweep_summary", "sens_figure"]
 
 _IND = list(INDICATOR_NAMES)
 _UNITS = [i.unit for i in INDICATORS]
+POSVEL = _IND[:4]
+"""The position and velocity indicators (a table's first half)."""
+ATTITUDE = _IND[4:]
+"""The attitude indicators (a table's second half)."""
 EARTH_RADIUS_M = 6.37e6  # round mean Earth radius of the R * |mean tilt| estimate (m)
 
 
@@ -48,6 +55,26 @@ def sig(x, n: int = 3) -> float:
     return float(f"{x:.{n}g}") if np.isfinite(x) else float("nan")
 
 
+def sig_text(x, n: int = 3) -> str:
+    """A number as text to ``n`` significant digits, without an exponent below 1e5.
+
+    Parameters
+    ----------
+    x : float
+    n : int
+
+    Returns
+    -------
+    str
+        E.g. ``"2880"``, ``"0.3"``; ``"—"`` when ``x`` is not finite.
+    """
+    if not np.isfinite(x):
+        return "—"
+    if x == 0 or abs(x) >= 1e5:
+        return f"{x:.{n}g}"
+    return f"{float(f'{x:.{n}g}'):g}"
+
+
 def scheme_table(schemes) -> pd.DataFrame:
     """The compared schemes with their number of positions and provenance status.
 
@@ -65,8 +92,8 @@ def scheme_table(schemes) -> pd.DataFrame:
                          "status": [s.status for s in schemes]})
 
 
-def system_matrix_lines(model: em.ErrorModel) -> list:
-    """The system matrix and the mode periods of the error model, as printed lines.
+def system_matrix_frame(model: em.ErrorModel) -> pd.DataFrame:
+    """The system matrix ``F`` of the error model as a table of text (SI, 4 digits).
 
     Parameters
     ----------
@@ -74,18 +101,30 @@ def system_matrix_lines(model: em.ErrorModel) -> list:
 
     Returns
     -------
-    list of str
-        A heading with the site latitude (deg), the 7x7 matrix ``F`` (SI, rows and columns
-        :data:`rinslib.errormodel.STATES`, 4 significant digits), an empty line and the
-        mode periods (min, min, h) with the Schuler period of the Foucault pair (min).
+    pandas.DataFrame
+        Rows and columns :data:`rinslib.errormodel.STATES`; exact zeros shown as ``0``.
     """
     F = pd.DataFrame(model.F, index=em.STATES, columns=em.STATES)
-    per = model.periods()  # ascending: the Foucault pair, then the Earth-rate mode
-    return ["system matrix F (SI), site latitude %.1f deg:" % math.degrees(model.site.lat),
-            F.map(lambda v: f"{v:.4g}" if v else "0").to_string(),
-            f"\nmode periods: {per[0] / 60:.2f} min, {per[1] / 60:.2f} min, "
-            f"{per[2] / 3600:.3f} h; Schuler (mean frequency of the pair): "
-            f"{2 / (1 / per[0] + 1 / per[1]) / 60:.2f} min"]
+    return F.map(lambda v: f"{v:.4g}" if v else "0")
+
+
+def mode_periods_line(model: em.ErrorModel) -> str:
+    """The site latitude and the mode periods of the error model, as one line.
+
+    Parameters
+    ----------
+    model : rinslib.errormodel.ErrorModel
+
+    Returns
+    -------
+    str
+        Site latitude (deg), the two Schuler-Foucault periods (min), the Earth-rate period
+        (h) and the Schuler period of the pair (min).
+    """
+    per = model.periods()
+    return (f"site latitude {math.degrees(model.site.lat):.1f} deg; mode periods: "
+            f"{per[0] / 60:.2f} min, {per[1] / 60:.2f} min, {per[2] / 3600:.3f} h; Schuler "
+            f"(mean frequency of the pair): {2 / (1 / per[0] + 1 / per[1]) / 60:.2f} min")
 
 
 def linear_table6(schemes, errors, model: em.ErrorModel | None = None, hours: float = 24.0):
@@ -167,9 +206,11 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
         rows.append({"scheme": lab, "estimate": "exact max_t RMS",
                      **{k: sig(v) for k, v in zip(_IND, stats[s.name, "a"]["expected"]["max_rms"] * sc)}})
         rows.append({"scheme": lab, "estimate": f"linear, {linear_runs} runs",
-                     **{k: f"{sig(m)} ± {sig(e, 2)}" for k, m, e in zip(_IND, li_mean, li_se)}})
+                     **{k: f"{sig_text(m)} ± {sig_text(e, 2)}"
+                        for k, m, e in zip(_IND, li_mean, li_se)}})
         rows.append({"scheme": lab, "estimate": f"nonlinear, {mc_runs} runs",
-                     **{k: f"{sig(m)} ± {sig(e, 2)}" for k, m, e in zip(_IND, nl_mean, nl_se)}})
+                     **{k: f"{sig_text(m)} ± {sig_text(e, 2)}"
+                        for k, m, e in zip(_IND, nl_mean, nl_se)}})
     zmax = np.array(zmax)
     summary = (f"linear vs nonlinear runs: median |difference| {np.median(zmax):.1f} standard "
                f"errors, largest {zmax.max():.1f} ({_IND[int(np.argmax(zmax.max(axis=0)))]}, "
@@ -178,8 +219,17 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
             "table": pd.DataFrame(rows).set_index(["scheme", "estimate"])}
 
 
+def _column_titles(axes, schemes):
+    """Option and status as the title of each column of a small-multiples grid."""
+    for ax, s in zip(axes[0], schemes):
+        ax.set_title(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+
+
 def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
     """Exact mean and ±1 sigma (noise) of four indicators against time, case a.
+
+    Small multiples: one row per indicator, one column per scheme, a shared y scale along
+    each row (schemes whose curves nearly coincide stay distinguishable).
 
     Parameters
     ----------
@@ -187,34 +237,44 @@ def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
     stats : dict
         The ``stats`` of :func:`linear_table6`.
     show : sequence of int
-        Four indicator columns (default latitude, longitude, north velocity, yaw).
+        Indicator columns (default latitude, longitude, north velocity, yaw).
 
     Returns
     -------
     matplotlib.figure.Figure
-        A 2x2 grid, time in h, indicators in their display units.
+        ``len(show) x len(schemes)`` panels, time in h, indicators in their display units.
     """
     import matplotlib.pyplot as plt
 
     sc = indicator_factors()
-    fig, axes = plt.subplots(2, 2, figsize=(10, 6.5), sharex=True)
-    for s in schemes:
+    fig, axes = plt.subplots(len(show), len(schemes), figsize=(7.0, 0.9 + 1.45 * len(show)),
+                             sharex=True, sharey="row", squeeze=False)
+    for c, s in enumerate(schemes):
         st = stats[s.name, "a"]["stats"]
         t = st.times / 3600
-        for ax, i in zip(axes.ravel(), show):
-            ax.plot(t, st.mean[:, i] * sc[i], color=scheme_color(s), lw=1.0,
-                    label=scheme_label(s, short=True))
+        for r, i in enumerate(show):
+            ax = axes[r, c]
+            ax.plot(t, st.mean[:, i] * sc[i], color=scheme_color(s), lw=1.0)
             ax.fill_between(t, (st.mean[:, i] - st.std[:, i]) * sc[i],
                             (st.mean[:, i] + st.std[:, i]) * sc[i], color=scheme_color(s),
-                            alpha=0.15, lw=0)
-    for ax, i in zip(axes.ravel(), show):
-        ax.set_ylabel(f"{_IND[i]} ({_UNITS[i]})")
-    for ax in axes[1]:
-        ax.set_xlabel("time (h)")
-    axes[0, 0].legend(ncol=2, fontsize=8)
-    fig.suptitle("Exact mean and ±1σ (noise) of the navigation errors, case (a), 24 h")
-    fig.tight_layout()
+                            alpha=0.25, lw=0)
+            ax.axhline(0.0, color="0.5", lw=0.5)
+    _column_titles(axes, schemes)
+    for r, i in enumerate(show):
+        axes[r, 0].set_ylabel(_SHORT[_IND[i]], fontsize=9)
+    _time_axis(axes, float(t[-1]))
+    fig.align_ylabels(axes[:, 0])
+    fig.tight_layout(h_pad=0.4, w_pad=0.3)
     return fig
+
+
+def _time_axis(axes, t_end: float):
+    """Time axis (h) of the bottom row: three ticks inside the run."""
+    ticks = [t_end / 4, t_end / 2, 3 * t_end / 4]
+    for ax in axes[-1]:
+        ax.set_xlim(0.0, t_end)
+        ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
+        ax.set_xlabel("time (h)", fontsize=9)
 
 
 def budgets(schemes, stats: dict, errors) -> dict:
@@ -257,31 +317,69 @@ def budget_frame(b: dict) -> pd.DataFrame:
     return df
 
 
-def budget_figure(scheme, b: dict):
-    """One budget as an image: the share (%) of each term (x) in each indicator (y).
+def _budget_image(ax, b: dict):
+    """The share (%) image of one budget on ``ax`` (indicators as rows)."""
+    im = ax.imshow(100 * b["share"].T, aspect="auto", cmap="viridis", vmin=0, vmax=60)
+    ax.set_yticks(range(7), [_SHORT[k].split(" (")[0] for k in _IND], fontsize=9)
+    ax.grid(False)
+    return im
+
+
+def budgets_figure(schemes, budgets_: dict):
+    """The error budgets of all schemes in one figure, one heatmap per scheme.
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-        Named in the title.
-    b : dict
-        Its budget (:func:`rinslib.errormodel.budget`).
+    schemes : sequence of rinslib.schemes.Scheme
+    budgets_ : dict
+        ``{scheme name: budget}`` (:func:`budgets`).
 
     Returns
     -------
     matplotlib.figure.Figure
+        One row per scheme (titled with its label and status): the share (%) of each of the
+        26 terms (x, labelled on the bottom panel) in the expected mean square of each
+        indicator (y); one shared colour scale (0-60 %).
     """
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(10, 3.2))
-    im = ax.imshow(100 * b["share"].T, aspect="auto", cmap="viridis", vmin=0, vmax=60)
-    ax.set_yticks(range(7), _IND)
-    ax.set_xticks(range(len(b["terms"])), b["terms"], rotation=90, fontsize=7)
-    ax.grid(False)
-    fig.colorbar(im, ax=ax, label="share of E[mean y²] (%)")
-    ax.set_title(f"Error budget, {scheme_label(scheme)}")
-    fig.tight_layout()
+    n = len(schemes)
+    fig, axes = plt.subplots(n, 1, figsize=(7.0, 1.0 + 1.75 * n), sharex=True, squeeze=False)
+    axes = axes[:, 0]
+    for ax, s in zip(axes, schemes):
+        b = budgets_[s.name]
+        im = _budget_image(ax, b)
+        ax.set_title(scheme_label(s), fontsize=9, loc="left")
+    terms = budgets_[schemes[0].name]["terms"]
+    axes[-1].set_xticks(range(len(terms)), terms, rotation=90, fontsize=9)
+    fig.tight_layout(rect=(0, 0, 0.9, 1), h_pad=0.6)
+    cax = fig.add_axes((0.915, 0.3, 0.02, 0.5))
+    fig.colorbar(im, cax=cax, label="share (%)")
     return fig
+
+
+def budget_tables(schemes, budgets_: dict) -> list:
+    """The budget tables of all schemes for the book (:func:`budget_frame`), one per scheme.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+    budgets_ : dict
+        ``{scheme name: budget}`` (:func:`budgets`).
+
+    Returns
+    -------
+    list of IPython.display.HTML
+        A heading with the scheme's label and status, then its table (shares in %, one
+        decimal; last row the total RMS in m, m/s, arcsec), per scheme.
+    """
+    from IPython.display import HTML
+
+    out = []
+    for s in schemes:
+        out.append(HTML(f"<p><strong>{scheme_label(s)}</strong></p>"))
+        out.append(html_table(budget_frame(budgets_[s.name]), digits=3))
+    return out
 
 
 def residual_table(schemes, errors, model: em.ErrorModel | None = None) -> pd.DataFrame:
@@ -371,28 +469,30 @@ def cross_validation_figure(schemes, xval: dict, show=(0, 1, 3, 6)):
     Returns
     -------
     matplotlib.figure.Figure
-        Time in h, indicators in their display units.
+        Time in h, indicators in their display units; a shared legend below the grid.
     """
     import matplotlib.pyplot as plt
 
     sc = indicator_factors()
-    fig, axes = plt.subplots(len(schemes), len(show), figsize=(11, 11), sharex=True)
+    fig, axes = plt.subplots(len(schemes), len(show), figsize=(7.0, 1.0 + 1.5 * len(schemes)),
+                             sharex=True, squeeze=False)
     for r_, s in enumerate(schemes):
         x = xval[s.name]
         t = x["times"] / 3600
         for c_, i in enumerate(show):
             ax = axes[r_, c_]
-            ax.plot(t, x["nonlinear"][:, i] * sc[i], color="0.6", lw=2.2, label="nonlinear")
-            ax.plot(t, x["linear"][:, i] * sc[i], color=scheme_color(s), lw=0.9, label="linear")
+            ax.plot(t, x["nonlinear"][:, i] * sc[i], color="0.6", lw=2.4, label="nonlinear")
+            ax.plot(t, x["linear"][:, i] * sc[i], color=scheme_color(s), lw=0.9,
+                    label="linear (option colour)")
             if r_ == 0:
-                ax.set_title(f"{_IND[i]} ({_UNITS[i]})", fontsize=9)
+                ax.set_title(_SHORT[_IND[i]], fontsize=9)
             if c_ == 0:
-                ax.set_ylabel(scheme_label(s, short=True))
-    for ax in axes[-1]:
-        ax.set_xlabel("time (h)")
-    axes[0, 0].legend(fontsize=7)
-    fig.suptitle("Linear model (thin) over the nonlinear simulation (thick grey), same errors, noise off")
-    fig.tight_layout()
+                ax.set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+    _time_axis(axes, float(t[-1]))
+    fig.align_ylabels(axes[:, 0])
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0.04, 1, 1), h_pad=0.4, w_pad=0.3)
     return fig
 
 
@@ -454,8 +554,8 @@ def _sweep_x(sw: dict, mode: str):
     return sw["values"] if mode != "rate" else np.degrees(sw["values"])
 
 
-def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str, title: str,
-                key: str = "a_max_rms"):
+def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
+                title: str | None = None, key: str = "a_max_rms"):
     """The seven indicators of every scheme along one timing sweep.
 
     Dots mark the settings at which a scheme's cycle lies within ±10 % of k times the
@@ -469,96 +569,62 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str, title:
     schemes : sequence of rinslib.schemes.Scheme
     mode : str
         ``"dwell"``, ``"cycle"`` or ``"rate"``.
-    xlabel, xscale, title : str
-        Axis label, axis scale and figure title.
+    xlabel, xscale : str
+        Axis label and axis scale.
+    title : str, optional
+        Figure title (default none: the book's caption says what is shown).
     key : str
         Sweep quantity (:func:`rinslib.studies.sweep`), default ``a_max_rms``.
 
     Returns
     -------
     matplotlib.figure.Figure
-        A 2x4 grid (the eighth panel holds the legend), log scale, display units.
+        A 4x2 grid, 7 in wide (the eighth panel holds the legend), log scale, display units.
     """
     import matplotlib.pyplot as plt
 
     sc = indicator_factors()
     sw = sens[mode]
     x = _sweep_x(sw, mode)
-    fig, axes = plt.subplots(2, 4, figsize=(12, 6), sharex=True)
-    for s in schemes:
+    fig, axes = plt.subplots(4, 2, figsize=(7.0, 8.0), sharex=True)
+    flat = axes.ravel()
+    for j, s in enumerate(schemes):
         r = sw["results"][s.name]
         ratio = r["cycle_s"][:, None] / (SCHULER_PERIOD_S * np.arange(1, 5)[None, :])
         near = np.any(np.abs(ratio - 1) < 0.1, axis=1)
-        for i, ax in enumerate(axes.ravel()[:7]):
-            ax.plot(x, r[key][:, i] * sc[i], color=scheme_color(s), lw=1.2,
-                    label=scheme_label(s, short=True))
+        for i, ax in enumerate(flat[:7]):
+            ax.plot(x, r[key][:, i] * sc[i], color=scheme_color(s), lw=1.3,
+                    ls=_LINESTYLES[j % len(_LINESTYLES)], label=scheme_label(s))
             ax.plot(x[near], r[key][near, i] * sc[i], "o", color=scheme_color(s), ms=4)
-    for i, ax in enumerate(axes.ravel()[:7]):
+    for i, ax in enumerate(flat[:7]):
         ax.set_xscale(xscale)
         ax.set_yscale("log")
-        ax.set_title(f"{_IND[i]} ({_UNITS[i]})", fontsize=9)
+        ax.set_title(_SHORT[_IND[i]], fontsize=9)
         if mode == "cycle":
             ax.axvspan(0.85 * SCHULER_PERIOD_S, 1.15 * SCHULER_PERIOD_S, color="0.85", lw=0)
-    ax = axes.ravel()[7]
+    ax = flat[7]
     ax.axis("off")
-    handles, labels = axes[0, 0].get_legend_handles_labels()
-    ax.legend(handles, [scheme_label(s) for s in schemes], fontsize=7, loc="center")
-    for ax in axes[1]:
-        ax.set_xlabel(xlabel)
-    fig.suptitle(title)
-    fig.tight_layout()
+    handles, labels = flat[0].get_legend_handles_labels()
+    ax.legend(handles, labels, fontsize=9, loc="center", handlelength=2.5)
+    flat[6].set_xlabel(xlabel, fontsize=9)
+    flat[7].set_xlabel(xlabel, fontsize=9)
+    flat[5].tick_params(labelbottom=True)
+    flat[5].set_xlabel(xlabel, fontsize=9)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout(h_pad=0.5)
     return fig
 
 
-def verdicts(sens: dict, mode: str, fmt: str) -> list:
-    """Where claim 6 holds along one timing sweep, for both Monte Carlo cases.
+_LINESTYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)))
+
+
+def verdict_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.0f}"),
+                                     ("rate", "deg/s", "{:.1f}"))) -> pd.DataFrame:
+    """Where claim 6 holds along the timing sweeps, for both Monte Carlo cases.
 
     Claim 6 (book/conventions.md, "Claims tested"): Option 5 is lowest in every indicator,
     and its position and velocity errors are more than 60 % below Option 1's.
-
-    Parameters
-    ----------
-    sens : dict
-        The result of :func:`timing_sweeps`.
-    mode : str
-        ``"dwell"``, ``"cycle"`` or ``"rate"``.
-    fmt : str
-        Format of one sweep value in display units (s, deg/s).
-
-    Returns
-    -------
-    list of str
-        One line per case (a: ``a_max_rms``, b: ``b_max_rms``): the settings at which
-        Option 5 is lowest in all seven indicators, the count with the > 60 % reduction too,
-        the best reduction over the four position/velocity indicators, and how often each
-        scheme is lowest in them (:func:`rinslib.studies.ranking`).
-    """
-    sw = sens[mode]
-    x = _sweep_x(sw, mode)
-    lines = []
-    for key, case in (("a_max_rms", "a"), ("b_max_rms", "b")):
-        rk = ranking(sw, key)
-        n = len(x)
-        best_all = rk["candidate_best_all"]
-        red = rk["reduction_ref"]
-        claim60 = np.all(red[:, :4] > 0.6, axis=1) & best_all
-        counts = {nm: int(np.sum(rk["best"][:, :4] == nm)) for nm in rk["names"]}
-        worst_pv = red[:, :4].min(axis=1)        # the smallest reduction over lat, lon, ve, vn
-        jb = int(np.nanargmax(worst_pv))
-        where = ", ".join(fmt.format(v) for v in x[best_all]) or "none"
-        lines.append(f"{mode:>5}, case {case}: Option 5 lowest in all 7 indicators at "
-                     f"{best_all.sum()}/{n} settings ({where}); with the > 60 % reduction vs "
-                     f"Option 1 in position and velocity: {claim60.sum()}/{n} (best: all four "
-                     f"reduced by >= {100 * worst_pv[jb]:.0f} % at {fmt.format(x[jb])}). "
-                     f"Lowest position/velocity indicator (counts over the sweep x 4): "
-                     + ", ".join(f"{k} {v}" for k, v in counts.items()))
-    return lines
-
-
-def beats_lines(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.0f}"),
-                                   ("rate", "deg/s", "{:.1f}"))) -> list:
-    """Where Option 5 is lower than each other scheme in all four position and velocity
-    indicators, case a (case b in brackets when it differs).
 
     Parameters
     ----------
@@ -569,18 +635,63 @@ def beats_lines(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.
 
     Returns
     -------
-    list of str
-        A heading per sweep and one line per other scheme.
+    pandas.DataFrame
+        Index (sweep with its unit, case a: ``a_max_rms`` / b: ``b_max_rms``); columns: the
+        count and the settings at which Option 5 is lowest in all seven indicators, the count
+        with the > 60 % reduction vs Option 1 in position and velocity too, the best
+        worst-case reduction over the four position/velocity indicators (% at a setting),
+        and how often each scheme is lowest in them (:func:`rinslib.studies.ranking`).
     """
-    lines = []
+    rows = []
+    for mode, unit, fmt in modes:
+        sw = sens[mode]
+        x = _sweep_x(sw, mode)
+        for key, case in (("a_max_rms", "a"), ("b_max_rms", "b")):
+            rk = ranking(sw, key)
+            n = len(x)
+            best_all = rk["candidate_best_all"]
+            red = rk["reduction_ref"]
+            claim60 = np.all(red[:, :4] > 0.6, axis=1) & best_all
+            worst_pv = red[:, :4].min(axis=1)   # the smallest reduction over lat, lon, ve, vn
+            jb = int(np.nanargmax(worst_pv))
+            rows.append({
+                "sweep": f"{mode} ({unit})", "case": case,
+                "Option 5 lowest in all 7": f"{int(best_all.sum())}/{n}",
+                "at": ", ".join(fmt.format(v) for v in x[best_all]) or "none",
+                "and > 60 % below Option 1": f"{int(claim60.sum())}/{n}",
+                "best reduction vs Option 1 (all four pos./vel.)":
+                    f">= {100 * worst_pv[jb]:.0f} % at {fmt.format(x[jb])}",
+                "lowest pos./vel. indicator (counts)":
+                    ", ".join(f"{k} {int(np.sum(rk['best'][:, :4] == k))}" for k in rk["names"])})
+    return pd.DataFrame(rows).set_index(["sweep", "case"])
+
+
+def beats_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.0f}"),
+                                   ("rate", "deg/s", "{:.1f}"))) -> pd.DataFrame:
+    """Where Option 5 is lower than each other scheme in all four position and velocity
+    indicators, case a and case b.
+
+    Parameters
+    ----------
+    sens : dict
+        The result of :func:`timing_sweeps`.
+    modes : sequence of (mode, unit, fmt)
+        The sweeps, the unit of their values and the format of one value.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index (sweep with its unit, other scheme); columns ``case a`` and ``case b``: the
+        settings (comma-separated, ``none``), ``case b`` ``"as case a"`` when equal.
+    """
+    rows = []
     for mode, unit, fmt in modes:
         sw = sens[mode]
         x = _sweep_x(sw, mode)
         ra, rb = ranking(sw, "a_max_rms"), ranking(sw, "b_max_rms")
-        lines.append(f"{mode} ({unit}):")
         for other in ra["beats_pv"]:
             la = ", ".join(fmt.format(v) for v in x[ra["beats_pv"][other]]) or "none"
             lb = ", ".join(fmt.format(v) for v in x[rb["beats_pv"][other]]) or "none"
-            lines.append(f"  Option 5 below {other} in lat, lon, ve, vn at: {la}"
-                         + ("" if la == lb else f"  [case b: {lb}]"))
-    return lines
+            rows.append({"sweep": f"{mode} ({unit})", "Option 5 below": other,
+                         "case a": la, "case b": "as case a" if la == lb else lb})
+    return pd.DataFrame(rows).set_index(["sweep", "Option 5 below"])

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
-from .plotting import book_table, scheme_color, scheme_label
+from .plotting import scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
@@ -26,17 +26,31 @@ __all__ = ["INDICATOR_LABELS", "html_table", "wrap", "simulation_assumptions", "
            "samples_total_line", "indicator_table",
            "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
            "breakdown_table", "plot_error_curves", "table6_frame", "claim6_html",
-           "plot_indicator_summary"]
+           "plot_indicator_summary", "SHORT_LABELS"]
 
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
 INDICATORS`)."""
 
-def html_table(df: pd.DataFrame, index: bool = True, text_columns=()):
-    """A table for the book: complete, long cells and headers wrapped to the column.
+_TABLE_CSS = ("<style>table.rins-table {border-collapse: collapse; max-width: 100%; "
+              "margin: 0.2em 0 0.8em 0;} table.rins-table th, table.rins-table td "
+              "{white-space: normal; overflow-wrap: break-word; padding: 0.15em 0.45em; "
+              "text-align: right; vertical-align: top; border-bottom: 1px solid #ddd;} "
+              "table.rins-table thead th {vertical-align: bottom; border-bottom: 1px solid "
+              "#888;} table.rins-table .rins-left {text-align: left;}</style>")
 
-    A thin wrapper of :func:`rinslib.report.plotting.book_table` (the book's table style),
-    for tables whose values are already formatted.
+
+def _cell_text(v, digits: int | None):
+    """One table value as text: floats to ``digits`` significant digits (integral exact)."""
+    if digits is None or isinstance(v, (bool, np.bool_, str)) or not isinstance(
+            v, (float, np.floating)):
+        return v
+    return _num(float(v), digits) if not float(v).is_integer() or abs(v) >= 1e5 \
+        else f"{v:.0f}"
+
+
+def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: int | None = None):
+    """A table for the book: complete, long cells and headers wrapped to the column.
 
     Parameters
     ----------
@@ -46,12 +60,38 @@ def html_table(df: pd.DataFrame, index: bool = True, text_columns=()):
         ``False`` hides the index (for a 0-based index beside a claim or a name).
     text_columns : sequence of str
         Columns of text, aligned left (numbers are aligned right).
+    digits : int, optional
+        Significant digits of float values (integral floats exact); default as stored.
 
     Returns
     -------
     IPython.display.HTML
+        ``df.to_html`` with CSS ``white-space: normal`` on every cell (deterministic output,
+        no random ids), class ``rins-table``.
     """
-    return book_table(df, index=index, left=text_columns)
+    import re
+
+    from IPython.display import HTML
+
+    shown = df.copy()
+    for c in shown.columns:
+        shown[c] = [_cell_text(v, digits) for v in shown[c]]
+    html = shown.to_html(index=index, classes="rins-table", border=0, na_rep="—",
+                         justify="right")
+    offset = shown.index.nlevels if index else 0
+    cols = [list(shown.columns).index(c) + offset for c in text_columns]
+
+    def row(m):
+        cells = list(re.finditer(r"<(t[hd])((?: [^>]*)?)>", m.group(0)))
+        out, last = [], 0
+        for k, c in enumerate(cells):
+            if k in cols and "class=" not in c.group(2):
+                out.append(m.group(0)[last:c.start()]
+                           + f'<{c.group(1)}{c.group(2)} class="rins-left">')
+                last = c.end()
+        return "".join(out) + m.group(0)[last:]
+
+    return HTML(_TABLE_CSS + re.sub(r"<tr[^>]*>.*?</tr>", row, html, flags=re.S))
 
 
 def wrap(lines, width: int = 88) -> str:
@@ -506,9 +546,10 @@ def claim6_html(claims: pd.DataFrame):
                                                          "verdict"))
 
 
-_SHORT_LABELS = {"lat_m": "latitude (m)", "lon_m": "longitude (m)", "ve_mps": "east vel. (m/s)",
+SHORT_LABELS = {"lat_m": "latitude (m)", "lon_m": "longitude (m)", "ve_mps": "east vel. (m/s)",
                  "vn_mps": "north vel. (m/s)", "roll_arcsec": "roll (arcsec)",
                  "pitch_arcsec": "pitch (arcsec)", "yaw_arcsec": "yaw (arcsec)"}
+"""Indicator name -> short label with its display unit (figure axes)."""
 
 
 def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "minmax",
@@ -564,7 +605,7 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
             ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.25, lw=0)
             ax.axhline(0.0, color="0.5", lw=0.5)
             if c == 0:
-                ax.set_ylabel(_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
+                ax.set_ylabel(SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
             ax.tick_params(labelsize=9)
     t_end = float(t[-1])
     for ax in axes[-1]:
@@ -617,7 +658,7 @@ def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = 
                     color=scheme_color(res.config.scheme), capsize=2, lw=1,
                     label=scheme_label(res.config.scheme))
     ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xticks(xs, [_SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES], fontsize=9)
+    ax.set_xticks(xs, [SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES], fontsize=9)
     ax.set_ylabel(f"mean / mean of {scheme_label(results[ref].config.scheme, short=True)}")
     ax.set_ylim(bottom=0)
     ax.grid(axis="x", visible=False)
