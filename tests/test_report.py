@@ -70,3 +70,114 @@ def test_table_shapes():
     assert len(t) == 16 and t["angle (deg)"].eq(180).all()
     assert math.isclose(residual_table("scale").loc[scheme_label(get_scheme("option1")),
                                                     "max z"], round(4 * math.pi, 4))
+
+
+# -- the book's presentation (tables complete and flat, figures one per cell) ----------------
+def test_book_style_sets_150_dpi_and_untruncated_tables():
+    import matplotlib
+    import pandas as pd
+
+    from rinslib.report.plotting import use_book_style
+
+    use_book_style()
+    assert matplotlib.rcParams["figure.dpi"] == 150 == matplotlib.rcParams["savefig.dpi"]
+    assert matplotlib.rcParams["figure.figsize"][0] <= 7.0
+    assert min(matplotlib.rcParams[k] for k in ("xtick.labelsize", "ytick.labelsize",
+                                                "legend.fontsize")) >= 9
+    for opt in ("display.max_rows", "display.max_columns", "display.max_colwidth"):
+        assert pd.get_option(opt) is None
+
+
+def test_option5_sequence_table_is_complete_in_the_book():
+    from rinslib.report.plotting import book_table
+
+    t = sequence_table(get_scheme("option5"))
+    assert len(t) == 64 and list(t.index) == list(range(1, 65))
+    html = book_table(t).data
+    assert html.count("<tr") == 64 + 2  # two header rows (columns, index name)
+    assert "..." not in html and "rl-table" in html
+
+
+def test_properties_table_has_no_dict_valued_columns():
+    from rinslib.report.schemes import properties_table
+
+    df = properties_table()
+    assert not any(isinstance(v, dict) for col in df.columns for v in df[col])
+    assert {"max cum. z (deg)", "max cum. y (deg)", "max alpha (deg)",
+            "max beta (deg)"} <= set(df.columns)
+    assert df.loc["option1", "max cum. z (deg)"] == 720.0
+    narrow = properties_table(by_property=True)
+    assert list(narrow.columns) == list(df.index) and narrow.shape == df.T.shape
+
+
+def test_claims_tables_have_a_meaningful_index():
+    from rinslib.report.schemes import scheme_claims_table
+
+    t = scheme_claims_table()
+    assert list(t.index.names) == ["claim", "scheme"]
+    assert set(t.index.get_level_values("claim")) == {1, 2, 3}
+
+
+def test_book_table_formats_without_changing_values():
+    import pandas as pd
+
+    from rinslib.report.plotting import book_table, clip_noise
+
+    df = pd.DataFrame({"x": [3.14159265, 180.0, 0.0], "t": ["a b", "c", "d"]})
+    html = book_table(df, index=False, left=["t"]).data
+    assert ">3.1416<" in html and ">180<" in html and ">0<" in html
+    assert 'class="rl-left">a b<' in html and "<th>0</th>" not in html
+    assert df["x"].iloc[0] == 3.14159265
+    assert list(clip_noise([1e-15, 2.0, -3e-13])) == [0.0, 2.0, 0.0]
+
+
+def test_figures_are_one_figure_with_the_expected_panels():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rinslib.report.residuals import profile_effect_figure, residual_grid_figure
+    from rinslib.report.schemes import cumulative_angle_figure, odd_symmetry_figure
+    from rinslib.report.velocity import velocity_horizon_figure
+
+    n = len(OPTIONS)
+    cases = [(cumulative_angle_figure(), 2 * n), (odd_symmetry_figure("option5"), 1),
+             (residual_grid_figure("scale", "per unit"), 3 * n),
+             (profile_effect_figure((1, 10)), 1), (velocity_horizon_figure("all"), 2)]
+    for fig, panels in cases:
+        assert len(fig.axes) == panels
+        assert fig.get_size_inches()[0] <= 7.0 + 1e-9
+        plt.close(fig)
+    plt.close("all")
+
+
+def test_exact_zeros_are_drawn_as_zeros():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from rinslib.report.residuals import residual_grid_figure
+
+    fig = residual_grid_figure("scale", "per unit")
+    assert fig.exact_zero_axes == ("x",)  # the scale-factor x residual cancels exactly
+    for ax in fig.axes[0::3]:
+        assert not np.any(ax.lines[0].get_ydata())
+    assert residual_grid_figure("drift", "e/w").exact_zero_axes == ()
+    plt.close("all")
+
+
+def test_equations_are_split_into_short_lines():
+    import sympy as sp
+
+    from rinslib.closed_forms import ERRORS
+    from rinslib.report.residuals import (EQUATION_WIDTH, drift_matrix_equations,
+                                          increment_equations, split_equation)
+
+    eqs = [e for kind in ("outer", "inner") for err in ERRORS
+           for e in increment_equations(kind, err)] + drift_matrix_equations("outer")
+    assert len(eqs) == 2 * 3 * len(ERRORS) + 9
+    for e in eqs:
+        for line in e.split("\\\\"):
+            assert len(line) <= EQUATION_WIDTH + 80, line
+    x, y = sp.symbols("x y")
+    assert split_equation("f", x + y) == "f = x + y"

@@ -25,7 +25,8 @@ from .schemes import catalogue_schemes, schemes_by_option
 
 __all__ = ["catalogue_horizon", "residual_table", "component_table",
            "readings_closed_form_table", "profile_effect_table", "profile_effect_percent",
-           "claim4_table", "residual_grid_figure", "profile_effect_figure"]
+           "claim4_table", "residual_grid_figure", "profile_effect_figure", "split_equation",
+           "increment_equations", "drift_matrix_equations"]
 
 PROFILE_ACCELS_DPS2 = (1, 2, 5, 10, 20, 50, 100)
 
@@ -272,51 +273,172 @@ def claim4_table(schemes=None, dwell=0.0) -> pd.DataFrame:
     return df
 
 
+# -- equations ------------------------------------------------------------------------------
+EQUATION_WIDTH = 150
+"""Longest line of an equation, in characters of LaTeX source (about 330 px typeset)."""
+
+
+def split_equation(lhs: str, expr, width: int = EQUATION_WIDTH) -> str:
+    """LaTeX of ``lhs = expr``, broken into short aligned lines when it is long.
+
+    A long expression ``c * (t_1 + t_2 + ...)`` is written as ``c (t_1 + ...`` on a first
+    line and ``+ t_k ...)`` on the next ones, with at most ``width`` LaTeX characters of
+    terms per line; the expression itself is not changed (only how it is typeset).
+
+    Parameters
+    ----------
+    lhs : str
+        LaTeX of the left-hand side.
+    expr : sympy expression
+        The right-hand side.
+    width : int
+        Longest line (characters of LaTeX source).
+
+    Returns
+    -------
+    str
+        LaTeX for :class:`IPython.display.Math` (an ``aligned`` block when split).
+    """
+    import sympy as sp
+
+    expr = sp.sympify(expr)
+    full = sp.latex(expr)
+    if len(full) <= width:
+        return f"{lhs} = {full}"
+    outer, inner = sp.Integer(1), expr
+    if expr.is_Mul:
+        adds = [a for a in expr.args if a.is_Add]
+        if adds:
+            inner = max(adds, key=lambda a: len(a.args))
+            outer = sp.Mul(*[a for a in expr.args if a is not inner])
+    terms = inner.as_ordered_terms() if inner.is_Add else [inner]
+    pieces = []
+    for k, t in enumerate(terms):
+        neg = t.could_extract_minus_sign()
+        body = sp.latex(-t if neg else t)
+        pieces.append(("- " if neg else ("" if k == 0 else "+ ")) + body)
+    lines, cur = [], ""
+    for p in pieces:
+        if cur and len(cur) + len(p) > width:
+            lines.append(cur)
+            cur = ""
+        cur = (cur + " " + p).strip()
+    lines.append(cur)
+    if outer == 1:
+        head, tail = "", ""
+    else:
+        head, tail = sp.latex(outer) + r"\Bigl(", r"\Bigr)"
+    body = (r" \\" + "\n" + r"&\qquad {} ").join(lines)
+    return rf"\begin{{aligned}}{lhs} &= {head}{body}{tail}\end{{aligned}}"
+
+
+def increment_equations(kind: str, error: str) -> list[str]:
+    """The closed-form attitude increment of one move, one equation per ENU component.
+
+    Parameters
+    ----------
+    kind : {"outer", "inner"}
+        The moving gimbal.
+    error : {"drift", "scale", "install"}
+        The unit gyro error (:func:`rinslib.closed_forms.unit_increment`).
+
+    Returns
+    -------
+    list of str
+        Three LaTeX equations for the x, y and z components (split by
+        :func:`split_equation` when long).
+    """
+    from ..closed_forms import unit_increment
+
+    sym = {"drift": r"\varepsilon", "scale": r"\delta K", "install": r"\delta A"}[error]
+    v = unit_increment(kind, error)
+    return [split_equation(rf"\Delta\phi_{{{a},{sym}}}^{{\mathrm{{{kind}}}}}", v[k])
+            for k, a in enumerate("xyz")]
+
+
+def drift_matrix_equations(kind: str = "outer") -> list[str]:
+    """The drift matrix ``J = int C_p^b dt`` of one move, one equation per entry.
+
+    Parameters
+    ----------
+    kind : {"outer", "inner"}
+        The moving gimbal.
+
+    Returns
+    -------
+    list of str
+        Nine LaTeX equations ``J_{ij}`` (rows and columns 1-3), simplified by sympy.
+    """
+    import sympy as sp
+
+    from ..closed_forms import derive
+
+    J = derive().forms[kind]["J"]
+    J = sp.Matrix(J) if isinstance(J, list) else J
+    return [split_equation(rf"J^{{\mathrm{{{kind}}}}}_{{{i + 1}{j + 1}}}",
+                           sp.simplify(J[i, j])) for i in range(3) for j in range(3)]
+
+
 # -- figures -------------------------------------------------------------------------------
-def residual_grid_figure(error: str, unit: str, title: str, schemes=None):
+def residual_grid_figure(error: str, unit: str, title: str | None = None, schemes=None):
     """The residual curves of one unit error over a common horizon (Figures 6-14 analogs).
 
     Rows are the schemes, columns the x, y and z residual divided by pi, against the swept
     angle / 90 deg over the longest cycle (:func:`catalogue_horizon`;
-    :func:`rinslib.modulation.residual_over_horizon`).
+    :func:`rinslib.modulation.residual_over_horizon`). A component that cancels exactly
+    (below 1e-12 of the figure's largest residual, numerical rounding) is drawn as 0.
 
     Parameters
     ----------
     error : {"drift", "scale", "install"}
         The unit gyro error.
     unit : str
-        Unit of the residual for the title (e.g. ``"ε/ω"``).
-    title : str
-        Start of the figure title.
+        Unit of the residual for the y labels (e.g. ``"ε/ω"``).
+    title : str, optional
+        Figure title (default none: the book's caption says it).
     schemes : iterable of Scheme or str, optional
         Default every catalogue scheme.
 
     Returns
     -------
     matplotlib.figure.Figure
-        The figure (10 in wide, 2 in per scheme).
+        One figure, 7 in wide, 1.6 in per scheme; ``fig.exact_zero_axes`` lists the axes
+        (x, y, z) whose curves are zero for every scheme.
     """
     import matplotlib.pyplot as plt
 
+    from .plotting import BOOK_FIG_WIDTH, clip_noise
+
     schemes = catalogue_schemes(schemes)
     h = catalogue_horizon(schemes)
-    fig, axes = plt.subplots(len(schemes), 3, figsize=(10, 2.0 * len(schemes)), sharex=True,
-                             sharey="col", squeeze=False)
-    for r, s in enumerate(schemes):
-        x, phi = residual_over_horizon(s, error, h)
+    curves = [residual_over_horizon(s, error, h) for s in schemes]
+    scale = max(1.0, max(float(np.abs(phi).max()) for _, phi in curves))
+    fig, axes = plt.subplots(len(schemes), 3, figsize=(BOOK_FIG_WIDTH, 1.6 * len(schemes) + 0.9),
+                             sharex=True, sharey="col", squeeze=False, layout="constrained")
+    zero = [True, True, True]
+    for r, (s, (x, phi)) in enumerate(zip(schemes, curves)):
+        phi = clip_noise(phi, scale)
         for c in range(3):
             ax = axes[r, c]
+            zero[c] = zero[c] and not np.any(phi[:, c])
             ax.plot(x, phi[:, c] / math.pi, color=scheme_color(s), lw=1.2)
             if r == 0:
                 ax.set_title(f"{'xyz'[c]} axis")
-            if c == 0:
-                ax.set_ylabel(f"{scheme_label(s, short=True)}\n[{s.status}]", fontsize=8)
-        axes[r, 0].annotate(f"{s.positions} pos.", (0.02, 0.85), xycoords="axes fraction",
-                            fontsize=7)
+        axes[r, 0].set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}\n"
+                              f"{s.positions} pos.", fontsize=9)
+    for c in range(3):
+        if zero[c]:
+            axes[0, c].set_ylim(-1, 1)
+            axes[0, c].set_yticks([0])
+            for r in range(len(schemes)):
+                axes[r, c].text(0.5, 0.5, "0 (cancels exactly)", transform=axes[r, c].transAxes,
+                                ha="center", va="bottom", fontsize=9, color="0.35")
     for ax in axes[-1]:
         ax.set_xlabel("swept angle / 90°")
-    fig.suptitle(f"{title}: attitude residual / π ({unit})", fontsize=10)
-    fig.tight_layout()
+    fig.supylabel(f"attitude residual / π ({unit})", fontsize=10)
+    if title:
+        fig.suptitle(title, fontsize=11)
+    fig.exact_zero_axes = tuple(a for a, z in zip("xyz", zero) if z)
     return fig
 
 
@@ -336,17 +458,19 @@ def profile_effect_figure(accels_dps2=PROFILE_ACCELS_DPS2, schemes=None,
     Returns
     -------
     matplotlib.figure.Figure
-        Log-log plot of :func:`profile_effect_percent` per scheme (7 x 3.5 in).
+        Log-log plot of :func:`profile_effect_percent` per scheme (7 in wide, the legend
+        beside the panel).
     """
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(7, 3.5))
+    from .plotting import BOOK_FIG_WIDTH
+
+    fig, ax = plt.subplots(figsize=(BOOK_FIG_WIDTH, 3.3))
     for s in catalogue_schemes(schemes):
         ax.loglog(accels_dps2, profile_effect_percent(s, accels_dps2, rate_dps), "o-",
-                  color=scheme_color(s), label=scheme_label(s))
+                  color=scheme_color(s), label=f"{scheme_label(s, short=True)}\n({s.status})")
     ax.set_xlabel(f"angular acceleration (deg/s²), rate {rate_dps:g} deg/s")
     ax.set_ylabel("change of drift residual (%)")
-    ax.set_title("Trapezoidal profile vs constant rate, unit gyro drift")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=9, loc="center left", bbox_to_anchor=(1.02, 0.5))
     fig.tight_layout()
     return fig

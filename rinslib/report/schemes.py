@@ -9,7 +9,7 @@
 * :func:`odd_symmetry_definitions_table` - odd-symmetry counts under each definition.
 * :func:`paper_facts` - the paper's stated facts (``data/paper_facts.json``).
 * :func:`properties_table`, :func:`odd_symmetry_listing` - the computed properties.
-* :func:`cumulative_angle_figure`, :func:`odd_symmetry_figure` - Figures 1.1 and 1.2.
+* :func:`cumulative_angle_figure`, :func:`odd_symmetry_figure` - the chapter's two figures.
 * :func:`catalogue_schemes`, :func:`schemes_by_option` - the schemes a table shows (names
   resolved here, at the edge; the models take Scheme objects only).
 """
@@ -187,7 +187,7 @@ def scheme_claims_table() -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        One row per claim and scheme: what the paper states (``data/paper_facts.json``),
+        Index (claim, scheme); what the paper states (``data/paper_facts.json``),
         what the code finds and the verdict (the conventions chapter, book/conventions.md,
         "Claims tested").
     """
@@ -222,7 +222,7 @@ def scheme_claims_table() -> pd.DataFrame:
                          "code finds": f"{c} (of which {cx} across axes), half-width "
                          f"{max(1, s.positions // 8)}",
                          "verdict": _verdict(c == stated["odd_symmetry"])})
-    return pd.DataFrame(rows).sort_values(["claim", "scheme"]).reset_index(drop=True)
+    return pd.DataFrame(rows).sort_values(["claim", "scheme"]).set_index(["claim", "scheme"])
 
 
 def odd_symmetry_definitions_table() -> pd.DataFrame:
@@ -251,25 +251,65 @@ def odd_symmetry_definitions_table() -> pd.DataFrame:
     return pd.DataFrame(rows).set_index("scheme")
 
 
-def properties_table(schemes=None) -> pd.DataFrame:
+PROPERTY_COLUMNS = {
+    "option": "option", "positions": "positions", "reading": "reading",
+    "max_cumulative_deg.z": "max cum. z (deg)", "max_cumulative_deg.y": "max cum. y (deg)",
+    "max_gimbal_deg.alpha": "max alpha (deg)", "max_gimbal_deg.beta": "max beta (deg)",
+    "closed": "closed", "compensation_period": "compensation period",
+    "cyclic_compensation_period.period": "cyclic compensation period",
+    "cyclic_compensation_period.cut": "cycle cut after position",
+    "dwell_balance_period": "dwell-balance period", "odd_symmetry": "odd symmetries",
+    "status": "status",
+}
+"""Flat, readable column names of :func:`properties_table` for the nested property keys."""
+
+
+def _flatten(record: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in record.items():
+        if isinstance(v, dict):
+            out.update(_flatten(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def properties_table(schemes=None, by_property: bool = False) -> pd.DataFrame:
     """The computed properties of each scheme (:func:`rinslib.properties.scheme_properties`).
 
     Parameters
     ----------
     schemes : iterable of Scheme or str, optional
         Default every catalogue scheme.
+    by_property : bool
+        ``True``: one row per property and one column per scheme (the narrow layout of the
+        book's column).
 
     Returns
     -------
     pandas.DataFrame
         Index the scheme name; every property of the record except source, sequence and
-        aliases (angles in deg, periods in positions).
+        aliases, the nested ones split into one column per component (no dict-valued
+        column; names :data:`PROPERTY_COLUMNS`; angles in deg, periods in positions; a
+        missing cyclic period is empty). Transposed when ``by_property``.
     """
     from ..properties import scheme_properties
 
-    return pd.DataFrame([{k: v for k, v in scheme_properties(s).items()
-                          if k not in ("source", "sequence", "aliases")}
-                         for s in catalogue_schemes(schemes)]).set_index("name")
+    rows = []
+    for s in catalogue_schemes(schemes):
+        rec = {k: v for k, v in scheme_properties(s).items()
+               if k not in ("source", "sequence", "aliases")}
+        if rec.get("cyclic_compensation_period") is None:
+            rec["cyclic_compensation_period"] = {"period": None, "cut": None}
+        flat = _flatten(rec)
+        rows.append({"name": flat.pop("name"),
+                     **{PROPERTY_COLUMNS.get(k, k): v for k, v in flat.items()}})
+    df = pd.DataFrame(rows).set_index("name")
+    if by_property:
+        df = df.astype(object).T
+        df.index.name = "property"
+        df.columns.name = None
+    return df
 
 
 def odd_symmetry_listing(scheme, limit: int = 12) -> str:
@@ -314,16 +354,18 @@ def cumulative_angle_figure(schemes=None):
     Returns
     -------
     matplotlib.figure.Figure
-        One row per scheme: left the running sums of the listed z and y angles (deg), right
-        the physical gimbal angles alpha and beta (deg), against the position.
+        One figure, 7 in wide, one row of two panels per scheme: left the running sums of
+        the listed z and y angles (deg), right the physical gimbal angles alpha and beta
+        (deg), against the position; one shared legend per column on top.
     """
     import matplotlib.pyplot as plt
     from matplotlib.ticker import MultipleLocator
 
-    from .plotting import scheme_label
+    from .plotting import BOOK_FIG_WIDTH, scheme_label
 
     schemes = catalogue_schemes(schemes)
-    fig, axes = plt.subplots(len(schemes), 2, figsize=(11, 2.3 * len(schemes)))
+    fig, axes = plt.subplots(len(schemes), 2, figsize=(BOOK_FIG_WIDTH, 1.75 * len(schemes) + 1.0),
+                             squeeze=False)
     for row, s in zip(axes, schemes):
         k = np.arange(s.positions + 1)
         cum = np.degrees(s.listed_cumulative())
@@ -335,15 +377,16 @@ def cumulative_angle_figure(schemes=None):
         row[0].set_title(scheme_label(s), fontsize=9, loc="left")
         for ax in row:
             lo, hi = ax.get_ylim()
-            ax.yaxis.set_major_locator(MultipleLocator(180 if hi - lo <= 1000 else 720))
+            step = 180 if hi - lo <= 1000 else 720 if hi - lo <= 3000 else 1440
+            ax.yaxis.set_major_locator(MultipleLocator(step))
+            ax.xaxis.set_major_locator(MultipleLocator(max(1, s.positions // 4)))
             ax.set_xlim(0, s.positions)
         row[0].set_ylabel("deg")
-    axes[0, 0].legend(loc="upper left", fontsize=8)
-    axes[0, 1].legend(loc="upper left", fontsize=8)
-    axes[-1, 0].set_xlabel("position")
-    axes[-1, 1].set_xlabel("position")
-    fig.suptitle("Cumulative rotation angle per option (cf. paper Figures 2-5)", y=1.0)
-    fig.tight_layout()
+    for c, title in enumerate(("listed sums (the paper's measure)", "physical gimbal angles")):
+        axes[0, c].legend(loc="lower left", bbox_to_anchor=(0.0, 1.25), ncol=1, fontsize=9,
+                          title=title, title_fontsize=9, alignment="left")
+        axes[-1, c].set_xlabel("position")
+    fig.tight_layout(h_pad=0.6)
     return fig
 
 
@@ -359,29 +402,33 @@ def odd_symmetry_figure(scheme):
     -------
     matplotlib.figure.Figure
         The listed running sums (deg) against the position, the two windows of the first
-        relation across axes shaded (cf. the paper's Figure 5).
+        relation across axes shaded (cf. the paper's Figure 5); 7 in wide, legend below.
     """
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MultipleLocator
 
     from ..properties import odd_symmetries
-    from .plotting import scheme_label
+    from .plotting import BOOK_FIG_WIDTH, scheme_label
 
     s = catalogue_schemes([scheme])[0]
     rel = odd_symmetries(s)
     cum = np.degrees(s.listed_cumulative())
     k = np.arange(s.positions + 1)
-    fig, ax = plt.subplots(figsize=(11, 3.2))
+    fig, ax = plt.subplots(figsize=(BOOK_FIG_WIDTH, 3.4))
     ax.step(k, cum[:, 0], where="post", label="z (listed sum)")
     ax.step(k, cum[:, 1], where="post", ls="--", label="y (listed sum)")
     cross = [r for r in rel if r.axis_in != r.axis_out]
     if cross:
         r = cross[0]
         (a0, a1), (b0, b1) = r.windows()
-        ax.axvspan(a0, a1, color="C0", alpha=0.12, label=f"{r.axis_in} {a0}-{a1}")
-        ax.axvspan(b0, b1, color="C1", alpha=0.12, label=f"{r.axis_out} {b0}-{b1}")
+        ax.axvspan(a0, a1, color="C0", alpha=0.12, label=f"{r.axis_in}, positions {a0}-{a1}")
+        ax.axvspan(b0, b1, color="C1", alpha=0.12, label=f"{r.axis_out}, positions {b0}-{b1}")
     ax.set_xlabel("position")
     ax.set_ylabel("deg")
     ax.set_xlim(0, s.positions)
-    ax.legend(ncol=4, fontsize=8, loc="lower left")
-    ax.set_title(f"Odd-symmetric segments, {scheme_label(s)} (cf. paper Figure 5)", fontsize=10)
+    lo, hi = ax.get_ylim()
+    ax.yaxis.set_major_locator(MultipleLocator(90 if hi - lo <= 400 else 180))
+    ax.legend(ncol=4, fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    ax.set_title(f"Odd-symmetric segments, {scheme_label(s)}", fontsize=10)
+    fig.tight_layout()
     return fig

@@ -160,13 +160,16 @@ def velocity_horizon_figure(source: str = "all", schemes=None):
     Returns
     -------
     matplotlib.figure.Figure
-        Two panels (east, north), g/omega per unit error against swept angle / 90 deg.
+        One figure, 7 in wide: two panels (east, north), g/omega per unit error against
+        swept angle / 90 deg, one shared legend below them.
     """
     import matplotlib.pyplot as plt
 
+    from .plotting import BOOK_FIG_WIDTH
+
     schemes = catalogue_schemes(schemes)
     h = catalogue_horizon(schemes)
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharex=True)
+    fig, axes = plt.subplots(1, 2, figsize=(BOOK_FIG_WIDTH, 4.0), sharex=True)
     for s in schemes:
         x, v = velocity_over_horizon(s, source, h)
         for k, ax in enumerate(axes):
@@ -175,6 +178,8 @@ def velocity_horizon_figure(source: str = "all", schemes=None):
         ax.set_title(f"{name} velocity error")
         ax.set_xlabel("swept angle / 90°")
     axes[0].set_ylabel("δv (g/ω per unit error)")
-    axes[1].legend(fontsize=7)
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9,
+               bbox_to_anchor=(0.5, 0.0))
+    fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig
