@@ -130,7 +130,7 @@ table.rl-table td.rl-left, table.rl-table th.rl-left, table.rl-table tbody th
 </style>"""
 
 
-def _fmt_number(v, digits: int):
+def _fmt_number(v, digits: int, decimals: int | None = None):
     import math
     import numbers
 
@@ -140,6 +140,8 @@ def _fmt_number(v, digits: int):
         return str(v)
     if math.isnan(v):
         return ""
+    if decimals is not None:
+        return f"{v + 0.0:.{decimals}f}".replace("-0." + "0" * decimals, "0." + "0" * decimals)
     if v == 0:
         return "0"
     if float(v).is_integer() and abs(v) < 10 ** digits:
@@ -147,7 +149,7 @@ def _fmt_number(v, digits: int):
     return f"{v:.{digits}g}"
 
 
-def book_table(df, index: bool = True, digits: int = 5, left=()):
+def book_table(df, index: bool = True, digits: int = 5, left=(), decimals: int | None = None):
     """A table for the book's column: complete, wrapping long text, numbers rounded.
 
     Parameters
@@ -158,6 +160,9 @@ def book_table(df, index: bool = True, digits: int = 5, left=()):
         Show the index (``False`` for a meaningless 0-based index).
     digits : int
         Significant digits of the floats (integers and integral floats shown exactly).
+    decimals : int, optional
+        Fixed number of decimals for every float instead (columns of numbers that are
+        compared line by line).
     left : iterable of str
         Text columns to align left (long text wraps inside the column); the index labels
         are always aligned left.
@@ -171,7 +176,7 @@ def book_table(df, index: bool = True, digits: int = 5, left=()):
 
     shown = df.copy()
     for c in shown.columns:
-        shown[c] = [_fmt_number(v, digits) for v in shown[c]]
+        shown[c] = [_fmt_number(v, digits, decimals) for v in shown[c]]
     body = shown.to_html(index=index, escape=True, classes="rl-table", border=0,
                          na_rep="", justify="right")
     names = [str(x) for x in shown.columns]
