@@ -16,7 +16,7 @@ import pandas as pd
 
 from .. import errormodel as em
 from .plotting import scheme_color, scheme_label
-from .simulation import SHORT_LABELS as _SHORT, html_table
+from .simulation import SHORT_LABELS as _SHORT, html_table, log_axis_labels
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
 from ..units import ARCSEC, INDICATOR_NAMES, INDICATORS, SCHULER_PERIOD_S, indicator_factors
 
@@ -608,8 +608,10 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
     ax.legend(handles, labels, fontsize=9, loc="center", handlelength=2.5)
     flat[6].set_xlabel(xlabel, fontsize=9)
     flat[7].set_xlabel(xlabel, fontsize=9)
-    flat[5].tick_params(labelbottom=True)
+    flat[5].tick_params(which="both", labelbottom=True)
     flat[5].set_xlabel(xlabel, fontsize=9)
+    for ax in flat[:7]:
+        log_axis_labels(ax)
     if title:
         fig.suptitle(title)
     fig.tight_layout(h_pad=0.5)

@@ -26,7 +26,7 @@ __all__ = ["INDICATOR_LABELS", "html_table", "wrap", "simulation_assumptions", "
            "samples_total_line", "indicator_table",
            "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
            "breakdown_table", "plot_error_curves", "table6_frame", "claim6_html",
-           "plot_indicator_summary", "SHORT_LABELS"]
+           "plot_indicator_summary", "SHORT_LABELS", "log_axis_labels"]
 
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
@@ -616,6 +616,30 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.4, w_pad=0.3)
     return fig
+
+
+def log_axis_labels(ax, decades: float = 1.5) -> None:
+    """Plain-number labels on the log axes of ``ax`` (``2000``, not ``2 x 10^3``).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Axes with final limits.
+    decades : float
+        An axis spanning fewer decades also labels the minor ticks at 2 and 5.
+    """
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    plain = FuncFormatter(lambda v, _: f"{v:g}")
+    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
+        if axis.get_scale() != "log":
+            continue
+        axis.set_major_formatter(plain)
+        if lo > 0 and math.log10(hi / lo) < decades:
+            axis.set_minor_locator(LogLocator(subs=(2.0, 5.0)))
+            axis.set_minor_formatter(plain)
+        else:
+            axis.set_minor_formatter(NullFormatter())
 
 
 _MARKERS = ("o", "s", "^", "D", "v", "P", "X")
