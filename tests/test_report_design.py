@@ -1,5 +1,7 @@
 """Studies and tables of the chapter "Designing a rotation scheme" (rinslib.report.design)."""
+import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 
 from rinslib import get_scheme
 from rinslib.design import Constraints, candidate_metrics, search
@@ -24,14 +26,48 @@ def test_beyond_paper_counts_dominating_schemes():
 
 
 def test_strict_option3_is_infeasible_and_tables_show_the_ranking():
-    (kw, msg), = RD.strict_option3(({"max_run": 1},))
-    assert kw == {"max_run": 1} and "infeasible" in msg and "max_run" in msg
+    t = RD.strict_option3_table(({"max_run": 1},))
+    assert list(t["added constraint"]) == ["max_run = 1"]
+    msg = t["result of the search"].iloc[0]
+    assert "infeasible" in msg and "max_run" in msg
     res = search(Constraints(32, "90", block=16))
     t = RD.ranking_table(res, 3)
     assert list(t.index) == [1, 2, 3] and t["sequence"].iloc[0] == res.sequences[0]
-    assert res.constraints.describe() in RD.result_header(res)
+    st = RD.search_table(res, {"extra row": 7})
+    assert list(st.columns) == ["item", "value"]
+    assert "; ".join(st.loc[st["item"] == "constraint", "value"]) == res.constraints.describe()
+    assert list(st["value"].iloc[-3:]) == ["64", st["value"].iloc[-2], "7"]
     s = RD.spread_table({"A": res})
     assert s.loc["max scale", ("A (64)", "min")] <= s.loc["max scale", ("A (64)", "max")]
+    d = RD.max_drift_table("option4", {"A": res})
+    assert d.loc["A", "admissible schemes"] == 64 and 0 <= d.iloc[0, 1] <= 64
+
+
+def test_book_tables_are_complete_wrapping_and_without_a_default_index():
+    seq = "E E G G F F H H H H F F G G E E " * 4
+    assert RD.group_letters(seq.strip()) == " ".join(["EEGGFFHHHHFFGGEE"] * 4)
+    df = RD.ranking_table(search(Constraints(16, "90")), 8)
+    html = RD.html_table(df, "rank").data
+    assert html.count("<tr>") == 1 + 1 + 8  # header, index name, 8 ranks: nothing cut
+    assert "white-space: normal" in html and "monospace" in html and "T_rl-rank" in html
+    assert "EEGG" in html.replace(" ", "")
+    plain = RD.html_table(pd.DataFrame({"a": [1.23456], "b": ["x"]}), "p", index=False).data
+    assert "1.235" in plain and "row_heading" not in plain
+    assert RD.offset_cut_line({"offsets": {k: 100 * k for k in range(1, 16)},
+                               "sequences": [0] * 5}, width=60).count("\n") >= 2
+    assert all(len(line) <= 60 for line in RD.offset_cut_line(
+        {"offsets": {k: 100 * k for k in range(1, 16)}, "sequences": [0]}, width=60).split("\n"))
+
+
+def test_metrics_comparison_and_spread_figure_for_the_column():
+    t = RD.metrics_comparison_table([get_scheme("option1")], keys=("max_drift_x", "max_scale_z"))
+    assert list(t.columns) == [("max drift", "x"), ("max scale", "z")]
+    assert t.index.name == "scheme"
+    res = search(Constraints(16, "90"))
+    fig = RD.spread_figure({"A": res})
+    w, _ = fig.get_size_inches()
+    assert w <= 7 and fig.dpi == 150 and len(fig.axes) == 3
+    plt.close(fig)
 
 
 def test_linear_indicators_in_si_and_display_units():
@@ -40,3 +76,9 @@ def test_linear_indicators_in_si_and_display_units():
     assert ind["catalogue"].shape == (1, 7) and ind["x"].shape == (1, 7)
     assert np.allclose(ind["catalogue"][0, :4], si[0, :4])
     assert np.allclose(ind["catalogue"][0, 4:], np.degrees(si[0, 4:]) * 3600)
+
+
+def test_book_tables_align_text_left_and_numbers_right():
+    html = RD.html_table(pd.DataFrame({"n": [1], "what": ["words"]}), "al", index=False).data
+    assert "#T_rl-al_row0_col0 {\n  text-align: right;" in html
+    assert "#T_rl-al_row0_col1 {\n  text-align: left;" in html

@@ -11,6 +11,8 @@ resolved here, at the edge.
 """
 from __future__ import annotations
 
+import textwrap
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -26,13 +28,13 @@ from ..studies import analyse
 from ..units import INDICATORS, indicator_factors
 from .plotting import scheme_label
 
-__all__ = ["SIZE_SPACES", "BEYOND_SPACES", "option5_interpretations", "dominates",
-           "beyond_paper", "linear_indicators", "space_table", "strict_option3",
-           "result_header", "ranking_table", "blocks_per_state_table", "offset_cut_line",
-           "interpretations_table", "option5_summary", "spread_figure", "spread_table",
-           "max_drift_lines", "beyond_table", "best_dominating", "candidate_scheme",
-           "metrics_comparison_table", "candidate_indicators", "indicator_table",
-           "indicator_comparison_lines"]
+__all__ = ["SIZE_SPACES", "BEYOND_SPACES", "interpretations_table", "dominates",
+           "beyond_paper", "linear_indicators", "space_table", "strict_option3_table",
+           "search_table", "ranking_table", "group_letters", "html_table",
+           "blocks_per_state_table", "offset_cut_line", "option5_table", "spread_figure",
+           "spread_table", "max_drift_table", "beyond_table", "best_dominating",
+           "candidate_scheme", "metrics_comparison_table", "candidate_indicators",
+           "indicator_table", "indicator_comparison_table"]
 
 SIZE_SPACES = {
     "16 x A-D, cycle cancels": Constraints(16, "180"),
@@ -57,7 +59,7 @@ BEYOND_SPACES = {
 }
 """The spaces searched for schemes beyond the paper (:func:`beyond_paper`)."""
 
-_INDICATOR_COLUMNS = [f"{short} {ind.unit}" for short, ind in zip(
+_INDICATOR_COLUMNS = [f"{short} ({ind.unit})" for short, ind in zip(
     ("lat", "lon", "vE", "vN", "roll", "pitch", "yaw"), INDICATORS)]
 """Short column headers of the seven indicators of :data:`rinslib.units.INDICATORS`."""
 
@@ -65,7 +67,7 @@ _INDICATOR_COLUMNS = [f"{short} {ind.unit}" for short, ind in zip(
 # ------------------------------------------------------------------------------------------
 # Studies
 # ------------------------------------------------------------------------------------------
-def option5_interpretations(limit: int = 5_000_000) -> list[dict]:
+def interpretations_table(limit: int = 5_000_000) -> pd.DataFrame:
     """How many 64-position E-H schemes meet each reading of Option 5's compensation claim.
 
     Parameters
@@ -75,10 +77,10 @@ def option5_interpretations(limit: int = 5_000_000) -> list[dict]:
 
     Returns
     -------
-    list of dict
-        Per reading of "full error compensation every 16 positions": ``reading``,
-        ``admissible``, and the counts after the exclusion of option4's blocks, after that
-        with the odd-symmetry count 12, and with the four Fig. 5 relations.
+    pandas.DataFrame
+        Indexed by the reading of "full error compensation every 16 positions": the
+        ``admissible`` count, and the counts after the exclusion of option4's blocks, after
+        that with the odd-symmetry count 12, and with the four Fig. 5 relations.
     """
     rows = []
     readings = {
@@ -101,7 +103,7 @@ def option5_interpretations(limit: int = 5_000_000) -> list[dict]:
             row[label] = int(check_constraints(base.codes, c, base.table).sum()) if base.found \
                 else 0
         rows.append(row)
-    return rows
+    return pd.DataFrame(rows).set_index("reading")
 
 
 def dominates(m1: dict, m2: dict, types=("drift", "scale", "install"), tol=1e-9) -> bool:
@@ -234,7 +236,8 @@ def space_table(spaces: dict | None = None) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def strict_option3(formalisations=({"max_run": 1}, {"reciprocating": True})) -> list[tuple]:
+def strict_option3_table(formalisations=({"max_run": 1}, {"reciprocating": True})
+                         ) -> pd.DataFrame:
     """The strict formalisations of ref [25]'s principles and why they are infeasible.
 
     Parameters
@@ -244,35 +247,43 @@ def strict_option3(formalisations=({"max_run": 1}, {"reciprocating": True})) -> 
 
     Returns
     -------
-    list of tuple
-        ``(fields, message)``: the :class:`rinslib.design.Infeasible` message of each
-        (``"feasible"`` if a scheme exists).
+    pandas.DataFrame
+        Per formalisation: ``added constraint`` (``field = value``) and ``result of the
+        search`` (the :class:`rinslib.design.Infeasible` message, or ``"feasible"``).
     """
-    out = []
+    rows = []
     for kw in formalisations:
         try:
             search(Constraints(16, "180", **kw))
-            out.append((kw, "feasible"))
+            msg = "feasible"
         except Infeasible as exc:
-            out.append((kw, str(exc)))
-    return out
+            msg = str(exc)
+        rows.append({"added constraint": ", ".join(f"{k} = {v}" for k, v in kw.items()),
+                     "result of the search": msg})
+    return pd.DataFrame(rows)
 
 
-def result_header(res: SearchResult) -> str:
-    """Two lines naming a search's constraints, its admissible count and its objective.
+def search_table(res: SearchResult, extra: dict | None = None) -> pd.DataFrame:
+    """A search's constraints (one per row), its admissible count and its objective.
 
     Parameters
     ----------
     res : SearchResult
         A search result.
+    extra : dict, optional
+        ``{item: value}`` rows appended at the end.
 
     Returns
     -------
-    str
-        The constraint description, then ``admissible: n | objective: name - meaning``.
+    pandas.DataFrame
+        Columns ``item`` and ``value``; the rows ``constraint`` split
+        :meth:`rinslib.design.Constraints.describe` at its ``"; "``.
     """
-    return (f"{res.constraints.describe()}\nadmissible: {res.found} | objective: "
-            f"{res.objective} - {OBJECTIVES[res.objective]}")
+    rows = [("constraint", c) for c in res.constraints.describe().split("; ")]
+    rows += [("admissible sequences", str(res.found)),
+             ("objective", f"{res.objective}: {OBJECTIVES[res.objective]}")]
+    rows += [(k, str(v)) for k, v in (extra or {}).items()]
+    return pd.DataFrame(rows, columns=["item", "value"])
 
 
 def ranking_table(res: SearchResult, n: int = 8,
@@ -291,16 +302,85 @@ def ranking_table(res: SearchResult, n: int = 8,
     Returns
     -------
     pandas.DataFrame
-        Indexed by rank, with the sequence and one ``"<key> x/y/z"`` column per key.
+        Indexed by rank, with the full sequence and one ``"<max|mean> <type> x/y/z"`` column
+        per key (2 decimals).
     """
     out = []
     for k in range(min(n, res.found)):
         m = res.metrics_of(k)
         row = {"rank": k + 1, "sequence": res.sequences[k]}
         for key in keys:
-            row[key + " x/y/z"] = "/".join(f"{m[f'{key}_{a}']:.2f}" for a in "xyz")
+            row[key.replace("_", " ") + " x/y/z"] = "/".join(f"{m[f'{key}_{a}']:.2f}"
+                                                             for a in "xyz")
         out.append(row)
     return pd.DataFrame(out).set_index("rank")
+
+
+def group_letters(sequence: str, n: int = 16) -> str:
+    """A letter sequence without spaces, in groups of ``n`` moves.
+
+    Parameters
+    ----------
+    sequence : str
+        Letters, separated by spaces or not.
+    n : int
+        Group length (moves).
+
+    Returns
+    -------
+    str
+        The groups joined by single spaces (a table cell wraps between them).
+    """
+    s = sequence.replace(" ", "")
+    return " ".join(s[i:i + n] for i in range(0, len(s), n))
+
+
+def html_table(df: pd.DataFrame, name: str, index: bool = True,
+               formats: dict | None = None, mono=("sequence",), precision: int = 3,
+               group: int = 16):
+    """A table for the book: complete, wrapping text, monospace sequences.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The table (never truncated: every row and column is written).
+    name : str
+        A name unique on the page (the id of the table's style).
+    index : bool
+        Whether to write the index (set a meaningful one, or pass False).
+    formats : dict, optional
+        ``{column: format string}`` (``"{:.0f}"``); other floats get ``precision``.
+    mono : tuple of str
+        Columns shown in monospace, their letters grouped by :func:`group_letters`.
+    precision : int
+        Decimals of the floats without a format.
+    group : int
+        Moves per group of the ``mono`` columns.
+
+    Returns
+    -------
+    IPython.display.HTML
+        The table with its scoped style: cells wrap (``white-space: normal``), text
+        left-aligned, numbers right-aligned.
+    """
+    from IPython.display import HTML
+
+    d = df.copy()
+    mono = [c for c in mono if c in d.columns]
+    for c in mono:
+        d[c] = [group_letters(v, group) for v in d[c]]
+    st = d.style.set_uuid(f"rl-{name}").format(formats or {}, precision=precision)
+    if not index:
+        st = st.hide(axis="index")
+    cell = "white-space: normal; padding: 0.2em 0.4em; vertical-align: top;"
+    st = st.set_table_styles([{"selector": "td", "props": cell},
+                              {"selector": "th", "props": cell + " text-align: left;"}])
+    text = [c for c in d.columns if not pd.api.types.is_numeric_dtype(d[c])]
+    for cols, align in ((text, "left"), ([c for c in d.columns if c not in text], "right")):
+        st = st.set_properties(subset=cols, **{"text-align": align}) if cols else st
+    if mono:
+        st = st.set_properties(subset=mono, **{"font-family": "monospace"})
+    return HTML(st.to_html())
 
 
 def blocks_per_state_table(ob: dict) -> pd.DataFrame:
@@ -322,8 +402,8 @@ def blocks_per_state_table(ob: dict) -> pd.DataFrame:
     return bps.unstack("cy deg")
 
 
-def offset_cut_line(ob: dict, positions: int = 64) -> str:
-    """How many sequences come from cutting block chains at an offset, by cut.
+def offset_cut_line(ob: dict, positions: int = 64, width: int = 88) -> str:
+    """How many sequences come from cutting block chains at an offset, by cut (wrapped text).
 
     Parameters
     ----------
@@ -331,33 +411,20 @@ def offset_cut_line(ob: dict, positions: int = 64) -> str:
         :func:`rinslib.design.offset_block_sequences` output.
     positions : int
         Cycle length of ``ob`` (moves).
+    width : int
+        Line width of the wrapped text (characters).
 
     Returns
     -------
     str
-        One line: the count and ``{cut position: count}``.
+        The count, then ``cut: count`` per cut position, wrapped at ``width``.
     """
-    return (f"{positions}-sequences cut at an offset: {len(ob['sequences'])} | by cut: "
-            f"{dict(sorted(ob['offsets'].items()))}")
+    by_cut = ", ".join(f"{k}: {v}" for k, v in sorted(ob["offsets"].items()))
+    return textwrap.fill(f"{positions}-position sequences cut at an offset: "
+                         f"{len(ob['sequences'])}; by cut position, {by_cut}.", width)
 
 
-def interpretations_table(limit: int = 5_000_000) -> pd.DataFrame:
-    """:func:`option5_interpretations` as a table indexed by the reading.
-
-    Parameters
-    ----------
-    limit : int
-        Cap on the sequences materialised per search.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Counts per reading of the compensation claim.
-    """
-    return pd.DataFrame(option5_interpretations(limit)).set_index("reading")
-
-
-def option5_summary(res: SearchResult, scheme: Scheme | str = "option5") -> str:
+def option5_table(res: SearchResult, scheme: Scheme | str = "option5") -> pd.DataFrame:
     """The constraints, count, cancelling cuts and odd-symmetry counts of Option 5.
 
     Parameters
@@ -369,17 +436,17 @@ def option5_summary(res: SearchResult, scheme: Scheme | str = "option5") -> str:
 
     Returns
     -------
-    str
-        Four lines: constraints; admissible count; the cuts at which the 16-blocks of rank
-        1 cancel; the odd-symmetry counts of ``scheme`` by kind.
+    pandas.DataFrame
+        :func:`search_table` with two more rows: the cuts at which the 16-blocks of rank 1
+        cancel, and the odd-symmetry counts of ``scheme`` by kind.
     """
     off = cancelling_offsets(res.codes, res.constraints.block, res.table)
     s = resolve_scheme(scheme)
-    kinds = {k: odd_symmetry_count(s, kind=k) for k in ("point", "mirror", "negated-copy")}
-    return "\n".join([
-        res.constraints.describe(), f"admissible: {res.found}",
-        f"cuts at which the 16-blocks cancel, rank 1: {[int(o) for o in np.nonzero(off[0])[0]]}",
-        f"odd-symmetry counts of the catalogue's Option 5 by kind: {kinds}"])
+    kinds = ", ".join(f"{k} {odd_symmetry_count(s, kind=k)}"
+                      for k in ("point", "mirror", "negated-copy"))
+    cuts = ", ".join(str(int(o)) for o in np.nonzero(off[0])[0])
+    return search_table(res, {"cuts at which the 16-blocks of rank 1 cancel": cuts,
+                              "odd-symmetry counts of the catalogue's Option 5": kinds})
 
 
 def _summed(res: SearchResult, kind: str, et: str) -> np.ndarray:
@@ -397,21 +464,23 @@ def spread_figure(results: dict):
     Returns
     -------
     matplotlib.figure.Figure
-        Three panels (drift, scale, install): max and mean of the sum over x, y, z per
-        result (units of :mod:`rinslib.design.objectives`).
+        Three panels (drift, scale factor, installation), 7 in wide at 150 dpi: max and
+        mean of the sum over x, y, z per result (units of :mod:`rinslib.design.objectives`),
+        rounded to 1e-9 so that equal values plot as equal.
     """
-    fig, axes = plt.subplots(1, 3, figsize=(11, 3.6))
+    fig, axes = plt.subplots(1, 3, figsize=(7, 3.0), dpi=150)
+    titles = {"drift": "drift", "scale": "scale factor", "install": "installation"}
     for ax, et in zip(axes, ("drift", "scale", "install")):
         data, labels = [], []
-        for lab, res in results.items():
-            for kind in ("max", "mean"):
-                data.append(_summed(res, kind, et))
-                labels.append(f"{kind} {lab}")
-        ax.boxplot(data, tick_labels=labels)
-        ax.set_title(f"{et}: sum over x, y, z")
-        ax.tick_params(axis="x", rotation=45)
-    fig.suptitle("Spread of residual metrics among admissible 64-position schemes "
-                 "(reconstruction candidates, not the paper's Table 2)")
+        for kind in ("max", "mean"):
+            for lab, res in results.items():
+                data.append(np.round(_summed(res, kind, et), 9))  # no rounding noise
+                labels.append(f"{kind}\n{lab}")
+        ax.boxplot(data, tick_labels=labels, widths=0.6)
+        ax.set_title(titles[et], fontsize=10)
+        ax.tick_params(labelsize=9)
+        ax.set_ylim(bottom=0)
+    axes[0].set_ylabel("residual, sum over x, y, z", fontsize=9)
     fig.tight_layout()
     return fig
 
@@ -444,7 +513,7 @@ def spread_table(results: dict) -> pd.DataFrame:
                      axis=1)
 
 
-def max_drift_lines(reference: Scheme | str, results: dict) -> str:
+def max_drift_table(reference: Scheme | str, results: dict) -> pd.DataFrame:
     """How many admissible schemes reach a reference's maximum drift residual on every axis.
 
     Parameters
@@ -456,19 +525,19 @@ def max_drift_lines(reference: Scheme | str, results: dict) -> str:
 
     Returns
     -------
-    str
-        The reference's max drift x/y/z (eps/omega), then one line per result.
+    pandas.DataFrame
+        Indexed by ``reading``: the admissible count and how many have a max drift residual
+        <= the reference's on every axis (its x/y/z values, eps/omega, in the header).
     """
     s = resolve_scheme(reference)
     m = candidate_metrics(s)
     ref = np.array([m[f"max_drift_{a}"] for a in "xyz"])
-    lines = [f"Option {s.option} ({s.status}) max drift x/y/z: {np.round(ref, 3)}"]
-    for lab, res in results.items():
-        mx = res.metrics["max"][:, 0]
-        n_le = int(np.all(mx <= ref + 1e-6, axis=1).sum())
-        lines.append(f"reading {lab}: {res.found} schemes, {n_le} with max drift <= "
-                     f"Option {s.option}'s on every axis")
-    return "\n".join(lines)
+    head = (f"max drift <= Option {s.option}'s ({'/'.join(f'{v:.3f}' for v in ref)}) "
+            "on every axis")
+    rows = [{"reading": lab, "admissible schemes": res.found,
+             head: int(np.all(res.metrics["max"][:, 0] <= ref + 1e-6, axis=1).sum())}
+            for lab, res in results.items()]
+    return pd.DataFrame(rows).set_index("reading")
 
 
 def beyond_table(rows: list[dict]) -> pd.DataFrame:
@@ -535,15 +604,20 @@ def metrics_comparison_table(schemes, keys=("max_drift_x", "max_drift_y", "max_d
     schemes : iterable of Scheme
         Schemes with quarter- or half-turn moves.
     keys : tuple of str
-        Metric keys (:func:`rinslib.design.candidate_metrics`).
+        Metric keys ``<max|mean>_<type>_<axis>`` (:func:`rinslib.design.candidate_metrics`).
 
     Returns
     -------
     pandas.DataFrame
-        One row per scheme (labelled with its provenance status), one column per key.
+        One row per scheme (labelled with its provenance status, index ``scheme``), columns
+        ``(<max|mean> <type>, axis)``.
     """
     cmp = [(s, candidate_metrics(s)) for s in schemes]
-    return pd.DataFrame({scheme_label(s): {k: m[k] for k in keys} for s, m in cmp}).T
+    df = pd.DataFrame({scheme_label(s): {k: m[k] for k in keys} for s, m in cmp}).T
+    df.columns = pd.MultiIndex.from_tuples([(" ".join(k.split("_")[:2]), k.split("_")[2])
+                                            for k in keys])
+    df.index.name = "scheme"
+    return df
 
 
 def candidate_indicators(schemes, candidates: dict) -> dict:
@@ -598,7 +672,7 @@ def indicator_table(schemes, ind: dict, labels: dict) -> pd.DataFrame:
     return pd.DataFrame(rows, index=_INDICATOR_COLUMNS).T.round(3)
 
 
-def indicator_comparison_lines(schemes, ind: dict, labels: dict) -> str:
+def indicator_comparison_table(schemes, ind: dict, labels: dict) -> pd.DataFrame:
     """How many candidates beat Options 4 and 5 on all four position/velocity indicators.
 
     Parameters
@@ -612,17 +686,15 @@ def indicator_comparison_lines(schemes, ind: dict, labels: dict) -> str:
 
     Returns
     -------
-    str
-        One line per candidate set.
+    pandas.DataFrame
+        Indexed by ``reading``: the candidates and how many beat Option 4 and the
+        catalogue's Option 5 on lat, lon, vE and vN.
     """
     by_option = {s.option: v for s, v in zip(schemes, ind["catalogue"])}
     o4, o5 = by_option[4], by_option[5]
-    lines = []
-    for key, lab in labels.items():
-        arr = ind[key]
-        lines.append(f"reading {lab}: {len(arr)} candidates; "
-                     f"{int(np.all(arr[:, :4] < o4[:4], axis=1).sum())} beat Option 4 on all "
-                     f"four position/velocity indicators; "
-                     f"{int(np.all(arr[:, :4] < o5[:4], axis=1).sum())} beat the catalogue's "
-                     "Option 5")
-    return "\n".join(lines)
+    rows = [{"reading": lab, "candidates": len(ind[key]),
+             "beat Option 4 on all four": int(np.all(ind[key][:, :4] < o4[:4], axis=1).sum()),
+             "beat the catalogue's Option 5 on all four":
+                 int(np.all(ind[key][:, :4] < o5[:4], axis=1).sum())}
+            for key, lab in labels.items()]
+    return pd.DataFrame(rows).set_index("reading")
