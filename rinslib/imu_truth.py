@@ -38,7 +38,7 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .turntable import Trajectory, Turntable
 
 __all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table",
-           "cached_truth_table"]
+           "cached_truth_table", "truth_table_samples"]
 
 _GL_X = np.array([-math.sqrt(0.6), 0.0, math.sqrt(0.6)])
 _GL_W = np.array([5.0, 8.0, 5.0]) / 9.0
@@ -159,13 +159,65 @@ def _increments(trajectory, t0, dt, site, earth):
     return dth, dv
 
 
+def _period_samples(trajectory: Trajectory, dt: float) -> int | None:
+    """Samples of one period of the truth (None if not periodic with whole samples)."""
+    k = trajectory.period_cycles(max_cycles=4)  # truth tables of more cycles are not kept
+    if k is None:
+        return None
+    period = k * trajectory.cycle_time / dt
+    if abs(period - round(period)) < 1e-6 and round(period) >= 1:
+        return int(round(period))
+    return None
+
+
+def truth_table_samples(trajectory: Trajectory | None, dt: float,
+                        n_samples: int | None = None) -> int:
+    """The number of samples :func:`truth_table` computes (its rows), without computing them.
+
+    One period when the truth is periodic with a whole number of samples and the period is
+    not longer than the run, else the ``n_samples`` of the run: the table is never larger
+    than the run needs (a run shorter than its period reads each sample once, so the
+    navigation sees exactly the same increments either way).
+
+    Parameters
+    ----------
+    trajectory : rinslib.turntable.Trajectory or None
+        ``None``: a non-rotating IMU (one sample).
+    dt : float
+        Sample interval (s) > 0.
+    n_samples : int, optional
+        Samples of the run (required when the truth is not periodic).
+
+    Returns
+    -------
+    int
+        Rows of the table (each 48 bytes: two float64 3-vectors).
+
+    Raises
+    ------
+    ValueError
+        If the truth is not periodic and ``n_samples`` is not given.
+    """
+    if trajectory is None:
+        return 1
+    period = _period_samples(trajectory, dt)
+    if period is not None and (n_samples is None or period <= n_samples):
+        return period
+    if n_samples is None:
+        raise ValueError("the truth is not periodic with an integer number of samples "
+                         "(cycle time / dt not an integer, or the gimbal does not return); "
+                         "give n_samples")
+    return int(n_samples)
+
+
 def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_SITE,
                 earth: Earth = WGS84, n_samples: int | None = None) -> TruthTable:
     """Error-free IMU increments of a trajectory.
 
     One period if the truth is periodic with an integer number of samples (the gimbal back
-    at its start angles within 4 cycles, :meth:`rinslib.turntable.Trajectory.period_cycles`),
-    else ``n_samples`` samples.
+    at its start angles within 4 cycles, :meth:`rinslib.turntable.Trajectory.period_cycles`)
+    and the period is not longer than ``n_samples``, else ``n_samples`` samples
+    (:func:`truth_table_samples`: the table is never larger than the run needs).
 
     Parameters
     ----------
@@ -178,31 +230,26 @@ def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_S
     earth : rinslib.earth.Earth
         Earth model (Earth rate, normal gravity).
     n_samples : int, optional
-        Samples to compute when the truth is not periodic (required then).
+        Samples of the run: computed when the truth is not periodic (required then) or
+        when its period is longer.
 
     Returns
     -------
     TruthTable
-        Increments in p (rad, m/s).
+        Increments in p (rad, m/s); ``periodic`` is False for a table of ``n_samples``.
     """
     dt = float(dt)
     if not math.isfinite(dt) or dt <= 0:
         raise ValueError(f"IMU sample interval must be positive, got {dt!r}")
     if trajectory is None:
         return static_truth_table(dt, site, earth)
-    k = trajectory.period_cycles(max_cycles=4)  # truth tables of more cycles are not kept
-    periodic = False
-    if k is not None:
-        period = k * trajectory.cycle_time / dt
-        if abs(period - round(period)) < 1e-6 and round(period) >= 1:
-            n = int(round(period))
-            periodic = True
-    if not periodic:
-        if n_samples is None:
-            raise ValueError("the truth is not periodic with an integer number of samples "
-                             "(cycle time / dt not an integer, or the gimbal does not return); "
-                             "give n_samples")
-        n = int(n_samples)
+    if n_samples is not None:
+        if isinstance(n_samples, bool) or not isinstance(n_samples, (int, np.integer)) \
+                or n_samples < 1:
+            raise ValueError(f"n_samples must be a positive integer, got {n_samples!r}")
+        n_samples = int(n_samples)
+    n = truth_table_samples(trajectory, dt, n_samples)
+    periodic = _period_samples(trajectory, dt) == n
     dth = np.empty((n, 3))
     dv = np.empty((n, 3))
     chunk = 200_000

@@ -35,28 +35,34 @@ from __future__ import annotations
 import math
 import os
 import time
-from concurrent.futures import Executor, ThreadPoolExecutor
+from concurrent.futures import Executor, ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
-from .imu_truth import cached_truth_table
+from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
 from .sensors import SensorErrors
 from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, dcm_to_quat, ensure_compiled,
                         lane_parameters, navigate)
 from .turntable import Trajectory, Turntable
 from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
-from .validation import positive_number
+from .validation import check_budget, positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "compute_metrics", "run_keys", "simulate_batch", "clear_caches", "case_name",
-           "DEPRECATED_CASE_NAMES"]
+           "DEPRECATED_CASE_NAMES", "estimate_monte_carlo", "KERNEL_SAMPLES_PER_S",
+           "TRUTH_SAMPLES_PER_S"]
 
 METRICS = ("max", "rms", "final")
 """The per-run indicators: max |x| over the run, root mean square over the run, final value."""
 SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
+KERNEL_SAMPLES_PER_S = 1.5e7
+"""Assumed navigation throughput of this machine (IMU samples per second, all cores; measured
+3.4e7 for 8 runs on 2 shared cores, taken lower for the estimate)."""
+TRUTH_SAMPLES_PER_S = 2e5
+"""Assumed truth-table build rate (samples per second; measured about 4.6e5)."""
 DEPRECATED_CASE_NAMES = {"fixed": "a", "drawn": "b"}
 """The former names of the Monte Carlo cases, accepted as aliases of ``"a"`` and ``"b"``."""
 
@@ -99,9 +105,9 @@ class SimConfig:
         output intervals.
     imu_rate : float
         IMU sample rate (Hz) > 0.
-    turntable : rinslib.turntable.Turntable
+    turntable : rinslib.turntable.Turntable or None
         Rate (rad/s), acceleration (rad/s^2), default dwell (s) (assumed defaults 10 deg/s,
-        10 deg/s^2, 60 s).
+        10 deg/s^2, 60 s); ``None`` means the default :class:`~rinslib.turntable.Turntable`.
     site : rinslib.earth.Site
         Static site (rad, rad, m).
     earth : rinslib.earth.Earth
@@ -123,9 +129,9 @@ class SimConfig:
     Raises
     ------
     ValueError
-        For a non-Scheme scheme, non-positive numbers, an output interval that is not an
-        even number of samples, a turntable too fast for the IMU rate, or a run shorter than
-        one output interval.
+        For a non-Scheme scheme, a turntable, site or earth of the wrong type, non-positive
+        numbers, an output interval that is not an even number of samples, a turntable too
+        fast for the IMU rate, or a run shorter than one output interval.
     """
 
     scheme: Scheme | None
@@ -139,6 +145,12 @@ class SimConfig:
     def __post_init__(self):
         if self.scheme is not None and not isinstance(self.scheme, Scheme):
             raise ValueError(f"scheme must be a Scheme or None, got {type(self.scheme).__name__}")
+        if self.turntable is None:  # None means the default turntable (as for Trajectory)
+            object.__setattr__(self, "turntable", Turntable())
+        for name, kind in (("turntable", Turntable), ("site", Site), ("earth", Earth)):
+            if not isinstance(getattr(self, name), kind):
+                raise ValueError(f"{name} must be a rinslib {kind.__name__}, got "
+                                 f"{type(getattr(self, name)).__name__}")
         object.__setattr__(self, "hours", positive_number(self.hours, "hours"))
         object.__setattr__(self, "imu_rate", positive_number(self.imu_rate, "IMU rate (Hz)"))
         object.__setattr__(self, "output_interval",
@@ -267,6 +279,67 @@ class SimConfig:
         return np.array([e.a, e.e2, e.omega_ie])
 
 
+def _check_seed(seed) -> int:
+    """The seed as an int: a non-negative integer (Python or numpy), not a bool."""
+    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    if seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    return int(seed)
+
+
+def _check_runs(runs) -> int:
+    if isinstance(runs, (bool, np.bool_)) or not isinstance(runs, (int, np.integer)) or runs < 1:
+        raise ValueError(f"runs must be a positive integer, got {runs!r}")
+    return int(runs)
+
+
+def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None = None) -> dict:
+    """Memory and time of :func:`run_monte_carlo` for a case, without running it.
+
+    Cheap (no truth table is built): the truth-table rows from
+    :func:`rinslib.imu_truth.truth_table_samples` (one period or the run, whichever is
+    shorter), the output arrays and the kernel work at :data:`KERNEL_SAMPLES_PER_S`.
+
+    Parameters
+    ----------
+    cfg : SimConfig
+        The case.
+    runs : int
+        Number of runs (>= 1).
+    n_workers : int, optional
+        Parallel workers (default ``os.cpu_count()``); the throughput constant is for all
+        the cores of this machine, so more workers than cores do not shorten the estimate.
+
+    Returns
+    -------
+    dict
+        ``bytes`` (peak memory, B), ``seconds`` (wall time, s), ``truth_samples`` (rows of
+        the truth table), ``samples`` (IMU samples of all runs), ``output_bytes`` (the
+        (runs, n_out, 7) outputs).
+
+    Raises
+    ------
+    ValueError
+        If ``runs`` is not a positive integer.
+    """
+    runs = _check_runs(runs)
+    traj = cfg.trajectory()
+    rows = truth_table_samples(traj, cfg.dt, cfg.n_samples)
+    out_b = float(runs) * cfg.n_out * 7 * 8
+    # truth: 2 (rows, 3) float64 tables + the chunked build (200k samples, ~1 kB each);
+    # encoder table and its intermediates (~4 (n_out, 3, 3)); outputs twice (task results
+    # and the assembled array)
+    truth_b = 48.0 * rows + min(rows, 200_000) * 1024.0
+    enc_b = 4 * 72.0 * cfg.n_out
+    samples = float(runs) * cfg.n_samples
+    cores = os.cpu_count() or 1
+    w = min(int(n_workers or cores), cores)
+    seconds = rows / TRUTH_SAMPLES_PER_S + samples / (KERNEL_SAMPLES_PER_S * w / cores)
+    return {"bytes": truth_b + enc_b + 2 * out_b, "seconds": seconds, "truth_samples": int(rows),
+            "samples": samples, "output_bytes": out_b}
+
+
 def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
     """Per-run noise keys and random streams from one seed.
 
@@ -284,7 +357,7 @@ def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
     children : list of numpy.random.SeedSequence
         The spawned children (case b draws its constants from them).
     """
-    children = np.random.SeedSequence(int(seed)).spawn(int(runs))
+    children = np.random.SeedSequence(_check_seed(seed)).spawn(_check_runs(runs))
     keys = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in children], dtype=np.uint64)
     return keys, children
 
@@ -317,7 +390,7 @@ def _prepared(cfg: SimConfig):
     return hit
 
 
-def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
+def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np.ndarray:
     """Navigation runs with given errors and noise keys.
 
     Batched by :data:`rinslib.strapdown.LANES` runs and padded to the kernel's vector width;
@@ -330,18 +403,29 @@ def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
         One per run, SI.
     keys : array_like
         (runs,) uint64 noise keys (:func:`run_keys`).
+    force : bool
+        Run even if :func:`estimate_monte_carlo` exceeds the budget
+        (:func:`rinslib.validation.check_budget`).
 
     Returns
     -------
     numpy.ndarray
         (runs, n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad; columns
         :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
+
+    Raises
+    ------
+    rinslib.validation.ResourceLimitError
+        If the estimate exceeds the memory or time budget and not ``force``.
     """
-    truth, cbp, q0, ep = _prepared(cfg)
     keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
     if len(errors_list) != len(keys):
         raise ValueError("one SensorErrors per key")
     n = len(keys)
+    if n:
+        check_budget(estimate_monte_carlo(cfg, n, 1), "the simulation",
+                     "the runs, hours or IMU rate", force)
+    truth, cbp, q0, ep = _prepared(cfg)
     res = np.empty((n, cfg.n_out, 7))
     n_batches = -(-n // LANES)
     size = -(-n // n_batches)
@@ -359,7 +443,7 @@ def simulate_batch(cfg: SimConfig, errors_list, keys) -> np.ndarray:
     return res
 
 
-def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0) -> np.ndarray:
+def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0, force: bool = False) -> np.ndarray:
     """One navigation run.
 
     Parameters
@@ -369,18 +453,20 @@ def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0) -> np.ndarray:
         The sensor errors (a dict in the JSON format is accepted).
     key : int
         Noise key (uint64).
+    force : bool
+        Run even beyond the budget (:func:`simulate_batch`).
 
     Returns
     -------
     numpy.ndarray
         (n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad).
     """
-    return simulate_batch(cfg, [SensorErrors.from_json(errors)], [key])[0]
+    return simulate_batch(cfg, [SensorErrors.from_json(errors)], [key], force)[0]
 
 
 def _task(cfg: SimConfig, errors_list, keys):
     """Worker task: several runs; returns an array (len(keys), n_out, 7)."""
-    return simulate_batch(cfg, list(errors_list), keys)
+    return simulate_batch(cfg, list(errors_list), keys, force=True)  # checked by the caller
 
 
 def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
@@ -516,7 +602,8 @@ class MonteCarloResult:
 def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: int = 50,
                     seed: int = 0, case: str = "a", sigma: SensorErrors | None = None,
                     executor: Executor | None = None, metric: str = "max",
-                    runs_per_task: int | None = None, progress=None) -> MonteCarloResult:
+                    runs_per_task: int | None = None, progress=None,
+                    force: bool = False) -> MonteCarloResult:
     """Monte Carlo of ``runs`` navigation runs of ``cfg``.
 
     Parameters
@@ -544,18 +631,47 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
         Default: runs spread evenly over the executor's workers.
     progress : callable, optional
         ``progress(n_done_runs)``, called as tasks finish.
+    force : bool
+        Run even if :func:`estimate_monte_carlo` exceeds the memory or time budget of
+        :func:`rinslib.validation.check_budget` (8 GiB, 1 h).
 
     Returns
     -------
     MonteCarloResult
         The SI outputs of every run, the case (``"a"`` or ``"b"``) and the wall time.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``runs``, ``seed`` (a non-negative integer; ``None``, floats and bools are
+        refused), ``case``, ``metric`` or ``runs_per_task``; or when the navigation
+        produced non-finite errors (sensor errors too large for the navigation; the
+        message names the largest ones).
+    rinslib.validation.ResourceLimitError
+        Before any work, if the estimate exceeds the budget and not ``force``.
+    KeyboardInterrupt
+        Re-raised after cancelling the pending tasks; an own thread pool is shut down
+        without waiting (``shutdown(wait=False, cancel_futures=True)``), a given executor
+        is left running with this call's pending futures cancelled.
     """
-    if isinstance(runs, bool) or not isinstance(runs, (int, np.integer)) or runs < 1:
-        raise ValueError(f"runs must be a positive integer, got {runs!r}")
+    runs = _check_runs(runs)
+    seed = _check_seed(seed)
+    if not isinstance(cfg, SimConfig):
+        raise ValueError(f"cfg must be a SimConfig, got {type(cfg).__name__}")
     case = case_name(case)
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
     errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)
+    if sigma is not None:
+        sigma = SensorErrors.from_json(sigma)
+    if runs_per_task is not None and (isinstance(runs_per_task, (bool, np.bool_)) or not
+                                      isinstance(runs_per_task, (int, np.integer))
+                                      or runs_per_task < 1):
+        raise ValueError(f"runs_per_task must be a positive integer, got {runs_per_task!r}")
+    check_budget(estimate_monte_carlo(cfg, runs, getattr(executor, "_max_workers", None)),
+                 f"the Monte Carlo ({runs} runs of {cfg.hours:g} h at {cfg.imu_rate:g} Hz)",
+                 "the runs, hours or IMU rate", force)
+    _check_lane_parameters(errors if case == "a" else (sigma or errors), cfg.dt)
     keys, children = run_keys(seed, runs)
     if case == "a":
         per_run = [errors] * runs
@@ -577,19 +693,69 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     chunks = [range(s, min(runs, s + runs_per_task)) for s in range(0, runs, runs_per_task)]
     outputs = np.empty((runs, cfg.n_out, 7))
     t0 = time.perf_counter()
+    futs: dict = {}
+    interrupted = False
     try:
-        futs = {executor.submit(_task, cfg, [per_run[i] for i in ch], keys[list(ch)]): ch
-                for ch in chunks}
+        for ch in chunks:
+            futs[executor.submit(_task, cfg, [per_run[i] for i in ch], keys[list(ch)])] = ch
         done = 0
-        from concurrent.futures import as_completed
         for fut in as_completed(futs):
             ch = futs[fut]
             outputs[ch.start:ch.stop] = fut.result()
             done += len(ch)
             if progress is not None:
                 progress(done)
+    except KeyboardInterrupt:
+        interrupted = True
+        _cancel(futs, executor if own else None)
+        raise
+    except BaseException:
+        _cancel(futs, None)  # the running tasks finish; the own pool is shut down below
+        raise
     finally:
-        if own:
+        if own and not interrupted:
             executor.shutdown()
     wall = time.perf_counter() - t0
-    return MonteCarloResult(cfg, errors, case, int(seed), outputs, cfg.times, metric, wall)
+    _check_finite(outputs, errors)
+    return MonteCarloResult(cfg, errors, case, seed, outputs, cfg.times, metric, wall)
+
+
+def _cancel(futures, own_executor) -> None:
+    """Cancel the pending futures of a run; shut an own pool down without waiting."""
+    for f in futures:
+        f.cancel()
+    if own_executor is not None:
+        own_executor.shutdown(wait=False, cancel_futures=True)
+
+
+def _largest_errors(errors: SensorErrors, n: int = 3) -> str:
+    """The sensor-error keys with the largest values relative to the default preset."""
+    ref = SensorErrors.from_preset("default").to_dict()
+    ratios = []
+    for key, v in errors.to_dict().items():
+        x = max(abs(float(u)) for u in np.atleast_1d(v))
+        r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
+        if x > 0:
+            ratios.append((x / r if r > 0 else math.inf, key, x))
+    ratios.sort(reverse=True)
+    return ", ".join(f"{k} = {x:.3g}" for _, k, x in ratios[:n]) or "none"
+
+
+def _check_lane_parameters(errors: SensorErrors, dt: float) -> None:
+    """Refuse sensor errors whose per-sample kernel parameters overflow (cheap)."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        par = lane_parameters([errors], dt)
+    if not np.all(np.isfinite(par)):
+        raise ValueError("sensor errors too large: their per-sample values overflow a float "
+                         f"(largest: {_largest_errors(errors)})")
+
+
+def _check_finite(outputs: np.ndarray, errors: SensorErrors) -> None:
+    """Refuse a run whose outputs (or their display units) are not finite."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        ok = np.isfinite(outputs).all() and np.isfinite(
+            np.abs(outputs).max(axis=(0, 1)) * indicator_factors()).all()
+    if not ok:
+        raise ValueError("the navigation overflowed (non-finite position, velocity or attitude "
+                         "errors): the sensor errors are too large for the simulation "
+                         f"(largest relative to the default preset: {_largest_errors(errors)})")

@@ -181,12 +181,12 @@ class SensorErrors:
         Accelerometer scale-factor errors (dimensionless).
     accel_misalignment : array_like, shape (6,)
         Accelerometer installation terms (rad), order :data:`MISALIGNMENT_ORDER`.
-    arw : float
+    arw : float or None
         Angle random walk (rad/sqrt(s)), >= 0: per-sample angle noise sigma
-        ``arw sqrt(dt)``.
-    vrw : float
+        ``arw sqrt(dt)`` (``None`` means zero).
+    vrw : float or None
         Velocity random walk (m/s/sqrt(s)), >= 0: per-sample velocity noise sigma
-        ``vrw sqrt(dt)``.
+        ``vrw sqrt(dt)`` (``None`` means zero).
 
     Raises
     ------
@@ -208,7 +208,10 @@ class SensorErrors:
         for attr, n in (("gyro_bias", 3), ("gyro_sf", 3), ("gyro_misalignment", 6),
                         ("accel_bias", 3), ("accel_sf", 3), ("accel_misalignment", 6)):
             v = getattr(self, attr)
-            arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
+            try:
+                arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
+            except (TypeError, ValueError, OverflowError):
+                raise ValueError(f"{attr} must be {n} finite numbers, got {v!r}") from None
             if arr.shape != (n,):
                 raise ValueError(f"{attr} must have {n} values, got shape {arr.shape}")
             if not np.all(np.isfinite(arr)):
@@ -216,7 +219,14 @@ class SensorErrors:
             arr.setflags(write=False)
             object.__setattr__(self, attr, arr)
         for attr in ("arw", "vrw"):
-            v = float(getattr(self, attr))
+            v = getattr(self, attr)
+            if v is None:  # None means zero, as for the vectors
+                v = 0.0
+            if isinstance(v, np.ndarray) and v.size == 1:
+                v = v.reshape(-1)[0]
+            if not _is_number(v):
+                raise ValueError(f"{attr} must be a finite number >= 0, got {v!r}")
+            v = _as_float(v, attr)
             if not math.isfinite(v) or v < 0:
                 raise ValueError(f"{attr} must be a finite number >= 0, got {v!r}")
             object.__setattr__(self, attr, v)

@@ -28,6 +28,11 @@ from .validation import nonnegative_number, positive_number
 
 __all__ = ["Turntable", "Trajectory", "move_duration", "move_corners", "profile_distance"]
 
+_TIME_RESOLUTION = 1e-5
+"""Finest relative time resolution of a move required within a cycle: a cycle is refused
+when the float spacing of its times exceeds ``1e-5`` of the shortest move (a dwell so
+long that the moves would be lost in rounding, e.g. 1e300 s)."""
+
 
 @dataclass(frozen=True)
 class Turntable:
@@ -231,7 +236,8 @@ class Trajectory:
     Raises
     ------
     ValueError
-        If the cycle has zero duration.
+        If the cycle has zero duration, or is so long (huge dwells) that its times cannot
+        resolve the moves in double precision (1e-5 of the shortest move).
     """
 
     def __init__(self, scheme: Scheme, turntable: Turntable | None = None):
@@ -246,11 +252,21 @@ class Trajectory:
         self.move_time = np.atleast_1d(tt.move_duration(self.path.delta))
         self.dwell = np.array([tt.dwell if m.dwell is None else m.dwell for m in scheme.moves])
         seg = self.move_time + self.dwell
-        self.move_start = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
+        with np.errstate(over="ignore"):  # an overflowing cycle is refused below
+            self.move_start = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
         self.stop_start = self.move_start + self.move_time
-        self.cycle_time = float(seg.sum())
+        with np.errstate(over="ignore"):
+            self.cycle_time = float(seg.sum())
         if self.cycle_time <= 0:
             raise ValueError("the scheme's cycle has zero duration")
+        moving = self.move_time[self.move_time > 0]
+        shortest = float(moving.min()) if len(moving) else self.cycle_time
+        longest_cycle = shortest * _TIME_RESOLUTION / np.finfo(float).eps
+        if not math.isfinite(self.cycle_time) or self.cycle_time > longest_cycle:
+            raise ValueError(
+                f"dwell too long: a cycle of {self.cycle_time:.3g} s cannot resolve the "
+                f"{shortest:.3g} s moves in double precision (keep the cycle below "
+                f"{longest_cycle:.3g} s)")
 
     def __repr__(self):
         return (f"Trajectory({self.scheme.name!r}, {self.path.positions} moves, "

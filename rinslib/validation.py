@@ -7,7 +7,8 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["finite_number", "positive_number", "nonnegative_number"]
+__all__ = ["finite_number", "positive_number", "nonnegative_number", "ResourceLimitError",
+           "check_budget", "MEMORY_BUDGET_BYTES", "TIME_BUDGET_S"]
 
 
 def finite_number(value, what: str) -> float:
@@ -94,3 +95,95 @@ def nonnegative_number(value, what: str) -> float:
     if v < 0:
         raise ValueError(f"{what} must be >= 0, got {value!r}")
     return v
+
+
+# -- resource budgets --------------------------------------------------------------------------
+MEMORY_BUDGET_BYTES = 8 * 2**30
+"""Default memory budget of one heavy call (bytes): 8 GiB, about what this machine can give."""
+TIME_BUDGET_S = 3600.0
+"""Default time budget of one heavy call (s): 1 hour on this machine (2 cores)."""
+
+
+def _fmt_bytes(n: float) -> str:
+    for unit, f in (("TiB", 2**40), ("GiB", 2**30), ("MiB", 2**20), ("KiB", 2**10)):
+        if n >= f:
+            return f"{n / f:.3g} {unit}"
+    return f"{n:.0f} B"
+
+
+def _fmt_seconds(s: float) -> str:
+    if s >= 86400:
+        return f"{s / 86400:.3g} days"
+    if s >= 3600:
+        return f"{s / 3600:.3g} h"
+    if s >= 60:
+        return f"{s / 60:.3g} min"
+    return f"{s:.3g} s"
+
+
+class ResourceLimitError(ValueError):
+    """A heavy call refused before its work because its estimate exceeds the budget.
+
+    Raised by the guards of :func:`rinslib.montecarlo.run_monte_carlo`,
+    :func:`rinslib.errormodel.unit_responses` (and the functions built on it) and
+    :func:`rinslib.design.search`; every one takes ``force=True`` to run anyway. The
+    message is one line naming what was estimated, the estimate, the budget and what to
+    change.
+
+    Parameters
+    ----------
+    message : str
+        The one-line message.
+    estimate : dict
+        The estimate (``{"bytes": .., "seconds": .., ...}``) that exceeded the budget.
+
+    Attributes
+    ----------
+    estimate : dict
+        As given.
+    """
+
+    def __init__(self, message: str, estimate: dict | None = None):
+        super().__init__(message)
+        self.estimate = dict(estimate or {})
+
+
+def check_budget(estimate: dict, what: str, change: str, force: bool = False,
+                 memory_budget: float | None = None, time_budget: float | None = None) -> None:
+    """Refuse a heavy call whose estimate exceeds the memory or the time budget.
+
+    Parameters
+    ----------
+    estimate : dict
+        ``{"bytes": peak memory (B), "seconds": wall time (s), ...}``.
+    what : str
+        The call, for the message (e.g. ``"Monte Carlo"``).
+    change : str
+        The inputs to change, for the message (e.g. ``"runs, hours or imu_rate"``).
+    force : bool
+        Run anyway (no check).
+    memory_budget, time_budget : float, optional
+        Default :data:`MEMORY_BUDGET_BYTES` and :data:`TIME_BUDGET_S`.
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ResourceLimitError
+        If not ``force`` and the estimate exceeds a budget; the message names the estimate.
+    """
+    if force:
+        return
+    mb = MEMORY_BUDGET_BYTES if memory_budget is None else memory_budget
+    tb = TIME_BUDGET_S if time_budget is None else time_budget
+    nb, ns = float(estimate.get("bytes", 0.0)), float(estimate.get("seconds", 0.0))
+    if nb > mb:
+        raise ResourceLimitError(
+            f"{what} needs about {_fmt_bytes(nb)} of memory (estimate; budget "
+            f"{_fmt_bytes(mb)}): reduce {change}, or force it (force=True)", estimate)
+    if ns > tb:
+        raise ResourceLimitError(
+            f"{what} would take about {_fmt_seconds(ns)} (estimate; budget "
+            f"{_fmt_seconds(tb)}): reduce {change}, or force it (force=True)", estimate)

@@ -33,6 +33,7 @@ INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 INDICATORS`)."""
 
 _TABLE_CSS = ("<style>table.rins-table {border-collapse: collapse; max-width: 100%; "
+              "font-size: 0.85em; "
               "margin: 0.2em 0 0.8em 0;} table.rins-table th, table.rins-table td "
               "{white-space: normal; overflow-wrap: break-word; padding: 0.15em 0.45em; "
               "text-align: right; vertical-align: top; border-bottom: 1px solid #ddd;} "
@@ -49,7 +50,8 @@ def _cell_text(v, digits: int | None):
         else f"{v:.0f}"
 
 
-def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: int | None = None):
+def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: int | None = None,
+               indicator_labels: bool = True):
     """A table for the book: complete, long cells and headers wrapped to the column.
 
     Parameters
@@ -62,6 +64,9 @@ def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: in
         Columns of text, aligned left (numbers are aligned right).
     digits : int, optional
         Significant digits of float values (integral floats exact); default as stored.
+    indicator_labels : bool
+        Show columns named after an indicator (``lat_m``, ...) with their short label and
+        unit (:data:`SHORT_LABELS`, e.g. ``latitude (m)``), which can wrap.
 
     Returns
     -------
@@ -80,6 +85,9 @@ def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: in
                          justify="right")
     offset = shown.index.nlevels if index else 0
     cols = [list(shown.columns).index(c) + offset for c in text_columns]
+    if indicator_labels:
+        html = re.sub(r"<th>(\w+)</th>",
+                      lambda m: f"<th>{SHORT_LABELS.get(m.group(1), m.group(1))}</th>", html)
 
     def row(m):
         cells = list(re.finditer(r"<(t[hd])((?: [^>]*)?)>", m.group(0)))
@@ -524,7 +532,7 @@ def table6_frame(results: dict, metric: str | None = None) -> pd.DataFrame:
         cols[scheme_label(res.config.scheme)] = {
             INDICATOR_LABELS[k]: f"{_num(v['mean'], 3)} ± {_num(v['std'], 2)}"
             for k, v in s.items()}
-    return pd.DataFrame(cols).rename_axis("indicator")
+    return pd.DataFrame(cols)
 
 
 def claim6_html(claims: pd.DataFrame):
