@@ -125,8 +125,8 @@ table.rl-table th, table.rl-table td {white-space: normal; overflow-wrap: break-
                 padding: 0.15em 0.3em; text-align: right; vertical-align: top;
                 border-bottom: 1px solid #ddd;}
 table.rl-table thead th {vertical-align: bottom; border-bottom: 1px solid #888;}
-table.rl-table td.rl-left, table.rl-table th.rl-left, table.rl-table tbody th
-    {text-align: left;}
+table.rl-table td.rl-left, table.rl-table th.rl-left, table.rl-table tbody th,
+    table.rl-table thead tr:nth-child(2) th {text-align: left;}
 </style>"""
 
 
