@@ -168,6 +168,8 @@ def test_small_multiples_summary_and_display_tables():
     h = rs.html_table(pd.DataFrame({"a": [2883.2, 4.0], "t": ["x", "y"]}), digits=3,
                       text_columns=("t",)).data
     assert "<td>2880</td>" in h and "<td>4</td>" in h and 'class="rins-left">x<' in h
+    mi = pd.DataFrame({"k": ["a", "a"], "j": [1, 2], "t": ["p", "q"]}).set_index(["k", "j"])
+    assert rs.html_table(mi, text_columns=("t",)).data.count('class="rins-left">') == 4
     assert "white-space: normal" in h
     text = rs.wrap(["x " * 80, "short"], width=40)
     assert all(len(ln) <= 40 for ln in text.splitlines()) and text.endswith("short")

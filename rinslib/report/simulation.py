@@ -75,7 +75,6 @@ def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: in
         no random ids), class ``rins-table``.
     """
     import re
-
     from IPython.display import HTML
 
     shown = df.copy()
@@ -83,17 +82,18 @@ def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: in
         shown[c] = [_cell_text(v, digits) for v in shown[c]]
     html = shown.to_html(index=index, classes="rins-table", border=0, na_rep="—",
                          justify="right")
-    offset = shown.index.nlevels if index else 0
-    cols = [list(shown.columns).index(c) + offset for c in text_columns]
+    positions = [list(shown.columns).index(c) for c in text_columns]
+    ncol = len(shown.columns)
     if indicator_labels:
         html = re.sub(r"<th>(\w+)</th>",
                       lambda m: f"<th>{SHORT_LABELS.get(m.group(1), m.group(1))}</th>", html)
 
-    def row(m):
+    def row(m):  # data columns are the last ncol cells of a row (index cells may span rows)
         cells = list(re.finditer(r"<(t[hd])((?: [^>]*)?)>", m.group(0)))
+        left = {len(cells) - ncol + j for j in positions}
         out, last = [], 0
         for k, c in enumerate(cells):
-            if k in cols and "class=" not in c.group(2):
+            if k in left and "class=" not in c.group(2):
                 out.append(m.group(0)[last:c.start()]
                            + f'<{c.group(1)}{c.group(2)} class="rins-left">')
                 last = c.end()
