@@ -732,7 +732,9 @@ def _largest_errors(errors: SensorErrors, n: int = 3) -> str:
     """The sensor-error keys with the largest values relative to the default preset."""
     ref = SensorErrors.from_preset("default").to_dict()
     ratios = []
-    for key, v in errors.to_dict().items():
+    with np.errstate(all="ignore"):
+        values = errors.to_dict()
+    for key, v in values.items():
         x = max(abs(float(u)) for u in np.atleast_1d(v))
         r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
         if x > 0:

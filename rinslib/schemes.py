@@ -443,7 +443,23 @@ class Scheme:
         ValueError
             Naming the position of the first move the gimbal cannot perform in this
             scheme's reading.
+
+        Notes
+        -----
+        Computed once per scheme (the walk validates it at construction) and copied for
+        every call, so that per-position loops over a long scheme (e.g.
+        :func:`rinslib.properties.cyclic_compensation_period`) stay linear.
         """
+        cached = self.__dict__.get("_gimbal_path")
+        if cached is None:
+            cached = self._walk_gimbal()
+            self.__dict__["_gimbal_path"] = cached  # the moves are immutable (a tuple)
+        # fresh arrays for every caller (they may be modified); O(N) copies, no Python loop
+        return GimbalPath(axis=cached.axis.copy(), delta=cached.delta.copy(),
+                          alpha=cached.alpha.copy(), beta=cached.beta.copy())
+
+    def _walk_gimbal(self) -> GimbalPath:
+        """The gimbal walk of :meth:`gimbal_path` (one pass over the moves)."""
         n = self.positions
         axis = np.zeros(n, dtype=np.int64)
         delta = np.zeros(n)
@@ -454,8 +470,9 @@ class Scheme:
             s = reading_sign(self.reading, m.axis, a, b)
             if s is None:
                 frame, needs, value = (("IMU", "beta", b) if m.axis == "z" else ("base", "alpha", a))
+                name = self.name if len(self.name) <= 40 else self.name[:37] + "..."
                 raise ValueError(
-                    f"scheme {self.name!r}, move {k + 1} ({m.token}): a {m.axis} rotation about "
+                    f"scheme {name!r}, move {k + 1} ({m.token}): a {m.axis} rotation about "
                     f"the {frame} axis needs {needs} = 0 or 180 deg, but {needs} = "
                     f"{math.degrees(value) % 360:.6g} deg")
             d = s * m.angle

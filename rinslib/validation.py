@@ -2,6 +2,13 @@
 
 Every public entry point validates its numbers with these before any numerical kernel sees
 them, so that bad input never ends as a crash inside numba or a silent NaN.
+
+Resource guards: :class:`ResourceLimitError` (a ``ValueError``) is the one error of a heavy
+call refused by its estimate before the work (:func:`check_budget`, default budgets
+:data:`MEMORY_BUDGET_BYTES` and :data:`TIME_BUDGET_S`); the estimates are
+:func:`rinslib.montecarlo.estimate_monte_carlo`,
+:func:`rinslib.errormodel.estimate_linear_model` and :func:`rinslib.design.estimate_search`,
+and every guarded call takes ``force=True`` to run anyway.
 """
 from __future__ import annotations
 
@@ -179,11 +186,12 @@ def check_budget(estimate: dict, what: str, change: str, force: bool = False,
     mb = MEMORY_BUDGET_BYTES if memory_budget is None else memory_budget
     tb = TIME_BUDGET_S if time_budget is None else time_budget
     nb, ns = float(estimate.get("bytes", 0.0)), float(estimate.get("seconds", 0.0))
+    about = "at least" if estimate.get("complete") is False else "about"
     if nb > mb:
         raise ResourceLimitError(
-            f"{what} needs about {_fmt_bytes(nb)} of memory (estimate; budget "
+            f"{what} needs {about} {_fmt_bytes(nb)} of memory (estimate; budget "
             f"{_fmt_bytes(mb)}): reduce {change}, or force it (force=True)", estimate)
     if ns > tb:
         raise ResourceLimitError(
-            f"{what} would take about {_fmt_seconds(ns)} (estimate; budget "
+            f"{what} would take {about} {_fmt_seconds(ns)} (estimate; budget "
             f"{_fmt_seconds(tb)}): reduce {change}, or force it (force=True)", estimate)

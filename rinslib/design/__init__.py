@@ -60,6 +60,12 @@ invariant under a single-axis flip. :class:`SearchResult` reports the size of th
 (number of sequences of the move set with the bound, from a dynamic programme), the number
 of partial sequences generated, the number admitted and the time.
 
+Work bound: :func:`estimate_search` counts the half-block paths by a dynamic programme
+before anything is enumerated; :func:`search` refuses with
+:class:`rinslib.validation.ResourceLimitError` (naming the estimate) when an enumeration,
+a join or a chaining step would exceed the memory budget (8 GiB) or ``max_candidates``,
+unless ``force=True``; ``progress`` reports the chaining.
+
 Metrics (:func:`candidate_metrics`)
 -----------------------------------
 Per error type and IMU axis, the cumulative attitude residual of the rotation phases
@@ -84,7 +90,8 @@ Modules
 
 The chapter studies built on the search are in :mod:`rinslib.report.design`.
 """
-from .blocks import EnumerationStats, blocks_from, offset_block_sequences, state_key
+from .blocks import (EnumerationStats, blocks_from, estimate_blocks, offset_block_sequences,
+                     path_counts, state_key)
 from .constraints import (Constraints, cancelling_offsets, check_constraints, forbidden_blocks,
                           local_rules_ok, odd_counts)
 from .movetable import (AXES3, ERROR_TYPES, MOVE_SETS, QUARTER, SAMPLES, MoveTable,
@@ -95,8 +102,8 @@ from .objectives import (OBJECTIVES, VELOCITY_OBJECTIVES, candidate_metrics, met
 from .reconstruct import (FIG5_RELATIONS, OPTION3, OPTION5, OPTION5_DWELL,
                           RECONSTRUCTION_OBJECTIVE, catalogue_csv, reconstruct,
                           reconstructed_scheme, save_to_catalogue)
-from .search import (Infeasible, SearchResult, check_closed, clear_search_cache, orbit, search,
-                     space_size)
+from .search import (Infeasible, SearchResult, check_closed, clear_search_cache,
+                     estimate_search, orbit, search, space_size)
 
 __all__ = [
     "MOVE_SETS", "ERROR_TYPES", "AXES3", "QUARTER", "SAMPLES", "MoveTable", "move_table",
@@ -105,8 +112,9 @@ __all__ = [
     "Constraints", "check_constraints", "forbidden_blocks", "odd_counts", "local_rules_ok",
     "cancelling_offsets",
     "EnumerationStats", "state_key", "blocks_from", "offset_block_sequences",
+    "path_counts", "estimate_blocks",
     "SearchResult", "Infeasible", "search", "clear_search_cache", "space_size", "orbit",
-    "check_closed",
+    "check_closed", "estimate_search",
     "OBJECTIVES", "VELOCITY_OBJECTIVES", "metrics_array", "metrics_dict", "candidate_metrics",
     "velocity_array", "objective_value", "rank_order",
     "OPTION3", "OPTION5", "OPTION5_DWELL", "RECONSTRUCTION_OBJECTIVE", "FIG5_RELATIONS",

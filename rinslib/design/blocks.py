@@ -17,7 +17,17 @@ import numpy as np
 from .constraints import Constraints, check_constraints, local_rules_ok
 from .movetable import MoveTable, codes_to_sequences, listed_sums, move_table, walk
 
-__all__ = ["EnumerationStats", "state_key", "blocks_from", "offset_block_sequences"]
+__all__ = ["EnumerationStats", "state_key", "blocks_from", "offset_block_sequences",
+           "path_counts", "estimate_blocks", "PATH_BYTES", "PAIR_BYTES", "PATHS_PER_S"]
+
+PATH_BYTES = 100
+"""Bytes per partial path of the enumeration, plus one per move (ten int64/uint64 arrays,
+the sign and seen flags and the codes)."""
+PAIR_BYTES = 48
+"""Bytes per joined pair of half-blocks, plus two per move (indices, keys, the joined
+codes and their checks)."""
+PATHS_PER_S = 2e6
+"""Assumed enumeration rate of this machine (partial paths per second)."""
 
 
 @dataclass
@@ -119,6 +129,115 @@ def _enumerate(table: MoveTable, starts, length: int, cons: Constraints, which: 
     return _Paths(a, b, cz, cy, codes, h, mask, start)
 
 
+def path_counts(table: MoveTable, start_states, length: int, B: int,
+                stop_above: float | None = None):
+    """How many paths of 1..length moves the enumeration produces, without enumerating.
+
+    A dynamic programme over the search states ``(a, b, cz, cy)`` (valid moves and the
+    listed bound ``B`` only: an upper bound of :func:`blocks_from`'s half-block counts,
+    which also prune on the local rules, distinct stops and the sign symmetry).
+
+    Parameters
+    ----------
+    table : MoveTable
+    start_states : array_like
+        Rows ``(a, b, cz, cy)``; each starts one path.
+    length : int
+        Moves.
+    B : int
+        Listed-sum bound (quarter turns).
+    stop_above : float, optional
+        Stop early once a step produces more paths than this (the estimate is then known
+        to exceed it).
+
+    Returns
+    -------
+    counts : list of float
+        Paths after each move (float: they may exceed 2**63).
+    ends : numpy.ndarray
+        (n, 4) distinct end states (of the last step computed).
+    """
+    st = np.asarray(start_states, dtype=np.int64).reshape(-1, 4)
+    W = 2 * B + 1
+    key = state_key(st[:, 0], st[:, 1], st[:, 2], st[:, 3], B)
+    key, cnt = np.unique(key, return_counts=True)
+    cnt = cnt.astype(float)
+    counts = []
+    nm = len(table.letters)
+    for _ in range(int(length)):
+        cy = key % W - B
+        cz = (key // W) % W - B
+        ab = key // (W * W)
+        a, b = ab // 4, ab % 4
+        nk, nc = [], []
+        for m in range(nm):
+            ok = table.valid[a, b, m]
+            q = int(table.lq[m])
+            ncz, ncy = (cz + q, cy) if table.laxis[m] == 0 else (cz, cy + q)
+            ok = ok & (np.abs(ncz) <= B) & (np.abs(ncy) <= B)
+            nk.append(state_key(table.next_a[a, b, m][ok], table.next_b[a, b, m][ok],
+                                ncz[ok], ncy[ok], B))
+            nc.append(cnt[ok])
+        allk, allc = np.concatenate(nk), np.concatenate(nc)
+        key, inv = np.unique(allk, return_inverse=True)
+        cnt = np.bincount(inv.reshape(-1), weights=allc, minlength=len(key))
+        counts.append(float(cnt.sum()))
+        if not len(key) or (stop_above is not None and counts[-1] > stop_above):
+            break
+    cy = key % W - B
+    cz = (key // W) % W - B
+    ab = key // (W * W)
+    return counts, np.stack([ab // 4, ab % 4, cz, cy], axis=1)
+
+
+def _peak_bytes(counts) -> float:
+    """Peak memory of an enumeration with these per-step path counts (old + parts + new)."""
+    peak, prev = 0.0, 1.0
+    for k, n in enumerate(counts, 1):
+        peak = max(peak, (prev + 2.0 * n) * (PATH_BYTES + k))
+        prev = n
+    return peak
+
+
+def estimate_blocks(table: MoveTable, start_states, L: int, B: int,
+                    stop_above_bytes: float | None = None) -> dict:
+    """Memory and time of the half-block enumerations of :func:`blocks_from` (no work).
+
+    Parameters
+    ----------
+    table : MoveTable
+    start_states : array_like
+        Rows ``(a, b, cz, cy)``.
+    L : int
+        Block length.
+    B : int
+        Listed-sum bound (quarter turns).
+    stop_above_bytes : float, optional
+        Stop counting once the estimate exceeds this (the result is then a lower bound).
+
+    Returns
+    -------
+    dict
+        ``bytes`` (peak, B), ``seconds``, ``first_paths`` and ``second_paths`` (paths of
+        the two halves, upper bounds), ``complete`` (False when stopped early).
+    """
+    l1 = L // 2
+    stop = None if stop_above_bytes is None else stop_above_bytes / PATH_BYTES
+    c1, mids = path_counts(table, start_states, l1, B, stop)
+    complete = len(c1) == l1 or (bool(c1) and c1[-1] == 0)
+    c2 = []
+    if complete and l1 and len(mids):
+        c2, _ = path_counts(table, mids, L - l1, B, stop)
+        complete = len(c2) == L - l1 or (bool(c2) and c2[-1] == 0)
+    elif complete and not l1:
+        c2, _ = path_counts(table, start_states, L, B, stop)
+    peak = max(_peak_bytes(c1), _peak_bytes(c2))
+    generated = sum(c1) + sum(c2)
+    return {"bytes": peak, "seconds": generated / PATHS_PER_S,
+            "first_paths": c1[-1] if c1 else 0.0, "second_paths": c2[-1] if c2 else 0.0,
+            "generated": generated, "complete": complete}
+
+
 def state_key(a, b, cz, cy, B):
     """A unique integer key of search states.
 
@@ -141,7 +260,7 @@ def state_key(a, b, cz, cy, B):
         np.asarray(cy) + B)
 
 
-def _join(left: _Paths, right: _Paths, B: int, cancel: bool):
+def _join(left: _Paths, right: _Paths, B: int, cancel: bool, budget=None, L: int = 0):
     """Pairs (i, j) with left[i] ending where right[j] starts (and hashes summing to 0)."""
     lk = state_key(left.a, left.b, left.cz, left.cy, B).astype(np.uint64)
     rk = right.start.astype(np.uint64)  # right paths start at state index = key of its start
@@ -157,6 +276,10 @@ def _join(left: _Paths, right: _Paths, B: int, cancel: bool):
     lo = np.searchsorted(rs, lkey, "left")
     hi = np.searchsorted(rs, lkey, "right")
     cnt = hi - lo
+    if budget is not None:
+        pairs = float(cnt.sum())
+        budget({"bytes": pairs * (PAIR_BYTES + 2 * L), "pairs": pairs,
+                "seconds": pairs / PATHS_PER_S}, f"the join of {L}-move half-blocks")
     li = np.repeat(np.arange(len(left)), cnt)
     offs = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
     ri = order[np.repeat(lo, cnt) + offs]
@@ -165,7 +288,7 @@ def _join(left: _Paths, right: _Paths, B: int, cancel: bool):
 
 def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which: str,
                 stats: EnumerationStats, canonical: bool, cancel: bool = True,
-                distinct: bool = False):
+                distinct: bool = False, budget=None):
     """All admissible L-blocks from the given start states (meet in the middle).
 
     Parameters
@@ -188,6 +311,10 @@ def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which
         Require the block to cancel ``which`` (exact integers).
     distinct : bool
         Require the block's 16 stops to be distinct orientations.
+    budget : callable, optional
+        ``budget(estimate, what)``, called with :func:`estimate_blocks` before the
+        enumeration and with the joined-pair count (``{"bytes": .., "pairs": ..}``) before
+        the join; it raises to refuse (:func:`rinslib.design.search` passes its guard).
 
     Returns
     -------
@@ -197,6 +324,9 @@ def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which
     B = cons.bound
     l1 = L // 2
     l2 = L - l1
+    if budget is not None:
+        budget(estimate_blocks(table, start_states, L, B, budget.bytes_limit),
+               f"the enumeration of {L}-move blocks")
     first = _enumerate(table, start_states, l1, cons, which, stats, canonical)
     # middle states -> enumerate second halves from each distinct middle state
     mk = state_key(first.a, first.b, first.cz, first.cy, B)
@@ -206,7 +336,7 @@ def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which
     # canonical pruning in the second half only where the first half has not seen an axis
     second = _enumerate(table, mids, l2, replace(cons, distinct_stops=False), which, stats)
     second.start = umk[second.start]
-    li, ri = _join(first, second, B, cancel)
+    li, ri = _join(first, second, B, cancel, budget, L)
     codes = np.hstack([first.codes[li], second.codes[ri]])
     # local rules across the junction, canonical form, distinct stops, exact cancellation
     keep = local_rules_ok(table, codes, cons)
@@ -265,7 +395,7 @@ def _end_states(table, codes, starts):
 
 def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "90",
                            reading: str = "base", max_angle_deg: float = 180.0,
-                           block_cancels: str = "full") -> dict:
+                           block_cancels: str = "full", budget=None) -> dict:
     """Sequences whose blocks cancel at a non-zero alignment offset.
 
     "Every ``block`` positions" need not start at position 1: the repeated cycle may be
@@ -286,6 +416,9 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
         Bound on |listed running sum| per axis (deg).
     block_cancels : str
         ``"full"`` or ``"dwell"``.
+    budget : callable, optional
+        The guard of :func:`blocks_from`, also called before the chains of each state are
+        formed (``{"bytes": .., "chains": ..}``).
 
     Returns
     -------
@@ -304,12 +437,18 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
     for cz in range(-B, B + 1):
         for cy in range(-B, B + 1):
             st = np.array([[cz % 4, 0, cz, cy]])
-            _, e, c = blocks_from(table, st, block, cons, block_cancels, stats, False)
+            _, e, c = blocks_from(table, st, block, cons, block_cancels, stats, False,
+                                  budget=budget)
             closed = np.all(e == st, axis=1)
             per[(cz, cy)] = int(len(c))
             c = c[closed]
             if not len(c):
                 continue
+            if budget is not None:
+                n_ch = float(len(c)) ** nblk
+                budget({"bytes": n_ch * (4 * positions + 64), "chains": n_ch,
+                        "seconds": n_ch * block / PATHS_PER_S},
+                       f"the chains of {nblk} blocks cut at an offset")
             idx = np.array(np.meshgrid(*[np.arange(len(c))] * nblk, indexing="ij")).reshape(
                 nblk, -1).T
             chains = np.hstack([c[idx[:, k]] for k in range(nblk)])

@@ -19,7 +19,9 @@ from functools import lru_cache
 import numpy as np
 
 from ..schemes import LETTERS, Scheme
-from .blocks import EnumerationStats, blocks_from, offset_block_sequences, state_key
+from ..validation import MEMORY_BUDGET_BYTES, TIME_BUDGET_S, ResourceLimitError, check_budget
+from .blocks import (EnumerationStats, blocks_from, estimate_blocks, offset_block_sequences,
+                     state_key)
 from .constraints import Constraints, check_constraints, forbidden_blocks
 from .movetable import (MoveTable, codes_to_sequences, gimbal_codes, listed_sums, move_table,
                         sequences_to_codes, walk)
@@ -27,7 +29,75 @@ from .objectives import (OBJECTIVES, VELOCITY_OBJECTIVES, metrics_array, metrics
                          objective_value, rank_order, velocity_array)
 
 __all__ = ["SearchResult", "Infeasible", "search", "clear_search_cache", "space_size",
-           "orbit", "check_closed"]
+           "orbit", "check_closed", "estimate_search", "CANDIDATE_BYTES"]
+
+CANDIDATE_BYTES = 16
+"""Bytes per chained candidate sequence, plus three per move (the joined codes and the
+repeated prefixes and tiled blocks they are formed from)."""
+
+
+class _Guard:
+    """The work bound of one search: budgets, ``max_candidates``, ``force`` and progress."""
+
+    def __init__(self, force=False, max_candidates=None, progress=None):
+        self.force = bool(force)
+        self.bytes_limit = MEMORY_BUDGET_BYTES
+        self.max_candidates = max_candidates
+        self.progress = progress
+
+    def __call__(self, estimate: dict, what: str) -> None:
+        check_budget(estimate, f"the design search ({what})",
+                     "the positions, the angle bound or add --block/constraints", self.force)
+
+    def candidates(self, n: float, positions: int, what: str) -> None:
+        if self.force:
+            return
+        if self.max_candidates is not None and n > self.max_candidates:
+            raise ResourceLimitError(
+                f"the design search ({what}) would chain about {n:.3g} candidate sequences, "
+                f"more than max_candidates = {self.max_candidates}: tighten the constraints "
+                "or raise max_candidates, or force it (force=True)",
+                {"candidates": n, "bytes": n * (CANDIDATE_BYTES + 3 * positions)})
+        self({"bytes": n * (CANDIDATE_BYTES + 3 * positions), "candidates": n}, what)
+
+    def report(self, stage: str, done: int, total: int, candidates: int) -> None:
+        if self.progress is not None:
+            self.progress({"stage": stage, "done": int(done), "total": int(total),
+                           "candidates": int(candidates)})
+
+
+def estimate_search(cons: Constraints, source: str = "quadrature") -> dict:
+    """Memory and time of the first block enumeration of :func:`search`, without running it.
+
+    The half-block path counts from the start state by a dynamic programme
+    (:func:`rinslib.design.blocks.estimate_blocks`; an upper bound: the local rules, the
+    distinct stops and the sign symmetry prune further). The later stages (the join, the
+    chaining of the blocks, the blocks cut at an offset) are bounded while the search runs
+    (the same budget and ``max_candidates``). The whole space size is
+    :func:`space_size`.
+
+    Parameters
+    ----------
+    cons : Constraints
+        The constraint set.
+    source : str
+        Contribution source of the move table.
+
+    Returns
+    -------
+    dict
+        ``bytes`` (peak memory of the enumeration, B), ``seconds``, ``first_paths``,
+        ``second_paths`` (half-block paths, upper bounds), ``generated``, ``complete``
+        (False when the count stopped early because it already exceeded 64 times the
+        memory budget: ``bytes`` is then a lower bound), ``block_length``.
+    """
+    if not isinstance(cons, Constraints):
+        raise ValueError(f"cons must be a rinslib.design Constraints, got {type(cons).__name__}")
+    table = move_table(cons.moves, cons.reading, source)
+    est = estimate_blocks(table, np.zeros((1, 4), np.int64), cons.block_length, cons.bound,
+                          64 * MEMORY_BUDGET_BYTES)
+    est["block_length"] = cons.block_length
+    return est
 
 
 @lru_cache(maxsize=128)
@@ -259,7 +329,7 @@ def _remember(key, res: SearchResult) -> SearchResult:
 
 
 def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool,
-                   source: str) -> SearchResult:
+                   source: str, guard: _Guard | None = None) -> SearchResult:
     """The search without diagnosis: from the bounded cache, by filtering a cached looser
     result (the extra constraints only filter complete sequences), or afresh."""
     key = (cons, objective, int(limit), bool(symmetry), source)
@@ -280,13 +350,14 @@ def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool
             {k: v[ok] for k, v in base.metrics.items()},
             "" if ok.any() else "nothing was found")
     else:
-        res = _search(cons, objective, limit, symmetry, source)
+        res = _search(cons, objective, limit, symmetry, source, guard or _Guard())
     return _remember(key, res)
 
 
 def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
            symmetry: bool = True, source: str = "quadrature",
-           raise_empty: bool = True) -> SearchResult:
+           raise_empty: bool = True, max_candidates: int | None = None,
+           force: bool = False, progress=None) -> SearchResult:
     """Enumerate every sequence meeting ``cons`` and rank it by ``objective``.
 
     Parameters
@@ -296,7 +367,10 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
     objective : str
         A key of :data:`rinslib.design.OBJECTIVES` (lower is better).
     limit : int
-        Cap on the complete sequences materialised (the count is then a lower bound).
+        Cap on the partial sequences kept between blocks and on the sequences returned
+        (when it cuts, ``found_exact`` is False and the count is a lower bound). It does
+        **not** bound the enumeration of the blocks: ``max_candidates`` and the memory
+        budget do.
     symmetry : bool
         Use the sign-symmetry reduction (exact; ignored in the ``imu`` reading).
     source : str
@@ -304,28 +378,56 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
     raise_empty : bool
         Raise :class:`Infeasible` when nothing is found (else return the empty result,
         whose ``message`` names the failing constraint).
+    max_candidates : int, optional
+        Refuse (:class:`~rinslib.validation.ResourceLimitError`) when the chaining of the
+        blocks would form more candidate sequences than this (before they are formed);
+        default: only the memory budget.
+    force : bool
+        Run even beyond the budgets: no estimate is checked (the memory budget of
+        :data:`rinslib.validation.MEMORY_BUDGET_BYTES` and the time budget otherwise refuse
+        before each enumeration, join and chaining step, by its estimate:
+        :func:`estimate_search` for the first).
+    progress : callable, optional
+        ``progress(info)`` with ``info = {"stage", "done", "total", "candidates"}``, called
+        at the start and after each chained block.
 
     Returns
     -------
     SearchResult
         The ranked admissible set (results are cached in a bounded cache; the same
         arguments give the same object).
+
+    Raises
+    ------
+    rinslib.validation.ResourceLimitError
+        When an estimate exceeds the budget (or ``max_candidates``) and not ``force``; the
+        message names the estimate.
+    Infeasible
+        When nothing is found and ``raise_empty``.
     """
+    if not isinstance(cons, Constraints):
+        raise ValueError(f"cons must be a rinslib.design Constraints, got {type(cons).__name__}")
+    if max_candidates is not None and (isinstance(max_candidates, (bool, np.bool_)) or not
+                                       isinstance(max_candidates, (int, np.integer))
+                                       or max_candidates < 1):
+        raise ValueError(f"max_candidates must be a positive integer, got {max_candidates!r}")
+    guard = _Guard(force, max_candidates, progress)
     if objective not in OBJECTIVES:
         raise ValueError(f"unknown objective {objective!r}; known: {', '.join(OBJECTIVES)}")
-    if not isinstance(limit, (int, np.integer)) or limit < 1:
+    if isinstance(limit, (bool, np.bool_)) or not isinstance(limit, (int, np.integer)) \
+            or limit < 1:
         raise ValueError(f"limit must be a positive integer, got {limit!r}")
-    res = _cached_search(cons, objective, limit, symmetry, source)
+    res = _cached_search(cons, objective, limit, symmetry, source, guard)
     if not res.found and not res.message.startswith(("infeasible",
                                                      "nothing was found within")):
         res = _remember((cons, objective, int(limit), bool(symmetry), source),
-                        replace(res, message=_diagnose_walk(cons, limit)))
+                        replace(res, message=_diagnose_walk(cons, limit, guard)))
     if not res.found and raise_empty:
         raise Infeasible(res.message)
     return res
 
 
-def _search(cons, objective, limit, symmetry, source):
+def _search(cons, objective, limit, symmetry, source, guard: _Guard):
     t0 = time.perf_counter()
     table = move_table(cons.moves, cons.reading, source)
     stats = EnumerationStats()
@@ -347,7 +449,7 @@ def _search(cons, objective, limit, symmetry, source):
         if key not in cache:
             st, e, c = blocks_from(table, [state], L, cons, which, stats,
                                     canonical=symmetry and first_block, cancel=cancel_blocks,
-                                    distinct=cons.distinct_stops)
+                                    distinct=cons.distinct_stops, budget=guard)
             if fb is not None and len(c):
                 g = gimbal_codes(table, c, np.tile(state, (len(c), 1))).astype(np.uint8)
                 keep = np.array([r.tobytes() not in fb for r in g], bool)
@@ -359,15 +461,21 @@ def _search(cons, objective, limit, symmetry, source):
     zero = np.array([0, 0, 0, 0], np.int64)
     frontier = [(zero, np.zeros((1, 0), np.uint8))]
     truncated = False
+    guard.report("chaining blocks", 0, nblk, 1)
     for k in range(nblk):
         last = k == nblk - 1
         new = []
         total = 0
+        pending = []
         for state, pref in frontier:
             e, c = blocks(state, k == 0)
             if last and cons.closed:
                 sel = np.all(e == zero, axis=1)
                 e, c = e[sel], c[sel]
+            pending.append((state, pref, e, c))
+        guard.candidates(float(sum(len(p) * len(c) for _, p, _, c in pending)), N,
+                         f"block {k + 1} of {nblk}")
+        for state, pref, e, c in pending:
             if not len(c):
                 continue
             # group by end state
@@ -394,6 +502,7 @@ def _search(cons, objective, limit, symmetry, source):
                 kept.append((s_, r[:limit - acc]))
                 acc += len(kept[-1][1])
             frontier = kept
+        guard.report("chaining blocks", k + 1, nblk, sum(len(r) for _, r in frontier))
         if not frontier:
             break
     codes = (np.vstack([r for _, r in frontier]) if frontier
@@ -404,7 +513,7 @@ def _search(cons, objective, limit, symmetry, source):
         if symmetry and len(codes):
             codes = orbit(codes, table)
         ob = offset_block_sequences(N, L, cons.moves, cons.reading,
-                                    cons.max_angle_deg or 90.0 * B)
+                                    cons.max_angle_deg or 90.0 * B, budget=guard)
         extra = ob["sequences"]
         stats.generated += ob["generated"]
         counts["aligned chains"] = int(len(codes))
@@ -499,7 +608,7 @@ def orbit(codes: np.ndarray, table: MoveTable) -> np.ndarray:
     return allc[np.sort(idx)]
 
 
-def _diagnose_walk(cons: Constraints, limit: int) -> str:
+def _diagnose_walk(cons: Constraints, limit: int, guard: _Guard | None = None) -> str:
     """Add the constraints one at a time (bound+closure+cancellation first) and report the
     first one after which nothing is left."""
     steps = []
@@ -521,7 +630,11 @@ def _diagnose_walk(cons: Constraints, limit: int) -> str:
             steps.append((name, nc))
     prev = None
     for name, c in steps:
-        r = _cached_search(c, "paper", limit, True, "quadrature")
+        try:
+            r = _cached_search(c, "paper", limit, True, "quadrature",
+                               _Guard(guard.force if guard else False))
+        except ResourceLimitError as exc:  # a looser search is heavier: do not diagnose
+            return f"nothing was found (the failing constraint was not diagnosed: {exc})"
         if r.found == 0:
             if prev is None:
                 return (f"infeasible: no sequence meets {name}"

@@ -84,9 +84,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import erf
 
-from .propagation import (PARAM_GROUPS, PARAMS, Responses, cycle_segments,
-                          forcing_period_cycles, propagate_reference, unit_forcing,
-                          unit_responses)
+from .propagation import (PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses, cycle_segments,
+                          estimate_linear_model, forcing_period_cycles, output_step,
+                          propagate_reference, unit_forcing, unit_responses)
 from .system import (STATES, ErrorModel, discretize, input_matrix, input_noise_covariance,
                      noise_covariance, noise_indicator_var, output_matrix, system_matrix,
                      van_loan)
@@ -98,6 +98,7 @@ __all__ = [
     "propagate_reference", "Responses", "input_noise_covariance", "noise_covariance",
     "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
     "expected_abs", "table6_expected", "budget", "sampled_indicators",
+    "estimate_linear_model", "output_step", "STEP_TOLERANCE",
 ]
 
 

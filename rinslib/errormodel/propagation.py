@@ -24,7 +24,8 @@ from ..turntable import Trajectory, Turntable, move_corners
 from .system import ErrorModel
 
 __all__ = ["PARAMS", "PARAM_GROUPS", "unit_forcing", "forcing_period_cycles",
-           "cycle_segments", "Responses", "unit_responses", "propagate_reference"]
+           "cycle_segments", "Responses", "unit_responses", "propagate_reference",
+           "estimate_linear_model", "output_step", "STEP_TOLERANCE"]
 
 PARAMS = tuple(
     [f"{s}_{kind}_{a}" for s in ("gyro",) for kind in ("bias", "sf") for a in "xyz"]
@@ -185,6 +186,10 @@ def _int_exp(lam, a, b):
     return np.exp(-lam[None, :] * a) * L * phi1
 
 
+_PIECE_CHUNK = 4096
+"""Move pieces integrated at once by the cycle integration (long schemes in chunks)."""
+
+
 def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> _Cycle:
     lam, _, Vinv = model.modal
     W = Vinv @ model.G                                                  # (7, 5)
@@ -203,9 +208,18 @@ def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> 
     # move pieces: Gauss-Legendre
     L = pieces[:, 1] - pieces[:, 0]
     tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
-    B = modal_forcing(tq.ravel()).reshape(tq.shape + (7, P))
-    ex = np.exp(-lam[None, None, :] * tq[..., None]) * (L[:, None] * w[None, :])[..., None]
-    piece_int = np.einsum("pqm,pqm...->pm...", ex, B)
+
+    def integrate(sl):
+        B = modal_forcing(tq[sl].ravel()).reshape(tq[sl].shape + (7, P))
+        ex = (np.exp(-lam[None, None, :] * tq[sl][..., None])
+              * (L[sl, None] * w[None, :])[..., None])
+        return np.einsum("pqm,pqm...->pm...", ex, B)
+
+    if len(pieces) <= _PIECE_CHUNK:  # every catalogue scheme: one pass
+        piece_int = integrate(slice(None))
+    else:  # long schemes: bounded intermediates (the forcing is (pieces, nodes, 7, P))
+        piece_int = np.concatenate([integrate(slice(i, i + _PIECE_CHUNK))
+                                    for i in range(0, len(pieces), _PIECE_CHUNK)])
     # dwells: constant forcing, analytic
     Bd = modal_forcing(dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 7, P))
     dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd
@@ -308,19 +322,166 @@ class Responses:
         return np.moveaxis(self.Y @ p.T, -1, 0) if p.ndim > 1 else self.Y @ p
 
 
-def _times(hours: float, period_hint: float, dt: float):
-    if not (isinstance(hours, (int, float)) and math.isfinite(hours) and hours > 0):
+STEP_TOLERANCE = 0.01
+"""Largest relative change of the output step ``dt`` made to divide the cycle: a step
+within 1 % of a divisor of the cycle becomes that divisor (the default 10 s on every
+catalogue scheme: 10 s or 10.0317 s for the 1264 s cycles); any other step is refused,
+naming the nearest dividing steps (pass ``times=`` for an arbitrary grid)."""
+BYTES_PER_OUTPUT = 7 * 40
+"""Peak bytes per output time, parameter column and kept array (``Y``, and ``X`` with
+``keep_states``) of :func:`unit_responses` (complex intermediates); plus
+:data:`NOISE_BYTES_PER_OUTPUT`."""
+NOISE_BYTES_PER_OUTPUT = 4000
+"""Peak bytes per output time of the noise covariance (T, 7, 7) complex intermediates of
+:func:`rinslib.errormodel.statistics`."""
+BYTES_PER_PIECE = 7 * 16 * 4
+"""Peak bytes per move piece and parameter column of the cycle integration kept for the
+whole period (7 modes, complex, about 4 arrays: the integrals, their cumulative sum and
+the dwell forcing); the 8-node forcing intermediates are bounded by chunks of 4096 pieces."""
+PIECES_PER_S = 2e5
+"""Assumed rate of the cycle integration (move pieces x 24 parameters per second)."""
+OUTPUTS_PER_S = 2e5
+"""Assumed rate of the geometric sums (output times x 24 parameters per second)."""
+
+
+def _check_hours(hours) -> float:
+    if isinstance(hours, (bool, np.bool_)) or not isinstance(hours, (int, float, np.integer,
+                                                                     np.floating)):
         raise ValueError(f"hours must be a positive number, got {hours!r}")
+    hours = float(hours)
+    if not (math.isfinite(hours) and hours > 0):
+        raise ValueError(f"hours must be a positive number, got {hours!r}")
+    return hours
+
+
+def output_step(period: float, dt: float) -> float:
+    """The output step used for a requested ``dt``: the divisor of the period nearest to it.
+
+    Parameters
+    ----------
+    period : float
+        The cycle (or period) the step must divide (s).
+    dt : float
+        The requested step (s) > 0.
+
+    Returns
+    -------
+    float
+        ``period / n`` with ``n = max(1, round(period / dt))`` (the default grid's rule).
+
+    Raises
+    ------
+    ValueError
+        If ``dt`` is not a finite number > 0, or the divisor differs from ``dt`` by more
+        than :data:`STEP_TOLERANCE` (the message names the nearest dividing steps).
+    """
+    if isinstance(dt, (bool, np.bool_)):
+        raise ValueError(f"output step dt must be a positive number, got {dt!r}")
+    try:
+        dt = float(dt)
+    except (TypeError, ValueError, OverflowError):
+        raise ValueError(f"output step dt must be a positive number, got {dt!r}") from None
     if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"output step must be positive, got {dt!r}")
-    n = max(1, round(period_hint / dt))
-    step = period_hint / n  # a whole number of output steps per cycle
+        raise ValueError(f"output step dt must be a positive finite number, got {dt!r}")
+    n = max(1, round(period / dt))
+    step = period / n  # a whole number of output steps per cycle
+    if abs(step - dt) > STEP_TOLERANCE * dt:
+        k = period / dt
+        lo, hi = max(1, math.floor(k)), max(1, math.ceil(k))
+        near = sorted({period / hi, period / lo})
+        raise ValueError(
+            f"output step dt = {dt:g} s does not divide the {period:g} s cycle (the exact "
+            f"propagation samples whole cycles): use a dividing step, e.g. "
+            f"{' or '.join(f'{x:.6g} s' for x in near)}, or give the output times")
+    return step
+
+
+def _times(hours: float, period_hint: float, dt: float, force: bool = False):
+    hours = _check_hours(hours)
+    step = output_step(period_hint, dt)
+    if hours * 3600.0 * (1 + 1e-12) < step:
+        raise ValueError(f"the run ({hours:g} h = {hours * 3600.0:g} s) is shorter than one "
+                         f"output step ({step:.6g} s): lengthen hours or shorten dt")
+    n_t = math.floor(hours * 3600.0 * (1 + 1e-12) / step) + 1
+    from ..validation import check_budget
+    check_budget(_estimate_outputs(n_t), "the linear model", "hours or raise dt", force)
     return np.arange(0.0, hours * 3600.0 * (1 + 1e-12), step)
+
+
+def _estimate_outputs(n_t: int, P: int = 24, keep_states: bool = True) -> dict:
+    per = BYTES_PER_OUTPUT * P * (2 if keep_states else 1) + NOISE_BYTES_PER_OUTPUT
+    return {"bytes": float(n_t) * per, "seconds": float(n_t) * P / (24 * OUTPUTS_PER_S),
+            "outputs": int(n_t)}
+
+
+def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
+                          hours: float = 24.0, dt: float = 10.0, times=None,
+                          keep_states: bool = True, pvec_columns: int = 24) -> dict:
+    """Memory and time of :func:`unit_responses` (and the statistics on it), without running.
+
+    Counts the move pieces of one forcing period (the cycle integration) and the output
+    times (the geometric sums and the noise covariance).
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable, optional
+    hours, dt : float
+        As for :func:`unit_responses` (the step rule of :func:`output_step`).
+    times : array_like, optional
+        Output times instead of the default grid.
+    keep_states : bool
+        As for :func:`unit_responses`.
+    pvec_columns : int
+        Parameter columns P (24 without ``pvec``).
+
+    Returns
+    -------
+    dict
+        ``bytes`` (peak memory, B), ``seconds`` (s), ``outputs`` (output times T),
+        ``pieces`` (move pieces of one period), ``period_s``.
+
+    Raises
+    ------
+    ValueError
+        For bad inputs, as :func:`unit_responses`.
+    """
+    traj = Trajectory(_require_scheme(scheme), turntable or Turntable())
+    k = forcing_period_cycles(traj)
+    pieces = k * _pieces_per_cycle(traj)
+    if times is None:
+        hours = _check_hours(hours)
+        step = output_step(traj.cycle_time, dt)
+        n_t = math.floor(hours * 3600.0 * (1 + 1e-12) / step) + 1
+    else:
+        n_t = int(np.size(times))
+    P = int(pvec_columns)
+    est = _estimate_outputs(n_t, P, keep_states)
+    est["bytes"] += pieces * BYTES_PER_PIECE * P
+    est["seconds"] += pieces * P / (24 * PIECES_PER_S)
+    est.update(pieces=int(pieces), period_s=k * traj.cycle_time)
+    return est
+
+
+def _pieces_per_cycle(traj: Trajectory, h_max: float = 2.0, dtheta_max: float = 0.2) -> int:
+    """Move pieces of one cycle as :func:`cycle_segments` cuts them (vectorised count)."""
+    tt = traj.turntable
+    T = np.asarray(traj.move_time, dtype=float)
+    peak, t1, _ = move_corners(traj.path.delta, tt.rate, tt.accel)
+    peak, t1 = np.broadcast_to(peak, T.shape), np.broadcast_to(t1, T.shape)
+    t1 = np.clip(t1, 0.0, T)
+    lengths = [t1, np.clip(T - 2 * t1, 0.0, None), t1]
+    n = 0
+    for L in lengths:
+        n += int(np.sum(np.where(L > 0, np.maximum(np.maximum(1, np.ceil(L / h_max)),
+                                                   np.ceil(peak * L / dtheta_max)), 0)))
+    return n
 
 
 def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: float = 24.0,
                    model: ErrorModel | None = None, dt: float = 10.0, times=None,
-                   pvec=None, nodes: int = 8, keep_states: bool = True) -> Responses:
+                   pvec=None, nodes: int = 8, keep_states: bool = True,
+                   force: bool = False) -> Responses:
     """Exact responses of the error states to every unit sensor-error parameter.
 
     Modal coordinates, the forcing integrated over one period along the turntable profile
@@ -337,9 +498,12 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
         Duration (h) of the default time grid.
     model : ErrorModel, optional
     dt : float
-        Output step (s) of the default grid, adjusted so that it divides the cycle.
+        Output step (s) of the default grid ``0, step, 2 step, ... <= hours``: the divisor
+        of the cycle nearest ``dt`` (:func:`output_step`), refused when that is more than
+        1 % away (:data:`STEP_TOLERANCE`; the default 10 s is within it for every catalogue
+        scheme).
     times : array_like, optional
-        Output times (s) instead of the default grid.
+        Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
         ``(24, P)``: combine the parameters into P columns first (faster when only a few
         error vectors are needed).
@@ -347,23 +511,38 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
         Gauss-Legendre nodes per move piece.
     keep_states : bool
         ``False`` computes the indicators ``Y`` only (``X`` is then ``None``).
+    force : bool
+        Run even if :func:`estimate_linear_model` exceeds the memory or time budget
+        (:func:`rinslib.validation.check_budget`: 8 GiB, 1 h).
 
     Returns
     -------
     Responses
         ``X`` (T, 7, P) and ``Y`` (T, 7, P) with P = 24 (or the columns of ``pvec``), SI.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``hours``, a ``dt`` that does not divide the cycle (:func:`output_step`),
+        a run shorter than one output step, or bad ``times``.
+    rinslib.validation.ResourceLimitError
+        Before the work, if the estimate exceeds the budget and not ``force``.
     """
+    from ..validation import check_budget
     turntable = turntable or Turntable()
     model = model or ErrorModel()
     traj = Trajectory(_require_scheme(scheme), turntable)
     if pvec is not None:
         pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
-    cyc = _build_cycle(traj, model, pvec, nodes=nodes)
     if times is None:
-        times = _times(hours, traj.cycle_time, dt)
+        times = _times(hours, traj.cycle_time, dt, force)
     times = np.asarray(times, dtype=float)
     if times.ndim != 1 or np.any(times < 0) or not np.all(np.isfinite(times)):
         raise ValueError("times must be a 1-D array of finite values >= 0 s")
+    check_budget(estimate_linear_model(scheme, turntable, times=times, keep_states=keep_states,
+                                       pvec_columns=24 if pvec is None else pvec.shape[-1]),
+                 "the linear model", "hours, the scheme length or raise dt", force)
+    cyc = _build_cycle(traj, model, pvec, nodes=nodes)
     lam, V, _ = model.modal
     Tc = cyc.period
     n = np.floor(times / Tc).astype(int)
