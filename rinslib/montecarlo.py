@@ -44,11 +44,11 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, dcm_to_quat, ensure_compiled,
-                        lane_parameters, navigate)
+from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_to_quat,
+                        ensure_compiled, lane_parameters, navigate)
 from .turntable import Trajectory, Turntable
 from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
-from .validation import check_budget, positive_number
+from .validation import check_budget, nonnegative_integer, positive_integer, positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "compute_metrics", "run_keys", "simulate_batch", "clear_caches", "case_name",
@@ -59,8 +59,7 @@ METRICS = ("max", "rms", "final")
 """The per-run indicators: max |x| over the run, root mean square over the run, final value."""
 SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
 KERNEL_SAMPLES_PER_S = 1.5e7
-"""Assumed navigation throughput of this machine (IMU samples per second, all cores; measured
-3.4e7 for 8 runs on 2 shared cores, taken lower for the estimate)."""
+"""Assumed navigation throughput, all cores (IMU samples/s; measured 3.4e7 for 8 runs)."""
 TRUTH_SAMPLES_PER_S = 2e5
 """Assumed truth-table build rate (samples per second; measured about 4.6e5)."""
 DEPRECATED_CASE_NAMES = {"fixed": "a", "drawn": "b"}
@@ -145,7 +144,7 @@ class SimConfig:
     def __post_init__(self):
         if self.scheme is not None and not isinstance(self.scheme, Scheme):
             raise ValueError(f"scheme must be a Scheme or None, got {type(self.scheme).__name__}")
-        if self.turntable is None:  # None means the default turntable (as for Trajectory)
+        if self.turntable is None:  # the default turntable (as for Trajectory)
             object.__setattr__(self, "turntable", Turntable())
         for name, kind in (("turntable", Turntable), ("site", Site), ("earth", Earth)):
             if not isinstance(getattr(self, name), kind):
@@ -279,27 +278,11 @@ class SimConfig:
         return np.array([e.a, e.e2, e.omega_ie])
 
 
-def _check_seed(seed) -> int:
-    """The seed as an int: a non-negative integer (Python or numpy), not a bool."""
-    if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, (int, np.integer)):
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    if seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    return int(seed)
-
-
-def _check_runs(runs) -> int:
-    if isinstance(runs, (bool, np.bool_)) or not isinstance(runs, (int, np.integer)) or runs < 1:
-        raise ValueError(f"runs must be a positive integer, got {runs!r}")
-    return int(runs)
-
-
 def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None = None) -> dict:
-    """Memory and time of :func:`run_monte_carlo` for a case, without running it.
+    """Memory and time of :func:`run_monte_carlo` for a case, without running it (cheap).
 
-    Cheap (no truth table is built): the truth-table rows from
-    :func:`rinslib.imu_truth.truth_table_samples` (one period or the run, whichever is
-    shorter), the output arrays and the kernel work at :data:`KERNEL_SAMPLES_PER_S`.
+    The truth rows of :func:`rinslib.imu_truth.truth_table_samples` (one period or the run,
+    whichever is shorter), the outputs and the kernel at :data:`KERNEL_SAMPLES_PER_S`.
 
     Parameters
     ----------
@@ -308,8 +291,7 @@ def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None =
     runs : int
         Number of runs (>= 1).
     n_workers : int, optional
-        Parallel workers (default ``os.cpu_count()``); the throughput constant is for all
-        the cores of this machine, so more workers than cores do not shorten the estimate.
+        Parallel workers (default ``os.cpu_count()``; more than the cores do not count).
 
     Returns
     -------
@@ -323,21 +305,17 @@ def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None =
     ValueError
         If ``runs`` is not a positive integer.
     """
-    runs = _check_runs(runs)
-    traj = cfg.trajectory()
-    rows = truth_table_samples(traj, cfg.dt, cfg.n_samples)
-    out_b = float(runs) * cfg.n_out * 7 * 8
-    # truth: 2 (rows, 3) float64 tables + the chunked build (200k samples, ~1 kB each);
-    # encoder table and its intermediates (~4 (n_out, 3, 3)); outputs twice (task results
-    # and the assembled array)
-    truth_b = 48.0 * rows + min(rows, 200_000) * 1024.0
-    enc_b = 4 * 72.0 * cfg.n_out
-    samples = float(runs) * cfg.n_samples
+    runs = positive_integer(runs, "runs")
+    rows = truth_table_samples(cfg.trajectory(), cfg.dt, cfg.n_samples)
+    out_b, samples = float(runs) * cfg.n_out * 7 * 8, float(runs) * cfg.n_samples
+    # truth tables + the chunked build (200k samples, ~1 kB each); encoder table and its
+    # intermediates; outputs twice (task results and the assembled array)
+    nbytes = 48.0 * rows + min(rows, 200_000) * 1024.0 + 4 * 72.0 * cfg.n_out + 2 * out_b
     cores = os.cpu_count() or 1
-    w = min(int(n_workers or cores), cores)
-    seconds = rows / TRUTH_SAMPLES_PER_S + samples / (KERNEL_SAMPLES_PER_S * w / cores)
-    return {"bytes": truth_b + enc_b + 2 * out_b, "seconds": seconds, "truth_samples": int(rows),
-            "samples": samples, "output_bytes": out_b}
+    share = min(int(n_workers or cores), cores) / cores
+    seconds = rows / TRUTH_SAMPLES_PER_S + samples / (KERNEL_SAMPLES_PER_S * share)
+    return {"bytes": nbytes, "seconds": seconds, "truth_samples": int(rows), "samples": samples,
+            "output_bytes": out_b}
 
 
 def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
@@ -357,7 +335,7 @@ def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
     children : list of numpy.random.SeedSequence
         The spawned children (case b draws its constants from them).
     """
-    children = np.random.SeedSequence(_check_seed(seed)).spawn(_check_runs(runs))
+    children = np.random.SeedSequence(nonnegative_integer(seed, "seed")).spawn(positive_integer(runs, "runs"))
     keys = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in children], dtype=np.uint64)
     return keys, children
 
@@ -404,8 +382,7 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
     keys : array_like
         (runs,) uint64 noise keys (:func:`run_keys`).
     force : bool
-        Run even if :func:`estimate_monte_carlo` exceeds the budget
-        (:func:`rinslib.validation.check_budget`).
+        Run even if :func:`estimate_monte_carlo` exceeds the budget (``check_budget``).
 
     Returns
     -------
@@ -423,8 +400,8 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
         raise ValueError("one SensorErrors per key")
     n = len(keys)
     if n:
-        check_budget(estimate_monte_carlo(cfg, n, 1), "the simulation",
-                     "the runs, hours or IMU rate", force)
+        check_budget(estimate_monte_carlo(cfg, n, 1), "the simulation", "the runs, hours or "
+                     "IMU rate", force)
     truth, cbp, q0, ep = _prepared(cfg)
     res = np.empty((n, cfg.n_out, 7))
     n_batches = -(-n // LANES)
@@ -632,8 +609,7 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     progress : callable, optional
         ``progress(n_done_runs)``, called as tasks finish.
     force : bool
-        Run even if :func:`estimate_monte_carlo` exceeds the memory or time budget of
-        :func:`rinslib.validation.check_budget` (8 GiB, 1 h).
+        Run even if :func:`estimate_monte_carlo` exceeds the budget (8 GiB, 1 h).
 
     Returns
     -------
@@ -643,19 +619,17 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     Raises
     ------
     ValueError
-        For a bad ``runs``, ``seed`` (a non-negative integer; ``None``, floats and bools are
-        refused), ``case``, ``metric`` or ``runs_per_task``; or when the navigation
-        produced non-finite errors (sensor errors too large for the navigation; the
-        message names the largest ones).
+        For a bad ``runs``, ``seed`` (an integer >= 0: no None, float or bool), ``case``,
+        ``metric`` or ``runs_per_task``; or non-finite outputs (sensor errors too large;
+        the message names the largest).
     rinslib.validation.ResourceLimitError
         Before any work, if the estimate exceeds the budget and not ``force``.
     KeyboardInterrupt
-        Re-raised after cancelling the pending tasks; an own thread pool is shut down
-        without waiting (``shutdown(wait=False, cancel_futures=True)``), a given executor
-        is left running with this call's pending futures cancelled.
+        Re-raised after cancelling the pending tasks; an own pool is shut down without
+        waiting (``shutdown(wait=False, cancel_futures=True)``), a given executor is not.
     """
-    runs = _check_runs(runs)
-    seed = _check_seed(seed)
+    runs = positive_integer(runs, "runs")
+    seed = nonnegative_integer(seed, "seed")
     if not isinstance(cfg, SimConfig):
         raise ValueError(f"cfg must be a SimConfig, got {type(cfg).__name__}")
     case = case_name(case)
@@ -664,14 +638,12 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)
     if sigma is not None:
         sigma = SensorErrors.from_json(sigma)
-    if runs_per_task is not None and (isinstance(runs_per_task, (bool, np.bool_)) or not
-                                      isinstance(runs_per_task, (int, np.integer))
-                                      or runs_per_task < 1):
-        raise ValueError(f"runs_per_task must be a positive integer, got {runs_per_task!r}")
+    if runs_per_task is not None:
+        positive_integer(runs_per_task, "runs_per_task")
     check_budget(estimate_monte_carlo(cfg, runs, getattr(executor, "_max_workers", None)),
                  f"the Monte Carlo ({runs} runs of {cfg.hours:g} h at {cfg.imu_rate:g} Hz)",
                  "the runs, hours or IMU rate", force)
-    _check_lane_parameters(errors if case == "a" else (sigma or errors), cfg.dt)
+    lane_parameters([errors if case == "a" else (sigma or errors)], cfg.dt)  # overflow check
     keys, children = run_keys(seed, runs)
     if case == "a":
         per_run = [errors] * runs
@@ -693,8 +665,7 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     chunks = [range(s, min(runs, s + runs_per_task)) for s in range(0, runs, runs_per_task)]
     outputs = np.empty((runs, cfg.n_out, 7))
     t0 = time.perf_counter()
-    futs: dict = {}
-    interrupted = False
+    futs, interrupted = {}, False
     try:
         for ch in chunks:
             futs[executor.submit(_task, cfg, [per_run[i] for i in ch], keys[list(ch)])] = ch
@@ -705,18 +676,15 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
             done += len(ch)
             if progress is not None:
                 progress(done)
-    except KeyboardInterrupt:
-        interrupted = True
-        _cancel(futs, executor if own else None)
-        raise
-    except BaseException:
-        _cancel(futs, None)  # the running tasks finish; the own pool is shut down below
+    except BaseException as exc:  # Ctrl-C: no waiting; else the running tasks finish
+        interrupted = isinstance(exc, KeyboardInterrupt)
+        _cancel(futs, executor if own and interrupted else None)
         raise
     finally:
         if own and not interrupted:
             executor.shutdown()
     wall = time.perf_counter() - t0
-    _check_finite(outputs, errors)
+    check_outputs(outputs, errors)
     return MonteCarloResult(cfg, errors, case, seed, outputs, cfg.times, metric, wall)
 
 
@@ -726,38 +694,3 @@ def _cancel(futures, own_executor) -> None:
         f.cancel()
     if own_executor is not None:
         own_executor.shutdown(wait=False, cancel_futures=True)
-
-
-def _largest_errors(errors: SensorErrors, n: int = 3) -> str:
-    """The sensor-error keys with the largest values relative to the default preset."""
-    ref = SensorErrors.from_preset("default").to_dict()
-    ratios = []
-    with np.errstate(all="ignore"):
-        values = errors.to_dict()
-    for key, v in values.items():
-        x = max(abs(float(u)) for u in np.atleast_1d(v))
-        r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
-        if x > 0:
-            ratios.append((x / r if r > 0 else math.inf, key, x))
-    ratios.sort(reverse=True)
-    return ", ".join(f"{k} = {x:.3g}" for _, k, x in ratios[:n]) or "none"
-
-
-def _check_lane_parameters(errors: SensorErrors, dt: float) -> None:
-    """Refuse sensor errors whose per-sample kernel parameters overflow (cheap)."""
-    with np.errstate(over="ignore", invalid="ignore"):
-        par = lane_parameters([errors], dt)
-    if not np.all(np.isfinite(par)):
-        raise ValueError("sensor errors too large: their per-sample values overflow a float "
-                         f"(largest: {_largest_errors(errors)})")
-
-
-def _check_finite(outputs: np.ndarray, errors: SensorErrors) -> None:
-    """Refuse a run whose outputs (or their display units) are not finite."""
-    with np.errstate(over="ignore", invalid="ignore"):
-        ok = np.isfinite(outputs).all() and np.isfinite(
-            np.abs(outputs).max(axis=(0, 1)) * indicator_factors()).all()
-    if not ok:
-        raise ValueError("the navigation overflowed (non-finite position, velocity or attitude "
-                         "errors): the sensor errors are too large for the simulation "
-                         f"(largest relative to the default preset: {_largest_errors(errors)})")

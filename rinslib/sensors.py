@@ -231,6 +231,34 @@ class SensorErrors:
                 raise ValueError(f"{attr} must be a finite number >= 0, got {v!r}")
             object.__setattr__(self, attr, v)
 
+    def largest(self, n: int = 3) -> str:
+        """The JSON keys with the largest values relative to the ``default`` preset.
+
+        For error messages (e.g. a simulation that overflowed).
+
+        Parameters
+        ----------
+        n : int
+            How many keys.
+
+        Returns
+        -------
+        str
+            ``"key = value, ..."`` in engineering units, largest ratio first (``"none"``
+            when every value is zero).
+        """
+        ref = SensorErrors.from_preset("default").to_dict()
+        with np.errstate(all="ignore"):
+            values = self.to_dict()
+        ratios = []
+        for key, v in values.items():
+            x = max(abs(float(u)) for u in np.atleast_1d(v))
+            r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
+            if x > 0:
+                ratios.append((x / r if r > 0 else math.inf, key, x))
+        ratios.sort(reverse=True)
+        return ", ".join(f"{k} = {x:.3g}" for _, k, x in ratios[:n]) or "none"
+
     # -- construction ---------------------------------------------------------------------
     @classmethod
     def from_dict(cls, data: dict) -> "SensorErrors":

@@ -60,6 +60,7 @@ import numpy as np
 from ._kernel import LANES, N_PAR, navigate_lanes, splitmix_normals
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
+           "check_outputs",
            "LANES", "SIMD_LANES", "N_PAR", "splitmix_normals", "dcm_to_quat",
            "MAX_UPDATE_ANGLE"]
 
@@ -241,13 +242,57 @@ def lane_parameters(errors_list, dt):
         (26, W): rows 0-8 ``M_g = diag(s_g) + dA_g`` (row-major), 9-11 ``b_g dt`` (rad),
         12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)``
         (m/s).
+
+    Raises
+    ------
+    ValueError
+        If a value overflows a float (sensor errors far too large; the message names the
+        largest).
     """
     par = np.zeros((N_PAR, len(errors_list)))
-    for i, e in enumerate(errors_list):
-        par[0:9, i] = e.gyro_matrix().reshape(9)
-        par[9:12, i] = np.asarray(e.gyro_bias) * dt
-        par[12:21, i] = e.accel_matrix().reshape(9)
-        par[21:24, i] = np.asarray(e.accel_bias) * dt
-        par[24, i] = e.arw * math.sqrt(dt)
-        par[25, i] = e.vrw * math.sqrt(dt)
+    with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below
+        for i, e in enumerate(errors_list):
+            _lane(par, i, e, dt)
     return par
+
+
+def _lane(par, i, e, dt):
+    """Fill lane ``i`` of the parameter block (refusing values that overflow)."""
+    par[0:9, i] = e.gyro_matrix().reshape(9)
+    par[9:12, i] = np.asarray(e.gyro_bias) * dt
+    par[12:21, i] = e.accel_matrix().reshape(9)
+    par[21:24, i] = np.asarray(e.accel_bias) * dt
+    par[24, i] = e.arw * math.sqrt(dt)
+    par[25, i] = e.vrw * math.sqrt(dt)
+    if not np.all(np.isfinite(par[:, i])):
+        raise ValueError("sensor errors too large: their per-sample values overflow a "
+                         f"float (largest: {e.largest()})")
+
+
+def check_outputs(outputs: np.ndarray, errors) -> None:
+    """Refuse navigation outputs that are not finite (or overflow in the display units).
+
+    Parameters
+    ----------
+    outputs : numpy.ndarray
+        (runs, n_out, 7) navigation errors, SI (:data:`OUTPUT_COLUMNS`).
+    errors : rinslib.sensors.SensorErrors
+        The sensor errors of the runs (named in the message).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ValueError
+        If a value is NaN or infinite, naming the largest sensor errors (relative to the
+        ``default`` preset).
+    """
+    from .units import indicator_factors
+    with np.errstate(over="ignore", invalid="ignore"):
+        if not (np.isfinite(outputs).all() and np.isfinite(
+                np.abs(outputs).max(axis=(0, 1)) * indicator_factors()).all()):
+            raise ValueError("the navigation overflowed (non-finite position, velocity or "
+                             "attitude errors): the sensor errors are too large for the "
+                             f"simulation (largest relative to the default: {errors.largest()})")

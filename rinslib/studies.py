@@ -10,9 +10,11 @@ the two functions that run it, so that the linear studies do not load the numba 
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .errormodel import (ErrorModel, Responses, cycle_segments, forcing_period_cycles,
+from .errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_segments, forcing_period_cycles,
                          noise_indicator_var, noise_levels, parameter_vector, statistics,
                          table6_expected, unit_forcing, unit_responses)
 from .quadrature import gauss_nodes
@@ -20,6 +22,7 @@ from .schemes import Scheme
 from .sensors import SensorErrors
 from .turntable import Trajectory, Turntable
 from .units import INDICATOR_NAMES, MC_CASES
+from .validation import check_budget, positive_number
 
 __all__ = ["analyse", "equal_cycle_turntable", "sweep", "cross_validate", "sensitivity",
            "ranking", "cycle_residuals", "ERROR_GROUPS", "error_source_breakdown"]
@@ -36,7 +39,7 @@ def _require_scheme(scheme) -> Scheme:
 
 def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
             case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
-            responses: Responses | None = None) -> dict:
+            responses: Responses | None = None, force: bool = False) -> dict:
     """Exact Monte Carlo statistics of one scheme (the linear model's Table 6).
 
     Parameters
@@ -57,6 +60,9 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
         Output step (s).
     responses : rinslib.errormodel.Responses, optional
         Unit responses already computed for this scheme and turntable (reused).
+    force : bool
+        Run even beyond the memory or time budget
+        (:func:`rinslib.errormodel.estimate_linear_model`).
 
     Returns
     -------
@@ -70,7 +76,8 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
-    resp = responses or unit_responses(scheme, turntable, hours, model=model, dt=dt)
+    resp = responses or unit_responses(scheme, turntable, hours, model=model, dt=dt,
+                                       force=force)
     if case == "a":
         st = statistics(resp, p, arw, vrw, "a")
     else:
@@ -104,7 +111,7 @@ def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable |
 
 
 def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
-          model: ErrorModel | None = None, dt: float = 10.0) -> dict:
+          model: ErrorModel | None = None, dt: float = 10.0, force: bool = False) -> dict:
     """Table-6 indicators of one scheme for each turntable setting.
 
     The noise variance does not depend on the scheme; it is computed once on a 10 s grid and
@@ -122,6 +129,9 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     model : rinslib.errormodel.ErrorModel, optional
     dt : float
         Output step (s).
+    force : bool
+        Run even beyond the memory or time budget (per setting,
+        :func:`rinslib.errormodel.estimate_linear_model`; and the 10 s noise grid).
 
     Returns
     -------
@@ -139,12 +149,16 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     out["cycle_s"] = np.full(n, np.nan)
     # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
     # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
+    hours = positive_number(hours, "hours")
+    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, 24, False),
+                 "the noise grid of the sweep", "hours", force)
     tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
     vn_grid = noise_indicator_var(model, tn, arw, vrw)
     for i, tt in enumerate(turntables):
         if tt is None:
             continue
-        resp = unit_responses(scheme, tt, hours, model=model, dt=dt, keep_states=False)
+        resp = unit_responses(scheme, tt, hours, model=model, dt=dt, keep_states=False,
+                              force=force)
         Y = resp.Y
         mean = Y @ p
         vn = np.stack([np.interp(resp.times, tn, vn_grid[:, i]) for i in range(7)], axis=1)

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["finite_number", "positive_number", "nonnegative_number", "ResourceLimitError",
+__all__ = ["finite_number", "positive_number", "nonnegative_number", "positive_integer",
+           "nonnegative_integer", "ResourceLimitError",
            "check_budget", "MEMORY_BUDGET_BYTES", "TIME_BUDGET_S"]
 
 
@@ -102,6 +103,58 @@ def nonnegative_number(value, what: str) -> float:
     if v < 0:
         raise ValueError(f"{what} must be >= 0, got {value!r}")
     return v
+
+
+def nonnegative_integer(value, what: str) -> int:
+    """``int(value)``, checked to be an integer >= 0 (Python or numpy; not a bool or float).
+
+    Parameters
+    ----------
+    value : object
+        The input.
+    what : str
+        What the value is, for the error message (e.g. ``"seed"``).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        Naming ``what``, for a bool, a float (no silent truncation), None or a value < 0.
+    """
+    import numbers
+    if isinstance(value, bool) or type(value).__name__ == "bool_" \
+            or not isinstance(value, numbers.Integral) or value < 0:
+        raise ValueError(f"{what} must be a non-negative integer, got {value!r}")
+    return int(value)
+
+
+def positive_integer(value, what: str) -> int:
+    """``int(value)``, checked to be an integer >= 1 (as :func:`nonnegative_integer`).
+
+    Parameters
+    ----------
+    value : object
+        The input.
+    what : str
+        What the value is, for the error message (e.g. ``"runs"``).
+
+    Returns
+    -------
+    int
+
+    Raises
+    ------
+    ValueError
+        Naming ``what``, for anything but an integer >= 1.
+    """
+    import numbers
+    if isinstance(value, bool) or type(value).__name__ == "bool_" \
+            or not isinstance(value, numbers.Integral) or value < 1:
+        raise ValueError(f"{what} must be a positive integer, got {value!r}")
+    return int(value)
 
 
 # -- resource budgets --------------------------------------------------------------------------

@@ -80,12 +80,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from scipy.special import erf
 
+from ..sensors import SensorErrors
 from .propagation import (PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses, cycle_segments,
-                          estimate_linear_model, forcing_period_cycles, output_step,
+                          estimate_linear_model, estimate_output_grid,
+                          forcing_period_cycles, output_step,
                           propagate_reference, unit_forcing, unit_responses)
 from .system import (STATES, ErrorModel, discretize, input_matrix, input_noise_covariance,
                      noise_covariance, noise_indicator_var, output_matrix, system_matrix,
@@ -98,7 +101,7 @@ __all__ = [
     "propagate_reference", "Responses", "input_noise_covariance", "noise_covariance",
     "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
     "expected_abs", "table6_expected", "budget", "sampled_indicators",
-    "estimate_linear_model", "output_step", "STEP_TOLERANCE",
+    "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE",
 ]
 
 
@@ -109,7 +112,8 @@ def parameter_vector(errors) -> np.ndarray:
     Parameters
     ----------
     errors : rinslib.sensors.SensorErrors
-        Or any object with the same SI attributes (``gyro_bias`` rad/s, ``gyro_sf`` -,
+        Or a preset name, JSON text, file or dict (:meth:`~rinslib.sensors.SensorErrors.from_json`),
+        or any object with the same SI attributes (``gyro_bias`` rad/s, ``gyro_sf`` -,
         ``gyro_misalignment`` rad in :data:`rinslib.sensors.MISALIGNMENT_ORDER`, the same
         for the accelerometers with the bias in m/s^2), in the IMU frame p.
 
@@ -118,6 +122,8 @@ def parameter_vector(errors) -> np.ndarray:
     numpy.ndarray
         (24,), SI.
     """
+    if isinstance(errors, (str, dict, Path)):  # a preset, JSON text, file or dict
+        errors = SensorErrors.from_json(errors)
     parts = []
     for kind in ("gyro", "accel"):
         for attr, n in (("bias", 3), ("sf", 3), ("misalignment", 6)):
@@ -144,6 +150,8 @@ def noise_levels(errors) -> tuple[float, float]:
         Angle random walk (rad/sqrt(s)) and velocity random walk (m/s/sqrt(s)), the mean
         over the axes when given per axis.
     """
+    if isinstance(errors, (str, dict, Path)):  # a preset, JSON text, file or dict
+        errors = SensorErrors.from_json(errors)
     arw = float(np.mean(np.atleast_1d(errors.arw)))
     vrw = float(np.mean(np.atleast_1d(errors.vrw)))
     if arw < 0 or vrw < 0 or not (math.isfinite(arw) and math.isfinite(vrw)):

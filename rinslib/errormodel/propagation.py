@@ -25,7 +25,7 @@ from .system import ErrorModel
 
 __all__ = ["PARAMS", "PARAM_GROUPS", "unit_forcing", "forcing_period_cycles",
            "cycle_segments", "Responses", "unit_responses", "propagate_reference",
-           "estimate_linear_model", "output_step", "STEP_TOLERANCE"]
+           "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE"]
 
 PARAMS = tuple(
     [f"{s}_{kind}_{a}" for s in ("gyro",) for kind in ("bias", "sf") for a in "xyz"]
@@ -404,11 +404,27 @@ def _times(hours: float, period_hint: float, dt: float, force: bool = False):
                          f"output step ({step:.6g} s): lengthen hours or shorten dt")
     n_t = math.floor(hours * 3600.0 * (1 + 1e-12) / step) + 1
     from ..validation import check_budget
-    check_budget(_estimate_outputs(n_t), "the linear model", "hours or raise dt", force)
+    check_budget(estimate_output_grid(n_t), "the linear model", "hours or raise dt", force)
     return np.arange(0.0, hours * 3600.0 * (1 + 1e-12), step)
 
 
-def _estimate_outputs(n_t: int, P: int = 24, keep_states: bool = True) -> dict:
+def estimate_output_grid(n_t: int, P: int = 24, keep_states: bool = True) -> dict:
+    """Memory and time of the geometric sums and the noise covariance on ``n_t`` outputs.
+
+    Parameters
+    ----------
+    n_t : int
+        Output times.
+    P : int
+        Parameter columns.
+    keep_states : bool
+        ``X`` kept as well as ``Y``.
+
+    Returns
+    -------
+    dict
+        ``bytes`` (B), ``seconds`` (s), ``outputs``.
+    """
     per = BYTES_PER_OUTPUT * P * (2 if keep_states else 1) + NOISE_BYTES_PER_OUTPUT
     return {"bytes": float(n_t) * per, "seconds": float(n_t) * P / (24 * OUTPUTS_PER_S),
             "outputs": int(n_t)}
@@ -456,7 +472,7 @@ def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
     else:
         n_t = int(np.size(times))
     P = int(pvec_columns)
-    est = _estimate_outputs(n_t, P, keep_states)
+    est = estimate_output_grid(n_t, P, keep_states)
     est["bytes"] += pieces * BYTES_PER_PIECE * P
     est["seconds"] += pieces * P / (24 * PIECES_PER_S)
     est.update(pieces=int(pieces), period_s=k * traj.cycle_time)
