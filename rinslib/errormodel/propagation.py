@@ -390,8 +390,8 @@ def output_step(period: float, dt: float) -> float:
         lo, hi = max(1, math.floor(k)), max(1, math.ceil(k))
         near = sorted({period / hi, period / lo})
         raise ValueError(
-            f"output step dt = {dt:g} s does not divide the {period:g} s cycle (the exact "
-            f"propagation samples whole cycles): use a dividing step, e.g. "
+            f"output step dt = {dt:g} s does not divide the {period:g} s cycle (the output "
+            f"grid takes a whole number of steps per cycle): use a dividing step, e.g. "
             f"{' or '.join(f'{x:.6g} s' for x in near)}, or give the output times")
     return step
 
