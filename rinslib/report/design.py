@@ -364,22 +364,22 @@ def html_table(df: pd.DataFrame, name: str, index: bool = True,
         left-aligned, numbers right-aligned.
     """
     from IPython.display import HTML
-
     d = df.copy()
     mono = [c for c in mono if c in d.columns]
     for c in mono:
         d[c] = [group_letters(v, group) for v in d[c]]
     st = d.style.set_uuid(f"rl-{name}").format(formats or {}, precision=precision)
-    if not index:
-        st = st.hide(axis="index")
+    st = st if index else st.hide(axis="index")
     cell = "white-space: normal; padding: 0.2em 0.4em; vertical-align: top;"
     st = st.set_table_styles([{"selector": "td", "props": cell},
                               {"selector": "th", "props": cell + " text-align: left;"}])
     text = [c for c in d.columns if not pd.api.types.is_numeric_dtype(d[c])]
-    for cols, align in ((text, "left"), ([c for c in d.columns if c not in text], "right")):
+    num = [c for c in d.columns if c not in text]
+    for cols, align in ((text, "left"), (num, "right")):
         st = st.set_properties(subset=cols, **{"text-align": align}) if cols else st
-    if mono:
-        st = st.set_properties(subset=mono, **{"font-family": "monospace"})
+    st = st.set_table_styles({c: [{"selector": "th", "props": "text-align: right;"}]
+                              for c in num}, overwrite=False)  # headers over the numbers
+    st = st.set_properties(subset=mono, **{"font-family": "monospace"}) if mono else st
     return HTML(st.to_html())
 
 
