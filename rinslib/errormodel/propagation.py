@@ -338,10 +338,12 @@ BYTES_PER_PIECE = 7 * 16 * 4
 """Peak bytes per move piece and parameter column of the cycle integration kept for the
 whole period (7 modes, complex, about 4 arrays: the integrals, their cumulative sum and
 the dwell forcing); the 8-node forcing intermediates are bounded by chunks of 4096 pieces."""
-PIECES_PER_S = 2e5
-"""Assumed rate of the cycle integration (move pieces x 24 parameters per second)."""
-OUTPUTS_PER_S = 2e5
-"""Assumed rate of the geometric sums (output times x 24 parameters per second)."""
+PIECES_PER_S = 1e4
+"""Assumed rate of the cycle integration (move pieces per second with 24 parameter
+columns; measured 1.1e4 to 1.3e4 for 1024- to 4096-move schemes)."""
+OUTPUTS_PER_S = 5e4
+"""Assumed rate of the geometric sums (output times per second with 24 parameter columns
+and the states kept; measured 6e4)."""
 
 
 def _check_hours(hours) -> float:
