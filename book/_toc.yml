@@ -9,4 +9,5 @@ chapters:
   - file: notebooks/04_navigation_simulation
   - file: notebooks/05_error_budget
   - file: notebooks/06_scheme_design
+  - file: paper_map
   - file: conventions
