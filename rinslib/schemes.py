@@ -528,10 +528,26 @@ class Scheme:
         Returns
         -------
         bool
-            True if ``Rz(alpha_N) Ry(beta_N)`` equals the identity to 1e-9 (absolute).
+            True if ``Rz(alpha_N) Ry(beta_N)`` equals the identity to
+            :meth:`closure_tolerance` (absolute; 1e-9 plus the rounding of long schemes).
         """
         p = self.gimbal_path()
-        return bool(np.allclose(gimbal_dcm(p.alpha[-1], p.beta[-1]), np.eye(3), atol=1e-9))
+        return bool(np.allclose(gimbal_dcm(p.alpha[-1], p.beta[-1]), np.eye(3),
+                                atol=self.closure_tolerance()))
+
+    def closure_tolerance(self) -> float:
+        """The tolerance of the closure tests (rad).
+
+        Returns
+        -------
+        float
+            ``1e-9`` rad plus the rounding that the running gimbal angles can accumulate
+            over the cycle (``4 eps`` per move times the largest |angle|): 1e-9 for every
+            catalogue scheme, larger only for very long schemes (e.g. 100 000 moves).
+        """
+        p = self.gimbal_path()
+        big = max(1.0, float(np.abs(p.alpha).max()), float(np.abs(p.beta).max()))
+        return 1e-9 + 4.0 * np.finfo(float).eps * self.positions * big
 
     def describe(self) -> str:
         """A one-line description of the scheme.

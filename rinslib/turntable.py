@@ -296,12 +296,14 @@ class Trajectory:
         -------
         int or None
             The smallest ``k >= 1`` for which ``k`` cycles bring both gimbal angles back to
-            their start values modulo 2 pi (so that every quantity driven by ``C_p^b``
+            their start values modulo 2 pi, to ``k`` times
+            :meth:`rinslib.schemes.Scheme.closure_tolerance` (so that every quantity driven by ``C_p^b``
             repeats with period ``k * cycle_time``), or ``None`` if there is none up to
             ``max_cycles`` (a scheme that does not close).
         """
+        tol = self.scheme.closure_tolerance()
         for k in range(1, int(max_cycles) + 1):
-            if all(abs(math.remainder(k * x, 2 * math.pi)) < 1e-9 for x in self.cycle_increment):
+            if all(abs(math.remainder(k * x, 2 * math.pi)) < k * tol for x in self.cycle_increment):
                 return k
         return None
 
