@@ -8,14 +8,27 @@ sympy, scipy) inside ``run``: ``python -m rinslib --help`` stays light. The shar
 are defined in :mod:`rinslib.cli.options`. Wherever a command takes ``--scheme`` it accepts
 a catalogue name or alias, a CSV path, or an inline sequence string.
 
-Errors: a ``ValueError`` raised by a command (bad input, infeasible constraints) prints one
-line ``error: ...`` on stderr and exits with status 2; argparse's own usage errors exit
-with status 2 too.
+Errors, one path (:func:`main`): a ``ValueError`` raised anywhere by a command (bad input,
+infeasible constraints, a :class:`rinslib.validation.ResourceLimitError` refusal by the
+resource estimate, a non-finite result) prints ONE line ``error: <option or file>:
+<problem>`` on stderr and exits with status 2; so do argparse's usage errors (one line,
+``error: argument --x: ...``). Any other exception is a bug: one line ``error: internal
+error (<type>: <message>); rerun with --debug for the traceback`` and status 1
+(``--debug``, anywhere on the line, shows the traceback instead; without it numpy's
+``RuntimeWarning`` lines are not shown: a non-finite result is refused by name instead). Ctrl-C
+(``KeyboardInterrupt``) prints ``interrupted`` and exits with status 130 at once; when the
+program runs as ``python -m rinslib`` and worker threads are still inside the compiled
+kernel, it leaves with ``os._exit(130)`` after flushing stdout and stderr (the threads
+cannot be stopped, and waiting for them is what made Ctrl-C slow). Every JSON printed or
+written is finite and strict (``allow_nan=False``, after a check naming the input).
 """
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import threading
+import warnings
 
 __all__ = ["COMMANDS", "ENTRY_POINTS", "build_parser", "load_command", "main"]
 
@@ -43,6 +56,18 @@ commands use ``add_arguments`` and ``run``."""
 
 DESCRIPTION = ("rinslib: dual-axis rotation modulation schemes for rotational INS, "
                "the companion to Chen et al., Sensors 2026, 26(6), 1796.")
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose usage errors are one line on stderr (status 2)."""
+
+    def error(self, message):  # noqa: D401 - argparse's hook
+        from .options import cli_message
+
+        prog = self.prog.replace("python -m rinslib", "").strip()
+        hint = f" (see python -m rinslib {prog + ' ' if prog else ''}--help)"
+        print(f"error: {cli_message(message)}{hint}", file=sys.stderr)
+        raise SystemExit(2)
 
 
 def _module(path: str):
@@ -98,7 +123,10 @@ def build_parser(command: str | None = None):
         ``(parser, run)``: the ``argparse.ArgumentParser`` and the chosen command's ``run``
         (None without a command).
     """
-    parser = argparse.ArgumentParser(prog="python -m rinslib", description=DESCRIPTION)
+    parser = _Parser(prog="python -m rinslib", description=DESCRIPTION)
+    parser.add_argument("--debug", action="store_true",
+                        help="show the traceback of an unexpected error (accepted anywhere "
+                             "on the line)")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 title="commands")
     run = None
@@ -119,26 +147,67 @@ def _chosen(argv: list[str]) -> str | None:
     return None
 
 
+def _interrupted(hard_exit: bool) -> int:
+    """Ctrl-C: one line, status 130; ``os._exit`` when worker threads are still running."""
+    print("interrupted", file=sys.stderr)
+    busy = [t for t in threading.enumerate()
+            if t is not threading.main_thread() and t.is_alive() and not t.daemon]
+    if hard_exit and busy:
+        for stream in (sys.stdout, sys.stderr):
+            try:
+                stream.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(130)
+    return 130
+
+
 def main(argv=None) -> int:
     """Run ``python -m rinslib`` on ``argv``.
 
     Parameters
     ----------
     argv : list of str, optional
-        The arguments after the program name (default ``sys.argv[1:]``).
+        The arguments after the program name (default ``sys.argv[1:]``, the program: then
+        a Ctrl-C with worker threads still running leaves through ``os._exit(130)``).
 
     Returns
     -------
     int
-        Exit status: 0 on success, 2 on a ``ValueError`` (one line ``error: ...`` on
-        stderr). Usage errors and ``--help`` exit through argparse (``SystemExit``, status
-        2 and 0).
+        Exit status: 0 on success; 2 on a ``ValueError`` (one line ``error: ...`` on
+        stderr); 1 on an unexpected exception (one line, or the traceback with
+        ``--debug``); 130 on Ctrl-C. Usage errors and ``--help`` exit through argparse
+        (``SystemExit``, status 2 with one line, and 0).
     """
-    argv = sys.argv[1:] if argv is None else list(argv)
-    parser, run = build_parser(_chosen(argv))
-    args = parser.parse_args(argv)
+    hard_exit = argv is None
+    argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
+    debug = "--debug" in argv
+    argv = [a for a in argv if a != "--debug"]
     try:
-        return run(args)
+        parser, run = build_parser(_chosen(argv))
+        args = parser.parse_args(argv)
+        with warnings.catch_warnings():
+            if not debug:  # overflow warnings: the finite-output check names the input
+                warnings.simplefilter("ignore", RuntimeWarning)
+            return run(args)
+    except KeyboardInterrupt:
+        return _interrupted(hard_exit)
     except ValueError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        from .options import cli_message
+
+        if debug:
+            import traceback
+            traceback.print_exc()
+        print(f"error: {cli_message(str(exc))}", file=sys.stderr)
         return 2
+    except (SystemExit, GeneratorExit):
+        raise
+    except Exception as exc:  # a bug: one line unless --debug
+        if debug:
+            raise
+        from .options import cli_message
+
+        what = cli_message(str(exc))[:300]
+        print(f"error: internal error ({type(exc).__name__}: {what}); rerun with --debug "
+              "for the traceback", file=sys.stderr)
+        return 1

@@ -1,7 +1,8 @@
 """Commands ``covariance`` and ``budget``: the linear error model of one scheme.
 
 ``python -m rinslib covariance --scheme S [--hours 24] [--imu errors.json] [--rate-dps 10]
-[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--json]`` prints
+[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--force] [--json]``
+prints
 the exact Monte Carlo statistics of the linear error model (:mod:`rinslib.errormodel`):
 ``rms_max``, the maximum over the run of the exact RMS of each indicator of the paper's
 Table 6, plus the expected indicators (``expected``; see
@@ -13,12 +14,25 @@ with that term alone.
 
 Units at this edge: m, m/s, arcsec; deg/s, deg/s^2, s for the turntable. ``--imu-rate`` is
 accepted for symmetry with ``simulate``: the linear model is continuous in time (no IMU
-sampling), so it does not change the result.
+sampling), so it does not change the result. ``--dt`` is used as given: a step that does
+not divide the cycle (beyond 1%) or a run shorter than one step is refused with a message
+naming the dividing steps (the default 10 s divides every catalogue cycle). The run is
+refused before the work when its estimate (:func:`rinslib.errormodel.estimate_linear_model`)
+exceeds the budget (8 GiB, 1 h) unless ``--force``. A non-closed scheme gets a warning on
+stderr and ``closed: false`` in the JSON (the records of closed schemes are unchanged).
 """
 from __future__ import annotations
 
 from ..units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, MC_CASES
-from .options import add_case, add_json, case_from_args, emit
+from ..validation import positive_number
+from .options import add_case, add_force, add_json, case_from_args, closed_fields, emit
+
+
+
+def _cause(args) -> str:
+    """The inputs blamed for a non-finite record."""
+    return (f"--imu {args.imu}, --hours {args.hours:g} or --dwell-s {args.dwell_s:g} (the "
+            "result overflows double precision)")
 
 __all__ = ["covariance_report", "budget_report", "add_covariance_arguments", "run_covariance",
            "add_budget_arguments", "run_budget"]
@@ -39,7 +53,7 @@ def _default_errors(errors):
 
 
 def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
-                      case: str = "a", dt: float = 10.0) -> dict:
+                      case: str = "a", dt: float = 10.0, force: bool = False) -> dict:
     """The JSON record of the ``covariance`` command.
 
     Parameters
@@ -57,6 +71,8 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
         fixed, noise per run) or ``"b"`` (constant errors drawn per run).
     dt : float
         Output step, s.
+    force : bool
+        Run even if the estimate exceeds the budget.
 
     Returns
     -------
@@ -67,7 +83,8 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     """
     from ..studies import analyse
 
-    res = analyse(scheme, _default_errors(errors), turntable, hours, case=case, dt=dt)
+    res = analyse(scheme, _default_errors(errors), turntable, hours, case=case, dt=dt,
+                  force=force)
     exp = res["expected"]
     return {
         "scheme": scheme.name, "status": scheme.status, "hours": hours, "case": case,
@@ -82,7 +99,7 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
 
 
 def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
-                  dt: float = 10.0) -> dict:
+                  dt: float = 10.0, force: bool = False) -> dict:
     """The JSON record of the ``budget`` command.
 
     Parameters
@@ -97,6 +114,8 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
         Duration, h.
     dt : float
         Output step, s.
+    force : bool
+        Run even if the estimate exceeds the budget.
 
     Returns
     -------
@@ -109,7 +128,7 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     from ..errormodel import budget, noise_levels, parameter_vector, unit_responses
 
     errors = _default_errors(errors)
-    resp = unit_responses(scheme, turntable, hours, dt=dt, keep_states=False)
+    resp = unit_responses(scheme, turntable, hours, dt=dt, keep_states=False, force=force)
     b = budget(resp, parameter_vector(errors), *noise_levels(errors))
     share = {ind: {t: float(round(b["share"][k, i], 6)) for k, t in enumerate(b["terms"])}
              for i, ind in enumerate(INDICATOR_NAMES)}
@@ -134,7 +153,10 @@ def add_budget_arguments(p) -> None:
     """
     add_case(p, imu_rate_help="IMU rate (Hz); accepted for symmetry with simulate, "
                               "unused (the linear model is continuous)")
-    p.add_argument("--dt", type=float, default=10.0, help="output step (s), default 10")
+    p.add_argument("--dt", type=float, default=10.0,
+                   help="output step (s), default 10; must divide the cycle (the message "
+                        "names the nearest dividing steps)")
+    add_force(p)
     add_json(p)
 
 
@@ -169,13 +191,16 @@ def run_covariance(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
+    positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
-    rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt)
+    rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt, args.force)
+    extra, warning = closed_fields(scheme)
+    rep.update(extra)
     lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
              f"cycle {rep['cycle_s']:.0f} s: max over the run of the exact RMS"]
     for k, v in rep["rms_max"].items():
         lines.append(f"  {k:<13} {v:12.4g}   (E|x| max >= {rep['expected']['max_lower_bound'][k]:.4g})")
-    emit(rep, args.json, "\n".join(lines))
+    emit(rep, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0
 
 
@@ -192,8 +217,11 @@ def run_budget(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
+    positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
-    rep = budget_report(scheme, tt, errors, args.hours, args.dt)
+    rep = budget_report(scheme, tt, errors, args.hours, args.dt, args.force)
+    extra, warning = closed_fields(scheme)
+    rep.update(extra)
     head = f"{'term':<15}" + "".join(f"{k.split('_')[0]:>8}" for k in INDICATOR_NAMES)
     lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h: share of E[mean y^2] (%)",
              head]
@@ -202,5 +230,5 @@ def run_budget(args) -> int:
                                           for k in INDICATOR_NAMES))
     lines.append(f"{'rms total':<15}" + "".join(f"{rep['rms_total'][k]:8.3g}"
                                                 for k in INDICATOR_NAMES))
-    emit(rep, args.json, "\n".join(lines))
+    emit(rep, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0

@@ -5,10 +5,18 @@ Example: ``python -m rinslib design --positions 64 --moves 90 --max-angle 180 --
 ``exact`` or ``lower bound``), ``searched`` (partial sequences generated), ``space`` (raw
 sequences within the bound), ``seconds``, ``best`` (a list of ``{"sequence", "metrics"}``).
 Infeasible constraints exit with status 2 and a message naming the constraint that fails.
+
+The work is bounded: the search is refused before each enumeration, join and chaining step
+whose estimate exceeds the budget (8 GiB, 1 h; :func:`rinslib.design.estimate_search`), or
+when the chaining would form more than ``--max-candidates`` candidate sequences; ``--force``
+runs anyway. ``--limit`` bounds what is kept and returned (the partial sequences between
+blocks and the sequences ranked), not the enumeration. A progress bar of the chaining is
+shown on stderr when it is a terminal (not with ``--quiet``).
 """
 from __future__ import annotations
 
-from .options import add_json, add_reading, check_choice, emit
+from .options import add_force, add_json, add_quiet, add_reading, check_choice, emit, progress_bar
+from ..validation import finite_number, positive_integer
 
 __all__ = ["PRESETS", "add_arguments", "constraints_from_args", "run"]
 
@@ -62,8 +70,15 @@ def add_arguments(p) -> None:
                    help="ranking objective, a name of rinslib.design.OBJECTIVES (default "
                         "paper; a wrong name lists them)")
     p.add_argument("--limit", type=int, default=2_000_000,
-                   help="maximum number of complete sequences materialised")
+                   help="maximum number of sequences kept between blocks and returned "
+                        "(default 2000000; limits the result, not the work: see "
+                        "--max-candidates)")
+    p.add_argument("--max-candidates", dest="max_candidates", type=int, default=None,
+                   help="refuse before chaining more than N candidate sequences (default: "
+                        "only the memory and time budget, 8 GiB and 1 h)")
     p.add_argument("--top", type=int, default=5, help="how many best schemes to print")
+    add_force(p)
+    add_quiet(p)
     add_json(p)
 
 
@@ -123,13 +138,35 @@ def run(args) -> int:
     from ..design import OBJECTIVES, Infeasible, search
 
     check_choice(args.objective, sorted(OBJECTIVES), "--objective")
-    if args.top < 1:
-        raise ValueError(f"--top must be >= 1, got {args.top}")
+    positive_integer(args.top, "--top")
+    positive_integer(args.limit, "--limit")
+    if args.max_candidates is not None:
+        positive_integer(args.max_candidates, "--max-candidates")
+    finite_number(args.max_angle, "--max-angle")
+    for opt in ("positions", "block", "dwell_block", "max_run"):
+        if getattr(args, opt) is not None:
+            positive_integer(getattr(args, opt), "--" + opt.replace("_", "-"))
+    for opt in ("odd", "odd_min", "odd_max"):
+        if getattr(args, opt) is not None:
+            from ..validation import nonnegative_integer
+            nonnegative_integer(getattr(args, opt), "--" + opt.replace("_", "-"))
     cons = constraints_from_args(args)
+    bar = progress_bar(args, unit="block", desc="design")
+    progress = None
+    if bar is not None:
+        def progress(info):
+            bar.total = info["total"]
+            bar.n = info["done"]
+            bar.set_postfix_str(f"{info['candidates']} candidates", refresh=False)
+            bar.refresh()
     try:
-        res = search(cons, objective=args.objective, limit=args.limit)
+        res = search(cons, objective=args.objective, limit=args.limit,
+                     max_candidates=args.max_candidates, force=args.force, progress=progress)
     except Infeasible as exc:
         raise ValueError(str(exc)) from None
+    finally:
+        if bar is not None:
+            bar.close()
     out = res.to_json(args.top)
     lines = [f"constraints: {out['constraints']}",
              f"found {out['found']} ({out['found_is']}) of a raw space of {out['space']} "

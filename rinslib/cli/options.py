@@ -14,13 +14,18 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+import os
 import sys
+import tempfile
 
-from ..validation import nonnegative_number, positive_number
+from ..validation import nonnegative_integer, nonnegative_number, positive_number
 
 __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case", "add_json",
-           "add_out", "add_seed", "check_choice", "rate_dwell_from_args", "turntable_from_args",
-           "case_from_args", "write_json", "emit"]
+           "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
+           "rate_dwell_from_args", "turntable_from_args", "case_from_args", "seed_from_args",
+           "check_out", "check_finite", "cli_message", "progress_bar", "closed_fields",
+           "write_json", "emit"]
 
 READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
@@ -173,7 +178,8 @@ def add_out(p: argparse.ArgumentParser) -> None:
     -------
     None
     """
-    p.add_argument("--out", help="also write the JSON to this file")
+    p.add_argument("--out", help="also write the JSON to this file (checked before the work, "
+                                 "written atomically; an existing file is kept unless --force)")
 
 
 def add_seed(p: argparse.ArgumentParser) -> None:
@@ -188,7 +194,223 @@ def add_seed(p: argparse.ArgumentParser) -> None:
     -------
     None
     """
-    p.add_argument("--seed", type=int, default=0, help="random seed, default 0")
+    p.add_argument("--seed", type=int, default=0,
+                   help="random seed, a non-negative integer, default 0")
+
+
+def add_force(p: argparse.ArgumentParser, out: bool = False) -> None:
+    """Add ``--force``: run even if the resource estimate exceeds the budget (8 GiB, 1 h).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    out : bool
+        The command has ``--out``: ``--force`` also overwrites an existing ``--out`` file.
+
+    Returns
+    -------
+    None
+    """
+    what = ("run even if the estimated memory or time exceeds the budget (8 GiB, 1 h); "
+            "refused runs print the estimate")
+    if out:
+        what += "; also overwrite an existing --out file"
+    p.add_argument("--force", action="store_true", help=what)
+
+
+def add_quiet(p: argparse.ArgumentParser) -> None:
+    """Add ``--quiet`` (no progress bar; the bar is shown on a terminal stderr only).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+
+    Returns
+    -------
+    None
+    """
+    p.add_argument("--quiet", action="store_true",
+                   help="no progress bar (it is shown only when stderr is a terminal)")
+
+
+def seed_from_args(args) -> int:
+    """The checked ``--seed``: an integer >= 0 (``ValueError`` naming ``--seed``).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``seed``.
+
+    Returns
+    -------
+    int
+    """
+    seed = nonnegative_integer(args.seed, "--seed")
+    if seed >= 2**128:
+        raise ValueError(f"--seed must be below 2**128, got {seed}")
+    return seed
+
+
+def check_out(path, force: bool = False):
+    """Check an ``--out`` path before any work: ``ValueError`` naming ``--out`` if not usable.
+
+    Refused: an empty name, an existing directory, a missing or non-directory parent, a
+    parent without write permission, and an existing file unless ``force``.
+
+    Parameters
+    ----------
+    path : str or None
+        The ``--out`` value (None: no file, nothing checked).
+    force : bool
+        Allow overwriting an existing file.
+
+    Returns
+    -------
+    str or None
+        The path, or None.
+    """
+    if path is None:
+        return None
+    if not path.strip():
+        raise ValueError("--out: empty file name")
+    if "\0" in path:
+        raise ValueError("--out: the file name contains a NUL character")
+    if os.path.isdir(path):
+        raise ValueError(f"--out {path}: is a directory")
+    parent = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(parent):
+        raise ValueError(f"--out {path}: the directory {parent} does not exist")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise ValueError(f"--out {path}: the directory {parent} is not writable")
+    if os.path.lexists(path):
+        if not force:
+            raise ValueError(f"--out {path}: the file exists (pass --force to overwrite it)")
+        if not os.path.isfile(path):
+            raise ValueError(f"--out {path}: exists and is not a regular file")
+    return path
+
+
+def _first_nonfinite(obj, where: str = ""):
+    """The path (``a.b[2]``) of the first non-finite float in ``obj``, or None."""
+    if isinstance(obj, float):
+        return None if math.isfinite(obj) else (where or "value", obj)
+    if isinstance(obj, dict):
+        for k, v in obj.items():
+            hit = _first_nonfinite(v, f"{where}.{k}" if where else str(k))
+            if hit:
+                return hit
+    elif isinstance(obj, (list, tuple)):
+        for i, v in enumerate(obj):
+            hit = _first_nonfinite(v, f"{where}[{i}]")
+            if hit:
+                return hit
+    return None
+
+
+def check_finite(obj, cause: str | None = None):
+    """``obj`` if every float in it is finite, else ``ValueError`` naming the field and cause.
+
+    Parameters
+    ----------
+    obj : JSON-serialisable
+        The command's record.
+    cause : str, optional
+        The inputs that can cause an overflow, for the message (e.g. ``"--dwell-s 1e+300"``).
+
+    Returns
+    -------
+    object
+        ``obj``.
+    """
+    hit = _first_nonfinite(obj)
+    if hit:
+        field, value = hit
+        raise ValueError(f"{cause or 'the input (too large for double precision)'}: the "
+                         f"result is not finite ({field} = {value})")
+    return obj
+
+
+_CLI_WORDS = (
+    ("or force it (force=True)", "or pass --force"),
+    ("(force=True)", "(--force)"),
+    ("raise max_candidates", "raise --max-candidates"),
+    ("more than max_candidates", "more than --max-candidates"),
+    ("reduce the runs, hours or IMU rate", "reduce --runs, --hours or --imu-rate"),
+    ("reduce hours, the scheme length or raise dt",
+     "reduce --hours or the scheme length, or raise --dt"),
+    ("reduce hours or raise dt", "reduce --hours or raise --dt"),
+    ("lengthen hours or shorten dt", "lengthen --hours or shorten --dt"),
+    ("output step dt", "--dt (output step)"),
+    (", or give the output times", ""),
+    ("reduce the positions, the angle bound or add --block/constraints",
+     "reduce --positions or --max-angle, or add --block or other constraints"),
+)
+"""Library wording -> command-line wording (options instead of parameters) in messages."""
+
+
+def cli_message(message: str) -> str:
+    """A library error message in command-line words, on one line.
+
+    Parameters
+    ----------
+    message : str
+
+    Returns
+    -------
+    str
+        ``message`` with the parameters named as options (``force=True`` -> ``--force``,
+        ``max_candidates`` -> ``--max-candidates``, ``hours``/``dt`` of the known
+        refusals -> ``--hours``/``--dt``) and line breaks joined by ``"; "``.
+    """
+    for lib, cli in _CLI_WORDS:
+        message = message.replace(lib, cli)
+    if message.startswith("dwell too long"):
+        message = "--dwell-s: " + message
+    lines = [line.strip() for line in str(message).splitlines() if line.strip()]
+    return "; ".join(lines) if lines else "(no message)"
+
+
+def progress_bar(args, total=None, unit="run", desc=None):
+    """A tqdm bar on stderr, or None when stderr is not a terminal or ``--quiet``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``quiet`` (optional).
+    total : int, optional
+    unit, desc : str
+
+    Returns
+    -------
+    tqdm.tqdm or None
+    """
+    if getattr(args, "quiet", False) or not sys.stderr.isatty():
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit=unit, file=sys.stderr, desc=desc, leave=False)
+
+
+def closed_fields(scheme) -> tuple[dict, str | None]:
+    """The ``closed: false`` field and one-line warning of a non-closed scheme.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+
+    Returns
+    -------
+    tuple
+        ``({}, None)`` for a closed scheme (its record is unchanged), else
+        ``({"closed": False}, warning line)``.
+    """
+    if scheme.closed():
+        return {}, None
+    return {"closed": False}, (
+        f"warning: scheme {scheme.name!r} is not closed: one cycle does not return the IMU "
+        "to its start orientation (the residuals do not repeat per cycle)")
 
 
 def check_choice(value: str, choices, option: str) -> str:
@@ -273,34 +495,69 @@ def case_from_args(args):
     from ..catalogue import resolve_scheme
     from ..sensors import SensorErrors
 
-    positive_number(args.hours, "--hours")
-    positive_number(args.imu_rate, "--imu-rate")
+    hours = positive_number(args.hours, "--hours")
+    if hours > 1e5:
+        raise ValueError(f"--hours must be at most 1e5 (about 11 years), got {args.hours!r}")
+    rate = positive_number(args.imu_rate, "--imu-rate")
+    if rate > 1e6:
+        raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
     scheme = resolve_scheme(args.scheme, args.reading)
     tt = turntable_from_args(args)
     return scheme, tt, SensorErrors.from_json(args.imu)
 
 
-def write_json(obj, path: str) -> None:
-    """Write ``obj`` to ``path`` as indented JSON with a trailing newline (``--out``).
+def write_json(obj, path: str, force: bool = False) -> None:
+    """Write ``obj`` to ``path`` as indented strict JSON with a trailing newline (``--out``).
+
+    Atomic: a temporary file in the same directory, then ``os.replace``; an existing file is
+    refused unless ``force`` (:func:`check_out`).
 
     Parameters
     ----------
     obj : JSON-serialisable
-        The command's record.
+        The command's record (finite: ``allow_nan=False``).
     path : str
         File name.
+    force : bool
+        Overwrite an existing file.
 
     Returns
     -------
     None
     """
-    with open(path, "w") as fh:
-        json.dump(obj, fh, indent=2)
-        fh.write("\n")
+    check_out(path, force)
+    text = json.dumps(obj, indent=2, allow_nan=False) + "\n"
+    parent = os.path.dirname(os.path.abspath(path))
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".rinslib-", suffix=".json.tmp", dir=parent)
+    except OSError as exc:
+        raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except OSError as exc:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
 
 
-def emit(obj, as_json: bool, text: str | None = None, out=None) -> None:
-    """Print ``obj`` as indented JSON, or ``text`` (JSON too when ``text`` is None).
+def emit(obj, as_json: bool, text: str | None = None, out=None, cause: str | None = None,
+         warning: str | None = None) -> None:
+    """Print ``obj`` as indented strict JSON, or ``text`` (JSON too when ``text`` is None).
+
+    The record is checked first (:func:`check_finite`): a NaN or infinity anywhere raises
+    ``ValueError`` naming the field and ``cause``, so nothing non-finite is printed.
 
     Parameters
     ----------
@@ -312,14 +569,21 @@ def emit(obj, as_json: bool, text: str | None = None, out=None) -> None:
         The human-readable table.
     out : file, optional
         Stream (default ``sys.stdout``).
+    cause : str, optional
+        The inputs to blame for a non-finite result.
+    warning : str, optional
+        One line printed on stderr (e.g. a non-closed scheme), after the checks.
 
     Returns
     -------
     None
     """
+    check_finite(obj, cause)
+    payload = json.dumps(obj, indent=2, allow_nan=False) + "\n"
+    if warning:
+        print(warning, file=sys.stderr)
     out = out or sys.stdout
     if as_json or text is None:
-        json.dump(obj, out, indent=2)
-        out.write("\n")
+        out.write(payload)
     else:
         out.write(text.rstrip("\n") + "\n")

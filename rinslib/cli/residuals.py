@@ -7,14 +7,23 @@ maximum and mean cumulative attitude residual per axis of one cycle for a unit g
 (:func:`rinslib.velocity.velocity_metrics`). Both take ``--rate-dps`` (deg/s, default 10)
 and ``--dwell-s`` (s, default 0: rotation phases only, the paper's idealisation); only the
 product omega * dwell matters, as the numbers are normalised (the ``unit`` field of the
-JSON says by what). ``--rate`` and ``--dwell`` are still accepted for one release.
+JSON says by what). ``--rate`` and ``--dwell`` are still accepted for one release. A
+non-closed scheme gets a one-line warning on stderr and ``closed: false`` in the JSON; a
+result that is not finite (e.g. ``--dwell-s 1e300``) is refused naming the options.
 """
 from __future__ import annotations
 
 import math
 
-from .options import (add_json, add_scheme, add_turntable, check_choice, emit,
+from .options import (add_json, add_scheme, add_turntable, check_choice, closed_fields, emit,
                       rate_dwell_from_args)
+
+
+
+def _cause(args) -> str:
+    """The inputs blamed for a non-finite record."""
+    return (f"--dwell-s {args.dwell_s:g} with --rate-dps {args.rate_dps:g} (omega * dwell too "
+            "large for double precision)")
 
 __all__ = ["ERROR_UNITS", "residuals_report", "velocity_report", "add_residuals_arguments",
            "run_residuals", "add_velocity_arguments", "run_velocity"]
@@ -179,12 +188,14 @@ def run_residuals(args) -> int:
     """
     scheme = _scheme_and_timing(args)
     r = residuals_report(scheme, args.error, args.dwell_s, args.rate_dps, args.combine)
+    extra, warning = closed_fields(scheme)
+    r.update(extra)
     lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] gyro {r['error']}, "
              f"{r['unit']}", f"{'axis':<5} {'max':>12} {'max/pi':>8} {'mean':>12} {'mean/pi':>8}"]
     for a in "xyz":
         lines.append(f"{a:<5} {r['max'][a]:>12.6g} {r['max'][a] / math.pi:>8.4f} "
                      f"{r['mean'][a]:>12.6g} {r['mean'][a] / math.pi:>8.4f}")
-    emit(r, args.json, "\n".join(lines))
+    emit(r, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0
 
 
@@ -225,10 +236,12 @@ def run_velocity(args) -> int:
     check_choice(args.source, SOURCES, "--error")
     scheme = _scheme_and_timing(args)
     r = velocity_report(scheme, args.source, args.dwell_s, args.rate_dps, args.combine)
+    extra, warning = closed_fields(scheme)
+    r.update(extra)
     lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] velocity error, "
              f"source {r['error']}, {r['unit']}",
              f"{'':<6} {'max':>12} {'mean':>12} {'final':>12}"]
     for a in ("east", "north"):
         lines.append(f"{a:<6} {r['max'][a]:>12.6g} {r['mean'][a]:>12.6g} {r['final'][a]:>12.6g}")
-    emit(r, args.json, "\n".join(lines))
+    emit(r, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0

@@ -2,22 +2,27 @@
 
 ``python -m rinslib simulate --scheme SCHEME [--hours 24] [--runs 50] [--imu-rate 100]
 [--rate-dps 10] [--accel-dps2 10] [--dwell-s 60] [--imu errors.json] [--seed 0]
-[--metric max|rms|final] [--json] [--out FILE]``
+[--metric max|rms|final] [--json] [--out FILE] [--force] [--quiet]``
 
 Monte Carlo case (a): the constant errors of ``--imu`` (a JSON file or a preset,
 ``default`` or ``perfect``) in every run, independent noise per run. The site is the
 assumed default (34.8 N, 113.6 E, 100 m), the Earth WGS-84, outputs every 10 s. The JSON
 has ``scheme``, ``hours``, ``runs``, ``metric``, ``samples_per_s`` and ``errors``:
 ``{lat_m, lon_m, ve_mps, vn_mps, roll_arcsec, pitch_arcsec, yaw_arcsec}``, each
-``{"mean": .., "std": ..}`` over the runs of the chosen metric. A progress bar is shown on
-a terminal (stderr) only.
+``{"mean": .., "std": ..}`` over the runs of the chosen metric (plus ``closed: false`` for a non-closed scheme, with a
+warning on stderr). A progress bar is shown on a terminal (stderr) only, and not with
+``--quiet``. Before any work: the options are checked (``--runs`` and ``--seed`` integers,
+``--out`` writable and not an existing file unless ``--force``), and the Monte Carlo is
+refused when its estimate (:func:`rinslib.montecarlo.estimate_monte_carlo`) exceeds the
+budget (8 GiB or 1 h) unless ``--force``. Ctrl-C stops the run (status 130).
 """
 from __future__ import annotations
 
-import sys
 
-from .options import (add_case, add_json, add_out, add_seed, case_from_args, check_choice,
-                      emit, write_json)
+from .options import (add_case, add_force, add_json, add_out, add_quiet, add_seed,
+                      case_from_args, check_choice, check_out, closed_fields, emit,
+                      progress_bar, seed_from_args, write_json)
+from ..validation import positive_integer
 
 __all__ = ["add_arguments", "build", "simulate_record", "run"]
 
@@ -41,6 +46,8 @@ def add_arguments(p) -> None:
                    help="per-run indicator: max |x| (default), rms or final value")
     add_json(p)
     add_out(p)
+    add_force(p, out=True)
+    add_quiet(p)
 
 
 def build(args):
@@ -60,8 +67,9 @@ def build(args):
     from ..montecarlo import METRICS, SimConfig
 
     check_choice(args.metric, METRICS, "--metric")
-    if args.runs is None or args.runs < 1:
-        raise ValueError(f"--runs must be a positive integer, got {args.runs}")
+    positive_integer(args.runs, "--runs")
+    seed_from_args(args)
+    check_out(args.out, args.force)
     scheme, tt, errors = case_from_args(args)
     cfg = SimConfig(scheme, hours=args.hours, imu_rate=args.imu_rate, turntable=tt)
     return cfg, errors
@@ -106,12 +114,9 @@ def run(args) -> int:
     from ..montecarlo import run_monte_carlo
 
     cfg, errors = build(args)
-    bar = None
     progress = None
-    if sys.stderr.isatty():
-        from tqdm import tqdm
-
-        bar = tqdm(total=args.runs, unit="run", file=sys.stderr, desc=cfg.scheme.name)
+    bar = progress_bar(args, total=args.runs, unit="run", desc=cfg.scheme.name)
+    if bar is not None:
         last = [0]
 
         def progress(n):
@@ -119,16 +124,20 @@ def run(args) -> int:
             last[0] = n
     try:
         res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed, metric=args.metric,
-                              progress=progress)
+                              progress=progress, force=args.force)
     finally:
         if bar is not None:
             bar.close()
-    obj = simulate_record(cfg, res, args.metric)
+    extra, warning = closed_fields(cfg.scheme)
+    obj = {**simulate_record(cfg, res, args.metric), **extra}
+    cause = f"--imu {args.imu} (sensor errors too large for double precision)"
     if args.out:
-        write_json(obj, args.out)
+        from .options import check_finite
+
+        write_json(check_finite(obj, cause), args.out, args.force)
     lines = [f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
              f"{cfg.imu_rate:g} Hz, metric {args.metric}, {res.samples_per_s / 1e6:.1f} M samples/s"]
     for k, v in obj["errors"].items():
         lines.append(f"  {k:<13} {v['mean']:12.4g} +- {v['std']:.3g}")
-    emit(obj, args.json, "\n".join(lines))
+    emit(obj, args.json, "\n".join(lines), cause=cause, warning=warning)
     return 0
