@@ -25,7 +25,7 @@ from __future__ import annotations
 
 from ..units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, MC_CASES
 from ..validation import positive_number
-from .options import add_case, add_force, add_json, case_from_args, closed_fields, emit
+from .options import blame_imu, add_case, add_force, add_json, case_from_args, closed_fields, emit
 
 
 
@@ -193,7 +193,8 @@ def run_covariance(args) -> int:
     """
     positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
-    rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt, args.force)
+    with blame_imu(args):
+        rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt, args.force)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
     lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
@@ -219,7 +220,8 @@ def run_budget(args) -> int:
     """
     positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
-    rep = budget_report(scheme, tt, errors, args.hours, args.dt, args.force)
+    with blame_imu(args):
+        rep = budget_report(scheme, tt, errors, args.hours, args.dt, args.force)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
     head = f"{'term':<15}" + "".join(f"{k.split('_')[0]:>8}" for k in INDICATOR_NAMES)

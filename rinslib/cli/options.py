@@ -25,7 +25,7 @@ __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case",
            "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
            "rate_dwell_from_args", "turntable_from_args", "case_from_args", "seed_from_args",
            "check_out", "check_finite", "cli_message", "progress_bar", "closed_fields",
-           "write_json", "emit"]
+           "write_json", "emit", "short", "blame_imu"]
 
 READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
@@ -503,7 +503,42 @@ def case_from_args(args):
         raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
     scheme = resolve_scheme(args.scheme, args.reading)
     tt = turntable_from_args(args)
-    return scheme, tt, SensorErrors.from_json(args.imu)
+    try:
+        errors = SensorErrors.from_json(args.imu)
+    except ValueError as exc:
+        raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
+    return scheme, tt, errors
+
+
+def short(value, n: int = 60) -> str:
+    """``str(value)`` cut to ``n`` characters (an inline JSON or sequence in a message)."""
+    text = " ".join(str(value).split())
+    return text if len(text) <= n else text[:n - 3] + "..."
+
+
+class blame_imu:
+    """Context: a model's overflow ``ValueError`` (too large sensor errors) names ``--imu``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``imu``.
+    """
+
+    def __init__(self, args):
+        self.imu = args.imu
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        from ..validation import ResourceLimitError
+
+        if (kind is not None and issubclass(kind, ValueError)
+                and not isinstance(exc, ResourceLimitError) and "overflow" in str(exc)
+                and not str(exc).startswith("--")):
+            raise ValueError(f"--imu {short(self.imu)}: {exc}") from None
+        return False
 
 
 def write_json(obj, path: str, force: bool = False) -> None:

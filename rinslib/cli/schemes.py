@@ -3,7 +3,8 @@
 ``python -m rinslib schemes [--scheme S ...] [--reading base|imu|gimbal] [--json]`` prints
 one row per scheme (:func:`rinslib.properties.scheme_properties`): positions, maximum
 cumulative listed angle per axis (deg), closure, compensation period, odd-symmetry count
-and provenance status. The JSON is the list of those records.
+and provenance status. The JSON is the list of those records (``closed`` is one of them); a
+non-closed scheme also gets a one-line warning on stderr.
 """
 from __future__ import annotations
 
@@ -47,6 +48,9 @@ def run(args) -> int:
     schemes = ([resolve_scheme(s, args.reading) for s in args.scheme] if args.scheme
                else list(catalogue().values()))
     rows = [scheme_properties(s) for s in schemes]
+    open_ = [r["name"] for r in rows if r["closed"] is False]
+    warning = (f"warning: not closed (one cycle does not return the IMU to its start "
+               f"orientation): {', '.join(repr(n) for n in open_)}") if open_ else None
     lines = [f"{'name':<9} {'positions':>9} {'max z/y deg':>12} {'closed':>6} {'period':>6} "
              f"{'odd':>4}  status"]
     for r in rows:
@@ -54,5 +58,5 @@ def run(args) -> int:
         lines.append(f"{r['name'][:9]:<9} {r['positions']:>9} {mc['z']:>5.0f}/{mc['y']:<6.0f} "
                      f"{str(r['closed']):>6} {str(r['compensation_period']):>6} "
                      f"{r['odd_symmetry']:>4}  {r['status']}  ({', '.join(r['aliases'][:1])})")
-    emit(rows, args.json, "\n".join(lines))
+    emit(rows, args.json, "\n".join(lines), warning=warning)
     return 0

@@ -19,7 +19,7 @@ budget (8 GiB or 1 h) unless ``--force``. Ctrl-C stops the run (status 130).
 from __future__ import annotations
 
 
-from .options import (add_case, add_force, add_json, add_out, add_quiet, add_seed,
+from .options import (add_case, blame_imu, add_force, add_json, add_out, add_quiet, add_seed,
                       case_from_args, check_choice, check_out, closed_fields, emit,
                       progress_bar, seed_from_args, write_json)
 from ..validation import positive_integer
@@ -123,8 +123,9 @@ def run(args) -> int:
             bar.update(n - last[0])
             last[0] = n
     try:
-        res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed, metric=args.metric,
-                              progress=progress, force=args.force)
+        with blame_imu(args):
+            res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed,
+                                  metric=args.metric, progress=progress, force=args.force)
     finally:
         if bar is not None:
             bar.close()
