@@ -245,7 +245,18 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
         if sig.shape != (24,) or np.any(sig < 0):
             raise ValueError("sigma must be 24 values >= 0")
         var = var + resp.Y ** 2 @ sig ** 2
+    with np.errstate(all="ignore"):  # the squares of the RMS must be finite too
+        _finite(mean * mean + var, what="statistics")
     return Statistics(resp.times, mean, np.maximum(var, 0.0), case)
+
+
+def _finite(*arrays, what: str) -> None:
+    """Refuse results that overflowed (sensor errors far too large for the linear model)."""
+    with np.errstate(all="ignore"):
+        ok = all(np.all(np.isfinite(a)) for a in arrays)
+    if not ok:
+        raise ValueError(f"the linear model's {what} overflowed (non-finite values): the "
+                         "sensor errors or noise densities are too large")
 
 
 def expected_abs(mean, std):
@@ -318,17 +329,19 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
         at its value (the RMS curve's maximum for the noise terms), ``rms_total`` (7,); SI.
     """
     p = np.asarray(pvec, dtype=float)
-    Y = resp.Y * p[None, None, :]                                       # (T, 7, 24)
-    ms = (Y ** 2).mean(axis=0).T                                        # (24, 7)
-    alone = np.abs(Y).max(axis=0).T
-    extra_ms, extra_max = [], []
-    for a, v in ((arw, 0.0), (0.0, vrw)):
-        var = noise_indicator_var(resp.model, resp.times, a, v)
-        extra_ms.append(var.mean(axis=0))
-        extra_max.append(np.sqrt(var.max(axis=0)))
-    ms = np.vstack([ms, extra_ms])
-    total = ms.sum(axis=0)
-    share = ms / np.where(total > 0, total, 1.0)
+    with np.errstate(all="ignore"):  # overflow is refused below (no warnings)
+        Y = resp.Y * p[None, None, :]                                   # (T, 7, 24)
+        ms = (Y ** 2).mean(axis=0).T                                    # (24, 7)
+        alone = np.abs(Y).max(axis=0).T
+        extra_ms, extra_max = [], []
+        for a, v in ((arw, 0.0), (0.0, vrw)):
+            var = noise_indicator_var(resp.model, resp.times, a, v)
+            extra_ms.append(var.mean(axis=0))
+            extra_max.append(np.sqrt(var.max(axis=0)))
+        ms = np.vstack([ms, extra_ms])
+        total = ms.sum(axis=0)
+        share = ms / np.where(total > 0, total, 1.0)
+    _finite(share, alone, extra_max, total, what="error budget")
     return {"terms": list(PARAMS) + ["arw", "vrw"], "share": share,
             "alone_max": np.vstack([alone, extra_max]), "rms_total": np.sqrt(total)}
 

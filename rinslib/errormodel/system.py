@@ -286,8 +286,21 @@ def input_noise_covariance(arw: float, vrw: float) -> np.ndarray:
     numpy.ndarray
         ``diag(arw^2 (x3), vrw^2 (x2))`` (rad^2/s, m^2/s^3). Isotropic, hence unchanged by
         ``C_p^n``.
+
+    Raises
+    ------
+    ValueError
+        If the squares overflow (absurd noise densities).
     """
-    return np.diag([arw ** 2] * 3 + [vrw ** 2] * 2)
+    try:
+        with np.errstate(all="ignore"):
+            q = [arw ** 2] * 3 + [vrw ** 2] * 2
+    except OverflowError:
+        q = [math.inf]
+    if not np.all(np.isfinite(q)):
+        raise ValueError(f"noise densities too large (their squares overflow): arw = {arw!r} "
+                         f"rad/sqrt(s), vrw = {vrw!r} m/s/sqrt(s)")
+    return np.diag(q)
 
 
 def noise_covariance(model: ErrorModel, times, arw: float, vrw: float) -> np.ndarray:
