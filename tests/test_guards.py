@@ -430,3 +430,44 @@ def test_design_bad_constraints_object():
         search("16 positions")
     with pytest.raises(ValueError, match="Constraints"):
         estimate_search(None)
+
+
+# -- overflow in the linear model, long closed schemes, studies ------------------------------
+
+@pytest.mark.parametrize("errors", [{"accel_bias_ug": [1e300] * 3}, {"arw_dpsh": 1e200},
+                                    {"gyro_bias_dph": [1e160] * 3}])
+def test_linear_model_overflow_refused(o5, errors):
+    r = em.unit_responses(o5, hours=0.5, keep_states=False)
+    with pytest.raises(ValueError, match="too large"):
+        em.statistics(r, em.parameter_vector(errors), *em.noise_levels(errors))
+    with pytest.raises(ValueError, match="too large"):
+        em.budget(r, em.parameter_vector(errors), *em.noise_levels(errors))
+
+
+def test_linear_model_accepts_presets(o5):
+    r = em.unit_responses(o5, hours=0.5, keep_states=False)
+    st = em.statistics(r, em.parameter_vector("default"), *em.noise_levels("default"))
+    assert np.all(np.isfinite(st.mean)) and np.all(np.isfinite(st.var))
+
+
+def test_long_closed_scheme_is_closed_and_periodic(o5, monkeypatch):
+    s = Scheme.from_sequence(o5.sequence * 1563, name="long")  # 100 032 moves
+    assert s.closed() and s.closure_tolerance() < 1e-5
+    assert Trajectory(s).period_cycles(4) is not None
+    assert get_scheme("option5").closure_tolerance() < 1.01e-9
+    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    with pytest.raises(ResourceLimitError, match="linear model"):
+        em.unit_responses(s, hours=0.1, keep_states=False)
+    est = em.estimate_linear_model(s, hours=0.1, keep_states=False)
+    assert est["pieces"] > 100_000
+
+
+def test_studies_guards(o1, monkeypatch):
+    from rinslib import studies
+    with pytest.raises(ResourceLimitError, match="noise grid"):
+        studies.sweep(o1, [Turntable()], "default", hours=1e6)
+    with pytest.raises(ValueError, match="hours"):
+        studies.sweep(o1, [Turntable()], "default", hours=float("nan"))
+    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    with pytest.raises(ResourceLimitError):
+        studies.analyse(o1, SensorErrors.from_preset("default"), hours=1e6)

@@ -316,8 +316,8 @@ class Responses:
             ``(T, 7)`` or ``(K, T, 7)``: m, m, m/s, m/s, rad, rad, rad.
         """
         p = np.asarray(pvec, dtype=float)
-        if p.shape[-1] != self.X.shape[-1]:
-            raise ValueError(f"parameter vector must have {self.X.shape[-1]} entries, got "
+        if p.shape[-1] != self.Y.shape[-1]:
+            raise ValueError(f"parameter vector must have {self.Y.shape[-1]} entries, got "
                              f"{p.shape[-1]}")
         return np.moveaxis(self.Y @ p.T, -1, 0) if p.ndim > 1 else self.Y @ p
 
