@@ -121,6 +121,20 @@ def constraints_from_args(args):
         exclude_blocks_of=tuple(args.exclude))
 
 
+_OPTION_WORDS = (("max_angle_deg", "--max-angle"), ("exclude_blocks_of", "--exclude"),
+                 ("block length", "--block"), ("move set", "--moves"),
+                 ("dwell_block", "--dwell-block"), ("max_run", "--max-run"),
+                 ("positions must", "--positions must"), ("odd_min", "--odd-min"),
+                 ("odd_max", "--odd-max"))
+"""Constraint parameter -> option, in the messages of :class:`rinslib.design.Constraints`."""
+
+
+def _option_words(message: str) -> str:
+    for lib, cli in _OPTION_WORDS:
+        message = message.replace(lib, cli)
+    return message
+
+
 def run(args) -> int:
     """Run the search and print the best schemes.
 
@@ -150,7 +164,10 @@ def run(args) -> int:
         if getattr(args, opt) is not None:
             from ..validation import nonnegative_integer
             nonnegative_integer(getattr(args, opt), "--" + opt.replace("_", "-"))
-    cons = constraints_from_args(args)
+    try:
+        cons = constraints_from_args(args)
+    except ValueError as exc:
+        raise ValueError(_option_words(str(exc))) from None
     bar = progress_bar(args, unit="block", desc="design")
     progress = None
     if bar is not None:
