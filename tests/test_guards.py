@@ -471,3 +471,13 @@ def test_studies_guards(o1, monkeypatch):
     monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
     with pytest.raises(ResourceLimitError):
         studies.analyse(o1, SensorErrors.from_preset("default"), hours=1e6)
+
+
+def test_design_limit_only_cuts_what_is_returned():
+    cons = Constraints(16, "180", block=16)
+    full = search(cons, limit=10**6)
+    top = search(cons, limit=5)
+    assert top.found == full.found == len(full.codes) > 5 and top.found_exact
+    assert len(top.codes) == 5 and np.array_equal(top.codes, full.codes[:5])
+    assert all(len(v) == 5 for v in top.metrics.values())
+    assert search(cons, limit=5) is top  # cached: the same object

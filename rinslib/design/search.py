@@ -166,11 +166,12 @@ class SearchResult:
     table : MoveTable
         The move table of the search.
     codes : numpy.ndarray
-        uint8 (n, N): the admissible sequences (at most ``limit``), ranked best first.
+        uint8 (n, N): the best ``limit`` admissible sequences, ranked best first.
     found : int
         Number of sequences meeting every constraint.
     found_exact : bool
-        Whether ``found`` is exact or a lower bound (``limit`` stopped the enumeration).
+        Whether ``found`` is exact (always, since ``limit`` only cuts what is returned;
+        kept for compatibility).
     space : int
         Size of the raw space (sequences within the bound, dynamic-programme count).
     generated : int
@@ -336,8 +337,12 @@ def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool
     if key in _RESULTS:
         _RESULTS.move_to_end(key)
         return _RESULTS[key]
+    full_key = (cons, objective, None, bool(symmetry), source)
+    if full_key in _RESULTS:
+        _RESULTS.move_to_end(full_key)
+        return _remember(key, _best(_RESULTS[full_key], limit))
     loose = replace(cons, odd_min=None, odd_max=None, odd_relations=(), exclude_blocks_of=())
-    base = _RESULTS.get((loose, objective, int(limit), bool(symmetry), source))
+    base = _RESULTS.get((loose, objective, None, bool(symmetry), source))
     if base is not None and base.found_exact and loose != cons:
         t0 = time.perf_counter()
         ok = (check_constraints(base.codes, cons, base.table) if base.found
@@ -350,8 +355,17 @@ def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool
             {k: v[ok] for k, v in base.metrics.items()},
             "" if ok.any() else "nothing was found")
     else:
-        res = _search(cons, objective, limit, symmetry, source, guard or _Guard())
-    return _remember(key, res)
+        res = _search(cons, objective, symmetry, source, guard or _Guard())
+    _remember(full_key, res)
+    return _remember(key, _best(res, limit))
+
+
+def _best(res: SearchResult, limit: int) -> SearchResult:
+    """The result with its ``limit`` best sequences (itself when it has no more)."""
+    if len(res.codes) <= limit:
+        return res
+    return replace(res, codes=res.codes[:limit],
+                   metrics={k: v[:limit] for k, v in res.metrics.items()})
 
 
 def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
@@ -367,10 +381,9 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
     objective : str
         A key of :data:`rinslib.design.OBJECTIVES` (lower is better).
     limit : int
-        Cap on the partial sequences kept between blocks and on the sequences returned
-        (when it cuts, ``found_exact`` is False and the count is a lower bound). It does
-        **not** bound the enumeration of the blocks: ``max_candidates`` and the memory
-        budget do.
+        How many of the best sequences are returned (``codes``, ``metrics``); ``found``
+        counts all of them. It does not bound the work: ``max_candidates`` and the memory
+        and time budgets do.
     symmetry : bool
         Use the sign-symmetry reduction (exact; ignored in the ``imu`` reading).
     source : str
@@ -427,7 +440,7 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
     return res
 
 
-def _search(cons, objective, limit, symmetry, source, guard: _Guard):
+def _search(cons, objective, symmetry, source, guard: _Guard):
     t0 = time.perf_counter()
     table = move_table(cons.moves, cons.reading, source)
     stats = EnumerationStats()
@@ -460,7 +473,6 @@ def _search(cons, objective, limit, symmetry, source, guard: _Guard):
     # -- chain the blocks: forward expansion with backward reachability -----------------------
     zero = np.array([0, 0, 0, 0], np.int64)
     frontier = [(zero, np.zeros((1, 0), np.uint8))]
-    truncated = False
     guard.report("chaining blocks", 0, nblk, 1)
     for k in range(nblk):
         last = k == nblk - 1
@@ -493,15 +505,6 @@ def _search(cons, objective, limit, symmetry, source, guard: _Guard):
         for st_, rows in new:
             merged.setdefault(tuple(st_), []).append(rows)
         frontier = [(np.array(s_), np.vstack(r)) for s_, r in merged.items()]
-        if sum(len(r) for _, r in frontier) > limit:
-            truncated = True
-            kept, acc = [], 0
-            for s_, r in frontier:
-                if acc >= limit:
-                    break
-                kept.append((s_, r[:limit - acc]))
-                acc += len(kept[-1][1])
-            frontier = kept
         guard.report("chaining blocks", k + 1, nblk, sum(len(r) for _, r in frontier))
         if not frontier:
             break
@@ -545,10 +548,8 @@ def _search(cons, objective, limit, symmetry, source, guard: _Guard):
         order = rank_order(objective_value(metrics, objective), codes)
         codes = codes[order]
         metrics = {k: v[order] for k, v in metrics.items()}
-    message = "" if found else (
-        "nothing was found within the search limit (the enumeration was truncated); raise "
-        "the limit" if truncated else "nothing was found")
-    return SearchResult(cons, objective, table, codes.astype(np.uint8), found, not truncated,
+    message = "" if found else "nothing was found"
+    return SearchResult(cons, objective, table, codes.astype(np.uint8), found, True,
                         space_size(N, cons.moves, cons.reading, cons.max_angle_deg),
                         stats.generated, time.perf_counter() - t0, counts, metrics, message)
 
