@@ -64,7 +64,8 @@ Work bound: :func:`estimate_search` counts the half-block paths by a dynamic pro
 before anything is enumerated; :func:`search` refuses with
 :class:`rinslib.validation.ResourceLimitError` (naming the estimate) when an enumeration,
 a join or a chaining step would exceed the memory budget (8 GiB) or ``max_candidates``,
-unless ``force=True``; ``progress`` reports the chaining.
+unless ``force=True``; ``progress`` reports the chaining; ``limit`` only cuts how many
+of the ranked sequences are returned (``found`` counts them all).
 
 Metrics (:func:`candidate_metrics`)
 -----------------------------------
