@@ -138,13 +138,25 @@ def cyclic_compensation_period(scheme: Scheme) -> tuple[int | None, int]:
     """
     if not scheme.closed():
         return compensation_period(scheme), 0
-    terms = _terms(scheme, False)
-    best = (None, 0)
-    for cut in range(scheme.positions):
-        n = _smallest_period(scheme, terms, cut)
-        if n is not None and (best[0] is None or n < best[0]):
-            best = (n, cut)
-    return best
+    length = scheme.positions
+    # Block k of length n after cut c sums terms[c + k n : c + (k + 1) n] (cyclically): with
+    # the prefix sums S of the cycle taken twice, that is S[c + (k+1) n] - S[c + k n]. For each
+    # divisor n (ascending) the cuts c and c + n give the same blocks, so the first n with a
+    # cut whose N/n windows all vanish is the smallest period; its smallest such c is the cut.
+    # O(N) per divisor, instead of a search per cut.
+    windows_ok = []
+    for t in _terms(scheme, False):
+        flat = t.reshape(length, -1)
+        prefix = np.vstack([np.zeros((1, flat.shape[1])), np.cumsum(np.vstack([flat, flat]), axis=0)])
+        windows_ok.append(lambda n, prefix=prefix: np.abs(prefix[n:n + length] - prefix[:length]).max(axis=1) < _TOL)
+    for n in range(1, length + 1):
+        if length % n:
+            continue
+        ok = np.logical_and.reduce([w(n) for w in windows_ok])       # (N,): window at j vanishes
+        cuts = np.flatnonzero(ok.reshape(length // n, n).all(axis=0))  # cuts 0..n-1
+        if cuts.size:
+            return n, int(cuts[0])
+    return None, 0
 
 
 def scale_factor_residual(scheme: Scheme) -> np.ndarray:

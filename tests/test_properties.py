@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from rinslib import Scheme, get_scheme
+from rinslib import Scheme, catalogue, get_scheme
 from rinslib.properties import (compensation_period, cyclic_compensation_period, dwell_balance_period, odd_symmetries,
                                 odd_symmetry_count, scale_factor_residual, scheme_properties)
 from rinslib.quadrature import move_integrals
@@ -118,3 +118,31 @@ def test_alternative_odd_symmetry_definitions():
     assert odd_symmetry_count(neg, 2, kind="mirror", cross_axis_only=True) == 2  # z->y and y->z retrace
     with pytest.raises(ValueError, match="unknown odd-symmetry kind"):
         odd_symmetries(neg, 2, kind="even")
+
+
+def _cyclic_by_cuts(scheme):
+    """Reference: the smallest compensation period over every cut, one search per cut."""
+    from rinslib.properties import compensation_period
+    best = (None, 0)
+    for cut in range(scheme.positions):
+        n = compensation_period(scheme, cut)
+        if n is not None and (best[0] is None or n < best[0]):
+            best = (n, cut)
+    return best
+
+
+@pytest.mark.parametrize("seq", [
+    "A D A D D A D A B C B C C B C B", "A C B D D B C A B D A C C A D B",
+    "E E G G F F H H H H F F G G E E F F H H E E G G G G E E H H F F",
+    "E G F H H F G E", "A B", "E E E E", "G H E F", "E G E G F H F H",
+])
+def test_cyclic_period_equals_the_search_over_every_cut(seq):
+    from rinslib.properties import cyclic_compensation_period
+    s = Scheme.from_sequence(seq, reading="gimbal")
+    assert cyclic_compensation_period(s) == _cyclic_by_cuts(s)
+
+
+def test_cyclic_period_of_the_catalogue_equals_the_search_over_every_cut():
+    from rinslib.properties import cyclic_compensation_period
+    for s in catalogue().values():
+        assert cyclic_compensation_period(s) == _cyclic_by_cuts(s)
