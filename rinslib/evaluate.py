@@ -160,7 +160,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
              errors: SensorErrors | None = None, site: Site | None = None,
              hours: float = 24.0, section4_dwell_s: float = 0.0, dt: float = 10.0,
              monte_carlo: bool = False, runs: int = 50, seed: int = 0, case: str = "a",
-             imu_rate: float = 100.0) -> Evaluation:
+             imu_rate: float = 100.0, force: bool = False) -> Evaluation:
     """Evaluate one rotation scheme: properties, residuals, velocity errors, 24 h statistics.
 
     Parameters
@@ -192,6 +192,9 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
         Monte Carlo case (:data:`rinslib.units.MC_CASES`); the linear model always gives both.
     imu_rate : float
         IMU sample rate of the Monte Carlo (Hz).
+    force : bool
+        Run even when the estimated memory or time exceeds the default budget
+        (:class:`rinslib.validation.ResourceLimitError` otherwise, before any heavy work).
 
     Returns
     -------
@@ -241,7 +244,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
                     for src, m in vel.items()}
 
     model = errormodel.ErrorModel(site=site)
-    resp = errormodel.unit_responses(scheme, turntable, hours, model=model, dt=dt)
+    resp = errormodel.unit_responses(scheme, turntable, hours, model=model, dt=dt, force=force)
     p = errormodel.parameter_vector(errors)
     arw, vrw = errormodel.noise_levels(errors)
     linear = {}
@@ -261,7 +264,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
 
         cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate, turntable=turntable, site=site,
                         earth=model.earth)
-        result = run_monte_carlo(cfg, errors, runs=runs, seed=seed, case=case)
+        result = run_monte_carlo(cfg, errors, runs=runs, seed=seed, case=case, force=force)
         mc = {"case": case, "runs": int(runs), "seed": int(seed), "metric": result.metric,
               "summary": result.summary()}
 

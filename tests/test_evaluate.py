@@ -95,3 +95,10 @@ def test_monte_carlo_on_request_agrees_with_the_linear_model():
     lin = ev.linear["a"]["max_abs_mean"]
     for k in ("lat_m", "lon_m", "ve_mps", "vn_mps"):
         assert mc["summary"][k]["mean"] == pytest.approx(lin[k], rel=0.02)
+
+
+def test_a_huge_linear_grid_is_refused_by_its_estimate():
+    from rinslib.validation import ResourceLimitError
+    s = rinslib.get_scheme("option1")
+    with pytest.raises(ResourceLimitError, match="force"):
+        evaluate(s, hours=1e6)
