@@ -288,6 +288,9 @@ CLI_CASES = [
     ("sim-out-dir", ["simulate", *S5, *TINY, "--out", F("adir")], "refused", "--out"),
     ("sim-out-noparent", ["simulate", *S5, *TINY, "--out", "/nonexistent/dir/r.json"],
      "refused", "--out"),
+    ("sim-out-parent-file", ["simulate", *S5, *TINY, "--out", F("existing.json/r.json")],
+     "refused", "--out"),
+    ("sim-out-whitespace", ["simulate", *S5, *TINY, "--out", "  "], "refused", "--out"),
     ("sim-out-exists", ["simulate", *S5, *TINY, "--out", F("existing.json")], "refused",
      "--force"),
     ("sim-open", ["simulate", "--scheme", "E E", *TINY, "--json"], "warned", "not closed"),
@@ -658,7 +661,7 @@ def test_case_counts():
 
 
 # -- property tests -----------------------------------------------------------------------------
-PROPS = settings(max_examples=25, deadline=None, derandomize=True,
+PROPS = settings(max_examples=50, deadline=None, derandomize=True,
                  suppress_health_check=[HealthCheck.function_scoped_fixture,
                                         HealthCheck.too_slow])
 NUMBER = st.one_of(st.floats(allow_nan=True, allow_infinity=True),
@@ -728,7 +731,7 @@ def test_random_sensor_errors_linear(capsys, text):
     _assert_answer_or_refusal(rc, out, err)
 
 
-@settings(max_examples=8, deadline=None, derandomize=True,
+@settings(max_examples=12, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(sensor_json())
 def test_random_sensor_errors_simulate(capsys, text):

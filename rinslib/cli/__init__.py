@@ -200,6 +200,12 @@ def main(argv=None) -> int:
             traceback.print_exc()
         print(f"error: {cli_message(str(exc))}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # the reader left (``... | head``): nothing more to say
+        try:
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        except (OSError, ValueError, AttributeError):
+            pass
+        return 1
     except (SystemExit, GeneratorExit):
         raise
     except Exception as exc:  # a bug: one line unless --debug
