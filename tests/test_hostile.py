@@ -471,6 +471,18 @@ def test_ctrl_c_subprocess_prompt():
     assert elapsed < 30  # generous bound
 
 
+@pytest.mark.parametrize("quiet", [False, True])
+def test_design_progress_bar_on_a_terminal_only(quiet, capsys, monkeypatch):
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    argv = ["design", "--positions", "16", "--block", "8", "--moves", "180", "--top", "1",
+            "--json"] + (["--quiet"] if quiet else [])
+    capsys.readouterr()
+    rc = main(argv)
+    out, err = capsys.readouterr()
+    assert rc == 0 and _finite(_strict(out))
+    assert ("block" in err) is not quiet  # tqdm's unit
+
+
 def test_help_subprocess():
     p = subprocess.run([sys.executable, "-m", "rinslib", "design", "--help"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)

@@ -9,8 +9,8 @@ Infeasible constraints exit with status 2 and a message naming the constraint th
 The work is bounded: the search is refused before each enumeration, join and chaining step
 whose estimate exceeds the budget (8 GiB, 1 h; :func:`rinslib.design.estimate_search`), or
 when the chaining would form more than ``--max-candidates`` candidate sequences; ``--force``
-runs anyway. ``--limit`` bounds what is kept and returned (the partial sequences between
-blocks and the sequences ranked), not the enumeration. A progress bar of the chaining is
+runs anyway. ``--limit`` bounds what is returned (the ranked sequences), not the work:
+``found`` still counts every admissible sequence. A progress bar of the chaining is
 shown on stderr when it is a terminal (not with ``--quiet``).
 """
 from __future__ import annotations
@@ -70,9 +70,9 @@ def add_arguments(p) -> None:
                    help="ranking objective, a name of rinslib.design.OBJECTIVES (default "
                         "paper; a wrong name lists them)")
     p.add_argument("--limit", type=int, default=2_000_000,
-                   help="maximum number of sequences kept between blocks and returned "
-                        "(default 2000000; limits the result, not the work: see "
-                        "--max-candidates)")
+                   help="maximum number of ranked sequences returned (default 2000000); "
+                        "it limits the result, not the work (found still counts every "
+                        "admissible sequence): see --max-candidates")
     p.add_argument("--max-candidates", dest="max_candidates", type=int, default=None,
                    help="refuse before chaining more than N candidate sequences (default: "
                         "only the memory and time budget, 8 GiB and 1 h)")
