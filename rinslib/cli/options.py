@@ -25,7 +25,7 @@ __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case",
            "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
            "rate_dwell_from_args", "turntable_from_args", "case_from_args", "seed_from_args",
            "check_out", "check_finite", "cli_message", "progress_bar", "closed_fields",
-           "write_json", "emit", "short", "blame_imu"]
+           "write_json", "emit", "short", "blame_imu", "scheme_from_args"]
 
 READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
@@ -492,7 +492,6 @@ def case_from_args(args):
         :class:`rinslib.sensors.SensorErrors`), after checking ``--hours`` (h) and
         ``--imu-rate`` (Hz) are positive (``ValueError`` naming the option).
     """
-    from ..catalogue import resolve_scheme
     from ..sensors import SensorErrors
 
     hours = positive_number(args.hours, "--hours")
@@ -501,13 +500,36 @@ def case_from_args(args):
     rate = positive_number(args.imu_rate, "--imu-rate")
     if rate > 1e6:
         raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
-    scheme = resolve_scheme(args.scheme, args.reading)
+    scheme = scheme_from_args(args.scheme, args.reading)
     tt = turntable_from_args(args)
     try:
         errors = SensorErrors.from_json(args.imu)
     except ValueError as exc:
         raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
     return scheme, tt, errors
+
+
+def scheme_from_args(value, reading: str = "base"):
+    """The scheme of a ``--scheme`` value (:func:`rinslib.catalogue.resolve_scheme`).
+
+    Parameters
+    ----------
+    value : str
+        A catalogue name or alias, a CSV file or an inline sequence.
+    reading : str
+        The ``--reading`` of an inline sequence.
+
+    Returns
+    -------
+    rinslib.schemes.Scheme
+        ``ValueError`` starting with ``--scheme <value>:`` if it cannot be resolved.
+    """
+    from ..catalogue import resolve_scheme
+
+    try:
+        return resolve_scheme(value, reading)
+    except ValueError as exc:
+        raise ValueError(f"--scheme {short(value)!r}: {exc}") from None
 
 
 def short(value, n: int = 60) -> str:

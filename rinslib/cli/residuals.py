@@ -151,12 +151,12 @@ def _add_common(p) -> None:
 
 
 def _scheme_and_timing(args):
-    from ..catalogue import resolve_scheme
+    from .options import scheme_from_args
 
     rate, dwell = rate_dwell_from_args(args)
     if not math.isfinite(_omega_dwell(rate, dwell)):
         raise ValueError(_cause(args) + ": omega * dwell is not finite")
-    return resolve_scheme(args.scheme, args.reading)
+    return scheme_from_args(args.scheme, args.reading)
 
 
 def add_residuals_arguments(p) -> None:

@@ -42,10 +42,11 @@ def run(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    from ..catalogue import catalogue, resolve_scheme
+    from ..catalogue import catalogue
+    from .options import scheme_from_args
     from ..properties import scheme_properties
 
-    schemes = ([resolve_scheme(s, args.reading) for s in args.scheme] if args.scheme
+    schemes = ([scheme_from_args(s, args.reading) for s in args.scheme] if args.scheme
                else list(catalogue().values()))
     rows = [scheme_properties(s) for s in schemes]
     open_ = [r["name"] for r in rows if r["closed"] is False]
