@@ -302,6 +302,10 @@ CLI_CASES = [
     ("cov-dt-inf", ["covariance", *S5, *LIN, "--dt", "inf"], "refused", "--dt"),
     ("cov-dt-1e9", ["covariance", *S5, "--dt", "1e9"], "refused", "--dt"),
     ("cov-dt-333", ["covariance", *S5, *LIN, "--dt", "333"], "refused", "--dt"),
+    # a given step is used exactly as given or refused (never silently moved to a divisor)
+    ("cov-dt-300-near", ["covariance", *S5, *LIN, "--dt", "300"], "refused", "298.6666667 s or 320 s"),
+    ("cov-dt-divides", ["covariance", *S5, *LIN, "--dt", "320"], "ok", None),
+    ("bud-dt-300-near", ["budget", *S5, *LIN, "--dt", "300"], "refused", "does not divide"),
     ("cov-dt-tiny", ["covariance", *S5, "--dt", "1e-6"], "refused", "--force"),
     ("cov-hours-short", ["covariance", *S5, "--hours", "0.001"], "refused", "--hours"),
     ("cov-hours-zero", ["covariance", *S5, "--hours", "0"], "refused", "--hours"),

@@ -14,9 +14,11 @@ with that term alone.
 
 Units at this edge: m, m/s, arcsec; deg/s, deg/s^2, s for the turntable. ``--imu-rate`` is
 accepted for symmetry with ``simulate``: the linear model is continuous in time (no IMU
-sampling), so it does not change the result. ``--dt`` is used as given: a step that does
-not divide the cycle (beyond 1%) or a run shorter than one step is refused with a message
-naming the dividing steps (the default 10 s divides every catalogue cycle). The run is
+sampling), so it does not change the result. A given ``--dt`` is used exactly as given: a
+step that does not divide the scheme's cycle (relative 1e-9) or a run shorter than one step is
+refused with a message naming the nearest dividing steps; without ``--dt`` the step is the
+one nearest 10 s that divides the cycle (:func:`rinslib.errormodel.output_step`; 10.0317 s for
+the 1264 s cycle of options 1-3). The run is
 refused before the work when its estimate (:func:`rinslib.errormodel.estimate_linear_model`)
 exceeds the budget (8 GiB, 1 h) unless ``--force``. A non-closed scheme gets a warning on
 stderr and ``closed: false`` in the JSON (the records of closed schemes are unchanged).
@@ -50,6 +52,53 @@ def _default_errors(errors):
     from ..sensors import SensorErrors
 
     return errors if errors is not None else SensorErrors.from_preset("default")
+
+
+DEFAULT_STEP_S = 10.0
+"""The output step requested when ``--dt`` is not given (s); the model uses the divisor of
+the cycle nearest to it."""
+
+
+def output_step_from_args(args, scheme, turntable) -> float:
+    """The output step for ``--dt``: exactly as given, or refused; the default if not given.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``args.dt`` in s, or None).
+    scheme : rinslib.schemes.Scheme
+        The scheme, whose cycle the step must divide.
+    turntable : rinslib.turntable.Turntable
+        The turntable timing of the cycle.
+
+    Returns
+    -------
+    float
+        The step to pass to the model (s): ``args.dt`` when it divides the cycle to a
+        relative 1e-9, :data:`DEFAULT_STEP_S` when ``--dt`` is not given.
+
+    Raises
+    ------
+    ValueError
+        If ``--dt`` is not a positive finite number or does not divide the cycle (the message
+        names the nearest dividing steps).
+    """
+    import math
+
+    from ..turntable import Trajectory
+
+    if args.dt is None:
+        return DEFAULT_STEP_S
+    dt = positive_number(args.dt, "--dt")
+    cycle = Trajectory(scheme, turntable).cycle_time
+    n = max(1, round(cycle / dt))
+    if abs(cycle / n - dt) > 1e-9 * dt:
+        k = cycle / dt
+        near = sorted({cycle / max(1, math.ceil(k)), cycle / max(1, math.floor(k))})
+        raise ValueError(f"--dt {dt:g} s does not divide the {cycle:g} s cycle of "
+                         f"{scheme.name!r} (the output grid takes a whole number of steps per "
+                         f"cycle): use {' or '.join(f'{x:.10g} s' for x in near)}")
+    return dt
 
 
 def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
@@ -153,9 +202,10 @@ def add_budget_arguments(p) -> None:
     """
     add_case(p, imu_rate_help="IMU rate (Hz); accepted for symmetry with simulate, "
                               "unused (the linear model is continuous)")
-    p.add_argument("--dt", type=float, default=10.0,
-                   help="output step (s), default 10; must divide the cycle (the message "
-                        "names the nearest dividing steps)")
+    p.add_argument("--dt", type=float, default=None,
+                   help="output step (s); a given step must divide the scheme's cycle exactly "
+                        "(else the message names the nearest dividing steps); default: the "
+                        "step nearest 10 s that divides the cycle")
     add_force(p)
     add_json(p)
 
@@ -191,10 +241,10 @@ def run_covariance(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
+    dt = output_step_from_args(args, scheme, tt)
     with blame_imu(args):
-        rep = covariance_report(scheme, tt, errors, args.hours, args.case, args.dt, args.force)
+        rep = covariance_report(scheme, tt, errors, args.hours, args.case, dt, args.force)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
     lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
@@ -218,10 +268,10 @@ def run_budget(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    positive_number(args.dt, "--dt")
     scheme, tt, errors = case_from_args(args)
+    dt = output_step_from_args(args, scheme, tt)
     with blame_imu(args):
-        rep = budget_report(scheme, tt, errors, args.hours, args.dt, args.force)
+        rep = budget_report(scheme, tt, errors, args.hours, dt, args.force)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
     head = f"{'term':<15}" + "".join(f"{k.split('_')[0]:>8}" for k in INDICATOR_NAMES)
