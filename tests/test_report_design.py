@@ -6,6 +6,7 @@ import pandas as pd
 from rinslib import get_scheme
 from rinslib.design import Constraints, candidate_metrics, search
 from rinslib.report import design as RD
+from rinslib.report.plotting import book_table
 
 
 def test_dominance_is_strict_pareto():
@@ -47,12 +48,17 @@ def test_book_tables_are_complete_wrapping_and_without_a_default_index():
     seq = "E E G G F F H H H H F F G G E E " * 4
     assert RD.group_letters(seq.strip()) == " ".join(["EEGGFFHHHHFFGGEE"] * 4)
     df = RD.ranking_table(search(Constraints(16, "90")), 8)
-    html = RD.html_table(df, "rank").data
-    assert html.count("<tr>") == 1 + 1 + 8  # header, index name, 8 ranks: nothing cut
-    assert "white-space: normal" in html and "monospace" in html and "T_rl-rank" in html
-    assert "EEGG" in html.replace(" ", "")
-    plain = RD.html_table(pd.DataFrame({"a": [1.23456], "b": ["x"]}), "p", index=False).data
-    assert "1.235" in plain and "row_heading" not in plain
+    html = book_table(df, **RD.TABLE).data
+    assert html.count("<tr") == 1 + 1 + 8  # header, index name, 8 ranks: nothing cut
+    assert "white-space: normal" in html and "monospace" in html and "rl-table" in html
+    assert 'class="rl-left rl-mono">EEGG' in html and "EEGG" in html.replace(" ", "")
+    assert book_table(df, **RD.TABLE).data == html  # deterministic: no random ids
+    plain = book_table(pd.DataFrame({"a": [1.23456], "b": ["x"]}), index=False,
+                       **RD.TABLE).data
+    assert "1.235" in plain and "<th>0</th>" not in plain
+    f = book_table(pd.DataFrame({"a": [1.23456], "b": [2.5]}), left="text", decimals=2,
+                   formats={"a": "{:.0f}"}).data
+    assert "<td>1</td>" in f and "<td>2.50</td>" in f
     assert RD.offset_cut_line({"offsets": {k: 100 * k for k in range(1, 16)},
                                "sequences": [0] * 5}, width=60).count("\n") >= 2
     assert all(len(line) <= 60 for line in RD.offset_cut_line(
@@ -79,6 +85,9 @@ def test_linear_indicators_in_si_and_display_units():
 
 
 def test_book_tables_align_text_left_and_numbers_right():
-    html = RD.html_table(pd.DataFrame({"n": [1], "what": ["words"]}), "al", index=False).data
-    assert "#T_rl-al_row0_col0 {\n  text-align: right;" in html
-    assert "#T_rl-al_row0_col1 {\n  text-align: left;" in html
+    html = book_table(pd.DataFrame({"n": [1], "what": ["words"]}), index=False,
+                      **RD.TABLE).data
+    assert "<td>1</td>" in html and '<td class="rl-left">words</td>' in html
+    assert '<th class="rl-left">what</th>' in html and "<th>n</th>" in html
+    mi = pd.DataFrame([[1.0, 2.0]], columns=pd.MultiIndex.from_tuples([("a", "x"), ("a", "y")]))
+    assert '<th class="rl-right">x</th>' in book_table(mi, **RD.TABLE).data

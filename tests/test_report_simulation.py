@@ -165,11 +165,14 @@ def test_small_multiples_summary_and_display_tables():
     assert "<tbody>" in html and "option5 lowest of all options" in html
     assert "<th>0</th>" not in html  # no 0-based index
     import pandas as pd
-    h = rs.html_table(pd.DataFrame({"a": [2883.2, 4.0], "t": ["x", "y"]}), digits=3,
-                      text_columns=("t",)).data
-    assert "<td>2880</td>" in h and "<td>4</td>" in h and 'class="rins-left">x<' in h
+    from rinslib.report.plotting import book_table
+    h = book_table(pd.DataFrame({"a": [2883.2, 4.0], "t": ["x", "y"]}), digits=3,
+                   left=("t",)).data
+    assert "<td>2880</td>" in h and "<td>4</td>" in h and 'class="rl-left">x<' in h
     mi = pd.DataFrame({"k": ["a", "a"], "j": [1, 2], "t": ["p", "q"]}).set_index(["k", "j"])
-    assert rs.html_table(mi, text_columns=("t",)).data.count('class="rins-left">') == 4
+    assert book_table(mi, digits=None, left=("t",)).data.count('class="rl-left">') == 4
     assert "white-space: normal" in h
+    ind = book_table(pd.DataFrame({"lat_m": [1.5, float("nan")]}), digits=None).data
+    assert "<th>latitude (m)</th>" in ind and "<td>—</td>" in ind and "lat_m" not in ind
     text = rs.wrap(["x " * 80, "short"], width=40)
     assert all(len(ln) <= 40 for ln in text.splitlines()) and text.endswith("short")

@@ -15,8 +15,8 @@ import numpy as np
 import pandas as pd
 
 from .. import errormodel as em
-from .plotting import scheme_color, scheme_label
-from .simulation import SHORT_LABELS as _SHORT, html_table, log_axis_labels
+from .plotting import INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label
+from .simulation import log_axis_labels
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
 from ..units import ARCSEC, INDICATOR_NAMES, INDICATORS, SCHULER_PERIOD_S, indicator_factors
 
@@ -378,7 +378,7 @@ def budget_tables(schemes, budgets_: dict) -> list:
     out = []
     for s in schemes:
         out.append(HTML(f"<p><strong>{scheme_label(s)}</strong></p>"))
-        out.append(html_table(budget_frame(budgets_[s.name]), digits=3))
+        out.append(book_table(budget_frame(budgets_[s.name]), digits=3))
     return out
 
 

@@ -26,11 +26,15 @@ from ..schemes import Scheme
 from ..sensors import SensorErrors
 from ..studies import analyse
 from ..units import INDICATORS, indicator_factors
-from .plotting import scheme_label
+from .plotting import group_letters, scheme_label
+
+TABLE = {"left": "text", "decimals": 3, "mono": ("sequence",)}
+"""Options of :func:`~rinslib.report.plotting.book_table` for the chapter's tables: text
+columns aligned left, floats to 3 decimals, letter sequences in monospace groups of 16."""
 
 __all__ = ["SIZE_SPACES", "BEYOND_SPACES", "interpretations_table", "dominates",
            "beyond_paper", "linear_indicators", "space_table", "strict_option3_table",
-           "search_table", "ranking_table", "group_letters", "html_table",
+           "search_table", "ranking_table", "group_letters", "TABLE",
            "blocks_per_state_table", "offset_cut_line", "option5_table", "spread_figure",
            "spread_table", "max_drift_table", "beyond_table", "best_dominating",
            "candidate_scheme", "metrics_comparison_table", "candidate_indicators",
@@ -314,73 +318,6 @@ def ranking_table(res: SearchResult, n: int = 8,
                                                              for a in "xyz")
         out.append(row)
     return pd.DataFrame(out).set_index("rank")
-
-
-def group_letters(sequence: str, n: int = 16) -> str:
-    """A letter sequence without spaces, in groups of ``n`` moves.
-
-    Parameters
-    ----------
-    sequence : str
-        Letters, separated by spaces or not.
-    n : int
-        Group length (moves).
-
-    Returns
-    -------
-    str
-        The groups joined by single spaces (a table cell wraps between them).
-    """
-    s = sequence.replace(" ", "")
-    return " ".join(s[i:i + n] for i in range(0, len(s), n))
-
-
-def html_table(df: pd.DataFrame, name: str, index: bool = True,
-               formats: dict | None = None, mono=("sequence",), precision: int = 3,
-               group: int = 16):
-    """A table for the book: complete, wrapping text, monospace sequences.
-
-    Parameters
-    ----------
-    df : pandas.DataFrame
-        The table (never truncated: every row and column is written).
-    name : str
-        A name unique on the page (the id of the table's style).
-    index : bool
-        Whether to write the index (set a meaningful one, or pass False).
-    formats : dict, optional
-        ``{column: format string}`` (``"{:.0f}"``); other floats get ``precision``.
-    mono : tuple of str
-        Columns shown in monospace, their letters grouped by :func:`group_letters`.
-    precision : int
-        Decimals of the floats without a format.
-    group : int
-        Moves per group of the ``mono`` columns.
-
-    Returns
-    -------
-    IPython.display.HTML
-        The table with its scoped style: cells wrap (``white-space: normal``), text
-        left-aligned, numbers right-aligned.
-    """
-    from IPython.display import HTML
-    d = df.copy()
-    mono = [c for c in mono if c in d.columns]
-    for c in mono:
-        d[c] = [group_letters(v, group) for v in d[c]]
-    st = d.style.set_uuid(f"rl-{name}").format(formats or {}, precision=precision)
-    st = st if index else st.hide(axis="index")
-    cell = "white-space: normal; padding: 0.2em 0.4em; vertical-align: top;"
-    st = st.set_table_styles([{"selector": "td", "props": cell},
-                              {"selector": "th", "props": cell + " text-align: left;"}])
-    text = [c for c in d.columns if not pd.api.types.is_numeric_dtype(d[c])]
-    num = [c for c in d.columns if c not in text]
-    for cols, align in ((text, "left"), (num, "right")):
-        st = st.set_properties(subset=cols, **{"text-align": align}) if cols else st
-    st = st.set_table_styles({c: [{"selector": "th", "props": "text-align: right;"}]
-                              for c in num}, overwrite=False)  # headers over the numbers
-    st = st.set_properties(subset=mono, **{"font-family": "monospace"}) if mono else st
-    return HTML(st.to_html())
 
 
 def blocks_per_state_table(ob: dict) -> pd.DataFrame:

@@ -14,7 +14,8 @@ import matplotlib
 from ..schemes import Scheme
 
 __all__ = ["OPTION_COLORS", "BOOK_DPI", "BOOK_FIG_WIDTH", "scheme_label", "scheme_color",
-           "use_book_style", "clip_noise", "book_table"]
+           "use_book_style", "clip_noise", "book_table", "group_letters",
+           "INDICATOR_SHORT_LABELS"]
 
 OPTION_COLORS = {1: "#1f77b4", 2: "#ff7f0e", 3: "#2ca02c", 4: "#9467bd", 5: "#d62728"}
 """The colour of each option (1-5) in every figure of the book."""
@@ -130,27 +131,81 @@ table.rl-table td.rl-left, table.rl-table th.rl-left, table.rl-table tbody th,
 </style>"""
 
 
-def _fmt_number(v, digits: int, decimals: int | None = None):
+INDICATOR_SHORT_LABELS = {
+    "lat_m": "latitude (m)", "lon_m": "longitude (m)", "ve_mps": "east vel. (m/s)",
+    "vn_mps": "north vel. (m/s)", "roll_arcsec": "roll (arcsec)",
+    "pitch_arcsec": "pitch (arcsec)", "yaw_arcsec": "yaw (arcsec)"}
+"""Indicator name (:data:`rinslib.units.INDICATORS`) -> short label with its display unit
+(table headers, figure axes)."""
+
+_TABLE_CSS_EXTRA = """<style>
+table.rl-table td.rl-mono {font-family: monospace;}
+table.rl-table thead tr:nth-child(n) th.rl-right {text-align: right;}
+</style>"""
+
+
+def group_letters(sequence: str, n: int = 16) -> str:
+    """A letter sequence without spaces, in groups of ``n`` moves.
+
+    Parameters
+    ----------
+    sequence : str
+        Letters, separated by spaces or not.
+    n : int
+        Group length (moves).
+
+    Returns
+    -------
+    str
+        The groups joined by single spaces (a table cell wraps between them).
+    """
+    s = sequence.replace(" ", "")
+    return " ".join(s[i:i + n] for i in range(0, len(s), n))
+
+
+def _sig(v: float, digits: int) -> str:
+    """``v`` to ``digits`` significant digits, without an exponent below 1e5 (``2880``)."""
+    if v == 0 or abs(v) >= 1e5:
+        return f"{v:.{digits}g}"
+    return f"{float(f'{v:.{digits}g}'):g}"
+
+
+def _fmt_number(v, digits: int | None, decimals: int | None = None, fmt=None,
+                na_rep: str = "—"):
     import math
     import numbers
 
     if isinstance(v, bool) or not isinstance(v, numbers.Real):
         return v
+    if fmt is not None:
+        if isinstance(v, numbers.Real) and math.isnan(v):
+            return na_rep
+        return fmt(v) if callable(fmt) else fmt.format(v)
+    if digits is None and decimals is None:
+        return v
     if isinstance(v, numbers.Integral):
         return str(v)
     if math.isnan(v):
-        return ""
+        return na_rep
+    if math.isinf(v):
+        return str(v)
     if decimals is not None:
         return f"{v + 0.0:.{decimals}f}".replace("-0." + "0" * decimals, "0." + "0" * decimals)
     if v == 0:
         return "0"
-    if float(v).is_integer() and abs(v) < 10 ** digits:
+    if float(v).is_integer() and abs(v) < max(10 ** digits, 1e5):
         return f"{v:.0f}"
-    return f"{v:.{digits}g}"
+    return _sig(float(v), digits)
 
 
-def book_table(df, index: bool = True, digits: int = 5, left=(), decimals: int | None = None):
+def book_table(df, index: bool = True, digits: int | None = 5, left=(),
+               decimals: int | None = None, *, formats: dict | None = None,
+               indicator_labels: bool = True, mono=(), group: int = 16,
+               na_rep: str = "—"):
     """A table for the book's column: complete, wrapping long text, numbers rounded.
+
+    The one table renderer of the book (every chapter): deterministic HTML
+    (``DataFrame.to_html``, no random ids) styled by the CSS class ``rl-table``.
 
     Parameters
     ----------
@@ -158,49 +213,115 @@ def book_table(df, index: bool = True, digits: int = 5, left=(), decimals: int |
         The table (its values are not changed, only formatted).
     index : bool
         Show the index (``False`` for a meaningless 0-based index).
-    digits : int
-        Significant digits of the floats (integers and integral floats shown exactly).
+    digits : int or None
+        Significant digits of the floats (integral floats below ``max(10**digits, 1e5)``
+        and integers shown exactly, no exponent below 1e5); ``None``: floats as pandas
+        writes them.
     decimals : int, optional
         Fixed number of decimals for every float instead (columns of numbers that are
         compared line by line).
-    left : iterable of str
-        Text columns to align left (long text wraps inside the column); the index labels
-        are always aligned left.
+    left : iterable of str, or ``"text"``
+        Text columns to align left (long text wraps inside the column); ``"text"``: every
+        column whose dtype is not numeric. The index labels are always aligned left.
+    formats : dict, optional
+        ``{column: format string ("{:.0f}") or callable}`` for the numbers of a column,
+        instead of ``digits``/``decimals``.
+    indicator_labels : bool
+        Header cells named after an indicator (``lat_m``, ...) show its short label and
+        unit (:data:`INDICATOR_SHORT_LABELS`, e.g. ``latitude (m)``).
+    mono : iterable of str
+        Columns of letter sequences: monospace, aligned left, letters grouped by
+        :func:`group_letters` (``group`` moves per group, so that the cell wraps).
+    group : int
+        Moves per group of the ``mono`` columns.
+    na_rep : str
+        Text of a missing value (NaN).
 
     Returns
     -------
     IPython.display.HTML
         The rendered table, styled by the CSS class ``rl-table``.
     """
+    import re
+
+    import pandas as pd
     from IPython.display import HTML
 
     shown = df.copy()
-    for c in shown.columns:
-        shown[c] = [_fmt_number(v, digits, decimals) for v in shown[c]]
+    cols = list(shown.columns)
+    if isinstance(left, str) and left == "text":
+        left = [c for c in cols if not pd.api.types.is_numeric_dtype(shown[c])]
+    formats = formats or {}
+    for c in cols:
+        vals = shown[c]
+        if c in mono:
+            vals = [group_letters(v, group) if isinstance(v, str) else v for v in vals]
+        shown[c] = [_fmt_number(v, digits, decimals, formats.get(c), na_rep) for v in vals]
     body = shown.to_html(index=index, escape=True, classes="rl-table", border=0,
-                         na_rep="", justify="right")
-    names = [str(x) for x in shown.columns]
-    for c in left:
-        if str(c) in names:
-            body = _mark_left(body, len(names) - names.index(str(c)))
-    return HTML(_TABLE_CSS + body)
+                         na_rep=na_rep, justify="right")
+    if indicator_labels:
+        body = re.sub(r"<th>(\w+)</th>", lambda m: "<th>{}</th>".format(
+            INDICATOR_SHORT_LABELS.get(m.group(1), m.group(1))), body)
+
+    def position(c):
+        for j, x in enumerate(cols):
+            if x == c or str(x) == str(c):
+                return j
+        return None
+
+    marks = {}  # data-column position -> classes of its cells (cell kind "th"/"td"/"all")
+    for c in list(left) + list(mono):
+        j = position(c)
+        if j is not None:
+            marks.setdefault(j, []).append(("all", "rl-left"))
+    for c in mono:
+        j = position(c)
+        if j is not None:
+            marks[j].append(("td", "rl-mono"))
+    if isinstance(shown.columns, pd.MultiIndex):  # header levels over numbers: right
+        for j in range(len(cols)):
+            if j not in marks:
+                marks[j] = [("thead", "rl-right")]
+    extra = any(k != "rl-left" for m in marks.values() for _, k in m)
+    if marks:
+        body = _mark(body, marks, len(cols))
+    return HTML(_TABLE_CSS + (_TABLE_CSS_EXTRA if extra else "") + body)
 
 
-def _mark_left(body: str, k_from_end: int) -> str:
-    """Give the k-th cell from the end of every row (header rows too) the class rl-left.
+def _mark(body: str, marks: dict, ncol: int) -> str:
+    """Give the cells of the marked data columns their classes (``rl-left``, ...).
 
-    Counted from the end, so that the rows of a grouped (rowspan) index still line up.
+    The data columns are the last ``ncol`` column slots of every row (header rows too),
+    counted from the end with the cells' colspans, so that the rows of a grouped (rowspan)
+    index still line up; a cell spanning several columns is marked by what they share.
     """
     import re
 
+    thead_end = body.find("</thead>")
+
     def row(m):
         s = m.group(0)
+        in_head = m.start() < thead_end
         cells = list(re.finditer(r"<(t[hd])((?: [^>]*)?)>", s))
-        if k_from_end > len(cells):
-            return s
-        c = cells[-k_from_end]
-        tag, attrs = c.group(1), c.group(2)
-        new = f'<{tag}{attrs} class="rl-left">'
-        return s[:c.start()] + new + s[c.end():]
+        out, last, slot = [], 0, 0  # slot: column slots covered from the end
+        spans = []
+        for c in reversed(cells):
+            span = re.search(r'colspan="(\d+)"', c.group(2))
+            k = int(span.group(1)) if span else 1
+            spans.append((c, [ncol - slot - i - 1 for i in range(k)]))
+            slot += k
+        for c, covered in reversed(spans):
+            tag, attrs = c.group(1), c.group(2)
+            if any(j < 0 for j in covered):
+                continue
+            found = [set(k for w, k in marks.get(j, ())
+                         if w == "all" or w == tag or (w == "thead" and in_head))
+                     for j in covered]
+            classes = [k for k in ("rl-left", "rl-mono", "rl-right")
+                       if all(k in f for f in found)]
+            if classes:
+                out.append(s[last:c.start()] + f'<{tag}{attrs} class="{" ".join(classes)}">')
+                last = c.end()
+        return "".join(out) + s[last:]
 
     return re.sub(r"<tr[^>]*>.*?</tr>", row, body, flags=re.S)

@@ -16,12 +16,12 @@ import numpy as np
 import pandas as pd
 
 from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
-from .plotting import scheme_color, scheme_label
+from .plotting import INDICATOR_SHORT_LABELS, book_table, scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
 
-__all__ = ["INDICATOR_LABELS", "html_table", "wrap", "simulation_assumptions", "assumptions_table", "cycle_table",
+__all__ = ["INDICATOR_LABELS", "wrap", "simulation_assumptions", "assumptions_table", "cycle_table",
            "perfect_imu_table", "cross_validation_table", "scheme_statuses", "run_line",
            "samples_total_line", "indicator_table",
            "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
@@ -31,76 +31,6 @@ __all__ = ["INDICATOR_LABELS", "html_table", "wrap", "simulation_assumptions", "
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
 INDICATORS`)."""
-
-_TABLE_CSS = ("<style>table.rins-table {border-collapse: collapse; max-width: 100%; "
-              "font-size: 0.85em; "
-              "margin: 0.2em 0 0.8em 0;} table.rins-table th, table.rins-table td "
-              "{white-space: normal; overflow-wrap: break-word; padding: 0.15em 0.45em; "
-              "text-align: right; vertical-align: top; border-bottom: 1px solid #ddd;} "
-              "table.rins-table thead th {vertical-align: bottom; border-bottom: 1px solid "
-              "#888;} table.rins-table .rins-left {text-align: left;}</style>")
-
-
-def _cell_text(v, digits: int | None):
-    """One table value as text: floats to ``digits`` significant digits (integral exact)."""
-    if digits is None or isinstance(v, (bool, np.bool_, str)) or not isinstance(
-            v, (float, np.floating)):
-        return v
-    return _num(float(v), digits) if not float(v).is_integer() or abs(v) >= 1e5 \
-        else f"{v:.0f}"
-
-
-def html_table(df: pd.DataFrame, index: bool = True, text_columns=(), digits: int | None = None,
-               indicator_labels: bool = True):
-    """A table for the book: complete, long cells and headers wrapped to the column.
-
-    Parameters
-    ----------
-    df : pandas.DataFrame
-        The table.
-    index : bool
-        ``False`` hides the index (for a 0-based index beside a claim or a name).
-    text_columns : sequence of str
-        Columns of text, aligned left (numbers are aligned right).
-    digits : int, optional
-        Significant digits of float values (integral floats exact); default as stored.
-    indicator_labels : bool
-        Show columns named after an indicator (``lat_m``, ...) with their short label and
-        unit (:data:`SHORT_LABELS`, e.g. ``latitude (m)``), which can wrap.
-
-    Returns
-    -------
-    IPython.display.HTML
-        ``df.to_html`` with CSS ``white-space: normal`` on every cell (deterministic output,
-        no random ids), class ``rins-table``.
-    """
-    import re
-    from IPython.display import HTML
-
-    shown = df.copy()
-    for c in shown.columns:
-        shown[c] = [_cell_text(v, digits) for v in shown[c]]
-    html = shown.to_html(index=index, classes="rins-table", border=0, na_rep="—",
-                         justify="right")
-    positions = [list(shown.columns).index(c) for c in text_columns]
-    ncol = len(shown.columns)
-    if indicator_labels:
-        html = re.sub(r"<th>(\w+)</th>",
-                      lambda m: f"<th>{SHORT_LABELS.get(m.group(1), m.group(1))}</th>", html)
-
-    def row(m):  # data columns are the last ncol cells of a row (index cells may span rows)
-        cells = list(re.finditer(r"<(t[hd])((?: [^>]*)?)>", m.group(0)))
-        left = {len(cells) - ncol + j for j in positions}
-        out, last = [], 0
-        for k, c in enumerate(cells):
-            if k in left and "class=" not in c.group(2):
-                out.append(m.group(0)[last:c.start()]
-                           + f'<{c.group(1)}{c.group(2)} class="rins-left">')
-                last = c.end()
-        return "".join(out) + m.group(0)[last:]
-
-    return HTML(_TABLE_CSS + re.sub(r"<tr[^>]*>.*?</tr>", row, html, flags=re.S))
-
 
 def wrap(lines, width: int = 88) -> str:
     """Printed lines wrapped to ``width`` characters (continuations indented by 2).
@@ -546,18 +476,18 @@ def claim6_html(claims: pd.DataFrame):
     Returns
     -------
     IPython.display.HTML
-        :func:`claim6_display` rendered by :func:`html_table` without the index.
+        :func:`claim6_display` rendered by :func:`~rinslib.report.plotting.book_table`
+        without the index.
     """
     shown = claim6_display(claims)
     shown["threshold %"] = [t if t == "—" else f"{t:g}" for t in shown["threshold %"]]
-    return html_table(shown, index=False, text_columns=("sub-claim", "indicator", "value",
-                                                         "verdict"))
+    return book_table(shown, index=False, left=("sub-claim", "indicator", "value", "verdict"),
+                      digits=None)
 
 
-SHORT_LABELS = {"lat_m": "latitude (m)", "lon_m": "longitude (m)", "ve_mps": "east vel. (m/s)",
-                 "vn_mps": "north vel. (m/s)", "roll_arcsec": "roll (arcsec)",
-                 "pitch_arcsec": "pitch (arcsec)", "yaw_arcsec": "yaw (arcsec)"}
-"""Indicator name -> short label with its display unit (figure axes)."""
+SHORT_LABELS = INDICATOR_SHORT_LABELS
+"""Indicator name -> short label with its display unit (figure axes; owned by
+:mod:`rinslib.report.plotting`)."""
 
 
 def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "minmax",
