@@ -1,7 +1,6 @@
 """Tests of the linear error model (rinslib.errormodel): physics and exactness, not snapshots."""
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
@@ -15,7 +14,6 @@ from rinslib.errormodel import (PARAMS, ErrorModel, budget, expected_abs,
                                 table6_expected, unit_responses, van_loan)
 from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
-from rinslib.units import INDICATOR_NAMES as INDICATORS
 
 DEFAULT = SensorErrors.from_preset("default")
 P_DEFAULT = parameter_vector(DEFAULT)

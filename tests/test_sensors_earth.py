@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from rinslib.earth import PSINS, WGS84, Earth, Site
-from rinslib.sensors import (ARCSEC, DPH, DPSH, MISALIGNMENT_INDEX, UG, SensorErrors,
-                             misalignment_matrix)
+from rinslib.sensors import MISALIGNMENT_INDEX, SensorErrors, misalignment_matrix
+from rinslib.units import ARCSEC, DPH, UG
 
 
 def test_default_preset_units():

@@ -1,6 +1,5 @@
 """Nonlinear navigation simulation: physics (perfect IMU, Schuler, Earth rate), noise
 statistics, determinism, executors, CLI and bad input."""
-import json
 import math
 from concurrent.futures import ThreadPoolExecutor
 
@@ -8,7 +7,6 @@ import numpy as np
 import pytest
 
 from rinslib import get_scheme
-from rinslib.cli import main as cli_main
 from rinslib.earth import WGS84, Site
 from rinslib.imu_truth import true_inputs, truth_table
 from rinslib.montecarlo import (SimConfig, case_name, compute_metrics, run_keys,

@@ -19,7 +19,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..schemes import LETTERS, Scheme
-from ..validation import MEMORY_BUDGET_BYTES, TIME_BUDGET_S, ResourceLimitError, check_budget
+from ..validation import MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget
 from .blocks import (EnumerationStats, blocks_from, estimate_blocks, offset_block_sequences,
                      state_key)
 from .constraints import Constraints, check_constraints, forbidden_blocks
