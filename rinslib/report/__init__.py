@@ -1,6 +1,15 @@
-"""Presentation for the book and the reports: tables, claim checks and figures.
+"""Presentation for the book and the reports: tables, claim checks, studies and figures.
 
 Everything here is built on the models of :mod:`rinslib` and holds no physics of its own;
-pandas and matplotlib are imported here, never by the models. Modules: see each module's
-docstring; the notebooks of the book call these functions and hold no logic of their own.
+pandas and matplotlib are imported here, never by the models. The notebooks of the book
+call these functions and hold no logic of their own. One module per chapter:
+
+plotting     the shared figure style, scheme labels and colours, ``book_table`` (the one
+             HTML table renderer of the book)
+schemes      chapter 1: catalogue, sequence tables, readings, odd symmetry, claims 1-3
+residuals    chapter 2: attitude residual tables and figures, claim 4
+velocity     chapter 3: velocity error tables and figures, claim 5
+simulation   chapter 4: Monte Carlo assumptions, Table 6 and Figure 13 analogs, claim 6
+budget       chapter 5: the linear model's budgets, sensitivities and verdicts
+design       chapter 6: the scheme-search studies and their tables
 """
