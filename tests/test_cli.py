@@ -339,12 +339,35 @@ def test_budget_record_is_the_error_budget(capsys):
     rep = _json(capsys, ["budget", "--scheme", "option1", "--hours", "1", "--json"])
     assert set(rep) == {"scheme", "status", "hours", "share", "alone_max", "rms_total", "note"}
     e = SensorErrors.from_preset("default")
-    resp = unit_responses(get_scheme("option1"), Turntable.from_degrees(10.0, 10.0, 60.0),
-                          1.0, dt=10.0, keep_states=False)
+    from rinslib.cli.covariance import output_times
+    tt = Turntable.from_degrees(10.0, 10.0, 60.0)
+    times = output_times(get_scheme("option1"), tt, 1.0, 10.0)
+    resp = unit_responses(get_scheme("option1"), tt, 1.0, times=times, keep_states=False)
     b = budget(resp, parameter_vector(e), *noise_levels(e))
     assert list(rep["alone_max"]) == list(b["terms"])
     assert list(rep["rms_total"].values()) == [float(round(v * s, 6)) for v, s in
                                                zip(b["rms_total"], indicator_factors())]
+
+
+def test_covariance_uses_hours_exactly():
+    # Option 1's 1264 s cycle takes 10.0317 s steps: 1 h is not a whole number of them, and
+    # the record's final value must still be the one at 3600 s exactly.
+    import numpy as np
+    from rinslib.cli.covariance import output_times, covariance_report
+    from rinslib.errormodel import (noise_levels, parameter_vector, statistics,
+                                    table6_expected, unit_responses)
+    from rinslib.sensors import SensorErrors
+
+    s, tt = get_scheme("option1"), Turntable.from_degrees(10.0, 10.0, 60.0)
+    t = output_times(s, tt, 1.0, 10.0)
+    step = np.diff(t[:-1])
+    assert t[-1] == 3600.0 and np.ptp(step) < 1e-9 and 0 < t[-1] - t[-2] < step[0]
+    e = SensorErrors.from_preset("default")
+    end_only = unit_responses(s, tt, 1.0, times=np.array([0.0, 3600.0]))
+    exp = table6_expected(statistics(end_only, parameter_vector(e), *noise_levels(e), "a"))
+    rep = covariance_report(s, tt, e, 1.0, "a", 10.0)
+    for k, v in zip(INDICATORS, exp["final"] * indicator_factors()):
+        assert rep["expected"]["final"][k] == pytest.approx(v, rel=1e-9, abs=1e-6)  # 6 decimals
 
 
 # ---- design ---------------------------------------------------------------------------------

@@ -18,7 +18,9 @@ sampling), so it does not change the result. A given ``--dt`` is used exactly as
 step that does not divide the scheme's cycle (relative 1e-9) or a run shorter than one step is
 refused with a message naming the nearest dividing steps; without ``--dt`` the step is the
 one nearest 10 s that divides the cycle (:func:`rinslib.errormodel.output_step`; 10.0317 s for
-the 1264 s cycle of options 1-3). The run is
+the 1264 s cycle of options 1-3). ``--hours`` is used exactly: the output grid takes whole
+steps and ends on the end of the run itself (:func:`output_times`), so ``final`` is the
+value at ``--hours``. The run is
 refused before the work when its estimate (:func:`rinslib.errormodel.estimate_linear_model`)
 exceeds the budget (8 GiB, 1 h) unless ``--force``. A non-closed scheme gets a warning on
 stderr and ``closed: false`` in the JSON (the records of closed schemes are unchanged).
@@ -101,6 +103,56 @@ def output_step_from_args(args, scheme, turntable) -> float:
     return dt
 
 
+def output_times(scheme, turntable, hours: float, dt: float, force: bool = False):
+    """The output times of ``covariance`` and ``budget``: the run as given, to its very end.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme, whose cycle the step divides.
+    turntable : rinslib.turntable.Turntable or None
+        Turntable timing (the library default if None).
+    hours : float
+        Duration of the run (h), used exactly.
+    dt : float
+        Requested output step (s); the step is the divisor of the cycle nearest to it
+        (:func:`rinslib.errormodel.output_step`).
+    force : bool
+        Build the grid even beyond the resource budget.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``0, step, 2 step, ...`` and, when the run does not end on a step, its end
+        ``hours * 3600`` itself (s): the last output is the end of the run as given.
+
+    Raises
+    ------
+    ValueError
+        If the run is shorter than one step, or (``ResourceLimitError``) the grid exceeds the
+        budget and not ``force``.
+    """
+    import math
+
+    import numpy as np
+
+    from ..errormodel import estimate_output_grid, output_step
+    from ..turntable import Trajectory, Turntable
+    from ..validation import check_budget
+
+    step = output_step(Trajectory(scheme, turntable or Turntable()).cycle_time, dt)
+    end = hours * 3600.0
+    if end * (1 + 1e-12) < step:
+        raise ValueError(f"--hours {hours:g} ({end:g} s) is shorter than one output step "
+                         f"({step:.6g} s): lengthen --hours or shorten --dt")
+    n_t = math.floor(end * (1 + 1e-12) / step) + 2
+    check_budget(estimate_output_grid(n_t), "the linear model", "--hours or raise --dt", force)
+    grid = np.arange(0.0, end * (1 + 1e-12), step)
+    if end - grid[-1] > 1e-9 * step:
+        grid = np.append(grid, end)
+    return grid
+
+
 def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
                       case: str = "a", dt: float = 10.0, force: bool = False) -> dict:
     """The JSON record of the ``covariance`` command.
@@ -132,8 +184,12 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     """
     from ..studies import analyse
 
-    res = analyse(scheme, _default_errors(errors), turntable, hours, case=case, dt=dt,
-                  force=force)
+    from ..errormodel import unit_responses
+
+    times = output_times(scheme, turntable, hours, dt, force)
+    resp = unit_responses(scheme, turntable, hours, times=times, force=force)
+    res = analyse(scheme, _default_errors(errors), turntable, hours, case=case,
+                  responses=resp, force=force)
     exp = res["expected"]
     return {
         "scheme": scheme.name, "status": scheme.status, "hours": hours, "case": case,
@@ -177,7 +233,8 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     from ..errormodel import budget, noise_levels, parameter_vector, unit_responses
 
     errors = _default_errors(errors)
-    resp = unit_responses(scheme, turntable, hours, dt=dt, keep_states=False, force=force)
+    resp = unit_responses(scheme, turntable, hours, keep_states=False, force=force,
+                          times=output_times(scheme, turntable, hours, dt, force))
     b = budget(resp, parameter_vector(errors), *noise_levels(errors))
     share = {ind: {t: float(round(b["share"][k, i], 6)) for k, t in enumerate(b["terms"])}
              for i, ind in enumerate(INDICATOR_NAMES)}
