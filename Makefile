@@ -1,12 +1,15 @@
 # rinslib: the two jobs of the README.
 #   make book   - create the environment (.venv) from environment.txt and build the book
 #   make test   - create the environment if needed and run every test (unit + nbval)
+# Optional:
+#   make lab        - JupyterLab on notebooks/ with the project's kernel, to rerun a chapter
+#   make notebooks  - re-execute the chapters in place (NB=04: one chapter), then nbval on them
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test check-book clean
+.PHONY: env book test check-book lab notebooks clean
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -32,6 +35,28 @@ test: $(STAMP)
 # The built book in headless Chromium (system package; see tools/check_book.py).
 check-book: $(STAMP)
 	$(PY) tools/check_book.py --html book/_build/html
+
+# JupyterLab on notebooks/ with the kernel python3 of .venv (installed above), local only.
+# LAB_ARGS adds options, e.g. make lab LAB_ARGS="--no-browser --port 8899".
+ROOT_OPT := $(if $(filter 0,$(shell id -u)),--allow-root)
+LAB_ARGS ?=
+lab: $(STAMP)
+	$(VENV)/bin/jupyter lab --notebook-dir=notebooks --ip=127.0.0.1 $(ROOT_OPT) $(LAB_ARGS)
+
+# Re-execute chapters in place exactly as nbval compares them (kernel python3, working
+# directory notebooks/), then check them with nbval as make test does.
+# NB=04 selects notebooks/04*.ipynb; without NB every chapter (notebook 04 takes long).
+NB ?=
+NOTEBOOKS = $(sort $(wildcard notebooks/$(NB)*.ipynb))
+notebooks: $(STAMP)
+	@test -n "$(NOTEBOOKS)" || { echo "no notebook matches notebooks/$(NB)*.ipynb"; exit 2; }
+	cd notebooks && for nb in $(notdir $(NOTEBOOKS)); do \
+		../$(VENV)/bin/jupyter nbconvert --to notebook --execute --inplace \
+			--ExecutePreprocessor.timeout=3600 --ExecutePreprocessor.kernel_name=python3 \
+			"$$nb" || exit 1; \
+	done
+	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
+		--nbval-sanitize-with tests/nbval_sanitize.cfg
 
 clean:
 	rm -rf book/_build
