@@ -1,7 +1,9 @@
 """Check the built book in a real browser, page by page, as a reader gets it.
 
 Usage: ``python tools/check_book.py [--html book/_build/html] [--width 1400] [--json]``
-(``make check-book``). Serves the built HTML on 127.0.0.1 and opens every page in headless
+(``make check-book``), or ``python tools/check_book.py --page report.html`` for one HTML
+file or a folder of HTML files that is not a book (e.g. a ``python -m rinslib report``
+page; same checks, MathJax only if the page has it). Serves the built HTML on 127.0.0.1 and opens every page in headless
 Chromium (the system browser, ``/usr/bin/chromium``, driven by Playwright). For every page:
 
 * no request leaves 127.0.0.1 (every other request is blocked and reported);
@@ -122,7 +124,15 @@ def _link_findings(root: Path, page: Path, links, anchors_of) -> list[str]:
     return out
 
 
-def check(root: Path, width: int = 1400, shots: Path | None = None) -> dict:
+def _loose_pages(target: Path) -> tuple[Path, list[Path]]:
+    """The served root and the pages of ``--page``: one HTML file, or every one in a folder."""
+    if target.is_file():
+        return target.parent, [Path(target.name)]
+    return target, [p.relative_to(target) for p in sorted(target.rglob("*.html"))]
+
+
+def check(root: Path, width: int = 1400, shots: Path | None = None,
+          pages: list[Path] | None = None) -> dict:
     from playwright.sync_api import sync_playwright
 
     server = _serve(root)
@@ -141,12 +151,13 @@ def check(root: Path, width: int = 1400, shots: Path | None = None) -> dict:
             "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
             "--disable-background-networking", "--disable-component-update", "--disable-sync",
             "--proxy-server=127.0.0.1:9", "--proxy-bypass-list=127.0.0.1"])
-        for rel in _pages(root):
+        for rel in (_pages(root) if pages is None else pages):
             context = browser.new_context(viewport={"width": width, "height": 900})  # no cache
             page = context.new_page()
             found, weight, blocked = [], [0], []
 
-            def route(r, blocked=blocked):
+            def route(r, request=None):  # playwright passes (route, request)
+                # ``blocked`` is this page's list: the handler runs while this page loads
                 if r.request.url.startswith(base) or r.request.url.startswith("data:"):
                     r.continue_()
                 else:
@@ -193,18 +204,30 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--html", default="book/_build/html", help="the built book (default: %(default)s)")
     ap.add_argument("--width", type=int, default=1400, help="window width in px (default 1400)")
+    ap.add_argument("--page", help="check this HTML file, or every HTML file of this folder, "
+                                   "instead of a built book")
     ap.add_argument("--screenshots", default="book/_build/screenshots",
                     help="folder for the page screenshots ('' for none)")
     ap.add_argument("--json", action="store_true", help="print the report as JSON")
     args = ap.parse_args(argv)
-    root = Path(args.html)
-    if not (root / "index.html").is_file():
+    root, pages = Path(args.html), None
+    if args.page is not None:
+        target = Path(args.page)
+        if not (target.is_file() and target.suffix == ".html") and not target.is_dir():
+            print(f"error: --page {target}: not an HTML file or a folder", file=sys.stderr)
+            return 2
+        root, pages = _loose_pages(target.resolve())
+        if not pages:
+            print(f"error: --page {target}: no HTML file there", file=sys.stderr)
+            return 2
+    elif not (root / "index.html").is_file():
         print(f"error: --html {root}: no built book there (run make book first)", file=sys.stderr)
         return 2
     if not Path(CHROMIUM).is_file():
         print(f"error: {CHROMIUM} is missing (apt-get install chromium)", file=sys.stderr)
         return 2
-    rep = check(root.resolve(), args.width, Path(args.screenshots) if args.screenshots else None)
+    rep = check(root.resolve(), args.width, Path(args.screenshots) if args.screenshots else None,
+                pages)
     if args.json:
         print(json.dumps(rep, indent=2))
     else:
