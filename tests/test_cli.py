@@ -44,8 +44,8 @@ def _imported(stderr: str) -> set[str]:
 
 # ---- the command table, lazy imports, no circle ---------------------------------------------
 def test_every_command_loads_its_entry_points():
-    assert set(COMMANDS) == {"schemes", "residuals", "velocity", "simulate", "covariance",
-                             "budget", "design"}
+    core = {"schemes", "residuals", "velocity", "simulate", "covariance", "budget", "design"}
+    assert core <= set(COMMANDS) <= core | {"report"}  # report: the book's command
     for name, (module, help_) in COMMANDS.items():
         add, run_ = load_command(name)
         assert callable(add) and callable(run_) and help_
@@ -69,7 +69,8 @@ def test_only_the_chosen_command_module_is_imported():
     rc, out, err = run("schemes", "--json", python_flags=("-X", "importtime"))
     assert rc == 0 and json.loads(out)
     cli_mods = {m for m in _imported(err) if m.startswith("rinslib.cli")}
-    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.schemes"}
+    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.schemes",
+                        "rinslib.cli.tables"}
 
 
 def _module_name(path: Path) -> str:

@@ -1,7 +1,8 @@
 """Commands ``covariance`` and ``budget``: the linear error model of one scheme.
 
 ``python -m rinslib covariance --scheme S [--hours 24] [--imu errors.json] [--rate-dps 10]
-[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--force] [--json]``
+[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--force] [--quiet]
+[--json]``
 prints
 the exact Monte Carlo statistics of the linear error model (:mod:`rinslib.errormodel`):
 ``rms_max``, the maximum over the run of the exact RMS of each indicator of the paper's
@@ -23,13 +24,17 @@ steps and ends on the end of the run itself (:func:`output_times`), so ``final``
 value at ``--hours``. The run is
 refused before the work when its estimate (:func:`rinslib.errormodel.estimate_linear_model`)
 exceeds the budget (8 GiB, 1 h) unless ``--force``. A non-closed scheme gets a warning on
-stderr and ``closed: false`` in the JSON (the records of closed schemes are unchanged).
+stderr and ``closed: false`` in the JSON (the records of closed schemes are unchanged). A
+progress bar over the stages of the model (:data:`STAGES`) is shown on stderr when it is a
+terminal (not with ``--quiet``); the tables are rendered by :mod:`rinslib.cli.tables`.
 """
 from __future__ import annotations
 
 from ..units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, MC_CASES
 from ..validation import positive_number
-from .options import blame_imu, add_case, add_force, add_json, case_from_args, closed_fields, emit
+from .options import (Progress, add_case, add_force, add_json, add_quiet, blame_imu,
+                      case_from_args, closed_fields, emit)
+from .tables import INDICATOR_UNITS, cell, format_table
 
 
 
@@ -55,6 +60,10 @@ def _default_errors(errors):
 
     return errors if errors is not None else SensorErrors.from_preset("default")
 
+
+STAGES = ("unit responses", "statistics")
+"""The stages of the linear model reported to ``progress`` (the progress bar of
+``covariance`` and ``budget``)."""
 
 DEFAULT_STEP_S = 10.0
 """The output step requested when ``--dt`` is not given (s); the model uses the divisor of
@@ -154,7 +163,8 @@ def output_times(scheme, turntable, hours: float, dt: float, force: bool = False
 
 
 def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
-                      case: str = "a", dt: float = 10.0, force: bool = False) -> dict:
+                      case: str = "a", dt: float = 10.0, force: bool = False,
+                      progress=None) -> dict:
     """The JSON record of the ``covariance`` command.
 
     Parameters
@@ -174,6 +184,9 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
         Output step, s.
     force : bool
         Run even if the estimate exceeds the budget.
+    progress : callable, optional
+        Called with the name of each stage as it starts (:data:`STAGES`); the record does
+        not depend on it.
 
     Returns
     -------
@@ -186,8 +199,11 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
 
     from ..errormodel import unit_responses
 
+    step = progress or (lambda name: None)
+    step(STAGES[0])
     times = output_times(scheme, turntable, hours, dt, force)
     resp = unit_responses(scheme, turntable, hours, times=times, force=force)
+    step(STAGES[1])
     res = analyse(scheme, _default_errors(errors), turntable, hours, case=case,
                   responses=resp, force=force)
     exp = res["expected"]
@@ -204,7 +220,7 @@ def covariance_report(scheme, turntable=None, errors=None, hours: float = 24.0,
 
 
 def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
-                  dt: float = 10.0, force: bool = False) -> dict:
+                  dt: float = 10.0, force: bool = False, progress=None) -> dict:
     """The JSON record of the ``budget`` command.
 
     Parameters
@@ -221,6 +237,9 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
         Output step, s.
     force : bool
         Run even if the estimate exceeds the budget.
+    progress : callable, optional
+        Called with the name of each stage as it starts (:data:`STAGES`); the record does
+        not depend on it.
 
     Returns
     -------
@@ -232,9 +251,12 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     """
     from ..errormodel import budget, noise_levels, parameter_vector, unit_responses
 
+    step = progress or (lambda name: None)
     errors = _default_errors(errors)
+    step(STAGES[0])
     resp = unit_responses(scheme, turntable, hours, keep_states=False, force=force,
                           times=output_times(scheme, turntable, hours, dt, force))
+    step(STAGES[1])
     b = budget(resp, parameter_vector(errors), *noise_levels(errors))
     share = {ind: {t: float(round(b["share"][k, i], 6)) for k, t in enumerate(b["terms"])}
              for i, ind in enumerate(INDICATOR_NAMES)}
@@ -264,6 +286,7 @@ def add_budget_arguments(p) -> None:
                         "(else the message names the nearest dividing steps); default: the "
                         "step nearest 10 s that divides the cycle")
     add_force(p)
+    add_quiet(p)
     add_json(p)
 
 
@@ -300,14 +323,19 @@ def run_covariance(args) -> int:
     """
     scheme, tt, errors = case_from_args(args)
     dt = output_step_from_args(args, scheme, tt)
-    with blame_imu(args):
-        rep = covariance_report(scheme, tt, errors, args.hours, args.case, dt, args.force)
+    with Progress(args, total=len(STAGES), unit="stage", desc=scheme.name) as bar, \
+            blame_imu(args):
+        rep = covariance_report(scheme, tt, errors, args.hours, args.case, dt, args.force,
+                                progress=bar.stage)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
+    low = rep["expected"]["max_lower_bound"]
     lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
-             f"cycle {rep['cycle_s']:.0f} s: max over the run of the exact RMS"]
-    for k, v in rep["rms_max"].items():
-        lines.append(f"  {k:<13} {v:12.4g}   (E|x| max >= {rep['expected']['max_lower_bound'][k]:.4g})")
+             f"cycle {rep['cycle_s']:.0f} s: max over the run of the exact RMS",
+             format_table([[k, cell(v, INDICATOR_UNITS[k]), cell(low[k], INDICATOR_UNITS[k])]
+                           for k, v in rep["rms_max"].items()],
+                          ["indicator", "rms max", "E|x| max >="], [None, "m", "m"],
+                          indent="  ")]
     emit(rep, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0
 
@@ -327,17 +355,18 @@ def run_budget(args) -> int:
     """
     scheme, tt, errors = case_from_args(args)
     dt = output_step_from_args(args, scheme, tt)
-    with blame_imu(args):
-        rep = budget_report(scheme, tt, errors, args.hours, dt, args.force)
+    with Progress(args, total=len(STAGES), unit="stage", desc=scheme.name) as bar, \
+            blame_imu(args):
+        rep = budget_report(scheme, tt, errors, args.hours, dt, args.force,
+                            progress=bar.stage)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
-    head = f"{'term':<15}" + "".join(f"{k.split('_')[0]:>8}" for k in INDICATOR_NAMES)
-    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h: share of E[mean y^2] (%)",
-             head]
-    for t in rep["alone_max"]:
-        lines.append(f"{t:<15}" + "".join(f"{100 * rep['share'][k][t]:8.1f}"
-                                          for k in INDICATOR_NAMES))
-    lines.append(f"{'rms total':<15}" + "".join(f"{rep['rms_total'][k]:8.3g}"
-                                                for k in INDICATOR_NAMES))
+    rows = [[t, *(cell(100 * rep["share"][k][t], "%") for k in INDICATOR_NAMES)]
+            for t in rep["alone_max"]]
+    rows.append(["rms total", *(rep["rms_total"][k] for k in INDICATOR_NAMES)])
+    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h: share of E[mean y^2] "
+             "(%) per term; last row: the total RMS (m, m/s, arcsec)",
+             format_table(rows, ["term", *INDICATOR_NAMES],
+                          [None, *(INDICATOR_UNITS[k] for k in INDICATOR_NAMES)])]
     emit(rep, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0

@@ -15,7 +15,8 @@ shown on stderr when it is a terminal (not with ``--quiet``).
 """
 from __future__ import annotations
 
-from .options import add_force, add_json, add_quiet, add_reading, check_choice, emit, progress_bar
+from .options import Progress, add_force, add_json, add_quiet, add_reading, check_choice, emit
+from .tables import format_table
 from ..validation import finite_number, positive_integer
 
 __all__ = ["PRESETS", "add_arguments", "constraints_from_args", "run"]
@@ -168,32 +169,26 @@ def run(args) -> int:
         cons = constraints_from_args(args)
     except ValueError as exc:
         raise ValueError(_option_words(str(exc))) from None
-    bar = progress_bar(args, unit="block", desc="design")
-    progress = None
-    if bar is not None:
+    with Progress(args, unit="block", desc="design") as bar:
         def progress(info):
-            bar.total = info["total"]
-            bar.n = info["done"]
-            bar.set_postfix_str(f"{info['candidates']} candidates", refresh=False)
-            bar.refresh()
-    try:
-        res = search(cons, objective=args.objective, limit=args.limit,
-                     max_candidates=args.max_candidates, force=args.force, progress=progress)
-    except Infeasible as exc:
-        raise ValueError(str(exc)) from None
-    finally:
-        if bar is not None:
-            bar.close()
+            bar.to(info["done"], info["total"], f"{info['candidates']} candidates")
+        try:
+            res = search(cons, objective=args.objective, limit=args.limit,
+                         max_candidates=args.max_candidates, force=args.force,
+                         progress=progress if bar.active else None)
+        except Infeasible as exc:
+            raise ValueError(str(exc)) from None
     out = res.to_json(args.top)
     lines = [f"constraints: {out['constraints']}",
              f"found {out['found']} ({out['found_is']}) of a raw space of {out['space']} "
              f"sequences; {out['searched']} partial sequences generated; "
              f"{out['seconds']:.2f} s",
              f"objective {args.objective}: {OBJECTIVES[args.objective]}"]
-    for k, b in enumerate(out["best"], start=1):
-        m = b["metrics"]
-        lines.append(f"{k:>3}. {b['sequence']}")
-        lines.append("     max drift x/y/z {:.3f}/{:.3f}/{:.3f}  mean {:.3f}/{:.3f}/{:.3f}".format(
-            *(m[f"{s}_drift_{a}"] for s in ("max", "mean") for a in "xyz")))
+    keys = [f"{s}_drift_{a}" for s in ("max", "mean") for a in "xyz"]
+    lines.append(format_table(
+        [[k, *(b["metrics"][key] for key in keys), b["sequence"]]
+         for k, b in enumerate(out["best"], start=1)],
+        ["rank", *(key.replace("_drift_", " drift ") for key in keys), "sequence"],
+        ["count"] + ["norm"] * len(keys) + [None]))
     emit(out, args.json, "\n".join(lines))
     return 0

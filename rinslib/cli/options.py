@@ -24,7 +24,7 @@ from ..validation import nonnegative_integer, nonnegative_number, positive_numbe
 __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case", "add_json",
            "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
            "rate_dwell_from_args", "turntable_from_args", "case_from_args", "seed_from_args",
-           "check_out", "check_finite", "cli_message", "progress_bar", "closed_fields",
+           "check_out", "check_finite", "cli_message", "Progress", "closed_fields",
            "write_json", "emit", "short", "blame_imu", "scheme_from_args"]
 
 READINGS = ("base", "imu", "gimbal")
@@ -372,25 +372,66 @@ def cli_message(message: str) -> str:
     return "; ".join(lines) if lines else "(no message)"
 
 
-def progress_bar(args, total=None, unit="run", desc=None):
-    """A tqdm bar on stderr, or None when stderr is not a terminal or ``--quiet``.
+class Progress:
+    """The progress bar of every command that shows one: tqdm on stderr, or nothing.
+
+    A context manager; a bar only when stderr is a terminal and not ``--quiet`` (tqdm is
+    imported then only), never on stdout. Without a bar the methods do nothing and the
+    attribute ``active`` is False (then pass the model no callback).
 
     Parameters
     ----------
     args : argparse.Namespace
         With ``quiet`` (optional).
     total : int, optional
+        Number of steps (runs, blocks or stages).
     unit, desc : str
-
-    Returns
-    -------
-    tqdm.tqdm or None
+        tqdm's unit and label.
     """
-    if getattr(args, "quiet", False) or not sys.stderr.isatty():
-        return None
-    from tqdm import tqdm
 
-    return tqdm(total=total, unit=unit, file=sys.stderr, desc=desc, leave=False)
+    def __init__(self, args, total=None, unit="run", desc=None):
+        self.bar, self._stages = None, 0
+        if not getattr(args, "quiet", False) and sys.stderr.isatty():
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, unit=unit, file=sys.stderr, desc=desc, leave=False)
+        self.active = self.bar is not None
+
+    def to(self, done, total=None, note=None) -> None:
+        """Move the bar to ``done`` steps (of a new ``total``, if given), with a ``note``.
+
+        Parameters
+        ----------
+        done, total : int
+            Steps done; the new number of steps (optional).
+        note : str, optional
+            Text after the bar.
+        """
+        if self.bar is not None:
+            if total is not None:
+                self.bar.total = total
+            if note is not None:
+                self.bar.set_postfix_str(note, refresh=False)
+            self.bar.n = done
+            self.bar.refresh()
+
+    def stage(self, name) -> None:
+        """Start the stage ``name``: the stages before it are done.
+
+        Parameters
+        ----------
+        name : str
+            The stage that starts.
+        """
+        self.to(self._stages, note=name)
+        self._stages += 1
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if self.bar is not None:
+            self.bar.close()
 
 
 def closed_fields(scheme) -> tuple[dict, str | None]:
@@ -533,7 +574,18 @@ def scheme_from_args(value, reading: str = "base"):
 
 
 def short(value, n: int = 60) -> str:
-    """``str(value)`` cut to ``n`` characters (an inline JSON or sequence in a message)."""
+    """``str(value)`` cut to ``n`` characters (an inline JSON or sequence in a message).
+
+    Parameters
+    ----------
+    value : object
+    n : int
+
+    Returns
+    -------
+    str
+        One line, ending in ``...`` when cut.
+    """
     text = " ".join(str(value).split())
     return text if len(text) <= n else text[:n - 3] + "..."
 

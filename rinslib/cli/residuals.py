@@ -17,6 +17,7 @@ import math
 
 from .options import (add_json, add_scheme, add_turntable, check_choice, closed_fields, emit,
                       rate_dwell_from_args)
+from .tables import format_table
 
 
 
@@ -193,10 +194,11 @@ def run_residuals(args) -> int:
     extra, warning = closed_fields(scheme)
     r.update(extra)
     lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] gyro {r['error']}, "
-             f"{r['unit']}", f"{'axis':<5} {'max':>12} {'max/pi':>8} {'mean':>12} {'mean/pi':>8}"]
-    for a in "xyz":
-        lines.append(f"{a:<5} {r['max'][a]:>12.6g} {r['max'][a] / math.pi:>8.4f} "
-                     f"{r['mean'][a]:>12.6g} {r['mean'][a] / math.pi:>8.4f}")
+             f"{r['unit']}",
+             format_table([[a, r["max"][a], r["max"][a] / math.pi, r["mean"][a],
+                            r["mean"][a] / math.pi] for a in "xyz"],
+                          ["axis", "max", "max/pi", "mean", "mean/pi"],
+                          [None, "norm", "norm", "norm", "norm"])]
     emit(r, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0
 
@@ -242,8 +244,8 @@ def run_velocity(args) -> int:
     r.update(extra)
     lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] velocity error, "
              f"source {r['error']}, {r['unit']}",
-             f"{'':<6} {'max':>12} {'mean':>12} {'final':>12}"]
-    for a in ("east", "north"):
-        lines.append(f"{a:<6} {r['max'][a]:>12.6g} {r['mean'][a]:>12.6g} {r['final'][a]:>12.6g}")
+             format_table([[a, r["max"][a], r["mean"][a], r["final"][a]]
+                           for a in ("east", "north")],
+                          ["axis", "max", "mean", "final"], [None, "norm", "norm", "norm"])]
     emit(r, args.json, "\n".join(lines), cause=_cause(args), warning=warning)
     return 0

@@ -9,6 +9,7 @@ non-closed scheme also gets a one-line warning on stderr.
 from __future__ import annotations
 
 from .options import add_json, add_scheme, emit
+from .tables import format_table
 
 __all__ = ["add_arguments", "run"]
 
@@ -52,12 +53,12 @@ def run(args) -> int:
     open_ = [r["name"] for r in rows if r["closed"] is False]
     warning = (f"warning: not closed (one cycle does not return the IMU to its start "
                f"orientation): {', '.join(repr(n) for n in open_)}") if open_ else None
-    lines = [f"{'name':<9} {'positions':>9} {'max z/y deg':>12} {'closed':>6} {'period':>6} "
-             f"{'odd':>4}  status"]
-    for r in rows:
-        mc = r["max_cumulative_deg"]
-        lines.append(f"{r['name'][:9]:<9} {r['positions']:>9} {mc['z']:>5.0f}/{mc['y']:<6.0f} "
-                     f"{str(r['closed']):>6} {str(r['compensation_period']):>6} "
-                     f"{r['odd_symmetry']:>4}  {r['status']}  ({', '.join(r['aliases'][:1])})")
-    emit(rows, args.json, "\n".join(lines), warning=warning)
+    table = format_table(
+        [[r["name"], r["positions"], r["max_cumulative_deg"]["z"], r["max_cumulative_deg"]["y"],
+          r["closed"], r["compensation_period"], r["odd_symmetry"], r["status"],
+          ", ".join(r["aliases"][:1])] for r in rows],
+        ["name", "positions", "max z deg", "max y deg", "closed", "period", "odd", "status",
+         "alias"],
+        [None, "count", "deg", "deg", None, "count", "count", None, None])
+    emit(rows, args.json, table, warning=warning)
     return 0

@@ -21,7 +21,8 @@ from __future__ import annotations
 
 from .options import (add_case, blame_imu, add_force, add_json, add_out, add_quiet, add_seed,
                       case_from_args, check_choice, check_out, closed_fields, emit,
-                      progress_bar, seed_from_args, write_json)
+                      Progress, seed_from_args, write_json)
+from .tables import INDICATOR_UNITS, cell, format_table
 from ..validation import positive_integer
 
 __all__ = ["add_arguments", "build", "simulate_record", "run"]
@@ -114,21 +115,11 @@ def run(args) -> int:
     from ..montecarlo import run_monte_carlo
 
     cfg, errors = build(args)
-    progress = None
-    bar = progress_bar(args, total=args.runs, unit="run", desc=cfg.scheme.name)
-    if bar is not None:
-        last = [0]
-
-        def progress(n):
-            bar.update(n - last[0])
-            last[0] = n
-    try:
-        with blame_imu(args):
-            res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed,
-                                  metric=args.metric, progress=progress, force=args.force)
-    finally:
-        if bar is not None:
-            bar.close()
+    with Progress(args, total=args.runs, unit="run", desc=cfg.scheme.name) as bar, \
+            blame_imu(args):
+        res = run_monte_carlo(cfg, errors, runs=args.runs, seed=args.seed,
+                              metric=args.metric, progress=bar.to if bar.active else None,
+                              force=args.force)
     extra, warning = closed_fields(cfg.scheme)
     obj = {**simulate_record(cfg, res, args.metric), **extra}
     cause = f"--imu {args.imu} (sensor errors too large for double precision)"
@@ -136,9 +127,13 @@ def run(args) -> int:
         from .options import check_finite
 
         write_json(check_finite(obj, cause), args.out, args.force)
-    lines = [f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
-             f"{cfg.imu_rate:g} Hz, metric {args.metric}, {res.samples_per_s / 1e6:.1f} M samples/s"]
-    for k, v in obj["errors"].items():
-        lines.append(f"  {k:<13} {v['mean']:12.4g} +- {v['std']:.3g}")
+    title = (f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
+             f"{cfg.imu_rate:g} Hz, metric {args.metric}, "
+             f"{res.samples_per_s / 1e6:.1f} M samples/s")
+    unit = INDICATOR_UNITS
+    table = format_table([[k, cell(v["mean"], unit[k]), cell(v["std"], unit[k])]
+                          for k, v in obj["errors"].items()],
+                         ["indicator", "mean", "std"], [None, "m", "m"], indent="  ")
+    lines = [title, table]
     emit(obj, args.json, "\n".join(lines), cause=cause, warning=warning)
     return 0
