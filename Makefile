@@ -9,7 +9,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test check-book lab notebooks clean
+.PHONY: env book test check-book check-report lab notebooks clean
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -57,6 +57,12 @@ notebooks: $(STAMP)
 	done
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
+
+# A sample one-page report (python -m rinslib report) under the same browser check.
+check-report: $(STAMP)
+	mkdir -p build
+	$(PY) -m rinslib report --scheme option5 --hours 2 --out build/report.html --force
+	$(PY) tools/check_book.py --page build/report.html --screenshots ''
 
 clean:
 	rm -rf book/_build

@@ -45,7 +45,7 @@ def _imported(stderr: str) -> set[str]:
 # ---- the command table, lazy imports, no circle ---------------------------------------------
 def test_every_command_loads_its_entry_points():
     core = {"schemes", "residuals", "velocity", "simulate", "covariance", "budget", "design"}
-    assert core <= set(COMMANDS) <= core | {"report"}  # report: the book's command
+    assert set(COMMANDS) == core | {"report"}
     for name, (module, help_) in COMMANDS.items():
         add, run_ = load_command(name)
         assert callable(add) and callable(run_) and help_

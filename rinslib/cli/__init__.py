@@ -42,6 +42,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "covariance": ("covariance", "exact Monte Carlo statistics of the linear error model"),
     "budget": ("covariance", "error budget: share of each sensor error term"),
     "design": ("design", "constrained search over rotation schemes"),
+    "report": ("report", "self-contained offline HTML report of a scheme (--out FILE)"),
 }
 """Command name -> (module inside ``rinslib.cli``, one-line help)."""
 
@@ -82,6 +83,8 @@ def _module(path: str):
         from . import covariance as module
     elif path == "design":
         from . import design as module
+    elif path == "report":
+        from . import report as module
     else:
         raise KeyError(f"no command module {path!r} in rinslib.cli")
     return module
