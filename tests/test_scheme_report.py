@@ -110,15 +110,9 @@ def test_the_user_scheme_is_compared_with_the_five_options(pages):
 
 # ---- the command -------------------------------------------------------------------------
 @pytest.fixture
-def report_cli(monkeypatch):
-    """``rinslib.cli.main`` with the report command in its table (added if not yet there)."""
-    if "report" not in cli.COMMANDS:
-        from rinslib.cli import report as module
-
-        monkeypatch.setitem(cli.COMMANDS, "report", ("report", "HTML report of a scheme"))
-        real = cli._module
-        monkeypatch.setattr(cli, "_module", lambda path: module if path == "report"
-                            else real(path))
+def report_cli():
+    """``rinslib.cli.main``, whose command table holds ``report``."""
+    assert "report" in cli.COMMANDS
     return cli.main
 
 
@@ -153,3 +147,19 @@ def test_the_command_writes_the_page(report_cli, tmp_path, capsys):
     page = f.read_text(encoding="utf-8")
     assert page.startswith("<!DOCTYPE html>") and "dwell 30 s per position" in page
     assert not [p for p in tmp_path.iterdir() if p.name != "r.html"]  # no temporary left
+
+
+@pytest.mark.parametrize("quiet", [False, True])
+def test_progress_over_the_stages_on_a_terminal_only(report_cli, tmp_path, capsys, monkeypatch,
+                                                      quiet):
+    import sys
+
+    f = tmp_path / "r.html"
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    argv = ["report", "--scheme", INLINE, "--hours", str(HOURS), "--out", str(f), "--force"]
+    assert report_cli(argv + (["--quiet"] if quiet else [])) == 0
+    out, err = capsys.readouterr()
+    assert ("stage/s" in err) is not quiet and "\r" not in out  # the bar on stderr only
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: False, raising=False)
+    assert report_cli(argv) == 0
+    assert capsys.readouterr().err == ""

@@ -9,14 +9,16 @@ settings: sequence table, gimbal path, properties, residual and velocity curves,
 linear-model indicators of cases a and b and the error budget. Figures and style are
 embedded: the file opens offline and makes no request. Before any work ``--out`` is checked
 (writable directory, not an existing file unless ``--force``); the file is written
-atomically (a temporary file, then a rename). Prints one line: the file and its size.
+atomically (a temporary file, then a rename). Prints one line: the file and its size; a
+progress bar over the three stages on a terminal stderr (not with ``--quiet``).
 """
 from __future__ import annotations
 
 import os
 import tempfile
 
-from .options import add_force, add_scheme, add_turntable, check_out, scheme_from_args, short
+from .options import (Progress, add_force, add_quiet, add_scheme, add_turntable, check_out,
+                      scheme_from_args, short)
 
 __all__ = ["add_arguments", "write_text", "run"]
 
@@ -43,6 +45,7 @@ def add_arguments(p) -> None:
                    help="the HTML file to write (checked before the work, written atomically; "
                         "an existing file is kept unless --force)")
     add_force(p, out=True)
+    add_quiet(p)
 
 
 def write_text(text: str, path: str, force: bool = False) -> None:
@@ -116,9 +119,13 @@ def run(args) -> int:
     from ..evaluate import evaluate
     from ..report.scheme_report import option_evaluations, scheme_report_html
 
-    with blame_imu(args):
+    with blame_imu(args), Progress(args, total=3, unit="stage", desc="report") as bar:
+        bar.stage(f"evaluate {scheme.name}")
         ev = evaluate(scheme, turntable=tt, errors=errors, hours=hours, force=args.force)
-        page = scheme_report_html(ev, options=option_evaluations(ev, force=args.force))
+        bar.stage("evaluate options 1-5")
+        options = option_evaluations(ev, force=args.force)
+        bar.stage("figures and page")
+        page = scheme_report_html(ev, options=options)
     write_text(page, args.out, args.force)
     print(f"{args.out}: {len(page.encode('utf-8')) / 1e6:.2f} MB, report of {scheme.name}")
     return 0
