@@ -23,7 +23,8 @@ from ..validation import nonnegative_integer, nonnegative_number, positive_numbe
 
 __all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case", "add_json",
            "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
-           "rate_dwell_from_args", "turntable_from_args", "case_from_args", "seed_from_args",
+           "rate_dwell_from_args", "turntable_from_args", "case_from_args", "errors_from_args",
+           "seed_from_args",
            "check_out", "check_finite", "cli_message", "Progress", "closed_fields",
            "write_json", "emit", "short", "blame_imu", "scheme_from_args"]
 
@@ -158,10 +159,6 @@ def add_json(p: argparse.ArgumentParser, help: str = "print JSON") -> None:
         The command's parser.
     help : str
         Help text.
-
-    Returns
-    -------
-    None
     """
     p.add_argument("--json", action="store_true", help=help)
 
@@ -173,10 +170,6 @@ def add_out(p: argparse.ArgumentParser) -> None:
     ----------
     p : argparse.ArgumentParser
         The command's parser.
-
-    Returns
-    -------
-    None
     """
     p.add_argument("--out", help="also write the JSON to this file (checked before the work, "
                                  "written atomically; an existing file is kept unless --force)")
@@ -189,10 +182,6 @@ def add_seed(p: argparse.ArgumentParser) -> None:
     ----------
     p : argparse.ArgumentParser
         The command's parser.
-
-    Returns
-    -------
-    None
     """
     p.add_argument("--seed", type=int, default=0,
                    help="random seed, a non-negative integer, default 0")
@@ -207,10 +196,6 @@ def add_force(p: argparse.ArgumentParser, out: bool = False) -> None:
         The command's parser.
     out : bool
         The command has ``--out``: ``--force`` also overwrites an existing ``--out`` file.
-
-    Returns
-    -------
-    None
     """
     what = ("run even if the estimated memory or time exceeds the budget (8 GiB, 1 h); "
             "refused runs print the estimate")
@@ -226,10 +211,6 @@ def add_quiet(p: argparse.ArgumentParser) -> None:
     ----------
     p : argparse.ArgumentParser
         The command's parser.
-
-    Returns
-    -------
-    None
     """
     p.add_argument("--quiet", action="store_true",
                    help="no progress bar (it is shown only when stderr is a terminal)")
@@ -533,21 +514,35 @@ def case_from_args(args):
         :class:`rinslib.sensors.SensorErrors`), after checking ``--hours`` (h) and
         ``--imu-rate`` (Hz) are positive (``ValueError`` naming the option).
     """
-    from ..sensors import SensorErrors
-
     hours = positive_number(args.hours, "--hours")
     if hours > 1e5:
         raise ValueError(f"--hours must be at most 1e5 (about 11 years), got {args.hours!r}")
     rate = positive_number(args.imu_rate, "--imu-rate")
     if rate > 1e6:
         raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
-    scheme = scheme_from_args(args.scheme, args.reading)
-    tt = turntable_from_args(args)
+    return scheme_from_args(args.scheme, args.reading), turntable_from_args(args), \
+        errors_from_args(args)
+
+
+def errors_from_args(args):
+    """The :class:`rinslib.sensors.SensorErrors` of ``--imu`` (a JSON file, JSON text or preset).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``imu``.
+
+    Returns
+    -------
+    rinslib.sensors.SensorErrors
+        SI values; ``ValueError`` naming ``--imu`` and its value if they are bad.
+    """
+    from ..sensors import SensorErrors
+
     try:
-        errors = SensorErrors.from_json(args.imu)
+        return SensorErrors.from_json(args.imu)
     except ValueError as exc:
         raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
-    return scheme, tt, errors
 
 
 def scheme_from_args(value, reading: str = "base"):
@@ -629,10 +624,6 @@ def write_json(obj, path: str, force: bool = False) -> None:
         File name.
     force : bool
         Overwrite an existing file.
-
-    Returns
-    -------
-    None
     """
     check_out(path, force)
     text = json.dumps(obj, indent=2, allow_nan=False) + "\n"

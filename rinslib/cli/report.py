@@ -18,7 +18,7 @@ import os
 import tempfile
 
 from .options import (Progress, add_force, add_quiet, add_scheme, add_turntable, check_out,
-                      scheme_from_args, short)
+                      scheme_from_args)
 
 __all__ = ["add_arguments", "write_text", "run"]
 
@@ -102,7 +102,7 @@ def run(args) -> int:
         Exit status 0 (bad input raises ``ValueError``).
     """
     from ..validation import positive_number
-    from .options import blame_imu, turntable_from_args
+    from .options import blame_imu, errors_from_args, turntable_from_args
 
     check_out(args.out, args.force)
     hours = positive_number(args.hours, "--hours")
@@ -110,12 +110,7 @@ def run(args) -> int:
         raise ValueError(f"--hours must be at most 1e4, got {args.hours!r}")
     scheme = scheme_from_args(args.scheme, args.reading)
     tt = turntable_from_args(args)
-    from ..sensors import SensorErrors
-
-    try:
-        errors = SensorErrors.from_json(args.imu)
-    except ValueError as exc:
-        raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
+    errors = errors_from_args(args)
     from ..evaluate import evaluate
     from ..report.scheme_report import option_evaluations, scheme_report_html
 
