@@ -77,6 +77,13 @@ PRESETS = {
         "accel_misalignment_arcsec": [10.0] * 6,
         "arw_dpsh": 0.001, "vrw_ugpshz": 10.0,
     },
+    "calibrated": {
+        "gyro_bias_dph": [0.01] * 3, "gyro_sf_ppm": [2.0] * 3,
+        "gyro_misalignment_arcsec": [1.5] * 6,
+        "accel_bias_ug": [50.0] * 3, "accel_sf_ppm": [2.0] * 3,
+        "accel_misalignment_arcsec": [1.5] * 6,
+        "arw_dpsh": 0.001, "vrw_ugpshz": 10.0,
+    },
     "perfect": {},
 }
 
