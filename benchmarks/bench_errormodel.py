@@ -1,4 +1,4 @@
-"""Benchmark of the linear error model (issue 5).
+"""Benchmark of the linear error model.
 
 Usage: ``python benchmarks/bench_errormodel.py [--json] [--xval]``.
 

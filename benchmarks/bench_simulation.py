@@ -1,4 +1,4 @@
-"""Benchmark of the nonlinear navigation simulation (issue 4), with pyins side by side.
+"""Benchmark of the nonlinear navigation simulation, with pyins side by side.
 
     python benchmarks/bench_simulation.py [--json] [--hours H] [--full] [--pyins-hours H]
 
