@@ -69,8 +69,8 @@ def test_only_the_chosen_command_module_is_imported():
     rc, out, err = run("schemes", "--json", python_flags=("-X", "importtime"))
     assert rc == 0 and json.loads(out)
     cli_mods = {m for m in _imported(err) if m.startswith("rinslib.cli")}
-    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.schemes",
-                        "rinslib.cli.tables"}
+    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.output",
+                        "rinslib.cli.schemes", "rinslib.cli.tables"}
 
 
 def _module_name(path: Path) -> str:
@@ -112,7 +112,9 @@ def test_cli_has_no_import_circle():
     # the command modules import the shared options, never the package that dispatches
     for m in cli - {"rinslib.cli"}:
         assert "rinslib.cli" not in graph[m], m
-    assert not graph["rinslib.cli.options"] & cli
+    # the shared options import only the shared output helpers, which import nothing of cli
+    assert graph["rinslib.cli.options"] & cli <= {"rinslib.cli.output"}
+    assert not graph["rinslib.cli.output"] & cli
     state = {}
 
     def visit(m, stack):
@@ -369,6 +371,124 @@ def test_covariance_uses_hours_exactly():
     rep = covariance_report(s, tt, e, 1.0, "a", 10.0)
     for k, v in zip(INDICATORS, exp["final"] * indicator_factors()):
         assert rep["expected"]["final"][k] == pytest.approx(v, rel=1e-9, abs=1e-6)  # 6 decimals
+
+
+# ---- sensor-error presets, start position, axis assignment -----------------------------------
+def _options_of(command: str) -> set[str]:
+    import argparse
+
+    p = argparse.ArgumentParser()
+    load_command(command)[0](p)
+    return {o for a in p._actions for o in a.option_strings}
+
+
+def test_every_command_with_imu_takes_preset_and_the_case_commands_take_start():
+    with_imu = [name for name in COMMANDS if "--imu" in _options_of(name)]
+    assert {"simulate", "covariance", "budget", "report"} <= set(with_imu)
+    for name in with_imu:
+        assert "--preset" in _options_of(name), name
+    for name in ("simulate", "covariance", "budget"):
+        assert {"--start", "--inner-axis"} <= _options_of(name), name
+
+
+def test_preset_is_the_library_preset_and_the_same_as_imu_name(capsys):
+    from rinslib.cli.covariance import covariance_report
+    from rinslib.sensors import PRESETS, SensorErrors
+
+    assert {"default", "calibrated", "perfect"} <= set(PRESETS)
+    base = ["covariance", "--scheme", "option2", "--hours", "1", "--case", "b", "--json"]
+    by_preset = _json(capsys, base + ["--preset", "calibrated"])
+    assert by_preset == _json(capsys, base + ["--imu", "calibrated"])
+    ref = covariance_report(get_scheme("option2"), Turntable.from_degrees(10.0, 10.0, 60.0),
+                            SensorErrors.from_preset("calibrated"), 1.0, "b", 10.0)
+    assert by_preset == json.loads(json.dumps(ref))
+    # smaller misalignments and scale factors (biases as default): every error is smaller
+    default = _json(capsys, base)
+    assert all(by_preset["rms_max"][k] < default["rms_max"][k] for k in INDICATORS)
+    assert _json(capsys, base + ["--preset", "default"]) == default
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--preset", "nosuch"], ["--preset", "default", "calibrated", "perfect"]),
+    (["--preset", "calibrated", "--imu", "calibrated"], ["--preset", "--imu"]),
+    (["--start", "17"], ["--start", "1..16"]),
+    (["--start", "nan"], ["--start", "all"]),
+    (["--inner-axis", "z"], ["--inner-axis"]),
+])
+def test_bad_preset_start_or_axis_is_one_line(argv, words, capsys):
+    for command in ("covariance", "budget"):
+        try:
+            rc = main([command, "--scheme", "option1", "--hours", "1"] + argv)
+        except SystemExit as exc:  # a usage error of argparse
+            rc = exc.code
+        assert rc == 2
+        captured = capsys.readouterr()
+        assert captured.out == "" and captured.err.count("\n") == 1, captured.err
+        assert all(w in captured.err for w in words), captured.err
+
+
+def test_start_all_is_refused_by_the_estimate_of_all_starts(monkeypatch, capsys):
+    import rinslib.validation as validation
+
+    from rinslib.errormodel import estimate_linear_model
+    from rinslib.cli.covariance import output_times
+
+    s, tt = get_scheme("option5"), Turntable.from_degrees(10.0, 10.0, 60.0)
+    one = estimate_linear_model(s, tt, times=output_times(s, tt, 24.0, 10.0))["seconds"]
+    monkeypatch.setattr(validation, "TIME_BUDGET_S", 4 * one)  # one start fits, 64 do not
+    assert main(["covariance", "--scheme", "option5", "--start", "all"]) == 2
+    err = capsys.readouterr().err
+    assert "64 start positions" in err and "--force" in err and err.count("\n") == 1
+
+
+def test_start_all_lists_one_entry_per_start(capsys):
+    from rinslib.cli.covariance import covariance_report
+    from rinslib.sensors import SensorErrors
+
+    base = ["covariance", "--scheme", "option3", "--hours", "1", "--case", "b", "--json"]
+    single = _json(capsys, base)
+    rec = _json(capsys, base + ["--start", "all"])
+    assert {k: rec[k] for k in ("scheme", "status", "hours", "case")} == \
+        {k: single[k] for k in ("scheme", "status", "hours", "case")}
+    assert rec["start"] == "all" and [e["start"] for e in rec["starts"]] == list(range(1, 17))
+    for e in rec["starts"]:
+        assert set(e) == set(single) | {"start"}
+    assert {k: v for k, v in rec["starts"][0].items() if k != "start"} == single
+    # one start K is the same record as entry K, and the library's scheme.with_start(K)
+    k5 = _json(capsys, base + ["--start", "5"])
+    assert k5 == rec["starts"][4]
+    ref = covariance_report(get_scheme("option3").with_start(5),
+                            Turntable.from_degrees(10.0, 10.0, 60.0),
+                            SensorErrors.from_preset("default"), 1.0, "b", 10.0)
+    assert {k: v for k, v in k5.items() if k != "start"} == json.loads(json.dumps(ref))
+    # the start position changes the result (the cycle-mean residual is rbar - r(t_K))
+    assert len({e["rms_max"]["lat_m"] for e in rec["starts"]}) > 1
+
+
+def test_budget_start_all_and_inner_axis(capsys):
+    base = ["budget", "--scheme", "option1", "--hours", "1", "--json"]
+    rec = _json(capsys, base + ["--start", "all", "--inner-axis", "x"])
+    assert rec["start"] == "all" and rec["inner_axis"] == "x" and len(rec["starts"]) == 16
+    one = _json(capsys, base + ["--start", "3", "--inner-axis", "x"])
+    assert one == rec["starts"][2] and one["start"] == 3 and one["inner_axis"] == "x"
+    for e in rec["starts"]:
+        assert abs(sum(e["share"]["lat_m"].values()) - 1) < 1e-4
+    y = _json(capsys, base + ["--inner-axis", "y"])
+    assert y["inner_axis"] == "y" and "start" not in y
+    assert {k: v for k, v in y.items() if k != "inner_axis"} == _json(capsys, base)
+
+
+def test_simulate_start_is_the_shifted_scheme(capsys):
+    from rinslib.montecarlo import SimConfig, run_monte_carlo
+    from rinslib.sensors import SensorErrors
+
+    rec = _json(capsys, ["simulate", "--scheme", "option1", "--hours", "0.05", "--runs", "2",
+                         "--imu-rate", "20", "--start", "4", "--json"])
+    assert rec["start"] == 4
+    cfg = SimConfig(get_scheme("option1").with_start(4), hours=0.05, imu_rate=20.0,
+                    turntable=Turntable.from_degrees(10.0, 10.0, 60.0))
+    res = run_monte_carlo(cfg, SensorErrors.from_preset("default"), runs=2, seed=0)
+    assert rec["errors"] == json.loads(json.dumps(res.summary()))
 
 
 # ---- design ---------------------------------------------------------------------------------

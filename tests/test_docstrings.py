@@ -31,7 +31,8 @@ MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properti
            "studies", "montecarlo", "strapdown", "_kernel", "imu_truth", "report.simulation",
            "report.budget", "design", "design.movetable", "design.constraints", "design.blocks",
            "design.search", "design.objectives", "design.reconstruct", "report.design",
-           "report.scheme_report", "cli.tables", "cli.options", "cli.report"]
+           "report.scheme_report", "cli.tables", "cli.options", "cli.report",
+           "cli.output"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)

@@ -1,10 +1,9 @@
 """Commands ``covariance`` and ``budget``: the linear error model of one scheme.
 
-``python -m rinslib covariance --scheme S [--hours 24] [--imu errors.json] [--rate-dps 10]
-[--accel-dps2 10] [--dwell-s 60] [--imu-rate 100] [--case a|b] [--dt 10] [--force] [--quiet]
-[--json]``
-prints
-the exact Monte Carlo statistics of the linear error model (:mod:`rinslib.errormodel`):
+``python -m rinslib covariance --scheme S [--start K|all] [--inner-axis y|x] [--hours 24]
+[--imu errors.json | --preset NAME] [--rate-dps 10] [--accel-dps2 10] [--dwell-s 60]
+[--imu-rate 100] [--case a|b] [--dt 10] [--force] [--quiet] [--json]``
+prints the exact Monte Carlo statistics of the linear error model (:mod:`rinslib.errormodel`):
 ``rms_max``, the maximum over the run of the exact RMS of each indicator of the paper's
 Table 6, plus the expected indicators (``expected``; see
 :func:`rinslib.errormodel.table6_expected`).
@@ -12,6 +11,13 @@ Table 6, plus the expected indicators (``expected``; see
 ``python -m rinslib budget --scheme S [...] [--json]`` prints the error budget: the share of
 each sensor-error term in the expected mean square of each indicator, and the indicator
 with that term alone.
+
+``--start K`` starts the navigation at cyclic position K (1..N; 1 = the catalogued start)
+and adds ``start`` to the record; ``--inner-axis`` adds ``inner_axis``. ``--start all`` runs
+every start position: the record is ``{"scheme", "status", "hours", ["case",] "start":
+"all", "starts": [record of start 1, ..., record of start N]}``, each entry the record of
+that one start (with ``start``); the estimate of all N runs is checked against the budget
+before the first. Without these options the records are as before.
 
 Units at this edge: m, m/s, arcsec; deg/s, deg/s^2, s for the turntable. ``--imu-rate`` is
 accepted for symmetry with ``simulate``: the linear model is continuous in time (no IMU
@@ -33,18 +39,18 @@ from __future__ import annotations
 from ..units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, MC_CASES
 from ..validation import positive_number
 from .options import (Progress, add_case, add_force, add_json, add_quiet, blame_imu,
-                      case_from_args, closed_fields, emit)
-from .tables import INDICATOR_UNITS, cell, format_table
-
+                      case_from_args, closed_fields, emit, imu_label, scheme_fields,
+                      starts_from_args)
+from .tables import INDICATOR_UNITS, cell, format_table, variant_label
 
 
 def _cause(args) -> str:
     """The inputs blamed for a non-finite record."""
-    return (f"--imu {args.imu}, --hours {args.hours:g} or --dwell-s {args.dwell_s:g} (the "
+    return (f"{imu_label(args)}, --hours {args.hours:g} or --dwell-s {args.dwell_s:g} (the "
             "result overflows double precision)")
 
 __all__ = ["covariance_report", "budget_report", "add_covariance_arguments", "run_covariance",
-           "add_budget_arguments", "run_budget"]
+           "add_budget_arguments", "run_budget", "records_by_start"]
 
 
 def _display(values) -> dict:
@@ -280,7 +286,7 @@ def add_budget_arguments(p) -> None:
     None
     """
     add_case(p, imu_rate_help="IMU rate (Hz); accepted for symmetry with simulate, "
-                              "unused (the linear model is continuous)")
+                              "unused (the linear model is continuous)", start_all=True)
     p.add_argument("--dt", type=float, default=None,
                    help="output step (s); a given step must divide the scheme's cycle exactly "
                         "(else the message names the nearest dividing steps); default: the "
@@ -308,6 +314,69 @@ def add_covariance_arguments(p) -> None:
                    + " (default a; in b the values of --imu are the standard deviations)")
 
 
+def records_by_start(args, report, keep_states: bool = True):
+    """The record of ``covariance`` or ``budget`` for the options, one start or every start.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_budget_arguments` (and ``--case``).
+    report : callable
+        ``report(scheme, turntable, errors, dt, progress) -> dict``: one start's record
+        (:func:`covariance_report` or :func:`budget_report` with the other options bound).
+    keep_states : bool
+        Whether ``report`` keeps the states (for the estimate of ``--start all``).
+
+    Returns
+    -------
+    tuple
+        ``(record, scheme, starts)``: the single record (with the ``start`` and
+        ``inner_axis`` fields of :func:`rinslib.cli.options.scheme_fields`) when ``--start``
+        is absent or one K, ``starts`` None; for ``--start all`` the record
+        ``{"scheme", "status", "hours", "start": "all", "starts": [...]}`` and the tuple of
+        start positions. ``ValueError`` naming the option on bad input, and
+        ``ResourceLimitError`` if the N runs together exceed the budget (not ``--force``).
+    """
+    from ..errormodel import estimate_linear_model
+    from ..validation import check_budget
+
+    scheme, tt, errors = case_from_args(args)
+    dt = output_step_from_args(args, scheme, tt)
+    starts = starts_from_args(args, scheme)
+    if starts is not None and len(starts) == 1:
+        starts = None
+    n = 1 if starts is None else len(starts)
+    if starts is not None:
+        est = estimate_linear_model(scheme, tt, keep_states=keep_states,
+                                    times=output_times(scheme, tt, args.hours, dt, args.force))
+        est["seconds"] *= n
+        check_budget(est, f"the linear model at {n} start positions",
+                     "--hours, raise --dt or give one --start K", args.force)
+    with Progress(args, total=len(STAGES) * n, unit="stage", desc=scheme.name) as bar, \
+            blame_imu(args):
+        if starts is None:
+            rec = report(scheme, tt, errors, dt, bar.stage)
+            return {**rec, **scheme_fields(args, scheme)}, scheme, None
+        entries = []
+        for k in starts:
+            sk = scheme.with_start(k)
+            rec = report(sk, tt, errors, dt, lambda name, k=k: bar.stage(f"start {k}: {name}"))
+            entries.append({**rec, **scheme_fields(args, sk)})
+    head = {key: entries[0][key] for key in ("scheme", "status", "hours", "case")
+            if key in entries[0]}
+    axis = {"inner_axis": entries[0]["inner_axis"]} if "inner_axis" in entries[0] else {}
+    return {**head, **axis, "start": "all", "starts": entries}, scheme, starts
+
+
+def _rms_by_start(rec: dict, key: str, title: str) -> str:
+    """The text table of ``--start all``: one row per start, the seven indicators of ``key``."""
+    from ..units import INDICATOR_NAMES as names
+
+    rows = [[e["start"], *(e[key][k] for k in names)] for e in rec["starts"]]
+    return "\n".join([title, format_table(rows, ["start", *names],
+                                          ["count", *(INDICATOR_UNITS[k] for k in names)])])
+
+
 def run_covariance(args) -> int:
     """Print the exact statistics of the linear error model (:func:`covariance_report`).
 
@@ -321,16 +390,20 @@ def run_covariance(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    scheme, tt, errors = case_from_args(args)
-    dt = output_step_from_args(args, scheme, tt)
-    with Progress(args, total=len(STAGES), unit="stage", desc=scheme.name) as bar, \
-            blame_imu(args):
-        rep = covariance_report(scheme, tt, errors, args.hours, args.case, dt, args.force,
-                                progress=bar.stage)
+    rep, scheme, starts = records_by_start(
+        args, lambda sc, tt, errors, dt, progress: covariance_report(
+            sc, tt, errors, args.hours, args.case, dt, args.force, progress=progress))
     extra, warning = closed_fields(scheme)
     rep.update(extra)
+    if starts is not None:
+        text = _rms_by_start(rep, "rms_max", f"{rep['scheme']} ({rep['status']}), "
+                             f"{rep['hours']:g} h, case {rep['case']}: max over the run of "
+                             "the exact RMS, per start position (m, m/s, arcsec)")
+        emit(rep, args.json, text, cause=_cause(args), warning=warning)
+        return 0
     low = rep["expected"]["max_lower_bound"]
-    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h, case {rep['case']}, "
+    lines = [f"{rep['scheme']} ({rep['status']}{variant_label(rep)}), {rep['hours']:g} h, "
+             f"case {rep['case']}, "
              f"cycle {rep['cycle_s']:.0f} s: max over the run of the exact RMS",
              format_table([[k, cell(v, INDICATOR_UNITS[k]), cell(low[k], INDICATOR_UNITS[k])]
                            for k, v in rep["rms_max"].items()],
@@ -353,18 +426,23 @@ def run_budget(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    scheme, tt, errors = case_from_args(args)
-    dt = output_step_from_args(args, scheme, tt)
-    with Progress(args, total=len(STAGES), unit="stage", desc=scheme.name) as bar, \
-            blame_imu(args):
-        rep = budget_report(scheme, tt, errors, args.hours, dt, args.force,
-                            progress=bar.stage)
+    rep, scheme, starts = records_by_start(
+        args, lambda sc, tt, errors, dt, progress: budget_report(
+            sc, tt, errors, args.hours, dt, args.force, progress=progress),
+        keep_states=False)
     extra, warning = closed_fields(scheme)
     rep.update(extra)
+    if starts is not None:
+        text = _rms_by_start(rep, "rms_total", f"{rep['scheme']} ({rep['status']}), "
+                             f"{rep['hours']:g} h: the total RMS per start position (m, m/s, "
+                             "arcsec); the shares per start with --json")
+        emit(rep, args.json, text, cause=_cause(args), warning=warning)
+        return 0
     rows = [[t, *(cell(100 * rep["share"][k][t], "%") for k in INDICATOR_NAMES)]
             for t in rep["alone_max"]]
     rows.append(["rms total", *(rep["rms_total"][k] for k in INDICATOR_NAMES)])
-    lines = [f"{rep['scheme']} ({rep['status']}), {rep['hours']:g} h: share of E[mean y^2] "
+    lines = [f"{rep['scheme']} ({rep['status']}{variant_label(rep)}), {rep['hours']:g} h: "
+             "share of E[mean y^2] "
              "(%) per term; last row: the total RMS (m, m/s, arcsec)",
              format_table(rows, ["term", *INDICATOR_NAMES],
                           [None, *(INDICATOR_UNITS[k] for k in INDICATOR_NAMES)])]

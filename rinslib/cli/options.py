@@ -1,11 +1,15 @@
 """The options shared by the commands of ``python -m rinslib``, each defined once.
 
 Every command that takes a quantity spells it the same way: ``--scheme`` / ``--reading``
-(the scheme and the reading of an inline sequence), the simulation case (``--hours``,
-``--imu-rate``, ``--rate-dps``, ``--accel-dps2``, ``--dwell-s``, ``--imu``), ``--json``,
-``--out`` and ``--seed``. Degrees, degrees per second and seconds exist at this edge only;
-the library receives SI values (rad, rad/s, s). Bad values raise ``ValueError`` naming the
-option, which :func:`rinslib.cli.main` turns into one ``error: ...`` line and exit status 2.
+(the scheme and the reading of an inline sequence), ``--start`` and ``--inner-axis`` (the
+cyclic start position and the turntable's axis assignment of that scheme), the simulation
+case (``--hours``, ``--imu-rate``, ``--rate-dps``, ``--accel-dps2``, ``--dwell-s``), the
+sensor errors (``--imu`` or ``--preset``), ``--json``, ``--out`` and ``--seed``. Degrees,
+degrees per second and seconds exist at this edge only; the library receives SI values
+(rad, rad/s, s). Bad values raise ``ValueError`` naming the option, which
+:func:`rinslib.cli.main` turns into one ``error: ...`` line and exit status 2. What the
+commands write (records, ``--out`` files, messages, progress) is in
+:mod:`rinslib.cli.output`; its names are re-exported here.
 
 This module imports nothing heavy at module level (no numba, sympy or scipy): building a
 parser must stay cheap.
@@ -13,20 +17,21 @@ parser must stay cheap.
 from __future__ import annotations
 
 import argparse
-import json
-import math
-import os
-import sys
-import tempfile
 
 from ..validation import nonnegative_integer, nonnegative_number, positive_number
+from .output import (Progress, check_finite, check_out, cli_message, closed_fields, emit,
+                     short, write_json)
 
-__all__ = ["READINGS", "add_scheme", "add_reading", "add_turntable", "add_case", "add_json",
-           "add_out", "add_seed", "add_force", "add_quiet", "check_choice",
-           "rate_dwell_from_args", "turntable_from_args", "case_from_args", "errors_from_args",
-           "seed_from_args",
+__all__ = ["READINGS", "INNER_AXES", "add_scheme", "add_reading", "add_turntable", "add_case",
+           "add_imu", "add_start", "add_inner_axis", "add_json", "add_out", "add_seed",
+           "add_force", "add_quiet", "check_choice", "rate_dwell_from_args",
+           "turntable_from_args", "case_from_args", "errors_from_args", "imu_label",
+           "seed_from_args", "starts_from_args", "axis_from_args", "scheme_fields",
+           "blame_imu",
+           "scheme_from_args",
+           # re-exported from rinslib.cli.output
            "check_out", "check_finite", "cli_message", "Progress", "closed_fields",
-           "write_json", "emit", "short", "blame_imu", "scheme_from_args"]
+           "write_json", "emit", "short"]
 
 READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
@@ -34,6 +39,9 @@ READINGS = ("base", "imu", "gimbal")
 RATE_WHAT = "--rate-dps (turntable rate, deg/s)"
 ACCEL_WHAT = "--accel-dps2 (turntable acceleration, deg/s^2)"
 DWELL_WHAT = "--dwell-s (dwell per position, s)"
+
+INNER_AXES = ("y", "x")
+"""The values of ``--inner-axis`` (:attr:`rinslib.schemes.Scheme.inner_axis`)."""
 
 
 def add_reading(p: argparse.ArgumentParser,
@@ -122,14 +130,81 @@ def add_turntable(p: argparse.ArgumentParser, dwell_default: float = 60.0,
                        help=argparse.SUPPRESS)
 
 
+def add_imu(p: argparse.ArgumentParser) -> None:
+    """Add the sensor errors: ``--imu SOURCE`` or ``--preset NAME`` (mutually exclusive).
+
+    ``--imu`` takes a JSON file, a JSON text or a preset name (as before); ``--preset``
+    takes a preset name only (:data:`rinslib.sensors.PRESETS`: ``default``, ``calibrated``,
+    ``perfect``, ...), so a typo is never read as a file name. Giving both is a usage error
+    (exit status 2, whatever the values); giving neither means the ``default`` preset
+    (``args.imu`` and ``args.preset`` are then None). Read them back with
+    :func:`errors_from_args`. The sensor presets are not the design command's ``--preset``
+    (its constraint sets; that command takes no sensor errors).
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--imu", default=None,
+                       help="sensor errors: JSON file, JSON text or preset name; "
+                            "default: default")
+    group.add_argument("--preset", default=None, metavar="NAME",
+                       help="sensor-error preset (default, calibrated, perfect, ...; "
+                            "assumed values, see the conventions chapter); not with --imu")
+
+
+def add_start(p: argparse.ArgumentParser, allow_all: bool = True) -> None:
+    """Add ``--start K`` (or ``K|all``): the cyclic position at which navigation starts.
+
+    ``K`` is 1..N (N the scheme's positions; 1 = the catalogued start, before move 1): the
+    same physical trajectory shifted in time, starting just before move K
+    (:meth:`rinslib.schemes.Scheme.with_start`). ``all`` (when ``allow_all``) runs every
+    start position. Read it back with :func:`starts_from_args`.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    allow_all : bool
+        Whether ``all`` is accepted (commands whose run is cheap enough N times).
+    """
+    what = "K|all" if allow_all else "K"
+    p.add_argument("--start", default=None, metavar=what,
+                   help="cyclic start position 1..N (1 = catalogued: before move 1; K: just "
+                        "before move K, the same trajectory shifted in time)"
+                        + ("; all: one result per start position" if allow_all else "")
+                        + "; default: the scheme's own (1)")
+
+
+def add_inner_axis(p: argparse.ArgumentParser) -> None:
+    """Add ``--inner-axis {y,x}``: the base axis of the turntable's inner axis at outer 0.
+
+    (:meth:`rinslib.schemes.Scheme.with_inner_axis`; the outer axis is always z.) Read it
+    back with :func:`axis_from_args`.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    p.add_argument("--inner-axis", dest="inner_axis", default=None, choices=INNER_AXES,
+                   help="inner turntable axis along base y or x when the outer angle is 0 "
+                        "(the inner-axis moves C/D/G/H turn about it); default: the "
+                        "scheme's own (y unless its CSV says x)")
+
+
 def add_case(p: argparse.ArgumentParser,
-             imu_rate_help: str = "IMU rate (Hz), default 100") -> None:
+             imu_rate_help: str = "IMU rate (Hz), default 100",
+             start_all: bool = False) -> None:
     """Add the simulation case shared by ``simulate``, ``covariance`` and ``budget``.
 
-    The case is the scheme (:func:`add_scheme`), ``--hours`` (h, default 24),
-    ``--imu-rate`` (Hz, default 100), the turntable timing (:func:`add_turntable`: 10 deg/s,
-    10 deg/s^2, 60 s dwell, assumed) and ``--imu`` (sensor errors: a JSON file or a preset,
-    ``default`` or ``perfect``). Read it back with :func:`case_from_args`.
+    The case is the scheme (:func:`add_scheme`, :func:`add_start`, :func:`add_inner_axis`),
+    ``--hours`` (h, default 24), ``--imu-rate`` (Hz, default 100), the turntable timing
+    (:func:`add_turntable`: 10 deg/s, 10 deg/s^2, 60 s dwell, assumed) and the sensor errors
+    (:func:`add_imu`: ``--imu`` or ``--preset``). Read it back with :func:`case_from_args`
+    and :func:`starts_from_args`.
 
     Parameters
     ----------
@@ -137,17 +212,16 @@ def add_case(p: argparse.ArgumentParser,
         The command's parser.
     imu_rate_help : str
         Help text of ``--imu-rate``.
-
-    Returns
-    -------
-    None
+    start_all : bool
+        Whether ``--start all`` is accepted.
     """
     add_scheme(p)
+    add_start(p, allow_all=start_all)
+    add_inner_axis(p)
     p.add_argument("--hours", type=float, default=24.0, help="duration (h), default 24")
     p.add_argument("--imu-rate", dest="imu_rate", type=float, default=100.0, help=imu_rate_help)
     add_turntable(p)
-    p.add_argument("--imu", default="default",
-                   help="sensor errors: JSON file or preset (default, perfect); default: default")
+    add_imu(p)
 
 
 def add_json(p: argparse.ArgumentParser, help: str = "print JSON") -> None:
@@ -234,207 +308,6 @@ def seed_from_args(args) -> int:
     return seed
 
 
-def check_out(path, force: bool = False):
-    """Check an ``--out`` path before any work: ``ValueError`` naming ``--out`` if not usable.
-
-    Refused: an empty name, an existing directory, a missing or non-directory parent, a
-    parent without write permission, and an existing file unless ``force``.
-
-    Parameters
-    ----------
-    path : str or None
-        The ``--out`` value (None: no file, nothing checked).
-    force : bool
-        Allow overwriting an existing file.
-
-    Returns
-    -------
-    str or None
-        The path, or None.
-    """
-    if path is None:
-        return None
-    if not path.strip():
-        raise ValueError("--out: empty file name")
-    if "\0" in path:
-        raise ValueError("--out: the file name contains a NUL character")
-    if os.path.isdir(path):
-        raise ValueError(f"--out {path}: is a directory")
-    parent = os.path.dirname(os.path.abspath(path))
-    if not os.path.isdir(parent):
-        raise ValueError(f"--out {path}: the directory {parent} does not exist")
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise ValueError(f"--out {path}: the directory {parent} is not writable")
-    if os.path.lexists(path):
-        if not force:
-            raise ValueError(f"--out {path}: the file exists (pass --force to overwrite it)")
-        if not os.path.isfile(path):
-            raise ValueError(f"--out {path}: exists and is not a regular file")
-    return path
-
-
-def _first_nonfinite(obj, where: str = ""):
-    """The path (``a.b[2]``) of the first non-finite float in ``obj``, or None."""
-    if isinstance(obj, float):
-        return None if math.isfinite(obj) else (where or "value", obj)
-    if isinstance(obj, dict):
-        for k, v in obj.items():
-            hit = _first_nonfinite(v, f"{where}.{k}" if where else str(k))
-            if hit:
-                return hit
-    elif isinstance(obj, (list, tuple)):
-        for i, v in enumerate(obj):
-            hit = _first_nonfinite(v, f"{where}[{i}]")
-            if hit:
-                return hit
-    return None
-
-
-def check_finite(obj, cause: str | None = None):
-    """``obj`` if every float in it is finite, else ``ValueError`` naming the field and cause.
-
-    Parameters
-    ----------
-    obj : JSON-serialisable
-        The command's record.
-    cause : str, optional
-        The inputs that can cause an overflow, for the message (e.g. ``"--dwell-s 1e+300"``).
-
-    Returns
-    -------
-    object
-        ``obj``.
-    """
-    hit = _first_nonfinite(obj)
-    if hit:
-        field, value = hit
-        raise ValueError(f"{cause or 'the input (too large for double precision)'}: the "
-                         f"result is not finite ({field} = {value})")
-    return obj
-
-
-_CLI_WORDS = (
-    ("or force it (force=True)", "or pass --force"),
-    ("(force=True)", "(--force)"),
-    ("raise max_candidates", "raise --max-candidates"),
-    ("more than max_candidates", "more than --max-candidates"),
-    ("reduce the runs, hours or IMU rate", "reduce --runs, --hours or --imu-rate"),
-    ("reduce hours, the scheme length or raise dt",
-     "reduce --hours or the scheme length, or raise --dt"),
-    ("reduce hours or raise dt", "reduce --hours or raise --dt"),
-    ("lengthen hours or shorten dt", "lengthen --hours or shorten --dt"),
-    ("output step dt", "--dt (output step)"),
-    (", or give the output times", ""),
-    ("reduce the positions, the angle bound or add --block/constraints",
-     "reduce --positions or --max-angle, or add --block or other constraints"),
-)
-"""Library wording -> command-line wording (options instead of parameters) in messages."""
-
-
-def cli_message(message: str) -> str:
-    """A library error message in command-line words, on one line.
-
-    Parameters
-    ----------
-    message : str
-
-    Returns
-    -------
-    str
-        ``message`` with the parameters named as options (``force=True`` -> ``--force``,
-        ``max_candidates`` -> ``--max-candidates``, ``hours``/``dt`` of the known
-        refusals -> ``--hours``/``--dt``) and line breaks joined by ``"; "``.
-    """
-    for lib, cli in _CLI_WORDS:
-        message = message.replace(lib, cli)
-    if message.startswith("dwell too long"):
-        message = "--dwell-s: " + message
-    lines = [line.strip() for line in str(message).splitlines() if line.strip()]
-    return "; ".join(lines) if lines else "(no message)"
-
-
-class Progress:
-    """The progress bar of every command that shows one: tqdm on stderr, or nothing.
-
-    A context manager; a bar only when stderr is a terminal and not ``--quiet`` (tqdm is
-    imported then only), never on stdout. Without a bar the methods do nothing and the
-    attribute ``active`` is False (then pass the model no callback).
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        With ``quiet`` (optional).
-    total : int, optional
-        Number of steps (runs, blocks or stages).
-    unit, desc : str
-        tqdm's unit and label.
-    """
-
-    def __init__(self, args, total=None, unit="run", desc=None):
-        self.bar, self._stages = None, 0
-        if not getattr(args, "quiet", False) and sys.stderr.isatty():
-            from tqdm import tqdm
-
-            self.bar = tqdm(total=total, unit=unit, file=sys.stderr, desc=desc, leave=False)
-        self.active = self.bar is not None
-
-    def to(self, done, total=None, note=None) -> None:
-        """Move the bar to ``done`` steps (of a new ``total``, if given), with a ``note``.
-
-        Parameters
-        ----------
-        done, total : int
-            Steps done; the new number of steps (optional).
-        note : str, optional
-            Text after the bar.
-        """
-        if self.bar is not None:
-            if total is not None:
-                self.bar.total = total
-            if note is not None:
-                self.bar.set_postfix_str(note, refresh=False)
-            self.bar.n = done
-            self.bar.refresh()
-
-    def stage(self, name) -> None:
-        """Start the stage ``name``: the stages before it are done.
-
-        Parameters
-        ----------
-        name : str
-            The stage that starts.
-        """
-        self.to(self._stages, note=name)
-        self._stages += 1
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, exc, tb):
-        if self.bar is not None:
-            self.bar.close()
-
-
-def closed_fields(scheme) -> tuple[dict, str | None]:
-    """The ``closed: false`` field and one-line warning of a non-closed scheme.
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-
-    Returns
-    -------
-    tuple
-        ``({}, None)`` for a closed scheme (its record is unchanged), else
-        ``({"closed": False}, warning line)``.
-    """
-    if scheme.closed():
-        return {}, None
-    return {"closed": False}, (
-        f"warning: scheme {scheme.name!r} is not closed: one cycle does not return the IMU "
-        "to its start orientation (the residuals do not repeat per cycle)")
-
-
 def check_choice(value: str, choices, option: str) -> str:
     """``value`` if it is one of ``choices``, else ``ValueError`` naming ``option``.
 
@@ -499,13 +372,19 @@ def turntable_from_args(args):
     return Turntable.from_degrees(rate, positive_number(args.accel_dps2, ACCEL_WHAT), dwell)
 
 
-def case_from_args(args):
+def case_from_args(args, allow_all: bool = True):
     """``(scheme, turntable, sensor_errors)`` of :func:`add_case`'s options.
+
+    The scheme has ``--inner-axis`` applied (:func:`axis_from_args`) and, when ``--start``
+    is one position K, starts there; with ``--start all`` (or none) it keeps its own start:
+    loop over :func:`starts_from_args`.
 
     Parameters
     ----------
     args : argparse.Namespace
         The parsed options of :func:`add_case`.
+    allow_all : bool
+        Whether ``--start all`` is accepted (else ``ValueError`` naming ``--start``).
 
     Returns
     -------
@@ -520,29 +399,155 @@ def case_from_args(args):
     rate = positive_number(args.imu_rate, "--imu-rate")
     if rate > 1e6:
         raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
-    return scheme_from_args(args.scheme, args.reading), turntable_from_args(args), \
-        errors_from_args(args)
+    scheme = axis_from_args(args, scheme_from_args(args.scheme, args.reading))
+    starts = starts_from_args(args, scheme, allow_all)
+    if starts is not None and len(starts) == 1:
+        scheme = scheme.with_start(starts[0])
+    return scheme, turntable_from_args(args), errors_from_args(args)
 
 
-def errors_from_args(args):
-    """The :class:`rinslib.sensors.SensorErrors` of ``--imu`` (a JSON file, JSON text or preset).
+def axis_from_args(args, scheme):
+    """``scheme`` with the ``--inner-axis`` of :func:`add_inner_axis` (if given).
 
     Parameters
     ----------
     args : argparse.Namespace
-        With ``imu``.
+        With ``inner_axis`` (``"y"``, ``"x"`` or None; missing = None).
+    scheme : rinslib.schemes.Scheme
+
+    Returns
+    -------
+    rinslib.schemes.Scheme
+        ``scheme.with_inner_axis(axis)``, or ``scheme`` itself without ``--inner-axis``;
+        ``ValueError`` naming ``--inner-axis`` if the scheme cannot take that assignment.
+    """
+    axis = getattr(args, "inner_axis", None)
+    if axis is None:
+        return scheme
+    check_choice(axis, INNER_AXES, "--inner-axis")
+    try:
+        return scheme.with_inner_axis(axis)
+    except ValueError as exc:
+        raise ValueError(f"--inner-axis {axis}: {exc}") from None
+
+
+def starts_from_args(args, scheme, allow_all: bool = True):
+    """The start positions of ``--start`` (:func:`add_start`) for ``scheme``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``start`` (a string ``"K"`` or ``"all"``, or None; missing = None).
+    scheme : rinslib.schemes.Scheme
+        The scheme whose N positions bound K.
+    allow_all : bool
+        Whether ``all`` is accepted.
+
+    Returns
+    -------
+    tuple of int or None
+        None without ``--start``; ``(K,)`` for one position; ``(1, ..., N)`` for ``all``.
+
+    Raises
+    ------
+    ValueError
+        Naming ``--start`` if the value is not a whole number 1..N (NaN, negative, 0, above
+        N, a fraction) nor ``all`` (where allowed).
+    """
+    value = getattr(args, "start", None)
+    if value is None:
+        return None
+    n = len(scheme.moves)
+    text = str(value).strip()
+    if text.lower() == "all":
+        if not allow_all:
+            raise ValueError("--start all: this command takes one start position K (1.."
+                             f"{n}); run it once per position")
+        return tuple(range(1, n + 1))
+    try:
+        k = int(text, 10)
+    except ValueError:
+        forms = f"a whole number 1..{n}" + (" or 'all'" if allow_all else "")
+        raise ValueError(f"--start must be {forms}, got {short(value)!r}") from None
+    if not 1 <= k <= n:
+        raise ValueError(f"--start {k} is out of range: scheme {scheme.name!r} has {n} "
+                         f"positions, so K is 1..{n}")
+    return (k,)
+
+
+def scheme_fields(args, scheme) -> dict:
+    """The ``start`` and ``inner_axis`` fields of a command's record for ``scheme``.
+
+    Each is present when its option was given or the scheme's value is not the default
+    (start 1, inner axis y), so the records of the catalogued schemes without these options
+    are unchanged.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``start`` and ``inner_axis`` (missing = not given).
+    scheme : rinslib.schemes.Scheme
+
+    Returns
+    -------
+    dict
+        ``{"start": K}`` and/or ``{"inner_axis": "y" | "x"}``, or ``{}``.
+    """
+    start, axis = getattr(scheme, "start", 1), getattr(scheme, "inner_axis", "y")
+    out = {}
+    if getattr(args, "start", None) is not None or start != 1:
+        out["start"] = int(start)
+    if getattr(args, "inner_axis", None) is not None or axis != "y":
+        out["inner_axis"] = axis
+    return out
+
+
+def errors_from_args(args):
+    """The :class:`rinslib.sensors.SensorErrors` of ``--imu`` or ``--preset`` (:func:`add_imu`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``imu`` (a JSON file, JSON text or preset) and ``preset`` (a preset name); None
+        or missing: not given (neither: the ``default`` preset).
 
     Returns
     -------
     rinslib.sensors.SensorErrors
-        SI values; ``ValueError`` naming ``--imu`` and its value if they are bad.
+        SI values; ``ValueError`` naming ``--preset`` (and the known presets) or ``--imu``
+        and its value if they are bad.
     """
-    from ..sensors import SensorErrors
+    from ..sensors import PRESETS, SensorErrors
 
+    preset = getattr(args, "preset", None)
+    if preset is not None:
+        if preset not in PRESETS:
+            raise ValueError(f"--preset {short(preset)!r}: unknown sensor-error preset; known: "
+                             f"{', '.join(PRESETS)}")
+        return SensorErrors.from_preset(preset)
+    source = "default" if getattr(args, "imu", None) is None else args.imu
     try:
-        return SensorErrors.from_json(args.imu)
+        return SensorErrors.from_json(source)
     except ValueError as exc:
         raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
+
+
+def imu_label(args) -> str:
+    """The sensor-error option as given, for messages: ``"--preset NAME"`` or ``"--imu X"``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``imu`` and (optionally) ``preset``.
+
+    Returns
+    -------
+    str
+    """
+    preset, imu = getattr(args, "preset", None), getattr(args, "imu", None)
+    if preset is not None:
+        return f"--preset {short(preset)}"
+    return f"--imu {short('default' if imu is None else imu)}"
 
 
 def scheme_from_args(value, reading: str = "base"):
@@ -568,34 +573,19 @@ def scheme_from_args(value, reading: str = "base"):
         raise ValueError(f"--scheme {short(value)!r}: {exc}") from None
 
 
-def short(value, n: int = 60) -> str:
-    """``str(value)`` cut to ``n`` characters (an inline JSON or sequence in a message).
-
-    Parameters
-    ----------
-    value : object
-    n : int
-
-    Returns
-    -------
-    str
-        One line, ending in ``...`` when cut.
-    """
-    text = " ".join(str(value).split())
-    return text if len(text) <= n else text[:n - 3] + "..."
-
-
 class blame_imu:
-    """Context: a model's overflow ``ValueError`` (too large sensor errors) names ``--imu``.
+    """Context: a model's overflow ``ValueError`` (too large sensor errors) names its option.
+
+    The option is ``--imu`` or ``--preset``, whichever gave the errors (:func:`imu_label`).
 
     Parameters
     ----------
     args : argparse.Namespace
-        With ``imu``.
+        With ``imu`` and (optionally) ``preset``.
     """
 
     def __init__(self, args):
-        self.imu = args.imu
+        self.label = imu_label(args)
 
     def __enter__(self):
         return self
@@ -606,84 +596,5 @@ class blame_imu:
         if (kind is not None and issubclass(kind, ValueError)
                 and not isinstance(exc, ResourceLimitError) and "overflow" in str(exc)
                 and not str(exc).startswith("--")):
-            raise ValueError(f"--imu {short(self.imu)}: {exc}") from None
+            raise ValueError(f"{self.label}: {exc}") from None
         return False
-
-
-def write_json(obj, path: str, force: bool = False) -> None:
-    """Write ``obj`` to ``path`` as indented strict JSON with a trailing newline (``--out``).
-
-    Atomic: a temporary file in the same directory, then ``os.replace``; an existing file is
-    refused unless ``force`` (:func:`check_out`).
-
-    Parameters
-    ----------
-    obj : JSON-serialisable
-        The command's record (finite: ``allow_nan=False``).
-    path : str
-        File name.
-    force : bool
-        Overwrite an existing file.
-    """
-    check_out(path, force)
-    text = json.dumps(obj, indent=2, allow_nan=False) + "\n"
-    parent = os.path.dirname(os.path.abspath(path))
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=".rinslib-", suffix=".json.tmp", dir=parent)
-    except OSError as exc:
-        raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except OSError as exc:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
-def emit(obj, as_json: bool, text: str | None = None, out=None, cause: str | None = None,
-         warning: str | None = None) -> None:
-    """Print ``obj`` as indented strict JSON, or ``text`` (JSON too when ``text`` is None).
-
-    The record is checked first (:func:`check_finite`): a NaN or infinity anywhere raises
-    ``ValueError`` naming the field and ``cause``, so nothing non-finite is printed.
-
-    Parameters
-    ----------
-    obj : JSON-serialisable
-        The command's record.
-    as_json : bool
-        The ``--json`` flag.
-    text : str, optional
-        The human-readable table.
-    out : file, optional
-        Stream (default ``sys.stdout``).
-    cause : str, optional
-        The inputs to blame for a non-finite result.
-    warning : str, optional
-        One line printed on stderr (e.g. a non-closed scheme), after the checks.
-
-    Returns
-    -------
-    None
-    """
-    check_finite(obj, cause)
-    payload = json.dumps(obj, indent=2, allow_nan=False) + "\n"
-    if warning:
-        print(warning, file=sys.stderr)
-    out = out or sys.stdout
-    if as_json or text is None:
-        out.write(payload)
-    else:
-        out.write(text.rstrip("\n") + "\n")

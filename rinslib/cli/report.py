@@ -1,7 +1,8 @@
 """Command ``report``: a self-contained offline HTML report of one scheme.
 
 ``python -m rinslib report --scheme SCHEME [--reading base] [--hours 24] [--rate-dps 10]
-[--accel-dps2 10] [--dwell-s 60] [--imu default] --out report.html [--force]``
+[--accel-dps2 10] [--dwell-s 60] [--imu default | --preset NAME] --out report.html
+[--force]``
 
 The page (:func:`rinslib.report.scheme_report.scheme_report_html`) is built from
 :func:`rinslib.evaluate` for the scheme and for the catalogue's Options 1-5 in the same
@@ -17,8 +18,8 @@ from __future__ import annotations
 import os
 import tempfile
 
-from .options import (Progress, add_force, add_quiet, add_scheme, add_turntable, check_out,
-                      scheme_from_args)
+from .options import (Progress, add_force, add_imu, add_quiet, add_scheme, add_turntable,
+                      check_out, scheme_from_args)
 
 __all__ = ["add_arguments", "write_text", "run"]
 
@@ -39,8 +40,7 @@ def add_arguments(p) -> None:
     p.add_argument("--hours", type=float, default=24.0,
                    help="duration of the linear-model indicators (h), default 24")
     add_turntable(p)
-    p.add_argument("--imu", default="default",
-                   help="sensor errors: JSON file or preset (default, perfect); default: default")
+    add_imu(p)
     p.add_argument("--out", required=True,
                    help="the HTML file to write (checked before the work, written atomically; "
                         "an existing file is kept unless --force)")

@@ -1,28 +1,34 @@
 """Command ``simulate``: Monte Carlo navigation simulation of one scheme.
 
 ``python -m rinslib simulate --scheme SCHEME [--hours 24] [--runs 50] [--imu-rate 100]
-[--rate-dps 10] [--accel-dps2 10] [--dwell-s 60] [--imu errors.json] [--seed 0]
-[--metric max|rms|final] [--json] [--out FILE] [--force] [--quiet]``
+[--rate-dps 10] [--accel-dps2 10] [--dwell-s 60] [--imu errors.json | --preset NAME]
+[--start K] [--inner-axis y|x] [--seed 0] [--metric max|rms|final] [--json] [--out FILE]
+[--force] [--quiet]``
 
-Monte Carlo case (a): the constant errors of ``--imu`` (a JSON file or a preset,
-``default`` or ``perfect``) in every run, independent noise per run. The site is the
-assumed default (34.8 N, 113.6 E, 100 m), the Earth WGS-84, outputs every 10 s. The JSON
-has ``scheme``, ``hours``, ``runs``, ``metric``, ``samples_per_s`` and ``errors``:
-``{lat_m, lon_m, ve_mps, vn_mps, roll_arcsec, pitch_arcsec, yaw_arcsec}``, each
-``{"mean": .., "std": ..}`` over the runs of the chosen metric (plus ``closed: false`` for a non-closed scheme, with a
-warning on stderr). A progress bar is shown on a terminal (stderr) only, and not with
-``--quiet``. Before any work: the options are checked (``--runs`` and ``--seed`` integers,
-``--out`` writable and not an existing file unless ``--force``), and the Monte Carlo is
-refused when its estimate (:func:`rinslib.montecarlo.estimate_monte_carlo`) exceeds the
-budget (8 GiB or 1 h) unless ``--force``. Ctrl-C stops the run (status 130).
+Monte Carlo case (a): the constant errors of ``--imu`` (a JSON file or a preset) or
+``--preset`` (a preset of :data:`rinslib.sensors.PRESETS`) in every run, independent noise
+per run. ``--start K`` starts the navigation at cyclic position K of the scheme and
+``--inner-axis`` sets its axis assignment (:mod:`rinslib.cli.options`); the record then has
+``start`` (and ``inner_axis``); ``--start all`` is refused (one Monte Carlo per start: run
+them one K at a time). The site is the assumed default (34.8 N, 113.6 E, 100 m), the Earth
+WGS-84, outputs every 10 s. The JSON has ``scheme``, ``hours``, ``runs``, ``metric``,
+``samples_per_s`` and ``errors``: ``{lat_m, lon_m, ve_mps, vn_mps, roll_arcsec,
+pitch_arcsec, yaw_arcsec}``, each ``{"mean": .., "std": ..}`` over the runs of the chosen
+metric (plus ``closed: false`` for a non-closed scheme, with a warning on stderr). A
+progress bar is shown on a terminal (stderr) only, and not with ``--quiet``. Before any
+work: the options are checked (``--runs`` and ``--seed`` integers, ``--out`` writable and
+not an existing file unless ``--force``), and the Monte Carlo is refused when its estimate
+(:func:`rinslib.montecarlo.estimate_monte_carlo`) exceeds the budget (8 GiB or 1 h) unless
+``--force``. Ctrl-C stops the run (status 130).
 """
 from __future__ import annotations
 
 
 from .options import (add_case, blame_imu, add_force, add_json, add_out, add_quiet, add_seed,
-                      case_from_args, check_choice, check_out, closed_fields, emit,
-                      Progress, seed_from_args, write_json)
-from .tables import INDICATOR_UNITS, cell, format_table
+                      case_from_args, check_choice, check_finite, check_out, closed_fields,
+                      emit, imu_label, Progress, scheme_fields, seed_from_args,
+                      write_json)
+from .tables import INDICATOR_UNITS, cell, format_table, variant_label
 from ..validation import positive_integer
 
 __all__ = ["add_arguments", "build", "simulate_record", "run"]
@@ -71,7 +77,7 @@ def build(args):
     positive_integer(args.runs, "--runs")
     seed_from_args(args)
     check_out(args.out, args.force)
-    scheme, tt, errors = case_from_args(args)
+    scheme, tt, errors = case_from_args(args, allow_all=False)
     cfg = SimConfig(scheme, hours=args.hours, imu_rate=args.imu_rate, turntable=tt)
     return cfg, errors
 
@@ -121,13 +127,12 @@ def run(args) -> int:
                               metric=args.metric, progress=bar.to if bar.active else None,
                               force=args.force)
     extra, warning = closed_fields(cfg.scheme)
-    obj = {**simulate_record(cfg, res, args.metric), **extra}
-    cause = f"--imu {args.imu} (sensor errors too large for double precision)"
+    obj = {**simulate_record(cfg, res, args.metric), **scheme_fields(args, cfg.scheme), **extra}
+    cause = f"{imu_label(args)} (sensor errors too large for double precision)"
     if args.out:
-        from .options import check_finite
-
         write_json(check_finite(obj, cause), args.out, args.force)
-    title = (f"{cfg.scheme.name} ({cfg.scheme.status}): {res.runs} runs x {cfg.hours:g} h at "
+    title = (f"{cfg.scheme.name} ({cfg.scheme.status}{variant_label(obj)}): {res.runs} runs "
+             f"x {cfg.hours:g} h at "
              f"{cfg.imu_rate:g} Hz, metric {args.metric}, "
              f"{res.samples_per_s / 1e6:.1f} M samples/s")
     unit = INDICATOR_UNITS

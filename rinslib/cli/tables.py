@@ -11,7 +11,8 @@ from __future__ import annotations
 import math
 import numbers
 
-__all__ = ["GAP", "FORMATS", "INDICATOR_UNITS", "cell", "format_number", "format_table"]
+__all__ = ["GAP", "FORMATS", "INDICATOR_UNITS", "cell", "format_number", "format_table",
+           "variant_label"]
 
 GAP = 2
 """Spaces between two columns (at least)."""
@@ -149,3 +150,22 @@ def format_table(rows, columns, units=None, indent: str = "") -> str:
 
     head = line([(h, numeric[j]) for j, h in enumerate(columns)])
     return "\n".join([head] + [line(r) for r in body])
+
+
+def variant_label(record: dict) -> str:
+    """The start position and axis assignment of a record, for a table's title line.
+
+    Parameters
+    ----------
+    record : dict
+        A command's record, with the optional ``start`` and ``inner_axis`` fields
+        (:func:`rinslib.cli.options.scheme_fields`).
+
+    Returns
+    -------
+    str
+        ``", start K"`` and/or ``", inner axis x"`` for the fields present, else ``""``.
+    """
+    return "".join(f", {label} {record[key]}"
+                   for key, label in (("start", "start"), ("inner_axis", "inner axis"))
+                   if key in record)
