@@ -118,3 +118,55 @@ def test_bad_terms_and_settings_are_refused(resp3):
         sign_extremes(resp3, P_DEFAULT, best_terms=40)
     with pytest.raises(ValueError, match="arw"):
         sign_extremes(resp3, P_DEFAULT, arw=float("nan"))
+
+
+# -- responses for every start phase ---------------------------------------------------------
+def test_every_start_matches_the_step_by_step_reference_from_that_start():
+    """Start K: x_K(t) = x_1(t_K + t) - exp(F t) x_1(t_K), the step-by-step reference
+    (expm steps of 1 s, Gauss nodes) of the catalogued start; a 61 s dwell makes the 1280 s
+    cycle of option 1 a whole number of 10 s output steps and every t_K a whole second."""
+    from scipy.linalg import expm
+
+    from rinslib import Turntable
+    from rinslib.errormodel import propagate_reference
+    from rinslib.errormodel.propagation import unit_responses_all_starts
+    from rinslib.turntable import Trajectory
+
+    s, tt = get_scheme("option1"), Turntable(dwell=61.0)
+    traj = Trajectory(s, tt)
+    assert traj.cycle_time == 1280.0
+    starts = [2, 7, 16]
+    got = dict(unit_responses_all_starts(s, tt, hours=0.5, model=MODEL, starts=starts))
+    t_ref, X = propagate_reference(s, tt, hours=0.5 + traj.cycle_time / 3600, model=MODEL)
+    for k in starts:
+        r = got[k]
+        i0 = int(round(traj.move_start[k - 1]))
+        assert t_ref[i0] == traj.move_start[k - 1]
+        ref = np.stack([MODEL.H @ (X[i0 + int(round(t))] - expm(MODEL.F * t) @ X[i0])
+                        for t in r.times])
+        scale = np.abs(ref).max(axis=(0, 2))
+        assert np.all(np.abs(r.Y - ref).max(axis=(0, 2)) < 1e-6 * scale), k
+
+
+def test_every_start_matches_the_model_run_from_that_start():
+    """The responses of every start at once equal unit_responses of the scheme started
+    there (the time-shifted trajectory), for both axis assignments."""
+    from rinslib.errormodel.propagation import unit_responses_all_starts
+
+    s = get_scheme("option3")
+    if not hasattr(s, "with_start"):
+        pytest.skip("Scheme.with_start is not available")
+    for sch in (s, s.with_inner_axis("x")):
+        for k, r in unit_responses_all_starts(sch, hours=3.0, model=MODEL, starts=[1, 5, 16]):
+            ref = unit_responses(sch.with_start(k), hours=3.0, model=MODEL, keep_states=False)
+            np.testing.assert_allclose(r.Y, ref.Y, rtol=0, atol=1e-9 * np.abs(ref.Y).max())
+            assert r.scheme.start == k
+
+
+def test_bad_starts_are_refused():
+    from rinslib.errormodel.propagation import unit_responses_all_starts
+
+    s = get_scheme("option1")
+    for bad in ([0], [17], [True], []):
+        with pytest.raises(ValueError, match="starts must be integers in 1..16"):
+            unit_responses_all_starts(s, hours=1.0, starts=bad)

@@ -24,7 +24,8 @@ from ..turntable import Trajectory, Turntable, move_corners
 from .system import ErrorModel
 
 __all__ = ["PARAMS", "PARAM_GROUPS", "unit_forcing", "forcing_period_cycles",
-           "cycle_segments", "Responses", "unit_responses", "propagate_reference",
+           "cycle_segments", "Responses", "unit_responses", "unit_responses_all_starts",
+           "propagate_reference",
            "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE"]
 
 PARAMS = tuple(
@@ -205,8 +206,7 @@ def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> 
         return np.moveaxis(np.tensordot(W, U, axes=(1, 1)), 0, 1)
 
     P = 24 if pvec is None else pvec.shape[-1]
-    # move pieces: Gauss-Legendre
-    L = pieces[:, 1] - pieces[:, 0]
+    L = pieces[:, 1] - pieces[:, 0]                                     # move pieces: Gauss
     tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
 
     def integrate(sl):
@@ -220,9 +220,8 @@ def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> 
     else:  # long schemes: bounded intermediates (the forcing is (pieces, nodes, 7, P))
         piece_int = np.concatenate([integrate(slice(i, i + _PIECE_CHUNK))
                                     for i in range(0, len(pieces), _PIECE_CHUNK)])
-    # dwells: constant forcing, analytic
     Bd = modal_forcing(dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 7, P))
-    dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd
+    dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd    # analytic
     starts = np.concatenate([pieces[:, 0], dwells[:, 0]])
     ends = np.concatenate([pieces[:, 1], dwells[:, 1]])
     kind = np.concatenate([np.zeros(len(pieces), int), np.ones(len(dwells), int)])
@@ -255,9 +254,7 @@ def _partial(cyc: _Cycle, tau: np.ndarray) -> np.ndarray:
         B = cyc.modal_forcing(tq.ravel()).reshape(tq.shape + out.shape[1:])
         ex = np.exp(-lam[None, None, :] * tq[..., None]) * (L[:, None] * w[None, :])[..., None]
         out[mv] += np.einsum("pqm,pqm...->pm...", ex, B)
-    # tau beyond the last segment end (cannot happen for a closed cycle) keeps Icum
-    full = tau >= cyc.period
-    out[full] = cyc.Icum[-1]
+    out[tau >= cyc.period] = cyc.Icum[-1]  # beyond the last segment (not for a closed cycle)
     return out
 
 
@@ -347,13 +344,11 @@ and the states kept; measured 6e4)."""
 
 
 def _check_hours(hours) -> float:
-    if isinstance(hours, (bool, np.bool_)) or not isinstance(hours, (int, float, np.integer,
-                                                                     np.floating)):
+    number = isinstance(hours, (int, float, np.integer, np.floating)) and \
+        not isinstance(hours, (bool, np.bool_))
+    if not (number and math.isfinite(hours) and hours > 0):
         raise ValueError(f"hours must be a positive number, got {hours!r}")
-    hours = float(hours)
-    if not (math.isfinite(hours) and hours > 0):
-        raise ValueError(f"hours must be a positive number, got {hours!r}")
-    return hours
+    return float(hours)
 
 
 def output_step(period: float, dt: float) -> float:
@@ -496,6 +491,24 @@ def _pieces_per_cycle(traj: Trajectory, h_max: float = 2.0, dtheta_max: float = 
     return n
 
 
+def _setup(scheme, turntable, model, hours, dt, times, pvec, keep_states, force):
+    """Defaults, the trajectory, the pvec columns, the output times and the budget check."""
+    from ..validation import check_budget
+    turntable, model = turntable or Turntable(), model or ErrorModel()
+    traj = Trajectory(_require_scheme(scheme), turntable)
+    if pvec is not None:
+        pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
+    if times is None:
+        times = _times(hours, traj.cycle_time, dt, force)
+    times = np.asarray(times, dtype=float)
+    if times.ndim != 1 or np.any(times < 0) or not np.all(np.isfinite(times)):
+        raise ValueError("times must be a 1-D array of finite values >= 0 s")
+    check_budget(estimate_linear_model(scheme, turntable, times=times, keep_states=keep_states,
+                                       pvec_columns=24 if pvec is None else pvec.shape[-1]),
+                 "the linear model", "hours, the scheme length or raise dt", force)
+    return turntable, model, traj, pvec, times
+
+
 def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: float = 24.0,
                    model: ErrorModel | None = None, dt: float = 10.0, times=None,
                    pvec=None, nodes: int = 8, keep_states: bool = True,
@@ -546,22 +559,19 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     rinslib.validation.ResourceLimitError
         Before the work, if the estimate exceeds the budget and not ``force``.
     """
-    from ..validation import check_budget
-    turntable = turntable or Turntable()
-    model = model or ErrorModel()
-    traj = Trajectory(_require_scheme(scheme), turntable)
-    if pvec is not None:
-        pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
-    if times is None:
-        times = _times(hours, traj.cycle_time, dt, force)
-    times = np.asarray(times, dtype=float)
-    if times.ndim != 1 or np.any(times < 0) or not np.all(np.isfinite(times)):
-        raise ValueError("times must be a 1-D array of finite values >= 0 s")
-    check_budget(estimate_linear_model(scheme, turntable, times=times, keep_states=keep_states,
-                                       pvec_columns=24 if pvec is None else pvec.shape[-1]),
-                 "the linear model", "hours, the scheme length or raise dt", force)
+    turntable, model, traj, pvec, times = _setup(scheme, turntable, model, hours, dt, times,
+                                                 pvec, keep_states, force)
     cyc = _build_cycle(traj, model, pvec, nodes=nodes)
     lam, V, _ = model.modal
+    terms = _modal_terms(cyc, lam, times)
+    X = _states(cyc, terms, V) if keep_states else None
+    resp = Responses(scheme, turntable, model, times, X, cyc.period)
+    resp.__dict__["Y"] = _states(cyc, terms, model.H @ V)
+    return resp
+
+
+def _modal_terms(cyc: _Cycle, lam, times):
+    """Modal ``z(t) = a(t) I_cycle + zt[inv]``: a = exp(lam t) S_n, zt = exp(lam tau) I(tau)."""
     Tc = cyc.period
     n = np.floor(times / Tc).astype(int)
     tau = times - n * Tc
@@ -570,23 +580,77 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     r = np.exp(-lam * Tc)
     powers = np.vstack([np.ones(7), np.cumprod(np.tile(r, (n.max() + 1, 1)), axis=0)])
     S = np.vstack([np.zeros(7), np.cumsum(powers[:-1], axis=0)])        # S_n = sum_{m<n} r^m
-    # z(t) = exp(lam t) S_n I_cycle + exp(lam tau) I(tau); map to states with V, to
-    # indicators with H V. First term: one matmul over modes; second: per distinct tau.
     a = np.exp(lam[None, :] * times[:, None]) * S[n]                   # (T, 7)
     zt = np.exp(lam[None, :] * ut[:, None])[..., None] * Itau            # (U, 7, P)
-    Ic = cyc.Icum[-1]
-    P = Ic.shape[-1]
+    return a, zt, inv
 
-    def states(M):
-        G = (M[:, :, None] * Ic[None, :, :]).transpose(1, 0, 2).reshape(7, -1)
-        first = (a @ G).real.reshape(len(times), M.shape[0], P)
-        second = np.einsum("sm,ump->usp", M, zt, optimize=True).real
-        return first + second[inv]
 
-    X = states(V) if keep_states else None
-    resp = Responses(scheme, turntable, model, times, X, Tc)
-    resp.__dict__["Y"] = states(model.H @ V)
-    return resp
+def _states(cyc: _Cycle, terms, M, free=None):
+    """``Re(M z(t))`` (T, rows, P), minus the free response of z0 if ``free = (e^{lam t}, z0)``;
+    ``Re(c G) = [Re c, -Im c] [Re G; Im G]``, one real matmul (a complex one is 5x slower)."""
+    a, zt, inv = terms
+    blocks = [(a, cyc.Icum[-1])] + ([(-free[0], free[1])] if free is not None else [])
+    G = [(M[:, :, None] * z[None, :, :]).transpose(1, 0, 2).reshape(7, -1) for _, z in blocks]
+    first = (np.hstack([x for c, _ in blocks for x in (c.real, -c.imag)])
+             @ np.vstack([x for g in G for x in (g.real, g.imag)]))
+    second = np.einsum("sm,ump->usp", M, zt, optimize=True).real
+    return first.reshape((len(a),) + second.shape[1:]) + second[inv]
+
+
+def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None,
+                              hours: float = 24.0, model: ErrorModel | None = None,
+                              dt: float = 10.0, starts=None, force: bool = False):
+    """Indicator responses for navigation started at every cyclic stop, one integration.
+
+    Start ``K`` (``scheme.with_start(K)``) is the same trajectory with the clock shifted by
+    ``t_K``, the start of move ``K``. ``F`` is constant, so with zero errors at ``t_K``:
+    ``x_K(t) = x_1(t_K + t) - exp(F t) x_1(t_K)``; modal ``z_K(t) = exp(lam t) exp(lam t_K)
+    (I(t_K + t) - I(t_K))``, ``I(tau) = int_0^tau exp(-lam s) W u(s) ds`` of start 1.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme at its catalogued start (``start`` 1).
+    turntable, hours, model, dt, force
+        As for :func:`unit_responses` (the output grid ``0, step, ...`` from each start).
+    starts : sequence of int, optional
+        Cyclic start positions 1..N (default all N).
+
+    Returns
+    -------
+    iterator of (int, Responses)
+        ``(K, responses)`` in the order of ``starts``, each computed when reached: ``Y``
+        (T, 7, 24) SI, ``X`` None, ``scheme`` the scheme started at ``K``.
+
+    Raises
+    ------
+    ValueError
+        Before any work: a scheme not at start 1, a start outside 1..N, or as
+        :func:`unit_responses` (also its ResourceLimitError, per start).
+    """
+    if getattr(_require_scheme(scheme), "start", 1) != 1:
+        raise ValueError(f"scheme {scheme.name!r} starts at stop {scheme.start}: give the "
+                         "scheme at its catalogued start (start 1)")
+    starts = list(range(1, scheme.positions + 1) if starts is None else starts)
+    if not starts or any(isinstance(k, bool) or not isinstance(k, (int, np.integer))
+                         or not 1 <= k <= scheme.positions for k in starts):
+        raise ValueError(f"starts must be integers in 1..{scheme.positions}, got {starts!r}")
+    turntable, model, traj, _, times = _setup(scheme, turntable, model, hours, dt, None,
+                                              None, False, force)
+    cyc = _build_cycle(traj, model)
+    lam, V, _ = model.modal
+    HV, b = model.H @ V, np.exp(lam[None, :] * times[:, None])
+
+    def one(k):
+        tk = float(traj.move_start[k - 1])
+        a0, zt0, inv0 = _modal_terms(cyc, lam, np.array([tk]))
+        z0 = a0[0][:, None] * cyc.Icum[-1] + zt0[inv0[0]]              # z_1(t_K) (7, P)
+        resp = Responses(scheme.with_start(k) if hasattr(scheme, "with_start") else scheme,
+                         turntable, model, times, None, cyc.period)
+        resp.__dict__["Y"] = _states(cyc, _modal_terms(cyc, lam, tk + times), HV, (b, z0))
+        return k, resp
+
+    return (one(k) for k in starts)
 
 
 def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
