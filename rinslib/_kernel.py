@@ -17,6 +17,19 @@ with excess kurtosis -0.3. The navigation errors are linear functionals of 10^4.
 such variates, so by the central limit theorem only the (exact) second moments matter;
 the excess kurtosis of a sum of m variates is -0.3/m. Cost: about 1 ns per variate per
 lane instead of about 25 ns for numpy's normal generator.
+
+Gauss-Markov bias instability (when a lane's sigma is > 0): per axis and IMU sample k, in
+increment units ``g = m dt``, the exact discretisation of ``dm = -m/tau dt + sigma
+sqrt(2/tau) dW``::
+
+    g_0 = sigma dt w_0,     g_{k+1} = e g_k + sigma dt sqrt(1 - e^2) w_{k+1},   e = exp(-dt/tau)
+
+(stationary from the start; the value is held over each sample, an error of order dt/tau
+in the sample's increment), drawn from a second stream of the same generator keyed by
+``gm_keys``: words 0-2 give ``w_0`` (gyro x y z, accelerometer x y z), words
+``3 + 6 s .. 8 + 6 s`` the twelve innovations of update s (sample 1 gyro, sample 1
+accelerometer, sample 2 gyro, sample 2 accelerometer). Without it the kernel performs
+exactly the operations it performs without the laboratory terms.
 """
 from __future__ import annotations
 
@@ -25,7 +38,7 @@ import math
 import numpy as np
 from numba import njit
 
-__all__ = ["navigate_lanes", "splitmix_normals", "LANES", "N_PAR"]
+__all__ = ["navigate_lanes", "splitmix_normals", "measured_lane", "LANES", "N_PAR"]
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)
@@ -44,8 +57,9 @@ _B8 = np.uint64(0x00FF00FF00FF00FF)
 _B16 = np.uint64(0x0000FFFF0000FFFF)
 _S8 = np.uint64(8)
 _BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of 4 bytes
-N_PAR = 26
+N_PAR = 32
 """Rows of the per-lane parameter block of :func:`navigate_lanes`."""
+_NST = 57  # rows of the per-lane state block (see navigate_lanes)
 LANES = 16
 """Largest number of runs (lanes) of one :func:`navigate_lanes` call (SIMD over runs)."""
 
@@ -100,9 +114,44 @@ def splitmix_normals(key, start, n):
     return out
 
 
+@njit(inline="always", nogil=True, cache=True)
+def _gm_step(ST, l, row, e, q, w1, w2):
+    """Two samples of the Gauss-Markov state in ``row``: ``g1 = e g + q w1``,
+    ``g2 = e g1 + q w2`` (the caller stores ``g2``)."""
+    g = e * ST[row * LANES + l] + q * w1
+    return g, e * g + q * w2
+
+
+@njit(inline="always", nogil=True, cache=True)
+def _gm_update(ST, l, par, kz):
+    """Advance the Gauss-Markov states of lane ``l`` by the two samples of one update and
+    write the bias increments of both samples (rows 21-23, 33-35 and 45-50); a sensor
+    without a Gauss-Markov term keeps its rows untouched."""
+    g0, g1 = _normal_pair(kz)
+    g2, a0 = _normal_pair(kz + _G1)
+    a1, a2 = _normal_pair(kz + _G2)
+    h0, h1 = _normal_pair(kz + _G3)
+    h2, b0 = _normal_pair(kz + _G4)
+    b1, b2 = _normal_pair(kz + _G5)
+    if par[28, l] != 0.0:
+        e, q = ST[39 * LANES + l], ST[40 * LANES + l]
+        for ax, w1, w2 in ((0, g0, h0), (1, g1, h1), (2, g2, h2)):
+            x1, x2 = _gm_step(ST, l, 51 + ax, e, q, w1, w2)
+            ST[(51 + ax) * LANES + l] = x2
+            ST[(21 + ax) * LANES + l] = par[9 + ax, l] + x1
+            ST[(45 + ax) * LANES + l] = par[9 + ax, l] + x2
+    if par[31, l] != 0.0:
+        e, q = ST[42 * LANES + l], ST[43 * LANES + l]
+        for ax, w1, w2 in ((0, a0, b0), (1, a1, b1), (2, a2, b2)):
+            x1, x2 = _gm_step(ST, l, 54 + ax, e, q, w1, w2)
+            ST[(54 + ax) * LANES + l] = x2
+            ST[(33 + ax) * LANES + l] = par[21 + ax, l] + x1
+            ST[(48 + ax) * LANES + l] = par[21 + ax, l] + x2
+
+
 @njit(nogil=True, cache=True, error_model="numpy")
-def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec,
-                   cbp_out, out):
+def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0, h, q0, v0,
+                   earth, dec, cbp_out, out):
     """The navigation of W runs at once (lanes), sharing the truth table reads.
 
     :func:`rinslib.strapdown.navigate` checks the arguments and calls it. Every lane performs
@@ -119,15 +168,21 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
     dt : float
         IMU sample interval (s).
     par : numpy.ndarray
-        (26, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`): rows 0-8 ``M_g`` (row-major),
-        9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)``
-        (rad), 25 ``vrw sqrt(dt)`` (m/s).
+        (32, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`): rows 0-8
+        ``M_g`` (row-major), 9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s),
+        24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)`` (m/s), 26-28 gyro Gauss-Markov ``e``,
+        ``sigma dt sqrt(1 - e^2)``, ``sigma dt`` (rad), 29-31 the same for the
+        accelerometers (m/s).
     keys : numpy.ndarray
         (W,) uint64 noise keys.
+    gm_keys : numpy.ndarray
+        (W,) uint64 keys of the Gauss-Markov stream (used only when a lane has one).
     lat0, lon0, h : float
         Site latitude, longitude (rad) and height (m).
     q0 : numpy.ndarray
         Initial quaternion (w, x, y, z) of ``C_p^n``.
+    v0 : numpy.ndarray
+        Initial velocity ``(v_E, v_N)`` (m/s).
     earth : numpy.ndarray
         ``(a (m), e^2, omega_ie (rad/s))``.
     dec : int
@@ -156,15 +211,19 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
     # per-lane state and parameters in one flat array, row k of lane l at ST[k * LANES + l]
     # (a compile-time row stride lets LLVM prove the rows independent and vectorise):
     # 0-3 q_p^n, 4-5 v_E v_N, 6-7 L lambda, 8-9 sin L cos L, 10-11 1/(R_M+h) 1/(R_N+h),
-    # 12-37 the parameters ``par``, 38 1/cos L.
-    ST = np.empty((12 + 26 + 1) * LANES)
+    # 12-37 the parameters ``par`` rows 0-25, 38 1/cos L, 39-44 ``par`` rows 26-31,
+    # 45-47 and 48-50 the gyro and accelerometer bias increments of the second sample of an
+    # update (copies of rows 21-23 and 33-35 without a Gauss-Markov term), 51-56 the
+    # Gauss-Markov states (gyro x y z, accelerometer x y z; increment units).
+    ST = np.empty(_NST * LANES)
+    gm_on = False
     for l in range(W):
         ST[0 * LANES + l] = q0[0]
         ST[1 * LANES + l] = q0[1]
         ST[2 * LANES + l] = q0[2]
         ST[3 * LANES + l] = q0[3]
-        ST[4 * LANES + l] = 0.0
-        ST[5 * LANES + l] = 0.0
+        ST[4 * LANES + l] = v0[0]
+        ST[5 * LANES + l] = v0[1]
         ST[6 * LANES + l] = lat0
         ST[7 * LANES + l] = lon0
         ST[8 * LANES + l] = math.sin(lat0)
@@ -175,6 +234,26 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
         ST[38 * LANES + l] = 1.0 / math.cos(lat0)
         for r in range(26):
             ST[(12 + r) * LANES + l] = par[r, l]
+        for r in range(6):
+            ST[(39 + r) * LANES + l] = par[26 + r, l]
+        for r in range(3):
+            ST[(45 + r) * LANES + l] = par[9 + r, l]
+            ST[(48 + r) * LANES + l] = par[21 + r, l]
+        if par[28, l] != 0.0 or par[31, l] != 0.0:
+            gm_on = True
+    if gm_on:  # stationary initial states
+        for l in range(W):
+            kz = gm_keys[l]
+            w0, w1 = _normal_pair(kz)
+            w2, w3 = _normal_pair(kz + _G1)
+            w4, w5 = _normal_pair(kz + _G2)
+            sg0, sa0 = par[28, l], par[31, l]
+            ST[51 * LANES + l] = sg0 * w0
+            ST[52 * LANES + l] = sg0 * w1
+            ST[53 * LANES + l] = sg0 * w2
+            ST[54 * LANES + l] = sa0 * w3
+            ST[55 * LANES + l] = sa0 * w4
+            ST[56 * LANES + l] = sa0 * w5
     sl0 = math.sin(lat0)
     w0 = 1.0 - e2 * sl0 * sl0
     rm_true = a_e * (1.0 - e2) / w0 ** 1.5
@@ -196,6 +275,9 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
             idx = 0
         c0 = ctr
         ctr += np.uint64(6)  # six 64-bit words = twelve variates per update
+        if gm_on:
+            for l in range(W):
+                _gm_update(ST, l, par, gm_keys[l] + (c0 + np.uint64(3)) * _GOLDEN)
         for l in range(W):
             kz = keys[l] + c0 * _GOLDEN
             n0, n1 = _normal_pair(kz)
@@ -218,17 +300,17 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
                    + sa * n4)
             v1z = (u1z + ST[30 * LANES + l] * u1x + ST[31 * LANES + l] * u1y + ST[32 * LANES + l] * u1z + ST[35 * LANES + l]
                    + sa * n5)
-            a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[21 * LANES + l]
+            a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[45 * LANES + l]
                    + sg * n6)
-            a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[22 * LANES + l]
+            a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[46 * LANES + l]
                    + sg * n7)
-            a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[23 * LANES + l]
+            a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[47 * LANES + l]
                    + sg * n8)
-            v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[33 * LANES + l]
+            v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[48 * LANES + l]
                    + sa * n9)
-            v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[34 * LANES + l]
+            v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[49 * LANES + l]
                    + sa * n10)
-            v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[35 * LANES + l]
+            v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[50 * LANES + l]
                    + sa * n11)
             # coning, rotation, sculling
             px = a1x + a2x + c23 * (a1y * a2z - a1z * a2y)
@@ -339,3 +421,76 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, e
                     out[l, j, 6] = math.atan2(-cbn[0, 1], cbn[1, 1])
                 j += 1
     return 2 * n_steps
+
+
+@njit(nogil=True, cache=True)
+def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
+    """The erroneous IMU increments of one run, exactly as :func:`navigate_lanes` forms them.
+
+    Sample j reads row ``j mod n_tab`` of the tables and the variates and Gauss-Markov
+    innovations of sample j of the run's two streams (module docstring), with the same
+    floating-point operations in the same order as the kernel (bitwise the same values).
+
+    Parameters
+    ----------
+    dth_tab, dv_tab : numpy.ndarray
+        (n_tab, 3) error-free increments in p (rad, m/s), read cyclically.
+    n : int
+        Number of samples (from the start of the run).
+    par : numpy.ndarray
+        (32,) the run's parameters (one column of
+        :func:`rinslib.strapdown.lane_parameters`).
+    key, gm_key : int
+        The run's uint64 noise key and Gauss-Markov key.
+    dth_out, dv_out : numpy.ndarray
+        (n, 3) written in place: the measured increments (rad, m/s).
+
+    Returns
+    -------
+    int
+        ``n``.
+    """
+    n_tab = dth_tab.shape[0]
+    k = np.uint64(key)
+    kg = np.uint64(gm_key)
+    sg, sa = par[24], par[25]
+    gm = np.zeros(6)
+    on_g, on_a = par[28] != 0.0, par[31] != 0.0
+    w = np.empty(6)
+    w[0], w[1] = _normal_pair(kg)
+    w[2], w[3] = _normal_pair(kg + _G1)
+    w[4], w[5] = _normal_pair(kg + _G2)
+    for ax in range(3):
+        gm[ax] = par[28] * w[ax]
+        gm[3 + ax] = par[31] * w[3 + ax]
+    bias = np.empty(6)
+    nz = np.empty(6)
+    for j in range(n):
+        r = j % n_tab
+        c = np.uint64(3 * j)
+        nz[0], nz[1] = _normal_pair(k + c * _GOLDEN)
+        nz[2], nz[3] = _normal_pair(k + (c + np.uint64(1)) * _GOLDEN)
+        nz[4], nz[5] = _normal_pair(k + (c + np.uint64(2)) * _GOLDEN)
+        for ax in range(3):
+            bias[ax] = par[9 + ax]
+            bias[3 + ax] = par[21 + ax]
+        if on_g or on_a:
+            cg = c + np.uint64(3)
+            w[0], w[1] = _normal_pair(kg + cg * _GOLDEN)
+            w[2], w[3] = _normal_pair(kg + (cg + np.uint64(1)) * _GOLDEN)
+            w[4], w[5] = _normal_pair(kg + (cg + np.uint64(2)) * _GOLDEN)
+            for ax in range(3):
+                if on_g:
+                    gm[ax] = par[26] * gm[ax] + par[27] * w[ax]
+                    bias[ax] = par[9 + ax] + gm[ax]
+                if on_a:
+                    gm[3 + ax] = par[29] * gm[3 + ax] + par[30] * w[3 + ax]
+                    bias[3 + ax] = par[21 + ax] + gm[3 + ax]
+        tx, ty, tz = dth_tab[r, 0], dth_tab[r, 1], dth_tab[r, 2]
+        ux, uy, uz = dv_tab[r, 0], dv_tab[r, 1], dv_tab[r, 2]
+        for ax in range(3):
+            dth_out[j, ax] = (dth_tab[r, ax] + par[3 * ax] * tx + par[3 * ax + 1] * ty
+                              + par[3 * ax + 2] * tz + bias[ax] + sg * nz[ax])
+            dv_out[j, ax] = (dv_tab[r, ax] + par[12 + 3 * ax] * ux + par[13 + 3 * ax] * uy
+                             + par[14 + 3 * ax] * uz + bias[3 + ax] + sa * nz[3 + ax])
+    return n

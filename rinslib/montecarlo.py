@@ -16,7 +16,10 @@ and ``"b"`` (same runs).
 Random streams: ``numpy.random.SeedSequence(seed).spawn(runs)`` gives run ``i`` its own
 child; its first 64-bit word keys the in-kernel counter-based noise generator
 (:func:`rinslib.strapdown.splitmix_normals`) and a ``numpy.random.Generator`` on the same child draws the
-case-(b) constants. Run ``i`` therefore sees the same random numbers whatever the number of
+case-(b) constants. The laboratory terms of :mod:`rinslib.sensors` are drawn from the
+key too, in every case (they are what a laboratory run has): the turn-on biases by
+:func:`run_errors` (:func:`turn_on_generator`), the Gauss-Markov bias instability in the
+kernel (:func:`rinslib.strapdown.markov_keys`). Run ``i`` therefore sees the same random numbers whatever the number of
 threads or workers, the chunking and the run order, and the same run index sees the same
 noise in every scheme (common random numbers, which sharpens the comparison of schemes).
 
@@ -44,19 +47,21 @@ from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
 from .sensors import SensorErrors
+from .rotations import rot_x, rot_y, rot_z
 from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_to_quat,
-                        ensure_compiled, lane_parameters, navigate)
+                        ensure_compiled, lane_parameters, navigate, run_errors,
+                        turn_on_generator)
+from .mcresult import METRICS, MonteCarloResult, compute_metrics
 from .turntable import Trajectory, Turntable
-from .units import INDICATOR_NAMES, MC_CASES, indicator_factors
+from .units import MC_CASES
 from .validation import check_budget, nonnegative_integer, positive_integer, positive_number
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "compute_metrics", "run_keys", "simulate_batch", "clear_caches", "case_name",
+           "run_errors", "turn_on_generator",
            "DEPRECATED_CASE_NAMES", "estimate_monte_carlo", "KERNEL_SAMPLES_PER_S",
            "TRUTH_SAMPLES_PER_S"]
 
-METRICS = ("max", "rms", "final")
-"""The per-run indicators: max |x| over the run, root mean square over the run, final value."""
 SIMD_WIDTH = SIMD_LANES  # batches are padded to a multiple of the kernel's vector width
 KERNEL_SAMPLES_PER_S = 1.5e7
 """Assumed navigation throughput, all cores (IMU samples/s; measured 3.4e7 for 8 runs)."""
@@ -113,6 +118,13 @@ class SimConfig:
         Earth model.
     output_interval : float
         Decimation of the outputs (s): an even number of IMU samples.
+    initial_attitude_error : tuple of float or None
+        ``(roll, pitch, yaw)`` error of the initial attitude (rad; the indicator convention,
+        computed minus true: the navigation starts from ``C_b^n = Rz(yaw) Rx(pitch)
+        Ry(roll)`` instead of ``I``, so the attitude output at t = 0+ shows it); ``None``
+        means none (stored as a tuple of floats).
+    initial_velocity_error : tuple of float or None
+        ``(v_E, v_N)`` error of the initial velocity (m/s); ``None`` means none.
 
     Attributes
     ----------
@@ -140,8 +152,20 @@ class SimConfig:
     site: Site = DEFAULT_SITE
     earth: Earth = WGS84
     output_interval: float = 10.0
+    initial_attitude_error: tuple | None = None
+    initial_velocity_error: tuple | None = None
 
     def __post_init__(self):
+        for name, n in (("initial_attitude_error", 3), ("initial_velocity_error", 2)):
+            v = getattr(self, name)
+            if v is not None:
+                try:
+                    arr = np.asarray(v, dtype=float).reshape(-1)
+                except (TypeError, ValueError):
+                    raise ValueError(f"{name} must be {n} finite numbers, got {v!r}") from None
+                if arr.shape != (n,) or not np.all(np.isfinite(arr)):
+                    raise ValueError(f"{name} must be {n} finite numbers, got {v!r}")
+                object.__setattr__(self, name, tuple(float(x) for x in arr))
         if self.scheme is not None and not isinstance(self.scheme, Scheme):
             raise ValueError(f"scheme must be a Scheme or None, got {type(self.scheme).__name__}")
         if self.turntable is None:  # the default turntable (as for Trajectory)
@@ -260,11 +284,27 @@ class SimConfig:
         Returns
         -------
         numpy.ndarray
-            Unit quaternion (w, x, y, z) of ``C_p^n(0)`` (no initial error).
+            Unit quaternion (w, x, y, z) of the computed ``C_p^n(0)``: the true one,
+            rotated by :attr:`initial_attitude_error` when given
+            (``Rz(yaw) Rx(pitch) Ry(roll) C_p^n(0)``).
         """
         traj = self.trajectory()
         cpn = np.eye(3) if traj is None else traj.dcm(np.zeros(1))[0]
+        if self.initial_attitude_error is not None:
+            roll, pitch, yaw = self.initial_attitude_error
+            cpn = rot_z(yaw) @ rot_x(pitch) @ rot_y(roll) @ cpn
         return dcm_to_quat(cpn)
+
+    def initial_velocity(self) -> np.ndarray:
+        """The initial velocity of the navigation.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(v_E, v_N)`` (m/s): :attr:`initial_velocity_error`, or zeros.
+        """
+        v = self.initial_velocity_error
+        return np.zeros(2) if v is None else np.array(v, dtype=float)
 
     def earth_params(self) -> np.ndarray:
         """The Earth parameters of the kernel.
@@ -372,13 +412,15 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
     """Navigation runs with given errors and noise keys.
 
     Batched by :data:`rinslib.strapdown.LANES` runs and padded to the kernel's vector width;
-    every run's result is independent of the batching.
+    every run's result is independent of the batching. Each run's turn-on biases are drawn
+    from its key (:func:`run_errors`); its Gauss-Markov bias instability, if any, from its
+    key's second stream in the kernel.
 
     Parameters
     ----------
     cfg : SimConfig
     errors_list : sequence of rinslib.sensors.SensorErrors
-        One per run, SI.
+        One per run, SI (turn-on repeatabilities are drawn here, per key).
     keys : array_like
         (runs,) uint64 noise keys (:func:`run_keys`).
     force : bool
@@ -402,6 +444,7 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
     if n:
         check_budget(estimate_monte_carlo(cfg, n, 1), "the simulation", "the runs, hours or "
                      "IMU rate", force)
+    errors_list = [run_errors(e, k) for e, k in zip(errors_list, keys)]
     truth, cbp, q0, ep = _prepared(cfg)
     res = np.empty((n, cfg.n_out, 7))
     n_batches = -(-n // LANES)
@@ -415,7 +458,7 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
         out = np.zeros((w + pad, cfg.n_out, 7))
         navigate(truth.dtheta, truth.dv, cfg.n_samples // 2, cfg.dt,
                  lane_parameters(errs, cfg.dt), kk, cfg.site.lat, cfg.site.lon,
-                 cfg.site.h, q0, ep, cfg.dec, cbp, out)
+                 cfg.site.h, q0, ep, cfg.dec, cbp, out, v0=cfg.initial_velocity())
         res[e] = out[:w]
     return res
 
@@ -444,136 +487,6 @@ def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0, force: bool = Fals
 def _task(cfg: SimConfig, errors_list, keys):
     """Worker task: several runs; returns an array (len(keys), n_out, 7)."""
     return simulate_batch(cfg, list(errors_list), keys, force=True)  # checked by the caller
-
-
-def compute_metrics(outputs: np.ndarray, metric: str = "max") -> np.ndarray:
-    """Per-run indicators in the display units.
-
-    Parameters
-    ----------
-    outputs : numpy.ndarray
-        (runs, n_out, 7) navigation errors, SI.
-    metric : str
-        ``"max"`` (max |x| over the run), ``"rms"`` or ``"final"`` (:data:`METRICS`).
-
-    Returns
-    -------
-    numpy.ndarray
-        (runs, 7) in m, m, m/s, m/s, arcsec, arcsec, arcsec
-        (:func:`rinslib.units.indicator_factors`).
-    """
-    if metric not in METRICS:
-        raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
-    x = outputs * indicator_factors()
-    if metric == "max":
-        return np.abs(x).max(axis=1)
-    if metric == "rms":
-        return np.sqrt((x * x).mean(axis=1))
-    return x[:, -1, :]
-
-
-@dataclass
-class MonteCarloResult:
-    """Outputs of a Monte Carlo run of one scheme.
-
-    Parameters
-    ----------
-    config : SimConfig
-    errors : rinslib.sensors.SensorErrors
-        The errors (case a) or their means (case b).
-    case : str
-        ``"a"`` or ``"b"``.
-    seed : int
-    outputs : numpy.ndarray
-        (runs, n_out, 7) SI errors (columns :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
-    times : numpy.ndarray
-        (n_out,) output times (s).
-    metric : str
-        The metric of :meth:`summary` by default.
-    wall_s : float
-        Wall time of the runs (s).
-
-    Attributes
-    ----------
-    runs, samples : int
-        Runs and IMU samples in total.
-    samples_per_s : float
-        Throughput (IMU samples per second of wall time).
-    """
-
-    config: SimConfig
-    errors: SensorErrors
-    case: str
-    seed: int
-    outputs: np.ndarray
-    times: np.ndarray
-    metric: str = "max"
-    wall_s: float = 0.0
-
-    @property
-    def runs(self) -> int:
-        """Number of runs.
-
-        Returns
-        -------
-        int
-        """
-        return self.outputs.shape[0]
-
-    @property
-    def samples(self) -> int:
-        """IMU samples of all runs.
-
-        Returns
-        -------
-        int
-        """
-        return self.runs * self.config.n_samples
-
-    @property
-    def samples_per_s(self) -> float:
-        """Throughput.
-
-        Returns
-        -------
-        float
-            IMU samples per second of wall time (NaN without a timing).
-        """
-        return self.samples / self.wall_s if self.wall_s > 0 else float("nan")
-
-    def indicators(self, metric: str | None = None) -> np.ndarray:
-        """Per-run indicators (:func:`compute_metrics`).
-
-        Parameters
-        ----------
-        metric : str, optional
-            Default the result's own metric.
-
-        Returns
-        -------
-        numpy.ndarray
-            (runs, 7) in m, m/s, arcsec.
-        """
-        return compute_metrics(self.outputs, metric or self.metric)
-
-    def summary(self, metric: str | None = None) -> dict:
-        """Mean and standard deviation of each indicator over the runs.
-
-        Parameters
-        ----------
-        metric : str, optional
-            Default the result's own metric.
-
-        Returns
-        -------
-        dict
-            ``{indicator name: {"mean": .., "std": ..}}`` in m, m/s, arcsec (std with ddof=1
-            when there is more than one run).
-        """
-        ind = self.indicators(metric)
-        ddof = 1 if ind.shape[0] > 1 else 0
-        return {name: {"mean": float(ind[:, i].mean()), "std": float(ind[:, i].std(ddof=ddof))}
-                for i, name in enumerate(INDICATOR_NAMES)}
 
 
 def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: int = 50,
@@ -649,7 +562,7 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
         per_run = [errors] * runs
     else:
         sd = sigma if sigma is not None else errors
-        mean = errors if sigma is not None else SensorErrors(arw=errors.arw, vrw=errors.vrw)
+        mean = errors if sigma is not None else errors.noise_only()
         per_run = [sd.draw(np.random.default_rng(c), mean) for c in children]
     _prepared(cfg)  # build the truth once in this process
     ensure_compiled()  # compile or load the kernel before the clock starts

@@ -12,26 +12,41 @@ installation (misalignment) matrix. Six misalignment values are given in the ord
 
 meaning ``output_i += dA[i, j] * input_j`` (``yz``: the y sensor sees the z input).
 
+Laboratory terms (the ``lab`` preset), one value each, the same on the three axes, zero
+(absent) by default: a turn-on bias ``b_g(run) = b_g + gyro_bias_repeat n``, ``n ~ N(0, I)``
+drawn once per run, and a first-order Gauss-Markov bias instability ``m_g(t)`` added to
+``omega_meas`` (per axis ``dm = -m / tau dt + sigma sqrt(2 / tau) dW``, steady-state
+standard deviation ``sigma``, autocorrelation ``sigma^2 exp(-|dt| / tau)``, stationary from
+the start); the same for the accelerometers.
+
 JSON keys and units (the only place engineering units appear):
 
-=============================  ======================  =======
-key                            meaning                 values
-=============================  ======================  =======
-``gyro_bias_dph``              gyro bias, deg/h        3 (x y z)
-``gyro_sf_ppm``                gyro scale factor, ppm  3
-``gyro_misalignment_arcsec``   gyro installation       6 (order above)
-``accel_bias_ug``              accel bias, ug          3
-``accel_sf_ppm``               accel scale factor      3
-``accel_misalignment_arcsec``  accel installation      6
-``arw_dpsh``                   angle random walk       1, deg/sqrt(h)
-``vrw_ugpshz``                 velocity random walk    1, ug/sqrt(Hz)
-=============================  ======================  =======
+=============================  ===================================  ==============
+key                            meaning                              values
+=============================  ===================================  ==============
+``gyro_bias_dph``              gyro bias, deg/h                     3 (x y z)
+``gyro_sf_ppm``                gyro scale factor, ppm               3
+``gyro_misalignment_arcsec``   gyro installation                    6 (order above)
+``accel_bias_ug``              accel bias, ug                       3
+``accel_sf_ppm``               accel scale factor                   3
+``accel_misalignment_arcsec``  accel installation                   6
+``arw_dpsh``                   angle random walk                    1, deg/sqrt(h)
+``vrw_ugpshz``                 velocity random walk                 1, ug/sqrt(Hz)
+``gyro_gm_sigma_dph``          gyro bias instability sigma, deg/h   1
+``gyro_gm_tau_s``              its correlation time, s (> 0 if on)  1
+``accel_gm_sigma_ug``          accel bias instability sigma, ug     1
+``accel_gm_tau_s``             its correlation time, s (> 0 if on)  1
+``gyro_bias_repeat_dph``       gyro turn-on bias spread (1 sigma)   1, deg/h
+``accel_bias_repeat_ug``       accel turn-on bias spread (1 sigma)  1, ug
+=============================  ===================================  ==============
 
 A missing key means zero; an unknown key is an error. 1 ug = 1e-6 * 9.80665 m/s^2.
-Presets: ``default`` -- the **assumed** values of the conventions chapter (``book/conventions.md``,
-"Parameters and assumed values"; PSINS
-``imuerrset.m`` "typical inertial grade"; only the 50 ug accelerometer bias is the paper's)
-and ``perfect`` (all zero). SI inside: rad/s, rad, m/s^2, rad/sqrt(s), m/s/sqrt(s).
+Presets (:data:`PRESETS`, their provenance in :data:`PROVENANCE`): ``default`` -- the
+**assumed** values of the conventions chapter (``book/conventions.md``, "Parameters and
+assumed values"; PSINS ``imuerrset.m`` "typical inertial grade"; only the 50 ug
+accelerometer bias is the paper's), ``calibrated``, ``lab`` (the laboratory test: FOG IMU,
+quartz accelerometers of the 50 ug class, the rest assumed; no thermal model) and
+``perfect`` (all zero). SI inside: rad/s, rad, m/s^2, rad/sqrt(s), m/s/sqrt(s), s.
 """
 from __future__ import annotations
 
@@ -43,10 +58,14 @@ from pathlib import Path
 
 import numpy as np
 
+from .sensor_presets import (CALIBRATED_PROVENANCE, DEFAULT_PROVENANCE, LAB_PROVENANCE,
+                             LAB_TEMPERATURE_NOTE, PRESETS, PROVENANCE)
 from .units import ARCSEC, DPH, DPSH, PPM, UG, UGPSHZ
 
 __all__ = ["SensorErrors", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "PRESETS",
-           "DEFAULT_PROVENANCE", "load_errors", "misalignment_matrix"]
+           "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE", "LAB_PROVENANCE", "PROVENANCE",
+           "LAB_TEMPERATURE_NOTE", "LAB_KEYS", "load_errors", "misalignment_matrix",
+           "provenance"]
 
 MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
 """Names of the six installation (non-orthogonality) terms, in the order of every
@@ -67,39 +86,24 @@ _KEYS = {
     "accel_misalignment_arcsec": ("accel_misalignment", 6, ARCSEC),
     "arw_dpsh": ("arw", 1, DPSH),
     "vrw_ugpshz": ("vrw", 1, UGPSHZ),
+    "gyro_gm_sigma_dph": ("gyro_gm_sigma", 1, DPH),
+    "gyro_gm_tau_s": ("gyro_gm_tau", 1, 1.0),
+    "accel_gm_sigma_ug": ("accel_gm_sigma", 1, UG),
+    "accel_gm_tau_s": ("accel_gm_tau", 1, 1.0),
+    "gyro_bias_repeat_dph": ("gyro_bias_repeat", 1, DPH),
+    "accel_bias_repeat_ug": ("accel_bias_repeat", 1, UG),
 }
-
-PRESETS = {
-    "default": {
-        "gyro_bias_dph": [0.01] * 3, "gyro_sf_ppm": [10.0] * 3,
-        "gyro_misalignment_arcsec": [10.0] * 6,
-        "accel_bias_ug": [50.0] * 3, "accel_sf_ppm": [10.0] * 3,
-        "accel_misalignment_arcsec": [10.0] * 6,
-        "arw_dpsh": 0.001, "vrw_ugpshz": 10.0,
-    },
-    "calibrated": {
-        "gyro_bias_dph": [0.01] * 3, "gyro_sf_ppm": [2.0] * 3,
-        "gyro_misalignment_arcsec": [1.5] * 6,
-        "accel_bias_ug": [50.0] * 3, "accel_sf_ppm": [2.0] * 3,
-        "accel_misalignment_arcsec": [1.5] * 6,
-        "arw_dpsh": 0.001, "vrw_ugpshz": 10.0,
-    },
-    "perfect": {},
-}
-
-DEFAULT_PROVENANCE = {
-    "gyro_bias_dph": "assumed (PSINS imuerrset typical inertial grade)",
-    "gyro_sf_ppm": "assumed (PSINS imuerrset)",
-    "gyro_misalignment_arcsec": "assumed (PSINS imuerrset)",
-    "accel_bias_ug": "paper (50 ug; same value on all three axes assumed)",
-    "accel_sf_ppm": "assumed (PSINS imuerrset)",
-    "accel_misalignment_arcsec": "assumed (PSINS imuerrset)",
-    "arw_dpsh": "assumed (PSINS imuerrset)",
-    "vrw_ugpshz": "assumed (PSINS imuerrset)",
-}
-"""Where each ``default`` value comes from (``book/conventions.md``,
-"Parameters and assumed values")."""
-
+LAB_KEYS = ("gyro_gm_sigma_dph", "gyro_gm_tau_s", "accel_gm_sigma_ug", "accel_gm_tau_s",
+            "gyro_bias_repeat_dph", "accel_bias_repeat_ug")
+"""The JSON keys of the laboratory terms (Gauss-Markov bias instability, turn-on
+repeatability); :meth:`SensorErrors.to_dict` lists them only when one is nonzero."""
+_VECTORS = ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
+            "accel_misalignment")
+_SCALARS = ("arw", "vrw", "gyro_gm_sigma", "gyro_gm_tau", "accel_gm_sigma", "accel_gm_tau",
+            "gyro_bias_repeat", "accel_bias_repeat")
+_LAB_ATTRS = _SCALARS[2:]
+_GM_PAIRS = (("gyro_gm_sigma", "gyro_gm_tau"), ("accel_gm_sigma", "accel_gm_tau"))
+_ATTR_KEY = {attr: key for key, (attr, _, _) in _KEYS.items()}
 
 def misalignment_matrix(values) -> np.ndarray:
     """The 3x3 off-diagonal installation matrix ``dA`` from six values.
@@ -194,12 +198,21 @@ class SensorErrors:
     vrw : float or None
         Velocity random walk (m/s/sqrt(s)), >= 0: per-sample velocity noise sigma
         ``vrw sqrt(dt)`` (``None`` means zero).
+    gyro_gm_sigma, accel_gm_sigma : float
+        Steady-state standard deviation of the first-order Gauss-Markov bias instability
+        on each gyro (rad/s) and accelerometer (m/s^2), >= 0 (0 = absent).
+    gyro_gm_tau, accel_gm_tau : float
+        Their correlation times (s), >= 0; > 0 when the matching sigma is > 0.
+    gyro_bias_repeat, accel_bias_repeat : float
+        Turn-on bias repeatability, 1 sigma per axis (rad/s, m/s^2), >= 0: each run's
+        bias is ``gyro_bias + gyro_bias_repeat N(0, I)`` (:meth:`turn_on`).
 
     Raises
     ------
     ValueError
-        If a vector has the wrong number of values or a non-finite value, or ``arw`` /
-        ``vrw`` is not a finite number >= 0.
+        If a vector has the wrong number of values or a non-finite value, a scalar
+        (``arw``, ``vrw`` or a laboratory term) is not a finite number >= 0, or a
+        correlation time is 0 while its sigma is > 0 (the message names the attribute).
     """
 
     gyro_bias: np.ndarray = None
@@ -210,6 +223,12 @@ class SensorErrors:
     accel_misalignment: np.ndarray = None
     arw: float = 0.0
     vrw: float = 0.0
+    gyro_gm_sigma: float = 0.0
+    gyro_gm_tau: float = 0.0
+    accel_gm_sigma: float = 0.0
+    accel_gm_tau: float = 0.0
+    gyro_bias_repeat: float = 0.0
+    accel_bias_repeat: float = 0.0
 
     def __post_init__(self):
         for attr, n in (("gyro_bias", 3), ("gyro_sf", 3), ("gyro_misalignment", 6),
@@ -225,7 +244,7 @@ class SensorErrors:
                 raise ValueError(f"{attr} must be finite")
             arr.setflags(write=False)
             object.__setattr__(self, attr, arr)
-        for attr in ("arw", "vrw"):
+        for attr in _SCALARS:
             v = getattr(self, attr)
             if v is None:  # None means zero, as for the vectors
                 v = 0.0
@@ -237,6 +256,68 @@ class SensorErrors:
             if not math.isfinite(v) or v < 0:
                 raise ValueError(f"{attr} must be a finite number >= 0, got {v!r}")
             object.__setattr__(self, attr, v)
+        for sig, tau in _GM_PAIRS:
+            if getattr(self, sig) > 0 and not getattr(self, tau) > 0:
+                raise ValueError(f"{tau} must be > 0 when {sig} > 0 (a Gauss-Markov process "
+                                 f"needs a correlation time), got {getattr(self, tau)!r}")
+
+    @property
+    def has_markov(self) -> bool:
+        """Whether a Gauss-Markov bias instability is present.
+
+        Returns
+        -------
+        bool
+            True if ``gyro_gm_sigma`` or ``accel_gm_sigma`` is > 0.
+        """
+        return self.gyro_gm_sigma > 0 or self.accel_gm_sigma > 0
+
+    @property
+    def has_repeat(self) -> bool:
+        """Whether a turn-on bias spread is present (a repeatability > 0).
+
+        Returns
+        -------
+        bool
+        """
+        return self.gyro_bias_repeat > 0 or self.accel_bias_repeat > 0
+
+    def markov(self):
+        """The Gauss-Markov terms as arrays per sensor channel.
+
+        Returns
+        -------
+        sigma, tau : numpy.ndarray
+            (6,) each: steady-state standard deviations (gyro x y z in rad/s, accelerometer
+            x y z in m/s^2) and correlation times (s; 0 where the sigma is 0), frame p.
+        """
+        sig = np.repeat([self.gyro_gm_sigma, self.accel_gm_sigma], 3)
+        tau = np.repeat([self.gyro_gm_tau if self.gyro_gm_sigma > 0 else 0.0,
+                         self.accel_gm_tau if self.accel_gm_sigma > 0 else 0.0], 3)
+        return sig, tau
+
+    def turn_on(self, rng: np.random.Generator) -> "SensorErrors":
+        """The errors of one run: the turn-on biases drawn from the repeatability.
+
+        Parameters
+        ----------
+        rng : numpy.random.Generator
+            Source of six standard normal draws (gyro x y z, then accelerometer x y z),
+            taken only when a repeatability is > 0.
+
+        Returns
+        -------
+        SensorErrors
+            ``self`` when there is no turn-on spread; else a copy with
+            ``gyro_bias + gyro_bias_repeat n_g`` and ``accel_bias + accel_bias_repeat n_a``
+            (SI) and both repeatabilities set to 0 (the run's biases are drawn).
+        """
+        if not self.has_repeat:
+            return self
+        n = rng.standard_normal(6)
+        return self.replace(gyro_bias=np.asarray(self.gyro_bias) + self.gyro_bias_repeat * n[:3],
+                            accel_bias=np.asarray(self.accel_bias) + self.accel_bias_repeat * n[3:],
+                            gyro_bias_repeat=0.0, accel_bias_repeat=0.0)
 
     def largest(self, n: int = 3) -> str:
         """The JSON keys with the largest values relative to the ``default`` preset.
@@ -254,11 +335,13 @@ class SensorErrors:
             ``"key = value, ..."`` in engineering units, largest ratio first (``"none"``
             when every value is zero).
         """
-        ref = SensorErrors.from_preset("default").to_dict()
+        ref = dict(PRESETS["lab"], **PRESETS["default"])
         with np.errstate(all="ignore"):
             values = self.to_dict()
         ratios = []
         for key, v in values.items():
+            if key.endswith("_tau_s"):  # time constants are not magnitudes
+                continue
             x = max(abs(float(u)) for u in np.atleast_1d(v))
             r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
             if x > 0:
@@ -286,7 +369,9 @@ class SensorErrors:
         ------
         ValueError
             If ``data`` is not a dict, has an unknown key, a value of the wrong length or
-            type or a non-finite one, or a negative random walk.
+            type or a non-finite one, a negative random walk, sigma, correlation time or
+            repeatability, or a zero correlation time with a sigma > 0 (the message names
+            the key).
         """
         if not isinstance(data, dict):
             raise ValueError(f"sensor errors must be a JSON object, got {type(data).__name__}")
@@ -301,6 +386,15 @@ class SensorErrors:
                 kw[attr] = float(arr[0]) if n == 1 else arr
         if kw.get("arw", 0.0) < 0 or kw.get("vrw", 0.0) < 0:
             raise ValueError("arw_dpsh and vrw_ugpshz must be >= 0")
+        for attr in _LAB_ATTRS:
+            if kw.get(attr, 0.0) < 0:
+                raise ValueError(f"error key {_ATTR_KEY[attr]!r} must be >= 0, got "
+                                 f"{data[_ATTR_KEY[attr]]!r}")
+        for sig, tau in _GM_PAIRS:
+            if kw.get(sig, 0.0) > 0 and not kw.get(tau, 0.0) > 0:
+                raise ValueError(f"error key {_ATTR_KEY[tau]!r} must be > 0 when "
+                                 f"{_ATTR_KEY[sig]!r} is > 0 (the Gauss-Markov correlation "
+                                 f"time), got {data.get(_ATTR_KEY[tau], 0)!r}")
         return cls(**kw)
 
     @classmethod
@@ -309,9 +403,9 @@ class SensorErrors:
 
         Parameters
         ----------
-        name : {"default", "perfect"}
-            ``"default"`` (assumed values, see :data:`DEFAULT_PROVENANCE`) or ``"perfect"``
-            (all zero).
+        name : {"default", "calibrated", "lab", "perfect"}
+            A name of :data:`PRESETS` (:mod:`rinslib.sensor_presets`; where each value
+            comes from: :data:`PROVENANCE`).
 
         Returns
         -------
@@ -375,14 +469,21 @@ class SensorErrors:
     def to_dict(self) -> dict:
         """The JSON dict (engineering units, every key present).
 
+        The laboratory keys (:data:`LAB_KEYS`) are listed only when one of them is nonzero,
+        so that the records of errors without them stay as they were.
+
         Returns
         -------
         dict
             The JSON keys of the module docstring; lists for the vectors, a float for
-            ``arw_dpsh`` and ``vrw_ugpshz``; each value rounded to 12 decimals.
+            ``arw_dpsh``, ``vrw_ugpshz`` and the laboratory terms; each value rounded to 12
+            decimals.
         """
         out = {}
+        lab = any(getattr(self, a) for a in _LAB_ATTRS)
         for key, (attr, n, factor) in _KEYS.items():
+            if key in LAB_KEYS and not lab:
+                continue
             v = np.atleast_1d(getattr(self, attr)) / factor
             vals = [float(round(x, 12)) for x in v]
             out[key] = vals[0] if n == 1 else vals
@@ -435,7 +536,8 @@ class SensorErrors:
         Parameters
         ----------
         **kw
-            New values of attributes (``gyro_bias``, ..., ``arw``, ``vrw``), SI.
+            New values of attributes (``gyro_bias``, ..., ``arw``, ``vrw``, the laboratory
+            terms ``gyro_gm_sigma`` ... ``accel_bias_repeat``), SI.
 
         Returns
         -------
@@ -449,9 +551,7 @@ class SensorErrors:
         ValueError
             If a new value is invalid (see :class:`SensorErrors`).
         """
-        d = {a: getattr(self, a) for a in ("gyro_bias", "gyro_sf", "gyro_misalignment",
-                                            "accel_bias", "accel_sf", "accel_misalignment",
-                                            "arw", "vrw")}
+        d = {a: getattr(self, a) for a in _VECTORS + _SCALARS}
         d.update(kw)
         return SensorErrors(**d)
 
@@ -461,22 +561,25 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            A copy with ``arw = vrw = 0``.
+            A copy with ``arw = vrw = 0`` and no random laboratory term (Gauss-Markov
+            sigmas and turn-on repeatabilities 0; the correlation times kept).
         """
-        return self.replace(arw=0.0, vrw=0.0)
+        return self.replace(arw=0.0, vrw=0.0, gyro_gm_sigma=0.0, accel_gm_sigma=0.0,
+                            gyro_bias_repeat=0.0, accel_bias_repeat=0.0)
 
     def noise_only(self) -> "SensorErrors":
-        """Only the random walks of this object.
+        """Only the random terms of this object.
 
         Returns
         -------
         SensorErrors
-            Zero constant errors, this object's ``arw`` and ``vrw``.
+            Zero constant errors; this object's ``arw``, ``vrw``, Gauss-Markov terms and
+            turn-on repeatabilities.
         """
-        return SensorErrors(arw=self.arw, vrw=self.vrw)
+        return SensorErrors(**{a: getattr(self, a) for a in _SCALARS})
 
     def scaled(self, factor: float) -> "SensorErrors":
-        """Every value (constant errors and random walks) multiplied by ``factor``.
+        """Every magnitude multiplied by ``factor`` (correlation times kept).
 
         Parameters
         ----------
@@ -486,7 +589,9 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            The scaled copy.
+            The scaled copy: constant errors, random walks, Gauss-Markov sigmas and
+            turn-on repeatabilities times ``factor``; ``gyro_gm_tau`` and
+            ``accel_gm_tau`` unchanged.
 
         Raises
         ------
@@ -495,10 +600,9 @@ class SensorErrors:
         """
         if factor < 0:
             raise ValueError("scale factor must be >= 0")
-        return SensorErrors(*(np.asarray(getattr(self, a)) * factor for a in
-                              ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
-                               "accel_sf", "accel_misalignment")),
-                            arw=self.arw * factor, vrw=self.vrw * factor)
+        return SensorErrors(**{a: np.asarray(getattr(self, a)) * factor for a in _VECTORS},
+                            **{a: getattr(self, a) * (1.0 if a.endswith("_tau") else factor)
+                               for a in _SCALARS})
 
     def draw(self, rng: np.random.Generator, mean: "SensorErrors | None" = None) -> "SensorErrors":
         """Constant errors drawn as ``mean + self * N(0, 1)``; used by Monte Carlo case (b).
@@ -515,17 +619,17 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            The drawn constant errors (SI), each value independent; the random walks are
-            those of ``mean`` if given, else of ``self``.
+            The drawn constant errors (SI), each value independent; the random terms
+            (random walks, Gauss-Markov terms, turn-on repeatabilities) are those of
+            ``mean`` if given, else of ``self``.
         """
         out = {}
-        for a in ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
-                  "accel_misalignment"):
+        for a in _VECTORS:
             sd = np.asarray(getattr(self, a))
             mu = np.zeros_like(sd) if mean is None else np.asarray(getattr(mean, a))
             out[a] = mu + sd * rng.standard_normal(sd.shape)
         src = self if mean is None else mean
-        return SensorErrors(**out, arw=src.arw, vrw=src.vrw)
+        return SensorErrors(**out, **{a: getattr(src, a) for a in _SCALARS})
 
     def is_zero(self) -> bool:
         """Whether every error is zero (a perfect IMU).
@@ -533,18 +637,17 @@ class SensorErrors:
         Returns
         -------
         bool
-            True if all constant errors and both random walks are zero.
+            True if all constant errors, both random walks, the Gauss-Markov sigmas and
+            the turn-on repeatabilities are zero.
         """
-        return all(not np.any(getattr(self, a)) for a in (
-            "gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
-            "accel_misalignment")) and self.arw == 0 and self.vrw == 0
+        return all(not np.any(getattr(self, a)) for a in _VECTORS) and all(
+            getattr(self, a) == 0 for a in _SCALARS if not a.endswith("_tau"))
 
     def __eq__(self, other):
         if not isinstance(other, SensorErrors):
             return NotImplemented
         return all(np.array_equal(np.atleast_1d(getattr(self, a)), np.atleast_1d(getattr(other, a)))
-                   for a in ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
-                             "accel_sf", "accel_misalignment", "arw", "vrw"))
+                   for a in _VECTORS + _SCALARS)
 
     def __hash__(self):
         return hash(self.to_json())
@@ -572,3 +675,24 @@ def load_errors(source) -> SensorErrors:
         As :meth:`SensorErrors.from_json`.
     """
     return SensorErrors.from_json(source)
+
+
+def provenance(errors) -> dict | None:
+    """Where each value of sensor errors comes from, when they are a preset.
+
+    Parameters
+    ----------
+    errors : SensorErrors
+        The errors (SI).
+
+    Returns
+    -------
+    dict or None
+        JSON key -> provenance text (:data:`PROVENANCE`) of the first preset equal to
+        ``errors`` (``default``, ``calibrated``, ``lab``; ``perfect`` gives ``{}``), or
+        ``None`` when the errors are no preset (e.g. a user's file).
+    """
+    for name in PRESETS:
+        if SensorErrors.from_preset(name) == errors:
+            return dict(PROVENANCE[name])
+    return None

@@ -11,8 +11,15 @@ batching, the thread count and the run order.
 
 Error injection (p frame, per sample of length dt; ``M = dK + dA``)::
 
-    dtheta_meas = (I + M_g) dtheta + b_g dt + arw sqrt(dt) n1,    n1 ~ N(0, I)
-    dv_meas     = (I + M_a) dv     + b_a dt + vrw sqrt(dt) n2,    n2 ~ N(0, I)
+    dtheta_meas = (I + M_g) dtheta + (b_g + m_g) dt + arw sqrt(dt) n1,    n1 ~ N(0, I)
+    dv_meas     = (I + M_a) dv     + (b_a + m_a) dt + vrw sqrt(dt) n2,    n2 ~ N(0, I)
+
+with ``m`` the first-order Gauss-Markov bias instability of :mod:`rinslib.sensors` (zero
+when absent), discretised exactly per sample (``m_{k+1} = e m_k + sigma sqrt(1 - e^2) w``,
+``e = exp(-dt/tau)``, stationary start; the private kernel module ``rinslib._kernel``)
+from its own stream keyed by :func:`markov_keys`. The turn-on biases are drawn per run from
+the key by :func:`run_errors` before the call (``b_g`` is then the run's bias);
+:func:`measured_increments` gives the injected increments of a run outside the navigation.
 
 Navigation (Savage 1998, two-sample algorithms; PSINS ``cnscl.m``/``insupdate.m``), update
 interval T = 2 dt, samples (a1, v1), (a2, v2)::
@@ -57,9 +64,10 @@ import threading
 
 import numpy as np
 
-from ._kernel import LANES, N_PAR, navigate_lanes, splitmix_normals
+from ._kernel import LANES, N_PAR, measured_lane, navigate_lanes, splitmix_normals
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
+           "markov_keys", "run_errors", "turn_on_generator", "measured_increments",
            "check_outputs",
            "LANES", "SIMD_LANES", "N_PAR", "splitmix_normals", "dcm_to_quat",
            "MAX_UPDATE_ANGLE"]
@@ -159,8 +167,10 @@ def ensure_compiled():
             llvm.set_option("rinslib", f"--force-vector-width={w}")
             try:
                 navigate_lanes(np.zeros((1, 3)), np.zeros((1, 3)), 0, 0.01, np.zeros((N_PAR, 1)),
-                               np.zeros(1, dtype=np.uint64), 0.5, 0.5, 0.0,
-                               np.array([1.0, 0.0, 0.0, 0.0]), np.array([6.4e6, 0.0067, 7e-5]),
+                               np.zeros(1, dtype=np.uint64), np.zeros(1, dtype=np.uint64),
+                               0.5, 0.5, 0.0,
+                               np.array([1.0, 0.0, 0.0, 0.0]), np.zeros(2),
+                               np.array([6.4e6, 0.0067, 7e-5]),
                                2, np.zeros((1, 3, 3)), np.zeros((1, 1, 7)))
             finally:
                 llvm.set_option("rinslib", "--force-vector-width=0")
@@ -168,11 +178,12 @@ def ensure_compiled():
 
 
 def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, dec, cbp_out,
-             out):
+             out, v0=None):
     """Run ``len(keys)`` navigation solutions side by side (checked wrapper of the kernel).
 
     Checks the shapes and types, compiles the kernel (:func:`ensure_compiled`) and calls
-    :func:`navigate_lanes` (the numba kernel of ``rinslib._kernel``).
+    :func:`navigate_lanes` (the numba kernel of ``rinslib._kernel``), with the
+    Gauss-Markov stream keys :func:`markov_keys` of ``keys``.
 
     Parameters
     ----------
@@ -184,9 +195,7 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
     dt : float
         IMU sample interval (s).
     par : numpy.ndarray
-        (26, W) per-lane parameters (:func:`lane_parameters`): rows 0-8 ``M_g`` (row-major),
-        9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)``
-        (rad), 25 ``vrw sqrt(dt)`` (m/s).
+        (32, W) per-lane parameters (:func:`lane_parameters`).
     keys : numpy.ndarray
         (W,) uint64 noise keys.
     lat0, lon0, h : float
@@ -202,12 +211,17 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
     out : numpy.ndarray
         (W, n_out, 7) float64, C-contiguous, written in place: latitude, longitude error (m),
         east, north velocity error (m/s), roll, pitch, yaw error (rad).
+    v0 : array_like, optional
+        Initial ``(v_E, v_N)`` (m/s) of every lane; default zero.
 
     Returns
     -------
     int
         The number of IMU samples per run (``2 n_steps``).
     """
+    v0 = np.zeros(2) if v0 is None else _c(v0).reshape(-1)
+    if v0.shape != (2,) or not np.all(np.isfinite(v0)):
+        raise ValueError("v0 must be two finite numbers (v_E, v_N in m/s)")
     keys = _c(keys, np.uint64).reshape(-1)
     w = keys.shape[0]
     if not 1 <= w <= LANES:
@@ -222,8 +236,118 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
         raise ValueError("out must be a writeable C-contiguous float64 array")
     ensure_compiled()
     return navigate_lanes(_c(dth_tab), _c(dv_tab), int(n_steps), float(dt), _c(par), keys,
-                          float(lat0), float(lon0), float(h), _c(q0), _c(earth), int(dec),
-                          _c(cbp_out), out)
+                          markov_keys(keys), float(lat0), float(lon0), float(h), _c(q0), v0,
+                          _c(earth), int(dec), _c(cbp_out), out)
+
+
+def markov_keys(keys) -> np.ndarray:
+    """The keys of the Gauss-Markov streams of runs with given noise keys.
+
+    Parameters
+    ----------
+    keys : array_like
+        (W,) uint64 noise keys of the runs.
+
+    Returns
+    -------
+    numpy.ndarray
+        (W,) uint64: the first 64-bit word of ``numpy.random.SeedSequence([key, 0x474D])``
+        for each key (a stream unrelated to the noise stream, a function of the key only).
+    """
+    keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
+    return np.array([np.random.SeedSequence([int(k), 0x474D]).generate_state(1, np.uint64)[0]
+                     for k in keys], dtype=np.uint64)
+
+
+def turn_on_generator(key) -> np.random.Generator:
+    """The generator of a run's turn-on biases.
+
+    Parameters
+    ----------
+    key : int
+        The run's uint64 noise key (:func:`rinslib.montecarlo.run_keys`).
+
+    Returns
+    -------
+    numpy.random.Generator
+        ``numpy.random.default_rng(numpy.random.SeedSequence([key, 0x544F]))``: a stream
+        that depends on the key only (not on the batch, the thread or the case).
+    """
+    return np.random.default_rng(np.random.SeedSequence([int(np.uint64(key)), 0x544F]))
+
+
+def run_errors(errors: SensorErrors, key) -> SensorErrors:
+    """The sensor errors of the run with noise key ``key``: its turn-on biases drawn.
+
+    What :func:`rinslib.montecarlo.simulate_batch` navigates with (and what an alignment before the same run
+    must see): :meth:`rinslib.sensors.SensorErrors.turn_on` with :func:`turn_on_generator`.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors
+        The errors (SI); ``gyro_bias_repeat`` and ``accel_bias_repeat`` give the spread.
+    key : int
+        The run's uint64 noise key.
+
+    Returns
+    -------
+    rinslib.sensors.SensorErrors
+        ``errors`` itself without a turn-on spread; else a copy with the run's biases
+        (``b + repeat N(0, I)``, SI) and the repeatabilities set to 0.
+    """
+    if not errors.has_repeat:
+        return errors
+    return errors.turn_on(turn_on_generator(key))
+
+
+def measured_increments(errors, dtheta, dv, dt, n, key, block: int = 1):
+    """The erroneous IMU increments of one run, as the kernel injects them.
+
+    The run's turn-on biases are drawn from its key (:func:`run_errors`), then every error
+    term of :func:`lane_parameters` (scale factors, misalignments, biases, the Gauss-Markov
+    bias instability of the key's second stream, white noise of the key's stream) is applied
+    to the error-free increments with the same operations as :func:`navigate` (bitwise the
+    same per-sample values; the private kernel module ``rinslib._kernel``).
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors
+        The sensor errors (SI; with their turn-on spread).
+    dtheta, dv : array_like
+        (n_tab, 3) error-free increments in p (rad, m/s), read cyclically (e.g. one row
+        for a static base).
+    dt : float
+        IMU sample interval (s).
+    n : int
+        Number of samples from the start of the run (a multiple of ``block``).
+    key : int
+        The run's uint64 noise key (:func:`rinslib.montecarlo.run_keys`).
+    block : int
+        Sum the increments over blocks of this many samples (1 = every sample).
+
+    Returns
+    -------
+    dth_meas, dv_meas : numpy.ndarray
+        (n // block, 3) measured angle (rad) and velocity (m/s) increments in p.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not a positive multiple of ``block`` or the tables are not (n_tab, 3).
+    """
+    n, block = int(n), int(block)
+    if n < 1 or block < 1 or n % block:
+        raise ValueError(f"n ({n}) must be a positive multiple of block ({block})")
+    dth_tab, dv_tab = _c(dtheta).reshape(-1, 3), _c(dv).reshape(-1, 3)
+    if dth_tab.shape != dv_tab.shape or not len(dth_tab):
+        raise ValueError("dtheta and dv must be (n_tab, 3) tables of the same length")
+    key = np.uint64(key)
+    par = lane_parameters([run_errors(errors, key)], dt)[:, 0].copy()
+    dth, dvm = np.empty((n, 3)), np.empty((n, 3))
+    measured_lane(dth_tab, dv_tab, n, par, key, markov_keys([key])[0], dth, dvm)
+    if block > 1:
+        dth, dvm = (x.reshape(-1, block, 3).sum(axis=1) for x in (dth, dvm))
+    return dth, dvm
 
 
 def lane_parameters(errors_list, dt):
@@ -239,8 +363,10 @@ def lane_parameters(errors_list, dt):
     Returns
     -------
     numpy.ndarray
-        (26, W): rows 0-8 ``M_g = diag(s_g) + dA_g`` (row-major), 9-11 ``b_g dt`` (rad),
+        (32, W): rows 0-8 ``M_g = diag(s_g) + dA_g`` (row-major), 9-11 ``b_g dt`` (rad),
         12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)``
+        (m/s), 26-28 the gyro Gauss-Markov ``e = exp(-dt/tau)``, ``sigma dt sqrt(1 - e^2)``
+        and ``sigma dt`` (rad; zeros without it), 29-31 the same for the accelerometers
         (m/s).
 
     Raises
@@ -264,6 +390,13 @@ def _lane(par, i, e, dt):
     par[21:24, i] = np.asarray(e.accel_bias) * dt
     par[24, i] = e.arw * math.sqrt(dt)
     par[25, i] = e.vrw * math.sqrt(dt)
+    for row, sig, tau in ((26, e.gyro_gm_sigma, e.gyro_gm_tau),
+                          (29, e.accel_gm_sigma, e.accel_gm_tau)):
+        if sig > 0:
+            ee = math.exp(-dt / tau)
+            par[row, i] = ee
+            par[row + 1, i] = sig * dt * math.sqrt(-math.expm1(-2.0 * dt / tau))
+            par[row + 2, i] = sig * dt
     if not np.all(np.isfinite(par[:, i])):
         raise ValueError("sensor errors too large: their per-sample values overflow a "
                          f"float (largest: {e.largest()})")

@@ -109,3 +109,68 @@ def test_sensor_json_accepts_numpy_scalars_and_refuses_huge_integers():
         SensorErrors.from_json({"gyro_bias_dph": [10 ** 400, 0, 0]})
     with pytest.raises(ValueError, match="gyro_bias_dph.*list of 3 numbers"):
         SensorErrors.from_json({"gyro_bias_dph": [True, 0, 0]})
+
+
+# ---- laboratory terms ------------------------------------------------------------------------
+def test_lab_preset_units_provenance_and_json():
+    from rinslib.sensors import LAB_KEYS, LAB_PROVENANCE, PROVENANCE, provenance
+    e = SensorErrors.from_preset("lab")
+    assert math.isclose(e.gyro_gm_sigma, 0.003 * DPH) and e.gyro_gm_tau == 1800.0
+    assert math.isclose(e.accel_bias_repeat, 20 * UG) and np.allclose(e.accel_bias, 50 * UG)
+    assert np.allclose(e.gyro_sf, 2e-6) and np.allclose(e.gyro_misalignment, 1.5 * ARCSEC)
+    assert e.has_markov and e.has_repeat and not e.is_zero()
+    # every value has a provenance; only the accelerometer class is the paper's
+    assert set(LAB_PROVENANCE) == set(e.to_dict())
+    assert [k for k, v in LAB_PROVENANCE.items() if v.startswith("paper")] == ["accel_bias_ug"]
+    assert provenance(e) == LAB_PROVENANCE and provenance(e.scaled(2)) is None
+    assert provenance(SensorErrors.from_preset("default")) == PROVENANCE["default"]
+    assert SensorErrors.from_json(e.to_json()) == e
+    # absent lab terms leave the JSON record as it was
+    assert not set(LAB_KEYS) & set(SensorErrors.from_preset("default").to_dict())
+    sig, tau = e.markov()
+    assert np.allclose(sig, np.repeat([0.003 * DPH, 5 * UG], 3)) and np.all(tau == 1800.0)
+    # variants: noise-free keeps no random term, scaling keeps the correlation times
+    det = e.deterministic()
+    assert not det.has_markov and not det.has_repeat and det.arw == 0
+    s2 = e.scaled(2.0)
+    assert s2.gyro_gm_tau == 1800.0 and math.isclose(s2.gyro_bias_repeat, 2 * e.gyro_bias_repeat)
+    assert e.noise_only().gyro_gm_sigma == e.gyro_gm_sigma and not np.any(e.noise_only().gyro_bias)
+    drawn = SensorErrors.from_preset("default").draw(np.random.default_rng(0), mean=e.noise_only())
+    assert drawn.accel_gm_sigma == e.accel_gm_sigma
+
+
+def test_turn_on_draw():
+    e = SensorErrors(gyro_bias=[1e-7] * 3, gyro_bias_repeat=1e-8, accel_bias_repeat=1e-4)
+    rng = np.random.default_rng(3)
+    draws = [e.turn_on(rng) for _ in range(3000)]
+    g = np.array([d.gyro_bias for d in draws])
+    a = np.array([d.accel_bias for d in draws])
+    assert abs(g.std() / 1e-8 - 1) < 0.04 and abs(g.mean() / 1e-7 - 1) < 0.01
+    assert abs(a.std() / 1e-4 - 1) < 0.04
+    assert not draws[0].has_repeat
+    plain = SensorErrors(gyro_bias=[1e-7] * 3)
+    assert plain.turn_on(rng) is plain
+
+
+@pytest.mark.parametrize("bad, msg", [
+    ({"gyro_gm_sigma_dph": -0.01, "gyro_gm_tau_s": 100}, "'gyro_gm_sigma_dph' must be >= 0"),
+    ({"accel_gm_sigma_ug": 5, "accel_gm_tau_s": -1}, "'accel_gm_tau_s' must be >= 0"),
+    ({"accel_gm_sigma_ug": 5}, "'accel_gm_tau_s' must be > 0 when 'accel_gm_sigma_ug'"),
+    ({"gyro_gm_sigma_dph": 0.01, "gyro_gm_tau_s": 0}, "'gyro_gm_tau_s' must be > 0"),
+    ({"gyro_gm_sigma_dph": float("nan"), "gyro_gm_tau_s": 1}, "gyro_gm_sigma_dph.*non-finite"),
+    ({"gyro_bias_repeat_dph": -1}, "'gyro_bias_repeat_dph' must be >= 0"),
+    ({"accel_bias_repeat_ug": float("inf")}, "accel_bias_repeat_ug.*non-finite"),
+    ({"gyro_gm_tau_s": [1, 2]}, "gyro_gm_tau_s.*one value"),
+    ('{"gyro_gm_sigma_dph": NaN, "gyro_gm_tau_s": 1}', "non-finite"),
+])
+def test_bad_lab_terms(bad, msg):
+    with pytest.raises(ValueError, match=msg):
+        SensorErrors.from_json(bad)
+
+
+def test_bad_lab_attributes():
+    with pytest.raises(ValueError, match="gyro_gm_tau must be > 0 when gyro_gm_sigma > 0"):
+        SensorErrors(gyro_gm_sigma=1e-8)
+    with pytest.raises(ValueError, match="accel_bias_repeat must be a finite number >= 0"):
+        SensorErrors(accel_bias_repeat=-1.0)
+    assert SensorErrors(gyro_gm_tau=10.0).is_zero()

@@ -222,3 +222,109 @@ def test_api_bad_input():
     for kw in ({"runs": 0}, {"runs": -3}, {"runs": 2.5}, {"case": "x"}, {"metric": "x"}):
         with pytest.raises(ValueError):
             run_monte_carlo(cfg, PERFECT, **({"runs": 1} | kw))
+
+
+# ---- laboratory terms (Gauss-Markov bias instability, turn-on biases) ----------------------
+def _static_increments(e, keys, n, dt=0.01):
+    from rinslib.strapdown import measured_increments
+    tab = SimConfig(None, hours=60 / 3600, imu_rate=1 / dt).truth()
+    err = []
+    for k in keys:
+        dth, dv = measured_increments(e, tab.dtheta, tab.dv, dt, n, k)
+        err.append(np.hstack([dth - tab.dtheta[0], dv - tab.dv[0]]) / dt)
+    return np.array(err)                                                    # (runs, n, 6)
+
+
+def test_gauss_markov_process_statistics():
+    """Gauss-Markov bias alone (no noise): over 3000 runs the stationary variance is sigma^2
+    at every time and the correlation at lag dt_L is exp(-dt_L / tau), within the sampling
+    error (3000 runs: 2.6 % on a variance; checked at 4 sigma)."""
+    sg, sa, tau = 0.02 * DPH, 30 * UG, 2.0
+    e = SensorErrors(gyro_gm_sigma=sg, gyro_gm_tau=tau, accel_gm_sigma=sa, accel_gm_tau=tau)
+    keys, _ = run_keys(11, 3000)
+    m = _static_increments(e, keys, 301)
+    sig = np.repeat([sg, sa], 3)
+    se = 4 * math.sqrt(2 / 3000)
+    for j in (0, 150, 300):
+        assert np.all(np.abs(m[:, j].var(axis=0) / sig ** 2 - 1) < se)
+    for lag in (100, 300):                                   # 1 s and 3 s
+        rho = (m[:, 0] * m[:, lag]).mean(axis=0) / sig ** 2
+        assert np.all(np.abs(rho - math.exp(-lag * 0.01 / tau)) < 4 / math.sqrt(3000))
+    assert abs(np.corrcoef(m[:, 0, 0], m[:, 0, 1])[0, 1]) < 4 / math.sqrt(3000)
+
+
+def test_turn_on_biases_drawn_per_run_from_the_key():
+    from rinslib.montecarlo import run_errors
+    e = SensorErrors(gyro_bias=[0.01 * DPH] * 3, gyro_bias_repeat=0.005 * DPH,
+                     accel_bias_repeat=20 * UG)
+    keys, _ = run_keys(5, 2000)
+    b = np.array([np.r_[run_errors(e, k).gyro_bias, run_errors(e, k).accel_bias] for k in keys])
+    assert np.all(np.abs(b[:, :3].mean(axis=0) / (0.01 * DPH) - 1) < 4 * 0.5 / math.sqrt(2000))
+    sd = b.std(axis=0) / np.repeat([0.005 * DPH, 20 * UG], 3)
+    assert np.all(np.abs(sd - 1) < 4 / math.sqrt(2 * 2000))
+    assert run_errors(e, keys[3]) == run_errors(e, keys[3])
+    assert not run_errors(e, keys[3]).has_repeat
+    plain = SensorErrors.from_preset("default")
+    assert run_errors(plain, keys[0]) is plain
+    # the drawn bias is what the kernel navigates with: a turn-on spread alone (no noise)
+    cfg = SimConfig(None, hours=60 / 3600, imu_rate=20)
+    out = simulate_batch(cfg, [e.deterministic().replace(gyro_bias_repeat=0.5 * DPH)] * 2,
+                         keys[:2])
+    ref = simulate_batch(cfg, [run_errors(e.deterministic().replace(gyro_bias_repeat=0.5 * DPH),
+                                          k) for k in keys[:2]], keys[:2])
+    assert np.array_equal(out, ref) and not np.array_equal(out[0], out[1])
+
+
+def test_kernel_injects_the_measured_increments():
+    """Static, non-rotating, 10 s: the yaw error is the integral of the z-gyro error
+    (Earth-rate coupling below 1 % here); the kernel's and measured_increments' processes are
+    the same realisation."""
+    e = SensorErrors(gyro_gm_sigma=0.5 * DPH, gyro_gm_tau=100.0, gyro_bias_repeat=0.3 * DPH)
+    cfg = SimConfig(None, hours=10 / 3600, imu_rate=100)
+    keys, _ = run_keys(0, 4)
+    out = simulate_batch(cfg, [e] * 4, keys)
+    dz = _static_increments(e, keys, 1000)[:, :, 2].sum(axis=1) * 0.01
+    assert np.all(np.abs(out[:, 0, 6] - dz) < 0.01 * np.abs(dz).max())
+    assert np.std(dz) > 0
+
+
+def test_lab_terms_deterministic_and_lane_independent():
+    cfg = _small_cfg()
+    e = SensorErrors.from_preset("lab")
+    ref = run_monte_carlo(cfg, e, runs=9, seed=7, executor=ThreadPoolExecutor(1)).outputs
+    with ThreadPoolExecutor(2) as ex:
+        out = run_monte_carlo(cfg, e, runs=9, seed=7, executor=ex, runs_per_task=2).outputs
+    assert np.array_equal(out, ref)
+    keys, _ = run_keys(7, 9)
+    assert np.array_equal(simulate_batch(cfg, [e], keys[4:5])[0], ref[4])
+    # a run without the lab terms is the same alone and in a batch with lab runs; a correlation
+    # time without a sigma changes nothing
+    plain = SensorErrors.from_preset("default")
+    mixed = simulate_batch(cfg, [e, plain, e], keys[:3])
+    alone = simulate_batch(cfg, [plain.replace(gyro_gm_tau=50.0)], keys[1:2])
+    assert np.array_equal(mixed[1], alone[0])
+    assert np.array_equal(mixed[0], ref[0])
+    # case b keeps the lab terms of the mean
+    b = run_monte_carlo(cfg, e, runs=3, seed=7, case="b")
+    assert np.all(b.indicators().std(axis=0) > 0)
+
+
+def test_initial_attitude_and_velocity_errors():
+    err = (20 * ARCSEC, -30 * ARCSEC, 100 * ARCSEC)
+    cfg = SimConfig(get_scheme("option1"), hours=20 / 3600, imu_rate=100,
+                    initial_attitude_error=err)
+    out = simulate_run(cfg, PERFECT)
+    assert np.allclose(out[0, 4:], err, rtol=2e-3)
+    vel = SimConfig(get_scheme("option1"), hours=20 / 3600, imu_rate=100,
+                    initial_velocity_error=(0.01, -0.02))
+    out = simulate_run(vel, PERFECT)                    # Coriolis: 2 W_U v t ~ 1e-3 relative
+    assert np.allclose(out[0, 2:4], (0.01, -0.02), rtol=3e-3)
+    assert np.allclose(out[0, 0:2], (-0.02 * 10, 0.01 * 10), rtol=3e-3)  # N, E distance
+    assert cfg.initial_attitude_error == tuple(err) and hash(cfg)
+    base = SimConfig(get_scheme("option1"), hours=20 / 3600, imu_rate=100)
+    assert np.array_equal(SimConfig(get_scheme("option1"), hours=20 / 3600, imu_rate=100,
+                                    initial_attitude_error=(0, 0, 0)).initial_quaternion(),
+                          base.initial_quaternion())
+    for bad in ((1.0, 2.0), (0, float("nan"), 0), "x"):
+        with pytest.raises(ValueError, match="initial_attitude_error"):
+            SimConfig(get_scheme("option1"), initial_attitude_error=bad)
