@@ -32,7 +32,7 @@ MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properti
            "report.budget", "design", "design.movetable", "design.constraints", "design.blocks",
            "design.search", "design.objectives", "design.reconstruct", "report.design",
            "report.scheme_report", "cli.tables", "cli.options", "cli.report",
-           "cli.output"]
+           "cli.output", "design.navigation"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)
