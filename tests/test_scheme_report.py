@@ -163,3 +163,18 @@ def test_progress_over_the_stages_on_a_terminal_only(report_cli, tmp_path, capsy
     monkeypatch.setattr(sys.stderr, "isatty", lambda: False, raising=False)
     assert report_cli(argv) == 0
     assert capsys.readouterr().err == ""
+
+
+def test_the_assumptions_name_the_matching_sensor_preset():
+    import numpy as np
+
+    from rinslib.report.scheme_report import sensor_errors_source
+    from rinslib.sensors import PRESETS, SensorErrors
+
+    for name in PRESETS:
+        text = sensor_errors_source(SensorErrors.from_preset(name))
+        assert text.startswith(f"the <code>{name}</code> preset: "), (name, text)
+    cal = SensorErrors.from_preset("calibrated")
+    assert "1.5 arcsec" in sensor_errors_source(cal)
+    mine = cal.replace(gyro_sf=np.array([3e-6, 2e-6, 2e-6]))
+    assert sensor_errors_source(mine) == "given by the user (<code>--imu</code>)"

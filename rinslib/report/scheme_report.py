@@ -20,7 +20,8 @@ import pandas as pd
 from ..units import INDICATOR_NAMES
 from .plotting import book_table, scheme_label, use_book_style
 
-__all__ = ["scheme_budget", "option_evaluations", "figure_img", "scheme_report_html"]
+__all__ = ["scheme_budget", "option_evaluations", "figure_img", "sensor_errors_source",
+           "scheme_report_html"]
 
 CITATION = ("Chen et al., dual-axis rotation modulation schemes for rotational INS, "
             "Sensors 2026, 26(6), 1796")
@@ -192,16 +193,47 @@ def _budget_frame(b: dict) -> pd.DataFrame:
     return budget_frame(b)
 
 
-def _assumptions(evaluation, options) -> str:
-    from ..sensors import SensorErrors
+PRESET_TEXTS = {
+    "default": "assumed inertial-grade values (the paper's 50 µg accelerometer bias; the "
+               "other values are not given by the paper)",
+    "calibrated": "assumed values of a calibrated IMU (misalignments 1.5 arcsec, scale "
+                  "factors 2 ppm; biases and noise as the default preset)",
+    "perfect": "every error zero",
+}
+"""What the assumptions box says of a sensor-error preset (another preset: "assumed values")."""
 
+
+def sensor_errors_source(errors) -> str:
+    """Where the report's sensor errors come from, as HTML: the matching preset, or the user.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors
+        The evaluated sensor errors (SI).
+
+    Returns
+    -------
+    str
+        ``"the <code>NAME</code> preset: ..."`` for the first preset of
+        :data:`rinslib.sensors.PRESETS` equal to ``errors`` (``--preset NAME`` or ``--imu
+        NAME``), described by :data:`PRESET_TEXTS`; else ``"given by the user
+        (<code>--imu</code>)"``.
+    """
+    from ..sensors import PRESETS, SensorErrors
+
+    given = errors.to_dict()
+    for name in PRESETS:
+        if SensorErrors.from_preset(name).to_dict() == given:
+            what = PRESET_TEXTS.get(name, "assumed values (the conventions chapter)")
+            return f"the <code>{html.escape(name)}</code> preset: {what}"
+    return "given by the user (<code>--imu</code>)"
+
+
+def _assumptions(evaluation, options) -> str:
     st = evaluation.settings
     site = st["site"]
-    default = SensorErrors.from_preset("default").to_dict()
     errs = evaluation.errors.to_dict()
-    which = ("the <code>default</code> preset: assumed inertial-grade values (the paper's "
-             "50 µg accelerometer bias; the other values are not given by the paper)"
-             if errs == default else "given by the user (<code>--imu</code>)")
+    which = sensor_errors_source(evaluation.errors)
     err_text = ", ".join(f"{k} = {v}" for k, v in errs.items())
     prov = "".join(f"<li>{html.escape(scheme_label(o.scheme))}</li>" for o in options)
     return f"""
