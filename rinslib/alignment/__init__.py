@@ -1,0 +1,454 @@
+"""Static initial alignment before the navigation: analytic coarse alignment, then a Kalman
+filter with zero-velocity measurements, with the turntable still at the scheme's first stop.
+
+Setting (frames of :mod:`rinslib.imu_truth`): the carrier is static, level and heading north
+(``C_b^n = I``); the IMU frame p sits on the turntable at the orientation where the
+navigation starts (``t = 0`` of :class:`rinslib.turntable.Trajectory`, which honours the
+scheme's start position and axis assignment), and the turntable does not move during the
+alignment. The true inputs are then constant: ``omega^p = C_n^p omega_ie^n`` and
+``f^p = C_n^p (0, 0, g)``.
+
+IMU outputs: the erroneous increments of the navigation kernel (:mod:`rinslib.strapdown`:
+scale factors, misalignments, biases, Gauss-Markov bias instability and white noise of
+:func:`rinslib.strapdown.lane_parameters`, counter-based noise keyed per run). The coarse
+phase sums them over its window (:func:`rinslib.strapdown.measured_increments`, bitwise the
+kernel's injection); the fine phase runs the kernel itself (:func:`rinslib.strapdown.navigate`
+on a one-row periodic truth table, initial attitude from the coarse phase), whose east and
+north velocity at every filter step are the zero-velocity measurements.
+
+Coarse alignment (analytic double-vector method, TRIAD; Titterton & Weston 2004, 2nd ed.,
+ch. 10, strapdown system alignment; Groves 2013, 2nd ed., sec. 5.6, initialisation and
+alignment): from the mean specific force
+``f`` and angular rate ``w`` over the coarse window, with ``v1 = f/|f|``,
+``v2 = f x w/|f x w|``, ``v3 = v1 x v2`` in p and the same construction on
+``(0, 0, g)`` and ``omega_ie^n`` in n::
+
+    C_p^n = [v1^n v2^n v3^n] [v1^p v2^p v3^p]^T
+
+Its errors (the psi-angle convention of :mod:`rinslib.errormodel`,
+``C_computed = (I - [phi x]) C_true``; ``eps^n = C_p^n (M_g omega^p + b_g)`` and
+``nabla^n = C_p^n (M_a f^p + b_a)`` the equivalent static biases in n; ``w_N = omega_ie cos L``,
+``w_U = omega_ie sin L``) follow from the levelled ``f^n`` having no horizontal component and
+the computed Earth rate no east component::
+
+    phi_E = -nabla_N / g,   phi_N = nabla_E / g,   phi_U = -eps_E / w_N + tan L phi_N
+
+(plus the same expressions of the mean noise over the window). In the indicator convention
+(roll ``= -phi_N``, pitch ``= -phi_E``, yaw ``= -phi_U``, :func:`rinslib.errormodel.output_matrix`):
+roll ``= -nabla_E/g``, pitch ``= +nabla_N/g``, yaw ``= eps_E/(omega_ie cos L) - tan L nabla_E/g``.
+
+Fine alignment: a 12-state Kalman filter at a fixed step (default 1 s) on the static-base error
+model of :mod:`rinslib.errormodel.system` -- all seven :data:`~rinslib.errormodel.STATES`
+(phi_E, phi_N, phi_U, dv_E, dv_N, dL, dlon: the kernel integrates position, so dL and dlon
+are kept) -- augmented with the equivalent biases in n, ``eps_E, eps_N, eps_U, nabla_E,
+nabla_N``, as random constants entering through :func:`~rinslib.errormodel.input_matrix`
+(``x_dot = F x + G (eps, nabla)``), discretised with :func:`~rinslib.errormodel.van_loan`
+(process noise from the tuning's ARW and VRW). Measurement: the navigation's east and north
+velocity (the true velocity is zero), ``z = (dv_E, dv_N) + noise``. Observability on a static
+base (Bar-Itzhack & Berman 1988, J. Guidance 11(3)): ``nabla_E`` is not separable from the
+tilt phi_N and ``eps_E`` not from the heading; ``nabla_N`` is separable from phi_E only
+through the elevation of the Earth-rate vector, i.e. only by gyros better than
+``omega_ie cos L nabla_N / g`` (6e-5 deg/h for 50 ug). The filter carries all five biases,
+with their priors, so that its covariance keeps the floors ``sigma_nabla / g`` (tilt) and
+``sigma_eps / (omega_ie cos L)`` (heading) instead of claiming to remove them; its initial
+covariance is the linearised coarse error above (correlated with the biases,
+:func:`initial_covariance`). The filter runs open loop on the kernel's free navigation
+(its errors stay at arc-minutes, well inside the linear model); the estimate of phi at the
+end corrects the final attitude, ``C_p^n = exp([phi_hat x]) C_p^n,INS``. The navigation
+afterwards starts from :attr:`Alignment.initial_state` with zero velocity at the surveyed
+site; the bias estimates are reported, not fed back (the observable ``eps_N``, ``eps_U`` do
+not set the heading).
+
+Turn-on biases and bias instability (:class:`rinslib.sensors.SensorErrors` lab terms): the
+run's turn-on biases are drawn once, :func:`rinslib.strapdown.run_errors` with the coarse
+key; :attr:`Alignment.errors` holds the drawn values, so a navigation with them continues
+the same power-on (pass already drawn errors to use a run's own draw). The Gauss-Markov
+instability is injected by the kernel in each phase from that phase's key (a stationary
+start in each; the filter treats it as part of the bias prior, not as extra states).
+
+Random streams: ``numpy.random.SeedSequence(seed, spawn_key=(ALIGNMENT_SPAWN,))`` spawns the
+coarse key (noise, bias instability and turn-on draw of the coarse window), the fine key (the
+kernel's streams of the fine window) and a generator for the optional base disturbance
+(:func:`alignment_keys`); the navigation's own streams (:func:`rinslib.montecarlo.run_keys`,
+children ``(i,)`` of the same seed) never coincide with them. Same seed, same result.
+
+The errors left by the alignment follow from the equivalent biases at the first stop: they
+are absorbed into the initial attitude, where the rotation that starts afterwards cannot
+modulate them. SI inside: rad, m/s, s.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from ..earth import DEFAULT_SITE, WGS84, Earth, Site
+from ..imu_truth import true_inputs
+from ..schemes import Scheme
+from ..sensors import SensorErrors
+from ..strapdown import (dcm_to_quat, lane_parameters, measured_increments, navigate,
+                         run_errors)
+from ..turntable import Trajectory, Turntable
+from ..units import ARCSEC, MINUTE
+from ..validation import check_budget, nonnegative_integer, nonnegative_number, positive_number
+from .coarse import coarse_alignment, coarse_error_map, euler_dcm, euler_errors
+from .tuning import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, filter_model,
+                     initial_covariance, level_design)
+
+__all__ = ["align", "Alignment", "AlignmentTuning", "AlignmentHistory", "InitialState",
+           "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
+           "euler_errors", "euler_dcm", "filter_model", "initial_covariance", "FILTER_STATES",
+           "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment"]
+
+ALIGNMENT_SPAWN = 2 ** 32 - 1
+"""First spawn-key word of the alignment's random streams (never a run index)."""
+_SECONDS_PER_STEP = 1.2e-4      # measured cost of one filter step (12 states), for the budget
+_SAMPLES_PER_S = 1.5e7          # kernel throughput (as rinslib.montecarlo assumes)
+
+
+# -- results ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class InitialState:
+    """What the navigation starts from after the alignment.
+
+    Parameters
+    ----------
+    quaternion : numpy.ndarray
+        (4,) unit quaternion (w, x, y, z) of the estimated ``C_p^n``
+        (:func:`rinslib.strapdown.dcm_to_quat`), the kernel's ``q0``.
+    dcm : numpy.ndarray
+        (3, 3) the estimated ``C_p^n``.
+    velocity : numpy.ndarray
+        (3,) ENU velocity (m/s): zero (the base is known to be static).
+    lat, lon, h : float
+        The surveyed site (rad, rad, m): the position is not estimated.
+    """
+
+    quaternion: np.ndarray
+    dcm: np.ndarray
+    velocity: np.ndarray
+    lat: float
+    lon: float
+    h: float
+
+
+@dataclass(frozen=True)
+class AlignmentHistory:
+    """The fine filter's time history (for a convergence figure).
+
+    Parameters
+    ----------
+    times : numpy.ndarray
+        (K,) times since the start of the alignment (s), one per filter step.
+    error : numpy.ndarray
+        (K, 3) true (roll, pitch, yaw) errors of the corrected attitude at each step (rad).
+    sigma : numpy.ndarray
+        (K, 3) the filter's 1-sigma of the same errors (rad).
+    covariance : numpy.ndarray
+        (K, 12, 12) the filter's state covariance after each update (SI, :data:`FILTER_STATES`).
+    """
+
+    times: np.ndarray
+    error: np.ndarray
+    sigma: np.ndarray
+    covariance: np.ndarray
+
+
+@dataclass(frozen=True)
+class Alignment:
+    """The result of :func:`align`.
+
+    Parameters
+    ----------
+    attitude_error : numpy.ndarray
+        (3,) (roll, pitch, yaw) errors after the alignment (rad): the Euler angles of the
+        estimated ``C_b^n`` (truth I) as the navigation kernel reports them.
+    initial_state : InitialState
+        Attitude, velocity and position the navigation starts from.
+    covariance : numpy.ndarray
+        (3, 3) the filter's covariance of ``attitude_error`` (rad^2).
+    minutes : float
+        Alignment duration (min), coarse and fine phases together.
+    coarse_error : numpy.ndarray
+        (3,) (roll, pitch, yaw) errors after the coarse phase (rad).
+    coarse_seconds : float
+        Duration of the coarse phase (s).
+    bias_estimate : numpy.ndarray
+        (5,) the filter's estimate of ``eps_E, eps_N, eps_U`` (rad/s) and ``nabla_E, nabla_N``
+        (m/s^2); only ``eps_N`` and ``eps_U`` are observable.
+    state_covariance : numpy.ndarray
+        (12, 12) final covariance of :data:`FILTER_STATES`.
+    history : AlignmentHistory or None
+        The time history (``None`` when not requested).
+    errors : rinslib.sensors.SensorErrors
+        The IMU errors of the emulated outputs.
+    tuning : AlignmentTuning
+        The filter's design.
+    seed : int
+        The seed of the random streams.
+    seconds : float
+        Wall time of the call (s).
+
+    Attributes
+    ----------
+    sigma : numpy.ndarray
+        (3,) 1-sigma of (roll, pitch, yaw) from ``covariance`` (rad).
+    """
+
+    attitude_error: np.ndarray
+    initial_state: InitialState
+    covariance: np.ndarray
+    minutes: float
+    coarse_error: np.ndarray
+    coarse_seconds: float
+    bias_estimate: np.ndarray
+    state_covariance: np.ndarray
+    history: AlignmentHistory | None
+    errors: SensorErrors
+    tuning: AlignmentTuning
+    seed: int
+    seconds: float = field(default=0.0, compare=False)
+
+    @property
+    def sigma(self) -> np.ndarray:
+        """The filter's 1-sigma of the attitude errors.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``sqrt(diag(covariance))``, (roll, pitch, yaw) (rad).
+        """
+        return np.sqrt(np.diag(self.covariance))
+
+    def to_dict(self) -> dict:
+        """The JSON record (arcsec, min, s).
+
+        Returns
+        -------
+        dict
+            ``roll_arcsec``, ``pitch_arcsec``, ``yaw_arcsec`` (errors after the alignment),
+            ``minutes``, ``sigma_arcsec`` and ``coarse_arcsec`` (``{roll, pitch, yaw}``),
+            ``coarse_seconds``, ``seed``, ``seconds`` and ``tuning``
+            (:meth:`AlignmentTuning.to_dict`).
+        """
+        names = ("roll", "pitch", "yaw")
+        out = {f"{n}_arcsec": float(v / ARCSEC) for n, v in zip(names, self.attitude_error)}
+        out["minutes"] = self.minutes
+        out["sigma_arcsec"] = {n: float(v / ARCSEC) for n, v in zip(names, self.sigma)}
+        out["coarse_arcsec"] = {n: float(v / ARCSEC) for n, v in zip(names, self.coarse_error)}
+        out["coarse_seconds"] = self.coarse_seconds
+        out["seed"] = self.seed
+        out["seconds"] = self.seconds
+        out["tuning"] = self.tuning.to_dict()
+        return out
+
+
+def alignment_keys(seed: int):
+    """The random streams of one alignment.
+
+    Parameters
+    ----------
+    seed : int
+        Seed (>= 0).
+
+    Returns
+    -------
+    coarse_key, fine_key : int
+        uint64 keys of the kernel's noise generator for the coarse and the fine phase.
+    rng : numpy.random.Generator
+        Generator of the base disturbance.
+    """
+    seed = nonnegative_integer(seed, "seed")
+    kids = np.random.SeedSequence(seed, spawn_key=(ALIGNMENT_SPAWN,)).spawn(3)
+    k0, k1 = (int(c.generate_state(1, dtype=np.uint64)[0]) for c in kids[:2])
+    return k0, k1, np.random.default_rng(kids[2])
+
+
+
+def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.0) -> dict:
+    """Memory and time of :func:`align` (cheap; for the resource budget).
+
+    Parameters
+    ----------
+    minutes : float
+        Alignment duration (min).
+    imu_rate : float
+        IMU rate (Hz).
+    step : float
+        Filter step (s).
+
+    Returns
+    -------
+    dict
+        ``bytes`` (the covariance history, B) and ``seconds`` (filter steps at 0.12 ms, kernel
+        samples at 1.5e7 per second).
+    """
+    steps = minutes * MINUTE / step
+    return {"bytes": steps * (144 + 20) * 8.0,
+            "seconds": steps * _SECONDS_PER_STEP + minutes * MINUTE * imu_rate / _SAMPLES_PER_S}
+
+
+# -- the alignment ------------------------------------------------------------------------------
+def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | None = None,
+          turntable: Turntable | None = None, seed: int = 0, imu_rate: float = 100.0, *,
+          earth: Earth = WGS84, tuning: AlignmentTuning | None = None,
+          disturbance: float = 0.0, history: bool = True, force: bool = False) -> Alignment:
+    """Static alignment at the scheme's first stop: coarse (analytic), then a Kalman filter.
+
+    Method, models and conventions in the module docstring. The duration is split into a
+    coarse phase (``tuning.coarse_fraction`` of it, whole filter steps) and a fine phase;
+    the filter processes the kernel's velocity every ``tuning.step`` seconds.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme or None
+        The scheme whose start orientation (``t = 0`` of its trajectory) the IMU holds;
+        ``None``: a non-rotating IMU (p = b).
+    errors : rinslib.sensors.SensorErrors, dict or str
+        The IMU errors (a preset name, JSON or dict accepted, :meth:`SensorErrors.from_json`).
+    minutes : float
+        Alignment duration (min), > 0, a whole number of filter steps and at least two.
+    site : rinslib.earth.Site, optional
+        The surveyed site (default :data:`rinslib.earth.DEFAULT_SITE`).
+    turntable : rinslib.turntable.Turntable, optional
+        The turntable (its start orientation only; default :class:`Turntable`).
+    seed : int
+        Seed of the noise (>= 0; :func:`alignment_keys`).
+    imu_rate : float
+        IMU rate (Hz) > 0; a filter step must be an even number of samples.
+    earth : rinslib.earth.Earth
+        Earth model (the same for the truth, the kernel and the filter).
+    tuning : AlignmentTuning, optional
+        The filter's design; default :meth:`AlignmentTuning.from_errors` of ``errors`` (give
+        it explicitly when ``errors`` is one realisation rather than the specification).
+    disturbance : float
+        1-sigma white velocity disturbance added to each zero-velocity measurement (m/s),
+        >= 0 (default 0: a quiet base).
+    history : bool
+        Keep the filter's time history (:class:`AlignmentHistory`).
+    force : bool
+        Run even beyond the resource budget.
+
+    Returns
+    -------
+    Alignment
+        Errors after the alignment, the initial state of the navigation, the filter's
+        covariance and history.
+
+    Raises
+    ------
+    ValueError
+        For a non-positive, non-finite or too short ``minutes``, a duration that is not a
+        whole number of filter steps, a bad ``imu_rate``, ``seed``, ``disturbance``, site,
+        turntable or errors, or a step that is not an even number of IMU samples.
+    rinslib.validation.ResourceLimitError
+        If the estimate (:func:`estimate_alignment`) exceeds the budget and not ``force``.
+    """
+    t_start = time.perf_counter()
+    minutes = positive_number(minutes, "alignment time (minutes)")
+    imu_rate = positive_number(imu_rate, "IMU rate (Hz)")
+    disturbance = nonnegative_number(disturbance, "velocity disturbance (m/s)")
+    seed = nonnegative_integer(seed, "seed")
+    site = DEFAULT_SITE if site is None else site
+    for name, value, kind in (("site", site, Site), ("earth", earth, Earth)):
+        if not isinstance(value, kind):
+            raise ValueError(f"{name} must be a rinslib {kind.__name__}, got "
+                             f"{type(value).__name__}")
+    if scheme is not None and not isinstance(scheme, Scheme):
+        raise ValueError(f"scheme must be a Scheme or None, got {type(scheme).__name__}")
+    errors = SensorErrors.from_json(errors)
+    tuning = AlignmentTuning.from_errors(errors, earth) if tuning is None else tuning
+    if not isinstance(tuning, AlignmentTuning):
+        raise ValueError(f"tuning must be an AlignmentTuning, got {type(tuning).__name__}")
+    dt = 1.0 / imu_rate
+    dec = tuning.step * imu_rate
+    if abs(dec - round(dec)) > 1e-9 * max(1.0, dec) or round(dec) < 2 or round(dec) % 2:
+        raise ValueError(f"the filter step ({tuning.step:g} s) must be an even number of IMU "
+                         f"samples at {imu_rate:g} Hz")
+    dec = int(round(dec))
+    total = minutes * MINUTE / tuning.step
+    if abs(total - round(total)) > 1e-9 * max(1.0, total):
+        raise ValueError(f"alignment time {minutes:g} min is not a whole number of "
+                         f"{tuning.step:g} s filter steps")
+    total = int(round(total))
+    if total < 2:
+        raise ValueError(f"alignment time {minutes:g} min is too short: at least two "
+                         f"{tuning.step:g} s filter steps (one coarse, one fine)")
+    check_budget(estimate_alignment(minutes, imu_rate, tuning.step),
+                 f"the alignment ({minutes:g} min at {imu_rate:g} Hz)",
+                 "the alignment time or the IMU rate", force)
+    n_coarse_steps = min(total - 1, max(1, int(round(tuning.coarse_fraction * total))))
+    n_fine = total - n_coarse_steps
+    coarse_s = n_coarse_steps * tuning.step
+    n_c = n_coarse_steps * dec
+
+    # truth at the start orientation (turntable still); the run's turn-on biases, drawn once
+    traj = None if scheme is None else Trajectory(scheme, turntable)
+    w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
+    c_pb = np.eye(3) if traj is None else traj.dcm(0.0)  # encoder attitude
+    key_c, key_f, rng = alignment_keys(seed)
+    errors = run_errors(errors, np.uint64(key_c))
+    par = lane_parameters([errors], dt)
+
+    # coarse phase: mean measured outputs over n_c samples (the kernel's injection)
+    dth_c, dv_c = measured_increments(errors, w_p[None] * dt, f_p[None] * dt, dt, n_c,
+                                      np.uint64(key_c), block=n_c)
+    c_pn0 = coarse_alignment(dv_c[0], dth_c[0], site, earth)
+    coarse_err = euler_errors(c_pn0 @ c_pb.T)
+
+    # fine phase: the kernel's free navigation from the coarse attitude
+    out = np.zeros((1, n_fine, 7))
+    navigate(w_p[None] * dt, f_p[None] * dt, n_fine * dec // 2, dt, par,
+             np.array([key_f], dtype=np.uint64), site.lat, site.lon, site.h,
+             dcm_to_quat(c_pn0), np.array([earth.a, earth.e2, earth.omega_ie]), dec,
+             np.ascontiguousarray(np.broadcast_to(c_pb.T, (n_fine, 3, 3))), out)
+    z = out[0, :, 2:4]
+    if disturbance > 0:
+        z = z + disturbance * rng.standard_normal(z.shape)
+
+    # Kalman filter (open loop on the free navigation)
+    Phi, Qd = filter_model(site, earth, tuning)
+    P = initial_covariance(site, earth, tuning, coarse_s)
+    x = np.zeros(12)
+    R = np.eye(2) * tuning.velocity_noise ** 2
+    I12 = np.eye(12)
+    phis = np.empty((n_fine, 3))
+    Ps = np.empty((n_fine, 12, 12)) if history else None
+    for k in range(n_fine):
+        x = Phi @ x
+        P = Phi @ P @ Phi.T + Qd
+        S = P[3:5, 3:5] + R
+        K = np.linalg.solve(S, P[3:5, :]).T
+        x = x + K @ (z[k] - x[3:5])
+        IKH = I12.copy()
+        IKH[:, 3:5] -= K
+        P = IKH @ P @ IKH.T + K @ R @ K.T
+        phis[k] = x[:3]
+        if history:
+            Ps[k] = P
+    if not np.all(np.isfinite(P)) or not np.all(np.isfinite(x)):
+        raise ValueError("the alignment filter diverged (non-finite estimate): the sensor "
+                         f"errors are too large for the alignment (largest: {errors.largest()})")
+
+    # corrected attitude: C_p^n = exp([phi_hat x]) C_p^n,INS (the INS attitude from its outputs)
+    c_bn_ins = euler_dcm(out[0, :, 4:7])
+    idx = slice(None) if history else slice(n_fine - 1, n_fine)
+    c_bn_est = Rotation.from_rotvec(phis[idx]).as_matrix() @ c_bn_ins[idx]
+    err = euler_errors(c_bn_est)
+    c_pn = c_bn_est[-1] @ c_pb
+    u, _, vt = np.linalg.svd(c_pn)  # re-orthonormalise (rounding only)
+    c_pn = u @ vt
+    T = INDICATOR_FROM_PHI
+    hist = None
+    if history:
+        times = coarse_s + (np.arange(n_fine) + 1.0) * tuning.step
+        sig = np.sqrt(np.einsum("ij,kjl,il->ki", T, Ps[:, :3, :3], T))
+        hist = AlignmentHistory(times, err, sig, Ps)
+    state = InitialState(dcm_to_quat(c_pn), c_pn, np.zeros(3), site.lat, site.lon, site.h)
+    return Alignment(attitude_error=err[-1], initial_state=state,
+                     covariance=T @ P[:3, :3] @ T.T, minutes=minutes, coarse_error=coarse_err,
+                     coarse_seconds=coarse_s, bias_estimate=x[7:].copy(),
+                     state_covariance=P, history=hist, errors=errors, tuning=tuning, seed=seed,
+                     seconds=time.perf_counter() - t_start)

@@ -1,0 +1,133 @@
+"""Analytic coarse alignment on a static base (levelling and gyrocompassing) and the Euler
+angles of the navigation kernel.
+
+The double-vector method (TRIAD) and its linearised error are described in
+:mod:`rinslib.alignment`; SI units (rad, rad/s, m/s^2), frames p (IMU) and n (ENU).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..earth import DEFAULT_SITE, WGS84, Earth, Site
+from ..rotations import rot_x, rot_y, rot_z
+
+__all__ = ["euler_errors", "euler_dcm", "coarse_alignment", "coarse_error_map"]
+
+
+def euler_errors(c_bn) -> np.ndarray:
+    """(roll, pitch, yaw) of a carrier attitude, as the navigation kernel reports them.
+
+    PSINS ``m2att`` (ENU, right-forward-up; :mod:`rinslib.strapdown`): pitch
+    ``= asin(C[2,1])``, roll ``= atan2(-C[2,0], C[2,2])``, yaw ``= atan2(-C[0,1], C[1,1])``;
+    the inverse of ``C = Rz(yaw) Rx(pitch) Ry(roll)``. With the truth ``C_b^n = I`` these are
+    the attitude errors.
+
+    Parameters
+    ----------
+    c_bn : array_like
+        (..., 3, 3) ``C_b^n``.
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 3) roll, pitch, yaw (rad).
+    """
+    c = np.asarray(c_bn, dtype=float)
+    return np.stack([np.arctan2(-c[..., 2, 0], c[..., 2, 2]),
+                     np.arcsin(np.clip(c[..., 2, 1], -1.0, 1.0)),
+                     np.arctan2(-c[..., 0, 1], c[..., 1, 1])], axis=-1)
+
+
+def euler_dcm(rpy) -> np.ndarray:
+    """The carrier attitude of (roll, pitch, yaw): the inverse of :func:`euler_errors`.
+
+    Parameters
+    ----------
+    rpy : array_like
+        (..., 3) roll, pitch, yaw (rad).
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 3, 3) ``C_b^n = Rz(yaw) Rx(pitch) Ry(roll)``.
+    """
+    rpy = np.asarray(rpy, dtype=float)
+    return rot_z(rpy[..., 2]) @ rot_x(rpy[..., 1]) @ rot_y(rpy[..., 0])
+
+
+def coarse_alignment(f_p, w_p, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> np.ndarray:
+    """Analytic coarse alignment (double-vector method, TRIAD) from mean IMU outputs.
+
+    Levelling on the specific force, gyrocompassing on the horizontal Earth rate: with
+    ``v1 = f/|f|``, ``v2 = (f x w)/|f x w|``, ``v3 = v1 x v2`` in p and in n (on
+    ``(0, 0, g)`` and ``omega_ie^n``), ``C_p^n = V_n V_p^T`` (Titterton & Weston 2004,
+    ch. 10; Groves 2013, sec. 5.6). The error is given by :func:`coarse_error_map`.
+
+    Parameters
+    ----------
+    f_p : array_like
+        (3,) mean specific force in p (m/s^2).
+    w_p : array_like
+        (3,) mean angular rate in p (rad/s).
+    site : rinslib.earth.Site
+        The site (latitude, rad).
+    earth : rinslib.earth.Earth
+        Earth model (Earth rate).
+
+    Returns
+    -------
+    numpy.ndarray
+        (3, 3) the estimated ``C_p^n`` (orthonormal).
+
+    Raises
+    ------
+    ValueError
+        If ``f`` and ``w`` are parallel or zero (no heading information).
+    """
+    def triad(f, w):
+        v1 = f / np.linalg.norm(f)
+        v2 = np.cross(f, w)
+        n2 = np.linalg.norm(v2)
+        if not n2 > 0:
+            raise ValueError("coarse alignment: the specific force and the angular rate are "
+                             "parallel (no heading information)")
+        v2 = v2 / n2
+        return np.stack([v1, v2, np.cross(v1, v2)], axis=-1)
+
+    f_n = np.array([0.0, 0.0, float(earth.gravity(site.lat, site.h))])
+    w_n = np.asarray(earth.omega_ie_n(site.lat), dtype=float)
+    return triad(f_n, w_n) @ triad(np.asarray(f_p, float), np.asarray(w_p, float)).T
+
+
+def coarse_error_map(site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> np.ndarray:
+    """The linearised error of :func:`coarse_alignment`: phi = A (eps^n, nabla^n_E, nabla^n_N).
+
+    ``phi_E = -nabla_N/g``, ``phi_N = nabla_E/g``, ``phi_U = -eps_E/(omega_ie cos L) +
+    tan L phi_N`` (module docstring; psi-angle convention of :mod:`rinslib.errormodel`);
+    ``eps_N``, ``eps_U`` do not enter. The mean noise of the window enters the same way.
+
+    Parameters
+    ----------
+    site : rinslib.earth.Site
+        The site (latitude, height).
+    earth : rinslib.earth.Earth
+        Earth model (gravity, Earth rate).
+
+    Returns
+    -------
+    numpy.ndarray
+        (3, 5) from (eps_E, eps_N, eps_U (rad/s), nabla_E, nabla_N (m/s^2)) to
+        (phi_E, phi_N, phi_U) (rad).
+    """
+    g = float(earth.gravity(site.lat, site.h))
+    wn = earth.omega_ie * math.cos(site.lat)
+    A = np.zeros((3, 5))
+    A[0, 4] = -1.0 / g
+    A[1, 3] = 1.0 / g
+    A[2, 0] = -1.0 / wn
+    A[2, 3] = math.tan(site.lat) / g
+    return A
+
+

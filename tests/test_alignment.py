@@ -1,0 +1,176 @@
+"""Static alignment (rinslib.alignment): the physics of levelling and gyrocompassing, the
+filter's design, determinism, noise consistency and bad input."""
+import math
+
+import numpy as np
+import pytest
+
+from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, align,
+                               coarse_alignment, coarse_error_map, euler_errors, level_design)
+from rinslib.catalogue import get_scheme
+from rinslib.earth import DEFAULT_SITE, WGS84
+from rinslib.errormodel.system import van_loan
+from rinslib.sensors import SensorErrors
+from rinslib.turntable import Trajectory
+from rinslib.units import ARCSEC, DPH, UG
+
+G = float(WGS84.gravity(DEFAULT_SITE.lat, DEFAULT_SITE.h))
+W_N = WGS84.omega_ie * math.cos(DEFAULT_SITE.lat)
+TAN_L = math.tan(DEFAULT_SITE.lat)
+SPEC = AlignmentTuning()  # a filter designed for the default-preset class of IMU
+
+
+def _start_cpn(scheme):
+    """C_p^n at the start of the scheme (C_b^n = I)."""
+    return np.eye(3) if scheme is None else Trajectory(scheme).dcm(0.0)
+
+
+def _schemes():
+    return [None, get_scheme("option5")]
+
+
+@pytest.mark.parametrize("scheme", _schemes(), ids=["fixed", "option5"])
+def test_east_gyro_bias_sets_the_heading_error(scheme):
+    eps_e = 0.01 * DPH
+    cpn = _start_cpn(scheme)
+    errors = SensorErrors(gyro_bias=cpn.T @ np.array([eps_e, 0.0, 0.0]))
+    a = align(scheme, errors, tuning=SPEC)
+    expected = eps_e / W_N  # yaw = -phi_U = eps_E / (omega_ie cos L)
+    assert a.attitude_error[2] == pytest.approx(expected, rel=0.05)
+    assert np.all(np.abs(a.attitude_error[:2]) < 0.01 * expected)
+    # the coarse phase already gyrocompasses to the same value (analytic double-vector method)
+    assert a.coarse_error[2] == pytest.approx(expected, rel=0.01)
+
+
+@pytest.mark.parametrize("scheme", _schemes(), ids=["fixed", "option5"])
+def test_horizontal_accel_biases_set_the_tilts(scheme):
+    nab = np.array([50.0, -30.0, 0.0]) * UG  # east, north (n frame)
+    cpn = _start_cpn(scheme)
+    errors = SensorErrors(accel_bias=cpn.T @ nab)
+    a = align(scheme, errors, tuning=SPEC)
+    # phi_N = nabla_E/g, phi_E = -nabla_N/g: roll = -nabla_E/g, pitch = +nabla_N/g, and the
+    # gyrocompass heading picks up tan L phi_N: yaw = -tan L nabla_E/g
+    roll, pitch, yaw = -nab[0] / G, nab[1] / G, -TAN_L * nab[0] / G
+    assert a.attitude_error[0] == pytest.approx(roll, rel=0.05)
+    assert a.attitude_error[1] == pytest.approx(pitch, rel=0.05)
+    assert a.attitude_error[2] == pytest.approx(yaw, rel=0.05)
+
+
+def test_coarse_error_map_matches_the_coarse_alignment():
+    """The linearised coarse error (the filter's initial covariance) against the analytic
+    alignment on biased mean outputs."""
+    rng = np.random.default_rng(3)
+    cpn = Trajectory(get_scheme("option4")).dcm(3000.0)  # a stop where p is turned against b
+    w_n, f_n = WGS84.omega_ie_n(DEFAULT_SITE.lat), np.array([0.0, 0.0, G])
+    eps = rng.normal(0, 0.02 * DPH, 3)
+    nab = np.r_[rng.normal(0, 80 * UG, 2), 0.0]
+    c = coarse_alignment(cpn.T @ (f_n + nab), cpn.T @ (w_n + eps))
+    skew = np.eye(3) - c @ cpn.T  # = [phi x]
+    phi = np.array([skew[2, 1], skew[0, 2], skew[1, 0]])
+    pred = coarse_error_map() @ np.r_[eps, nab[:2]]
+    np.testing.assert_allclose(phi, pred, rtol=0.01, atol=1e-3 * np.abs(pred).max())
+
+
+def test_perfect_imu_aligns_exactly():
+    a = align(get_scheme("option5"), "perfect")
+    assert np.all(np.abs(a.attitude_error[:2]) < 0.01 * ARCSEC)
+    assert abs(a.attitude_error[2]) < 1.0 * ARCSEC
+    b = align(get_scheme("option5"), "perfect", tuning=SPEC)
+    assert np.all(np.abs(b.attitude_error[:2]) < 0.01 * ARCSEC)
+    assert abs(b.attitude_error[2]) < 1.0 * ARCSEC
+
+
+def _reduced_level_history(tuning, p0, n):
+    """The covariance of the design's two-state level loop (dv_E, psi) step by step."""
+    F = np.array([[0.0, -G], [0.0, 0.0]])
+    Phi, Qd = van_loan(F, np.diag([tuning.vrw ** 2, tuning.arw ** 2]), tuning.step)
+    P = np.diag([0.0, p0])
+    R = tuning.velocity_noise ** 2
+    out = np.empty(n)
+    for k in range(n):
+        P = Phi @ P @ Phi.T + Qd
+        K = P[:, 0] / (P[0, 0] + R)
+        IKH = np.eye(2)
+        IKH[:, 0] -= K
+        P = IKH @ P @ IKH.T + R * np.outer(K, K)
+        out[k] = P[1, 1]
+    return out
+
+
+@pytest.mark.parametrize("velocity_noise", [1e-3, 1e-2])
+def test_level_convergence_matches_the_design(velocity_noise):
+    """The observable tilt psi = phi_N - nabla_E/g converges as the filter's design says: to
+    the steady state of the level loop (level_design), with its time constant."""
+    tuning = AlignmentTuning(velocity_noise=velocity_noise, gyro_bias=1e-6 * DPH,
+                             coarse_fraction=1.0 / 900.0)
+    design = level_design(tuning)
+    a = align(None, "perfect", tuning=tuning)
+    e = np.eye(len(FILTER_STATES))
+    av = e[FILTER_STATES.index("phi_N")] - e[FILTER_STATES.index("nabla_E")] / G
+    var = np.einsum("i,kij,j->k", av, a.history.covariance, av)
+    assert math.sqrt(var[-1]) == pytest.approx(design["tilt_sigma"], rel=0.05)
+    # the whole history follows the two-state design loop from the same start
+    p0 = (tuning.vrw / G) ** 2 / a.coarse_seconds  # the coarse window's mean noise
+    ref = _reduced_level_history(tuning, p0, len(var))
+    np.testing.assert_allclose(var, ref, rtol=0.02)
+    # converged (within 5 % of the steady variance) after five design time constants, not
+    # yet after half of one
+    t, tau, pss = a.history.times, design["time_constant_s"], design["tilt_sigma"] ** 2
+    assert abs(var[np.searchsorted(t, 5 * tau)] - pss) < 0.05 * pss
+    assert abs(var[np.searchsorted(t, 0.5 * tau)] - pss) > 0.1 * pss
+
+
+def test_heading_sigma_shrinks_and_history_is_consistent():
+    a = align(get_scheme("option5"), "default")
+    h = a.history
+    assert h.times[-1] == pytest.approx(a.minutes * 60.0)
+    np.testing.assert_allclose(h.sigma[-1], a.sigma)
+    np.testing.assert_allclose(h.error[-1], a.attitude_error)
+    P0 = INDICATOR_FROM_PHI @ h.covariance[0][:3, :3] @ INDICATOR_FROM_PHI.T
+    assert a.sigma[2] < math.sqrt(P0[2, 2])
+    # the initial state is the attitude whose errors are reported
+    cpb = Trajectory(get_scheme("option5")).dcm(0.0)
+    np.testing.assert_allclose(euler_errors(a.initial_state.dcm @ cpb.T), a.attitude_error,
+                               atol=1e-12)
+    q = a.initial_state.quaternion
+    assert np.linalg.norm(q) == pytest.approx(1.0)
+    assert a.covariance.shape == (3, 3) and np.allclose(a.covariance, a.covariance.T)
+
+
+def test_same_seed_same_result():
+    s = get_scheme("option5")
+    a, b = align(s, "lab", seed=7), align(s, "lab", seed=7)
+    np.testing.assert_array_equal(a.attitude_error, b.attitude_error)
+    np.testing.assert_array_equal(a.initial_state.quaternion, b.initial_state.quaternion)
+    assert a.errors == b.errors
+    c = align(s, "lab", seed=8)
+    assert not np.array_equal(a.attitude_error, c.attitude_error)
+
+
+def test_noise_scatter_matches_the_filter_covariance():
+    """Noise only, filter told the biases are negligible: the scatter of the errors over 20
+    seeds against the filter's sigma, within the 99.9 % chi-square range of 20 samples
+    (0.54 .. 1.5)."""
+    tuning = AlignmentTuning(gyro_bias=1e-5 * DPH, accel_bias=0.1 * UG)
+    errors = SensorErrors.from_preset("default").noise_only()
+    res = [align(None, errors, seed=s, tuning=tuning, history=False) for s in range(20)]
+    rms = np.sqrt(np.mean([r.attitude_error ** 2 for r in res], axis=0))
+    ratio = rms / res[0].sigma
+    assert np.all((ratio > 0.54) & (ratio < 1.5)), ratio
+
+
+@pytest.mark.parametrize("kw", [dict(minutes=0), dict(minutes=-1.0), dict(minutes=float("nan")),
+                                dict(minutes=float("inf")), dict(minutes=0.01),
+                                dict(minutes=15.001), dict(imu_rate=0.0),
+                                dict(imu_rate=3.0), dict(seed=-1), dict(seed=1.5),
+                                dict(disturbance=-1.0), dict(disturbance=float("nan"))])
+def test_bad_input_is_refused(kw):
+    with pytest.raises(ValueError):
+        align(get_scheme("option5"), "default", **kw)
+
+
+@pytest.mark.parametrize("kw", [dict(velocity_noise=0.0), dict(arw=-1.0),
+                                dict(gyro_bias=float("nan")), dict(coarse_fraction=1.0)])
+def test_bad_tuning_is_refused(kw):
+    with pytest.raises(ValueError):
+        AlignmentTuning(**kw)
