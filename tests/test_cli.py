@@ -478,6 +478,26 @@ def test_budget_start_all_and_inner_axis(capsys):
     assert {k: v for k, v in y.items() if k != "inner_axis"} == _json(capsys, base)
 
 
+def test_residuals_and_velocity_take_one_start_and_the_axis(capsys):
+    from rinslib.cli.residuals import residuals_report, velocity_report
+
+    base = ["velocity", "--scheme", "option5", "--error", "gyro_scale", "--json"]
+    rec = _json(capsys, base + ["--start", "5"])
+    ref = velocity_report(get_scheme("option5").with_start(5), "gyro_scale")
+    assert {k: v for k, v in rec.items() if k != "start"} == json.loads(json.dumps(ref))
+    assert rec["start"] == 5
+    # the scale-factor velocity returns to zero after a cycle from the catalogued start only
+    # where the cumulative angle at the start equals its cycle mean: not from stop 5
+    assert _json(capsys, base)["final"]["east"] == pytest.approx(0.0, abs=1e-9)
+    assert abs(rec["final"]["east"]) > 1.0
+    res = _json(capsys, ["residuals", "--scheme", "option2", "--error", "install",
+                         "--inner-axis", "x", "--start", "3", "--json"])
+    ref = residuals_report(get_scheme("option2").with_inner_axis("x").with_start(3), "install")
+    assert {k: v for k, v in res.items() if k not in ("start", "inner_axis")} == \
+        json.loads(json.dumps(ref))
+    assert (res["start"], res["inner_axis"]) == (3, "x")
+
+
 def test_simulate_start_is_the_shifted_scheme(capsys):
     from rinslib.montecarlo import SimConfig, run_monte_carlo
     from rinslib.sensors import SensorErrors

@@ -26,7 +26,8 @@ __all__ = ["READINGS", "INNER_AXES", "add_scheme", "add_reading", "add_turntable
            "add_imu", "add_start", "add_inner_axis", "add_json", "add_out", "add_seed",
            "add_force", "add_quiet", "check_choice", "rate_dwell_from_args",
            "turntable_from_args", "case_from_args", "errors_from_args", "imu_label",
-           "seed_from_args", "starts_from_args", "axis_from_args", "scheme_fields",
+           "seed_from_args", "starts_from_args", "axis_from_args", "variant_from_args",
+           "scheme_fields",
            "blame_imu",
            "scheme_from_args",
            # re-exported from rinslib.cli.output
@@ -399,11 +400,32 @@ def case_from_args(args, allow_all: bool = True):
     rate = positive_number(args.imu_rate, "--imu-rate")
     if rate > 1e6:
         raise ValueError(f"--imu-rate must be at most 1e6 Hz, got {args.imu_rate!r}")
-    scheme = axis_from_args(args, scheme_from_args(args.scheme, args.reading))
+    scheme = variant_from_args(args, scheme_from_args(args.scheme, args.reading), allow_all)
+    return scheme, turntable_from_args(args), errors_from_args(args)
+
+
+def variant_from_args(args, scheme, allow_all: bool = True):
+    """``scheme`` with the ``--inner-axis`` and a single ``--start K`` of the options.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``start`` and ``inner_axis`` (missing = not given).
+    scheme : rinslib.schemes.Scheme
+    allow_all : bool
+        Whether ``--start all`` is accepted (the scheme then keeps its own start: loop over
+        :func:`starts_from_args`); else ``ValueError`` naming ``--start``.
+
+    Returns
+    -------
+    rinslib.schemes.Scheme
+        :func:`axis_from_args`, then ``with_start(K)`` for one ``--start K``.
+    """
+    scheme = axis_from_args(args, scheme)
     starts = starts_from_args(args, scheme, allow_all)
     if starts is not None and len(starts) == 1:
         scheme = scheme.with_start(starts[0])
-    return scheme, turntable_from_args(args), errors_from_args(args)
+    return scheme
 
 
 def axis_from_args(args, scheme):

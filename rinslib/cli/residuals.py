@@ -7,7 +7,10 @@ maximum and mean cumulative attitude residual per axis of one cycle for a unit g
 (:func:`rinslib.velocity.velocity_metrics`). Both take ``--rate-dps`` (deg/s, default 10)
 and ``--dwell-s`` (s, default 0: rotation phases only, the paper's idealisation); only the
 product omega * dwell matters, as the numbers are normalised (the ``unit`` field of the
-JSON says by what). ``--rate`` and ``--dwell`` are still accepted for one release. A
+JSON says by what). ``--start K`` (cyclic start position 1..N) and ``--inner-axis y|x``
+give the same scheme started elsewhere or with the other axis assignment
+(:mod:`rinslib.cli.options`); the record then has ``start`` / ``inner_axis``. ``--rate``
+and ``--dwell`` are still accepted for one release. A
 non-closed scheme gets a one-line warning on stderr and ``closed: false`` in the JSON; a
 result that is not finite (e.g. ``--dwell-s 1e300``) is refused naming the options.
 """
@@ -15,9 +18,10 @@ from __future__ import annotations
 
 import math
 
-from .options import (add_json, add_scheme, add_turntable, check_choice, closed_fields, emit,
-                      rate_dwell_from_args)
-from .tables import format_table
+from .options import (add_inner_axis, add_json, add_scheme, add_start, add_turntable,
+                      check_choice, closed_fields, emit, rate_dwell_from_args, scheme_fields,
+                      variant_from_args)
+from .tables import format_table, variant_label
 
 
 
@@ -141,6 +145,8 @@ def velocity_report(scheme, source: str = "all", dwell_s: float = 0.0, rate_dps:
 
 def _add_common(p) -> None:
     add_scheme(p)
+    add_start(p, allow_all=False)
+    add_inner_axis(p)
     add_turntable(p, dwell_default=0.0, accel=False, legacy_aliases=True,
                   dwell_help="dwell per stop in s (default 0: rotation phases only, the "
                              "paper's idealisation)",
@@ -157,7 +163,7 @@ def _scheme_and_timing(args):
     rate, dwell = rate_dwell_from_args(args)
     if not math.isfinite(_omega_dwell(rate, dwell)):
         raise ValueError(_cause(args) + ": omega * dwell is not finite")
-    return scheme_from_args(args.scheme, args.reading)
+    return variant_from_args(args, scheme_from_args(args.scheme, args.reading), allow_all=False)
 
 
 def add_residuals_arguments(p) -> None:
@@ -192,8 +198,9 @@ def run_residuals(args) -> int:
     scheme = _scheme_and_timing(args)
     r = residuals_report(scheme, args.error, args.dwell_s, args.rate_dps, args.combine)
     extra, warning = closed_fields(scheme)
-    r.update(extra)
-    lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] gyro {r['error']}, "
+    r.update({**scheme_fields(args, scheme), **extra})
+    lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions{variant_label(r)}] "
+             f"gyro {r['error']}, "
              f"{r['unit']}",
              format_table([[a, r["max"][a], r["max"][a] / math.pi, r["mean"][a],
                             r["mean"][a] / math.pi] for a in "xyz"],
@@ -241,8 +248,9 @@ def run_velocity(args) -> int:
     scheme = _scheme_and_timing(args)
     r = velocity_report(scheme, args.source, args.dwell_s, args.rate_dps, args.combine)
     extra, warning = closed_fields(scheme)
-    r.update(extra)
-    lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions] velocity error, "
+    r.update({**scheme_fields(args, scheme), **extra})
+    lines = [f"{r['scheme']} [{r['status']}, {r['positions']} positions{variant_label(r)}] "
+             "velocity error, "
              f"source {r['error']}, {r['unit']}",
              format_table([[a, r["max"][a], r["mean"][a], r["final"][a]]
                            for a in ("east", "north")],
