@@ -32,7 +32,8 @@ MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properti
            "report.budget", "design", "design.movetable", "design.constraints", "design.blocks",
            "design.search", "design.objectives", "design.reconstruct", "report.design",
            "report.scheme_report", "cli.tables", "cli.options", "cli.report",
-           "cli.output", "design.navigation"]
+           "cli.output", "design.navigation", "scheme_moves", "curves",
+           "experiment", "experiment.model", "experiment.sampling", "experiment._kernel"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)

@@ -1,0 +1,31 @@
+"""The emulated laboratory experiment (the paper's Section 7, Table 7, Figures 15/17).
+
+The paper's last evidence is a laboratory test: a FOG IMU with quartz accelerometers on a
+dual-axis turntable, a 15-minute initial alignment before the rotation starts, then 24 h of
+navigation per scheme, one run per scheme. The measured data are not public; this package
+emulates the experiment with everything a laboratory run has that the simulation of
+Section 6 leaves out: a turn-on bias drawn per run, a bias instability, the alignment (whose
+error is the navigation's initial attitude error) and the turntable's imperfections (through
+the sensor-error preset ``lab`` and :class:`rinslib.turntable.Turntable`).
+
+Modules
+-------
+model      the error model of one run in the linear model (:class:`RunModel`: fixed and
+           turn-on errors, noise, Gauss-Markov bias instability, the alignment as a linear
+           map) and its exact statistics
+sampling   exact sample paths of runs of the linear model and the one-run-per-scheme
+           rankings (:func:`rankings`): how often each option comes out lowest
+"""
+from __future__ import annotations
+
+from .model import (BIAS_COLUMNS, AlignmentMap, GaussMarkov, RunModel, alignment_map,
+                    attitude_to_phi, check_alignment, gauss_markov, initial_response,
+                    run_model, run_statistics, turn_on_spread)
+from .sampling import (BLOCK_EXPERIMENTS, CLAIM_INDICATORS, STEPS_PER_S, VARIANTS, Rankings,
+                       Sampler, estimate_rankings, rank_maxima, rankings)
+
+__all__ = ["BIAS_COLUMNS", "AlignmentMap", "GaussMarkov", "RunModel", "alignment_map",
+           "attitude_to_phi", "check_alignment", "gauss_markov", "initial_response", "run_model",
+           "run_statistics", "turn_on_spread", "BLOCK_EXPERIMENTS", "CLAIM_INDICATORS",
+           "STEPS_PER_S", "VARIANTS", "Rankings", "Sampler", "estimate_rankings",
+           "rank_maxima", "rankings"]

@@ -1,0 +1,425 @@
+"""The error model of one emulated laboratory run, in the linear error-state model.
+
+A run of the emulated experiment (:mod:`rinslib.experiment`) is: the IMU is switched on,
+aligned for ``minutes`` at the scheme's first position with the turntable still, and then
+navigates for ``hours`` while the turntable runs the scheme. In the linear model
+(:mod:`rinslib.errormodel`) its seven indicators are, SI::
+
+    y(t) = Y(t) c + H exp(F t) x0 + H n(t)
+
+* ``c`` (24,): the constant sensor errors of this run (:data:`rinslib.errormodel.PARAMS`):
+  the IMU's fixed errors ``p`` plus the turn-on errors drawn for this run,
+  ``c = p + s * N(0, 1)`` with the spread ``s`` (:func:`turn_on_spread`: the repeatability
+  fields of the sensor errors, ``gyro_bias_repeat`` and ``accel_bias_repeat``, 1 sigma per
+  axis; zero for a preset without them);
+* ``x0``: the navigation's initial error, the alignment error. The attitude error
+  ``e = (roll, pitch, yaw)`` after the alignment is linear in the errors the IMU has while
+  it sits still, ``e = A c + A_gm g(0) + e_noise`` (:class:`AlignmentMap`); on the level,
+  north-heading base ``x0 = (phi_E, phi_N, phi_U) = (-pitch, -roll, -yaw)``, velocity and
+  position errors zero;
+* ``n(t)``: the response to the white noise (ARW, VRW; the same for every scheme) and to the
+  first-order Gauss-Markov bias instability ``g(t)`` in the IMU frame p (which rotation does
+  modulate), :class:`GaussMarkov`.
+
+``exp(F t) x0`` is scheme-independent (``F`` is constant on the static base): the same
+initial error adds the same curve to every scheme, while a turn-on error ``c`` changes both
+the alignment error and the modulated response ``Y(t) c``. The first- and second-order
+statistics of ``y`` without the Gauss-Markov part have a closed form
+(:func:`run_statistics`); the 24 h maxima need sample paths
+(:mod:`rinslib.experiment.sampling`).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errormodel import ErrorModel, Responses, noise_levels, parameter_vector, statistics
+from ..errormodel import unit_forcing
+from ..schemes import Scheme
+from ..sensors import SensorErrors
+from ..turntable import Trajectory, Turntable
+from ..validation import positive_number
+
+__all__ = ["BIAS_COLUMNS", "GaussMarkov", "AlignmentMap", "RunModel", "turn_on_spread",
+           "gauss_markov", "alignment_map", "run_model", "initial_response", "run_statistics",
+           "attitude_to_phi", "check_alignment"]
+
+BIAS_COLUMNS = (0, 1, 2, 12, 13, 14)
+"""Columns of :data:`rinslib.errormodel.PARAMS` holding the gyro biases (x, y, z; rad/s)
+and the accelerometer biases (x, y, z; m/s^2), in the IMU frame p: the terms that a turn-on
+error and a Gauss-Markov bias instability change."""
+
+
+def _axes(value, what: str) -> np.ndarray:
+    """A non-negative finite (3,) array from a scalar or three values."""
+    v = np.broadcast_to(np.asarray(0.0 if value is None else value, dtype=float), (3,)).copy()
+    if not np.all(np.isfinite(v)) or np.any(v < 0):
+        raise ValueError(f"{what} must be finite and >= 0, got {value!r}")
+    return v
+
+
+def _errors(errors) -> SensorErrors:
+    return SensorErrors.from_json("lab" if errors is None else errors)
+
+
+def turn_on_spread(errors) -> np.ndarray:
+    """Standard deviations of the turn-on errors of one run.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors or str
+        Sensor errors or a preset name; the fields ``gyro_bias_repeat`` (rad/s) and
+        ``accel_bias_repeat`` (m/s^2), the 1-sigma spread of the bias from one switch-on to
+        the next (zero or absent: no turn-on error).
+
+    Returns
+    -------
+    numpy.ndarray
+        (24,) SI standard deviations over :data:`rinslib.errormodel.PARAMS`: the spreads at
+        the six bias entries (:data:`BIAS_COLUMNS`), zero elsewhere (scale factors and
+        installation errors are the same IMU's, the same in every run).
+    """
+    e = _errors(errors)
+    s = np.zeros(24)
+    s[0:3] = _axes(getattr(e, "gyro_bias_repeat", 0.0), "gyro_bias_repeat")
+    s[12:15] = _axes(getattr(e, "accel_bias_repeat", 0.0), "accel_bias_repeat")
+    return s
+
+
+@dataclass(frozen=True)
+class GaussMarkov:
+    """First-order Gauss-Markov bias instability of the six sensors.
+
+    ``g_dot = -g / tau + w``, stationary, ``E g^2 = sigma^2``; exact on a grid of step h:
+    ``g_{k+1} = a g_k + sigma sqrt(1 - a^2) xi``, ``a = exp(-h / tau)``.
+
+    Parameters
+    ----------
+    sigma : numpy.ndarray
+        (6,) stationary 1-sigma: gyro x, y, z (rad/s), accelerometer x, y, z (m/s^2), frame p.
+    tau : numpy.ndarray
+        (6,) correlation times (s) > 0 (any value where ``sigma`` is 0).
+    """
+
+    sigma: np.ndarray
+    tau: np.ndarray
+
+    @property
+    def active(self) -> bool:
+        """Whether any sensor has a bias instability.
+
+        Returns
+        -------
+        bool
+        """
+        return bool(np.any(self.sigma > 0))
+
+    def step(self, h: float) -> tuple[np.ndarray, np.ndarray]:
+        """The exact one-step coefficients of the process.
+
+        Parameters
+        ----------
+        h : float
+            Step (s) > 0.
+
+        Returns
+        -------
+        a, b : numpy.ndarray
+            (6,): ``g_{k+1} = a g_k + b xi``, ``xi ~ N(0, 1)`` (b in the units of sigma).
+        """
+        a = np.where(self.sigma > 0, np.exp(-h / self.tau), 1.0)
+        return a, self.sigma * np.sqrt(-np.expm1(-2.0 * h / self.tau))
+
+
+def gauss_markov(errors) -> GaussMarkov:
+    """The Gauss-Markov bias instability of sensor errors.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors or str
+        Fields ``gyro_gm_sigma`` (rad/s), ``gyro_gm_tau`` (s), ``accel_gm_sigma`` (m/s^2),
+        ``accel_gm_tau`` (s); zero or absent sigma: no instability.
+
+    Returns
+    -------
+    GaussMarkov
+
+    Raises
+    ------
+    ValueError
+        For a negative or non-finite value, or a zero correlation time with a positive sigma.
+    """
+    e = _errors(errors)
+    sig = np.concatenate([_axes(getattr(e, "gyro_gm_sigma", 0.0), "gyro_gm_sigma"),
+                          _axes(getattr(e, "accel_gm_sigma", 0.0), "accel_gm_sigma")])
+    tau = np.concatenate([_axes(getattr(e, "gyro_gm_tau", 0.0), "gyro_gm_tau"),
+                          _axes(getattr(e, "accel_gm_tau", 0.0), "accel_gm_tau")])
+    if np.any((sig > 0) & (tau <= 0)):
+        raise ValueError("a Gauss-Markov bias instability needs a correlation time > 0")
+    return GaussMarkov(sig, np.where(sig > 0, tau, 1.0))
+
+
+@dataclass(frozen=True)
+class AlignmentMap:
+    """The alignment error as a linear function of the errors of the still IMU.
+
+    ``e = A c + A_gm g + e_noise``: roll, pitch, yaw error (rad, the indicator sign
+    convention) after the alignment, for constant errors ``c`` (24,), a Gauss-Markov state
+    ``g`` (6,) at the end of the alignment (treated as constant over it) and the white noise,
+    ``e_noise ~ N(0, noise_cov)``.
+
+    Parameters
+    ----------
+    A : numpy.ndarray
+        (3, 24) rad per SI unit of each :data:`rinslib.errormodel.PARAMS` entry.
+    A_gm : numpy.ndarray
+        (3, 6) rad per unit Gauss-Markov state (gyro x, y, z rad/s; accel x, y, z m/s^2).
+    noise_cov : numpy.ndarray
+        (3, 3) rad^2.
+    minutes : float
+        Duration of the alignment (min).
+    source : str
+        How the map was obtained (e.g. ``"converged static equilibrium"``).
+    """
+
+    A: np.ndarray
+    A_gm: np.ndarray
+    noise_cov: np.ndarray
+    minutes: float
+    source: str
+
+    def error(self, c, g=None) -> np.ndarray:
+        """The noise-free alignment error of constant errors.
+
+        Parameters
+        ----------
+        c : array_like
+            (24,) or (n, 24) constant errors, SI.
+        g : array_like, optional
+            (6,) or (n, 6) Gauss-Markov states, SI.
+
+        Returns
+        -------
+        numpy.ndarray
+            (3,) or (n, 3) roll, pitch, yaw error (rad).
+        """
+        e = np.asarray(c, dtype=float) @ self.A.T
+        return e if g is None else e + np.asarray(g, dtype=float) @ self.A_gm.T
+
+
+def attitude_to_phi(e) -> np.ndarray:
+    """Misalignment ``phi`` (E, N, U) of an attitude error on the level, north-heading base.
+
+    Parameters
+    ----------
+    e : array_like
+        (..., 3) roll, pitch, yaw error (rad; indicator convention, :mod:`rinslib.errormodel`).
+
+    Returns
+    -------
+    numpy.ndarray
+        (..., 3) ``(phi_E, phi_N, phi_U) = (-pitch, -roll, -yaw)`` (rad).
+    """
+    e = np.asarray(e, dtype=float)
+    return -e[..., [1, 0, 2]]
+
+
+def _static_equilibrium(scheme: Scheme, turntable: Turntable, model: ErrorModel,
+                        minutes: float, arw: float, vrw: float) -> AlignmentMap:
+    """The converged static alignment (module docstring of :mod:`rinslib.experiment`)."""
+    traj = Trajectory(scheme, turntable)
+    u = unit_forcing(traj, model, np.zeros(1))[0]            # (5, 24): dw E N U, df E N
+    g = model.gravity
+    wn, wu = model.omega_ie_n[1], model.omega_ie_n[2]
+    phi_n = u[3] / g                                          # dv_E_dot = -g phi_N + df_E = 0
+    phi_e = -u[4] / g                                         # dv_N_dot = g phi_E + df_N = 0
+    phi_u = (wu * phi_n - u[0]) / wn                          # phi_E_dot = 0
+    A = -np.vstack([phi_n, phi_e, phi_u])                     # (roll, pitch, yaw) = -(N, E, U)
+    T = minutes * 60.0
+    cov = np.diag([vrw ** 2 / (T * g * g), vrw ** 2 / (T * g * g), arw ** 2 / (T * wn * wn)])
+    return AlignmentMap(A, A[:, list(BIAS_COLUMNS)], cov, minutes,
+                        "converged static equilibrium")
+
+
+def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
+                  turntable: Turntable | None = None,
+                  model: ErrorModel | None = None) -> AlignmentMap:
+    """The alignment error of a run as a linear map (:class:`AlignmentMap`).
+
+    The alignment is taken as converged (a long enough fine alignment on the static base):
+    the horizontal velocity and the east tilt rate are nulled, so the tilts cancel the
+    horizontal accelerometer errors and the heading absorbs the east gyro error::
+
+        phi_N = df_E / g,   phi_E = -df_N / g,   phi_U = (W_U phi_N - dw_E) / W_N
+
+    (rows of :func:`rinslib.errormodel.system_matrix` at rest; ``dw``, ``df`` the sensor
+    errors in n at the first position, :func:`rinslib.errormodel.unit_forcing` at t = 0;
+    yaw error ``dw_E / (w_ie cos L)`` for an east gyro bias alone, tilt ``-df / g`` for an
+    accelerometer bias alone). White noise averaged over the alignment time ``T`` gives the
+    diagonal covariance ``(VRW^2 / (T g^2), VRW^2 / (T g^2), ARW^2 / (T W_N^2))``. The
+    Gauss-Markov state is treated as a constant bias over the alignment.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme: the alignment is at its first position (``C_p^b`` at t = 0).
+    errors : rinslib.sensors.SensorErrors or str
+        For the noise densities (ARW rad/sqrt(s), VRW m/s/sqrt(s)).
+    minutes : float
+        Alignment time (min) > 0.
+    turntable : rinslib.turntable.Turntable, optional
+    model : rinslib.errormodel.ErrorModel, optional
+        Site, gravity, Earth rate.
+
+    Returns
+    -------
+    AlignmentMap
+    """
+    minutes = positive_number(minutes, "alignment time (min)")
+    arw, vrw = noise_levels(_errors(errors))
+    return _static_equilibrium(scheme, turntable or Turntable(), model or ErrorModel(),
+                               minutes, arw, vrw)
+
+
+@dataclass(frozen=True)
+class RunModel:
+    """Everything that makes one emulated run, in the linear model (module docstring).
+
+    Parameters
+    ----------
+    pmean : numpy.ndarray
+        (24,) the IMU's fixed constant errors, SI.
+    spread : numpy.ndarray
+        (24,) standard deviations of the turn-on errors drawn per run, SI.
+    arw, vrw : float
+        White-noise densities (rad/sqrt(s), m/s/sqrt(s)).
+    gm : GaussMarkov
+        Bias instability.
+    alignment : AlignmentMap or None
+        The alignment; ``None``: zero initial errors (the simulation of Section 6).
+    """
+
+    pmean: np.ndarray
+    spread: np.ndarray
+    arw: float
+    vrw: float
+    gm: GaussMarkov
+    alignment: AlignmentMap | None
+
+
+def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
+              turntable: Turntable | None = None, model: ErrorModel | None = None,
+              spread=None) -> RunModel:
+    """The :class:`RunModel` of sensor errors for runs of a scheme.
+
+    Parameters
+    ----------
+    errors : rinslib.sensors.SensorErrors or str
+        The IMU (a preset name: ``"lab"``, ``"default"``, ...).
+    scheme : rinslib.schemes.Scheme
+        Where the alignment takes place (its first position).
+    align_minutes : float or None
+        Alignment time (min) > 0; ``None``: no alignment (zero initial errors).
+    turntable : rinslib.turntable.Turntable, optional
+    model : rinslib.errormodel.ErrorModel, optional
+    spread : array_like, optional
+        (24,) turn-on standard deviations (SI) instead of :func:`turn_on_spread`.
+
+    Returns
+    -------
+    RunModel
+    """
+    e = _errors(errors)
+    arw, vrw = noise_levels(e)
+    s = turn_on_spread(e) if spread is None else np.asarray(spread, dtype=float)
+    if s.shape != (24,) or not np.all(np.isfinite(s)) or np.any(s < 0):
+        raise ValueError("the turn-on spread must be 24 finite values >= 0")
+    align = None if align_minutes is None else alignment_map(scheme, e, align_minutes,
+                                                              turntable, model)
+    return RunModel(parameter_vector(e), s, arw, vrw, gauss_markov(e), align)
+
+
+def check_alignment(align_minutes, hours) -> float | None:
+    """Check an alignment time against the navigation time that follows it.
+
+    Parameters
+    ----------
+    align_minutes : float or None
+        Alignment time (min); ``None``: no alignment.
+    hours : float
+        The navigation time (h) > 0.
+
+    Returns
+    -------
+    float or None
+        The alignment time (min).
+
+    Raises
+    ------
+    ValueError
+        For a non-positive or non-finite alignment time, or one longer than the run (the
+        alignment is the short preparation of a long run).
+    """
+    if align_minutes is None:
+        return None
+    m = positive_number(align_minutes, "alignment time (min)")
+    if m > 60.0 * float(hours):
+        raise ValueError(f"the alignment ({m:g} min) is longer than the run ({hours:g} h)")
+    return m
+
+
+def initial_response(model: ErrorModel, times) -> np.ndarray:
+    """The indicators' response to an initial attitude error (free motion, any scheme).
+
+    ``y(t) = H exp(F t) x0`` with ``x0 = (attitude_to_phi(e), 0, 0, 0, 0)``, from the modal
+    decomposition ``exp(F t) = V diag(exp(lam t)) V^-1``.
+
+    Parameters
+    ----------
+    model : rinslib.errormodel.ErrorModel
+    times : array_like
+        (T,) times (s) after the start of the navigation.
+
+    Returns
+    -------
+    numpy.ndarray
+        (T, 7, 3): indicators (m, m/s, rad) per rad of initial roll, pitch, yaw error.
+    """
+    lam, V, Vinv = model.modal
+    t = np.asarray(times, dtype=float)
+    E = np.einsum("ij,tj,jk->tik", V, np.exp(lam[None, :] * t[:, None]), Vinv).real
+    P = np.zeros((7, 3))
+    P[1, 0] = P[0, 1] = P[2, 2] = -1.0                        # phi = (-pitch, -roll, -yaw)
+    return np.einsum("ij,tjk,kl->til", model.H, E, P)
+
+
+def run_statistics(resp: Responses, rm: RunModel) -> dict:
+    """Exact mean and variance of a run's indicators over the turn-on and noise draws.
+
+    Without the Gauss-Markov part (closed form): with ``Z(t) = Y(t) + R(t) A`` (``R`` the
+    :func:`initial_response`), ``mean = Z pmean``, ``var = var_noise + sum_k spread_k^2
+    Z_k^2 + diag(R noise_cov R^T)``.
+
+    Parameters
+    ----------
+    resp : rinslib.errormodel.Responses
+        The scheme's unit responses.
+    rm : RunModel
+
+    Returns
+    -------
+    dict
+        ``times`` (T,) s, ``mean``, ``var`` (T, 7) SI (m, m/s, rad and squares).
+    """
+    st = statistics(resp, np.zeros(24), rm.arw, rm.vrw)      # the white-noise variance
+    Z = resp.Y
+    var = st.var
+    if rm.alignment is not None:
+        R = initial_response(resp.model, resp.times)
+        Z = Z + R @ rm.alignment.A
+        var = var + np.einsum("tij,jk,tik->ti", R, rm.alignment.noise_cov, R)
+    mean = Z @ rm.pmean
+    var = var + Z ** 2 @ rm.spread ** 2
+    return {"times": resp.times, "mean": mean, "var": var}

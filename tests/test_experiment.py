@@ -1,0 +1,205 @@
+"""The emulated laboratory experiment: exact sampling of runs, the rankings (null hypothesis,
+determinism), the runner and the commands."""
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from rinslib import get_scheme
+from rinslib.errormodel import ErrorModel, unit_responses
+from rinslib.experiment import (BIAS_COLUMNS, Sampler, alignment_map, initial_response,
+                                rank_maxima, rankings, run_model, run_statistics,
+                                turn_on_spread)
+from rinslib.experiment import sampling
+from rinslib.sensors import SensorErrors
+from rinslib.units import INDICATOR_NAMES
+
+HOURS = 2.0  # short runs keep the file fast; the physics does not need 24 h
+
+
+@pytest.fixture(scope="module")
+def option5():
+    s = get_scheme("option5")
+    return s, unit_responses(s, hours=HOURS)
+
+
+def test_turn_on_spread_is_the_presets_repeatability():
+    lab = SensorErrors.from_preset("lab")
+    s = turn_on_spread(lab)
+    assert np.allclose(s[0:3], lab.gyro_bias_repeat) and np.allclose(s[12:15],
+                                                                    lab.accel_bias_repeat)
+    others = np.setdiff1d(np.arange(24), BIAS_COLUMNS)
+    assert lab.gyro_bias_repeat > 0 and not np.any(s[others])
+    assert not np.any(turn_on_spread("default"))
+
+
+def test_alignment_map_absorbs_the_biases_into_the_attitude():
+    """East gyro bias alone: yaw = eps_E / (w_ie cos L); accelerometer biases alone: tilt
+    = -/+ bias / g; the noise covariance shrinks as 1 / T."""
+    s, model = get_scheme("option1"), ErrorModel()
+    m = alignment_map(s, "lab", 15.0, model=model)
+    p = np.zeros(24)
+    p[0] = 1e-8                                        # x gyro = east at the first stop
+    wn = model.omega_ie_n[1]
+    assert m.error(p)[2] == pytest.approx(1e-8 / wn, rel=1e-9)
+    p = np.zeros(24)
+    p[12], p[13] = 1e-4, -2e-4                         # x (east), y (north) accelerometers
+    roll, pitch, _ = m.error(p)
+    assert roll == pytest.approx(-1e-4 / model.gravity, rel=1e-9)
+    assert pitch == pytest.approx(-2e-4 / model.gravity, rel=1e-9)
+    m30 = alignment_map(s, "lab", 30.0, model=model)
+    assert np.allclose(m30.noise_cov, m.noise_cov / 2)
+
+
+def test_initial_response_is_the_free_motion_of_the_error_model(option5):
+    """An initial yaw error: the output at t = 0 is that error, and the state follows
+    x_dot = F x (finite differences of the response)."""
+    _, resp = option5
+    model = resp.model
+    t = np.array([0.0, 1000.0, 1000.5, 1001.0])
+    R = initial_response(model, t)
+    assert np.allclose(R[0, 4:7], np.eye(3)) and np.allclose(R[0, :4], 0)
+    x = np.linalg.solve(model.H, R[:, :, 2].T).T       # states per unit yaw error
+    deriv = (x[3] - x[1]) / 1.0
+    assert np.allclose(deriv, model.F @ x[2], rtol=1e-6, atol=1e-14)
+
+
+def test_sampled_runs_have_the_exact_mean_and_variance(option5):
+    """The exact recursion against the closed form: turn-on biases, a non-bias turn-on
+    term, the alignment and the white noise; mean and variance within sampling error."""
+    s, resp = option5
+    spread = turn_on_spread("lab")
+    spread[5] = 3e-6                                   # a z gyro scale-factor spread
+    rm = run_model(SensorErrors.from_preset("lab").replace(gyro_gm_sigma=0.0,
+                                                           accel_gm_sigma=0.0),
+                   s, 15.0, spread=spread)
+    n = 1500
+    mx, paths = Sampler(resp, rm).run(1, [(i, 0) for i in range(n)], keep_paths=True)
+    assert np.array_equal(mx, np.abs(paths).max(axis=1))
+    st = run_statistics(resp, rm)
+    for k in (1, 200, len(resp.times) - 1):
+        sd = np.sqrt(st["var"][k])
+        z = (paths[:, k].mean(axis=0) - st["mean"][k]) / (sd / np.sqrt(n))
+        assert np.all(np.abs(z) < 4.5), (k, z)
+        ratio = paths[:, k].var(axis=0) / st["var"][k]
+        assert np.all(np.abs(ratio - 1) < 5 * np.sqrt(2 / n)), (k, ratio)
+
+
+def test_gauss_markov_adds_variance_that_decays_with_its_correlation(option5):
+    """The bias instability adds variance, and its start value is stationary: the
+    Gauss-Markov part alone at t = 0 of the gyro channel enters only via the alignment."""
+    s, resp = option5
+    lab = SensorErrors.from_preset("lab")
+    base = lab.replace(gyro_gm_sigma=0.0, accel_gm_sigma=0.0, gyro_bias_repeat=0.0,
+                       accel_bias_repeat=0.0)
+    ids = [(i, 0) for i in range(600)]
+    v0 = Sampler(resp, run_model(base, s, 15.0)).run(2, ids, keep_paths=True)[1].var(axis=0)
+    gm = base.replace(gyro_gm_sigma=lab.gyro_gm_sigma, gyro_gm_tau=lab.gyro_gm_tau)
+    v1 = Sampler(resp, run_model(gm, s, 15.0)).run(2, ids, keep_paths=True)[1].var(axis=0)
+    yaw = INDICATOR_NAMES.index("yaw_arcsec")
+    # at t = 0 the yaw error is the alignment's: the Gauss-Markov start shifts the heading
+    # by g_E / (w_ie cos L), sigma 0.003 deg/h -> about 50 arcsec
+    wn = resp.model.omega_ie_n[1]
+    extra = v1[0, yaw] - v0[0, yaw]
+    assert extra == pytest.approx((lab.gyro_gm_sigma / wn) ** 2, rel=0.2)
+    assert np.all(v1[-1] > v0[-1])
+
+
+def test_null_hypothesis_probabilities_are_one_fifth():
+    """The same scheme five times: every option is lowest with probability 1/5 in every
+    indicator, and in all four claim indicators with equal probability, within sampling
+    error (exchangeability)."""
+    n = 600
+    r = rankings("lab", experiments=n, seed=11, variants=("null",), hours=HOURS)
+    p = r.lowest["null"]
+    se = np.sqrt(0.2 * 0.8 / n)
+    assert p.shape == (7, 5) and np.allclose(p.sum(axis=1), 1.0)
+    assert np.all(np.abs(p - 0.2) < 4.5 * se), p
+    j = r.joint["null"]
+    assert np.all(np.abs(j - j.mean()) < 4.5 * np.sqrt(j.mean() * (1 - j.mean()) / n) + 1e-12)
+    assert r.claim["null"] == pytest.approx(j[4])
+
+
+def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch):
+    kw = dict(experiments=40, seed=5, hours=1.0)
+    a = rankings("lab", **kw, executor=ThreadPoolExecutor(max_workers=1))
+    b = rankings("lab", **kw, executor=ThreadPoolExecutor(max_workers=2))
+    monkeypatch.setattr(sampling, "BLOCK_EXPERIMENTS", 7)
+    c = rankings("lab", **kw)
+    for v in ("reconstructed", "null"):
+        assert np.array_equal(a.maxima[v], b.maxima[v])
+        assert np.array_equal(a.maxima[v], c.maxima[v])
+    d = rankings("lab", **dict(kw, seed=6))
+    assert not np.array_equal(a.maxima["null"], d.maxima["null"])
+
+
+def test_ties_share_the_credit():
+    """A perfect IMU run five times: every run is identical, each option gets 1/5."""
+    r = rankings("perfect", experiments=3, seed=0, variants=("null",), hours=0.5)
+    assert np.allclose(r.lowest["null"], 0.2) and np.allclose(r.joint["null"], 0.2)
+    m = np.zeros((1, 5, 7))
+    m[0, 2] = -1.0
+    out = rank_maxima(m)
+    assert np.allclose(out["lowest"][:, 2], 1.0) and out["joint"][2] == 1.0
+
+
+def test_rankings_refuse_bad_input():
+    for kw, word in ((dict(experiments=0), "experiments"), (dict(experiments=-3), "experiments"),
+                     (dict(seed=-1), "seed"), (dict(hours=float("nan")), "hours"),
+                     (dict(align_minutes=0.0), "alignment"),
+                     (dict(variants=("other",)), "variants")):
+        with pytest.raises(ValueError, match=word):
+            rankings("lab", **kw)
+
+
+# -- commands ------------------------------------------------------------------------------------
+def _registered(name):
+    from rinslib.cli import COMMANDS
+
+    return name in COMMANDS
+
+
+needs_rankings = pytest.mark.skipif(not _registered("rankings"),
+                                    reason="the rankings command is not in the command table")
+
+
+def _main(argv, capsys):
+    from rinslib.cli import main
+
+    rc = main(argv)
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+@needs_rankings
+def test_rankings_command_json_is_clean_and_complete(capsys, tmp_path):
+    import json
+
+    out_file = tmp_path / "r.json"
+    rc, out, err = _main(["rankings", "--experiments", "20", "--hours", "1", "--seed", "3",
+                          "--json", "--out", str(out_file)], capsys)
+    assert rc == 0 and err == ""
+    rec = json.loads(out)
+    assert rec == json.loads(out_file.read_text())
+    assert rec["experiments"] == 20 and rec["settings"]["errors"] == "lab"
+    for v in ("reconstructed", "null"):
+        low = rec[v]["lowest"]
+        assert set(low) == set(INDICATOR_NAMES)
+        assert all(abs(sum(row.values()) - 1) < 1e-9 for row in low.values())
+        assert 0 <= rec[v]["claim"] <= 1
+    assert rec["null"]["schemes"] == ["option1"] * 5
+
+
+@needs_rankings
+@pytest.mark.parametrize("argv, option", [
+    (["--experiments", "0"], "--experiments"), (["--experiments", "-5"], "--experiments"),
+    (["--align-min", "0"], "--align-min"), (["--align-min", "nan"], "--align-min"),
+    (["--hours", "0.1"], "--align-min"), (["--hours", "nan"], "--hours"),
+    (["--seed", "-1"], "--seed"), (["--null-scheme", "nope"], "--null-scheme"),
+    (["--preset", "nope"], "--preset")])
+def test_rankings_command_refuses_bad_input_in_one_line(argv, option, capsys):
+    rc, out, err = _main(["rankings"] + argv, capsys)
+    assert rc == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("error: ") and option in err
