@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, align,
+                               predicted_error,
                                coarse_alignment, coarse_error_map, euler_errors, level_design)
 from rinslib.catalogue import get_scheme
 from rinslib.earth import DEFAULT_SITE, WGS84
@@ -174,3 +175,68 @@ def test_bad_input_is_refused(kw):
 def test_bad_tuning_is_refused(kw):
     with pytest.raises(ValueError):
         AlignmentTuning(**kw)
+
+
+@pytest.mark.parametrize("preset", ["default", "calibrated"])
+def test_deterministic_errors_leave_the_predicted_attitude(preset):
+    """Every constant error of a preset (biases, scale factors, misalignments) acts through
+    the equivalent biases at the first stop: the alignment leaves the analytic errors."""
+    s = get_scheme("option5")
+    errors = SensorErrors.from_preset(preset).deterministic()
+    a = align(s, errors, tuning=AlignmentTuning.from_errors(SensorErrors.from_preset(preset)))
+    pred = predicted_error(s, errors)
+    np.testing.assert_allclose(a.attitude_error, pred, rtol=0.05)
+    np.testing.assert_allclose(a.coarse_error, pred, rtol=0.01)
+
+
+# -- the command line ---------------------------------------------------------------------------
+def _cli(argv, capsys, monkeypatch):
+    import rinslib.cli as cli
+
+    if "align" not in cli.COMMANDS:  # until the command table lists it
+        from rinslib.cli import align as module
+        real = cli._module
+        monkeypatch.setitem(cli.COMMANDS, "align", ("align", "static alignment"))
+        monkeypatch.setattr(cli, "_module", lambda path: module if path == "align" else real(path))
+    rc = cli.main(["align", *argv])
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_cli_align_json_is_the_library(capsys, monkeypatch):
+    import json
+
+    rc, out, err = _cli(["--minutes", "5", "--preset", "lab", "--seed", "3", "--json"], capsys,
+                        monkeypatch)
+    assert rc == 0 and err == ""
+    rec = json.loads(out)
+    a = align(get_scheme("option5"), "lab", minutes=5.0, seed=3)
+    for i, name in enumerate(("roll", "pitch", "yaw")):
+        assert rec[f"{name}_arcsec"] == pytest.approx(a.attitude_error[i] / ARCSEC, abs=1e-9)
+        assert rec["sigma_arcsec"][name] == pytest.approx(a.sigma[i] / ARCSEC, rel=1e-9)
+    assert rec["minutes"] == 5.0 and rec["scheme"] == "option5" and rec["seed"] == 3
+    pred = predicted_error(get_scheme("option5"), a.errors) / ARCSEC
+    assert rec["predicted_arcsec"]["yaw"] == pytest.approx(pred[2], rel=1e-9)
+
+
+def test_cli_align_table(capsys, monkeypatch):
+    rc, out, err = _cli(["--minutes", "2", "--scheme", "option1"], capsys, monkeypatch)
+    assert rc == 0
+    assert out.splitlines()[0].startswith("option1 (recovered): alignment 2 min")
+    assert [line.split()[0] for line in out.splitlines()[2:5]] == ["roll", "pitch", "yaw"]
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["--minutes", "0"], "--minutes"), (["--minutes", "-3"], "--minutes"),
+    (["--minutes", "nan"], "--minutes"), (["--minutes", "inf"], "--minutes"),
+    (["--minutes", "0.001"], "--minutes"), (["--minutes", "0.0101"], "--minutes"),
+    (["--minutes", "1e9"], "--minutes"), (["--preset", "nope"], "--preset"),
+    (["--imu", "/no/such/file.json"], "--imu"), (["--seed", "-1"], "--seed"),
+    (["--imu-rate", "0"], "--imu-rate"), (["--imu-rate", "nan"], "--imu-rate"),
+    (["--imu-rate", "3"], "--imu-rate"), (["--scheme", "option9"], "--scheme"),
+    (["--imu", '{"arw_dpsh": -1}'], "--imu")])
+def test_cli_align_bad_input_is_one_line(argv, option, capsys, monkeypatch):
+    rc, out, err = _cli(argv, capsys, monkeypatch)
+    assert rc == 2 and out == ""
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error:") and option in lines[0], err

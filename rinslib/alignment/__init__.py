@@ -100,7 +100,8 @@ from .tuning import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, filter_
 __all__ = ["align", "Alignment", "AlignmentTuning", "AlignmentHistory", "InitialState",
            "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
            "euler_errors", "euler_dcm", "filter_model", "initial_covariance", "FILTER_STATES",
-           "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment"]
+           "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment", "equivalent_biases",
+           "predicted_error"]
 
 ALIGNMENT_SPAWN = 2 ** 32 - 1
 """First spawn-key word of the alignment's random streams (never a run index)."""
@@ -288,6 +289,74 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
     steps = minutes * MINUTE / step
     return {"bytes": steps * (144 + 20) * 8.0,
             "seconds": steps * _SECONDS_PER_STEP + minutes * MINUTE * imu_rate / _SAMPLES_PER_S}
+
+
+def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
+                      turntable: Turntable | None = None, earth: Earth = WGS84) -> np.ndarray:
+    """The equivalent static biases in n at the scheme's first stop.
+
+    ``eps^n = C_p^n (M_g omega^p + b_g)``, ``nabla^n = C_p^n (M_a f^p + b_a)`` with the true
+    static inputs of :func:`rinslib.imu_truth.true_inputs` at ``t = 0`` and the errors' matrices
+    (turn-on spread and noise not included: pass drawn errors, e.g. :attr:`Alignment.errors`).
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme or None
+        The scheme (``None``: p = b).
+    errors : rinslib.sensors.SensorErrors, dict or str
+        The IMU errors.
+    site : rinslib.earth.Site, optional
+        The site (default :data:`rinslib.earth.DEFAULT_SITE`).
+    turntable : rinslib.turntable.Turntable, optional
+        The turntable (default :class:`Turntable`).
+    earth : rinslib.earth.Earth
+        Earth model.
+
+    Returns
+    -------
+    numpy.ndarray
+        (5,) ``eps_E, eps_N, eps_U`` (rad/s), ``nabla_E, nabla_N`` (m/s^2), frame n.
+    """
+    site = DEFAULT_SITE if site is None else site
+    errors = SensorErrors.from_json(errors)
+    traj = None if scheme is None else Trajectory(scheme, turntable)
+    w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
+    c_pn = np.eye(3) if traj is None else traj.dcm(0.0)
+    eps = c_pn @ (errors.gyro_matrix() @ w_p + errors.gyro_bias)
+    nab = c_pn @ (errors.accel_matrix() @ f_p + errors.accel_bias)
+    return np.r_[eps, nab[:2]]
+
+
+def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
+                    turntable: Turntable | None = None, earth: Earth = WGS84) -> np.ndarray:
+    """The attitude errors a static alignment is left with by the unobservable biases.
+
+    ``(roll, pitch, yaw) = INDICATOR_FROM_PHI @ coarse_error_map @ equivalent_biases``:
+    roll ``= -nabla_E/g``, pitch ``= nabla_N/g``, yaw ``= eps_E/(omega_ie cos L) - tan L
+    nabla_E/g`` (module docstring; no noise). The fine filter keeps these (they are not
+    observable); only the noise part of the coarse error is reduced.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme or None
+        The scheme (``None``: p = b).
+    errors : rinslib.sensors.SensorErrors, dict or str
+        The IMU errors (drawn, without turn-on spread).
+    site : rinslib.earth.Site, optional
+        The site.
+    turntable : rinslib.turntable.Turntable, optional
+        The turntable.
+    earth : rinslib.earth.Earth
+        Earth model.
+
+    Returns
+    -------
+    numpy.ndarray
+        (3,) roll, pitch, yaw errors (rad).
+    """
+    site = DEFAULT_SITE if site is None else site
+    z = equivalent_biases(scheme, errors, site, turntable, earth)
+    return INDICATOR_FROM_PHI @ coarse_error_map(site, earth) @ z
 
 
 # -- the alignment ------------------------------------------------------------------------------
