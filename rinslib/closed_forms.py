@@ -52,6 +52,13 @@ each axis (cached, about 2 s):
 ``K2`` (3, 3, 3)  ``int_0^T int_0^t C_ij w_l dtau dt``  (s)      for velocity errors
 ``L``  (2, 3, 3)  ``L[i,j,l] = int_0^T C_ij C_2l dt``   (s)      accelerometer terms, i = E, N
 
+Axis assignment. The forms are derived for the inner axis along base y. For a scheme whose
+inner axis lies along base x, ``C_p^b,x = T C_p^b,y T^T`` and ``w_bp^p,x = T w_bp^p,y``
+(``T = Rz(-90 deg)``, :func:`rinslib.rotations.inner_axis_transform`), so
+``dphi_x(eps, M) = T dphi_y(T^T eps, T^T M T)`` for ``M = dKg + dAg``: the x results are the
+y results for the transformed error components (:func:`component_transform`), mapped back
+by ``T`` (:func:`to_inner_axis`). Nothing is derived twice.
+
 ``K`` does not depend on the rate or on the rate profile (``w dt = u d(angle)``); ``J`` does.
 The integrals use ``s**2 = 1``. They are lambdified to numpy (:func:`move_contributions`) and
 checked in the tests against an independent numerical quadrature along
@@ -66,13 +73,14 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from .rotations import gimbal_dcm
+from .rotations import conjugate, gimbal_dcm, inner_axis_transform
 from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER  # the one dA convention
 
 __all__ = [
     "ERRORS", "ERROR_COMPONENTS", "check_error", "unit_error_vector", "ClosedForms", "derive",
     "numeric_forms", "MoveContributions", "gyro_columns", "move_contributions", "GRID_MOVES",
-    "grid_contributions", "move_integrals", "unit_increment",
+    "grid_contributions", "move_integrals", "unit_increment", "component_transform",
+    "to_inner_axis",
 ]
 
 ERRORS = ("drift", "scale", "install")
@@ -489,11 +497,13 @@ def move_integrals(path, rate: float = 1.0):
     J : numpy.ndarray, shape (N, 3, 3)
         ``int C_p^b d|theta|`` (rad; the time integral times the rate).
     K : numpy.ndarray, shape (N, 3, 3, 3)
-        ``int C_ij w_l dt`` (1), same conventions as the quadrature module.
+        ``int C_ij w_l dt`` (1), same conventions as the quadrature module; both in the
+        path's axis assignment (:func:`rinslib.rotations.conjugate`).
     """
     mc = move_contributions(path.alpha[:-1], path.beta[:-1], path.axis, path.delta, rate,
                             parts=())
-    return mc.J * rate, mc.K
+    ax = path.inner_axis  # the y-assignment forms, conjugated by T for an x-assigned path
+    return conjugate(mc.J * rate, ax, 2), conjugate(mc.K, ax, 3)
 
 
 # -- symbolic unit increments ---------------------------------------------------------------
@@ -525,3 +535,67 @@ def unit_increment(axis: str, error: str):
     else:
         v = sp.Matrix([-sum(f["K"][i][j][l] for (j, l) in MISALIGNMENT_INDEX) for i in range(3)])
     return v.applyfunc(lambda e: sp.factor_terms(sp.trigsimp(e)))
+
+
+# -- axis assignment ------------------------------------------------------------------------
+def component_transform(inner_axis: str = "y") -> np.ndarray:
+    """The map of the twelve gyro error components under an axis assignment.
+
+    For ``T`` = :func:`rinslib.rotations.inner_axis_transform`, the error of an x-assigned
+    scheme, drift ``eps`` and ``M = dKg + dAg``, acts as the drift ``T^T eps`` and the matrix
+    ``T^T M T`` of the y assignment (the module docstring).
+
+    Parameters
+    ----------
+    inner_axis : {"y", "x"}
+        The axis assignment.
+
+    Returns
+    -------
+    numpy.ndarray, shape (12, 12)
+        ``Q`` with ``e_y = Q e`` (columns and rows :data:`ERROR_COMPONENTS`); the identity for
+        ``"y"``, a signed permutation (exact) for ``"x"``.
+
+    Raises
+    ------
+    ValueError
+        If ``inner_axis`` is unknown.
+    """
+    T = inner_axis_transform(inner_axis)
+    Q = np.zeros((12, 12))
+    Q[0:3, 0:3] = T.T
+    idx = [(j, j) for j in range(3)] + list(MISALIGNMENT_INDEX)  # components 3..11
+    for c, (i, j) in enumerate(idx):
+        M = np.zeros((3, 3))
+        M[i, j] = 1.0
+        My = T.T @ M @ T
+        Q[3:, 3 + c] = [My[a, b] for (a, b) in idx]
+    return Q
+
+
+def to_inner_axis(G, inner_axis: str = "y") -> np.ndarray:
+    """Per-component attitude terms of the y assignment mapped to an axis assignment.
+
+    Parameters
+    ----------
+    G : array (..., 3, 12)
+        ENU attitude terms per unit gyro error component (any unit; e.g. :attr:`MoveContributions.G`
+        or cumulative residuals) computed with the y-assignment closed forms.
+    inner_axis : {"y", "x"}
+        The axis assignment wanted.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 12)
+        ``T G Q`` (:func:`component_transform`): ``G`` itself for ``"y"`` (no copy), else
+        the terms of the x assignment (exact: ``T`` and ``Q`` are signed permutations).
+
+    Raises
+    ------
+    ValueError
+        If ``inner_axis`` is unknown.
+    """
+    if inner_axis == "y":
+        return G
+    T, Q = inner_axis_transform(inner_axis), component_transform(inner_axis)
+    return np.einsum("ij,...jk,kl->...il", T, np.asarray(G, dtype=float), Q)

@@ -9,7 +9,10 @@ arm; stated assumption). The true inputs in p::
     f^p(t)        = C_b^p(t) (0, 0, g(L, h))                       (m/s^2)
 
 (``omega_in^n = omega_ie^n`` on a static base; ``g`` is normal gravity, including the
-centrifugal part, from the :class:`~rinslib.earth.Earth` model).
+centrifugal part, from the :class:`~rinslib.earth.Earth` model). For a scheme whose inner
+axis lies along base x, ``C_p^b = T C_p^b,y T^T`` and ``omega_bp^p = T omega_bp^p,y``
+(:func:`rinslib.rotations.inner_axis_transform`): the inputs are those of the y assignment
+for the base vectors ``T^T omega_ie^n``, ``T^T f^n``, mapped to p by ``T``.
 
 The IMU outputs increments over each sample interval ``[k dt, (k+1) dt]``::
 
@@ -35,6 +38,7 @@ from functools import lru_cache
 import numpy as np
 
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
+from .rotations import inner_axis_transform
 from .turntable import Trajectory, Turntable
 
 __all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table",
@@ -53,6 +57,12 @@ def _cbp_times(alpha, beta, vec):
     z = np.full_like(alpha, vec[2])
     # Ry(-beta) (x, y, z): [[cb, 0, -sb], [0, 1, 0], [sb, 0, cb]]
     return np.stack([cb * x - sb * z, y, sb * x + cb * z], axis=-1)
+
+
+def _assignment(trajectory):
+    """``T`` of the trajectory's axis assignment, or None for the default (no transform)."""
+    ax = getattr(trajectory, "inner_axis", "y")
+    return None if ax == "y" else inner_axis_transform(ax)
 
 
 def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
@@ -86,9 +96,14 @@ def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
         w = np.broadcast_to(w_ie, flat.shape + (3,)).copy()
         f = np.broadcast_to(f_n, flat.shape + (3,)).copy()
     else:
+        T = _assignment(trajectory)
+        if T is not None:  # the y assignment's inputs for T^T (base vectors), mapped by T
+            w_ie, f_n = T.T @ w_ie, T.T @ f_n
         a, b, ad, bd, _, _ = trajectory.state(flat)
         w = _cbp_times(a, b, w_ie) + np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
         f = _cbp_times(a, b, f_n)
+        if T is not None:
+            w, f = w @ T.T, f @ T.T
     return w.reshape(t.shape + (3,)), f.reshape(t.shape + (3,))
 
 
@@ -133,6 +148,9 @@ def _increments(trajectory, t0, dt, site, earth):
     tq = (t0[:, None] + dt * 0.5 * (1.0 + _GL_X)[None, :]).reshape(-1)
     w_ie = earth.omega_ie_n(site.lat)
     f_n = np.array([0.0, 0.0, float(earth.gravity(site.lat, site.h))])
+    T = _assignment(trajectory)
+    if T is not None:  # the y assignment's increments for T^T (base vectors), mapped by T
+        w_ie, f_n = T.T @ w_ie, T.T @ f_n
     a, b, *_ = trajectory.state(tq)
     wq = (_GL_W * 0.5 * dt)[None, :, None]
     dth = (_cbp_times(a, b, w_ie).reshape(m, 3, 3) * wq).sum(axis=1)
@@ -156,6 +174,8 @@ def _increments(trajectory, t0, dt, site, earth):
         dth[idx] -= np.stack([-dalpha[idx] * np.sin(b0[idx]), dbeta[idx],
                               dalpha[idx] * np.cos(b0[idx])], axis=-1)
         dth[idx] += wbp.mean(axis=1) * dt
+    if T is not None:
+        dth, dv = dth @ T.T, dv @ T.T
     return dth, dv
 
 

@@ -9,6 +9,13 @@ The sensor model, the attitude-error equation and the per-move closed forms (J, 
 K2, L) are described and derived in :mod:`rinslib.closed_forms`; this module sums them
 over the moves and dwells of a scheme.
 
+Start and axis assignment. Every function follows the scheme's cycle from its ``start``
+(:meth:`rinslib.schemes.Scheme.gimbal_path`: positions 0..N are counted from the start,
+row 0 = the navigation start) and its ``inner_axis``: the x-assignment results are the
+y-assignment closed forms for the transformed error components, mapped back by ``T``
+(:func:`rinslib.closed_forms.to_inner_axis`). For a cancelling scheme the cycle-mean
+residual from start K is ``rbar - r(t_K)`` (:func:`cycle_mean_residual`).
+
 Normalisation of the residual curves (:func:`residual_curves`, :func:`scheme_metrics`)
 ------------------------------------------------------------------------------------
 Unit errors on all three gyros: drift ``eps = (1, 1, 1)`` in units of the rate, so the drift
@@ -29,9 +36,10 @@ import math
 import numpy as np
 
 from .closed_forms import (ERROR_COMPONENTS, ERRORS, check_error, gyro_columns,
-                           move_contributions, unit_error_vector)
+                           move_contributions, to_inner_axis, unit_error_vector)
+from .curves import COMBINES, abs_linear_integral, combine_components, metric_summary, simpson
 from .quadrature import gauss_nodes
-from .rotations import gimbal_dcm
+from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
 from .turntable import move_corners, profile_distance
 
@@ -40,7 +48,8 @@ __all__ = [
     "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
     "profile_residual_curves", "profile_effect", "rotation_angle", "metric_summary",
     "combine_components", "COMBINES", "residual_timeline", "time_area", "simpson",
-    "abs_linear_integral", "repeat_to_horizon", "residual_over_horizon",
+    "abs_linear_integral", "repeat_to_horizon", "residual_over_horizon", "residual_integrals",
+    "cycle_mean_residual",
 ]
 
 
@@ -80,21 +89,24 @@ def dwell_vector(scheme: Scheme, dwell) -> np.ndarray:
         The rotation scheme (N positions).
     dwell : float, array (N,) or None
         Dwell (s; with a unit rate, rad of ``omega T_dwell``), the same after every move or
-        one per position; ``None`` uses each move's own dwell (0 where it has none).
+        one per catalogued position (after move k of :attr:`~rinslib.schemes.Scheme.moves`);
+        ``None`` uses each move's own dwell (0 where it has none).
 
     Returns
     -------
     numpy.ndarray, shape (N,)
-        Dwell after each move (s), finite and >= 0 (``ValueError`` otherwise).
+        Dwell after each move of the cycle from the scheme's start (s), finite and >= 0
+        (``ValueError`` otherwise).
     """
     require_scheme(scheme)
     n = scheme.positions
     if dwell is None:
-        return np.array([0.0 if m.dwell is None else m.dwell for m in scheme.moves])
-    d = np.broadcast_to(np.asarray(dwell, dtype=float), (n,)).copy()
-    if not np.all(np.isfinite(d)) or np.any(d < 0):
-        raise ValueError(f"dwell must be finite and >= 0 s, got {dwell!r}")
-    return d
+        d = np.array([0.0 if m.dwell is None else m.dwell for m in scheme.moves])
+    else:
+        d = np.broadcast_to(np.asarray(dwell, dtype=float), (n,)).copy()
+        if not np.all(np.isfinite(d)) or np.any(d < 0):
+            raise ValueError(f"dwell must be finite and >= 0 s, got {dwell!r}")
+    return d if scheme.start == 1 else d[scheme.cycle_order()]
 
 
 def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
@@ -120,7 +132,7 @@ def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray
     mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
     G = mc.G.copy()
     G[..., 0:3] -= mc.C_end * dwell_vector(scheme, dwell)[:, None, None]
-    return G
+    return to_inner_axis(G, scheme.inner_axis)
 
 
 def residual_components(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
@@ -145,35 +157,77 @@ def residual_components(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndar
     return np.concatenate([np.zeros((1, 3, 12)), np.cumsum(G, axis=0)])
 
 
-COMBINES = ("sum", "rss")
-"""Ways to combine error components: ``sum`` (all equal to 1) or ``rss`` (independent)."""
+def residual_integrals(scheme: Scheme, rate: float = 1.0, dwell=0.0):
+    """The residual after every position and its exact time integral over every position.
 
-
-def combine_components(R: np.ndarray, e: np.ndarray, combine: str = "sum") -> np.ndarray:
-    """Combine per-component curves with a unit error vector.
+    ``psi_k = int phi dt`` over move k and the dwell after it: ``phi_{k-1} T_k +
+    int_0^T int_0^t phi_dot`` (the closed forms J2, K2) ``+ phi_end dwell_k - C_stop eps
+    dwell_k**2 / 2`` (the drift grows linearly during the dwell).
 
     Parameters
     ----------
-    R : array (..., c)
-        Curves per error component (any unit; last axis the components).
-    e : array (c,)
-        Unit error vector: which components are switched on (and, for ``sum``, by how much).
-    combine : {"sum", "rss"}
-        ``sum``: all selected components equal to 1 at once (the paper's "let all be
-        equal"), ``R @ e``; ``rss``: root-sum-square over the selected components, i.e. the
-        standard deviation of the curve for independent zero-mean errors of unit standard
-        deviation (no sign).
+    scheme : Scheme
+        The rotation scheme (N positions, from its start, in its axis assignment).
+    rate : float
+        Constant turntable rate (rad/s).
+    dwell : float, array (N,) or None
+        Dwell after each move (s), see :func:`dwell_vector`.
 
     Returns
     -------
-    numpy.ndarray, shape (...)
-        The combined curve, in the unit of ``R``.
+    phi : numpy.ndarray, shape (N+1, 3, 12)
+        ENU attitude residual (rad) per unit component after each position (after the
+        dwell), row 0 = 0 (as :func:`residual_components`).
+    psi : numpy.ndarray, shape (N, 3, 12)
+        ``int phi dt`` over each position (rad s).
+    durations : numpy.ndarray, shape (N,)
+        Move plus dwell time of each position (s).
     """
-    if combine == "sum":
-        return R @ e
-    if combine == "rss":
-        return np.sqrt((R[..., e != 0] ** 2).sum(axis=-1))
-    raise ValueError(f"unknown combine {combine!r}; known: {', '.join(COMBINES)}")
+    require_scheme(scheme)
+    p = scheme.gimbal_path()
+    n = scheme.positions
+    dw = dwell_vector(scheme, dwell)
+    mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
+    T = mc.duration
+    G2 = gyro_columns(mc.J2, mc.K2)            # (n, 3, 12) double integral of phi_dot
+    phi = np.zeros((n + 1, 3, 12))
+    psi = np.zeros((n, 3, 12))
+    for k in range(n):
+        end_move = phi[k] + mc.G[k]
+        drift_dwell = np.zeros((3, 12))
+        drift_dwell[:, 0:3] = -mc.C_end[k]
+        psi[k] = phi[k] * T[k] + G2[k] + end_move * dw[k] + drift_dwell * dw[k] ** 2 / 2
+        phi[k + 1] = end_move + drift_dwell * dw[k]
+    ax = scheme.inner_axis
+    return to_inner_axis(phi, ax), to_inner_axis(psi, ax), T + dw
+
+
+def cycle_mean_residual(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
+    """The exact time mean of the attitude residual over one cycle, from the scheme's start.
+
+    ``rbar = (1 / T_cycle) int_0^T_cycle phi dt`` per unit error component (closed forms,
+    :func:`residual_integrals`). For a cancelling scheme (the residual returns to 0 after a
+    cycle) the mean from start K is ``rbar_1 - r(t_K)``, ``r(t_K)`` the start-1 residual
+    when move K begins (row K-1 of :func:`residual_components`); a mean residual acts on the
+    navigation as an initial attitude error ``-rbar`` (:func:`rinslib.studies.cycle_residuals`).
+
+    Parameters
+    ----------
+    scheme : Scheme
+        The rotation scheme (from its start, in its axis assignment).
+    rate : float
+        Constant turntable rate (rad/s).
+    dwell : float, array (N,) or None
+        Dwell after each move (s), see :func:`dwell_vector`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 12)
+        ENU mean residual (rad) per unit component of :data:`ERROR_COMPONENTS` (the drift
+        columns per rad/s of drift).
+    """
+    _, psi, dur = residual_integrals(scheme, rate, dwell)
+    return psi.sum(axis=0) / dur.sum()
 
 
 def residual_curves(scheme: Scheme, error: str = "drift", rate: float = 1.0, dwell=0.0,
@@ -240,7 +294,7 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
     for k in range(scheme.positions):
         mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * f, rate)
         xs.append(k + f)
-        ph.append(base[k] + mc.G @ e)
+        ph.append(base[k] + to_inner_axis(mc.G, scheme.inner_axis) @ e)
         ph[-1][-1] = base[k + 1]
     return np.concatenate(xs), np.concatenate(ph)
 
@@ -259,24 +313,6 @@ def rotation_angle(scheme: Scheme) -> float:
         ``sum |delta_k|`` (rad): the cycle's rotation time times the rate.
     """
     return float(np.abs(require_scheme(scheme).gimbal_path().delta).sum())
-
-
-def metric_summary(curve: np.ndarray) -> dict:
-    """Max and mean of ``|curve|`` per column.
-
-    Parameters
-    ----------
-    curve : array (N+1, ...)
-        A curve after positions 0..N (any unit).
-
-    Returns
-    -------
-    dict
-        ``max`` of ``|curve|`` over positions 0..N and ``mean`` over 1..N, each of shape
-        ``curve.shape[1:]``, in the unit of ``curve``.
-    """
-    a = np.abs(np.asarray(curve, dtype=float))
-    return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0)}
 
 
 def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int = 32):
@@ -309,7 +345,7 @@ def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int
     f = np.arange(1, m + 1) / m
     k = np.repeat(np.arange(n), m)
     mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * np.tile(f, n), rate)
-    Gf = mc.G.reshape(n, m, 3, 12)
+    Gf = to_inner_axis(mc.G, scheme.inner_axis).reshape(n, m, 3, 12)
     end = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
     segs = []
     start, t0 = np.zeros((3, 12)), 0.0
@@ -322,55 +358,13 @@ def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int
         if dw[j] > 0:
             slope = np.zeros((3, 12))
             slope[:, 0:3] = -end.C_end[j]
+            slope = to_inner_axis(slope, scheme.inner_axis)
             tt = np.array([0.0, 0.5, 1.0]) * dw[j]
             segs.append((t0 + tt, mid[None] + slope[None] * tt[:, None, None]))
             mid = mid + slope * dw[j]
             t0 += dw[j]
         start = mid
     return segs
-
-
-def simpson(t, y):
-    """Composite Simpson rule on a uniform grid with an even number of intervals.
-
-    Parameters
-    ----------
-    t : array (m,)
-        Uniform sample times (s), ``m - 1`` even.
-    y : array (m, ...)
-        Samples (any unit) along the first axis.
-
-    Returns
-    -------
-    numpy.ndarray, shape y.shape[1:]
-        ``int y dt`` (unit of y times s).
-    """
-    h = (t[-1] - t[0]) / (len(t) - 1)
-    w = np.ones(len(t))
-    w[1:-1:2], w[2:-1:2] = 4.0, 2.0
-    return h / 3.0 * np.tensordot(w, y, axes=(0, 0))
-
-
-def abs_linear_integral(a, b, T):
-    """Exact ``int_0^T |a + (b - a) t / T| dt`` of a linear segment, elementwise.
-
-    Parameters
-    ----------
-    a, b : float or array
-        Values at the start and the end of the segment (any unit).
-    T : float or array
-        Length of the segment (s).
-
-    Returns
-    -------
-    numpy.ndarray
-        The integral (unit of a times s); a sign change inside the segment is handled.
-    """
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    same = a * b >= 0
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cross = (a * a + b * b) / (2.0 * np.abs(a - b))
-    return T * np.where(same, 0.5 * (np.abs(a) + np.abs(b)), np.nan_to_num(cross))
 
 
 def _exact_area(scheme, e, rate, dwell, grid: int = 64, iters: int = 44):
@@ -384,21 +378,22 @@ def _exact_area(scheme, e, rate, dwell, grid: int = 64, iters: int = 44):
     p = scheme.gimbal_path()
     n = scheme.positions
     dw = dwell_vector(scheme, dwell)
+    ax = scheme.inner_axis
     base = residual_components(scheme, rate, dwell) @ e          # (n+1, 3) after dwells
     T = np.abs(p.delta) / rate
 
     def phi_F(k, f):
         mc = move_contributions(p.alpha[k], p.beta[k], p.axis[k], p.delta[k] * f, rate,
                                 parts=("J2", "K2"))
-        ph = base[k] + mc.G @ e
-        F = base[k] * (T[k] * f)[..., None] + gyro_columns(mc.J2, mc.K2) @ e
+        ph = base[k] + to_inner_axis(mc.G, ax) @ e
+        F = base[k] * (T[k] * f)[..., None] + to_inner_axis(gyro_columns(mc.J2, mc.K2), ax) @ e
         return ph, F
 
     f = np.arange(1, grid + 1) / grid
     kk = np.repeat(np.arange(n), grid)
     mcg = move_contributions(p.alpha[kk], p.beta[kk], p.axis[kk], p.delta[kk] * np.tile(f, n),
                              rate, parts=())
-    ph = base[kk] + mcg.G @ e
+    ph = base[kk] + to_inner_axis(mcg.G, ax) @ e
     ph = np.concatenate([base[:-1, None, :], ph.reshape(n, grid, 3)], axis=1)  # (n, grid+1, 3)
     fgrid = np.concatenate([[0.0], f])
     sgn = np.sign(ph)
@@ -410,7 +405,7 @@ def _exact_area(scheme, e, rate, dwell, grid: int = 64, iters: int = 44):
         kb = br[:, 0]
         mcb = move_contributions(p.alpha[kb], p.beta[kb], p.axis[kb], p.delta[kb] * mid, rate,
                                  parts=())
-        pm = base[kb] + mcb.G @ e
+        pm = base[kb] + to_inner_axis(mcb.G, ax) @ e
         vm = pm[np.arange(len(br)), br[:, 2]]
         same = np.sign(vm) == slo
         lo, hi = np.where(same, mid, lo), np.where(same, hi, mid)
@@ -433,7 +428,7 @@ def _exact_area(scheme, e, rate, dwell, grid: int = 64, iters: int = 44):
         pos += m
     if np.any(dw > 0):
         mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate, parts=())
-        end_move = base[:-1] + mc.G @ e
+        end_move = base[:-1] + to_inner_axis(mc.G, ax) @ e
         area += abs_linear_integral(end_move, base[1:], dw[:, None]).sum(axis=0)
     return area
 
@@ -563,17 +558,17 @@ def profile_residual_curves(scheme: Scheme, turntable, error: str = "drift", nod
         t, wt = np.concatenate(ts), np.concatenate(ws)
         sdist, rate_t, _ = profile_distance(t, d, r, acc)
         sg = math.copysign(1.0, d)
-        if p.axis[k] == 0:
+        outer = p.axis[k] == 0
+        if outer:
             al, be = p.alpha[k] + sg * sdist, np.full_like(t, p.beta[k])
-            om = sg * rate_t[:, None] * np.stack([-np.sin(be), 0 * be, np.cos(be)], axis=-1)
         else:
             al, be = np.full_like(t, p.alpha[k]), p.beta[k] + sg * sdist
-            om = sg * rate_t[:, None] * np.array([0.0, 1.0, 0.0])
-        C = gimbal_dcm(al, be)
+        om = gimbal_rate(sg * rate_t * outer, be, sg * rate_t * (not outer), p.inner_axis)
+        C = gimbal_dcm(al, be, p.inner_axis)
         J = np.einsum("q,qij->ij", wt, C)
         K = np.einsum("q,qij,ql->ijl", wt, C, om)
         g = gyro_columns(J, K)
-        g[:, 0:3] -= gimbal_dcm(p.alpha[k + 1], p.beta[k + 1]) * dw[k]
+        g[:, 0:3] -= gimbal_dcm(p.alpha[k + 1], p.beta[k + 1], p.inner_axis) * dw[k]
         inc[k] = g @ e
     return np.vstack([np.zeros(3), np.cumsum(inc, axis=0)])
 
@@ -627,12 +622,13 @@ def repeat_to_horizon(scheme: Scheme, horizon: float) -> Scheme:
     -------
     Scheme
         The same scheme with its moves repeated ``max(1, round(horizon / rotation_angle))``
-        times (same name, reading, status and option).
+        times (same name, reading, status, option, axis assignment and start position).
     """
     require_scheme(scheme)
     reps = max(1, int(round(float(horizon) / rotation_angle(scheme))))
     return Scheme(name=scheme.name, moves=scheme.moves * reps, reading=scheme.reading,
-                  status=scheme.status, option=scheme.option, aliases=scheme.aliases)
+                  status=scheme.status, option=scheme.option, aliases=scheme.aliases,
+                  inner_axis=scheme.inner_axis, start=scheme.start)
 
 
 def residual_over_horizon(scheme: Scheme, error: str, horizon: float, samples: int = 16,

@@ -15,6 +15,16 @@
   three gyros after each position (Earth rate ignored), the check of the conventions
   chapter (``book/conventions.md``, "Frames, letters and readings").
 
+Start and axis assignment. The periods and the scale-factor residual follow the scheme's
+cycle from its ``start`` (:meth:`rinslib.schemes.Scheme.gimbal_path`: blocks aligned from
+the start, so the compensation period of ``scheme.with_start(K)`` is the period of the
+catalogued cycle cut after position K-1), and its ``inner_axis``
+(``C_p^b,x = T C_p^b,y T^T``). Invariant: every period under the axis assignment (a block
+sum vanishes iff its conjugate does), the cyclic compensation period and closure under the
+start, and the listed cumulative angles and odd symmetries (properties of the catalogued
+listing) under both; the scale-factor residual of the x assignment is ``T`` times the y
+one.
+
 Tolerances are absolute, 1e-9 in the matrices (entries are O(1) to O(pi)).
 """
 from __future__ import annotations
@@ -24,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .quadrature import move_integrals
+from .rotations import conjugate
 from .schemes import AXES, Scheme
 
 __all__ = ["compensation_period", "cyclic_compensation_period", "dwell_balance_period", "odd_symmetries", "ODD_SYMMETRY_KINDS",
@@ -51,11 +62,17 @@ def _smallest_period(scheme: Scheme, terms, cut: int = 0) -> int | None:
     return None
 
 
+def _integrals(path):
+    """J, K of :func:`rinslib.quadrature.move_integrals` in the path's axis assignment."""
+    J, K = move_integrals(path)  # C_x = T C_y T^T, w_x = T w_y
+    return conjugate(J, path.inner_axis, 2), conjugate(K, path.inner_axis, 3)
+
+
 def _terms(scheme: Scheme, stops_only: bool):
     path = scheme.gimbal_path()
     if stops_only:
         return [path.stop_dcm()]
-    J, K = move_integrals(path)
+    J, K = _integrals(path)
     return [path.stop_dcm(), J, K]
 
 
@@ -71,7 +88,8 @@ def dwell_balance_period(scheme: Scheme, cut: int = 0) -> int | None:
         The scheme (any reading; its physical gimbal path is used).
     cut : int
         The blocks are aligned after position ``cut`` of the repeated cycle (a closed
-        scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+        scheme repeats identically, so the cycle may be cut anywhere); 0 = from the
+        scheme's start (position 1 for start 1), counted in the cycle from the start.
         An integer 0..N-1; a non-zero cut needs a closed scheme.
 
     Returns
@@ -102,7 +120,8 @@ def compensation_period(scheme: Scheme, cut: int = 0) -> int | None:
         The scheme (any reading; its physical gimbal path is used).
     cut : int
         The blocks are aligned after position ``cut`` of the repeated cycle (a closed
-        scheme repeats identically, so the cycle may be cut anywhere); 0 = from position 1.
+        scheme repeats identically, so the cycle may be cut anywhere); 0 = from the
+        scheme's start (position 1 for start 1), counted in the cycle from the start.
         An integer 0..N-1; a non-zero cut needs a closed scheme.
 
     Returns
@@ -133,8 +152,8 @@ def cyclic_compensation_period(scheme: Scheme) -> tuple[int | None, int]:
         The smallest :func:`compensation_period` over the cuts 0..N-1 (``None`` if no cut
         cancels); for a scheme that is not closed, the period without a cut.
     cut : int
-        The first cut (position after which the blocks start) that achieves it; 0 if the
-        scheme is not closed or no cut cancels.
+        The first cut (position after which the blocks start, counted from the scheme's
+        start) that achieves it; 0 if the scheme is not closed or no cut cancels.
     """
     if not scheme.closed():
         return compensation_period(scheme), 0
@@ -174,10 +193,10 @@ def scale_factor_residual(scheme: Scheme) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        Shape (N+1, 3), rad per unit scale factor, frame b (x, y, z); row 0 = 0 (start),
-        row k = after move k.
+        Shape (N+1, 3), rad per unit scale factor, frame b (x, y, z); row 0 = 0 (the
+        scheme's start), row k = after the k-th move from the start.
     """
-    _, K = move_integrals(scheme.gimbal_path())
+    _, K = _integrals(scheme.gimbal_path())
     per_move = np.einsum("nijj->ni", K)
     return np.vstack([np.zeros(3), np.cumsum(per_move, axis=0)])
 
@@ -332,9 +351,10 @@ def scheme_properties(scheme: Scheme) -> dict:
         ``max_gimbal_deg`` (``{"alpha", "beta"}``, maximum ``|gimbal angle|``, deg), ``closed``,
         ``compensation_period``, ``cyclic_compensation_period`` (``{"period", "cut"}``),
         ``dwell_balance_period``, ``odd_symmetry`` (:func:`odd_symmetry_count` with its
-        defaults), ``status`` and ``source``; angles rounded to 9 decimals.
+        defaults), ``status``, ``source``, ``inner_axis`` and ``start``; angles rounded to
+        9 decimals (the gimbal angles of the catalogued cycle, the same for every start).
     """
-    path = scheme.gimbal_path()
+    path = scheme.catalogued_path()
     mc = scheme.max_cumulative()
     return {
         "name": scheme.name,
@@ -353,4 +373,6 @@ def scheme_properties(scheme: Scheme) -> dict:
         "odd_symmetry": odd_symmetry_count(scheme),
         "status": scheme.status,
         "source": scheme.source,
+        "inner_axis": scheme.inner_axis,
+        "start": scheme.start,
     }

@@ -12,6 +12,13 @@ the turntable rate seen in p (``book/conventions.md``, "Frames, letters and read
 
     omega_bp^p = alpha_dot * (-sin beta, 0, cos beta) + beta_dot * (0, 1, 0)
 
+for the default axis assignment, and ``T C_p^b T^T``, ``T omega_bp^p`` (``T = Rz(-90 deg)``)
+for a scheme whose inner axis lies along base x (:func:`rinslib.rotations.gimbal_dcm`,
+:func:`rinslib.rotations.gimbal_rate`, the one rule). A scheme's ``start`` K is honoured
+as the same physical trajectory shifted in time by ``t_K`` (:attr:`Trajectory.start_time`):
+the trajectory's cycle is the scheme's phased gimbal path
+(:meth:`rinslib.schemes.Scheme.gimbal_path`).
+
 SI units throughout: rad, rad/s, rad/s^2, s.
 """
 from __future__ import annotations
@@ -22,7 +29,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .rotations import gimbal_dcm
+from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
 from .validation import nonnegative_number, positive_number
 
@@ -221,13 +228,21 @@ class Trajectory:
     turntable : Turntable
         The turntable used.
     path : GimbalPath
-        The scheme's physical gimbal path (:meth:`~rinslib.schemes.Scheme.gimbal_path`).
+        The scheme's physical gimbal path from its start
+        (:meth:`~rinslib.schemes.Scheme.gimbal_path`; ``path.order`` maps its moves to the
+        catalogued ones).
+    inner_axis : str
+        The scheme's axis assignment, ``"y"`` or ``"x"``.
+    start_time : float
+        ``t_K``: the time (s) at which move K = ``scheme.start`` begins in the catalogued
+        timeline (0 for start 1); the trajectory at t is the catalogued one at ``t + t_K``.
     move_start : numpy.ndarray, shape (N,)
-        Start time of each move within the cycle (s).
+        Start time of each move within the cycle (s), in the order of ``path``.
     move_time : numpy.ndarray, shape (N,)
         Duration of each move (s).
     dwell : numpy.ndarray, shape (N,)
-        Dwell after each move (s): the move's own, else the turntable's default.
+        Dwell after each move (s), in the order of ``path``: the move's own, else the
+        turntable's default.
     stop_start : numpy.ndarray, shape (N,)
         Start time of each stop within the cycle (s).
     cycle_time : float
@@ -248,12 +263,18 @@ class Trajectory:
         self.scheme = scheme
         self.turntable = turntable or Turntable()
         self.path = scheme.gimbal_path()
+        self.inner_axis = scheme.inner_axis
         tt = self.turntable
         self.move_time = np.atleast_1d(tt.move_duration(self.path.delta))
-        self.dwell = np.array([tt.dwell if m.dwell is None else m.dwell for m in scheme.moves])
+        self.dwell = np.array([tt.dwell if scheme.moves[i].dwell is None else
+                               scheme.moves[i].dwell for i in self.path.order])
         seg = self.move_time + self.dwell
         with np.errstate(over="ignore"):  # an overflowing cycle is refused below
             self.move_start = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
+            # t_K: the catalogued segments before move K (seg in catalogued order)
+            cat = np.empty_like(seg)
+            cat[self.path.order] = seg
+            self.start_time = float(cat[:scheme.start - 1].sum())
         self.stop_start = self.move_start + self.move_time
         with np.errstate(over="ignore"):
             self.cycle_time = float(seg.sum())
@@ -374,7 +395,10 @@ class Trajectory:
         return self.state(t)[:2]
 
     def dcm(self, t):
-        """The attitude ``C_p^b(t) = Rz(alpha(t)) Ry(beta(t))`` of the IMU frame p in b.
+        """The attitude ``C_p^b(t)`` of the IMU frame p in b (true path).
+
+        ``Rz(alpha(t)) Ry(beta(t))``, conjugated by ``T`` for an x-assigned scheme
+        (:func:`rinslib.rotations.gimbal_dcm`).
 
         Parameters
         ----------
@@ -392,12 +416,13 @@ class Trajectory:
             If a time is not finite or is negative.
         """
         a, b = self.angles(t)
-        return gimbal_dcm(a, b)
+        return gimbal_dcm(a, b, self.inner_axis)
 
     def omega_p(self, t):
         """Turntable rate of p relative to b, in p.
 
-        ``omega_bp^p = alpha_dot (-sin beta, 0, cos beta) + beta_dot (0, 1, 0)``.
+        ``omega_bp^p = alpha_dot (-sin beta, 0, cos beta) + beta_dot (0, 1, 0)``, times ``T``
+        for an x-assigned scheme (:func:`rinslib.rotations.gimbal_rate`).
 
         Parameters
         ----------
@@ -415,7 +440,7 @@ class Trajectory:
             If a time is not finite or is negative.
         """
         _, b, ad, bd, _, _ = self.state(t)
-        return np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
+        return gimbal_rate(ad, b, bd, self.inner_axis)
 
     def stop_times(self, cycles: int = 1):
         """Times at which each stop starts, for consecutive cycles from t = 0.

@@ -18,7 +18,9 @@ so that, east and north,
     dv_N_dot =  g [C (dKa + dAa) C^T]_{1,2} + [C bias]_1 + g phi_x
 
 with ``phi`` the attitude residual of :mod:`rinslib.modulation` (gyro drift, scale factor,
-installation). The per-move integrals are the closed forms ``L`` (accelerometer), ``J``
+installation). The scheme's start and axis assignment are honoured as there: positions
+from the start; for an x-assigned scheme the y-assignment forms for the transformed
+components, mapped back by ``T`` (``T`` fixes the vertical, so ``f^n`` is unchanged). The per-move integrals are the closed forms ``L`` (accelerometer), ``J``
 (bias) and the double integrals ``J2``, ``K2`` (attitude coupling) of
 :func:`rinslib.closed_forms.derive`; during a dwell the attitude is constant, the residual
 keeps its value (plus the drift's linear growth) and the accelerometer terms are those of
@@ -43,9 +45,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .closed_forms import ERROR_COMPONENTS, gyro_columns, move_contributions
+from .closed_forms import ERROR_COMPONENTS, component_transform, move_contributions
 from .modulation import (combine_components, dwell_vector, metric_summary, repeat_to_horizon,
-                         require_scheme)
+                         require_scheme, residual_integrals)
+from .rotations import inner_axis_transform
 from .schemes import Scheme
 from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
 
@@ -124,23 +127,15 @@ def velocity_components(scheme: Scheme, rate: float = 1.0, dwell=0.0, g: float =
     p = scheme.gimbal_path()
     n = scheme.positions
     dw = dwell_vector(scheme, dwell)
-    mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate)
-    T = mc.duration
-    G = mc.G                                   # (n, 3, 12) attitude increment of the move
-    G2 = gyro_columns(mc.J2, mc.K2)            # (n, 3, 12) double integral of phi_dot
-    phi = np.zeros((n + 1, 3, 12))
-    psi = np.zeros((n, 3, 12))                 # int phi dt over move + dwell
-    for k in range(n):
-        start = phi[k]
-        end_move = start + G[k]
-        drift_dwell = np.zeros((3, 12))
-        drift_dwell[:, 0:3] = -mc.C_end[k]
-        psi[k] = start * T[k] + G2[k] + end_move * dw[k] + drift_dwell * dw[k] ** 2 / 2
-        phi[k + 1] = end_move + drift_dwell * dw[k]
+    mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate, parts=("L",))
+    phi, psi, _ = residual_integrals(scheme, rate, dwell)   # psi = int phi dt, per position
     dv = np.zeros((n, 2, 24))
     dv[:, 0, :12] = -g * psi[:, 1, :]
     dv[:, 1, :12] = g * psi[:, 0, :]
     acc = _accel_columns(mc.J, mc.L, mc.C_end, dw)
+    if scheme.inner_axis != "y":  # the y-assignment forms for T^T b, T^T M T, mapped by T
+        T2 = inner_axis_transform(scheme.inner_axis)[:2, :2]
+        acc = np.einsum("ij,njk,kl->nil", T2, acc, component_transform(scheme.inner_axis))
     dv[:, :, 12:15] = acc[..., 0:3]
     dv[:, :, 15:] = g * acc[..., 3:]
     V = np.concatenate([np.zeros((1, 2, 24)), np.cumsum(dv, axis=0)])

@@ -135,7 +135,7 @@ def test_csv_round_trip_and_dwell(tmp_path):
 
 
 @pytest.mark.parametrize("body, words", [
-    ("position,axis,angle_deg\n1,x,90\n", "axis must be z or y"),
+    ("position,axis,angle_deg\n1,q,90\n", "axis must be z, y or x"),
     ("position,axis,angle_deg\n1,z,ninety\n", "row 2.*number"),
     ("position,axis,angle_deg\n1,z,90,5\n", "expected 3 fields"),
     ("position,axis\n1,z\n", "no column 'angle_deg'"),
