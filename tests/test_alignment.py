@@ -240,3 +240,34 @@ def test_cli_align_bad_input_is_one_line(argv, option, capsys, monkeypatch):
     assert rc == 2 and out == ""
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error:") and option in lines[0], err
+
+
+# -- the linear map (for the linear-model experiments) -----------------------------------------
+@pytest.mark.parametrize("preset", ["default", "calibrated"])
+def test_alignment_map_is_the_nonlinear_alignment(preset):
+    from rinslib.alignment import alignment_map
+    from rinslib.errormodel import parameter_vector
+
+    s = get_scheme("option5")
+    spec = SensorErrors.from_preset(preset)
+    m = alignment_map(s, spec)
+    errors = spec.deterministic()
+    a = align(s, errors, tuning=AlignmentTuning.from_errors(spec))
+    np.testing.assert_allclose(m.error(parameter_vector(errors)), a.attitude_error, rtol=0.01,
+                               atol=0.05 * ARCSEC)
+    np.testing.assert_allclose(m.A_gm, m.A[:, [0, 1, 2, 12, 13, 14]])
+
+
+def test_alignment_map_noise_is_the_scatter_of_the_alignment():
+    """The map's noise covariance (the filter's gains driven by the true noise) against the
+    scatter of the nonlinear alignment over 20 seeds (99.9 % chi-square range 0.54 .. 1.5)."""
+    from rinslib.alignment import alignment_map
+
+    spec = SensorErrors.from_preset("default")
+    m = alignment_map(get_scheme("option1"), spec)
+    tuning = AlignmentTuning.from_errors(spec)
+    res = [align(None, spec.noise_only(), seed=s, tuning=tuning, history=False)
+           for s in range(20)]
+    rms = np.sqrt(np.mean([r.attitude_error ** 2 for r in res], axis=0))
+    ratio = rms / np.sqrt(np.diag(m.noise_cov))
+    assert np.all((ratio > 0.54) & (ratio < 1.5)), ratio

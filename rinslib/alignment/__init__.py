@@ -72,6 +72,11 @@ kernel's streams of the fine window) and a generator for the optional base distu
 (:func:`alignment_keys`); the navigation's own streams (:func:`rinslib.montecarlo.run_keys`,
 children ``(i,)`` of the same seed) never coincide with them. Same seed, same result.
 
+The same filter as an exact linear map of the still IMU's 24 constant errors, with the
+covariance of its noise part, is :func:`alignment_map` (:mod:`rinslib.alignment.linear`), for
+the linear-model experiments; :func:`predicted_error` is the converged limit (the
+unobservable biases alone).
+
 The errors left by the alignment follow from the equivalent biases at the first stop: they
 are absorbed into the initial attitude, where the rotation that starts afterwards cannot
 modulate them. SI inside: rad, m/s, s.
@@ -94,14 +99,16 @@ from ..turntable import Trajectory, Turntable
 from ..units import ARCSEC, MINUTE
 from ..validation import check_budget, nonnegative_integer, nonnegative_number, positive_number
 from .coarse import coarse_alignment, coarse_error_map, euler_dcm, euler_errors
-from .tuning import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, filter_model,
-                     initial_covariance, level_design)
+from .linear import AlignmentMap, alignment_map
+from .tuning import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, filter_gains,
+                     filter_model, initial_covariance, level_design, phase_steps)
 
 __all__ = ["align", "Alignment", "AlignmentTuning", "AlignmentHistory", "InitialState",
            "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
            "euler_errors", "euler_dcm", "filter_model", "initial_covariance", "FILTER_STATES",
            "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment", "equivalent_biases",
-           "predicted_error"]
+           "predicted_error", "phase_steps", "filter_gains", "alignment_map",
+           "AlignmentMap"]
 
 ALIGNMENT_SPAWN = 2 ** 32 - 1
 """First spawn-key word of the alignment's random streams (never a run index)."""
@@ -432,24 +439,10 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     if not isinstance(tuning, AlignmentTuning):
         raise ValueError(f"tuning must be an AlignmentTuning, got {type(tuning).__name__}")
     dt = 1.0 / imu_rate
-    dec = tuning.step * imu_rate
-    if abs(dec - round(dec)) > 1e-9 * max(1.0, dec) or round(dec) < 2 or round(dec) % 2:
-        raise ValueError(f"the filter step ({tuning.step:g} s) must be an even number of IMU "
-                         f"samples at {imu_rate:g} Hz")
-    dec = int(round(dec))
-    total = minutes * MINUTE / tuning.step
-    if abs(total - round(total)) > 1e-9 * max(1.0, total):
-        raise ValueError(f"alignment time {minutes:g} min is not a whole number of "
-                         f"{tuning.step:g} s filter steps")
-    total = int(round(total))
-    if total < 2:
-        raise ValueError(f"alignment time {minutes:g} min is too short: at least two "
-                         f"{tuning.step:g} s filter steps (one coarse, one fine)")
+    n_coarse_steps, n_fine, dec = phase_steps(minutes, imu_rate, tuning)
     check_budget(estimate_alignment(minutes, imu_rate, tuning.step),
                  f"the alignment ({minutes:g} min at {imu_rate:g} Hz)",
                  "the alignment time or the IMU rate", force)
-    n_coarse_steps = min(total - 1, max(1, int(round(tuning.coarse_fraction * total))))
-    n_fine = total - n_coarse_steps
     coarse_s = n_coarse_steps * tuning.step
     n_c = n_coarse_steps * dec
 
@@ -477,26 +470,15 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     if disturbance > 0:
         z = z + disturbance * rng.standard_normal(z.shape)
 
-    # Kalman filter (open loop on the free navigation)
-    Phi, Qd = filter_model(site, earth, tuning)
-    P = initial_covariance(site, earth, tuning, coarse_s)
+    # Kalman filter (open loop on the free navigation); its gains do not depend on the data
+    Phi, gains, Pk = filter_gains(site, earth, tuning, coarse_s, n_fine, keep=history)
+    P = Pk[-1] if history else Pk
     x = np.zeros(12)
-    R = np.eye(2) * tuning.velocity_noise ** 2
-    I12 = np.eye(12)
     phis = np.empty((n_fine, 3))
-    Ps = np.empty((n_fine, 12, 12)) if history else None
     for k in range(n_fine):
         x = Phi @ x
-        P = Phi @ P @ Phi.T + Qd
-        S = P[3:5, 3:5] + R
-        K = np.linalg.solve(S, P[3:5, :]).T
-        x = x + K @ (z[k] - x[3:5])
-        IKH = I12.copy()
-        IKH[:, 3:5] -= K
-        P = IKH @ P @ IKH.T + K @ R @ K.T
+        x = x + gains[k] @ (z[k] - x[3:5])
         phis[k] = x[:3]
-        if history:
-            Ps[k] = P
     if not np.all(np.isfinite(P)) or not np.all(np.isfinite(x)):
         raise ValueError("the alignment filter diverged (non-finite estimate): the sensor "
                          f"errors are too large for the alignment (largest: {errors.largest()})")
@@ -513,8 +495,8 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     hist = None
     if history:
         times = coarse_s + (np.arange(n_fine) + 1.0) * tuning.step
-        sig = np.sqrt(np.einsum("ij,kjl,il->ki", T, Ps[:, :3, :3], T))
-        hist = AlignmentHistory(times, err, sig, Ps)
+        sig = np.sqrt(np.einsum("ij,kjl,il->ki", T, Pk[:, :3, :3], T))
+        hist = AlignmentHistory(times, err, sig, Pk)
     state = InitialState(dcm_to_quat(c_pn), c_pn, np.zeros(3), site.lat, site.lon, site.h)
     return Alignment(attitude_error=err[-1], initial_state=state,
                      covariance=T @ P[:3, :3] @ T.T, minutes=minutes, coarse_error=coarse_err,

@@ -15,12 +15,12 @@ from scipy.linalg import solve_continuous_are
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel.system import input_matrix, system_matrix, van_loan
 from ..sensors import SensorErrors
-from ..units import DPH, DPSH, UG, UGPSHZ
+from ..units import DPH, DPSH, MINUTE, UG, UGPSHZ
 from ..validation import positive_number
 from .coarse import coarse_error_map
 
 __all__ = ["AlignmentTuning", "level_design", "filter_model", "initial_covariance",
-           "FILTER_STATES", "INDICATOR_FROM_PHI"]
+           "phase_steps", "filter_gains", "FILTER_STATES", "INDICATOR_FROM_PHI"]
 
 FILTER_STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon",
                  "eps_E", "eps_N", "eps_U", "nabla_E", "nabla_N")
@@ -177,12 +177,13 @@ def level_design(tuning: AlignmentTuning, site: Site = DEFAULT_SITE,
             "tilt_sigma": math.sqrt(P[1, 1]), "velocity_sigma": math.sqrt(P[0, 0])}
 
 
-def filter_model(site: Site, earth: Earth, tuning: AlignmentTuning):
+def filter_model(site: Site, earth: Earth, tuning: AlignmentTuning, arw: float | None = None,
+                 vrw: float | None = None):
     """One step of the fine filter's model (12 states, :data:`FILTER_STATES`).
 
     ``x_dot = [[F, G], [0, 0]] x + w``: ``F`` of :func:`rinslib.errormodel.system_matrix`,
     the equivalent biases through :func:`rinslib.errormodel.input_matrix`, white noise of the
-    tuning's ARW (phi) and VRW (dv); discretised by :func:`rinslib.errormodel.van_loan`.
+    ARW (phi) and VRW (dv); discretised by :func:`rinslib.errormodel.van_loan`.
 
     Parameters
     ----------
@@ -192,18 +193,23 @@ def filter_model(site: Site, earth: Earth, tuning: AlignmentTuning):
         Earth model.
     tuning : AlignmentTuning
         The filter's design (random walks and step).
+    arw, vrw : float, optional
+        Random walks (rad/sqrt(s), m/s/sqrt(s)) in place of the tuning's, >= 0 (the true
+        noise, for the error analysis of :func:`rinslib.alignment.alignment_map`).
 
     Returns
     -------
     Phi, Qd : numpy.ndarray
         (12, 12) transition matrix and process-noise covariance of one ``tuning.step`` (SI).
     """
+    arw = tuning.arw if arw is None else arw
+    vrw = tuning.vrw if vrw is None else vrw
     F = np.zeros((12, 12))
     F[:7, :7] = system_matrix(earth, site)
     G = input_matrix()
     F[:7, 7:] = G
     Qc = np.zeros((12, 12))
-    Qc[:7, :7] = G @ np.diag([tuning.arw ** 2] * 3 + [tuning.vrw ** 2] * 2) @ G.T
+    Qc[:7, :7] = G @ np.diag([arw ** 2] * 3 + [vrw ** 2] * 2) @ G.T
     return van_loan(F, Qc, tuning.step)
 
 
@@ -243,3 +249,94 @@ def initial_covariance(site: Site, earth: Earth, tuning: AlignmentTuning,
     return (B * sz ** 2) @ B.T
 
 
+
+
+def phase_steps(minutes: float, imu_rate: float, tuning: AlignmentTuning):
+    """The split of an alignment into its coarse and fine phases.
+
+    Parameters
+    ----------
+    minutes : float
+        Alignment duration (min): a whole number of filter steps, at least two.
+    imu_rate : float
+        IMU rate (Hz): a filter step must be an even number of samples.
+    tuning : AlignmentTuning
+        The filter's step and coarse fraction.
+
+    Returns
+    -------
+    n_coarse, n_fine, dec : int
+        Filter steps of the coarse phase (``round(coarse_fraction * total)``, at least one and
+        at most ``total - 1``) and of the fine phase, and IMU samples per step.
+
+    Raises
+    ------
+    ValueError
+        If the step is not an even number of samples, or the duration not a whole number of
+        steps or shorter than two.
+    """
+    dec = tuning.step * imu_rate
+    if abs(dec - round(dec)) > 1e-9 * max(1.0, dec) or round(dec) < 2 or round(dec) % 2:
+        raise ValueError(f"the filter step ({tuning.step:g} s) must be an even number of IMU "
+                         f"samples at {imu_rate:g} Hz")
+    total = minutes * MINUTE / tuning.step
+    if abs(total - round(total)) > 1e-9 * max(1.0, total):
+        raise ValueError(f"alignment time {minutes:g} min is not a whole number of "
+                         f"{tuning.step:g} s filter steps")
+    total = int(round(total))
+    if total < 2:
+        raise ValueError(f"alignment time {minutes:g} min is too short: at least two "
+                         f"{tuning.step:g} s filter steps (one coarse, one fine)")
+    n_coarse = min(total - 1, max(1, int(round(tuning.coarse_fraction * total))))
+    return n_coarse, total - n_coarse, int(round(dec))
+
+
+def filter_gains(site: Site, earth: Earth, tuning: AlignmentTuning, coarse_s: float,
+                 n_fine: int, keep: bool = False):
+    """The fine filter's covariance recursion and gains (they do not depend on the data).
+
+    Time update ``P = Phi P Phi^T + Qd`` (:func:`filter_model`), measurement update with
+    ``H`` selecting ``dv_E, dv_N`` and ``R = velocity_noise^2 I`` in Joseph form, from
+    :func:`initial_covariance`.
+
+    Parameters
+    ----------
+    site : rinslib.earth.Site
+        The site.
+    earth : rinslib.earth.Earth
+        Earth model.
+    tuning : AlignmentTuning
+        The filter's design.
+    coarse_s : float
+        Duration of the coarse phase (s).
+    n_fine : int
+        Filter steps.
+    keep : bool
+        Return the covariance after every step as well.
+
+    Returns
+    -------
+    Phi : numpy.ndarray
+        (12, 12) one-step transition.
+    gains : numpy.ndarray
+        (n_fine, 12, 2) Kalman gains (SI per m/s).
+    P : numpy.ndarray
+        (12, 12) covariance after the last update, or (n_fine, 12, 12) after every update
+        with ``keep``.
+    """
+    Phi, Qd = filter_model(site, earth, tuning)
+    P = initial_covariance(site, earth, tuning, coarse_s)
+    R = np.eye(2) * tuning.velocity_noise ** 2
+    I12 = np.eye(12)
+    gains = np.empty((n_fine, 12, 2))
+    hist = np.empty((n_fine, 12, 12)) if keep else None
+    for k in range(n_fine):
+        P = Phi @ P @ Phi.T + Qd
+        K = np.linalg.solve(P[3:5, 3:5] + R, P[3:5, :]).T
+        IKH = I12.copy()
+        IKH[:, 3:5] -= K
+        P = IKH @ P @ IKH.T + K @ R @ K.T
+        gains[k] = K
+        if keep:
+            hist[k] = P
+    return Phi, gains, (hist if keep else P)
