@@ -12,13 +12,17 @@ trigonometric polynomials):
 ``K_k[i, j, l] = int C_ij omega_l dt``  (3, 3, 3) scale-factor and installation terms;
                                          independent of the rate profile.
 
+These formulas are the y assignment (inner axis along base y at alpha = 0). For a path of
+an x-assigned scheme the results are conjugated by ``T = Rz(-90 deg)``
+(:func:`rinslib.rotations.conjugate`): ``J' = T J T^T``, ``K'_ijl = T_ia T_jb T_lc K_abc``.
+
 Units: rad (J), dimensionless (K).
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .rotations import gimbal_dcm
+from .rotations import conjugate, gimbal_dcm
 from .schemes import GimbalPath
 
 __all__ = ["move_integrals", "gauss_nodes"]
@@ -78,4 +82,5 @@ def move_integrals(path: GimbalPath, nodes: int = 24):
     J = np.einsum("q,nqij->nij", w, C) * absd[..., 0]
     K = np.einsum("q,nqij,nql->nijl", w, C, u) * path.delta[:, None, None, None]
     assert J.shape == (n, 3, 3)
-    return J, K
+    # the integrals above follow the y assignment; an x-assigned path is its conjugate
+    return conjugate(J, path.inner_axis, 2), conjugate(K, path.inner_axis, 3)
