@@ -76,6 +76,21 @@ def test_closed_forms_match_library_quadrature_for_catalogue():
         assert np.abs(mc.K - K).max() < 1e-12 * np.abs(K).max()
 
 
+@pytest.mark.parametrize("name", ["option2", "option5"])
+def test_quadrature_of_an_x_assigned_path_is_the_conjugate_and_matches_closed_forms(name):
+    """Inner axis x: the quadrature follows the path's assignment, like the closed forms."""
+    y = get_scheme(name)
+    x = y.with_inner_axis("x")
+    Jy, Ky = move_integrals(y.gimbal_path())
+    Jx, Kx = move_integrals(x.gimbal_path())
+    T = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # Rz(-90 deg)
+    assert np.allclose(Jx, np.einsum("ia,nab,jb->nij", T, Jy, T), atol=1e-12)
+    assert np.allclose(Kx, np.einsum("ia,jb,lc,nabc->nijl", T, T, T, Ky), atol=1e-12)
+    J1, K1 = closed_form_move_integrals(x.gimbal_path())
+    assert np.abs(J1 - Jx).max() < 1e-12 and np.abs(K1 - Kx).max() < 1e-12
+    assert not np.allclose(Jx, Jy)  # the assignment matters
+
+
 def test_derivation_is_symbolic_and_cached():
     cf = derive()
     assert derive() is cf
