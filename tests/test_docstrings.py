@@ -33,7 +33,8 @@ MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properti
            "design.search", "design.objectives", "design.reconstruct", "report.design",
            "report.scheme_report", "cli.tables", "cli.options", "cli.report",
            "cli.output", "design.navigation", "scheme_moves", "curves",
-           "experiment", "experiment.model", "experiment.sampling", "experiment._kernel"]
+           "experiment", "experiment.model", "experiment.sampling", "experiment._kernel",
+           "experiment.runner", "cli.rankings", "cli.experiment"]
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)

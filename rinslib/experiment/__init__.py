@@ -15,17 +15,22 @@ model      the error model of one run in the linear model (:class:`RunModel`: fi
            map) and its exact statistics
 sampling   exact sample paths of runs of the linear model and the one-run-per-scheme
            rankings (:func:`rankings`): how often each option comes out lowest
+runner     the nonlinear runs (:func:`run_experiment`: alignment, then navigation through
+           the Monte Carlo machinery) and their linear counterpart
 """
 from __future__ import annotations
 
-from .model import (BIAS_COLUMNS, AlignmentMap, GaussMarkov, RunModel, alignment_map,
+from .model import (BIAS_COLUMNS, GaussMarkov, RunModel, alignment_map,
                     attitude_to_phi, check_alignment, gauss_markov, initial_response,
                     run_model, run_statistics, turn_on_spread)
+from .runner import (ATTITUDE_NAMES, ExperimentResult, estimate_experiment,
+                     linear_counterpart, run_experiment)
 from .sampling import (BLOCK_EXPERIMENTS, CLAIM_INDICATORS, STEPS_PER_S, VARIANTS, Rankings,
                        Sampler, estimate_rankings, rank_maxima, rankings)
 
-__all__ = ["BIAS_COLUMNS", "AlignmentMap", "GaussMarkov", "RunModel", "alignment_map",
+__all__ = ["BIAS_COLUMNS", "GaussMarkov", "RunModel", "alignment_map",
            "attitude_to_phi", "check_alignment", "gauss_markov", "initial_response", "run_model",
            "run_statistics", "turn_on_spread", "BLOCK_EXPERIMENTS", "CLAIM_INDICATORS",
            "STEPS_PER_S", "VARIANTS", "Rankings", "Sampler", "estimate_rankings",
-           "rank_maxima", "rankings"]
+           "rank_maxima", "rankings", "ATTITUDE_NAMES", "ExperimentResult",
+           "estimate_experiment", "linear_counterpart", "run_experiment"]

@@ -14,9 +14,11 @@ navigates for ``hours`` while the turntable runs the scheme. In the linear model
   axis; zero for a preset without them);
 * ``x0``: the navigation's initial error, the alignment error. The attitude error
   ``e = (roll, pitch, yaw)`` after the alignment is linear in the errors the IMU has while
-  it sits still, ``e = A c + A_gm g(0) + e_noise`` (:class:`AlignmentMap`); on the level,
+  it sits still, ``e = A c + A_gm g(0) + e_noise`` (:class:`rinslib.alignment.AlignmentMap`); on the level,
   north-heading base ``x0 = (phi_E, phi_N, phi_U) = (-pitch, -roll, -yaw)``, velocity and
-  position errors zero;
+  position errors zero (:func:`rinslib.alignment.alignment_map`, the linear model of the
+  alignment filter: the tilts absorb the horizontal accelerometer errors, the heading the
+  east gyro error);
 * ``n(t)``: the response to the white noise (ARW, VRW; the same for every scheme) and to the
   first-order Gauss-Markov bias instability ``g(t)`` in the IMU frame p (which rotation does
   modulate), :class:`GaussMarkov`.
@@ -30,19 +32,19 @@ statistics of ``y`` without the Gauss-Markov part have a closed form
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from ..alignment import AlignmentMap
+from ..alignment import alignment_map as _alignment_map
 from ..errormodel import ErrorModel, Responses, noise_levels, parameter_vector, statistics
-from ..errormodel import unit_forcing
 from ..schemes import Scheme
 from ..sensors import SensorErrors
-from ..turntable import Trajectory, Turntable
+from ..turntable import Turntable
 from ..validation import positive_number
 
-__all__ = ["BIAS_COLUMNS", "GaussMarkov", "AlignmentMap", "RunModel", "turn_on_spread",
+__all__ = ["BIAS_COLUMNS", "GaussMarkov", "RunModel", "turn_on_spread",
            "gauss_markov", "alignment_map", "run_model", "initial_response", "run_statistics",
            "attitude_to_phi", "check_alignment"]
 
@@ -161,54 +163,6 @@ def gauss_markov(errors) -> GaussMarkov:
     return GaussMarkov(sig, np.where(sig > 0, tau, 1.0))
 
 
-@dataclass(frozen=True)
-class AlignmentMap:
-    """The alignment error as a linear function of the errors of the still IMU.
-
-    ``e = A c + A_gm g + e_noise``: roll, pitch, yaw error (rad, the indicator sign
-    convention) after the alignment, for constant errors ``c`` (24,), a Gauss-Markov state
-    ``g`` (6,) at the end of the alignment (treated as constant over it) and the white noise,
-    ``e_noise ~ N(0, noise_cov)``.
-
-    Parameters
-    ----------
-    A : numpy.ndarray
-        (3, 24) rad per SI unit of each :data:`rinslib.errormodel.PARAMS` entry.
-    A_gm : numpy.ndarray
-        (3, 6) rad per unit Gauss-Markov state (gyro x, y, z rad/s; accel x, y, z m/s^2).
-    noise_cov : numpy.ndarray
-        (3, 3) rad^2.
-    minutes : float
-        Duration of the alignment (min).
-    source : str
-        How the map was obtained (e.g. ``"converged static equilibrium"``).
-    """
-
-    A: np.ndarray
-    A_gm: np.ndarray
-    noise_cov: np.ndarray
-    minutes: float
-    source: str
-
-    def error(self, c, g=None) -> np.ndarray:
-        """The noise-free alignment error of constant errors.
-
-        Parameters
-        ----------
-        c : array_like
-            (24,) or (n, 24) constant errors, SI.
-        g : array_like, optional
-            (6,) or (n, 6) Gauss-Markov states, SI.
-
-        Returns
-        -------
-        numpy.ndarray
-            (3,) or (n, 3) roll, pitch, yaw error (rad).
-        """
-        e = np.asarray(c, dtype=float) @ self.A.T
-        return e if g is None else e + np.asarray(g, dtype=float) @ self.A_gm.T
-
-
 def attitude_to_phi(e) -> np.ndarray:
     """Misalignment ``phi`` (E, N, U) of an attitude error on the level, north-heading base.
 
@@ -226,61 +180,34 @@ def attitude_to_phi(e) -> np.ndarray:
     return -e[..., [1, 0, 2]]
 
 
-def _static_equilibrium(scheme: Scheme, turntable: Turntable, model: ErrorModel,
-                        minutes: float, arw: float, vrw: float) -> AlignmentMap:
-    """The converged static alignment (module docstring of :mod:`rinslib.experiment`)."""
-    traj = Trajectory(scheme, turntable)
-    u = unit_forcing(traj, model, np.zeros(1))[0]            # (5, 24): dw E N U, df E N
-    g = model.gravity
-    wn, wu = model.omega_ie_n[1], model.omega_ie_n[2]
-    phi_n = u[3] / g                                          # dv_E_dot = -g phi_N + df_E = 0
-    phi_e = -u[4] / g                                         # dv_N_dot = g phi_E + df_N = 0
-    phi_u = (wu * phi_n - u[0]) / wn                          # phi_E_dot = 0
-    A = -np.vstack([phi_n, phi_e, phi_u])                     # (roll, pitch, yaw) = -(N, E, U)
-    T = minutes * 60.0
-    cov = np.diag([vrw ** 2 / (T * g * g), vrw ** 2 / (T * g * g), arw ** 2 / (T * wn * wn)])
-    return AlignmentMap(A, A[:, list(BIAS_COLUMNS)], cov, minutes,
-                        "converged static equilibrium")
-
-
 def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
                   turntable: Turntable | None = None,
                   model: ErrorModel | None = None) -> AlignmentMap:
-    """The alignment error of a run as a linear map (:class:`AlignmentMap`).
+    """The alignment error of a run as a linear map of the still IMU's errors.
 
-    The alignment is taken as converged (a long enough fine alignment on the static base):
-    the horizontal velocity and the east tilt rate are nulled, so the tilts cancel the
-    horizontal accelerometer errors and the heading absorbs the east gyro error::
-
-        phi_N = df_E / g,   phi_E = -df_N / g,   phi_U = (W_U phi_N - dw_E) / W_N
-
-    (rows of :func:`rinslib.errormodel.system_matrix` at rest; ``dw``, ``df`` the sensor
-    errors in n at the first position, :func:`rinslib.errormodel.unit_forcing` at t = 0;
-    yaw error ``dw_E / (w_ie cos L)`` for an east gyro bias alone, tilt ``-df / g`` for an
-    accelerometer bias alone). White noise averaged over the alignment time ``T`` gives the
-    diagonal covariance ``(VRW^2 / (T g^2), VRW^2 / (T g^2), ARW^2 / (T W_N^2))``. The
-    Gauss-Markov state is treated as a constant bias over the alignment.
+    :func:`rinslib.alignment.alignment_map` (the Kalman filter of
+    :func:`rinslib.alignment.align`, exact in the linear model), at the site and Earth of
+    ``model``: ``e = A c + A_gm g + e_noise`` (roll, pitch, yaw, rad).
 
     Parameters
     ----------
     scheme : rinslib.schemes.Scheme
         The scheme: the alignment is at its first position (``C_p^b`` at t = 0).
     errors : rinslib.sensors.SensorErrors or str
-        For the noise densities (ARW rad/sqrt(s), VRW m/s/sqrt(s)).
+        The IMU specification (the filter's design and the noise densities).
     minutes : float
         Alignment time (min) > 0.
     turntable : rinslib.turntable.Turntable, optional
     model : rinslib.errormodel.ErrorModel, optional
-        Site, gravity, Earth rate.
+        Site and Earth.
 
     Returns
     -------
-    AlignmentMap
+    rinslib.alignment.AlignmentMap
     """
-    minutes = positive_number(minutes, "alignment time (min)")
-    arw, vrw = noise_levels(_errors(errors))
-    return _static_equilibrium(scheme, turntable or Turntable(), model or ErrorModel(),
-                               minutes, arw, vrw)
+    model = model or ErrorModel()
+    return _alignment_map(scheme, _errors(errors), minutes, turntable, model.site,
+                          model.earth)
 
 
 @dataclass(frozen=True)
@@ -297,7 +224,7 @@ class RunModel:
         White-noise densities (rad/sqrt(s), m/s/sqrt(s)).
     gm : GaussMarkov
         Bias instability.
-    alignment : AlignmentMap or None
+    alignment : rinslib.alignment.AlignmentMap or None
         The alignment; ``None``: zero initial errors (the simulation of Section 6).
     """
 
