@@ -11,7 +11,9 @@ book's chapters compute for the paper's five options:
 * ``velocity`` -- maximum and mean east/north velocity error of one cycle per error source
   (:mod:`rinslib.velocity`; Section 5), in the same normalisation;
 * ``linear`` -- the exact 24 h statistics of the seven indicators for the two Monte Carlo
-  cases of the linear error model (:mod:`rinslib.errormodel`; Section 6);
+  cases of the linear error model (:mod:`rinslib.errormodel`; Section 6), including the
+  laboratory terms of the sensor errors (Gauss-Markov bias instability, turn-on spread)
+  when they have any;
 * ``monte_carlo`` -- on request, the nonlinear Monte Carlo simulation
   (:mod:`rinslib.montecarlo`; Section 6), which takes seconds to minutes.
 
@@ -249,8 +251,8 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     arw, vrw = errormodel.noise_levels(errors)
     linear = {}
     for c in MC_CASE_DESCRIPTIONS:
-        st = (errormodel.statistics(resp, p, arw, vrw, "a") if c == "a" else
-              errormodel.statistics(resp, 0.0 * p, arw, vrw, "b", sigma=abs(p)))
+        st = (errormodel.statistics(resp, p, arw, vrw, "a", lab=errors) if c == "a" else
+              errormodel.statistics(resp, 0.0 * p, arw, vrw, "b", sigma=abs(p), lab=errors))
         exp = errormodel.table6_expected(st)
         linear[c] = {"description": MC_CASE_DESCRIPTIONS[c],
                      "max_rms": _indicators(exp["max_rms"]),

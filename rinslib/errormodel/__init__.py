@@ -73,6 +73,13 @@ N, yaw about U, PSINS order ``C_b^n = Rz(yaw) Rx(pitch) Ry(roll)``) are ``-phi_E
 -phi_U``. Attitude indicators are returned in **radians** by the library; the CLI and the
 book convert to arcsec (:func:`rinslib.units.indicator_factors`).
 
+Laboratory terms (:mod:`rinslib.errormodel.markov`): the Gauss-Markov bias instability as
+six states appended to ``x``, its covariance propagated exactly along the time-varying
+``C_p^n(t)`` (the correlated bias is modulated by the rotation), and the turn-on bias
+spread as a case-(b) term on the biases; :func:`statistics`, :func:`budget` and
+:func:`sampled_indicators` take them with ``lab=errors``, :func:`error_statistics` in one
+call.
+
 The analyses built on this model (one-call statistics, timing sweeps, rankings, the check
 against the nonlinear simulation, cycle residuals) are in :mod:`rinslib.studies`.
 """
@@ -86,6 +93,8 @@ import numpy as np
 from scipy.special import erf
 
 from ..sensors import SensorErrors
+from .markov import (BIAS_PARAMS, GM_CHANNELS, MarkovCovariance, lab_indicator_var,
+                     markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
 from .propagation import (PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses, cycle_segments,
                           estimate_linear_model, estimate_output_grid,
                           forcing_period_cycles, output_step,
@@ -102,7 +111,21 @@ __all__ = [
     "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
     "expected_abs", "table6_expected", "budget", "sampled_indicators",
     "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE",
+    "error_statistics", "GM_CHANNELS", "BIAS_PARAMS", "MarkovCovariance", "markov_covariance",
+    "markov_indicator_var", "lab_indicator_var", "markov_terms", "repeat_sigma",
+    "LAB_TERMS",
 ]
+
+LAB_TERMS = ("gyro_gm", "accel_gm", "gyro_bias_repeat", "accel_bias_repeat")
+"""The extra terms of :func:`budget` with laboratory errors (Gauss-Markov bias instability
+of the gyros and of the accelerometers, turn-on spreads)."""
+
+
+def _lab(lab):
+    """``lab`` as SensorErrors (None stays None; a preset, JSON or dict is converted)."""
+    if lab is None or isinstance(lab, SensorErrors):
+        return lab
+    return SensorErrors.from_json(lab)
 
 
 # -- sensor errors and statistics ---------------------------------------------------------------
@@ -209,13 +232,16 @@ class Statistics:
 
 
 def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: str = "a",
-               sigma=None) -> Statistics:
+               sigma=None, lab=None) -> Statistics:
     """Mean and variance of the indicators for the simulation's Monte Carlo cases.
 
     Case ``"a"``: the constant errors are fixed at ``pvec`` and the noise is drawn per run:
     ``mean = Y pvec``, ``var = diag(H P_noise H^T)``. Case ``"b"``: the constant errors are
     drawn per run, independently, with mean ``pvec`` (pass zeros for zero-mean draws) and
-    standard deviations ``sigma``, plus noise: ``var += sum_k sigma_k^2 Y_k^2``.
+    standard deviations ``sigma``, plus noise: ``var += sum_k sigma_k^2 Y_k^2``. In both
+    cases the laboratory terms of ``lab`` add their zero-mean variance
+    (:func:`rinslib.errormodel.markov.lab_indicator_var`: the Gauss-Markov states and the
+    turn-on spread, drawn per run as the simulation does).
 
     Parameters
     ----------
@@ -228,6 +254,9 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
         ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
     sigma : array_like, optional
         (24,) standard deviations of case b, SI, >= 0.
+    lab : rinslib.sensors.SensorErrors, optional
+        Sensor errors whose laboratory terms (Gauss-Markov bias instability, turn-on
+        repeatability) are included; their other values are not used.
 
     Returns
     -------
@@ -245,9 +274,40 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
         if sig.shape != (24,) or np.any(sig < 0):
             raise ValueError("sigma must be 24 values >= 0")
         var = var + resp.Y ** 2 @ sig ** 2
+    lab = _lab(lab)
+    if lab is not None:
+        var = var + lab_indicator_var(resp, lab)
     with np.errstate(all="ignore"):  # the squares of the RMS must be finite too
         _finite(mean * mean + var, what="statistics")
     return Statistics(resp.times, mean, np.maximum(var, 0.0), case)
+
+
+def error_statistics(resp: Responses, errors, case: str = "a") -> Statistics:
+    """:func:`statistics` of sensor errors in one call, as the simulation draws them.
+
+    Case ``"a"``: the constant errors at their values; case ``"b"``: drawn with zero mean
+    and standard deviations ``|value|`` (the simulation's default). In both: the white
+    noise and the laboratory terms of ``errors``.
+
+    Parameters
+    ----------
+    resp : Responses
+    errors : rinslib.sensors.SensorErrors
+        Or a preset name, JSON text, file or dict.
+    case : str
+        ``"a"`` or ``"b"``.
+
+    Returns
+    -------
+    Statistics
+        Mean and variance (T, 7), SI.
+    """
+    errors = _lab(errors)
+    p = parameter_vector(errors)
+    arw, vrw = noise_levels(errors)
+    if case == "b":
+        return statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p), lab=errors)
+    return statistics(resp, p, arw, vrw, case, lab=errors)
 
 
 def _finite(*arrays, what: str) -> None:
@@ -305,13 +365,14 @@ def table6_expected(st: Statistics) -> dict:
             "max_mean": np.abs(st.mean).max(axis=0)}
 
 
-def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
+def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, lab=None) -> dict:
     """Error budget of every indicator over the sensor-error terms.
 
     Each constant term k is taken as an independent zero-mean error with standard deviation
     ``|pvec_k|``; the noise terms with their levels. Then the expected mean square over the
     run, ``E[mean_t y_i^2] = sum_k pvec_k^2 mean_t Y_ik^2 + mean_t var_noise_i``, splits
-    exactly into the terms' shares (no cross terms).
+    exactly into the terms' shares (no cross terms). With laboratory terms in ``lab``, the
+    four :data:`LAB_TERMS` follow as well (independent zero-mean terms too).
 
     Parameters
     ----------
@@ -320,13 +381,16 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
         (24,) the terms' standard deviations, SI.
     arw, vrw : float
         Noise densities (rad/sqrt(s), m/s/sqrt(s)).
+    lab : rinslib.sensors.SensorErrors, optional
+        Sensor errors whose laboratory terms are budgeted too (only when one is nonzero).
 
     Returns
     -------
     dict
-        ``terms`` (26 names: the 24 :data:`PARAMS`, ``arw``, ``vrw``), ``share`` (26, 7)
-        summing to 1 per indicator, ``alone_max`` (26, 7): max_t |y_i| with that term alone
-        at its value (the RMS curve's maximum for the noise terms), ``rms_total`` (7,); SI.
+        ``terms`` (26 names: the 24 :data:`PARAMS`, ``arw``, ``vrw``; then the four
+        :data:`LAB_TERMS` when ``lab`` has laboratory terms), ``share`` (terms, 7) summing
+        to 1 per indicator, ``alone_max`` (terms, 7): max_t |y_i| with that term alone at its
+        value (the RMS curve's maximum for the random terms), ``rms_total`` (7,); SI.
     """
     p = np.asarray(pvec, dtype=float)
     with np.errstate(all="ignore"):  # overflow is refused below (no warnings)
@@ -334,28 +398,45 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0) -> dict:
         ms = (Y ** 2).mean(axis=0).T                                    # (24, 7)
         alone = np.abs(Y).max(axis=0).T
         extra_ms, extra_max = [], []
-        for a, v in ((arw, 0.0), (0.0, vrw)):
-            var = noise_indicator_var(resp.model, resp.times, a, v)
+        extra = [noise_indicator_var(resp.model, resp.times, a, v)
+                 for a, v in ((arw, 0.0), (0.0, vrw))]
+        lab = _lab(lab)
+        terms = list(PARAMS) + ["arw", "vrw"]
+        if lab is not None and (lab.has_markov or lab.has_repeat):
+            zero = dict(gyro_gm_sigma=0.0, accel_gm_sigma=0.0, gyro_bias_repeat=0.0,
+                        accel_bias_repeat=0.0)
+            for name, attrs in (("gyro_gm", ("gyro_gm_sigma",)),
+                                ("accel_gm", ("accel_gm_sigma",)),
+                                ("gyro_bias_repeat", ("gyro_bias_repeat",)),
+                                ("accel_bias_repeat", ("accel_bias_repeat",))):
+                only = SensorErrors(**dict(zero, **{a: getattr(lab, a) for a in attrs}),
+                                    gyro_gm_tau=lab.gyro_gm_tau, accel_gm_tau=lab.accel_gm_tau)
+                extra.append(lab_indicator_var(resp, only))
+            terms += list(LAB_TERMS)
+        for var in extra:
             extra_ms.append(var.mean(axis=0))
             extra_max.append(np.sqrt(var.max(axis=0)))
         ms = np.vstack([ms, extra_ms])
         total = ms.sum(axis=0)
         share = ms / np.where(total > 0, total, 1.0)
     _finite(share, alone, extra_max, total, what="error budget")
-    return {"terms": list(PARAMS) + ["arw", "vrw"], "share": share,
+    return {"terms": terms, "share": share,
             "alone_max": np.vstack([alone, extra_max]), "rms_total": np.sqrt(total)}
 
 
 def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0,
                        case: str = "a", sigma=None, runs: int = 2000, seed: int = 0,
-                       chunk: int = 2000) -> dict:
+                       chunk: int = 2000, lab=None) -> dict:
     """Sampled Table-6 indicators of the *linear* model.
 
     ``E[max_t |y|]`` has no closed form, but runs of the linear model cost almost nothing.
     The constant errors enter exactly through the unit responses (case a: fixed ``pvec``;
     case b: ``pvec + sigma * N(0, 1)``), the noise through the exact discrete process
     ``x_{k+1} = Phi x_k + w_k``, ``w_k ~ N(0, Q_d)`` (:func:`van_loan`) on the responses'
-    uniform time grid.
+    uniform time grid. Laboratory terms (``lab``): the turn-on spread adds
+    ``repeat * N(0, 1)`` to the bias draws; the Gauss-Markov states follow their exact
+    discrete process between the output times (the maps of
+    :func:`rinslib.errormodel.markov.markov_covariance`), stationary at t = 0.
 
     Parameters
     ----------
@@ -371,6 +452,9 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
         (24,) standard deviations of case b, SI.
     runs, seed, chunk : int
         Number of runs (>= 2), seed of ``numpy.random.default_rng``, runs per batch.
+    lab : rinslib.sensors.SensorErrors, optional
+        Sensor errors whose laboratory terms are sampled too (drawn after the others, so
+        the runs without them are unchanged).
 
     Returns
     -------
@@ -400,17 +484,33 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     Y = resp.Y                                                          # (T, 7, 24)
     HT = m.H.T
     noisy = arw > 0 or vrw > 0
+    lab = _lab(lab)
+    rep_sd = repeat_sigma(lab) if lab is not None and lab.has_repeat else None
+    gm = None
+    if lab is not None and lab.has_markov:
+        mc = markov_covariance(resp, *markov_terms(lab), step_maps=True)
+        gw, gv = np.linalg.eigh(mc.step_maps[1])
+        gm = (np.swapaxes(mc.step_maps[0], 1, 2), np.swapaxes(
+            gv * np.sqrt(np.clip(gw, 0.0, None))[:, None, :], 1, 2), mc.Hs.T, len(mc.channels))
     maxima = []
     for start in range(0, runs, chunk):
         n = min(chunk, runs - start)
         draws = np.broadcast_to(p, (n, 24)) if case == "a" else p + sig * rng.standard_normal((n, 24))
+        if rep_sd is not None:
+            draws = draws + rep_sd * rng.standard_normal((n, 24))
         x = np.zeros((n, 7))
+        if gm is not None:
+            z = np.zeros((n, 7 + gm[3]))
+            z[:, 7:] = rng.standard_normal((n, gm[3]))
         mx = np.abs(draws @ Y[0].T)
         for k in range(1, len(t)):                                      # running maximum
             y = draws @ Y[k].T
             if noisy:
                 x = x @ Phi.T + rng.standard_normal((n, 7)) @ Lq.T
                 y += x @ HT
+            if gm is not None:
+                z = z @ gm[0][k] + rng.standard_normal((n, z.shape[1])) @ gm[1][k]
+                y += z @ gm[2]
             np.maximum(mx, np.abs(y), out=mx)
         maxima.append(mx)
     mx = np.concatenate(maxima)
