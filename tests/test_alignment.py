@@ -27,10 +27,15 @@ def _start_cpn(scheme):
 
 
 def _schemes():
-    return [None, get_scheme("option5")]
+    # the IMU at rest, the catalogued start (p = b), and two starts with p turned against b
+    return [None, get_scheme("option5"), get_scheme("option4").with_start(5),
+            get_scheme("option5").with_inner_axis("x").with_start(12)]
 
 
-@pytest.mark.parametrize("scheme", _schemes(), ids=["fixed", "option5"])
+IDS = ["fixed", "option5", "option4-start5", "option5-x-start12"]
+
+
+@pytest.mark.parametrize("scheme", _schemes(), ids=IDS)
 def test_east_gyro_bias_sets_the_heading_error(scheme):
     eps_e = 0.01 * DPH
     cpn = _start_cpn(scheme)
@@ -43,7 +48,7 @@ def test_east_gyro_bias_sets_the_heading_error(scheme):
     assert a.coarse_error[2] == pytest.approx(expected, rel=0.01)
 
 
-@pytest.mark.parametrize("scheme", _schemes(), ids=["fixed", "option5"])
+@pytest.mark.parametrize("scheme", _schemes(), ids=IDS)
 def test_horizontal_accel_biases_set_the_tilts(scheme):
     nab = np.array([50.0, -30.0, 0.0]) * UG  # east, north (n frame)
     cpn = _start_cpn(scheme)
@@ -271,3 +276,16 @@ def test_alignment_map_noise_is_the_scatter_of_the_alignment():
     rms = np.sqrt(np.mean([r.attitude_error ** 2 for r in res], axis=0))
     ratio = rms / np.sqrt(np.diag(m.noise_cov))
     assert np.all((ratio > 0.54) & (ratio < 1.5)), ratio
+
+
+def test_cli_align_start_and_axis_are_the_started_scheme(capsys, monkeypatch):
+    import json
+
+    rc, out, _ = _cli(["--minutes", "3", "--scheme", "option4", "--start", "5", "--inner-axis",
+                       "x", "--json"], capsys, monkeypatch)
+    rec = json.loads(out)
+    a = align(get_scheme("option4").with_inner_axis("x").with_start(5), "default", minutes=3.0)
+    assert rc == 0 and rec["start"] == 5 and rec["inner_axis"] == "x"
+    assert rec["yaw_arcsec"] == pytest.approx(a.attitude_error[2] / ARCSEC, abs=1e-9)
+    rc, _, err = _cli(["--scheme", "option4", "--start", "33"], capsys, monkeypatch)
+    assert rc == 2 and "--start" in err and len(err.strip().splitlines()) == 1
