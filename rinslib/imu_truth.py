@@ -302,7 +302,8 @@ def static_truth_table(dt: float, site: Site = DEFAULT_SITE, earth: Earth = WGS8
 
 
 @lru_cache(maxsize=16)
-def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=None):
+def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=None,
+                       turntable=None):
     """:func:`truth_table` cached on hashable inputs.
 
     The threads of one process then build each table once.
@@ -310,9 +311,11 @@ def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=No
     Parameters
     ----------
     scheme : rinslib.schemes.Scheme or None
-        The scheme (``None``: non-rotating IMU).
+        The scheme (``None``: non-rotating IMU); its start and axis assignment are part of
+        the key.
     rate, accel, dwell : float
-        Turntable rate (rad/s), acceleration (rad/s^2) and default dwell (s).
+        Turntable rate (rad/s), acceleration (rad/s^2) and default dwell (s); ignored when
+        ``turntable`` is given.
     dt : float
         Sample interval (s).
     site : rinslib.earth.Site
@@ -321,10 +324,14 @@ def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=No
         Earth model (Earth rate, normal gravity).
     n_samples : int, optional
         As for :func:`truth_table`.
+    turntable : rinslib.turntable.Turntable, optional
+        The whole turntable (with its rate resolution and positioning error); default
+        ``Turntable(rate, accel, dwell)``.
 
     Returns
     -------
     TruthTable
     """
-    traj = None if scheme is None else Trajectory(scheme, Turntable(rate, accel, dwell))
+    tt = turntable if turntable is not None else Turntable(rate, accel, dwell)
+    traj = None if scheme is None else Trajectory(scheme, tt)
     return truth_table(traj, dt, site, earth, n_samples)

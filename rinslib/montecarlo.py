@@ -271,12 +271,14 @@ class SimConfig:
         Returns
         -------
         numpy.ndarray
-            ``C_b^p`` (n_out, 3, 3) (error-free encoders; the identity without a scheme).
+            ``C_b^p`` (n_out, 3, 3) of the commanded angles
+            (:meth:`rinslib.turntable.Trajectory.encoder_dcm`: the true attitude unless the
+            turntable has a positioning error; the identity without a scheme).
         """
         traj = self.trajectory()
         if traj is None:
             return np.broadcast_to(np.eye(3), (self.n_out, 3, 3)).copy()
-        return np.ascontiguousarray(np.swapaxes(traj.dcm(self.times), -1, -2))
+        return np.ascontiguousarray(np.swapaxes(traj.encoder_dcm(self.times), -1, -2))
 
     def initial_quaternion(self) -> np.ndarray:
         """The initial attitude of the navigation.

@@ -34,7 +34,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from .quadrature import move_integrals
-from .rotations import conjugate
 from .schemes import AXES, Scheme
 
 __all__ = ["compensation_period", "cyclic_compensation_period", "dwell_balance_period", "odd_symmetries", "ODD_SYMMETRY_KINDS",
@@ -62,17 +61,11 @@ def _smallest_period(scheme: Scheme, terms, cut: int = 0) -> int | None:
     return None
 
 
-def _integrals(path):
-    """J, K of :func:`rinslib.quadrature.move_integrals` in the path's axis assignment."""
-    J, K = move_integrals(path)  # C_x = T C_y T^T, w_x = T w_y
-    return conjugate(J, path.inner_axis, 2), conjugate(K, path.inner_axis, 3)
-
-
 def _terms(scheme: Scheme, stops_only: bool):
     path = scheme.gimbal_path()
     if stops_only:
         return [path.stop_dcm()]
-    J, K = _integrals(path)
+    J, K = move_integrals(path)  # in the path's axis assignment
     return [path.stop_dcm(), J, K]
 
 
@@ -196,7 +189,7 @@ def scale_factor_residual(scheme: Scheme) -> np.ndarray:
         Shape (N+1, 3), rad per unit scale factor, frame b (x, y, z); row 0 = 0 (the
         scheme's start), row k = after the k-th move from the start.
     """
-    _, K = _integrals(scheme.gimbal_path())
+    _, K = move_integrals(scheme.gimbal_path())
     per_move = np.einsum("nijj->ni", K)
     return np.vstack([np.zeros(3), np.cumsum(per_move, axis=0)])
 

@@ -19,19 +19,31 @@ as the same physical trajectory shifted in time by ``t_K`` (:attr:`Trajectory.st
 the trajectory's cycle is the scheme's phased gimbal path
 (:meth:`rinslib.schemes.Scheme.gimbal_path`).
 
+Turntable errors (defaults 0: absent, every result bit for bit unchanged):
+``rate_resolution`` quantises the commanded rate to the nearest multiple (the turntable
+reports the effective rate, :attr:`Turntable.rate`, and the one asked for); and
+``positioning_error`` is the 1-sigma error of each stop angle, a fixed, seeded pattern per
+absolute commanded stop angle (:meth:`Turntable.stop_error`: the same stop angle gets the
+same error in every cycle, as an encoder's systematic error does; zero at the encoder zero,
+which defines the IMU frame p). The IMU then stops at the commanded angle plus its error and
+moves between true stops along the commanded profile scaled to the true increment (same
+timeline); :meth:`Trajectory.state` is the true path, :meth:`Trajectory.commanded_state`
+the commanded (encoder) angles.
+
 SI units throughout: rad, rad/s, rad/s^2, s.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
 from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
-from .validation import nonnegative_number, positive_number
+from .units import ARCSEC
+from .validation import nonnegative_integer, nonnegative_number, positive_number
 
 __all__ = ["Turntable", "Trajectory", "move_duration", "move_corners", "profile_distance"]
 
@@ -43,40 +55,88 @@ long that the moves would be lost in rounding, e.g. 1e300 s)."""
 
 @dataclass(frozen=True)
 class Turntable:
-    """Turntable limits and the default dwell.
+    """Turntable limits, the default dwell, and the turntable's own errors.
 
     The defaults (10 deg/s, 10 deg/s^2, 60 s) are **assumed** typical FOG RINS values, not
     the paper's (its values were lost; ``book/conventions.md``, "Parameters and assumed
-    values").
+    values"). The errors default to 0 (absent).
 
     Parameters
     ----------
     rate : float
-        Maximum angular rate (rad/s), > 0.
+        Commanded maximum angular rate (rad/s), > 0. With a ``rate_resolution`` the
+        turntable runs at the nearest multiple of it: the attribute ``rate`` is then that
+        effective rate and ``requested_rate`` the value given.
     accel : float
         Angular acceleration and deceleration (rad/s^2), > 0.
     dwell : float
         Default dwell after each move (s), >= 0; a move's own dwell overrides it.
+    rate_resolution : float
+        Rate resolution (rad/s), >= 0; 0 = continuous (the paper's turntable: 0.0001 deg/s).
+    positioning_error : float
+        1-sigma error of each stop angle (rad), >= 0 (an encoder's systematic error:
+        :meth:`stop_error`).
+    positioning_seed : int
+        Seed of the positioning-error pattern, >= 0.
+
+    Attributes
+    ----------
+    requested_rate : float
+        The rate given (rad/s), before quantisation (not compared: two turntables with the
+        same effective rate are equal).
 
     Raises
     ------
     ValueError
-        If ``rate`` or ``accel`` is not a finite number > 0, or ``dwell`` not one >= 0.
+        If ``rate`` or ``accel`` is not a finite number > 0, ``dwell``,
+        ``rate_resolution`` or ``positioning_error`` not one >= 0, ``positioning_seed`` not
+        an integer >= 0, or the rate quantises to 0 (smaller than half the resolution).
     """
 
     rate: float = math.radians(10.0)
     accel: float = math.radians(10.0)
     dwell: float = 60.0
+    rate_resolution: float = 0.0
+    positioning_error: float = 0.0
+    positioning_seed: int = 0
+    requested_rate: float = field(init=False, compare=False, default=0.0)
 
     def __post_init__(self):
-        object.__setattr__(self, "rate", positive_number(self.rate, "turntable rate"))
+        rate = positive_number(self.rate, "turntable rate")
         object.__setattr__(self, "accel", positive_number(self.accel, "turntable angular acceleration"))
         object.__setattr__(self, "dwell", nonnegative_number(self.dwell, "turntable dwell (s)"))
+        res = nonnegative_number(self.rate_resolution, "turntable rate resolution")
+        object.__setattr__(self, "rate_resolution", res)
+        object.__setattr__(self, "positioning_error",
+                           nonnegative_number(self.positioning_error, "turntable positioning error"))
+        object.__setattr__(self, "positioning_seed",
+                           nonnegative_integer(self.positioning_seed, "turntable positioning seed"))
+        object.__setattr__(self, "requested_rate", rate)
+        if res > 0:
+            q = round(rate / res) * res
+            if q <= 0:
+                raise ValueError(f"turntable rate {math.degrees(rate):.6g} deg/s quantises to 0 "
+                                 f"with a rate resolution of {math.degrees(res):.6g} deg/s")
+            rate = q
+        object.__setattr__(self, "rate", rate)
+
+    @property
+    def rate_quantised(self) -> bool:
+        """Whether the rate resolution changed the commanded rate.
+
+        Returns
+        -------
+        bool
+            ``rate != requested_rate``.
+        """
+        return self.rate != self.requested_rate
 
     @classmethod
     def from_degrees(cls, rate_dps: float = 10.0, accel_dps2: float = 10.0,
-                     dwell_s: float = 60.0) -> "Turntable":
-        """Build from degrees per second and degrees per second squared.
+                     dwell_s: float = 60.0, rate_resolution_dps: float = 0.0,
+                     positioning_error_arcsec: float = 0.0,
+                     positioning_seed: int = 0) -> "Turntable":
+        """Build from degrees per second, degrees per second squared and arcseconds.
 
         Parameters
         ----------
@@ -86,11 +146,17 @@ class Turntable:
             Angular acceleration (deg/s^2), > 0.
         dwell_s : float
             Default dwell after each move (s), >= 0.
+        rate_resolution_dps : float
+            Rate resolution (deg/s), >= 0.
+        positioning_error_arcsec : float
+            1-sigma stop-angle error (arcsec), >= 0.
+        positioning_seed : int
+            Seed of the positioning-error pattern.
 
         Returns
         -------
         Turntable
-            The limits converted to rad/s and rad/s^2.
+            The limits converted to rad/s, rad/s^2 and rad.
 
         Raises
         ------
@@ -99,7 +165,55 @@ class Turntable:
         """
         return cls(math.radians(positive_number(rate_dps, "turntable rate (deg/s)")),
                    math.radians(positive_number(accel_dps2, "turntable acceleration (deg/s^2)")),
-                   dwell_s)
+                   dwell_s,
+                   math.radians(nonnegative_number(rate_resolution_dps,
+                                                   "turntable rate resolution (deg/s)")),
+                   nonnegative_number(positioning_error_arcsec,
+                                      "turntable positioning error (arcsec)") * ARCSEC,
+                   positioning_seed)
+
+    def stop_error(self, gimbal: int, angles) -> np.ndarray:
+        """The positioning error of stops at given commanded angles of one gimbal.
+
+        A fixed pattern: ``positioning_error * z`` with ``z`` a standard normal drawn from
+        ``numpy.random.SeedSequence((positioning_seed, gimbal, key))``, ``key`` the
+        commanded angle modulo 360 deg in whole micro-degrees; 0 at the encoder zero
+        (angle 0 mod 360 deg), which defines the IMU frame. The same angle always gets the
+        same error, whatever the cycle, the start or the order of the calls.
+
+        Parameters
+        ----------
+        gimbal : int
+            0 = outer (alpha), 1 = inner (beta).
+        angles : array_like
+            Commanded stop angles (rad), any shape, unwrapped.
+
+        Returns
+        -------
+        numpy.ndarray
+            The errors (rad), true minus commanded, shaped like ``angles`` (zeros when
+            ``positioning_error`` is 0).
+
+        Raises
+        ------
+        ValueError
+            If ``gimbal`` is not 0 or 1 or an angle is not finite.
+        """
+        if gimbal not in (0, 1):
+            raise ValueError(f"gimbal must be 0 (outer) or 1 (inner), got {gimbal!r}")
+        a = np.asarray(angles, dtype=float)
+        if not np.all(np.isfinite(a)):
+            raise ValueError("stop angles must be finite")
+        out = np.zeros(a.shape)
+        if self.positioning_error == 0.0:
+            return out
+        keys = np.round(np.degrees(a) * 1e6).astype(np.int64) % 360_000_000
+        for key in np.unique(keys):
+            if key == 0:
+                continue
+            seq = np.random.SeedSequence((self.positioning_seed, gimbal, int(key)))
+            out[keys == key] = self.positioning_error * np.random.default_rng(seq).standard_normal()
+        return out
 
     def move_duration(self, angle) -> np.ndarray | float:
         """Duration of a move with this turntable's rate and acceleration.
@@ -338,8 +452,73 @@ class Trajectory:
         k = np.searchsorted(self.move_start, tc, side="right") - 1
         return cycle, k, tc - self.move_start[k]
 
+    def _commanded(self, t):
+        """Commanded state at ``t`` and the move's index, cycle and unsigned profile."""
+        cycle, k, tau = self._locate(t)
+        p, tt = self.path, self.turntable
+        d = p.delta[k]
+        s, w, acc = profile_distance(tau, d, tt.rate, tt.accel)
+        sgn = np.sign(d)
+        outer = p.axis[k] == 0
+        da0, db0 = self.cycle_increment
+        alpha = p.alpha[k] + cycle * da0 + np.where(outer, sgn * s, 0.0)
+        beta = p.beta[k] + cycle * db0 + np.where(outer, 0.0, sgn * s)
+        ad = np.where(outer, sgn * w, 0.0)
+        bd = np.where(outer, 0.0, sgn * w)
+        add = np.where(outer, sgn * acc, 0.0)
+        bdd = np.where(outer, 0.0, sgn * acc)
+        return (alpha, beta, ad, bd, add, bdd), (cycle, k, np.abs(d), s, w, acc)
+
+    def commanded_state(self, t):
+        """Commanded (encoder) gimbal angles, rates and accelerations at times ``t``.
+
+        The turntable's command, which the navigation uses for its attitude output
+        ``C_b^n = C_p^n C_b^p``; without a positioning error it is :meth:`state`.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        alpha, beta, alpha_dot, beta_dot, alpha_ddot, beta_ddot : numpy.ndarray
+            As :meth:`state` (rad, rad/s, rad/s^2), for the commanded angles.
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
+        """
+        return self._commanded(t)[0]
+
+    @cached_property
+    def stop_errors(self) -> tuple[np.ndarray, np.ndarray]:
+        """The positioning errors of the stops over one period of the motion.
+
+        Returns
+        -------
+        ea, eb : numpy.ndarray
+            Shape (k, N+1): :meth:`Turntable.stop_error` of the outer and inner commanded
+            angles at the cycle's start (column 0) and after each move j (column j), in
+            cycle c = 0..k-1 of the period (``k = period_cycles()``, 1 if the motion has no
+            period; rad, true minus commanded). Zeros without a positioning error.
+        """
+        k = self.period_cycles() or 1
+        c = np.arange(k)[:, None]
+        da, db = self.cycle_increment
+        tt = self.turntable
+        return (tt.stop_error(0, self.path.alpha[None, :] + c * da),
+                tt.stop_error(1, self.path.beta[None, :] + c * db))
+
     def state(self, t):
-        """Gimbal angles, rates and accelerations at times ``t``.
+        """True gimbal angles, rates and accelerations at times ``t`` (the IMU's motion).
+
+        The commanded path (:meth:`commanded_state`) plus the positioning error: during
+        move j of cycle c the angle error goes from ``e_{j-1}`` to ``e_j`` in proportion to
+        the angle travelled (``e + (s / |delta|) (e_j - e_{j-1})``, the commanded profile
+        scaled to the true increment, same timeline), and is ``e_j`` at the stop
+        (:attr:`stop_errors`). Without a positioning error, exactly the commanded path.
 
         Parameters
         ----------
@@ -358,20 +537,19 @@ class Trajectory:
         ValueError
             If a time is not finite or is negative.
         """
-        cycle, k, tau = self._locate(t)
-        p, tt = self.path, self.turntable
-        d = p.delta[k]
-        s, w, acc = profile_distance(tau, d, tt.rate, tt.accel)
-        sgn = np.sign(d)
-        outer = p.axis[k] == 0
-        da0, db0 = self.cycle_increment
-        alpha = p.alpha[k] + cycle * da0 + np.where(outer, sgn * s, 0.0)
-        beta = p.beta[k] + cycle * db0 + np.where(outer, 0.0, sgn * s)
-        ad = np.where(outer, sgn * w, 0.0)
-        bd = np.where(outer, 0.0, sgn * w)
-        add = np.where(outer, sgn * acc, 0.0)
-        bdd = np.where(outer, 0.0, sgn * acc)
-        return alpha, beta, ad, bd, add, bdd
+        cmd, (cycle, k, th, s, w, acc) = self._commanded(t)
+        if self.turntable.positioning_error == 0.0:
+            return cmd
+        ea, eb = self.stop_errors
+        c = np.mod(cycle, len(ea)).astype(np.int64)
+        frac, wf, af = s / th, w / th, acc / th          # th = |delta| > 0
+        out = list(cmd)
+        for i, e in ((0, ea), (1, eb)):
+            e0, de = e[c, k], e[c, k + 1] - e[c, k]      # de = 0 for the gimbal at rest
+            out[i] = cmd[i] + e0 + frac * de
+            out[2 + i] = cmd[2 + i] + wf * de
+            out[4 + i] = cmd[4 + i] + af * de
+        return tuple(out)
 
     def angles(self, t):
         """The gimbal angles at times ``t``.
@@ -395,7 +573,7 @@ class Trajectory:
         return self.state(t)[:2]
 
     def dcm(self, t):
-        """The attitude ``C_p^b(t)`` of the IMU frame p in b (true path).
+        """The true attitude ``C_p^b(t)`` of the IMU frame p in b (:meth:`state`).
 
         ``Rz(alpha(t)) Ry(beta(t))``, conjugated by ``T`` for an x-assigned scheme
         (:func:`rinslib.rotations.gimbal_dcm`).
@@ -416,6 +594,31 @@ class Trajectory:
             If a time is not finite or is negative.
         """
         a, b = self.angles(t)
+        return gimbal_dcm(a, b, self.inner_axis)
+
+    def encoder_dcm(self, t):
+        """The commanded (encoder) attitude ``C_p^b`` at times ``t``.
+
+        What the navigation uses for its attitude output ``C_b^n = C_p^n C_b^p``; equal to
+        :meth:`dcm` without a positioning error.
+
+        Parameters
+        ----------
+        t : float or array_like
+            Times since the start of the schedule (s), finite and >= 0.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``C_p^b`` of the commanded angles (:func:`rinslib.rotations.gimbal_dcm`),
+            shape ``t.shape + (3, 3)``.
+
+        Raises
+        ------
+        ValueError
+            If a time is not finite or is negative.
+        """
+        a, b = self.commanded_state(t)[:2]
         return gimbal_dcm(a, b, self.inner_axis)
 
     def omega_p(self, t):

@@ -6,6 +6,7 @@ import pytest
 from scipy.integrate import quad
 
 from rinslib import Scheme, Trajectory, Turntable, get_scheme
+from rinslib.rotations import gimbal_dcm
 from rinslib.turntable import move_duration, profile_distance
 
 DEG = math.pi / 180
@@ -80,3 +81,110 @@ def test_bad_times():
         tr.angles(-1.0)
     with pytest.raises(ValueError, match="finite"):
         tr.angles(np.array([1.0, np.nan]))
+
+
+# -- the turntable's own errors: rate resolution and positioning error ----------------------
+def test_omega_p_is_the_derivative_of_the_attitude_for_x_and_with_positioning_error():
+    tt = Turntable.from_degrees(10, 10, 2, positioning_error_arcsec=30.0, positioning_seed=4)
+    s = Scheme.from_sequence("E G F H A C", reading="gimbal").with_inner_axis("x")
+    tr = Trajectory(s, tt)
+    t = np.linspace(0.1, 2 * tr.cycle_time - 0.1, 4001)
+    h = 1e-5
+    C = tr.dcm(t)
+    dC = (tr.dcm(t + h) - tr.dcm(t - h)) / (2 * h)
+    W = np.einsum("nji,njk->nik", C, dC)
+    w = np.stack([W[:, 2, 1], W[:, 0, 2], W[:, 1, 0]], axis=-1)
+    np.testing.assert_allclose(w, tr.omega_p(t), atol=1e-6)
+
+
+def test_without_turntable_errors_everything_is_bitwise_unchanged():
+    """Zero positioning error (any seed) and zero rate resolution: the true path is the
+    commanded one bit for bit, the rate is the one given."""
+    s = get_scheme("option5").with_start(9)
+    base = Trajectory(s, Turntable())
+    other = Trajectory(s, Turntable(positioning_seed=77, rate_resolution=0.0))
+    t = np.linspace(0.0, 3 * base.cycle_time, 50001)
+    for a, b, c in zip(base.state(t), other.state(t), base.commanded_state(t)):
+        assert np.array_equal(a, b) and np.array_equal(a, c)
+    assert np.array_equal(base.dcm(t), base.encoder_dcm(t))
+    assert Turntable(rate=0.1234).rate == 0.1234 == Turntable(rate=0.1234).requested_rate
+    assert not np.any(np.concatenate(base.stop_errors))
+
+
+def test_positioning_error_moves_the_true_stops_by_the_drawn_angles():
+    sigma = 20.0 * math.pi / 180 / 3600
+    tt = Turntable(positioning_error=sigma, positioning_seed=11)
+    s = get_scheme("option3")
+    tr = Trajectory(s, tt)
+    ea, eb = tr.stop_errors
+    assert ea.shape == eb.shape == (1, s.positions + 1)          # option3 closes: period 1
+    stops = tr.stop_start + 0.5 * tr.dwell                       # mid-dwell, cycle 0 and 3
+    for c in (0, 3):
+        t = stops + c * tr.cycle_time
+        a, b = tr.angles(t)
+        ac, bc = tr.commanded_state(t)[:2]
+        # the drawn pattern, independently: Turntable.stop_error of the commanded angle
+        np.testing.assert_allclose(a - ac, tt.stop_error(0, ac), rtol=0, atol=1e-15)
+        np.testing.assert_allclose(b - bc, tt.stop_error(1, bc), rtol=0, atol=1e-15)
+        np.testing.assert_allclose(a - ac, ea[0, 1:], rtol=0, atol=1e-15)
+        # the true orientation is the gimbal at the true angles, the encoder at the commanded
+        np.testing.assert_allclose(tr.dcm(t), gimbal_dcm(a, b), atol=1e-15)
+        np.testing.assert_allclose(tr.encoder_dcm(t), gimbal_dcm(ac, bc), atol=1e-15)
+        assert np.abs(tr.dcm(t) - tr.encoder_dcm(t)).max() > 0.1 * sigma
+    # the same commanded angle gets the same error wherever it is met; 0 at the encoder zero
+    assert tt.stop_error(0, [0.0, 2 * math.pi, -4 * math.pi]).tolist() == [0.0, 0.0, 0.0]
+    x = tt.stop_error(1, [math.pi / 2, math.pi / 2 + 2 * math.pi, -1.5 * math.pi])
+    assert x[0] == x[1] == x[2] != 0.0
+    # at rest (dwell) the rates are zero; the move ends exactly at the true stop
+    assert np.all(np.stack(tr.state(stops)[2:]) == 0.0)
+
+
+def test_positioning_error_pattern_is_seeded_and_has_the_stated_sigma():
+    sigma = 5e-5
+    ang = np.radians(np.arange(1, 3601) * 0.1)                  # 3600 distinct stop angles
+    e = Turntable(positioning_error=sigma, positioning_seed=3).stop_error(0, ang)
+    assert np.array_equal(e, Turntable(positioning_error=sigma, positioning_seed=3).stop_error(0, ang))
+    assert np.array_equal(e[::-1], Turntable(positioning_error=sigma, positioning_seed=3)
+                          .stop_error(0, ang[::-1]))             # call order does not matter
+    assert not np.allclose(e, Turntable(positioning_error=sigma, positioning_seed=4).stop_error(0, ang))
+    assert not np.allclose(e, Turntable(positioning_error=sigma, positioning_seed=3).stop_error(1, ang))
+    # 3600 standard normals: the sample sigma is within 5 % (about 4 standard errors)
+    assert abs(e.std() / sigma - 1) < 0.05 and abs(e.mean()) < 4 * sigma / 60
+
+
+def test_positioning_error_pattern_follows_absolute_angles_over_the_period():
+    """A scheme whose cycle does not close (period 4 cycles): each cycle meets other absolute
+    angles, so the pattern has one row per cycle of the period and repeats after it."""
+    s = Scheme.from_sequence("A C G", reading="base")
+    tt = Turntable(positioning_error=1e-4, positioning_seed=2)
+    tr = Trajectory(s, tt)
+    assert tr.period_cycles() == 4 and tr.stop_errors[1].shape == (4, 4)
+    t = tr.stop_start[-1] + 0.5 * tr.dwell[-1] + np.arange(9) * tr.cycle_time
+    b, bc = tr.angles(t)[1], tr.commanded_state(t)[1]
+    np.testing.assert_allclose(b - bc, tt.stop_error(1, bc), atol=1e-15)
+    np.testing.assert_allclose((b - bc)[:4], (b - bc)[4:8], atol=1e-15)
+
+
+def test_rate_resolution_quantises_the_rate_and_says_so():
+    res = 1e-4 * DEG                                              # the paper's 0.0001 deg/s
+    tt = Turntable.from_degrees(10.00004, 10, 60, rate_resolution_dps=1e-4)
+    assert tt.rate_quantised and tt.requested_rate == pytest.approx(10.00004 * DEG)
+    assert tt.rate == pytest.approx(10.0 * DEG, abs=1e-15)
+    assert abs(tt.rate / res - round(tt.rate / res)) < 1e-9
+    assert tt.move_duration(math.pi) == pytest.approx(math.pi / tt.rate + tt.rate / tt.accel)
+    assert Trajectory(get_scheme("option1"), tt).move_time[0] == pytest.approx(
+        math.pi / tt.rate + tt.rate / tt.accel)
+    exact = Turntable.from_degrees(10, 10, 60, rate_resolution_dps=1e-4)
+    assert abs(exact.rate - exact.requested_rate) <= 1e-15 * exact.rate   # 10 deg/s is a multiple
+    with pytest.raises(ValueError, match="quantises to 0"):
+        Turntable.from_degrees(0.00004, 10, 60, rate_resolution_dps=1e-4)
+
+
+@pytest.mark.parametrize("kw, words", [
+    ({"rate_resolution": -1.0}, "rate resolution"), ({"rate_resolution": float("nan")}, "rate resolution"),
+    ({"positioning_error": -1e-6}, "positioning error"), ({"positioning_seed": -1}, "seed"),
+    ({"positioning_seed": 1.5}, "seed"), ({"positioning_error": float("inf")}, "positioning error"),
+])
+def test_bad_turntable_errors(kw, words):
+    with pytest.raises(ValueError, match=words):
+        Turntable(**kw)
