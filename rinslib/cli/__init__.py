@@ -43,6 +43,11 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "budget": ("covariance", "error budget: share of each sensor error term"),
     "design": ("design", "constrained search over rotation schemes"),
     "report": ("report", "self-contained offline HTML report of a scheme (--out FILE)"),
+    "align": ("align", "static alignment (coarse + Kalman filter) at the scheme's first stop"),
+    "experiment": ("experiment", "emulated laboratory experiment of one scheme: alignment "
+                                 "then navigation (Table 7 analog)"),
+    "rankings": ("rankings", "emulated one-run-per-scheme experiments: probability that each "
+                             "option comes out lowest (reconstructed vs null)"),
 }
 """Command name -> (module inside ``rinslib.cli``, one-line help)."""
 
@@ -85,6 +90,12 @@ def _module(path: str):
         from . import design as module
     elif path == "report":
         from . import report as module
+    elif path == "align":
+        from . import align as module
+    elif path == "experiment":
+        from . import experiment as module
+    elif path == "rankings":
+        from . import rankings as module
     else:
         raise KeyError(f"no command module {path!r} in rinslib.cli")
     return module
