@@ -13,7 +13,8 @@ that module:
   section unless the return annotation is ``None`` (``__init__`` and ``__post_init__`` are
   not public and are documented by the class docstring).
 
-The failure message lists every offender. Extend :data:`MODULES` to cover more modules.
+The failure message lists every offender. :data:`MODULES` is every module of the package,
+found on disk, so a new module is covered from its first commit.
 """
 from __future__ import annotations
 
@@ -24,17 +25,20 @@ from functools import cached_property
 
 import pytest
 
-MODULES = ["units", "validation", "rotations", "schemes", "catalogue", "properties",
-           "quadrature", "turntable", "earth", "sensors", "evaluate", "closed_forms",
-           "modulation", "velocity", "report.residuals", "report.velocity", "report.schemes",
-           "report.plotting", "errormodel", "errormodel.system", "errormodel.propagation",
-           "studies", "montecarlo", "strapdown", "_kernel", "imu_truth", "report.simulation",
-           "report.budget", "design", "design.movetable", "design.constraints", "design.blocks",
-           "design.search", "design.objectives", "design.reconstruct", "report.design",
-           "report.scheme_report", "cli.tables", "cli.options", "cli.report",
-           "cli.output", "design.navigation", "scheme_moves", "curves",
-           "experiment", "experiment.model", "experiment.sampling", "experiment._kernel",
-           "experiment.runner", "cli.rankings", "cli.experiment"]
+def _all_modules() -> list[str]:
+    """Every module of the package (names relative to ``rinslib``), found on disk."""
+    import pkgutil
+
+    import rinslib
+
+    names = [m.name.removeprefix("rinslib.") for m in
+             pkgutil.walk_packages(rinslib.__path__, prefix="rinslib.")]
+    for pkg in sorted({n.rsplit(".", 1)[0] for n in names if "." in n}):
+        names.append(pkg)  # the packages' own __init__
+    return sorted(n for n in set(names) if n != "__main__")
+
+
+MODULES = _all_modules()
 """Modules of :mod:`rinslib` (names relative to the package) whose public API is checked."""
 
 _SECTION = re.compile(r"^(?P<title>[A-Z][A-Za-z ]+)\n(?P<rule>-+)[ \t]*$", re.MULTILINE)
