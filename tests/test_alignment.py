@@ -289,3 +289,9 @@ def test_cli_align_start_and_axis_are_the_started_scheme(capsys, monkeypatch):
     assert rec["yaw_arcsec"] == pytest.approx(a.attitude_error[2] / ARCSEC, abs=1e-9)
     rc, _, err = _cli(["--scheme", "option4", "--start", "33"], capsys, monkeypatch)
     assert rc == 2 and "--start" in err and len(err.strip().splitlines()) == 1
+
+
+def test_cli_align_runaway_is_refused_before_the_work(capsys, monkeypatch):
+    rc, out, err = _cli(["--minutes", "1440", "--imu-rate", "100000"], capsys, monkeypatch)
+    assert rc == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert "alignment" in err and "memory" in err

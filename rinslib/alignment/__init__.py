@@ -275,7 +275,8 @@ def alignment_keys(seed: int):
 
 
 
-def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.0) -> dict:
+def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.0,
+                       coarse_fraction: float = 1.0 / 15.0) -> dict:
     """Memory and time of :func:`align` (cheap; for the resource budget).
 
     Parameters
@@ -286,15 +287,18 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
         IMU rate (Hz).
     step : float
         Filter step (s).
+    coarse_fraction : float
+        Share of the coarse phase (its samples are held at once).
 
     Returns
     -------
     dict
-        ``bytes`` (the covariance history, B) and ``seconds`` (filter steps at 0.12 ms, kernel
-        samples at 1.5e7 per second).
+        ``bytes`` (the covariance and gain history and the coarse window's samples, B) and
+        ``seconds`` (filter steps at 0.12 ms, kernel samples at 1.5e7 per second).
     """
     steps = minutes * MINUTE / step
-    return {"bytes": steps * (144 + 20) * 8.0,
+    coarse_samples = coarse_fraction * minutes * MINUTE * imu_rate
+    return {"bytes": steps * (144 + 24 + 20) * 8.0 + coarse_samples * 48.0,
             "seconds": steps * _SECONDS_PER_STEP + minutes * MINUTE * imu_rate / _SAMPLES_PER_S}
 
 
@@ -440,7 +444,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
         raise ValueError(f"tuning must be an AlignmentTuning, got {type(tuning).__name__}")
     dt = 1.0 / imu_rate
     n_coarse_steps, n_fine, dec = phase_steps(minutes, imu_rate, tuning)
-    check_budget(estimate_alignment(minutes, imu_rate, tuning.step),
+    check_budget(estimate_alignment(minutes, imu_rate, tuning.step, tuning.coarse_fraction),
                  f"the alignment ({minutes:g} min at {imu_rate:g} Hz)",
                  "the alignment time or the IMU rate", force)
     coarse_s = n_coarse_steps * tuning.step
