@@ -7,6 +7,11 @@
 
 Provenance: only option1 is recovered; options 2 to 5 are reconstructions (see each file's
 header and the conventions chapter, ``book/conventions.md``, "The five compared schemes").
+
+A file's ``# inner_axis:`` and ``# start:`` header lines pass through to the scheme
+(:func:`rinslib.schemes.load_scheme_csv`; defaults y and 1). Other start phases and axis
+assignments of a catalogue scheme are ``get_scheme(name).with_start(k)`` and
+``.with_inner_axis("x")`` (the same moves; no new names).
 """
 from __future__ import annotations
 

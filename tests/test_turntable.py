@@ -188,3 +188,38 @@ def test_rate_resolution_quantises_the_rate_and_says_so():
 def test_bad_turntable_errors(kw, words):
     with pytest.raises(ValueError, match=words):
         Turntable(**kw)
+
+
+def test_the_imu_truth_follows_the_true_path():
+    """With a positioning error the IMU's true rotation over each move is the commanded
+    increment plus the change of the stop error (the gyros see the true motion), to the
+    Earth rate seen through the two paths' attitude difference: at most
+    2 max|e| w_ie (window) (~1e-7 rad here, against changes of ~1e-4 rad)."""
+    from rinslib.imu_truth import truth_table
+
+    s = Scheme.from_sequence("E E F G E H", reading="gimbal")
+    sigma = 1e-4
+    tt0 = Turntable.from_degrees(10, 10, 3)
+    tt = Turntable(tt0.rate, tt0.accel, tt0.dwell, positioning_error=sigma, positioning_seed=8)
+    tr0, tr = Trajectory(s, tt0), Trajectory(s, tt)
+    dt = 0.01
+    d0 = truth_table(tr0, dt, n_samples=int(round(tr.cycle_time / dt))).dtheta
+    d1 = truth_table(tr, dt, n_samples=int(round(tr.cycle_time / dt))).dtheta
+    ea, eb = tr.stop_errors
+    p = tr.path
+    for j in range(s.positions):
+        a = int(round(tr.move_start[j] / dt))
+        b = int(round((tr.stop_start[j] + 0.5 * tr.dwell[j]) / dt))
+        rot = (d1[a:b] - d0[a:b]).sum(axis=0)
+        # the rotation axis in p: inner moves e_y; outer moves (-sin beta, 0, cos beta) at
+        # the true inner angle beta + e_beta (the inner stop error tilts the outer axis in p)
+        def axis_p(beta):
+            return np.array([0.0, 1.0, 0.0]) if p.axis[j] else np.array(
+                [-math.sin(beta), 0.0, math.cos(beta)])
+
+        e = eb if p.axis[j] else ea
+        de = e[0, j + 1] - e[0, j]
+        assert abs(de) > 1e-6
+        expect = (p.delta[j] + de) * axis_p(p.beta[j] + eb[0, j]) - p.delta[j] * axis_p(p.beta[j])
+        bound = 2 * np.abs(np.concatenate([ea, eb])).max() * 7.3e-5 * (b - a) * dt
+        np.testing.assert_allclose(rot, expect, rtol=0, atol=bound)
