@@ -295,3 +295,21 @@ def test_cli_align_runaway_is_refused_before_the_work(capsys, monkeypatch):
     rc, out, err = _cli(["--minutes", "1440", "--imu-rate", "100000"], capsys, monkeypatch)
     assert rc == 2 and out == "" and len(err.strip().splitlines()) == 1
     assert "alignment" in err and "memory" in err
+
+
+def test_turntable_positioning_error_enters_through_the_encoder():
+    """A perfect IMU at a stop with a positioning error: the alignment finds the true IMU
+    attitude, and the carrier attitude through the encoder carries the stop's encoder error."""
+    from rinslib.turntable import Turntable
+
+    tt = Turntable(positioning_error=5.0 * ARCSEC, positioning_seed=2)
+    s = get_scheme("option5").with_start(7)
+    traj = Trajectory(s, tt)
+    expected = euler_errors(traj.dcm(0.0) @ traj.encoder_dcm(0.0).T)
+    assert np.abs(expected).max() > 1.0 * ARCSEC
+    a = align(s, "perfect", turntable=tt)
+    np.testing.assert_allclose(a.attitude_error, expected, atol=0.01 * ARCSEC)
+    np.testing.assert_allclose(a.initial_state.dcm, traj.dcm(0.0), atol=0.01 * ARCSEC)
+    # at stop 1 (the encoder zero) nothing changes
+    b = align(get_scheme("option5"), "perfect", turntable=tt)
+    assert np.all(np.abs(b.attitude_error) < 0.01 * ARCSEC)

@@ -6,7 +6,11 @@ Setting (frames of :mod:`rinslib.imu_truth`): the carrier is static, level and h
 navigation starts (``t = 0`` of :class:`rinslib.turntable.Trajectory`, which honours the
 scheme's start position and axis assignment), and the turntable does not move during the
 alignment. The true inputs are then constant: ``omega^p = C_n^p omega_ie^n`` and
-``f^p = C_n^p (0, 0, g)``.
+``f^p = C_n^p (0, 0, g)``. With a turntable positioning error the IMU holds the true stop
+orientation (:meth:`rinslib.turntable.Trajectory.dcm`), which the alignment estimates; the
+carrier attitude it reports uses the encoder's ``C_b^p``
+(:meth:`~rinslib.turntable.Trajectory.encoder_dcm`), as the navigation does, so the encoder
+error of that stop is part of the attitude error (zero at stop 1, the encoder zero).
 
 IMU outputs: the erroneous increments of the navigation kernel (:mod:`rinslib.strapdown`:
 scale factors, misalignments, biases, Gauss-Markov bias instability and white noise of
@@ -453,7 +457,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     # truth at the start orientation (turntable still); the run's turn-on biases, drawn once
     traj = None if scheme is None else Trajectory(scheme, turntable)
     w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
-    c_pb = np.eye(3) if traj is None else traj.dcm(0.0)  # encoder attitude
+    c_pb = np.eye(3) if traj is None else traj.encoder_dcm(0.0)  # the encoder's C_p^b
     key_c, key_f, rng = alignment_keys(seed)
     errors = run_errors(errors, np.uint64(key_c))
     par = lane_parameters([errors], dt)
