@@ -22,6 +22,9 @@ from .movetable import (QUARTER, MoveTable, gimbal_codes, letters_of, listed_sum
 __all__ = ["Constraints", "check_constraints", "forbidden_blocks", "odd_counts",
            "local_rules_ok", "cancelling_offsets"]
 
+CHECK_CHUNK = 20000
+"""Sequences per batch of :func:`check_constraints` (memory only)."""
+
 
 @dataclass(frozen=True)
 class Constraints:
@@ -464,6 +467,12 @@ def check_constraints(scheme_or_codes, cons: Constraints, table: MoveTable | Non
     n, N = codes.shape
     if N != cons.positions:
         return np.zeros(n, bool)
+    if n > CHECK_CHUNK:   # bounded memory: the cancellation checks hold ~90 ints per move
+        fb = forbidden
+        if cons.exclude_blocks_of and fb is None:
+            fb = forbidden_blocks(cons.exclude_blocks_of, cons.block, table)
+        return np.concatenate([check_constraints(codes[s:s + CHECK_CHUNK], cons, table, fb)
+                               for s in range(0, n, CHECK_CHUNK)])
     codes = codes.astype(np.int64)
     A, B, aN, bN = walk(table, codes)
     theta = listed_sums(table, codes)

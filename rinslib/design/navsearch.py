@@ -1,0 +1,358 @@
+"""The design search ranked by the navigation error: per-term objectives, then the 24 h model.
+
+:func:`nav_search` takes the admissible set of a constraint set (every sequence, from
+:func:`rinslib.design.search`; when that is refused by the work budget, a seeded uniform
+sample of the chained space, :func:`rinslib.design.sampling.sample_chains`, and the result
+says so), ranks it by a per-term navigation objective of
+:mod:`rinslib.design.navigation` at a turntable timing, and re-ranks the best few by the
+exact 24 h linear model (:func:`indicators_24h`): the seven indicators of case a with the
+worst sign pattern of the 24 constant terms (:func:`rinslib.envelope.signs.extremes`,
+exact) and of case b, each the worst over the cyclic start stops
+(:func:`rinslib.errormodel.propagation.unit_responses_all_starts`). The re-ranking score
+``nav_24h`` is the larger of the latitude and longitude indicators (m) of the worst sign
+pattern at the worst start.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
+                          parameter_vector)
+from ..errormodel.propagation import unit_responses_all_starts
+from ..schemes import Scheme
+from ..sensors import SensorErrors
+from ..turntable import Trajectory, Turntable
+from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
+from ..validation import MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget
+from .constraints import Constraints
+from .movetable import codes_to_sequences, move_table
+from .navigation import NAV_OBJECTIVES, nav_objectives, nav_table
+from .objectives import metrics_array, metrics_dict, rank_order
+from .sampling import sample_chains
+from .search import search
+
+__all__ = ["NAV_SEARCH_OBJECTIVES", "SAMPLE_DRAWS", "NavSearchResult", "nav_search",
+           "indicators_24h", "NAV_24H"]
+
+NAV_24H = "nav_24h"
+"""The re-ranking objective: max(latitude, longitude) of case a, worst signs, worst start (m)."""
+NAV_SEARCH_OBJECTIVES = tuple(NAV_OBJECTIVES) + (NAV_24H,)
+"""Objectives of :func:`nav_search`."""
+SAMPLE_DRAWS = 20000
+"""Draws of the uniform sample when the admissible set is too large to enumerate."""
+
+
+class _Budget:
+    """The memory/time budget callable of the block enumeration (``bytes_limit`` read)."""
+
+    bytes_limit = MEMORY_BUDGET_BYTES
+
+    def __init__(self, force: bool):
+        self.force = force
+
+    def __call__(self, estimate: dict, what: str) -> None:
+        check_budget(estimate, f"the sampled design search ({what})",
+                     "the positions, the angle bound or the block length", self.force)
+
+
+def _errors(errors) -> SensorErrors:
+    if errors is None or isinstance(errors, str):
+        return SensorErrors.from_preset(errors or "default")
+    return errors
+
+
+def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=None,
+                   hours: float = 24.0, starts=None, model: ErrorModel | None = None,
+                   dt: float = 10.0) -> dict:
+    """The seven 24 h indicators of case a (worst signs) and case b, worst over the starts.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        The scheme at its catalogued start (start 1).
+    turntable : rinslib.turntable.Turntable, optional
+        Timing (rate rad/s, acceleration rad/s^2, dwell s).
+    errors : rinslib.sensors.SensorErrors or str, optional
+        Sensor errors or preset (default ``"default"``): case a fixes the values with the
+        worst sign pattern, case b draws them with these magnitudes as standard deviations.
+    hours : float
+        Duration (h).
+    starts : sequence of int, optional
+        Cyclic start stops (default all).
+    model : rinslib.errormodel.ErrorModel, optional
+    dt : float
+        Output step (s): the divisor of the cycle nearest it is used.
+
+    Returns
+    -------
+    dict
+        ``a_worst``, ``b`` (7,) SI (:data:`rinslib.units.INDICATORS`): the maximum over the
+        starts of ``max_t`` RMS; ``a_worst_start1``, ``b_start1`` (7,) at start 1;
+        ``worst_start_a``, ``worst_start_b`` (7,) the start stop of each maximum;
+        ``nav_24h`` (m) = max of the two position entries of ``a_worst``.
+    """
+    from ..envelope.signs import extremes
+
+    err = _errors(errors)
+    p = parameter_vector(err)
+    arw, vrw = noise_levels(err)
+    model = model or ErrorModel()
+    cycle = Trajectory(scheme, turntable).cycle_time
+    step = cycle / max(1, round(cycle / dt))              # the divisor of the cycle nearest dt
+    a_all, b_all, ks, vn = [], [], [], None
+    for k, r in unit_responses_all_starts(scheme, turntable, hours, model=model, dt=step,
+                                          starts=starts):
+        if vn is None:
+            vn = noise_indicator_var(model, r.times, arw, vrw)
+        Y = r.Y
+        a_all.append(extremes(Y, p, vn, best=False)["worst"])
+        b_all.append(np.sqrt((Y * Y) @ (p * p) + vn).max(axis=0))
+        ks.append(k)
+    a_all, b_all, ks = np.array(a_all), np.array(b_all), np.array(ks)
+    a, b = a_all.max(axis=0), b_all.max(axis=0)
+    return {"a_worst": a, "b": b, "a_worst_start1": a_all[0], "b_start1": b_all[0],
+            "worst_start_a": ks[a_all.argmax(axis=0)], "worst_start_b": ks[b_all.argmax(axis=0)],
+            NAV_24H: float(max(a[0], a[1]))}
+
+
+@dataclass(frozen=True)
+class NavSearchResult:
+    """Outcome of :func:`nav_search`.
+
+    Attributes
+    ----------
+    constraints : Constraints
+    objective : str
+        A name of :data:`NAV_SEARCH_OBJECTIVES`.
+    turntable : rinslib.turntable.Turntable
+        The timing of the objectives.
+    codes : numpy.ndarray
+        uint8 (m, N): the ranked candidates (best first; with ``nav_24h`` the re-ranked
+        ones first).
+    values : dict
+        The arrays of :func:`rinslib.design.navigation.nav_objectives`, ranked.
+    found : int
+        Admissible sequences evaluated (all of them, or the admissible part of the sample).
+    space : int
+        Admissible set size when exhaustive; the size of the chained space when sampled.
+    sampled : dict or None
+        ``{"method", "seed", "draws", "distinct", "chains"}`` when the set was sampled.
+    seconds : float
+    reranked : list of dict
+        :func:`indicators_24h` of the re-ranked candidates (in the final order), with
+        ``rank_by_objective`` (1-based, before the re-ranking).
+    rank_objective : str
+        The objective of the first ranking (for ``nav_24h``: ``mean_residual_rss_starts``).
+    """
+
+    constraints: Constraints
+    objective: str
+    turntable: Turntable
+    codes: np.ndarray
+    values: dict
+    found: int
+    space: int
+    sampled: dict | None
+    seconds: float
+    reranked: list = field(default_factory=list)
+    rank_objective: str = ""
+
+    @property
+    def sequences(self) -> list[str]:
+        """The ranked sequences (letter strings, best first).
+
+        Returns
+        -------
+        list of str
+        """
+        return codes_to_sequences(self.codes, move_table(self.constraints.moves).letters)
+
+    def scheme(self, k: int = 0, name: str | None = None, status: str = "user",
+               source: str | None = None, **kw) -> Scheme:
+        """The k-th ranked candidate as a scheme.
+
+        Parameters
+        ----------
+        k : int
+            Rank, 0 = best.
+        name, status, source : str, optional
+            Scheme fields (default source: the constraints, the objective and the rank).
+        **kw
+            Further :meth:`rinslib.schemes.Scheme.from_sequence` fields.
+
+        Returns
+        -------
+        Scheme
+        """
+        if not len(self.codes):
+            raise ValueError("the search found no scheme")
+        src = source or (f"rinslib.design nav_search: {self.constraints.describe()}; rank "
+                         f"{k + 1} of {self.found} by objective {self.objective!r}")
+        return Scheme.from_sequence(self.sequences[k], name=name or f"design-{k + 1}",
+                                    reading=self.constraints.reading, status=status,
+                                    source=src, **kw)
+
+    def objectives_of(self, k: int) -> dict:
+        """The navigation objective values of the k-th candidate.
+
+        Parameters
+        ----------
+        k : int
+            Rank, 0 = best.
+
+        Returns
+        -------
+        dict
+            Each key of :data:`rinslib.design.navigation.NAV_OBJECTIVES` in arcsec of
+            equivalent tilt (rounded to 1e-4), plus ``worst_term``, ``worst_start``,
+            ``cycle_s`` and, for re-ranked candidates, ``nav_24h_m`` and the indicators.
+        """
+        out = {key: round(float(self.values[key][k]) / ARCSEC, 4) for key in NAV_OBJECTIVES}
+        out["worst_term"] = PARAMS[int(self.values["worst_term"][k])]
+        out["worst_start"] = int(self.values["worst_start"][k])
+        out["cycle_s"] = round(float(self.values["cycle"][k]), 3)
+        if k < len(self.reranked):
+            r = self.reranked[k]
+            out["nav_24h_m"] = round(r[NAV_24H], 3)
+            out["rank_by_objective"] = r["rank_by_objective"]
+            for case in ("a_worst", "b"):
+                out[case] = {n: round(float(v), 6) for n, v in
+                             zip(INDICATOR_NAMES, r[case] * indicator_factors())}
+        return out
+
+    def to_json(self, n: int = 5) -> dict:
+        """A JSON-ready summary (the CLI's output).
+
+        Parameters
+        ----------
+        n : int
+            How many best candidates to list.
+
+        Returns
+        -------
+        dict
+            ``found``, ``found_is``, ``searched``, ``space``, ``seconds``, ``objective``,
+            ``constraints``, ``counts``, ``sampled``, ``timing``, ``best`` (each
+            ``{"sequence", "metrics", "objectives"}``).
+        """
+        table = move_table(self.constraints.moves, self.constraints.reading)
+        top = self.codes[:n]
+        m = metrics_array(top, table) if len(top) else None
+        best = [{"sequence": s, "metrics": metrics_dict(m["max"][k], m["mean"][k]),
+                 "objectives": self.objectives_of(k)}
+                for k, s in enumerate(codes_to_sequences(top, table.letters))]
+        tt = self.turntable
+        return {"found": self.found,
+                "found_is": "sampled" if self.sampled else "exact",
+                "searched": self.sampled["draws"] if self.sampled else self.found,
+                "space": self.space, "seconds": round(self.seconds, 3),
+                "objective": self.objective, "constraints": self.constraints.describe(),
+                "counts": {"admissible evaluated": self.found,
+                           "re-ranked by the 24 h model": len(self.reranked)},
+                "sampled": self.sampled or False,
+                "timing": {"rate_dps": round(float(np.degrees(tt.rate)), 9),
+                           "accel_dps2": round(float(np.degrees(tt.accel)), 9),
+                           "dwell_s": tt.dwell},
+                "best": best}
+
+
+def _admissible(cons, sample, seed, max_candidates, force, progress, source):
+    """All admissible codes, or a sample when the enumeration is refused."""
+    if isinstance(sample, (int, np.integer)) and not isinstance(sample, bool):
+        s = sample_chains(cons, int(sample), seed, source, _Budget(force))
+        return s.codes, s.chains, {"method": s.method, "seed": s.seed, "draws": s.draws,
+                                   "distinct": s.distinct, "chains": s.chains}
+    try:
+        res = search(cons, "mean", max_candidates=max_candidates, force=force,
+                     progress=progress, source=source)
+        return np.asarray(res.codes), res.found, None
+    except ResourceLimitError:
+        if sample != "auto":
+            raise
+    return _admissible(cons, SAMPLE_DRAWS, seed, max_candidates, force, progress, source)
+
+
+def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
+               turntable: Turntable | None = None, errors=None, rerank: int = 5,
+               sample="auto", seed: int = 0, max_candidates: int | None = None,
+               force: bool = False, progress=None, source: str = "quadrature",
+               hours: float = 24.0, dt: float = 10.0) -> NavSearchResult:
+    """Rank the admissible set of ``cons`` by a navigation objective (module docstring).
+
+    Parameters
+    ----------
+    cons : Constraints
+        The constraint set.
+    objective : str
+        A name of :data:`NAV_SEARCH_OBJECTIVES` (lower is better). ``nav_24h`` ranks by
+        ``mean_residual_rss_starts`` first and re-ranks the best ``rerank`` by the 24 h model.
+    turntable : rinslib.turntable.Turntable, optional
+        Timing of the objectives and of the 24 h model (default ``Turntable()``).
+    errors : rinslib.sensors.SensorErrors or str, optional
+        Term sizes and the 24 h model's errors (default preset ``"default"``).
+    rerank : int
+        How many of the best are evaluated by the 24 h model (0: none, except that
+        ``nav_24h`` needs at least 1).
+    sample : "auto", int or None
+        ``"auto"``: enumerate, and when that is refused by the work budget draw
+        :data:`SAMPLE_DRAWS` chains (:func:`rinslib.design.sampling.sample_chains`); an
+        integer: always sample that many draws; ``None``: refuse.
+    seed : int
+        Seed of the sample.
+    max_candidates, force, progress, source
+        As for :func:`rinslib.design.search`.
+    hours : float
+        Horizon of the 24 h model (h).
+    dt : float
+        Output step of the 24 h model (s; the divisor of the cycle nearest it).
+
+    Returns
+    -------
+    NavSearchResult
+
+    Raises
+    ------
+    ValueError
+        For an unknown objective or a bad ``rerank``.
+    rinslib.validation.ResourceLimitError
+        When the enumeration is refused and ``sample`` is ``None``, or the sample's block
+        enumeration itself exceeds the budget.
+    rinslib.design.Infeasible
+        When nothing meets the constraints.
+    """
+    if objective not in NAV_SEARCH_OBJECTIVES:
+        raise ValueError(f"unknown navigation objective {objective!r}; known: "
+                         f"{', '.join(NAV_SEARCH_OBJECTIVES)}")
+    if isinstance(rerank, bool) or not isinstance(rerank, (int, np.integer)) or rerank < 0:
+        raise ValueError(f"rerank must be an integer >= 0, got {rerank!r}")
+    t0 = time.perf_counter()
+    tt = turntable or Turntable()
+    codes, space, sampled = _admissible(cons, sample, seed, max_candidates, force, progress,
+                                        source)
+    first = "mean_residual_rss_starts" if objective == NAV_24H else objective
+    table = nav_table(cons.moves, cons.reading, tt)
+    vals = nav_objectives(codes, table, errors)
+    order = rank_order(vals[first] / ARCSEC, codes)   # ties below 1e-9 arcsec: by the codes
+    codes = codes[order]
+    vals = {k: v[order] for k, v in vals.items()}
+    nre = min(len(codes), max(rerank, 1 if objective == NAV_24H else 0))
+    reranked = []
+    letters = move_table(cons.moves).letters
+    for k, seq in enumerate(codes_to_sequences(codes[:nre], letters)):
+        s = Scheme.from_sequence(seq, reading=cons.reading)
+        r = indicators_24h(s, tt, errors, hours, dt=dt)
+        r["rank_by_objective"] = k + 1
+        reranked.append(r)
+    if objective == NAV_24H and reranked:
+        sc = np.array([r[NAV_24H] for r in reranked])
+        o = rank_order(sc, codes[:nre])
+        head = codes[:nre][o]
+        codes = np.vstack([head, codes[nre:]])
+        vals = {k: np.concatenate([v[:nre][o], v[nre:]]) for k, v in vals.items()}
+        reranked = [reranked[i] for i in o]
+    return NavSearchResult(cons, objective, tt, codes.astype(np.uint8), vals, int(len(codes)),
+                           int(space), sampled, time.perf_counter() - t0, reranked, first)
+
