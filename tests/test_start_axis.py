@@ -352,3 +352,19 @@ def test_properties_under_start_and_axis(name):
     sfk = scale_factor_residual(s.with_start(K))
     assert np.allclose(sfk[: s.positions - K + 2], sf1[K - 1:] - sf1[K - 1], atol=1e-9)
     assert np.allclose(residual_curves(s.with_start(K), "scale"), -sfk, atol=1e-9)
+
+
+def test_sequence_table_lists_the_catalogued_moves_with_the_inner_axis_letter():
+    pytest.importorskip("pandas")
+    from rinslib.report.schemes import sequence_table
+
+    s = get_scheme("option2")
+    ty = sequence_table(s)
+    tx = sequence_table(s.with_start(5).with_inner_axis("x"))
+    assert list(tx["axis"]) == [a.replace("Y", "X") for a in ty["axis"]]
+    assert list(tx["cum. x (deg)"]) == list(ty["cum. y (deg)"])
+    for col in ("letter", "alpha (deg)", "beta (deg)", "cum. z (deg)"):
+        assert list(tx[col]) == list(ty[col])
+    # the conjugated orientation: the IMU axis along base up is T times the y one
+    assert list(tx["IMU axis up"]) == [{"+x": "-y", "-x": "+y", "+y": "+x", "-y": "-x"}.get(a, a)
+                                       for a in ty["IMU axis up"]]

@@ -110,20 +110,24 @@ def sequence_table(scheme: Scheme) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Index position 1..N; letter, axis, direction, angle (deg), the running sums of the
-        listed angles (deg), and the orientation reached: the physical gimbal angles (alpha,
-        beta) modulo 360 deg and the IMU axes that point up and north (base +z and +y
-        expressed in p).
+        Index position 1..N (the catalogued order, whatever the scheme's start); letter,
+        axis (Z or the inner axis, Y or X by the scheme's axis assignment), direction,
+        angle (deg), the running sums of the listed angles (deg), and the orientation
+        reached: the physical gimbal angles (alpha, beta) modulo 360 deg and the IMU axes
+        that point up and north (base +z and +y expressed in p).
     """
-    path = scheme.gimbal_path()
+    path = scheme.catalogued_path()
     C = path.stop_dcm()
     cum = np.degrees(scheme.listed_cumulative()[1:])
+    inner = scheme.inner_axis
     rows = []
     for k, m in enumerate(scheme.moves):
         rows.append({
-            "position": k + 1, "letter": m.letter or "", "axis": m.axis.upper(),
+            "position": k + 1, "letter": m.letter or "",
+            "axis": "Z" if m.axis == "z" else inner.upper(),
             "direction": "+" if m.angle > 0 else "-", "angle (deg)": round(abs(m.angle_deg), 6),
-            "cum. z (deg)": round(float(cum[k, 0]), 6), "cum. y (deg)": round(float(cum[k, 1]), 6),
+            "cum. z (deg)": round(float(cum[k, 0]), 6),
+            f"cum. {inner} (deg)": round(float(cum[k, 1]), 6),
             "alpha (deg)": round(math.degrees(path.alpha[k + 1]) % 360, 6),
             "beta (deg)": round(math.degrees(path.beta[k + 1]) % 360, 6),
             "IMU axis up": up_axis(C[k]),
@@ -369,9 +373,9 @@ def cumulative_angle_figure(schemes=None):
     for row, s in zip(axes, schemes):
         k = np.arange(s.positions + 1)
         cum = np.degrees(s.listed_cumulative())
-        p = s.gimbal_path()
+        p = s.catalogued_path()
         row[0].step(k, cum[:, 0], where="post", label="z (listed sum)")
-        row[0].step(k, cum[:, 1], where="post", label="y (listed sum)", ls="--")
+        row[0].step(k, cum[:, 1], where="post", label=f"{s.inner_axis} (listed sum)", ls="--")
         row[1].step(k, np.degrees(p.alpha), where="post", label="alpha (outer gimbal)")
         row[1].step(k, np.degrees(p.beta), where="post", label="beta (inner gimbal)", ls="--")
         row[0].set_title(scheme_label(s), fontsize=9, loc="left")
