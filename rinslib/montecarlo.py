@@ -259,11 +259,12 @@ class SimConfig:
         Returns
         -------
         rinslib.imu_truth.TruthTable
-            Increments in p (rad, m/s), one period or ``n_samples`` samples.
+            Increments in p (rad, m/s), one period or ``n_samples`` samples, along the true
+            path of the turntable (its stops including the positioning error).
         """
         tt = self.turntable
         return cached_truth_table(self.scheme, tt.rate, tt.accel, tt.dwell, self.dt, self.site,
-                                  self.earth, self.n_samples)
+                                  self.earth, self.n_samples, turntable=tt)
 
     def encoder_cbp(self) -> np.ndarray:
         """The turntable encoder attitude at the output times.

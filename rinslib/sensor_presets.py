@@ -19,14 +19,18 @@ the paper's or **assumed** (``book/conventions.md``, "Parameters and assumed val
     scale factors and misalignments at calibrated residual levels. The paper holds the
     temperature at 20 deg C; there is no thermal model (:data:`LAB_TEMPERATURE_NOTE`). The
     turntable of the lab test (rate resolution, encoder accuracy) is a
-    :class:`rinslib.turntable.Turntable`, not part of the sensor errors.
+    :class:`rinslib.turntable.Turntable`, not part of the sensor errors: :func:`lab_turntable`
+    (:data:`LAB_TURNTABLE_PROVENANCE`).
 ``perfect``
     All zero.
 """
 from __future__ import annotations
 
+from .turntable import Turntable
+
 __all__ = ["PRESETS", "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE", "LAB_PROVENANCE",
-           "PROVENANCE", "LAB_TEMPERATURE_NOTE"]
+           "PROVENANCE", "LAB_TEMPERATURE_NOTE", "LAB_TURNTABLE", "LAB_TURNTABLE_PROVENANCE",
+           "lab_turntable"]
 
 PRESETS = {
     "default": {
@@ -110,3 +114,49 @@ LAB_TEMPERATURE_NOTE = ("temperature held at 20 deg C (the paper's laboratory co
 PROVENANCE = {"default": DEFAULT_PROVENANCE, "calibrated": CALIBRATED_PROVENANCE,
               "lab": LAB_PROVENANCE, "perfect": {}}
 """Provenance per preset name (JSON key -> text); ``perfect`` has no values."""
+
+LAB_TURNTABLE = {"rate_dps": 10.0, "accel_dps2": 10.0, "dwell_s": 60.0,
+                 "rate_resolution_dps": 0.0001, "positioning_error_arcsec": 2.0,
+                 "positioning_seed": 0}
+"""The laboratory turntable in the arguments of :meth:`rinslib.turntable.Turntable.
+from_degrees` (deg/s, deg/s^2, s, deg/s, arcsec)."""
+
+LAB_TURNTABLE_PROVENANCE = {
+    "rate_dps": "assumed (as the default turntable)",
+    "accel_dps2": "assumed (as the default turntable)",
+    "dwell_s": "assumed (as the default turntable)",
+    "rate_resolution_dps": "paper (0.0001 deg/s)",
+    "positioning_error_arcsec": "assumed (encoder accuracy of a precision turntable, 1 sigma "
+                                "per stop angle)",
+    "positioning_seed": "project decision (one fixed encoder pattern)",
+}
+"""Where each value of :data:`LAB_TURNTABLE` comes from: only the rate resolution is the
+paper's."""
+
+
+def lab_turntable(**overrides) -> Turntable:
+    """The turntable of the laboratory test (:data:`LAB_TURNTABLE`).
+
+    Parameters
+    ----------
+    **overrides
+        Keys of :data:`LAB_TURNTABLE` to change (same units), e.g. ``positioning_seed``.
+
+    Returns
+    -------
+    rinslib.turntable.Turntable
+        Rate 10 deg/s, acceleration 10 deg/s^2, dwell 60 s (assumed), rate resolution
+        0.0001 deg/s (the paper's), positioning error 2 arcsec (assumed), in SI.
+
+    Raises
+    ------
+    TypeError
+        For a key that is not in :data:`LAB_TURNTABLE`.
+    ValueError
+        For a value out of its range (:class:`rinslib.turntable.Turntable`).
+    """
+    unknown = set(overrides) - set(LAB_TURNTABLE)
+    if unknown:
+        raise TypeError(f"unknown lab turntable key(s) {sorted(unknown)}; known: "
+                        f"{', '.join(LAB_TURNTABLE)}")
+    return Turntable.from_degrees(**dict(LAB_TURNTABLE, **overrides))

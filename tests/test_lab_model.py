@@ -138,3 +138,49 @@ def test_evaluate_accepts_lab_errors():
         assert all(lab.linear[c]["max_rms"][k] > det.linear[c]["max_rms"][k]
                    for k in det.linear[c]["max_rms"])
     assert lab.linear["a"]["max_abs_mean"] == det.linear["a"]["max_abs_mean"]
+
+
+def test_sampled_indicators_with_lab_terms(resp1):
+    """The linear model's sampled runs: a Gauss-Markov bias with tau >> run samples like a
+    case-b draw of the biases with the same sigma (same distribution; E max|y| within 4
+    standard errors), and the runs without lab terms are unchanged."""
+    sig = 0.02 * DPH
+    gm = SensorErrors(gyro_gm_sigma=sig, gyro_gm_tau=1e9)
+    sd = np.zeros(24)
+    sd[:3] = sig
+    a = em.sampled_indicators(resp1, np.zeros(24), runs=3000, seed=1, lab=gm)
+    b = em.sampled_indicators(resp1, np.zeros(24), case="b", sigma=sd, runs=3000, seed=2)
+    se = np.hypot(a["max_std"], b["max_std"]) / math.sqrt(3000)
+    assert np.all(np.abs(a["max_mean"] - b["max_mean"]) < 4 * se)
+    base = em.sampled_indicators(resp1, em.parameter_vector("default"), 1e-7, 1e-5, runs=50)
+    same = em.sampled_indicators(resp1, em.parameter_vector("default"), 1e-7, 1e-5, runs=50,
+                                 lab=SensorErrors.from_preset("calibrated"))
+    assert np.array_equal(base["max_mean"], same["max_mean"])
+
+
+def test_lab_turntable_encoder_error_in_both_models():
+    """The lab turntable (rate resolution 0.0001 deg/s, the paper's; encoder error assumed,
+    here 5 arcsec): a perfect IMU shows the encoder error in its attitude output, the
+    linear model's encoder_indicators equal it to 1e-3 arcsec; with the lab preset's
+    constant errors the nonlinear simulation and the linear model agree within 0.1 % of the
+    error envelope (measured 0.02 %)."""
+    from rinslib.montecarlo import simulate_run
+    from rinslib.sensor_presets import LAB_TURNTABLE_PROVENANCE, lab_turntable
+    from rinslib.units import ARCSEC
+    assert LAB_TURNTABLE_PROVENANCE["rate_resolution_dps"].startswith("paper")
+    assert math.isclose(math.degrees(lab_turntable().rate_resolution), 1e-4)
+    s = get_scheme("option5")
+    tt = lab_turntable(positioning_error_arcsec=5.0)
+    cfg = SimConfig(s, hours=1.5, imu_rate=50, turntable=tt)
+    resp = em.unit_responses(s, tt, hours=1.5, times=np.r_[0.0, cfg.times])
+    enc = em.encoder_indicators(resp)[1:]
+    out = simulate_run(cfg, SensorErrors.from_preset("perfect"))
+    assert np.abs(out[:, 4:]).max() > 1 * ARCSEC
+    assert np.abs(out[:, 4:] - enc[:, 4:]).max() < 1e-3 * ARCSEC
+    e = SensorErrors.from_preset("lab").deterministic()
+    st = em.statistics(resp, em.parameter_vector(e))
+    out = simulate_run(cfg, e)
+    env = np.abs(st.mean[1:]).max(axis=0)
+    assert np.all(np.abs(out - st.mean[1:]).max(axis=0) < 1e-3 * env)
+    with pytest.raises(TypeError, match="unknown lab turntable key"):
+        lab_turntable(encoder=1.0)

@@ -113,12 +113,43 @@ __all__ = [
     "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE",
     "error_statistics", "GM_CHANNELS", "BIAS_PARAMS", "MarkovCovariance", "markov_covariance",
     "markov_indicator_var", "lab_indicator_var", "markov_terms", "repeat_sigma",
-    "LAB_TERMS",
+    "LAB_TERMS", "encoder_indicators",
 ]
 
 LAB_TERMS = ("gyro_gm", "accel_gm", "gyro_bias_repeat", "accel_bias_repeat")
 """The extra terms of :func:`budget` with laboratory errors (Gauss-Markov bias instability
 of the gyros and of the accelerometers, turn-on spreads)."""
+
+
+def encoder_indicators(resp: Responses) -> np.ndarray:
+    """The attitude indicators of the turntable's positioning error alone.
+
+    The navigation outputs ``C_b^n = C_p^n C_b^p`` with the commanded (encoder) ``C_b^p``
+    while the IMU sits at the true stop angles, so even an error-free navigation shows
+    ``R = C_p^b,true C_b^p,encoder`` (``C_b^n = I`` on the static base; Euler angles as the
+    simulation's, :mod:`rinslib.strapdown`); to first order the misalignment seen is
+    ``phi - eps`` with ``[eps x] = R - I``. :func:`statistics` adds it to the mean.
+
+    Parameters
+    ----------
+    resp : Responses
+        Its turntable's ``positioning_error`` (rad) and output times (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        (T, 7): zeros except roll, pitch, yaw (rad); all zeros without a positioning error.
+    """
+    out = np.zeros((len(resp.times), 7))
+    if not getattr(resp.turntable, "positioning_error", 0.0) > 0:
+        return out
+    from ..turntable import Trajectory
+    traj = Trajectory(resp.scheme, resp.turntable)
+    R = traj.dcm(resp.times) @ np.swapaxes(traj.encoder_dcm(resp.times), -1, -2)
+    out[:, 4] = np.arctan2(-R[:, 2, 0], R[:, 2, 2])
+    out[:, 5] = np.arcsin(np.clip(R[:, 2, 1], -1.0, 1.0))
+    out[:, 6] = np.arctan2(-R[:, 0, 1], R[:, 1, 1])
+    return out
 
 
 def _lab(lab):
@@ -241,7 +272,8 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
     standard deviations ``sigma``, plus noise: ``var += sum_k sigma_k^2 Y_k^2``. In both
     cases the laboratory terms of ``lab`` add their zero-mean variance
     (:func:`rinslib.errormodel.markov.lab_indicator_var`: the Gauss-Markov states and the
-    turn-on spread, drawn per run as the simulation does).
+    turn-on spread, drawn per run as the simulation does), and a turntable positioning error
+    adds its attitude indicators to the mean (:func:`encoder_indicators`).
 
     Parameters
     ----------
@@ -266,6 +298,8 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
     if case not in ("a", "b"):
         raise ValueError(f"case must be 'a' or 'b', got {case!r}")
     mean = resp.response(pvec)
+    if getattr(resp.turntable, "positioning_error", 0.0) > 0:
+        mean = mean + encoder_indicators(resp)
     var = noise_indicator_var(resp.model, resp.times, arw, vrw)
     if case == "b":
         if sigma is None:
