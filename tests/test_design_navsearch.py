@@ -127,3 +127,17 @@ def test_cli_navigation_bad_input(capsys, argv, word):
     assert main(["design", "--positions", "16", "--moves", "180", *argv]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and word in err[0]
+
+
+def test_catalogue_designed_schemes_are_the_rule_recomputed():
+    from rinslib.catalogue import catalogue, get_scheme
+    from rinslib.design.navsearch import DESIGN_SPACES, designed_scheme
+
+    if "designed-16" not in catalogue():
+        pytest.skip("the designed schemes are not in the catalogue")
+    for name, cons in DESIGN_SPACES.items():
+        s = get_scheme(name)
+        assert s.status == "designed" and "DESIGNED" in s.source
+        assert check_constraints(s, cons, move_table(cons.moves)).all()
+    s = designed_scheme("designed-16")
+    assert s.moves == get_scheme("designed-16").moves

@@ -43,6 +43,9 @@ NAV_SEARCH_OBJECTIVES = tuple(NAV_OBJECTIVES) + (NAV_24H,)
 """Objectives of :func:`nav_search`."""
 SAMPLE_DRAWS = 20000
 """Draws of the uniform sample when the admissible set is too large to enumerate."""
+MAX_ENUMERATED = 1_000_000
+"""Default ``max_candidates`` of the enumeration in :func:`nav_search` (beyond it the set is
+sampled): about a minute of navigation objectives and 1 GB of chained candidates."""
 
 
 class _Budget:
@@ -266,7 +269,8 @@ def _admissible(cons, sample, seed, max_candidates, force, progress, source):
         return s.codes, s.chains, {"method": s.method, "seed": s.seed, "draws": s.draws,
                                    "distinct": s.distinct, "chains": s.chains}
     try:
-        res = search(cons, "mean", max_candidates=max_candidates, force=force,
+        res = search(cons, "mean", force=force,
+                     max_candidates=MAX_ENUMERATED if max_candidates is None else max_candidates,
                      progress=progress, source=source)
         return np.asarray(res.codes), res.found, None
     except ResourceLimitError:
@@ -302,7 +306,10 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
         integer: always sample that many draws; ``None``: refuse.
     seed : int
         Seed of the sample.
-    max_candidates, force, progress, source
+    max_candidates : int, optional
+        Largest number of chained candidates enumerated (default :data:`MAX_ENUMERATED`);
+        beyond it the set is sampled (``sample="auto"``) or refused.
+    force, progress, source
         As for :func:`rinslib.design.search`.
     hours : float
         Horizon of the 24 h model (h).
@@ -356,3 +363,57 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
     return NavSearchResult(cons, objective, tt, codes.astype(np.uint8), vals, int(len(codes)),
                            int(space), sampled, time.perf_counter() - t0, reranked, first)
 
+
+
+DESIGN_SPACES = {
+    "designed-16": Constraints(16, "180"),
+    "designed-32": Constraints(32, "180", block=16),
+    "designed-64": Constraints(64, "90", block=16),
+}
+"""The search spaces of the catalogue's designed schemes (every constraint besides the
+defaults: closed cycle, cancellation over the cycle, |listed cumulative| <= 180 deg)."""
+DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS over the 24 "
+               "error terms of the cycle-mean residual's equivalent tilt, worst over the start "
+               "stops, default sensor preset), re-rank the best 5 by nav_24h (24 h linear "
+               "model, case a with the worst sign pattern, worst start; 10 deg/s, 10 deg/s^2, "
+               "60 s dwell, 60 s output step) and take rank 1")
+"""The selection rule of the designed schemes, fixed before their navigation results."""
+
+
+def designed_scheme(name: str, seed: int = 0) -> Scheme:
+    """Recompute a designed catalogue scheme by :data:`DESIGN_RULE` over its space.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`DESIGN_SPACES`.
+    seed : int
+        Seed of the sample where the space is sampled.
+
+    Returns
+    -------
+    Scheme
+        Status ``designed``, with the space, the rule and (when sampled) the sampling in its
+        ``source`` and ``notes``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown name.
+    """
+    if name not in DESIGN_SPACES:
+        raise ValueError(f"unknown designed scheme {name!r}; known: {', '.join(DESIGN_SPACES)}")
+    cons = DESIGN_SPACES[name]
+    r = nav_search(cons, NAV_24H, rerank=5, seed=seed, dt=60.0)
+    how = (f"sampled: {r.sampled['draws']} uniform draws (seed {r.sampled['seed']}) of "
+           f"{r.sampled['chains']} block chains, {r.found} distinct admissible"
+           if r.sampled else f"all {r.found} admissible sequences")
+    obj = r.objectives_of(0)
+    source = (f"DESIGNED by rinslib.design.navsearch (not from the paper): {cons.describe()}; "
+              f"{how}; rule: {DESIGN_RULE}")
+    notes = (f"designed for the navigation error, not a paper scheme; at design time: "
+             f"mean_residual_worst_starts {obj['mean_residual_worst_starts']} arcsec, "
+             f"mean_residual_rss_starts {obj['mean_residual_rss_starts']} arcsec (equivalent "
+             f"tilt), nav_24h {obj['nav_24h_m']} m (default preset, assumed sensor errors "
+             "and timing)")
+    return r.scheme(0, name=name, status="designed", source=source, notes=notes)
