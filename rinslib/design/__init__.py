@@ -88,6 +88,9 @@ Modules
 ``search``       chaining, :func:`search`, :class:`SearchResult`, :class:`Infeasible`
 ``objectives``   metric arrays, objective values, velocity objectives, ranking
 ``reconstruct``  the reconstructions of Options 3 and 5, catalogue entries
+``families``     every admissible reconstruction of each option per reading and axis
+                 assignment (``rinslib.design.families.family``; import the module, the
+                 package does not re-export it)
 
 The chapter studies built on the search are in :mod:`rinslib.report.design`.
 """

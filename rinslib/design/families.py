@@ -1,0 +1,615 @@
+"""Reconstruction families: every admissible sequence of each option, per reading.
+
+Only Option 1's sequence is recovered; Options 2-5 are reconstructions from the properties
+the paper states. A single reconstruction hides how much the verdicts depend on the choice,
+so each option is carried here as its **admissible set** per reading of each stated
+property (a :class:`Family`), with one representative chosen by a rule stated before any
+navigation result was looked at (:data:`RULE`); the catalogue (``data/schemes``) holds the
+representative of the adopted family of each option (:data:`ADOPTED`).
+
+Families (constraint sets in :func:`family_constraints`, the move letters read as ``base``
+rotations, the project default of the conventions chapter, book/conventions.md)
+------------------------------------------------------------------------------------------
+* Option 1 (ref [20]): one family of one scheme, the recovered sequence (reading ``None``).
+* Option 2 (ref [24], reading ``None``): 16 half-turn moves A-D; |listed cumulative| <=
+  180 deg; closed; drift, scale-factor and installation terms cancel over the 16 positions;
+  odd-symmetry count (:func:`rinslib.properties.odd_symmetry_count`, h = N/8 = 2) = 8.
+* Option 3 (ref [25], reading ``None``): :data:`rinslib.design.OPTION3` with its exclusion
+  of Option 1 and of a 16-position candidate of Option 2 frozen to the letter strings it
+  excluded when the catalogue's Option 3 was chosen (:data:`OPTION3_EXCLUDED`), so that the
+  family does not move when the catalogue's Option 2 changes.
+* Option 4 (ref [30], readings ``"free"`` and ``"twice"``): 32 quarter-turn moves built as
+  16 half turns each split into two quarter turns of the same sense with a stop between
+  (A -> E E, B -> F F, C -> G G, D -> H H; the construction the paper attributes to Sun et
+  al., ref [28]; that [30] uses it is an **assumption**: the general space of 32 E-H moves
+  within the bound has 3.7e13 closed sequences and is not enumerated); |listed
+  cumulative| <= 180 deg; closed; full cancellation over the 32 positions; odd-symmetry
+  count (h = 4) = 4. ``"twice"`` adds the Section 5 statement "the rotation period of the
+  32-position scheme is twice that of the 64-position one", formalised as: the smallest
+  compensation period over every cut of the repeated cycle
+  (:func:`rinslib.properties.cyclic_compensation_period`) is 32 positions, twice the 16
+  positions of the 64-position scheme's stated "full error compensation every 16
+  positions" (in time too: both schemes move in quarter turns). ``"free"`` leaves the
+  period unconstrained (the project's earlier Option 4, Option 2's candidate split, is a
+  member of ``"free"``: its 16-blocks cancel, so it is not one of ``"twice"``).
+* Option 5 (the paper's Table 2, readings ``"A"``, ``"B"``, ``"C"`` of "full error
+  compensation every 16 positions"): 64 quarter-turn moves; |listed cumulative| <= 180 deg;
+  closed; full cancellation over the cycle; odd-symmetry count (h = 8) = 12, and
+  **A** every aligned 16-block (from position 1) cancels drift, scale-factor and
+  installation terms; **B** every 16 consecutive positions cancel them for some cut of the
+  repeated cycle (:data:`rinslib.design.OPTION5`); **C** every aligned 16-block balances
+  the dwell orientations, the whole cycle cancels the rest
+  (:data:`rinslib.design.OPTION5_DWELL`). B and C keep "not merely a permutation of the
+  16- or 32-position sequences" (no 16-block is a block of the project's earlier Option 4
+  candidate, frozen in :data:`OPTION5_EXCLUDED`, or of a mirror / z<->y relabelling of
+  it). A drops it: its only cancelling 16-blocks are exactly those blocks, so the
+  statement would leave nothing (and the excluded blocks are themselves a reconstruction).
+
+Axis assignment: every family of Options 2-5 exists for the inner axis along base y and
+along base x (:attr:`rinslib.schemes.Scheme.inner_axis`). The admissible sets are the same
+sequences (the cancellation sums transform by ``T = Rz(-90 deg)`` and vanish together, the
+odd symmetries use the listed angles), so the x family holds the y family's letters with
+``inner_axis = "x"``; the tests confirm every property on both.
+
+Symmetry: **nothing is identified**. The sense-reversed mirrors (E<->F, A<->B; G<->H,
+C<->D; both), the time-reversed and the z<->y relabelled sequences are physically different
+motions with different residual axes, and each that meets the constraints is a member in
+its own right (the search's sign-symmetry reduction is expanded before counting).
+
+Members are ranked by the representative rule (:data:`RULE`) and named
+``option<N>-<reading>[-x]-<rank:03d>`` (e.g. ``option5-B-007``; rank 1 = the rule's pick),
+status ``reconstructed``. The admissible sets are built once (about 20 s for all of
+them on one core; Option 5 B and C take most of it), then read from a disk cache keyed by
+the code that decides them (:func:`cache_dir`) and kept in memory for the process
+(:func:`clear_family_cache`); ``sample=k`` gives a documented, seeded subset: the
+representative plus ``k - 1`` members drawn uniformly without replacement by
+``numpy.random.default_rng(seed)``, in rank order.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import dataclass, replace
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from ..catalogue import get_scheme
+from ..properties import cyclic_compensation_period
+from ..schemes import Scheme
+from .constraints import Constraints, check_constraints
+from .movetable import codes_to_sequences, move_table
+from .objectives import metrics_array, objective_value, rank_order
+from .reconstruct import OPTION3, OPTION5, OPTION5_DWELL
+from .search import search
+
+__all__ = ["Family", "family", "families", "family_constraints", "readings_of",
+           "clear_family_cache", "cache_dir", "split_half_turns", "ADOPTED", "RULE", "SYMMETRY",
+           "OPTION3_EXCLUDED", "OPTION5_EXCLUDED", "PERIOD_TWICE", "INNER_AXES_OF"]
+
+#: Option 1's sequence and the project's earlier 16-position Option 2 candidate (letters,
+#: ``base``): the blocks :data:`rinslib.design.OPTION3` excluded when Option 3 was chosen.
+OPTION3_EXCLUDED = ("A D A D D A D A B C B C C B C B",
+                    "A C B D D B C A B D A C C A D B")
+
+#: The project's earlier 32-position Option 4 candidate (Option 2's candidate with every
+#: half turn split): the blocks :data:`rinslib.design.OPTION5` excludes ("not merely a
+#: permutation of the 16- or 32-position sequences"), frozen as letters.
+OPTION5_EXCLUDED = ("E E G G F F H H H H F F G G E E F F H H E E G G G G E E H H F F",)
+
+PERIOD_TWICE = 32
+"""The ``"twice"`` reading of Option 4: its smallest compensation period over all cuts of
+the repeated cycle, in positions (2 x the 64-position scheme's stated 16)."""
+
+RULE = ("Representative rule (stated before any navigation result was looked at): among "
+        "the members of a family, the first by the 'paper' objective of "
+        "rinslib.design.objectives (lexicographic: the summed maximum of the drift, "
+        "scale-factor and installation residuals over the three axes, then their summed "
+        "mean, the paper's Section 4 argument), computed by the design search's metrics on "
+        "the letters with the inner axis along y, ties broken by the letter order "
+        "(rinslib.design.rank_order). The x-assignment family has the same letters in the "
+        "same order. The catalogue holds the representative of the adopted family of each "
+        "option (rinslib.design.families.ADOPTED).")
+
+SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H, C<->D), "
+            "time-reversed and z<->y relabelled sequences are different physical motions and "
+            "each that meets the constraints is a member.")
+
+#: The adopted reading of each option (a reconstruction decision): Option 4 "free" (the
+#: catalogue's Option 4 before the families), Option 5 "B" (chosen on the wording in the
+#: design chapter); ``None`` = the option has one reading.
+ADOPTED = {1: None, 2: None, 3: None, 4: "free", 5: "B"}
+
+_READINGS = {1: (None,), 2: (None,), 3: (None,), 4: ("free", "twice"), 5: ("A", "B", "C")}
+
+INNER_AXES_OF = {1: ("y",), 2: ("y", "x"), 3: ("y", "x"), 4: ("y", "x"), 5: ("y", "x")}
+"""The axis assignments carried per option (Option 1: the recovered scheme only)."""
+
+_SPLIT = {"A": "E E", "B": "F F", "C": "G G", "D": "H H"}
+
+
+def readings_of(option: int) -> tuple:
+    """The readings of an option's stated properties.
+
+    Parameters
+    ----------
+    option : int
+        1..5.
+
+    Returns
+    -------
+    tuple
+        ``(None,)`` for Options 1-3, ``("free", "twice")`` for Option 4,
+        ``("A", "B", "C")`` for Option 5.
+
+    Raises
+    ------
+    ValueError
+        If ``option`` is not 1..5.
+    """
+    if isinstance(option, bool) or option not in _READINGS:
+        raise ValueError(f"option must be 1..5, got {option!r}")
+    return _READINGS[option]
+
+
+def _check_reading(option: int, reading):
+    known = readings_of(option)
+    if reading is None:
+        return ADOPTED[option]
+    if reading not in known:
+        names = ", ".join("None" if r is None else repr(r) for r in known)
+        raise ValueError(f"option {option} has no reading {reading!r}; known: {names}")
+    return reading
+
+
+def family_constraints(option: int, reading: str | None = None) -> Constraints:
+    """The constraint set of a family (the design search's form).
+
+    Parameters
+    ----------
+    option : int
+        2..5 (Option 1 is recovered, not constrained).
+    reading : str or None
+        A reading of :func:`readings_of` (``None``: the adopted one). For Option 4 the
+        constraints are those of the 32-position split sequence; the split construction
+        and the ``"twice"`` period are checked separately (:func:`split_half_turns`,
+        :data:`PERIOD_TWICE`).
+
+    Returns
+    -------
+    Constraints
+        The constraint set; ``describe()`` gives its text.
+
+    Raises
+    ------
+    ValueError
+        For Option 1 or an unknown option or reading.
+    """
+    reading = _check_reading(option, reading)
+    if option == 1:
+        raise ValueError("option 1 is recovered: its family is the one recovered sequence")
+    if option == 2:
+        return Constraints(16, "180", block=16, odd_min=8, odd_max=8)
+    if option == 3:
+        return replace(OPTION3, exclude_blocks_of=OPTION3_EXCLUDED)
+    if option == 4:
+        return Constraints(32, "90", odd_min=4, odd_max=4)
+    if reading == "A":
+        return Constraints(64, "90", block=16, odd_min=12, odd_max=12)
+    base = OPTION5 if reading == "B" else OPTION5_DWELL
+    return replace(base, exclude_blocks_of=OPTION5_EXCLUDED)
+
+
+def split_half_turns(sequence: str) -> str:
+    """Split every half turn of a letter sequence into two quarter turns of the same sense.
+
+    Parameters
+    ----------
+    sequence : str
+        Letters A-D (spaces ignored).
+
+    Returns
+    -------
+    str
+        The quarter-turn letters (A -> E E, B -> F F, C -> G G, D -> H H), space separated.
+
+    Raises
+    ------
+    ValueError
+        If a letter is not A-D.
+    """
+    s = "".join(str(sequence).split())
+    bad = sorted(set(s) - set(_SPLIT))
+    if bad or not s:
+        raise ValueError(f"split_half_turns takes letters A-D, got {sequence!r}")
+    return " ".join(_SPLIT[c] for c in s)
+
+
+def _pair_walk(table, rows, a, b, cz, cy, h, steps: int, bound: int):
+    """Extend (rows, state, hash) by ``steps`` split half turns (pairs of equal letters)."""
+    for _ in range(steps):
+        out = []
+        for m in range(len(table.letters)):
+            ok = table.valid[a, b, m]
+            a1, b1 = table.next_a[a, b, m], table.next_b[a, b, m]
+            ok &= table.valid[a1, b1, m]
+            a2, b2 = table.next_a[a1, b1, m], table.next_b[a1, b1, m]
+            q = 2 * int(table.lq[m])
+            nz, ny = (cz + q, cy) if table.laxis[m] == 0 else (cz, cy + q)
+            ok &= (np.abs(nz) <= bound) & (np.abs(ny) <= bound)
+            with np.errstate(over="ignore"):
+                nh = h + table.h_full[a, b, m] + table.h_full[a1, b1, m]
+            col = np.full((int(ok.sum()), 2), m, np.uint8)
+            out.append((np.hstack([rows[ok], col]), a2[ok], b2[ok], nz[ok], ny[ok], nh[ok]))
+        rows, a, b, cz, cy, h = (np.concatenate(x) for x in zip(*out))
+    return rows, a, b, cz, cy, h
+
+
+@lru_cache(maxsize=1)
+def _split_cycles() -> np.ndarray:
+    """Codes (n, 32) of every closed, fully cancelling split sequence of 16 half turns.
+
+    Meet in the middle on the linear cancellation hash of :func:`rinslib.design.move_table`
+    (8 split half turns from the start, 8 from every middle state back to it), then the
+    exact integer check of :func:`rinslib.design.check_constraints`.
+    """
+    table = move_table("90", "base")
+    z = np.zeros(1, np.int64)
+    first = _pair_walk(table, np.zeros((1, 0), np.uint8), z, z, z, z,
+                       np.zeros(1, np.uint64), 8, 2)
+    rows1, a1, b1, z1, y1, h1 = first
+    key1 = ((a1 * 4 + b1) * 5 + z1 + 2) * 5 + y1 + 2
+    found = []
+    for k in np.unique(key1):
+        sel = key1 == k
+        st = [int(v[sel][0]) for v in (a1, b1, z1, y1)]
+        one = np.ones(1, np.int64)
+        r2, a2, b2, z2, y2, h2 = _pair_walk(table, np.zeros((1, 0), np.uint8), st[0] * one,
+                                            st[1] * one, st[2] * one, st[3] * one,
+                                            np.zeros(1, np.uint64), 8, 2)
+        end = (a2 == 0) & (b2 == 0) & (z2 == 0) & (y2 == 0)
+        r2, h2 = r2[end], h2[end]
+        if not len(r2):
+            continue
+        with np.errstate(over="ignore"):
+            need = (np.uint64(0) - h1[sel]).astype(np.uint64)
+        order = np.argsort(h2, kind="stable")
+        hs = h2[order]
+        lo = np.searchsorted(hs, need, "left")
+        hi = np.searchsorted(hs, need, "right")
+        left = rows1[sel]
+        for i in np.nonzero(hi > lo)[0]:
+            right = r2[order[lo[i]:hi[i]]]
+            found.append(np.hstack([np.repeat(left[i:i + 1], len(right), axis=0), right]))
+    codes = np.vstack(found) if found else np.zeros((0, 32), np.uint8)
+    ok = check_constraints(codes, Constraints(32, "90"), table)     # exact integers
+    return codes[ok]
+
+
+def _ranked(codes: np.ndarray, table) -> np.ndarray:
+    """Codes ranked by the representative rule (the 'paper' objective, letter ties)."""
+    if not len(codes):
+        return codes
+    order = rank_order(objective_value(metrics_array(codes, table), "paper"), codes)
+    return codes[order]
+
+
+#: the modules whose code decides a family's members (their text keys the disk cache)
+_KEY_MODULES = ("design/families.py", "design/constraints.py", "design/search.py",
+                "design/blocks.py", "design/movetable.py", "design/objectives.py",
+                "design/reconstruct.py", "properties.py", "quadrature.py", "schemes.py",
+                "scheme_moves.py", "rotations.py")
+
+
+def cache_dir() -> Path | None:
+    """The folder of the families' disk cache.
+
+    Returns
+    -------
+    pathlib.Path or None
+        ``$RINSLIB_CACHE/families`` if the environment variable is set (``off``: no disk
+        cache, ``None``), else ``$XDG_CACHE_HOME/rinslib/families`` (default
+        ``~/.cache``). The entries are keyed by the option, the reading and a SHA-256 of
+        the code of the modules that decide the members, so a change of that code
+        invalidates them; a cache that cannot be written is skipped.
+    """
+    env = os.environ.get("RINSLIB_CACHE")
+    if env is not None:
+        return None if env.strip().lower() in ("off", "") else Path(env) / "families"
+    root = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(root) / "rinslib" / "families"
+
+
+@lru_cache(maxsize=1)
+def _code_digest() -> str:
+    h = hashlib.sha256()
+    pkg = Path(__file__).resolve().parent.parent
+    for rel in _KEY_MODULES:
+        p = pkg / rel
+        h.update(rel.encode())
+        h.update(p.read_bytes() if p.exists() else b"")
+    return h.hexdigest()[:24]
+
+
+def _cache_path(option: int, reading) -> Path | None:
+    d = cache_dir()
+    if d is None:
+        return None
+    return d / f"option{option}-{reading or 'single'}-{_code_digest()}.json"
+
+
+@lru_cache(maxsize=None)
+def _members(option: int, reading) -> tuple:
+    """(ranked letter strings, constraint description, seconds, from_cache) of a family."""
+    t0 = time.perf_counter()
+    if option == 1:
+        s = get_scheme("option1")
+        return (s.letters,), "the recovered sequence", time.perf_counter() - t0, False
+    path = _cache_path(option, reading)
+    if path is not None and path.is_file():
+        try:
+            rec = json.loads(path.read_text(encoding="utf-8"))
+            return (tuple(rec["sequences"]), rec["constraints"], time.perf_counter() - t0,
+                    True)
+        except (OSError, ValueError, KeyError):
+            pass  # a damaged entry is rebuilt
+    seqs, text = _build(option, reading)
+    if path is not None:
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(f".{os.getpid()}.tmp")
+            tmp.write_text(json.dumps({"option": option, "reading": reading,
+                                       "constraints": text, "sequences": list(seqs)}),
+                           encoding="utf-8")
+            os.replace(tmp, path)
+        except OSError:
+            pass  # no writable cache: the set is rebuilt in the next process
+    return seqs, text, time.perf_counter() - t0, False
+
+
+def _build(option: int, reading) -> tuple:
+    """(ranked letter strings, constraint description) of a family, computed afresh."""
+    cons = family_constraints(option, reading)
+    if option == 4:
+        table = move_table("90", "base")
+        codes = _split_cycles()
+        codes = codes[check_constraints(codes, cons, table)]
+        if reading == "twice":
+            keep = [cyclic_compensation_period(Scheme.from_sequence(s))[0] == PERIOD_TWICE
+                    for s in codes_to_sequences(codes, table.letters)]
+            codes = codes[np.array(keep, bool)]
+        text = ("32 positions built from 16 half turns, each split into two quarter turns "
+                "of the same sense (E E, F F, G G, H H); " + cons.describe())
+        if reading == "twice":
+            text += (f"; smallest compensation period over all cuts = {PERIOD_TWICE} "
+                     "positions (twice the 64-position scheme's 16)")
+        seqs = tuple(codes_to_sequences(_ranked(codes, table), table.letters))
+    else:
+        res = search(cons, objective="paper", raise_empty=False)
+        seqs, text = tuple(res.sequences), cons.describe()
+        if res.found != len(seqs):
+            raise RuntimeError(f"option {option}: the search returned {len(seqs)} of "
+                               f"{res.found} admissible sequences")
+    return seqs, text
+
+
+@dataclass(frozen=True)
+class Family:
+    """The admissible reconstructions of one option under one reading and axis assignment.
+
+    Attributes
+    ----------
+    option : int
+        The paper's option number 1..5.
+    reading : str or None
+        The reading of the stated properties (:func:`readings_of`).
+    inner_axis : str
+        ``"y"`` or ``"x"``: the axis assignment of every member.
+    schemes : tuple of Scheme
+        The members (all, or the seeded sample), in rank order of :data:`RULE`; status
+        ``reconstructed`` (Option 1: the recovered catalogue scheme).
+    size : int
+        The admissible count (the whole family, also when ``schemes`` is a sample).
+    sampled : bool
+        Whether ``schemes`` is a sample.
+    seed : int
+        The seed of the sample.
+    representative : Scheme
+        The rule's pick (rank 1). For the adopted family whose pick is the catalogue's
+        scheme, the catalogue object itself (``catalogued`` True).
+    catalogued : bool
+        Whether the representative is the catalogue's scheme of the option.
+    adopted : bool
+        Whether this is the adopted reading and axis assignment (:data:`ADOPTED` and the
+        catalogue's ``inner_axis``).
+    rule : str
+        The representative rule (:data:`RULE`).
+    constraints : str
+        The stated properties as formalised (text).
+    symmetry : str
+        What is kept of mirror / relabelled sequences (:data:`SYMMETRY`).
+    seconds : float
+        Time this process took to obtain the admissible set (s): the build, or the read
+        of the disk cache (:func:`cache_dir`); 0-cost afterwards (cached in memory).
+    from_cache : bool
+        Whether the set was read from the disk cache.
+    """
+
+    option: int
+    reading: str | None
+    inner_axis: str
+    schemes: tuple
+    size: int
+    sampled: bool
+    seed: int
+    representative: Scheme
+    catalogued: bool
+    adopted: bool
+    rule: str
+    constraints: str
+    symmetry: str
+    seconds: float
+    from_cache: bool = False
+
+    @property
+    def sequences(self) -> list[str]:
+        """The members' letter strings.
+
+        Returns
+        -------
+        list of str
+            One per member of :attr:`schemes`, in their order.
+        """
+        return [s.letters for s in self.schemes]
+
+    @property
+    def label(self) -> str:
+        """A short label of the family.
+
+        Returns
+        -------
+        str
+            ``"option5 B (inner axis y)"``.
+        """
+        r = "" if self.reading is None else f" {self.reading}"
+        return f"option{self.option}{r} (inner axis {self.inner_axis})"
+
+
+def clear_family_cache() -> None:
+    """Forget the admissible sets cached in memory.
+
+    The next :func:`family` reads them from the disk cache (:func:`cache_dir`), or
+    rebuilds them when there is none (``RINSLIB_CACHE=off`` always rebuilds).
+
+    Returns
+    -------
+    None
+    """
+    _members.cache_clear()
+    _split_cycles.cache_clear()
+    _schemes.cache_clear()
+
+
+def _member_name(option: int, reading, axis: str, rank: int) -> str:
+    parts = [f"option{option}"]
+    if reading is not None:
+        parts.append(str(reading))
+    if axis != "y":
+        parts.append(axis)
+    return "-".join(parts) + f"-{rank:03d}"
+
+
+@lru_cache(maxsize=64)
+def _schemes(option: int, reading, axis: str) -> tuple:
+    seqs, text, _, _ = _members(option, reading)
+    if option == 1:
+        s = get_scheme("option1")
+        return (s if s.inner_axis == axis else s.with_inner_axis(axis),)
+    n = len(seqs)
+    src = (f"rinslib.design.families: option {option}"
+           + ("" if reading is None else f", reading {reading}")
+           + f", inner axis {axis}; {n} sequences meet [{text}]")
+    out = []
+    for k, seq in enumerate(seqs, start=1):
+        out.append(Scheme.from_sequence(
+            seq, name=_member_name(option, reading, axis, k), status="reconstructed",
+            source=f"{src}; rank {k} of {n} by the representative rule", option=option,
+            inner_axis=axis,
+            notes="RECONSTRUCTION, not the paper's table: one admissible sequence of the "
+                  "family."))
+    return tuple(out)
+
+
+def _catalogue_axis(option: int) -> str:
+    return get_scheme(f"option{option}").inner_axis
+
+
+def family(option: int, reading: str | None = None, inner_axis: str | None = None,
+           sample: int | None = None, seed: int = 0) -> Family:
+    """The admissible reconstructions of an option (contract 5 of the team brief).
+
+    Parameters
+    ----------
+    option : int
+        The paper's option 1..5.
+    reading : str or None
+        A reading of :func:`readings_of`; ``None`` = the adopted one (:data:`ADOPTED`).
+    inner_axis : {"y", "x"} or None
+        The axis assignment; ``None`` = the catalogue scheme's.
+    sample : int or None
+        Return a seeded sample of this many members (>= 1): the representative plus
+        ``sample - 1`` drawn uniformly without replacement from the others by
+        ``numpy.random.default_rng(seed)``, in rank order; ``None`` (or a value >= the
+        family size) = every member.
+    seed : int
+        Seed of the sample (>= 0).
+
+    Returns
+    -------
+    Family
+        The family; ``size`` is the admissible count.
+
+    Raises
+    ------
+    ValueError
+        For an unknown option, reading or axis, a ``sample`` < 1, a negative ``seed``, or
+        an empty family.
+    """
+    reading = _check_reading(option, reading)
+    axis = _catalogue_axis(option) if inner_axis is None else inner_axis
+    if axis not in INNER_AXES_OF[option]:
+        raise ValueError(f"option {option} has no inner axis {axis!r}; known: "
+                         f"{', '.join(INNER_AXES_OF[option])}")
+    if sample is not None and (isinstance(sample, bool) or not isinstance(sample, (int, np.integer))
+                               or sample < 1):
+        raise ValueError(f"sample must be a positive integer or None, got {sample!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    members = _schemes(option, reading, axis)
+    if not members:
+        raise ValueError(f"option {option}, reading {reading!r}: no sequence meets the "
+                         "stated properties")
+    _, text, seconds, from_cache = _members(option, reading)
+    adopted = reading == ADOPTED[option] and axis == _catalogue_axis(option)
+    rep, catalogued = members[0], False
+    cat = get_scheme(f"option{option}")
+    if adopted and cat.letters == rep.letters and cat.inner_axis == rep.inner_axis:
+        rep, catalogued = cat, True
+    size = len(members)
+    chosen = members
+    sampled = sample is not None and sample < size
+    if sampled:
+        rng = np.random.default_rng(int(seed))
+        idx = np.sort(rng.choice(np.arange(1, size), size=int(sample) - 1, replace=False))
+        chosen = (members[0],) + tuple(members[i] for i in idx)
+    if catalogued:
+        chosen = (rep,) + tuple(chosen[1:])
+    return Family(option=option, reading=reading, inner_axis=axis, schemes=tuple(chosen),
+                  size=size, sampled=sampled, seed=int(seed), representative=rep,
+                  catalogued=catalogued, adopted=adopted,
+                  rule=RULE if option != 1 else "the recovered sequence (the only member)",
+                  constraints=text, symmetry=SYMMETRY, seconds=seconds,
+                  from_cache=from_cache)
+
+
+def families(option: int, sample: int | None = None, seed: int = 0) -> tuple[Family, ...]:
+    """Every family of an option: each reading under each axis assignment.
+
+    Parameters
+    ----------
+    option : int
+        The paper's option 1..5.
+    sample, seed : int or None, int
+        As in :func:`family`.
+
+    Returns
+    -------
+    tuple of Family
+        Readings in the order of :func:`readings_of`, for each the axis assignments of
+        :data:`INNER_AXES_OF` (y first); Option 1: one family of one scheme.
+    """
+    return tuple(family(option, r, ax, sample, seed) for r in readings_of(option)
+                 for ax in INNER_AXES_OF[option])
