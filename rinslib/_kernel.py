@@ -115,11 +115,17 @@ def splitmix_normals(key, start, n):
 
 
 @njit(inline="always", nogil=True, cache=True)
-def _gm_step(ST, l, row, e, q, w1, w2):
-    """Two samples of the Gauss-Markov state in ``row``: ``g1 = e g + q w1``,
-    ``g2 = e g1 + q w2`` (the caller stores ``g2``)."""
-    g = e * ST[row * LANES + l] + q * w1
-    return g, e * g + q * w2
+def _gm_sensor(ST, l, par, prow, srow, brow1, brow2, bpar, w1, w2):
+    """Two samples of one sensor's three Gauss-Markov states (rows ``srow..srow+2``):
+    ``g1 = e g + q w1``, ``g2 = e g1 + q w2`` (``e, q`` in rows ``prow, prow+1``); the bias
+    increments ``par[bpar + ax] + g`` of both samples go to rows ``brow1`` and ``brow2``."""
+    e, q = ST[prow * LANES + l], ST[(prow + 1) * LANES + l]
+    for ax in range(3):
+        g1 = e * ST[(srow + ax) * LANES + l] + q * w1[ax]
+        g2 = e * g1 + q * w2[ax]
+        ST[(srow + ax) * LANES + l] = g2
+        ST[(brow1 + ax) * LANES + l] = par[bpar + ax, l] + g1
+        ST[(brow2 + ax) * LANES + l] = par[bpar + ax, l] + g2
 
 
 @njit(inline="always", nogil=True, cache=True)
@@ -134,19 +140,9 @@ def _gm_update(ST, l, par, kz):
     h2, b0 = _normal_pair(kz + _G4)
     b1, b2 = _normal_pair(kz + _G5)
     if par[28, l] != 0.0:
-        e, q = ST[39 * LANES + l], ST[40 * LANES + l]
-        for ax, w1, w2 in ((0, g0, h0), (1, g1, h1), (2, g2, h2)):
-            x1, x2 = _gm_step(ST, l, 51 + ax, e, q, w1, w2)
-            ST[(51 + ax) * LANES + l] = x2
-            ST[(21 + ax) * LANES + l] = par[9 + ax, l] + x1
-            ST[(45 + ax) * LANES + l] = par[9 + ax, l] + x2
+        _gm_sensor(ST, l, par, 39, 51, 21, 45, 9, (g0, g1, g2), (h0, h1, h2))
     if par[31, l] != 0.0:
-        e, q = ST[42 * LANES + l], ST[43 * LANES + l]
-        for ax, w1, w2 in ((0, a0, b0), (1, a1, b1), (2, a2, b2)):
-            x1, x2 = _gm_step(ST, l, 54 + ax, e, q, w1, w2)
-            ST[(54 + ax) * LANES + l] = x2
-            ST[(33 + ax) * LANES + l] = par[21 + ax, l] + x1
-            ST[(48 + ax) * LANES + l] = par[21 + ax, l] + x2
+        _gm_sensor(ST, l, par, 42, 54, 33, 48, 21, (a0, a1, a2), (b0, b1, b2))
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
