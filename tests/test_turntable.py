@@ -223,3 +223,27 @@ def test_the_imu_truth_follows_the_true_path():
         expect = (p.delta[j] + de) * axis_p(p.beta[j] + eb[0, j]) - p.delta[j] * axis_p(p.beta[j])
         bound = 2 * np.abs(np.concatenate([ea, eb])).max() * 7.3e-5 * (b - a) * dt
         np.testing.assert_allclose(rot, expect, rtol=0, atol=bound)
+
+
+def test_navigation_output_carries_the_encoder_error_of_a_positioning_error():
+    """Nonlinear simulation, perfect IMU, 1 h: the IMU moves along the true path, the output
+    C_b^n = C_p^n C_b^p uses the encoder, so the attitude output error is the encoder error
+    (roll, pitch, yaw of C_p^b,true C_b^p,enc, the kernel's convention), to the strapdown's
+    own error (< 1e-9 rad without the turntable error)."""
+    pytest.importorskip("rinslib.montecarlo")
+    from rinslib.montecarlo import SimConfig, simulate_run
+    from rinslib.sensors import SensorErrors
+
+    sigma = 20.0 * DEG / 3600
+    tt = Turntable(positioning_error=sigma, positioning_seed=5)
+    s = get_scheme("option1").with_start(3)
+    cfg = SimConfig(s, hours=1.0, imu_rate=100.0, turntable=tt)
+    out = simulate_run(cfg, SensorErrors.from_preset("perfect"))
+    tr = Trajectory(s, tt)
+    cbn = tr.dcm(cfg.times) @ np.swapaxes(tr.encoder_dcm(cfg.times), -1, -2)
+    expect = np.stack([np.arctan2(-cbn[:, 2, 0], cbn[:, 2, 2]), np.arcsin(cbn[:, 2, 1]),
+                       np.arctan2(-cbn[:, 0, 1], cbn[:, 1, 1])], axis=1)
+    assert np.all(np.abs(expect).max(axis=0) > 0.2 * sigma)
+    np.testing.assert_allclose(out[:, 4:7], expect, rtol=0, atol=1e-4 * sigma)
+    ref = simulate_run(SimConfig(s, hours=1.0, imu_rate=100.0), SensorErrors.from_preset("perfect"))
+    assert np.abs(ref[:, 4:7]).max() < 1e-9
