@@ -220,13 +220,16 @@ def test_max_residual_per_axis_swaps_east_and_north(name):
     for err in my:
         for key in ("max", "mean"):
             assert np.allclose(mx[err][key], my[err][key][[1, 0, 2]], rtol=1e-12, atol=1e-14)
-    ay = time_area(s, "install", dwell=3.0)
-    e_y = component_transform("x") @ np.concatenate([np.zeros(6), np.ones(6)])
-    assert np.allclose(np.abs(e_y[6:]), 1.0)       # T^T M T permutes and flips the angles
+        ay = time_area(s, err, dwell=3.0, combine="rss", samples=16)
+        ax = time_area(s.with_inner_axis("x"), err, dwell=3.0, combine="rss", samples=16)
+        assert np.allclose(ax, ay[[1, 0, 2]], rtol=1e-12)
     vy = velocity_curves(s, "all", combine="rss")
     vx = velocity_curves(s.with_inner_axis("x"), "all", combine="rss")
     assert np.allclose(vx, vy[:, [1, 0]], rtol=1e-12, atol=1e-14)
-    assert ay.shape == (3,)
+    # with all errors equal (the paper's "sum") the swap does not hold in general: T^T eps
+    # of eps = (1, 1, 1) is (-1, 1, 1), another error
+    e_y = component_transform("x") @ np.ones(12)
+    assert np.allclose(np.abs(e_y), 1.0) and not np.allclose(e_y, 1.0)
 
 
 def test_realisability_does_not_depend_on_the_axis_assignment():
@@ -368,3 +371,25 @@ def test_sequence_table_lists_the_catalogued_moves_with_the_inner_axis_letter():
     # the conjugated orientation: the IMU axis along base up is T times the y one
     assert list(tx["IMU axis up"]) == [{"+x": "-y", "-x": "+y", "+y": "+x", "-y": "-x"}.get(a, a)
                                        for a in ty["IMU axis up"]]
+
+
+@pytest.mark.parametrize("name", ["option2", "option5"])
+def test_velocity_from_start_k_is_the_shifted_start_1_velocity(name):
+    """Velocity errors (rinslib.velocity) from start K: the accelerometer terms shift in
+    time; the gyro terms integrate phi_1(t) - phi_1(t_K), so
+    V_K(j) = V_1(K-1+j) - V_1(K-1) - g (-phi_N, phi_E)(t_K) (t_{K-1+j} - t_{K-1})."""
+    from rinslib.velocity import velocity_components
+
+    s = get_scheme(name)
+    dwell = 5.0
+    V1, P1 = velocity_components(s, RATE, dwell)
+    seg = np.abs(s.gimbal_path().delta) / RATE + dwell
+    t1 = np.concatenate([[0.0], np.cumsum(seg)])
+    for K in (2, s.positions // 3, s.positions):
+        VK, _ = velocity_components(s.with_start(K), RATE, dwell)
+        j = np.arange(s.positions - K + 2)                     # positions before the wrap
+        tau = t1[K - 1 + j] - t1[K - 1]
+        coupling = np.zeros((2, 24))
+        coupling[0, :12], coupling[1, :12] = -P1[K - 1, 1], P1[K - 1, 0]
+        expect = V1[K - 1 + j] - V1[K - 1] - coupling[None] * tau[:, None, None]
+        assert np.allclose(VK[j], expect, atol=1e-9 * np.abs(V1).max()), K
