@@ -35,7 +35,7 @@ SI units throughout: rad, rad/s, rad/s^2, s.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 
 import numpy as np
@@ -130,6 +130,46 @@ class Turntable:
             ``rate != requested_rate``.
         """
         return self.rate != self.requested_rate
+
+    def with_dwell(self, dwell: float) -> "Turntable":
+        """The same turntable (rate as requested, errors kept) with another default dwell.
+
+        Parameters
+        ----------
+        dwell : float
+            Default dwell after each move (s), >= 0.
+
+        Returns
+        -------
+        Turntable
+            A copy; rate resolution, positioning error and seed unchanged.
+
+        Raises
+        ------
+        ValueError
+            If ``dwell`` is not a finite number >= 0.
+        """
+        return replace(self, rate=self.requested_rate, dwell=dwell)
+
+    def with_rate(self, rate: float) -> "Turntable":
+        """The same turntable (errors kept) with another commanded rate.
+
+        Parameters
+        ----------
+        rate : float
+            Commanded maximum rate (rad/s), > 0 (quantised by ``rate_resolution``).
+
+        Returns
+        -------
+        Turntable
+            A copy; acceleration, dwell and errors unchanged.
+
+        Raises
+        ------
+        ValueError
+            If ``rate`` is not a finite number > 0 or quantises to 0.
+        """
+        return replace(self, rate=rate)
 
     @classmethod
     def from_degrees(cls, rate_dps: float = 10.0, accel_dps2: float = 10.0,

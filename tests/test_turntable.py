@@ -247,3 +247,16 @@ def test_navigation_output_carries_the_encoder_error_of_a_positioning_error():
     np.testing.assert_allclose(out[:, 4:7], expect, rtol=0, atol=1e-4 * sigma)
     ref = simulate_run(SimConfig(s, hours=1.0, imu_rate=100.0), SensorErrors.from_preset("perfect"))
     assert np.abs(ref[:, 4:7]).max() < 1e-9
+
+
+def test_with_dwell_and_with_rate_keep_the_turntable_errors():
+    tt = Turntable.from_degrees(10.00004, 10, 60, rate_resolution_dps=1e-4,
+                                positioning_error_arcsec=2.0, positioning_seed=9)
+    d = tt.with_dwell(5.0)
+    assert d.dwell == 5.0 and d.requested_rate == tt.requested_rate and d.rate == tt.rate
+    assert (d.rate_resolution, d.positioning_error, d.positioning_seed) == \
+        (tt.rate_resolution, tt.positioning_error, tt.positioning_seed)
+    r = tt.with_rate(5.00004 * DEG)
+    assert r.rate == pytest.approx(5.0 * DEG, abs=1e-15) and r.positioning_seed == 9
+    with pytest.raises(ValueError, match="dwell"):
+        tt.with_dwell(-1.0)
