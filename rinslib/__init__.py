@@ -21,7 +21,8 @@ units        units, the seven indicators, the Monte Carlo case names (one owner 
 validation   shared input checks (clear ValueError messages)
 rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
 schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
-catalogue    the paper's five compared schemes (option1..option5) with provenance
+catalogue    the scheme catalogue with provenance: the paper's five compared schemes
+             (option1..option5, :func:`paper_options`) and the project's designed ones
 properties   cumulative angle, closure, compensation period, odd symmetry
 quadrature   numerical modulation integrals along a gimbal path
 turntable    trapezoidal turntable motion (sole owner of the profile and the cycle period)
@@ -43,7 +44,7 @@ report       tables, claim checks, studies and figures of the book, one module p
              (schemes, residuals, velocity, simulation, budget, design, plotting)
 cli          ``python -m rinslib`` (explicit command table, lazy imports)
 """
-from .catalogue import catalogue, get_scheme, resolve_scheme
+from .catalogue import catalogue, get_scheme, paper_options, resolve_scheme
 from .earth import DEFAULT_SITE, PSINS, WGS84, Earth, Site
 from .evaluate import Evaluation, evaluate
 from .schemes import Move, Scheme, load_scheme_csv, parse_sequence
@@ -52,5 +53,5 @@ from .turntable import Trajectory, Turntable
 
 __version__ = "0.1.0"
 __all__ = ["Move", "Scheme", "parse_sequence", "load_scheme_csv", "catalogue", "get_scheme",
-           "resolve_scheme", "Trajectory", "Turntable", "SensorErrors", "Earth", "WGS84",
+           "paper_options", "resolve_scheme", "Trajectory", "Turntable", "SensorErrors", "Earth", "WGS84",
            "PSINS", "Site", "DEFAULT_SITE", "evaluate", "Evaluation"]

@@ -21,7 +21,8 @@ from pathlib import Path
 
 from .schemes import Scheme, load_scheme_csv
 
-__all__ = ["data_dir", "catalogue", "get_scheme", "resolve_scheme", "scheme_names", "OPTIONS"]
+__all__ = ["data_dir", "catalogue", "paper_options", "get_scheme", "resolve_scheme",
+           "scheme_names", "OPTIONS"]
 
 OPTIONS = ("option1", "option2", "option3", "option4", "option5")
 
@@ -63,6 +64,20 @@ def catalogue() -> dict[str, Scheme]:
     schemes = [load_scheme_csv(p) for p in sorted(folder.glob("*.csv"))]
     schemes.sort(key=lambda s: (s.option is None, s.option or 0, s.name))
     return {s.name: s for s in schemes}
+
+
+def paper_options() -> list[Scheme]:
+    """The five schemes the paper compares (Options 1-5), in option order.
+
+    The catalogue also holds schemes of other provenance (status ``designed`` and the
+    user's); the chapters that reproduce the paper's figures and tables use these five.
+
+    Returns
+    -------
+    list of Scheme
+        The catalogue schemes named in :data:`OPTIONS`.
+    """
+    return [get_scheme(name) for name in OPTIONS]
 
 
 def scheme_names() -> list[str]:

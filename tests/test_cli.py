@@ -185,7 +185,7 @@ def test_cli_residuals_json(capsys):
 
 
 def test_residuals_record_is_scheme_metrics(capsys):
-    from rinslib.catalogue import catalogue
+    from rinslib.catalogue import paper_options
     from rinslib.modulation import rotation_angle, scheme_metrics
 
     r = _json(capsys, ["residuals", "--scheme", "option5", "--error", "drift", "--rate-dps",
@@ -194,7 +194,7 @@ def test_residuals_record_is_scheme_metrics(capsys):
                       "dwell_s", "rate_dps", "omega_dwell_rad", "max", "mean", "area",
                       "area_repeats", "area_note", "rotation_deg"}
     wd = math.radians(4.0) * 9.0
-    horizon = max(rotation_angle(s) for s in catalogue().values())
+    horizon = max(rotation_angle(s) for s in paper_options())
     m = scheme_metrics(get_scheme("option5"), errors=("drift",), rate=1.0, dwell=wd,
                        horizon=horizon, combine="sum")["drift"]
     assert r["omega_dwell_rad"] == wd and r["dwell_s"] == 9.0 and r["rate_dps"] == 4.0

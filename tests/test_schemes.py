@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from rinslib import Scheme, get_scheme, parse_sequence, resolve_scheme, load_scheme_csv
-from rinslib.catalogue import catalogue
+from rinslib.catalogue import catalogue, paper_options
 from rinslib.rotations import gimbal_dcm, rot_y, rot_z
 from rinslib.schemes import Move, scheme_to_csv
 
@@ -101,8 +101,10 @@ def test_unrealisable_moves_are_rejected():
 
 
 def test_catalogue_has_five_options_with_provenance():
-    cat = catalogue()
+    cat = {n: s for n, s in catalogue().items() if s.option is not None}
     assert list(cat) == ["option1", "option2", "option3", "option4", "option5"]
+    assert [s.name for s in paper_options()] == list(cat)
+    assert all(s.status in ("designed", "user") for s in catalogue().values() if s.option is None)
     assert cat["option1"].status == "recovered"
     assert all(s.status == "reconstructed" for n, s in cat.items() if n != "option1")
     assert all(s.source for s in cat.values())

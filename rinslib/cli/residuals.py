@@ -75,11 +75,11 @@ def residuals_report(scheme, error: str, dwell_s: float = 0.0, rate_dps: float =
         ``area`` (per axis x, y, z of the platform frame, in the ``unit``),
         ``area_repeats``, ``area_note`` and ``rotation_deg``.
     """
-    from ..catalogue import catalogue
+    from ..catalogue import paper_options
     from ..modulation import rotation_angle, scheme_metrics
 
     wd = _omega_dwell(rate_dps, dwell_s)
-    horizon = max(rotation_angle(s) for s in catalogue().values())
+    horizon = max(rotation_angle(s) for s in paper_options())
     m = scheme_metrics(scheme, errors=(error,), rate=1.0, dwell=wd, horizon=horizon,
                        combine=combine)[error]
     return {
@@ -89,7 +89,7 @@ def residuals_report(scheme, error: str, dwell_s: float = 0.0, rate_dps: float =
         "max": _round12(m["max"], "xyz"), "mean": _round12(m["mean"], "xyz"),
         "area": _round12(m["area"], "xyz"), "area_repeats": m["repeats"],
         "area_note": ("time integral of |phi| (units of the residual times 1/omega) over the "
-                      "cycle replicated to the longest catalogue rotation "
+                      "cycle replicated to the longest rotation of the paper's options "
                       f"({math.degrees(horizon):.0f} deg swept; the paper doubles the "
                       "16-position curve)"),
         "rotation_deg": math.degrees(rotation_angle(scheme)),

@@ -1,7 +1,7 @@
 """Tables of chapter 1 (rotation schemes) and shared helpers of the report modules (pandas).
 
 * :func:`sequence_table` - a scheme in the layout of the paper's Tables 1 and 2.
-* :func:`catalogue_table` - provenance of every catalogue scheme.
+* :func:`catalogue_table` - provenance of the paper's five options.
 * :func:`readings_cumulative_table` - the same letters under the three readings: listed
   cumulative sums and the maximum scale-factor residual (the conventions chapter,
   book/conventions.md, "Frames, letters and readings").
@@ -22,7 +22,7 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from ..catalogue import catalogue, data_dir, get_scheme, resolve_scheme
+from ..catalogue import data_dir, get_scheme, paper_options, resolve_scheme
 from ..properties import (compensation_period, cyclic_compensation_period,
                           dwell_balance_period, odd_symmetry_count, scale_factor_residual)
 from ..schemes import Scheme
@@ -40,14 +40,15 @@ def catalogue_schemes(schemes=None) -> list[Scheme]:
     ----------
     schemes : iterable of Scheme or str, optional
         Schemes, catalogue names/aliases, CSV paths or inline sequences
-        (:func:`rinslib.catalogue.resolve_scheme`); default every catalogue scheme.
+        (:func:`rinslib.catalogue.resolve_scheme`); default the paper's five options
+        (:func:`rinslib.catalogue.paper_options`).
 
     Returns
     -------
     list of Scheme
-        In the given order (catalogue order by default).
+        In the given order (option order by default).
     """
-    return list(catalogue().values()) if schemes is None else [resolve_scheme(s) for s in schemes]
+    return paper_options() if schemes is None else [resolve_scheme(s) for s in schemes]
 
 
 def schemes_by_option(schemes) -> dict[int, Scheme]:
@@ -138,7 +139,7 @@ def sequence_table(scheme: Scheme) -> pd.DataFrame:
 
 
 def catalogue_table() -> pd.DataFrame:
-    """Provenance of every catalogue scheme.
+    """Provenance of the paper's five options in the catalogue.
 
     Returns
     -------
@@ -147,7 +148,7 @@ def catalogue_table() -> pd.DataFrame:
     """
     rows = [{"option": s.option, "name": s.name, "alias": s.aliases[0] if s.aliases else "",
              "positions": s.positions, "status": s.status, "sequence": s.sequence,
-             "source": s.source} for s in catalogue().values()]
+             "source": s.source} for s in paper_options()]
     return pd.DataFrame(rows).set_index("option")
 
 
