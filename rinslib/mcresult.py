@@ -76,7 +76,7 @@ class MonteCarloResult:
         Throughput (IMU samples per second of wall time).
     """
 
-    config: "SimConfig"  # noqa: F821 (rinslib.montecarlo.SimConfig)
+    config: object  # a rinslib.montecarlo.SimConfig (not imported: montecarlo imports this)
     errors: SensorErrors
     case: str
     seed: int

@@ -65,6 +65,7 @@ import threading
 import numpy as np
 
 from ._kernel import LANES, N_PAR, measured_lane, navigate_lanes, splitmix_normals
+from .sensors import SensorErrors
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
            "markov_keys", "run_errors", "turn_on_generator", "measured_increments",

@@ -172,7 +172,7 @@ class MarkovCovariance:
                           0.0)
 
 
-def _segment_maps(traj, model, bounds, coupling_of, Fs, dm, qm):
+def _segment_maps(bounds, coupling_of, Fs, dm, qm):
     """Balanced maps (Phi, Q) (S, n, n) of the segments between consecutive bounds."""
     a, b = bounds[:-1], bounds[1:]
     h = b - a
@@ -275,7 +275,7 @@ def markov_covariance(resp: Responses, sigma, tau, h_max: float = 2.0,
                                                                  / cap) + 1)[1:-1]
                  for i in long]
         bounds = np.unique(np.concatenate([bounds] + extra))
-    Phi_s, Q_s = _segment_maps(traj, model, bounds, coupling_of, Fs, 1.0 / tau[list(chan)],
+    Phi_s, Q_s = _segment_maps(bounds, coupling_of, Fs, 1.0 / tau[list(chan)],
                                2.0 / tau[list(chan)])
     # compose the segments between consecutive output offsets (maps M_j: O_j -> O_{j+1})
     ends = np.searchsorted(bounds, np.append(O[1:], Tp))
