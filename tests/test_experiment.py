@@ -9,9 +9,11 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.errormodel import ErrorModel, unit_responses
-from rinslib.experiment import (BIAS_COLUMNS, Sampler, alignment_map, initial_response,
-                                linear_counterpart, rank_maxima, rankings, run_experiment,
-                                run_model, run_statistics, turn_on_spread)
+from rinslib.errormodel import markov_indicator_var, repeat_sigma
+from rinslib.experiment import (Sampler, alignment_map, initial_response, linear_counterpart,
+                                rank_maxima, rankings, run_experiment, run_model,
+                                run_statistics)
+from rinslib.sensor_presets import lab_turntable
 from rinslib.experiment import sampling
 from rinslib.sensors import SensorErrors
 from rinslib.units import INDICATOR_NAMES
@@ -23,16 +25,6 @@ HOURS = 2.0  # short runs keep the file fast; the physics does not need 24 h
 def option5():
     s = get_scheme("option5")
     return s, unit_responses(s, hours=HOURS)
-
-
-def test_turn_on_spread_is_the_presets_repeatability():
-    lab = SensorErrors.from_preset("lab")
-    s = turn_on_spread(lab)
-    assert np.allclose(s[0:3], lab.gyro_bias_repeat) and np.allclose(s[12:15],
-                                                                    lab.accel_bias_repeat)
-    others = np.setdiff1d(np.arange(24), BIAS_COLUMNS)
-    assert lab.gyro_bias_repeat > 0 and not np.any(s[others])
-    assert not np.any(turn_on_spread("default"))
 
 
 def test_alignment_map_puts_the_east_gyro_bias_into_the_heading():
@@ -64,15 +56,17 @@ def test_initial_response_is_the_free_motion_of_the_error_model(option5):
     assert np.allclose(deriv, model.F @ x[2], rtol=1e-6, atol=1e-14)
 
 
-def test_sampled_runs_have_the_exact_mean_and_variance(option5):
+def test_sampled_runs_have_the_exact_mean_and_variance():
     """The exact recursion against the closed form: turn-on biases, a non-bias turn-on
-    term, the alignment and the white noise; mean and variance within sampling error."""
-    s, resp = option5
-    spread = turn_on_spread("lab")
+    term, the alignment, the white noise and the lab turntable's encoder error; mean and
+    variance within sampling error."""
+    s = get_scheme("option5")
+    resp = unit_responses(s, lab_turntable(), hours=HOURS)
+    spread = repeat_sigma("lab")
     spread[5] = 3e-6                                   # a z gyro scale-factor spread
     rm = run_model(SensorErrors.from_preset("lab").replace(gyro_gm_sigma=0.0,
                                                            accel_gm_sigma=0.0),
-                   s, 15.0, spread=spread)
+                   s, 15.0, lab_turntable(), spread=spread)
     n = 1500
     mx, paths = Sampler(resp, rm).run(1, [(i, 0) for i in range(n)], keep_paths=True)
     assert np.array_equal(mx, np.abs(paths).max(axis=1))
@@ -85,7 +79,23 @@ def test_sampled_runs_have_the_exact_mean_and_variance(option5):
         assert np.all(np.abs(ratio - 1) < 5 * np.sqrt(2 / n)), (k, ratio)
 
 
-def test_gauss_markov_adds_variance_that_decays_with_its_correlation(option5):
+def test_sampled_gauss_markov_has_the_exact_variance(option5):
+    """The bias instability alone (no alignment): the sampled variance against the exact
+    covariance of the Gauss-Markov states appended to the error model."""
+    s, resp = option5
+    lab = SensorErrors.from_preset("lab")
+    gm = SensorErrors(gyro_gm_sigma=lab.gyro_gm_sigma, gyro_gm_tau=lab.gyro_gm_tau,
+                      accel_gm_sigma=lab.accel_gm_sigma, accel_gm_tau=300.0)
+    n = 1500
+    paths = Sampler(resp, run_model(gm, s, None)).run(3, [(i,) for i in range(n)],
+                                                      keep_paths=True)[1]
+    exact = markov_indicator_var(resp, gm)
+    for k in (30, 200, len(resp.times) - 1):
+        ratio = paths[:, k].var(axis=0) / exact[k]
+        assert np.all(np.abs(ratio - 1) < 5 * np.sqrt(2 / n)), (k, ratio)
+
+
+def test_gauss_markov_start_enters_the_alignment(option5):
     """The bias instability adds variance, and its start value is stationary: the
     Gauss-Markov part alone at t = 0 of the gyro channel enters only via the alignment."""
     s, resp = option5
@@ -156,11 +166,13 @@ def test_runner_agrees_with_the_linear_model():
     """Alignment then navigation in the nonlinear simulation against the linear model: the
     alignment error is the filter's linear map of the run's realised errors (turn-on biases
     drawn from the key), and the navigation from it is the linear model with that initial
-    attitude error, within 2 % of the error envelope (noise and bias instability off)."""
+    attitude error, within 2 % of the error envelope (noise and bias instability off; the
+    lab turntable's encoder error on)."""
     lab = SensorErrors.from_preset("lab")
     quiet = lab.replace(arw=0.0, vrw=0.0, gyro_gm_sigma=0.0, accel_gm_sigma=0.0)
     s = get_scheme("option4")
-    res = run_experiment(s, quiet, align_minutes=15.0, hours=1.5, runs=2, seed=4)
+    res = run_experiment(s, quiet, align_minutes=15.0, hours=1.5, runs=2, seed=4,
+                         turntable=lab_turntable())
     from rinslib.errormodel import parameter_vector
     m = alignment_map(s, quiet, 15.0)
     for al, e in zip(res.alignments, res.run_errors):
@@ -173,7 +185,7 @@ def test_runner_agrees_with_the_linear_model():
     env = np.abs(nl).max(axis=1)
     assert np.all(np.abs(lin - nl).max(axis=1) < 0.02 * env)
     again = run_experiment(s, quiet, align_minutes=15.0, hours=1.5, runs=2, seed=4,
-                           executor=ThreadPoolExecutor(max_workers=1))
+                           turntable=lab_turntable(), executor=ThreadPoolExecutor(max_workers=1))
     assert np.array_equal(again.navigation.outputs, nl)
 
 

@@ -9,7 +9,9 @@ Each run (:func:`rinslib.experiment.run_experiment`): the IMU is switched on (it
 biases drawn from the run's key), aligned for ``--align-min`` minutes at the scheme's first
 stop with the turntable still (coarse alignment and a zero-velocity Kalman filter), then
 navigates for ``--hours`` from the aligned attitude while the turntable runs the scheme
-(the nonlinear simulation at ``--imu-rate``). The paper made one run per scheme (the
+(the nonlinear simulation at ``--imu-rate``), on the laboratory turntable
+(:func:`rinslib.sensor_presets.lab_turntable`: the paper's rate resolution, an assumed
+encoder error, the timing of ``--rate-dps``, ``--accel-dps2``, ``--dwell-s``). The paper made one run per scheme (the
 default ``--runs 1``). The sensor errors default to the ``lab`` preset. The JSON has the
 shape of ``simulate`` (``scheme``, ``hours``, ``runs``, ``metric``, ``samples_per_s``,
 ``errors``: ``{indicator: {"mean", "std"}}`` over the runs, m, m/s, arcsec) plus
@@ -24,7 +26,7 @@ from __future__ import annotations
 from .options import (Progress, add_case, add_force, add_json, add_out, add_quiet, add_seed,
                       blame_imu, case_from_args, check_choice, check_out, closed_fields, emit,
                       scheme_fields, seed_from_args, write_json)
-from .rankings import check_durations, imu_or_lab
+from .rankings import check_durations, imu_or_lab, lab_turntable_from_args
 from .tables import INDICATOR_UNITS, cell, format_table
 
 __all__ = ["add_arguments", "run"]
@@ -74,7 +76,8 @@ def run(args) -> int:
     seed = seed_from_args(args)
     minutes, hours = check_durations(args)
     check_out(args.out, args.force)
-    scheme, tt, _ = case_from_args(args, allow_all=False)
+    scheme, _, _ = case_from_args(args, allow_all=False)
+    tt = lab_turntable_from_args(args)
     errors, label = imu_or_lab(args)
     with Progress(args, total=runs, unit="run", desc=scheme.name) as bar, blame_imu(args):
         res = run_experiment(scheme, errors, minutes, hours, runs, seed, tt,

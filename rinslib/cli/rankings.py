@@ -10,7 +10,9 @@ bias instability, noise and alignment (``--align-min`` minutes at the first stop
 ``--hours`` of navigation), and reports per indicator (the 24 h maximum of ``|x|``, the
 Table 6/7 indicator) and option the probability of being lowest, for ``reconstructed`` (the
 catalogue's Options 1-5) and ``null`` (``--null-scheme`` five times, where every
-probability is 1/5 by exchangeability), plus the probability that Option 5 is lowest in the
+probability is 1/5 by exchangeability), on the laboratory turntable
+(:func:`rinslib.sensor_presets.lab_turntable`: the paper's rate resolution, an assumed
+encoder error, the timing of ``--rate-dps``, ``--accel-dps2``, ``--dwell-s``), plus the probability that Option 5 is lowest in the
 four indicators the paper's Section 7 names (longitude, east and north velocity, yaw). The
 sensor errors default to the ``lab`` preset (assumed values but the FOG / 50 ug class). The
 JSON is :meth:`rinslib.experiment.Rankings.to_dict` (probabilities in 0..1); the table shows
@@ -25,7 +27,7 @@ from .options import (Progress, add_force, add_imu, add_json, add_out, add_quiet
                       turntable_from_args, write_json)
 from .tables import format_table
 
-__all__ = ["add_arguments", "imu_or_lab", "check_durations", "run"]
+__all__ = ["add_arguments", "imu_or_lab", "check_durations", "lab_turntable_from_args", "run"]
 
 
 def add_arguments(p) -> None:
@@ -74,6 +76,29 @@ def imu_or_lab(args):
         return SensorErrors.from_preset("lab"), "lab"
     name = args.preset or args.imu
     return errors_from_args(args), (name if name in PRESETS else "custom")
+
+
+def lab_turntable_from_args(args):
+    """The laboratory turntable with the timing of ``--rate-dps``, ``--accel-dps2``,
+    ``--dwell-s``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With ``rate_dps`` (deg/s), ``accel_dps2`` (deg/s^2) and ``dwell_s`` (s).
+
+    Returns
+    -------
+    rinslib.turntable.Turntable
+        :func:`rinslib.sensor_presets.lab_turntable` (the paper's rate resolution 0.0001
+        deg/s, an assumed 2 arcsec encoder error) with that timing; ``ValueError`` naming the
+        option for a bad value.
+    """
+    from ..sensor_presets import lab_turntable
+
+    turntable_from_args(args)  # the checks, naming the options
+    return lab_turntable(rate_dps=args.rate_dps, accel_dps2=args.accel_dps2,
+                         dwell_s=args.dwell_s)
 
 
 def check_durations(args) -> tuple[float, float]:
@@ -130,7 +155,7 @@ def run(args) -> int:
         null = scheme_from_args(args.null_scheme)
     except ValueError as exc:
         raise ValueError(str(exc).replace("--scheme", "--null-scheme", 1)) from None
-    tt = turntable_from_args(args)
+    tt = lab_turntable_from_args(args)
     with Progress(args, total=5 * n * len(VARIANTS), unit="run", desc="rankings") as bar, \
             blame_imu(args):
         res = rankings(errors, experiments=n, seed=seed, null_scheme=null,

@@ -5,23 +5,26 @@ aligned for ``minutes`` at the scheme's first position with the turntable still,
 navigates for ``hours`` while the turntable runs the scheme. In the linear model
 (:mod:`rinslib.errormodel`) its seven indicators are, SI::
 
-    y(t) = Y(t) c + H exp(F t) x0 + H n(t)
+    y(t) = Y(t) c + H exp(F t) x0 + H n(t) + y_enc(t)
 
 * ``c`` (24,): the constant sensor errors of this run (:data:`rinslib.errormodel.PARAMS`):
   the IMU's fixed errors ``p`` plus the turn-on errors drawn for this run,
-  ``c = p + s * N(0, 1)`` with the spread ``s`` (:func:`turn_on_spread`: the repeatability
-  fields of the sensor errors, ``gyro_bias_repeat`` and ``accel_bias_repeat``, 1 sigma per
-  axis; zero for a preset without them);
+  ``c = p + s * N(0, 1)`` with the spread ``s`` (:func:`rinslib.errormodel.repeat_sigma`:
+  the repeatability fields of the sensor errors, ``gyro_bias_repeat`` and
+  ``accel_bias_repeat``, 1 sigma per axis, at the six bias entries; zero for a preset without
+  them);
 * ``x0``: the navigation's initial error, the alignment error. The attitude error
   ``e = (roll, pitch, yaw)`` after the alignment is linear in the errors the IMU has while
-  it sits still, ``e = A c + A_gm g(0) + e_noise`` (:class:`rinslib.alignment.AlignmentMap`); on the level,
-  north-heading base ``x0 = (phi_E, phi_N, phi_U) = (-pitch, -roll, -yaw)``, velocity and
+  it sits still, ``e = A c + A_gm g(0) + e_noise`` (:class:`rinslib.alignment.AlignmentMap`);
+  on the level, north-heading base ``x0 = (phi_E, phi_N, phi_U) = (-pitch, -roll, -yaw)``, velocity and
   position errors zero (:func:`rinslib.alignment.alignment_map`, the linear model of the
   alignment filter: the tilts absorb the horizontal accelerometer errors, the heading the
   east gyro error);
 * ``n(t)``: the response to the white noise (ARW, VRW; the same for every scheme) and to the
   first-order Gauss-Markov bias instability ``g(t)`` in the IMU frame p (which rotation does
-  modulate), :class:`GaussMarkov`.
+  modulate), :class:`GaussMarkov`;
+* ``y_enc(t)``: the attitude seen through the turntable's encoder error (a positioning error
+  of the stops, the same in every run; :func:`rinslib.errormodel.encoder_indicators`).
 
 ``exp(F t) x0`` is scheme-independent (``F`` is constant on the static base): the same
 initial error adds the same curve to every scheme, while a turn-on error ``c`` changes both
@@ -38,56 +41,18 @@ import numpy as np
 
 from ..alignment import AlignmentMap
 from ..alignment import alignment_map as _alignment_map
-from ..errormodel import ErrorModel, Responses, noise_levels, parameter_vector, statistics
+from ..errormodel import (ErrorModel, Responses, encoder_indicators, markov_terms, noise_levels,
+                          parameter_vector, repeat_sigma, statistics)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
 from ..turntable import Turntable
 from ..validation import positive_number
 
-__all__ = ["BIAS_COLUMNS", "GaussMarkov", "RunModel", "turn_on_spread",
-           "gauss_markov", "alignment_map", "run_model", "initial_response", "run_statistics",
+__all__ = ["GaussMarkov", "RunModel", "gauss_markov", "alignment_map", "run_model", "initial_response", "run_statistics",
            "attitude_to_phi", "check_alignment"]
-
-BIAS_COLUMNS = (0, 1, 2, 12, 13, 14)
-"""Columns of :data:`rinslib.errormodel.PARAMS` holding the gyro biases (x, y, z; rad/s)
-and the accelerometer biases (x, y, z; m/s^2), in the IMU frame p: the terms that a turn-on
-error and a Gauss-Markov bias instability change."""
-
-
-def _axes(value, what: str) -> np.ndarray:
-    """A non-negative finite (3,) array from a scalar or three values."""
-    v = np.broadcast_to(np.asarray(0.0 if value is None else value, dtype=float), (3,)).copy()
-    if not np.all(np.isfinite(v)) or np.any(v < 0):
-        raise ValueError(f"{what} must be finite and >= 0, got {value!r}")
-    return v
-
 
 def _errors(errors) -> SensorErrors:
     return SensorErrors.from_json("lab" if errors is None else errors)
-
-
-def turn_on_spread(errors) -> np.ndarray:
-    """Standard deviations of the turn-on errors of one run.
-
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors or str
-        Sensor errors or a preset name; the fields ``gyro_bias_repeat`` (rad/s) and
-        ``accel_bias_repeat`` (m/s^2), the 1-sigma spread of the bias from one switch-on to
-        the next (zero or absent: no turn-on error).
-
-    Returns
-    -------
-    numpy.ndarray
-        (24,) SI standard deviations over :data:`rinslib.errormodel.PARAMS`: the spreads at
-        the six bias entries (:data:`BIAS_COLUMNS`), zero elsewhere (scale factors and
-        installation errors are the same IMU's, the same in every run).
-    """
-    e = _errors(errors)
-    s = np.zeros(24)
-    s[0:3] = _axes(getattr(e, "gyro_bias_repeat", 0.0), "gyro_bias_repeat")
-    s[12:15] = _axes(getattr(e, "accel_bias_repeat", 0.0), "accel_bias_repeat")
-    return s
 
 
 @dataclass(frozen=True)
@@ -136,31 +101,22 @@ class GaussMarkov:
 
 
 def gauss_markov(errors) -> GaussMarkov:
-    """The Gauss-Markov bias instability of sensor errors.
+    """The Gauss-Markov bias instability of sensor errors, for the sampling.
 
     Parameters
     ----------
     errors : rinslib.sensors.SensorErrors or str
         Fields ``gyro_gm_sigma`` (rad/s), ``gyro_gm_tau`` (s), ``accel_gm_sigma`` (m/s^2),
-        ``accel_gm_tau`` (s); zero or absent sigma: no instability.
+        ``accel_gm_tau`` (s) (:func:`rinslib.errormodel.markov_terms`).
 
     Returns
     -------
     GaussMarkov
-
-    Raises
-    ------
-    ValueError
-        For a negative or non-finite value, or a zero correlation time with a positive sigma.
+        ``tau`` set to 1 s where ``sigma`` is 0 (no process there).
     """
-    e = _errors(errors)
-    sig = np.concatenate([_axes(getattr(e, "gyro_gm_sigma", 0.0), "gyro_gm_sigma"),
-                          _axes(getattr(e, "accel_gm_sigma", 0.0), "accel_gm_sigma")])
-    tau = np.concatenate([_axes(getattr(e, "gyro_gm_tau", 0.0), "gyro_gm_tau"),
-                          _axes(getattr(e, "accel_gm_tau", 0.0), "accel_gm_tau")])
-    if np.any((sig > 0) & (tau <= 0)):
-        raise ValueError("a Gauss-Markov bias instability needs a correlation time > 0")
-    return GaussMarkov(sig, np.where(sig > 0, tau, 1.0))
+    sig, tau = markov_terms(_errors(errors))
+    sig = np.asarray(sig, dtype=float)
+    return GaussMarkov(sig, np.where(sig > 0, np.asarray(tau, dtype=float), 1.0))
 
 
 def attitude_to_phi(e) -> np.ndarray:
@@ -252,7 +208,8 @@ def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
     turntable : rinslib.turntable.Turntable, optional
     model : rinslib.errormodel.ErrorModel, optional
     spread : array_like, optional
-        (24,) turn-on standard deviations (SI) instead of :func:`turn_on_spread`.
+        (24,) turn-on standard deviations (SI) instead of the sensor errors' repeatability
+        (:func:`rinslib.errormodel.repeat_sigma`).
 
     Returns
     -------
@@ -260,7 +217,7 @@ def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
     """
     e = _errors(errors)
     arw, vrw = noise_levels(e)
-    s = turn_on_spread(e) if spread is None else np.asarray(spread, dtype=float)
+    s = repeat_sigma(e) if spread is None else np.asarray(spread, dtype=float)
     if s.shape != (24,) or not np.all(np.isfinite(s)) or np.any(s < 0):
         raise ValueError("the turn-on spread must be 24 finite values >= 0")
     align = None if align_minutes is None else alignment_map(scheme, e, align_minutes,
@@ -326,8 +283,9 @@ def run_statistics(resp: Responses, rm: RunModel) -> dict:
     """Exact mean and variance of a run's indicators over the turn-on and noise draws.
 
     Without the Gauss-Markov part (closed form): with ``Z(t) = Y(t) + R(t) A`` (``R`` the
-    :func:`initial_response`), ``mean = Z pmean``, ``var = var_noise + sum_k spread_k^2
-    Z_k^2 + diag(R noise_cov R^T)``.
+    :func:`initial_response`), ``mean = Z pmean + y_enc``, ``var = var_noise + sum_k
+    spread_k^2 Z_k^2 + diag(R noise_cov R^T)`` (``y_enc``:
+    :func:`rinslib.errormodel.encoder_indicators`).
 
     Parameters
     ----------
@@ -347,6 +305,6 @@ def run_statistics(resp: Responses, rm: RunModel) -> dict:
         R = initial_response(resp.model, resp.times)
         Z = Z + R @ rm.alignment.A
         var = var + np.einsum("tij,jk,tik->ti", R, rm.alignment.noise_cov, R)
-    mean = Z @ rm.pmean
+    mean = Z @ rm.pmean + encoder_indicators(resp)
     var = var + Z ** 2 @ rm.spread ** 2
     return {"times": resp.times, "mean": mean, "var": var}

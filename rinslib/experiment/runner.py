@@ -33,7 +33,7 @@ import numpy as np
 
 from ..alignment import Alignment, AlignmentTuning, align, estimate_alignment
 from ..earth import DEFAULT_SITE, Site
-from ..errormodel import ErrorModel, parameter_vector, unit_responses
+from ..errormodel import ErrorModel, encoder_indicators, parameter_vector, unit_responses
 from ..mcresult import METRICS, MonteCarloResult
 from ..montecarlo import SimConfig, estimate_monte_carlo, run_errors, run_keys, simulate_batch
 from ..schemes import Scheme
@@ -43,8 +43,8 @@ from ..units import ARCSEC
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
 from .model import check_alignment, initial_response
 
-__all__ = ["ExperimentResult", "run_experiment", "estimate_experiment", "linear_counterpart",
-           "ATTITUDE_NAMES"]
+__all__ = ["ExperimentResult", "run_experiment", "run_campaign", "campaign_seed",
+           "estimate_experiment", "linear_counterpart", "ATTITUDE_NAMES"]
 
 ATTITUDE_NAMES = ("roll_arcsec", "pitch_arcsec", "yaw_arcsec")
 """JSON keys of the alignment errors (arcsec)."""
@@ -287,13 +287,74 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
                             tuple(r[1] for r in results), wall)
 
 
+def campaign_seed(seed: int, slot: int, schemes: int) -> int:
+    """The seed of scheme ``slot`` of a laboratory campaign (:func:`run_campaign`).
+
+    Parameters
+    ----------
+    seed : int
+        The campaign's seed (>= 0).
+    slot : int
+        The scheme's place in the campaign (0-based).
+    schemes : int
+        Schemes in the campaign.
+
+    Returns
+    -------
+    int
+        ``seed * schemes + slot``: every (campaign seed, slot) pair its own run seed.
+    """
+    return nonnegative_integer(seed, "seed") * int(schemes) + int(slot)
+
+
+def run_campaign(schemes, errors="lab", align_minutes: float = 15.0, hours: float = 24.0,
+                 seed: int = 0, turntable: Turntable | None = None, site: Site | None = None,
+                 imu_rate: float = 100.0, executor: Executor | None = None,
+                 progress=None, force: bool = False) -> list:
+    """The paper's experiment: each scheme run once, each run on its own power-on.
+
+    Scheme ``j`` gets one run with the seed :func:`campaign_seed` ``(seed, j)``, so that the
+    schemes do not share turn-on biases or noise (as runs on different days), and the
+    campaign is the same whatever the order.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+    errors : rinslib.sensors.SensorErrors or str
+        The IMU (default the ``lab`` preset).
+    align_minutes, hours : float
+        Alignment (min) and navigation (h) time per run.
+    seed : int
+        The campaign's seed.
+    turntable, site, imu_rate, executor, force
+        As for :func:`run_experiment`.
+    progress : callable, optional
+        ``progress(done_schemes)``.
+
+    Returns
+    -------
+    list of ExperimentResult
+        One (one run) per scheme, in order.
+    """
+    schemes = list(schemes)
+    out = []
+    for j, s in enumerate(schemes):
+        out.append(run_experiment(s, errors, align_minutes, hours, 1,
+                                  campaign_seed(seed, j, len(schemes)), turntable, site,
+                                  imu_rate, executor, None, force))
+        if progress is not None:
+            progress(j + 1)
+    return out
+
+
 def linear_counterpart(result: ExperimentResult, model: ErrorModel | None = None) -> np.ndarray:
     """The linear model's paths of the runs of a result, noise-free.
 
-    ``y_i(t) = Y(t) p_i + R(t) e_i``: each run's realised constant errors ``p_i`` (turn-on
-    biases included) through the unit responses, its alignment error ``e_i`` as the initial
-    attitude error (:func:`rinslib.experiment.initial_response`), at the navigation's
-    output times.
+    ``y_i(t) = Y(t) p_i + R(t) e_i + y_enc(t)``: each run's realised constant errors ``p_i``
+    (turn-on biases included) through the unit responses, its alignment error ``e_i`` as
+    the initial attitude error (:func:`rinslib.experiment.initial_response`) and the
+    attitude seen through the turntable's encoder error
+    (:func:`rinslib.errormodel.encoder_indicators`), at the navigation's output times.
 
     Parameters
     ----------
@@ -312,5 +373,5 @@ def linear_counterpart(result: ExperimentResult, model: ErrorModel | None = None
                           keep_states=False)
     P = np.array([parameter_vector(e) for e in result.run_errors])      # (runs, 24)
     R = initial_response(model, cfg.times)                              # (T, 7, 3)
-    return resp.response(P).reshape(len(P), len(cfg.times), 7) + np.einsum(
-        "tij,rj->rti", R, result.alignment_errors)
+    return (resp.response(P).reshape(len(P), len(cfg.times), 7) + encoder_indicators(resp)
+            + np.einsum("tij,rj->rti", R, result.alignment_errors))

@@ -1,9 +1,9 @@
 """Sample paths of emulated runs and the one-run-per-scheme rankings.
 
 Sampling (:meth:`Sampler.run`, compiled in :mod:`rinslib.experiment._kernel`). On the
-responses' uniform grid
-``t_k = k h`` the run's indicators (:mod:`rinslib.experiment.model`) are
-``y_k = Y_k pmean + s_k`` with the state ``s = H x`` (indicator coordinates; ``H`` is
+responses' uniform grid ``t_k = k h`` the run's indicators (:mod:`rinslib.experiment.model`)
+are ``y_k = Y_k pmean + y_enc,k + s_k`` (``y_enc``: the attitude seen through the turntable's
+encoder error, :func:`rinslib.errormodel.encoder_indicators`) with the state ``s = H x`` (indicator coordinates; ``H`` is
 invertible) of the exact discrete recursion::
 
     s_0     = (0, 0, 0, 0, e)                       e: alignment error (roll, pitch, yaw)
@@ -44,13 +44,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
-from ..errormodel import ErrorModel, Responses, input_noise_covariance, unit_responses, van_loan
+from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators,
+                          input_noise_covariance, unit_responses, van_loan)
 from ..schemes import Scheme
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
 from ._kernel import run_steps
-from .model import BIAS_COLUMNS, RunModel, check_alignment, run_model
+from .model import RunModel, check_alignment, run_model
 
 __all__ = ["CLAIM_INDICATORS", "BLOCK_EXPERIMENTS", "VARIANTS", "STEPS_PER_S", "Sampler",
            "Rankings", "rankings", "rank_maxima", "estimate_rankings"]
@@ -92,11 +93,11 @@ class Sampler:
         self.AT = (H @ Phi @ Hi).T.copy()
         self.LT = (v * np.sqrt(np.clip(w, 0.0, None))).T.copy()
         self.noisy = rm.arw > 0 or rm.vrw > 0
-        b = list(BIAS_COLUMNS)
+        b = list(BIAS_PARAMS)
         Xb = resp.X[:, :, b]                                            # (T, 7, 6)
         inc = Xb[1:] - np.einsum("ij,tjk->tik", Phi, Xb[:-1])
         self.BT = np.ascontiguousarray(np.swapaxes(np.einsum("ij,tjk->tik", H, inc), 1, 2))
-        self.D = resp.Y @ rm.pmean                                      # (T, 7) fixed errors
+        self.D = resp.Y @ rm.pmean + encoder_indicators(resp)           # (T, 7) fixed part
         other = np.setdiff1d(np.flatnonzero(rm.spread), b)
         self.other = other                                              # non-bias turn-on
         self.YoT = np.ascontiguousarray(np.swapaxes(resp.Y[:, :, other], 1, 2))
@@ -172,7 +173,7 @@ class Sampler:
             keys[i], delta[i], g0[i], s0[i, 4:7] = self.draws(seed, rid)
         if rm.alignment is not None:
             s0[:, 4:7] += rm.alignment.error(rm.pmean + delta, g0)
-        bias = np.ascontiguousarray(delta[:, list(BIAS_COLUMNS)])
+        bias = np.ascontiguousarray(delta[:, list(BIAS_PARAMS)])
         do = np.ascontiguousarray(delta[:, self.other])
         mx = np.zeros((n, 7))
         paths = np.zeros((n if keep_paths else 0, len(self.times), 7))
