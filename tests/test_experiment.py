@@ -143,6 +143,20 @@ def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch)
     assert not np.array_equal(a.maxima["null"], d.maxima["null"])
 
 
+def test_candidate_rankings_reproduce_the_rankings_for_the_catalogue_scheme():
+    """A candidate in Option 5's place shares the other slots' runs: the catalogue's own
+    Option 5 as a candidate gives exactly the rankings' numbers; another candidate differs."""
+    from rinslib.experiment import candidate_rankings
+
+    kw = dict(experiments=60, seed=8, hours=1.0)
+    r = rankings("lab", variants=("reconstructed",), **kw)
+    c = candidate_rankings([get_scheme("option5"), get_scheme("option3")], "lab", **kw)
+    assert c["joint"][0] == r.joint["reconstructed"][4]
+    assert np.array_equal(c["lowest"][0], r.lowest["reconstructed"][:, 4])
+    assert c["others"] == ["option1", "option2", "option3", "option4"]
+    assert not np.array_equal(c["lowest"][1], c["lowest"][0])
+
+
 def test_ties_share_the_credit():
     """A perfect IMU run five times: every run is identical, each option gets 1/5."""
     r = rankings("perfect", experiments=3, seed=0, variants=("null",), hours=0.5)

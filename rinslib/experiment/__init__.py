@@ -25,11 +25,11 @@ from .model import (GaussMarkov, RunModel, alignment_map, attitude_to_phi, check
 from .runner import (ATTITUDE_NAMES, ExperimentResult, campaign_seed, estimate_experiment,
                      linear_counterpart, run_campaign, run_experiment)
 from .sampling import (BLOCK_EXPERIMENTS, CLAIM_INDICATORS, STEPS_PER_S, VARIANTS, Rankings,
-                       Sampler, estimate_rankings, rank_maxima, rankings)
+                       Sampler, candidate_rankings, estimate_rankings, rank_maxima, rankings)
 
 __all__ = ["GaussMarkov", "RunModel", "alignment_map", "attitude_to_phi", "check_alignment",
            "gauss_markov", "initial_response", "run_model", "run_statistics", "BLOCK_EXPERIMENTS", "CLAIM_INDICATORS",
            "STEPS_PER_S", "VARIANTS", "Rankings", "Sampler", "estimate_rankings",
            "rank_maxima", "rankings", "ATTITUDE_NAMES", "ExperimentResult",
            "estimate_experiment", "linear_counterpart", "run_experiment", "run_campaign",
-           "campaign_seed"]
+           "campaign_seed", "candidate_rankings"]

@@ -54,7 +54,7 @@ from ._kernel import run_steps
 from .model import RunModel, check_alignment, run_model
 
 __all__ = ["CLAIM_INDICATORS", "BLOCK_EXPERIMENTS", "VARIANTS", "STEPS_PER_S", "Sampler",
-           "Rankings", "rankings", "rank_maxima", "estimate_rankings"]
+           "Rankings", "rankings", "rank_maxima", "estimate_rankings", "candidate_rankings"]
 
 CLAIM_INDICATORS = ("lon_m", "ve_mps", "vn_mps", "yaw_arcsec")
 """The four indicators in which the paper's Section 7 finds Option 5 lowest (longitude, east
@@ -302,7 +302,7 @@ class Rankings:
         return out
 
 
-def estimate_rankings(experiments: int, hours: float = 24.0, variants: int = 2,
+def estimate_rankings(experiments: int, hours: float = 24.0, variants: float = 2,
                       dt: float = 10.0, workers: int | None = None) -> dict:
     """Memory and time of :func:`rankings`, without running it.
 
@@ -312,8 +312,8 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: int = 2,
         Experiments per variant.
     hours : float
         Navigation time per run (h).
-    variants : int
-        Number of variants.
+    variants : float
+        Number of variants (five runs per experiment each; a fraction for fewer slots).
     dt : float
         Output step (s).
     workers : int, optional
@@ -334,6 +334,43 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: int = 2,
 
 def _task(sampler: Sampler, seed: int, first: int, slot: int, n: int) -> np.ndarray:
     return sampler.run(seed, [(e, slot) for e in range(first, first + n)])[0]
+
+
+def _sampler(scheme, errors, align_minutes, hours, turntable, model, spread) -> Sampler:
+    resp = unit_responses(scheme, turntable, hours, model)
+    return Sampler(resp, run_model(errors, scheme, align_minutes, turntable, model, spread))
+
+
+def _run_slots(jobs, seed: int, experiments: int, executor, progress):
+    """The maxima of ``experiments`` runs per job ``(key, sampler, slot)``, run ids
+    ``(experiment, slot)``, in blocks of :data:`BLOCK_EXPERIMENTS` over the executor."""
+    blocks = [(b * BLOCK_EXPERIMENTS, min(BLOCK_EXPERIMENTS, experiments - b * BLOCK_EXPERIMENTS))
+              for b in range(math.ceil(experiments / BLOCK_EXPERIMENTS))]
+    own = executor is None
+    if own:
+        executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
+    t0 = time.perf_counter()
+    futures = {}
+    out = {key: np.empty((experiments, 7)) for key, _, _ in jobs}
+    try:
+        for key, sampler, slot in jobs:
+            for first, n in blocks:
+                futures[key, first] = executor.submit(_task, sampler, seed, first, slot, n)
+        total, done = experiments * len(jobs), 0
+        for (key, first), fut in futures.items():
+            res = fut.result()
+            out[key][first:first + len(res)] = res
+            done += len(res)
+            if progress is not None:
+                progress(done, total)
+    except BaseException:
+        for f in futures.values():
+            f.cancel()
+        raise
+    finally:
+        if own:
+            executor.shutdown(wait=False, cancel_futures=True)
+    return out, time.perf_counter() - t0
 
 
 def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
@@ -405,40 +442,12 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
     samplers = {}
     for v in variants:
         for sc in slots[v]:
-            if sc.name not in samplers:
-                resp = unit_responses(sc, turntable, hours, model)
-                rm = run_model(errors, sc, align_minutes, turntable, model, spread)
-                samplers[sc.name] = Sampler(resp, rm)
-    blocks = [(b, min(BLOCK_EXPERIMENTS, experiments - b * BLOCK_EXPERIMENTS))
-              for b in range(math.ceil(experiments / BLOCK_EXPERIMENTS))]
-    own = executor is None
-    if own:
-        executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
-    t0 = time.perf_counter()
-    futures = {}
-    try:
-        for v in variants:
-            for j, sc in enumerate(slots[v]):
-                for b, n in blocks:
-                    futures[v, j, b] = executor.submit(_task, samplers[sc.name], seed,
-                                                      b * BLOCK_EXPERIMENTS, j, n)
-        total, done = 5 * experiments * len(variants), 0
-        maxima = {v: np.empty((experiments, 5, 7)) for v in variants}
-        for (v, j, b), fut in futures.items():
-            res = fut.result()
-            s = b * BLOCK_EXPERIMENTS
-            maxima[v][s:s + len(res), j] = res
-            done += len(res)
-            if progress is not None:
-                progress(done, total)
-    except BaseException:
-        for f in futures.values():
-            f.cancel()
-        raise
-    finally:
-        if own:
-            executor.shutdown(wait=False, cancel_futures=True)
-    seconds = time.perf_counter() - t0
+            if id(sc) not in samplers:
+                samplers[id(sc)] = _sampler(sc, errors, align_minutes, hours, turntable, model,
+                                            spread)
+    jobs = [((v, j), samplers[id(sc)], j) for v in variants for j, sc in enumerate(slots[v])]
+    out, seconds = _run_slots(jobs, seed, experiments, executor, progress)
+    maxima = {v: np.stack([out[v, j] for j in range(5)], axis=1) for v in variants}
     ranked = {v: rank_maxima(maxima[v]) for v in variants}
     name = errors if isinstance(errors, str) else "custom"
     return Rankings(experiments, seed, {v: tuple(s.name for s in slots[v]) for v in variants},
@@ -447,3 +456,79 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
                     {v: r["all7"] for v, r in ranked.items()}, maxima,
                     {"errors": name, "align_minutes": align_minutes, "hours": hours,
                      "null_scheme": null.name}, seconds)
+
+
+def candidate_rankings(candidates, errors="lab", experiments: int = 500, seed: int = 0,
+                       others=None, slot: int = 4, align_minutes: float | None = 15.0,
+                       hours: float = 24.0, turntable: Turntable | None = None,
+                       model: ErrorModel | None = None, executor: Executor | None = None,
+                       progress=None, force: bool = False) -> dict:
+    """The one-run-per-scheme rankings of many candidates for one option's place.
+
+    Each candidate takes slot ``slot`` (default Option 5's) among the four ``others``
+    (default the catalogue's other options); the others' runs are made once and shared by
+    every candidate (the same run streams ``(experiment, slot)`` as :func:`rankings`, so
+    the catalogue's own scheme as a candidate reproduces ``rankings`` exactly).
+
+    Parameters
+    ----------
+    candidates : sequence of rinslib.schemes.Scheme
+        E.g. the members of a family (:func:`rinslib.design.families.family`).
+    errors : rinslib.sensors.SensorErrors or str
+    experiments : int
+        Experiments per candidate (>= 1).
+    seed : int
+    others : sequence of rinslib.schemes.Scheme, optional
+        The four schemes of the other slots, in slot order (default the catalogue's options
+        without ``slot``).
+    slot : int
+        The candidates' slot, 0..4.
+    align_minutes, hours, turntable, model, executor, force
+        As for :func:`rankings`.
+    progress : callable, optional
+        ``progress(done, total)`` in runs.
+
+    Returns
+    -------
+    dict
+        ``names`` (candidate names), ``joint`` (C,): the probability that the candidate is
+        lowest in all of :data:`CLAIM_INDICATORS`; ``lowest`` (C, 7): lowest per indicator;
+        ``all7`` (C,); ``others`` (names), ``experiments``, ``seed``, ``seconds``.
+    """
+    experiments = positive_integer(experiments, "experiments")
+    seed = nonnegative_integer(seed, "seed")
+    hours = positive_number(hours, "hours")
+    check_alignment(align_minutes, hours)
+    candidates = list(candidates)
+    if not candidates:
+        raise ValueError("no candidate schemes")
+    if isinstance(slot, bool) or slot not in range(5):
+        raise ValueError(f"slot must be 0..4, got {slot!r}")
+    if others is None:
+        others = [get_scheme(o) for j, o in enumerate(OPTIONS) if j != slot]
+    others = list(others)
+    if len(others) != 4:
+        raise ValueError(f"four other schemes are needed, got {len(others)}")
+    check_budget(estimate_rankings(experiments, hours, (4 + len(candidates)) / 5.0,
+                                   workers=getattr(executor, "_max_workers", None)),
+                 f"the candidate rankings ({len(candidates)} candidates x {experiments} "
+                 "experiments)", "the experiments, candidates or hours", force)
+    turntable, model = turntable or Turntable(), model or ErrorModel()
+    places = [j for j in range(5) if j != slot]
+    jobs = [(("other", j), _sampler(sc, errors, align_minutes, hours, turntable, model, None),
+             j) for j, sc in zip(places, others)]
+    jobs += [(("candidate", i), _sampler(sc, errors, align_minutes, hours, turntable, model,
+                                         None), slot) for i, sc in enumerate(candidates)]
+    out, seconds = _run_slots(jobs, seed, experiments, executor, progress)
+    joint, lowest, all7 = [], [], []
+    for i in range(len(candidates)):
+        cols = {j: out["other", j] for j in places}
+        cols[slot] = out["candidate", i]
+        r = rank_maxima(np.stack([cols[j] for j in range(5)], axis=1))
+        joint.append(r["joint"][slot])
+        lowest.append(r["lowest"][:, slot])
+        all7.append(r["all7"][slot])
+    return {"names": [c.name for c in candidates], "joint": np.array(joint),
+            "lowest": np.array(lowest), "all7": np.array(all7),
+            "others": [o.name for o in others], "experiments": experiments, "seed": seed,
+            "seconds": seconds}
