@@ -37,6 +37,7 @@ from ..errormodel import ErrorModel, encoder_indicators, parameter_vector, unit_
 from ..mcresult import METRICS, MonteCarloResult
 from ..montecarlo import SimConfig, estimate_monte_carlo, run_errors, run_keys, simulate_batch
 from ..schemes import Scheme
+from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors
 from ..turntable import Turntable
 from ..units import ARCSEC
@@ -220,7 +221,8 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     seed : int
         Seed (>= 0) of the runs' keys.
     turntable : rinslib.turntable.Turntable, optional
-        Default :class:`~rinslib.turntable.Turntable` (assumed timing).
+        Default the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the
+        paper's rate resolution, an assumed encoder error, the assumed timing).
     site : rinslib.earth.Site, optional
         Default :data:`rinslib.earth.DEFAULT_SITE` (assumed).
     imu_rate : float
@@ -251,7 +253,8 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     hours = positive_number(hours, "hours")
     minutes = check_alignment(align_minutes, hours)
     spec = SensorErrors.from_json(errors)
-    cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate, turntable=turntable,
+    cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate,
+                    turntable=lab_turntable() if turntable is None else turntable,
                     site=DEFAULT_SITE if site is None else site)
     check_budget(estimate_experiment(cfg, runs, minutes, getattr(executor, "_max_workers", None)),
                  f"the experiment ({runs} runs of {minutes:g} min + {hours:g} h)",

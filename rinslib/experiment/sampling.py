@@ -47,6 +47,7 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators,
                           input_noise_covariance, unit_responses, van_loan)
 from ..schemes import Scheme
+from ..sensor_presets import lab_turntable
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
@@ -400,6 +401,8 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
     hours : float
         Navigation time per run (h).
     turntable : rinslib.turntable.Turntable, optional
+        Default the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the
+        paper's rate resolution, an assumed encoder error, the assumed timing).
     model : rinslib.errormodel.ErrorModel, optional
     executor : concurrent.futures.Executor, optional
         Default a thread pool with one thread per core.
@@ -433,7 +436,7 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
                                    workers=getattr(executor, "_max_workers", None)),
                  f"the rankings ({experiments} experiments x {len(variants)} variants)",
                  "the experiments or hours", force)
-    turntable, model = turntable or Turntable(), model or ErrorModel()
+    turntable, model = turntable or lab_turntable(), model or ErrorModel()
     five = [get_scheme(o) for o in OPTIONS] if schemes is None else list(schemes)
     if len(five) != 5:
         raise ValueError(f"an experiment compares five schemes, got {len(five)}")
@@ -513,7 +516,7 @@ def candidate_rankings(candidates, errors="lab", experiments: int = 500, seed: i
                                    workers=getattr(executor, "_max_workers", None)),
                  f"the candidate rankings ({len(candidates)} candidates x {experiments} "
                  "experiments)", "the experiments, candidates or hours", force)
-    turntable, model = turntable or Turntable(), model or ErrorModel()
+    turntable, model = turntable or lab_turntable(), model or ErrorModel()
     places = [j for j in range(5) if j != slot]
     jobs = [(("other", j), _sampler(sc, errors, align_minutes, hours, turntable, model, None),
              j) for j, sc in zip(places, others)]
