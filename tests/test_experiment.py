@@ -257,7 +257,7 @@ def test_rankings_command_json_is_clean_and_complete(capsys, tmp_path):
     (["--align-min", "0"], "--align-min"), (["--align-min", "nan"], "--align-min"),
     (["--hours", "0.1"], "--align-min"), (["--hours", "nan"], "--hours"),
     (["--seed", "-1"], "--seed"), (["--null-scheme", "nope"], "--null-scheme"),
-    (["--preset", "nope"], "--preset")])
+    (["--preset", "nope"], "--preset"), (["--experiments", "10000000"], "--experiments")])
 def test_rankings_command_refuses_bad_input_in_one_line(argv, option, capsys):
     rc, out, err = _main(["rankings"] + argv, capsys)
     assert rc == 2 and out == ""
@@ -290,7 +290,8 @@ def test_experiment_command_has_the_simulate_shape_plus_alignment(capsys):
     (["--align-min", "0"], "--align-min"), (["--align-min", "-3"], "--align-min"),
     (["--align-min", "nan"], "--align-min"), (["--hours", "0.2"], "--align-min"),
     (["--hours", "nan"], "--hours"), (["--runs", "0"], "--runs"), (["--runs", "-1"], "--runs"),
-    (["--seed", "-4"], "--seed"), (["--metric", "mean"], "--metric")])
+    (["--seed", "-4"], "--seed"), (["--metric", "mean"], "--metric"),
+    (["--runs", "100000"], "--runs")])
 def test_experiment_command_refuses_bad_input_in_one_line(argv, option, capsys):
     rc, out, err = _main(["experiment", "--scheme", "option1"] + argv, capsys)
     assert rc == 2 and out == ""

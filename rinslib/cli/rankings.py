@@ -156,11 +156,17 @@ def run(args) -> int:
     except ValueError as exc:
         raise ValueError(str(exc).replace("--scheme", "--null-scheme", 1)) from None
     tt = lab_turntable_from_args(args)
+    from ..validation import ResourceLimitError
+
     with Progress(args, total=5 * n * len(VARIANTS), unit="run", desc="rankings") as bar, \
             blame_imu(args):
-        res = rankings(errors, experiments=n, seed=seed, null_scheme=null,
-                       align_minutes=minutes, hours=hours, turntable=tt,
-                       progress=bar.to if bar.active else None, force=args.force)
+        try:
+            res = rankings(errors, experiments=n, seed=seed, null_scheme=null,
+                           align_minutes=minutes, hours=hours, turntable=tt,
+                           progress=bar.to if bar.active else None, force=args.force)
+        except ResourceLimitError as exc:
+            raise ValueError(str(exc).replace("reduce the experiments or hours",
+                                              "reduce --experiments or --hours")) from None
     res.settings["errors"] = label
     obj = res.to_dict()
     if args.out:

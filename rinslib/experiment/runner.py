@@ -257,7 +257,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
                     turntable=lab_turntable() if turntable is None else turntable,
                     site=DEFAULT_SITE if site is None else site)
     check_budget(estimate_experiment(cfg, runs, minutes, getattr(executor, "_max_workers", None)),
-                 f"the experiment ({runs} runs of {minutes:g} min + {hours:g} h)",
+                 f"the experiment ({runs} run(s) of {minutes:g} min + {hours:g} h)",
                  "the runs, hours or IMU rate", force)
     tuning = AlignmentTuning.from_errors(spec, cfg.earth)
     keys, _ = run_keys(seed, runs)
