@@ -22,12 +22,12 @@ SMALL = ["gyro_mis_yz", "gyro_mis_zy", "gyro_bias_x", "accel_bias_y", "gyro_sf_z
 
 @pytest.fixture(scope="module")
 def resp3():
-    return unit_responses(get_scheme("option3"), hours=6.0, model=MODEL, keep_states=False)
+    return unit_responses(get_scheme("option3"), hours=3.0, model=MODEL, keep_states=False)
 
 
 @pytest.fixture(scope="module")
 def resp5():
-    return unit_responses(get_scheme("option5"), hours=6.0, model=MODEL, keep_states=False)
+    return unit_responses(get_scheme("option5"), hours=3.0, model=MODEL, keep_states=False)
 
 
 @pytest.fixture(scope="module")
@@ -154,8 +154,6 @@ def test_every_start_matches_the_model_run_from_that_start():
     from rinslib.errormodel.propagation import unit_responses_all_starts
 
     s = get_scheme("option3")
-    if not hasattr(s, "with_start"):
-        pytest.skip("Scheme.with_start is not available")
     for sch in (s, s.with_inner_axis("x")):
         for k, r in unit_responses_all_starts(sch, hours=3.0, model=MODEL, starts=[1, 5, 16]):
             ref = unit_responses(sch.with_start(k), hours=3.0, model=MODEL, keep_states=False)
@@ -170,3 +168,151 @@ def test_bad_starts_are_refused():
     for bad in ([0], [17], [True], []):
         with pytest.raises(ValueError, match="starts must be integers in 1..16"):
             unit_responses_all_starts(s, hours=1.0, starts=bad)
+
+
+# -- the envelope ---------------------------------------------------------------------------
+SMALL_TIMINGS = (("dwell", 60.0), ("cycle", 4480.0))
+
+
+def _catalogue_families(names=("option1", "option5")):
+    return {o: [("catalogue", 1.0, get_scheme(o))] for o in names}
+
+
+@pytest.fixture(scope="module")
+def small_env():
+    from concurrent.futures import ThreadPoolExecutor
+
+    from rinslib.envelope import evaluate_envelope
+
+    with ThreadPoolExecutor(max_workers=2) as ex:
+        return evaluate_envelope(options=("option1", "option5"),
+                                 families=_catalogue_families(), timings=SMALL_TIMINGS,
+                                 executor=ex, hours=1.0)
+
+
+def test_envelope_values_are_the_models_at_each_start(small_env):
+    """One configuration recomputed directly: unit_responses of the started scheme on the
+    equal-cycle turntable, the sign extremes, the case-b statistic; and start 1 equals the
+    existing timing sweep (studies.sweep: a_max_rms, b_max_rms)."""
+    from rinslib.envelope import timing_turntable
+    from rinslib.errormodel import statistics
+    from rinslib.studies import sweep
+
+    env = small_env
+    s = get_scheme("option1")
+    tt = timing_turntable(s, "cycle", 4480.0)
+    cfg = env.configs["option1"]
+    for k in (1, 7):
+        row = cfg.index(("catalogue", "option1", k))
+        for q, preset in enumerate(env.presets):
+            p = parameter_vector(preset)
+            arw, vrw = noise_levels(preset)
+            r = unit_responses(s.with_start(k), tt, hours=1.0, model=MODEL, keep_states=False)
+            vn = noise_indicator_var(MODEL, r.times, arw, vrw)
+            e = sign_extremes(r, p, noise_var=vn, best_terms=8, coarse=6)
+            b = np.sqrt(statistics(r, np.zeros(24), arw, vrw, "b", sigma=np.abs(p)).var)
+            got = env.values["option1"][row, q, 1]                      # (4, 7)
+            np.testing.assert_allclose(got[1], e["worst"], rtol=1e-4)
+            np.testing.assert_allclose(got[3], b.max(axis=0), rtol=1e-4)
+            assert np.all(got[2] <= got[0] * (1 + 1e-12)) and np.all(got[0] <= got[1])
+            if k == 1:
+                sw = sweep(s, [tt], preset, hours=1.0, model=MODEL)
+                np.testing.assert_allclose(got[0], sw["a_max_rms"][0], rtol=1e-9)
+                np.testing.assert_allclose(got[3], sw["b_max_rms"][0], rtol=1e-9)
+
+
+def test_envelope_is_the_same_for_any_worker_count(small_env):
+    from concurrent.futures import ThreadPoolExecutor
+
+    from rinslib.envelope import evaluate_envelope
+
+    kw = dict(options=("option1", "option3"), timings=SMALL_TIMINGS, hours=0.5,
+              families=_catalogue_families(("option1", "option3")))
+    with ThreadPoolExecutor(max_workers=1) as ex:
+        env1 = evaluate_envelope(executor=ex, **kw)
+    with ThreadPoolExecutor(max_workers=3) as ex:
+        env3 = evaluate_envelope(executor=ex, **kw)
+    for o in env1.options:
+        assert np.array_equal(env3.values[o], env1.values[o], equal_nan=True)
+        assert np.array_equal(env3.best_signs[o], env1.best_signs[o])
+    assert small_env.n_configs == (16 + 64) * 2 * 2 * 4
+
+
+def test_envelope_through_a_dask_executor():
+    """A dask.distributed client's executor (worker processes, tasks pickled): identical."""
+    distributed = pytest.importorskip("distributed")
+    from rinslib.envelope import evaluate_envelope
+
+    fams = _catalogue_families(("option1",))
+    kw = dict(options=("option1",), families=fams, timings=(("dwell", 60.0),),
+              presets=("calibrated",), hours=0.5)
+    ref = evaluate_envelope(**kw)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        got = evaluate_envelope(executor=client.get_executor(), **kw)
+    assert np.array_equal(got.values["option1"], ref.values["option1"])
+
+
+def test_summary_and_shares_by_brute_force():
+    """Shares of the sub-claims against enumeration of every tuple of configurations
+    (one per option) with their weights, on random indicator values."""
+    from rinslib.envelope import setting_probability
+
+    rng = np.random.default_rng(5)
+    xs = [rng.lognormal(size=(n, 7)) for n in (4, 3, 5)]
+    ws = [rng.random(n) for n in (4, 3, 5)]
+    ws = [w / w.sum() for w in ws]
+    x5 = rng.lognormal(size=(6, 7)) * 0.15
+    w5 = np.full(6, 1 / 6)
+    brute = 0.0
+    for a in range(6):
+        for b in range(4):
+            for c in range(3):
+                for d in range(5):
+                    ok = all(np.all(x5[a] < x[i]) for x, i in zip(xs, (b, c, d)))
+                    brute += w5[a] * ws[0][b] * ws[1][c] * ws[2][d] * ok
+    got = setting_probability(x5, w5, list(zip(xs, ws)), range(7))
+    assert got == pytest.approx(brute, abs=1e-12) and 0 < got < 1
+    pair = setting_probability(x5, w5, [(xs[0], ws[0])], (1, 2, 6), 0.7)
+    brute = sum(w5[a] * ws[0][b] * np.all(x5[a, [1, 2, 6]] < 0.7 * xs[0][b, [1, 2, 6]])
+                for a in range(6) for b in range(4))
+    assert pair == pytest.approx(brute, abs=1e-12)
+
+
+def test_claim_shares_and_summary_of_an_envelope(small_env):
+    from rinslib.envelope import claim_shares
+
+    sh = claim_shares(small_env)
+    assert set(sh) == {"pv_60_below_option1"}          # options 2 and 4 are not in it
+    grid = sh["pv_60_below_option1"]["by_setting"]
+    assert grid.shape == (2, 2, 4) and np.all((grid >= 0) & (grid <= 1))
+    sm = small_env.summary()["option5"]
+    v = small_env.values["option5"]
+    assert np.array_equal(sm["min"], v.min(axis=0)) and np.array_equal(sm["max"], v.max(axis=0))
+    assert np.all((sm["min"] <= sm["median"]) & (sm["median"] <= sm["max"]))
+
+
+# -- nonlinear spot checks ------------------------------------------------------------------
+def test_spot_check_of_a_short_case():
+    """The worst case-a point of option 1 (0.5 h) in the nonlinear simulation (3 runs,
+    20 Hz): the run-mean path within the cross-validation tolerance of the linear model
+    (beyond three standard errors of the noise), whose indicator is the envelope's value;
+    the signed errors carry the pattern."""
+    pytest.importorskip("rinslib.montecarlo")
+    from rinslib.envelope import evaluate_envelope
+    from rinslib.envelope.spot import TOLERANCE, envelope_extremes, signed_errors, spot_check
+
+    env = evaluate_envelope(options=("option1",), families=_catalogue_families(("option1",)),
+                            timings=(("dwell", 60.0),), presets=("default",), hours=0.5)
+    points = envelope_extremes(env)
+    assert [p["which"] for p in points] == ["best", "worst"]
+    worst = points[1]
+    assert worst["case"] == "a-worst" and worst["value"] == np.nanmax(env.values["option1"][..., 0])
+    e = signed_errors(worst["preset"], worst["signs"])
+    np.testing.assert_array_equal(parameter_vector(e), P_DEFAULT * worst["signs"])
+    r = spot_check(env, worst, runs=3, hours=0.5, imu_rate=20.0)
+    assert r["confirmed"] and np.all(r["rel_beyond_noise"] < TOLERANCE), r["rel_beyond_noise"]
+    assert r["linear"][0] == pytest.approx(worst["value"], rel=0.01)
+    with pytest.raises(ValueError, match="signs"):
+        signed_errors("default", np.zeros(24))

@@ -1,13 +1,21 @@
 """Envelope evaluation: the paper's claims judged over what the paper does not state.
 
-Built on the exact linear error model (:mod:`rinslib.errormodel`). The sign patterns of the
+Built on the exact linear error model (:mod:`rinslib.errormodel`): the sign patterns of the
 constant sensor errors (:mod:`rinslib.envelope.signs`: the worst pattern exactly, the best
-with a stated error bound).
+with a stated error bound), the envelope over reconstruction families, start phases,
+timings, presets and cases (:mod:`rinslib.envelope.evaluate`) and the share of it in which
+each sub-claim of claim 6 holds (:mod:`rinslib.envelope.claims`).
 """
 from __future__ import annotations
 
+from .claims import SUB_CLAIMS, claim_shares, setting_probability
+from .evaluate import (CASES, DEFAULT_SAMPLE, PRESETS, SETTING_CASES, TIMINGS, Envelope,
+                       configurations, evaluate_envelope, option_members, timing_turntable)
 from .signs import (BEST_TERMS, CANDIDATES, COARSE, extremes, pattern_share, sign_extremes,
                     vary_mask)
 
 __all__ = ["sign_extremes", "pattern_share", "extremes", "vary_mask", "BEST_TERMS",
-           "COARSE", "CANDIDATES"]
+           "COARSE", "CANDIDATES", "evaluate_envelope", "Envelope", "configurations",
+           "option_members", "timing_turntable", "TIMINGS", "PRESETS", "CASES",
+           "SETTING_CASES", "DEFAULT_SAMPLE", "claim_shares", "setting_probability",
+           "SUB_CLAIMS"]

@@ -25,9 +25,9 @@ Best pattern (bounded). ``min_s J(s)`` is a min-max over ``2^n`` patterns. Per i
   with ``c`` the enumerated part, and ``best_lower`` is the minimum of that over the
   enumerated patterns (taken on every ``coarse``-th output time, a subset, so it stays a
   lower bound);
-* achieved value: for the ``candidates`` enumerated patterns with the lowest
-  ``max_t sqrt(c^2 + v)``, the remaining signs are chosen greedily (largest term first,
-  the sign that lowers the running maximum), and the pattern is evaluated exactly on every
+* achieved value: for the ``candidates`` enumerated patterns with the lowest bound, the
+  remaining signs are chosen greedily (largest term first, the sign that lowers the
+  running maximum on the coarse times), and the pattern is evaluated exactly on every
   output time; ``best`` is the lowest of these and ``best_signs`` its pattern.
 
 So ``best_lower <= min_s J(s) <= best`` and ``best - best_lower`` is the error bound of
@@ -127,7 +127,8 @@ def _check_inputs(Y, pvecs, noise_var):
 
 
 def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
-             coarse: int = COARSE, candidates: int = CANDIDATES, best: bool = True) -> dict:
+             coarse: int = COARSE, candidates: int = CANDIDATES, best: bool = True,
+             noise_var_stack=None) -> dict:
     """Default, worst and best sign pattern of case a from unit responses (array level).
 
     The method (exact worst, bounded best) is given in the module docstring.
@@ -152,6 +153,8 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
         Enumerated patterns completed and evaluated exactly (>= 1).
     best : bool
         ``False`` skips the best pattern (its keys are then absent).
+    noise_var_stack : array_like, optional
+        (Q, T, 7): a noise variance per parameter vector instead of ``noise_var``.
 
     Returns
     -------
@@ -167,6 +170,10 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
         For arrays of the wrong shape, non-finite values or bad settings.
     """
     Y, P, V, single = _check_inputs(Y, pvecs, noise_var)
+    Vs = [V] * len(P) if noise_var_stack is None else [
+        _check_inputs(Y, P, v)[2] for v in np.asarray(noise_var_stack, dtype=float)]
+    if len(Vs) != len(P):
+        raise ValueError("noise_var_stack must hold one (T, 7) variance per parameter vector")
     for name, val, lo, hi in (("best_terms", best_terms, 1, _MAX_TERMS), ("coarse", coarse, 1, None),
                               ("candidates", candidates, 1, None)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or val < lo or \
@@ -179,11 +186,15 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
     if best:
         out.update(best=[], best_lower=[], best_signs=[])
     absY = np.abs(Y)
-    for p in P:
+    Yt = np.ascontiguousarray(Y.transpose(1, 0, 2)) if best else None   # (7, T, 24)
+    for p, V in zip(P, Vs):
         v = vary & (p != 0)
-        fixed = Y[:, :, ~v] @ p[~v]                                     # (T, 7)
-        mean = fixed + Y[:, :, v] @ p[v]
-        A = np.abs(fixed) + absY[:, :, v] @ np.abs(p[v])
+        if v.all():  # the usual case: no copies of Y
+            fixed, mean, A = np.zeros((Y.shape[0], 7)), Y @ p, absY @ np.abs(p)
+        else:
+            fixed = Y[:, :, ~v] @ p[~v]                                 # (T, 7)
+            mean = fixed + Y[:, :, v] @ p[v]
+            A = np.abs(fixed) + absY[:, :, v] @ np.abs(p[v])
         out["default"].append(np.sqrt(mean ** 2 + V).max(axis=0))
         J = A ** 2 + V
         tstar = J.argmax(axis=0)
@@ -193,57 +204,64 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
         sg = np.where(f_at < 0, -1.0, 1.0)[:, None] * np.where(W_at < 0, -1.0, 1.0)
         out["worst_signs"].append(np.where(v[None, :], sg, 1.0))
         if best:
-            b, lo, s = _best(Y, p, V, v, fixed, best_terms, coarse, candidates)
+            b, lo, sgn = _best(Y, Yt, p, V, v, fixed, best_terms, coarse, candidates)
             out["best"].append(b)
             out["best_lower"].append(lo)
-            out["best_signs"].append(s)
+            out["best_signs"].append(sgn)
     res = {k: np.array(x) for k, x in out.items()}
     return {k: x[0] for k, x in res.items()} if single else res
 
 
-def _best(Y, p, V, v, fixed, m_max, q, n_cand):
-    """Best pattern per indicator: (value (7,), lower bound (7,), signs (7, 24))."""
+def _best(Y, Yt, p, V, v, fixed, m_max, q, n_cand):
+    """Best pattern per indicator: (value (7,), lower bound (7,), signs (7, 24)); the
+    enumeration, the greedy completion and the exact evaluation vectorised over the seven
+    indicators."""
     idx_v = np.flatnonzero(v)
     n = len(idx_v)
-    best = np.empty(7)
-    lower = np.empty(7)
     signs = np.ones((7, len(PARAMS)))
-    Wc = (Y[::q][:, :, idx_v] * p[idx_v])                               # (Tc, 7, n)
-    Vc = V[::q]
-    fc = fixed[::q]
-    for i in range(7):
-        a = Wc[:, i, :].T                                               # (n, Tc)
-        if n == 0:
-            val = math.sqrt(float((fixed[:, i] ** 2 + V[:, i]).max()))
-            best[i] = lower[i] = val
-            continue
-        order = np.argsort(-np.abs(a).max(axis=1), kind="stable")
-        m = min(m_max, n)
-        top, rest = order[:m], order[m:]
-        symmetric = not np.any(fc[:, i])
-        S = _patterns(m, symmetric)                                     # (NP, m)
-        C = S @ a[top] + fc[None, :, i]                                  # (NP, Tc)
-        R = np.abs(a[rest]).sum(axis=0)                                 # (Tc,)
-        centre = (C ** 2 + Vc[None, :, i]).max(axis=1)
-        low = (np.maximum(np.abs(C) - R[None, :], 0.0) ** 2 + Vc[None, :, i]).max(axis=1)
-        lower[i] = math.sqrt(float(low.min()))
-        cand = np.argsort(centre, kind="stable")[:n_cand]
-        # complete each candidate greedily, largest remaining term first (coarse grid)
-        cur = C[cand]                                                   # (c, Tc)
-        full = np.zeros((len(cand), n))
-        full[:, top] = S[cand]
-        for k in rest:
-            plus = ((cur + a[k]) ** 2 + Vc[None, :, i]).max(axis=1)
-            minus = ((cur - a[k]) ** 2 + Vc[None, :, i]).max(axis=1)
-            sk = np.where(minus < plus, -1.0, 1.0)
-            full[:, k] = sk
-            cur = cur + sk[:, None] * a[k][None, :]
-        # exact evaluation on every output time
-        x = fixed[:, i][:, None] + (Y[:, i, idx_v] * p[idx_v]) @ full.T  # (T, c)
-        J = np.sqrt((x ** 2 + V[:, i][:, None]).max(axis=0))
-        j = int(np.argmin(J))
-        best[i] = J[j]
-        signs[i, idx_v] = full[j]
+    if n == 0:
+        val = np.sqrt((fixed ** 2 + V).max(axis=0))
+        return val, val.copy(), signs
+    allv = n == len(PARAMS)
+    Wc = np.ascontiguousarray(((Y[::q] * p) if allv else (Y[::q][:, :, idx_v] * p[idx_v]))
+                              .transpose(1, 2, 0))                      # (7, n, Tc)
+    Vc = V[::q].T[:, None, :]                                           # (7, 1, Tc)
+    fc = fixed[::q].T[:, None, :] if np.any(fixed) else 0.0
+    order = np.argsort(-np.abs(Wc).max(axis=2), axis=1, kind="stable")  # (7, n)
+    m = min(m_max, n)
+    top, rest = order[:, :m], order[:, m:]
+    S = _patterns(m, symmetric=not np.any(fixed))                       # (NP, m)
+    A_top = np.take_along_axis(Wc, top[:, :, None], axis=1)             # (7, m, Tc)
+    A_rest = np.take_along_axis(Wc, rest[:, :, None], axis=1)           # (7, n - m, Tc)
+    R = np.abs(A_rest).sum(axis=1)[:, None, :]
+    C = S[None] @ A_top                                                 # (7, NP, Tc)
+    C += fc
+    np.abs(C, out=C)                                 # in place: max(|c| - R, 0)^2 + v
+    C -= R
+    np.maximum(C, 0.0, out=C)
+    C *= C
+    C += Vc
+    low = C.max(axis=2)                                                 # (7, NP)
+    lower = np.sqrt(low.min(axis=1))
+    cand = np.argsort(low, axis=1, kind="stable")[:, :n_cand]            # (7, c)
+    cur = S[cand] @ A_top + fc                                          # (7, c, Tc)
+    sk = np.ones((7, cand.shape[1], n - m))
+    for j in range(n - m):  # greedy completion, largest remaining term first
+        a = A_rest[:, j:j + 1, :]                                       # (7, 1, Tc)
+        minus = ((cur - a) ** 2 + Vc).max(axis=2) < ((cur + a) ** 2 + Vc).max(axis=2)
+        sk[:, :, j][minus] = -1.0
+        cur += sk[:, :, j:j + 1] * a
+    full = np.zeros((7, cand.shape[1], n))                              # signs, varied terms
+    np.put_along_axis(full, np.broadcast_to(top[:, None, :], (7, cand.shape[1], m)),
+                      S[cand], axis=2)
+    np.put_along_axis(full, np.broadcast_to(rest[:, None, :], sk.shape), sk, axis=2)
+    # exact evaluation on every output time: x (7, T, c)
+    x = (Yt if allv else Yt[:, :, idx_v]) @ (full * p[idx_v]).transpose(0, 2, 1)
+    x += fixed.T[:, :, None]
+    J = np.sqrt((x ** 2 + V.T[:, :, None]).max(axis=1))                # (7, c)
+    j = np.argmin(J, axis=1)
+    best = J[np.arange(7), j]
+    signs[:, idx_v] = full[np.arange(7), j]
     return best, np.minimum(lower, best), signs
 
 

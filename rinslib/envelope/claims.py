@@ -1,0 +1,133 @@
+"""The share of the envelope in which each sub-claim of the paper's claim 6 holds.
+
+Claim 6 (the conventions chapter, "Claims tested"): Option 5 is the lowest of the five in
+every indicator; its position and velocity errors are more than 60 % below Option 1's; its
+longitude, east-velocity and yaw errors are more than 30 % below Option 2's and below
+Option 4's (:data:`SUB_CLAIMS`).
+
+Share (exact, no sampling). Within one setting (preset, timing, case column of
+:class:`rinslib.envelope.evaluate.Envelope`), draw one configuration (family, member, start)
+of each option independently with the envelope's weights (uniform within a family, the
+option's families equal; configurations whose timing cannot be set are left out and the
+weights renormalised). The sub-claim's probability is, for a comparison with one other
+option ``o``, ``sum_{c5, co} w_c5 w_co [claim holds for (c5, co)]``; for "lowest in every
+indicator" the other options are independent given ``c5``, so it is
+``sum_c5 w_c5 prod_o sum_co w_co [x_c5,i < x_co,i for every i]``. The share over the
+envelope is the mean of these probabilities over the settings (each setting weighted
+equally); :func:`claim_shares` also gives them per setting, per preset and per case column.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["SUB_CLAIMS", "claim_shares", "setting_probability"]
+
+SUB_CLAIMS = {
+    "lowest": {"text": "Option 5 lowest of the five in every indicator",
+               "others": ("option1", "option2", "option3", "option4"),
+               "indicators": (0, 1, 2, 3, 4, 5, 6), "factor": 1.0},
+    "pv_60_below_option1": {"text": "position and velocity errors more than 60 % below "
+                                    "Option 1", "others": ("option1",),
+                            "indicators": (0, 1, 2, 3), "factor": 0.4},
+    "lon_ve_yaw_30_below_option2": {"text": "longitude, east velocity and yaw more than 30 % "
+                                            "below Option 2", "others": ("option2",),
+                                    "indicators": (1, 2, 6), "factor": 0.7},
+    "lon_ve_yaw_30_below_option4": {"text": "longitude, east velocity and yaw more than 30 % "
+                                            "below Option 4", "others": ("option4",),
+                                    "indicators": (1, 2, 6), "factor": 0.7},
+}
+"""The sub-claims of claim 6: the other options compared, the indicators (indices into
+:data:`rinslib.units.INDICATORS`) and the factor: the claim holds when ``x_5 < factor *
+x_other`` in every listed indicator, against every listed option."""
+
+
+def _finite(x, w):
+    ok = np.all(np.isfinite(x), axis=1)
+    w = np.where(ok, w, 0.0)
+    total = w.sum()
+    return x, (w / total if total > 0 else w), total > 0
+
+
+def setting_probability(cand, cand_w, others, indicators, factor: float = 1.0) -> float:
+    """Probability that the candidate is below ``factor`` times every other option.
+
+    Parameters
+    ----------
+    cand : array_like
+        (C, 7) the candidate's indicators (SI) at one setting, one row per configuration.
+    cand_w : array_like
+        (C,) weights of the candidate's configurations.
+    others : sequence of (array_like, array_like)
+        ``(x (Co, 7), w (Co,))`` of each other option at the same setting.
+    indicators : sequence of int
+        Indicator indices compared.
+    factor : float
+        The claim is ``cand_i < factor * other_i`` for every listed indicator and option.
+
+    Returns
+    -------
+    float
+        The probability in [0, 1] over independent weighted draws of one configuration per
+        option (NaN when an option has no finite configuration).
+    """
+    idx = list(indicators)
+    x, w, ok = _finite(np.asarray(cand, float), np.asarray(cand_w, float))
+    if not ok:
+        return float("nan")
+    prob = np.ones(len(x))
+    for xo, wo in others:
+        xo, wo, ok = _finite(np.asarray(xo, float), np.asarray(wo, float))
+        if not ok:
+            return float("nan")
+        holds = np.all(x[:, None, idx] < factor * xo[None, :, idx], axis=2)  # (C, Co)
+        prob *= holds @ wo
+    return float(w @ prob)
+
+
+def claim_shares(env, candidate: str = "option5") -> dict:
+    """The share of the envelope in which each sub-claim of claim 6 holds (module docstring).
+
+    Parameters
+    ----------
+    env : rinslib.envelope.evaluate.Envelope
+    candidate : str
+        The option claimed best.
+
+    Returns
+    -------
+    dict
+        ``{sub-claim: {"text", "share" (mean over the settings), "by_setting" (P, G, K)
+        array, "by_preset" {preset: share}, "by_case" {case column: share},
+        "holds_everywhere" (bool: probability 1 in every setting), "fails_everywhere"}}``
+        for the sub-claims of :data:`SUB_CLAIMS` whose options are all in the envelope.
+
+    Raises
+    ------
+    ValueError
+        If the candidate is not in the envelope.
+    """
+    if candidate not in env.options:
+        raise ValueError(f"the candidate {candidate!r} is not in the envelope")
+    vc, wc = env.values[candidate], env.weights[candidate]
+    P, G, K = vc.shape[1:4]
+    out = {}
+    for key, spec in SUB_CLAIMS.items():
+        if not all(o in env.options for o in spec["others"]):
+            continue
+        grid = np.full((P, G, K), np.nan)
+        for p in range(P):
+            for g in range(G):
+                for k in range(K):
+                    grid[p, g, k] = setting_probability(
+                        vc[:, p, g, k], wc,
+                        [(env.values[o][:, p, g, k], env.weights[o]) for o in spec["others"]],
+                        spec["indicators"], spec["factor"])
+        out[key] = {"text": spec["text"], "share": float(np.nanmean(grid)),
+                    "by_setting": grid,
+                    "by_preset": {pr: float(np.nanmean(grid[i])) for i, pr in
+                                  enumerate(env.presets)},
+                    "by_case": {c: float(np.nanmean(grid[:, :, i])) for i, c in
+                                enumerate(env.cases)},
+                    "holds_everywhere": bool(np.nanmin(grid) == 1.0),
+                    "fails_everywhere": bool(np.nanmax(grid) == 0.0)}
+    return out
