@@ -3,7 +3,7 @@ against the nonlinear Monte Carlo, with enough runs that the sampling error is w
 2 %, and the cost of the Gauss-Markov covariance.
 
 Usage: ``python benchmarks/bench_lab_model.py [--json] [--runs N] [--hours H]
-[--scheme S] [--imu-rate HZ] [--case a|b] [--imu lab]``.
+[--scheme S] [--imu-rate HZ] [--case a|b] [--imu lab] [--seed N]``.
 
 * ``std_ratio``: per indicator, at three times (a third, two thirds and the end of the
   run), the standard deviation over the Monte Carlo runs divided by the linear model's
@@ -27,7 +27,7 @@ import numpy as np
 
 
 def run(runs: int = 16384, hours: float = 1.0, scheme: str = "option5", imu_rate: float = 50.0,
-        case: str = "a", imu: str = "lab") -> dict:
+        case: str = "a", imu: str = "lab", seed: int = 0) -> dict:
     from rinslib import errormodel as em
     from rinslib import get_scheme
     from rinslib.catalogue import OPTIONS
@@ -39,7 +39,7 @@ def run(runs: int = 16384, hours: float = 1.0, scheme: str = "option5", imu_rate
     s = get_scheme(scheme)
     cfg = SimConfig(s, hours=hours, imu_rate=imu_rate)
     t0 = time.perf_counter()
-    mc = run_monte_carlo(cfg, errors, runs=runs, seed=0, case=case, force=True)
+    mc = run_monte_carlo(cfg, errors, runs=runs, seed=seed, case=case, force=True)
     mc_s = time.perf_counter() - t0
     t0 = time.perf_counter()
     resp = em.unit_responses(s, hours=hours, times=np.r_[0.0, cfg.times])
@@ -61,7 +61,7 @@ def run(runs: int = 16384, hours: float = 1.0, scheme: str = "option5", imu_rate
         em.markov_covariance(r24, *em.markov_terms(SensorErrors.from_preset("lab")))
         mk[o] = time.perf_counter() - t0
     return {"scheme": scheme, "hours": hours, "imu_rate": imu_rate, "case": case, "imu": imu,
-            "runs": runs, "std_ratio": ratio, "max_std_dev_pct": 100 * dev,
+            "seed": seed, "runs": runs, "std_ratio": ratio, "max_std_dev_pct": 100 * dev,
             "se_std_pct": 100 / math.sqrt(2 * (runs - 1)), "mean_dev_pct": 100 * mdev,
             "se_mean_pct": 100 / math.sqrt(runs), "mc_s": mc_s, "linear_s": lin_s,
             "markov_24h_s": mk}
@@ -76,8 +76,9 @@ def main(argv=None) -> int:
     p.add_argument("--imu-rate", dest="imu_rate", type=float, default=50.0)
     p.add_argument("--case", choices=("a", "b"), default="a")
     p.add_argument("--imu", default="lab")
+    p.add_argument("--seed", type=int, default=0)
     a = p.parse_args(argv)
-    res = run(a.runs, a.hours, a.scheme, a.imu_rate, a.case, a.imu)
+    res = run(a.runs, a.hours, a.scheme, a.imu_rate, a.case, a.imu, a.seed)
     if a.json:
         print(json.dumps(res, indent=2))
     else:
