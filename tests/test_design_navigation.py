@@ -94,10 +94,14 @@ def _selected_terms(tm, table, R):
             and np.abs(tm["end"][:, j]).max() < 1e-9 * emax]
 
 
-@pytest.mark.parametrize("name,dwell", [("option1", 60.0), ("option3", 60.0),
-                                        ("option3", 10.0), ("option4", 10.0)])
-def test_mean_residual_predicts_the_linear_model_24h_position_error(name, dwell):
-    s = get_scheme(name)
+S16 = "A C B D C A D B D B C A B D A C"                   # 16 x 180 deg, cancelling
+S32 = "E E G G F F H H H H F F G G E E " * 2              # 32 x 90 deg, 16-blocks cancel
+
+
+@pytest.mark.parametrize("seq,dwell", [("option1", 60.0), (S16, 60.0), (S16, 10.0),
+                                       (S32, 10.0)])
+def test_mean_residual_predicts_the_linear_model_24h_position_error(seq, dwell):
+    s = get_scheme(seq) if seq.startswith("option") else Scheme.from_sequence(seq)
     tt = Turntable(dwell=dwell)
     model = ErrorModel()
     resp = unit_responses(s, tt, 24.0, keep_states=False)

@@ -83,7 +83,7 @@ residual at 60 s dwells. The forcing of the linear model is otherwise the same.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 from functools import lru_cache
 
 import numpy as np
@@ -96,9 +96,9 @@ from ..sensors import SensorErrors
 from ..turntable import Turntable, move_corners, profile_distance
 from .movetable import QUARTER, move_table, sequences_to_codes, walk
 
-__all__ = ["NAV_OBJECTIVES", "NavTable", "nav_table", "term_means", "equivalent_tilt",
-           "term_weights", "nav_objectives", "schuler_gain", "scheme_term_means",
-           "mean_residual_response", "HORIZON_H"]
+__all__ = ["NAV_OBJECTIVES", "NavTable", "nav_table", "term_means", "term_tilts",
+           "equivalent_tilt", "term_weights", "nav_objectives", "scheme_codes", "schuler_gain",
+           "scheme_term_means", "mean_residual_response", "HORIZON_H"]
 
 NAV_OBJECTIVES = {
     "mean_residual_worst": "largest per-term equivalent tilt of the cycle-mean residual at "
@@ -214,7 +214,6 @@ def _move_nodes(a0, b0, ax, delta, tt: Turntable, T: np.ndarray):
     return t, w, C, om @ T.T, dur
 
 
-@lru_cache(maxsize=32)
 def nav_table(moves: str = "90", reading: str = "base", turntable: Turntable | None = None,
               inner_axis: str = "y", earth_rate: bool = False,
               model: ErrorModel | None = None) -> NavTable:
@@ -239,10 +238,18 @@ def nav_table(moves: str = "90", reading: str = "base", turntable: Turntable | N
     Returns
     -------
     NavTable
-        The table (module docstring for the integrals).
+        The table (module docstring for the integrals), cached per rate and acceleration
+        (the dwell only enters :func:`term_means`).
     """
     tt = turntable or Turntable()
-    model = model or ErrorModel()
+    core = _nav_table(moves, reading, Turntable(tt.rate, tt.accel, 0.0), inner_axis,
+                      bool(earth_rate), model or ErrorModel())
+    return replace(core, turntable=tt)   # the integrals do not depend on the dwell
+
+
+@lru_cache(maxsize=32)
+def _nav_table(moves, reading, tt, inner_axis, earth_rate, model) -> NavTable:
+    """The cached table of one (move set, reading, rate, acceleration, axis, site)."""
     mt = move_table(moves, reading)
     T = inner_axis_transform(inner_axis)
     site = _Site(model, earth_rate)
@@ -497,8 +504,56 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
     return out
 
 
-def _scheme_codes(scheme: Scheme):
-    """Move set, codes and per-move dwells of a scheme whose moves are quarter turns."""
+def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
+    """Unweighted per-term equivalent tilt of many sequences, at stop 1 and over the starts.
+
+    Parameters
+    ----------
+    codes : numpy.ndarray
+        Letter codes (n, N) of ``table.letters``.
+    table : NavTable
+        Navigation table of the move set and timing.
+    chunk : int
+        Sequences per batch (memory only).
+    dwell : float or array (N,), optional
+        Dwell after each move (s); default the table's.
+
+    Returns
+    -------
+    dict
+        ``stop1`` (n, 24) and ``starts`` (n, 24, the maximum over the start stops):
+        ``|e_k|`` per SI unit of each term of :data:`rinslib.errormodel.PARAMS` (rad of
+        tilt per rad/s, per unit, per rad, per m/s^2).
+    """
+    codes = np.asarray(codes, dtype=np.int64)
+    sh = table.G.shape[:3] + (72,)
+    arrs = [equivalent_tilt(x, table).reshape(sh) for x in (table.G, table.M, table.U, table.ud)]
+    n = len(codes)
+    s1, sk = np.zeros((n, 24)), np.zeros((n, 24))
+    for s in range(0, n, chunk):
+        sl = slice(s, s + len(codes[s:s + chunk]))
+        tm = _cycle_sums(codes[sl], table, *arrs, dwell, True)
+        s1[sl] = np.sqrt((tm["mean"].reshape(-1, 3, 24) ** 2).sum(axis=1))
+        dK = (tm["mean"][None] - tm["R"]
+              + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
+        sk[sl] = np.sqrt((dK.reshape(dK.shape[:2] + (3, 24)) ** 2).sum(axis=2).max(axis=0))
+    return {"stop1": s1, "starts": sk}
+
+
+def scheme_codes(scheme: Scheme):
+    """The move set and letter codes of a scheme whose moves are quarter turns.
+
+    Parameters
+    ----------
+    scheme : rinslib.schemes.Scheme
+        A scheme whose moves are multiples of 90 deg.
+
+    Returns
+    -------
+    tuple
+        ``(moves, codes)``: the move set (``"90"``, ``"180"`` or ``"both"``) and the codes
+        (1, N) of its letters in that set's move table.
+    """
     if not isinstance(scheme, Scheme):
         raise TypeError(f"expected a rinslib Scheme, got {type(scheme).__name__}; resolve "
                         "names with rinslib.catalogue.resolve_scheme")
@@ -534,7 +589,7 @@ def scheme_term_means(scheme: Scheme, turntable: Turntable | None = None,
         ``R`` (N, 5, 24), ``end`` (5, 24), ``cycle`` (s), ``Z`` (5, 24) and ``table``
         (:class:`NavTable`); units of :func:`term_means`.
     """
-    moves, codes = _scheme_codes(scheme)
+    moves, codes = scheme_codes(scheme)
     tt = turntable or Turntable()
     table = nav_table(moves, scheme.reading, tt, getattr(scheme, "inner_axis", "y"),
                       bool(earth_rate), model)

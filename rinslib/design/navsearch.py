@@ -78,9 +78,10 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         The scheme at its catalogued start (start 1).
     turntable : rinslib.turntable.Turntable, optional
         Timing (rate rad/s, acceleration rad/s^2, dwell s).
-    errors : rinslib.sensors.SensorErrors or str, optional
+    errors : rinslib.sensors.SensorErrors, str or list of them, optional
         Sensor errors or preset (default ``"default"``): case a fixes the values with the
         worst sign pattern, case b draws them with these magnitudes as standard deviations.
+        A list evaluates each on the same unit responses (one dict per entry).
     hours : float
         Duration (h).
     starts : sequence of int, optional
@@ -94,31 +95,40 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
     dict
         ``a_worst``, ``b`` (7,) SI (:data:`rinslib.units.INDICATORS`): the maximum over the
         starts of ``max_t`` RMS; ``a_worst_start1``, ``b_start1`` (7,) at start 1;
+        ``a_worst_min_start``, ``b_min_start`` (7,) the minimum over the starts;
         ``worst_start_a``, ``worst_start_b`` (7,) the start stop of each maximum;
-        ``nav_24h`` (m) = max of the two position entries of ``a_worst``.
+        ``nav_24h`` (m) = max of the two position entries of ``a_worst``; a list of them
+        for a list of ``errors``.
     """
     from ..envelope.signs import extremes
 
-    err = _errors(errors)
-    p = parameter_vector(err)
-    arw, vrw = noise_levels(err)
+    many = isinstance(errors, (list, tuple))
+    errs = [_errors(e) for e in (errors if many else [errors])]
+    ps = [parameter_vector(e) for e in errs]
+    noise = [noise_levels(e) for e in errs]
     model = model or ErrorModel()
     cycle = Trajectory(scheme, turntable).cycle_time
     step = cycle / max(1, round(cycle / dt))              # the divisor of the cycle nearest dt
-    a_all, b_all, ks, vn = [], [], [], None
+    a_all, b_all, ks, vn = [[] for _ in errs], [[] for _ in errs], [], None
     for k, r in unit_responses_all_starts(scheme, turntable, hours, model=model, dt=step,
                                           starts=starts):
         if vn is None:
-            vn = noise_indicator_var(model, r.times, arw, vrw)
+            vn = [noise_indicator_var(model, r.times, arw, vrw) for arw, vrw in noise]
         Y = r.Y
-        a_all.append(extremes(Y, p, vn, best=False)["worst"])
-        b_all.append(np.sqrt((Y * Y) @ (p * p) + vn).max(axis=0))
+        for q, p in enumerate(ps):
+            a_all[q].append(extremes(Y, p, vn[q], best=False)["worst"])
+            b_all[q].append(np.sqrt((Y * Y) @ (p * p) + vn[q]).max(axis=0))
         ks.append(k)
-    a_all, b_all, ks = np.array(a_all), np.array(b_all), np.array(ks)
-    a, b = a_all.max(axis=0), b_all.max(axis=0)
-    return {"a_worst": a, "b": b, "a_worst_start1": a_all[0], "b_start1": b_all[0],
-            "worst_start_a": ks[a_all.argmax(axis=0)], "worst_start_b": ks[b_all.argmax(axis=0)],
-            NAV_24H: float(max(a[0], a[1]))}
+    ks = np.array(ks)
+    out = []
+    for q in range(len(errs)):
+        aq, bq = np.array(a_all[q]), np.array(b_all[q])
+        a, b = aq.max(axis=0), bq.max(axis=0)
+        out.append({"a_worst": a, "b": b, "a_worst_start1": aq[0], "b_start1": bq[0],
+                    "a_worst_min_start": aq.min(axis=0), "b_min_start": bq.min(axis=0),
+                    "worst_start_a": ks[aq.argmax(axis=0)],
+                    "worst_start_b": ks[bq.argmax(axis=0)], NAV_24H: float(max(a[0], a[1]))})
+    return out if many else out[0]
 
 
 @dataclass(frozen=True)
