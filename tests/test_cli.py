@@ -45,7 +45,7 @@ def _imported(stderr: str) -> set[str]:
 # ---- the command table, lazy imports, no circle ---------------------------------------------
 def test_every_command_loads_its_entry_points():
     core = {"schemes", "residuals", "velocity", "simulate", "covariance", "budget", "design"}
-    assert set(COMMANDS) == core | {"report", "align", "experiment", "rankings"}
+    assert set(COMMANDS) == core | {"report", "align", "experiment", "rankings", "envelope"}
     for name, (module, help_) in COMMANDS.items():
         add, run_ = load_command(name)
         assert callable(add) and callable(run_) and help_
@@ -132,10 +132,15 @@ def test_cli_has_no_import_circle():
 
 # ---- schemes --------------------------------------------------------------------------------
 def test_schemes_json_lists_the_five_options_with_properties():
+    from rinslib.catalogue import catalogue
+
     rc, out, _ = run("schemes", "--json")
     assert rc == 0
     rows = json.loads(out)
-    assert [r["name"] for r in rows] == [f"option{i}" for i in range(1, 6)]
+    # the whole catalogue: the paper's five options first, then this project's designed schemes
+    assert [r["name"] for r in rows] == list(catalogue())
+    assert [r["name"] for r in rows[:5]] == [f"option{i}" for i in range(1, 6)]
+    assert all(r["status"] == "designed" for r in rows[5:])
     for r in rows:
         for key in ("name", "aliases", "positions", "max_cumulative_deg", "closed",
                     "compensation_period", "odd_symmetry", "status", "source"):

@@ -46,6 +46,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "align": ("align", "static alignment (coarse + Kalman filter) at the scheme's first stop"),
     "experiment": ("experiment", "emulated laboratory experiment of one scheme: alignment "
                                  "then navigation (Table 7 analog)"),
+    "envelope": ("envelope", "envelope of the 24 h indicators of an option over its "
+                             "reconstructions, start positions, error signs, presets and "
+                             "timings"),
     "rankings": ("rankings", "emulated one-run-per-scheme experiments: probability that each "
                              "option comes out lowest (reconstructed vs null)"),
 }
@@ -94,6 +97,8 @@ def _module(path: str):
         from . import align as module
     elif path == "experiment":
         from . import experiment as module
+    elif path == "envelope":
+        from . import envelope as module
     elif path == "rankings":
         from . import rankings as module
     else:
