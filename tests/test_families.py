@@ -20,6 +20,7 @@ from rinslib.design import (Constraints, check_constraints, metrics_array, move_
 from rinslib.design import families as F
 from rinslib.quadrature import move_integrals
 from rinslib.schemes import LETTERS, GimbalPath, reading_sign
+from rinslib.statements import AXIS_DECISIONS, meets_patterns
 
 Q = math.pi / 2
 ALL = [(o, r, ax) for o in range(1, 6) for r in F.readings_of(o) for ax in F.INNER_AXES_OF[o]]
@@ -321,7 +322,7 @@ def test_seeded_sampling_is_reproducible():
     assert a.sampled and a.size == whole.size and len(a.schemes) == 12
     assert [s.name for s in a.schemes] == [s.name for s in b.schemes]
     assert [s.name for s in a.schemes] != [s.name for s in c.schemes]
-    assert a.schemes[0].letters == whole.representative.letters
+    assert whole.representative.letters in a.sequences
     assert set(a.sequences) <= set(whole.sequences)
     ranks = [int(s.name.rsplit("-", 1)[1]) for s in a.schemes]
     assert ranks == sorted(ranks)
@@ -330,10 +331,9 @@ def test_seeded_sampling_is_reproducible():
 
 
 @pytest.mark.parametrize("params", ALL, ids=_id)
-def test_representative_is_rank_one_of_the_rule(params):
+def test_representative_follows_the_rule(params):
     option, reading, axis = params
     fam = F.family(option, reading, axis)
-    assert fam.representative.letters == fam.schemes[0].letters
     assert fam.representative.letters in fam.sequences
     if option > 1:
         assert fam.rule == F.RULE and "paper" in fam.rule
@@ -343,9 +343,32 @@ def test_representative_is_rank_one_of_the_rule(params):
         codes = sequences_to_codes(seqs, table.letters)
         v = objective_value(metrics_array(codes, table), "paper")
         tr = str.maketrans(letters, "0123")
-        best = min(range(len(v)), key=lambda i: (round(v[i, 0], 9), round(v[i, 1], 9),
-                                                 seqs[i].replace(" ", "").translate(tr)))
-        assert best == 0
+        order = sorted(range(len(v)), key=lambda i: (round(v[i, 0], 9), round(v[i, 1], 9),
+                                                     seqs[i].replace(" ", "").translate(tr)))
+        assert order == list(range(len(v)))           # members in the rule's order
+        meets = [meets_patterns(s, option, "base", axis) for s in fam.schemes]
+        first = meets.index(True) if True in meets else 0
+        assert fam.representative.letters == seqs[first]
+
+
+def test_the_catalogue_holds_the_adopted_representatives():
+    for option in range(1, 6):
+        fam = F.family(option)
+        assert fam.adopted
+        cat = rinslib.get_scheme(f"option{option}")
+        assert fam.catalogued and fam.representative is cat, option
+        assert cat.inner_axis == fam.inner_axis == AXIS_DECISIONS[option][0]
+        assert cat.letters in fam.sequences
+    # the rule's pattern clause: the adopted representatives meet the Section 4 patterns
+    for option in (2, 4, 5):
+        assert meets_patterns(rinslib.get_scheme(f"option{option}"), option)
+
+
+def test_reading_a_is_no_permutation_of_the_adopted_option4():
+    seqs = F.family(5, "A").sequences
+    cons = Constraints(64, "90", block=16, exclude_blocks_of=(rinslib.get_scheme("option4").letters,))
+    assert check_constraints(seqs, cons).all()
+    assert P.cyclic_compensation_period(rinslib.get_scheme("option4"))[0] == 32
 
 
 def test_bad_arguments_are_refused():

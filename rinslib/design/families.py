@@ -5,7 +5,8 @@ the paper states. A single reconstruction hides how much the verdicts depend on 
 so each option is carried here as its **admissible set** per reading of each stated
 property (a :class:`Family`), with one representative chosen by a rule stated before any
 navigation result was looked at (:data:`RULE`); the catalogue (``data/schemes``) holds the
-representative of the adopted family of each option (:data:`ADOPTED`).
+representative of the adopted family of each option (:data:`ADOPTED`; the axis
+assignment is the catalogue's, decided in :data:`rinslib.statements.AXIS_DECISIONS`).
 
 Families (constraint sets in :func:`family_constraints`, the move letters read as ``base``
 rotations, the project default of the conventions chapter, book/conventions.md)
@@ -14,10 +15,9 @@ rotations, the project default of the conventions chapter, book/conventions.md)
 * Option 2 (ref [24], reading ``None``): 16 half-turn moves A-D; |listed cumulative| <=
   180 deg; closed; drift, scale-factor and installation terms cancel over the 16 positions;
   odd-symmetry count (:func:`rinslib.properties.odd_symmetry_count`, h = N/8 = 2) = 8.
-* Option 3 (ref [25], reading ``None``): :data:`rinslib.design.OPTION3` with its exclusion
-  of Option 1 and of a 16-position candidate of Option 2 frozen to the letter strings it
-  excluded when the catalogue's Option 3 was chosen (:data:`OPTION3_EXCLUDED`), so that the
-  family does not move when the catalogue's Option 2 changes.
+* Option 3 (ref [25], reading ``None``): :data:`rinslib.design.OPTION3` (its exclusion of
+  Option 1 and of the first 16-position Option 2 candidate is frozen as letters,
+  :data:`OPTION3_EXCLUDED`, so that the family does not move with the catalogue).
 * Option 4 (ref [30], readings ``"free"`` and ``"twice"``): 32 quarter-turn moves built as
   16 half turns each split into two quarter turns of the same sense with a stop between
   (A -> E E, B -> F F, C -> G G, D -> H H; the construction the paper attributes to Sun et
@@ -40,10 +40,12 @@ rotations, the project default of the conventions chapter, book/conventions.md)
   repeated cycle (:data:`rinslib.design.OPTION5`); **C** every aligned 16-block balances
   the dwell orientations, the whole cycle cancels the rest
   (:data:`rinslib.design.OPTION5_DWELL`). B and C keep "not merely a permutation of the
-  16- or 32-position sequences" (no 16-block is a block of the project's earlier Option 4
-  candidate, frozen in :data:`OPTION5_EXCLUDED`, or of a mirror / z<->y relabelling of
-  it). A drops it: its only cancelling 16-blocks are exactly those blocks, so the
-  statement would leave nothing (and the excluded blocks are themselves a reconstruction).
+  16- or 32-position sequences" as the design chapter formalised it (no 16-block is a
+  block of the first Option 4 candidate, Option 2's first candidate split, frozen in
+  :data:`OPTION5_EXCLUDED`, or of a mirror / z<->y relabelling of it). A has no such
+  exclusion: its only cancelling 16-blocks are exactly those blocks, which are no blocks
+  of the adopted Option 4 (reading ``"twice"``: no 16 positions of it cancel), so with
+  the adopted Option 4 the statement holds for every member of A (tested).
 
 Axis assignment: every family of Options 2-5 exists for the inner axis along base y and
 along base x (:attr:`rinslib.schemes.Scheme.inner_axis`). The admissible sets are the same
@@ -56,13 +58,14 @@ C<->D; both), the time-reversed and the z<->y relabelled sequences are physicall
 motions with different residual axes, and each that meets the constraints is a member in
 its own right (the search's sign-symmetry reduction is expanded before counting).
 
-Members are ranked by the representative rule (:data:`RULE`) and named
-``option<N>-<reading>[-x]-<rank:03d>`` (e.g. ``option5-B-007``; rank 1 = the rule's pick),
-status ``reconstructed``. The admissible sets are built once (about 20 s for all of
+Members are ranked by the 'paper' objective of the representative rule (:data:`RULE`)
+and named ``option<N>-<reading>[-x]-<rank:03d>`` (e.g. ``option5-B-007``), status
+``reconstructed``; the representative is the first in that order that meets the paper's
+Section 4 axis patterns for the scheme (:mod:`rinslib.statements`). The admissible sets are built once (about 20 s for all of
 them on one core; Option 5 B and C take most of it), then read from a disk cache keyed by
 the code that decides them (:func:`cache_dir`) and kept in memory for the process
 (:func:`clear_family_cache`); ``sample=k`` gives a documented, seeded subset: the
-representative plus ``k - 1`` members drawn uniformly without replacement by
+representative plus ``k - 1`` of the other members drawn uniformly without replacement by
 ``numpy.random.default_rng(seed)``, in rank order.
 """
 from __future__ import annotations
@@ -71,7 +74,7 @@ import hashlib
 import json
 import os
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -80,48 +83,52 @@ import numpy as np
 from ..catalogue import get_scheme
 from ..properties import cyclic_compensation_period
 from ..schemes import Scheme
+from ..statements import meets_patterns
 from .constraints import Constraints, check_constraints
 from .movetable import codes_to_sequences, move_table
 from .objectives import metrics_array, objective_value, rank_order
-from .reconstruct import OPTION3, OPTION5, OPTION5_DWELL
+from .reconstruct import EXCLUDED_16, EXCLUDED_32, OPTION3, OPTION5, OPTION5_DWELL
 from .search import search
 
 __all__ = ["Family", "family", "families", "family_constraints", "readings_of",
            "clear_family_cache", "cache_dir", "split_half_turns", "ADOPTED", "RULE", "SYMMETRY",
            "OPTION3_EXCLUDED", "OPTION5_EXCLUDED", "PERIOD_TWICE", "INNER_AXES_OF"]
 
-#: Option 1's sequence and the project's earlier 16-position Option 2 candidate (letters,
-#: ``base``): the blocks :data:`rinslib.design.OPTION3` excluded when Option 3 was chosen.
-OPTION3_EXCLUDED = ("A D A D D A D A B C B C C B C B",
-                    "A C B D D B C A B D A C C A D B")
+OPTION3_EXCLUDED = EXCLUDED_16
+"""The sequences whose blocks Option 3 excludes (:data:`rinslib.design.reconstruct.EXCLUDED_16`)."""
 
-#: The project's earlier 32-position Option 4 candidate (Option 2's candidate with every
-#: half turn split): the blocks :data:`rinslib.design.OPTION5` excludes ("not merely a
-#: permutation of the 16- or 32-position sequences"), frozen as letters.
-OPTION5_EXCLUDED = ("E E G G F F H H H H F F G G E E F F H H E E G G G G E E H H F F",)
+OPTION5_EXCLUDED = EXCLUDED_32
+"""The sequence whose 16-blocks Option 5's readings B and C exclude
+(:data:`rinslib.design.reconstruct.EXCLUDED_32`)."""
 
 PERIOD_TWICE = 32
 """The ``"twice"`` reading of Option 4: its smallest compensation period over all cuts of
 the repeated cycle, in positions (2 x the 64-position scheme's stated 16)."""
 
 RULE = ("Representative rule (stated before any navigation result was looked at): among "
-        "the members of a family, the first by the 'paper' objective of "
+        "the members of a family, ranked by the 'paper' objective of "
         "rinslib.design.objectives (lexicographic: the summed maximum of the drift, "
         "scale-factor and installation residuals over the three axes, then their summed "
-        "mean, the paper's Section 4 argument), computed by the design search's metrics on "
-        "the letters with the inner axis along y, ties broken by the letter order "
-        "(rinslib.design.rank_order). The x-assignment family has the same letters in the "
-        "same order. The catalogue holds the representative of the adopted family of each "
-        "option (rinslib.design.families.ADOPTED).")
+        "mean, the paper's Section 4 argument; computed by the design search's metrics on "
+        "the letters with the inner axis along y; ties broken by the letter order, "
+        "rinslib.design.rank_order), the first that meets every Section 4 axis-pattern "
+        "statement the paper makes about that scheme (rinslib.statements.meets_patterns, "
+        "letters read as base rotations, the family's axis assignment); the first member "
+        "if none meets them. The catalogue holds the representative of the adopted family "
+        "of each option (rinslib.design.families.ADOPTED and the catalogue's inner axis).")
 
 SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H, C<->D), "
             "time-reversed and z<->y relabelled sequences are different physical motions and "
             "each that meets the constraints is a member.")
 
-#: The adopted reading of each option (a reconstruction decision): Option 4 "free" (the
-#: catalogue's Option 4 before the families), Option 5 "B" (chosen on the wording in the
-#: design chapter); ``None`` = the option has one reading.
-ADOPTED = {1: None, 2: None, 3: None, 4: "free", 5: "B"}
+#: The adopted reading of each option (a reconstruction decision, from the text's
+#: statements; the evidence is rinslib.design.evidence): Option 4 "twice" (the Section 5
+#: period statement; "free" members with a 16-period contradict it), Option 5 "A" (the
+#: literal "full error compensation every 16 positions" from position 1; with the adopted
+#: Option 4 none of its 16-blocks is a block of the 32-position scheme, so "not merely a
+#: permutation" holds; every member meets the Section 4 patterns of the 64-position
+#: scheme, which no member of reading B meets); ``None`` = the option has one reading.
+ADOPTED = {1: None, 2: None, 3: None, 4: "twice", 5: "A"}
 
 _READINGS = {1: (None,), 2: (None,), 3: (None,), 4: ("free", "twice"), 5: ("A", "B", "C")}
 
@@ -194,13 +201,12 @@ def family_constraints(option: int, reading: str | None = None) -> Constraints:
     if option == 2:
         return Constraints(16, "180", block=16, odd_min=8, odd_max=8)
     if option == 3:
-        return replace(OPTION3, exclude_blocks_of=OPTION3_EXCLUDED)
+        return OPTION3
     if option == 4:
         return Constraints(32, "90", odd_min=4, odd_max=4)
     if reading == "A":
         return Constraints(64, "90", block=16, odd_min=12, odd_max=12)
-    base = OPTION5 if reading == "B" else OPTION5_DWELL
-    return replace(base, exclude_blocks_of=OPTION5_EXCLUDED)
+    return OPTION5 if reading == "B" else OPTION5_DWELL
 
 
 def split_half_turns(sequence: str) -> str:
@@ -418,7 +424,7 @@ class Family:
     seed : int
         The seed of the sample.
     representative : Scheme
-        The rule's pick (rank 1). For the adopted family whose pick is the catalogue's
+        The rule's pick (:data:`RULE`). For the adopted family whose pick is the catalogue's
         scheme, the catalogue object itself (``catalogued`` True).
     catalogued : bool
         Whether the representative is the catalogue's scheme of the option.
@@ -491,6 +497,7 @@ def clear_family_cache() -> None:
     _members.cache_clear()
     _split_cycles.cache_clear()
     _schemes.cache_clear()
+    _representative_index.cache_clear()
 
 
 def _member_name(option: int, reading, axis: str, rank: int) -> str:
@@ -521,6 +528,17 @@ def _schemes(option: int, reading, axis: str) -> tuple:
             notes="RECONSTRUCTION, not the paper's table: one admissible sequence of the "
                   "family."))
     return tuple(out)
+
+
+@lru_cache(maxsize=64)
+def _representative_index(option: int, reading, axis: str) -> int:
+    """Index in rank order of the rule's pick (:data:`RULE`)."""
+    if option == 1:
+        return 0
+    for i, s in enumerate(_schemes(option, reading, axis)):
+        if meets_patterns(s, option, "base", axis):
+            return i
+    return 0
 
 
 def _catalogue_axis(option: int) -> str:
@@ -574,7 +592,8 @@ def family(option: int, reading: str | None = None, inner_axis: str | None = Non
                          "stated properties")
     _, text, seconds, from_cache = _members(option, reading)
     adopted = reading == ADOPTED[option] and axis == _catalogue_axis(option)
-    rep, catalogued = members[0], False
+    ir = _representative_index(option, reading, axis)
+    rep, catalogued = members[ir], False
     cat = get_scheme(f"option{option}")
     if adopted and cat.letters == rep.letters and cat.inner_axis == rep.inner_axis:
         rep, catalogued = cat, True
@@ -583,10 +602,11 @@ def family(option: int, reading: str | None = None, inner_axis: str | None = Non
     sampled = sample is not None and sample < size
     if sampled:
         rng = np.random.default_rng(int(seed))
-        idx = np.sort(rng.choice(np.arange(1, size), size=int(sample) - 1, replace=False))
-        chosen = (members[0],) + tuple(members[i] for i in idx)
+        others = np.array([i for i in range(size) if i != ir])
+        idx = rng.choice(others, size=int(sample) - 1, replace=False)
+        chosen = tuple(members[i] for i in np.sort(np.append(idx, ir)))
     if catalogued:
-        chosen = (rep,) + tuple(chosen[1:])
+        chosen = tuple(rep if s_.letters == rep.letters else s_ for s_ in chosen)
     return Family(option=option, reading=reading, inner_axis=axis, schemes=tuple(chosen),
                   size=size, sampled=sampled, seed=int(seed), representative=rep,
                   catalogued=catalogued, adopted=adopted,

@@ -23,9 +23,22 @@ from .objectives import OBJECTIVES
 from .search import SearchResult, search
 
 __all__ = ["OPTION3", "OPTION5", "OPTION5_DWELL", "RECONSTRUCTION_OBJECTIVE",
+           "EXCLUDED_16", "EXCLUDED_32",
            "FIG5_RELATIONS", "reconstruct", "reconstructed_scheme", "catalogue_csv",
            "save_to_catalogue"]
 
+
+#: The sequences whose blocks :data:`OPTION3` excludes, frozen as letters (``base``):
+#: Option 1 (recovered) and the project's first 16-position Option 2 candidate (the
+#: catalogue's Option 2 until the reconstruction families replaced it), so that the
+#: constraint set does not move with the catalogue.
+EXCLUDED_16 = ("A D A D D A D A B C B C C B C B",
+               "A C B D D B C A B D A C C A D B")
+
+#: The sequence whose 16-blocks :data:`OPTION5` and :data:`OPTION5_DWELL` exclude, frozen
+#: as letters: the project's first 32-position Option 4 candidate (that Option 2 candidate
+#: with every half turn split into two quarter turns).
+EXCLUDED_32 = ("E E G G F F H H H H F F G G E E F F H H E E G G G G E E H H F F",)
 
 #: Option 3 (ref [25], 16 positions): "rotation-axis switching" = the axis changes at least
 #: every second move (``max_run=2``; strict alternation, ``max_run=1``, is infeasible with
@@ -33,9 +46,9 @@ __all__ = ["OPTION3", "OPTION5", "OPTION5_DWELL", "RECONSTRUCTION_OBJECTIVE",
 #: forth between 0 and +-180 deg (the 180-deg bound with 180-deg moves from 0 enforces it;
 #: strict sense alternation per axis is infeasible); 180-deg moves A-D like every 16-position
 #: scheme of the paper; closed; drift, scale-factor and installation terms cancel over the
-#: cycle; not Option 1 or Option 2 or a mirror / relabelling of them.
-OPTION3 = Constraints(16, "180", max_run=2, block=16,
-                      exclude_blocks_of=("option1", "option2"))
+#: cycle; not Option 1 or the first Option 2 candidate (:data:`EXCLUDED_16`) or a mirror /
+#: relabelling of them.
+OPTION3 = Constraints(16, "180", max_run=2, block=16, exclude_blocks_of=EXCLUDED_16)
 
 #: Option 5 (the paper's 64-position scheme): moves E-H; |listed cumulative| <= 180 deg;
 #: closed; "full error compensation every 16 positions" = every 16 consecutive positions of
@@ -43,15 +56,16 @@ OPTION3 = Constraints(16, "180", max_run=2, block=16,
 #: and installation terms (the aligned cut 0 only admits option4's blocks, which the
 #: paper excludes); odd-symmetry count (rinslib.properties definition) = 12; "not merely a
 #: permutation of the 16- or 32-position sequences" = neither the aligned 16-blocks nor the
-#: cancelling ones are 16-blocks of option4 (= option2 split) or of a mirror / z<->y
-#: relabelling of it.
+#: cancelling ones are 16-blocks of the first Option 4 candidate (:data:`EXCLUDED_32`) or of
+#: a mirror / z<->y relabelling of it. (The catalogue's Option 5 is now the representative
+#: of the reconstruction families, rinslib.design.families, under the adopted reading.)
 OPTION5 = Constraints(64, "90", block=16, block_offset="any", odd_min=12, odd_max=12,
-                      exclude_blocks_of=("option4",))
+                      exclude_blocks_of=EXCLUDED_32)
 
 #: The alternative reading of Option 5 kept for comparison: aligned 16-blocks balance only
 #: the dwell orientations, the whole 64-cycle cancels the rest.
 OPTION5_DWELL = Constraints(64, "90", block=16, block_cancels="dwell", odd_min=12, odd_max=12,
-                            exclude_blocks_of=("option4",))
+                            exclude_blocks_of=EXCLUDED_32)
 
 RECONSTRUCTION_OBJECTIVE = "paper"
 """The ranking objective of the reconstructions (a key of :data:`OBJECTIVES`)."""
@@ -115,6 +129,12 @@ def reconstructed_scheme(result: SearchResult, option: int) -> Scheme:
            "Designing a rotation scheme.")
     notes = ("RECONSTRUCTION, not the paper table: one of several sequences that meet every "
              "stated property; the choice among them is by the stated objective.")
+    if option == 3:
+        notes += (" It is also the representative of the Option 3 reconstruction family "
+                  "(rinslib.design.families: rank 1 by the representative rule; the text "
+                  "states no axis pattern for ref [25], so the rule's pattern clause is empty); "
+                  "axis decision (reconstruction decision): inner axis y, the project default, "
+                  "since no statement of the text concerns the axis of ref [25].")
     if result.constraints.block_offset == "any":
         off = cancelling_offsets(result.codes[:1], result.constraints.block, result.table)[0]
         cuts = ", ".join(str(int(o)) for o in np.nonzero(off)[0])
