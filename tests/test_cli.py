@@ -224,9 +224,11 @@ def test_velocity_record_is_velocity_metrics(capsys):
     from rinslib.velocity import velocity_metrics
 
     v = _json(capsys, ["velocity", "--scheme", "option2", "--error", "gyro_scale", "--json"])
-    assert set(v) == {"scheme", "status", "positions", "reading", "error", "unit", "combine",
-                      "dwell_s", "rate_dps", "omega_dwell_rad", "max", "mean", "final",
-                      "east", "north"}
+    assert set(v) - {"inner_axis"} == {"scheme", "status", "positions", "reading", "error",
+                                       "unit", "combine", "dwell_s", "rate_dps",
+                                       "omega_dwell_rad", "max", "mean", "final", "east",
+                                       "north"}
+    assert v.get("inner_axis", "y") == get_scheme("option2").inner_axis  # only if not y
     m = velocity_metrics(get_scheme("option2"), sources=("gyro_scale",), rate=1.0, dwell=0.0,
                          g=1.0, combine="sum")["gyro_scale"]
     for k in ("max", "mean", "final"):
@@ -278,7 +280,9 @@ def test_simulate_record_is_run_monte_carlo(capsys):
 
     obj = _json(capsys, ["simulate", "--scheme", "option2", "--hours", "0.05", "--runs", "2",
                          "--imu-rate", "20", "--seed", "3", "--dwell-s", "30", "--json"])
-    assert set(obj) == {"scheme", "hours", "runs", "metric", "samples_per_s", "errors"}
+    assert set(obj) - {"inner_axis"} == {"scheme", "hours", "runs", "metric", "samples_per_s",
+                                         "errors"}
+    assert obj.get("inner_axis", "y") == get_scheme("option2").inner_axis  # only if not y
     cfg = SimConfig(get_scheme("option2"), hours=0.05, imu_rate=20.0,
                     turntable=Turntable.from_degrees(10.0, 10.0, 30.0))
     res = run_monte_carlo(cfg, SensorErrors.from_preset("default"), runs=2, seed=3,
@@ -406,7 +410,8 @@ def test_preset_is_the_library_preset_and_the_same_as_imu_name(capsys):
     assert by_preset == _json(capsys, base + ["--imu", "calibrated"])
     ref = covariance_report(get_scheme("option2"), Turntable.from_degrees(10.0, 10.0, 60.0),
                             SensorErrors.from_preset("calibrated"), 1.0, "b", 10.0)
-    assert by_preset == json.loads(json.dumps(ref))
+    assert {k: v for k, v in by_preset.items() if k != "inner_axis"} == \
+        json.loads(json.dumps(ref))
     # smaller misalignments and scale factors (biases as default): every error is smaller
     default = _json(capsys, base)
     assert all(by_preset["rms_max"][k] < default["rms_max"][k] for k in INDICATORS)

@@ -17,7 +17,8 @@ and adds ``start`` to the record; ``--inner-axis`` adds ``inner_axis``. ``--star
 every start position: the record is ``{"scheme", "status", "hours", ["case",] "start":
 "all", "starts": [record of start 1, ..., record of start N]}``, each entry the record of
 that one start (with ``start``); the estimate of all N runs is checked against the budget
-before the first. Without these options the records are as before.
+before the first. Without these options (and for a scheme at start 1 with inner axis y)
+the records have no ``start`` / ``inner_axis`` fields.
 
 Units at this edge: m, m/s, arcsec; deg/s, deg/s^2, s for the turntable. ``--imu-rate`` is
 accepted for symmetry with ``simulate``: the linear model is continuous in time (no IMU

@@ -500,9 +500,9 @@ def starts_from_args(args, scheme, allow_all: bool = True):
 def scheme_fields(args, scheme) -> dict:
     """The ``start`` and ``inner_axis`` fields of a command's record for ``scheme``.
 
-    Each is present when its option was given or the scheme's value is not the default
-    (start 1, inner axis y), so the records of the catalogued schemes without these options
-    are unchanged.
+    Each is present when its option was given or the scheme's own value is not the default
+    (start 1, inner axis y; e.g. a catalogue scheme whose CSV adopts inner axis x), so a
+    record always says how the scheme was run and the other records keep their shape.
 
     Parameters
     ----------
