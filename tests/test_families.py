@@ -346,8 +346,8 @@ def test_representative_follows_the_rule(params):
         order = sorted(range(len(v)), key=lambda i: (round(v[i, 0], 9), round(v[i, 1], 9),
                                                      seqs[i].replace(" ", "").translate(tr)))
         assert order == list(range(len(v)))           # members in the rule's order
-        meets = [meets_patterns(s, option, "base", axis) for s in fam.schemes]
-        first = meets.index(True) if True in meets else 0
+        first = next((i for i, s in enumerate(fam.schemes)
+                      if meets_patterns(s, option, "base", axis)), 0)
         assert fam.representative.letters == seqs[first]
 
 
