@@ -68,8 +68,8 @@ def test_closed_forms_match_trajectory_quadrature(a0, b0, axis, delta):
 
 
 def test_closed_forms_match_library_quadrature_for_catalogue():
-    for name in OPTIONS:
-        p = get_scheme(name).gimbal_path()
+    for name in OPTIONS:  # the per-move forms are the y assignment's (to_inner_axis maps them)
+        p = get_scheme(name).with_inner_axis("y").gimbal_path()
         J, K = move_integrals(p)
         mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate=1.0)
         assert np.abs(mc.J - J).max() < 1e-12 * np.abs(J).max()
@@ -79,7 +79,7 @@ def test_closed_forms_match_library_quadrature_for_catalogue():
 @pytest.mark.parametrize("name", ["option2", "option5"])
 def test_quadrature_of_an_x_assigned_path_is_the_conjugate_and_matches_closed_forms(name):
     """Inner axis x: the quadrature follows the path's assignment, like the closed forms."""
-    y = get_scheme(name)
+    y = get_scheme(name).with_inner_axis("y")
     x = y.with_inner_axis("x")
     Jy, Ky = move_integrals(y.gimbal_path())
     Jx, Kx = move_integrals(x.gimbal_path())

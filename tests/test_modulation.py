@@ -35,15 +35,17 @@ def test_options_1_2_4_cancel_every_gyro_term_over_their_cycle(name, dwell):
 def test_scale_factor_residual_is_minus_the_cumulative_listed_angle(name):
     """Unit SF on all gyros: phi = -int w_bp^b dt, in the base reading exactly
     -(0, theta_y, theta_z) of the listed running sums (the paper's 'larger cumulative
-    angle, larger residual'; 720 deg -> 4 pi for option1)."""
-    s = get_scheme(name)
-    phi = residual_curves(s, "scale")
-    cum = s.listed_cumulative()
-    assert np.allclose(phi[:, 0], 0, atol=1e-12)
-    assert np.allclose(phi[:, 1], -cum[:, 1], atol=1e-12)
-    assert np.allclose(phi[:, 2], -cum[:, 0], atol=1e-12)
-    m = scheme_metrics(s, errors=("scale",))["scale"]["max"]
-    assert np.allclose(m[1:], [s.max_cumulative()["y"], s.max_cumulative()["z"]])
+    angle, larger residual'; 720 deg -> 4 pi for option1); -(theta_x, 0, theta_z) when the
+    inner axis lies along base x. Checked under both axis assignments."""
+    for s in (get_scheme(name).with_inner_axis("y"), get_scheme(name).with_inner_axis("x")):
+        inner = 0 if s.inner_axis == "x" else 1
+        phi = residual_curves(s, "scale")
+        cum = s.listed_cumulative()
+        assert np.allclose(phi[:, 1 - inner], 0, atol=1e-12)
+        assert np.allclose(phi[:, inner], -cum[:, 1], atol=1e-12)
+        assert np.allclose(phi[:, 2], -cum[:, 0], atol=1e-12)
+        m = scheme_metrics(s, errors=("scale",))["scale"]["max"]
+        assert np.allclose(m[[inner, 2]], [s.max_cumulative()["y"], s.max_cumulative()["z"]])
 
 
 def test_option1_scale_factor_residual_reaches_its_720_degree_angle():

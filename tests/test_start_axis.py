@@ -197,7 +197,7 @@ def _quadrature_residual(scheme, e):
 def test_x_residuals_are_T_times_the_y_residuals_of_the_transformed_errors(name):
     """residual_x(eps, M) = T residual_y(T^T eps, T^T M T), and both agree with an
     independent quadrature along the x-assigned Trajectory."""
-    s = get_scheme(name)
+    s = get_scheme(name).with_inner_axis("y")
     sx = s.with_inner_axis("x")
     Ry, Rx = residual_components(s), residual_components(sx)
     Q = component_transform("x")
@@ -214,7 +214,7 @@ def test_max_residual_per_axis_swaps_east_and_north(name):
     """For independent unit errors (rss over the components, no sign) the x assignment
     swaps the east and north residuals: max, mean and area per axis; the velocity errors
     likewise."""
-    s = get_scheme(name)
+    s = get_scheme(name).with_inner_axis("y")
     my = scheme_metrics(s, combine="rss")
     mx = scheme_metrics(s.with_inner_axis("x"), combine="rss")
     for err in my:
@@ -234,7 +234,7 @@ def test_max_residual_per_axis_swaps_east_and_north(name):
 
 def test_realisability_does_not_depend_on_the_axis_assignment():
     for name in OPTIONS:
-        s = get_scheme(name)
+        s = get_scheme(name).with_inner_axis("y")
         for reading in ("base", "imu", "gimbal"):
             try:
                 y = s.in_reading(reading)
@@ -331,7 +331,7 @@ def test_properties_under_start_and_axis(name):
     angles and the odd symmetries (the scale-factor residual turns by T). Under the start:
     the closure, the cyclic compensation period, the listing; the compensation period from
     start K is that of the catalogued cycle cut after position K-1."""
-    s = get_scheme(name)
+    s = get_scheme(name).with_inner_axis("y")
     sx = s.with_inner_axis("x")
     for f in (compensation_period, dwell_balance_period, cyclic_compensation_period,
               lambda z: z.closed(), lambda z: z.max_cumulative(), lambda z: odd_symmetries(z)):
@@ -361,7 +361,7 @@ def test_sequence_table_lists_the_catalogued_moves_with_the_inner_axis_letter():
     pytest.importorskip("pandas")
     from rinslib.report.schemes import sequence_table
 
-    s = get_scheme("option2")
+    s = get_scheme("option2").with_inner_axis("y")
     ty = sequence_table(s)
     tx = sequence_table(s.with_start(5).with_inner_axis("x"))
     assert list(tx["axis"]) == [a.replace("Y", "X") for a in ty["axis"]]
