@@ -109,3 +109,21 @@ def test_period_statement():
     assert by["twice/A"]["holds_in"] == by["twice/A"]["of"] > 0
     assert by["twice/C"]["holds_in"] < by["twice/C"]["of"]
     assert by["twice/A"]["representative"] is True
+
+
+def test_book_tables():
+    from rinslib.report import families as RF
+    ft = RF.family_table()
+    assert len(ft) == sum(len(F.families(o)) for o in range(1, 6))
+    adopted = ft[ft["adopted"] == "yes"]
+    assert sorted(adopted["representative"]) == [f"option{o}" for o in range(1, 6)]
+    rows = E.axis_evidence(("base",), sample=5, seed=0)
+    t = RF.axis_evidence_table(rows)
+    assert len(t) == len({(r["statement"], r["family"]) for r in rows if r["decisive"]})
+    row = t[(t["statement"] == "4.2-[24]")].iloc[0]
+    assert row["representative, x"] == "holds" and row["representative, y"] == "fails"
+    assert len(RF.axis_evidence_table(rows, decisive=False)) > 0
+    pt = RF.period_table(E.period_evidence(("base",), sample=4))
+    assert len(pt) == 6 and set(pt["representatives"]) <= {"holds", "fails", "not realisable"}
+    dt = RF.decision_table()
+    assert list(dt["inner axis"]) == [S.AXIS_DECISIONS[o][0] for o in range(1, 6)]
