@@ -296,3 +296,19 @@ def test_experiment_command_refuses_bad_input_in_one_line(argv, option, capsys):
     rc, out, err = _main(["experiment", "--scheme", "option1"] + argv, capsys)
     assert rc == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("error: ") and option in err
+
+
+def test_claim7_verdict_compares_with_the_null_hypothesis():
+    """The verdict states untestability and places the emulated chance against the null
+    variant's with its sampling error (two standard errors of the difference)."""
+    from rinslib.experiment import Rankings
+    from rinslib.report.experiment import claim7_verdict
+
+    def fake(p5, p0, n=2000):
+        j = np.array([0.05, 0.05, 0.05, 0.05, p5])
+        return Rankings(n, 0, {}, {}, {"reconstructed": j, "null": np.full(5, p0)}, {}, {})
+
+    text = claim7_verdict(fake(0.0, 0.04))
+    assert "untestable for the paper's own sequence" in text and "below the null" in text
+    assert "within the sampling error" in claim7_verdict(fake(0.045, 0.04))
+    assert "above the null" in claim7_verdict(fake(0.08, 0.04))

@@ -7,6 +7,7 @@ unless the paper states them).
 """
 from __future__ import annotations
 
+import math
 import sys
 from contextlib import contextmanager
 
@@ -27,7 +28,7 @@ from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
 __all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
            "curves_figure", "setting_frame", "rankings_frame", "claim_line", "spread_figure",
            "timing_rankings", "timing_frame", "claim7_verdict", "PROVENANCE_NOTE",
-           "progress_bar"]
+           "progress_bar", "setting_summary", "rankings_reading"]
 
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
                    "except the FOG / 50 µg class; assumed turntable timing and site.")
@@ -292,6 +293,55 @@ def setting_frame(schemes, errors="lab", turntable: Turntable | None = None,
                         index=pd.MultiIndex.from_tuples(index, names=["scheme", "setting"]))
 
 
+def setting_summary(frame: pd.DataFrame) -> str:
+    """How far apart the schemes are in each setting of :func:`setting_frame`.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        :func:`setting_frame`.
+
+    Returns
+    -------
+    str
+        Per setting, the ratio largest / smallest over the schemes of each indicator, and
+        the range of the laboratory / Section 6 ratio over the schemes.
+    """
+    lines = []
+    for setting in ("Section 6", "laboratory"):
+        sub = frame.xs(setting, level="setting")
+        ratio = sub.max(axis=0) / sub.min(axis=0)
+        lines.append(f"{setting}: largest / smallest over the schemes: " + ", ".join(
+            f"{INDICATOR_SHORT_LABELS[c].split(' (')[0]} {ratio[c]:.2f}" for c in frame.columns))
+    lab = frame.xs("laboratory", level="setting") / frame.xs("Section 6", level="setting")
+    lines.append("laboratory / Section 6 over the schemes: " + ", ".join(
+        f"{INDICATOR_SHORT_LABELS[c].split(' (')[0]} {lab[c].min():.1f}-{lab[c].max():.1f}"
+        for c in frame.columns))
+    return "\n".join(lines)
+
+
+def rankings_reading(r, variant: str = "reconstructed") -> str:
+    """Which option is most often lowest in each claim indicator, and Option 5's chance.
+
+    Parameters
+    ----------
+    r : rinslib.experiment.Rankings
+    variant : str
+
+    Returns
+    -------
+    str
+        One clause per indicator of :data:`rinslib.experiment.CLAIM_INDICATORS`.
+    """
+    parts = []
+    for name in CLAIM_INDICATORS:
+        p = r.lowest[variant][INDICATOR_NAMES.index(name)]
+        best = int(np.argmax(p))
+        parts.append(f"{INDICATOR_SHORT_LABELS[name].split(' (')[0]}: most often Option "
+                     f"{best + 1} ({100 * p[best]:.1f} %), Option 5 {100 * p[4]:.1f} %")
+    return f"Lowest ({variant}, {r.experiments} experiments) - " + "; ".join(parts) + "."
+
+
 def rankings_frame(r, variant: str = "reconstructed") -> pd.DataFrame:
     """The ranking probabilities of one variant, in %.
 
@@ -428,7 +478,7 @@ def timing_frame(timed: dict, r_default=None, default_dwell: float = 60.0) -> pd
                         + ["experiments"]).set_index("dwell (s)")
 
 
-def claim7_verdict(r, timed: dict | None = None) -> str:
+def claim7_verdict(r, timed: dict | None = None, dwell: float = 60.0) -> str:
     """Claim 7's verdict as what the emulation can and cannot say.
 
     Parameters
@@ -437,26 +487,41 @@ def claim7_verdict(r, timed: dict | None = None) -> str:
         Both variants.
     timed : dict, optional
         :func:`timing_rankings`.
+    dwell : float
+        The dwell per stop of ``r`` (s).
 
     Returns
     -------
     str
-        The verdict sentence(s), with the probabilities of this build.
+        The verdict sentence(s), with the probabilities of this build; an emulated chance
+        is "within the sampling error of the null hypothesis" when it differs from the null
+        variant's by at most two standard errors of the difference.
     """
     p, p0 = r.claim["reconstructed"], r.claim["null"]
-    best = max(range(5), key=lambda j: r.joint["reconstructed"][j]) + 1
-    text = (f"Claim 7 (Option 5 lowest in longitude, east and north velocity and yaw in the "
-            f"24 h experiment): untestable for the paper's own sequence and data (the "
-            f"measurements are not public). In {r.experiments} emulated one-run-per-scheme "
-            f"experiments with the catalogue's schemes (Option 5 reconstructed) Option 5 comes "
-            f"out lowest in all four in {100 * p:.1f} % of them; the option most often lowest "
-            f"in all four is Option {best} ({100 * r.joint['reconstructed'][best - 1]:.1f} %).")
+    best = int(np.argmax(r.joint["reconstructed"]))
+
+    def versus(q, n):
+        se = math.sqrt(max(p0 * (1 - p0), 1e-12) * (1 / n + 1 / r.experiments))
+        if abs(q - p0) <= 2 * se:
+            return "within the sampling error of the null hypothesis"
+        return "below the null hypothesis" if q < p0 else "above the null hypothesis"
+
+    text = ("Claim 7 (Option 5 lowest in longitude, east and north velocity and yaw in the "
+            "24 h experiment): untestable for the paper's own sequence and data (the "
+            "measurements are not public).")
+    text += (f" In {r.experiments} emulated one-run-per-scheme experiments with the "
+             f"catalogue's schemes (Option 5 reconstructed), {dwell:g} s dwell, Option 5 comes "
+             f"out lowest in all four in {100 * p:.1f} % of them, {versus(p, r.experiments)}; "
+             f"the option most often lowest in all four is Option {best + 1} "
+             f"({100 * r.joint['reconstructed'][best]:.1f} %).")
+    if timed:
+        text += " At other dwells per stop (assumed timings): " + ", ".join(
+            f"{100 * t.claim['reconstructed']:.1f} % at {d:g} s "
+            f"({versus(t.claim['reconstructed'], t.experiments)})"
+            for d, t in sorted(timed.items())) + "."
     text += (f" If all five schemes performed alike (the same scheme five times), Option 5 "
-             f"would come out lowest in all four in {100 * p0:.1f} % of the experiments")
+             f"would come out lowest in all four in {100 * p0:.1f} % "
+             f"± {100 * float(r.stderr(p0)):.1f} % of the experiments")
     text += (f": one run per scheme shows such a ranking by chance about once in "
              f"{1 / p0:.0f} experiments." if p0 > 0 else ".")
-    if timed:
-        vals = ", ".join(f"{100 * t.claim['reconstructed']:.1f} % at {d:g} s"
-                         for d, t in sorted(timed.items()))
-        text += f" At other dwells per stop (assumed timings): {vals}."
     return text
