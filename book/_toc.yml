@@ -9,5 +9,6 @@ chapters:
   - file: notebooks/04_navigation_simulation
   - file: notebooks/05_error_budget
   - file: notebooks/06_scheme_design
+  - file: notebooks/07_emulated_experiment
   - file: paper_map
   - file: conventions
