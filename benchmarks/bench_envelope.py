@@ -18,11 +18,12 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 
-def run(workers: int | None = None, sample: int | None = None) -> dict:
+def run(workers: int | None = None, sample: int | None = None, verbose: bool = False) -> dict:
     from rinslib.envelope import configurations, evaluate_envelope
     from rinslib.envelope.evaluate import DEFAULT_SAMPLE
 
@@ -32,8 +33,12 @@ def run(workers: int | None = None, sample: int | None = None) -> dict:
     t_fam = time.perf_counter() - t0
     workers = workers or os.cpu_count() or 1
     c0 = time.process_time()
+    def tell(done, total):
+        if verbose and (done == total or done % max(1, total // 20) == 0):
+            print(f"{done}/{total} tasks, {time.perf_counter() - t0:.0f} s", file=sys.stderr)
+
     with ThreadPoolExecutor(max_workers=workers) as ex:
-        env = evaluate_envelope(families=fams, executor=ex, sample=sample)
+        env = evaluate_envelope(families=fams, executor=ex, sample=sample, progress=tell)
     cpu = time.process_time() - c0
     members = sum(len(m) for m in fams.values())
     starts = sum(s.positions for m in fams.values() for _, _, s in m)
@@ -41,7 +46,7 @@ def run(workers: int | None = None, sample: int | None = None) -> dict:
             "configs_per_s": round(env.n_configs / env.seconds, 1), "cpu_s": round(cpu, 2),
             "members": members, "starts": starts, "tasks": members * len(env.timings),
             "workers": workers, "sample": sample, "families_s": round(t_fam, 2),
-            "target_s": 600.0}
+            "target_s": 600.0, "load_average_1min": round(os.getloadavg()[0], 2)}
 
 
 def main() -> None:
@@ -49,8 +54,9 @@ def main() -> None:
     ap.add_argument("--json", action="store_true", help="print JSON")
     ap.add_argument("--workers", type=int, default=None, help="thread-pool workers")
     ap.add_argument("--sample", type=int, default=None, help="members per family")
+    ap.add_argument("--verbose", action="store_true", help="task counts on stderr")
     args = ap.parse_args()
-    out = run(args.workers, args.sample)
+    out = run(args.workers, args.sample, args.verbose)
     if args.json:
         print(json.dumps(out))
     else:

@@ -15,8 +15,9 @@ import math
 import numpy as np
 
 from .errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_segments, forcing_period_cycles,
-                         noise_indicator_var, noise_levels, parameter_vector, statistics,
-                         table6_expected, unit_forcing, unit_responses)
+                         lab_indicator_var, markov_terms, noise_indicator_var, noise_levels,
+                         parameter_vector, repeat_sigma, statistics, table6_expected,
+                         unit_forcing, unit_responses)
 from .quadrature import gauss_nodes
 from .schemes import Scheme
 from .sensors import SensorErrors
@@ -37,6 +38,11 @@ def _require_scheme(scheme) -> Scheme:
     return scheme
 
 
+def _has_lab(errors) -> bool:
+    """Whether sensor errors carry laboratory terms (Gauss-Markov or turn-on spread)."""
+    return bool(np.any(markov_terms(errors)[0] > 0) or np.any(repeat_sigma(errors) > 0))
+
+
 def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
             case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
             responses: Responses | None = None, force: bool = False) -> dict:
@@ -49,7 +55,8 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     errors : rinslib.sensors.SensorErrors
         Case ``"a"``: the constant errors, fixed in every run, noise per run; case ``"b"``:
         the standard deviations of constant errors drawn per run with zero mean
-        (``SensorErrors.draw``), plus noise.
+        (``SensorErrors.draw``), plus noise; plus the laboratory terms (Gauss-Markov bias
+        states, turn-on bias spread: ``statistics(..., lab=errors)``) when it has them.
     turntable : rinslib.turntable.Turntable, optional
     hours : float
         Duration (h).
@@ -78,10 +85,10 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     arw, vrw = noise_levels(errors)
     resp = responses or unit_responses(scheme, turntable, hours, model=model, dt=dt,
                                        force=force)
-    if case == "a":
-        st = statistics(resp, p, arw, vrw, "a")
+    if case == "a":  # lab=errors: the laboratory terms (Gauss-Markov, turn-on spread), if any
+        st = statistics(resp, p, arw, vrw, "a", lab=errors)
     else:
-        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p), lab=errors)
     return {"responses": resp, "stats": st, "expected": table6_expected(st)}
 
 
@@ -123,7 +130,9 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     turntables : sequence of rinslib.turntable.Turntable or None
         The settings; ``None`` entries give NaN rows.
     errors : rinslib.sensors.SensorErrors
-        Case a: the fixed values; case b: the standard deviations of the draws.
+        Case a: the fixed values; case b: the standard deviations of the draws. Laboratory
+        terms, if any, add their variance per setting (:func:`rinslib.errormodel.
+        lab_indicator_var`) to that of the noise.
     hours : float
         Duration (h).
     model : rinslib.errormodel.ErrorModel, optional
@@ -144,6 +153,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     model = model or ErrorModel()
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
+    lab = _has_lab(errors)
     n = len(turntables)
     out = {k: np.full((n, 7), np.nan) for k in ("a_max_mean", "a_max_rms", "b_max_rms")}
     out["cycle_s"] = np.full(n, np.nan)
@@ -162,6 +172,8 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
         Y = resp.Y
         mean = Y @ p
         vn = np.stack([np.interp(resp.times, tn, vn_grid[:, i]) for i in range(7)], axis=1)
+        if lab:  # the laboratory terms depend on the scheme: per setting
+            vn = vn + lab_indicator_var(resp, errors)
         vb = vn + Y ** 2 @ p ** 2
         out["a_max_mean"][i] = np.abs(mean).max(axis=0)
         out["a_max_rms"][i] = np.sqrt(mean ** 2 + vn).max(axis=0)

@@ -316,3 +316,27 @@ def test_spot_check_of_a_short_case():
     assert r["linear"][0] == pytest.approx(worst["value"], rel=0.01)
     with pytest.raises(ValueError, match="signs"):
         signed_errors("default", np.zeros(24))
+
+
+# -- the laboratory terms in the studies ----------------------------------------------------
+def test_sweep_and_analyse_include_the_laboratory_terms():
+    """With the 'lab' preset (Gauss-Markov biases, turn-on spread) the timing sweep's
+    indicators equal analyse()'s exact statistics (the sweep interpolates the white noise
+    only) and differ from those of the same errors without the laboratory terms."""
+    import dataclasses
+
+    from rinslib.sensors import SensorErrors
+    from rinslib.studies import analyse, sweep
+    from rinslib.turntable import Turntable
+
+    s = get_scheme("option1")
+    lab = SensorErrors.from_preset("lab")
+    plain = dataclasses.replace(lab, gyro_gm_sigma=0.0, gyro_gm_tau=0.0, accel_gm_sigma=0.0,
+                                accel_gm_tau=0.0, gyro_bias_repeat=0.0, accel_bias_repeat=0.0)
+    w = sweep(s, [Turntable()], lab, hours=2.0, model=MODEL)
+    a = analyse(s, lab, hours=2.0, model=MODEL)["expected"]["max_rms"]
+    b = analyse(s, lab, hours=2.0, case="b", model=MODEL)["expected"]["max_rms"]
+    np.testing.assert_allclose(w["a_max_rms"][0], a, rtol=1e-4)
+    np.testing.assert_allclose(w["b_max_rms"][0], b, rtol=1e-4)
+    w0 = sweep(s, [Turntable()], plain, hours=2.0, model=MODEL)
+    assert np.all(w["b_max_rms"][0] > w0["b_max_rms"][0])

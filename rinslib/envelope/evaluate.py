@@ -67,9 +67,9 @@ CASES = ("a", "b")
 SETTING_CASES = ("a", "a-worst", "a-best", "b")
 """The case columns of a setting: case a with the given, the worst and the best signs;
 case b."""
-ENVELOPE_BEST_TERMS = 8
+ENVELOPE_BEST_TERMS = 6
 """Terms enumerated per indicator for the best sign pattern in the envelope."""
-ENVELOPE_COARSE = 6
+ENVELOPE_COARSE = 8
 """Output-time stride of the best-pattern enumeration in the envelope."""
 DEFAULT_SAMPLE = 2
 """Members per reconstruction family in the default envelope (the representative and one
@@ -362,13 +362,19 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     for arw, vrw in noise:
         noise_t, v = _noise_grid(model, float(hours), arw, vrw)
         noise_v.append(v)
-    jobs = []
+    jobs, same = [], {}  # same: (o, j, g) -> the job with the identical turntable
     for o in options:
         for j, (label, w, s) in enumerate(fams[o]):
+            seen = {}
             for g, (mode, value) in enumerate(timings):
                 tt = timing_turntable(s, mode, value)
-                if tt is not None:
-                    jobs.append((o, j, g, s, tt))
+                if tt is None:
+                    continue
+                if tt in seen:  # e.g. equal cycle 4480 s = the 60 s dwell of 64 positions
+                    same[(o, j, g)] = seen[tt]
+                    continue
+                seen[tt] = (o, j, g)
+                jobs.append((o, j, g, s, tt))
     own = executor is None
     if own:
         executor = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)
@@ -387,6 +393,7 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     finally:
         if own:
             executor.shutdown(wait=False, cancel_futures=True)
+    results.update({key: results[ref] for key, ref in same.items()})
     return _assemble(options, presets, timings, cases, fams, results, model, t0,
                      getattr(executor, "_max_workers", None),
                      dict(hours=hours, dt=dt, sample=sample, seed=seed, best_terms=best_terms,

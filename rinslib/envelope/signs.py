@@ -186,7 +186,6 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
     if best:
         out.update(best=[], best_lower=[], best_signs=[])
     absY = np.abs(Y)
-    Yt = np.ascontiguousarray(Y.transpose(1, 0, 2)) if best else None   # (7, T, 24)
     for p, V in zip(P, Vs):
         v = vary & (p != 0)
         if v.all():  # the usual case: no copies of Y
@@ -204,7 +203,7 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
         sg = np.where(f_at < 0, -1.0, 1.0)[:, None] * np.where(W_at < 0, -1.0, 1.0)
         out["worst_signs"].append(np.where(v[None, :], sg, 1.0))
         if best:
-            b, lo, sgn = _best(Y, Yt, p, V, v, fixed, best_terms, coarse, candidates)
+            b, lo, sgn = _best(Y, p, V, v, fixed, best_terms, coarse, candidates)
             out["best"].append(b)
             out["best_lower"].append(lo)
             out["best_signs"].append(sgn)
@@ -212,7 +211,7 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
     return {k: x[0] for k, x in res.items()} if single else res
 
 
-def _best(Y, Yt, p, V, v, fixed, m_max, q, n_cand):
+def _best(Y, p, V, v, fixed, m_max, q, n_cand):
     """Best pattern per indicator: (value (7,), lower bound (7,), signs (7, 24)); the
     enumeration, the greedy completion and the exact evaluation vectorised over the seven
     indicators."""
@@ -256,8 +255,8 @@ def _best(Y, Yt, p, V, v, fixed, m_max, q, n_cand):
                       S[cand], axis=2)
     np.put_along_axis(full, np.broadcast_to(rest[:, None, :], sk.shape), sk, axis=2)
     # exact evaluation on every output time: x (7, T, c)
-    x = (Yt if allv else Yt[:, :, idx_v]) @ (full * p[idx_v]).transpose(0, 2, 1)
-    x += fixed.T[:, :, None]
+    x = np.einsum("tik,ick->itc", Y if allv else Y[:, :, idx_v], full * p[idx_v],
+                  optimize=True) + fixed.T[:, :, None]
     J = np.sqrt((x ** 2 + V.T[:, :, None]).max(axis=1))                # (7, c)
     j = np.argmin(J, axis=1)
     best = J[np.arange(7), j]

@@ -1,0 +1,266 @@
+"""Tables and figures of the chapter "Robust verdicts" (the envelope of the indicators).
+
+Built on :mod:`rinslib.envelope`; the models compute in SI and the display units (m, m/s,
+arcsec) are applied here (:func:`rinslib.units.indicator_factors`). Every table is a
+``pandas.DataFrame`` for :func:`rinslib.report.plotting.book_table`; figures are returned,
+not shown.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from ..units import INDICATOR_NAMES, INDICATORS, indicator_factors
+from .budget import sig_text
+from .plotting import INDICATOR_SHORT_LABELS, scheme_color
+
+__all__ = ["CASE_LABELS", "families_frame", "identity_frame", "start_frame", "start_figure",
+           "envelope_frame", "timing_frame", "shares_frame", "spot_frame", "range_text"]
+
+CASE_LABELS = {"a": "a, given signs", "a-worst": "a, worst signs", "a-best": "a, best signs",
+               "b": "b"}
+"""Row labels of the case columns of the envelope."""
+_F = np.asarray(indicator_factors())
+_OPT = {f"option{i}": f"Option {i}" for i in range(1, 6)}
+
+
+def range_text(lo, med, hi, n: int = 3) -> str:
+    """``"median [min – max]"`` to ``n`` significant digits.
+
+    Parameters
+    ----------
+    lo, med, hi : float
+        The values (display units).
+    n : int
+
+    Returns
+    -------
+    str
+    """
+    if np.isclose(lo, hi, rtol=1e-9, atol=0):
+        return sig_text(med, n)
+    return f"{sig_text(med, n)} [{sig_text(lo, n)} – {sig_text(hi, n)}]"
+
+
+def families_frame(rows) -> pd.DataFrame:
+    """The reconstruction families (:func:`rinslib.envelope.phases.family_summary`).
+
+    Parameters
+    ----------
+    rows : list of dict
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per family: option, reading, inner axis, admissible count, members in the
+        envelope (names).
+    """
+    return pd.DataFrame([{"option": _OPT[r["option"]], "reading": r["reading"] or "—",
+                          "inner axis": r["inner_axis"], "admissible": r["size"],
+                          "in the envelope": ", ".join(r["members"])} for r in rows])
+
+
+def identity_frame(ident: dict, every: int = 1) -> pd.DataFrame:
+    """The start-phase identity (:func:`rinslib.envelope.phases.start_phase_identity`).
+
+    Parameters
+    ----------
+    ident : dict
+    every : int
+        Show every ``every``-th start.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per start: t_K (s), the up (and east, north) cycle-mean residual from start K and
+        ``rbar - r(t_K)`` (per unit component, rad/rad), the case-b latitude (m) from the
+        one integration and from the started scheme, and the largest relative difference.
+    """
+    rows = []
+    for i in range(0, len(ident["starts"]), every):
+        row = {"start K": int(ident["starts"][i]), "t_K (s)": float(ident["t_start"][i])}
+        for a, name in enumerate("ENU"):
+            row[f"mean from K, {name}"] = float(ident["mean_from_start"][i, a])
+            row[f"rbar - r(t_K), {name}"] = float(ident["rbar_minus_r"][i, a])
+        row["latitude, one integration (m)"] = float(ident["lat_all_starts"][i])
+        row["latitude, started scheme (m)"] = float(ident["lat_started"][i])
+        row["max rel. difference"] = float(ident["max_rel_diff"][i])
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def start_frame(spans: dict, schemes: dict, unit_factor: float = 1.0) -> pd.DataFrame:
+    """The spread of an indicator over the start positions of each scheme.
+
+    Parameters
+    ----------
+    spans : dict
+        :func:`rinslib.envelope.phases.start_spans`.
+    schemes : dict
+        ``{option: {name: Scheme}}`` (:attr:`rinslib.envelope.Envelope.schemes`).
+    unit_factor : float
+        SI value of one display unit of the indicator.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per scheme: option, status, catalogued start, minimum and its start, maximum and
+        its start (display units).
+    """
+    rows = []
+    for o, per in spans.items():
+        for name, d in per.items():
+            rows.append({"option": _OPT[o], "scheme": name, "status": schemes[o][name].status,
+                         "start 1": d["catalogued"] / unit_factor,
+                         "min": d["min"] / unit_factor, "at start": d["argmin"],
+                         "max": d["max"] / unit_factor, "at start ": d["argmax"]})
+    return pd.DataFrame(rows)
+
+
+def start_figure(spans: dict, schemes: dict, indicator: int = 0, title: str | None = None):
+    """An indicator against the start position, one line per scheme (catalogue options).
+
+    Parameters
+    ----------
+    spans : dict
+        :func:`rinslib.envelope.phases.start_spans`.
+    schemes : dict
+        ``{option: {name: Scheme}}``.
+    indicator : int
+        Index into :data:`rinslib.units.INDICATORS`.
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    for o, per in spans.items():
+        for name, d in per.items():
+            s = schemes[o][name]
+            v = d["values"] / _F[indicator]
+            k = np.arange(1, len(v) + 1)
+            ax.plot((k - 1) / len(v), v, marker="o", ms=3, lw=1.2, color=scheme_color(s),
+                    label=f"{_OPT[o]} ({len(v)} starts)")
+    ax.set_xlabel("start phase (K - 1) / N of the cycle")
+    ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[indicator]])
+    ax.legend(fontsize=8, ncol=2, frameon=False)
+    if title:
+        ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def envelope_frame(env, preset: str, timing) -> pd.DataFrame:
+    """Median [min – max] of the seven indicators per option and case, one setting.
+
+    Parameters
+    ----------
+    env : rinslib.envelope.Envelope
+    preset : str
+    timing : tuple
+        ``(mode, value s)``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows (option, case), columns the seven indicators (m, m/s, arcsec): text cells
+        ``"median [min – max]"`` over the option's configurations.
+    """
+    summ = env.summary()
+    p, g = env.presets.index(preset), env.timings.index(tuple(timing))
+    rows = []
+    for o in env.options:
+        for c, case in enumerate(env.cases):
+            row = {"option": _OPT[o], "case": CASE_LABELS[case]}
+            for i, name in enumerate(INDICATOR_NAMES):
+                lo, med, hi = (summ[o][k][p, g, c, i] / _F[i] for k in ("min", "median", "max"))
+                row[name] = range_text(lo, med, hi)
+            rows.append(row)
+    return pd.DataFrame(rows).set_index(["option", "case"])
+
+
+def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
+    """Median [min – max] of one indicator per option and case, for every timing.
+
+    Parameters
+    ----------
+    env : rinslib.envelope.Envelope
+    preset : str
+    indicator : int
+
+    Returns
+    -------
+    pandas.DataFrame
+        Rows (option, case), one column per timing (``dwell 60 s``, ``cycle 4480 s``, ...).
+    """
+    summ = env.summary()
+    p = env.presets.index(preset)
+    rows = []
+    for o in env.options:
+        for c, case in enumerate(env.cases):
+            row = {"option": _OPT[o], "case": CASE_LABELS[case]}
+            for g, (mode, value) in enumerate(env.timings):
+                lo, med, hi = (summ[o][k][p, g, c, indicator] / _F[indicator]
+                               for k in ("min", "median", "max"))
+                row[f"{mode} {value:g} s"] = range_text(lo, med, hi)
+            rows.append(row)
+    return pd.DataFrame(rows).set_index(["option", "case"])
+
+
+def shares_frame(shares: dict, presets, cases) -> pd.DataFrame:
+    """The share of the envelope in which each sub-claim holds (%).
+
+    Parameters
+    ----------
+    shares : dict
+        :func:`rinslib.envelope.claim_shares`.
+    presets, cases : sequence of str
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per sub-claim: the statement, the share over the whole envelope, per preset
+        and per case column (%).
+    """
+    rows = []
+    for key, v in shares.items():
+        row = {"sub-claim": v["text"], "whole envelope (%)": 100 * v["share"]}
+        for p in presets:
+            row[f"{p} (%)"] = 100 * v["by_preset"][p]
+        for c in cases:
+            row[f"{CASE_LABELS[c]} (%)"] = 100 * v["by_case"][c]
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def spot_frame(results) -> pd.DataFrame:
+    """The nonlinear spot checks (:func:`rinslib.envelope.spot.spot_checks`).
+
+    Parameters
+    ----------
+    results : list of dict
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per point: option, best/worst, scheme, start, preset, timing, case, linear
+        and nonlinear latitude (m), the largest path difference beyond the noise over the
+        seven indicators (% of the linear envelope) and whether it is within the tolerance.
+    """
+    rows = []
+    for r in results:
+        mode, value = r["timing"]
+        rows.append({"option": _OPT[r["option"]], "point": r["which"], "scheme": r["scheme"],
+                     "start": r["start"], "preset": r["preset"],
+                     "timing": f"{mode} {value:g} s", "case": CASE_LABELS[r["case"]],
+                     "linear lat (m)": float(r["linear"][0]),
+                     "nonlinear lat (m)": float(r["nonlinear"][0]),
+                     "max path diff. (%)": 100 * float(np.max(r["rel_beyond_noise"])),
+                     "confirmed": "yes" if r["confirmed"] else "no"})
+    return pd.DataFrame(rows)
+
+
+_UNITS = [i.unit for i in INDICATORS]
