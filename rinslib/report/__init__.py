@@ -12,4 +12,14 @@ velocity     chapter 3: velocity error tables and figures, claim 5
 simulation   chapter 4: Monte Carlo assumptions, Table 6 and Figure 13 analogs, claim 6
 budget       chapter 5: the linear model's budgets, sensitivities and verdicts
 design       chapter 6: the scheme-search studies and their tables
+families     chapter 6: the reconstruction families, the axis-assignment and period evidence
+experiment   chapter 7: the emulated laboratory experiment, the one-run-per-scheme rankings,
+             claim 7
+envelope     chapter 8: the envelope of every claim over reconstructions, start positions,
+             error signs, presets and timings
+navigation_design
+             chapter 9: designing schemes for the navigation error
+scorecard    chapter 10: the claims scorecard and the intro's findings
+scheme_report
+             the one-page HTML report of a scheme (``python -m rinslib report``)
 """
