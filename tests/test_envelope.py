@@ -340,3 +340,44 @@ def test_sweep_and_analyse_include_the_laboratory_terms():
     np.testing.assert_allclose(w["b_max_rms"][0], b, rtol=1e-4)
     w0 = sweep(s, [Turntable()], plain, hours=2.0, model=MODEL)
     assert np.all(w["b_max_rms"][0] > w0["b_max_rms"][0])
+
+
+# -- the stored results ---------------------------------------------------------------------
+@pytest.mark.parametrize("name", ["envelope_shares.json", "envelope_spot_checks.json"])
+def test_stored_envelope_results_are_for_the_current_catalogue(name):
+    """The stored results name the catalogue they were computed for; a change of a
+    sequence, axis assignment or status makes them stale (rerun
+    data/results/envelope_results.py)."""
+    from rinslib.envelope.results import load_results, stale
+
+    try:
+        rec = load_results(name)
+    except FileNotFoundError:
+        pytest.skip(f"{name} not generated yet")
+    assert stale(rec) == [], stale(rec)
+    changed = {**rec, "catalogue": {**rec["catalogue"],
+                                    "option3": {**rec["catalogue"]["option3"], "inner_axis": "z"}}}
+    assert stale(changed) == ["option3: inner_axis changed"]
+
+
+# -- the command line -----------------------------------------------------------------------
+def test_envelope_command_json_and_bad_input(capsys):
+    """``envelope --json``: one row per preset x timing x case with min <= median <= max in
+    display units; bad input: one line naming the option, exit 2."""
+    import json
+
+    from rinslib.cli import main
+
+    code = main(["envelope", "--option", "option1", "--timing", "cycle", "--preset",
+                 "calibrated", "--hours", "0.5", "--quiet", "--json"])
+    rec = json.loads(capsys.readouterr().out)
+    assert code == 0 and rec["option"] == "option1" and rec["configs"] == 16 * 3 * 4
+    assert len(rec["rows"]) == 3 * 4
+    for row in rec["rows"]:
+        assert all(row["min"][k] <= row["median"][k] <= row["max"][k] for k in row["min"])
+    for argv, word in ((["--option", "option9"], "--option"), (["--option", "option1",
+                                                               "--sample", "0"], "--sample"),
+                       (["--option", "option1", "--preset", "lab"], "--preset")):
+        code = main(["envelope", *argv, "--quiet"])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert code == 2 and len(err) == 1 and word in err[0], err

@@ -10,12 +10,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..units import INDICATOR_NAMES, INDICATORS, indicator_factors
+from ..units import INDICATOR_NAMES, indicator_factors
 from .budget import sig_text
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color
 
 __all__ = ["CASE_LABELS", "families_frame", "identity_frame", "start_frame", "start_figure",
-           "envelope_frame", "timing_frame", "shares_frame", "spot_frame", "range_text"]
+           "start_lines",
+           "envelope_frame", "timing_frame", "shares_frame", "spot_frame", "range_text",
+           "progress_bar"]
 
 CASE_LABELS = {"a": "a, given signs", "a-worst": "a, worst signs", "a-best": "a, best signs",
                "b": "b"}
@@ -60,42 +62,75 @@ def families_frame(rows) -> pd.DataFrame:
                           "in the envelope": ", ".join(r["members"])} for r in rows])
 
 
-def identity_frame(ident: dict, every: int = 1) -> pd.DataFrame:
+def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
     """The start-phase identity (:func:`rinslib.envelope.phases.start_phase_identity`).
 
     Parameters
     ----------
     ident : dict
-    every : int
-        Show every ``every``-th start.
+    axis : str
+        ``"E"``, ``"N"`` or ``"U"``: the component of the cycle-mean residual shown.
 
     Returns
     -------
     pandas.DataFrame
-        Per start: t_K (s), the up (and east, north) cycle-mean residual from start K and
-        ``rbar - r(t_K)`` (per unit component, rad/rad), the case-b latitude (m) from the
-        one integration and from the started scheme, and the largest relative difference.
+        Per start: t_K (s), the cycle-mean residual from start K and ``rbar - r(t_K)``
+        (arcsec per arcsec of the unit installation error), the case-b latitude (m) from
+        the one integration and from the started scheme, and the largest relative
+        difference of the two models' responses.
     """
+    a = "ENU".index(axis)
     rows = []
-    for i in range(0, len(ident["starts"]), every):
-        row = {"start K": int(ident["starts"][i]), "t_K (s)": float(ident["t_start"][i])}
-        for a, name in enumerate("ENU"):
-            row[f"mean from K, {name}"] = float(ident["mean_from_start"][i, a])
-            row[f"rbar - r(t_K), {name}"] = float(ident["rbar_minus_r"][i, a])
-        row["latitude, one integration (m)"] = float(ident["lat_all_starts"][i])
-        row["latitude, started scheme (m)"] = float(ident["lat_started"][i])
-        row["max rel. difference"] = float(ident["max_rel_diff"][i])
-        rows.append(row)
+    for i in range(len(ident["starts"])):
+        rows.append({"start K": int(ident["starts"][i]), "t_K (s)": float(ident["t_start"][i]),
+                     f"mean from K ({axis})": float(ident["mean_from_start"][i, a]),
+                     f"rbar - r(t_K) ({axis})": float(ident["rbar_minus_r"][i, a]),
+                     "lat, one integration (m)": float(ident["lat_all_starts"][i]),
+                     "lat, started scheme (m)": float(ident["lat_started"][i]),
+                     "max rel. diff.": float(ident["max_rel_diff"][i])})
     return pd.DataFrame(rows)
 
 
-def start_frame(spans: dict, schemes: dict, unit_factor: float = 1.0) -> pd.DataFrame:
-    """The spread of an indicator over the start positions of each scheme.
+class progress_bar:
+    """A tqdm bar on stderr as a ``progress(done, total)`` callback (context manager).
 
     Parameters
     ----------
-    spans : dict
-        :func:`rinslib.envelope.phases.start_spans`.
+    desc : str
+        The bar's label.
+    """
+
+    def __init__(self, desc: str):
+        from tqdm.auto import tqdm
+
+        self.bar = tqdm(total=1, desc=desc, leave=False)
+
+    def __call__(self, done, total) -> None:
+        """Move the bar.
+
+        Parameters
+        ----------
+        done, total : int
+            Steps done and in all.
+        """
+        self.bar.total = total
+        self.bar.n = done
+        self.bar.refresh()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        self.bar.close()
+
+
+def start_frame(spans_by_preset: dict, schemes: dict, unit_factor: float = 1.0) -> pd.DataFrame:
+    """The spread of an indicator over the start positions of each scheme, per preset.
+
+    Parameters
+    ----------
+    spans_by_preset : dict
+        ``{preset: start_spans(...)}`` (:func:`rinslib.envelope.phases.start_spans`).
     schemes : dict
         ``{option: {name: Scheme}}`` (:attr:`rinslib.envelope.Envelope.schemes`).
     unit_factor : float
@@ -104,16 +139,18 @@ def start_frame(spans: dict, schemes: dict, unit_factor: float = 1.0) -> pd.Data
     Returns
     -------
     pandas.DataFrame
-        Per scheme: option, status, catalogued start, minimum and its start, maximum and
-        its start (display units).
+        Per preset and scheme: option, status, the value at the catalogued start 1, the
+        lowest and its start, the highest and its start (display units).
     """
     rows = []
-    for o, per in spans.items():
-        for name, d in per.items():
-            rows.append({"option": _OPT[o], "scheme": name, "status": schemes[o][name].status,
-                         "start 1": d["catalogued"] / unit_factor,
-                         "min": d["min"] / unit_factor, "at start": d["argmin"],
-                         "max": d["max"] / unit_factor, "at start ": d["argmax"]})
+    for preset, spans in spans_by_preset.items():
+        for o, per in spans.items():
+            for name, d in per.items():
+                rows.append({"preset": preset, "option": _OPT[o], "scheme": name,
+                             "status": schemes[o][name].status,
+                             "start 1": d["catalogued"] / unit_factor,
+                             "lowest": d["min"] / unit_factor, "at start": d["argmin"],
+                             "highest": d["max"] / unit_factor, "at start ": d["argmax"]})
     return pd.DataFrame(rows)
 
 
@@ -236,8 +273,18 @@ def shares_frame(shares: dict, presets, cases) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _first(x) -> float:
+    """The latitude entry of an indicator array (7,) or record {name: value}."""
+    return float(x["lat_m"] if isinstance(x, dict) else x[0])
+
+
+def _largest(x) -> float:
+    return float(max(x.values()) if isinstance(x, dict) else np.max(x))
+
+
 def spot_frame(results) -> pd.DataFrame:
-    """The nonlinear spot checks (:func:`rinslib.envelope.spot.spot_checks`).
+    """The nonlinear spot checks (:func:`rinslib.envelope.spot.spot_checks`, or the
+    ``points`` of the stored file).
 
     Parameters
     ----------
@@ -247,20 +294,53 @@ def spot_frame(results) -> pd.DataFrame:
     -------
     pandas.DataFrame
         One row per point: option, best/worst, scheme, start, preset, timing, case, linear
-        and nonlinear latitude (m), the largest path difference beyond the noise over the
-        seven indicators (% of the linear envelope) and whether it is within the tolerance.
+        and nonlinear latitude (m; the nonlinear value the mean over the runs of the
+        maximum over 24 h), the largest path difference beyond three standard errors of the
+        noise over the seven indicators (% of the linear envelope) and whether it is within
+        the 2 % tolerance.
     """
     rows = []
     for r in results:
         mode, value = r["timing"]
         rows.append({"option": _OPT[r["option"]], "point": r["which"], "scheme": r["scheme"],
                      "start": r["start"], "preset": r["preset"],
-                     "timing": f"{mode} {value:g} s", "case": CASE_LABELS[r["case"]],
-                     "linear lat (m)": float(r["linear"][0]),
-                     "nonlinear lat (m)": float(r["nonlinear"][0]),
-                     "max path diff. (%)": 100 * float(np.max(r["rel_beyond_noise"])),
+                     "timing": f"{mode} {float(value):g} s", "case": CASE_LABELS[r["case"]],
+                     "linear lat (m)": _first(r["linear"]),
+                     "nonlinear lat (m)": _first(r["nonlinear"]),
+                     "max path diff. (%)": 100 * _largest(r["rel_beyond_noise"]),
                      "confirmed": "yes" if r["confirmed"] else "no"})
     return pd.DataFrame(rows)
 
 
-_UNITS = [i.unit for i in INDICATORS]
+
+
+def start_lines(spans: dict, schemes: dict, what: str = "latitude") -> list:
+    """One sentence per catalogue scheme: the spread of an indicator over its starts.
+
+    Parameters
+    ----------
+    spans : dict
+        :func:`rinslib.envelope.phases.start_spans` of a catalogue envelope (m).
+    schemes : dict
+        ``{option: {name: Scheme}}``.
+    what : str
+        The indicator's name in the sentence.
+
+    Returns
+    -------
+    list of str
+        E.g. ``"Option 1 (recovered): 820-1,900 m over its 16 starts, the catalogued start
+        1,900 m (the highest)"``.
+    """
+    out = []
+    for o, per in spans.items():
+        for name, d in per.items():
+            v = d["values"]
+            rank = int(np.sum(v > d["catalogued"])) + 1
+            where = ("the highest" if rank == 1 else "the lowest" if rank == len(v)
+                     else f"rank {rank} of {len(v)} from the top")
+            out.append(f"{_OPT[o]} ({schemes[o][name].status}): {what} {d['min']:,.0f}–"
+                       f"{d['max']:,.0f} m over its {len(v)} starts (lowest at start "
+                       f"{d['argmin']}, highest at start {d['argmax']}); the catalogued start "
+                       f"{d['catalogued']:,.0f} m ({where})")
+    return out
