@@ -361,6 +361,18 @@ def test_budget_record_is_the_error_budget(capsys):
                                                zip(b["rms_total"], indicator_factors())]
 
 
+def test_budget_of_the_lab_preset_has_the_laboratory_terms(capsys):
+    from rinslib.errormodel import LAB_TERMS
+
+    lab = _json(capsys, ["budget", "--scheme", "option1", "--hours", "1", "--preset", "lab",
+                         "--json"])
+    default = _json(capsys, ["budget", "--scheme", "option1", "--hours", "1", "--json"])
+    assert set(LAB_TERMS) <= set(lab["alone_max"])
+    assert not set(LAB_TERMS) & set(default["alone_max"])
+    for ind in INDICATORS:
+        assert abs(sum(lab["share"][ind].values()) - 1) < 1e-4
+
+
 def test_covariance_uses_hours_exactly():
     # Option 1's 1264 s cycle takes 10.0317 s steps: 1 h is not a whole number of them, and
     # the record's final value must still be the one at 3600 s exactly.

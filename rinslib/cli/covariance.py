@@ -264,7 +264,7 @@ def budget_report(scheme, turntable=None, errors=None, hours: float = 24.0,
     resp = unit_responses(scheme, turntable, hours, keep_states=False, force=force,
                           times=output_times(scheme, turntable, hours, dt, force))
     step(STAGES[1])
-    b = budget(resp, parameter_vector(errors), *noise_levels(errors))
+    b = budget(resp, parameter_vector(errors), *noise_levels(errors), lab=errors)
     share = {ind: {t: float(round(b["share"][k, i], 6)) for k, t in enumerate(b["terms"])}
              for i, ind in enumerate(INDICATOR_NAMES)}
     alone = {t: _display(b["alone_max"][k]) for k, t in enumerate(b["terms"])}

@@ -295,7 +295,8 @@ def budgets(schemes, stats: dict, errors) -> dict:
     """
     p = em.parameter_vector(errors)
     arw, vrw = em.noise_levels(errors)
-    return {s.name: em.budget(stats[s.name, "a"]["responses"], p, arw, vrw) for s in schemes}
+    return {s.name: em.budget(stats[s.name, "a"]["responses"], p, arw, vrw, lab=errors)
+            for s in schemes}
 
 
 def budget_frame(b: dict) -> pd.DataFrame:

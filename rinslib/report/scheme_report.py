@@ -65,7 +65,8 @@ def scheme_budget(evaluation) -> dict:
     resp = em.unit_responses(evaluation.scheme, evaluation.turntable, evaluation.hours,
                              model=model, dt=evaluation.settings.get("dt_s", 10.0))
     arw, vrw = em.noise_levels(evaluation.errors)
-    return em.budget(resp, em.parameter_vector(evaluation.errors), arw, vrw)
+    return em.budget(resp, em.parameter_vector(evaluation.errors), arw, vrw,
+                     lab=evaluation.errors)
 
 
 def option_evaluations(evaluation, force: bool = False) -> list:
