@@ -28,7 +28,7 @@ from ..turntable import Turntable
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
 from .plotting import scheme_color, scheme_label
 
-__all__ = ["SPACES", "SAMPLES", "INSTALL", "PAIRS", "verification_frame", "pair_identity_frame",
+__all__ = ["SPACES", "SAMPLES", "INSTALL", "DESIGNED_COLORS", "PAIRS", "verification_frame", "pair_identity_frame",
            "run_spaces", "floor_frame", "best_frame", "designed_schemes", "compared_schemes",
            "indicator_frame", "preset_frame", "timing_sweep", "timing_figure",
            "experiment_frame"]
@@ -54,6 +54,8 @@ INSTALL = slice(6, 12)
 PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
 """The installation-angle pairs (i sees j, j sees i) of the pair identity."""
 _ENU = ("E", "N", "U")
+DESIGNED_COLORS = ("#000000", "#8c564b", "#17becf")
+"""Figure colours of the schemes without an option number (designed), in order."""
 
 
 def _gyro_mis(name: str) -> int:
@@ -108,10 +110,11 @@ def verification_frame(names=("option1", "option3"), dwells=(60.0, 10.0),
                 got = np.hypot(pred[:, 0, j], pred[:, 1, j]).max()
                 tilt = abs(tm["mean"][2, j]) < 1e-9 * np.abs(tm["mean"][:2, j]).max()
                 approx = 2 * R * np.hypot(*tm["mean"][:2, j]) if tilt else np.nan
+                mean = "(" + ", ".join(f"{x:+.4g}" if abs(x) > 1e-9 * np.abs(
+                    tm["mean"][:3, j]).max() else "0" for x in tm["mean"][:3, j]) + ")"
                 rows.append({"scheme": scheme_label(s, short=True), "dwell (s)": dw,
                              "term": PARAMS[j].replace("gyro_", "gyro "),
-                             "mean E": tm["mean"][0, j], "mean N": tm["mean"][1, j],
-                             "mean U": tm["mean"][2, j],
+                             "mean (E, N, U)": mean,
                              "free response (m)": got, "2R|mean| (m)": approx,
                              "linear model (m)": ref,
                              "free vs model (%)": 100 * (got / ref - 1),
@@ -344,19 +347,19 @@ def preset_frame(raw: dict) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Rows schemes, columns (preset, case a worst signs / case b, latitude / longitude), m.
+        Rows (preset, scheme); columns case a with the worst signs and case b, latitude and
+        longitude (m), at the worst start.
     """
     presets = list(raw)
     names = list(raw[presets[0]])
     rows = []
-    for n in names:
-        s = get_scheme(n) if n in catalogue() else None
-        row = {"scheme": scheme_label(s, short=True) if s else n}
-        for p in presets:
+    for p in presets:
+        for n in names:
+            s = get_scheme(n) if n in catalogue() else None
             r = raw[p][n]
-            row[f"{p}: a lat"], row[f"{p}: a lon"] = r["a_worst"][0], r["a_worst"][1]
-            row[f"{p}: b lat"], row[f"{p}: b lon"] = r["b"][0], r["b"][1]
-        rows.append(row)
+            rows.append({"preset": p, "scheme": scheme_label(s, short=True) if s else n,
+                         "a lat (m)": r["a_worst"][0], "a lon (m)": r["a_worst"][1],
+                         "b lat (m)": r["b"][0], "b lon (m)": r["b"][1]})
     return pd.DataFrame(rows)
 
 
@@ -424,10 +427,11 @@ def timing_figure(sweep: dict, schemes):
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), sharex=True)
     x = sweep["cycles"] / sweep["schuler_period"]
     styles = ("-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1)))
+    others = iter(DESIGNED_COLORS)
     for k, s in enumerate(schemes):
         d = sweep[s.name]
-        kw = dict(color=scheme_color(s) if s.option else None, ls=styles[k % len(styles)],
-                  lw=1.6, label=scheme_label(s, short=True))
+        kw = dict(color=scheme_color(s) if s.option else next(others),
+                  ls=styles[k % len(styles)], lw=1.6, label=scheme_label(s, short=True))
         axes[0].plot(x, d["periodic"], **kw)
         axes[1].plot(x, d["b_lat"] / 1000.0, **kw)
     for ax in axes:
@@ -438,8 +442,10 @@ def timing_figure(sweep: dict, schemes):
     axes[0].set_ylabel("periodic part, 24 h Schuler\nexcitation (arcsec of tilt)")
     axes[1].set_ylabel("24 h latitude error,\ncase b, start 1 (km)")
     axes[1].set_xlabel("cycle time / Schuler period (84.4 min); grey lines: whole multiples")
-    axes[0].legend(fontsize=8, ncol=3, loc="upper right")
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=8, ncol=len(labels), loc="lower center",
+               frameon=False)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     return fig
 
 
@@ -517,8 +523,55 @@ def findings(verif: pd.DataFrame, floor: pd.DataFrame, dwell: pd.DataFrame,
         out.append(f"{name}, case a worst signs, worst start, latitude (ascending): "
                    + ranked(df, "a, worst signs"))
         out.append(f"{name}, case b, worst start, latitude (ascending): " + ranked(df, "b"))
-    for col in [c for c in presets.columns if c.endswith(": a lat")]:
-        sub = presets.sort_values(col)
-        out.append(f"{col.split(':')[0]} preset, case a worst signs, latitude: " + ", ".join(
-            f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub[col])))
+    for p in dict.fromkeys(presets["preset"]):
+        sub = presets[presets["preset"] == p].sort_values("a lat (m)")
+        out.append(f"{p} preset, case a worst signs, latitude: " + ", ".join(
+            f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub["a lat (m)"])))
+    return out
+
+
+def start_phase_line(dwell: pd.DataFrame) -> str:
+    """How much the start stop changes case b's latitude (computed sentence).
+
+    Parameters
+    ----------
+    dwell : pandas.DataFrame
+        ``indicator_frame(...)["default"]``.
+
+    Returns
+    -------
+    str
+    """
+    b = dwell[dwell["case"] == "b"]
+    ratio = b["lat_m best start"] / b["lat_m"]
+    return (f"Case b latitude, best start / worst start: {ratio.min():.2f} to {ratio.max():.2f} "
+            f"over the {len(b)} schemes (worst start {b['lat_m'].min():.0f} to "
+            f"{b['lat_m'].max():.0f} m, best start {b['lat_m best start'].min():.0f} to "
+            f"{b['lat_m best start'].max():.0f} m).")
+
+
+def sweep_lines(sweep: dict, schemes) -> list:
+    """The timing sweep in numbers: range of each quantity per scheme (computed sentences).
+
+    Parameters
+    ----------
+    sweep : dict
+        :func:`timing_sweep`.
+    schemes : sequence of rinslib.schemes.Scheme
+
+    Returns
+    -------
+    list of str
+    """
+    out = []
+    x = sweep["cycles"] / sweep["schuler_period"]
+    for s in schemes:
+        d = sweep[s.name]
+        ok = np.isfinite(d["mean"])
+        k = int(np.nanargmax(d["b_lat"]))
+        out.append(f"{scheme_label(s, short=True)}: mean_residual_rss {np.nanmin(d['mean']):.1f}"
+                   f"-{np.nanmax(d['mean']):.1f}\", schuler_periodic "
+                   f"{np.nanmin(d['periodic']):.2g}-{np.nanmax(d['periodic']):.2g}\", case-b "
+                   f"latitude {np.nanmin(d['b_lat']):.0f}-{np.nanmax(d['b_lat']):.0f} m "
+                   f"(largest at {x[k]:.2f} Schuler periods; {int(ok.sum())} cycle times)")
     return out
