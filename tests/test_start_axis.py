@@ -147,7 +147,9 @@ def test_first_cycle_mean_tilt_of_the_linear_model_is_the_closed_form_mean(name)
     forms drop. To first order phi = -int C eps + delta with |delta(t)| <= (w_ie t +
     w_s^2 t^2 / 2) max|r| (Earth rate; Schuler through dv), so the means differ by at most
     B = (w_ie P / 2 + w_s^2 P^2 / 6) max|r| over a cycle P; a fast schedule (no dwell)
-    keeps B at a few per cent, and the test allows 1.5 B (second-order terms)."""
+    keeps B at a few per cent of max|r|. Each further order of the expansion gains a factor
+    of about w_s P, so the test allows B (1 + w_s P) (measured: option1 0.51 s against
+    B = 0.73 s; option5 1.33 s against B = 1.22 s, allowance 2.2 s)."""
     s = get_scheme(name)
     m = ErrorModel()
     tt = Turntable(RATE, 1000.0, 0.0)
@@ -170,7 +172,7 @@ def test_first_cycle_mean_tilt_of_the_linear_model_is_the_closed_form_mean(name)
         mean = wq @ phi / tr.cycle_time
         err = np.abs(mean - (rbar - R1[K - 1])).max()
         worst = max(worst, err)
-    assert worst < 1.5 * B, (worst, B)
+    assert worst < B * (1 + math.sqrt(w_s2) * P), (worst, B)
 
 
 # -- (b) the x assignment ------------------------------------------------------------------
