@@ -27,7 +27,10 @@ def test_rejected_sequence_and_catalogue_verdicts():
     t = move_table("90")
     bad = ["E E G G F F H H E E G G F F H H E E G G F F H H E E G G F F H H"]
     assert not check_constraints(bad, cons, t)[0]
-    assert check_constraints(get_scheme("option4"), Constraints(32, "90", block=16))[0]
+    # the catalogued Option 4 meets the Section 5 period statement: it compensates over its
+    # 32 positions but not over 16 (twice the 64-position scheme's 16)
+    assert check_constraints(get_scheme("option4"), Constraints(32, "90", block=32))[0]
+    assert not check_constraints(get_scheme("option4"), Constraints(32, "90", block=16))[0]
     assert not check_constraints(get_scheme("option4"), Constraints(
         32, "90", block=16, exclude_blocks_of=("option4",)))[0]
 
@@ -38,7 +41,13 @@ def test_cancelling_offsets_match_cyclic_compensation():
     off = cancelling_offsets(sequences_to_codes([s.letters], t.letters), 16, t)[0]
     period, cut = cyclic_compensation_period(s)
     assert period is not None and 16 % period == 0 and off[cut % 16]
-    assert not off[0]   # the aligned cut does not cancel (the reconstruction's reading B)
+    assert off[0]   # the catalogued Option 5 is of reading A: its aligned 16-blocks cancel
+    from rinslib.design.families import family
+
+    b = family(5, "B").schemes[0]   # reading B: cancels at some cut, not at the aligned one
+    off_b = cancelling_offsets(sequences_to_codes([b.letters], t.letters), 16, t)[0]
+    period_b, cut_b = cyclic_compensation_period(b)
+    assert off_b[cut_b % 16] and not off_b[0]
 
 
 def test_contradictory_and_malformed_constraints():
