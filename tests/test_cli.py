@@ -45,7 +45,8 @@ def _imported(stderr: str) -> set[str]:
 # ---- the command table, lazy imports, no circle ---------------------------------------------
 def test_every_command_loads_its_entry_points():
     core = {"schemes", "residuals", "velocity", "simulate", "covariance", "budget", "design"}
-    assert set(COMMANDS) == core | {"report", "align", "experiment", "rankings", "envelope"}
+    assert set(COMMANDS) == core | {"report", "align", "experiment", "rankings", "envelope",
+                                   "scorecard"}
     for name, (module, help_) in COMMANDS.items():
         add, run_ = load_command(name)
         assert callable(add) and callable(run_) and help_

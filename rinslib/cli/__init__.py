@@ -49,6 +49,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "envelope": ("envelope", "envelope of the 24 h indicators of an option over its "
                              "reconstructions, start positions, error signs, presets and "
                              "timings"),
+    "scorecard": ("scorecard", "the claims scorecard: every sub-claim of the paper with its "
+                               "verdict, evidence and chapter"),
     "rankings": ("rankings", "emulated one-run-per-scheme experiments: probability that each "
                              "option comes out lowest (reconstructed vs null)"),
 }
@@ -99,6 +101,8 @@ def _module(path: str):
         from . import experiment as module
     elif path == "envelope":
         from . import envelope as module
+    elif path == "scorecard":
+        from . import scorecard as module
     elif path == "rankings":
         from . import rankings as module
     else:
