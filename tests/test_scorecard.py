@@ -144,30 +144,69 @@ def test_claim_4_and_5_counts_are_the_brute_force_counts_over_combinations(small
 def test_claim_7_rows_are_the_emulated_rankings(small):
     from rinslib.experiment import rankings
 
-    r = rankings(experiments=1, seed=sc.SEED)
+    from rinslib.sensor_presets import lab_turntable
+
+    r = rankings("lab", experiments=1, seed=sc.SEED, turntable=lab_turntable())
     assert small["7a"]["verdict"] == "cannot be checked: data not public"
     assert small["7a"]["holds_in"] is None
     for claim, v in (("7b", "reconstructed"), ("7c", "null")):
         assert small[claim]["share"] == pytest.approx(r.claim[v])
         assert small[claim]["of"].startswith("1 emulated experiments")
+    # 7d: each Option 5 reading's representative in Option 5's place, readings weighted equally
+    from rinslib.experiment import candidate_rankings
+    from rinslib.sensor_presets import lab_turntable
+
+    axis = get_scheme("option5").inner_axis
+    reps = [f.representative for f in families(5, sample=1) if f.inner_axis == axis]
+    c = candidate_rankings(reps, "lab", experiments=1, seed=sc.SEED, turntable=lab_turntable())
+    assert small["7d"]["share"] == pytest.approx(np.mean(c["joint"]))
+
+
+_SIX = (("6a", "lowest"), ("6b", "pv_60_below_option1"), ("6c", "lon_ve_yaw_30_below_option2"),
+        ("6d", "lon_ve_yaw_30_below_option4"))
 
 
 def test_claim_6_rows_are_the_shares_of_the_envelope(rows):
+    from rinslib.envelope.results import SHARES_FILE, load_results, stale
+
+    got = sc.envelope_shares()
+    by = _by(rows)
+    if got["source"] == "stored":  # the full envelope, computed for the current catalogue
+        rec = load_results(SHARES_FILE)
+        assert stale(rec) == []
+        assert by["6a"]["of"].startswith(f"the envelope of {rec['configs']:,} indicator sets")
+        want = rec["shares"]
+    else:
+        want = got["shares"]
+    for claim, key in _SIX:
+        assert by[claim]["share"] == pytest.approx(want[key]["share"])
+        assert by[claim]["verdict"] == (f"holds in {sc.words.percent(want[key]['share'])} % of "
+                                        "the envelope")
+
+
+def test_without_a_current_stored_envelope_claim_6_is_the_reduced_envelope(monkeypatch):
     from rinslib.catalogue import OPTIONS
+    from rinslib.envelope import results
     from rinslib.envelope.claims import claim_shares
     from rinslib.envelope.evaluate import PRESETS
 
+    def missing(*a, **k):
+        raise FileNotFoundError("no stored envelope")
+
+    monkeypatch.setattr(results, "load_results", missing)
+    sc.envelope_shares.cache_clear()
+    try:
+        got = sc.envelope_shares()
+        rows = {r["claim"]: r for r in sc.claims._claim_6()}
+    finally:
+        sc.envelope_shares.cache_clear()
+    assert got["source"] == "reduced"
     env = sc.scorecard_envelope()
     assert env.options == tuple(OPTIONS) and env.presets == tuple(PRESETS)
     shares = claim_shares(env)
-    by = _by(rows)
-    for claim, key in (("6a", "lowest"), ("6b", "pv_60_below_option1"),
-                       ("6c", "lon_ve_yaw_30_below_option2"),
-                       ("6d", "lon_ve_yaw_30_below_option4")):
-        assert by[claim]["share"] == pytest.approx(shares[key]["share"])
-        assert by[claim]["verdict"] == f"holds in {sc.words.percent(shares[key]['share'])} % " \
-            "of the envelope"
-        assert by[claim]["of"].startswith(f"an envelope of {env.n_configs:,} indicator sets")
+    for claim, key in _SIX:
+        assert rows[claim]["share"] == pytest.approx(shares[key]["share"])
+        assert rows[claim]["of"].startswith(f"an envelope of {env.n_configs:,} indicator sets")
     # 6d compares with Option 4 alone: at each setting, the probability over independent
     # draws of a start of each option, counted pair by pair
     x5, x4 = env.values["option5"], env.values["option4"]
@@ -177,7 +216,7 @@ def test_claim_6_rows_are_the_shares_of_the_envelope(rows):
         for k in range(x5.shape[3]):
             grid.append(sum(w5[i] * w4[j] for i in range(len(w5)) for j in range(len(w4))
                             if all(x5[i, p, 0, k, q] < 0.7 * x4[j, p, 0, k, q] for q in (1, 2, 6))))
-    assert by["6d"]["share"] == pytest.approx(np.mean(grid))
+    assert rows["6d"]["share"] == pytest.approx(np.mean(grid))
 
 
 def test_the_intro_includes_the_generated_findings_and_they_agree(rows):
@@ -195,6 +234,11 @@ def test_the_intro_includes_the_generated_findings_and_they_agree(rows):
         mine = [r for r in rows if sc.words.claim_number(r) == k]
         assert sc.condensed_verdict(mine) in line
         assert mine[0]["claim"] in line
+
+
+def test_every_linked_chapter_is_a_notebook_of_the_book():
+    for doc in {*sc.CHAPTERS.values(), sc.SCORECARD_CHAPTER}:
+        assert (ROOT / f"{doc}.ipynb").is_file(), doc
 
 
 def test_condensed_verdicts_group_the_sub_claims():

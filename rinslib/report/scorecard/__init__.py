@@ -18,10 +18,11 @@ is computed when the scorecard is built, from
   *reconstruction* of a statement that compares options is one member of each option it
   names, under the same axis assignment (one turntable); "N of M" counts these
   combinations exactly;
-* claim 6: the shares of the envelope (:mod:`rinslib.envelope`, :func:`rinslib.envelope.
-  claims.claim_shares`) in which each sub-claim of the simulation claim holds, over a
-  reduced envelope that takes seconds (:func:`scorecard_envelope`: the catalogue's
-  representatives, every cyclic start, the error signs, both presets, one timing);
+* claim 6: the shares of the envelope (:mod:`rinslib.envelope`,
+  :func:`rinslib.envelope.claims.claim_shares`) in which each sub-claim of the simulation
+  claim holds: the stored full envelope when it was computed for the current catalogue,
+  otherwise a reduced envelope evaluated in seconds (:func:`envelope_shares`,
+  :func:`scorecard_envelope`); the row's ``of`` says which;
 * claim 7: the emulated one-run-per-scheme experiments
   (:func:`rinslib.experiment.rankings`): how often Option 5 comes out lowest in the four
   indicators the paper names, for the reconstructions and under the null hypothesis that
@@ -37,14 +38,15 @@ condenses the rows to one line per claim.
 """
 from __future__ import annotations
 
-from .claims import (ENVELOPE_DT, ENVELOPE_TIMINGS, clear_scorecard_cache, scorecard,
-                     scorecard_envelope)
+from .claims import (ENVELOPE_DT, ENVELOPE_TIMINGS, clear_scorecard_cache, envelope_shares,
+                     scorecard, scorecard_envelope)
 from .present import (chapter_title, condensed_verdict, findings_frame, findings_markdown,
                       findings_path, scorecard_frame, scorecard_table, write_findings)
 from .words import (CHAPTERS, CLAIM_TITLES, EXPERIMENTS, KEYS, SAMPLE, SCORECARD_CHAPTER, SEED,
                     STAGES, VERDICT_PATTERNS, verdict_ok)
 
-__all__ = ["scorecard", "clear_scorecard_cache", "scorecard_envelope", "ENVELOPE_TIMINGS",
+__all__ = ["scorecard", "clear_scorecard_cache", "scorecard_envelope", "envelope_shares",
+           "ENVELOPE_TIMINGS",
            "ENVELOPE_DT", "scorecard_frame", "scorecard_table",
            "findings_markdown", "findings_frame", "write_findings", "findings_path",
            "condensed_verdict", "chapter_title", "verdict_ok", "KEYS", "VERDICT_PATTERNS",

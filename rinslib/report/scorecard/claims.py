@@ -21,8 +21,8 @@ from ..schemes import paper_facts
 from .words import (EXPERIMENTS, SAMPLE, SEED, STAGES, count_verdict, make_row, percent,
                     thousands)
 
-__all__ = ["scorecard", "clear_scorecard_cache", "scorecard_envelope", "ENVELOPE_TIMINGS",
-           "ENVELOPE_DT"]
+__all__ = ["scorecard", "clear_scorecard_cache", "scorecard_envelope", "envelope_shares",
+           "ENVELOPE_TIMINGS", "ENVELOPE_DT"]
 
 _TOL = 1e-9
 _ROLE = {2: "the 16-position scheme of ref. [24] (Option 2)",
@@ -302,7 +302,7 @@ ENVELOPE_DT = 60.0
 
 @lru_cache(maxsize=1)
 def scorecard_envelope():
-    """The reduced envelope behind the claim 6 rows (cached for the process).
+    """The reduced envelope of claim 6 when no current stored one exists (cached).
 
     Reduced so that the scorecard takes seconds: the catalogue's representative of each
     option (not the whole families), every cyclic start, the sign patterns of case a (given,
@@ -324,28 +324,63 @@ def scorecard_envelope():
 
 
 @lru_cache(maxsize=1)
-def _claim_6() -> tuple:
-    """Claim 6 from the shares of the envelope (:func:`scorecard_envelope`)."""
-    from ...envelope.claims import claim_shares
+def envelope_shares() -> dict:
+    """The shares of claim 6's sub-claims, and what they are counted over.
 
+    The stored full envelope (:func:`rinslib.envelope.results.load_results`,
+    ``data/results/envelope_shares.json``) when it exists and was computed for the current
+    catalogue (:func:`rinslib.envelope.results.stale` empty); otherwise the reduced envelope
+    of :func:`scorecard_envelope`, evaluated here. Cached for the process.
+
+    Returns
+    -------
+    dict
+        ``shares`` (:func:`rinslib.envelope.claims.claim_shares` form: sub-claim key ->
+        ``text``, ``share``, ``by_preset``, ``by_case``), ``of`` (one line: what the shares
+        are counted over), ``source`` (``"stored"`` or ``"reduced"``).
+    """
+    from ...envelope.claims import claim_shares
+    from ...envelope.results import SHARES_FILE, load_results, stale
+
+    try:
+        rec = load_results(SHARES_FILE)
+    except (FileNotFoundError, ValueError):
+        rec = None
+    if rec is not None and not stale(rec) and all(k in rec.get("shares", {}) for _, k in _CLAIM6):
+        cfg = rec["configuration"]
+        sample = cfg.get("sample")
+        fam = ("every member of each reconstruction family" if sample is None else
+               f"each reconstruction family's seeded sample of up to {sample} members (seed "
+               f"{cfg.get('seed')})")
+        of = (f"the envelope of {thousands(rec['configs'])} indicator sets stored in "
+              f"data/results/{SHARES_FILE}: {fam} x every cyclic start x case a with the "
+              f"given, the worst and the best error signs, and case b x presets "
+              f"{' and '.join(cfg['presets'])} x {len(cfg['timings'])} turntable timings; "
+              f"{cfg.get('hours', 24):g} h")
+        return {"shares": rec["shares"], "of": of, "source": "stored"}
     env = scorecard_envelope()
-    shares = claim_shares(env)
     timing = ", ".join(f"{v:g} s {m}" for m, v in ENVELOPE_TIMINGS)
     of = (f"an envelope of {thousands(env.n_configs)} indicator sets, reduced to the "
           f"catalogue's Options 1-5 (not their families): every cyclic start x case a with "
           f"the given, the worst and the best error signs, and case b x presets "
           f"{' and '.join(env.presets)}; {timing}, {env.settings['hours']:g} h, output step "
           f"{ENVELOPE_DT:g} s")
+    return {"shares": claim_shares(env), "of": of, "source": "reduced"}
+
+
+def _claim_6() -> list:
+    """Claim 6 from the shares of the envelope (:func:`envelope_shares`)."""
+    got = envelope_shares()
     rows = []
     for claim, key in _CLAIM6:
-        sh = shares[key]
+        sh = got["shares"][key]
         share = float(sh["share"])
         ev = ("by preset " + ", ".join(f"{k} {percent(v)} %" for k, v in sh["by_preset"].items())
               + "; by case " + ", ".join(f"{k} {percent(v)} %" for k, v in sh["by_case"].items()))
         rows.append(make_row(claim, f"simulation (50 Monte Carlo runs): {sh['text']}",
-                             f"holds in {percent(share)} % of the envelope", share, of, ev,
-                             share))
-    return tuple(rows)
+                             f"holds in {percent(share)} % of the envelope", share, got["of"],
+                             ev, share))
+    return rows
 
 
 def _claim_7(experiments, seed) -> list:
@@ -383,7 +418,31 @@ def _claim_7(experiments, seed) -> list:
                          int(round(share * r.experiments)), f"{setup}; {what}",
                          f"standard error {se:.1f} %; Option 5 lowest per indicator: {per}; "
                          f"lowest in all four, Options 1-5: {joint} %", share))
+    rows.append(_claim_7_families(experiments, seed, four, setup))
     return rows
+
+
+def _claim_7_families(experiments, seed, four, setup) -> dict:
+    """7d: the representative of each Option 5 reading in Option 5's place (catalogue axis)."""
+    from ...catalogue import get_scheme
+    from ...experiment import candidate_rankings
+    from ...sensor_presets import lab_turntable
+
+    axis = get_scheme("option5").inner_axis
+    fams = [f for f in families(5, sample=1) if f.inner_axis == axis]
+    c = candidate_rankings([f.representative for f in fams], "lab", experiments=experiments,
+                           seed=seed, turntable=lab_turntable())
+    joint = [float(x) for x in c["joint"]]
+    share = float(np.mean(joint))  # the readings weighted equally
+    per = ", ".join(f"reading {f.reading} {percent(j)} %" for f, j in zip(fams, joint))
+    return make_row("7d", f"... with Option 5's place taken by the representative of each "
+                    f"reading of its stated properties (Option 5 lowest in {four})",
+                    f"holds in {percent(share)} % of the emulated experiments",
+                    int(round(share * len(fams) * experiments)),
+                    f"{setup}, for each of {len(fams)} Option 5 representatives (readings "
+                    f"{', '.join(f.reading for f in fams)}, inner axis {fams[0].inner_axis}) "
+                    "beside the catalogue's Options 1-4; readings weighted equally",
+                    f"Option 5 lowest in all four: {per}", share)
 
 
 _CACHE: dict = {}
@@ -433,7 +492,7 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
         for k, (stage, build) in enumerate((
                 (STAGES[0], lambda: _claims_1_3(sample, seed)),
                 (STAGES[1], lambda: _claims_4_5(sample, seed)),
-                (STAGES[2], lambda: [dict(r) for r in _claim_6()]),
+                (STAGES[2], _claim_6),
                 (STAGES[3], lambda: _claim_7(experiments, seed)))):
             if progress is not None:
                 progress(k, len(STAGES))
@@ -455,5 +514,5 @@ def clear_scorecard_cache() -> None:
     """
     _CACHE.clear()
     _members.cache_clear()
-    _claim_6.cache_clear()
+    envelope_shares.cache_clear()
     scorecard_envelope.cache_clear()
