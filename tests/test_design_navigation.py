@@ -161,3 +161,30 @@ def test_schuler_gain_is_the_largest_partial_geometric_sum():
         M = int(86400 // T)
         brute = max(abs(np.exp(-1j * w * T * np.arange(m)).sum()) for m in range(1, M + 1))
         assert schuler_gain(T, w) == pytest.approx(brute, rel=1e-9)
+
+
+PAIR_DIFFERENCES = {("yz", "zy"): (-1.0, 0.0, 0.0), ("zx", "xz"): (0.0, -1.0, 0.0),
+                    ("xy", "yx"): (0.0, 0.0, -1.0)}
+"""r(ij) - r(ji) of a unit installation angle pair: twice the triad rotation (-e_E, -e_N, -e_U)."""
+
+
+def _mis(name):
+    from rinslib.sensors import MISALIGNMENT_ORDER
+    return 6 + MISALIGNMENT_ORDER.index(name)
+
+
+def test_triad_rotation_mean_is_the_same_in_every_cancelling_scheme():
+    # the antisymmetric part of dA is a rotation w of the triad: r = (I - C(t)) w, mean w
+    for cons in (Constraints(16, "180"), Constraints(64, "90", block=16)):
+        codes = search(cons, "mean").codes
+        for tt in (Turntable(), Turntable.from_degrees(20.0, 5.0, 5.0)):
+            m = term_means(codes, nav_table(cons.moves, turntable=tt))["mean"]
+            for (a, b), d in PAIR_DIFFERENCES.items():
+                diff = m[:, :3, _mis(a)] - m[:, :3, _mis(b)]
+                assert np.abs(diff - np.array(d)).max() < 1e-12
+            # and with the inner axis along y the x/z pair never splits (measured floor)
+            assert np.abs(m[:, :3, _mis("xz")] - np.array([0.0, 1.0, 0.0])).max() < 1e-12
+    s = Scheme.from_sequence("A C B D D B C A C A D B B D A C").with_inner_axis("x")
+    m = scheme_term_means(s)["mean_stop1"]
+    for (a, b), d in PAIR_DIFFERENCES.items():
+        assert np.allclose(m[:3, _mis(a)] - m[:3, _mis(b)], d, atol=1e-12)

@@ -7,8 +7,10 @@ from rinslib.design import catalogue_csv, reconstruct, reconstructed_scheme, sav
 from rinslib.schemes import load_scheme_csv
 
 
-@pytest.mark.parametrize("option", [3, 5])
+@pytest.mark.parametrize("option", [3])
 def test_catalogue_entries_are_the_rank_1_reconstructions(option):
+    # Option 3 only: the catalogue's Options 2, 4, 5 are the representatives of their
+    # reconstruction families (rinslib.design.families), tested in tests/test_families.py
     res = reconstruct(option)
     s = reconstructed_scheme(res, option)
     assert s.status == "reconstructed" and s.letters == get_scheme(f"option{option}").letters

@@ -63,10 +63,14 @@ def test_finds_option2_and_every_result_meets_constraints():
                for q in res.sequences[:50])
 
 
-def test_finds_option4_candidate():
+S32_BLOCK16 = "E E G G F F H H H H F F G G E E F F H H E E G G G G E E H H F F"
+"""A 32 x E-H sequence whose two aligned 16-blocks cancel (every term, exactly)."""
+
+
+def test_finds_a_known_32_position_sequence():
     cons = Constraints(32, "90", block=16)
     res = search(cons)
-    assert get_scheme("option4").letters in res.sequences
+    assert S32_BLOCK16 in res.sequences
     assert res.found_exact and res.found == len(res.sequences)
     for seq in res.sequences:
         _meets(Scheme.from_sequence(seq), cons)
@@ -89,7 +93,8 @@ def test_dwell_results_meet_properties():
 
 def test_exclusion_removes_reference_blocks():
     with pytest.raises(Infeasible, match="exclusion"):
-        search(Constraints(32, "90", block=16, exclude_blocks_of=("option4",)))
+        # Option 5 (reading A) is made of the cancelling 16-blocks of E-H and their mirrors
+        search(Constraints(32, "90", block=16, exclude_blocks_of=("option5",)))
 
 
 def test_known_infeasible_reported_with_constraint_name():

@@ -369,11 +369,15 @@ def _canonical(table, codes):
     return ok
 
 
-def _exact_zero(table, codes, starts, which):
-    A, Bb, _, _ = walk(table, codes, starts)
-    ints = (table.ints_full if which == "full" else table.ints_dwell)[A, Bb,
-                                                                    codes.astype(np.int64)]
-    return np.all(ints.sum(axis=1) == 0, axis=1)
+def _exact_zero(table, codes, starts, which, chunk: int = 4096):
+    """Exact (integer) cancellation of joined blocks, in chunks (90 ints per move each)."""
+    src = table.ints_full if which == "full" else table.ints_dwell
+    out = np.zeros(len(codes), bool)
+    for s in range(0, len(codes), chunk):
+        c, st = codes[s:s + chunk], starts[s:s + chunk]
+        A, Bb, _, _ = walk(table, c, st)
+        out[s:s + chunk] = np.all(src[A, Bb, c.astype(np.int64)].sum(axis=1) == 0, axis=1)
+    return out
 
 
 def _distinct_from(table, codes, starts):

@@ -575,3 +575,36 @@ def sweep_lines(sweep: dict, schemes) -> list:
                    f"latitude {np.nanmin(d['b_lat']):.0f}-{np.nanmax(d['b_lat']):.0f} m "
                    f"(largest at {x[k]:.2f} Schuler periods; {int(ok.sum())} cycle times)")
     return out
+
+
+def objective_lines(schemes, turntable: Turntable | None = None, errors="default") -> list:
+    """The navigation objectives of each compared scheme (computed sentences).
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+    turntable : rinslib.turntable.Turntable, optional
+        Timing (default 10 deg/s, 10 deg/s^2, 60 s).
+    errors : str or rinslib.sensors.SensorErrors
+        Term sizes.
+
+    Returns
+    -------
+    list of str
+        Per scheme: ``mean_residual_worst`` and ``mean_residual_rss`` at stop 1 and worst over
+        the starts, and the term and start of the worst (arcsec of equivalent tilt).
+    """
+    tt = turntable or Turntable()
+    out = []
+    for s in schemes:
+        moves, codes = scheme_codes(s)
+        o = nav_objectives(codes, nav_table(moves, s.reading, tt, s.inner_axis), errors)
+        v = {k: o[k][0] / ARCSEC for k in ("mean_residual_worst", "mean_residual_rss",
+                                           "mean_residual_worst_starts",
+                                           "mean_residual_rss_starts")}
+        out.append(f"{scheme_label(s, short=True)}: worst term {v['mean_residual_worst']:.1f}\" "
+                   f"at stop 1 ({PARAMS[int(o['worst_term'][0])]}), "
+                   f"{v['mean_residual_worst_starts']:.1f}\" at the worst start (stop "
+                   f"{int(o['worst_start'][0])}); RSS {v['mean_residual_rss']:.1f}\" at stop 1, "
+                   f"{v['mean_residual_rss_starts']:.1f}\" at the worst start")
+    return out
