@@ -107,13 +107,11 @@ def _means(s, err):
 
 
 def test_claim_4_and_5_counts_are_the_brute_force_counts_over_combinations(small):
-    """Every combination of one member per option, same axis assignment, counted one by one."""
+    """Every combination of one member per option, counted one by one."""
     mem = {o: _members(o, 2) for o in (2, 4, 5)}
 
-    def pairs(*options):
-        for ax in ("y", "x"):
-            yield from itertools.product(*[[s for f, s in mem[o] if f.inner_axis == ax]
-                                           for o in options])
+    def pairs(*options):  # each option under either axis assignment, independently
+        yield from itertools.product(*[[s for f, s in mem[o]] for o in options])
 
     tol = 1e-9
     eq = sum(np.allclose(_maxima(a, "install"), _maxima(b, "install"), rtol=tol, atol=tol)

@@ -16,8 +16,10 @@ is computed when the scorecard is built, from
   and velocity errors (:func:`rinslib.velocity.velocity_components`) of the family members,
   at the catalogued start (the paper: p and b coincide at the initial instant). A
   *reconstruction* of a statement that compares options is one member of each option it
-  names, under the same axis assignment (one turntable); "N of M" counts these
-  combinations exactly;
+  names, each under either axis assignment (the axis assignment is part of each option's
+  reconstruction, :data:`rinslib.statements.AXIS_DECISIONS`); "N of M" counts these
+  combinations exactly, and the evidence also counts those with the catalogue's
+  assignments;
 * claim 6: the shares of the envelope (:mod:`rinslib.envelope`,
   :func:`rinslib.envelope.claims.claim_shares`) in which each sub-claim of the simulation
   claim holds: the stored full envelope when it was computed for the current catalogue,

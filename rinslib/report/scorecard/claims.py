@@ -9,10 +9,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from ...catalogue import get_scheme
 from ...closed_forms import ERRORS, unit_error_vector
 from ...curves import combine_components, metric_summary
-from ...design.families import (INNER_AXES_OF, PERIOD_TWICE, families, family_constraints,
-                                readings_of)
+from ...design.families import PERIOD_TWICE, families, family_constraints, readings_of
 from ...modulation import residual_components
 from ...properties import (compensation_period, cyclic_compensation_period,
                            dwell_balance_period, odd_symmetry_count)
@@ -191,8 +191,9 @@ def _claims_1_3(sample, seed) -> list:
 
 
 # -- claims 4-5: residual and velocity metrics over combinations of members --------------------
-def _axes() -> tuple:
-    return tuple(a for a in INNER_AXES_OF[5] if all(a in INNER_AXES_OF[o] for o in (2, 4)))
+def _ax(sel, option):
+    """The axis assignment of ``option`` in a selection (None: either)."""
+    return None if sel is None else sel[option]
 
 
 def _less(a, b):
@@ -201,22 +202,24 @@ def _less(a, b):
 
 
 def _combo_row(claim, paper, count, of_what, detail, sample, seed):
-    """A claim about several options: counts per axis assignment, summed."""
-    n = m = 0
-    parts = []
-    for ax in _axes():
-        a, b = count(ax)
-        n, m = n + a, m + b
-        parts.append(f"inner axis {ax}: {thousands(a)} of {thousands(b)}")
-    of = (f"{thousands(m)} admissible reconstructions ({of_what}, same axis assignment; "
-          f"{_sample_note(sample, seed)})")
+    """A claim about several options, counted over combinations of their members.
+
+    ``count(sel)`` returns (holds, combinations) for the members of each option under the
+    axis assignment ``sel[option]`` (``sel`` None: either assignment, independently per
+    option, as the families carry them).
+    """
+    n, m = count(None)
+    cat = {o: get_scheme(f"option{o}").inner_axis for o in (2, 4, 5)}
+    a, b = count(cat)
+    axes = ", ".join(f"{o} {ax}" for o, ax in cat.items())
+    of = (f"{thousands(m)} admissible reconstructions ({of_what}, each option under either "
+          f"axis assignment; {_sample_note(sample, seed)})")
     return make_row(claim, paper, count_verdict(n, m), n, of,
-                f"{'; '.join(parts)}; {detail}", n / m)
+                    f"with the catalogue's axis assignments (Options {axes}): "
+                    f"{thousands(a)} of {thousands(b)}; {detail}", n / m)
 
 
 def _catalogue_numbers(options) -> dict:
-    from ...catalogue import get_scheme
-
     return {o: _member_numbers(get_scheme(f"option{o}")) for o in options}
 
 
@@ -227,8 +230,8 @@ def _claims_4_5(sample, seed) -> list:
     letters = iter("abcdefghi")
     for e, err in enumerate(ERRORS):
         def count(ax, e=e):
-            x4 = _pick(mem[4], "res_max", ax)[0][:, e]
-            x5 = _pick(mem[5], "res_max", ax)[0][:, e]
+            x4 = _pick(mem[4], "res_max", _ax(ax, 4))[0][:, e]
+            x5 = _pick(mem[5], "res_max", _ax(ax, 5))[0][:, e]
             eq = np.isclose(x4[:, None], x5[None], rtol=_TOL, atol=_TOL).all(-1)
             return int(eq.sum()), eq.size
         rows.append(_combo_row(
@@ -239,10 +242,10 @@ def _claims_4_5(sample, seed) -> list:
             f"{_pi3(cat[5]['res_max'][e])} (pi units)", sample, seed))
     for e, err in enumerate(ERRORS):
         def count(ax, e=e):
-            x2 = _pick(mem[2], "res_max", ax)[0][:, e, 1:]
-            c = [_less(_pick(mem[o], "res_max", ax)[0][None, :, e, 1:], x2[:, None]).all(-1)
+            x2 = _pick(mem[2], "res_max", _ax(ax, 2))[0][:, e, 1:]
+            c = [_less(_pick(mem[o], "res_max", _ax(ax, o))[0][None, :, e, 1:], x2[:, None]).all(-1)
                  .sum(1) for o in (4, 5)]
-            return int((c[0] * c[1]).sum()), len(x2) * _cnt(mem[4], ax) * _cnt(mem[5], ax)
+            return int((c[0] * c[1]).sum()), len(x2) * _cnt(mem[4], _ax(ax, 4)) * _cnt(mem[5], _ax(ax, 5))
         rows.append(_combo_row(
             f"4{next(letters)}", f"{_ERR_WORD[err]}: their maxima on y and z are smaller "
             f"than those of {_ROLE[2]}", count, "triples of an Option 2, 4 and 5 member",
@@ -251,10 +254,10 @@ def _claims_4_5(sample, seed) -> list:
             sample, seed))
     for e, err in enumerate(ERRORS):
         def count(ax, e=e):
-            x5 = _pick(mem[5], "res_mean", ax)[0][:, e]
-            c = [_less(x5[:, None], _pick(mem[o], "res_mean", ax)[0][None, :, e]).all(-1)
+            x5 = _pick(mem[5], "res_mean", _ax(ax, 5))[0][:, e]
+            c = [_less(x5[:, None], _pick(mem[o], "res_mean", _ax(ax, o))[0][None, :, e]).all(-1)
                  .sum(1) for o in (2, 4)]
-            return int((c[0] * c[1]).sum()), len(x5) * _cnt(mem[2], ax) * _cnt(mem[4], ax)
+            return int((c[0] * c[1]).sum()), len(x5) * _cnt(mem[2], _ax(ax, 2)) * _cnt(mem[4], _ax(ax, 4))
         rows.append(_combo_row(
             f"4{next(letters)}", f"{_ERR_WORD[err]}: the 64-position scheme has the "
             "smallest average cumulative residual (every axis, against Options 2 and 4)",
@@ -272,10 +275,10 @@ def _claims_4_5(sample, seed) -> list:
         lambda r, n: not n["sf_complete"], [], "not back to 0 after a cycle", sample, seed))
     for k, name in enumerate(("east", "north")):
         def count(ax, k=k):
-            v5 = _pick(mem[5], "vel_mean", ax)[0][:, k]
-            c = [_less(v5[:, None], _pick(mem[o], "vel_mean", ax)[0][None, :, k]).sum(1)
+            v5 = _pick(mem[5], "vel_mean", _ax(ax, 5))[0][:, k]
+            c = [_less(v5[:, None], _pick(mem[o], "vel_mean", _ax(ax, o))[0][None, :, k]).sum(1)
                  for o in (2, 4)]
-            return int((c[0] * c[1]).sum()), len(v5) * _cnt(mem[2], ax) * _cnt(mem[4], ax)
+            return int((c[0] * c[1]).sum()), len(v5) * _cnt(mem[2], _ax(ax, 2)) * _cnt(mem[4], _ax(ax, 4))
         rows.append(_combo_row(
             f"5{'de'[k]}", f"the 64-position scheme has the smallest average cumulative "
             f"{name} velocity error (against Options 2 and 4)", count,
@@ -287,7 +290,7 @@ def _claims_4_5(sample, seed) -> list:
 
 
 def _cnt(members, axis) -> int:
-    return sum(1 for m in members if m[1] == axis)
+    return sum(1 for m in members if axis is None or m[1] == axis)
 
 
 _CLAIM6 = (("6a", "lowest"), ("6b", "pv_60_below_option1"),
@@ -315,7 +318,7 @@ def scorecard_envelope():
     rinslib.envelope.evaluate.Envelope
         :func:`rinslib.envelope.evaluate.evaluate_envelope` of that configuration.
     """
-    from ...catalogue import OPTIONS, get_scheme
+    from ...catalogue import OPTIONS
     from ...envelope.evaluate import CASES, PRESETS, evaluate_envelope
 
     members = {o: [("catalogue", 1.0, get_scheme(o))] for o in OPTIONS}
@@ -424,7 +427,6 @@ def _claim_7(experiments, seed) -> list:
 
 def _claim_7_families(experiments, seed, four, setup) -> dict:
     """7d: the representative of each Option 5 reading in Option 5's place (catalogue axis)."""
-    from ...catalogue import get_scheme
     from ...experiment import candidate_rankings
     from ...sensor_presets import lab_turntable
 
