@@ -327,7 +327,7 @@ def indicator_frame(schemes, mode: str = "dwell", value: float = 60.0, presets=(
                                     ("b", "b", "b_min_start")):
                 row = {"scheme": scheme_label(s, short=True), "case": case}
                 row.update({n: v for n, v in zip(INDICATOR_NAMES, r[key] * f)})
-                row["lat_m best start"] = r[best][0]
+                row["latitude, best start (m)"] = r[best][0]
                 tables[p].append(row)
         if progress is not None:
             progress(s.name)
@@ -543,11 +543,11 @@ def start_phase_line(dwell: pd.DataFrame) -> str:
     str
     """
     b = dwell[dwell["case"] == "b"]
-    ratio = b["lat_m best start"] / b["lat_m"]
+    ratio = b["latitude, best start (m)"] / b["lat_m"]
     return (f"Case b latitude, best start / worst start: {ratio.min():.2f} to {ratio.max():.2f} "
             f"over the {len(b)} schemes (worst start {b['lat_m'].min():.0f} to "
-            f"{b['lat_m'].max():.0f} m, best start {b['lat_m best start'].min():.0f} to "
-            f"{b['lat_m best start'].max():.0f} m).")
+            f"{b['lat_m'].max():.0f} m, best start {b['latitude, best start (m)'].min():.0f} "
+            f"to {b['latitude, best start (m)'].max():.0f} m).")
 
 
 def sweep_lines(sweep: dict, schemes) -> list:
