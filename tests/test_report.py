@@ -39,7 +39,7 @@ def test_claim_tables_are_computed_from_the_catalogue():
 
 @pytest.mark.parametrize("table", [readings_closed_form_table, readings_cumulative_table])
 def test_both_readings_tables_give_the_readings_of_the_conventions_chapter(table):
-    df = table()
+    df = table(sequences=tuple(dict.fromkeys(seq for seq, _ in SECTION1)))  # the chapter's strings
     for (seq, reading), want in SECTION1.items():
         got = [float(v) for v in df.loc[seq, reading].split(", ")]
         assert np.allclose(got, want, atol=1e-9), (table.__name__, seq, reading)
@@ -158,12 +158,37 @@ def test_exact_zeros_are_drawn_as_zeros():
 
     from rinslib.report.residuals import residual_grid_figure
 
+    # base reading, unit SF: phi = -(0, theta_inner, theta_z) with the inner axis along y,
+    # -(theta_inner, 0, theta_z) along x: the horizontal axis normal to the inner axis is zero
+    schemes = catalogue_schemes()
+    assert all(s.reading == "base" for s in schemes)
     fig = residual_grid_figure("scale", "per unit")
-    assert fig.exact_zero_axes == ("x",)  # the scale-factor x residual cancels exactly
-    for ax in fig.axes[0::3]:
-        assert not np.any(ax.lines[0].get_ydata())
+    for r, s in enumerate(schemes):
+        zero_col = 0 if s.inner_axis == "y" else 1
+        assert not np.any(fig.axes[3 * r + zero_col].lines[0].get_ydata()), s.name
+    common = set("xy")
+    for s in schemes:
+        common &= {"x" if s.inner_axis == "y" else "y"}
+    assert fig.exact_zero_axes == tuple(sorted(common))
+    ys = [s.with_inner_axis("y") for s in schemes]
+    assert residual_grid_figure("scale", "per unit", schemes=ys).exact_zero_axes == ("x",)
     assert residual_grid_figure("drift", "e/w").exact_zero_axes == ()
     plt.close("all")
+
+
+def test_readings_closed_form_table_follows_the_axis_assignment():
+    """The x-assigned Option 2 swaps the x and y columns of its y-assigned letters."""
+    s = get_scheme("option2")
+    df = readings_closed_form_table([s.with_inner_axis("y"), s.with_inner_axis("x")])
+    y_row, x_row = df.index
+    assert x_row == y_row + " (inner x)"
+    for rd in ("imu", "base", "gimbal"):
+        if df.loc[y_row, rd].startswith("not"):
+            assert df.loc[x_row, rd].startswith("not")
+            continue
+        vy = [float(v) for v in df.loc[y_row, rd].split(", ")]
+        vx = [float(v) for v in df.loc[x_row, rd].split(", ")]
+        assert np.allclose(vx, [vy[1], vy[0], vy[2]])
 
 
 def test_equations_are_split_into_short_lines():

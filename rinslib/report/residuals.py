@@ -118,24 +118,28 @@ def readings_closed_form_table(sequences=None) -> pd.DataFrame:
 
     Parameters
     ----------
-    sequences : iterable of str, optional
-        Letter strings; default the sequences of options 1 and 2 of the catalogue.
+    sequences : iterable of str or Scheme, optional
+        Letter strings (inner axis y) or schemes (their letters and their axis assignment);
+        default the catalogue's options 1 and 2.
 
     Returns
     -------
     pandas.DataFrame
-        Index the strings; per reading (imu, base, gimbal) the maximum scale-factor residual
-        (x, y, z) in units of pi, or why the string is not realisable in that reading.
+        Index the strings (with ``" (inner x)"`` for an x-assigned scheme); per reading
+        (imu, base, gimbal) the maximum scale-factor residual (x, y, z) in units of pi, or
+        why the string is not realisable in that reading.
     """
     if sequences is None:
-        sequences = [get_scheme("option1").sequence, get_scheme("option2").sequence]
+        sequences = [get_scheme("option1"), get_scheme("option2")]
     rows = []
-    for seq in sequences:
-        row = {"string": seq}
+    for item in sequences:
+        seq, inner = (item.sequence, item.inner_axis) if isinstance(item, Scheme) else (item, "y")
+        row = {"string": seq + (" (inner x)" if inner == "x" else "")}
         for rd in ("imu", "base", "gimbal"):
             assert rd in READINGS
             try:
-                m = scheme_metrics(Scheme.from_sequence(seq, reading=rd), ("scale",))["scale"]
+                sch = Scheme.from_sequence(seq, reading=rd, inner_axis=inner)
+                m = scheme_metrics(sch, ("scale",))["scale"]
                 row[rd] = ", ".join(f"{x / math.pi:.4g}" for x in np.round(m["max"], 12))
             except ValueError as exc:
                 row[rd] = f"not realisable ({exc})"

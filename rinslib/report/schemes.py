@@ -159,7 +159,9 @@ def readings_cumulative_table(sequences=("A D A D D A D A B C B C C B C B",
     Parameters
     ----------
     sequences : tuple of str
-        Letter strings (default: the Option 1 letters and the Option 2 candidate letters).
+        Letter strings, inner axis y (default: the Option 1 letters and the project's first
+        16-position Option 2 candidate, the example of the conventions chapter; fixed
+        strings, not the catalogue).
 
     Returns
     -------
