@@ -326,6 +326,14 @@ def scorecard_envelope():
                              timings=ENVELOPE_TIMINGS, cases=CASES, dt=ENVELOPE_DT)
 
 
+def _timings(timings) -> str:
+    """``[["dwell", 10], ["cycle", 1280]]`` -> ``"equal dwell 10 s; equal cycle 1280 s"``."""
+    groups: dict = {}
+    for mode, value in timings:
+        groups.setdefault(mode, []).append(f"{float(value):g}")
+    return "; ".join(f"equal {m} {', '.join(v)} s" for m, v in groups.items())
+
+
 @lru_cache(maxsize=1)
 def envelope_shares() -> dict:
     """The shares of claim 6's sub-claims, and what they are counted over.
@@ -358,8 +366,8 @@ def envelope_shares() -> dict:
         of = (f"the envelope of {thousands(rec['configs'])} indicator sets stored in "
               f"data/results/{SHARES_FILE}: {fam} x every cyclic start x case a with the "
               f"given, the worst and the best error signs, and case b x presets "
-              f"{' and '.join(cfg['presets'])} x {len(cfg['timings'])} turntable timings; "
-              f"{cfg.get('hours', 24):g} h")
+              f"{' and '.join(cfg['presets'])} x {len(cfg['timings'])} turntable timings "
+              f"({_timings(cfg['timings'])}); {cfg.get('hours', 24):g} h")
         return {"shares": rec["shares"], "of": of, "source": "stored"}
     env = scorecard_envelope()
     timing = ", ".join(f"{v:g} s {m}" for m, v in ENVELOPE_TIMINGS)
