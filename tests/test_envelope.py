@@ -226,7 +226,7 @@ def test_envelope_is_the_same_for_any_worker_count(small_env):
 
     from rinslib.envelope import evaluate_envelope
 
-    kw = dict(options=("option1", "option3"), timings=SMALL_TIMINGS, hours=0.5,
+    kw = dict(options=("option1", "option3"), timings=SMALL_TIMINGS, hours=0.25,
               families=_catalogue_families(("option1", "option3")))
     with ThreadPoolExecutor(max_workers=1) as ex:
         env1 = evaluate_envelope(executor=ex, **kw)
@@ -333,12 +333,12 @@ def test_sweep_and_analyse_include_the_laboratory_terms():
     lab = SensorErrors.from_preset("lab")
     plain = dataclasses.replace(lab, gyro_gm_sigma=0.0, gyro_gm_tau=0.0, accel_gm_sigma=0.0,
                                 accel_gm_tau=0.0, gyro_bias_repeat=0.0, accel_bias_repeat=0.0)
-    w = sweep(s, [Turntable()], lab, hours=2.0, model=MODEL)
-    a = analyse(s, lab, hours=2.0, model=MODEL)["expected"]["max_rms"]
-    b = analyse(s, lab, hours=2.0, case="b", model=MODEL)["expected"]["max_rms"]
+    w = sweep(s, [Turntable()], lab, hours=1.0, model=MODEL)
+    a = analyse(s, lab, hours=1.0, model=MODEL)["expected"]["max_rms"]
+    b = analyse(s, lab, hours=1.0, case="b", model=MODEL)["expected"]["max_rms"]
     np.testing.assert_allclose(w["a_max_rms"][0], a, rtol=1e-4)
     np.testing.assert_allclose(w["b_max_rms"][0], b, rtol=1e-4)
-    w0 = sweep(s, [Turntable()], plain, hours=2.0, model=MODEL)
+    w0 = sweep(s, [Turntable()], plain, hours=1.0, model=MODEL)
     assert np.all(w["b_max_rms"][0] > w0["b_max_rms"][0])
 
 

@@ -15,14 +15,14 @@ from .budget import sig_text
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color
 
 __all__ = ["CASE_LABELS", "families_frame", "identity_frame", "start_frame", "start_figure",
-           "start_lines",
-           "envelope_frame", "timing_frame", "shares_frame", "spot_frame", "range_text",
-           "progress_bar"]
+           "start_lines", "envelope_frame", "timing_frame", "shares_frame", "spot_frame",
+           "range_text", "share_lines"]
 
 CASE_LABELS = {"a": "a, given signs", "a-worst": "a, worst signs", "a-best": "a, best signs",
                "b": "b"}
 """Row labels of the case columns of the envelope."""
-_F = np.asarray(indicator_factors())
+_SHORT_CASE = {"a": "a given", "a-worst": "a worst", "a-best": "a best", "b": "b"}
+_F = np.asarray(indicator_factors())  # SI -> display units (multiply)
 _OPT = {f"option{i}": f"Option {i}" for i in range(1, 6)}
 
 
@@ -91,39 +91,6 @@ def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-class progress_bar:
-    """A tqdm bar on stderr as a ``progress(done, total)`` callback (context manager).
-
-    Parameters
-    ----------
-    desc : str
-        The bar's label.
-    """
-
-    def __init__(self, desc: str):
-        from tqdm.auto import tqdm
-
-        self.bar = tqdm(total=1, desc=desc, leave=False)
-
-    def __call__(self, done, total) -> None:
-        """Move the bar.
-
-        Parameters
-        ----------
-        done, total : int
-            Steps done and in all.
-        """
-        self.bar.total = total
-        self.bar.n = done
-        self.bar.refresh()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, exc, tb):
-        self.bar.close()
-
-
 def start_frame(spans_by_preset: dict, schemes: dict, unit_factor: float = 1.0) -> pd.DataFrame:
     """The spread of an indicator over the start positions of each scheme, per preset.
 
@@ -149,8 +116,8 @@ def start_frame(spans_by_preset: dict, schemes: dict, unit_factor: float = 1.0) 
                 rows.append({"preset": preset, "option": _OPT[o], "scheme": name,
                              "status": schemes[o][name].status,
                              "start 1": d["catalogued"] / unit_factor,
-                             "lowest": d["min"] / unit_factor, "at start": d["argmin"],
-                             "highest": d["max"] / unit_factor, "at start ": d["argmax"]})
+                             "lowest": d["min"] / unit_factor, "lowest at K": d["argmin"],
+                             "highest": d["max"] / unit_factor, "highest at K": d["argmax"]})
     return pd.DataFrame(rows)
 
 
@@ -173,17 +140,18 @@ def start_figure(spans: dict, schemes: dict, indicator: int = 0, title: str | No
     """
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    fig, ax = plt.subplots(figsize=(6.4, 3.9))
     for o, per in spans.items():
         for name, d in per.items():
             s = schemes[o][name]
-            v = d["values"] / _F[indicator]
+            v = d["values"] * _F[indicator]
             k = np.arange(1, len(v) + 1)
             ax.plot((k - 1) / len(v), v, marker="o", ms=3, lw=1.2, color=scheme_color(s),
                     label=f"{_OPT[o]} ({len(v)} starts)")
     ax.set_xlabel("start phase (K - 1) / N of the cycle")
     ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[indicator]])
-    ax.legend(fontsize=8, ncol=2, frameon=False)
+    ax.legend(fontsize=8, ncol=3, frameon=False, loc="upper center",
+              bbox_to_anchor=(0.5, -0.2))
     if title:
         ax.set_title(title, fontsize=9)
     fig.tight_layout()
@@ -213,7 +181,7 @@ def envelope_frame(env, preset: str, timing) -> pd.DataFrame:
         for c, case in enumerate(env.cases):
             row = {"option": _OPT[o], "case": CASE_LABELS[case]}
             for i, name in enumerate(INDICATOR_NAMES):
-                lo, med, hi = (summ[o][k][p, g, c, i] / _F[i] for k in ("min", "median", "max"))
+                lo, med, hi = (summ[o][k][p, g, c, i] * _F[i] for k in ("min", "median", "max"))
                 row[name] = range_text(lo, med, hi)
             rows.append(row)
     return pd.DataFrame(rows).set_index(["option", "case"])
@@ -240,7 +208,7 @@ def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
         for c, case in enumerate(env.cases):
             row = {"option": _OPT[o], "case": CASE_LABELS[case]}
             for g, (mode, value) in enumerate(env.timings):
-                lo, med, hi = (summ[o][k][p, g, c, indicator] / _F[indicator]
+                lo, med, hi = (summ[o][k][p, g, c, indicator] * _F[indicator]
                                for k in ("min", "median", "max"))
                 row[f"{mode} {value:g} s"] = range_text(lo, med, hi)
             rows.append(row)
@@ -259,16 +227,17 @@ def shares_frame(shares: dict, presets, cases) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        One row per sub-claim: the statement, the share over the whole envelope, per preset
-        and per case column (%).
+        One row per sub-claim: the statement, the share (%) over the whole envelope
+        (``all``), per preset and per case column (``a given``, ``a worst``, ``a best``:
+        case a with the given, worst and best signs; ``b``).
     """
     rows = []
     for key, v in shares.items():
-        row = {"sub-claim": v["text"], "whole envelope (%)": 100 * v["share"]}
+        row = {"sub-claim": v["text"], "all": 100 * v["share"]}
         for p in presets:
-            row[f"{p} (%)"] = 100 * v["by_preset"][p]
+            row[p] = 100 * v["by_preset"][p]
         for c in cases:
-            row[f"{CASE_LABELS[c]} (%)"] = 100 * v["by_case"][c]
+            row[_SHORT_CASE[c]] = 100 * v["by_case"][c]
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -343,4 +312,27 @@ def start_lines(spans: dict, schemes: dict, what: str = "latitude") -> list:
                        f"{d['max']:,.0f} m over its {len(v)} starts (lowest at start "
                        f"{d['argmin']}, highest at start {d['argmax']}); the catalogued start "
                        f"{d['catalogued']:,.0f} m ({where})")
+    return out
+
+
+def share_lines(shares: dict) -> list:
+    """One sentence per sub-claim of claim 6: its share of the envelope and its extremes.
+
+    Parameters
+    ----------
+    shares : dict
+        :func:`rinslib.envelope.claim_shares` (or the stored ``shares``).
+
+    Returns
+    -------
+    list of str
+    """
+    out = []
+    for v in shares.values():
+        by_p = ", ".join(f"{k} {100 * x:.1f} %" for k, x in v["by_preset"].items())
+        by_c = ", ".join(f"{_SHORT_CASE[k]} {100 * x:.1f} %" for k, x in v["by_case"].items())
+        every = ("in every setting" if v["holds_everywhere"] else
+                 "in no setting" if v["fails_everywhere"] else "in some settings, not all")
+        out.append(f"{v['text']}: holds in {100 * v['share']:.1f} % of the envelope "
+                   f"({by_p}; {by_c}); it holds {every}")
     return out
