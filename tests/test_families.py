@@ -385,3 +385,22 @@ def test_bad_arguments_are_refused():
     assert F.split_half_turns("A C") == "E E G G"
     with pytest.raises(ValueError):
         F.split_half_turns("A E")
+
+
+def test_disk_cache_round_trip(tmp_path, monkeypatch):
+    before = F.family(2).sequences
+    monkeypatch.setenv("RINSLIB_CACHE", str(tmp_path))
+    F.clear_family_cache()
+    try:
+        built = F.family(2)
+        assert not built.from_cache and built.sequences == before
+        assert list((tmp_path / "families").glob("option2-*.json"))
+        F.clear_family_cache()
+        read = F.family(2)
+        assert read.from_cache and read.sequences == before
+        assert read.representative.letters == built.representative.letters
+        monkeypatch.setenv("RINSLIB_CACHE", "off")
+        assert F.cache_dir() is None
+    finally:
+        monkeypatch.delenv("RINSLIB_CACHE")
+        F.clear_family_cache()

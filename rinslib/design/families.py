@@ -307,7 +307,8 @@ def _ranked(codes: np.ndarray, table) -> np.ndarray:
 _KEY_MODULES = ("design/families.py", "design/constraints.py", "design/search.py",
                 "design/blocks.py", "design/movetable.py", "design/objectives.py",
                 "design/reconstruct.py", "properties.py", "quadrature.py", "schemes.py",
-                "scheme_moves.py", "rotations.py")
+                "scheme_moves.py", "rotations.py", "statements.py", "modulation.py",
+                "closed_forms.py")
 
 
 def cache_dir() -> Path | None:
@@ -363,17 +364,22 @@ def _members(option: int, reading) -> tuple:
         except (OSError, ValueError, KeyError):
             pass  # a damaged entry is rebuilt
     seqs, text = _build(option, reading)
-    if path is not None:
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_suffix(f".{os.getpid()}.tmp")
-            tmp.write_text(json.dumps({"option": option, "reading": reading,
-                                       "constraints": text, "sequences": list(seqs)}),
-                           encoding="utf-8")
-            os.replace(tmp, path)
-        except OSError:
-            pass  # no writable cache: the set is rebuilt in the next process
+    _write_cache(path, {"option": option, "reading": reading, "constraints": text,
+                        "sequences": list(seqs)})
     return seqs, text, time.perf_counter() - t0, False
+
+
+def _write_cache(path: Path | None, record: dict) -> None:
+    """Write a disk-cache entry atomically (skipped when there is no writable cache)."""
+    if path is None:
+        return
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(f".{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(record), encoding="utf-8")
+        os.replace(tmp, path)
+    except OSError:
+        pass  # no writable cache: the set is rebuilt in the next process
 
 
 def _build(option: int, reading) -> tuple:
@@ -532,13 +538,20 @@ def _schemes(option: int, reading, axis: str) -> tuple:
 
 @lru_cache(maxsize=64)
 def _representative_index(option: int, reading, axis: str) -> int:
-    """Index in rank order of the rule's pick (:data:`RULE`)."""
+    """Index in rank order of the rule's pick (:data:`RULE`; disk-cached like the members)."""
     if option == 1:
         return 0
-    for i, s in enumerate(_schemes(option, reading, axis)):
-        if meets_patterns(s, option, "base", axis):
-            return i
-    return 0
+    path = _cache_path(option, reading)
+    path = None if path is None else path.with_name(path.stem + f"-rep-{axis}.json")
+    if path is not None and path.is_file():
+        try:
+            return int(json.loads(path.read_text(encoding="utf-8"))["index"])
+        except (OSError, ValueError, KeyError):
+            pass  # rebuilt below
+    index = next((i for i, s in enumerate(_schemes(option, reading, axis))
+                  if meets_patterns(s, option, "base", axis)), 0)
+    _write_cache(path, {"index": index})
+    return index
 
 
 def _catalogue_axis(option: int) -> str:
