@@ -10,6 +10,7 @@ chapters:
   - file: notebooks/05_error_budget
   - file: notebooks/06_scheme_design
   - file: notebooks/07_emulated_experiment
+  - file: notebooks/08_robust_verdicts
   - file: notebooks/09_designing_for_navigation_error
   - file: notebooks/10_claims_scorecard
   - file: paper_map
