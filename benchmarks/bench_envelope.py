@@ -11,7 +11,8 @@ a, a-worst, a-best and b, 24 h at a 10 s output step. Figures:
 * ``seconds``: wall time (target under 600 s on 2 cores, aim about 180 s);
 * ``configs_per_s``: ``configs / seconds``;
 * ``cpu_s``: the process CPU time (on a shared machine the wall time is larger);
-* ``members``, ``starts``, ``tasks``, ``workers``, ``families_s`` (building the families).
+* ``members``, ``starts`` (per timing), ``member_timings`` (before identical timings are merged),
+  ``workers``, ``families_s`` (building the families), ``load_average_1min`` at the end.
 """
 from __future__ import annotations
 
@@ -44,7 +45,7 @@ def run(workers: int | None = None, sample: int | None = None, verbose: bool = F
     starts = sum(s.positions for m in fams.values() for _, _, s in m)
     return {"configs": env.n_configs, "seconds": round(env.seconds, 2),
             "configs_per_s": round(env.n_configs / env.seconds, 1), "cpu_s": round(cpu, 2),
-            "members": members, "starts": starts, "tasks": members * len(env.timings),
+            "members": members, "starts": starts, "member_timings": members * len(env.timings),
             "workers": workers, "sample": sample, "families_s": round(t_fam, 2),
             "target_s": 600.0, "load_average_1min": round(os.getloadavg()[0], 2)}
 

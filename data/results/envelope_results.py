@@ -20,8 +20,10 @@ Writes, in this folder:
 Each file carries its provenance (the exact command, git commit, date, versions), the
 configuration and the catalogue's sequences and axis assignments it was computed for
 (``catalogue``); ``tests/test_envelope.py`` fails when those differ from the current
-catalogue (the files are then stale: rerun this script). The envelope takes about 3 minutes
-of two cores on an idle machine, the spot checks 10 x 50 runs of 24 h at 100 Hz.
+catalogue (the files are then stale: rerun this script). The envelope took 940 CPU seconds
+(``benchmarks/bench_envelope.py --json``: about 8 minutes of two idle cores; 17 to 40 minutes
+of wall time on a machine shared at load 4 to 11), the spot checks 10 x 50 runs of 24 h at
+100 Hz (4 to 9 s each).
 """
 from __future__ import annotations
 
