@@ -4,12 +4,13 @@
 # Optional:
 #   make lab        - JupyterLab on notebooks/ with the project's kernel, to rerun a chapter
 #   make notebooks  - re-execute the chapters in place (NB=04: one chapter), then nbval on them
+#   make findings   - regenerate the introduction's findings from the claims scorecard
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test check-book check-report lab notebooks clean
+.PHONY: env book test check-book check-report lab notebooks findings clean
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -57,6 +58,12 @@ notebooks: $(STAMP)
 	done
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
+
+# The introduction's "Findings at a glance", generated from the claims scorecard (a test
+# fails when book/_generated/findings.md is stale: after a change of the catalogue or of the
+# stored envelope, run this, then make notebooks NB=10).
+findings: $(STAMP)
+	$(PY) -m rinslib scorecard --findings book/_generated/findings.md --quiet > /dev/null
 
 # A sample one-page report (python -m rinslib report) under the same browser check.
 check-report: $(STAMP)
