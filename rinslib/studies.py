@@ -114,7 +114,7 @@ def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable |
     dwell = (cycle_s - moves) / scheme.positions
     if dwell < 0:
         return None
-    return Turntable(tt.rate, tt.accel, dwell)
+    return tt.with_dwell(dwell)
 
 
 def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
@@ -274,11 +274,11 @@ def sensitivity(schemes, values, mode: str = "dwell", errors=None,
     results = {}
     for s in schemes:
         if mode == "dwell":
-            tts = [Turntable(base.rate, base.accel, v) for v in values]
+            tts = [base.with_dwell(v) for v in values]
         elif mode == "cycle":
             tts = [equal_cycle_turntable(s, v, base) for v in values]
         else:
-            tts = [Turntable(v, base.accel, base.dwell) for v in values]
+            tts = [base.with_rate(v) for v in values]
         results[s.name] = sweep(s, tts, errors, hours, model=model, dt=dt)
     return {"mode": mode, "values": values, "results": results}
 

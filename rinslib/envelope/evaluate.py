@@ -102,7 +102,7 @@ def timing_turntable(scheme, mode: str, value: float, base: Turntable | None = N
     """
     base = base or Turntable()
     if mode == "dwell":
-        return Turntable(base.rate, base.accel, value)
+        return base.with_dwell(value)
     if mode == "cycle":
         return equal_cycle_turntable(scheme, value, base)
     raise ValueError(f"timing mode must be 'dwell' or 'cycle', got {mode!r}")
