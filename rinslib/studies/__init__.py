@@ -14,16 +14,16 @@ import math
 
 import numpy as np
 
-from .errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_segments, forcing_period_cycles,
+from ..errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_segments, forcing_period_cycles,
                          lab_indicator_var, markov_terms, noise_indicator_var, noise_levels,
                          parameter_vector, repeat_sigma, statistics, table6_expected,
                          unit_forcing, unit_responses)
-from .quadrature import gauss_nodes
-from .schemes import Scheme
-from .sensors import SensorErrors
-from .turntable import Trajectory, Turntable
-from .units import INDICATOR_NAMES, MC_CASES
-from .validation import check_budget, positive_number
+from ..quadrature import gauss_nodes
+from ..schemes import Scheme
+from ..sensors import SensorErrors
+from ..turntable import Trajectory, Turntable
+from ..units import INDICATOR_NAMES, MC_CASES
+from ..validation import check_budget, positive_number
 
 __all__ = ["analyse", "equal_cycle_turntable", "sweep", "cross_validate", "sensitivity",
            "ranking", "cycle_residuals", "ERROR_GROUPS", "error_source_breakdown"]
@@ -212,7 +212,7 @@ def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float 
         nonlinear| and ``rel`` = max_diff / envelope (the acceptance criterion: below 2 %).
     """
     # the nonlinear simulation, imported here so that the linear studies do not load numba
-    from .montecarlo import SimConfig, simulate_run
+    from ..montecarlo import SimConfig, simulate_run
 
     _require_scheme(scheme)
     model = model or ErrorModel()
@@ -411,7 +411,7 @@ def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizont
     dict
         ``{group name: value}`` in the order of :data:`ERROR_GROUPS`.
     """
-    from .montecarlo import compute_metrics, simulate_batch
+    from ..montecarlo import compute_metrics, simulate_batch
 
     errs = []
     for attrs in ERROR_GROUPS.values():
