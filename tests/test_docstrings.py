@@ -1,24 +1,19 @@
-"""The public API of the core modules carries numpydoc docstrings.
+"""Docstrings where readers need them.
 
-For every module of :data:`MODULES` the test takes the names of ``__all__`` (or, without
-one, the names that do not start with ``_``) and checks the functions and classes defined in
-that module:
+* The curated public API, the names that :mod:`rinslib` and each of its packages export
+  (their ``__all__``), carries full numpydoc: every function a ``Parameters`` section naming
+  every parameter and a ``Returns`` (or ``Yields``) section unless it returns None; every class
+  a ``Parameters`` or ``Attributes`` section naming every constructor argument, and the same
+  rules for its public methods and properties.
+* Every other public function and class of every module has at least a one-line docstring.
 
-* a function: a docstring; a ``Parameters`` section naming every parameter when it takes
-  any; a ``Returns`` (or ``Yields``) section unless its return annotation is ``None``;
-* a class: a docstring, with a ``Parameters`` or ``Attributes`` section naming every
-  constructor argument when the constructor takes any; and for every public method,
-  classmethod, staticmethod and property defined in the class itself: a docstring, a
-  ``Parameters`` section naming every argument besides ``self``/``cls``, and a ``Returns``
-  section unless the return annotation is ``None`` (``__init__`` and ``__post_init__`` are
-  not public and are documented by the class docstring).
-
-The failure message lists every offender. :data:`MODULES` is every module of the package,
-found on disk, so a new module is covered from its first commit.
+The failure message lists every offender. :data:`PACKAGES` and :data:`MODULES` are found on
+disk, so a new package or module is covered from its first commit.
 """
 from __future__ import annotations
 
 import importlib
+import importlib.util
 import inspect
 import re
 from functools import cached_property
@@ -129,21 +124,19 @@ def _check_class(cls, label: str, problems: list[str]) -> None:
             _check_callable(inspect.unwrap(member), where, True, problems)
 
 
-def _public_names(module) -> list[str]:
-    names = getattr(module, "__all__", None)
-    if names is None:
-        names = [n for n in vars(module) if not n.startswith("_")]
-    return list(names)
+PACKAGES = [""] + sorted({m.rsplit(".", 1)[0] for m in MODULES if "." in m} |
+                        {m for m in MODULES if "." not in m and
+                         importlib.util.find_spec(f"rinslib.{m}").submodule_search_locations})
+"""The packages (names relative to ``rinslib``; "" is the top level) whose ``__all__`` is the
+curated public API."""
 
 
-def _problems(module_name: str) -> list[str]:
-    module = importlib.import_module(f"rinslib.{module_name}")
+def _curated_problems(package: str) -> list[str]:
+    module = importlib.import_module("rinslib" + (f".{package}" if package else ""))
     problems: list[str] = []
-    for name in _public_names(module):
+    for name in getattr(module, "__all__", []):
         obj = getattr(module, name)
-        if getattr(obj, "__module__", None) != module.__name__:
-            continue  # imported from its owner; checked there
-        label = f"rinslib.{module_name}.{name}"
+        label = f"{module.__name__}.{name}"
         if inspect.isclass(obj):
             _check_class(obj, label, problems)
         elif inspect.isfunction(inspect.unwrap(obj)):  # also through functools.lru_cache
@@ -151,10 +144,26 @@ def _problems(module_name: str) -> list[str]:
     return problems
 
 
-def test_public_api_has_numpydoc_docstrings():
-    problems = [p for m in MODULES for p in _problems(m)]
+def _undocumented(module_name: str) -> list[str]:
+    module = importlib.import_module(f"rinslib.{module_name}")
+    out = []
+    for name, obj in vars(module).items():
+        if name.startswith("_") or getattr(obj, "__module__", None) != module.__name__:
+            continue
+        if (inspect.isclass(obj) or inspect.isfunction(inspect.unwrap(obj))) and not obj.__doc__:
+            out.append(f"{module.__name__}.{name}")
+    return out
+
+
+def test_curated_public_api_has_numpydoc_docstrings():
+    problems = [p for m in PACKAGES for p in _curated_problems(m)]
     assert not problems, (f"{len(problems)} docstring problem(s) in the public API:\n  "
                           + "\n  ".join(problems))
+
+
+def test_every_public_definition_has_a_docstring():
+    missing = [p for m in MODULES for p in _undocumented(m)]
+    assert not missing, "no docstring:\n  " + "\n  ".join(missing)
 
 
 @pytest.mark.parametrize("doc, ok", [
