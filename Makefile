@@ -5,12 +5,17 @@
 #   make lab        - JupyterLab on notebooks/ with the project's kernel, to rerun a chapter
 #   make notebooks  - re-execute the chapters in place (NB=04: one chapter), then nbval on them
 #   make findings   - regenerate the introduction's findings from the claims scorecard
+#   make results    - recompute the stored results whose digest is stale (data/results,
+#                     book/_generated; ALL=1 every one, ONLY=name one study; on a Dask
+#                     cluster when DASK_SCHEDULER_ADDRESS is set); see CONTRIBUTING.md
+#   make test-fast  - the fast tier: the unit tests without the slow and notebook ones
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
 .PHONY: env book test check-book check-report lab notebooks findings clean
+.PHONY: results test-fast check-workflows
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -59,11 +64,29 @@ notebooks: $(STAMP)
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
 
-# The introduction's "Findings at a glance", generated from the claims scorecard (a test
-# fails when book/_generated/findings.md is stale: after a change of the catalogue or of the
-# stored envelope, run this, then make notebooks NB=10).
+# The introduction's "Findings at a glance", generated from the claims scorecard (the stored
+# study "findings"; tests/test_freshness.py fails when its digest is stale: run this, or
+# make results, then make notebooks NB=10).
 findings: $(STAMP)
-	$(PY) -m rinslib scorecard --findings book/_generated/findings.md --quiet > /dev/null
+	$(PY) -m rinslib.store --all --only findings
+
+# The stored results (rinslib.store): every registered study whose digest is stale, on local
+# processes, or on the Dask cluster of DASK_SCHEDULER_ADDRESS. ALL=1: every study; ONLY=name
+# (or a glob, 'simulate_*'): that study. python -m rinslib.store --list: fresh or stale.
+ALL ?=
+ONLY ?=
+results: $(STAMP)
+	$(PY) -m rinslib.store $(if $(ALL),--all) $(foreach n,$(ONLY),--only '$(n)')
+
+# The fast tier (pull requests, the edit-test loop): the tests not marked slow or nb.
+test-fast: $(STAMP)
+	$(PY) -m pytest tests -m "not slow and not nb" -p no:cacheprovider
+
+# The GitHub workflows against their schema (offline: the validator's vendored schemas).
+CHECK_JSONSCHEMA := check-jsonschema==0.40.0
+check-workflows: $(STAMP)
+	@test -x $(VENV)/bin/check-jsonschema || $(PY) -m pip install -q $(CHECK_JSONSCHEMA)
+	$(VENV)/bin/check-jsonschema --builtin-schema vendor.github-workflows .github/workflows/*.yml
 
 # A sample one-page report (python -m rinslib report) under the same browser check.
 check-report: $(STAMP)

@@ -343,21 +343,18 @@ def test_sweep_and_analyse_include_the_laboratory_terms():
 
 
 # -- the stored results ---------------------------------------------------------------------
-@pytest.mark.parametrize("name", ["envelope_shares.json", "envelope_spot_checks.json"])
-def test_stored_envelope_results_are_for_the_current_catalogue(name):
-    """The stored results name the catalogue they were computed for; a change of a
-    sequence, axis assignment or status makes them stale (rerun
-    data/results/envelope_results.py)."""
-    from rinslib.envelope.results import load_results, stale
+def test_stale_names_what_changed_in_a_records_catalogue():
+    """``stale`` lists each option whose sequence, axis assignment or status differs from the
+    current catalogue (whether the stored files are fresh: tests/test_freshness.py)."""
+    from rinslib.catalogue import OPTIONS, get_scheme
+    from rinslib.envelope.results import stale
 
-    try:
-        rec = load_results(name)
-    except FileNotFoundError:
-        pytest.skip(f"{name} not generated yet")
-    assert stale(rec) == [], stale(rec)
-    changed = {**rec, "catalogue": {**rec["catalogue"],
-                                    "option3": {**rec["catalogue"]["option3"], "inner_axis": "z"}}}
+    now = {o: {"sequence": get_scheme(o).sequence, "inner_axis": get_scheme(o).inner_axis,
+               "status": get_scheme(o).status} for o in OPTIONS}
+    assert stale({"catalogue": now}) == []
+    changed = {"catalogue": {**now, "option3": {**now["option3"], "inner_axis": "z"}}}
     assert stale(changed) == ["option3: inner_axis changed"]
+    assert stale({}) == ["the record names no catalogue"]
 
 
 # -- the command line -----------------------------------------------------------------------

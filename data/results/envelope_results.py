@@ -1,9 +1,14 @@
 """Compute and store the envelope results: the shares of claim 6 and the nonlinear spot checks.
 
-    .venv/bin/python data/results/envelope_results.py            (envelope + spot checks)
-    .venv/bin/python data/results/envelope_results.py --skip-spot (envelope and shares only)
+    .venv/bin/python data/results/envelope_results.py     (= make results ONLY=envelope ALL=1)
+    .venv/bin/python data/results/envelope_results.py --out-dir /tmp/e --skip-spot
+                                                           (a scratch copy, shares only)
 
-Writes, in this folder:
+:func:`compute` is the study ``envelope`` of :mod:`rinslib.store` (``make results``
+recomputes it when its digest is stale, on local processes or a Dask cluster). Without
+``--out-dir`` this script recomputes it through the store (digests in ``provenance.json``);
+``--out-dir DIR`` writes a scratch copy to ``DIR`` (no digest), where ``--skip-spot`` and
+``--runs`` may differ from the registered study. The files:
 
 * ``envelope_shares.json``: the default envelope of :func:`rinslib.envelope.evaluate_envelope`
   (the five options, each reconstruction family's seeded sample of 2 members, every cyclic
@@ -19,8 +24,8 @@ Writes, in this folder:
 
 Each file carries its provenance (the exact command, git commit, date, versions), the
 configuration and the catalogue's sequences and axis assignments it was computed for
-(``catalogue``); ``tests/test_envelope.py`` fails when those differ from the current
-catalogue (the files are then stale: rerun this script). The envelope took 940 CPU seconds
+(``catalogue``); its digest is in ``provenance.json`` and ``tests/test_freshness.py`` fails
+when it is stale. The envelope took 940 CPU seconds
 (``benchmarks/bench_envelope.py --json``: about 8 minutes of two idle cores; 17 to 40 minutes
 of wall time on a machine shared at load 4 to 11), the spot checks 10 x 50 runs of 24 h at
 100 Hz (4 to 9 s each).
@@ -29,7 +34,6 @@ from __future__ import annotations
 
 import argparse
 import datetime
-import json
 import subprocess
 import sys
 import time
@@ -124,33 +128,44 @@ def envelope_record(env, shares) -> dict:
     return out
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description="store the envelope results")
-    parser.add_argument("--out-dir", type=Path, default=HERE, help="folder (default here)")
-    parser.add_argument("--skip-spot", action="store_true", help="no nonlinear spot checks")
-    parser.add_argument("--runs", type=int, default=50, help="Monte Carlo runs per point")
-    opts = parser.parse_args(argv)
+def _log(what: str, t0: float):
+    """A progress callback printing ``what: done/total`` lines on stderr."""
+    return lambda d, t: print(f"{what}: {d}/{t} tasks, {time.perf_counter() - t0:.0f} s",
+                              file=sys.stderr, flush=True)
+
+
+def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
+    """The stored envelope records, by repository path.
+
+    Parameters
+    ----------
+    runs : int
+        Monte Carlo runs per spot check.
+    spot : bool
+        Also the nonlinear spot checks (``envelope_spot_checks.json``).
+    executor : concurrent.futures.Executor, optional
+        Spreads the envelope's and the spot checks' tasks (default: a local thread pool).
+
+    Returns
+    -------
+    dict
+        ``{"data/results/envelope_shares.json": record, ...}``.
+    """
     sys.path.insert(0, str(ROOT))
     from rinslib.envelope import claim_shares, evaluate_envelope
     from rinslib.envelope.spot import spot_checks
 
-    command = "python data/results/envelope_results.py" + (" --skip-spot" if opts.skip_spot
-                                                           else "")
-    opts.out_dir.mkdir(parents=True, exist_ok=True)
+    command = "python data/results/envelope_results.py"
     t0 = time.perf_counter()
-    env = evaluate_envelope(progress=lambda d, t: print(f"envelope: {d}/{t} tasks, "
-                                                         f"{time.perf_counter() - t0:.0f} s",
-                                                         file=sys.stderr, flush=True))
+    env = evaluate_envelope(executor=executor, progress=_log("envelope", t0))
     shares = claim_shares(env)
     rec = {"provenance": _provenance(command), "catalogue": catalogue_record(),
            **envelope_record(env, shares)}
-    (opts.out_dir / "envelope_shares.json").write_text(json.dumps(rec, indent=1) + "\n",
-                                                       encoding="utf-8")
-    if opts.skip_spot:
-        return 0
-    res = spot_checks(env, runs=opts.runs, hours=24.0, imu_rate=100.0, seed=0,
-                      progress=lambda d, t: print(f"spot checks: {d}/{t}", file=sys.stderr,
-                                                  flush=True))
+    out = {"data/results/envelope_shares.json": rec}
+    if not spot:
+        return out
+    res = spot_checks(env, runs=runs, hours=24.0, imu_rate=100.0, seed=0, executor=executor,
+                      progress=_log("spot checks", t0))
     points = []
     for r in res:
         s = env.schemes[r["option"]][r["scheme"]]
@@ -164,13 +179,40 @@ def main(argv=None) -> int:
                        "rel_indicator": _si(r["rel_indicator"]), "rel_path": _si(r["rel_path"]),
                        "rel_beyond_noise": _si(r["rel_beyond_noise"]),
                        "confirmed": r["confirmed"], "wall_s": round(r["wall_s"], 1)})
-    spot = {"provenance": _provenance(command), "catalogue": catalogue_record(),
-            "configuration": {"runs": opts.runs, "hours": 24.0, "imu_rate": 100.0, "seed": 0,
-                              "indicator": "lat_m", "tolerance": 0.02,
-                              "envelope": rec["configuration"]},
-            "points": points}
-    (opts.out_dir / "envelope_spot_checks.json").write_text(json.dumps(spot, indent=1) + "\n",
-                                                            encoding="utf-8")
+    out["data/results/envelope_spot_checks.json"] = {
+        "provenance": _provenance(command), "catalogue": catalogue_record(),
+        "configuration": {"runs": runs, "hours": 24.0, "imu_rate": 100.0, "seed": 0,
+                          "indicator": "lat_m", "tolerance": 0.02,
+                          "envelope": rec["configuration"]},
+        "points": points}
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description="store the envelope results")
+    parser.add_argument("--out-dir", type=Path, help="write a scratch copy to this folder "
+                        "(default: data/results, through the store, with digests)")
+    parser.add_argument("--skip-spot", action="store_true",
+                        help="no nonlinear spot checks (with --out-dir only)")
+    parser.add_argument("--runs", type=int, default=50,
+                        help="Monte Carlo runs per point (other than 50: with --out-dir only)")
+    opts = parser.parse_args(argv)
+    sys.path.insert(0, str(ROOT))
+    from rinslib import store
+
+    if opts.out_dir is None:
+        if opts.skip_spot or opts.runs != 50:
+            print("error: --skip-spot and --runs write a result other than the registered one: "
+                  "give --out-dir", file=sys.stderr)
+            return 2
+        return store.main(["--all", "--only", "envelope"])
+    if opts.runs < 1:
+        print(f"error: --runs must be at least 1, got {opts.runs}", file=sys.stderr)
+        return 2
+    for path, obj in compute(opts.runs, not opts.skip_spot).items():
+        target = opts.out_dir / Path(path).name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        target.write_text(store.serialize(path, obj), encoding="utf-8")
     return 0
 
 

@@ -1,0 +1,49 @@
+"""The repository's stored results: one entry per study of :mod:`rinslib.store`.
+
+Each entry gives :func:`rinslib.store.register` its arguments: ``name``, ``producer``
+(``"module:function"`` or ``"path/in/the/repository.py:function"``), ``params`` (JSON) and,
+when not the defaults, ``outputs`` (default ``data/results/<name>.json``), ``command`` (how
+the result was produced by hand, for the record), ``sources`` (the modules whose code makes
+the digest; default the producer's module), ``inputs`` (stored files the study reads) and
+``note`` (what is assumed). Add a study with one entry here (CONTRIBUTING.md, "Stored
+results"); ``make results`` computes it and ``tests/test_freshness.py`` checks it.
+"""
+from __future__ import annotations
+
+from .catalogue import OPTIONS
+
+__all__ = ["STUDIES"]
+
+_ASSUMED = ("default sensor errors (rinslib.sensors preset 'default': assumed values, except "
+            "the paper's 50 ug accelerometer bias), turntable 10 deg/s, 10 deg/s^2, 60 s dwell, "
+            "100 Hz, site 34.8 N 113.6 E (all assumed)")
+_CLI = (("simulate", "simulate", None, ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
+        ("covariance", "covariance", None, ["--hours", "24"]),
+        ("velocity", "residuals", None, []),
+        *(("residuals", "residuals", e, ["--error", e]) for e in ("drift", "scale", "install")))
+
+
+def _cli_study(option: str, command: str, module: str, error, args: list) -> dict:
+    """The study of one JSON file of ``data/results/regenerate.py`` (a command line result)."""
+    argv = [command, "--scheme", option, *args, "--json"]
+    return dict(name=f"{command}_{option}" + (f"_{error}" if error else ""),
+                producer="rinslib.store:cli_json", params={"argv": argv},
+                command="python -m rinslib " + " ".join(argv),
+                sources=(f"rinslib.cli.{module}",), note=_ASSUMED)
+
+
+STUDIES = [
+    *(_cli_study(o, *c) for o in OPTIONS for c in _CLI),
+    dict(name="envelope", producer="data/results/envelope_results.py:compute",
+         params={"runs": 50},
+         outputs=("data/results/envelope_shares.json", "data/results/envelope_spot_checks.json"),
+         command="python data/results/envelope_results.py",
+         note="sensor presets 'default' and 'calibrated' (assumed values), turntable 10 deg/s, "
+              "10 deg/s^2, site 34.8 N 113.6 E (assumed); options 2-5 are reconstructions"),
+    dict(name="findings", producer="rinslib.store:cli_text",
+         params={"argv": ["scorecard", "--findings", "{out}", "--quiet"]},
+         outputs=("book/_generated/findings.md",), sources=("rinslib.cli.scorecard",),
+         inputs=("data/results/envelope_shares.json",),
+         command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+]
+"""Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""
