@@ -92,6 +92,7 @@ from pathlib import Path
 import numpy as np
 from scipy.special import erf
 
+from ..gaussian import covariance_factor
 from ..sensors import SensorErrors
 from .markov import (BIAS_PARAMS, GM_CHANNELS, MarkovCovariance, lab_indicator_var,
                      markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
@@ -470,7 +471,10 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     uniform time grid. Laboratory terms (``lab``): the turn-on spread adds
     ``repeat * N(0, 1)`` to the bias draws; the Gauss-Markov states follow their exact
     discrete process between the output times (the maps of
-    :func:`rinslib.errormodel.markov.markov_covariance`), stationary at t = 0.
+    :func:`rinslib.errormodel.markov.markov_covariance`), stationary at t = 0. Correlated
+    draws use the Cholesky factors of the covariances (:func:`rinslib.gaussian.covariance_factor`),
+    not an eigenbasis, which is arbitrary where eigenvalues are nearly equal and so would
+    change with the BLAS kernel: the same seed gives the same runs on every machine.
 
     Parameters
     ----------
@@ -512,8 +516,7 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
         sig = np.asarray(sigma, dtype=float)
     m = resp.model
     Phi, Qd = van_loan(m.F, m.G @ input_noise_covariance(arw, vrw) @ m.G.T, h)
-    w, v = np.linalg.eigh(Qd)
-    Lq = v * np.sqrt(np.clip(w, 0.0, None))                             # Qd = Lq Lq^T
+    Lq = covariance_factor(Qd)                                          # Qd = Lq Lq^T
     rng = np.random.default_rng(seed)
     Y = resp.Y                                                          # (T, 7, 24)
     HT = m.H.T
@@ -523,9 +526,8 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     gm = None
     if lab is not None and lab.has_markov:
         mc = markov_covariance(resp, *markov_terms(lab), step_maps=True)
-        gw, gv = np.linalg.eigh(mc.step_maps[1])
-        gm = (np.swapaxes(mc.step_maps[0], 1, 2), np.swapaxes(
-            gv * np.sqrt(np.clip(gw, 0.0, None))[:, None, :], 1, 2), mc.Hs.T, len(mc.channels))
+        gm = (np.swapaxes(mc.step_maps[0], 1, 2),
+              np.swapaxes(covariance_factor(mc.step_maps[1]), 1, 2), mc.Hs.T, len(mc.channels))
     maxima = []
     for start in range(0, runs, chunk):
         n = min(chunk, runs - start)

@@ -10,7 +10,9 @@ invertible) of the exact discrete recursion::
     s_{k+1} = A s_k + L xi_k + B_k (b + (g_k + g_{k+1}) / 2)
 
 with ``A = H exp(F h) H^-1``, ``L L^T = H Q_d H^T`` (Van Loan's discrete white-noise
-covariance, :func:`rinslib.errormodel.van_loan`), ``b`` the run's turn-on bias errors and
+covariance, :func:`rinslib.errormodel.van_loan`; ``L`` its Cholesky factor in the fixed order
+of the indicators, :func:`rinslib.gaussian.covariance_factor`), ``b`` the run's turn-on bias
+errors and
 ``g`` the Gauss-Markov states (six, frame p; exact AR(1) on the grid). ``B_k = H (X_b(t_{k+1})
 - exp(F h) X_b(t_k))`` is the exact response over step k to a unit bias constant over the
 step, from the states ``X_b`` of the bias unit responses
@@ -22,6 +24,12 @@ biases (a user-given spread) enter directly, ``Y_k delta``. A run's numbers depe
 seed and its identity only (:meth:`Sampler.draws`): the turn-on errors, the Gauss-Markov start
 and the alignment noise are numpy normal variates of its own stream, the per-step
 innovations counter-based variates keyed by it (:mod:`rinslib.experiment._kernel`).
+
+Correlated draws (the white noise ``L xi``, the alignment noise) come from Cholesky factors,
+not from eigenvectors: an eigenbasis is arbitrary where eigenvalues are nearly equal (the
+east and north channels, roll and pitch after the alignment), and LAPACK's choice there
+changes with the BLAS kernel and the thread count. The Cholesky factor is unique and moves
+with the covariance by rounding only, so a seed gives the same runs on every machine.
 
 Rankings (:func:`rankings`). An emulated experiment is five runs, one per option, each with
 its own turn-on errors, Gauss-Markov path, noise and alignment; the option with the smallest
@@ -44,6 +52,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
+from ..gaussian import covariance_factor
 from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators,
                           input_noise_covariance, unit_responses, van_loan)
 from ..schemes import Scheme
@@ -90,9 +99,8 @@ class Sampler:
         m = resp.model
         H, Hi = m.H, np.linalg.inv(m.H)
         Phi, Qd = van_loan(m.F, m.G @ input_noise_covariance(rm.arw, rm.vrw) @ m.G.T, self.h)
-        w, v = np.linalg.eigh(H @ Qd @ H.T)
         self.AT = (H @ Phi @ Hi).T.copy()
-        self.LT = (v * np.sqrt(np.clip(w, 0.0, None))).T.copy()
+        self.LT = covariance_factor(H @ Qd @ H.T).T.copy()
         self.noisy = rm.arw > 0 or rm.vrw > 0
         b = list(BIAS_PARAMS)
         Xb = resp.X[:, :, b]                                            # (T, 7, 6)
@@ -105,8 +113,7 @@ class Sampler:
         self.ga, self.gb = rm.gm.step(self.h)
         al = rm.alignment
         if al is not None:
-            w3, v3 = np.linalg.eigh(al.noise_cov)
-            self.LaT = (v3 * np.sqrt(np.clip(w3, 0.0, None))).T.copy()
+            self.LaT = covariance_factor(al.noise_cov).T.copy()
 
     @property
     def times(self) -> np.ndarray:
