@@ -47,6 +47,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -162,9 +163,9 @@ def _imported(tree, package: str) -> set:
 
 
 @lru_cache(maxsize=None)
-def _parsed(path: str, package: str, stamp: tuple) -> tuple:
-    """(hash of the canonical tree, rinslib modules imported) of one source file."""
-    tree = ast.parse(Path(path).read_text(encoding="utf-8"), filename=path)
+def _parsed(text: bytes, package: str) -> tuple:
+    """(hash of the canonical tree, rinslib modules imported) of one module's source."""
+    tree = ast.parse(text)
     return _sha(_dump(tree).encode(), 16), frozenset(_imported(tree, package))
 
 
@@ -214,8 +215,7 @@ class Store:
             if key in seen:
                 continue
             path, package = self._locate(key)
-            st = path.stat()
-            seen[key], imports = _parsed(str(path), package, (st.st_mtime_ns, st.st_size))
+            seen[key], imports = _parsed(path.read_bytes(), package)
             todo.extend(imports)
         return dict(sorted(seen.items()))
 
@@ -408,8 +408,8 @@ def _callable(root: str, producer: str):
     where, _, func = producer.partition(":")
     if where.endswith(".py"):
         path = Path(root) / where
-        spec = importlib.util.spec_from_file_location(f"_rinslib_study_{_sha(str(path).encode(), 8)}",
-                                                      path)
+        name = f"_rinslib_study_{_sha(str(path).encode(), 8)}"
+        spec = importlib.util.spec_from_file_location(name, path)
         module = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(module)
     else:
@@ -418,7 +418,10 @@ def _callable(root: str, producer: str):
 
 
 def _takes_executor(root: str, producer: str) -> bool:
-    return "executor" in inspect.signature(_callable(root, producer)).parameters
+    try:
+        return "executor" in inspect.signature(_callable(root, producer)).parameters
+    except Exception:  # noqa: BLE001 - the task will fail and say why
+        return False
 
 
 def _produce(root: str, producer: str, params: dict, executor=None):
@@ -434,12 +437,15 @@ def _task(root: str, study: Study) -> tuple:
     return _produce(root, study.producer, study.params), digest
 
 
+_CLI_LOCK = threading.Lock()
+
+
 def _run_cli(argv: list) -> str:
     """Run ``python -m rinslib ARGV`` in this process; its standard output."""
     cli = importlib.import_module("rinslib.cli")
     out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        code = cli.main(list(argv))
+    with _CLI_LOCK, contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = cli.main(list(argv))  # one at a time: the streams are the process's
     if code != 0:
         raise RuntimeError(f"python -m rinslib {' '.join(argv)}: exit {code}: "
                            f"{err.getvalue().strip()[-500:]}")
@@ -533,7 +539,8 @@ def _environment() -> dict:
                             cwd=ROOT).stdout.strip()
     return {"git_commit": commit or "unknown",
             "date_utc": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-            "rinslib": importlib.import_module("rinslib").__version__, "python": platform.python_version(),
+            "rinslib": importlib.import_module("rinslib").__version__,
+            "python": platform.python_version(),
             "numpy": np.__version__, "machine": platform.machine()}
 
 

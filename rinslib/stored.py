@@ -4,9 +4,11 @@ Each entry gives :func:`rinslib.store.register` its arguments: ``name``, ``produ
 (``"module:function"`` or ``"path/in/the/repository.py:function"``), ``params`` (JSON) and,
 when not the defaults, ``outputs`` (default ``data/results/<name>.json``), ``command`` (how
 the result was produced by hand, for the record), ``sources`` (the modules whose code makes
-the digest; default the producer's module), ``inputs`` (stored files the study reads) and
-``note`` (what is assumed). Add a study with one entry here (CONTRIBUTING.md, "Stored
-results"); ``make results`` computes it and ``tests/test_freshness.py`` checks it.
+the digest; default the producer's module), ``inputs`` (the files it reads besides the
+catalogue: stored results, which it then runs after, or data such as
+``data/paper_facts.json``) and ``note`` (what is assumed). Add a study with one entry here
+(CONTRIBUTING.md, "Stored results"); ``make results`` computes it and
+``tests/test_freshness.py`` checks it.
 """
 from __future__ import annotations
 
@@ -17,7 +19,8 @@ __all__ = ["STUDIES"]
 _ASSUMED = ("default sensor errors (rinslib.sensors preset 'default': assumed values, except "
             "the paper's 50 ug accelerometer bias), turntable 10 deg/s, 10 deg/s^2, 60 s dwell, "
             "100 Hz, site 34.8 N 113.6 E (all assumed)")
-_CLI = (("simulate", "simulate", None, ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
+_CLI = (("simulate", "simulate", None,
+         ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
         ("covariance", "covariance", None, ["--hours", "24"]),
         ("velocity", "residuals", None, []),
         *(("residuals", "residuals", e, ["--error", e]) for e in ("drift", "scale", "install")))
@@ -43,7 +46,7 @@ STUDIES = [
     dict(name="findings", producer="rinslib.store:cli_text",
          params={"argv": ["scorecard", "--findings", "{out}", "--quiet"]},
          outputs=("book/_generated/findings.md",), sources=("rinslib.cli.scorecard",),
-         inputs=("data/results/envelope_shares.json",),
+         inputs=("data/results/envelope_shares.json", "data/paper_facts.json"),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

@@ -121,7 +121,8 @@ def test_run_stores_what_load_returns_bit_for_bit(tiny):
     assert set(entry["parts"]["code"]) == {"tiny.py", "rinslib.ties"}
     assert tiny.stale_studies() == []
     assert tiny.run(log=_quiet) == []  # nothing stale: nothing recomputed
-    assert tiny.run(["tiny"], everything=True, executor=ThreadPoolExecutor(1), log=_quiet) == ["tiny"]
+    again = tiny.run(["tiny"], everything=True, executor=ThreadPoolExecutor(1), log=_quiet)
+    assert again == ["tiny"]
 
 
 def test_a_docstring_or_comment_edit_keeps_a_result_fresh_a_code_edit_stales_it(tiny, tmp_path):
@@ -242,27 +243,27 @@ def test_make_results_on_a_dask_cluster(tiny, tmp_path, monkeypatch):
     assert tiny.stale_studies(["tiny", "spread"]) == []
 
 
-def test_the_regeneration_scripts_keep_their_options(tmp_path):
+def _script(name):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "data/results" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.slow
+def test_the_regeneration_scripts_keep_their_options(tmp_path, capsys):
     """The scripts of data/results write scratch copies with --out-dir (here: the velocity
     results, seconds) and refuse a partial envelope in place of the registered one."""
-    import importlib.util
-    import subprocess
-    import sys
-
-    script = ROOT / "data/results/regenerate.py"
-    out = subprocess.run([sys.executable, str(script), "--out-dir", str(tmp_path), "--skip",
-                          "simulate", "--skip", "covariance", "--skip", "residuals"],
-                         capture_output=True, text=True, cwd=ROOT, timeout=300)
-    assert out.returncode == 0, out.stderr
+    assert _script("regenerate").main(["--out-dir", str(tmp_path), "--skip", "simulate",
+                                       "--skip", "covariance", "--skip", "residuals"]) == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == [
         f"velocity_option{k}.json" for k in range(1, 6)]
     rec = json.loads((tmp_path / "velocity_option1.json").read_text(encoding="utf-8"))
     assert rec["scheme"] == "option1" and rec["status"] == "recovered"
-    spec = importlib.util.spec_from_file_location("envelope_results",
-                                                  ROOT / "data/results/envelope_results.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    assert module.main(["--skip-spot"]) == 2
+    assert _script("envelope_results").main(["--skip-spot"]) == 2
+    assert "give --out-dir" in capsys.readouterr().err
 
 
 def test_a_study_whose_input_failed_is_not_run(tiny, tmp_path):
