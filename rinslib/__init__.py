@@ -20,6 +20,7 @@ Modules
 units        units, the seven indicators, the Monte Carlo case names (one owner each)
 validation   shared input checks (clear ValueError messages)
 rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
+attitude     the Attitude value object: ``C_b^n`` and its Euler angles (one convention)
 schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
 catalogue    the scheme catalogue with provenance: the paper's five compared schemes
              (option1..option5, :func:`paper_options`) and the project's designed ones

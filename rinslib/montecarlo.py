@@ -43,11 +43,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .attitude import Attitude
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .rotations import rot_x, rot_y, rot_z
 from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_to_quat,
                         ensure_compiled, lane_parameters, navigate, run_errors,
                         turn_on_generator)
@@ -294,8 +294,7 @@ class SimConfig:
         traj = self.trajectory()
         cpn = np.eye(3) if traj is None else traj.dcm(np.zeros(1))[0]
         if self.initial_attitude_error is not None:
-            roll, pitch, yaw = self.initial_attitude_error
-            cpn = rot_z(yaw) @ rot_x(pitch) @ rot_y(roll) @ cpn
+            cpn = Attitude.from_euler(self.initial_attitude_error).dcm @ cpn
         return dcm_to_quat(cpn)
 
     def initial_velocity(self) -> np.ndarray:

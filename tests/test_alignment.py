@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, align,
-                               predicted_error,
-                               coarse_alignment, coarse_error_map, euler_errors, level_design)
+                               coarse_alignment, coarse_error_map, level_design,
+                               predicted_error)
+from rinslib.attitude import Attitude
 from rinslib.catalogue import get_scheme
 from rinslib.earth import DEFAULT_SITE, WGS84
 from rinslib.errormodel.system import van_loan
@@ -19,6 +20,7 @@ G = float(WGS84.gravity(DEFAULT_SITE.lat, DEFAULT_SITE.h))
 W_N = WGS84.omega_ie * math.cos(DEFAULT_SITE.lat)
 TAN_L = math.tan(DEFAULT_SITE.lat)
 SPEC = AlignmentTuning()  # a filter designed for the default-preset class of IMU
+B = 50.0 * UG             # the paper's accelerometer bias
 
 
 def _start_cpn(scheme):
@@ -60,6 +62,56 @@ def test_horizontal_accel_biases_set_the_tilts(scheme):
     assert a.attitude_error[0] == pytest.approx(roll, rel=0.05)
     assert a.attitude_error[1] == pytest.approx(pitch, rel=0.05)
     assert a.attitude_error[2] == pytest.approx(yaw, rel=0.05)
+
+
+# -- the filter is designed from a datasheet, never from the run's errors ---------------------
+@pytest.mark.parametrize("axis", ["north", "east"])
+def test_an_accelerometer_bias_alone_leaves_the_textbook_tilt(axis):
+    """An IMU holding only a 50 ug horizontal accelerometer bias, aligned with the default
+    filter: the bias is not separable from the tilt on a static base, so the tilt is b/g
+    (10.3"), pitch = +nabla_N/g, roll = -nabla_E/g, although nothing says the gyros are
+    imperfect."""
+    k = {"east": 0, "north": 1}[axis]
+    errors = SensorErrors(accel_bias=B * np.eye(3)[k])
+    a = align(get_scheme("option5"), errors)
+    assert B / G / ARCSEC == pytest.approx(10.3, abs=0.05)
+    expected = np.array([-B / G, 0.0, -TAN_L * B / G]) if axis == "east" else \
+        np.array([0.0, B / G, 0.0])
+    # the tilt to 1 %; the filter's weak separation through the Earth rate moves the other
+    # angles by less than 5 % of it
+    np.testing.assert_allclose(a.attitude_error, expected, rtol=0.01, atol=0.05 * B / G)
+
+
+def test_an_east_gyro_bias_alone_leaves_the_gyrocompass_heading():
+    """eps_E = 0.01 deg/h alone: yaw = eps_E / (omega_ie cos L) = 167" at 34.8 deg N."""
+    eps_e = 0.01 * DPH
+    a = align(get_scheme("option5"), SensorErrors(gyro_bias=[eps_e, 0.0, 0.0]))
+    assert eps_e / W_N / ARCSEC == pytest.approx(167.0, abs=0.5)
+    np.testing.assert_allclose(a.attitude_error, [0.0, 0.0, eps_e / W_N], rtol=0.01,
+                               atol=0.02 * ARCSEC)
+
+
+def test_the_default_filter_is_the_default_datasheets_whatever_the_errors():
+    s = get_scheme("option5")
+    errors = SensorErrors(accel_bias=[0.0, B, 0.0])
+    sheet = AlignmentTuning.from_datasheet("default")
+    assert align(s, errors, minutes=2.0).tuning == sheet
+    assert sheet.datasheet == "default" and sheet.to_dict()["datasheet"] == "default"
+    assert sheet.gyro_bias > 10 * WGS84.omega_ie * math.cos(DEFAULT_SITE.lat) * B / G
+    from_values = AlignmentTuning.from_datasheet(SensorErrors.from_preset("default"))
+    assert from_values.gyro_bias == sheet.gyro_bias and from_values.datasheet == "given values"
+
+
+def test_a_filter_told_the_gyros_are_perfect_separates_the_tilt():
+    """Why the tuning must not come from the run: with a gyro-bias prior below
+    omega_ie cos L nabla_N / g (6.2e-4 deg/h for 50 ug) the filter claims to split the north
+    accelerometer bias from the tilt, and the pitch falls far below b/g."""
+    threshold = W_N * B / G
+    assert threshold / DPH == pytest.approx(6.2e-4, rel=0.01)
+    told = AlignmentTuning.from_datasheet("perfect", accel_bias=B)
+    assert told.gyro_bias < 0.2 * threshold
+    a = align(get_scheme("option5"), SensorErrors(accel_bias=[0.0, B, 0.0]), tuning=told)
+    assert abs(a.attitude_error[1]) < 0.5 * B / G
 
 
 def test_coarse_error_map_matches_the_coarse_alignment():
@@ -136,7 +188,7 @@ def test_heading_sigma_shrinks_and_history_is_consistent():
     assert a.sigma[2] < math.sqrt(P0[2, 2])
     # the initial state is the attitude whose errors are reported
     cpb = Trajectory(get_scheme("option5")).dcm(0.0)
-    np.testing.assert_allclose(euler_errors(a.initial_state.dcm @ cpb.T), a.attitude_error,
+    np.testing.assert_allclose(Attitude(a.initial_state.dcm @ cpb.T).euler, a.attitude_error,
                                atol=1e-12)
     q = a.initial_state.quaternion
     assert np.linalg.norm(q) == pytest.approx(1.0)
@@ -188,7 +240,7 @@ def test_deterministic_errors_leave_the_predicted_attitude(preset):
     the equivalent biases at the first stop: the alignment leaves the analytic errors."""
     s = get_scheme("option5")
     errors = SensorErrors.from_preset(preset).deterministic()
-    a = align(s, errors, tuning=AlignmentTuning.from_errors(SensorErrors.from_preset(preset)))
+    a = align(s, errors, tuning=AlignmentTuning.from_datasheet(SensorErrors.from_preset(preset)))
     pred = predicted_error(s, errors)
     np.testing.assert_allclose(a.attitude_error, pred, rtol=0.05)
     np.testing.assert_allclose(a.coarse_error, pred, rtol=0.01)
@@ -215,13 +267,29 @@ def test_cli_align_json_is_the_library(capsys, monkeypatch):
                         monkeypatch)
     assert rc == 0 and err == ""
     rec = json.loads(out)
-    a = align(get_scheme("option5"), "lab", minutes=5.0, seed=3)
+    a = align(get_scheme("option5"), "lab", minutes=5.0, seed=3,
+              tuning=AlignmentTuning.from_datasheet("lab"))
     for i, name in enumerate(("roll", "pitch", "yaw")):
         assert rec[f"{name}_arcsec"] == pytest.approx(a.attitude_error[i] / ARCSEC, abs=1e-9)
         assert rec["sigma_arcsec"][name] == pytest.approx(a.sigma[i] / ARCSEC, rel=1e-9)
     assert rec["minutes"] == 5.0 and rec["scheme"] == "option5" and rec["seed"] == 3
     pred = predicted_error(get_scheme("option5"), a.errors) / ARCSEC
     assert rec["predicted_arcsec"]["yaw"] == pytest.approx(pred[2], rel=1e-9)
+
+
+def test_cli_align_file_with_a_north_accelerometer_bias(tmp_path, capsys, monkeypatch):
+    """The file names no sensor class: the filter is the default datasheet's, and the pitch
+    is the textbook b/g; a named preset is its own datasheet."""
+    import json
+
+    path = tmp_path / "imu.json"
+    path.write_text(json.dumps({"accel_bias_ug": [0.0, 50.0, 0.0]}))
+    rc, out, err = _cli(["--imu", str(path), "--json"], capsys, monkeypatch)
+    rec = json.loads(out)
+    assert rc == 0 and rec["tuning"]["datasheet"] == "default"
+    assert rec["pitch_arcsec"] == pytest.approx(B / G / ARCSEC, rel=0.01)
+    rc, out, _ = _cli(["--preset", "lab", "--minutes", "2", "--json"], capsys, monkeypatch)
+    assert rc == 0 and json.loads(out)["tuning"]["datasheet"] == "lab"
 
 
 def test_cli_align_table(capsys, monkeypatch):
@@ -255,9 +323,10 @@ def test_alignment_map_is_the_nonlinear_alignment(preset):
 
     s = get_scheme("option5")
     spec = SensorErrors.from_preset(preset)
-    m = alignment_map(s, spec)
+    tuning = AlignmentTuning.from_datasheet(preset)
+    m = alignment_map(s, spec, tuning=tuning)
     errors = spec.deterministic()
-    a = align(s, errors, tuning=AlignmentTuning.from_errors(spec))
+    a = align(s, errors, tuning=tuning)
     np.testing.assert_allclose(m.error(parameter_vector(errors)), a.attitude_error, rtol=0.01,
                                atol=0.05 * ARCSEC)
     np.testing.assert_allclose(m.A_gm, m.A[:, [0, 1, 2, 12, 13, 14]])
@@ -269,8 +338,8 @@ def test_alignment_map_noise_is_the_scatter_of_the_alignment():
     from rinslib.alignment import alignment_map
 
     spec = SensorErrors.from_preset("default")
-    m = alignment_map(get_scheme("option1"), spec)
-    tuning = AlignmentTuning.from_errors(spec)
+    tuning = AlignmentTuning.from_datasheet("default")
+    m = alignment_map(get_scheme("option1"), spec, tuning=tuning)
     res = [align(None, spec.noise_only(), seed=s, tuning=tuning, history=False)
            for s in range(20)]
     rms = np.sqrt(np.mean([r.attitude_error ** 2 for r in res], axis=0))
@@ -305,7 +374,7 @@ def test_turntable_positioning_error_enters_through_the_encoder():
     tt = Turntable(positioning_error=5.0 * ARCSEC, positioning_seed=2)
     s = get_scheme("option5").with_start(7)
     traj = Trajectory(s, tt)
-    expected = euler_errors(traj.dcm(0.0) @ traj.encoder_dcm(0.0).T)
+    expected = Attitude(traj.dcm(0.0) @ traj.encoder_dcm(0.0).T).euler
     assert np.abs(expected).max() > 1.0 * ARCSEC
     a = align(s, "perfect", turntable=tt)
     np.testing.assert_allclose(a.attitude_error, expected, atol=0.01 * ARCSEC)

@@ -51,10 +51,16 @@ nabla_N``, as random constants entering through :func:`~rinslib.errormodel.input
 velocity (the true velocity is zero), ``z = (dv_E, dv_N) + noise``. Observability on a static
 base (Bar-Itzhack & Berman 1988, J. Guidance 11(3)): ``nabla_E`` is not separable from the
 tilt phi_N and ``eps_E`` not from the heading; ``nabla_N`` is separable from phi_E only
-through the elevation of the Earth-rate vector, i.e. only by gyros better than
-``omega_ie cos L nabla_N / g`` (6e-5 deg/h for 50 ug). The filter carries all five biases,
-with their priors, so that its covariance keeps the floors ``sigma_nabla / g`` (tilt) and
-``sigma_eps / (omega_ie cos L)`` (heading) instead of claiming to remove them; its initial
+through the elevation of the Earth-rate vector: the tilt ``phi_E = -nabla_N / g`` turns the
+horizontal Earth rate into a vertical rate error ``omega_ie cos L phi_E``, which the filter
+can tell from ``eps_U`` only when its gyro-bias prior is below
+``omega_ie cos L nabla_N / g`` (6.2e-4 deg/h for 50 ug at 34.8 deg: 7.29e-5 rad/s x 0.821 x
+5.0e-5 rad = 3.0e-9 rad/s). The filter's priors therefore come from a datasheet, never from
+the run's errors (:meth:`AlignmentTuning.from_datasheet`; :data:`DEFAULT_DATASHEET` when the
+user names no sensor class): told that the gyros are perfect, it would split an
+accelerometer bias from the tilt, which no real alignment can. The filter carries all five
+biases, with their priors, so that its covariance keeps the floors ``sigma_nabla / g``
+(tilt) and ``sigma_eps / (omega_ie cos L)`` (heading) instead of claiming to remove them; its initial
 covariance is the linearised coarse error above (correlated with the biases,
 :func:`initial_covariance`). The filter runs open loop on the kernel's free navigation
 (its errors stay at arc-minutes, well inside the linear model); the estimate of phi at the
@@ -91,8 +97,8 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
+from ..attitude import Attitude
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..imu_truth import true_inputs
 from ..schemes import Scheme
@@ -102,14 +108,14 @@ from ..strapdown import (dcm_to_quat, lane_parameters, measured_increments, navi
 from ..turntable import Trajectory, Turntable
 from ..units import ARCSEC, MINUTE
 from ..validation import check_budget, nonnegative_integer, nonnegative_number, positive_number
-from .coarse import coarse_alignment, coarse_error_map, euler_dcm, euler_errors
+from .coarse import coarse_alignment, coarse_error_map
 from .linear import AlignmentMap, alignment_map
-from .tuning import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, filter_gains,
-                     filter_model, initial_covariance, level_design, phase_steps)
+from .tuning import (DEFAULT_DATASHEET, FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning,
+                     filter_gains, filter_model, initial_covariance, level_design, phase_steps)
 
-__all__ = ["align", "Alignment", "AlignmentTuning", "AlignmentHistory", "InitialState",
+__all__ = ["align", "Alignment", "AlignmentTuning", "DEFAULT_DATASHEET", "AlignmentHistory", "InitialState",
            "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
-           "euler_errors", "euler_dcm", "filter_model", "initial_covariance", "FILTER_STATES",
+           "filter_model", "initial_covariance", "FILTER_STATES",
            "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment", "equivalent_biases",
            "predicted_error", "phase_steps", "filter_gains", "alignment_map",
            "AlignmentMap"]
@@ -405,8 +411,9 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     earth : rinslib.earth.Earth
         Earth model (the same for the truth, the kernel and the filter).
     tuning : AlignmentTuning, optional
-        The filter's design; default :meth:`AlignmentTuning.from_errors` of ``errors`` (give
-        it explicitly when ``errors`` is one realisation rather than the specification).
+        The filter's design, from the datasheet of the IMU class
+        (:meth:`AlignmentTuning.from_datasheet`); default that of :data:`DEFAULT_DATASHEET`.
+        Never derived from ``errors``, which are what this IMU has.
     disturbance : float
         1-sigma white velocity disturbance added to each zero-velocity measurement (m/s),
         >= 0 (default 0: a quiet base).
@@ -443,7 +450,8 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     if scheme is not None and not isinstance(scheme, Scheme):
         raise ValueError(f"scheme must be a Scheme or None, got {type(scheme).__name__}")
     errors = SensorErrors.from_json(errors)
-    tuning = AlignmentTuning.from_errors(errors, earth) if tuning is None else tuning
+    if tuning is None:
+        tuning = AlignmentTuning.from_datasheet(DEFAULT_DATASHEET, earth)
     if not isinstance(tuning, AlignmentTuning):
         raise ValueError(f"tuning must be an AlignmentTuning, got {type(tuning).__name__}")
     dt = 1.0 / imu_rate
@@ -466,7 +474,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     dth_c, dv_c = measured_increments(errors, w_p[None] * dt, f_p[None] * dt, dt, n_c,
                                       np.uint64(key_c), block=n_c)
     c_pn0 = coarse_alignment(dv_c[0], dth_c[0], site, earth)
-    coarse_err = euler_errors(c_pn0 @ c_pb.T)
+    coarse_err = Attitude(c_pn0 @ c_pb.T).euler
 
     # fine phase: the kernel's free navigation from the coarse attitude
     out = np.zeros((1, n_fine, 7))
@@ -492,11 +500,10 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
                          f"errors are too large for the alignment (largest: {errors.largest()})")
 
     # corrected attitude: C_p^n = exp([phi_hat x]) C_p^n,INS (the INS attitude from its outputs)
-    c_bn_ins = euler_dcm(out[0, :, 4:7])
     idx = slice(None) if history else slice(n_fine - 1, n_fine)
-    c_bn_est = Rotation.from_rotvec(phis[idx]).as_matrix() @ c_bn_ins[idx]
-    err = euler_errors(c_bn_est)
-    c_pn = c_bn_est[-1] @ c_pb
+    est = Attitude.from_euler(out[0, idx, 4:7]).rotated(phis[idx])
+    err = est.euler
+    c_pn = est.dcm[-1] @ c_pb
     u, _, vt = np.linalg.svd(c_pn)  # re-orthonormalise (rounding only)
     c_pn = u @ vt
     T = INDICATOR_FROM_PHI

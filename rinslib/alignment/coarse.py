@@ -1,5 +1,4 @@
-"""Analytic coarse alignment on a static base (levelling and gyrocompassing) and the Euler
-angles of the navigation kernel.
+"""Analytic coarse alignment on a static base (levelling and gyrocompassing).
 
 The double-vector method (TRIAD) and its linearised error are described in
 :mod:`rinslib.alignment`; SI units (rad, rad/s, m/s^2), frames p (IMU) and n (ENU).
@@ -11,50 +10,8 @@ import math
 import numpy as np
 
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
-from ..rotations import rot_x, rot_y, rot_z
 
-__all__ = ["euler_errors", "euler_dcm", "coarse_alignment", "coarse_error_map"]
-
-
-def euler_errors(c_bn) -> np.ndarray:
-    """(roll, pitch, yaw) of a carrier attitude, as the navigation kernel reports them.
-
-    PSINS ``m2att`` (ENU, right-forward-up; :mod:`rinslib.strapdown`): pitch
-    ``= asin(C[2,1])``, roll ``= atan2(-C[2,0], C[2,2])``, yaw ``= atan2(-C[0,1], C[1,1])``;
-    the inverse of ``C = Rz(yaw) Rx(pitch) Ry(roll)``. With the truth ``C_b^n = I`` these are
-    the attitude errors.
-
-    Parameters
-    ----------
-    c_bn : array_like
-        (..., 3, 3) ``C_b^n``.
-
-    Returns
-    -------
-    numpy.ndarray
-        (..., 3) roll, pitch, yaw (rad).
-    """
-    c = np.asarray(c_bn, dtype=float)
-    return np.stack([np.arctan2(-c[..., 2, 0], c[..., 2, 2]),
-                     np.arcsin(np.clip(c[..., 2, 1], -1.0, 1.0)),
-                     np.arctan2(-c[..., 0, 1], c[..., 1, 1])], axis=-1)
-
-
-def euler_dcm(rpy) -> np.ndarray:
-    """The carrier attitude of (roll, pitch, yaw): the inverse of :func:`euler_errors`.
-
-    Parameters
-    ----------
-    rpy : array_like
-        (..., 3) roll, pitch, yaw (rad).
-
-    Returns
-    -------
-    numpy.ndarray
-        (..., 3, 3) ``C_b^n = Rz(yaw) Rx(pitch) Ry(roll)``.
-    """
-    rpy = np.asarray(rpy, dtype=float)
-    return rot_z(rpy[..., 2]) @ rot_x(rpy[..., 1]) @ rot_y(rpy[..., 0])
+__all__ = ["coarse_alignment", "coarse_error_map"]
 
 
 def coarse_alignment(f_p, w_p, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> np.ndarray:

@@ -30,7 +30,8 @@ from ..sensors import SensorErrors
 from ..turntable import Trajectory, Turntable
 from ..validation import nonnegative_number, positive_number
 from .coarse import coarse_error_map
-from .tuning import INDICATOR_FROM_PHI, AlignmentTuning, filter_gains, filter_model, phase_steps
+from .tuning import (DEFAULT_DATASHEET, INDICATOR_FROM_PHI, AlignmentTuning, filter_gains,
+                     filter_model, phase_steps)
 
 __all__ = ["AlignmentMap", "alignment_map", "BIAS_PARAMS"]
 
@@ -94,8 +95,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     scheme : rinslib.schemes.Scheme
         The scheme: the alignment is at its start orientation (``t = 0``).
     errors : rinslib.sensors.SensorErrors, dict or str
-        The IMU errors: their noise densities drive ``e_noise``; default tuning
-        :meth:`AlignmentTuning.from_errors` of them (the specification).
+        The IMU errors: their noise densities drive ``e_noise``.
     minutes : float
         Alignment duration (min), a whole number of filter steps, at least two.
     turntable : rinslib.turntable.Turntable, optional
@@ -105,7 +105,8 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     earth : rinslib.earth.Earth
         Earth model.
     tuning : AlignmentTuning, optional
-        The filter's design.
+        The filter's design (:meth:`AlignmentTuning.from_datasheet`); default that of
+        :data:`rinslib.alignment.DEFAULT_DATASHEET`, as :func:`rinslib.alignment.align`.
     disturbance : float
         1-sigma velocity disturbance of each zero-velocity measurement (m/s), >= 0.
 
@@ -125,7 +126,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     disturbance = nonnegative_number(disturbance, "velocity disturbance (m/s)")
     site = DEFAULT_SITE if site is None else site
     errors = SensorErrors.from_json(errors)
-    tuning = AlignmentTuning.from_errors(errors, earth) if tuning is None else tuning
+    tuning = AlignmentTuning.from_datasheet(DEFAULT_DATASHEET, earth) if tuning is None else tuning
     n_coarse, n_fine, _ = phase_steps(minutes, 2.0 / tuning.step, tuning)
     coarse_s = n_coarse * tuning.step
     Phi, gains, _ = filter_gains(site, earth, tuning, coarse_s, n_fine)

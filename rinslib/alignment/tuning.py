@@ -19,9 +19,12 @@ from ..units import DPH, DPSH, MINUTE, UG, UGPSHZ
 from ..validation import positive_number
 from .coarse import coarse_error_map
 
-__all__ = ["AlignmentTuning", "level_design", "filter_model", "initial_covariance",
-           "phase_steps", "filter_gains", "FILTER_STATES", "INDICATOR_FROM_PHI"]
+__all__ = ["AlignmentTuning", "DEFAULT_DATASHEET", "level_design", "filter_model",
+           "initial_covariance", "phase_steps", "filter_gains", "FILTER_STATES", "INDICATOR_FROM_PHI"]
 
+DEFAULT_DATASHEET = "default"
+"""The datasheet the filter is designed for when the user names no sensor class: the
+``default`` preset (inertial grade, the book's assumed IMU; ``book/conventions.md``)."""
 FILTER_STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon",
                  "eps_E", "eps_N", "eps_U", "nabla_E", "nabla_N")
 """The fine filter's states: the seven error states of :mod:`rinslib.errormodel` (SI) and the
@@ -54,6 +57,9 @@ class AlignmentTuning:
     coarse_fraction : float
         Share of the alignment spent on the coarse phase, in (0, 1) (default 1/15: one minute
         of fifteen), rounded to whole filter steps, at least one.
+    datasheet : str
+        Where the values come from (:meth:`from_datasheet` sets the preset name; default
+        ``"given values"``).
 
     Raises
     ------
@@ -68,6 +74,7 @@ class AlignmentTuning:
     velocity_noise: float = 1e-3
     step: float = 1.0
     coarse_fraction: float = 1.0 / 15.0
+    datasheet: str = "given values"
 
     def __post_init__(self):
         for name in ("gyro_bias", "accel_bias", "arw", "vrw", "velocity_noise", "step",
@@ -79,22 +86,25 @@ class AlignmentTuning:
                              f"{self.coarse_fraction!r}")
 
     @classmethod
-    def from_errors(cls, errors: SensorErrors, earth: Earth = WGS84,
-                    **overrides) -> "AlignmentTuning":
-        """A filter designed for an IMU whose errors have the given magnitudes.
+    def from_datasheet(cls, datasheet: SensorErrors | str = "default", earth: Earth = WGS84,
+                       **overrides) -> "AlignmentTuning":
+        """A filter designed for an IMU class from its datasheet (1-sigma specification).
 
-        The values of ``errors`` are read as 1-sigma specification levels: the prior of each
-        equivalent bias is ``sqrt(b_rms^2 + r^2 + s^2 + |x|^2 m^2 / 3)`` with ``b_rms`` the
-        RMS of the three biases, ``r`` and ``s`` the turn-on repeatability and Gauss-Markov
-        sigma (when the errors have them), ``m^2`` the mean squared row of the error matrix
-        ``M = dK + dA`` and ``|x|`` the static input (``omega_ie`` or ``g``); the random walks
-        are those of ``errors``. Floors keep the filter well posed for a perfect IMU:
-        1e-4 deg/h, 0.1 ug, 1e-5 deg/sqrt(h), 0.01 ug/sqrt(Hz).
+        The datasheet is the class the user names (a preset) or the stated default
+        (:data:`DEFAULT_DATASHEET`), never the errors of the run being aligned: a filter told
+        the run's true errors (say, no gyro bias) separates what no static alignment can
+        (module docstring of :mod:`rinslib.alignment`). The prior of each equivalent bias is
+        ``sqrt(b_rms^2 + r^2 + s^2 + |x|^2 m^2 / 3)`` with ``b_rms`` the RMS of the three
+        biases, ``r`` and ``s`` the turn-on repeatability and Gauss-Markov sigma, ``m^2`` the
+        mean squared row of ``M = dK + dA`` and ``|x|`` the static input (``omega_ie`` or
+        ``g``); the random walks are the datasheet's. Floors keep the filter well posed for a
+        perfect class: 1e-4 deg/h, 0.1 ug, 1e-5 deg/sqrt(h), 0.01 ug/sqrt(Hz).
 
         Parameters
         ----------
-        errors : rinslib.sensors.SensorErrors
-            The IMU errors (SI).
+        datasheet : rinslib.sensors.SensorErrors or str
+            The class's specification: a preset name (:data:`rinslib.sensors.PRESETS`) or
+            its values (SI).
         earth : rinslib.earth.Earth
             Earth model (Earth rate, standard gravity level for ``|x|``).
         **overrides
@@ -103,8 +113,10 @@ class AlignmentTuning:
         Returns
         -------
         AlignmentTuning
+            With ``datasheet`` the preset name, or ``"given values"``.
         """
-        errors = SensorErrors.from_json(errors)
+        name = datasheet if isinstance(datasheet, str) else "given values"
+        errors = SensorErrors.from_json(datasheet)
         g = float(earth.gravity(0.0, 0.0))
 
         def prior(bias, matrix, level, extra):
@@ -118,7 +130,8 @@ class AlignmentTuning:
                                 ("gyro_bias_repeat", "gyro_gm_sigma")), 1e-4 * DPH),
             accel_bias=max(prior(errors.accel_bias, errors.accel_matrix(), g,
                                  ("accel_bias_repeat", "accel_gm_sigma")), 0.1 * UG),
-            arw=max(errors.arw, 1e-5 * DPSH), vrw=max(errors.vrw, 0.01 * UGPSHZ))
+            arw=max(errors.arw, 1e-5 * DPSH), vrw=max(errors.vrw, 0.01 * UGPSHZ),
+            datasheet=name)
         kw.update(overrides)
         return cls(**kw)
 
@@ -129,12 +142,12 @@ class AlignmentTuning:
         -------
         dict
             ``gyro_bias_dph``, ``accel_bias_ug``, ``arw_dpsh``, ``vrw_ugpshz``,
-            ``velocity_noise_mps``, ``step_s``, ``coarse_fraction``.
+            ``velocity_noise_mps``, ``step_s``, ``coarse_fraction``, ``datasheet``.
         """
         return {"gyro_bias_dph": self.gyro_bias / DPH, "accel_bias_ug": self.accel_bias / UG,
                 "arw_dpsh": self.arw / DPSH, "vrw_ugpshz": self.vrw / UGPSHZ,
                 "velocity_noise_mps": self.velocity_noise, "step_s": self.step,
-                "coarse_fraction": self.coarse_fraction}
+                "coarse_fraction": self.coarse_fraction, "datasheet": self.datasheet}
 
 
 def level_design(tuning: AlignmentTuning, site: Site = DEFAULT_SITE,

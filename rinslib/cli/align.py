@@ -6,9 +6,11 @@
 Runs :func:`rinslib.alignment.align`: analytic coarse alignment, then the zero-velocity
 Kalman filter, the turntable still at the start orientation of ``--scheme`` (default
 ``option5``; every catalogued scheme starts with p = b, so only ``--start`` and
-``--inner-axis`` change the orientation). The filter is designed for the magnitudes of the
-given errors (:meth:`rinslib.alignment.AlignmentTuning.from_errors`). The site is the assumed
-default (34.8 N, 113.6 E, 100 m), the Earth WGS-84.
+``--inner-axis`` change the orientation). The filter is designed for the datasheet of the
+sensor class the user names (the preset of ``--preset`` or of ``--imu NAME``), else for the
+``default`` preset's (:meth:`rinslib.alignment.AlignmentTuning.from_datasheet`), never for
+the errors of a ``--imu`` file. The site is the assumed default (34.8 N, 113.6 E, 100 m), the
+Earth WGS-84.
 
 The JSON record: ``roll_arcsec``, ``pitch_arcsec``, ``yaw_arcsec`` (the errors after the
 alignment), ``minutes``, ``sigma_arcsec`` (the filter's 1-sigma, ``{roll, pitch, yaw}``),
@@ -138,17 +140,21 @@ def run(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    from ..alignment import align, predicted_error
+    from ..alignment import DEFAULT_DATASHEET, AlignmentTuning, align, predicted_error
+    from ..sensors import PRESETS
 
     scheme, errors, minutes, rate, seed = build(args)
+    named = args.preset or (args.imu if args.imu in PRESETS else None)
+    tuning = AlignmentTuning.from_datasheet(named or DEFAULT_DATASHEET)
     with blame_imu(args):
         res = align(scheme, errors, minutes=minutes, seed=seed, imu_rate=rate,
-                    history=False, force=args.force)
+                    tuning=tuning, history=False, force=args.force)
     obj = {**align_record(res, scheme, rate, predicted_error(scheme, res.errors)),
            **scheme_fields(args, scheme)}
     title = (f"{scheme.name} ({scheme.status}): alignment {minutes:g} min at {rate:g} Hz "
-             f"(coarse {res.coarse_seconds:g} s, then the Kalman filter), {imu_label(args)}, "
-             f"seed {seed}, {res.seconds:.2f} s")
+             f"(coarse {res.coarse_seconds:g} s, then the Kalman filter tuned for the "
+             f"{tuning.datasheet!r} datasheet), {imu_label(args)}, seed {seed}, "
+             f"{res.seconds:.2f} s")
     rows = [[name, obj[f"{name}_arcsec"], obj["sigma_arcsec"][name], obj["coarse_arcsec"][name],
              obj["predicted_arcsec"][name]] for name in ("roll", "pitch", "yaw")]
     table = format_table(rows, ["error", "after alignment", "filter sigma", "after coarse",

@@ -39,7 +39,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..alignment import AlignmentMap
+from ..alignment import AlignmentMap, AlignmentTuning
 from ..alignment import alignment_map as _alignment_map
 from ..errormodel import (ErrorModel, Responses, encoder_indicators, markov_terms, noise_levels,
                           parameter_vector, repeat_sigma, statistics)
@@ -162,8 +162,9 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     rinslib.alignment.AlignmentMap
     """
     model = model or ErrorModel()
-    return _alignment_map(scheme, _errors(errors), minutes, turntable, model.site,
-                          model.earth)
+    spec = _errors(errors)
+    return _alignment_map(scheme, spec, minutes, turntable, model.site, model.earth,
+                          AlignmentTuning.from_datasheet(spec, model.earth))
 
 
 @dataclass(frozen=True)

@@ -259,7 +259,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     check_budget(estimate_experiment(cfg, runs, minutes, getattr(executor, "_max_workers", None)),
                  f"the experiment ({runs} run(s) of {minutes:g} min + {hours:g} h)",
                  "the runs, hours or IMU rate", force)
-    tuning = AlignmentTuning.from_errors(spec, cfg.earth)
+    tuning = AlignmentTuning.from_datasheet(spec, cfg.earth)  # the IMU class's specification
     keys, _ = run_keys(seed, runs)
     own = executor is None
     if own:
