@@ -6,7 +6,7 @@ decide questions the letters leave open, above all the axis assignment
 (:attr:`rinslib.schemes.Scheme.inner_axis`: the turntable's inner axis along base y or
 base x at alpha = 0). This module formalises them (:data:`AXIS_STATEMENTS`,
 :data:`PERIOD_STATEMENT`) and states the axis decisions taken from them
-(:data:`AXIS_DECISIONS`); :mod:`rinslib.design.evidence` evaluates them on the
+(:data:`AXIS_DECISIONS`); :mod:`rinslib.studies.census` evaluates them on the
 reconstruction families (:mod:`rinslib.design.families`) under both axis assignments and
 the three letter readings ``base``, ``imu`` and ``gimbal``.
 

@@ -1,6 +1,6 @@
 """The paper's Section 4 axis patterns and Section 5 period statement on the
 reconstructions, and the axis decisions taken from them (rinslib.statements,
-rinslib.design.evidence)."""
+rinslib.studies.census)."""
 from __future__ import annotations
 
 import numpy as np
@@ -10,7 +10,7 @@ import rinslib
 from rinslib import modulation as M
 from rinslib.catalogue import OPTIONS
 from rinslib import statements as S
-from rinslib.design import evidence as E
+from rinslib.studies import census as E
 from rinslib.design import families as F
 from rinslib.properties import cyclic_compensation_period
 

@@ -122,7 +122,7 @@ SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H,
             "each that meets the constraints is a member.")
 
 #: The adopted reading of each option (a reconstruction decision, from the text's
-#: statements; the evidence is rinslib.design.evidence): Option 4 "twice" (the Section 5
+#: statements; the evidence is rinslib.studies.census): Option 4 "twice" (the Section 5
 #: period statement; "free" members with a 16-period contradict it), Option 5 "A" (the
 #: literal "full error compensation every 16 positions" from position 1; with the adopted
 #: Option 4 none of its 16-blocks is a block of the 32-position scheme, so "not merely a

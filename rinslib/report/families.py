@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from ..design import evidence as ev
+from ..studies import census as ev
 from ..design import families as fam
 from ..statements import AXIS_DECISIONS
 

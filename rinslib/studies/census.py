@@ -1,5 +1,8 @@
-"""Evidence tables of the paper's axis-pattern and period statements over the families.
+"""The census of the reconstruction families and the evidence of the paper's axis-pattern and
+period statements over them.
 
+:func:`family_census` lists every family of every option (size, adoption, representative) and
+:func:`reconstruction_decisions` the adopted reading and axis assignment per option;
 :func:`axis_evidence` evaluates every Section 4 statement of :data:`rinslib.statements.
 AXIS_STATEMENTS` on every member (or a seeded sample) of every reconstruction family
 (:mod:`rinslib.design.families`) under both axis assignments and the letter readings
@@ -14,13 +17,28 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from ..design import families as fam
 from ..properties import cyclic_compensation_period
 from ..schemes import READINGS, Scheme
 from ..statements import (AXIS_DECISIONS, AXIS_STATEMENTS, PERIOD_STATEMENT, letter_maxima,
                           statement_holds)
-from . import families as fam
 
-__all__ = ["axis_evidence", "period_evidence", "evidence_summary", "axis_decision"]
+__all__ = ["family_census", "reconstruction_decisions", "axis_evidence", "period_evidence",
+           "evidence_summary", "axis_decision"]
+
+
+def family_census() -> list[dict]:
+    """Every reconstruction family of options 1-5: ``option``, ``reading`` (None for none),
+    ``inner_axis``, ``size`` (admissible members), ``adopted``, ``representative`` (name) and
+    ``constraints`` (the formalised statements)."""
+    return [{"option": o, "reading": f.reading, "inner_axis": f.inner_axis, "size": f.size,
+             "adopted": f.adopted, "representative": f.representative.name,
+             "constraints": f.constraints} for o in range(1, 6) for f in fam.families(o)]
+
+
+def reconstruction_decisions() -> list[dict]:
+    """Per option 1-5: the ``adopted`` family reading (None for none) and :func:`axis_decision`."""
+    return [{"option": o, "adopted": fam.ADOPTED[o], **axis_decision(o)} for o in range(1, 6)]
 
 
 def _members(option: int, reading, axis: str, sample, seed):
