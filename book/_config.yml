@@ -11,7 +11,7 @@ execute:
   exclude_patterns: []
 
 parse:
-  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist]
+  myst_enable_extensions: [dollarmath, amsmath, colon_fence, deflist, substitution]
 
 sphinx:
   extra_extensions: ["sphinx-mathjax-offline"]
@@ -31,18 +31,27 @@ sphinx:
     nb_execution_raise_on_error: true
     suppress_warnings: ["mystnb.unknown_mime_type"]
 
-# Publishing a fork: set the repository URL below to the fork's; the GitHub Actions workflow
-# (.github/workflows/book.yml) publishes the built book to that repository's GitHub Pages
-# site (https://OWNER.github.io/REPOSITORY/), whose base URL it derives from it.
+# The repository the book links to (repository, issue and edit buttons, the launch buttons,
+# "How to rerun"). The publishing workflow (.github/workflows/book.yml) sets
+# BOOK_REPOSITORY_URL to the repository it runs in, which replaces this URL at build time
+# (book/_ext/rinslib_book.py): a fork's book links to the fork without an edit here.
 repository:
   url: https://github.com/rinslib/rinslib
   branch: main
   path_to_book: book
 
+# Each chapter opens in Binder (environment: binder/) or Colab (the chapter's first code
+# cell installs rinslib there; tools/colab_cell.py writes it).
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: https://mybinder.org
+  colab_url: https://colab.research.google.com
+
 html:
   favicon: _static/favicon.png
-  use_repository_button: false
-  use_issues_button: false
+  use_repository_button: true
+  use_issues_button: true
+  use_edit_page_button: true
   home_page_in_navbar: true
   extra_footer: |
     <p>Code under the MIT licence; text and figures under

@@ -41,6 +41,8 @@ jobs:
             jupyter-cache-${{ hashFiles('environment.txt', 'rinslib/**/*.py', 'data/**') }}-
       - name: Build the book (pinned environment, warnings are errors)
         run: make book
+        env:  # the book's repository and launch links name the repository built (a fork's own)
+          BOOK_REPOSITORY_URL: ${{ github.server_url }}/${{ github.repository }}
       - name: Keep the site as an artifact
         uses: actions/upload-pages-artifact@v3
         with:

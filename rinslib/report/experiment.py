@@ -8,8 +8,6 @@ unless the paper states them).
 from __future__ import annotations
 
 import math
-import sys
-from contextlib import contextmanager
 
 import numpy as np
 import pandas as pd
@@ -24,6 +22,7 @@ from ..sensors import SensorErrors, provenance
 from ..turntable import Turntable
 from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
+from .progress import progress_bar  # noqa: F401 (the chapters' bar, re-exported)
 
 __all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
            "curves_figure", "setting_frame", "rankings_frame", "claim_line", "spread_figure",
@@ -33,33 +32,6 @@ __all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
                    "except the FOG / 50 µg class; assumed turntable timing and site.")
 """The provenance sentence of every caption of the chapter."""
-
-
-@contextmanager
-def progress_bar(desc: str, total: int):
-    """A tqdm progress bar on stderr for the chapter's long cells.
-
-    Parameters
-    ----------
-    desc : str
-        The label.
-    total : int
-        Steps.
-
-    Yields
-    ------
-    callable
-        ``to(done, total=None)``: move the bar to ``done`` steps (the ``progress`` callback of
-        :func:`campaign`, :func:`rinslib.experiment.rankings`).
-    """
-    from tqdm import tqdm
-
-    with tqdm(total=total, desc=desc, file=sys.stderr, leave=False, ncols=72,
-              mininterval=1.0) as bar:
-        def to(done, total=None):
-            bar.update(done - bar.n)  # redrawn at most every second
-
-        yield to
 
 
 def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes: float = 15.0,

@@ -1,0 +1,221 @@
+"""The book's machinery: the Binder environment, the Colab install cell, the silent progress
+bar, the glossary and the book's configuration."""
+from __future__ import annotations
+
+import copy
+import importlib.util
+import io
+import json
+import re
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _pins(path: Path) -> dict:
+    lines = [l.strip() for l in path.read_text(encoding="utf-8").splitlines()]
+    pins = [l for l in lines if l and not l.startswith("#")]
+    out = {}
+    for l in pins:
+        name, sep, version = l.partition("==")
+        assert sep and version, f"{path.name}: {l!r} is not pinned"
+        assert name.lower() not in out, f"{path.name}: {name} twice"
+        out[name.lower()] = version
+    return out
+
+
+def _tool(name: str):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "tools" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+# --- Binder -------------------------------------------------------------------------------
+
+def test_binder_requirements_follow_environment():
+    env = _pins(ROOT / "environment.txt")
+    req_path = ROOT / "binder" / "requirements.txt"
+    req = _pins(req_path)
+    left = {w.lower() for l in req_path.read_text(encoding="utf-8").splitlines()
+            if l.startswith("# left-out:") for w in l.split(":", 1)[1].split()}
+    for name, version in req.items():
+        assert env.get(name) == version, f"binder pins {name}=={version}, environment.txt " \
+                                         f"{env.get(name)}"
+    assert not left & set(req), f"left out and pinned: {sorted(left & set(req))}"
+    missing = set(env) - set(req) - left
+    assert not missing, f"in environment.txt, neither pinned for Binder nor left out: {sorted(missing)}"
+    assert not left - set(env), f"left out but not in environment.txt: {sorted(left - set(env))}"
+    # what a chapter imports is there
+    for need in ("numpy", "scipy", "sympy", "numba", "pandas", "matplotlib", "tqdm", "ipykernel"):
+        assert need in req
+
+
+def test_binder_postbuild_installs_rinslib():
+    post = ROOT / "binder" / "postBuild"
+    text = post.read_text(encoding="utf-8")
+    assert post.stat().st_mode & 0o111, "postBuild must be executable"
+    assert text.startswith("#!/bin/bash") and "set -e" in text
+    assert re.search(r"pip install .*-e \.\s*$", text, re.M)
+    assert (ROOT / "binder" / "runtime.txt").read_text().strip() == "python-3.11"
+
+
+# --- the Colab install cell ---------------------------------------------------------------
+
+def _notebook():
+    return json.loads((ROOT / "notebooks" / "01_rotation_schemes.ipynb").read_text("utf-8"))
+
+
+def test_colab_cell_goes_first_among_code_cells_and_is_idempotent():
+    cc = _tool("colab_cell")
+    nb = _notebook()
+    before = copy.deepcopy(nb)
+    assert cc.apply(nb, "https://github.com/me/fork") is True
+    first_code = next(c for c in nb["cells"] if c["cell_type"] == "code")
+    assert first_code["id"] == cc.CELL_ID and first_code["outputs"] == []
+    assert "remove-cell" in first_code["metadata"]["tags"]
+    assert "https://github.com/me/fork" in "".join(first_code["source"])
+    others = [c for c in nb["cells"] if c.get("id") != cc.CELL_ID]
+    assert others == before["cells"]          # every other cell (and output) untouched
+    again = copy.deepcopy(nb)
+    assert cc.apply(again, "https://github.com/me/fork") is False and again == nb
+    assert cc.apply(again, "https://github.com/other/repo") is True   # updated in place
+    assert sum(c.get("id") == cc.CELL_ID for c in again["cells"]) == 1
+    assert "other/repo" in "".join(next(c for c in again["cells"]
+                                        if c.get("id") == cc.CELL_ID)["source"])
+
+
+def test_colab_cell_is_silent_where_rinslib_is_installed(capfd):
+    cc = _tool("colab_cell")
+    calls = []
+    import subprocess
+    real = subprocess.run
+    subprocess.run = lambda *a, **k: calls.append(a)   # would clone / install
+    try:
+        exec(compile(cc.cell_source("https://github.com/x/y"), "cell", "exec"), {})
+    finally:
+        subprocess.run = real
+    out = capfd.readouterr()
+    assert calls == [] and out.out == "" and out.err == ""
+
+
+def test_colab_cell_installs_when_rinslib_is_missing(monkeypatch, tmp_path):
+    cc = _tool("colab_cell")
+    import subprocess
+    calls = []
+    monkeypatch.setattr(subprocess, "run", lambda cmd, **k: calls.append(cmd))
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name: None)
+    monkeypatch.chdir(tmp_path)
+    path = list(sys.path)
+    try:
+        exec(compile(cc.cell_source("https://github.com/x/y"), "cell", "exec"), {})
+    finally:
+        sys.path[:] = path
+    assert calls[0][:2] == ["git", "clone"] and "https://github.com/x/y" in calls[0]
+    assert calls[1][1:5] == ["-m", "pip", "install", "-q"] and calls[1][-1] == str(tmp_path / "rinslib-src")
+
+
+def test_colab_cell_tool_check_and_bad_input(tmp_path, capsys):
+    cc = _tool("colab_cell")
+    nb_path = tmp_path / "n.ipynb"
+    raw = (ROOT / "notebooks" / "01_rotation_schemes.ipynb").read_text("utf-8")
+    nb_path.write_text(raw, encoding="utf-8")
+    assert cc.main(["--check", str(nb_path)]) == 1 and nb_path.read_text("utf-8") == raw
+    assert cc.main([str(nb_path)]) == 0
+    assert cc.main(["--check", str(nb_path)]) == 0
+    assert cc.main(["--repository", "not a url", str(nb_path)]) == 2
+    assert "error: --repository" in capsys.readouterr().err
+    assert cc.repository_url() == re.search(r"^  url: (\S+)", (ROOT / "book" / "_config.yml")
+                                            .read_text(), re.M).group(1)
+
+
+# --- the progress bar ---------------------------------------------------------------------
+
+class _Stream(io.StringIO):
+    def __init__(self, tty):
+        super().__init__()
+        self.tty = tty
+
+    def isatty(self):
+        return self.tty
+
+
+@pytest.mark.parametrize("tty", [False, True])
+def test_progress_bar_only_on_a_terminal(tty, monkeypatch):
+    from rinslib.report.progress import progress_bar
+
+    err = _Stream(tty)
+    monkeypatch.setattr(sys, "stderr", err)
+    with progress_bar("work", 3) as to:
+        to(1)
+        to.step("item")
+        to(3)
+    text = err.getvalue()
+    if tty:
+        assert re.search(r"work: +\d+%\|", text)   # a bar was drawn (and cleared)
+    else:
+        assert text == ""
+
+
+def test_chapters_use_the_silent_progress_bar():
+    """No chapter draws its own bar (tqdm straight into the stored outputs and the book)."""
+    for nb_path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        nb = json.loads(nb_path.read_text("utf-8"))
+        for c in nb["cells"]:
+            if c["cell_type"] != "code":
+                continue
+            src = "".join(c["source"])
+            assert "tqdm" not in src, f"{nb_path.name}: a cell uses tqdm directly"
+            assert "remove-stderr" not in c["metadata"].get("tags", []), nb_path.name
+            for o in c.get("outputs", []):
+                assert not (o.get("name") == "stderr" and re.search(r"\d+%\|", "".join(o["text"]))), \
+                    f"{nb_path.name}: a stored progress bar"
+
+
+# --- configuration ------------------------------------------------------------------------
+
+def test_config_has_launch_and_repository_buttons():
+    cfg = (ROOT / "book" / "_config.yml").read_text("utf-8")
+    for key in ("binderhub_url: https://mybinder.org", "colab_url: https://colab.research.google.com",
+                "use_repository_button: true", "use_issues_button: true",
+                "use_edit_page_button: true", "substitution"):
+        assert key in cfg, key
+    wf = (ROOT / ".github" / "workflows" / "book.yml").read_text("utf-8")
+    assert "BOOK_REPOSITORY_URL: ${{ github.server_url }}/${{ github.repository }}" in wf
+
+
+def test_repository_follows_the_environment(monkeypatch):
+    sys.path.insert(0, str(ROOT / "book" / "_ext"))
+    try:
+        import rinslib_book
+    finally:
+        sys.path.pop(0)
+
+    class Config:
+        def __init__(self):
+            self.html_theme_options = {"repository_url": "https://github.com/rinslib/rinslib"}
+            self.myst_substitutions = {}
+
+    monkeypatch.delenv(rinslib_book.REPOSITORY_ENV, raising=False)
+    c = Config()
+    rinslib_book._follow_repository(None, c)
+    assert c.html_theme_options["repository_url"] == "https://github.com/rinslib/rinslib"
+    assert c.myst_substitutions["repository"] == \
+        "[rinslib/rinslib](https://github.com/rinslib/rinslib)"
+    monkeypatch.setenv(rinslib_book.REPOSITORY_ENV, "https://github.com/me/fork.git")
+    c = Config()
+    rinslib_book._follow_repository(None, c)
+    assert c.html_theme_options["repository_url"] == "https://github.com/me/fork"
+    assert c.myst_substitutions["repository"] == "[me/fork](https://github.com/me/fork)"
+    ctx = {"header_buttons": [{"type": "group", "buttons": [
+        {"url": "https://colab.research.google.com/github/me/fork/blob/main/book/notebooks/01_a.ipynb"},
+        {"url": "https://mybinder.org/v2/gh/me/fork/main?urlpath=lab/tree/book/notebooks/01_a.ipynb"},
+        {"url": "https://github.com/me/fork/edit/main/book/intro.md"}]}]}
+    rinslib_book._chapter_paths(None, "x", None, ctx, None)
+    urls = [b["url"] for b in ctx["header_buttons"][0]["buttons"]]
+    assert urls[0].endswith("/blob/main/notebooks/01_a.ipynb")
+    assert urls[1].endswith("urlpath=lab/tree/notebooks/01_a.ipynb")
+    assert urls[2].endswith("/edit/main/book/intro.md")
