@@ -15,3 +15,4 @@ chapters:
   - file: notebooks/10_claims_scorecard
   - file: paper_map
   - file: conventions
+  - file: glossary

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from .. import errormodel as em
-from .plotting import INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label
+from .plotting import INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label, scheme_style
 from .simulation import log_axis_labels
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
 from ..units import ARCSEC, INDICATOR_NAMES, INDICATORS, SCHULER_PERIOD_S, indicator_factors
@@ -222,7 +222,7 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
 def _column_titles(axes, schemes):
     """Option and status as the title of each column of a small-multiples grid."""
     for ax, s in zip(axes[0], schemes):
-        ax.set_title(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+        ax.set_title(f"{scheme_label(s, short=True)}\n{s.status}")
 
 
 def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
@@ -261,7 +261,7 @@ def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
             ax.axhline(0.0, color="0.5", lw=0.5)
     _column_titles(axes, schemes)
     for r, i in enumerate(show):
-        axes[r, 0].set_ylabel(_SHORT[_IND[i]], fontsize=9)
+        axes[r, 0].set_ylabel(_SHORT[_IND[i]])
     _time_axis(axes, float(t[-1]))
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.4, w_pad=0.3)
@@ -274,7 +274,7 @@ def _time_axis(axes, t_end: float):
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
 
 
 def budgets(schemes, stats: dict, errors) -> dict:
@@ -321,7 +321,7 @@ def budget_frame(b: dict) -> pd.DataFrame:
 def _budget_image(ax, b: dict):
     """The share (%) image of one budget on ``ax`` (indicators as rows)."""
     im = ax.imshow(100 * b["share"].T, aspect="auto", cmap="viridis", vmin=0, vmax=60)
-    ax.set_yticks(range(7), [_SHORT[k].split(" (")[0] for k in _IND], fontsize=9)
+    ax.set_yticks(range(7), [_SHORT[k].split(" (")[0] for k in _IND])
     ax.grid(False)
     return im
 
@@ -350,9 +350,9 @@ def budgets_figure(schemes, budgets_: dict):
     for ax, s in zip(axes, schemes):
         b = budgets_[s.name]
         im = _budget_image(ax, b)
-        ax.set_title(scheme_label(s), fontsize=9, loc="left")
+        ax.set_title(scheme_label(s), loc="left")
     terms = budgets_[schemes[0].name]["terms"]
-    axes[-1].set_xticks(range(len(terms)), terms, rotation=90, fontsize=9)
+    axes[-1].set_xticks(range(len(terms)), terms, rotation=90)
     fig.tight_layout(rect=(0, 0, 0.9, 1), h_pad=0.6)
     cax = fig.add_axes((0.915, 0.3, 0.02, 0.5))
     fig.colorbar(im, cax=cax, label="share (%)")
@@ -486,13 +486,13 @@ def cross_validation_figure(schemes, xval: dict, show=(0, 1, 3, 6)):
             ax.plot(t, x["linear"][:, i] * sc[i], color=scheme_color(s), lw=0.9,
                     label="linear (option colour)")
             if r_ == 0:
-                ax.set_title(_SHORT[_IND[i]], fontsize=9)
+                ax.set_title(_SHORT[_IND[i]])
             if c_ == 0:
-                ax.set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+                ax.set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}")
     _time_axis(axes, float(t[-1]))
     fig.align_ylabels(axes[:, 0])
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
     fig.tight_layout(rect=(0, 0.04, 1, 1), h_pad=0.4, w_pad=0.3)
     return fig
 
@@ -595,22 +595,22 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
         near = np.any(np.abs(ratio - 1) < 0.1, axis=1)
         for i, ax in enumerate(flat[:7]):
             ax.plot(x, r[key][:, i] * sc[i], color=scheme_color(s), lw=1.3,
-                    ls=_LINESTYLES[j % len(_LINESTYLES)], label=scheme_label(s))
+                    ls=scheme_style(s, j)["linestyle"], label=scheme_label(s))
             ax.plot(x[near], r[key][near, i] * sc[i], "o", color=scheme_color(s), ms=4)
     for i, ax in enumerate(flat[:7]):
         ax.set_xscale(xscale)
         ax.set_yscale("log")
-        ax.set_title(_SHORT[_IND[i]], fontsize=9)
+        ax.set_title(_SHORT[_IND[i]])
         if mode == "cycle":
             ax.axvspan(0.85 * SCHULER_PERIOD_S, 1.15 * SCHULER_PERIOD_S, color="0.85", lw=0)
     ax = flat[7]
     ax.axis("off")
     handles, labels = flat[0].get_legend_handles_labels()
-    ax.legend(handles, labels, fontsize=9, loc="center", handlelength=2.5)
-    flat[6].set_xlabel(xlabel, fontsize=9)
-    flat[7].set_xlabel(xlabel, fontsize=9)
+    ax.legend(handles, labels, loc="center", handlelength=2.5)
+    flat[6].set_xlabel(xlabel)
+    flat[7].set_xlabel(xlabel)
     flat[5].tick_params(which="both", labelbottom=True)
-    flat[5].set_xlabel(xlabel, fontsize=9)
+    flat[5].set_xlabel(xlabel)
     for ax in flat[:7]:
         log_axis_labels(ax)
     if title:

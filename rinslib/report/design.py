@@ -412,12 +412,17 @@ def spread_figure(results: dict):
         for kind in ("max", "mean"):
             for lab, res in results.items():
                 data.append(np.round(_summed(res, kind, et), 9))  # no rounding noise
-                labels.append(f"{kind}\n{lab}")
+                labels.append(lab)
         ax.boxplot(data, tick_labels=labels, widths=0.6)
-        ax.set_title(titles[et], fontsize=10)
-        ax.tick_params(labelsize=9)
+        n = len(results)
+        ax.axvline(n + 0.5, color="0.6", lw=0.8)
+        for j, kind in enumerate(("max", "mean")):
+            ax.text(j * n + (n + 1) / 2, 1.0, kind, ha="center", va="top",
+                    transform=ax.get_xaxis_transform())
+        ax.set_title(titles[et])
         ax.set_ylim(bottom=0)
-    axes[0].set_ylabel("residual, sum over x, y, z", fontsize=9)
+        ax.set_ylim(top=ax.get_ylim()[1] * 1.12)
+    axes[0].set_ylabel("residual, sum over x, y, z")
     fig.tight_layout()
     return fig
 

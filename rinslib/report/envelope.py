@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..units import INDICATOR_NAMES, indicator_factors
 from .budget import sig_text
-from .plotting import INDICATOR_SHORT_LABELS, scheme_color
+from .plotting import INDICATOR_SHORT_LABELS, scheme_style
 
 __all__ = ["CASE_LABELS", "families_frame", "identity_frame", "start_frame", "start_figure",
            "start_lines", "envelope_frame", "timing_frame", "shares_frame", "spot_frame",
@@ -146,14 +146,14 @@ def start_figure(spans: dict, schemes: dict, indicator: int = 0, title: str | No
             s = schemes[o][name]
             v = d["values"] * _F[indicator]
             k = np.arange(1, len(v) + 1)
-            ax.plot((k - 1) / len(v), v, marker="o", ms=3, lw=1.2, color=scheme_color(s),
+            ax.plot((k - 1) / len(v), v, ms=3, lw=1.2, **scheme_style(s),
                     label=f"{_OPT[o]} ({len(v)} starts)")
     ax.set_xlabel("start phase (K - 1) / N of the cycle")
     ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[indicator]])
-    ax.legend(fontsize=8, ncol=3, frameon=False, loc="upper center",
+    ax.legend(ncol=3, frameon=False, loc="upper center",
               bbox_to_anchor=(0.5, -0.2))
     if title:
-        ax.set_title(title, fontsize=9)
+        ax.set_title(title)
     fig.tight_layout()
     return fig
 

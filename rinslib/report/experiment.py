@@ -214,14 +214,14 @@ def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
             ax.plot(t, out[:, i] * f[i], color=scheme_color(s), lw=1.0)
             ax.plot(t, lin[:, i] * f[i], color="k", lw=0.5, ls=(0, (3, 2)))
             ax.axhline(0.0, color="0.5", lw=0.5)
-        axes[0, c].set_title(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+        axes[0, c].set_title(f"{scheme_label(s, short=True)}\n{s.status}")
     for k, i in enumerate(show):
-        axes[k, 0].set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=8)
+        axes[k, 0].set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]])
     t_end = float(t[-1])
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ax.set_xticks([t_end / 4, t_end / 2, 3 * t_end / 4])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.3, w_pad=0.3)
     return fig
@@ -384,8 +384,8 @@ def spread_figure(r, schemes):
         for med in b["medians"]:
             med.set_color("k")
         ax.set_xticks(range(1, 6), [str(s.option or s.name) for s in schemes])
-        ax.set_xlabel("option", fontsize=9)
-        ax.set_title(INDICATOR_SHORT_LABELS[name], fontsize=9)
+        ax.set_xlabel("option")
+        ax.set_title(INDICATOR_SHORT_LABELS[name])
     fig.tight_layout(w_pad=0.5)
     return fig
 

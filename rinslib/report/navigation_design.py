@@ -26,7 +26,7 @@ from ..sensors import MISALIGNMENT_ORDER, SensorErrors
 from ..studies import equal_cycle_turntable
 from ..turntable import Turntable
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
-from .plotting import scheme_color, scheme_label
+from .plotting import OTHER_COLORS, scheme_color, scheme_label
 
 __all__ = ["SPACES", "SAMPLES", "INSTALL", "DESIGNED_COLORS", "PAIRS", "verification_frame", "pair_identity_frame",
            "run_spaces", "floor_frame", "best_frame", "designed_schemes", "compared_schemes",
@@ -54,7 +54,7 @@ INSTALL = slice(6, 12)
 PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
 """The installation-angle pairs (i sees j, j sees i) of the pair identity."""
 _ENU = ("E", "N", "U")
-DESIGNED_COLORS = ("#000000", "#8c564b", "#17becf")
+DESIGNED_COLORS = OTHER_COLORS  # colour-blind-safe, apart from the options' in grayscale
 """Figure colours of the schemes without an option number (designed), in order."""
 
 
@@ -430,7 +430,7 @@ def timing_figure(sweep: dict, schemes):
     others = iter(DESIGNED_COLORS)
     for k, s in enumerate(schemes):
         d = sweep[s.name]
-        kw = dict(color=scheme_color(s) if s.option else next(others),
+        kw = dict(color=scheme_color(s) if s.option else next(others),  # options: OPTION_STYLES
                   ls=styles[k % len(styles)], lw=1.6, label=scheme_label(s, short=True))
         axes[0].plot(x, d["periodic"], **kw)
         axes[1].plot(x, d["b_lat"] / 1000.0, **kw)
@@ -443,7 +443,7 @@ def timing_figure(sweep: dict, schemes):
     axes[1].set_ylabel("24 h latitude error,\ncase b, start 1 (km)")
     axes[1].set_xlabel("cycle time / Schuler period (84.4 min); grey lines: whole multiples")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=8, ncol=len(labels), loc="lower center",
+    fig.legend(handles, labels, ncol=len(labels), loc="lower center",
                frameon=False)
     fig.tight_layout(rect=(0, 0.05, 1, 1))
     return fig

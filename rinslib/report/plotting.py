@@ -1,11 +1,14 @@
 """Shared plotting style for the book's figures (matplotlib).
 
 ``scheme_label(s)`` names a scheme with its option number, alias and provenance status, so
-that no figure can show a reconstruction without saying so; ``OPTION_COLORS`` gives every
-option the same colour in every chapter; ``use_book_style()`` sets the figure style (150
-dpi, 7 in wide, fonts >= 9 pt) and the pandas display options (no truncated table);
-``book_table(df)`` renders a table that fits the content column; ``clip_noise`` shows exact
-zeros as zeros.
+that no figure can show a reconstruction without saying so; ``OPTION_STYLES`` gives every
+option the same colour, line style and marker in every chapter (a colour-blind-safe palette,
+Okabe & Ito 2008, whose series stay apart in grayscale by their line styles and markers),
+``scheme_style(s)`` the keyword arguments of a scheme's line; ``use_book_style()`` sets the
+figure style (150 dpi, 7 in wide, every text at least :data:`MIN_TEXT_PT`, readable on a
+phone) and the pandas display options (no truncated table); ``band_plot`` draws a fast
+oscillation as its min-max band and its mean; ``book_table(df)`` renders a table that fits
+the content column; ``clip_noise`` shows exact zeros as zeros.
 """
 from __future__ import annotations
 
@@ -13,12 +16,31 @@ import matplotlib
 
 from ..schemes import Scheme
 
-__all__ = ["OPTION_COLORS", "BOOK_DPI", "BOOK_FIG_WIDTH", "scheme_label", "scheme_color",
-           "use_book_style", "clip_noise", "book_table", "group_letters",
-           "INDICATOR_SHORT_LABELS"]
+__all__ = ["OPTION_COLORS", "OPTION_STYLES", "OTHER_COLORS", "BOOK_DPI", "BOOK_FIG_WIDTH",
+           "MIN_TEXT_PT", "PHONE_COLUMN_PX", "MIN_PHONE_TEXT_PX", "scheme_label",
+           "scheme_color", "scheme_style", "use_book_style", "min_text_pt", "band_plot",
+           "clip_noise", "book_table", "group_letters", "INDICATOR_SHORT_LABELS"]
 
-OPTION_COLORS = {1: "#1f77b4", 2: "#ff7f0e", 3: "#2ca02c", 4: "#9467bd", 5: "#d62728"}
+OPTION_STYLES = {
+    1: {"color": "#0072B2", "linestyle": "-", "marker": "o"},            # blue
+    2: {"color": "#E69F00", "linestyle": "--", "marker": "s"},           # orange
+    3: {"color": "#009E73", "linestyle": "-.", "marker": "^"},           # bluish green
+    4: {"color": "#CC79A7", "linestyle": ":", "marker": "D"},            # reddish purple
+    5: {"color": "#D55E00", "linestyle": (0, (6, 1.5, 1, 1.5, 1, 1.5)), "marker": "v"},  # vermillion
+}
+"""The line of each option (1-5) in every figure of the book: an Okabe-Ito colour, a line
+style and a marker, pairwise different, so that two options never look alike in grayscale
+or to a colour-blind reader."""
+
+OPTION_COLORS = {o: st["color"] for o, st in OPTION_STYLES.items()}
 """The colour of each option (1-5) in every figure of the book."""
+
+OTHER_COLORS = ("#000000", "#56B4E9", "#777777")
+"""Colours of schemes that are not Options 1-5 (designed or user schemes), in order: black,
+sky blue, grey (their grey levels differ from each other and from the options')."""
+
+_OTHER_STYLES = ((0, (3, 1)), (0, (1, 1)), (0, (8, 2)))
+_OTHER_MARKERS = ("X", "P", "*")
 
 
 def scheme_label(scheme: Scheme, short: bool = False) -> str:
@@ -44,20 +66,47 @@ def scheme_label(scheme: Scheme, short: bool = False) -> str:
     return f"Option {scheme.option} ({alias}, {scheme.status})"
 
 
-def scheme_color(scheme: Scheme) -> str:
+def scheme_color(scheme: Scheme, index: int = 0) -> str:
     """The figure colour of a scheme.
 
     Parameters
     ----------
     scheme : Scheme
         A catalogue or user scheme.
+    index : int
+        For a scheme that is not one of Options 1-5: its place among such schemes in the
+        figure (0, 1, ...), which picks one of :data:`OTHER_COLORS`.
 
     Returns
     -------
     str
-        Hex colour of its option (:data:`OPTION_COLORS`), grey for user schemes.
+        Hex colour of its option (:data:`OPTION_COLORS`), else of :data:`OTHER_COLORS`.
     """
-    return OPTION_COLORS.get(scheme.option, "#7f7f7f")
+    return scheme_style(scheme, index)["color"]
+
+
+def scheme_style(scheme: Scheme, index: int = 0) -> dict:
+    """The line of a scheme: colour, line style and marker.
+
+    Parameters
+    ----------
+    scheme : Scheme
+        A catalogue or user scheme.
+    index : int
+        For a scheme that is not one of Options 1-5: its place among such schemes in the
+        figure (0, 1, ...).
+
+    Returns
+    -------
+    dict
+        ``{"color", "linestyle", "marker"}``, keyword arguments of ``Axes.plot``
+        (:data:`OPTION_STYLES`; other schemes get one of :data:`OTHER_COLORS` with a dash
+        pattern and a marker that no option uses).
+    """
+    if scheme.option in OPTION_STYLES:
+        return dict(OPTION_STYLES[scheme.option])
+    k = index % len(OTHER_COLORS)
+    return {"color": OTHER_COLORS[k], "linestyle": _OTHER_STYLES[k], "marker": _OTHER_MARKERS[k]}
 
 
 BOOK_DPI = 150
@@ -66,13 +115,47 @@ BOOK_DPI = 150
 BOOK_FIG_WIDTH = 7.0
 """Width (in) of a full-column figure: the content column is about 750 px wide."""
 
+PHONE_COLUMN_PX = 358
+"""Width (CSS px) of the content column at a 390 px wide phone window (measured in the built
+book: the page's padding takes the rest); a figure is shown at this width there."""
+
+MIN_PHONE_TEXT_PX = 7.0
+"""The smallest text height (CSS px) a figure may show at :data:`PHONE_COLUMN_PX`."""
+
+
+def min_text_pt(width_in: float = BOOK_FIG_WIDTH) -> float:
+    """The smallest font size (pt) that is still :data:`MIN_PHONE_TEXT_PX` on a phone.
+
+    A figure ``width_in`` wide is shown :data:`PHONE_COLUMN_PX` wide on a 390 px phone, so
+    text of ``s`` pt appears ``s / 72 * PHONE_COLUMN_PX / width_in`` px high.
+
+    Parameters
+    ----------
+    width_in : float
+        Figure width (in).
+
+    Returns
+    -------
+    float
+        The font size (pt), rounded up to a half point.
+    """
+    import math
+
+    return math.ceil(2 * MIN_PHONE_TEXT_PX * 72 * width_in / PHONE_COLUMN_PX) / 2
+
+
+MIN_TEXT_PT = min_text_pt(BOOK_FIG_WIDTH)
+"""The smallest font size (pt) of a full-column figure (every text of the book's figures)."""
+
 
 def use_book_style() -> None:
     """Set the book's figure and table style (matplotlib and pandas).
 
-    Matplotlib: 150 dpi, a 7 in wide default figure, fonts of at least 9 pt, light grid.
-    Pandas: tables are never truncated (``display.max_rows``, ``display.max_columns`` and
-    ``display.max_colwidth`` set to ``None``).
+    Matplotlib: 150 dpi, a 7 in wide default figure, every font at least
+    :data:`MIN_TEXT_PT` (readable on a phone), light grid, the colour-blind-safe colour
+    cycle of :data:`OPTION_STYLES` with a line style each. Pandas: tables are never
+    truncated (``display.max_rows``, ``display.max_columns`` and ``display.max_colwidth``
+    set to ``None``).
 
     Returns
     -------
@@ -80,17 +163,71 @@ def use_book_style() -> None:
         ``matplotlib.rcParams`` and the pandas display options are updated in place.
     """
     import pandas as pd
+    from cycler import cycler
 
+    pt = MIN_TEXT_PT
+    styles = [OPTION_STYLES[o] for o in sorted(OPTION_STYLES)]
     matplotlib.rcParams.update({
         "figure.dpi": BOOK_DPI, "savefig.dpi": BOOK_DPI,
         "figure.figsize": (BOOK_FIG_WIDTH, 3.5),
         "axes.grid": True, "grid.alpha": 0.3, "axes.spines.top": False,
-        "axes.spines.right": False, "legend.frameon": False, "font.size": 10,
-        "axes.titlesize": 10, "axes.labelsize": 10, "xtick.labelsize": 9,
-        "ytick.labelsize": 9, "legend.fontsize": 9, "figure.titlesize": 11,
+        "axes.spines.right": False, "legend.frameon": False, "font.size": pt,
+        "axes.titlesize": pt, "axes.labelsize": pt, "xtick.labelsize": pt,
+        "ytick.labelsize": pt, "legend.fontsize": pt, "legend.title_fontsize": pt,
+        "figure.titlesize": pt + 1, "figure.labelsize": pt,
+        "axes.prop_cycle": cycler(color=[st["color"] for st in styles])
+        + cycler(linestyle=[st["linestyle"] for st in styles]),
     })
     pd.set_option("display.max_rows", None, "display.max_columns", None,
                   "display.max_colwidth", None)
+
+
+def band_plot(ax, t, values, bins: int = 160, label=None, **style):
+    """A fast oscillation as its band (min to max) and its mean, per time bin.
+
+    A curve that oscillates faster than the panel can resolve would fill a solid block;
+    instead the time axis is cut into ``bins`` equal bins and each bin is drawn as the
+    range of the values in it (a light band) with their mean (a line).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    t : array_like, shape (n,)
+        Times (increasing).
+    values : array_like, shape (n,) or (runs, n)
+        One curve or several (e.g. Monte Carlo runs): the band spans every curve in the bin,
+        the line is the mean over the curves and the bin.
+    bins : int
+        Number of time bins (about the panel's width in pixels or fewer); a curve with fewer
+        samples is drawn as it is, its band the range over the curves.
+    label : str, optional
+        Legend label of the line.
+    **style
+        Keyword arguments of the line (e.g. :func:`scheme_style`); the band takes its colour.
+
+    Returns
+    -------
+    matplotlib.lines.Line2D
+        The mean line.
+    """
+    import numpy as np
+
+    t = np.asarray(t, dtype=float)
+    v = np.atleast_2d(np.asarray(values, dtype=float))
+    n = t.size
+    if n > bins:
+        edges = np.linspace(0, n, bins + 1).astype(int)
+        tm = np.array([t[a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
+        lo = np.array([v[:, a:b].min() for a, b in zip(edges[:-1], edges[1:])])
+        hi = np.array([v[:, a:b].max() for a, b in zip(edges[:-1], edges[1:])])
+        mean = np.array([v[:, a:b].mean() for a, b in zip(edges[:-1], edges[1:])])
+    else:
+        tm, lo, hi, mean = t, v.min(axis=0), v.max(axis=0), v.mean(axis=0)
+    style = {k: x for k, x in style.items() if k != "marker"}
+    color = style.get("color", "C0")
+    ax.fill_between(tm, lo, hi, color=color, alpha=0.25, lw=0)
+    (line,) = ax.plot(tm, mean, label=label, **style)
+    return line
 
 
 def clip_noise(values, scale: float | None = None, rel: float = 1e-12):

@@ -20,7 +20,7 @@ from ..modulation import (profile_effect, profile_residual_curves, residual_comp
 from ..schemes import READINGS, Scheme
 from ..turntable import Turntable
 from ..units import DPS, DPS2
-from .plotting import scheme_color, scheme_label
+from .plotting import scheme_color, scheme_label, scheme_style
 from .schemes import catalogue_schemes, schemes_by_option
 
 __all__ = ["catalogue_horizon", "residual_table", "component_table",
@@ -429,14 +429,14 @@ def residual_grid_figure(error: str, unit: str, title: str | None = None, scheme
             if r == 0:
                 ax.set_title(f"{'xyz'[c]} axis")
         axes[r, 0].set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}\n"
-                              f"{s.positions} pos.", fontsize=9)
+                              f"{s.positions} pos.")
     for c in range(3):
         if zero[c]:
             axes[0, c].set_ylim(-1, 1)
             axes[0, c].set_yticks([0])
             for r in range(len(schemes)):
                 axes[r, c].text(0.5, 0.5, "0 (cancels exactly)", transform=axes[r, c].transAxes,
-                                ha="center", va="bottom", fontsize=9, color="0.35")
+                                ha="center", va="bottom", color="0.35")
     for ax in axes[-1]:
         ax.set_xlabel("swept angle / 90°")
     fig.supylabel(f"attitude residual / π ({unit})", fontsize=10)
@@ -471,10 +471,10 @@ def profile_effect_figure(accels_dps2=PROFILE_ACCELS_DPS2, schemes=None,
 
     fig, ax = plt.subplots(figsize=(BOOK_FIG_WIDTH, 3.3))
     for s in catalogue_schemes(schemes):
-        ax.loglog(accels_dps2, profile_effect_percent(s, accels_dps2, rate_dps), "o-",
-                  color=scheme_color(s), label=f"{scheme_label(s, short=True)}\n({s.status})")
+        ax.loglog(accels_dps2, profile_effect_percent(s, accels_dps2, rate_dps),
+                  **scheme_style(s), label=f"{scheme_label(s, short=True)}\n({s.status})")
     ax.set_xlabel(f"angular acceleration (deg/s²), rate {rate_dps:g} deg/s")
     ax.set_ylabel("change of drift residual (%)")
-    ax.legend(fontsize=9, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
     fig.tight_layout()
     return fig

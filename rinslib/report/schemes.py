@@ -381,7 +381,7 @@ def cumulative_angle_figure(schemes=None):
         row[0].step(k, cum[:, 1], where="post", label=f"{s.inner_axis} (listed sum)", ls="--")
         row[1].step(k, np.degrees(p.alpha), where="post", label="alpha (outer gimbal)")
         row[1].step(k, np.degrees(p.beta), where="post", label="beta (inner gimbal)", ls="--")
-        row[0].set_title(scheme_label(s), fontsize=9, loc="left")
+        row[0].set_title(scheme_label(s), loc="left")
         for ax in row:
             lo, hi = ax.get_ylim()
             step = 180 if hi - lo <= 1000 else 720 if hi - lo <= 3000 else 1440
@@ -390,8 +390,8 @@ def cumulative_angle_figure(schemes=None):
             ax.set_xlim(0, s.positions)
         row[0].set_ylabel("deg")
     for c, title in enumerate(("listed sums (the paper's measure)", "physical gimbal angles")):
-        axes[0, c].legend(loc="lower left", bbox_to_anchor=(0.0, 1.25), ncol=1, fontsize=9,
-                          title=title, title_fontsize=9, alignment="left")
+        axes[0, c].legend(loc="lower left", bbox_to_anchor=(0.0, 1.25), ncol=1,
+                          title=title, alignment="left")
         axes[-1, c].set_xlabel("position")
     fig.tight_layout(h_pad=0.6)
     return fig
@@ -424,18 +424,30 @@ def odd_symmetry_figure(scheme):
     fig, ax = plt.subplots(figsize=(BOOK_FIG_WIDTH, 3.4))
     ax.step(k, cum[:, 0], where="post", label="z (listed sum)")
     ax.step(k, cum[:, 1], where="post", ls="--", label="y (listed sum)")
-    cross = [r for r in rel if r.axis_in != r.axis_out]
-    if cross:
-        r = cross[0]
+    # the first relation across the axes; without one, the first on each axis (the y one
+    # apart from the z one where the sequence allows)
+    shown = [r for r in rel if r.axis_in != r.axis_out][:1]
+    if not shown:
+        for a in ("z", "y"):
+            on = [r for r in rel if r.axis_in == r.axis_out == a]
+            apart = [r for r in on if all(abs(r.center - q.center) >= 2 * r.half_width
+                                          for q in shown)]
+            shown += (apart or on)[:1]
+    for r, hatch in zip(shown, ("//", "\\\\")):
         (a0, a1), (b0, b1) = r.windows()
-        ax.axvspan(a0, a1, color="C0", alpha=0.12, label=f"{r.axis_in}, positions {a0}-{a1}")
-        ax.axvspan(b0, b1, color="C1", alpha=0.12, label=f"{r.axis_out}, positions {b0}-{b1}")
+        ax.axvspan(a0, b1, facecolor="none", edgecolor="0.45", hatch=hatch, lw=0.6,
+                   label=f"{r.axis_in} positions {a0}-{a1} / {r.axis_out} positions {b0}-{b1}")
+        ax.axvline(r.center, color="0.45", lw=0.8)
     ax.set_xlabel("position")
     ax.set_ylabel("deg")
     ax.set_xlim(0, s.positions)
     lo, hi = ax.get_ylim()
     ax.yaxis.set_major_locator(MultipleLocator(90 if hi - lo <= 400 else 180))
-    ax.legend(ncol=4, fontsize=9, loc="upper center", bbox_to_anchor=(0.5, -0.22))
-    ax.set_title(f"Odd-symmetric segments, {scheme_label(s)}", fontsize=10)
+    ax.legend(ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.22))
+    what = ("an odd-symmetric pair across the axes" if shown and shown[0].axis_in != shown[0].axis_out
+            else "the first odd-symmetric pair on each axis" if shown
+            else "no odd-symmetric pair")
+    ax.set_title(f"{scheme_label(s)}: listed cumulative angles;\nhatched: {what} "
+                 "(line: its centre)")
     fig.tight_layout()
     return fig

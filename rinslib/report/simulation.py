@@ -16,7 +16,8 @@ import numpy as np
 import pandas as pd
 
 from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
-from .plotting import INDICATOR_SHORT_LABELS, book_table, scheme_color, scheme_label
+from .plotting import (INDICATOR_SHORT_LABELS, band_plot, book_table, scheme_color, scheme_label,
+                       scheme_style)
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
@@ -494,8 +495,11 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
                       figsize=None):
     """Figure 13 analog as small multiples: one row per indicator, one column per scheme.
 
-    Each panel shows one scheme's mean error over the runs (line, the scheme's colour) and
-    the run-to-run spread (band); the panels of a row share the y scale, so the schemes are
+    Each panel shows one scheme's errors over the runs in time bins of about a pixel: the
+    mean over the runs and the bin (line, the scheme's colour) and the band from the smallest
+    to the largest value of any run in the bin (``"minmax"``, so that oscillations faster
+    than a bin show as their range, not as a solid block) or the mean ± 1 standard deviation
+    of the runs (``"std"``); the panels of a row share the y scale, so the schemes are
     compared by reading along a row, and schemes whose curves nearly coincide (in this
     simulation Options 1, 2 and 4) stay distinguishable.
 
@@ -506,8 +510,8 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
     indicators : sequence of str
         The indicator names of the rows (:data:`rinslib.units.INDICATOR_NAMES`).
     band : str
-        Run-to-run spread shaded around the mean: ``"minmax"`` (envelope of the runs) or
-        ``"std"`` (±1 standard deviation).
+        What the band shows: ``"minmax"`` (every run's range within each time bin) or
+        ``"std"`` (the mean ± 1 standard deviation of the runs, bin by bin).
     figsize : tuple, optional
         Figure size (inches); default 7 in wide, 1.45 in per row.
 
@@ -530,27 +534,26 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
         x = res.outputs * factors
         t = res.times / 3600.0
         mean = x.mean(axis=0)
-        if band == "std":
-            lo, hi = mean - x.std(axis=0), mean + x.std(axis=0)
-        else:
-            lo, hi = x.min(axis=0), x.max(axis=0)
-        color = scheme_color(res.config.scheme)
         scheme = res.config.scheme
-        axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}", fontsize=9)
+        style = scheme_style(scheme)
+        axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}")
         for r, i in enumerate(rows):
             ax = axes[r, c]
-            ax.plot(t, mean[:, i], color=color, lw=0.9, label=scheme_label(scheme))
-            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.25, lw=0)
+            if band == "std":
+                sd = x[:, :, i].std(axis=0)
+                band_plot(ax, t, np.stack([mean[:, i] - sd, mean[:, i] + sd]), lw=0.9,
+                          label=scheme_label(scheme), **style)
+            else:
+                band_plot(ax, t, x[:, :, i], lw=0.9, label=scheme_label(scheme), **style)
             ax.axhline(0.0, color="0.5", lw=0.5)
             if c == 0:
-                ax.set_ylabel(SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
-            ax.tick_params(labelsize=9)
-    t_end = float(t[-1])
+                ax.set_ylabel(SHORT_LABELS[INDICATOR_NAMES[i]])
+            t_end = float(t[-1])
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ticks = [t_end / 4, t_end / 2, 3 * t_end / 4]
         ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.4, w_pad=0.3)
     return fig
@@ -616,15 +619,15 @@ def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = 
         ind = res.indicators(metric)
         off = (j - (n - 1) / 2) * 0.13
         ax.errorbar(xs + off, ind.mean(axis=0) / base, yerr=ind.std(axis=0, ddof=1) / base
-                    if ind.shape[0] > 1 else None, fmt=_MARKERS[j % len(_MARKERS)], ms=5,
+                    if ind.shape[0] > 1 else None, fmt=scheme_style(res.config.scheme)["marker"], ms=5,
                     color=scheme_color(res.config.scheme), capsize=2, lw=1,
                     label=scheme_label(res.config.scheme))
     ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xticks(xs, [SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES], fontsize=9)
+    ax.set_xticks(xs, [SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES])
     ax.set_ylabel(f"mean / mean of {scheme_label(results[ref].config.scheme, short=True)}")
     ax.set_ylim(bottom=0)
     ax.grid(axis="x", visible=False)
-    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=9,
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2,
                frameon=False)
     fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig

@@ -11,7 +11,7 @@ import pandas as pd
 
 from ..velocity import (source_vector, velocity_components, velocity_curves, velocity_metrics,
                         velocity_over_horizon)
-from .plotting import scheme_color, scheme_label
+from .plotting import scheme_label, scheme_style
 from .residuals import catalogue_horizon
 from .schemes import catalogue_schemes, schemes_by_option
 
@@ -173,13 +173,13 @@ def velocity_horizon_figure(source: str = "all", schemes=None):
     for s in schemes:
         x, v = velocity_over_horizon(s, source, h)
         for k, ax in enumerate(axes):
-            ax.plot(x, v[:, k], ".-", ms=3, lw=1, color=scheme_color(s), label=scheme_label(s))
+            ax.plot(x, v[:, k], ms=3, lw=1, **scheme_style(s), label=scheme_label(s))
     for ax, name in zip(axes, ("east", "north")):
         ax.set_title(f"{name} velocity error")
         ax.set_xlabel("swept angle / 90°")
     axes[0].set_ylabel("δv (g/ω per unit error)")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9,
+    fig.legend(handles, labels, loc="lower center", ncol=2,
                bbox_to_anchor=(0.5, 0.0))
     fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig
