@@ -10,7 +10,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test check-book check-report lab notebooks findings clean
+.PHONY: env book test check-book check-report lab notebooks findings clean pdf
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -64,6 +64,13 @@ notebooks: $(STAMP)
 # stored envelope, run this, then make notebooks NB=10).
 findings: $(STAMP)
 	$(PY) -m rinslib scorecard --findings book/_generated/findings.md --quiet > /dev/null
+
+# The whole book as one PDF, book/_build/book.pdf: a single-page HTML build (the executed
+# chapters come from the cache of make book), printed by the system Chromium through
+# Playwright, the same route as make check-book (which then checks the PDF too).
+pdf: $(STAMP)
+	$(VENV)/bin/jupyter-book build book --builder singlehtml -W -n --keep-going
+	$(PY) tools/check_book.py --html book/_build/singlehtml --print-pdf book/_build/book.pdf
 
 # A sample one-page report (python -m rinslib report) under the same browser check.
 check-report: $(STAMP)

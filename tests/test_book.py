@@ -219,3 +219,54 @@ def test_repository_follows_the_environment(monkeypatch):
     assert urls[0].endswith("/blob/main/notebooks/01_a.ipynb")
     assert urls[1].endswith("urlpath=lab/tree/notebooks/01_a.ipynb")
     assert urls[2].endswith("/edit/main/book/intro.md")
+
+
+# --- the browser check's rules (tools/check_book.py) --------------------------------------
+
+def test_repository_and_launch_links_of_a_chapter(tmp_path):
+    cb = _tool("check_book")
+    (tmp_path / "notebooks").mkdir()
+    (tmp_path / "notebooks" / "01_a.ipynb").write_text("{}")
+    rel = Path("notebooks/01_a.html")
+    good = ["https://github.com/me/fork", "https://github.com/me/fork/issues/new?title=x",
+            "https://github.com/me/fork/edit/main/notebooks/01_a.ipynb",
+            "https://mybinder.org/v2/gh/me/fork/main?urlpath=lab/tree/notebooks/01_a.ipynb",
+            "https://colab.research.google.com/github/me/fork/blob/main/notebooks/01_a.ipynb"]
+    found, repos = cb._repository_findings(rel, good, tmp_path)
+    assert found == [] and repos == {("me", "fork")}
+    found, _ = cb._repository_findings(rel, good[:1], tmp_path)
+    assert sorted(found) == ["no binder link", "no colab link", "no edit link", "no issues link"]
+    symlinked = [u.replace("/notebooks/", "/book/notebooks/") for u in good]
+    found, _ = cb._repository_findings(rel, symlinked, tmp_path)
+    assert any("not the chapter's 'notebooks/01_a.ipynb'" in f for f in found)
+    other = good[:-1] + [good[-1].replace("me/fork", "up/stream")]
+    found, _ = cb._repository_findings(rel, other, tmp_path)
+    assert any("several repositories" in f for f in found)
+    found, _ = cb._repository_findings(Path("intro.html"), good[:1], tmp_path)
+    assert found == []                                     # not a chapter: the button only
+    found, _ = cb._repository_findings(Path("intro.html"), [], tmp_path)
+    assert found == ["no repository link"]
+
+
+def test_phone_rules():
+    cb = _tool("check_book")
+    ok = {"pageWidth": 390, "window": 390, "overflow": [], "wraps": [],
+          "figures": [{"src": "a.png", "scale": 358 / 1050}]}
+    assert cb._phone_findings(ok, 10.0, 150.0) == []          # 10 pt at 150 dpi shown 358 px wide
+    bad = dict(ok, pageWidth=520, figures=[{"src": "b.png", "scale": 294 / 1050}],
+               wraps=["argument_value,"])
+    found = cb._phone_findings(bad, 10.0, 150.0)
+    assert any("scrolls sideways" in f for f in found)
+    assert any("figure text 5.8 px" in f for f in found)
+    assert any("inside the token 'argument_value,'" in f for f in found)
+
+
+def test_pdf_rule(tmp_path):
+    cb = _tool("check_book")
+    pdf = tmp_path / "book.pdf"
+    assert cb.pdf_findings(pdf, 3) == [f"{pdf}: missing (make pdf)"]
+    pdf.write_bytes(b"<html>")
+    assert cb.pdf_findings(pdf, 3) == [f"{pdf}: not a PDF"]
+    pdf.write_bytes(b"%PDF-1.4\n" + b"<< /Type /Pages /Count 2 >>\n" + b"<< /Type /Page >>\n" * 2)
+    assert cb.pdf_findings(pdf, 3) == [f"{pdf}: 2 page(s) for 3 chapters"]
+    assert cb.pdf_findings(pdf, 2) == []
