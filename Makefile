@@ -14,7 +14,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: env book test check-book check-report lab notebooks findings clean
+.PHONY: env book test check-book check-report lab notebooks findings clean pdf
 .PHONY: results test-fast check-workflows
 
 $(STAMP): environment.txt pyproject.toml
@@ -87,6 +87,13 @@ CHECK_JSONSCHEMA := check-jsonschema==0.40.0
 check-workflows: $(STAMP)
 	@test -x $(VENV)/bin/check-jsonschema || $(PY) -m pip install -q $(CHECK_JSONSCHEMA)
 	$(VENV)/bin/check-jsonschema --builtin-schema vendor.github-workflows .github/workflows/*.yml
+
+# The whole book as one PDF, book/_build/book.pdf: a single-page HTML build (the executed
+# chapters come from the cache of make book), printed by the system Chromium through
+# Playwright, the same route as make check-book (which then checks the PDF too).
+pdf: $(STAMP)
+	$(VENV)/bin/jupyter-book build book --builder singlehtml -W -n --keep-going
+	$(PY) tools/check_book.py --html book/_build/singlehtml --print-pdf book/_build/book.pdf
 
 # A sample one-page report (python -m rinslib report) under the same browser check.
 check-report: $(STAMP)
