@@ -34,6 +34,11 @@ book: $(STAMP)
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
+# The test tiers (markers slow and nb, tests/conftest.py): make test runs every test, the
+# notebooks under nbval included; make test-fast the unit tier, in JOBS=2 (default) pytest
+# workers (pytest-xdist), each test file on one worker in its order; JOBS=1: one process.
+JOBS ?= 2
+XDIST = $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadfile)
 test: $(STAMP)
 	$(PY) -m pytest tests notebooks --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
@@ -78,9 +83,10 @@ ONLY ?=
 results: $(STAMP)
 	$(PY) -m rinslib.store $(if $(ALL),--all) $(foreach n,$(ONLY),--only '$(n)')
 
-# The fast tier (pull requests, the edit-test loop): the tests not marked slow or nb.
+# The fast tier (pull requests, the edit-test loop): the tests not marked slow or nb
+# (nbval not even loaded).
 test-fast: $(STAMP)
-	$(PY) -m pytest tests -m "not slow and not nb" -p no:cacheprovider
+	$(PY) -m pytest tests -m "not slow and not nb" -p no:cacheprovider -p no:nbval $(XDIST)
 
 # The GitHub workflows against their schema (offline: the validator's vendored schemas).
 CHECK_JSONSCHEMA := check-jsonschema==0.40.0

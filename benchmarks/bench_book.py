@@ -2,28 +2,37 @@
 
     python benchmarks/bench_book.py [--json] [--root DIR] [--no-chapters | --chapters 04,05]
                                     [--stored] [--no-tiers | --tiers fast,slow,nb] [--top N]
-                                    [--pytest-args "..."] [--out FILE] [--records DIR]
+                                    [--cold] [--jobs N] [--pytest-args "..."]
+                                    [--out FILE] [--records DIR]
 
 1. **Chapters** (``make book``, a rerun in JupyterLab): every notebook of ``notebooks/`` is
    executed in memory with nbclient (kernel ``python3`` of the tree's ``.venv``, working
    directory ``notebooks/``, as the book and nbval run it; nothing is written back) and each
    cell is timed (``--stored``: the cell times recorded in the stored outputs instead, from
-   their last execution, without running anything). Printed: the seconds of each chapter (kernel start included) and its
-   ``--top`` slowest cells (their first source line). Target: every chapter within 60 s.
+   their last execution, without running anything). Printed: the seconds of each chapter
+   (kernel start included) and its ``--top`` slowest cells (their first source line).
+   Target: every chapter within 60 s.
 2. **Test tiers** (``make test-fast``, ``make test``): each tier runs as its own pytest
    process with the interpreter of the tree, exactly as the Makefile runs it:
 
-   - ``fast``: ``pytest tests -m "not slow and not nb"`` (target 90 s),
+   - ``fast``: ``pytest tests -m "not slow and not nb" -p no:nbval`` (target 90 s),
    - ``slow``: ``pytest tests -m slow``,
    - ``nb``: ``pytest notebooks --nbval`` (every chapter re-executed and compared),
 
-   so that ``make test`` (every tier in one process, target 5 min) costs about their sum.
-   Printed per tier: wall seconds (collection included), the tests that ran, and the ``--top``
-   slowest tests by wall time with their CPU seconds (the process's own plus those of the
-   subprocesses it waited for: on a shared machine CPU seconds move less than wall seconds,
-   and a test is called slow when it takes more than about 2 s on an idle machine). The
+   each with ``--jobs`` pytest-xdist workers (``-n N --dist loadfile``, as ``make test-fast``
+   runs them; default 2 where the tree has pytest-xdist), so that ``make test`` (every tier
+   in one run, target 5 min) costs about their sum.
+   Printed per tier: wall and CPU seconds (collection included; CPU of the pytest process and
+   everything it started, kernels included), the tests that ran, the ``--top`` slowest tests
+   by wall time with their CPU seconds (the process's own plus those of the subprocesses it
+   waited for: on a shared machine CPU seconds move less than wall seconds, and a test is
+   called slow when it takes more than about 2 s on an idle machine), and the CPU seconds of
+   the tests on each worker (on an idle machine a tier takes about the largest of them plus
+   the start-up). The
    cells of the ``nb`` tier are also summed per chapter (``per_chapter``), the chapter profile
-   as nbval sees it. On a tree without markers (``--root`` pointing at older code) ``fast``
+   as nbval sees it. ``--cold`` gives each tier an empty numba cache, so that the kernels
+   compile as on a fresh clone (they are cached on disk after the first run). On a tree
+   without markers (``--root`` pointing at older code) ``fast``
    is every unit test and ``slow`` is empty.
 
 The machine is shared: the load average (1 min) is printed before and after each part, and
@@ -51,7 +60,7 @@ HERE = Path(__file__).resolve().parent
 RECORDS_ENV = "BENCH_BOOK_RECORDS"
 
 TIERS = {
-    "fast": ["tests", "-m", "not slow and not nb"],
+    "fast": ["tests", "-m", "not slow and not nb", "-p", "no:nbval"],
     "slow": ["tests", "-m", "slow"],
     "nb": ["notebooks", "--nbval", "--nbval-sanitize-with", "tests/nbval_sanitize.cfg"],
 }
@@ -72,6 +81,7 @@ def _timed_phase(item):
     start = _cpu_s()
     yield
     item.user_properties.append(("bench_cpu_s", _cpu_s() - start))
+    item.user_properties.append(("bench_worker", os.environ.get("PYTEST_XDIST_WORKER", "")))
 
 
 def _hook(fn):
@@ -103,6 +113,9 @@ if os.environ.get(RECORDS_ENV):
         cpu = [v for k, v in report.user_properties if k == "bench_cpu_s"]
         if cpu:
             rec["cpu_s"] += cpu[-1]
+        workers = [v for k, v in report.user_properties if k == "bench_worker"]
+        if workers:
+            rec["worker"] = workers[-1]
         if report.outcome != "passed" and not (report.when != "call" and report.skipped):
             rec["outcome"] = report.outcome
         elif report.skipped:
@@ -139,23 +152,29 @@ def _chapter_of(nodeid: str) -> str:
 
 
 def run_tier(root: Path, tier: str, top: int, extra: list[str],
-             records_dir: Path | None = None) -> dict:
+             records_dir: Path | None = None, cold: bool = False) -> dict:
     """One tier as its own pytest process in ``root``: wall time, counts, slowest tests."""
     with tempfile.TemporaryDirectory() as tmp:
         records = Path(tmp) / "records.json"
         env = dict(os.environ, PYTHONPATH=os.pathsep.join(
             [str(HERE)] + [p for p in [os.environ.get("PYTHONPATH")] if p]))
         env[RECORDS_ENV] = str(records)
+        if cold:  # an empty numba cache: the kernels compile as on a fresh clone
+            env["NUMBA_CACHE_DIR"] = str(Path(tmp) / "numba")
         cmd = [_python(root), "-m", "pytest", *TIERS[tier], "-q", "-p", "no:cacheprovider",
                "-p", "bench_book", *extra]
         load_before = _load()
+        cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.perf_counter()
         proc = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True)
         wall = time.perf_counter() - t0
+        cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
         recs = json.loads(records.read_text()) if records.exists() else {}
     if records_dir is not None:
         records_dir.mkdir(parents=True, exist_ok=True)
         (records_dir / f"{tier}.json").write_text(json.dumps(recs, indent=0))
+        (records_dir / f"{tier}.log").write_text(proc.stdout + proc.stderr)
     tail = [line for line in proc.stdout.splitlines() if line.strip()][-1:] or [""]
     outcomes: dict[str, int] = {}
     for rec in recs.values():
@@ -164,6 +183,7 @@ def run_tier(root: Path, tier: str, top: int, extra: list[str],
     out = {
         "command": "python -m pytest " + " ".join(shlex.quote(a) for a in TIERS[tier] + extra),
         "wall_s": round(wall, 1),
+        "cpu_s": round(cpu, 1),
         "tests_s": round(sum(r["wall_s"] for r in recs.values()), 1),
         "tests": len(recs),
         "outcomes": outcomes,
@@ -174,6 +194,11 @@ def run_tier(root: Path, tier: str, top: int, extra: list[str],
         "slowest": [{"test": k, "wall_s": round(v["wall_s"], 2), "cpu_s": round(v["cpu_s"], 2)}
                     for k, v in slowest],
     }
+    by_worker: dict[str, float] = {}
+    for rec in recs.values():
+        by_worker[rec.get("worker") or "main"] = by_worker.get(rec.get("worker") or "main",
+                                                               0.0) + rec["cpu_s"]
+    out["tests_cpu_s_by_worker"] = {k: round(v, 1) for k, v in sorted(by_worker.items())}
     if tier == "nb":
         per: dict[str, float] = {}
         for k, v in recs.items():
@@ -267,6 +292,11 @@ def main(argv=None) -> int:
                     help="comma-separated test tiers among fast,slow,nb")
     ap.add_argument("--no-tiers", action="store_true", help="skip the test tiers")
     ap.add_argument("--top", type=int, default=3, help="slowest cells/tests listed (3)")
+    ap.add_argument("--cold", action="store_true",
+                    help="tiers with an empty numba cache (NUMBA_CACHE_DIR), as on a fresh clone")
+    ap.add_argument("--jobs", type=int,
+                    help="pytest-xdist workers of every tier (-n N --dist loadfile, as make "
+                         "test-fast JOBS=N); default 2 where the tree has pytest-xdist, else 1")
     ap.add_argument("--pytest-args", default="", help="extra arguments of every tier run")
     ap.add_argument("--timeout", type=float, default=3600.0, help="per-cell timeout, s")
     ap.add_argument("--out", type=Path, help="also write the JSON to this file")
@@ -313,13 +343,20 @@ def main(argv=None) -> int:
         result["chapters_total_s"] = round(sum(c.get("wall_s", c.get("execute_s", 0.0))
                                                for c in result["chapters"].values()), 1)
     if tiers:
-        extra = shlex.split(args.pytest_args)
+        jobs = args.jobs
+        if jobs is None:
+            probe = subprocess.run([_python(root), "-c", "import xdist"], capture_output=True)
+            jobs = 2 if probe.returncode == 0 else 1
+        extra = (["-n", str(jobs), "--dist", "loadfile"] if jobs > 1 else []) \
+            + shlex.split(args.pytest_args)
+        result["jobs"] = jobs
         result["tiers"] = {}
+        result["numba_cache"] = "empty (fresh clone)" if args.cold else "as found"
         for t in tiers:
             result["tiers"][t] = r = run_tier(root, t, max(args.top, 10), extra,
-                                                 args.records)
+                                                 args.records, args.cold)
             if not args.json:
-                print(f"tier {t}: {r['wall_s']} s, {r['tests']} tests ({r['summary']}; "
+                print(f"tier {t}: {r['wall_s']} s wall, {r['cpu_s']} s cpu, {r['tests']} tests ({r['summary']}; "
                       f"load {r['load_before']} -> {r['load_after']})")
                 for s in r["slowest"]:
                     print(f"    {s['wall_s']:7.2f} s wall {s['cpu_s']:7.2f} s cpu  {s['test']}")

@@ -23,13 +23,14 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.nb)
 
 
-def representative(cases, every=4, key=None):
+def representative(cases, every=4, key=None, slow=None, one_arg=False):
     """The cases of a broad table, a representative subset of them in the fast tier.
 
     The fast tier runs every ``every``-th case and the first case of each class of input
-    (``key(case)``, e.g. the command and the expected outcome); the other cases are marked
-    ``slow`` and run in the full suite only. Use it as the argument list of
-    ``pytest.mark.parametrize``; the order and ids of the cases are unchanged.
+    (``key(case)``, e.g. the command and the expected outcome); the other cases, and those
+    that are expensive themselves (``slow(case)``), are marked ``slow`` and run in the full
+    suite only. Use it as the argument list of ``pytest.mark.parametrize``; the order and
+    ids of the cases are unchanged.
 
     Parameters
     ----------
@@ -39,8 +40,14 @@ def representative(cases, every=4, key=None):
     every : int
         One case in ``every`` is kept in the fast tier besides the first of each class.
     key : callable, optional
-        The class of a case, given its values (a tuple for a tuple case); each class keeps
-        its first case in the fast tier.
+        The class of a case, given the case as the table holds it (the values of a
+        ``pytest.param``); each class keeps its first case in the fast tier.
+    slow : callable, optional
+        True for a case that takes more than about 2 s: marked ``slow`` whatever ``every``
+        and ``key`` say. Called like ``key``.
+    one_arg : bool
+        True when ``parametrize`` has one argument name: each case is one value, even a
+        tuple.
 
     Returns
     -------
@@ -54,15 +61,15 @@ def representative(cases, every=4, key=None):
     for index, case in enumerate(cases):
         if isinstance(case, ParameterSet):
             values, marks, case_id = case.values, list(case.marks), case.id
+            arg = values[0] if one_arg else values
         else:
-            values, marks, case_id = (case if isinstance(case, tuple) else (case,)), [], None
+            values = case if isinstance(case, tuple) and not one_arg else (case,)
+            marks, case_id, arg = [], None, case
         kept = index % every == 0
-        if key is not None:
-            cls = key(values if len(values) != 1 or isinstance(case, tuple) else values[0])
-            if cls not in seen:
-                seen.add(cls)
-                kept = True
-        if not kept:
+        if key is not None and key(arg) not in seen:
+            seen.add(key(arg))
+            kept = True
+        if not kept or (slow is not None and slow(arg)):
             marks.append(pytest.mark.slow)
         out.append(pytest.param(*values, marks=marks, id=case_id))
     return out

@@ -68,6 +68,7 @@ def test_the_project_first_option2_candidate_has_the_32_64_pattern():
     assert S.meets_patterns(old.with_inner_axis("x"), 2)
 
 
+@pytest.mark.slow
 def test_axis_decisions_follow_from_the_evidence():
     rows = E.axis_evidence(("base",), sample=24, seed=5)
     for option in (2, 4, 5):
@@ -82,6 +83,7 @@ def test_axis_decisions_follow_from_the_evidence():
         E.axis_decision(7)
 
 
+@pytest.mark.slow
 def test_evidence_counts_agree_with_a_direct_count():
     rows = E.axis_evidence(("base", "imu", "gimbal"), sample=8, seed=1)
     fam = F.family(2, inner_axis="x", sample=8, seed=1)

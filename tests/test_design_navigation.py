@@ -173,6 +173,7 @@ def _mis(name):
     return 6 + MISALIGNMENT_ORDER.index(name)
 
 
+@pytest.mark.slow
 def test_triad_rotation_mean_is_the_same_in_every_cancelling_scheme():
     # the antisymmetric part of dA is a rotation w of the triad: r = (I - C(t)) w, mean w
     for cons in (Constraints(16, "180"), Constraints(64, "90", block=16)):

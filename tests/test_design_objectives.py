@@ -44,6 +44,7 @@ def test_ranking_is_total_and_lexicographic():
     assert all(tuple(np.round(a, 9)) <= tuple(np.round(b, 9)) for a, b in zip(val, val[1:]))
 
 
+@pytest.mark.slow
 def test_mean_velocity_objective_ranks_by_the_independent_velocity_metrics():
     cons = Constraints(16, "180", block=16)
     res = search(cons, objective="mean_velocity", limit=200)

@@ -112,6 +112,7 @@ def test_space_size_small_case():
     assert space_size(2, "90", "base", 180.0, closed=True) == 4
 
 
+@pytest.mark.slow
 def test_offset_results_meet_cyclic_compensation():
     cons = Constraints(32, "90", block=16, block_offset="any")
     res = search(cons)

@@ -121,6 +121,7 @@ def test_bad_terms_and_settings_are_refused(resp3):
 
 
 # -- responses for every start phase ---------------------------------------------------------
+@pytest.mark.slow
 def test_every_start_matches_the_step_by_step_reference_from_that_start():
     """Start K: x_K(t) = x_1(t_K + t) - exp(F t) x_1(t_K), the step-by-step reference
     (expm steps of 1 s, Gauss nodes) of the catalogued start; a 61 s dwell makes the 1280 s
@@ -190,6 +191,7 @@ def small_env():
                                  executor=ex, hours=1.0)
 
 
+@pytest.mark.slow
 def test_envelope_values_are_the_models_at_each_start(small_env):
     """One configuration recomputed directly: unit_responses of the started scheme on the
     equal-cycle turntable, the sign extremes, the case-b statistic; and start 1 equals the
@@ -221,6 +223,7 @@ def test_envelope_values_are_the_models_at_each_start(small_env):
                 np.testing.assert_allclose(got[3], sw["b_max_rms"][0], rtol=1e-9)
 
 
+@pytest.mark.slow
 def test_envelope_is_the_same_for_any_worker_count(small_env):
     from concurrent.futures import ThreadPoolExecutor
 
@@ -238,6 +241,7 @@ def test_envelope_is_the_same_for_any_worker_count(small_env):
     assert small_env.n_configs == (16 + 64) * 2 * 2 * 4
 
 
+@pytest.mark.slow
 def test_envelope_through_a_dask_executor():
     """A dask.distributed client's executor (worker processes, tasks pickled): identical."""
     distributed = pytest.importorskip("distributed")
@@ -280,6 +284,7 @@ def test_summary_and_shares_by_brute_force():
     assert pair == pytest.approx(brute, abs=1e-12)
 
 
+@pytest.mark.slow
 def test_claim_shares_and_summary_of_an_envelope(small_env):
     from rinslib.envelope import claim_shares
 

@@ -130,6 +130,7 @@ def test_null_hypothesis_probabilities_are_one_fifth():
     assert r.claim["null"] == pytest.approx(j[4])
 
 
+@pytest.mark.slow
 def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch):
     kw = dict(experiments=40, seed=5, hours=1.0)
     a = rankings("lab", **kw, executor=ThreadPoolExecutor(max_workers=1))
@@ -143,6 +144,7 @@ def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch)
     assert not np.array_equal(a.maxima["null"], d.maxima["null"])
 
 
+@pytest.mark.slow
 def test_candidate_rankings_reproduce_the_rankings_for_the_catalogue_scheme():
     """A candidate in Option 5's place shares the other slots' runs: the catalogue's own
     Option 5 as a candidate gives exactly the rankings' numbers; another candidate differs."""

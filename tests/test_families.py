@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import representative
 
 import rinslib
 from rinslib import properties as P
@@ -330,7 +331,11 @@ def test_seeded_sampling_is_reproducible():
     assert not big.sampled and len(big.schemes) == big.size
 
 
-@pytest.mark.parametrize("params", ALL, ids=_id)
+@pytest.mark.parametrize("params", representative(
+    ALL, every=1, slow=lambda p: _id(p) in {"option4-free-x", "option4-twice-x",
+                                     "option5-A-x", "option5-C-x"},
+    one_arg=True),
+    ids=_id)
 def test_representative_follows_the_rule(params):
     option, reading, axis = params
     fam = F.family(option, reading, axis)

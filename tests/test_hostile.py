@@ -34,6 +34,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from conftest import representative
 from rinslib.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -464,8 +465,10 @@ CLI_CASES = [
 ]
 
 
-@pytest.mark.parametrize("argv,outcome,needle", [c[1:] for c in CLI_CASES],
-                         ids=[c[0] for c in CLI_CASES])
+@pytest.mark.parametrize("argv,outcome,needle", representative(
+    [c[1:] for c in CLI_CASES], every=3, key=lambda c: (tuple(c[0][:1]), c[1]),
+    slow=lambda c: c[1] == "ok" and "all" in [str(a).lower() for a in c[0]]),
+    ids=[c[0] for c in CLI_CASES])
 def test_cli_hostile(argv, outcome, needle, files, capsys):
     rc, out, err = run_cli(_expand(argv, files), capsys)
     got = classify(rc, out, err)
@@ -526,6 +529,7 @@ def test_keyboard_interrupt_in_process(monkeypatch, capsys):
     assert rc == 130 and err == ["interrupted"] and not out
 
 
+@pytest.mark.slow
 def test_ctrl_c_subprocess_prompt():
     """SIGINT during a Monte Carlo: status 130 and one line, no traceback, promptly.
 
@@ -727,7 +731,8 @@ API_CASES = [
 ]
 
 
-@pytest.mark.parametrize("thunk,outcome,needle", [c[1:] for c in API_CASES],
+@pytest.mark.parametrize("thunk,outcome,needle", representative(
+    [c[1:] for c in API_CASES], every=3, key=lambda c: c[1]),
                          ids=[c[0] for c in API_CASES])
 def test_api_hostile(thunk, outcome, needle, tmp_path):
     if outcome == "api-ok":
@@ -817,6 +822,7 @@ def sensor_json(draw):
     return json.dumps(obj)
 
 
+@pytest.mark.slow
 @PROPS
 @given(sensor_json())
 def test_random_sensor_errors_linear(capsys, text):

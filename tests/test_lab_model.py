@@ -111,6 +111,7 @@ def _compare(out, st, runs, idx):
     return pooled
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scheme, errors, case, hours, runs", [
     ("option5", LAB_ONLY, "a", 0.75, 1024),
     ("option1", SensorErrors.from_preset("lab"), "a", 1.0, 512),

@@ -191,6 +191,7 @@ def test_readings_closed_form_table_follows_the_axis_assignment():
         assert np.allclose(vx, [vy[1], vy[0], vy[2]])
 
 
+@pytest.mark.slow
 def test_equations_are_split_into_short_lines():
     import sympy as sp
 

@@ -120,6 +120,7 @@ def test_cross_validation_frame(schemes):
     assert len(fig.get_axes()) == 8 and fig.get_figwidth() <= 7.0
 
 
+@pytest.mark.slow
 def test_sweeps_figures_and_verdicts(sens, schemes, linear):
     assert B.sweep_summary(sens, schemes, hours=2.0) == \
         "sweeps done: {'dwell': 3, 'cycle': 2, 'rate': 2} settings x 3 schemes, 2 h each"

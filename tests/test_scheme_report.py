@@ -57,6 +57,7 @@ def pages():
             "option5": (o5, scheme_report_html(o5, options=opts))}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["user", "option5"])
 def test_the_page_is_self_contained(pages, which):
     _, page = pages[which]
@@ -68,6 +69,7 @@ def test_the_page_is_self_contained(pages, which):
     assert "@import" not in page and "url(" not in page
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["user", "option5"])
 def test_every_image_has_alt_text(pages, which):
     imgs = _parse(pages[which][1]).images
@@ -77,6 +79,7 @@ def test_every_image_has_alt_text(pages, which):
         assert len(alt) > 20 and "/" not in alt and not alt.endswith(".png")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["user", "option5"])
 def test_the_sequence_table_has_every_row(pages, which):
     ev, page = pages[which]
@@ -87,6 +90,7 @@ def test_the_sequence_table_has_every_row(pages, which):
     assert "<td>—</td>" not in page.split("</table>")[0]  # no missing cell
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("which", ["user", "option5"])
 def test_the_page_names_its_assumptions_and_the_options(pages, which):
     ev, page = pages[which]
@@ -101,6 +105,7 @@ def test_the_page_names_its_assumptions_and_the_options(pages, which):
     assert "issue" not in page.lower() and "session" not in page.lower()
 
 
+@pytest.mark.slow
 def test_the_user_scheme_is_compared_with_the_five_options(pages):
     ev, page = pages["user"]
     tables = _parse(page).tables
@@ -137,6 +142,7 @@ def test_an_existing_file_is_kept_without_force(report_cli, tmp_path, capsys):
     assert f.read_text() == "mine"
 
 
+@pytest.mark.slow
 def test_the_command_writes_the_page(report_cli, tmp_path, capsys):
     f = tmp_path / "r.html"
     f.write_text("old")
@@ -149,6 +155,7 @@ def test_the_command_writes_the_page(report_cli, tmp_path, capsys):
     assert not [p for p in tmp_path.iterdir() if p.name != "r.html"]  # no temporary left
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("quiet", [False, True])
 def test_progress_over_the_stages_on_a_terminal_only(report_cli, tmp_path, capsys, monkeypatch,
                                                       quiet):

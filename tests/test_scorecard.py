@@ -33,6 +33,7 @@ def _by(rows):
     return {r["claim"]: r for r in rows}
 
 
+@pytest.mark.slow
 def test_every_row_has_every_key_and_a_verdict_of_the_vocabulary(rows):
     ids = [r["claim"] for r in rows]
     assert len(ids) == len(set(ids))
@@ -67,6 +68,7 @@ def _members(option, sample):
     return [(f, s) for f in families(option, sample=sample, seed=sc.SEED) for s in f.schemes]
 
 
+@pytest.mark.slow
 def test_claims_1_to_3_agree_with_direct_property_checks(rows):
     by = _by(rows)
     o1 = get_scheme("option1")
@@ -106,6 +108,7 @@ def _means(s, err):
     return np.abs(residual_curves(s, err))[1:].mean(axis=0)
 
 
+@pytest.mark.slow
 def test_claim_4_and_5_counts_are_the_brute_force_counts_over_combinations(small):
     """Every combination of one member per option, counted one by one."""
     mem = {o: _members(o, 2) for o in (2, 4, 5)}
@@ -139,6 +142,7 @@ def test_claim_4_and_5_counts_are_the_brute_force_counts_over_combinations(small
     assert small["5a"]["holds_in"] == sum(back_to_zero(s) for _, s in mem[4])
 
 
+@pytest.mark.slow
 def test_claim_7_rows_are_the_emulated_rankings(small):
     from rinslib.experiment import rankings
 
@@ -164,6 +168,7 @@ _SIX = (("6a", "lowest"), ("6b", "pv_60_below_option1"), ("6c", "lon_ve_yaw_30_b
         ("6d", "lon_ve_yaw_30_below_option4"))
 
 
+@pytest.mark.slow
 def test_claim_6_rows_are_the_shares_of_the_envelope(rows):
     from rinslib.envelope.results import SHARES_FILE, load_results, stale
 
@@ -182,6 +187,7 @@ def test_claim_6_rows_are_the_shares_of_the_envelope(rows):
                                         "the envelope")
 
 
+@pytest.mark.slow
 def test_without_a_current_stored_envelope_claim_6_is_the_reduced_envelope(monkeypatch):
     from rinslib.catalogue import OPTIONS
     from rinslib.envelope import results
@@ -217,6 +223,7 @@ def test_without_a_current_stored_envelope_claim_6_is_the_reduced_envelope(monke
     assert rows["6d"]["share"] == pytest.approx(np.mean(grid))
 
 
+@pytest.mark.slow
 def test_the_intro_includes_the_generated_findings_and_they_agree(rows):
     intro = (ROOT / "book" / "intro.md").read_text(encoding="utf-8")
     section = intro.split("## Findings at a glance", 1)[1].split("\n## ", 1)[0]
@@ -272,6 +279,7 @@ def _cli(argv, capsys, monkeypatch):
     return rc, out, err
 
 
+@pytest.mark.slow
 def test_cli_json_is_the_library(rows, capsys, monkeypatch):
     rc, out, err = _cli(["--json"], capsys, monkeypatch)
     assert rc == 0 and err == ""
@@ -284,6 +292,7 @@ def test_cli_json_is_the_library(rows, capsys, monkeypatch):
                                "experiments": sc.EXPERIMENTS}
 
 
+@pytest.mark.slow
 def test_cli_table_and_findings_file(rows, capsys, monkeypatch, tmp_path):
     out_file = tmp_path / "findings.md"
     rc, out, err = _cli(["--findings", str(out_file)], capsys, monkeypatch)
@@ -306,6 +315,7 @@ def test_cli_bad_input_is_one_line_and_status_2(argv, option, capsys, monkeypatc
     assert len(lines) == 1 and lines[0].startswith("error:") and option in lines[0]
 
 
+@pytest.mark.slow
 def test_the_chapter_tables_are_complete_and_link_each_chapter(rows):
     html = sc.scorecard_table(rows).data
     assert html.count("<tr>") == len(rows) + 1  # header + one row per sub-claim

@@ -184,6 +184,7 @@ def test_case_b_is_deterministic_and_varies():
         case_name("c")
 
 
+@pytest.mark.slow
 def test_dask_local_cluster_executor():
     """Worker processes (tasks pickled, truth rebuilt on the workers): identical results."""
     distributed = pytest.importorskip("distributed")

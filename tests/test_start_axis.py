@@ -140,7 +140,7 @@ def test_linear_model_of_start_k_is_the_shifted_start_1_response(name):
         assert np.all(np.abs(xk - expect).max(axis=0) <= 1e-7 * scale + 1e-15), K
 
 
-@pytest.mark.parametrize("name", ["option1", "option5"])
+@pytest.mark.parametrize("name", ["option1", pytest.param("option5", marks=pytest.mark.slow)])
 def test_first_cycle_mean_tilt_of_the_linear_model_is_the_closed_form_mean(name):
     """Full linear model, a single gyro-bias term, every start K: the time mean of phi over
     the first whole cycle equals the closed-form rbar - r(t_K) up to the couplings the closed
