@@ -35,7 +35,8 @@ from .sampling import sample_chains
 from .search import search
 
 __all__ = ["NAV_SEARCH_OBJECTIVES", "SAMPLE_DRAWS", "NavSearchResult", "nav_search",
-           "indicators_24h", "NAV_24H"]
+           "indicators_24h", "NAV_24H", "DESIGN_SPACES", "DESIGN_RULE", "designed_scheme",
+           "repeated_block"]
 
 NAV_24H = "nav_24h"
 """The re-ranking objective: max(latitude, longitude) of case a, worst signs, worst start (m)."""
@@ -388,6 +389,33 @@ DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS ove
                "model, case a with the worst sign pattern, worst start; 10 deg/s, 10 deg/s^2, "
                "60 s dwell, 60 s output step) and take rank 1")
 """The selection rule of the designed schemes, fixed before their navigation results."""
+
+
+def repeated_block(sequence: str, reading: str = "base") -> tuple[str, int]:
+    """The shortest block whose repetition is the whole cycle.
+
+    Parameters
+    ----------
+    sequence : str
+        Space-separated moves (letters or tokens) of one cycle.
+    reading : str
+        Its reading: a block repeats the same motion only when it returns the IMU to its
+        start orientation (:meth:`rinslib.schemes.Scheme.closed`).
+
+    Returns
+    -------
+    tuple
+        ``(block, repeats)``: the block's moves (space-separated) and how often it runs per
+        cycle (1 when the cycle is no repetition).
+    """
+    moves = sequence.split()
+    n = len(moves)
+    for p in range(1, n):
+        if n % p == 0 and moves == moves[:p] * (n // p):
+            block = " ".join(moves[:p])
+            if Scheme.from_sequence(block, reading=reading).closed():
+                return block, n // p
+    return " ".join(moves), 1
 
 
 def designed_scheme(name: str, seed: int = 0) -> Scheme:

@@ -1,0 +1,605 @@
+"""The study of the chapter "Designing for the navigation error": every number it shows.
+
+Built on :mod:`rinslib.design.navigation` (the closed-form per-term cycle-mean residual),
+:mod:`rinslib.design.navsearch` (the search ranked by it and re-ranked by the 24 h linear
+model), :mod:`rinslib.errormodel` and the emulated experiment. Each function returns plain
+records (dicts of numbers, arrays, names); :mod:`rinslib.report.navigation_design` turns
+them into frames, figures and sentences. Discrete outcomes (best and worst stop, term,
+ranking) go through :mod:`rinslib.ties`. SI inside (rad, m, m/s, s).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .. import ties
+from ..catalogue import OPTIONS, catalogue, get_scheme
+from ..design import Constraints
+from ..design.navigation import (equivalent_tilt, mean_residual_response, nav_objectives,
+                                 nav_table, scheme_codes, scheme_term_means, schuler_gain,
+                                 term_tilts)
+from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicators_24h,
+                                nav_search, repeated_block)
+from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
+                          parameter_vector, unit_responses)
+from ..sensors import MISALIGNMENT_ORDER, SensorErrors
+from ..turntable import Turntable
+from . import equal_cycle_turntable
+
+__all__ = ["SPACES", "SAMPLES", "PAIRS", "verification", "model_agreement",
+           "compared_schemes", "pair_identity", "run_spaces", "floor", "best",
+           "designed_schemes", "indicators", "rank_by", "rankings", "margins", "start_phase",
+           "timing_sweep", "sweep_summary", "objective_summary", "experiment"]
+
+SPACES = (
+    ("8, 90/180", Constraints(8, "both")),
+    ("16, 90", Constraints(16, "90")),
+    ("16, 180", Constraints(16, "180")),
+    ("32, 90, 16-blocks", Constraints(32, "90", block=16)),
+    ("32, 180, 16-blocks", Constraints(32, "180", block=16)),
+    ("48, 90, 16-blocks", Constraints(48, "90", block=16)),
+    ("64, 90, 16-blocks", Constraints(64, "90", block=16)),
+    ("64, 180, 16-blocks", Constraints(64, "180", block=16)),
+)
+"""The search spaces of the chapter: (label: positions, move angles in deg, block
+cancellation) and the constraint set (closed, cancelling over the cycle, |listed cumulative|
+<= 180 deg on each axis besides)."""
+SAMPLES = {"64, 180, 16-blocks": 4000}
+"""Draws of the sampled spaces that are not designed-scheme spaces (the others: the default
+:data:`rinslib.design.navsearch.SAMPLE_DRAWS` when the enumeration is refused)."""
+PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
+"""The installation-angle pairs (i sees j, j sees i) of the pair identity."""
+_INSTALL = slice(6, 12)   # the gyro installation terms in PARAMS
+
+
+def _gyro_mis(name: str) -> int:
+    return 6 + MISALIGNMENT_ORDER.index(name)
+
+
+def verification(names=("option1", "option3"), dwells=(60.0, 10.0),
+                 model: ErrorModel | None = None) -> list:
+    """The mean residual's 24 h position error against the linear model, single terms.
+
+    For each scheme, timing and gyro term that cancels over the cycle and whose periodic
+    part is small (its Schuler excitation below 10 % of the mean's): the 24 h maximum of the
+    horizontal position error of the exact free response to the mean
+    (:func:`rinslib.design.navigation.mean_residual_response`), of ``2 R |rbar_EN|`` (pure
+    tilts) and of the full linear model (:func:`rinslib.errormodel.unit_responses`).
+
+    Parameters
+    ----------
+    names : sequence of str
+        Catalogue schemes.
+    dwells : sequence of float
+        Dwells (s) of the default turntable.
+    model : rinslib.errormodel.ErrorModel, optional
+        Site and Earth.
+
+    Returns
+    -------
+    list of dict
+        ``scheme``, ``dwell`` (s), ``term`` (a name of :data:`rinslib.errormodel.PARAMS`),
+        ``mean`` (3,) ENU (rad per SI unit), ``free``, ``tilt_form`` (NaN unless a pure
+        tilt), ``linear`` (m per SI unit), ``free_vs_model``, ``tilt_vs_model`` (%).
+    """
+    model = model or ErrorModel()
+    R = float(model.earth.radii(model.site.lat)[0])
+    rows = []
+    for name in names:
+        s = get_scheme(name)
+        for dw in dwells:
+            tt = Turntable(dwell=dw)
+            tm = scheme_term_means(s, tt, earth_rate=True, model=model)
+            tb = tm["table"]
+            resp = unit_responses(s, tt, 24.0, keep_states=False, model=model)
+            pred = mean_residual_response(tm["mean"], resp.times, model)
+            e = np.linalg.norm(equivalent_tilt(tm["mean"], tb), axis=0)
+            z = (tb.omega_s * schuler_gain(tm["cycle"], tb.omega_s) * np.linalg.norm(
+                np.abs(equivalent_tilt(tm["Z"], tb, horizontal=True)), axis=0))
+            emax = e[:12].max()
+            for j in range(12):
+                if not (e[j] > 1e-3 * emax and z[j] < 0.1 * e[j]
+                        and np.abs(tm["end"][:, j]).max() < 1e-9 * emax):
+                    continue
+                ref = np.hypot(resp.Y[:, 0, j], resp.Y[:, 1, j]).max()
+                got = np.hypot(pred[:, 0, j], pred[:, 1, j]).max()
+                tilt = abs(tm["mean"][2, j]) < 1e-9 * np.abs(tm["mean"][:2, j]).max()
+                approx = 2 * R * np.hypot(*tm["mean"][:2, j]) if tilt else np.nan
+                rows.append({"scheme": s, "dwell": dw, "term": PARAMS[j],
+                             "mean": tm["mean"][:3, j], "free": got, "tilt_form": approx,
+                             "linear": ref, "free_vs_model": 100 * (got / ref - 1),
+                             "tilt_vs_model": 100 * (approx / ref - 1)})
+    return rows
+
+
+def model_agreement(verif: list) -> float:
+    """How closely the cycle-mean model and the full linear model agree (%).
+
+    Parameters
+    ----------
+    verif : list of dict
+        :func:`verification`.
+
+    Returns
+    -------
+    float
+        The largest ``|free_vs_model|`` (%): a margin between two schemes below it is not
+        resolved by the model the designed schemes were chosen with.
+    """
+    return float(max(abs(r["free_vs_model"]) for r in verif))
+
+
+def compared_schemes() -> list:
+    """Options 1-5 and the designed catalogue schemes (recomputed when not catalogued).
+
+    Returns
+    -------
+    list of rinslib.schemes.Scheme
+    """
+    cat = catalogue()
+    return [get_scheme(o) for o in OPTIONS] + [
+        cat[n] if n in cat else designed_scheme(n) for n in DESIGN_SPACES]
+
+
+def pair_identity(schemes, turntable: Turntable | None = None) -> list:
+    """The mean residual of the installation-angle pairs, at stop 1 (Earth rate excluded).
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+        The schemes.
+    turntable : rinslib.turntable.Turntable, optional
+        Timing.
+
+    Returns
+    -------
+    list of dict
+        Per scheme and pair ``(i, j)`` of :data:`PAIRS`: ``scheme``, ``pair``, ``mean_i``,
+        ``mean_j`` and ``difference`` (3,) ENU (rad per rad).
+    """
+    rows = []
+    for s in schemes:
+        m = scheme_term_means(s.with_start(1) if getattr(s, "start", 1) != 1 else s,
+                              turntable)["mean_stop1"]
+        for a, b in PAIRS:
+            ra, rb = m[:3, _gyro_mis(a)], m[:3, _gyro_mis(b)]
+            rows.append({"scheme": s, "pair": (a, b), "mean_i": ra, "mean_j": rb,
+                         "difference": ra - rb})
+    return rows
+
+
+def run_spaces(spaces=SPACES, progress=None) -> list:
+    """Rank every space of the chapter by the navigation objectives.
+
+    The designed-scheme spaces (:data:`rinslib.design.navsearch.DESIGN_SPACES`) are ranked
+    by ``nav_24h`` (re-ranking of the best 5 by the 24 h model, 60 s output step); the
+    others by ``mean_residual_rss_starts``. Spaces beyond the enumeration budget are
+    sampled (seed 0; :data:`SAMPLES` draws where given).
+
+    Parameters
+    ----------
+    spaces : sequence of (str, Constraints)
+        Labelled constraint sets.
+    progress : callable, optional
+        ``progress(label)`` after each space.
+
+    Returns
+    -------
+    list of dict
+        ``label``, ``result`` (:class:`rinslib.design.navsearch.NavSearchResult`), ``tilts``
+        (:func:`rinslib.design.navigation.term_tilts` of every candidate), ``designed``
+        (the catalogue name or None).
+    """
+    out = []
+    design = {c: n for n, c in DESIGN_SPACES.items()}
+    for label, cons in spaces:
+        name = design.get(cons)
+        r = nav_search(cons, NAV_24H if name else "mean_residual_rss_starts",
+                       rerank=5 if name else 0, dt=60.0, sample=SAMPLES.get(label, "auto"))
+        tilts = term_tilts(r.codes, nav_table(cons.moves, cons.reading))
+        out.append({"label": label, "result": r, "tilts": tilts, "designed": name})
+        if progress is not None:
+            progress(label)
+    return out
+
+
+def floor(results) -> list:
+    """The least achievable worst-case installation term per space.
+
+    Parameters
+    ----------
+    results : list of dict
+        :func:`run_spaces`.
+
+    Returns
+    -------
+    list of dict
+        ``space``, ``found``, ``sampled`` (bool), ``install_stop1`` and
+        ``install_starts`` (the least over the space of the largest gyro-installation
+        term's equivalent tilt, rad per rad, at stop 1 and worst over the starts),
+        ``set_by`` (the installation pair name of that term), ``worst_stop1``,
+        ``worst_starts``, ``rss_starts`` (the least ``mean_residual_worst``,
+        ``mean_residual_worst_starts``, ``mean_residual_rss_starts``, rad; default preset).
+    """
+    rows = []
+    for res in results:
+        r, t = res["result"], res["tilts"]
+        w1 = t["stop1"][:, _INSTALL].max(axis=1)
+        wk = t["starts"][:, _INSTALL].max(axis=1)
+        k = ties.argmin(w1)
+        term = PARAMS[6 + ties.argmax(t["stop1"][k, _INSTALL])].replace("gyro_mis_", "")
+        v = r.values
+        rows.append({"space": res["label"], "found": r.found, "sampled": bool(r.sampled),
+                     "install_stop1": w1.min(), "set_by": term, "install_starts": wk.min(),
+                     "worst_stop1": v["mean_residual_worst"].min(),
+                     "worst_starts": v["mean_residual_worst_starts"].min(),
+                     "rss_starts": v["mean_residual_rss_starts"].min()})
+    return rows
+
+
+def best(results) -> list:
+    """The best sequence of each space, its repeated-block structure and its objectives.
+
+    Parameters
+    ----------
+    results : list of dict
+        :func:`run_spaces`.
+
+    Returns
+    -------
+    list of dict
+        ``space``, ``designed`` (catalogue name or ""), ``sequence``, ``block`` and
+        ``repeats`` (:func:`rinslib.design.navsearch.repeated_block`) and ``objectives``
+        (:meth:`rinslib.design.navsearch.NavSearchResult.objectives_of`, arcsec; ``nav_24h_m``
+        where re-ranked).
+    """
+    rows = []
+    for res in results:
+        r = res["result"]
+        seq = r.sequences[0]
+        block, reps = repeated_block(seq)
+        rows.append({"space": res["label"], "designed": res["designed"] or "",
+                     "sequence": seq, "block": block, "repeats": reps,
+                     "objectives": r.objectives_of(0)})
+    return rows
+
+
+def designed_schemes(results) -> list:
+    """The designed schemes of the searches (rank 1 of each designed space).
+
+    Parameters
+    ----------
+    results : list of dict
+        :func:`run_spaces`.
+
+    Returns
+    -------
+    list of rinslib.schemes.Scheme
+        In the order of :data:`rinslib.design.navsearch.DESIGN_SPACES`; each the catalogue's
+        entry when it is there and equal (``ValueError`` when it differs), else the
+        search's rank 1 with status ``designed``.
+    """
+    cat = catalogue()
+    by = {res["designed"]: res["result"] for res in results if res["designed"]}
+    out = []
+    for name in DESIGN_SPACES:
+        s = by[name].scheme(0, name=name, status="designed")
+        if name in cat:
+            if cat[name].moves != s.moves:
+                raise ValueError(f"the catalogue's {name} is not rank 1 of its search")
+            s = cat[name]
+        out.append(s)
+    return out
+
+
+def indicators(schemes, mode: str = "dwell", value: float = 60.0, presets=("default",),
+               dt: float = 60.0, progress=None) -> dict:
+    """The seven 24 h indicators of every scheme at the worst, the first and the best start.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+        The schemes.
+    mode : {"dwell", "cycle"}
+        Equal dwell per stop or equal cycle time (:func:`rinslib.studies.
+        equal_cycle_turntable`).
+    value : float
+        The dwell or the cycle (s).
+    presets : sequence of str
+        Sensor presets evaluated on the same responses.
+    dt : float
+        Output step (s).
+    progress : callable, optional
+        ``progress(name)`` after each scheme.
+
+    Returns
+    -------
+    dict
+        ``{preset: {scheme name: indicators_24h dict}}`` (SI,
+        :func:`rinslib.design.navsearch.indicators_24h`), plus ``"schemes"`` (the schemes)
+        and ``"setting"`` (``mode``, ``value``).
+    """
+    raw = {p: {} for p in presets}
+    for s in schemes:
+        tt = Turntable(dwell=value) if mode == "dwell" else equal_cycle_turntable(s, value)
+        res = indicators_24h(s, tt, list(presets), dt=dt)
+        for p, r in zip(presets, res):
+            raw[p][s.name] = r
+        if progress is not None:
+            progress(s.name)
+    raw["schemes"] = list(schemes)
+    raw["setting"] = (mode, value)
+    return raw
+
+
+_START_KEYS = {"worst": ("a_worst", "b"), "start 1": ("a_worst_start1", "b_start1"),
+               "best": ("a_worst_min_start", "b_min_start")}
+"""The indicator keys of case a (worst signs) and case b at each start criterion."""
+
+
+def _values(raw: dict, preset: str, case: str, start: str, column: int = 0) -> np.ndarray:
+    key = _START_KEYS[start][0 if case == "a" else 1]
+    return np.array([raw[preset][s.name][key][column] for s in raw["schemes"]])
+
+
+def rank_by(raw: dict, preset: str = "default", case: str = "a", start: str = "worst",
+            column: int = 0) -> list:
+    """The schemes in ascending order of one 24 h indicator (ties by the listed order).
+
+    Parameters
+    ----------
+    raw : dict
+        :func:`indicators`.
+    preset : str
+        One of its presets.
+    case : {"a", "b"}
+        Case a with the worst sign pattern, or case b.
+    start : {"worst", "start 1", "best"}
+        The worst start stop, stop 1, or each scheme's best start stop.
+    column : int
+        The indicator (0: latitude, :data:`rinslib.units.INDICATORS`).
+
+    Returns
+    -------
+    list of (rinslib.schemes.Scheme, float)
+        Ascending (SI), by :func:`rinslib.ties.order`.
+    """
+    v = _values(raw, preset, case, start, column)
+    return [(raw["schemes"][i], float(v[i])) for i in ties.order(v)]
+
+
+def rankings(dwell: dict, cycle: dict) -> list:
+    """The latitude rankings of the chapter: both timings for the default preset (cases a
+    and b), then case a for every preset of the equal-dwell run (worst start).
+
+    Parameters
+    ----------
+    dwell, cycle : dict
+        :func:`indicators` at equal dwell (with its presets) and at equal cycle.
+
+    Returns
+    -------
+    list of dict
+        ``across`` (``"timings"`` or ``"presets"``), ``timing`` (``"dwell"`` or
+        ``"cycle"``), ``preset``, ``case``, ``start`` and ``order`` (:func:`rank_by`).
+    """
+    out = [{"across": "timings", "timing": raw["setting"][0], "preset": "default",
+            "case": case, "start": "worst", "order": rank_by(raw, "default", case)}
+           for raw in (dwell, cycle) for case in ("a", "b")]
+    out += [{"across": "presets", "timing": "dwell", "preset": p, "case": "a", "start": "worst",
+             "order": rank_by(dwell, p, "a")} for p in _presets(dwell)]
+    return out
+
+
+def _presets(raw: dict) -> list:
+    return [k for k in raw if k not in ("schemes", "setting")]
+
+
+def margins(raw: dict, agreement: float, preset: str = "default", column: int = 0) -> list:
+    """The designed schemes against the best of Options 1-5, per case and start criterion.
+
+    A margin is ``100 (designed / best option - 1)`` (%); it is resolved only when its size
+    exceeds the model's agreement (:func:`model_agreement`): ``"lower"`` or ``"higher"``
+    beyond it, ``"within"`` otherwise (a tie at the model's resolution).
+
+    Parameters
+    ----------
+    raw : dict
+        :func:`indicators` (Options 1-5 have an option number, the designed ones none).
+    agreement : float
+        The model's agreement (%).
+    preset : str
+        One of its presets.
+    column : int
+        The indicator (0: latitude).
+
+    Returns
+    -------
+    list of dict
+        Per case (``"a"``, ``"b"``) and start (``"worst"``, ``"start 1"``, ``"best"``):
+        ``case``, ``start``, ``best_option`` (scheme), ``best_value`` (SI), ``designed``:
+        a list of ``(scheme, value, margin %, verdict)``.
+    """
+    schemes = raw["schemes"]
+    opt = [i for i, s in enumerate(schemes) if s.option]
+    des = [i for i, s in enumerate(schemes) if not s.option]
+    rows = []
+    for case in ("a", "b"):
+        for start in _START_KEYS:
+            v = _values(raw, preset, case, start, column)
+            k = opt[ties.argmin(v[opt])]
+            out = []
+            for i in des:
+                m = 100 * (v[i] / v[k] - 1)
+                verdict = "within" if abs(m) <= agreement else ("lower" if m < 0 else "higher")
+                out.append((schemes[i], float(v[i]), float(m), verdict))
+            rows.append({"case": case, "start": start, "best_option": schemes[k],
+                         "best_value": float(v[k]), "designed": out})
+    return rows
+
+
+def start_phase(raw: dict, preset: str = "default") -> dict:
+    """How much the start stop changes case b's latitude.
+
+    Parameters
+    ----------
+    raw : dict
+        :func:`indicators`.
+    preset : str
+        One of its presets.
+
+    Returns
+    -------
+    dict
+        ``ratio`` (min, max) of best-start over worst-start latitude, ``worst`` and ``best``
+        (min, max) latitudes (m), ``schemes`` (count).
+    """
+    worst, bst = _values(raw, preset, "b", "worst"), _values(raw, preset, "b", "best")
+    ratio = bst / worst
+    return {"ratio": (ratio.min(), ratio.max()), "worst": (worst.min(), worst.max()),
+            "best": (bst.min(), bst.max()), "schemes": len(worst)}
+
+
+def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = None) -> dict:
+    """The Schuler resonance: objectives and the 24 h case-b error against the cycle time.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+        The schemes.
+    cycles : sequence of float
+        Cycle times (s), reached by the uniform dwell of
+        :func:`rinslib.studies.equal_cycle_turntable` (``NaN`` where the moves are longer).
+    errors : str or rinslib.sensors.SensorErrors
+        Sensor errors or a preset name.
+    model : rinslib.errormodel.ErrorModel, optional
+        Site and Earth.
+
+    Returns
+    -------
+    dict
+        ``cycles`` (s), ``schuler_period`` (s), per scheme name ``periodic`` (rad of tilt,
+        the ``schuler_periodic`` objective), ``mean`` (rad, ``mean_residual_rss``) and
+        ``b_lat`` (m, the 24 h case-b latitude indicator at start 1).
+    """
+    model = model or ErrorModel()
+    err = SensorErrors.from_preset(errors) if isinstance(errors, str) else errors
+    p = parameter_vector(err)
+    arw, vrw = noise_levels(err)
+    cycles = np.asarray(cycles, float)
+    out = {"cycles": cycles}
+    vn_t = np.arange(0.0, 24 * 3600.0 + 10.0, 10.0)
+    vn = noise_indicator_var(model, vn_t, arw, vrw)[:, 0]
+    for s in schemes:
+        per, mean, blat = (np.full(len(cycles), np.nan) for _ in range(3))
+        for i, c in enumerate(cycles):
+            tt = equal_cycle_turntable(s, float(c))
+            if tt is None:
+                continue
+            moves, codes = scheme_codes(s)
+            o = nav_objectives(codes, nav_table(moves, s.reading, tt, s.inner_axis, False,
+                                                model), err)
+            per[i] = o["schuler_periodic"][0]
+            mean[i] = o["mean_residual_rss"][0]
+            resp = unit_responses(s, tt, 24.0, keep_states=False, model=model,
+                                  times=np.arange(0.0, 24 * 3600.0 + 1.0, 60.0))
+            v = np.interp(resp.times, vn_t, vn)
+            blat[i] = np.sqrt((resp.Y[:, 0] ** 2) @ (p * p) + v).max()
+        out[s.name] = {"periodic": per, "mean": mean, "b_lat": blat}
+    out["schuler_period"] = 2 * math.pi / nav_table().omega_s
+    return out
+
+
+def sweep_summary(sweep: dict, schemes) -> list:
+    """The range of each swept quantity per scheme and where the latitude peaks.
+
+    Parameters
+    ----------
+    sweep : dict
+        :func:`timing_sweep`.
+    schemes : sequence of rinslib.schemes.Scheme
+        Its schemes.
+
+    Returns
+    -------
+    list of dict
+        Per scheme: ``scheme``, ``mean`` and ``periodic`` (min, max; rad), ``b_lat``
+        (min, max; m), ``peak`` (cycle of the largest latitude in Schuler periods) and
+        ``count`` (cycle times evaluated).
+    """
+    out = []
+    x = sweep["cycles"] / sweep["schuler_period"]
+    for s in schemes:
+        d = sweep[s.name]
+        ok = np.isfinite(d["mean"])
+        lat = d["b_lat"]
+        k = np.flatnonzero(np.isfinite(lat))[ties.argmax(lat[np.isfinite(lat)])]
+        out.append({"scheme": s, "mean": (np.nanmin(d["mean"]), np.nanmax(d["mean"])),
+                    "periodic": (np.nanmin(d["periodic"]), np.nanmax(d["periodic"])),
+                    "b_lat": (np.nanmin(lat), np.nanmax(lat)), "peak": x[k],
+                    "count": int(ok.sum())})
+    return out
+
+
+def objective_summary(schemes, turntable: Turntable | None = None, errors="default") -> list:
+    """The navigation objectives of each compared scheme.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+        The schemes.
+    turntable : rinslib.turntable.Turntable, optional
+        Timing (default 10 deg/s, 10 deg/s^2, 60 s).
+    errors : str or rinslib.sensors.SensorErrors
+        Term sizes.
+
+    Returns
+    -------
+    list of dict
+        Per scheme: ``scheme``, ``mean_residual_worst``, ``mean_residual_rss`` and their
+        ``_starts`` variants (rad of equivalent tilt), ``worst_term`` (a name of
+        :data:`rinslib.errormodel.PARAMS`) and ``worst_start`` (stop).
+    """
+    tt = turntable or Turntable()
+    out = []
+    for s in schemes:
+        moves, codes = scheme_codes(s)
+        o = nav_objectives(codes, nav_table(moves, s.reading, tt, s.inner_axis), errors)
+        row = {k: o[k][0] for k in ("mean_residual_worst", "mean_residual_rss",
+                                    "mean_residual_worst_starts", "mean_residual_rss_starts")}
+        row.update(scheme=s, worst_term=PARAMS[int(o["worst_term"][0])],
+                   worst_start=int(o["worst_start"][0]))
+        out.append(row)
+    return out
+
+
+def experiment(schemes, experiments: int = 200, seed: int = 0, progress=None):
+    """The emulated experiment (lab IMU, 15 min alignment, one run per scheme).
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+        Exactly five schemes (one experiment runs each once).
+    experiments : int
+        Emulated experiments.
+    seed : int
+        Seed of the draws.
+    progress : callable, optional
+        ``progress(done, total)``.
+
+    Returns
+    -------
+    dict or None
+        ``schemes``, ``lowest`` (7, 5): the share of experiments in which each scheme is
+        lowest in each indicator, ``median`` (5, 7): the median of its 24 h maxima (SI);
+        ``None`` when the emulated experiment is not available.
+    """
+    try:
+        from ..experiment import rankings
+    except ImportError:
+        return None
+    rk = rankings("lab", experiments, seed, schemes=list(schemes), variants=("reconstructed",),
+                  progress=progress)
+    return {"schemes": list(schemes), "lowest": np.asarray(rk.lowest["reconstructed"]),
+            "median": np.median(np.asarray(rk.maxima["reconstructed"]), axis=0)}
