@@ -142,8 +142,7 @@ def order(values, descending: bool = False, rtol: float = TIE_RTOL,
     s = -v if descending else v
     o = np.argsort(s, kind="stable")
     cls = np.zeros(len(v), dtype=np.int64)  # tie class of each sorted value
-    for i in range(1, len(o)):
-        cls[i] = cls[i - 1] + (0 if tied(s[o[i]], s[o[i - 1]], rtol, atol) else 1)
+    cls[1:] = np.cumsum(~tied(s[o[1:]], s[o[:-1]], rtol, atol))
     key = np.empty(len(v), dtype=np.int64)
     key[o] = cls
     return np.lexsort((np.arange(len(v)), key))

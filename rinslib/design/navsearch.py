@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
                           parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
@@ -97,7 +98,8 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         ``a_worst``, ``b`` (7,) SI (:data:`rinslib.units.INDICATORS`): the maximum over the
         starts of ``max_t`` RMS; ``a_worst_start1``, ``b_start1`` (7,) at start 1;
         ``a_worst_min_start``, ``b_min_start`` (7,) the minimum over the starts;
-        ``worst_start_a``, ``worst_start_b`` (7,) the start stop of each maximum;
+        ``worst_start_a``, ``worst_start_b``, ``best_start_a``, ``best_start_b`` (7,) the
+        start stop of each maximum and minimum (ties to the earliest, :mod:`rinslib.ties`);
         ``nav_24h`` (m) = max of the two position entries of ``a_worst``; a list of them
         for a list of ``errors``.
     """
@@ -127,8 +129,10 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         a, b = aq.max(axis=0), bq.max(axis=0)
         out.append({"a_worst": a, "b": b, "a_worst_start1": aq[0], "b_start1": bq[0],
                     "a_worst_min_start": aq.min(axis=0), "b_min_start": bq.min(axis=0),
-                    "worst_start_a": ks[aq.argmax(axis=0)],
-                    "worst_start_b": ks[bq.argmax(axis=0)], NAV_24H: float(max(a[0], a[1]))})
+                    "worst_start_a": ks[ties.argmax(aq, axis=0)],
+                    "worst_start_b": ks[ties.argmax(bq, axis=0)],
+                    "best_start_a": ks[ties.argmin(aq, axis=0)],
+                    "best_start_b": ks[ties.argmin(bq, axis=0)], NAV_24H: float(max(a[0], a[1]))})
     return out if many else out[0]
 
 
@@ -447,9 +451,13 @@ def designed_scheme(name: str, seed: int = 0) -> Scheme:
            f"{r.sampled['chains']} block chains, {r.found} distinct admissible"
            if r.sampled else f"all {r.found} admissible sequences")
     obj = r.objectives_of(0)
+    block, reps = repeated_block(r.sequences[0], cons.reading)
+    times = {2: "twice", 3: "three times", 4: "four times"}.get(reps, f"{reps} times")
+    shape = (f"the {len(block.split())}-position block {block.replace(' ', '')} run {times}"
+             if reps > 1 else "no repeated block")
     source = (f"DESIGNED by rinslib.design.navsearch (not from the paper): {cons.describe()}; "
               f"{how}; rule: {DESIGN_RULE}")
-    notes = (f"designed for the navigation error, not a paper scheme; at design time: "
+    notes = (f"designed for the navigation error, not a paper scheme; {shape}; at design time: "
              f"mean_residual_worst_starts {obj['mean_residual_worst_starts']} arcsec, "
              f"mean_residual_rss_starts {obj['mean_residual_rss_starts']} arcsec (equivalent "
              f"tilt), nav_24h {obj['nav_24h_m']} m (default preset, assumed sensor errors "

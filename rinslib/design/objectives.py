@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import ties
 from ..schemes import Scheme
 from ..velocity import velocity_metrics
 from .movetable import (AXES3, ERROR_TYPES, MoveTable, codes_to_sequences, move_table,
@@ -209,8 +210,8 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     Parameters
     ----------
     values : numpy.ndarray
-        Objective values (n,) or (n, k) (:func:`objective_value`), compared rounded to
-        1e-9, column 0 first.
+        Objective values (n,) or (n, k) (:func:`objective_value`), column 0 first; values
+        within the tie tolerance of :mod:`rinslib.ties` are equal.
     codes : numpy.ndarray, optional
         Letter codes (n, N): ties broken lexicographically on them.
 
@@ -219,11 +220,12 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     numpy.ndarray
         Indices (n,), best first.
     """
-    v = np.asarray(values)
+    v = np.asarray(values, dtype=float)
     v = v[:, None] if v.ndim == 1 else v
-    keys = []
+    idx = np.arange(len(v))
     if codes is not None:
         c = np.asarray(codes)
-        keys += [c[:, k] for k in reversed(range(c.shape[1]))]
-    keys += [np.round(v[:, k], 9) for k in reversed(range(v.shape[1]))]
-    return np.lexsort(tuple(keys))
+        idx = np.lexsort(tuple(c[:, k] for k in reversed(range(c.shape[1]))))
+    for k in reversed(range(v.shape[1])):   # stable passes, the first column last
+        idx = idx[ties.order(v[idx, k])]
+    return idx

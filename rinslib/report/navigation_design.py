@@ -12,9 +12,9 @@ from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
 from .plotting import scheme_color, scheme_label
 
 __all__ = ["DESIGNED_COLORS", "verification_frame", "pair_identity_frame", "floor_frame",
-           "best_frame", "indicator_frame", "preset_frame", "timing_figure",
-           "experiment_frame", "findings", "start_phase_line", "sweep_lines",
-           "objective_lines"]
+           "structure", "best_frame", "indicator_frame", "preset_frame", "margin_frame",
+           "margin_lines", "timing_figure", "experiment_frame", "findings",
+           "start_phase_line", "sweep_lines", "objective_lines"]
 
 DESIGNED_COLORS = ("#000000", "#8c564b", "#17becf")
 """Figure colours of the schemes without an option number (designed), in order."""
@@ -59,12 +59,22 @@ def floor_frame(floor: list) -> pd.DataFrame:
         "least RSS, worst start (\")": r["rss_starts"] / ARCSEC} for r in floor])
 
 
+def structure(block: str, repeats: int) -> str:
+    """``"ADBCCBDA × 2"``: a repeated block in words (``"—"`` when the cycle is no repeat)."""
+    if repeats == 1:
+        return "—"
+    moves = block.split()
+    text = "".join(moves) if all(len(m) == 1 for m in moves) else block
+    return f"{len(moves)}-position block {text} × {repeats}"
+
+
 def best_frame(best: list) -> pd.DataFrame:
     """Table of :func:`rinslib.studies.navigation_design.best` (arcsec; ``nav_24h`` in m)."""
     rows = []
     for r in best:
         o = r["objectives"]
         rows.append({"space": r["space"], "catalogue": r["designed"],
+                     "structure": structure(r["block"], r["repeats"]),
                      "sequence": r["sequence"],
                      "worst term, worst start (\")": o["mean_residual_worst_starts"],
                      "RSS, worst start (\")": o["mean_residual_rss_starts"],
@@ -85,7 +95,8 @@ def indicator_frame(raw: dict) -> dict:
     -------
     dict
         ``{preset: DataFrame}``: rows scheme x case, the seven indicators (m, m/s, arcsec)
-        at the worst start, and the latitude at the best start.
+        at the worst start (the criterion), then the latitude from stop 1 and from the best
+        start stop, and that stop.
     """
     f = indicator_factors()
     out = {}
@@ -93,11 +104,13 @@ def indicator_frame(raw: dict) -> dict:
         rows = []
         for s in raw["schemes"]:
             r = raw[p][s.name]
-            for case, key, best in (("a, worst signs", "a_worst", "a_worst_min_start"),
-                                    ("b", "b", "b_min_start")):
+            for case, c in (("a, worst signs", "a"), ("b", "b")):
+                key = "a_worst" if c == "a" else "b"
                 row = {"scheme": scheme_label(s, short=True), "case": case}
                 row.update({n: v for n, v in zip(INDICATOR_NAMES, r[key] * f)})
-                row["latitude, best start (m)"] = r[best][0]
+                row["latitude, start 1 (m)"] = r[f"{key}_start1" if c == "a" else "b_start1"][0]
+                row["latitude, best start (m)"] = r[f"{key}_min_start"][0]
+                row["best stop"] = int(r[f"best_start_{c}"][0])
                 rows.append(row)
         out[p] = pd.DataFrame(rows)
     return out
@@ -164,6 +177,67 @@ def timing_figure(sweep: dict, schemes):
     return fig
 
 
+_START = {"worst": "worst start", "start 1": "stop 1", "best": "best start"}
+_SETTING = {"dwell": "equal dwell", "cycle": "equal cycle"}
+
+
+def margin_frame(rows: list) -> pd.DataFrame:
+    """Table of :func:`rinslib.studies.navigation_design.comparison` (latitude, m and %).
+
+    Parameters
+    ----------
+    rows : list of dict
+        The study's rows.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per setting, case and start: the best of Options 1-5 and each designed scheme's
+        latitude with its margin and whether the margin exceeds the model's agreement.
+    """
+    out = []
+    for r in rows:
+        row = {"timing, preset": f"{_SETTING[r['timing']]}, {r['preset']}",
+               "case": "a, worst signs" if r["case"] == "a" else "b",
+               "start": _START[r["start"]],
+               "best of Options 1-5": f"{scheme_label(r['best_option'], short=True)}, "
+                                      f"{r['best_value']:.0f} m"}
+        for s, v, m, verdict in r["designed"]:
+            row[s.name] = f"{v:.0f} m, {m:+.1f} % ({verdict})"
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def margin_lines(rows: list, agreement: float) -> list:
+    """The comparison in sentences: which margins exceed the model's agreement.
+
+    Parameters
+    ----------
+    rows : list of dict
+        :func:`rinslib.studies.navigation_design.comparison`.
+    agreement : float
+        The model's agreement (%).
+
+    Returns
+    -------
+    list of str
+    """
+    out = [f"Resolved means a margin larger than the model's own agreement, {agreement:.1f} %."]
+    for r in rows:
+        d = r["designed"]
+        low = [f"{s.name} ({m:+.1f} %)" for s, _, m, v in d if v == "lower"]
+        high = [f"{s.name} ({m:+.1f} %)" for s, _, m, v in d if v == "higher"]
+        tie = [f"{s.name} ({m:+.1f} %)" for s, _, m, v in d if v == "within"]
+        best = scheme_label(r["best_option"], short=True)
+        parts = ([f"lower than {best}: " + ", ".join(low)] if low else []) + \
+                ([f"higher than {best}: " + ", ".join(high)] if high else []) + \
+                ([f"within the agreement of {best}: " + ", ".join(tie)] if tie else [])
+        out.append(f"{_SETTING[r['timing']]}, {r['preset']} preset, case {r['case']}, "
+                   f"{_START[r['start']]} ({best} {r['best_value']:.0f} m): "
+                   + "; ".join(parts))
+    return out
+
+
 def experiment_frame(exp) -> pd.DataFrame | None:
     """Table of :func:`rinslib.studies.navigation_design.experiment` (%, m, m/s).
 
@@ -222,9 +296,10 @@ def findings(verif: list, floor: list, rankings: list) -> list:
                    f"{r['install_starts']:.4g} over the starts [{ev} sequences]")
     for r in rankings:
         if r["across"] == "timings":
-            head = f"{_TIMING[r['timing']]}, {_CASE[r['case']]}, worst start, latitude (ascending)"
+            head = (f"{_TIMING[r['timing']]}, {_CASE[r['case']]}, {_START[r['start']]}, "
+                    "latitude (ascending)")
         else:
-            head = f"{r['preset']} preset, {_CASE[r['case']]}, latitude"
+            head = f"{r['preset']} preset, {_CASE[r['case']]}, {_START[r['start']]}, latitude"
         out.append(f"{head}: " + _ranked(r["order"]))
     return out
 

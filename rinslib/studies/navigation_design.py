@@ -29,8 +29,8 @@ from . import equal_cycle_turntable
 
 __all__ = ["SPACES", "SAMPLES", "PAIRS", "verification", "model_agreement",
            "compared_schemes", "pair_identity", "run_spaces", "floor", "best",
-           "designed_schemes", "indicators", "rank_by", "rankings", "margins", "start_phase",
-           "timing_sweep", "sweep_summary", "objective_summary", "experiment"]
+           "designed_schemes", "indicators", "rank_by", "rankings", "margins", "comparison",
+           "start_phase", "timing_sweep", "sweep_summary", "objective_summary", "experiment"]
 
 SPACES = (
     ("8, 90/180", Constraints(8, "both")),
@@ -371,7 +371,7 @@ def rank_by(raw: dict, preset: str = "default", case: str = "a", start: str = "w
 
 def rankings(dwell: dict, cycle: dict) -> list:
     """The latitude rankings of the chapter: both timings for the default preset (cases a
-    and b), then case a for every preset of the equal-dwell run (worst start).
+    and b, at the worst and at the best start), then every preset of the equal-dwell run.
 
     Parameters
     ----------
@@ -385,10 +385,11 @@ def rankings(dwell: dict, cycle: dict) -> list:
         ``"cycle"``), ``preset``, ``case``, ``start`` and ``order`` (:func:`rank_by`).
     """
     out = [{"across": "timings", "timing": raw["setting"][0], "preset": "default",
-            "case": case, "start": "worst", "order": rank_by(raw, "default", case)}
-           for raw in (dwell, cycle) for case in ("a", "b")]
-    out += [{"across": "presets", "timing": "dwell", "preset": p, "case": "a", "start": "worst",
-             "order": rank_by(dwell, p, "a")} for p in _presets(dwell)]
+            "case": case, "start": start, "order": rank_by(raw, "default", case, start)}
+           for raw in (dwell, cycle) for start in ("worst", "best") for case in ("a", "b")]
+    out += [{"across": "presets", "timing": "dwell", "preset": p, "case": case,
+             "start": "worst", "order": rank_by(dwell, p, case)}
+            for p in _presets(dwell) for case in ("a", "b")]
     return out
 
 
@@ -401,7 +402,7 @@ def margins(raw: dict, agreement: float, preset: str = "default", column: int = 
 
     A margin is ``100 (designed / best option - 1)`` (%); it is resolved only when its size
     exceeds the model's agreement (:func:`model_agreement`): ``"lower"`` or ``"higher"``
-    beyond it, ``"within"`` otherwise (a tie at the model's resolution).
+    beyond it, ``"within"`` otherwise (equal at the model's resolution).
 
     Parameters
     ----------
@@ -418,8 +419,8 @@ def margins(raw: dict, agreement: float, preset: str = "default", column: int = 
     -------
     list of dict
         Per case (``"a"``, ``"b"``) and start (``"worst"``, ``"start 1"``, ``"best"``):
-        ``case``, ``start``, ``best_option`` (scheme), ``best_value`` (SI), ``designed``:
-        a list of ``(scheme, value, margin %, verdict)``.
+        ``timing``, ``preset``, ``case``, ``start``, ``best_option`` (scheme),
+        ``best_value`` (SI), ``designed``: a list of ``(scheme, value, margin %, verdict)``.
     """
     schemes = raw["schemes"]
     opt = [i for i, s in enumerate(schemes) if s.option]
@@ -434,9 +435,30 @@ def margins(raw: dict, agreement: float, preset: str = "default", column: int = 
                 m = 100 * (v[i] / v[k] - 1)
                 verdict = "within" if abs(m) <= agreement else ("lower" if m < 0 else "higher")
                 out.append((schemes[i], float(v[i]), float(m), verdict))
-            rows.append({"case": case, "start": start, "best_option": schemes[k],
-                         "best_value": float(v[k]), "designed": out})
+            rows.append({"timing": raw["setting"][0], "preset": preset, "case": case,
+                         "start": start, "best_option": schemes[k], "best_value": float(v[k]),
+                         "designed": out})
     return rows
+
+
+def comparison(dwell: dict, cycle: dict, agreement: float) -> list:
+    """:func:`margins` of the chapter: default preset at equal dwell and at equal cycle,
+    then the calibrated preset at equal dwell.
+
+    Parameters
+    ----------
+    dwell, cycle : dict
+        :func:`indicators` at equal dwell (with the ``calibrated`` preset) and equal cycle.
+    agreement : float
+        The model's agreement (%, :func:`model_agreement`).
+
+    Returns
+    -------
+    list of dict
+        The rows of :func:`margins`, in that order.
+    """
+    return (margins(dwell, agreement) + margins(cycle, agreement)
+            + margins(dwell, agreement, "calibrated"))
 
 
 def start_phase(raw: dict, preset: str = "default") -> dict:
