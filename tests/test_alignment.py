@@ -102,6 +102,17 @@ def test_the_default_filter_is_the_default_datasheets_whatever_the_errors():
     assert from_values.gyro_bias == sheet.gyro_bias and from_values.datasheet == "given values"
 
 
+def test_the_alignment_study_uses_the_named_datasheet_or_the_default():
+    from rinslib.studies.alignment import static_alignment
+
+    s, errors = get_scheme("option5"), SensorErrors(accel_bias=[0.0, B, 0.0])
+    st = static_alignment(s, errors, minutes=2.0)
+    assert st.alignment.tuning == AlignmentTuning.from_datasheet("default")
+    np.testing.assert_allclose(st.predicted, [0.0, B / G, 0.0], atol=1e-9 * B / G)
+    lab = static_alignment(s, errors, "lab", minutes=2.0)
+    assert lab.alignment.tuning == AlignmentTuning.from_datasheet("lab")
+
+
 def test_a_filter_told_the_gyros_are_perfect_separates_the_tilt():
     """Why the tuning must not come from the run: with a gyro-bias prior below
     omega_ie cos L nabla_N / g (6.2e-4 deg/h for 50 ug) the filter claims to split the north

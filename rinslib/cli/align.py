@@ -3,9 +3,9 @@
 ``python -m rinslib align [--minutes 15] [--imu errors.json | --preset NAME] [--scheme S]
 [--reading R] [--start K] [--inner-axis y|x] [--imu-rate 100] [--seed 0] [--force] [--json]``
 
-Runs :func:`rinslib.alignment.align`: analytic coarse alignment, then the zero-velocity
-Kalman filter, the turntable still at the start orientation of ``--scheme`` (default
-``option5``; every catalogued scheme starts with p = b, so only ``--start`` and
+Runs :func:`rinslib.studies.alignment.static_alignment`: analytic coarse alignment, then the
+zero-velocity Kalman filter, the turntable still at the start orientation of ``--scheme``
+(default ``option5``; every catalogued scheme starts with p = b, so only ``--start`` and
 ``--inner-axis`` change the orientation). The filter is designed for the datasheet of the
 sensor class the user names (the preset of ``--preset`` or of ``--imu NAME``), else for the
 ``default`` preset's (:meth:`rinslib.alignment.AlignmentTuning.from_datasheet`), never for
@@ -140,17 +140,16 @@ def run(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    from ..alignment import DEFAULT_DATASHEET, AlignmentTuning, align, predicted_error
     from ..sensors import PRESETS
+    from ..studies.alignment import static_alignment
 
     scheme, errors, minutes, rate, seed = build(args)
     named = args.preset or (args.imu if args.imu in PRESETS else None)
-    tuning = AlignmentTuning.from_datasheet(named or DEFAULT_DATASHEET)
     with blame_imu(args):
-        res = align(scheme, errors, minutes=minutes, seed=seed, imu_rate=rate,
-                    tuning=tuning, history=False, force=args.force)
-    obj = {**align_record(res, scheme, rate, predicted_error(scheme, res.errors)),
-           **scheme_fields(args, scheme)}
+        study = static_alignment(scheme, errors, named, minutes=minutes, seed=seed,
+                                 imu_rate=rate, force=args.force)
+    res, tuning = study.alignment, study.alignment.tuning
+    obj = {**align_record(res, scheme, rate, study.predicted), **scheme_fields(args, scheme)}
     title = (f"{scheme.name} ({scheme.status}): alignment {minutes:g} min at {rate:g} Hz "
              f"(coarse {res.coarse_seconds:g} s, then the Kalman filter tuned for the "
              f"{tuning.datasheet!r} datasheet), {imu_label(args)}, seed {seed}, "
