@@ -20,6 +20,8 @@ Modules
 units        units, the seven indicators, the Monte Carlo case names (one owner each)
 validation   shared input checks (clear ValueError messages)
 gaussian     covariance factors of correlated draws (Cholesky, the same on every machine)
+ties         discrete outcomes (lowest, highest, order) with a tie tolerance
+threads      one BLAS thread per executor task (the same bits in any executor)
 rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
 schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
 catalogue    the scheme catalogue with provenance: the paper's five compared schemes

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["TIE_RTOL", "TIE_ATOL", "tied", "argmin", "argmax", "winners", "order"]
+__all__ = ["TIE_RTOL", "TIE_ATOL", "tied", "argmin", "argmax", "winners", "order", "classes"]
 
 TIE_RTOL = 1e-9
 """Relative tie tolerance of every discrete outcome (values this close are equal)."""
@@ -35,7 +35,10 @@ def tied(a, b, rtol: float = TIE_RTOL, atol: float = TIE_ATOL) -> np.ndarray:
         True where the two are a tie.
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    return np.abs(a - b) <= rtol * np.maximum(np.abs(a), np.abs(b)) + atol
+    with np.errstate(invalid="ignore"):  # inf - inf: equal infinities are a tie, below
+        d = np.abs(a - b)
+        near = (d <= rtol * np.maximum(np.abs(a), np.abs(b)) + atol) & np.isfinite(d)
+    return near | (a == b)
 
 
 def _extreme(values, axis, rtol, atol, lowest: bool):
@@ -117,33 +120,71 @@ def winners(values, lowest: bool = True, rtol: float = TIE_RTOL,
     return np.flatnonzero(tied(v, v.min() if lowest else v.max(), rtol, atol))
 
 
-def order(values, descending: bool = False, rtol: float = TIE_RTOL,
-          atol: float = TIE_ATOL) -> np.ndarray:
-    """Indices that sort a 1-D array, values within the tie tolerance of the previous one
-    kept in index order (a stable sort of values rounded to their tie classes).
+def classes(values, axis: int | None = None, descending: bool = False,
+            rtol: float = TIE_RTOL, atol: float = TIE_ATOL) -> np.ndarray:
+    """Tie class of each value: 0 for the best, +1 at every gap beyond the tie tolerance.
+
+    The values are sorted; a value within the tie tolerance of its predecessor in sorted
+    order shares its class, so values that differ by rounding only always share one.
 
     Parameters
     ----------
     values : array_like
-        (n,) finite values.
+        Finite values (NaN refused).
+    axis : int, optional
+        Axis along which to classify (each slice on its own); None (default): the flattened
+        array.
     descending : bool
-        Largest first when True.
+        Class 0 for the largest values when True.
     rtol, atol : float
         Tie tolerance (:func:`tied`), applied between neighbours in sorted order.
 
     Returns
     -------
     numpy.ndarray of int
-        (n,) the permutation.
+        The classes, the shape of ``values`` (flat for ``axis=None``).
     """
-    v = np.asarray(values, dtype=float).ravel()
+    v = np.asarray(values, dtype=float)
+    if axis is None:
+        v, axis = v.ravel(), 0
     if np.isnan(v).any():
         raise ValueError("cannot order values that include NaN")
+    v = np.moveaxis(v, axis, -1)
     s = -v if descending else v
-    o = np.argsort(s, kind="stable")
-    cls = np.zeros(len(v), dtype=np.int64)  # tie class of each sorted value
-    for i in range(1, len(o)):
-        cls[i] = cls[i - 1] + (0 if tied(s[o[i]], s[o[i - 1]], rtol, atol) else 1)
-    key = np.empty(len(v), dtype=np.int64)
-    key[o] = cls
-    return np.lexsort((np.arange(len(v)), key))
+    o = np.argsort(s, axis=-1, kind="stable")
+    ss = np.take_along_axis(s, o, axis=-1)
+    step = ~tied(ss[..., 1:], ss[..., :-1], rtol, atol)
+    cls = np.concatenate([np.zeros(ss.shape[:-1] + (1,), np.int64),
+                          np.cumsum(step, axis=-1, dtype=np.int64)], axis=-1)
+    out = np.empty_like(cls)
+    np.put_along_axis(out, o, cls, axis=-1)
+    return np.moveaxis(out, -1, axis)
+
+
+def order(values, descending: bool = False, rtol: float = TIE_RTOL,
+          atol: float = TIE_ATOL, axis: int | None = None) -> np.ndarray:
+    """Indices that sort values, values within the tie tolerance of the previous one kept
+    in index order (a stable sort of values rounded to their tie classes).
+
+    Parameters
+    ----------
+    values : array_like
+        (n,) finite values, or an array with ``axis``.
+    descending : bool
+        Largest first when True.
+    rtol, atol : float
+        Tie tolerance (:func:`tied`), applied between neighbours in sorted order.
+    axis : int, optional
+        Sort each slice along this axis; None (default): the flattened array.
+
+    Returns
+    -------
+    numpy.ndarray of int
+        (n,) the permutation, or the permutations along ``axis``.
+    """
+    v = np.asarray(values, dtype=float)
+    if axis is None:
+        v, axis = v.ravel(), 0
+    cls = np.moveaxis(classes(v, axis, descending, rtol, atol), axis, -1)
+    idx = np.broadcast_to(np.arange(cls.shape[-1]), cls.shape)
+    return np.moveaxis(np.lexsort((idx, cls), axis=-1), -1, axis)

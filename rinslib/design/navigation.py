@@ -92,6 +92,7 @@ from ..errormodel import PARAMS, ErrorModel, parameter_vector, unit_forcing
 from ..quadrature import gauss_nodes
 from ..rotations import gimbal_dcm, inner_axis_transform
 from ..schemes import Scheme
+from .. import ties
 from ..sensors import SensorErrors
 from ..turntable import Turntable, move_corners, profile_distance
 from .movetable import QUARTER, move_table, sequences_to_codes, walk
@@ -485,14 +486,14 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
         mean = tm["mean"].reshape(-1, 3, 24)
         e1 = np.sqrt((mean ** 2).sum(axis=1))                                   # (k, 24)
         out["mean_residual_worst"][sl] = e1.max(axis=1)
-        out["worst_term"][sl] = e1.argmax(axis=1)
+        out["worst_term"][sl] = ties.argmax(e1, axis=1)
         out["mean_residual_rss"][sl] = np.sqrt((e1 ** 2).sum(axis=1))
         dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 72)
               + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
         eK2 = (dK.reshape(dK.shape[:2] + (3, 24)) ** 2).sum(axis=2)            # (N, k, 24)
         worstK = np.sqrt(eK2.max(axis=2))
         out["mean_residual_worst_starts"][sl] = worstK.max(axis=0)
-        out["worst_start"][sl] = worstK.argmax(axis=0) + 1
+        out["worst_start"][sl] = ties.argmax(worstK, axis=0) + 1
         out["mean_residual_rss_starts"][sl] = np.sqrt(eK2.sum(axis=2).max(axis=0))
         gain = schuler_gain(tm["cycle"], table.omega_s, horizon_h)
         Z = tm["Z"].reshape(-1, 3, 24)[:, :2]

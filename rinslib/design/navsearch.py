@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
                           parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
@@ -126,8 +127,8 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         a, b = aq.max(axis=0), bq.max(axis=0)
         out.append({"a_worst": a, "b": b, "a_worst_start1": aq[0], "b_start1": bq[0],
                     "a_worst_min_start": aq.min(axis=0), "b_min_start": bq.min(axis=0),
-                    "worst_start_a": ks[aq.argmax(axis=0)],
-                    "worst_start_b": ks[bq.argmax(axis=0)], NAV_24H: float(max(a[0], a[1]))})
+                    "worst_start_a": ks[ties.argmax(aq, axis=0)],
+                    "worst_start_b": ks[ties.argmax(bq, axis=0)], NAV_24H: float(max(a[0], a[1]))})
     return out if many else out[0]
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import ties
 from ..schemes import Scheme
 from ..velocity import velocity_metrics
 from .movetable import (AXES3, ERROR_TYPES, MoveTable, codes_to_sequences, move_table,
@@ -209,8 +210,10 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     Parameters
     ----------
     values : numpy.ndarray
-        Objective values (n,) or (n, k) (:func:`objective_value`), compared rounded to
-        1e-9, column 0 first.
+        Objective values (n,) or (n, k) (:func:`objective_value`), column 0 first; values
+        within 1e-9 (absolute, in their unit) or :data:`rinslib.ties.TIE_RTOL` (relative) of
+        each other are a tie (:func:`rinslib.ties.classes`), so that rounding cannot reorder
+        them.
     codes : numpy.ndarray, optional
         Letter codes (n, N): ties broken lexicographically on them.
 
@@ -225,5 +228,5 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     if codes is not None:
         c = np.asarray(codes)
         keys += [c[:, k] for k in reversed(range(c.shape[1]))]
-    keys += [np.round(v[:, k], 9) for k in reversed(range(v.shape[1]))]
+    keys += [ties.classes(v[:, k], atol=1e-9) for k in reversed(range(v.shape[1]))]
     return np.lexsort(tuple(keys))

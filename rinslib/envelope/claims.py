@@ -20,6 +20,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..ties import tied
+
 __all__ = ["SUB_CLAIMS", "claim_shares", "setting_probability"]
 
 SUB_CLAIMS = {
@@ -62,7 +64,8 @@ def setting_probability(cand, cand_w, others, indicators, factor: float = 1.0) -
     indicators : sequence of int
         Indicator indices compared.
     factor : float
-        The claim is ``cand_i < factor * other_i`` for every listed indicator and option.
+        The claim is ``cand_i < factor * other_i`` (and not a tie within
+        :data:`rinslib.ties.TIE_RTOL`) for every listed indicator and option.
 
     Returns
     -------
@@ -79,7 +82,8 @@ def setting_probability(cand, cand_w, others, indicators, factor: float = 1.0) -
         xo, wo, ok = _finite(np.asarray(xo, float), np.asarray(wo, float))
         if not ok:
             return float("nan")
-        holds = np.all(x[:, None, idx] < factor * xo[None, :, idx], axis=2)  # (C, Co)
+        a, b = x[:, None, idx], factor * xo[None, :, idx]
+        holds = np.all((a < b) & ~tied(a, b), axis=2)  # (C, Co); a tie is not "below"
         prob *= holds @ wo
     return float(w @ prob)
 

@@ -46,6 +46,7 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
+from ..threads import one_blas_thread
 from ..turntable import Turntable
 from .signs import extremes
 
@@ -162,6 +163,7 @@ def _noise_grid(model, hours, arw, vrw):
     return t, noise_indicator_var(model, t, arw, vrw)
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _task(scheme, turntable, pvecs, noise_t, noise_v, hours, dt, model, best_terms, coarse):
     """All starts of one member at one timing: values (K, Q, 4, 7), gap (K, Q, 7), signs."""
     vals, gaps, wsig, bsig, starts = [], [], [], [], []

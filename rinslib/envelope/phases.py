@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import ties
 from ..catalogue import OPTIONS, get_scheme
 from ..closed_forms import ERROR_COMPONENTS
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
@@ -185,6 +186,6 @@ def start_spans(env, preset: str = "default", timing=("dwell", 60.0), case: str 
         for name, d in per.items():
             v = np.array([d[k] for k in sorted(d)])
             out[o][name] = {"values": v, "catalogued": float(v[0]), "min": float(v.min()),
-                            "argmin": int(np.argmin(v)) + 1, "max": float(v.max()),
-                            "argmax": int(np.argmax(v)) + 1}
+                            "argmin": ties.argmin(v) + 1, "max": float(v.max()),
+                            "argmax": ties.argmax(v) + 1}
     return out

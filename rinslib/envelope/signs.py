@@ -36,6 +36,12 @@ So ``best_lower <= min_s J(s) <= best`` and ``best - best_lower`` is the error b
 
 :func:`pattern_share` estimates the share of sign patterns in which one scheme's indicator is
 below another's (uniformly sampled patterns, seeded).
+
+Discrete choices (the maximising time, the order of the terms, the candidates, the greedy
+signs, the best candidate, "below") go through :mod:`rinslib.ties`: values within the tie
+tolerance are equal and the lowest index wins (a tie keeps the sign +1 and is not
+"below"); a term smaller than the tie tolerance of the sum at ``t*`` keeps the sign +1.
+Rounding differences between machines then cannot change a pattern.
 """
 from __future__ import annotations
 
@@ -43,6 +49,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import PARAMS, noise_indicator_var
 
 __all__ = ["BEST_TERMS", "COARSE", "CANDIDATES", "vary_mask", "extremes", "sign_extremes",
@@ -196,11 +203,14 @@ def extremes(Y, pvecs, noise_var=None, vary=None, best_terms: int = BEST_TERMS,
             A = np.abs(fixed) + absY[:, :, v] @ np.abs(p[v])
         out["default"].append(np.sqrt(mean ** 2 + V).max(axis=0))
         J = A ** 2 + V
-        tstar = J.argmax(axis=0)
+        tstar = ties.argmax(J, axis=0)                      # the earliest of tied maxima
         out["worst"].append(np.sqrt(J.max(axis=0)))
         W_at = Y[tstar, np.arange(7), :] * p                            # (7, 24) at t*
         f_at = fixed[tstar, np.arange(7)]
-        sg = np.where(f_at < 0, -1.0, 1.0)[:, None] * np.where(W_at < 0, -1.0, 1.0)
+        # a term below the tie tolerance of the sum at t* is rounding: its sign is +1
+        small = ties.TIE_RTOL * (np.abs(W_at).sum(axis=1) + np.abs(f_at))[:, None]
+        sg = np.where(f_at < -small[:, 0], -1.0, 1.0)[:, None] * np.where(W_at < -small, -1.0,
+                                                                          1.0)
         out["worst_signs"].append(np.where(v[None, :], sg, 1.0))
         if best:
             b, lo, sgn = _best(Y, p, V, v, fixed, best_terms, coarse, candidates)
@@ -226,7 +236,7 @@ def _best(Y, p, V, v, fixed, m_max, q, n_cand):
                               .transpose(1, 2, 0))                      # (7, n, Tc)
     Vc = V[::q].T[:, None, :]                                           # (7, 1, Tc)
     fc = fixed[::q].T[:, None, :] if np.any(fixed) else 0.0
-    order = np.argsort(-np.abs(Wc).max(axis=2), axis=1, kind="stable")  # (7, n)
+    order = ties.order(np.abs(Wc).max(axis=2), descending=True, axis=1)  # (7, n)
     m = min(m_max, n)
     top, rest = order[:, :m], order[:, m:]
     S = _patterns(m, symmetric=not np.any(fixed))                       # (NP, m)
@@ -242,12 +252,13 @@ def _best(Y, p, V, v, fixed, m_max, q, n_cand):
     C += Vc
     low = C.max(axis=2)                                                 # (7, NP)
     lower = np.sqrt(low.min(axis=1))
-    cand = np.argsort(low, axis=1, kind="stable")[:, :n_cand]            # (7, c)
+    cand = ties.order(low, axis=1)[:, :n_cand]                          # (7, c)
     cur = S[cand] @ A_top + fc                                          # (7, c, Tc)
     sk = np.ones((7, cand.shape[1], n - m))
     for j in range(n - m):  # greedy completion, largest remaining term first
         a = A_rest[:, j:j + 1, :]                                       # (7, 1, Tc)
-        minus = ((cur - a) ** 2 + Vc).max(axis=2) < ((cur + a) ** 2 + Vc).max(axis=2)
+        j_minus, j_plus = ((cur - a) ** 2 + Vc).max(axis=2), ((cur + a) ** 2 + Vc).max(axis=2)
+        minus = (j_minus < j_plus) & ~ties.tied(j_minus, j_plus)          # a tie keeps +1
         sk[:, :, j][minus] = -1.0
         cur += sk[:, :, j:j + 1] * a
     full = np.zeros((7, cand.shape[1], n))                              # signs, varied terms
@@ -258,7 +269,7 @@ def _best(Y, p, V, v, fixed, m_max, q, n_cand):
     x = np.einsum("tik,ick->itc", Y if allv else Y[:, :, idx_v], full * p[idx_v],
                   optimize=True) + fixed.T[:, :, None]
     J = np.sqrt((x ** 2 + V.T[:, :, None]).max(axis=1))                # (7, c)
-    j = np.argmin(J, axis=1)
+    j = ties.argmin(J, axis=1)
     best = J[np.arange(7), j]
     signs[:, idx_v] = full[np.arange(7), j]
     return best, np.minimum(lower, best), signs
@@ -381,6 +392,6 @@ def pattern_share(resp_a, resp_b, pvec, arw: float = 0.0, vrw: float = 0.0, term
             x = np.einsum("tik,sk->sti", W, S[c:c + chunk], optimize=True)
             J[c:c + chunk] = (x ** 2 + vn[None]).max(axis=1)
         vals.append(J)
-    below = (vals[0] < vals[1]).mean(axis=0)
+    below = ((vals[0] < vals[1]) & ~ties.tied(vals[0], vals[1])).mean(axis=0)  # ties: not below
     return {"share": below, "stderr": np.sqrt(below * (1 - below) / samples),
             "samples": int(samples)}

@@ -28,6 +28,7 @@ import numpy as np
 
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
                           unit_responses)
+from .. import ties
 from ..sensors import SensorErrors
 from .evaluate import timing_turntable
 
@@ -99,8 +100,9 @@ def envelope_extremes(env, indicator: int = 0) -> list:
     out = []
     for o in env.options:
         v = env.values[o][:, :, :, cols, indicator]                     # (C, P, G, 3)
-        for which, pick in (("best", np.nanargmin), ("worst", np.nanargmax)):
-            c, p, g, k = np.unravel_index(pick(v), v.shape)
+        finite = np.flatnonzero(np.isfinite(v))  # settings that can be set, in flat order
+        for which, pick in (("best", ties.argmin), ("worst", ties.argmax)):
+            c, p, g, k = np.unravel_index(finite[pick(v.ravel()[finite])], v.shape)
             case = env.cases[cols[k]]
             signs = np.ones(24)
             if case == "a-worst":

@@ -41,6 +41,7 @@ from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors
 from ..turntable import Turntable
 from ..units import ARCSEC
+from ..threads import one_blas_thread
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
 from .model import check_alignment, initial_response
 
@@ -186,6 +187,7 @@ def estimate_experiment(cfg: SimConfig, runs: int, align_minutes: float,
             "seconds": runs * (nav["seconds"] * 2 + al["seconds"]) / cores}
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _one_run(cfg: SimConfig, errors: SensorErrors, key, minutes: float,
              tuning: AlignmentTuning):
     """Align, then navigate from the aligned attitude (one worker task)."""

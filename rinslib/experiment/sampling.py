@@ -57,6 +57,8 @@ from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators
                           input_noise_covariance, unit_responses, van_loan)
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
+from ..threads import one_blas_thread
+from ..ties import tied
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
@@ -206,7 +208,7 @@ def rank_maxima(maxima: np.ndarray) -> dict:
         :data:`CLAIM_INDICATORS`; ``all7`` (5,): lowest in all seven; ``experiments``.
     """
     m = np.asarray(maxima, dtype=float)
-    low = m == m.min(axis=1, keepdims=True)                             # (E, 5, 7)
+    low = tied(m, m.min(axis=1, keepdims=True))                         # (E, 5, 7)
     credit = low / low.sum(axis=1, keepdims=True)
     cols = [INDICATOR_NAMES.index(c) for c in CLAIM_INDICATORS]
     joint = low[:, :, cols].all(axis=2) / np.maximum(1, low[:, :, cols].all(axis=2).sum(
@@ -340,6 +342,7 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: float = 2
             "seconds": runs * steps / (STEPS_PER_S * cores), "runs": int(runs)}
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _task(sampler: Sampler, seed: int, first: int, slot: int, n: int) -> np.ndarray:
     return sampler.run(seed, [(e, slot) for e in range(first, first + n)])[0]
 

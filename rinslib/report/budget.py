@@ -14,7 +14,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from .. import errormodel as em
+from .. import errormodel as em, ties
 from .plotting import INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label
 from .simulation import log_axis_labels
 from ..studies import analyse, cross_validate, cycle_residuals, ranking, sensitivity
@@ -213,8 +213,8 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
                         for k, m, e in zip(_IND, nl_mean, nl_se)}})
     zmax = np.array(zmax)
     summary = (f"linear vs nonlinear runs: median |difference| {np.median(zmax):.1f} standard "
-               f"errors, largest {zmax.max():.1f} ({_IND[int(np.argmax(zmax.max(axis=0)))]}, "
-               f"{scheme_label(schemes[int(np.argmax(zmax.max(axis=1)))], short=True)})")
+               f"errors, largest {zmax.max():.1f} ({_IND[ties.argmax(zmax.max(axis=0))]}, "
+               f"{scheme_label(schemes[ties.argmax(zmax.max(axis=1))], short=True)})")
     return {"zmax": zmax, "summary": summary,
             "table": pd.DataFrame(rows).set_index(["scheme", "estimate"])}
 
@@ -405,7 +405,7 @@ def residual_table(schemes, errors, model: em.ErrorModel | None = None) -> pd.Da
     for s in schemes:
         c = cycle_residuals(s, model=model)
         mr = c["mean_residual"][:3] * p[None, :] / ARCSEC
-        top = np.argsort(-np.abs(mr).max(axis=0))[:3]
+        top = ties.order(np.abs(mr).max(axis=0), descending=True)[:3]
         rows.append({"scheme": scheme_label(s, short=True),
                      "mean tilt E (arcsec)": sig(mr[0].sum()), "mean tilt N": sig(mr[1].sum()),
                      "mean yaw U": sig(mr[2].sum()),
@@ -656,7 +656,7 @@ def verdict_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{
             red = rk["reduction_ref"]
             claim60 = np.all(red[:, :4] > 0.6, axis=1) & best_all
             worst_pv = red[:, :4].min(axis=1)   # the smallest reduction over lat, lon, ve, vn
-            jb = int(np.nanargmax(worst_pv))
+            jb = int(np.flatnonzero(np.isfinite(worst_pv))[ties.argmax(worst_pv[np.isfinite(worst_pv)])])
             rows.append({
                 "sweep": f"{mode} ({unit})", "case": case,
                 "Option 5 lowest in all 7": f"{int(best_all.sum())}/{n}",

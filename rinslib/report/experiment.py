@@ -22,6 +22,7 @@ from ..experiment import (CLAIM_INDICATORS, linear_counterpart, rankings, run_ca
 from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors, provenance
 from ..turntable import Turntable
+from .. import ties
 from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
 
@@ -336,7 +337,7 @@ def rankings_reading(r, variant: str = "reconstructed") -> str:
     parts = []
     for name in CLAIM_INDICATORS:
         p = r.lowest[variant][INDICATOR_NAMES.index(name)]
-        best = int(np.argmax(p))
+        best = ties.argmax(p)
         parts.append(f"{INDICATOR_SHORT_LABELS[name].split(' (')[0]}: most often Option "
                      f"{best + 1} ({100 * p[best]:.1f} %), Option 5 {100 * p[4]:.1f} %")
     return f"Lowest ({variant}, {r.experiments} experiments) - " + "; ".join(parts) + "."
@@ -498,7 +499,7 @@ def claim7_verdict(r, timed: dict | None = None, dwell: float = 60.0) -> str:
         variant's by at most two standard errors of the difference.
     """
     p, p0 = r.claim["reconstructed"], r.claim["null"]
-    best = int(np.argmax(r.joint["reconstructed"]))
+    best = ties.argmax(r.joint["reconstructed"])
 
     def versus(q, n):
         se = math.sqrt(max(p0 * (1 - p0), 1e-12) * (1 / n + 1 / r.experiments))

@@ -24,6 +24,7 @@ from ..errormodel import PARAMS, ErrorModel, noise_indicator_var, noise_levels, 
     parameter_vector, unit_responses
 from ..sensors import MISALIGNMENT_ORDER, SensorErrors
 from ..studies import equal_cycle_turntable
+from .. import ties
 from ..turntable import Turntable
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
 from .plotting import scheme_color, scheme_label
@@ -220,8 +221,8 @@ def floor_frame(results) -> pd.DataFrame:
         r, t = res["result"], res["tilts"]
         w1 = t["stop1"][:, INSTALL].max(axis=1)
         wk = t["starts"][:, INSTALL].max(axis=1)
-        k = int(w1.argmin())
-        term = PARAMS[6 + int(t["stop1"][k, INSTALL].argmax())].replace("gyro_mis_", "")
+        k = ties.argmin(w1)
+        term = PARAMS[6 + ties.argmax(t["stop1"][k, INSTALL])].replace("gyro_mis_", "")
         v = r.values
         rows.append({
             "space": res["label"],
@@ -516,7 +517,7 @@ def findings(verif: pd.DataFrame, floor: pd.DataFrame, dwell: pd.DataFrame,
                    f"[{r['evaluated']} sequences]")
 
     def ranked(df, case):
-        sub = df[df["case"] == case].sort_values("lat_m")
+        sub = df[df["case"] == case].pipe(lambda d: d.iloc[ties.order(d["lat_m"])])
         return ", ".join(f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub["lat_m"]))
 
     for name, df in (("equal dwell", dwell), ("equal cycle", cycle)):
@@ -524,7 +525,7 @@ def findings(verif: pd.DataFrame, floor: pd.DataFrame, dwell: pd.DataFrame,
                    + ranked(df, "a, worst signs"))
         out.append(f"{name}, case b, worst start, latitude (ascending): " + ranked(df, "b"))
     for p in dict.fromkeys(presets["preset"]):
-        sub = presets[presets["preset"] == p].sort_values("a lat (m)")
+        sub = presets[presets["preset"] == p].pipe(lambda d: d.iloc[ties.order(d["a lat (m)"])])
         out.append(f"{p} preset, case a worst signs, latitude: " + ", ".join(
             f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub["a lat (m)"])))
     return out
@@ -568,7 +569,7 @@ def sweep_lines(sweep: dict, schemes) -> list:
     for s in schemes:
         d = sweep[s.name]
         ok = np.isfinite(d["mean"])
-        k = int(np.nanargmax(d["b_lat"]))
+        k = int(np.flatnonzero(np.isfinite(d["b_lat"]))[ties.argmax(d["b_lat"][np.isfinite(d["b_lat"])])])
         out.append(f"{scheme_label(s, short=True)}: mean_residual_rss {np.nanmin(d['mean']):.1f}"
                    f"-{np.nanmax(d['mean']):.1f}\", schuler_periodic "
                    f"{np.nanmin(d['periodic']):.2g}-{np.nanmax(d['periodic']):.2g}\", case-b "

@@ -26,6 +26,7 @@ from ..catalogue import data_dir, get_scheme, paper_options, resolve_scheme
 from ..properties import (compensation_period, cyclic_compensation_period,
                           dwell_balance_period, odd_symmetry_count, scale_factor_residual)
 from ..schemes import Scheme
+from .. import ties
 
 __all__ = ["sequence_table", "catalogue_table", "readings_cumulative_table",
            "scheme_claims_table", "paper_facts", "up_axis", "odd_symmetry_definitions_table",
@@ -96,7 +97,7 @@ def up_axis(C: np.ndarray) -> str:
         The IMU axis along base +z (up), with its sign, e.g. ``'-y'``.
     """
     row = C[2]  # base z expressed in p
-    i = int(np.argmax(np.abs(row)))
+    i = ties.argmax(np.abs(row))
     return ("+" if row[i] > 0 else "-") + _AXIS_NAMES[i]
 
 
@@ -132,8 +133,8 @@ def sequence_table(scheme: Scheme) -> pd.DataFrame:
             "alpha (deg)": round(math.degrees(path.alpha[k + 1]) % 360, 6),
             "beta (deg)": round(math.degrees(path.beta[k + 1]) % 360, 6),
             "IMU axis up": up_axis(C[k]),
-            "IMU axis north": ("+" if C[k][1][np.argmax(np.abs(C[k][1]))] > 0 else "-")
-            + _AXIS_NAMES[int(np.argmax(np.abs(C[k][1])))],
+            "IMU axis north": ("+" if C[k][1][ties.argmax(np.abs(C[k][1]))] > 0 else "-")
+            + _AXIS_NAMES[ties.argmax(np.abs(C[k][1]))],
         })
     return pd.DataFrame(rows).set_index("position")
 

@@ -18,6 +18,7 @@ import pandas as pd
 from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
 from .plotting import INDICATOR_SHORT_LABELS, book_table, scheme_color, scheme_label
 from ..sensors import DEFAULT_PROVENANCE, SensorErrors
+from .. import ties
 from ..studies import cross_validate, error_source_breakdown
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
 
@@ -348,7 +349,7 @@ def claim6_table(results: dict, metric: str | None = None) -> pd.DataFrame:
     rows = []
     means = {n: o[n].indicators(metric).mean(0) for n in o}
     for i, k in enumerate(names):
-        best = min(means, key=lambda n: means[n][i])
+        best = list(means)[ties.argmin([means[n][i] for n in means])]
         rows.append({"sub-claim": "option5 lowest of all options", "indicator": k,
                      "reduction %": np.nan, "± s.e. %": np.nan, "threshold %": np.nan,
                      "value": f"lowest: {best}",

@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_segments, forcing_period_cycles,
                          lab_indicator_var, markov_terms, noise_indicator_var, noise_levels,
                          parameter_vector, repeat_sigma, statistics, table6_expected,
@@ -315,12 +316,13 @@ def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
         raise ValueError(f"candidate {candidate!r} is not in the sweep ({', '.join(names)})")
     vals = np.stack([res[n][key] for n in names])                   # (S, V, 7)
     filled = np.where(np.isfinite(vals), vals, np.inf)
-    best_idx = np.argmin(filled, axis=0)                               # (V, 7)
+    best_idx = ties.argmin(filled, axis=0)                             # (V, 7)
     best = np.array(names, dtype=object)[best_idx]
     ci = names.index(candidate)
     best_all = np.all(best_idx == ci, axis=1) & np.all(np.isfinite(vals[ci]), axis=1)
     cand = vals[ci]
-    beats_pv = {n: np.all(cand[:, :4] < vals[k][:, :4], axis=1)
+    beats_pv = {n: np.all((cand[:, :4] < vals[k][:, :4])
+                          & ~ties.tied(cand[:, :4], vals[k][:, :4]), axis=1)
                 for k, n in enumerate(names) if k != ci}
     out = {"names": names, "best": best, "candidate_best_all": best_all, "beats_pv": beats_pv}
     for label, other in (("reduction_ref", reference), ("reduction_second", second)):

@@ -1,0 +1,71 @@
+"""The BLAS thread count of the library's parallel tasks: one, whatever the executor.
+
+OpenBLAS splits a large matrix product between its threads, and the split decides which
+elements the edge kernels compute: the last bits of a product depend on the BLAS thread
+count. A task of the library's executors (a batch of envelope configurations, of emulated
+experiments) would then give other bits in the caller's thread pool (one BLAS thread per
+core) than in a Dask worker (whose nanny sets ``OPENBLAS_NUM_THREADS=1``) or in a process
+pool started with other settings. Every task therefore runs its linear algebra on one BLAS
+thread (:func:`single_blas_thread`); the parallelism is the executor's, one task per core,
+which is also what avoids oversubscribing the cores. Results of a task are then the same
+bits under any executor, worker count and ``OPENBLAS_NUM_THREADS``.
+"""
+from __future__ import annotations
+
+import contextlib
+import functools
+import threading
+
+__all__ = ["single_blas_thread", "one_blas_thread"]
+
+_LOCK = threading.Lock()
+_DEPTH = 0
+_LIMITER = None
+
+
+@contextlib.contextmanager
+def single_blas_thread():
+    """Run the block with one BLAS thread (every BLAS library loaded in the process).
+
+    The limit is process-wide (BLAS has no per-thread setting): the first of overlapping
+    blocks (tasks in a thread pool) sets it, the last one to leave restores the previous
+    count.
+
+    Yields
+    ------
+    None
+    """
+    global _DEPTH, _LIMITER
+    with _LOCK:
+        if _DEPTH == 0:
+            from threadpoolctl import threadpool_limits
+            _LIMITER = threadpool_limits(limits=1, user_api="blas")
+        _DEPTH += 1
+    try:
+        yield
+    finally:
+        with _LOCK:
+            _DEPTH -= 1
+            if _DEPTH == 0:
+                _LIMITER.restore_original_limits()
+                _LIMITER = None
+
+
+def one_blas_thread(func):
+    """Decorator: ``func`` runs inside :func:`single_blas_thread` (for executor tasks).
+
+    Parameters
+    ----------
+    func : callable
+        A module-level function (tasks are pickled by name for process pools).
+
+    Returns
+    -------
+    callable
+        The wrapped function.
+    """
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        with single_blas_thread():
+            return func(*args, **kwargs)
+    return wrapper
