@@ -23,6 +23,7 @@ gaussian     covariance factors of correlated draws (Cholesky, the same on every
 ties         discrete outcomes (lowest, highest, order) with a tie tolerance
 threads      one BLAS thread per executor task (the same bits in any executor)
 rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
+attitude     the Attitude value object: ``C_b^n`` and its Euler angles (one convention)
 schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
 catalogue    the scheme catalogue with provenance: the paper's five compared schemes
              (option1..option5, :func:`paper_options`) and the project's designed ones

@@ -100,9 +100,8 @@ def envelope_extremes(env, indicator: int = 0) -> list:
     out = []
     for o in env.options:
         v = env.values[o][:, :, :, cols, indicator]                     # (C, P, G, 3)
-        finite = np.flatnonzero(np.isfinite(v))  # settings that can be set, in flat order
-        for which, pick in (("best", ties.argmin), ("worst", ties.argmax)):
-            c, p, g, k = np.unravel_index(finite[pick(v.ravel()[finite])], v.shape)
+        for which, pick, gone in (("best", ties.argmin, np.inf), ("worst", ties.argmax, -np.inf)):
+            c, p, g, k = np.unravel_index(pick(np.where(np.isfinite(v), v, gone)), v.shape)
             case = env.cases[cols[k]]
             signs = np.ones(24)
             if case == "a-worst":

@@ -656,7 +656,7 @@ def verdict_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{
             red = rk["reduction_ref"]
             claim60 = np.all(red[:, :4] > 0.6, axis=1) & best_all
             worst_pv = red[:, :4].min(axis=1)   # the smallest reduction over lat, lon, ve, vn
-            jb = int(np.flatnonzero(np.isfinite(worst_pv))[ties.argmax(worst_pv[np.isfinite(worst_pv)])])
+            jb = ties.argmax(np.where(np.isfinite(worst_pv), worst_pv, -np.inf))
             rows.append({
                 "sweep": f"{mode} ({unit})", "case": case,
                 "Option 5 lowest in all 7": f"{int(best_all.sum())}/{n}",

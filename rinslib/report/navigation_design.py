@@ -517,7 +517,8 @@ def findings(verif: pd.DataFrame, floor: pd.DataFrame, dwell: pd.DataFrame,
                    f"[{r['evaluated']} sequences]")
 
     def ranked(df, case):
-        sub = df[df["case"] == case].pipe(lambda d: d.iloc[ties.order(d["lat_m"])])
+        sub = df[df["case"] == case]
+        sub = sub.iloc[ties.order(sub["lat_m"])]
         return ", ".join(f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub["lat_m"]))
 
     for name, df in (("equal dwell", dwell), ("equal cycle", cycle)):
@@ -525,7 +526,8 @@ def findings(verif: pd.DataFrame, floor: pd.DataFrame, dwell: pd.DataFrame,
                    + ranked(df, "a, worst signs"))
         out.append(f"{name}, case b, worst start, latitude (ascending): " + ranked(df, "b"))
     for p in dict.fromkeys(presets["preset"]):
-        sub = presets[presets["preset"] == p].pipe(lambda d: d.iloc[ties.order(d["a lat (m)"])])
+        sub = presets[presets["preset"] == p]
+        sub = sub.iloc[ties.order(sub["a lat (m)"])]
         out.append(f"{p} preset, case a worst signs, latitude: " + ", ".join(
             f"{s} {v:.0f} m" for s, v in zip(sub["scheme"], sub["a lat (m)"])))
     return out
@@ -569,7 +571,7 @@ def sweep_lines(sweep: dict, schemes) -> list:
     for s in schemes:
         d = sweep[s.name]
         ok = np.isfinite(d["mean"])
-        k = int(np.flatnonzero(np.isfinite(d["b_lat"]))[ties.argmax(d["b_lat"][np.isfinite(d["b_lat"])])])
+        k = ties.argmax(np.where(np.isfinite(d["b_lat"]), d["b_lat"], -np.inf))
         out.append(f"{scheme_label(s, short=True)}: mean_residual_rss {np.nanmin(d['mean']):.1f}"
                    f"-{np.nanmax(d['mean']):.1f}\", schuler_periodic "
                    f"{np.nanmin(d['periodic']):.2g}-{np.nanmax(d['periodic']):.2g}\", case-b "
