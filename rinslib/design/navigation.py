@@ -93,6 +93,7 @@ from ..errormodel import PARAMS, ErrorModel, parameter_vector, unit_forcing
 from ..quadrature import gauss_nodes
 from ..rotations import gimbal_dcm, inner_axis_transform
 from ..schemes import Scheme
+from .. import ties
 from ..sensors import SensorErrors
 from ..turntable import Turntable, move_corners, profile_distance
 from .movetable import QUARTER, move_table, sequences_to_codes, walk

@@ -211,7 +211,9 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     ----------
     values : numpy.ndarray
         Objective values (n,) or (n, k) (:func:`objective_value`), column 0 first; values
-        within the tie tolerance of :mod:`rinslib.ties` are equal.
+        within 1e-9 (absolute, in their unit) or :data:`rinslib.ties.TIE_RTOL` (relative) of
+        each other are a tie (:func:`rinslib.ties.classes`), so that rounding cannot reorder
+        them.
     codes : numpy.ndarray, optional
         Letter codes (n, N): ties broken lexicographically on them.
 
@@ -220,12 +222,11 @@ def rank_order(values: np.ndarray, codes: np.ndarray | None = None) -> np.ndarra
     numpy.ndarray
         Indices (n,), best first.
     """
-    v = np.asarray(values, dtype=float)
+    v = np.asarray(values)
     v = v[:, None] if v.ndim == 1 else v
-    idx = np.arange(len(v))
+    keys = []
     if codes is not None:
         c = np.asarray(codes)
-        idx = np.lexsort(tuple(c[:, k] for k in reversed(range(c.shape[1]))))
-    for k in reversed(range(v.shape[1])):   # stable passes, the first column last
-        idx = idx[ties.order(v[idx, k])]
-    return idx
+        keys += [c[:, k] for k in reversed(range(c.shape[1]))]
+    keys += [ties.classes(v[:, k], atol=1e-9) for k in reversed(range(v.shape[1]))]
+    return np.lexsort(tuple(keys))

@@ -25,7 +25,7 @@ from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
                           parameter_vector, unit_responses)
 from ..sensors import MISALIGNMENT_ORDER, SensorErrors
 from ..turntable import Turntable
-from . import equal_cycle_turntable
+from .sweeps import equal_cycle_turntable
 
 __all__ = ["SPACES", "SAMPLES", "PAIRS", "verification", "model_agreement",
            "compared_schemes", "pair_identity", "run_spaces", "floor", "best",
