@@ -14,9 +14,21 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["finite_number", "positive_number", "nonnegative_number", "positive_integer",
-           "nonnegative_integer", "ResourceLimitError",
+__all__ = ["InputError", "finite_number", "positive_number", "nonnegative_number",
+           "positive_integer", "nonnegative_integer", "one_of", "ResourceLimitError",
            "check_budget", "MEMORY_BUDGET_BYTES", "TIME_BUDGET_S"]
+
+
+class InputError(ValueError):
+    """A bad input: ``what`` names it, ``problem`` says what is wrong (message ``"what problem"``).
+
+    The edges (the command line) name the input in their own words from ``what`` (e.g.
+    ``"turntable rate (deg/s)"`` -> ``--rate-dps``) and keep ``problem`` as it is.
+    """
+
+    def __init__(self, what: str, problem: str):
+        super().__init__(f"{what} {problem}")
+        self.what, self.problem = what, problem
 
 
 def finite_number(value, what: str) -> float:
@@ -41,15 +53,15 @@ def finite_number(value, what: str) -> float:
         (NaN, +-inf); the message names ``what``.
     """
     if isinstance(value, bool):
-        raise ValueError(f"{what} must be a number, got {value!r}")
+        raise InputError(what, f"must be a number, got {value!r}")
     try:
         v = float(value)
     except OverflowError:
-        raise ValueError(f"{what} must be finite, got a number too large for a float") from None
+        raise InputError(what, "must be finite, got a number too large for a float") from None
     except (TypeError, ValueError):
-        raise ValueError(f"{what} must be a number, got {value!r}") from None
+        raise InputError(what, f"must be a number, got {value!r}") from None
     if not math.isfinite(v):
-        raise ValueError(f"{what} must be finite, got {value!r}")
+        raise InputError(what, f"must be finite, got {value!r}")
     return v
 
 
@@ -75,7 +87,7 @@ def positive_number(value, what: str) -> float:
     """
     v = finite_number(value, what)
     if v <= 0:
-        raise ValueError(f"{what} must be positive, got {value!r}")
+        raise InputError(what, f"must be positive, got {value!r}")
     return v
 
 
@@ -101,7 +113,7 @@ def nonnegative_number(value, what: str) -> float:
     """
     v = finite_number(value, what)
     if v < 0:
-        raise ValueError(f"{what} must be >= 0, got {value!r}")
+        raise InputError(what, f"must be >= 0, got {value!r}")
     return v
 
 
@@ -127,7 +139,7 @@ def nonnegative_integer(value, what: str) -> int:
     import numbers
     if isinstance(value, bool) or type(value).__name__ == "bool_" \
             or not isinstance(value, numbers.Integral) or value < 0:
-        raise ValueError(f"{what} must be a non-negative integer, got {value!r}")
+        raise InputError(what, f"must be a non-negative integer, got {value!r}")
     return int(value)
 
 
@@ -153,8 +165,16 @@ def positive_integer(value, what: str) -> int:
     import numbers
     if isinstance(value, bool) or type(value).__name__ == "bool_" \
             or not isinstance(value, numbers.Integral) or value < 1:
-        raise ValueError(f"{what} must be a positive integer, got {value!r}")
+        raise InputError(what, f"must be a positive integer, got {value!r}")
     return int(value)
+
+
+def one_of(value, choices, what: str):
+    """``value`` if it is one of ``choices``, else :class:`InputError` naming ``what`` and them."""
+    choices = tuple(choices)
+    if not isinstance(value, str) or value not in choices:
+        raise InputError(what, f"must be one of {', '.join(choices)}; got {value!r}")
+    return value
 
 
 # -- resource budgets --------------------------------------------------------------------------

@@ -1,12 +1,12 @@
 """Command line: ``python -m rinslib COMMAND ...``.
 
-The commands are listed once, in :data:`COMMANDS` (name -> (module inside ``rinslib.cli``,
-help text)); each command module defines ``add_arguments(parser)`` and ``run(args) -> int``
-(or, for a family of commands in one module, the pair of names in :data:`ENTRY_POINTS`).
-Only the chosen command's module is imported, and the modules import the models (numba,
-sympy, scipy) inside ``run``: ``python -m rinslib --help`` stays light. The shared options
-are defined in :mod:`rinslib.cli.options`. Wherever a command takes ``--scheme`` it accepts
-a catalogue name or alias, a CSV path, or an inline sequence string.
+Each command is one module ``rinslib.cli.<command>`` with ``add_arguments(parser)`` and
+``run(args) -> int``, listed once in :data:`COMMANDS`. Only the chosen command's module is
+imported, and it imports the models inside ``run``: ``python -m rinslib --help`` stays light.
+A command parses its options (:mod:`rinslib.cli.options`), builds its validated inputs once
+(:mod:`rinslib.cli.inputs`), calls one study of :mod:`rinslib.studies` and renders the result
+(:mod:`rinslib.cli.output`, :mod:`rinslib.cli.tables`). Wherever a command takes ``--scheme``
+it accepts a catalogue name or alias, a CSV path, or an inline sequence string.
 
 Errors, one path (:func:`main`): a ``ValueError`` raised anywhere by a command (bad input,
 infeasible constraints, a :class:`rinslib.validation.ResourceLimitError` refusal by the
@@ -25,45 +25,35 @@ written is finite and strict (``allow_nan=False``, after a check naming the inpu
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import sys
 import threading
 import warnings
 
-__all__ = ["COMMANDS", "ENTRY_POINTS", "build_parser", "load_command", "main"]
+__all__ = ["COMMANDS", "build_parser", "main"]
 
-COMMANDS: dict[str, tuple[str, str]] = {
-    "schemes": ("schemes", "the scheme catalogue and its properties"),
-    "residuals": ("residuals", "attitude residuals of a scheme for a unit gyro drift, scale "
-                               "factor or installation error"),
-    "velocity": ("residuals", "east/north velocity errors of a scheme (scale factor, "
-                              "installation)"),
-    "simulate": ("simulate", "Monte Carlo navigation simulation of a scheme"),
-    "covariance": ("covariance", "exact Monte Carlo statistics of the linear error model"),
-    "budget": ("covariance", "error budget: share of each sensor error term"),
-    "design": ("design", "constrained search over rotation schemes"),
-    "report": ("report", "self-contained offline HTML report of a scheme (--out FILE)"),
-    "align": ("align", "static alignment (coarse + Kalman filter) at the scheme's first stop"),
-    "experiment": ("experiment", "emulated laboratory experiment of one scheme: alignment "
-                                 "then navigation (Table 7 analog)"),
-    "envelope": ("envelope", "envelope of the 24 h indicators of an option over its "
-                             "reconstructions, start positions, error signs, presets and "
-                             "timings"),
-    "scorecard": ("scorecard", "the claims scorecard: every sub-claim of the paper with its "
-                               "verdict, evidence and chapter"),
-    "rankings": ("rankings", "emulated one-run-per-scheme experiments: probability that each "
-                             "option comes out lowest (reconstructed vs null)"),
+COMMANDS: dict[str, str] = {
+    "schemes": "the scheme catalogue and its properties",
+    "residuals": "attitude residuals of a scheme for a unit gyro drift, scale factor or "
+                 "installation error",
+    "velocity": "east/north velocity errors of a scheme (scale factor, installation)",
+    "simulate": "Monte Carlo navigation simulation of a scheme",
+    "covariance": "exact Monte Carlo statistics of the linear error model",
+    "budget": "error budget: share of each sensor error term",
+    "design": "constrained search over rotation schemes",
+    "report": "self-contained offline HTML report of a scheme (--out FILE)",
+    "align": "static alignment (coarse + Kalman filter) at the scheme's first stop",
+    "experiment": "emulated laboratory experiment of one scheme: alignment then navigation "
+                  "(Table 7 analog)",
+    "envelope": "envelope of the 24 h indicators of an option over its reconstructions, start "
+                "positions, error signs, presets and timings",
+    "scorecard": "the claims scorecard: every sub-claim of the paper with its verdict, "
+                 "evidence and chapter",
+    "rankings": "emulated one-run-per-scheme experiments: probability that each option comes "
+                "out lowest (reconstructed vs null)",
 }
-"""Command name -> (module inside ``rinslib.cli``, one-line help)."""
-
-ENTRY_POINTS: dict[str, tuple[str, str]] = {
-    "residuals": ("add_residuals_arguments", "run_residuals"),
-    "velocity": ("add_velocity_arguments", "run_velocity"),
-    "covariance": ("add_covariance_arguments", "run_covariance"),
-    "budget": ("add_budget_arguments", "run_budget"),
-}
-"""Commands whose module holds a family: name -> (add_arguments name, run name); the other
-commands use ``add_arguments`` and ``run``."""
+"""Command name (also its module in ``rinslib.cli``) -> one-line help."""
 
 DESCRIPTION = ("rinslib: dual-axis rotation modulation schemes for rotational INS, "
                "the companion to Chen et al., Sensors 2026, 26(6), 1796.")
@@ -73,61 +63,12 @@ class _Parser(argparse.ArgumentParser):
     """An ``ArgumentParser`` whose usage errors are one line on stderr (status 2)."""
 
     def error(self, message):  # noqa: D401 - argparse's hook
-        from .options import cli_message
+        from .output import cli_message
 
         prog = self.prog.replace("python -m rinslib", "").strip()
         hint = f" (see python -m rinslib {prog + ' ' if prog else ''}--help)"
         print(f"error: {cli_message(message)}{hint}", file=sys.stderr)
         raise SystemExit(2)
-
-
-def _module(path: str):
-    """The command module ``rinslib.cli.<path>`` (imported here, on dispatch only)."""
-    if path == "schemes":
-        from . import schemes as module
-    elif path == "residuals":
-        from . import residuals as module
-    elif path == "simulate":
-        from . import simulate as module
-    elif path == "covariance":
-        from . import covariance as module
-    elif path == "design":
-        from . import design as module
-    elif path == "report":
-        from . import report as module
-    elif path == "align":
-        from . import align as module
-    elif path == "experiment":
-        from . import experiment as module
-    elif path == "envelope":
-        from . import envelope as module
-    elif path == "scorecard":
-        from . import scorecard as module
-    elif path == "rankings":
-        from . import rankings as module
-    else:
-        raise KeyError(f"no command module {path!r} in rinslib.cli")
-    return module
-
-
-def load_command(name: str):
-    """Import the module of command ``name`` and return its two entry points.
-
-    Parameters
-    ----------
-    name : str
-        A key of :data:`COMMANDS`.
-
-    Returns
-    -------
-    tuple
-        ``(add_arguments, run)``: ``add_arguments(parser)`` adds the command's options to
-        an ``argparse.ArgumentParser``; ``run(args) -> int`` runs it on the parsed
-        ``argparse.Namespace`` and returns the exit status.
-    """
-    module = _module(COMMANDS[name][0])
-    add, run = ENTRY_POINTS.get(name, ("add_arguments", "run"))
-    return getattr(module, add), getattr(module, run)
 
 
 def build_parser(command: str | None = None):
@@ -137,14 +78,14 @@ def build_parser(command: str | None = None):
     ----------
     command : str, optional
         The chosen command (a key of :data:`COMMANDS`): its module is imported and its
-        options added. The other commands get an empty sub-parser (name and help only),
-        so the top-level ``--help`` imports no command module.
+        options added. The other commands get an empty sub-parser (name and help only), so
+        the top-level ``--help`` imports no command module.
 
     Returns
     -------
     tuple
-        ``(parser, run)``: the ``argparse.ArgumentParser`` and the chosen command's ``run``
-        (None without a command).
+        ``(parser, run)``: the ``argparse.ArgumentParser`` and the chosen command's
+        ``run(args) -> int`` (None without a command).
     """
     parser = _Parser(prog="python -m rinslib", description=DESCRIPTION)
     parser.add_argument("--debug", action="store_true",
@@ -153,17 +94,17 @@ def build_parser(command: str | None = None):
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND",
                                 title="commands")
     run = None
-    for name, (_, help_) in COMMANDS.items():
+    for name, help_ in COMMANDS.items():
         p = sub.add_parser(name, help=help_, description=help_)
         if name == command:
-            add, run = load_command(name)
-            add(p)
+            module = importlib.import_module(f"{__name__}.{name}")
+            module.add_arguments(p)
+            run = module.run
     return parser, run
 
 
 def _chosen(argv: list[str]) -> str | None:
-    """The command named in ``argv``: the first word that is not an option (the top-level
-    parser has no option taking a value), if it is a known command."""
+    """The first word of ``argv`` that is not an option, if it is a command."""
     for word in argv:
         if not word.startswith("-"):
             return word if word in COMMANDS else None
@@ -191,8 +132,8 @@ def main(argv=None) -> int:
     Parameters
     ----------
     argv : list of str, optional
-        The arguments after the program name (default ``sys.argv[1:]``, the program: then
-        a Ctrl-C with worker threads still running leaves through ``os._exit(130)``).
+        The arguments after the program name (default ``sys.argv[1:]``, the program: then a
+        Ctrl-C with worker threads still running leaves through ``os._exit(130)``).
 
     Returns
     -------
@@ -216,12 +157,13 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         return _interrupted(hard_exit)
     except ValueError as exc:
-        from .options import cli_message
+        from .inputs import named
+        from .output import cli_message
 
         if debug:
             import traceback
             traceback.print_exc()
-        print(f"error: {cli_message(str(exc))}", file=sys.stderr)
+        print(f"error: {cli_message(named(exc))}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader left (``... | head``): nothing more to say
         try:
@@ -234,7 +176,7 @@ def main(argv=None) -> int:
     except Exception as exc:  # a bug: one line unless --debug
         if debug:
             raise
-        from .options import cli_message
+        from .output import cli_message
 
         what = cli_message(str(exc))[:300]
         print(f"error: internal error ({type(exc).__name__}: {what}); rerun with --debug "

@@ -1,60 +1,49 @@
-"""Command ``design``: the constrained scheme search of :mod:`rinslib.design`.
+"""``design --positions N [constraints] [--objective NAME] [--json]``: the constrained scheme
+search (:func:`rinslib.studies.search.scheme_search`), e.g. ``design --positions 64 --moves 90
+--max-angle 180 --block 16 --json``. JSON: ``found`` (sequences meeting the constraints;
+``found_is`` ``exact`` or ``lower bound``), ``searched``, ``space``, ``seconds`` and ``best``
+(``{"sequence", "metrics"}``). Infeasible constraints are one line naming the constraint that
+fails (exit status 2).
 
-Example: ``python -m rinslib design --positions 64 --moves 90 --max-angle 180 --block 16
---json``. JSON: ``found`` (number of sequences meeting the constraints; ``found_is`` says
-``exact`` or ``lower bound``), ``searched`` (partial sequences generated), ``space`` (raw
-sequences within the bound), ``seconds``, ``best`` (a list of ``{"sequence", "metrics"}``).
-Infeasible constraints exit with status 2 and a message naming the constraint that fails.
-
-Navigation objectives (:mod:`rinslib.design.navigation`, :func:`rinslib.design.navsearch.
-nav_search`): ``--objective mean-residual-worst`` (the largest per-term cycle-mean residual,
-as equivalent tilt), ``mean-residual-rss`` (their root-sum-square, the case-b expectation),
-``schuler-periodic`` (the periodic part's 24 h Schuler excitation), each worst over the
-start stops (``--nav-start all``, default) or at stop 1 (``--nav-start 1``); ``nav-24h``
-ranks by ``mean-residual-rss`` and re-ranks the best ``--rerank`` by the exact 24 h linear
-model (case a with the worst sign pattern and case b, worst start). ``--timing
-rate,accel,dwell`` (deg/s, deg/s^2, s; default 10,10,60) sets the turntable timing of these
-objectives, ``--errors`` the sensor-error preset that sizes the terms. When the admissible
-set is too large to enumerate within the budget it is sampled (``--sample N`` draws,
-``--seed``; uniform over the chains of admissible blocks) and the JSON says so
-(``found_is: sampled``, ``sampled``). Each listed candidate has ``objectives`` (arcsec of
-equivalent tilt; the 24 h indicators in m, m/s, arcsec for the re-ranked ones).
-
-The work is bounded: the search is refused before each enumeration, join and chaining step
-whose estimate exceeds the budget (8 GiB, 1 h; :func:`rinslib.design.estimate_search`), or
-when the chaining would form more than ``--max-candidates`` candidate sequences; ``--force``
-runs anyway. ``--limit`` bounds what is returned (the ranked sequences), not the work:
-``found`` still counts every admissible sequence. A progress bar of the chaining is
-shown on stderr when it is a terminal (not with ``--quiet``).
+Navigation objectives: ``mean-residual-worst``, ``mean-residual-rss`` (each worst over the
+start stops with ``--nav-start all``, the default, or at stop 1), ``schuler-periodic`` and
+``nav-24h`` (``mean-residual-rss``, its best ``--rerank`` re-ranked by the exact 24 h linear
+model); ``--timing rate,accel,dwell`` (deg/s, deg/s^2, s; default 10,10,60) and ``--errors``
+(a sensor-error preset) size them. An admissible set too large to enumerate within the budget
+is sampled (``--sample N`` draws, ``--seed``; ``found_is: sampled``). The work is bounded: the
+search is refused before each step whose estimate exceeds the budget (8 GiB, 1 h), or when it
+would chain more than ``--max-candidates`` sequences; ``--force`` runs anyway. ``--limit``
+bounds what is returned, not the work.
 """
 from __future__ import annotations
 
-from .options import Progress, add_force, add_json, add_quiet, add_reading, check_choice, emit
+from ..validation import finite_number, nonnegative_integer, positive_integer
+from .inputs import renamed
+from .options import add_force, add_json, add_quiet, add_reading
+from .output import Progress, emit
 from .tables import format_table
-from ..validation import finite_number, positive_integer
 
-__all__ = ["PRESETS", "NAV_CHOICES", "add_arguments", "constraints_from_args", "parse_timing",
-           "run"]
-
-PRESETS = ("option3", "option5")
-"""The documented constraint sets of the reconstructed options (``--preset``)."""
 NAV_CHOICES = ("mean-residual-worst", "mean-residual-rss", "schuler-periodic", "nav-24h")
 """The navigation objectives of ``--objective`` (the others are the residual objectives)."""
+NAV_DEFAULTS = (("--timing", "timing", None), ("--sample", "sample", None),
+                ("--nav-start", "nav_start", "all"), ("--errors", "errors", "default"),
+                ("--rerank", "rerank", 5), ("--seed", "seed", 0))
+"""The options of the navigation objectives only, with their defaults."""
+TIMING = {"turntable rate (deg/s)": "--timing rate (deg/s)",
+          "turntable acceleration (deg/s^2)": "--timing accel (deg/s^2)",
+          "turntable dwell (s)": "--timing dwell (s)"}
+"""The turntable's input names -> the parts of ``--timing``."""
+_OPTION_WORDS = (("max_angle_deg", "--max-angle"), ("exclude_blocks_of", "--exclude"),
+                 ("block length", "--block"), ("move set", "--moves"),
+                 ("dwell_block", "--dwell-block"), ("max_run", "--max-run"),
+                 ("positions must", "--positions must"), ("odd_min", "--odd-min"),
+                 ("odd_max", "--odd-max"))
+"""Constraint parameter -> option, in the messages of :class:`rinslib.design.Constraints`."""
 
 
 def add_arguments(p) -> None:
-    """Add the options of ``design``.
-
-    Parameters
-    ----------
-    p : argparse.ArgumentParser
-        The command's parser.
-
-    Returns
-    -------
-    None
-    """
-    p.add_argument("--preset", choices=PRESETS,
+    """The options of ``design``."""
+    p.add_argument("--preset", choices=("option3", "option5"),
                    help="the documented constraint set of a reconstruction (other options "
                         "are ignored except --objective, --limit, --top, --json)")
     p.add_argument("--positions", type=int, help="number of positions (moves) per cycle")
@@ -115,25 +104,12 @@ def add_arguments(p) -> None:
     add_json(p)
 
 
-def constraints_from_args(args):
-    """The :class:`rinslib.design.Constraints` of the parsed options.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options of :func:`add_arguments`.
-
-    Returns
-    -------
-    rinslib.design.Constraints
-        The ``--preset`` constraint set, or the one built from the options (angles in
-        deg, as the option); ``ValueError`` without ``--positions`` or with contradictory
-        odd-symmetry bounds.
-    """
-    from ..design import OPTION3, OPTION5, Constraints
+def _constraints(args):
+    """The :class:`rinslib.design.Constraints` of the options (``--preset`` or built)."""
+    from ..studies.search import constraints
 
     if args.preset:
-        return {"option3": OPTION3, "option5": OPTION5}[args.preset]
+        return constraints(args.preset)
     if args.positions is None:
         raise ValueError("--positions is required (or use --preset)")
     odd_min, odd_max = args.odd_min, args.odd_max
@@ -143,115 +119,25 @@ def constraints_from_args(args):
             raise ValueError("contradictory constraints: --odd with a different --odd-min or "
                              "--odd-max")
         odd_min = odd_max = args.odd
-    return Constraints(
-        positions=args.positions, moves=args.moves, reading=args.reading,
-        max_angle_deg=args.max_angle, closed=not args.no_closed, block=args.block,
-        block_cancels=args.block_cancels,
-        block_offset=0 if args.block_offset == "0" else "any", dwell_block=args.dwell_block,
-        cycle_cancels=not args.no_cycle_cancel, distinct_stops=args.distinct_stops,
-        max_run=args.max_run, reciprocating=args.reciprocating, no_reversal=args.no_reversal,
-        odd_min=odd_min, odd_max=odd_max, odd_cross_axis_only=args.cross_axis,
-        exclude_blocks_of=tuple(args.exclude))
-
-
-_OPTION_WORDS = (("max_angle_deg", "--max-angle"), ("exclude_blocks_of", "--exclude"),
-                 ("block length", "--block"), ("move set", "--moves"),
-                 ("dwell_block", "--dwell-block"), ("max_run", "--max-run"),
-                 ("positions must", "--positions must"), ("odd_min", "--odd-min"),
-                 ("odd_max", "--odd-max"))
-"""Constraint parameter -> option, in the messages of :class:`rinslib.design.Constraints`."""
-
-
-def _option_words(message: str) -> str:
-    for lib, cli in _OPTION_WORDS:
-        message = message.replace(lib, cli)
-    return message
-
-
-def run(args) -> int:
-    """Run the search and print the best schemes.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options of :func:`add_arguments`.
-
-    Returns
-    -------
-    int
-        Exit status 0; bad input and infeasible constraints raise ``ValueError`` (the
-        message names the constraint that fails).
-    """
-    from ..design import OBJECTIVES, Infeasible, search
-
-    check_choice(args.objective, sorted(OBJECTIVES) + list(NAV_CHOICES), "--objective")
-    nav = args.objective in NAV_CHOICES
-    if not nav:
-        for opt, val, default in (("--timing", args.timing, None), ("--sample", args.sample, None),
-                                  ("--nav-start", args.nav_start, "all"),
-                                  ("--errors", args.errors, "default"),
-                                  ("--rerank", args.rerank, 5), ("--seed", args.seed, 0)):
-            if val != default:
-                raise ValueError(f"{opt} applies to the navigation objectives only "
-                                 f"({', '.join(NAV_CHOICES)}), not to --objective "
-                                 f"{args.objective}")
-    positive_integer(args.top, "--top")
-    positive_integer(args.limit, "--limit")
-    if args.max_candidates is not None:
-        positive_integer(args.max_candidates, "--max-candidates")
-    finite_number(args.max_angle, "--max-angle")
-    for opt in ("positions", "block", "dwell_block", "max_run"):
-        if getattr(args, opt) is not None:
-            positive_integer(getattr(args, opt), "--" + opt.replace("_", "-"))
-    for opt in ("odd", "odd_min", "odd_max"):
-        if getattr(args, opt) is not None:
-            from ..validation import nonnegative_integer
-            nonnegative_integer(getattr(args, opt), "--" + opt.replace("_", "-"))
     try:
-        cons = constraints_from_args(args)
+        return constraints(
+            positions=args.positions, moves=args.moves, reading=args.reading,
+            max_angle_deg=args.max_angle, closed=not args.no_closed, block=args.block,
+            block_cancels=args.block_cancels,
+            block_offset=0 if args.block_offset == "0" else "any", dwell_block=args.dwell_block,
+            cycle_cancels=not args.no_cycle_cancel, distinct_stops=args.distinct_stops,
+            max_run=args.max_run, reciprocating=args.reciprocating, no_reversal=args.no_reversal,
+            odd_min=odd_min, odd_max=odd_max, odd_cross_axis_only=args.cross_axis,
+            exclude_blocks_of=tuple(args.exclude))
     except ValueError as exc:
-        raise ValueError(_option_words(str(exc))) from None
-    if nav:
-        return _run_nav(args, cons)
-    with Progress(args, unit="block", desc="design") as bar:
-        def progress(info):
-            bar.to(info["done"], info["total"], f"{info['candidates']} candidates")
-        try:
-            res = search(cons, objective=args.objective, limit=args.limit,
-                         max_candidates=args.max_candidates, force=args.force,
-                         progress=progress if bar.active else None)
-        except Infeasible as exc:
-            raise ValueError(str(exc)) from None
-    out = res.to_json(args.top)
-    lines = [f"constraints: {out['constraints']}",
-             f"found {out['found']} ({out['found_is']}) of a raw space of {out['space']} "
-             f"sequences; {out['searched']} partial sequences generated; "
-             f"{out['seconds']:.2f} s",
-             f"objective {args.objective}: {OBJECTIVES[args.objective]}"]
-    keys = [f"{s}_drift_{a}" for s in ("max", "mean") for a in "xyz"]
-    lines.append(format_table(
-        [[k, *(b["metrics"][key] for key in keys), b["sequence"]]
-         for k, b in enumerate(out["best"], start=1)],
-        ["rank", *(key.replace("_drift_", " drift ") for key in keys), "sequence"],
-        ["count"] + ["norm"] * len(keys) + [None]))
-    emit(out, args.json, "\n".join(lines))
-    return 0
+        message = str(exc)
+        for lib, cli in _OPTION_WORDS:
+            message = message.replace(lib, cli)
+        raise ValueError(message) from None
 
 
-def parse_timing(text: str | None):
-    """The turntable of ``--timing rate,accel,dwell``.
-
-    Parameters
-    ----------
-    text : str or None
-        ``"rate,accel,dwell"`` in deg/s, deg/s^2 and s; ``None`` gives the default
-        turntable (10 deg/s, 10 deg/s^2, 60 s).
-
-    Returns
-    -------
-    rinslib.turntable.Turntable
-        In SI (rad/s, rad/s^2, s); ``ValueError`` naming ``--timing`` for anything else.
-    """
+def _timing(text: str | None):
+    """The turntable of ``--timing rate,accel,dwell`` (deg/s, deg/s^2, s), default if None."""
     from ..turntable import Turntable
 
     if text is None:
@@ -263,54 +149,83 @@ def parse_timing(text: str | None):
         rate, accel, dwell = (float(t) for t in parts)
     except ValueError:
         raise ValueError(f"--timing must be three numbers rate,accel,dwell, got {text!r}") from None
-    finite_number(rate, "--timing rate (deg/s)")
-    finite_number(accel, "--timing accel (deg/s^2)")
-    finite_number(dwell, "--timing dwell (s)")
-    if rate <= 0 or accel <= 0 or dwell < 0:
-        raise ValueError(f"--timing needs rate > 0 deg/s, accel > 0 deg/s^2 and dwell >= 0 s, "
-                         f"got {text!r}")
-    return Turntable.from_degrees(rate, accel, dwell)
+    with renamed(TIMING):
+        return Turntable.from_degrees(rate, accel, dwell)
 
 
-_NAV_NAMES = {"mean-residual-worst": "mean_residual_worst", "mean-residual-rss":
-              "mean_residual_rss", "schuler-periodic": "schuler_periodic", "nav-24h": "nav_24h"}
+def _checked(args, nav: bool) -> None:
+    """The checks of the counts and bounds (the constraints check the rest)."""
+    if not nav:
+        for opt, name, default in NAV_DEFAULTS:
+            if getattr(args, name) != default:
+                raise ValueError(f"{opt} applies to the navigation objectives only "
+                                 f"({', '.join(NAV_CHOICES)}), not to --objective "
+                                 f"{args.objective}")
+    positive_integer(args.top, "--top")
+    positive_integer(args.limit, "--limit")
+    finite_number(args.max_angle, "--max-angle")
+    for name in ("max_candidates", "positions", "block", "dwell_block", "max_run", "sample"):
+        if getattr(args, name) is not None:
+            positive_integer(getattr(args, name), "--" + name.replace("_", "-"))
+    for name in ("odd", "odd_min", "odd_max", "rerank", "seed"):
+        if getattr(args, name) is not None:
+            nonnegative_integer(getattr(args, name), "--" + name.replace("_", "-"))
 
 
-def _run_nav(args, cons) -> int:
-    """The navigation-objective search (``--objective`` in :data:`NAV_CHOICES`)."""
-    from ..design import Infeasible
-    from ..design.navsearch import nav_search
-    from ..sensors import PRESETS as SENSOR_PRESETS
+def run(args) -> int:
+    """Run the search and print the best schemes."""
+    from ..sensors import PRESETS
+    from ..studies.search import residual_objectives, scheme_search
 
-    tt = parse_timing(args.timing)
-    check_choice(args.errors, sorted(SENSOR_PRESETS), "--errors")
-    from ..validation import nonnegative_integer
-    nonnegative_integer(args.rerank, "--rerank")
-    nonnegative_integer(args.seed, "--seed")
-    if args.sample is not None:
-        positive_integer(args.sample, "--sample")
-    obj = _NAV_NAMES[args.objective]
-    if args.nav_start == "all" and obj in ("mean_residual_worst", "mean_residual_rss"):
-        obj += "_starts"
-    try:
-        res = nav_search(cons, obj, tt, args.errors, rerank=args.rerank,
-                         sample="auto" if args.sample is None else args.sample,
-                         seed=args.seed, max_candidates=args.max_candidates, force=args.force)
-    except Infeasible as exc:
-        raise ValueError(str(exc)) from None
+    objectives = residual_objectives()
+    if args.objective not in objectives and args.objective not in NAV_CHOICES:
+        raise ValueError(f"--objective must be one of "
+                         f"{', '.join(sorted(objectives) + list(NAV_CHOICES))}; got "
+                         f"{args.objective!r}")
+    nav = args.objective in NAV_CHOICES
+    _checked(args, nav)
+    cons = _constraints(args)
+    if nav:
+        turntable = _timing(args.timing)
+        if args.errors not in PRESETS:
+            raise ValueError(f"--errors must be one of {', '.join(sorted(PRESETS))}; got "
+                             f"{args.errors!r}")
+    with Progress(args, unit="block", desc="design") as bar:
+        def progress(info):
+            bar.to(info["done"], info["total"], f"{info['candidates']} candidates")
+        res, objective = scheme_search(
+            cons, args.objective.replace("-", "_"), limit=args.limit,
+            max_candidates=args.max_candidates, force=args.force,
+            progress=progress if bar.active and not nav else None,
+            **(dict(turntable=turntable, errors=args.errors, rerank=args.rerank,
+                    sample=args.sample, seed=args.seed, every_start=args.nav_start == "all")
+               if nav else {}))
     out = res.to_json(args.top)
-    lines = [f"constraints: {out['constraints']}",
-             f"evaluated {out['found']} admissible sequences ({out['found_is']}"
-             + (f": {out['sampled']['draws']} draws, seed {out['sampled']['seed']}, of "
-                f"{out['sampled']['chains']} chains" if out["sampled"] else "")
-             + f"); {out['seconds']:.2f} s",
-             f"objective {obj} (arcsec of equivalent tilt; timing {out['timing']})"]
-    keys = ["mean_residual_worst", "mean_residual_worst_starts", "mean_residual_rss",
-            "mean_residual_rss_starts", "schuler_periodic"]
-    rows = [[k, *(b["objectives"][key] for key in keys), b["objectives"].get("nav_24h_m"),
-             b["sequence"]] for k, b in enumerate(out["best"], start=1)]
-    lines.append(format_table(rows, ["rank", "worst", "worst (starts)", "rss", "rss (starts)",
-                                     "Schuler", "24 h m", "sequence"],
-                              ["count"] + ["arcsec"] * 5 + ["m", None]))
-    emit(out, args.json, "\n".join(lines))
+    head = [f"constraints: {out['constraints']}"]
+    if not nav:
+        head += [f"found {out['found']} ({out['found_is']}) of a raw space of {out['space']} "
+                 f"sequences; {out['searched']} partial sequences generated; "
+                 f"{out['seconds']:.2f} s",
+                 f"objective {args.objective}: {objectives[args.objective]}"]
+        keys = [f"{s}_drift_{a}" for s in ("max", "mean") for a in "xyz"]
+        table = format_table(
+            [[k, *(b["metrics"][key] for key in keys), b["sequence"]]
+             for k, b in enumerate(out["best"], start=1)],
+            ["rank", *(key.replace("_drift_", " drift ") for key in keys), "sequence"],
+            ["count"] + ["norm"] * len(keys) + [None])
+    else:
+        sampled = out["sampled"]
+        head += [f"evaluated {out['found']} admissible sequences ({out['found_is']}"
+                 + (f": {sampled['draws']} draws, seed {sampled['seed']}, of "
+                    f"{sampled['chains']} chains" if sampled else "")
+                 + f"); {out['seconds']:.2f} s",
+                 f"objective {objective} (arcsec of equivalent tilt; timing {out['timing']})"]
+        keys = ["mean_residual_worst", "mean_residual_worst_starts", "mean_residual_rss",
+                "mean_residual_rss_starts", "schuler_periodic"]
+        table = format_table(
+            [[k, *(b["objectives"][key] for key in keys), b["objectives"].get("nav_24h_m"),
+              b["sequence"]] for k, b in enumerate(out["best"], start=1)],
+            ["rank", "worst", "worst (starts)", "rss", "rss (starts)", "Schuler", "24 h m",
+             "sequence"], ["count"] + ["arcsec"] * 5 + ["m", None])
+    emit(out, args.json, "\n".join(head + [table]))
     return 0

@@ -1,53 +1,29 @@
-"""Command ``schemes``: the scheme catalogue and its properties.
-
-``python -m rinslib schemes [--scheme S ...] [--reading base|imu|gimbal] [--json]`` prints
-one row per scheme (:func:`rinslib.properties.scheme_properties`): positions, maximum
-cumulative listed angle per axis (deg), closure, compensation period, odd-symmetry count
-and provenance status. The JSON is the list of those records (``closed`` is one of them); a
-non-closed scheme also gets a one-line warning on stderr.
+"""``schemes [--scheme S ...] [--reading R] [--json]``: one row per scheme (the catalogue by
+default) with its properties (:func:`rinslib.properties.scheme_properties`): positions,
+maximum cumulative listed angle per axis (deg), closure, compensation period, odd-symmetry
+count and provenance status; the JSON is the list of those records. A non-closed scheme also
+gets a one-line warning on stderr.
 """
 from __future__ import annotations
 
-from .options import add_json, add_scheme, emit
+from .inputs import scheme_of
+from .options import add_json, add_scheme
+from .output import emit
 from .tables import format_table
-
-__all__ = ["add_arguments", "run"]
 
 
 def add_arguments(p) -> None:
-    """Add the options of ``schemes``.
-
-    Parameters
-    ----------
-    p : argparse.ArgumentParser
-        The command's parser.
-
-    Returns
-    -------
-    None
-    """
+    """The options of ``schemes``."""
     add_json(p, "print a JSON list")
     add_scheme(p, required=False, repeatable=True)
 
 
 def run(args) -> int:
-    """Print the catalogue, or the ``--scheme`` schemes.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options of :func:`add_arguments`.
-
-    Returns
-    -------
-    int
-        Exit status 0 (bad input raises ``ValueError``).
-    """
+    """Print the catalogue, or the ``--scheme`` schemes."""
     from ..catalogue import catalogue
-    from .options import scheme_from_args
     from ..properties import scheme_properties
 
-    schemes = ([scheme_from_args(s, args.reading) for s in args.scheme] if args.scheme
+    schemes = ([scheme_of(s, args.reading) for s in args.scheme] if args.scheme
                else list(catalogue().values()))
     rows = [scheme_properties(s) for s in schemes]
     open_ = [r["name"] for r in rows if r["closed"] is False]

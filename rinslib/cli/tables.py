@@ -11,9 +11,6 @@ from __future__ import annotations
 import math
 import numbers
 
-__all__ = ["GAP", "FORMATS", "INDICATOR_UNITS", "cell", "format_number", "format_table",
-           "variant_label"]
-
 GAP = 2
 """Spaces between two columns (at least)."""
 
@@ -45,15 +42,7 @@ LARGE = 1e7
 
 
 class cell:
-    """A table cell with its own unit (overrides the column's unit).
-
-    Parameters
-    ----------
-    value : object
-        The number (or text, with ``unit=None``).
-    unit : str or None
-        A key of :data:`FORMATS`, or None for text.
-    """
+    """A table cell with its own unit (a key of :data:`FORMATS`, or None for text)."""
 
     def __init__(self, value, unit):
         self.value = value
@@ -61,21 +50,7 @@ class cell:
 
 
 def format_number(value, unit: str) -> str:
-    """``value`` in the format of ``unit`` (:data:`FORMATS`).
-
-    Parameters
-    ----------
-    value : float or int
-        The number.
-    unit : str
-        A key of :data:`FORMATS`.
-
-    Returns
-    -------
-    str
-        The fixed format of the unit, or ``{:.3e}`` for huge (``>= 1e7``) and, for the units
-        that allow it, tiny values; ``nan``/``inf``/``-inf`` as such.
-    """
+    """``value`` in the format of ``unit`` (:data:`FORMATS`; ``{:.3e}`` for huge and tiny)."""
     if unit not in FORMATS:
         raise KeyError(f"no number format for unit {unit!r}; known: {', '.join(FORMATS)}")
     decimals, tiny_sci = FORMATS[unit]
@@ -103,29 +78,12 @@ def _render(value, unit) -> tuple[str, bool]:
 
 
 def format_table(rows, columns, units=None, indent: str = "") -> str:
-    """A plain-text table: one header line, one line per row, aligned columns.
+    """A plain-text table: a header line and one line per row, columns aligned.
 
-    Parameters
-    ----------
-    rows : iterable of sequence
-        The rows, each with one value per column: a number (formatted by its unit), a
-        string (text; runs of whitespace become one space, an empty text ``-``), None (a
-        missing value, ``-``), or a :class:`cell` with its own unit.
-    columns : sequence of str
-        The headers (whitespace runs become one space).
-    units : sequence of (str or None), optional
-        One unit per column (a key of :data:`FORMATS`, or None for a text column); default
-        all text.
-    indent : str
-        Prefix of every line.
-
-    Returns
-    -------
-    str
-        The lines joined by newlines (no trailing newline). Numbers are right-aligned, text
-        left-aligned (a header follows its column), with at least :data:`GAP` spaces
-        between two columns, so that every line splits on runs of two spaces into the
-        same number of fields as the header.
+    A row holds one value per column: a number (formatted by its column's unit), a string, None
+    (``-``) or a :class:`cell`; numbers right-aligned, text left-aligned, at least :data:`GAP`
+    spaces between columns, so that every line splits on runs of two spaces into the same
+    number of fields as the header.
     """
     columns = [" ".join(str(c).split()) or "-" for c in columns]
     units = list(units) if units is not None else [None] * len(columns)
@@ -153,19 +111,7 @@ def format_table(rows, columns, units=None, indent: str = "") -> str:
 
 
 def variant_label(record: dict) -> str:
-    """The start position and axis assignment of a record, for a table's title line.
-
-    Parameters
-    ----------
-    record : dict
-        A command's record, with the optional ``start`` and ``inner_axis`` fields
-        (:func:`rinslib.cli.options.scheme_fields`).
-
-    Returns
-    -------
-    str
-        ``", start K"`` and/or ``", inner axis x"`` for the fields present, else ``""``.
-    """
+    """``", start K"`` and/or ``", inner axis x"`` for the fields a record has, else ``""``."""
     return "".join(f", {label} {record[key]}"
                    for key, label in (("start", "start"), ("inner_axis", "inner axis"))
                    if key in record)
