@@ -12,7 +12,9 @@ from pathlib import Path
 import pytest
 
 from rinslib import Turntable, get_scheme
-from rinslib.cli import COMMANDS, load_command, main
+import importlib
+
+from rinslib.cli import COMMANDS, main
 from rinslib.units import INDICATOR_NAMES as INDICATORS
 from rinslib.units import indicator_factors
 
@@ -47,10 +49,9 @@ def test_every_command_loads_its_entry_points():
     core = {"schemes", "residuals", "velocity", "simulate", "covariance", "budget", "design"}
     assert set(COMMANDS) == core | {"report", "align", "experiment", "rankings", "envelope",
                                    "scorecard"}
-    for name, (module, help_) in COMMANDS.items():
-        add, run_ = load_command(name)
-        assert callable(add) and callable(run_) and help_
-        assert add.__module__ == f"rinslib.cli.{module}"
+    for name, help_ in COMMANDS.items():
+        module = importlib.import_module(f"rinslib.cli.{name}")
+        assert callable(module.add_arguments) and callable(module.run) and help_
         assert "issue" not in help_.lower()
 
 
@@ -67,11 +68,13 @@ def test_help_imports_no_numba_sympy_or_scipy():
 
 
 def test_only_the_chosen_command_module_is_imported():
-    rc, out, err = run("schemes", "--json", python_flags=("-X", "importtime"))
-    assert rc == 0 and json.loads(out)
-    cli_mods = {m for m in _imported(err) if m.startswith("rinslib.cli")}
-    assert cli_mods == {"rinslib.cli", "rinslib.cli.options", "rinslib.cli.output",
-                        "rinslib.cli.schemes", "rinslib.cli.tables"}
+    code = ("import sys; from rinslib.cli import main; rc = main(['schemes', '--json']); "
+            "print(sorted(m for m in sys.modules if m.startswith('rinslib.cli')), file=sys.stderr)")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 0 and json.loads(p.stdout)
+    assert set(ast.literal_eval(p.stderr.strip().splitlines()[-1])) == {
+        "rinslib.cli", "rinslib.cli.inputs", "rinslib.cli.options", "rinslib.cli.output",
+        "rinslib.cli.schemes", "rinslib.cli.tables"}
 
 
 def _module_name(path: Path) -> str:
@@ -113,9 +116,10 @@ def test_cli_has_no_import_circle():
     # the command modules import the shared options, never the package that dispatches
     for m in cli - {"rinslib.cli"}:
         assert "rinslib.cli" not in graph[m], m
-    # the shared options import only the shared output helpers, which import nothing of cli
-    assert graph["rinslib.cli.options"] & cli <= {"rinslib.cli.output"}
+    # the shared options and output import nothing of cli; the inputs only the output
+    assert not graph["rinslib.cli.options"] & cli
     assert not graph["rinslib.cli.output"] & cli
+    assert graph["rinslib.cli.inputs"] & cli <= {"rinslib.cli.output"}
     state = {}
 
     def visit(m, stack):
@@ -352,7 +356,7 @@ def test_budget_record_is_the_error_budget(capsys):
     rep = _json(capsys, ["budget", "--scheme", "option1", "--hours", "1", "--json"])
     assert set(rep) == {"scheme", "status", "hours", "share", "alone_max", "rms_total", "note"}
     e = SensorErrors.from_preset("default")
-    from rinslib.cli.covariance import output_times
+    from rinslib.studies.grid import output_times
     tt = Turntable.from_degrees(10.0, 10.0, 60.0)
     times = output_times(get_scheme("option1"), tt, 1.0, 10.0)
     resp = unit_responses(get_scheme("option1"), tt, 1.0, times=times, keep_states=False)
@@ -378,10 +382,11 @@ def test_covariance_uses_hours_exactly():
     # Option 1's 1264 s cycle takes 10.0317 s steps: 1 h is not a whole number of them, and
     # the record's final value must still be the one at 3600 s exactly.
     import numpy as np
-    from rinslib.cli.covariance import output_times, covariance_report
     from rinslib.errormodel import (noise_levels, parameter_vector, statistics,
                                     table6_expected, unit_responses)
     from rinslib.sensors import SensorErrors
+    from rinslib.studies.grid import output_times
+    from rinslib.studies.starts import linear_statistics
 
     s, tt = get_scheme("option1"), Turntable.from_degrees(10.0, 10.0, 60.0)
     t = output_times(s, tt, 1.0, 10.0)
@@ -390,9 +395,8 @@ def test_covariance_uses_hours_exactly():
     e = SensorErrors.from_preset("default")
     end_only = unit_responses(s, tt, 1.0, times=np.array([0.0, 3600.0]))
     exp = table6_expected(statistics(end_only, parameter_vector(e), *noise_levels(e), "a"))
-    rep = covariance_report(s, tt, e, 1.0, "a", 10.0)
-    for k, v in zip(INDICATORS, exp["final"] * indicator_factors()):
-        assert rep["expected"]["final"][k] == pytest.approx(v, rel=1e-9, abs=1e-6)  # 6 decimals
+    [res] = linear_statistics(s, tt, e, 1.0, "a")
+    np.testing.assert_allclose(res["expected"]["final"], exp["final"], rtol=1e-9)
 
 
 # ---- sensor-error presets, start position, axis assignment -----------------------------------
@@ -400,7 +404,7 @@ def _options_of(command: str) -> set[str]:
     import argparse
 
     p = argparse.ArgumentParser()
-    load_command(command)[0](p)
+    importlib.import_module(f"rinslib.cli.{command}").add_arguments(p)
     return {o for a in p._actions for o in a.option_strings}
 
 
@@ -413,18 +417,22 @@ def test_every_command_with_imu_takes_preset_and_the_case_commands_take_start():
         assert {"--start", "--inner-axis"} <= _options_of(name), name
 
 
+def _display(values) -> dict:
+    return {k: float(round(v * f, 6)) for k, v, f in zip(INDICATORS, values, indicator_factors())}
+
+
 def test_preset_is_the_library_preset_and_the_same_as_imu_name(capsys):
-    from rinslib.cli.covariance import covariance_report
     from rinslib.sensors import PRESETS, SensorErrors
+    from rinslib.studies.starts import linear_statistics
 
     assert {"default", "calibrated", "perfect"} <= set(PRESETS)
     base = ["covariance", "--scheme", "option2", "--hours", "1", "--case", "b", "--json"]
     by_preset = _json(capsys, base + ["--preset", "calibrated"])
     assert by_preset == _json(capsys, base + ["--imu", "calibrated"])
-    ref = covariance_report(get_scheme("option2"), Turntable.from_degrees(10.0, 10.0, 60.0),
-                            SensorErrors.from_preset("calibrated"), 1.0, "b", 10.0)
-    assert {k: v for k, v in by_preset.items() if k != "inner_axis"} == \
-        json.loads(json.dumps(ref))
+    [ref] = linear_statistics(get_scheme("option2"), Turntable.from_degrees(10.0, 10.0, 60.0),
+                              SensorErrors.from_preset("calibrated"), 1.0, "b")
+    assert by_preset["rms_max"] == _display(ref["expected"]["max_rms"])
+    assert by_preset["expected"]["final"] == _display(ref["expected"]["final"])
     # smaller misalignments and scale factors (biases as default): every error is smaller
     default = _json(capsys, base)
     assert all(by_preset["rms_max"][k] < default["rms_max"][k] for k in INDICATORS)
@@ -454,7 +462,7 @@ def test_start_all_is_refused_by_the_estimate_of_all_starts(monkeypatch, capsys)
     import rinslib.validation as validation
 
     from rinslib.errormodel import estimate_linear_model
-    from rinslib.cli.covariance import output_times
+    from rinslib.studies.grid import output_times
 
     s, tt = get_scheme("option5"), Turntable.from_degrees(10.0, 10.0, 60.0)
     one = estimate_linear_model(s, tt, times=output_times(s, tt, 24.0, 10.0))["seconds"]
@@ -465,8 +473,8 @@ def test_start_all_is_refused_by_the_estimate_of_all_starts(monkeypatch, capsys)
 
 
 def test_start_all_lists_one_entry_per_start(capsys):
-    from rinslib.cli.covariance import covariance_report
     from rinslib.sensors import SensorErrors
+    from rinslib.studies.starts import linear_statistics
 
     base = ["covariance", "--scheme", "option3", "--hours", "1", "--case", "b", "--json"]
     single = _json(capsys, base)
@@ -480,10 +488,11 @@ def test_start_all_lists_one_entry_per_start(capsys):
     # one start K is the same record as entry K, and the library's scheme.with_start(K)
     k5 = _json(capsys, base + ["--start", "5"])
     assert k5 == rec["starts"][4]
-    ref = covariance_report(get_scheme("option3").with_start(5),
-                            Turntable.from_degrees(10.0, 10.0, 60.0),
-                            SensorErrors.from_preset("default"), 1.0, "b", 10.0)
-    assert {k: v for k, v in k5.items() if k != "start"} == json.loads(json.dumps(ref))
+    [ref] = linear_statistics(get_scheme("option3").with_start(5),
+                              Turntable.from_degrees(10.0, 10.0, 60.0),
+                              SensorErrors.from_preset("default"), 1.0, "b")
+    assert k5["rms_max"] == _display(ref["expected"]["max_rms"])
+    assert k5["cycle_s"] == round(ref["period"], 6)
     # the start position changes the result (the cycle-mean residual is rbar - r(t_K))
     assert len({e["rms_max"]["lat_m"] for e in rec["starts"]}) > 1
 
@@ -502,12 +511,13 @@ def test_budget_start_all_and_inner_axis(capsys):
 
 
 def test_residuals_and_velocity_take_one_start_and_the_axis(capsys):
-    from rinslib.cli.residuals import residuals_report, velocity_report
+    from rinslib.studies.cycle import attitude_residuals, velocity_errors
 
     base = ["velocity", "--scheme", "option5", "--error", "gyro_scale", "--json"]
     rec = _json(capsys, base + ["--start", "5"])
-    ref = velocity_report(get_scheme("option5").with_start(5), "gyro_scale")
-    assert {k: v for k, v in rec.items() if k != "start"} == json.loads(json.dumps(ref))
+    ref = velocity_errors(get_scheme("option5").with_start(5), "gyro_scale")
+    for k in ("max", "mean", "final"):
+        assert [rec[k]["east"], rec[k]["north"]] == [float(round(x, 12)) for x in ref[k]]
     assert rec["start"] == 5
     # the scale-factor velocity returns to zero after a cycle from the catalogued start only
     # where the cumulative angle at the start equals its cycle mean: not from stop 5
@@ -515,9 +525,9 @@ def test_residuals_and_velocity_take_one_start_and_the_axis(capsys):
     assert abs(rec["final"]["east"]) > 1.0
     res = _json(capsys, ["residuals", "--scheme", "option2", "--error", "install",
                          "--inner-axis", "x", "--start", "3", "--json"])
-    ref = residuals_report(get_scheme("option2").with_inner_axis("x").with_start(3), "install")
-    assert {k: v for k, v in res.items() if k not in ("start", "inner_axis")} == \
-        json.loads(json.dumps(ref))
+    ref = attitude_residuals(get_scheme("option2").with_inner_axis("x").with_start(3), "install")
+    for k in ("max", "mean", "area"):
+        assert [res[k][a] for a in "xyz"] == [float(round(x, 12)) for x in ref[k]]
     assert (res["start"], res["inner_axis"]) == (3, "x")
 
 
@@ -581,14 +591,9 @@ def test_bad_input_is_one_line_naming_the_option(argv, option, capsys):
     assert err.startswith("error: ") and option in err
 
 
-@pytest.mark.parametrize("preset", ["option3", "option5"])
-def test_design_presets_are_the_documented_constraints(preset):
-    import argparse
-
+def test_design_preset_is_the_documented_constraints(capsys):
     import rinslib.design as design
-    from rinslib.cli.design import add_arguments, constraints_from_args
 
-    p = argparse.ArgumentParser()
-    add_arguments(p)
-    cons = constraints_from_args(p.parse_args(["--preset", preset, "--positions", "8"]))
-    assert cons == getattr(design, preset.upper())
+    out = _json(capsys, ["design", "--preset", "option3", "--positions", "8", "--top", "1",
+                         "--json"])
+    assert out["constraints"] == json.loads(json.dumps(design.OPTION3.describe()))

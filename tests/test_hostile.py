@@ -508,7 +508,7 @@ def test_unexpected_error_one_line_and_debug(monkeypatch, capsys):
     def boom(args):
         raise RuntimeError("synthetic bug")
 
-    monkeypatch.setattr(residuals, "run_residuals", boom)
+    monkeypatch.setattr(residuals, "run", boom)
     rc, out, err = run_cli(["residuals", *S5, "--error", "drift"], capsys)
     assert rc == 1 and len(err) == 1 and "synthetic bug" in err[0] and "--debug" in err[0]
     with pytest.raises(RuntimeError, match="synthetic bug"):
@@ -521,7 +521,7 @@ def test_keyboard_interrupt_in_process(monkeypatch, capsys):
     def interrupted(args):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(residuals, "run_residuals", interrupted)
+    monkeypatch.setattr(residuals, "run", interrupted)
     rc, out, err = run_cli(["residuals", *S5, "--error", "drift"], capsys)
     assert rc == 130 and err == ["interrupted"] and not out
 

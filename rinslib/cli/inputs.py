@@ -20,6 +20,7 @@ from .output import check_out, short
 
 
 OPTIONS = {"turntable rate (deg/s)": "--rate-dps (turntable rate, deg/s)",
+           "turntable rate": "--rate-dps (turntable rate, in rad/s)",
            "turntable acceleration (deg/s^2)": "--accel-dps2 (turntable acceleration, deg/s^2)",
            "turntable dwell (s)": "--dwell-s (dwell per position, s)",
            "dt": "--dt", "hours": "--hours", "metric": "--metric", "source": "--error",

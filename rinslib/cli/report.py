@@ -32,14 +32,14 @@ def add_arguments(p) -> None:
 
 def run(args) -> int:
     """Build the report and write it to ``--out``."""
-    from .. import evaluate
+    import rinslib
     from ..report.scheme_report import option_evaluations, scheme_report_html
 
     inputs = build(args, hours_most=HOURS)
     s = inputs.scheme
     with inputs.blamed(), Progress(args, total=3, unit="stage", desc="report") as bar:
         bar.stage(f"evaluate {s.name}")
-        ev = evaluate(s, turntable=inputs.turntable, errors=inputs.errors, hours=inputs.hours,
+        ev = rinslib.evaluate(s, turntable=inputs.turntable, errors=inputs.errors, hours=inputs.hours,
                       force=inputs.force)
         bar.stage("evaluate options 1-5")
         options = option_evaluations(ev, force=inputs.force)
