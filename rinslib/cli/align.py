@@ -1,10 +1,13 @@
 """``align [--minutes 15] [--imu FILE | --preset NAME] [--scheme S] [--reading R] [--start K]
 [--inner-axis y|x] [--imu-rate 100] [--seed 0] [--force] [--json]``: the static alignment at a
 scheme's first stop (:func:`rinslib.studies.runs.first_stop_alignment`): analytic coarse
-alignment, then the zero-velocity Kalman filter designed for the magnitudes of the given
-errors, the turntable still at the start orientation of ``--scheme`` (default ``option5``;
-every catalogued scheme starts with p = b, so only ``--start`` and ``--inner-axis`` change
-it), at the assumed site (34.8 N, 113.6 E, 100 m), WGS-84.
+alignment, then the zero-velocity Kalman filter, the turntable still at the start orientation
+of ``--scheme`` (default ``option5``; every catalogued scheme starts with p = b, so only
+``--start`` and ``--inner-axis`` change it), at the assumed site (34.8 N, 113.6 E, 100 m),
+WGS-84. The filter is designed for the datasheet of the sensor class the user names (the
+preset of ``--preset`` or of ``--imu NAME``), else for the ``default`` preset's
+(:meth:`rinslib.alignment.AlignmentTuning.from_datasheet`), never for the errors of a
+``--imu`` file.
 
 The JSON: ``roll_arcsec``, ``pitch_arcsec``, ``yaw_arcsec`` (the errors after the
 alignment), ``minutes``, ``sigma_arcsec`` (the filter's 1-sigma), ``coarse_arcsec``,
@@ -46,16 +49,18 @@ def run(args) -> int:
 
     inputs = build(args, imu_rate_most="1e5", even_imu_rate=True, scheme=DEFAULT_SCHEME)
     s, rate = inputs.scheme, inputs.imu_rate
+    named = None if inputs.errors_name == "custom" else inputs.errors_name
     with inputs.blamed():
-        res, predicted = first_stop_alignment(s, inputs.errors, inputs.minutes, rate,
-                                              inputs.seed, inputs.force)
+        res, predicted, tuning = first_stop_alignment(s, inputs.errors, inputs.minutes, rate,
+                                                      inputs.seed, named, inputs.force)
     obj = {"scheme": s.name, "status": s.status, **res.to_dict(), "imu_rate_hz": rate,
            "predicted_arcsec": {n: float(v / ARCSEC)
                                 for n, v in zip(("roll", "pitch", "yaw"), predicted)},
            **inputs.scheme_fields()}
     title = (f"{s.name} ({s.status}): alignment {inputs.minutes:g} min at {rate:g} Hz "
-             f"(coarse {res.coarse_seconds:g} s, then the Kalman filter), "
-             f"{inputs.errors_option}, seed {inputs.seed}, {res.seconds:.2f} s")
+             f"(coarse {res.coarse_seconds:g} s, then the Kalman filter tuned for the "
+             f"{tuning.datasheet!r} datasheet), {inputs.errors_option}, seed {inputs.seed}, "
+             f"{res.seconds:.2f} s")
     rows = [[name, obj[f"{name}_arcsec"], obj["sigma_arcsec"][name], obj["coarse_arcsec"][name],
              obj["predicted_arcsec"][name]] for name in ("roll", "pitch", "yaw")]
     table = format_table(rows, ["error", "after alignment", "filter sigma", "after coarse",

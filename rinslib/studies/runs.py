@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from ..alignment import align, predicted_error
+from ..alignment import DEFAULT_DATASHEET, AlignmentTuning, align, predicted_error
 from ..experiment import rankings, run_experiment
 from ..montecarlo import METRICS, SimConfig, run_monte_carlo
 from ..sensor_presets import lab_turntable
@@ -34,12 +34,15 @@ def monte_carlo(scheme, turntable, errors, hours: float = 24.0, imu_rate: float 
 
 
 def first_stop_alignment(scheme, errors, minutes: float = 15.0, imu_rate: float = 100.0,
-                         seed: int = 0, force: bool = False):
-    """``(Alignment, predicted (3,) rad)``: :func:`rinslib.alignment.align` at the first stop
-    and the errors the run's equivalent biases leave (:func:`rinslib.alignment.predicted_error`)."""
-    res = align(scheme, errors, minutes=minutes, seed=seed, imu_rate=imu_rate, history=False,
-                force=force)
-    return res, predicted_error(scheme, res.errors)
+                         seed: int = 0, datasheet: str | None = None, force: bool = False):
+    """``(Alignment, predicted (3,) rad, tuning)``: :func:`rinslib.alignment.align` at the first
+    stop with the filter tuned for ``datasheet`` (a preset name; default
+    :data:`rinslib.alignment.DEFAULT_DATASHEET`), and the errors the run's equivalent biases
+    leave (:func:`rinslib.alignment.predicted_error`)."""
+    tuning = AlignmentTuning.from_datasheet(datasheet or DEFAULT_DATASHEET)
+    res = align(scheme, errors, minutes=minutes, seed=seed, imu_rate=imu_rate, tuning=tuning,
+                history=False, force=force)
+    return res, predicted_error(scheme, res.errors), tuning
 
 
 def laboratory(turntable):

@@ -1,7 +1,7 @@
 """The linear error model of one scheme at its own start or at each of several start positions.
 
 :func:`linear_statistics` gives the exact statistics of the paper's Table 6 indicators
-(:func:`rinslib.studies.analyse`), :func:`error_budget` the share of each sensor-error term
+(:func:`rinslib.studies.linear.analyse`), :func:`error_budget` the share of each sensor-error term
 (:func:`rinslib.errormodel.budget`). ``starts=None`` runs the scheme as it is; a tuple of
 positions K runs ``scheme.with_start(K)`` for each (the same trajectory shifted in time), after
 checking the estimate of all of them together against the budget. Both use the output grid of
@@ -12,7 +12,7 @@ from __future__ import annotations
 from ..errormodel import (budget, estimate_linear_model, noise_levels, parameter_vector,
                           unit_responses)
 from ..validation import check_budget
-from . import analyse
+from .linear import analyse
 from .grid import output_step, output_times
 
 __all__ = ["STAGES", "linear_statistics", "error_budget"]
