@@ -103,14 +103,14 @@ def test_the_default_filter_is_the_default_datasheets_whatever_the_errors():
 
 
 def test_the_alignment_study_uses_the_named_datasheet_or_the_default():
-    from rinslib.studies.alignment import static_alignment
+    from rinslib.studies.runs import first_stop_alignment
 
     s, errors = get_scheme("option5"), SensorErrors(accel_bias=[0.0, B, 0.0])
-    st = static_alignment(s, errors, minutes=2.0)
-    assert st.alignment.tuning == AlignmentTuning.from_datasheet("default")
-    np.testing.assert_allclose(st.predicted, [0.0, B / G, 0.0], atol=1e-9 * B / G)
-    lab = static_alignment(s, errors, "lab", minutes=2.0)
-    assert lab.alignment.tuning == AlignmentTuning.from_datasheet("lab")
+    res, predicted, tuning = first_stop_alignment(s, errors, minutes=2.0)
+    assert res.tuning == tuning == AlignmentTuning.from_datasheet("default")
+    np.testing.assert_allclose(predicted, [0.0, B / G, 0.0], atol=1e-9 * B / G)
+    lab = first_stop_alignment(s, errors, minutes=2.0, datasheet="lab")[0]
+    assert lab.tuning == AlignmentTuning.from_datasheet("lab")
 
 
 def test_a_filter_told_the_gyros_are_perfect_separates_the_tilt():

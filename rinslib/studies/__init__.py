@@ -15,7 +15,13 @@ catalogue    the catalogue's tables (orientations, readings, properties), claims
 simulation   studies on Monte Carlo results: summaries, paired reductions, claim 6
 design       the scheme-search studies of the design chapter
 census       the reconstruction families and the evidence of the axis and period statements
-alignment    the static alignment, its filter designed from a datasheet
+grid         the output grid of the linear model (a given step used exactly, the run to its end)
+starts       the linear model of one scheme at its own start or every start (statistics, budget)
+cycle        one cycle of one scheme: attitude residuals and velocity errors at unit rate
+runs         simulated runs: the Monte Carlo of one case, the first-stop alignment, the emulated
+             experiment and its rankings
+search       the constrained scheme search, by a residual or a navigation objective
+envelopes    the envelope of one option (or all five) and the shares of claim 6
 navigation_design
              designing for the navigation error: searches by the cycle-mean residual, the
              designed schemes against Options 1-5 and the model's agreement, start stops
