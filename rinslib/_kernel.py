@@ -38,6 +38,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .terms import KERNEL_BLOCKS
+
 __all__ = ["navigate_lanes", "splitmix_normals", "measured_lane", "LANES", "N_PAR"]
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
@@ -57,9 +59,29 @@ _B8 = np.uint64(0x00FF00FF00FF00FF)
 _B16 = np.uint64(0x0000FFFF0000FFFF)
 _S8 = np.uint64(8)
 _BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of 4 bytes
-N_PAR = 32
+# The per-lane parameter block ``par`` (rows per block, in order): the layout of
+# rinslib.terms.KERNEL_BLOCKS, written out here so that a change of the table fails at
+# import until this module (and so numba's cache of it) follows.
+_BLOCKS = (("gyro_matrix", 9), ("gyro_bias", 3), ("accel_matrix", 9), ("accel_bias", 3),
+           ("arw", 1), ("vrw", 1), ("gyro_gm", 3), ("accel_gm", 3))
+if _BLOCKS != tuple((name, n) for name, n, _ in KERNEL_BLOCKS):
+    raise ImportError("rinslib._kernel: the parameter rows differ from rinslib.terms."
+                      "KERNEL_BLOCKS; update the kernel's injection for the new layout")
+_P_GM, _P_GB, _P_AM, _P_AB, _P_ARW, _P_VRW, _P_GGM, _P_AGM = np.cumsum(
+    [0] + [n for _, n in _BLOCKS[:-1]]).tolist()
+N_PAR = _P_AGM + 3
 """Rows of the per-lane parameter block of :func:`navigate_lanes`."""
-_NST = 57  # rows of the per-lane state block (see navigate_lanes)
+# rows of the per-lane state block ST of navigate_lanes (its comment): 0-11 the navigation
+# state, then par rows up to the Gauss-Markov block, 1/cos L, the Gauss-Markov rows, the
+# second sample's bias increments and the Gauss-Markov states
+_S_GM, _S_GB1, _S_AM, _S_AB1, _S_ARW, _S_VRW = (12 + r for r in (_P_GM, _P_GB, _P_AM, _P_AB,
+                                                                 _P_ARW, _P_VRW))
+_S_ICOS = 12 + _P_GGM
+_S_GMP = _S_ICOS + 1
+_S_GB2 = _S_GMP + 6
+_S_AB2 = _S_GB2 + 3
+_S_GMS = _S_AB2 + 3
+_NST = _S_GMS + 6
 LANES = 16
 """Largest number of runs (lanes) of one :func:`navigate_lanes` call (SIMD over runs)."""
 
@@ -131,18 +153,19 @@ def _gm_sensor(ST, l, par, prow, srow, brow1, brow2, bpar, w1, w2):
 @njit(inline="always", nogil=True, cache=True)
 def _gm_update(ST, l, par, kz):
     """Advance the Gauss-Markov states of lane ``l`` by the two samples of one update and
-    write the bias increments of both samples (rows 21-23, 33-35 and 45-50); a sensor
-    without a Gauss-Markov term keeps its rows untouched."""
+    write the bias increments of both samples (rows ``_S_GB1``, ``_S_AB1``, ``_S_GB2``,
+    ``_S_AB2``); a sensor without a Gauss-Markov term keeps its rows untouched."""
     g0, g1 = _normal_pair(kz)
     g2, a0 = _normal_pair(kz + _G1)
     a1, a2 = _normal_pair(kz + _G2)
     h0, h1 = _normal_pair(kz + _G3)
     h2, b0 = _normal_pair(kz + _G4)
     b1, b2 = _normal_pair(kz + _G5)
-    if par[28, l] != 0.0:
-        _gm_sensor(ST, l, par, 39, 51, 21, 45, 9, (g0, g1, g2), (h0, h1, h2))
-    if par[31, l] != 0.0:
-        _gm_sensor(ST, l, par, 42, 54, 33, 48, 21, (a0, a1, a2), (b0, b1, b2))
+    if par[_P_GGM + 2, l] != 0.0:
+        _gm_sensor(ST, l, par, _S_GMP, _S_GMS, _S_GB1, _S_GB2, _P_GB, (g0, g1, g2), (h0, h1, h2))
+    if par[_P_AGM + 2, l] != 0.0:
+        _gm_sensor(ST, l, par, _S_GMP + 3, _S_GMS + 3, _S_AB1, _S_AB2, _P_AB, (a0, a1, a2),
+                   (b0, b1, b2))
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -164,11 +187,8 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
     dt : float
         IMU sample interval (s).
     par : numpy.ndarray
-        (32, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`): rows 0-8
-        ``M_g`` (row-major), 9-11 ``b_g dt`` (rad), 12-20 ``M_a``, 21-23 ``b_a dt`` (m/s),
-        24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)`` (m/s), 26-28 gyro Gauss-Markov ``e``,
-        ``sigma dt sqrt(1 - e^2)``, ``sigma dt`` (rad), 29-31 the same for the
-        accelerometers (m/s).
+        (N_PAR, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`, rows
+        as :data:`rinslib.terms.KERNEL_BLOCKS`).
     keys : numpy.ndarray
         (W,) uint64 noise keys.
     gm_keys : numpy.ndarray
@@ -207,10 +227,11 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
     # per-lane state and parameters in one flat array, row k of lane l at ST[k * LANES + l]
     # (a compile-time row stride lets LLVM prove the rows independent and vectorise):
     # 0-3 q_p^n, 4-5 v_E v_N, 6-7 L lambda, 8-9 sin L cos L, 10-11 1/(R_M+h) 1/(R_N+h),
-    # 12-37 the parameters ``par`` rows 0-25, 38 1/cos L, 39-44 ``par`` rows 26-31,
-    # 45-47 and 48-50 the gyro and accelerometer bias increments of the second sample of an
-    # update (copies of rows 21-23 and 33-35 without a Gauss-Markov term), 51-56 the
-    # Gauss-Markov states (gyro x y z, accelerometer x y z; increment units).
+    # 12.. the parameters ``par`` before the Gauss-Markov block (_S_GM .. _S_VRW), _S_ICOS
+    # 1/cos L, _S_GMP the Gauss-Markov rows of ``par``, _S_GB2 and _S_AB2 the gyro and
+    # accelerometer bias increments of the second sample of an update (copies of _S_GB1
+    # and _S_AB1 without a Gauss-Markov term), _S_GMS the Gauss-Markov states (gyro x y z,
+    # accelerometer x y z; increment units).
     ST = np.empty(_NST * LANES)
     gm_on = False
     for l in range(W):
@@ -227,15 +248,15 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
         w0_ = 1.0 - e2 * math.sin(lat0) ** 2
         ST[10 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) * (1.0 - e2) / w0_ + h)
         ST[11 * LANES + l] = 1.0 / (a_e / math.sqrt(w0_) + h)
-        ST[38 * LANES + l] = 1.0 / math.cos(lat0)
-        for r in range(26):
+        ST[_S_ICOS * LANES + l] = 1.0 / math.cos(lat0)
+        for r in range(_P_GGM):
             ST[(12 + r) * LANES + l] = par[r, l]
         for r in range(6):
-            ST[(39 + r) * LANES + l] = par[26 + r, l]
+            ST[(_S_GMP + r) * LANES + l] = par[_P_GGM + r, l]
         for r in range(3):
-            ST[(45 + r) * LANES + l] = par[9 + r, l]
-            ST[(48 + r) * LANES + l] = par[21 + r, l]
-        if par[28, l] != 0.0 or par[31, l] != 0.0:
+            ST[(_S_GB2 + r) * LANES + l] = par[_P_GB + r, l]
+            ST[(_S_AB2 + r) * LANES + l] = par[_P_AB + r, l]
+        if par[_P_GGM + 2, l] != 0.0 or par[_P_AGM + 2, l] != 0.0:
             gm_on = True
     if gm_on:  # stationary initial states
         for l in range(W):
@@ -243,13 +264,13 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
             w0, w1 = _normal_pair(kz)
             w2, w3 = _normal_pair(kz + _G1)
             w4, w5 = _normal_pair(kz + _G2)
-            sg0, sa0 = par[28, l], par[31, l]
-            ST[51 * LANES + l] = sg0 * w0
-            ST[52 * LANES + l] = sg0 * w1
-            ST[53 * LANES + l] = sg0 * w2
-            ST[54 * LANES + l] = sa0 * w3
-            ST[55 * LANES + l] = sa0 * w4
-            ST[56 * LANES + l] = sa0 * w5
+            sg0, sa0 = par[_P_GGM + 2, l], par[_P_AGM + 2, l]
+            ST[_S_GMS * LANES + l] = sg0 * w0
+            ST[(_S_GMS + 1) * LANES + l] = sg0 * w1
+            ST[(_S_GMS + 2) * LANES + l] = sg0 * w2
+            ST[(_S_GMS + 3) * LANES + l] = sa0 * w3
+            ST[(_S_GMS + 4) * LANES + l] = sa0 * w4
+            ST[(_S_GMS + 5) * LANES + l] = sa0 * w5
     sl0 = math.sin(lat0)
     w0 = 1.0 - e2 * sl0 * sl0
     rm_true = a_e * (1.0 - e2) / w0 ** 1.5
@@ -282,31 +303,31 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
             n6, n7 = _normal_pair(kz + _G3)
             n8, n9 = _normal_pair(kz + _G4)
             n10, n11 = _normal_pair(kz + _G5)
-            sg = ST[36 * LANES + l]
-            sa = ST[37 * LANES + l]
-            a1x = (t1x + ST[12 * LANES + l] * t1x + ST[13 * LANES + l] * t1y + ST[14 * LANES + l] * t1z + ST[21 * LANES + l]
+            sg = ST[_S_ARW * LANES + l]
+            sa = ST[_S_VRW * LANES + l]
+            a1x = (t1x + ST[_S_GM * LANES + l] * t1x + ST[(_S_GM + 1) * LANES + l] * t1y + ST[(_S_GM + 2) * LANES + l] * t1z + ST[_S_GB1 * LANES + l]
                    + sg * n0)
-            a1y = (t1y + ST[15 * LANES + l] * t1x + ST[16 * LANES + l] * t1y + ST[17 * LANES + l] * t1z + ST[22 * LANES + l]
+            a1y = (t1y + ST[(_S_GM + 3) * LANES + l] * t1x + ST[(_S_GM + 4) * LANES + l] * t1y + ST[(_S_GM + 5) * LANES + l] * t1z + ST[(_S_GB1 + 1) * LANES + l]
                    + sg * n1)
-            a1z = (t1z + ST[18 * LANES + l] * t1x + ST[19 * LANES + l] * t1y + ST[20 * LANES + l] * t1z + ST[23 * LANES + l]
+            a1z = (t1z + ST[(_S_GM + 6) * LANES + l] * t1x + ST[(_S_GM + 7) * LANES + l] * t1y + ST[(_S_GM + 8) * LANES + l] * t1z + ST[(_S_GB1 + 2) * LANES + l]
                    + sg * n2)
-            v1x = (u1x + ST[24 * LANES + l] * u1x + ST[25 * LANES + l] * u1y + ST[26 * LANES + l] * u1z + ST[33 * LANES + l]
+            v1x = (u1x + ST[_S_AM * LANES + l] * u1x + ST[(_S_AM + 1) * LANES + l] * u1y + ST[(_S_AM + 2) * LANES + l] * u1z + ST[_S_AB1 * LANES + l]
                    + sa * n3)
-            v1y = (u1y + ST[27 * LANES + l] * u1x + ST[28 * LANES + l] * u1y + ST[29 * LANES + l] * u1z + ST[34 * LANES + l]
+            v1y = (u1y + ST[(_S_AM + 3) * LANES + l] * u1x + ST[(_S_AM + 4) * LANES + l] * u1y + ST[(_S_AM + 5) * LANES + l] * u1z + ST[(_S_AB1 + 1) * LANES + l]
                    + sa * n4)
-            v1z = (u1z + ST[30 * LANES + l] * u1x + ST[31 * LANES + l] * u1y + ST[32 * LANES + l] * u1z + ST[35 * LANES + l]
+            v1z = (u1z + ST[(_S_AM + 6) * LANES + l] * u1x + ST[(_S_AM + 7) * LANES + l] * u1y + ST[(_S_AM + 8) * LANES + l] * u1z + ST[(_S_AB1 + 2) * LANES + l]
                    + sa * n5)
-            a2x = (t2x + ST[12 * LANES + l] * t2x + ST[13 * LANES + l] * t2y + ST[14 * LANES + l] * t2z + ST[45 * LANES + l]
+            a2x = (t2x + ST[_S_GM * LANES + l] * t2x + ST[(_S_GM + 1) * LANES + l] * t2y + ST[(_S_GM + 2) * LANES + l] * t2z + ST[_S_GB2 * LANES + l]
                    + sg * n6)
-            a2y = (t2y + ST[15 * LANES + l] * t2x + ST[16 * LANES + l] * t2y + ST[17 * LANES + l] * t2z + ST[46 * LANES + l]
+            a2y = (t2y + ST[(_S_GM + 3) * LANES + l] * t2x + ST[(_S_GM + 4) * LANES + l] * t2y + ST[(_S_GM + 5) * LANES + l] * t2z + ST[(_S_GB2 + 1) * LANES + l]
                    + sg * n7)
-            a2z = (t2z + ST[18 * LANES + l] * t2x + ST[19 * LANES + l] * t2y + ST[20 * LANES + l] * t2z + ST[47 * LANES + l]
+            a2z = (t2z + ST[(_S_GM + 6) * LANES + l] * t2x + ST[(_S_GM + 7) * LANES + l] * t2y + ST[(_S_GM + 8) * LANES + l] * t2z + ST[(_S_GB2 + 2) * LANES + l]
                    + sg * n8)
-            v2x = (u2x + ST[24 * LANES + l] * u2x + ST[25 * LANES + l] * u2y + ST[26 * LANES + l] * u2z + ST[48 * LANES + l]
+            v2x = (u2x + ST[_S_AM * LANES + l] * u2x + ST[(_S_AM + 1) * LANES + l] * u2y + ST[(_S_AM + 2) * LANES + l] * u2z + ST[_S_AB2 * LANES + l]
                    + sa * n9)
-            v2y = (u2y + ST[27 * LANES + l] * u2x + ST[28 * LANES + l] * u2y + ST[29 * LANES + l] * u2z + ST[49 * LANES + l]
+            v2y = (u2y + ST[(_S_AM + 3) * LANES + l] * u2x + ST[(_S_AM + 4) * LANES + l] * u2y + ST[(_S_AM + 5) * LANES + l] * u2z + ST[(_S_AB2 + 1) * LANES + l]
                    + sa * n10)
-            v2z = (u2z + ST[30 * LANES + l] * u2x + ST[31 * LANES + l] * u2y + ST[32 * LANES + l] * u2z + ST[50 * LANES + l]
+            v2z = (u2z + ST[(_S_AM + 6) * LANES + l] * u2x + ST[(_S_AM + 7) * LANES + l] * u2y + ST[(_S_AM + 8) * LANES + l] * u2z + ST[(_S_AB2 + 2) * LANES + l]
                    + sa * n11)
             # coning, rotation, sculling
             px = a1x + a2x + c23 * (a1y * a2z - a1z * a2y)
@@ -324,7 +345,7 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
             c_l = ST[9 * LANES + l]
             i_m = ST[10 * LANES + l]  # 1 / (R_M + h)
             i_n = ST[11 * LANES + l]  # 1 / (R_N + h)
-            i_c = ST[38 * LANES + l]  # 1 / cos L (at the last output instant)
+            i_c = ST[_S_ICOS * LANES + l]  # 1 / cos L (at the last output instant)
             wiey, wiez = wie * c_l, wie * s_l
             wenx = -vel_n * i_m
             weny = vel_e * i_n
@@ -394,7 +415,7 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
                     rn_ = a_e / math.sqrt(w_)
                     ST[10 * LANES + l] = 1.0 / (rn_ * (1.0 - e2) / w_ + h)
                     ST[11 * LANES + l] = 1.0 / (rn_ + h)
-                    ST[38 * LANES + l] = 1.0 / c_l
+                    ST[_S_ICOS * LANES + l] = 1.0 / c_l
                     out[l, j, 0] = (ST[6 * LANES + l] - lat0) * (rm_true + h)
                     out[l, j, 1] = (ST[7 * LANES + l] - lon0) * (rn_true + h) * math.cos(lat0)
                     out[l, j, 2] = ST[4 * LANES + l]
@@ -434,7 +455,7 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
     n : int
         Number of samples (from the start of the run).
     par : numpy.ndarray
-        (32,) the run's parameters (one column of
+        (N_PAR,) the run's parameters (one column of
         :func:`rinslib.strapdown.lane_parameters`).
     key, gm_key : int
         The run's uint64 noise key and Gauss-Markov key.
@@ -449,16 +470,16 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
     n_tab = dth_tab.shape[0]
     k = np.uint64(key)
     kg = np.uint64(gm_key)
-    sg, sa = par[24], par[25]
+    sg, sa = par[_P_ARW], par[_P_VRW]
     gm = np.zeros(6)
-    on_g, on_a = par[28] != 0.0, par[31] != 0.0
+    on_g, on_a = par[_P_GGM + 2] != 0.0, par[_P_AGM + 2] != 0.0
     w = np.empty(6)
     w[0], w[1] = _normal_pair(kg)
     w[2], w[3] = _normal_pair(kg + _G1)
     w[4], w[5] = _normal_pair(kg + _G2)
     for ax in range(3):
-        gm[ax] = par[28] * w[ax]
-        gm[3 + ax] = par[31] * w[3 + ax]
+        gm[ax] = par[_P_GGM + 2] * w[ax]
+        gm[3 + ax] = par[_P_AGM + 2] * w[3 + ax]
     bias = np.empty(6)
     nz = np.empty(6)
     for j in range(n):
@@ -468,8 +489,8 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
         nz[2], nz[3] = _normal_pair(k + (c + np.uint64(1)) * _GOLDEN)
         nz[4], nz[5] = _normal_pair(k + (c + np.uint64(2)) * _GOLDEN)
         for ax in range(3):
-            bias[ax] = par[9 + ax]
-            bias[3 + ax] = par[21 + ax]
+            bias[ax] = par[_P_GB + ax]
+            bias[3 + ax] = par[_P_AB + ax]
         if on_g or on_a:
             cg = c + np.uint64(3)
             w[0], w[1] = _normal_pair(kg + cg * _GOLDEN)
@@ -477,16 +498,18 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
             w[4], w[5] = _normal_pair(kg + (cg + np.uint64(2)) * _GOLDEN)
             for ax in range(3):
                 if on_g:
-                    gm[ax] = par[26] * gm[ax] + par[27] * w[ax]
-                    bias[ax] = par[9 + ax] + gm[ax]
+                    gm[ax] = par[_P_GGM] * gm[ax] + par[_P_GGM + 1] * w[ax]
+                    bias[ax] = par[_P_GB + ax] + gm[ax]
                 if on_a:
-                    gm[3 + ax] = par[29] * gm[3 + ax] + par[30] * w[3 + ax]
-                    bias[3 + ax] = par[21 + ax] + gm[3 + ax]
+                    gm[3 + ax] = par[_P_AGM] * gm[3 + ax] + par[_P_AGM + 1] * w[3 + ax]
+                    bias[3 + ax] = par[_P_AB + ax] + gm[3 + ax]
         tx, ty, tz = dth_tab[r, 0], dth_tab[r, 1], dth_tab[r, 2]
         ux, uy, uz = dv_tab[r, 0], dv_tab[r, 1], dv_tab[r, 2]
         for ax in range(3):
-            dth_out[j, ax] = (dth_tab[r, ax] + par[3 * ax] * tx + par[3 * ax + 1] * ty
-                              + par[3 * ax + 2] * tz + bias[ax] + sg * nz[ax])
-            dv_out[j, ax] = (dv_tab[r, ax] + par[12 + 3 * ax] * ux + par[13 + 3 * ax] * uy
-                             + par[14 + 3 * ax] * uz + bias[3 + ax] + sa * nz[3 + ax])
+            dth_out[j, ax] = (dth_tab[r, ax] + par[_P_GM + 3 * ax] * tx
+                              + par[_P_GM + 3 * ax + 1] * ty + par[_P_GM + 3 * ax + 2] * tz
+                              + bias[ax] + sg * nz[ax])
+            dv_out[j, ax] = (dv_tab[r, ax] + par[_P_AM + 3 * ax] * ux
+                             + par[_P_AM + 3 * ax + 1] * uy + par[_P_AM + 3 * ax + 2] * uz
+                             + bias[3 + ax] + sa * nz[3 + ax])
     return n

@@ -22,8 +22,9 @@ non-orthogonal sensor triad). The six angles are stored as a 6-vector in the ord
 
     (yz, zy, zx, xz, xy, yx) = (dA[1,2], dA[2,1], dA[2,0], dA[0,2], dA[0,1], dA[1,0])
 
-(:data:`rinslib.sensors.MISALIGNMENT_ORDER`, with the matrix built by
-:func:`rinslib.sensors.misalignment_matrix`, the one owner of the convention). A "unit
+(:data:`rinslib.terms.MISALIGNMENT_ORDER`, with the matrix built by
+:func:`rinslib.sensors.misalignment_matrix`; the convention's one owner is the term table,
+:mod:`rinslib.terms`). A "unit
 installation error" means all six angles equal to 1 rad (the paper's "to simplify, let ...
 be equal"); since the problem is linear, any other choice is a combination of the twelve
 columns of :data:`ERROR_COMPONENTS` (:func:`rinslib.modulation.component_matrix`).
@@ -74,7 +75,7 @@ import numpy as np
 import sympy as sp
 
 from .rotations import conjugate, gimbal_dcm, inner_axis_transform
-from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER  # the one dA convention
+from .terms import TERMS  # the one table of terms (and of the dA convention)
 
 __all__ = [
     "ERRORS", "ERROR_COMPONENTS", "check_error", "unit_error_vector", "ClosedForms", "derive",
@@ -85,12 +86,16 @@ __all__ = [
 
 ERRORS = ("drift", "scale", "install")
 """The three unit gyro errors of the paper's Section 4: drift, scale factor, installation."""
-ERROR_COMPONENTS = (("eps_x", "eps_y", "eps_z", "k_x", "k_y", "k_z")
-                    + tuple(f"dA_{n}" for n in MISALIGNMENT_ORDER))
-"""The twelve gyro error components, the columns of :func:`gyro_columns` and of
-:func:`rinslib.modulation.component_matrix`: drift (rad/s),
-scale factor (1) and the six installation angles (rad, ``MISALIGNMENT_ORDER``)."""
-_SLICES = {"drift": slice(0, 3), "scale": slice(3, 6), "install": slice(6, 12)}
+_GYRO_TERMS = tuple(t for t in TERMS if t.sensor == "gyro" and t.symbol)
+ERROR_COMPONENTS = tuple(t.symbol for t in _GYRO_TERMS)
+"""The twelve gyro error components (the gyro terms of :data:`rinslib.terms.TERMS` with a
+closed-form symbol), the columns of :func:`gyro_columns` and of
+:func:`rinslib.modulation.component_matrix`: drift (rad/s), scale factor (1) and the six
+installation angles (rad, ``MISALIGNMENT_ORDER``)."""
+_SLICES = {}
+for _err, _group in zip(ERRORS, ("gyro bias", "gyro scale factor", "gyro installation")):
+    _ix = [k for k, t in enumerate(_GYRO_TERMS) if t.group == _group]
+    _SLICES[_err] = slice(_ix[0], _ix[-1] + 1)
 _AXIS_NAMES = ("outer", "inner")
 
 
@@ -109,7 +114,7 @@ def unit_error_vector(error: str) -> np.ndarray:
         drift, scale factor 1, 1 rad of misalignment), zeros elsewhere.
     """
     check_error(error)
-    e = np.zeros(12)
+    e = np.zeros(len(ERROR_COMPONENTS))
     e[_SLICES[error]] = 1.0
     return e
 
@@ -377,9 +382,8 @@ def gyro_columns(J, K) -> np.ndarray:
         the installation angles in ``MISALIGNMENT_ORDER`` (rad; with K2: rad s). Rows are
         the ENU attitude-error axes.
     """
-    cols = [-J[..., :, j] for j in range(3)]
-    cols += [-K[..., :, j, j] for j in range(3)]
-    cols += [-K[..., :, i, j] for (i, j) in MISALIGNMENT_INDEX]
+    cols = [-J[..., :, t.axis] if t.input == "1" else -K[..., :, t.axis, t.input_axis]
+            for t in _GYRO_TERMS]
     return np.stack(cols, axis=-1)
 
 
@@ -533,7 +537,8 @@ def unit_increment(axis: str, error: str):
     elif error == "scale":
         v = sp.Matrix([-sum(f["K"][i][j][j] for j in range(3)) for i in range(3)])
     else:
-        v = sp.Matrix([-sum(f["K"][i][j][l] for (j, l) in MISALIGNMENT_INDEX) for i in range(3)])
+        v = sp.Matrix([-sum(f["K"][i][t.axis][t.input_axis] for t in _GYRO_TERMS[_SLICES[error]])
+                       for i in range(3)])
     return v.applyfunc(lambda e: sp.factor_terms(sp.trigsimp(e)))
 
 
@@ -562,14 +567,17 @@ def component_transform(inner_axis: str = "y") -> np.ndarray:
         If ``inner_axis`` is unknown.
     """
     T = inner_axis_transform(inner_axis)
-    Q = np.zeros((12, 12))
-    Q[0:3, 0:3] = T.T
-    idx = [(j, j) for j in range(3)] + list(MISALIGNMENT_INDEX)  # components 3..11
-    for c, (i, j) in enumerate(idx):
+    n = len(_GYRO_TERMS)
+    Q = np.zeros((n, n))
+    bias = [k for k, t in enumerate(_GYRO_TERMS) if t.input == "1"]        # drift: T^T eps
+    Q[np.ix_(bias, bias)] = T.T[np.ix_([_GYRO_TERMS[k].axis for k in bias],
+                                       [_GYRO_TERMS[k].axis for k in bias])]
+    mat = [(k, t.axis, t.input_axis) for k, t in enumerate(_GYRO_TERMS) if t.input != "1"]
+    for c, i, j in mat:                                                   # M: T^T M T
         M = np.zeros((3, 3))
         M[i, j] = 1.0
         My = T.T @ M @ T
-        Q[3:, 3 + c] = [My[a, b] for (a, b) in idx]
+        Q[[k for k, _, _ in mat], c] = [My[a, b] for _, a, b in mat]
     return Q
 
 

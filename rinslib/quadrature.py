@@ -25,10 +25,13 @@ import numpy as np
 from .rotations import conjugate, gimbal_dcm
 from .schemes import GimbalPath
 
-__all__ = ["move_integrals", "gauss_nodes"]
+__all__ = ["move_integrals", "gauss_nodes", "GAUSS_NODES"]
+
+GAUSS_NODES = 24
+"""Default Gauss-Legendre nodes per move of the modulation integrals."""
 
 
-def gauss_nodes(n: int = 24):
+def gauss_nodes(n: int = GAUSS_NODES):
     """Gauss-Legendre nodes and weights on [0, 1].
 
     Parameters
@@ -46,7 +49,7 @@ def gauss_nodes(n: int = 24):
     return 0.5 * (x + 1.0), 0.5 * w
 
 
-def move_integrals(path: GimbalPath, nodes: int = 24):
+def move_integrals(path: GimbalPath, nodes: int = GAUSS_NODES):
     """Per-move modulation integrals ``J`` and ``K`` of a gimbal path (module docstring).
 
     Parameters

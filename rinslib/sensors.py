@@ -19,27 +19,14 @@ drawn once per run, and a first-order Gauss-Markov bias instability ``m_g(t)`` a
 standard deviation ``sigma``, autocorrelation ``sigma^2 exp(-|dt| / tau)``, stationary from
 the start); the same for the accelerometers.
 
-JSON keys and units (the only place engineering units appear):
-
-=============================  ===================================  ==============
-key                            meaning                              values
-=============================  ===================================  ==============
-``gyro_bias_dph``              gyro bias, deg/h                     3 (x y z)
-``gyro_sf_ppm``                gyro scale factor, ppm               3
-``gyro_misalignment_arcsec``   gyro installation                    6 (order above)
-``accel_bias_ug``              accel bias, ug                       3
-``accel_sf_ppm``               accel scale factor                   3
-``accel_misalignment_arcsec``  accel installation                   6
-``arw_dpsh``                   angle random walk                    1, deg/sqrt(h)
-``vrw_ugpshz``                 velocity random walk                 1, ug/sqrt(Hz)
-``gyro_gm_sigma_dph``          gyro bias instability sigma, deg/h   1
-``gyro_gm_tau_s``              its correlation time, s (> 0 if on)  1
-``accel_gm_sigma_ug``          accel bias instability sigma, ug     1
-``accel_gm_tau_s``             its correlation time, s (> 0 if on)  1
-``gyro_bias_repeat_dph``       gyro turn-on bias spread (1 sigma)   1, deg/h
-``accel_bias_repeat_ug``       accel turn-on bias spread (1 sigma)  1, ug
-=============================  ===================================  ==============
-
+JSON keys (the only place engineering units appear; the key's suffix is its unit; one
+key per attribute of :class:`SensorErrors`, from the term table :mod:`rinslib.terms`):
+``gyro_bias_dph``, ``gyro_sf_ppm`` (3 values, x y z), ``gyro_misalignment_arcsec`` (6, the
+order above), ``accel_bias_ug``, ``accel_sf_ppm``, ``accel_misalignment_arcsec``; one value
+each: ``arw_dpsh`` (deg/sqrt(h)), ``vrw_ugpshz`` (ug/sqrt(Hz)), ``gyro_gm_sigma_dph`` and
+``gyro_gm_tau_s`` (bias instability sigma and its correlation time, > 0 when the sigma is),
+``accel_gm_sigma_ug``, ``accel_gm_tau_s``, ``gyro_bias_repeat_dph`` and
+``accel_bias_repeat_ug`` (turn-on bias spread, 1 sigma).
 A missing key means zero; an unknown key is an error. 1 ug = 1e-6 * 9.80665 m/s^2.
 Presets (:data:`PRESETS`, their provenance in :data:`PROVENANCE`): ``default`` -- the
 **assumed** values of the conventions chapter (``book/conventions.md``, "Parameters and
@@ -60,73 +47,39 @@ import numpy as np
 
 from .sensor_presets import (CALIBRATED_PROVENANCE, DEFAULT_PROVENANCE, LAB_PROVENANCE,
                              LAB_TEMPERATURE_NOTE, PRESETS, PROVENANCE)
-from .units import ARCSEC, DPH, DPSH, PPM, UG, UGPSHZ
+from .terms import (JSON_FIELDS, MISALIGNMENT_INDEX, MISALIGNMENT_ORDER, N_TERMS, RANDOM_TERMS,
+                    TERMS)
 
-__all__ = ["SensorErrors", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "PRESETS",
-           "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE", "LAB_PROVENANCE", "PROVENANCE",
-           "LAB_TEMPERATURE_NOTE", "LAB_KEYS", "load_errors", "misalignment_matrix",
-           "provenance"]
+__all__ = ["SensorErrors", "PRESETS", "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE",
+           "LAB_PROVENANCE", "PROVENANCE", "LAB_TEMPERATURE_NOTE", "LAB_KEYS",
+           "misalignment_matrix", "provenance", "require_errors"]
 
-MISALIGNMENT_ORDER = ("yz", "zy", "zx", "xz", "xy", "yx")
-"""Names of the six installation (non-orthogonality) terms, in the order of every
-6-vector of misalignments in the library: ``"yz"`` is the sensitivity of the y sensor to the
-rate or specific force along z."""
-MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
-"""``(row, column)`` of each term of :data:`MISALIGNMENT_ORDER` in the 3x3 matrix of
-:func:`misalignment_matrix` (the one owner of this convention)."""
-
-
-# key -> (attribute, length, factor to SI)
-_KEYS = {
-    "gyro_bias_dph": ("gyro_bias", 3, DPH),
-    "gyro_sf_ppm": ("gyro_sf", 3, PPM),
-    "gyro_misalignment_arcsec": ("gyro_misalignment", 6, ARCSEC),
-    "accel_bias_ug": ("accel_bias", 3, UG),
-    "accel_sf_ppm": ("accel_sf", 3, PPM),
-    "accel_misalignment_arcsec": ("accel_misalignment", 6, ARCSEC),
-    "arw_dpsh": ("arw", 1, DPSH),
-    "vrw_ugpshz": ("vrw", 1, UGPSHZ),
-    "gyro_gm_sigma_dph": ("gyro_gm_sigma", 1, DPH),
-    "gyro_gm_tau_s": ("gyro_gm_tau", 1, 1.0),
-    "accel_gm_sigma_ug": ("accel_gm_sigma", 1, UG),
-    "accel_gm_tau_s": ("accel_gm_tau", 1, 1.0),
-    "gyro_bias_repeat_dph": ("gyro_bias_repeat", 1, DPH),
-    "accel_bias_repeat_ug": ("accel_bias_repeat", 1, UG),
-}
-LAB_KEYS = ("gyro_gm_sigma_dph", "gyro_gm_tau_s", "accel_gm_sigma_ug", "accel_gm_tau_s",
-            "gyro_bias_repeat_dph", "accel_bias_repeat_ug")
+# key -> (attribute, length, factor to SI), from the term table
+_KEYS = {key: (attr, n, factor) for key, (attr, n, factor, _) in JSON_FIELDS.items()}
+_OPTIONAL_KEYS = tuple(key for key, f in JSON_FIELDS.items() if f[3])
+_VECTORS = tuple(dict.fromkeys(t.attr for t in TERMS))
+_SCALARS = tuple(a for a, _, _ in _KEYS.values() if a not in _VECTORS)
+_LAB = tuple(t for t in RANDOM_TERMS if t.kind == "per-run random" or t.time_attr)
+LAB_KEYS = tuple(k for t in _LAB for k in (t.key, t.time_key) if k)
 """The JSON keys of the laboratory terms (Gauss-Markov bias instability, turn-on
 repeatability); :meth:`SensorErrors.to_dict` lists them only when one is nonzero."""
-_VECTORS = ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias", "accel_sf",
-            "accel_misalignment")
-_SCALARS = ("arw", "vrw", "gyro_gm_sigma", "gyro_gm_tau", "accel_gm_sigma", "accel_gm_tau",
-            "gyro_bias_repeat", "accel_bias_repeat")
-_LAB_ATTRS = _SCALARS[2:]
-_GM_PAIRS = (("gyro_gm_sigma", "gyro_gm_tau"), ("accel_gm_sigma", "accel_gm_tau"))
+_LAB_ATTRS = tuple(_KEYS[k][0] for k in LAB_KEYS)
+_GM_PAIRS = tuple((t.attr, t.time_attr) for t in RANDOM_TERMS if t.time_attr)
 _ATTR_KEY = {attr: key for key, (attr, _, _) in _KEYS.items()}
+_SIZE = {attr: n for attr, n, _ in _KEYS.values()}
+
+
+def require_errors(errors, where: str) -> "SensorErrors":
+    """``errors`` if it is a :class:`SensorErrors`, else a TypeError naming the function ``where``."""
+    if not isinstance(errors, SensorErrors):
+        raise TypeError(f"{where}: errors must be a rinslib.sensors.SensorErrors, got "
+                        f"{type(errors).__name__} (convert presets, JSON and files with "
+                        "rinslib.SensorErrors.coerce)")
+    return errors
+
 
 def misalignment_matrix(values) -> np.ndarray:
-    """The 3x3 off-diagonal installation matrix ``dA`` from six values.
-
-    ``dA[i, j]`` is the sensitivity of sensor i to the input along j
-    (``output_i += dA[i, j] * input_j``), placed by :data:`MISALIGNMENT_INDEX`.
-
-    Parameters
-    ----------
-    values : array_like
-        Six values in :data:`MISALIGNMENT_ORDER` (``yz, zy, zx, xz, xy, yx``), rad (or any
-        unit, which the matrix keeps).
-
-    Returns
-    -------
-    numpy.ndarray
-        Shape (3, 3), zero on the diagonal, frame p.
-
-    Raises
-    ------
-    ValueError
-        If ``values`` is not six finite numbers (the message names the misalignments).
-    """
+    """The 3x3 installation matrix ``dA`` (frame p) from six values in ``MISALIGNMENT_ORDER``."""
     v = np.asarray(values, dtype=float)
     if v.shape != (6,):
         raise ValueError(f"misalignment values must be 6 numbers (yz, zy, zx, xz, xy, yx), "
@@ -231,9 +184,8 @@ class SensorErrors:
     accel_bias_repeat: float = 0.0
 
     def __post_init__(self):
-        for attr, n in (("gyro_bias", 3), ("gyro_sf", 3), ("gyro_misalignment", 6),
-                        ("accel_bias", 3), ("accel_sf", 3), ("accel_misalignment", 6)):
-            v = getattr(self, attr)
+        for attr in _VECTORS:
+            v, n = getattr(self, attr), _SIZE[attr]
             try:
                 arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
             except (TypeError, ValueError, OverflowError):
@@ -343,7 +295,7 @@ class SensorErrors:
             if key.endswith("_tau_s"):  # time constants are not magnitudes
                 continue
             x = max(abs(float(u)) for u in np.atleast_1d(v))
-            r = max(abs(float(u)) for u in np.atleast_1d(ref[key]))
+            r = max(abs(float(u)) for u in np.atleast_1d(ref.get(key, 0.0)))
             if x > 0:
                 ratios.append((x / r if r > 0 else math.inf, key, x))
         ratios.sort(reverse=True)
@@ -423,14 +375,55 @@ class SensorErrors:
 
     @classmethod
     def from_json(cls, source) -> "SensorErrors":
-        """From a preset name, a JSON file path, a JSON text or a dict.
+        """From a JSON text, the path of a JSON file, or a parsed JSON object (a dict).
 
         Parameters
         ----------
-        source : SensorErrors, dict, str or pathlib.Path
-            A :class:`SensorErrors` (returned as it is), a dict (:meth:`from_dict`), a
-            preset name (:meth:`from_preset`), a JSON text (starting with ``{``) or the
-            path of a JSON file.
+        source : str, pathlib.Path or dict
+            A JSON text (starting with ``{``), a file path or a dict (:meth:`from_dict`).
+
+        Returns
+        -------
+        SensorErrors
+            The errors in SI.
+
+        Raises
+        ------
+        ValueError
+            If ``source`` is of another type, a path is not an existing file, the JSON is
+            malformed, or its content is invalid (:meth:`from_dict`).
+        """
+        if isinstance(source, SensorErrors) or isinstance(source, str) and source in PRESETS:
+            return cls.coerce(source)
+        if isinstance(source, dict):
+            return cls.from_dict(source)
+        if not isinstance(source, (str, Path)):
+            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
+                             f"got {type(source).__name__}")
+        text = str(source)
+        if not text.lstrip().startswith("{"):
+            if not Path(text).is_file():
+                raise ValueError(f"sensor errors: {text!r} is neither a preset "
+                                 f"({', '.join(PRESETS)}) nor an existing JSON file")
+            text = Path(text).read_text()
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"malformed sensor-error JSON ({source}): {exc}") from None
+        return cls.from_dict(data)
+
+    @classmethod
+    def coerce(cls, source) -> "SensorErrors":
+        """Sensor errors from what a user gives: the one conversion at the edges.
+
+        The command line and :func:`rinslib.evaluate` convert with it; the library's
+        functions take a :class:`SensorErrors` only (:func:`require_errors`).
+
+        Parameters
+        ----------
+        source : SensorErrors, str, pathlib.Path or dict
+            A :class:`SensorErrors` (returned as it is), a preset name (:meth:`from_preset`),
+            a JSON text, the path of a JSON file or a dict (:meth:`from_json`).
 
         Returns
         -------
@@ -441,36 +434,23 @@ class SensorErrors:
         ------
         ValueError
             If ``source`` is of another type, a string is neither a preset nor an existing
-            file nor JSON text, the JSON is malformed, or its content is invalid
-            (:meth:`from_dict`).
+            file nor JSON text, the JSON is malformed, or its content is invalid.
         """
         if isinstance(source, SensorErrors):
             return source
-        if isinstance(source, dict):
-            return cls.from_dict(source)
-        if not isinstance(source, (str, Path)):
-            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
-                             f"got {type(source).__name__}")
         if isinstance(source, str) and source in PRESETS:
             return cls.from_preset(source)
-        text = str(source)
-        path = Path(text)
-        if not text.lstrip().startswith("{"):
-            if not path.is_file():
-                raise ValueError(f"sensor errors: {text!r} is neither a preset "
-                                 f"({', '.join(PRESETS)}) nor an existing JSON file")
-            text = path.read_text()
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise ValueError(f"malformed sensor-error JSON ({source}): {exc}") from None
-        return cls.from_dict(data)
+        if not isinstance(source, (str, Path, dict)):
+            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
+                             f"got {type(source).__name__}")
+        return cls.from_json(source)
 
     def to_dict(self) -> dict:
         """The JSON dict (engineering units, every key present).
 
         The laboratory keys (:data:`LAB_KEYS`) are listed only when one of them is nonzero,
-        so that the records of errors without them stay as they were.
+        an optional term's key (:mod:`rinslib.terms`) only when it is nonzero, so that the
+        records of errors without them stay as they were.
 
         Returns
         -------
@@ -482,7 +462,8 @@ class SensorErrors:
         out = {}
         lab = any(getattr(self, a) for a in _LAB_ATTRS)
         for key, (attr, n, factor) in _KEYS.items():
-            if key in LAB_KEYS and not lab:
+            if key in LAB_KEYS and not lab or key in _OPTIONAL_KEYS and not np.any(
+                    getattr(self, attr)):
                 continue
             v = np.atleast_1d(getattr(self, attr)) / factor
             vals = [float(round(x, 12)) for x in v]
@@ -518,7 +499,7 @@ class SensorErrors:
         numpy.ndarray
             Shape (3, 3), dimensionless (rad for the installation terms), frame p.
         """
-        return np.diag(self.gyro_sf) + misalignment_matrix(self.gyro_misalignment)
+        return self._matrix("gyro", "rate")
 
     def accel_matrix(self) -> np.ndarray:
         """The accelerometer error matrix ``M = dK_a + dA_a``: ``f_meas = (I + M) f + b``.
@@ -528,7 +509,56 @@ class SensorErrors:
         numpy.ndarray
             Shape (3, 3), dimensionless (rad for the installation terms), frame p.
         """
-        return np.diag(self.accel_sf) + misalignment_matrix(self.accel_misalignment)
+        return self._matrix("accel", "specific force")
+
+    def _matrix(self, sensor: str, quantity: str) -> np.ndarray:
+        """The 3x3 matrix of the terms of ``sensor`` on the input ``quantity`` (table rows)."""
+        m = np.zeros((3, 3))
+        for t in TERMS:
+            if t.sensor == sensor and t.input == quantity:
+                m[t.axis, t.input_axis] = getattr(self, t.attr)[t.index]
+        return m
+
+    def vector(self) -> np.ndarray:
+        """The constant terms as one parameter vector (:data:`rinslib.terms.TERMS`).
+
+        Returns
+        -------
+        numpy.ndarray
+            (N_TERMS,) SI, in the order of :data:`rinslib.terms.PARAMS`.
+        """
+        return np.array([getattr(self, t.attr)[t.index] for t in TERMS], dtype=float)
+
+    @classmethod
+    def from_vector(cls, p, like: "SensorErrors | None" = None) -> "SensorErrors":
+        """Sensor errors with the constant terms of a parameter vector (inverse of :meth:`vector`).
+
+        Parameters
+        ----------
+        p : array_like
+            (N_TERMS,) SI, in the order of :data:`rinslib.terms.PARAMS`.
+        like : SensorErrors, optional
+            Where the random terms come from (default none).
+
+        Returns
+        -------
+        SensorErrors
+            ``like`` (or zero random terms) with the constant terms of ``p``.
+
+        Raises
+        ------
+        ValueError
+            If ``p`` does not have N_TERMS finite values.
+        """
+        v = np.asarray(p, dtype=float)
+        if v.shape != (N_TERMS,) or not np.all(np.isfinite(v)):
+            raise ValueError(f"a parameter vector must be {N_TERMS} finite values, got shape "
+                             f"{v.shape}")
+        vec = {a: np.zeros(_SIZE[a]) for a in _VECTORS}
+        for t, x in zip(TERMS, v):
+            vec[t.attr][t.index] = x
+        rand = {} if like is None else {a: getattr(like, a) for a in _SCALARS}
+        return cls(**vec, **rand)
 
     def replace(self, **kw) -> "SensorErrors":
         """A copy with some SI attributes replaced.
@@ -612,7 +642,7 @@ class SensorErrors:
         rng : numpy.random.Generator
             Source of the standard normal draws (one per constant value, in attribute order
             ``gyro_bias``, ``gyro_sf``, ``gyro_misalignment``, ``accel_bias``, ``accel_sf``,
-            ``accel_misalignment``).
+            ``accel_misalignment``, then the optional terms with a nonzero spread).
         mean : SensorErrors or None
             Mean values; ``None`` means zero. ``self`` holds the standard deviations.
 
@@ -627,6 +657,9 @@ class SensorErrors:
         for a in _VECTORS:
             sd = np.asarray(getattr(self, a))
             mu = np.zeros_like(sd) if mean is None else np.asarray(getattr(mean, a))
+            if _ATTR_KEY[a] in _OPTIONAL_KEYS and not np.any(sd):
+                out[a] = mu  # an optional term without spread draws nothing
+                continue
             out[a] = mu + sd * rng.standard_normal(sd.shape)
         src = self if mean is None else mean
         return SensorErrors(**out, **{a: getattr(src, a) for a in _SCALARS})
@@ -656,42 +689,8 @@ class SensorErrors:
         return f"SensorErrors({self.to_dict()})"
 
 
-def load_errors(source) -> SensorErrors:
-    """Alias of :meth:`SensorErrors.from_json` (preset name, path, JSON text, dict).
-
-    Parameters
-    ----------
-    source : SensorErrors, dict, str or pathlib.Path
-        As :meth:`SensorErrors.from_json`.
-
-    Returns
-    -------
-    SensorErrors
-        The errors in SI.
-
-    Raises
-    ------
-    ValueError
-        As :meth:`SensorErrors.from_json`.
-    """
-    return SensorErrors.from_json(source)
-
-
 def provenance(errors) -> dict | None:
-    """Where each value of sensor errors comes from, when they are a preset.
-
-    Parameters
-    ----------
-    errors : SensorErrors
-        The errors (SI).
-
-    Returns
-    -------
-    dict or None
-        JSON key -> provenance text (:data:`PROVENANCE`) of the first preset equal to
-        ``errors`` (``default``, ``calibrated``, ``lab``; ``perfect`` gives ``{}``), or
-        ``None`` when the errors are no preset (e.g. a user's file).
-    """
+    """JSON key -> provenance (:data:`PROVENANCE`) of the first preset equal to ``errors``, or None."""
     for name in PRESETS:
         if SensorErrors.from_preset(name) == errors:
             return dict(PROVENANCE[name])

@@ -66,6 +66,7 @@ import numpy as np
 
 from ._kernel import LANES, N_PAR, measured_lane, navigate_lanes, splitmix_normals
 from .sensors import SensorErrors
+from .terms import KERNEL_BLOCKS, RANDOM_TERMS, TERMS
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
            "markov_keys", "run_errors", "turn_on_generator", "measured_increments",
@@ -196,7 +197,7 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
     dt : float
         IMU sample interval (s).
     par : numpy.ndarray
-        (32, W) per-lane parameters (:func:`lane_parameters`).
+        (N_PAR, W) per-lane parameters (:func:`lane_parameters`).
     keys : numpy.ndarray
         (W,) uint64 noise keys.
     lat0, lon0, h : float
@@ -364,11 +365,12 @@ def lane_parameters(errors_list, dt):
     Returns
     -------
     numpy.ndarray
-        (32, W): rows 0-8 ``M_g = diag(s_g) + dA_g`` (row-major), 9-11 ``b_g dt`` (rad),
-        12-20 ``M_a``, 21-23 ``b_a dt`` (m/s), 24 ``arw sqrt(dt)`` (rad), 25 ``vrw sqrt(dt)``
-        (m/s), 26-28 the gyro Gauss-Markov ``e = exp(-dt/tau)``, ``sigma dt sqrt(1 - e^2)``
-        and ``sigma dt`` (rad; zeros without it), 29-31 the same for the accelerometers
-        (m/s).
+        (N_PAR, W): each term of :data:`rinslib.terms.TERMS` and :data:`rinslib.terms.
+        RANDOM_TERMS` at its kernel row, scaled per sample as its block of
+        :data:`rinslib.terms.KERNEL_BLOCKS` says: matrix entries ``M = dK + dA`` (row-major),
+        ``b dt`` (rad, m/s), ``arw sqrt(dt)`` (rad), ``vrw sqrt(dt)`` (m/s), and per
+        Gauss-Markov sensor ``e = exp(-dt/tau)``, ``sigma dt sqrt(1 - e^2)``, ``sigma dt``
+        (zeros without it).
 
     Raises
     ------
@@ -383,21 +385,27 @@ def lane_parameters(errors_list, dt):
     return par
 
 
+_SCALING = {name: scaling for name, _, scaling in KERNEL_BLOCKS}
+_KERNEL_TERMS = tuple((t, _SCALING[t.kernel[0]], t.kernel_row) for t in TERMS + RANDOM_TERMS
+                      if t.kernel is not None)
+
+
 def _lane(par, i, e, dt):
-    """Fill lane ``i`` of the parameter block (refusing values that overflow)."""
-    par[0:9, i] = e.gyro_matrix().reshape(9)
-    par[9:12, i] = np.asarray(e.gyro_bias) * dt
-    par[12:21, i] = e.accel_matrix().reshape(9)
-    par[21:24, i] = np.asarray(e.accel_bias) * dt
-    par[24, i] = e.arw * math.sqrt(dt)
-    par[25, i] = e.vrw * math.sqrt(dt)
-    for row, sig, tau in ((26, e.gyro_gm_sigma, e.gyro_gm_tau),
-                          (29, e.accel_gm_sigma, e.accel_gm_tau)):
-        if sig > 0:
-            ee = math.exp(-dt / tau)
-            par[row, i] = ee
-            par[row + 1, i] = sig * dt * math.sqrt(-math.expm1(-2.0 * dt / tau))
-            par[row + 2, i] = sig * dt
+    """Fill lane ``i`` of the parameter block from the term table (refusing overflow)."""
+    for t, scaling, row in _KERNEL_TERMS:
+        v = getattr(e, t.attr)
+        v = v[t.index] if t.kind == "constant" else v
+        if scaling == "1":
+            par[row, i] = v
+        elif scaling == "dt":
+            par[row, i] = v * dt
+        elif scaling == "sqrt(dt)":
+            par[row, i] = v * math.sqrt(dt)
+        elif v > 0:  # Gauss-Markov: e, the innovation's sigma and the stationary sigma
+            tau = getattr(e, t.time_attr)
+            par[row, i] = math.exp(-dt / tau)
+            par[row + 1, i] = v * dt * math.sqrt(-math.expm1(-2.0 * dt / tau))
+            par[row + 2, i] = v * dt
     if not np.all(np.isfinite(par[:, i])):
         raise ValueError("sensor errors too large: their per-sample values overflow a "
                          f"float (largest: {e.largest()})")

@@ -21,7 +21,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-__all__ = ["DEG", "ARCSEC", "ARCMIN", "HOUR", "MINUTE", "DPH", "DPS", "DPS2", "PPM", "G0",
+__all__ = ["DEG", "ARCSEC", "ARCMIN", "HOUR", "DAY", "MINUTE", "DPH", "DPS", "DPS2", "PPM", "G0",
            "UG", "DPSH", "UGPSHZ", "Indicator", "INDICATORS", "INDICATOR_NAMES",
            "indicator_factors", "indicator", "MC_CASES", "MC_CASE_DESCRIPTIONS",
            "SCHULER_PERIOD_S"]
@@ -32,6 +32,7 @@ ARCMIN = DEG / 60.0              # arcminute -> rad
 ARCSEC = DEG / 3600.0            # arcsecond -> rad
 MINUTE = 60.0                    # minute -> s
 HOUR = 3600.0                    # hour -> s
+DAY = 24 * HOUR                  # day -> s
 
 # -- rates -------------------------------------------------------------------------------------
 DPH = DEG / HOUR                 # deg/h -> rad/s (gyro bias)

@@ -30,7 +30,7 @@ scale-factor term vanishes (each sensitive axis is vertical or horizontal).
 Error sources (24 unit components: the 12 gyro components of
 :data:`rinslib.closed_forms.ERROR_COMPONENTS` coupled through gravity, then the accelerometer
 ``bias_x..z``, ``ka_x..z`` and the six ``dAa`` angles in the same
-:data:`rinslib.sensors.MISALIGNMENT_ORDER`). Groups of :data:`SOURCES`:
+:data:`rinslib.terms.MISALIGNMENT_ORDER`). Groups of :data:`SOURCES`:
 ``gyro_scale``, ``gyro_install``, ``accel_scale``, ``accel_install``, ``gyro_drift``,
 ``accel_bias``; ``scale`` = gyro + accelerometer scale factor, ``install`` = both
 installation errors, ``all`` = scale + install (the paper "focuses exclusively on the scale
@@ -50,19 +50,25 @@ from .modulation import (combine_components, dwell_vector, metric_summary, repea
                          require_scheme, residual_integrals)
 from .rotations import inner_axis_transform
 from .schemes import Scheme
-from .sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
+from .terms import TERMS
 
 __all__ = ["VELOCITY_COMPONENTS", "SOURCES", "velocity_components", "velocity_curves",
            "velocity_metrics", "source_vector", "velocity_over_horizon"]
 
+_ACCEL_TERMS = tuple(t for t in TERMS if t.sensor == "accel" and t.symbol)
 VELOCITY_COMPONENTS = (tuple(f"gyro_{c}" for c in ERROR_COMPONENTS)
-                       + ("bias_x", "bias_y", "bias_z", "ka_x", "ka_y", "ka_z")
-                       + tuple(f"dAa_{n}" for n in MISALIGNMENT_ORDER))
+                       + tuple(t.symbol for t in _ACCEL_TERMS))
 """The 24 unit error components of the velocity error: the 12 gyro components, then the
-accelerometer bias (m/s^2), scale factor (1) and six installation angles (rad)."""
-_GROUPS = {"gyro_drift": range(0, 3), "gyro_scale": range(3, 6), "gyro_install": range(6, 12),
-           "accel_bias": range(12, 15), "accel_scale": range(15, 18),
-           "accel_install": range(18, 24)}
+accelerometer bias (m/s^2), scale factor (1) and six installation angles (rad) (the
+accelerometer terms of :data:`rinslib.terms.TERMS` with a closed-form symbol)."""
+_N = len(VELOCITY_COMPONENTS)
+_N_GYRO = len(ERROR_COMPONENTS)
+_GROUPS = {}
+for _src, _group in (("gyro_drift", "gyro bias"), ("gyro_scale", "gyro scale factor"),
+                     ("gyro_install", "gyro installation"), ("accel_bias", "accel bias"),
+                     ("accel_scale", "accel scale factor"),
+                     ("accel_install", "accel installation")):
+    _GROUPS[_src] = [k for k, t in enumerate([t for t in TERMS if t.symbol]) if t.group == _group]
 SOURCES = tuple(_GROUPS) + ("scale", "install", "all")
 """Error sources: the six groups of :data:`VELOCITY_COMPONENTS` and their sums ``scale``,
 ``install`` and ``all`` (see the module docstring)."""
@@ -85,7 +91,7 @@ def source_vector(source: str) -> np.ndarray:
     """
     if source not in SOURCES:
         raise ValueError(f"unknown velocity error source {source!r}; known: {', '.join(SOURCES)}")
-    e = np.zeros(24)
+    e = np.zeros(_N)
     for grp in _COMBINED.get(source, (source,)):
         e[list(_GROUPS[grp])] = 1.0
     return e
@@ -96,8 +102,7 @@ def _accel_columns(J, L, C_end, dwell):
     cols = [J[:, 0:2, j] + C_end[:, 0:2, j] * dwell[:, None] for j in range(3)]
     # dwell part of L: C_ij C_2l T_d
     Ld = L + np.einsum("mij,ml->mijl", C_end[:, 0:2, :], C_end[:, 2, :]) * dwell[:, None, None, None]
-    cols += [Ld[:, :, j, j] for j in range(3)]
-    cols += [Ld[:, :, i, j] for (i, j) in MISALIGNMENT_INDEX]
+    cols += [Ld[:, :, t.axis, t.input_axis] for t in _ACCEL_TERMS if t.input != "1"]
     return np.stack(cols, axis=-1)
 
 
@@ -129,16 +134,16 @@ def velocity_components(scheme: Scheme, rate: float = 1.0, dwell=0.0, g: float =
     dw = dwell_vector(scheme, dwell)
     mc = move_contributions(p.alpha[:-1], p.beta[:-1], p.axis, p.delta, rate, parts=("L",))
     phi, psi, _ = residual_integrals(scheme, rate, dwell)   # psi = int phi dt, per position
-    dv = np.zeros((n, 2, 24))
-    dv[:, 0, :12] = -g * psi[:, 1, :]
-    dv[:, 1, :12] = g * psi[:, 0, :]
+    dv = np.zeros((n, 2, _N))
+    dv[:, 0, :_N_GYRO] = -g * psi[:, 1, :]
+    dv[:, 1, :_N_GYRO] = g * psi[:, 0, :]
     acc = _accel_columns(mc.J, mc.L, mc.C_end, dw)
     if scheme.inner_axis != "y":  # the y-assignment forms for T^T b, T^T M T, mapped by T
         T2 = inner_axis_transform(scheme.inner_axis)[:2, :2]
         acc = np.einsum("ij,njk,kl->nil", T2, acc, component_transform(scheme.inner_axis))
-    dv[:, :, 12:15] = acc[..., 0:3]
-    dv[:, :, 15:] = g * acc[..., 3:]
-    V = np.concatenate([np.zeros((1, 2, 24)), np.cumsum(dv, axis=0)])
+    dv[:, :, _N_GYRO:_N_GYRO + 3] = acc[..., 0:3]
+    dv[:, :, _N_GYRO + 3:] = g * acc[..., 3:]
+    V = np.concatenate([np.zeros((1, 2, _N)), np.cumsum(dv, axis=0)])
     return V, phi
 
 

@@ -11,7 +11,8 @@ from rinslib.earth import WGS84, Site
 from rinslib.imu_truth import true_inputs, truth_table
 from rinslib.montecarlo import (SimConfig, case_name, compute_metrics, run_keys,
                                 run_monte_carlo, simulate_batch, simulate_run)
-from rinslib.sensors import DPH, DPSH, UG, SensorErrors
+from rinslib.sensors import SensorErrors
+from rinslib.units import DPH, DPSH, UG
 from rinslib.strapdown import splitmix_normals
 from rinslib.turntable import Trajectory, Turntable
 from rinslib.units import ARCSEC, indicator_factors

@@ -302,7 +302,7 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
     """
     steps = minutes * MINUTE / step
     coarse_samples = coarse_fraction * minutes * MINUTE * imu_rate
-    return {"bytes": steps * (144 + 24 + 20) * 8.0 + coarse_samples * 48.0,
+    return {"bytes": steps * (144 + 12 * 2 + 20) * 8.0 + coarse_samples * 48.0,
             "seconds": steps * _SECONDS_PER_STEP + minutes * MINUTE * imu_rate / _SAMPLES_PER_S}
 
 

@@ -27,6 +27,7 @@ from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel import ErrorModel, noise_levels, unit_forcing
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..validation import nonnegative_number, positive_number
 from .coarse import coarse_error_map
@@ -133,7 +134,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     _, Qd = filter_model(site, earth, tuning, arw=arw, vrw=vrw)
     C = coarse_error_map(site, earth)
     U = unit_forcing(Trajectory(scheme, turntable), ErrorModel(earth, site), np.zeros(1))[0]
-    B = np.zeros((12, 24))
+    B = np.zeros((12, N_TERMS))
     B[:3], B[7:] = C @ U, U
     Bn = np.zeros((12, 5))
     Bn[:3] = C

@@ -21,6 +21,7 @@ preset, a bad seed or IMU rate) is one line naming the option, exit status 2.
 """
 from __future__ import annotations
 
+from ..units import DAY, MINUTE
 from ..validation import positive_number
 from .options import (add_force, add_imu, add_inner_axis, add_json, add_scheme, add_seed,
                       add_start, blame_imu, emit, errors_from_args, imu_label, scheme_fields,
@@ -31,7 +32,7 @@ __all__ = ["add_arguments", "build", "align_record", "run", "DEFAULT_SCHEME", "M
 
 DEFAULT_SCHEME = "option5"
 """The scheme of ``align`` without ``--scheme``."""
-MAX_MINUTES = 24 * 60.0
+MAX_MINUTES = DAY / MINUTE
 """The longest alignment accepted (min): one day."""
 
 

@@ -549,7 +549,7 @@ def errors_from_args(args):
         return SensorErrors.from_preset(preset)
     source = "default" if getattr(args, "imu", None) is None else args.imu
     try:
-        return SensorErrors.from_json(source)
+        return SensorErrors.coerce(source)
     except ValueError as exc:
         raise ValueError(f"--imu {short(args.imu)}: {exc}") from None
 

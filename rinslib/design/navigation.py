@@ -88,11 +88,12 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..errormodel import PARAMS, ErrorModel, parameter_vector, unit_forcing
+from ..errormodel import ErrorModel, parameter_vector, unit_forcing
 from ..quadrature import gauss_nodes
 from ..rotations import gimbal_dcm, inner_axis_transform
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS, PARAMS
 from ..turntable import Turntable, move_corners, profile_distance
 from .movetable import QUARTER, move_table, sequences_to_codes, walk
 
@@ -257,7 +258,7 @@ def _nav_table(moves, reading, tt, inner_axis, earth_rate, model) -> NavTable:
     ws = math.sqrt(model.gravity / rm)
     nm = len(mt.letters)
     dur = np.zeros((4, 4, nm))
-    G = np.zeros((4, 4, nm, 5, 24))
+    G = np.zeros((4, 4, nm, 5, N_TERMS))
     M = np.zeros_like(G)
     U = np.zeros(G.shape, complex)
     ud = np.zeros_like(G)
@@ -363,7 +364,7 @@ def term_means(codes, table: NavTable, dwell=None, offsets: bool = False) -> dic
         out["R"] = np.moveaxis(out["R"], 0, 1)
     for k in ("mean", "end", "Z", "R"):
         if k in out:
-            out[k] = out[k].reshape(out[k].shape[:-1] + (5, 24))
+            out[k] = out[k].reshape(out[k].shape[:-1] + (5, N_TERMS))
     return out
 
 
@@ -482,20 +483,20 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
     for s in range(0, n, chunk):
         sl = slice(s, s + len(codes[s:s + chunk]))
         tm = _cycle_sums(codes[sl], table, *arrs, dwell, True)
-        mean = tm["mean"].reshape(-1, 3, 24)
+        mean = tm["mean"].reshape(-1, 3, N_TERMS)
         e1 = np.sqrt((mean ** 2).sum(axis=1))                                   # (k, 24)
         out["mean_residual_worst"][sl] = e1.max(axis=1)
         out["worst_term"][sl] = e1.argmax(axis=1)
         out["mean_residual_rss"][sl] = np.sqrt((e1 ** 2).sum(axis=1))
         dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 72)
               + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
-        eK2 = (dK.reshape(dK.shape[:2] + (3, 24)) ** 2).sum(axis=2)            # (N, k, 24)
+        eK2 = (dK.reshape(dK.shape[:2] + (3, N_TERMS)) ** 2).sum(axis=2)       # (N, k, P)
         worstK = np.sqrt(eK2.max(axis=2))
         out["mean_residual_worst_starts"][sl] = worstK.max(axis=0)
         out["worst_start"][sl] = worstK.argmax(axis=0) + 1
         out["mean_residual_rss_starts"][sl] = np.sqrt(eK2.sum(axis=2).max(axis=0))
         gain = schuler_gain(tm["cycle"], table.omega_s, horizon_h)
-        Z = tm["Z"].reshape(-1, 3, 24)[:, :2]
+        Z = tm["Z"].reshape(-1, 3, N_TERMS)[:, :2]
         amp = table.omega_s * np.sqrt((np.abs(Z) ** 2).sum(axis=1)) * gain[:, None]
         out["schuler_periodic"][sl] = np.sqrt((amp ** 2).sum(axis=1))
         out["schuler_periodic_worst"][sl] = amp.max(axis=1)
@@ -529,14 +530,14 @@ def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
     sh = table.G.shape[:3] + (72,)
     arrs = [equivalent_tilt(x, table).reshape(sh) for x in (table.G, table.M, table.U, table.ud)]
     n = len(codes)
-    s1, sk = np.zeros((n, 24)), np.zeros((n, 24))
+    s1, sk = np.zeros((n, N_TERMS)), np.zeros((n, N_TERMS))
     for s in range(0, n, chunk):
         sl = slice(s, s + len(codes[s:s + chunk]))
         tm = _cycle_sums(codes[sl], table, *arrs, dwell, True)
-        s1[sl] = np.sqrt((tm["mean"].reshape(-1, 3, 24) ** 2).sum(axis=1))
+        s1[sl] = np.sqrt((tm["mean"].reshape(-1, 3, N_TERMS) ** 2).sum(axis=1))
         dK = (tm["mean"][None] - tm["R"]
               + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
-        sk[sl] = np.sqrt((dK.reshape(dK.shape[:2] + (3, 24)) ** 2).sum(axis=2).max(axis=0))
+        sk[sl] = np.sqrt((dK.reshape(dK.shape[:2] + (3, N_TERMS)) ** 2).sum(axis=2).max(axis=0))
     return {"stop1": s1, "starts": sk}
 
 

@@ -19,8 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                          parameter_vector)
+from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
+from ..terms import PARAMS
 from ..errormodel.propagation import unit_responses_all_starts
 from ..schemes import Scheme
 from ..sensors import SensorErrors

@@ -46,6 +46,7 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
+from ..terms import N_TERMS
 from ..turntable import Turntable
 from .signs import extremes
 
@@ -411,8 +412,8 @@ def _assemble(options, presets, timings, cases, fams, results, model, t0, worker
             K = s.positions
             v = np.full((K, P, G, 4, 7), np.nan)
             gp = np.full((K, P, G, 7), np.nan)
-            wsj = np.zeros((K, P, G, 7, 24), np.int8)
-            bsj = np.zeros((K, P, G, 7, 24), np.int8)
+            wsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
+            bsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
             for g in range(G):
                 r = results.get((o, j, g))
                 if r is None:

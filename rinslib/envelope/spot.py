@@ -22,13 +22,12 @@ nonlinear indicator to a fraction of a percent; a case-b point would compare two
 """
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
                           unit_responses)
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from .evaluate import timing_turntable
 
 __all__ = ["TOLERANCE", "signed_errors", "envelope_extremes", "spot_check", "spot_checks"]
@@ -47,27 +46,24 @@ def signed_errors(preset: str, signs) -> SensorErrors:
     preset : str
         Preset name (:meth:`rinslib.sensors.SensorErrors.from_preset`).
     signs : array_like
-        (24,) +-1 in the order of :data:`rinslib.errormodel.PARAMS`.
+        (N_TERMS,) +-1 in the order of :data:`rinslib.terms.PARAMS`.
 
     Returns
     -------
     rinslib.sensors.SensorErrors
-        The preset with ``value_k * sign_k`` for the 24 constant terms (SI), the noise and
+        The preset with ``value_k * sign_k`` for the constant terms (SI), the noise and
         every other field unchanged.
 
     Raises
     ------
     ValueError
-        If ``signs`` is not 24 values of +-1.
+        If ``signs`` is not N_TERMS values of +-1.
     """
     s = np.asarray(signs, dtype=float)
-    if s.shape != (24,) or not np.all(np.abs(s) == 1):
-        raise ValueError("signs must be 24 values of +1 or -1")
+    if s.shape != (N_TERMS,) or not np.all(np.abs(s) == 1):
+        raise ValueError(f"signs must be {N_TERMS} values of +1 or -1")
     e = SensorErrors.from_preset(preset)
-    p = parameter_vector(e) * s
-    return dataclasses.replace(e, gyro_bias=p[0:3], gyro_sf=p[3:6], gyro_misalignment=p[6:12],
-                               accel_bias=p[12:15], accel_sf=p[15:18],
-                               accel_misalignment=p[18:24])
+    return SensorErrors.from_vector(parameter_vector(e) * s, like=e)
 
 
 def envelope_extremes(env, indicator: int = 0) -> list:
@@ -84,7 +80,7 @@ def envelope_extremes(env, indicator: int = 0) -> list:
     list of dict
         Per option, ``"best"`` then ``"worst"``: ``option``, ``which``, ``family``,
         ``scheme`` (name), ``start``, ``preset``, ``timing`` (mode, s), ``case``,
-        ``value`` (SI), ``signs`` (24,) the sign pattern of that point.
+        ``value`` (SI), ``signs`` (N_TERMS,) the sign pattern of that point.
 
     Raises
     ------
@@ -102,7 +98,7 @@ def envelope_extremes(env, indicator: int = 0) -> list:
         for which, pick in (("best", np.nanargmin), ("worst", np.nanargmax)):
             c, p, g, k = np.unravel_index(pick(v), v.shape)
             case = env.cases[cols[k]]
-            signs = np.ones(24)
+            signs = np.ones(N_TERMS)
             if case == "a-worst":
                 signs = env.worst_signs[o][c, p, g, indicator].astype(float)
             elif case == "a-best":

@@ -42,7 +42,7 @@ in p, and reach n through ``C_p^n(t) = C_b^n C_p^b(t) = C_p^b(t)`` (``rinslib.tu
 plus white noise (angle and velocity random walk). ``dA[i, j]`` is the installation error
 (output i picks up input j); its six entries are in the order of
 :data:`rinslib.sensors.MISALIGNMENT_ORDER` ``(yz, zy, zx, xz, xy, yx)``. The response is
-linear in the 24 parameters (:data:`PARAMS`), so each one's *unit response* is computed
+linear in the constant terms (:data:`rinslib.terms.PARAMS`), so each one's *unit response* is computed
 once per scheme and any error draw is a matrix product.
 
 Exact propagation
@@ -87,15 +87,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.special import erf
 
 from ..sensors import SensorErrors
-from .markov import (BIAS_PARAMS, GM_CHANNELS, MarkovCovariance, lab_indicator_var,
+from ..terms import N_TERMS, PARAMS, draw_terms
+from .markov import (GM_CHANNELS, MarkovCovariance, lab_indicator_var,
                      markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
-from .propagation import (PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses, cycle_segments,
+from .propagation import (STEP_TOLERANCE, Responses, cycle_segments,
                           estimate_linear_model, estimate_output_grid,
                           forcing_period_cycles, output_step,
                           propagate_reference, unit_forcing, unit_responses)
@@ -104,14 +104,14 @@ from .system import (STATES, ErrorModel, discretize, input_matrix, input_noise_c
                      van_loan)
 
 __all__ = [
-    "STATES", "PARAMS", "PARAM_GROUPS", "ErrorModel",
+    "STATES", "ErrorModel",
     "system_matrix", "input_matrix", "output_matrix", "discretize", "van_loan",
     "unit_forcing", "forcing_period_cycles", "cycle_segments", "unit_responses",
     "propagate_reference", "Responses", "input_noise_covariance", "noise_covariance",
     "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
     "expected_abs", "table6_expected", "budget", "sampled_indicators",
     "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE",
-    "error_statistics", "GM_CHANNELS", "BIAS_PARAMS", "MarkovCovariance", "markov_covariance",
+    "error_statistics", "GM_CHANNELS", "MarkovCovariance", "markov_covariance",
     "markov_indicator_var", "lab_indicator_var", "markov_terms", "repeat_sigma",
     "LAB_TERMS", "encoder_indicators",
 ]
@@ -152,43 +152,31 @@ def encoder_indicators(resp: Responses) -> np.ndarray:
     return out
 
 
-def _lab(lab):
+def _lab(lab, where: str):
     """``lab`` as SensorErrors (None stays None; a preset, JSON or dict is converted)."""
-    if lab is None or isinstance(lab, SensorErrors):
-        return lab
-    return SensorErrors.from_json(lab)
+    return lab if lab is None else SensorErrors.coerce(lab)
 
 
 # -- sensor errors and statistics ---------------------------------------------------------------
-def parameter_vector(errors) -> np.ndarray:
-    """The 24 SI parameters of :data:`PARAMS` from sensor errors.
+def parameter_vector(errors: SensorErrors) -> np.ndarray:
+    """The SI parameter vector of the constant terms (:data:`rinslib.terms.PARAMS`).
 
     Parameters
     ----------
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict (:meth:`~rinslib.sensors.SensorErrors.from_json`),
-        or any object with the same SI attributes (``gyro_bias`` rad/s, ``gyro_sf`` -,
-        ``gyro_misalignment`` rad in :data:`rinslib.sensors.MISALIGNMENT_ORDER`, the same
-        for the accelerometers with the bias in m/s^2), in the IMU frame p.
+        The sensor errors, SI, frame p.
 
     Returns
     -------
     numpy.ndarray
-        (24,), SI.
+        (N_TERMS,), SI (:meth:`rinslib.sensors.SensorErrors.vector`).
+
+    Raises
+    ------
+    TypeError
+        If ``errors`` is not a SensorErrors.
     """
-    if isinstance(errors, (str, dict, Path)):  # a preset, JSON text, file or dict
-        errors = SensorErrors.from_json(errors)
-    parts = []
-    for kind in ("gyro", "accel"):
-        for attr, n in (("bias", 3), ("sf", 3), ("misalignment", 6)):
-            v = np.asarray(getattr(errors, f"{kind}_{attr}"), dtype=float).ravel()
-            if v.size != n:
-                raise ValueError(f"{kind}_{attr} must have {n} entries, got {v.size}")
-            parts.append(v)
-    p = np.concatenate(parts)
-    if not np.all(np.isfinite(p)):
-        raise ValueError("sensor errors must be finite")
-    return p
+    return SensorErrors.coerce(errors).vector()
 
 
 def noise_levels(errors) -> tuple[float, float]:
@@ -204,8 +192,7 @@ def noise_levels(errors) -> tuple[float, float]:
         Angle random walk (rad/sqrt(s)) and velocity random walk (m/s/sqrt(s)), the mean
         over the axes when given per axis.
     """
-    if isinstance(errors, (str, dict, Path)):  # a preset, JSON text, file or dict
-        errors = SensorErrors.from_json(errors)
+    errors = SensorErrors.coerce(errors)
     arw = float(np.mean(np.atleast_1d(errors.arw)))
     vrw = float(np.mean(np.atleast_1d(errors.vrw)))
     if arw < 0 or vrw < 0 or not (math.isfinite(arw) and math.isfinite(vrw)):
@@ -279,13 +266,13 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
     ----------
     resp : Responses
     pvec : array_like
-        (24,) constant errors (case a) or their means (case b), SI.
+        (N_TERMS,) constant errors (case a) or their means (case b), SI.
     arw, vrw : float
         Noise densities (rad/sqrt(s), m/s/sqrt(s)).
     case : str
         ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
     sigma : array_like, optional
-        (24,) standard deviations of case b, SI, >= 0.
+        (N_TERMS,) standard deviations of case b, SI, >= 0.
     lab : rinslib.sensors.SensorErrors, optional
         Sensor errors whose laboratory terms (Gauss-Markov bias instability, turn-on
         repeatability) are included; their other values are not used.
@@ -303,12 +290,12 @@ def statistics(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, case: 
     var = noise_indicator_var(resp.model, resp.times, arw, vrw)
     if case == "b":
         if sigma is None:
-            raise ValueError("case 'b' needs the standard deviations sigma (24 values)")
+            raise ValueError(f"case 'b' needs the standard deviations sigma ({N_TERMS} values)")
         sig = np.asarray(sigma, dtype=float)
-        if sig.shape != (24,) or np.any(sig < 0):
-            raise ValueError("sigma must be 24 values >= 0")
+        if sig.shape != (N_TERMS,) or np.any(sig < 0):
+            raise ValueError(f"sigma must be {N_TERMS} values >= 0")
         var = var + resp.Y ** 2 @ sig ** 2
-    lab = _lab(lab)
+    lab = _lab(lab, "statistics")
     if lab is not None:
         var = var + lab_indicator_var(resp, lab)
     with np.errstate(all="ignore"):  # the squares of the RMS must be finite too
@@ -327,7 +314,6 @@ def error_statistics(resp: Responses, errors, case: str = "a") -> Statistics:
     ----------
     resp : Responses
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict.
     case : str
         ``"a"`` or ``"b"``.
 
@@ -336,11 +322,11 @@ def error_statistics(resp: Responses, errors, case: str = "a") -> Statistics:
     Statistics
         Mean and variance (T, 7), SI.
     """
-    errors = _lab(errors)
+    errors = SensorErrors.coerce(errors)
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
     if case == "b":
-        return statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p), lab=errors)
+        return statistics(resp, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p), lab=errors)
     return statistics(resp, p, arw, vrw, case, lab=errors)
 
 
@@ -412,7 +398,7 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, lab=None) 
     ----------
     resp : Responses
     pvec : array_like
-        (24,) the terms' standard deviations, SI.
+        (N_TERMS,) the terms' standard deviations, SI.
     arw, vrw : float
         Noise densities (rad/sqrt(s), m/s/sqrt(s)).
     lab : rinslib.sensors.SensorErrors, optional
@@ -421,20 +407,20 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, lab=None) 
     Returns
     -------
     dict
-        ``terms`` (26 names: the 24 :data:`PARAMS`, ``arw``, ``vrw``; then the four
+        ``terms`` (the :data:`rinslib.terms.PARAMS`, ``arw``, ``vrw``; then the four
         :data:`LAB_TERMS` when ``lab`` has laboratory terms), ``share`` (terms, 7) summing
         to 1 per indicator, ``alone_max`` (terms, 7): max_t |y_i| with that term alone at its
         value (the RMS curve's maximum for the random terms), ``rms_total`` (7,); SI.
     """
     p = np.asarray(pvec, dtype=float)
     with np.errstate(all="ignore"):  # overflow is refused below (no warnings)
-        Y = resp.Y * p[None, None, :]                                   # (T, 7, 24)
-        ms = (Y ** 2).mean(axis=0).T                                    # (24, 7)
+        Y = resp.Y * p[None, None, :]                                   # (T, 7, N_TERMS)
+        ms = (Y ** 2).mean(axis=0).T                                    # (N_TERMS, 7)
         alone = np.abs(Y).max(axis=0).T
         extra_ms, extra_max = [], []
         extra = [noise_indicator_var(resp.model, resp.times, a, v)
                  for a, v in ((arw, 0.0), (0.0, vrw))]
-        lab = _lab(lab)
+        lab = _lab(lab, "budget")
         terms = list(PARAMS) + ["arw", "vrw"]
         if lab is not None and (lab.has_markov or lab.has_repeat):
             zero = dict(gyro_gm_sigma=0.0, accel_gm_sigma=0.0, gyro_bias_repeat=0.0,
@@ -477,13 +463,13 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     resp : Responses
         On a uniform time grid starting at 0.
     pvec : array_like
-        (24,) constant errors or their means, SI.
+        (N_TERMS,) constant errors or their means, SI.
     arw, vrw : float
         Noise densities (rad/sqrt(s), m/s/sqrt(s)).
     case : str
         ``"a"`` or ``"b"``.
     sigma : array_like, optional
-        (24,) standard deviations of case b, SI.
+        (N_TERMS,) standard deviations of case b, SI.
     runs, seed, chunk : int
         Number of runs (>= 2), seed of ``numpy.random.default_rng``, runs per batch.
     lab : rinslib.sensors.SensorErrors, optional
@@ -508,17 +494,17 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     p = np.asarray(pvec, dtype=float)
     if case == "b":
         if sigma is None:
-            raise ValueError("case 'b' needs sigma (24 values)")
+            raise ValueError(f"case 'b' needs sigma ({N_TERMS} values)")
         sig = np.asarray(sigma, dtype=float)
     m = resp.model
     Phi, Qd = van_loan(m.F, m.G @ input_noise_covariance(arw, vrw) @ m.G.T, h)
     w, v = np.linalg.eigh(Qd)
     Lq = v * np.sqrt(np.clip(w, 0.0, None))                             # Qd = Lq Lq^T
     rng = np.random.default_rng(seed)
-    Y = resp.Y                                                          # (T, 7, 24)
+    Y = resp.Y                                                          # (T, 7, N_TERMS)
     HT = m.H.T
     noisy = arw > 0 or vrw > 0
-    lab = _lab(lab)
+    lab = _lab(lab, "sampled_indicators")
     rep_sd = repeat_sigma(lab) if lab is not None and lab.has_repeat else None
     gm = None
     if lab is not None and lab.has_markov:
@@ -529,9 +515,9 @@ def sampled_indicators(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0
     maxima = []
     for start in range(0, runs, chunk):
         n = min(chunk, runs - start)
-        draws = np.broadcast_to(p, (n, 24)) if case == "a" else p + sig * rng.standard_normal((n, 24))
+        draws = np.broadcast_to(p, (n, N_TERMS)) if case == "a" else p + draw_terms(rng, sig, n)
         if rep_sd is not None:
-            draws = draws + rep_sd * rng.standard_normal((n, 24))
+            draws = draws + draw_terms(rng, rep_sd, n)
         x = np.zeros((n, 7))
         if gm is not None:
             z = np.zeros((n, 7 + gm[3]))

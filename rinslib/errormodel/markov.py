@@ -4,7 +4,7 @@ The laboratory terms of :mod:`rinslib.sensors` enter the linear model as follows
 
 Turn-on repeatability: a bias drawn once per run with standard deviation ``r``, a case-(b)
 term on the bias parameters in every case: ``var += sum_k r_k^2 Y_k^2`` over the six bias
-entries of :data:`rinslib.errormodel.PARAMS` (:func:`repeat_sigma`).
+entries of :data:`rinslib.terms.PARAMS` (:func:`repeat_sigma`).
 
 Gauss-Markov bias instability: per sensor channel (gyro x y z, accelerometer x y z, frame
 p) ``dm = -m / tau dt + sigma sqrt(2 / tau) dW``, stationary (``E m m^T = diag(sigma^2)``
@@ -53,22 +53,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..sensors import SensorErrors
+from ..terms import BIAS_PARAMS, N_TERMS
 from ..turntable import Trajectory
 from .propagation import Responses, cycle_segments, forcing_period_cycles, unit_forcing
 
-__all__ = ["GM_CHANNELS", "BIAS_PARAMS", "markov_terms", "repeat_sigma", "MarkovCovariance",
+__all__ = ["GM_CHANNELS", "markov_terms", "repeat_sigma", "MarkovCovariance",
            "markov_covariance", "markov_indicator_var", "lab_indicator_var"]
 
 GM_CHANNELS = ("gyro_x", "gyro_y", "gyro_z", "accel_x", "accel_y", "accel_z")
 """The six Gauss-Markov bias channels (frame p): gyros (rad/s), accelerometers (m/s^2)."""
-BIAS_PARAMS = (0, 1, 2, 12, 13, 14)
-"""Indices of the six bias entries of :data:`rinslib.errormodel.PARAMS` (gyro x y z,
-accelerometer x y z), in the order of :data:`GM_CHANNELS`."""
 _SQ3 = math.sqrt(3.0)
-
-
-def _errors(errors) -> SensorErrors:
-    return errors if isinstance(errors, SensorErrors) else SensorErrors.from_json(errors)
 
 
 def markov_terms(errors) -> tuple[np.ndarray, np.ndarray]:
@@ -77,7 +71,6 @@ def markov_terms(errors) -> tuple[np.ndarray, np.ndarray]:
     Parameters
     ----------
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict.
 
     Returns
     -------
@@ -85,25 +78,25 @@ def markov_terms(errors) -> tuple[np.ndarray, np.ndarray]:
         (6,) each in the order of :data:`GM_CHANNELS`: steady-state standard deviations
         (rad/s, m/s^2) and correlation times (s; 0 where the sigma is 0).
     """
-    return _errors(errors).markov()
+    return SensorErrors.coerce(errors).markov()
 
 
 def repeat_sigma(errors) -> np.ndarray:
-    """The turn-on bias spread as standard deviations of the 24 parameters.
+    """The turn-on bias spread as standard deviations of the constant terms.
 
     Parameters
     ----------
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict.
 
     Returns
     -------
     numpy.ndarray
-        (24,) SI, ``gyro_bias_repeat`` at the gyro-bias entries, ``accel_bias_repeat`` at
-        the accelerometer-bias entries (:data:`BIAS_PARAMS`), zero elsewhere.
+        (N_TERMS,) SI, ``gyro_bias_repeat`` at the gyro-bias entries, ``accel_bias_repeat``
+        at the accelerometer-bias entries (:data:`rinslib.terms.BIAS_PARAMS`), zero
+        elsewhere.
     """
-    e = _errors(errors)
-    out = np.zeros(24)
+    e = SensorErrors.coerce(errors)
+    out = np.zeros(N_TERMS)
     out[list(BIAS_PARAMS[:3])] = e.gyro_bias_repeat
     out[list(BIAS_PARAMS[3:])] = e.accel_bias_repeat
     return out
@@ -319,14 +312,14 @@ def markov_indicator_var(resp: Responses, errors) -> np.ndarray:
     ----------
     resp : rinslib.errormodel.Responses
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict; only its Gauss-Markov terms are used.
+        Only its Gauss-Markov terms are used.
 
     Returns
     -------
     numpy.ndarray
         (T, 7) variance (m^2, m^2/s^2, rad^2); zeros without Gauss-Markov terms.
     """
-    sig, tau = markov_terms(errors)
+    sig, tau = SensorErrors.coerce(errors).markov()
     if not np.any(sig > 0):
         return np.zeros((len(resp.times), 7))
     cache = resp.__dict__.setdefault("_markov_var", {})
@@ -345,7 +338,7 @@ def lab_indicator_var(resp: Responses, errors) -> np.ndarray:
     ----------
     resp : rinslib.errormodel.Responses
     errors : rinslib.sensors.SensorErrors
-        Or a preset name, JSON text, file or dict; only its laboratory terms are used.
+        Only its laboratory terms are used.
 
     Returns
     -------
@@ -353,7 +346,7 @@ def lab_indicator_var(resp: Responses, errors) -> np.ndarray:
         (T, 7): :func:`markov_indicator_var` plus ``sum_k r_k^2 Y_k^2`` of
         :func:`repeat_sigma` (m^2, m^2/s^2, rad^2); zeros without laboratory terms.
     """
-    e = _errors(errors)
+    e = SensorErrors.coerce(errors)
     var = markov_indicator_var(resp, e)
     if e.has_repeat:
         rs = repeat_sigma(e)

@@ -19,26 +19,18 @@ from scipy.linalg import expm
 
 from ..quadrature import gauss_nodes
 from ..schemes import Scheme
-from ..sensors import MISALIGNMENT_INDEX, MISALIGNMENT_ORDER
+from ..terms import N_TERMS, TERMS
 from ..turntable import Trajectory, Turntable, move_corners
 from .system import ErrorModel
 
-__all__ = ["PARAMS", "PARAM_GROUPS", "unit_forcing", "forcing_period_cycles",
+__all__ = ["unit_forcing", "forcing_period_cycles",
            "cycle_segments", "Responses", "unit_responses", "unit_responses_all_starts",
            "propagate_reference",
            "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE"]
 
-PARAMS = tuple(
-    [f"{s}_{kind}_{a}" for s in ("gyro",) for kind in ("bias", "sf") for a in "xyz"]
-    + [f"gyro_mis_{m}" for m in MISALIGNMENT_ORDER]
-    + [f"accel_{kind}_{a}" for kind in ("bias", "sf") for a in "xyz"]
-    + [f"accel_mis_{m}" for m in MISALIGNMENT_ORDER])
-"""The 24 constant sensor-error parameters, SI: gyro bias (rad/s), scale factor (-),
-installation (rad), the same for the accelerometers (bias in m/s^2)."""
-PARAM_GROUPS = {"gyro bias": slice(0, 3), "gyro scale factor": slice(3, 6),
-                "gyro installation": slice(6, 12), "accel bias": slice(12, 15),
-                "accel scale factor": slice(15, 18), "accel installation": slice(18, 24)}
-"""The six groups of :data:`PARAMS` (name -> slice of the 24-vector)."""
+_SENSORS = tuple((rows, n_rows, [k for k, t in enumerate(TERMS) if t.sensor == sensor])
+                 for sensor, rows, n_rows in (("gyro", slice(0, 3), 3), ("accel", slice(3, 5), 2)))
+"""Per sensor: its rows of ``u``, how many navigation axes (E, N(, U)) and its terms."""
 
 
 def _require_scheme(scheme) -> Scheme:
@@ -54,9 +46,11 @@ def _require_scheme(scheme) -> Scheme:
 def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
     """The input ``u`` of every unit sensor-error parameter along the trajectory.
 
-    ``u = (C_p^n dw^p, (C_p^n df^p)_E, (C_p^n df^p)_N)`` for a unit value of each of
-    :data:`PARAMS` (SI), with the true rate ``w_ip^p = C_n^p w_ie^n + w_bp^p`` and specific
-    force ``f^p = C_n^p (0, 0, g)`` (static level base, ``C_b^n = I``, ``C_p^n = C_p^b``).
+    ``u = (C_p^n dw^p, (C_p^n df^p)_E, (C_p^n df^p)_N)`` for a unit value of each constant
+    term of :data:`rinslib.terms.TERMS` (SI): the term adds ``input`` (1, the true rate
+    ``w_ip^p = C_n^p w_ie^n + w_bp^p`` or the specific force ``f^p = C_n^p (0, 0, g)`` along
+    its ``input_axis``) to the output ``axis`` of its sensor, so its column is ``C_p^n e_axis
+    input`` (static level base, ``C_b^n = I``, ``C_p^n = C_p^b``).
 
     Parameters
     ----------
@@ -70,20 +64,20 @@ def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        ``U`` (len(t), 5, 24): rows ``(gyro E, N, U (rad/s), accel E, N (m/s^2))`` in n,
-        per unit SI parameter.
+        ``U`` (len(t), 5, N_TERMS): rows ``(gyro E, N, U (rad/s), accel E, N (m/s^2))`` in
+        n, per unit SI parameter.
     """
     t = np.asarray(t, dtype=float).ravel()
     C = traj.dcm(t)                                         # C_p^n = C_p^b (b = n)
     w = np.einsum("qji,j->qi", C, model.omega_ie_n) + traj.omega_p(t)
     f = C[:, 2, :] * model.gravity                          # C_n^p (0, 0, g)
-    U = np.zeros((t.size, 5, 24))
-    for base, vec, rows in ((0, w, slice(0, 3)), (12, f, slice(3, 5))):
-        Cr = C[:, 0:3, :] if base == 0 else C[:, 0:2, :]               # n rows E,N(,U)
-        U[:, rows, base:base + 3] = Cr                                    # bias
-        U[:, rows, base + 3:base + 6] = Cr * vec[:, None, :]              # scale factor
-        for k, (i, j) in enumerate(MISALIGNMENT_INDEX):                            # installation
-            U[:, rows, base + 6 + k] = Cr[:, :, i] * vec[:, j, None]
+    inputs = {"rate": w, "specific force": f}
+    U = np.zeros((t.size, 5, N_TERMS))
+    for rows, n_rows, ks in _SENSORS:
+        X = C[:, :n_rows, [TERMS[k].axis for k in ks]]                     # C_p^n e_axis
+        x = np.stack([np.ones(t.size) if TERMS[k].input == "1"
+                      else inputs[TERMS[k].input][:, TERMS[k].input_axis] for k in ks], axis=1)
+        U[:, rows, ks] = X * x[:, None, :]
     return U
 
 
@@ -205,7 +199,7 @@ def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> 
             U = U @ pvec
         return np.moveaxis(np.tensordot(W, U, axes=(1, 1)), 0, 1)
 
-    P = 24 if pvec is None else pvec.shape[-1]
+    P = N_TERMS if pvec is None else pvec.shape[-1]
     L = pieces[:, 1] - pieces[:, 0]                                     # move pieces: Gauss
     tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
 
@@ -260,7 +254,7 @@ def _partial(cyc: _Cycle, tau: np.ndarray) -> np.ndarray:
 
 @dataclass
 class Responses:
-    """Unit responses of a scheme to the 24 constant sensor-error parameters.
+    """Unit responses of a scheme to the constant sensor-error terms (:data:`rinslib.terms.TERMS`).
 
     Parameters
     ----------
@@ -305,7 +299,7 @@ class Responses:
         Parameters
         ----------
         pvec : array_like
-            One parameter vector (P,) or several (K, P), SI (:data:`PARAMS`).
+            One parameter vector (P,) or several (K, P), SI (:data:`rinslib.terms.PARAMS`).
 
         Returns
         -------
@@ -335,12 +329,13 @@ BYTES_PER_PIECE = 7 * 16 * 4
 """Peak bytes per move piece and parameter column of the cycle integration kept for the
 whole period (7 modes, complex, about 4 arrays: the integrals, their cumulative sum and
 the dwell forcing); the 8-node forcing intermediates are bounded by chunks of 4096 pieces."""
-PIECES_PER_S = 1e4
-"""Assumed rate of the cycle integration (move pieces per second with 24 parameter
-columns; measured 1.1e4 to 1.3e4 for 1024- to 4096-move schemes)."""
-OUTPUTS_PER_S = 5e4
-"""Assumed rate of the geometric sums (output times per second with 24 parameter columns
-and the states kept; measured 6e4)."""
+PIECE_COLUMNS_PER_S = 2.4e5
+"""Assumed rate of the cycle integration, in move pieces times parameter columns per
+second (measured 1.1e4 to 1.3e4 pieces per second with 24 columns for 1024- to 4096-move
+schemes)."""
+OUTPUT_COLUMNS_PER_S = 1.2e6
+"""Assumed rate of the geometric sums, in output times times parameter columns per second
+with the states kept (measured 6e4 outputs per second with 24 columns)."""
 
 
 def _check_hours(hours) -> float:
@@ -405,7 +400,7 @@ def _times(hours: float, period_hint: float, dt: float, force: bool = False):
     return np.arange(0.0, hours * 3600.0 * (1 + 1e-12), step)
 
 
-def estimate_output_grid(n_t: int, P: int = 24, keep_states: bool = True) -> dict:
+def estimate_output_grid(n_t: int, P: int = N_TERMS, keep_states: bool = True) -> dict:
     """Memory and time of the geometric sums and the noise covariance on ``n_t`` outputs.
 
     Parameters
@@ -423,13 +418,13 @@ def estimate_output_grid(n_t: int, P: int = 24, keep_states: bool = True) -> dic
         ``bytes`` (B), ``seconds`` (s), ``outputs``.
     """
     per = BYTES_PER_OUTPUT * P * (2 if keep_states else 1) + NOISE_BYTES_PER_OUTPUT
-    return {"bytes": float(n_t) * per, "seconds": float(n_t) * P / (24 * OUTPUTS_PER_S),
+    return {"bytes": float(n_t) * per, "seconds": float(n_t) * P / OUTPUT_COLUMNS_PER_S,
             "outputs": int(n_t)}
 
 
 def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
                           hours: float = 24.0, dt: float = 10.0, times=None,
-                          keep_states: bool = True, pvec_columns: int = 24) -> dict:
+                          keep_states: bool = True, pvec_columns: int = N_TERMS) -> dict:
     """Memory and time of :func:`unit_responses` (and the statistics on it), without running.
 
     Counts the move pieces of one forcing period (the cycle integration) and the output
@@ -446,7 +441,7 @@ def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
     keep_states : bool
         As for :func:`unit_responses`.
     pvec_columns : int
-        Parameter columns P (24 without ``pvec``).
+        Parameter columns P (N_TERMS without ``pvec``).
 
     Returns
     -------
@@ -471,7 +466,7 @@ def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
     P = int(pvec_columns)
     est = estimate_output_grid(n_t, P, keep_states)
     est["bytes"] += pieces * BYTES_PER_PIECE * P
-    est["seconds"] += pieces * P / (24 * PIECES_PER_S)
+    est["seconds"] += pieces * P / PIECE_COLUMNS_PER_S
     est.update(pieces=int(pieces), period_s=k * traj.cycle_time)
     return est
 
@@ -497,14 +492,14 @@ def _setup(scheme, turntable, model, hours, dt, times, pvec, keep_states, force)
     turntable, model = turntable or Turntable(), model or ErrorModel()
     traj = Trajectory(_require_scheme(scheme), turntable)
     if pvec is not None:
-        pvec = np.asarray(pvec, dtype=float).reshape(24, -1)
+        pvec = np.asarray(pvec, dtype=float).reshape(N_TERMS, -1)
     if times is None:
         times = _times(hours, traj.cycle_time, dt, force)
     times = np.asarray(times, dtype=float)
     if times.ndim != 1 or np.any(times < 0) or not np.all(np.isfinite(times)):
         raise ValueError("times must be a 1-D array of finite values >= 0 s")
     check_budget(estimate_linear_model(scheme, turntable, times=times, keep_states=keep_states,
-                                       pvec_columns=24 if pvec is None else pvec.shape[-1]),
+                                       pvec_columns=N_TERMS if pvec is None else pvec.shape[-1]),
                  "the linear model", "hours, the scheme length or raise dt", force)
     return turntable, model, traj, pvec, times
 
@@ -536,7 +531,7 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     times : array_like, optional
         Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
-        ``(24, P)``: combine the parameters into P columns first (faster when only a few
+        ``(N_TERMS, P)``: combine the parameters into P columns first (faster when only a few
         error vectors are needed).
     nodes : int
         Gauss-Legendre nodes per move piece.
@@ -549,7 +544,7 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     Returns
     -------
     Responses
-        ``X`` (T, 7, P) and ``Y`` (T, 7, P) with P = 24 (or the columns of ``pvec``), SI.
+        ``X`` (T, 7, P) and ``Y`` (T, 7, P) with P = N_TERMS (or the columns of ``pvec``), SI.
 
     Raises
     ------
@@ -620,7 +615,7 @@ def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None
     -------
     iterator of (int, Responses)
         ``(K, responses)`` in the order of ``starts``, each computed when reached: ``Y``
-        (T, 7, 24) SI, ``X`` None, ``scheme`` the scheme started at ``K``.
+        (T, 7, N_TERMS) SI, ``X`` None, ``scheme`` the scheme started at ``K``.
 
     Raises
     ------
@@ -671,7 +666,7 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
     step : float
         Step h (s).
     pvec : array_like, optional
-        ``(24, P)`` parameter combinations (default the 24 unit parameters).
+        ``(N_TERMS, P)`` parameter combinations (default the unit parameters).
     nodes : int
         Gauss-Legendre nodes per step.
 
@@ -691,7 +686,7 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
     tk = np.arange(nstep)[:, None] * step + s[None, :] * step
     U = unit_forcing(traj, model, tk.ravel())
     if pvec is not None:
-        U = U @ np.asarray(pvec, dtype=float).reshape(24, -1)
+        U = U @ np.asarray(pvec, dtype=float).reshape(N_TERMS, -1)
     U = U.reshape(nstep, len(s), 5, -1)
     inc = np.einsum("qij,kqj...->ki...", E, U)
     X = np.zeros((nstep + 1, 7, U.shape[-1]))

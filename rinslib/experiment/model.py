@@ -45,6 +45,7 @@ from ..errormodel import (ErrorModel, Responses, encoder_indicators, markov_term
                           parameter_vector, repeat_sigma, statistics)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..validation import positive_number
 
@@ -218,7 +219,7 @@ def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
     e = _errors(errors)
     arw, vrw = noise_levels(e)
     s = repeat_sigma(e) if spread is None else np.asarray(spread, dtype=float)
-    if s.shape != (24,) or not np.all(np.isfinite(s)) or np.any(s < 0):
+    if s.shape != (N_TERMS,) or not np.all(np.isfinite(s)) or np.any(s < 0):
         raise ValueError("the turn-on spread must be 24 finite values >= 0")
     align = None if align_minutes is None else alignment_map(scheme, e, align_minutes,
                                                               turntable, model)
@@ -298,7 +299,7 @@ def run_statistics(resp: Responses, rm: RunModel) -> dict:
     dict
         ``times`` (T,) s, ``mean``, ``var`` (T, 7) SI (m, m/s, rad and squares).
     """
-    st = statistics(resp, np.zeros(24), rm.arw, rm.vrw)      # the white-noise variance
+    st = statistics(resp, np.zeros(N_TERMS), rm.arw, rm.vrw)      # the white-noise variance
     Z = resp.Y
     var = st.var
     if rm.alignment is not None:

@@ -44,10 +44,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
-from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators,
-                          input_noise_covariance, unit_responses, van_loan)
+from ..errormodel import (ErrorModel, Responses, encoder_indicators, input_noise_covariance,
+                          unit_responses, van_loan)
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
+from ..terms import BIAS_PARAMS, N_TERMS, draw_terms
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
@@ -139,7 +140,7 @@ class Sampler:
         """
         rm = self.rm
         rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=tuple(run_id) + (0,)))
-        delta = rng.standard_normal(24) * rm.spread
+        delta = draw_terms(rng, rm.spread)
         g0 = rng.standard_normal(6) * rm.gm.sigma
         e = rng.standard_normal(3) @ self.LaT if rm.alignment is not None else np.zeros(3)
         key = np.random.SeedSequence(seed, spawn_key=tuple(run_id) + (1,)).generate_state(
@@ -169,7 +170,7 @@ class Sampler:
         rm = self.rm
         n = len(run_ids)
         keys = np.empty(n, dtype=np.uint64)
-        delta, g0, s0 = np.zeros((n, 24)), np.zeros((n, 6)), np.zeros((n, 7))
+        delta, g0, s0 = np.zeros((n, N_TERMS)), np.zeros((n, 6)), np.zeros((n, 7))
         for i, rid in enumerate(run_ids):
             keys[i], delta[i], g0[i], s0[i, 4:7] = self.draws(seed, rid)
         if rm.alignment is not None:
@@ -329,7 +330,7 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: float = 2
     runs = 5.0 * experiments * variants
     steps = hours * 3600.0 / dt + 1
     cores = min(int(workers or os.cpu_count() or 1), os.cpu_count() or 1)
-    return {"bytes": runs * 7 * 8 * 2 + 6 * steps * 7 * 40 * 24,
+    return {"bytes": runs * 7 * 8 * 2 + 6 * steps * 7 * 40 * N_TERMS,
             "seconds": runs * steps / (STEPS_PER_S * cores), "runs": int(runs)}
 
 

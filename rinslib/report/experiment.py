@@ -21,6 +21,7 @@ from ..experiment import (CLAIM_INDICATORS, linear_counterpart, rankings, run_ca
                           run_model, run_statistics)
 from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors, provenance
+from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
@@ -284,7 +285,7 @@ def setting_frame(schemes, errors="lab", turntable: Turntable | None = None,
     rows, index = [], []
     for s in schemes:
         resp = unit_responses(s, turntable, hours, model)
-        for label, minutes, spread in (("Section 6", None, np.zeros(24)),
+        for label, minutes, spread in (("Section 6", None, np.zeros(N_TERMS)),
                                        ("laboratory", align_minutes, None)):
             st = run_statistics(resp, run_model(errors, s, minutes, turntable, model, spread))
             rows.append(np.sqrt(st["mean"] ** 2 + st["var"]).max(axis=0) * f)

@@ -20,12 +20,13 @@ from ..design.navigation import (equivalent_tilt, mean_residual_response, nav_ob
                                  term_tilts)
 from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicators_24h,
                                 nav_search)
-from ..errormodel import PARAMS, ErrorModel, noise_indicator_var, noise_levels, \
+from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, \
     parameter_vector, unit_responses
-from ..sensors import MISALIGNMENT_ORDER, SensorErrors
+from ..sensors import SensorErrors
+from ..terms import MISALIGNMENT_ORDER, PARAMS
 from ..studies import equal_cycle_turntable
 from ..turntable import Turntable
-from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
+from ..units import ARCSEC, DAY, INDICATOR_NAMES, indicator_factors
 from .plotting import scheme_color, scheme_label
 
 __all__ = ["SPACES", "SAMPLES", "INSTALL", "DESIGNED_COLORS", "PAIRS", "verification_frame", "pair_identity_frame",
@@ -388,7 +389,7 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
     arw, vrw = noise_levels(err)
     cycles = np.asarray(cycles, float)
     out = {"cycles": cycles}
-    vn_t = np.arange(0.0, 24 * 3600.0 + 10.0, 10.0)
+    vn_t = np.arange(0.0, DAY + 10.0, 10.0)
     vn = noise_indicator_var(model, vn_t, arw, vrw)[:, 0]
     for s in schemes:
         per, mean, blat = (np.full(len(cycles), np.nan) for _ in range(3))
@@ -402,7 +403,7 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
             per[i] = o["schuler_periodic"][0] / ARCSEC
             mean[i] = o["mean_residual_rss"][0] / ARCSEC
             resp = unit_responses(s, tt, 24.0, keep_states=False, model=model,
-                                  times=np.arange(0.0, 24 * 3600.0 + 1.0, 60.0))
+                                  times=np.arange(0.0, DAY + 1.0, 60.0))
             v = np.interp(resp.times, vn_t, vn)
             blat[i] = np.sqrt((resp.Y[:, 0] ** 2) @ (p * p) + v).max()
         out[s.name] = {"periodic": per, "mean": mean, "b_lat": blat}

@@ -21,6 +21,7 @@ from ..errormodel import (ErrorModel, estimate_output_grid, Responses, cycle_seg
 from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..units import INDICATOR_NAMES, MC_CASES
 from ..validation import check_budget, positive_number
@@ -88,7 +89,7 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     if case == "a":  # lab=errors: the laboratory terms (Gauss-Markov, turn-on spread), if any
         st = statistics(resp, p, arw, vrw, "a", lab=errors)
     else:
-        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p), lab=errors)
+        st = statistics(resp, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p), lab=errors)
     return {"responses": resp, "stats": st, "expected": table6_expected(st)}
 
 
@@ -160,7 +161,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
     # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
     hours = positive_number(hours, "hours")
-    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, 24, False),
+    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, N_TERMS, False),
                  "the noise grid of the sweep", "hours", force)
     tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
     vn_grid = noise_indicator_var(model, tn, arw, vrw)
@@ -368,7 +369,7 @@ def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
     tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
     wq = (L[:, None] * w[None, :]).ravel()
     U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
-    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
+    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, N_TERMS))
     a, b = dwells[:, 0], dwells[:, 1]
     mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
     # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)

@@ -16,6 +16,7 @@ from ...design.families import PERIOD_TWICE, families, family_constraints, readi
 from ...modulation import residual_components
 from ...properties import (compensation_period, cyclic_compensation_period,
                            dwell_balance_period, odd_symmetry_count)
+from ...units import DAY, HOUR
 from ...velocity import source_vector, velocity_components
 from ..schemes import paper_facts
 from .words import (EXPERIMENTS, SAMPLE, SEED, STAGES, count_verdict, make_row, percent,
@@ -367,7 +368,7 @@ def envelope_shares() -> dict:
               f"data/results/{SHARES_FILE}: {fam} x every cyclic start x case a with the "
               f"given, the worst and the best error signs, and case b x presets "
               f"{' and '.join(cfg['presets'])} x {len(cfg['timings'])} turntable timings "
-              f"({_timings(cfg['timings'])}); {cfg.get('hours', 24):g} h")
+              f"({_timings(cfg['timings'])}); {cfg.get('hours', DAY / HOUR):g} h")
         return {"shares": rec["shares"], "of": of, "source": "stored"}
     env = scorecard_envelope()
     timing = ", ".join(f"{v:g} s {m}" for m, v in ENVELOPE_TIMINGS)
