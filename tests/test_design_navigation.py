@@ -10,7 +10,8 @@ from rinslib.design import Constraints, search, sequences_to_codes
 from rinslib.design.navigation import (NAV_OBJECTIVES, equivalent_tilt, mean_residual_response,
                                        nav_objectives, nav_table, scheme_term_means,
                                        schuler_gain, term_means, term_weights)
-from rinslib.errormodel import PARAM_GROUPS, ErrorModel, unit_responses
+from rinslib.errormodel import ErrorModel, unit_responses
+from rinslib.terms import PARAM_GROUPS
 from rinslib.schemes import Scheme
 from rinslib.studies import cycle_residuals
 from rinslib.turntable import Turntable

@@ -17,7 +17,8 @@ import pytest
 
 from rinslib import errormodel as em
 from rinslib import get_scheme
-from rinslib.errormodel.markov import BIAS_PARAMS, markov_covariance
+from rinslib.errormodel.markov import markov_covariance
+from rinslib.terms import BIAS_PARAMS
 from rinslib.evaluate import evaluate
 from rinslib.montecarlo import SimConfig, run_monte_carlo
 from rinslib.sensors import SensorErrors
