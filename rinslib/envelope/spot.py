@@ -26,6 +26,7 @@ import numpy as np
 
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
                           unit_responses)
+from .. import ties
 from ..sensors import SensorErrors
 from ..terms import N_TERMS
 from .evaluate import timing_turntable
@@ -95,8 +96,8 @@ def envelope_extremes(env, indicator: int = 0) -> list:
     out = []
     for o in env.options:
         v = env.values[o][:, :, :, cols, indicator]                     # (C, P, G, 3)
-        for which, pick in (("best", np.nanargmin), ("worst", np.nanargmax)):
-            c, p, g, k = np.unravel_index(pick(v), v.shape)
+        for which, pick, gone in (("best", ties.argmin, np.inf), ("worst", ties.argmax, -np.inf)):
+            c, p, g, k = np.unravel_index(pick(np.where(np.isfinite(v), v, gone)), v.shape)
             case = env.cases[cols[k]]
             signs = np.ones(N_TERMS)
             if case == "a-worst":

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (ErrorModel, budget, cycle_segments, forcing_period_cycles,
                           noise_levels, parameter_vector, unit_forcing, unit_responses)
 from ..quadrature import gauss_nodes
@@ -120,7 +121,8 @@ def mean_tilts(schemes, errors, model: ErrorModel | None = None) -> list[dict]:
         mr = cycle_residuals(s, model=model)["mean_residual"][:3] * p[None, :]
         tilt = mr.sum(axis=1)
         out.append({"tilt": tilt,
-                    "largest_terms": [PARAMS[k] for k in np.argsort(-np.abs(mr).max(axis=0))[:3]],
+                    "largest_terms": [PARAMS[k] for k in
+                                     ties.order(np.abs(mr).max(axis=0), descending=True)[:3]],
                     "schuler_amplitude": EARTH_RADIUS_M * math.hypot(tilt[0], tilt[1])})
     return out
 

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (ErrorModel, noise_levels, parameter_vector, sampled_indicators,
                           unit_responses)
 from ..schemes import Scheme
@@ -125,6 +126,6 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
         out[s.name] = {"linear": (li_mean, li_se), "nonlinear": (nl_mean, nl_se)}
     zmax = np.array(zmax)
     out.update(zmax=zmax, median=float(np.median(zmax)), largest=float(zmax.max()),
-               worst_indicator=INDICATOR_NAMES[int(np.argmax(zmax.max(axis=0)))],
-               worst_scheme=int(np.argmax(zmax.max(axis=1))))
+               worst_indicator=INDICATOR_NAMES[ties.argmax(zmax.max(axis=0))],
+               worst_scheme=ties.argmax(zmax.max(axis=1)))
     return out
