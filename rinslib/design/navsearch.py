@@ -19,14 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-<<<<<<< HEAD
+from .. import ties
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..terms import PARAMS
-=======
-from .. import ties
-from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                          parameter_vector)
->>>>>>> main
 from ..errormodel.propagation import unit_responses_all_starts
 from ..schemes import Scheme
 from ..sensors import SensorErrors

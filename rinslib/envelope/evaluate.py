@@ -46,11 +46,8 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
-<<<<<<< HEAD
 from ..terms import N_TERMS
-=======
 from ..threads import one_blas_thread
->>>>>>> main
 from ..turntable import Turntable
 from .signs import extremes
 

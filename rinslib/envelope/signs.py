@@ -49,13 +49,9 @@ import math
 
 import numpy as np
 
-<<<<<<< HEAD
+from .. import ties
 from ..errormodel import noise_indicator_var
 from ..terms import PARAMS
-=======
-from .. import ties
-from ..errormodel import PARAMS, noise_indicator_var
->>>>>>> main
 
 __all__ = ["BEST_TERMS", "COARSE", "CANDIDATES", "vary_mask", "extremes", "sign_extremes",
            "pattern_share"]

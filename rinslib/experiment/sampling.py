@@ -57,12 +57,9 @@ from ..errormodel import (ErrorModel, Responses, encoder_indicators, input_noise
                           unit_responses, van_loan)
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
-<<<<<<< HEAD
 from ..terms import BIAS_PARAMS, N_TERMS, draw_terms
-=======
 from ..threads import one_blas_thread
 from ..ties import tied
->>>>>>> main
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number

@@ -27,13 +27,8 @@ from ..terms import MISALIGNMENT_ORDER, PARAMS
 from ..studies import equal_cycle_turntable
 from .. import ties
 from ..turntable import Turntable
-<<<<<<< HEAD
 from ..units import ARCSEC, DAY, INDICATOR_NAMES, indicator_factors
-from .plotting import scheme_color, scheme_label
-=======
-from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
 from .plotting import OTHER_COLORS, scheme_color, scheme_label
->>>>>>> main
 
 __all__ = ["SPACES", "SAMPLES", "INSTALL", "DESIGNED_COLORS", "PAIRS", "verification_frame", "pair_identity_frame",
            "run_spaces", "floor_frame", "best_frame", "designed_schemes", "compared_schemes",
