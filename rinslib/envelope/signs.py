@@ -50,7 +50,8 @@ import math
 import numpy as np
 
 from .. import ties
-from ..errormodel import PARAMS, noise_indicator_var
+from ..errormodel import noise_indicator_var
+from ..terms import PARAMS
 
 __all__ = ["BEST_TERMS", "COARSE", "CANDIDATES", "vary_mask", "extremes", "sign_extremes",
            "pattern_share"]
