@@ -9,6 +9,7 @@ from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTunin
                                coarse_alignment, coarse_error_map, level_design,
                                predicted_error)
 from rinslib.attitude import Attitude
+from rinslib.terms import BIAS_PARAMS
 from rinslib.catalogue import get_scheme
 from rinslib.earth import DEFAULT_SITE, WGS84
 from rinslib.errormodel.system import van_loan
@@ -340,7 +341,7 @@ def test_alignment_map_is_the_nonlinear_alignment(preset):
     a = align(s, errors, tuning=tuning)
     np.testing.assert_allclose(m.error(parameter_vector(errors)), a.attitude_error, rtol=0.01,
                                atol=0.05 * ARCSEC)
-    np.testing.assert_allclose(m.A_gm, m.A[:, [0, 1, 2, 12, 13, 14]])
+    np.testing.assert_allclose(m.A_gm, m.A[:, list(BIAS_PARAMS)])
 
 
 def test_alignment_map_noise_is_the_scatter_of_the_alignment():

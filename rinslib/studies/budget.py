@@ -12,11 +12,12 @@ import math
 import numpy as np
 
 from .. import ties
-from ..errormodel import (PARAMS, ErrorModel, budget, cycle_segments, forcing_period_cycles,
+from ..errormodel import (ErrorModel, budget, cycle_segments, forcing_period_cycles,
                           noise_levels, parameter_vector, unit_forcing, unit_responses)
 from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS, PARAMS
 from ..turntable import Trajectory, Turntable
 from ..units import INDICATOR_NAMES
 from ._checks import _require_scheme
@@ -63,7 +64,7 @@ def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
     tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
     wq = (L[:, None] * w[None, :]).ravel()
     U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
-    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
+    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, N_TERMS))
     a, b = dwells[:, 0], dwells[:, 1]
     mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
     # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)

@@ -21,10 +21,12 @@ from ..design.navigation import (equivalent_tilt, mean_residual_response, nav_ob
                                  term_tilts)
 from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicators_24h,
                                 nav_search, repeated_block)
-from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                          parameter_vector, unit_responses)
-from ..sensors import MISALIGNMENT_ORDER, SensorErrors
+from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
+                          unit_responses)
+from ..sensors import SensorErrors
+from ..terms import MISALIGNMENT_ORDER, PARAM_GROUPS, PARAMS
 from ..turntable import Turntable
+from ..units import DAY
 from .sweeps import equal_cycle_turntable
 
 __all__ = ["SPACES", "SAMPLES", "PAIRS", "verification", "model_agreement",
@@ -50,11 +52,12 @@ SAMPLES = {"64, 180, 16-blocks": 4000}
 :data:`rinslib.design.navsearch.SAMPLE_DRAWS` when the enumeration is refused)."""
 PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
 """The installation-angle pairs (i sees j, j sees i) of the pair identity."""
-_INSTALL = slice(6, 12)   # the gyro installation terms in PARAMS
+_INSTALL = PARAM_GROUPS["gyro installation"]
+_GYRO = PARAM_GROUPS["gyro installation"].stop   # the gyro terms are PARAMS[:_GYRO]
 
 
 def _gyro_mis(name: str) -> int:
-    return 6 + MISALIGNMENT_ORDER.index(name)
+    return _INSTALL.start + MISALIGNMENT_ORDER.index(name)
 
 
 def verification(names=("option1", "option3"), dwells=(60.0, 10.0),
@@ -97,8 +100,8 @@ def verification(names=("option1", "option3"), dwells=(60.0, 10.0),
             e = np.linalg.norm(equivalent_tilt(tm["mean"], tb), axis=0)
             z = (tb.omega_s * schuler_gain(tm["cycle"], tb.omega_s) * np.linalg.norm(
                 np.abs(equivalent_tilt(tm["Z"], tb, horizontal=True)), axis=0))
-            emax = e[:12].max()
-            for j in range(12):
+            emax = e[:_GYRO].max()
+            for j in range(_GYRO):
                 if not (e[j] > 1e-3 * emax and z[j] < 0.1 * e[j]
                         and np.abs(tm["end"][:, j]).max() < 1e-9 * emax):
                     continue
@@ -228,7 +231,7 @@ def floor(results) -> list:
         w1 = t["stop1"][:, _INSTALL].max(axis=1)
         wk = t["starts"][:, _INSTALL].max(axis=1)
         k = ties.argmin(w1)
-        term = PARAMS[6 + ties.argmax(t["stop1"][k, _INSTALL])].replace("gyro_mis_", "")
+        term = PARAMS[_INSTALL.start + ties.argmax(t["stop1"][k, _INSTALL])].replace("gyro_mis_", "")
         v = r.values
         rows.append({"space": res["label"], "found": r.found, "sampled": bool(r.sampled),
                      "install_stop1": w1.min(), "set_by": term, "install_starts": wk.min(),
@@ -511,7 +514,7 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
     arw, vrw = noise_levels(err)
     cycles = np.asarray(cycles, float)
     out = {"cycles": cycles}
-    vn_t = np.arange(0.0, 24 * 3600.0 + 10.0, 10.0)
+    vn_t = np.arange(0.0, DAY + 10.0, 10.0)
     vn = noise_indicator_var(model, vn_t, arw, vrw)[:, 0]
     for s in schemes:
         per, mean, blat = (np.full(len(cycles), np.nan) for _ in range(3))
@@ -525,7 +528,7 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
             per[i] = o["schuler_periodic"][0]
             mean[i] = o["mean_residual_rss"][0]
             resp = unit_responses(s, tt, 24.0, keep_states=False, model=model,
-                                  times=np.arange(0.0, 24 * 3600.0 + 1.0, 60.0))
+                                  times=np.arange(0.0, DAY + 1.0, 60.0))
             v = np.interp(resp.times, vn_t, vn)
             blat[i] = np.sqrt((resp.Y[:, 0] ** 2) @ (p * p) + v).max()
         out[s.name] = {"periodic": per, "mean": mean, "b_lat": blat}
