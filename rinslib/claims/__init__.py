@@ -1,0 +1,60 @@
+"""The paper's claims as objects: one :class:`Claim` per sub-claim, and the verdict logic.
+
+Each claim holds the paper's words with their section (quoted from
+``data/paper_facts.json`` only), whether the paper states it or the book extends it, its
+scope, and its test with the verdict rule. The test reads the evidence of
+:class:`rinslib.studies.scorecard.Evidence` and returns a :class:`Verdict` in the words of
+:data:`VOCABULARY`: ties are ties, schemes are compared in their own frames, what the
+reconstructions were built to have holds by construction, extensions stay out of the
+paper's verdict, counts are over the readings and axis assignments the project adopted
+(with the whole family as the sensitivity), and every simulation verdict is judged first
+at the paper's setting (:data:`PAPER_SETTING`). The scorecard (:func:`rinslib.studies.
+scorecard.scorecard`), the chapters' verdict cells and the introduction's findings iterate
+:data:`CLAIMS`; adding a claim is one entry in the module of its kind plus its test.
+
+Modules
+-------
+verdicts     the vocabulary, :class:`Verdict`, ties, own frames, counts, intervals, the null
+claim        :class:`Claim`, the paper's quotes, the paper's setting, chapters and titles
+properties   claims 1-3 (cumulative angle, compensation every 16 positions, odd symmetry)
+residuals    claims 4-5 (attitude residuals, velocity errors)
+simulation   claim 6 (the simulation, at the paper's setting first)
+experiment   claim 7 (the laboratory experiment and its emulation against the null)
+answer       the introduction's answer and one plain sentence per claim
+"""
+from __future__ import annotations
+
+from .claim import (CHAPTERS, CLAIM_TITLES, PAPER_SETTING, SCORECARD_CHAPTER, STATUSES, Claim,
+                    quote)
+from .experiment import CLAIMS_7
+from .properties import CLAIMS_1_3
+from .residuals import CLAIMS_4_5
+from .simulation import CLAIMS_6
+from .verdicts import VOCABULARY, Verdict, own_frame, verdict_kind, verdict_ok, wilson
+
+CLAIMS = CLAIMS_1_3 + CLAIMS_4_5 + CLAIMS_6 + CLAIMS_7
+"""Every sub-claim, in order."""
+
+
+def claim(claim_id: str) -> Claim:
+    """The claim object of a sub-claim.
+
+    Parameters
+    ----------
+    claim_id : str
+        ``"4b"``.
+
+    Returns
+    -------
+    Claim
+        The entry of :data:`CLAIMS`.
+    """
+    for c in CLAIMS:
+        if c.id == claim_id:
+            return c
+    raise KeyError(f"no claim {claim_id!r}; known: {', '.join(c.id for c in CLAIMS)}")
+
+
+__all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "verdict_ok",
+           "verdict_kind", "wilson", "own_frame", "PAPER_SETTING", "STATUSES", "CHAPTERS",
+           "CLAIM_TITLES", "SCORECARD_CHAPTER"]
