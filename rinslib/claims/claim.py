@@ -83,6 +83,9 @@ class Claim:
     test : callable
         ``test(evidence) -> rinslib.claims.Verdict`` (the evidence of
         :class:`rinslib.studies.scorecard.Evidence`).
+    short : str
+        A plain noun phrase for the introduction's one sentence per claim (defined words
+        only, no code).
     """
 
     id: str
@@ -92,8 +95,11 @@ class Claim:
     scope: str
     rule: str
     test: Callable
+    short: str = ""
 
     def __post_init__(self):
+        if not self.short:
+            raise ValueError(f"claim {self.id}: a short plain phrase is needed")
         if not re.fullmatch(r"[1-7][a-z]", self.id):
             raise ValueError(f"claim id must be a claim number and a letter, got {self.id!r}")
         if self.status not in STATUSES:

@@ -83,13 +83,16 @@ CLAIMS_7 = (
     Claim("7a", "in the 24 h laboratory test the 64-position scheme has the lowest "
           "longitude, east and north velocity and yaw errors (its Table 7)", "stated",
           ("experiment",), "the paper's measured data", "cannot be checked: the data are "
-          "not public", _test_7a),
+          "not public", _test_7a,
+          short="the 64-position scheme is the lowest in the measured Table 7"),
     Claim("7b", "... as an emulated one-run-per-scheme experiment shows it (Option 5 lowest "
           f"in all of {_FOUR})", "stated", ("experiment",),
           "the catalogue's Options 1-5, emulated laboratory runs (assumed lab IMU and "
           "turntable timing)", "the share of the emulated experiments (seeded; Wilson "
           "interval) and its relation to the null hypothesis at the same setting: as often "
           "as when the two-sided two-proportion z-test gives p >= 0.05, otherwise more or "
-          "less often", _test_7b),
+          "less often", _test_7b,
+          short="the 64-position scheme comes out lowest in the four named indicators of an "
+                "emulated experiment"),
 )
 """Claim 7."""

@@ -21,6 +21,7 @@ __all__ = ["CLAIMS_1_3", "reading_label"]
 
 _REF = {2: "ref. [24] (Option 2)", 4: "ref. [30] (Option 4)", 5: "the 64-position scheme "
         "(Option 5)"}
+_PLAIN = {2: "ref. [24]", 4: "the 32-position scheme", 5: "the 64-position scheme"}
 _BY_CONSTRUCTION = ("holds by construction when the adopted reading's constraint set "
                     "imposes it, excluded by construction when it rules it out, otherwise "
                     "the count over the adopted family (census)")
@@ -127,9 +128,9 @@ def _test_2b(ev) -> Verdict:
     rest = _others(5)
     per = {r: ev.census.aligned_periods(5, (r,)) for r in rest}
     hits = {r: int(sum(p is not None and n16 % p == 0 for p in v_)) for r, v_ in per.items()}
-    sens = (v.sensitivity + "; the readings that do not impose it exclude it: the only 16-position "
-            "E-H blocks that cancel every term are those of the excluded 32-position candidate "
-            "and their mirrors and relabellings (census: " + ", ".join(
+    sens = (v.sensitivity + "; the readings that do not impose it exclude it: the only "
+            "16-position E-H blocks that cancel every term are those of the excluded "
+            "32-position candidate and their mirrors and relabellings (census: " + ", ".join(
                 f"reading {r} {hits[r]} of {len(per[r]):,}" for r in rest) + ")")
     return Verdict(v.words, v.over, v.evidence, v.holds_in, v.of, v.count, sensitivity=sens,
                    data={"excluded_hits": hits})
@@ -206,26 +207,28 @@ CLAIMS_1_3 = (
     Claim("1a", "the traditional 16-position scheme (ref. [20], Option 1) reaches 720° of "
           "cumulative rotation", "stated", ("angle",),
           "the recovered Option 1", "holds / does not hold: the recovered sequence's maximum "
-          "listed cumulative angle against the stated 720°", _test_1a),
+          "listed cumulative angle against the stated 720°", _test_1a,
+          short="the recovered 16-position scheme reaches 720°"),
     *(Claim(cid, f"{_REF[o]} stays within 180° of cumulative rotation", "stated",
             ("angle",), f"the admissible reconstructions of Option {o} (adopted reading)",
-            _BY_CONSTRUCTION, _test_angle(o))
+            _BY_CONSTRUCTION, _test_angle(o), short=f"{_PLAIN[o]} stays within 180°")
       for cid, o in (("1b", 2), ("1c", 4), ("1d", 5))),
     Claim("2a", "the 64-position scheme compensates the errors fully every 16 positions (as "
           "each reading formalises it)", "stated", ("compensation",),
           "the admissible reconstructions of Option 5 (adopted reading A)", _BY_CONSTRUCTION,
-          _test_2a),
+          _test_2a, short="the 64-position scheme compensates fully every 16 positions"),
     Claim("2b", "... counted from position 1: every aligned 16-block cancels the drift, "
           "scale-factor and installation terms", "stated", ("compensation",),
           "the admissible reconstructions of Option 5 (adopted reading A)", _BY_CONSTRUCTION,
-          _test_2b),
+          _test_2b, short="every 16-position block from stop 1 compensates fully"),
     Claim("2c", "the rotation period of the 32-position scheme is twice the 64-position "
           "scheme's", "stated", ("period",),
           "the admissible reconstructions of Option 4 (adopted reading 'twice')",
-          _BY_CONSTRUCTION, _test_2c),
+          _BY_CONSTRUCTION, _test_2c,
+          short="the 32-position scheme's rotation period is twice the 64-position scheme's"),
     *(Claim(cid, f"{_REF[o]} has {k} odd-symmetric relations", "stated", ("odd_count",),
             f"the admissible reconstructions of Option {o} (adopted reading)",
-            _BY_CONSTRUCTION, _test_odd(o))
+            _BY_CONSTRUCTION, _test_odd(o), short=f"{_PLAIN[o]} has {k} odd-symmetric relations")
       for cid, o, k in (("3a", 5, 12), ("3b", 2, 8), ("3c", 4, 4))),
     Claim("3d", "the 64-position scheme has the four odd-symmetric relations its Figure 5 "
           "shows (z positions 10-18 with y 18-26, z 9-17 with y 17-25, and the same with the "
@@ -233,6 +236,7 @@ CLAIMS_1_3 = (
           "the admissible reconstructions of Option 5 (adopted reading A); every reading as "
           "the sensitivity",
           "the count (census) of the members that have all four relations (the project's "
-          "definition of a relation); not a constraint of any family", _test_3d),
+          "definition of a relation); not a constraint of any family", _test_3d,
+          short="the 64-position scheme has the four relations its Figure 5 shows"),
 )
 """Claims 1-3."""

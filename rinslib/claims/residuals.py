@@ -89,10 +89,10 @@ def _equal_verdict(ev, err, cols, quote, statement) -> Verdict:
                    data={"tied_columns": c["tied_columns"]})
 
 
-def _smaller_words(c) -> str:
+def _smaller_words(c, census: bool = True) -> str:
     if not c["compared"]:
         return "equal in every admissible sequence"
-    return count_words(c["reproduced"], c["total"])
+    return count_words(c["reproduced"], c["total"], census)
 
 
 def _smaller_text(c, axes=_AX) -> str:
@@ -159,7 +159,8 @@ def _test_4j(ev) -> Verdict:
                                   f"{c['total']:,} (census)"),
                    "maxima x/y/z, " + " | ".join(parts) + f"; equal on all three errors and "
                    f"axes in {c['equal']:,} of {c['total']:,}", c["equal"], c["total"],
-                   "census", sensitivity=f"{_WHOLE}: {count_words(whole['equal'], whole['total'])}")
+                   "census",
+                   sensitivity=f"{_WHOLE}: {count_words(whole['equal'], whole['total'])}")
 
 
 # -- claim 5: velocity ------------------------------------------------------------------------
@@ -183,12 +184,14 @@ def _test_sf(option: int, complete: bool):
         k, n = int(ok.sum()), v["n"]
         whole = _vel(ev, option, "all")
         okw = whole["sf_complete"] if complete else ~whole["sf_complete"]
+        census_w = whole["count"] == "census"
         what = "back to 0 after a cycle" if complete else "not back to 0 after a cycle"
-        return Verdict(count_words(k, n),
+        return Verdict(count_words(k, n, v["count"] == "census"),
                        f"{_label(ev, option, 'adopted')} members ({_sample_note(v)})",
                        f"every scale-factor velocity term {what} in {k:,} of {n:,}",
                        k, n, v["count"], _interval(k, n, v["count"]),
-                       sensitivity=f"{_WHOLE}: {count_words(int(okw.sum()), whole['n'])} "
+                       sensitivity=f"{_WHOLE}: "
+                                   f"{count_words(int(okw.sum()), whole['n'], census_w)} "
                                    f"({int(okw.sum()):,} of {whole['n']:,}, "
                                    f"{whole['count']})")
     return test
@@ -216,10 +219,10 @@ def _test_velocity_mean(k: int):
                                              f"{100 * interval[0]:.1f}–{100 * interval[1]:.1f} "
                                              f"% with the effective sample size {n_min}")
         return Verdict(
-            _smaller_words(c), f"combinations of one member each of {members}: "
+            _smaller_words(c, count == "census"), f"combinations of one member each of {members}: "
             f"{c['total']:,}, own frames", f"average |{_VAX[k]} velocity| (g/omega per unit "
             f"error): {vals}; {_smaller_text(c, _VAX)}{note}", c["reproduced"], c["total"],
-            count, interval, sensitivity=f"{_WHOLE}: {_smaller_words(cw)} "
+            count, interval, sensitivity=f"{_WHOLE}: {_smaller_words(cw, countw == 'census')} "
                                          f"({_smaller_text(cw, _VAX)}; {countw})")
     return test
 
@@ -231,70 +234,86 @@ CLAIMS_4_5 = (
     Claim("4a", "gyro drift: the 32- and 64-position schemes have the same maximum "
           "cumulative residual on x, y and z", "stated", ("drift_same",),
           f"Options 4 and 5, adopted families; {_SECTION4}", _EQUAL_RULE,
-          _test_same("drift", (0, 1, 2))),
+          _test_same("drift", (0, 1, 2)),
+          short="the 32- and 64-position schemes have equal drift maxima"),
     Claim("4b", "gyro scale factor: the 32- and 64-position schemes have the same maximum "
           "cumulative residual on y and z", "stated", ("scale_same",),
           f"Options 4 and 5, adopted families; {_SECTION4}", _EQUAL_RULE,
-          _test_same("scale", (1, 2))),
+          _test_same("scale", (1, 2)),
+          short="the 32- and 64-position schemes have equal scale-factor maxima"),
     Claim("4c", "gyro installation: the 32- and 64-position schemes have the same maximum "
           "cumulative residual on x, y and z", "stated", ("install_same",),
           f"Options 4 and 5, adopted families; {_SECTION4}", _EQUAL_RULE,
-          _test_same("install", (0, 1, 2))),
+          _test_same("install", (0, 1, 2)),
+          short="the 32- and 64-position schemes have equal installation maxima"),
     Claim("4d", "gyro drift: the maxima of the 32- and 64-position schemes on y and z are "
           "smaller than those of ref. [24] (Option 2)", "stated", ("drift_reduced",),
           f"Options 2, 4 and 5, adopted families; {_SECTION4}", _SMALLER_RULE,
-          _test_below_24("drift")),
+          _test_below_24("drift"),
+          short="the drift maxima of the 32- and 64-position schemes on y and z are below ref. "
+                "[24]'s"),
     Claim("4e", "gyro scale factor: their maxima on y and z are smaller than those of ref. "
           "[24]", "stated", ("scale_reduced",),
           f"Options 2, 4 and 5, adopted families; {_SECTION4}", _SMALLER_RULE,
-          _test_below_24("scale")),
+          _test_below_24("scale"),
+          short="the scale-factor maxima of the 32- and 64-position schemes on y and z are "
+                "below ref. [24]'s"),
     Claim("4f", "gyro installation: their maxima on y and z are smaller than those of ref. "
           "[24]", "stated", ("install_reduced",),
           f"Options 2, 4 and 5, adopted families; {_SECTION4}", _SMALLER_RULE,
-          _test_below_24("install")),
+          _test_below_24("install"),
+          short="the installation maxima of the 32- and 64-position schemes on y and z are "
+                "below ref. [24]'s"),
     Claim("4g", "gyro drift: the 64-position scheme has the smallest average cumulative "
           "residual (every axis, against Options 2 and 4)", "stated",
           ("drift_average", "average_gyro"),
           "Options 2, 4 and 5, adopted families; averages over the positions, own frames",
-          _SMALLER_RULE, _test_average("drift")),
+          _SMALLER_RULE, _test_average("drift"),
+          short="the 64-position scheme has the smallest average drift residual"),
     Claim("4h", "gyro scale factor: the 64-position scheme has the smallest average "
           "cumulative residual (every axis, against Options 2 and 4); the paper states "
           "averages for the gyro drift only", "extension", (),
           "Options 2, 4 and 5, adopted families; averages over the positions, own frames",
-          _SMALLER_RULE, _test_average("scale")),
+          _SMALLER_RULE, _test_average("scale"),
+          short="the 64-position scheme has the smallest average scale-factor residual"),
     Claim("4i", "gyro installation: the 64-position scheme has the smallest average "
           "cumulative residual (every axis, against Options 2 and 4); the paper states "
           "averages for the gyro drift only", "extension", (),
           "Options 2, 4 and 5, adopted families; averages over the positions, own frames",
-          _SMALLER_RULE, _test_average("install")),
+          _SMALLER_RULE, _test_average("install"),
+          short="the 64-position scheme has the smallest average installation residual"),
     Claim("4j", "ref. [24], the 32- and the 64-position schemes have the same maximum "
           "cumulative residual for drift, scale factor and installation", "stated",
           ("no_difference",), f"Options 2, 4 and 5, adopted families; {_SECTION4}",
           "equal in every admissible sequence when every triple is tied on every error and "
-          "axis; otherwise the count of the triples that are (census)", _test_4j),
+          "axis; otherwise the count of the triples that are (census)", _test_4j,
+          short="ref. [24] and the 32- and 64-position schemes have equal maxima"),
     Claim("5a", "the 32-position scheme (Option 4) modulates the scale-factor error "
           "completely (every scale-factor velocity term back to 0 after a cycle)", "stated",
           ("scale_velocity",), "Option 4, adopted family; Section 5's idealisation (static "
           "base, unit errors, g = 1, rate 1)", "the count of the members (census or seeded "
-          "sample with its Wilson interval)", _test_sf(4, True)),
+          "sample with its Wilson interval)", _test_sf(4, True),
+          short="the 32-position scheme modulates the scale factor completely"),
     Claim("5b", "the 64-position scheme (Option 5) modulates the scale-factor error "
           "completely", "stated", ("scale_velocity",),
           "Option 5, adopted family; Section 5's idealisation",
           "the count of the members (census or seeded sample with its Wilson interval)",
-          _test_sf(5, True)),
+          _test_sf(5, True), short="the 64-position scheme modulates the scale factor completely"),
     Claim("5c", "ref. [24] (Option 2) does not (the contrast the statement draws)", "stated",
           ("scale_velocity",), "Option 2, adopted family; Section 5's idealisation",
           "the count of the members (census or seeded sample with its Wilson interval)",
-          _test_sf(2, False)),
+          _test_sf(2, False), short="ref. [24] does not modulate the scale factor completely"),
     Claim("5d", "the 64-position scheme has the smallest average cumulative east velocity "
           "error (against Options 2 and 4)", "stated", ("velocity_average",),
           "Options 2, 4 and 5, adopted families; average |east velocity| over the positions, "
           "scale-factor and installation sources, own frames", _SMALLER_RULE,
-          _test_velocity_mean(0)),
+          _test_velocity_mean(0),
+          short="the 64-position scheme has the smallest average east velocity error"),
     Claim("5e", "the 64-position scheme has the smallest average cumulative north velocity "
           "error (against Options 2 and 4)", "stated", ("velocity_average",),
           "Options 2, 4 and 5, adopted families; average |north velocity| over the positions, "
           "scale-factor and installation sources, own frames", _SMALLER_RULE,
-          _test_velocity_mean(1)),
+          _test_velocity_mean(1),
+          short="the 64-position scheme has the smallest average north velocity error"),
 )
 """Claims 4 and 5."""

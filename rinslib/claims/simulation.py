@@ -75,8 +75,9 @@ def sign_bounds(ps, spec: dict, preset: str = "default", start: int = 1) -> str:
     Returns ``"holds for every sign pattern"`` when Option 5's worst is below ``factor``
     times every other option's best (its lower bound) in every indicator, ``"fails for
     every sign pattern"`` when, in some indicator and against some option, Option 5's best
-    (its lower bound) is not below ``factor`` times that option's worst, else ``"depends on
-    the signs"``.
+    (its lower bound) is not below ``factor`` times that option's worst, else ``"not
+    decided by the sign bounds"`` (the patterns are chosen per scheme and indicator, so
+    between the bounds they say nothing).
     """
     idx = list(spec["indicators"])
     k = start - 1
@@ -90,7 +91,7 @@ def sign_bounds(ps, spec: dict, preset: str = "default", start: int = 1) -> str:
         never |= bool((compare_axes(b5, wo) >= 0).any())
     if every:
         return "holds for every sign pattern"
-    return "fails for every sign pattern" if never else "depends on the signs"
+    return "fails for every sign pattern" if never else "not decided by the sign bounds"
 
 
 def setting_words(ok_b: bool, ok_a: bool) -> str:
@@ -110,6 +111,7 @@ def _fmt(name: str, si: float) -> str:
 def _failing(x5, others, spec) -> str:
     """Where the sub-claim fails: indicator, Option 5 against the lowest other (x factor)."""
     out = []
+    n = len(spec["indicators"])
     for i in spec["indicators"]:
         name = INDICATOR_NAMES[i]
         lim = min(spec["factor"] * xo[i] for xo in others.values())
@@ -118,7 +120,7 @@ def _failing(x5, others, spec) -> str:
             f = "" if spec["factor"] == 1.0 else f" x {spec['factor']:g}"
             out.append(f"{_SHORT[name]} {_fmt(name, x5[i])} against Option {o[-1]}'s "
                        f"{_fmt(name, others[o][i])}{f}")
-    return "; ".join(out)
+    return f"fails in {len(out)} of {n} indicators (" + "; ".join(out) + ")"
 
 
 def _stored_line(ev, spec) -> str:
@@ -155,6 +157,8 @@ def _test(cid: str):
         why = "; ".join(f"case {c}: " + (_failing(x[c]["option5"], oth[c], spec) if not ok[c]
                                          else "holds") for c in x)
         lat = {o: float(x["b"][o][0]) for o in ps.options}
+        lat_cal = {o: float(ps.at_start(o, "calibrated", "b", start)[0]) for o in ps.options}
+        schuler = {o: ps.cycle_schuler(o) for o in ps.options}
         starts = {o: (float(ps.values(o, pr, "b")[:, 0].min()),
                       float(ps.values(o, pr, "b")[:, 0].max())) for o in ps.options}
         return Verdict(
@@ -169,7 +173,8 @@ def _test(cid: str):
                         f"{'holds' if cal['b'] else 'does not hold'}, case a "
                         f"{'holds' if cal['a'] else 'does not hold'}; {_stored_line(ev, spec)}",
             data={"holds": ok, "start_probability": prob, "sign_bounds": bounds,
-                  "calibrated": cal, "lat_b": lat, "lat_b_starts": starts})
+                  "calibrated": cal, "lat_b": lat, "lat_b_starts": starts,
+                  "lat_b_calibrated": lat_cal, "cycle_schuler": schuler})
     return test
 
 
@@ -184,14 +189,21 @@ _RULE = ("holds at the paper's setting when it holds in case b and in case a wit
 CLAIMS_6 = (
     Claim("6a", "the 64-position scheme (Option 5) gives the lowest value of every error "
           "indicator of the simulation", "stated", ("simulation_lowest",), _SCOPE, _RULE,
-          _test("6a")),
+          _test("6a"),
+          short="the 64-position scheme is the lowest in every indicator"),
     Claim("6b", "its position and velocity errors are more than 60 % below Option 1's",
-          "stated", ("simulation_60",), _SCOPE, _RULE, _test("6b")),
+          "stated", ("simulation_60",), _SCOPE, _RULE, _test("6b"),
+          short="the 64-position scheme's position and velocity errors are more than 60 % below "
+                "Option 1's"),
     Claim("6c", "its longitude, east-velocity and yaw errors are more than 30 % below "
           "Option 2's", "stated", ("simulation_option2", "simulation_30"), _SCOPE, _RULE,
-          _test("6c")),
+          _test("6c"),
+          short="the 64-position scheme's longitude, east-velocity and yaw errors are more than "
+                "30 % below Option 2's"),
     Claim("6d", "its longitude, east-velocity and yaw errors are more than 30 % below the "
           "32-position scheme's (Option 4)", "stated", ("simulation_30",), _SCOPE, _RULE,
-          _test("6d")),
+          _test("6d"),
+          short="the 64-position scheme's longitude, east-velocity and yaw errors are more than "
+                "30 % below Option 4's"),
 )
 """Claim 6."""

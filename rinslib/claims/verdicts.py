@@ -218,11 +218,14 @@ def _thousands(x) -> str:
     return f"{int(round(x)):,}"
 
 
-def count_words(n: int, m: int) -> str:
-    """The verdict of a count over admissible reconstructions (``n`` of ``m``)."""
-    if n == 0:
+def count_words(n: int, m: int, census: bool = True) -> str:
+    """The verdict of a count over admissible reconstructions (``n`` of ``m``).
+
+    "every" and "not ... any" only for a census: a sample says "N of M".
+    """
+    if census and n == 0:
         return "not reproduced by any admissible reconstruction"
-    if n == m:
+    if census and n == m:
         return "reproduced by every admissible reconstruction"
     return f"reproduced by {_thousands(n)} of {_thousands(m)} admissible reconstructions"
 
@@ -332,8 +335,9 @@ def null_test(k: float, n: int, pooled: float, n_null: int, slots: int = 5) -> d
     lowest in every claim indicator is pooled over the ``slots`` exchangeable slots:
     ``p0 = q / slots`` with ``q`` the chance that some slot is (at most one slot can be),
     estimated from ``n_null`` experiments, ``Var(p0_hat) = q (1 - q) / (slots^2 n_null)``.
-    The test is the two-proportion z-test with the two variances added (the variants
-    share their random streams, a positive correlation, which makes it conservative); the
+    The test is the two-proportion z-test with the two variances under the null added
+    (the variants share their random streams, a positive correlation, which makes it
+    conservative); the
     likelihood ratio ``p / p0`` is the factor by which one experiment showing the stated
     ranking moves the odds of the candidate's own performance against the null.
 
@@ -359,8 +363,9 @@ def null_test(k: float, n: int, pooled: float, n_null: int, slots: int = 5) -> d
         ``"less often than"``; at :data:`NULL_LEVEL`).
     """
     p = float(k) / n
-    q = min(1.0, slots * float(pooled))
-    var = p * (1 - p) / n + q * (1 - q) / (slots * slots * n_null)
+    p0 = float(pooled)
+    q = min(1.0, slots * p0)
+    var = p0 * (1 - p0) / n + q * (1 - q) / (slots * slots * n_null)    # under the null
     z = (p - pooled) / math.sqrt(var) if var > 0 else 0.0
     p_value = math.erfc(abs(z) / math.sqrt(2.0))
     lo, hi = wilson(q * n_null, n_null)

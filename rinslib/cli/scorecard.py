@@ -3,18 +3,21 @@
 ``python -m rinslib scorecard [--sample N | --sample all] [--seed 0] [--experiments 500]
 [--findings FILE] [--json] [--quiet]``
 
-prints :func:`rinslib.report.scorecard.scorecard`: one row per sub-claim (``1a``, ``1b``,
-...) with the paper's statement, the verdict (the fixed words of
-:data:`rinslib.report.scorecard.VERDICT_PATTERNS`), how often it holds and out of what, one
-line of evidence and the book chapter that holds the details. ``--sample`` is the number of
-members drawn per reconstruction family (seeded by ``--seed``; ``all``: every member, which
-takes minutes), ``--experiments`` the emulated one-run-per-scheme experiments of claim 7.
-``--json`` prints ``{"claims": [row, ...], "settings": {...}}``, each row with the keys
-``claim``, ``paper``, ``verdict``, ``holds_in``, ``of``, ``evidence``, ``chapter`` and
-``share`` (``holds_in`` as a fraction, or null). ``--findings FILE`` also writes the book
-introduction's summary (:func:`rinslib.report.scorecard.findings_markdown`; the book
-includes ``book/_generated/findings.md``, and a test fails when that file and the scorecard
-disagree). Bad input (a sample or count below 1, a
+prints :func:`rinslib.studies.scorecard.scorecard`: one row per claim object of
+:mod:`rinslib.claims` (``1a``, ``1b``, ...) with the paper's words and section, whether the
+paper states it or the book extends it, the verdict (the words of
+:data:`rinslib.claims.VOCABULARY`), the count behind it (census or seeded sample, with its
+interval), what was compared over what, the numbers, the sensitivity and the book chapter
+that holds the details. ``--sample`` is the number of members drawn per option for the
+velocity claims (seeded by ``--seed``; ``all``: every member, which takes minutes),
+``--experiments`` the emulated one-run-per-scheme experiments of claim 7. ``--json`` prints
+``{"claims": [row, ...], "settings": {...}}``, each row with the keys of
+:data:`rinslib.studies.scorecard.KEYS` and ``share``. ``--findings FILE`` also writes the
+book introduction's generated files into FILE's folder: FILE itself (the findings, one
+sentence per claim), ``answer.md`` and ``answer.svg`` beside it
+(:func:`rinslib.report.scorecard.write_generated`; the book includes them from
+``book/_generated/``, and a test fails when they and the scorecard disagree). Bad input (a
+sample or count below 1, a
 negative seed) is one line naming the option, exit status 2. A progress bar over the stages
 on a terminal's stderr (not with ``--quiet``); ``--json`` output stays clean.
 """
@@ -34,10 +37,11 @@ def add_arguments(p) -> None:
     p : argparse.ArgumentParser
         The command's parser.
     """
-    from ..report.scorecard import EXPERIMENTS, SAMPLE
+    from ..studies.census import SAMPLE
+    from ..studies.experiment import EXPERIMENTS
 
     p.add_argument("--sample", default=str(SAMPLE),
-                   help=f"members drawn per reconstruction family (seeded), default {SAMPLE}; "
+                   help=f"members drawn per option for the velocity claims (seeded), default {SAMPLE}; "
                         "'all' = every member (minutes)")
     add_seed(p)
     p.add_argument("--experiments", type=int, default=EXPERIMENTS,
@@ -121,7 +125,8 @@ def run(args) -> int:
     int
         Exit status 0 (bad input raises ``ValueError``).
     """
-    from ..report.scorecard import KEYS, STAGES, scorecard, write_findings
+    from ..report.scorecard import write_generated
+    from ..studies.scorecard import KEYS, STAGES, scorecard
     from ..validation import positive_integer
 
     sample = sample_from_args(args)
@@ -134,15 +139,15 @@ def run(args) -> int:
                          if bar.active else None)
     if findings is not None:
         try:
-            write_findings(findings, rows)
+            write_generated(findings.parent, rows, findings.name)
         except OSError as exc:
             raise ValueError(f"--findings {args.findings}: cannot write: "
                              f"{exc.strerror or exc}") from None
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": seed,
                         "experiments": experiments}}
-    table = format_table([[r["claim"], r["verdict"], r["of"]] for r in rows],
-                         ["claim", "verdict", "out of"])
+    table = format_table([[r["claim"], r["status"], r["verdict"]] for r in rows],
+                         ["claim", "status", "verdict"])
     lines = ["The paper's claims, one row per sub-claim (details: --json; the book's "
              "chapter 'Claims scorecard')", "", table]
     emit(obj, args.json, "\n".join(lines))

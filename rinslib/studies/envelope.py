@@ -80,6 +80,10 @@ class PaperSetting:
         """The catalogue scheme evaluated for an option."""
         return next(iter(self.envelope.schemes[option].values()))
 
+    def cycle_schuler(self, option: str) -> float:
+        """The cycle time of an option's scheme at the 60 s dwell, in Schuler periods."""
+        return cycle_schuler_ratio(self.scheme(option), 60.0)
+
     @property
     def settings(self) -> dict:
         """``hours``, ``dt`` and the sign-pattern settings of the evaluation."""

@@ -91,7 +91,8 @@ class Evidence:
 
 def _row(claim, verdict) -> dict:
     return {"claim": claim.id, "section": claim.section, "status": claim.status,
-            "paper": claim.paper, "statement": claim.statement, "verdict": verdict.words,
+            "paper": claim.paper, "statement": claim.statement, "short": claim.short,
+            "verdict": verdict.words,
             "holds_in": verdict.holds_in, "of": verdict.of, "count": verdict.count,
             "interval": None if verdict.interval is None else list(verdict.interval),
             "over": verdict.over, "evidence": verdict.evidence,
