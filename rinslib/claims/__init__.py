@@ -30,7 +30,7 @@ from .experiment import CLAIMS_7
 from .properties import CLAIMS_1_3
 from .residuals import CLAIMS_4_5
 from .simulation import CLAIMS_6
-from .verdicts import VOCABULARY, Verdict, own_frame, verdict_kind, verdict_ok, wilson
+from .verdicts import VOCABULARY, Verdict, own_frame, verdict_ok, wilson
 
 CLAIMS = CLAIMS_1_3 + CLAIMS_4_5 + CLAIMS_6 + CLAIMS_7
 """Every sub-claim, in order."""
@@ -56,5 +56,5 @@ def claim(claim_id: str) -> Claim:
 
 
 __all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "verdict_ok",
-           "verdict_kind", "wilson", "own_frame", "PAPER_SETTING", "STATUSES", "CHAPTERS",
+           "wilson", "own_frame", "PAPER_SETTING", "STATUSES", "CHAPTERS",
            "CLAIM_TITLES", "SCORECARD_CHAPTER"]

@@ -111,17 +111,35 @@ class Claim:
 
     @property
     def number(self) -> int:
-        """The claim number 1-7."""
+        """The claim number.
+
+        Returns
+        -------
+        int
+            1-7.
+        """
         return int(self.id[0])
 
     @property
     def chapter(self) -> str:
-        """The chapter (book doc name) that holds the evidence."""
+        """The chapter that holds the evidence.
+
+        Returns
+        -------
+        str
+            Book doc name (:data:`CHAPTERS`).
+        """
         return CHAPTERS[self.number]
 
     @property
     def section(self) -> str:
-        """The paper's sections of its words (``"4.1, 4.4"``; ``"—"`` for an extension)."""
+        """The paper's sections of its words.
+
+        Returns
+        -------
+        str
+            ``"4.1, 4.4"``; ``"—"`` for an extension.
+        """
         secs = []
         for k in self.quotes:
             s = quote(k)["section"]
@@ -131,12 +149,24 @@ class Claim:
 
     @property
     def paper(self) -> str:
-        """The paper's words (its sentences joined), or the extension's own statement."""
+        """The paper's words.
+
+        Returns
+        -------
+        str
+            Its sentences joined, or the extension's own statement.
+        """
         if not self.quotes:
             return self.statement
         return " ".join(quote(k)["text"] for k in self.quotes)
 
     @property
     def in_paper_verdict(self) -> bool:
-        """Whether the verdict counts for the paper's claim (extensions do not)."""
+        """Whether the verdict counts for the paper's claim.
+
+        Returns
+        -------
+        bool
+            False for an extension.
+        """
         return self.status == "stated"

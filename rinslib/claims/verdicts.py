@@ -146,12 +146,24 @@ class Verdict:
 
     @property
     def kind(self) -> str:
-        """The kind of the verdict (:data:`VOCABULARY`)."""
+        """The kind of the verdict.
+
+        Returns
+        -------
+        str
+            A kind of :data:`VOCABULARY`.
+        """
         return verdict_kind(self.words)
 
     @property
     def share(self) -> float | None:
-        """``holds_in`` as a fraction of ``of`` (or the probability itself), or None."""
+        """The count as a fraction.
+
+        Returns
+        -------
+        float or None
+            ``holds_in / of`` (or ``holds_in`` itself, a probability, without ``of``).
+        """
         if self.holds_in is None:
             return None
         if self.of:

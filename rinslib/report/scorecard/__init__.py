@@ -14,10 +14,10 @@ objects of :mod:`rinslib.claims`; this package only renders them:
 """
 from __future__ import annotations
 
-from .present import (ANSWER_FIGURE, answer_figure, answer_markdown, chapter_title,
-                      findings_markdown, generated_dir, percent, scorecard_frame,
-                      scorecard_table, verdict_lines, write_generated)
+from .present import (ANSWER_FIGURE, answer_figure, answer_markdown, findings_markdown,
+                      generated_dir, scorecard_frame, scorecard_table, verdict_lines,
+                      write_generated)
 
 __all__ = ["scorecard_frame", "scorecard_table", "verdict_lines", "findings_markdown",
            "answer_markdown", "answer_figure", "write_generated", "generated_dir",
-           "chapter_title", "percent", "ANSWER_FIGURE"]
+           "ANSWER_FIGURE"]

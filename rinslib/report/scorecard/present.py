@@ -273,7 +273,13 @@ def answer_figure(rows=None):
 
 
 def generated_dir() -> Path:
-    """``book/_generated`` of the source tree."""
+    """Where the introduction includes its generated files from.
+
+    Returns
+    -------
+    pathlib.Path
+        ``book/_generated`` of the source tree.
+    """
     return Path(__file__).resolve().parents[3] / "book" / "_generated"
 
 
