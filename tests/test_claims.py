@@ -13,14 +13,14 @@ from rinslib import get_scheme
 from rinslib.claims import CLAIMS, VOCABULARY, Verdict, claim, own_frame, quote, verdict_ok, wilson
 from rinslib.claims.simulation import SUB_CLAIMS, sign_bounds, start_probability
 from rinslib.claims.verdicts import count_equal, count_smaller, null_test, tied_everywhere
-from rinslib.studies.census import Census
+from rinslib.studies.members import MemberCensus
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def census():
-    return Census(sample=16, seed=0)
+    return MemberCensus(sample=16, seed=0)
 
 
 # -- the claim objects -------------------------------------------------------------------------

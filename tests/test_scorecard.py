@@ -10,7 +10,7 @@ import pytest
 from rinslib.claims import CHAPTERS, CLAIMS, verdict_ok
 from rinslib.claims.answer import answer_figure_data, answer_sentences, finding_sentences
 from rinslib.report import scorecard as sc
-from rinslib.studies.census import SAMPLE, SEED, Census
+from rinslib.studies.members import SAMPLE, SEED, MemberCensus
 from rinslib.studies.experiment import EXPERIMENTS
 from rinslib.studies.scorecard import KEYS, scorecard
 
@@ -67,7 +67,7 @@ def test_by_construction_rows(rows):
 def test_counts_are_over_the_adopted_families(rows):
     """Claim 4's counts are the census of the adopted readings (Option 4 'twice', Option 5
     'A'), pairs and triples counted directly."""
-    c = Census(SAMPLE, SEED)
+    c = MemberCensus(SAMPLE, SEED)
     x4 = c.residuals(4)["max"][:, 2]
     x5 = c.residuals(5)["max"][:, 2]
     assert len(x4) == c.size(4, ("twice",)) and len(x5) == c.size(5, ("A",))

@@ -1,7 +1,7 @@
 """Claims 4 and 5: the attitude residuals (Section 4) and the velocity errors (Section 5).
 
 Each statement compares options; it is counted over combinations of one member of each
-option compared, from the adopted families (:mod:`rinslib.studies.census`: Option 2, Option
+option compared, from the adopted families (:mod:`rinslib.studies.members`: Option 2, Option
 4 reading ``"twice"``, Option 5 reading ``"A"``), in the schemes' own frames, with ties
 within the tolerance never counted as a failed "smaller". The whole family (every reading)
 is the sensitivity. Section 4's idealisation: unit errors on all gyros, rotation phases

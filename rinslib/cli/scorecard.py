@@ -37,7 +37,7 @@ def add_arguments(p) -> None:
     p : argparse.ArgumentParser
         The command's parser.
     """
-    from ..studies.census import SAMPLE
+    from ..studies.members import SAMPLE
     from ..studies.experiment import EXPERIMENTS
 
     p.add_argument("--sample", default=str(SAMPLE),

@@ -1,7 +1,7 @@
 """The claims scorecard: every claim object of :mod:`rinslib.claims` evaluated on its evidence.
 
 :class:`Evidence` computes, once and lazily, what the claims' tests read: the census of the
-families (:class:`rinslib.studies.census.Census`), the simulation at the paper's setting
+families (:class:`rinslib.studies.members.MemberCensus`), the simulation at the paper's setting
 (:func:`rinslib.studies.envelope.paper_setting`), the stored envelope, and the emulated
 experiments with their null hypothesis (:func:`rinslib.studies.experiment.claim7_rankings`).
 :func:`scorecard` runs each claim's test and returns one row per sub-claim; it is cached
@@ -14,7 +14,7 @@ from functools import cached_property
 
 from ..catalogue import data_dir
 from ..validation import nonnegative_integer, positive_integer
-from .census import SAMPLE, SEED, Census
+from .members import SAMPLE, SEED, MemberCensus
 from .experiment import EXPERIMENTS
 
 __all__ = ["Evidence", "scorecard", "clear_scorecard_cache", "KEYS", "STAGES"]
@@ -56,9 +56,9 @@ class Evidence:
         return json.loads((data_dir() / "paper_facts.json").read_text(encoding="utf-8"))
 
     @cached_property
-    def census(self) -> Census:
+    def census(self) -> MemberCensus:
         """The census of the families."""
-        return Census(self.sample, self.seed)
+        return MemberCensus(self.sample, self.seed)
 
     @cached_property
     def setting(self):

@@ -9,14 +9,14 @@ own frame it is the y family: the two assignments differ by a quarter turn of th
 turntable about z. For the attitude residuals this is the same as relabelling x and y of the
 x-assigned results (:func:`rinslib.claims.verdicts.own_frame`; tested).
 
-* Residuals (:meth:`Census.residuals`, a census): the maximum and the mean over the
+* Residuals (:meth:`MemberCensus.residuals`, a census): the maximum and the mean over the
   positions 0..N (1..N for the mean) of |cumulative attitude residual| per axis for unit
   errors on all gyros (drift in eps/omega, scale factor per unit, installation with all six
   misalignments 1), rotation phases only, rate 1: the paper's Section 4 idealisation, as
   :func:`rinslib.modulation.residual_components` computes it. Evaluated for every member at
   once from the move table of the design search (:func:`rinslib.design.movetable.
   move_table`: the end increment of each move, exact to rounding at the stops).
-* Velocity (:meth:`Census.velocity`): the mean over the positions of |east| and |north|
+* Velocity (:meth:`MemberCensus.velocity`): the mean over the positions of |east| and |north|
   velocity error for all scale-factor and installation sources summed (unit errors, g = 1,
   rate 1) and whether every scale-factor column is back to zero after a cycle
   (:func:`rinslib.velocity.velocity_components`, about 15 ms per member): a census when
@@ -40,7 +40,7 @@ from ..design.movetable import move_table, sequences_to_codes, walk
 from ..properties import compensation_period, cyclic_compensation_period
 from ..validation import nonnegative_integer, positive_integer
 
-__all__ = ["Census", "SAMPLE", "SEED", "select_readings", "MOVES_OF"]
+__all__ = ["MemberCensus", "SAMPLE", "SEED", "select_readings", "MOVES_OF"]
 
 SAMPLE = 128
 """Members per option drawn for the velocity numbers (seeded); ``None``: every member."""
@@ -95,7 +95,7 @@ def _velocity_of(scheme) -> tuple:
     return tuple(float(x) for x in mean), bool(final <= 1e-9 * max(1.0, peak))
 
 
-class Census:
+class MemberCensus:
     """The Section 4 and 5 numbers of the family members (module docstring).
 
     Parameters
