@@ -64,10 +64,11 @@ notebooks: $(STAMP)
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
 
-# The introduction's "Findings at a glance", generated from the claims scorecard (the stored
-# study "findings"; tests/test_freshness.py fails when its digest is stale: run this, or
-# make results, then make notebooks NB=10).
+# The introduction's answer, figure and "Findings at a glance", generated from the claims
+# scorecard (the stored studies "scorecard" and "findings"; tests/test_freshness.py fails
+# when a digest is stale: run this, or make results, then make notebooks NB=10).
 findings: $(STAMP)
+	$(PY) -m rinslib.store --all --only scorecard
 	$(PY) -m rinslib.store --all --only findings
 
 # The stored results (rinslib.store): every registered study whose digest is stale, on local

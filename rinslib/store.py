@@ -68,7 +68,7 @@ ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = Path(__file__).resolve().parent
 MANIFEST = "data/results/provenance.json"
 """The manifest of digests, relative to the store's root."""
-TEXT_SUFFIXES = (".md", ".txt")
+TEXT_SUFFIXES = (".md", ".txt", ".svg")
 
 
 class StaleResultError(RuntimeError):

@@ -43,10 +43,15 @@ STUDIES = [
          command="python data/results/envelope_results.py",
          note="sensor presets 'default' and 'calibrated' (assumed values), turntable 10 deg/s, "
               "10 deg/s^2, site 34.8 N 113.6 E (assumed); options 2-5 are reconstructions"),
-    dict(name="findings", producer="rinslib.store:cli_text",
-         params={"argv": ["scorecard", "--findings", "{out}", "--quiet"]},
-         outputs=("book/_generated/findings.md",), sources=("rinslib.cli.scorecard",),
+    dict(name="scorecard", producer="rinslib.studies.scorecard:scorecard",
          inputs=("data/results/envelope_shares.json", "data/paper_facts.json"),
+         command="python -m rinslib scorecard --json",
+         note="the verdict of every claim object (rinslib.claims); options 2-5 are "
+              "reconstructions; assumed sensor errors, timing and site"),
+    dict(name="findings", producer="rinslib.report.scorecard.present:generated_files",
+         outputs=("book/_generated/findings.md", "book/_generated/answer.md",
+                  "book/_generated/answer.svg"),
+         inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

@@ -17,7 +17,8 @@ from ..validation import nonnegative_integer, positive_integer
 from .members import SAMPLE, SEED, MemberCensus
 from .experiment import EXPERIMENTS
 
-__all__ = ["Evidence", "scorecard", "clear_scorecard_cache", "KEYS", "STAGES"]
+__all__ = ["Evidence", "scorecard", "stored_scorecard", "clear_scorecard_cache", "KEYS",
+           "STAGES"]
 
 KEYS = ("claim", "section", "status", "paper", "statement", "verdict", "holds_in", "of",
         "count", "interval", "over", "evidence", "sensitivity", "chapter")
@@ -157,6 +158,29 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
             progress(len(STAGES), len(STAGES))
         _CACHE[key] = tuple(rows)
     return [dict(r) for r in _CACHE[key]]
+
+
+def stored_scorecard(progress=None) -> tuple:
+    """The default scorecard: the stored one when current, otherwise computed here.
+
+    Parameters
+    ----------
+    progress : callable, optional
+        As :func:`scorecard`, when it is computed.
+
+    Returns
+    -------
+    tuple
+        ``(rows, source)``: the rows of :func:`scorecard` with its defaults and
+        ``"stored"`` (``data/results/scorecard.json``, :mod:`rinslib.store`, current for
+        the code, the catalogue and its inputs) or ``"computed"``.
+    """
+    from ..store import StaleResultError, load
+
+    try:
+        return list(load("scorecard")), "stored"
+    except (StaleResultError, FileNotFoundError, KeyError):
+        return scorecard(progress=progress), "computed"
 
 
 def clear_scorecard_cache() -> None:

@@ -15,9 +15,9 @@ objects of :mod:`rinslib.claims`; this package only renders them:
 from __future__ import annotations
 
 from .present import (ANSWER_FIGURE, answer_figure, answer_markdown, findings_markdown,
-                      generated_dir, scorecard_frame, scorecard_table, verdict_lines,
-                      write_generated)
+                      generated_dir, generated_files, scorecard_frame, scorecard_table,
+                      verdict_lines, write_generated)
 
 __all__ = ["scorecard_frame", "scorecard_table", "verdict_lines", "findings_markdown",
            "answer_markdown", "answer_figure", "write_generated", "generated_dir",
-           "ANSWER_FIGURE"]
+           "generated_files", "ANSWER_FIGURE"]

@@ -8,11 +8,11 @@ from pathlib import Path
 
 from ...claims import CHAPTERS, SCORECARD_CHAPTER, STATUSES
 from ...claims.answer import answer_figure_data, answer_sentences, finding_sentences
-from ...studies.scorecard import scorecard
+from ...studies.scorecard import scorecard, stored_scorecard
 
 __all__ = ["percent", "chapter_title", "scorecard_frame", "scorecard_table", "verdict_lines",
            "findings_markdown", "answer_markdown", "answer_figure", "generated_dir",
-           "write_generated", "ANSWER_FIGURE"]
+           "generated_files", "write_generated", "ANSWER_FIGURE"]
 
 ANSWER_FIGURE = "answer.svg"
 """The file name of the introduction's figure in ``book/_generated``."""
@@ -300,6 +300,26 @@ def _svg(rows) -> str:
     return f"{head}<!-- rinslib-data: {data} -->\n{sep}{rest}"
 
 
+def generated_files(rows=None) -> dict:
+    """The introduction's generated files, for the stored study ``findings``.
+
+    Parameters
+    ----------
+    rows : list of dict, optional
+        The scorecard.
+
+    Returns
+    -------
+    dict
+        ``{"book/_generated/findings.md": text, ".../answer.md": text, ".../answer.svg":
+        text}`` (paths relative to the repository).
+    """
+    rows = stored_scorecard()[0] if rows is None else rows
+    return {"book/_generated/findings.md": findings_markdown(rows),
+            "book/_generated/answer.md": answer_markdown(rows),
+            f"book/_generated/{ANSWER_FIGURE}": _svg(rows)}
+
+
 def write_generated(folder=None, rows=None, findings: str = "findings.md") -> list:
     """Write the introduction's generated files: ``findings.md``, ``answer.md``, the figure.
 
@@ -321,8 +341,8 @@ def write_generated(folder=None, rows=None, findings: str = "findings.md") -> li
     folder = Path(folder) if folder is not None else generated_dir()
     folder.mkdir(parents=True, exist_ok=True)
     out = []
-    for name, text in ((findings, findings_markdown(rows)),
-                       ("answer.md", answer_markdown(rows)), (ANSWER_FIGURE, _svg(rows))):
+    files = generated_files(rows)
+    for name, text in zip((findings, "answer.md", ANSWER_FIGURE), files.values()):
         p = folder / name
         p.write_text(text, encoding="utf-8")
         out.append(p)
