@@ -529,17 +529,29 @@ def test_keyboard_interrupt_in_process(monkeypatch, capsys):
 def test_ctrl_c_subprocess_prompt():
     """SIGINT during a Monte Carlo: status 130 and one line, no traceback, promptly.
 
-    The run (32 runs of 100 h at 100 Hz) takes about 10 s on 2 cores; the signal is sent
-    after 3 s, and the process is killed in any case at the end of the test.
+    The run (32 runs of 100 h at 100 Hz) costs about 16 s of CPU time on 2 cores; its
+    imports, the kernel (cached) and the truth table cost about 1.5 s. The signal is sent
+    once the process has used 4 s of CPU time, so that it lands inside the Monte Carlo
+    however busy the machine is (a fixed wall-clock delay lands in the imports on a loaded
+    machine, or after the end on a fast one); the process is killed in any case at the end.
     """
+    psutil = pytest.importorskip("psutil")
     cmd = [sys.executable, "-m", "rinslib", "simulate", "--scheme", "option5", "--hours", "100",
            "--runs", "32", "--imu-rate", "100", "--quiet"]
     p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                          text=True)
     try:
-        time.sleep(3.0)  # inside the run (imports and compiling take about a second)
+        proc, deadline = psutil.Process(p.pid), time.monotonic() + 300
+        while p.poll() is None and time.monotonic() < deadline:
+            try:
+                cpu = proc.cpu_times()
+            except psutil.NoSuchProcess:
+                break
+            if cpu.user + cpu.system >= 4.0:
+                break
+            time.sleep(0.05)
         if p.poll() is not None:
-            pytest.skip("the run ended before the signal")
+            pytest.fail(f"the run ended before the signal (status {p.returncode})")
         t0 = time.monotonic()
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)
@@ -549,7 +561,7 @@ def test_ctrl_c_subprocess_prompt():
             p.kill()
             p.communicate()
     assert p.returncode == 130, err
-    assert "Traceback" not in err and err.strip().splitlines()[-1] == "interrupted"
+    assert not out and "Traceback" not in err and err.strip().splitlines() == ["interrupted"]
     assert elapsed < 30  # generous bound
 
 

@@ -17,9 +17,11 @@ error (<type>: <message>); rerun with --debug for the traceback`` and status 1
 (``--debug``, anywhere on the line, shows the traceback instead; without it numpy's
 ``RuntimeWarning`` lines are not shown: a non-finite result is refused by name instead). Ctrl-C
 (``KeyboardInterrupt``) prints ``interrupted`` and exits with status 130 at once; when the
-program runs as ``python -m rinslib`` and worker threads are still inside the compiled
-kernel, it leaves with ``os._exit(130)`` after flushing stdout and stderr (the threads
-cannot be stopped, and waiting for them is what made Ctrl-C slow). Every JSON printed or
+program runs as ``python -m rinslib`` it leaves with ``os._exit(130)`` after flushing stdout
+and stderr: worker threads still inside the compiled kernel cannot be stopped (waiting for
+them is what made Ctrl-C slow), and the interpreter's own exit after an interrupt can end
+by the signal itself (status -2 instead of 130, seen when the interrupt arrives while a
+command's modules are being imported). Every JSON printed or
 written is finite and strict (``allow_nan=False``, after a check naming the input).
 """
 from __future__ import annotations
@@ -27,7 +29,6 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-import threading
 import warnings
 
 __all__ = ["COMMANDS", "ENTRY_POINTS", "build_parser", "load_command", "main"]
@@ -171,11 +172,9 @@ def _chosen(argv: list[str]) -> str | None:
 
 
 def _interrupted(hard_exit: bool) -> int:
-    """Ctrl-C: one line, status 130; ``os._exit`` when worker threads are still running."""
+    """Ctrl-C: one line, status 130; as the program, ``os._exit(130)`` (module docstring)."""
     print("interrupted", file=sys.stderr)
-    busy = [t for t in threading.enumerate()
-            if t is not threading.main_thread() and t.is_alive() and not t.daemon]
-    if hard_exit and busy:
+    if hard_exit:
         for stream in (sys.stdout, sys.stderr):
             try:
                 stream.flush()
