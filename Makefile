@@ -15,7 +15,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
 .PHONY: env book test check-book check-report lab notebooks findings clean pdf
-.PHONY: results test-fast check-workflows
+.PHONY: results test-fast check-workflows check-repro
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -100,6 +100,12 @@ check-report: $(STAMP)
 	mkdir -p build
 	$(PY) -m rinslib report --scheme option5 --hours 2 --out build/report.html --force
 	$(PY) tools/check_book.py --page build/report.html --screenshots ''
+
+# The seeded and discrete results of the chapters, rerun small under two OpenBLAS core types
+# and two thread counts and compared (seeded draws and discrete outcomes bitwise, other values
+# to 1e-9 relative); prints each difference with the command that shows it (about 3 min).
+check-repro: $(STAMP)
+	$(PY) tools/check_repro.py
 
 clean:
 	rm -rf book/_build
