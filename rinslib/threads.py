@@ -1,14 +1,18 @@
-"""The BLAS thread count of the library's parallel tasks: one, whatever the executor.
+"""The BLAS thread count of the library's parallel studies: one, whatever the executor.
 
 OpenBLAS splits a large matrix product between its threads, and the split decides which
 elements the edge kernels compute: the last bits of a product depend on the BLAS thread
 count. A task of the library's executors (a batch of envelope configurations, of emulated
 experiments) would then give other bits in the caller's thread pool (one BLAS thread per
 core) than in a Dask worker (whose nanny sets ``OPENBLAS_NUM_THREADS=1``) or in a process
-pool started with other settings. Every task therefore runs its linear algebra on one BLAS
-thread (:func:`single_blas_thread`); the parallelism is the executor's, one task per core,
-which is also what avoids oversubscribing the cores. Results of a task are then the same
-bits under any executor, worker count and ``OPENBLAS_NUM_THREADS``.
+pool started with other settings. The parallel studies therefore run their linear algebra
+on one BLAS thread (:func:`single_blas_thread`): the public call sets the count in the
+calling thread for its whole duration, which covers the thread pool's workers (OpenBLAS
+0.3.31 applies a count set from the calling thread to every thread, but not reliably one
+set from a worker thread), and each task sets it again, which covers worker processes. The
+parallelism is the executor's, one task per core, which also avoids oversubscribing the
+cores. The results are then the same bits under any executor, worker count and
+``OPENBLAS_NUM_THREADS``.
 """
 from __future__ import annotations
 
@@ -38,6 +42,7 @@ def single_blas_thread():
     global _DEPTH, _LIMITER
     with _LOCK:
         if _DEPTH == 0:
+            import scipy.linalg  # noqa: F401  (scipy's own BLAS loaded, so it is limited too)
             from threadpoolctl import threadpool_limits
             _LIMITER = threadpool_limits(limits=1, user_api="blas")
         _DEPTH += 1
@@ -52,7 +57,7 @@ def single_blas_thread():
 
 
 def one_blas_thread(func):
-    """Decorator: ``func`` runs inside :func:`single_blas_thread` (for executor tasks).
+    """Decorator: ``func`` runs inside :func:`single_blas_thread` (studies and their tasks).
 
     Parameters
     ----------

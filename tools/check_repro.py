@@ -329,16 +329,26 @@ def compare(ref: dict, got: dict) -> list:
     return diffs
 
 
-def _env(core: str, threads: int) -> dict:
+OLD_CPU = {"NPY_DISABLE_CPU_FEATURES": "AVX2 FMA3 X86_V3 X86_V4",
+           "GLIBC_TUNABLES": "glibc.cpu.hwcaps=-AVX2,-FMA,-AVX"}
+"""A variant ``CORE:THREADS:oldcpu`` also hides AVX and FMA from numpy's SIMD dispatch and
+from glibc's libm (the ``exp``, ``sin``, ... of the compiled kernels): a CPU without them."""
+
+
+def _env(core: str, threads: int, old_cpu: bool = False) -> dict:
     env = dict(os.environ)
     env["OPENBLAS_CORETYPE"] = core
     for v in THREAD_VARS:
         env[v] = str(threads)
+    if old_cpu:
+        env.update(OLD_CPU)
     return env
 
 
-def _prefix(core: str, threads: int) -> str:
-    return f"OPENBLAS_CORETYPE={core} " + " ".join(f"{v}={threads}" for v in THREAD_VARS[:3])
+def _prefix(core: str, threads: int, old_cpu: bool = False) -> str:
+    extra = "".join(f" {k}='{v}'" for k, v in OLD_CPU.items()) if old_cpu else ""
+    return (f"OPENBLAS_CORETYPE={core} " + " ".join(f"{v}={threads}" for v in THREAD_VARS[:3])
+            + extra)
 
 
 def _probe_command(name: str) -> str:
@@ -369,23 +379,26 @@ def main(argv=None) -> int:
         return 0
     variants = []
     for item in args.variants.split(","):
-        core, _, thr = item.strip().partition(":")
-        if not core or not thr.isdigit() or int(thr) < 1:
-            print(f"error: --variants: {item!r} is not CORETYPE:THREADS", file=sys.stderr)
+        core, _, rest = item.strip().partition(":")
+        thr, _, flag = rest.partition(":")
+        if not core or not thr.isdigit() or int(thr) < 1 or flag not in ("", "oldcpu"):
+            print(f"error: --variants: {item!r} is not CORETYPE:THREADS[:oldcpu]",
+                  file=sys.stderr)
             return 2
-        variants.append((core, int(thr)))
+        variants.append((core, int(thr), flag == "oldcpu"))
     if len(variants) < 2:
         print("error: --variants: at least two variants are needed", file=sys.stderr)
         return 2
     results, kernels_of, t_all = [], [], time.perf_counter()
-    for core, thr in variants:
+    for core, thr, old in variants:
         cmd = [sys.executable, str(Path(__file__).resolve()), "--probe"]
         if only:
             cmd += ["--only", ",".join(only)]
         t0 = time.perf_counter()
-        p = subprocess.run(cmd, cwd=ROOT, env=_env(core, thr), capture_output=True, text=True)
+        p = subprocess.run(cmd, cwd=ROOT, env=_env(core, thr, old), capture_output=True,
+                           text=True)
         if p.returncode != 0:
-            print(f"{_prefix(core, thr)}: the probe failed (status {p.returncode}):\n"
+            print(f"{_prefix(core, thr, old)}: the probe failed (status {p.returncode}):\n"
                   f"{p.stderr[-3000:]}", file=sys.stderr)
             return 1
         res = json.loads(p.stdout)
@@ -393,41 +406,41 @@ def main(argv=None) -> int:
         results.append(res)
         kernels = sorted({f"{k} kernel, {n} thread(s)" for _, k, n in blas})
         timing = ", ".join(f"{k} {v['seconds']:.0f} s" for k, v in res.items())
-        print(f"variant {_prefix(core, thr)}: BLAS {'; '.join(kernels)}; "
+        print(f"variant {_prefix(core, thr, old)}: BLAS {'; '.join(kernels)}; "
               f"{time.perf_counter() - t0:.0f} s ({timing})", flush=True)
         kernels_of.append({k for _, k, _ in blas})
         if args.keep:
             Path(args.keep).mkdir(parents=True, exist_ok=True)
-            Path(args.keep, f"{core}_{thr}.json").write_text(p.stdout)
+            Path(args.keep, f"{core}_{thr}{'_oldcpu' if old else ''}.json").write_text(p.stdout)
     n_diff = 0
-    for (core, _), used in zip(variants[1:], kernels_of[1:]):
+    for (core, _, _), used in zip(variants[1:], kernels_of[1:]):
         if core != variants[0][0] and used == kernels_of[0]:
             print(f"note: OPENBLAS_CORETYPE={core} ran the same kernels as the reference "
                   f"({', '.join(sorted(map(str, used)))}): not a kernel change on this CPU")
-    ref_core, ref_thr = variants[0]
+    ref_v = variants[0]
     ref = results[0]
-    checks = [((ref_core, ref_thr), "rankings_process_pool", "rankings")] if (
+    checks = [(ref_v, "rankings_process_pool", "rankings")] if (
         "rankings" in ref and "rankings_process_pool" in ref) else []
-    for (core, thr), res in zip(variants[1:], results[1:]):
+    for var, res in zip(variants[1:], results[1:]):
         groups = {}
         for study_name, kind, path, x, y in compare(ref, res):
             groups.setdefault(study_name, []).append((kind, path, x, y))
         for study_name, items in groups.items():
             n_diff += len(items)
-            print(f"DIFFERENT {study_name}: {len(items)} value(s) under {_prefix(core, thr)} "
-                  f"against {_prefix(ref_core, ref_thr)}\n  shown by: {_prefix(core, thr)} "
+            print(f"DIFFERENT {study_name}: {len(items)} value(s) under {_prefix(*var)} "
+                  f"against {_prefix(*ref_v)}\n  shown by: {_prefix(*var)} "
                   f"{_probe_command(study_name)}\n  (the same numbers: "
                   f"{STUDIES[study_name][1]})")
             for kind, path, x, y in items:
                 print(f"  {kind} {path}: {x!r} -> {y!r}")
-    for (core, thr), a, b in checks:  # executors within the reference variant: bitwise
+    for var, a, b in checks:  # executors within the reference variant: bitwise
         la = dict(_leaves([ref[a]["exact"], ref[a]["float"]]))
         lb = dict(_leaves([ref[b]["exact"], ref[b]["float"]]))
         bad = [k for k in la if la[k] != lb.get(k)]
         if bad:
             n_diff += len(bad)
             print(f"DIFFERENT {a} against {b}: {len(bad)} value(s), must be bitwise equal\n"
-                  f"  shown by: {_prefix(core, thr)} {_probe_command(a + ',' + b)}")
+                  f"  shown by: {_prefix(*var)} {_probe_command(a + ',' + b)}")
             for k in bad:
                 print(f"  {k}: {la[k]!r} -> {lb.get(k)!r}")
     total = time.perf_counter() - t_all
@@ -437,7 +450,7 @@ def main(argv=None) -> int:
               f"({total:.0f} s)")
         return 1
     print(f"check-repro: no difference over {len(variants)} variants "
-          f"({'; '.join(_prefix(c, t) for c, t in variants)}) in {names}: seeded draws and "
+          f"({'; '.join(_prefix(*v) for v in variants)}) in {names}: seeded draws and "
           f"discrete outcomes bitwise, other values within {RTOL:g} relative"
           + ("; the rankings through a process pool bitwise equal to the thread pool's"
              if checks else "") + f" ({total:.0f} s)")

@@ -294,6 +294,7 @@ def configurations(options=OPTIONS, sample: int | None = None, seed: int = 0) ->
     return {o: option_members(o, sample, seed) for o in options}
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=TIMINGS,
                       cases=CASES, executor: Executor | None = None, progress=None,
                       hours: float = 24.0, dt: float = 10.0,

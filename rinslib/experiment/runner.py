@@ -202,6 +202,7 @@ def _one_run(cfg: SimConfig, errors: SensorErrors, key, minutes: float,
     return al, e, out
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
                    hours: float = 24.0, runs: int = 1, seed: int = 0,
                    turntable: Turntable | None = None, site: Site | None = None,

@@ -384,6 +384,7 @@ def _run_slots(jobs, seed: int, experiments: int, executor, progress):
     return out, time.perf_counter() - t0
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
              null_scheme: Scheme | str = "option1", variants=VARIANTS,
              align_minutes: float | None = 15.0, hours: float = 24.0,
@@ -471,6 +472,7 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
                      "null_scheme": null.name}, seconds)
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def candidate_rankings(candidates, errors="lab", experiments: int = 500, seed: int = 0,
                        others=None, slot: int = 4, align_minutes: float | None = 15.0,
                        hours: float = 24.0, turntable: Turntable | None = None,
