@@ -10,6 +10,7 @@ from ..errormodel import (STATES, ErrorModel, Responses, noise_levels, parameter
                           statistics, table6_expected, unit_responses)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..units import MC_CASES
 from ._checks import _require_scheme
@@ -62,7 +63,7 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     if case == "a":  # lab=errors: the laboratory terms (Gauss-Markov, turn-on spread), if any
         st = statistics(resp, p, arw, vrw, "a", lab=errors)
     else:
-        st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p), lab=errors)
+        st = statistics(resp, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p), lab=errors)
     return {"responses": resp, "stats": st, "expected": table6_expected(st)}
 
 
