@@ -15,7 +15,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
 .PHONY: env book test check-book check-report lab notebooks findings clean pdf
-.PHONY: results test-fast check-workflows
+.PHONY: results test-fast check-workflows check-repro
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -69,10 +69,11 @@ notebooks: $(STAMP)
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
 
-# The introduction's "Findings at a glance", generated from the claims scorecard (the stored
-# study "findings"; tests/test_freshness.py fails when its digest is stale: run this, or
-# make results, then make notebooks NB=10).
+# The introduction's answer, figure and "Findings at a glance", generated from the claims
+# scorecard (the stored studies "scorecard" and "findings"; tests/test_freshness.py fails
+# when a digest is stale: run this, or make results, then make notebooks NB=10).
 findings: $(STAMP)
+	$(PY) -m rinslib.store --all --only scorecard
 	$(PY) -m rinslib.store --all --only findings
 
 # The stored results (rinslib.store): every registered study whose digest is stale, on local
@@ -106,6 +107,12 @@ check-report: $(STAMP)
 	mkdir -p build
 	$(PY) -m rinslib report --scheme option5 --hours 2 --out build/report.html --force
 	$(PY) tools/check_book.py --page build/report.html --screenshots ''
+
+# The seeded and discrete results of the chapters, rerun small under two OpenBLAS core types
+# and two thread counts and compared (seeded draws and discrete outcomes bitwise, other values
+# to 1e-9 relative); prints each difference with the command that shows it (about 3 min).
+check-repro: $(STAMP)
+	$(PY) tools/check_repro.py
 
 clean:
 	rm -rf book/_build

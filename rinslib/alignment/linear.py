@@ -27,17 +27,14 @@ from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel import ErrorModel, noise_levels, unit_forcing
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import BIAS_PARAMS, N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..validation import nonnegative_number, positive_number
 from .coarse import coarse_error_map
 from .tuning import (DEFAULT_DATASHEET, INDICATOR_FROM_PHI, AlignmentTuning, filter_gains,
                      filter_model, phase_steps)
 
-__all__ = ["AlignmentMap", "alignment_map", "BIAS_PARAMS"]
-
-BIAS_PARAMS = (0, 1, 2, 12, 13, 14)
-"""Entries of :data:`rinslib.errormodel.PARAMS` holding the gyro (x, y, z; rad/s) and the
-accelerometer (x, y, z; m/s^2) biases in p."""
+__all__ = ["AlignmentMap", "alignment_map"]
 
 
 @dataclass(frozen=True)
@@ -134,7 +131,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     _, Qd = filter_model(site, earth, tuning, arw=arw, vrw=vrw)
     C = coarse_error_map(site, earth)
     U = unit_forcing(Trajectory(scheme, turntable), ErrorModel(earth, site), np.zeros(1))[0]
-    B = np.zeros((12, 24))
+    B = np.zeros((12, N_TERMS))
     B[:3], B[7:] = C @ U, U
     Bn = np.zeros((12, 5))
     Bn[:3] = C

@@ -19,8 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                          parameter_vector)
+from .. import ties
+from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
+from ..terms import PARAMS
 from ..errormodel.propagation import unit_responses_all_starts
 from ..schemes import Scheme
 from ..sensors import SensorErrors
@@ -35,7 +36,8 @@ from .sampling import sample_chains
 from .search import search
 
 __all__ = ["NAV_SEARCH_OBJECTIVES", "SAMPLE_DRAWS", "NavSearchResult", "nav_search",
-           "indicators_24h", "NAV_24H"]
+           "indicators_24h", "NAV_24H", "DESIGN_SPACES", "DESIGN_RULE", "designed_scheme",
+           "repeated_block"]
 
 NAV_24H = "nav_24h"
 """The re-ranking objective: max(latitude, longitude) of case a, worst signs, worst start (m)."""
@@ -96,7 +98,8 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         ``a_worst``, ``b`` (7,) SI (:data:`rinslib.units.INDICATORS`): the maximum over the
         starts of ``max_t`` RMS; ``a_worst_start1``, ``b_start1`` (7,) at start 1;
         ``a_worst_min_start``, ``b_min_start`` (7,) the minimum over the starts;
-        ``worst_start_a``, ``worst_start_b`` (7,) the start stop of each maximum;
+        ``worst_start_a``, ``worst_start_b``, ``best_start_a``, ``best_start_b`` (7,) the
+        start stop of each maximum and minimum (ties to the earliest, :mod:`rinslib.ties`);
         ``nav_24h`` (m) = max of the two position entries of ``a_worst``; a list of them
         for a list of ``errors``.
     """
@@ -126,8 +129,10 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
         a, b = aq.max(axis=0), bq.max(axis=0)
         out.append({"a_worst": a, "b": b, "a_worst_start1": aq[0], "b_start1": bq[0],
                     "a_worst_min_start": aq.min(axis=0), "b_min_start": bq.min(axis=0),
-                    "worst_start_a": ks[aq.argmax(axis=0)],
-                    "worst_start_b": ks[bq.argmax(axis=0)], NAV_24H: float(max(a[0], a[1]))})
+                    "worst_start_a": ks[ties.argmax(aq, axis=0)],
+                    "worst_start_b": ks[ties.argmax(bq, axis=0)],
+                    "best_start_a": ks[ties.argmin(aq, axis=0)],
+                    "best_start_b": ks[ties.argmin(bq, axis=0)], NAV_24H: float(max(a[0], a[1]))})
     return out if many else out[0]
 
 
@@ -390,6 +395,33 @@ DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS ove
 """The selection rule of the designed schemes, fixed before their navigation results."""
 
 
+def repeated_block(sequence: str, reading: str = "base") -> tuple[str, int]:
+    """The shortest block whose repetition is the whole cycle.
+
+    Parameters
+    ----------
+    sequence : str
+        Space-separated moves (letters or tokens) of one cycle.
+    reading : str
+        Its reading: a block repeats the same motion only when it returns the IMU to its
+        start orientation (:meth:`rinslib.schemes.Scheme.closed`).
+
+    Returns
+    -------
+    tuple
+        ``(block, repeats)``: the block's moves (space-separated) and how often it runs per
+        cycle (1 when the cycle is no repetition).
+    """
+    moves = sequence.split()
+    n = len(moves)
+    for p in range(1, n):
+        if n % p == 0 and moves == moves[:p] * (n // p):
+            block = " ".join(moves[:p])
+            if Scheme.from_sequence(block, reading=reading).closed():
+                return block, n // p
+    return " ".join(moves), 1
+
+
 def designed_scheme(name: str, seed: int = 0) -> Scheme:
     """Recompute a designed catalogue scheme by :data:`DESIGN_RULE` over its space.
 
@@ -419,9 +451,13 @@ def designed_scheme(name: str, seed: int = 0) -> Scheme:
            f"{r.sampled['chains']} block chains, {r.found} distinct admissible"
            if r.sampled else f"all {r.found} admissible sequences")
     obj = r.objectives_of(0)
+    block, reps = repeated_block(r.sequences[0], cons.reading)
+    times = {2: "twice", 3: "three times", 4: "four times"}.get(reps, f"{reps} times")
+    shape = (f"the {len(block.split())}-position block {block.replace(' ', '')} run {times}"
+             if reps > 1 else "no repeated block")
     source = (f"DESIGNED by rinslib.design.navsearch (not from the paper): {cons.describe()}; "
               f"{how}; rule: {DESIGN_RULE}")
-    notes = (f"designed for the navigation error, not a paper scheme; at design time: "
+    notes = (f"designed for the navigation error, not a paper scheme; {shape}; at design time: "
              f"mean_residual_worst_starts {obj['mean_residual_worst_starts']} arcsec, "
              f"mean_residual_rss_starts {obj['mean_residual_rss_starts']} arcsec (equivalent "
              f"tilt), nav_24h {obj['nav_24h_m']} m (default preset, assumed sensor errors "

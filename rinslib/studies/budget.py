@@ -11,11 +11,13 @@ import math
 
 import numpy as np
 
-from ..errormodel import (PARAMS, ErrorModel, budget, cycle_segments, forcing_period_cycles,
+from .. import ties
+from ..errormodel import (ErrorModel, budget, cycle_segments, forcing_period_cycles,
                           noise_levels, parameter_vector, unit_forcing, unit_responses)
 from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS, PARAMS
 from ..turntable import Trajectory, Turntable
 from ..units import INDICATOR_NAMES
 from ._checks import _require_scheme
@@ -62,7 +64,7 @@ def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
     tq = (pieces[:, :1] + L[:, None] * s[None, :]).ravel()
     wq = (L[:, None] * w[None, :]).ravel()
     U = unit_forcing(traj, model, tq)                                    # (Q, 5, 24)
-    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, 24))
+    Ud = unit_forcing(traj, model, dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 5, N_TERMS))
     a, b = dwells[:, 0], dwells[:, 1]
     mean_u = (np.einsum("q,qij->ij", wq, U) + np.einsum("d,dij->ij", b - a, Ud)) / T
     # int_a^b (T - s) ds = (b - a) (T - (a + b) / 2)
@@ -119,7 +121,8 @@ def mean_tilts(schemes, errors, model: ErrorModel | None = None) -> list[dict]:
         mr = cycle_residuals(s, model=model)["mean_residual"][:3] * p[None, :]
         tilt = mr.sum(axis=1)
         out.append({"tilt": tilt,
-                    "largest_terms": [PARAMS[k] for k in np.argsort(-np.abs(mr).max(axis=0))[:3]],
+                    "largest_terms": [PARAMS[k] for k in
+                                     ties.order(np.abs(mr).max(axis=0), descending=True)[:3]],
                     "schuler_amplitude": EARTH_RADIUS_M * math.hypot(tilt[0], tilt[1])})
     return out
 
