@@ -21,19 +21,18 @@
 
    each with ``--jobs`` pytest-xdist workers (``-n N --dist loadfile``, as ``make test-fast``
    runs them; default 2 where the tree has pytest-xdist), so that ``make test`` (every tier
-   in one run, target 5 min) costs about their sum.
-   Printed per tier: wall and CPU seconds (collection included; CPU of the pytest process and
-   everything it started, kernels included), the tests that ran, the ``--top`` slowest tests
-   by wall time with their CPU seconds (the process's own plus those of the subprocesses it
-   waited for: on a shared machine CPU seconds move less than wall seconds, and a test is
-   called slow when it takes more than about 2 s on an idle machine), and the CPU seconds of
-   the tests on each worker (on an idle machine a tier takes about the largest of them plus
-   the start-up). The
-   cells of the ``nb`` tier are also summed per chapter (``per_chapter``), the chapter profile
-   as nbval sees it. ``--cold`` gives each tier an empty numba cache, so that the kernels
+   in one run, target 5 min) costs about their sum. Printed per tier: wall and CPU seconds
+   (collection included; CPU of the pytest process and everything it started, kernels
+   included), the tests that ran, the ``--top`` slowest tests by wall time with their CPU
+   seconds (the process's own plus those of the subprocesses it waited for: on a shared
+   machine CPU seconds move less than wall seconds, and a test is called slow when it takes
+   more than about 2 s on an idle machine), and the CPU seconds of the tests on each worker
+   (on an idle machine a tier takes about the largest of them plus the start-up). The cells
+   of the ``nb`` tier are also summed per chapter (``per_chapter``), the chapter profile as
+   nbval sees it. ``--cold`` gives each tier an empty numba cache, so that the kernels
    compile as on a fresh clone (they are cached on disk after the first run). On a tree
-   without markers (``--root`` pointing at older code) ``fast``
-   is every unit test and ``slow`` is empty.
+   without markers (``--root`` pointing at older code) ``fast`` is every unit test and
+   ``slow`` is empty.
 
 The machine is shared: the load average (1 min) is printed before and after each part, and
 the wall times of a loaded machine are upper bounds. Compare two trees run side by side at
