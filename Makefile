@@ -35,13 +35,14 @@ book: $(STAMP)
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
 # The test tiers (markers slow and nb, tests/conftest.py): make test runs every test, the
-# notebooks under nbval included; make test-fast the unit tier, in JOBS=2 (default) pytest
-# workers (pytest-xdist), each test file on one worker in its order; JOBS=1: one process.
+# notebooks under nbval included; make test-fast the unit tier. Both in JOBS=2 (default)
+# pytest workers (pytest-xdist), each test file and notebook on one worker in its order;
+# JOBS=1: one process.
 JOBS ?= 2
 XDIST = $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadfile)
 test: $(STAMP)
 	$(PY) -m pytest tests notebooks --nbval -p no:cacheprovider \
-		--nbval-sanitize-with tests/nbval_sanitize.cfg
+		--nbval-sanitize-with tests/nbval_sanitize.cfg $(XDIST)
 
 # The built book in headless Chromium (system package; see tools/check_book.py).
 check-book: $(STAMP)
