@@ -10,8 +10,8 @@
    directory ``notebooks/``, as the book and nbval run it; nothing is written back) and each
    cell is timed (``--stored``: the cell times recorded in the stored outputs instead, from
    their last execution, without running anything). Printed: the seconds of each chapter
-   (kernel start included) and its ``--top`` slowest cells (their first source line).
-   Target: every chapter within 60 s.
+   (wall, kernel start included, and CPU, the kernel's included) and its ``--top`` slowest
+   cells (their first source line). Target: every chapter within 60 s.
 2. **Test tiers** (``make test-fast``, ``make test``): each tier runs as its own pytest
    process with the interpreter of the tree, exactly as the Makefile runs it:
 
@@ -234,10 +234,13 @@ print(json.dumps({"total_s": total, "kernel_start_s": started, "cells": cells}))
 def run_chapter(root: Path, notebook: Path, top: int, timeout: float) -> dict:
     """Execute one chapter in memory (nothing written) and time its cells."""
     load_before = _load()
+    cpu0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run([_python(root), "-c", _CHAPTER_SCRIPT, str(notebook), str(timeout)],
                           cwd=notebook.parent, capture_output=True, text=True)
     wall = time.perf_counter() - t0
+    cpu1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (cpu1.ru_utime - cpu0.ru_utime) + (cpu1.ru_stime - cpu0.ru_stime)
     if proc.returncode != 0:
         return {"wall_s": round(wall, 1), "error": proc.stderr.strip().splitlines()[-1:],
                 "load_before": load_before, "load_after": _load()}
@@ -246,6 +249,7 @@ def run_chapter(root: Path, notebook: Path, top: int, timeout: float) -> dict:
     return {
         "wall_s": round(wall, 1),
         "execute_s": round(res["total_s"], 1),
+        "cpu_s": round(cpu, 1),
         "cells": len(res["cells"]),
         "slowest_cells": [{"cell": i, "s": round(s, 1), "source": _first_line(src)}
                           for i, s, src in cells],
@@ -335,6 +339,7 @@ def main(argv=None) -> int:
                 c = result["chapters"][key] = run_chapter(root, nb, args.top, args.timeout)
             if not args.json:
                 print(f"chapter {nb.stem}: {c.get('execute_s', c.get('wall_s'))} s"
+                      + (f", {c['cpu_s']} s cpu" if "cpu_s" in c else "")
                       + (f" (load {c['load_before']})" if "load_before" in c else " (stored)"))
                 for cell in c.get("slowest_cells", []):
                     print(f"    cell {cell['cell']:3d} {cell['s']:7.1f} s  {cell['source']}")
