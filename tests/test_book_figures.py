@@ -6,7 +6,8 @@ grayscale print or screen shows) by at least ``MIN_GRAY_STEP`` or in line style,
 hatch or line width; series that a figure tells apart by panel or by axis position (small
 multiples, box plots) have no legend and need no style. Phone: every visible text of the
 figure is at least ``MIN_PHONE_TEXT_PX`` high when the figure is shown at the content width
-of a 390 px phone (``PHONE_COLUMN_PX``).
+of a 390 px phone (``PHONE_COLUMN_PX``), the figure being the image the book saves (its
+tight bounding box).
 """
 from __future__ import annotations
 
@@ -81,7 +82,9 @@ def legends(fig):
 def check(fig) -> None:
     """The two requirements of the module docstring, for one drawn figure."""
     fig.canvas.draw()
-    width_in = fig.get_figwidth()
+    # the book saves the tight bounding box (the inline backend's bbox_inches="tight", 0.1 in
+    # padding): that is the image shown at the phone's column width
+    width_in = fig.get_tightbbox(fig.canvas.get_renderer()).width + 0.2
     small = []
     for t in fig.findobj(Text):
         if not (t.get_visible() and t.get_text().strip()) or t.axes is not None and not t.axes.get_visible():

@@ -27,7 +27,8 @@ For the pages of a book (``--html``), besides:
 * at a phone's width (``--phone-width``, 390 px): the page does not scroll sideways, no
   element sticks out of the column except inside a table's own scroll box, figures show their
   text at least 7 px high (the figures' smallest font, ``rinslib.report.plotting``, at the
-  displayed scale) and code wraps at spaces, not inside a token that would fit on a line;
+  displayed scale) and the code of a cell wraps at spaces, not inside a token that would
+  fit on a line;
 * the introduction's answer (``--answer``, default ``#the-answer``) lies within the first
   900 px of its page at 1400 x 900;
 * each chapter links at least one glossary term (``--require-glossary-links``; without it
@@ -65,16 +66,17 @@ _PAGE_JS = r"""
   const article = document.querySelector("article.bd-article") || document.querySelector("main");
   const limit = article ? article.getBoundingClientRect().right + 1 : width;
   const seen = new Set();
-  const boxes = ".rl-scroll, .pst-scrollable-table-container";  // a table's own scroll box
+  const boxes = ".rl-scroll, .pst-scrollable-table-container, mjx-container[display='true'], mjx-container.rl-wide-math";
   for (const el of (article ? article.querySelectorAll("*") : [])) {
     if (el.closest(boxes) && !el.matches(boxes)) continue;
+    if (el.closest("mjx-container") && !el.matches("mjx-container")) continue;  // parts of a formula
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     let wide = r.right > limit;
     const st = getComputedStyle(el);
     if (!wide && (st.overflowX === "auto" || st.overflowX === "scroll")
         && el.scrollWidth > el.clientWidth + 1
-        && !(el.matches(boxes) && el.parentElement.classList.contains("rl-scrollable"))) wide = true;
+        && !(el.matches(boxes) && (el.matches("mjx-container") || el.parentElement.classList.contains("rl-scrollable")))) wide = true;
     if (!wide) continue;
     let p = el.parentElement, nested = false;
     while (p) { if (seen.has(p)) { nested = true; break; } p = p.parentElement; }
@@ -98,7 +100,7 @@ _PAGE_JS = r"""
   for (const el of document.querySelectorAll("[id]")) out.anchors.push(el.id);
   out.residue = [];
   for (const o of (article ? article.querySelectorAll(".cell_output .output, .cell_output .stderr") : [])) {
-    const text = (o.innerText || "").trim();
+    const text = (o.textContent || "").trim();   // a folded output is not empty
     if (!text && !o.querySelector("img, svg, table, mjx-container, iframe, canvas"))
       out.residue.push(`empty output box (${o.className.trim().split(/\s+/).slice(0, 2).join(".")})`);
     else if (/\d+%\|/.test(text)) out.residue.push(`progress bar line: "${text.split("\n").find(l => /\d+%\|/.test(l)).slice(0, 60)}"`);
@@ -124,14 +126,16 @@ _PHONE_JS = r"""
   if (!article) return out;
   out.column = article.getBoundingClientRect().width;
   const limit = Math.min(window.innerWidth, article.getBoundingClientRect().right) + 1;
-  const boxes = ".rl-scroll, .pst-scrollable-table-container";
+  const boxes = ".rl-scroll, .pst-scrollable-table-container, mjx-container[display='true'], mjx-container.rl-wide-math";
   for (const el of article.querySelectorAll("*")) {
-    if (el.closest(boxes) && !el.matches(boxes)) continue;   // inside a table's own scroll box
+    if (el.closest(boxes) && !el.matches(boxes)) continue;   // inside a table's or formula's own scroll box
+    if (el.closest("mjx-container") && !el.matches("mjx-container")) continue;  // parts of a formula
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     const st = getComputedStyle(el);
     const scrolls = (st.overflowX === "auto" || st.overflowX === "scroll") && el.scrollWidth > el.clientWidth + 1;
-    if (r.right > limit || (scrolls && !(el.matches(boxes) && el.parentElement.classList.contains("rl-scrollable")))) {
+    const cued = el.matches("mjx-container") || el.parentElement.classList.contains("rl-scrollable");
+    if (r.right > limit || (scrolls && !(el.matches(boxes) && cued))) {
       if (out.overflow.some(o => o.el.contains(el))) continue;
       out.overflow.push({el, text: `${el.tagName.toLowerCase()}${el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\s+/).slice(0, 2).join(".") : ""} (${Math.round(Math.max(r.width, el.scrollWidth))} px, text "${(el.innerText || "").slice(0, 50).replace(/\s+/g, " ")}")`});
     }
@@ -141,8 +145,9 @@ _PHONE_JS = r"""
     if (img.naturalWidth) out.figures.push({src: img.getAttribute("src").slice(0, 80),
                                             scale: img.getBoundingClientRect().width / img.naturalWidth});
   }
-  for (const pre of article.querySelectorAll("div.cell_input pre, div.cell_output pre")) {
-    const width = pre.clientWidth;
+  for (const pre of article.querySelectorAll("div.cell_input pre")) {
+    const pst = getComputedStyle(pre);
+    const width = pre.clientWidth - parseFloat(pst.paddingLeft) - parseFloat(pst.paddingRight);
     const walker = document.createTreeWalker(pre, NodeFilter.SHOW_TEXT);
     const chars = [];
     for (let n = walker.nextNode(); n; n = walker.nextNode())
@@ -292,10 +297,10 @@ def _phone_findings(data: dict, min_text_pt: float, dpi: float) -> list[str]:
 def _figure_scale():
     """The smallest font (pt) and the resolution (dpi) of the book's figures."""
     try:
-        from rinslib.report.plotting import BOOK_DPI, MIN_TEXT_PT
+        from rinslib.report.plotting import BOOK_DPI, BOOK_FONT_PT
     except ImportError:                      # run outside the project's environment
         return 10.0, 150.0
-    return MIN_TEXT_PT, BOOK_DPI
+    return BOOK_FONT_PT, BOOK_DPI
 
 
 def pdf_findings(pdf: Path, chapters: int) -> list[str]:

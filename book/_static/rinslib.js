@@ -7,6 +7,28 @@
     var box = wrap.firstElementChild;
     wrap.classList.toggle("rl-scrollable", box.scrollWidth > box.clientWidth + 1);
   }
+  // Code cells: every word (a run of characters without white space, possibly over several
+  // highlighted tokens) in one span that does not break; the text itself is unchanged.
+  function words(pre) {
+    var nodes = Array.prototype.slice.call(pre.childNodes), word = null;
+    pre.textContent = "";
+    nodes.forEach(function (node) {
+      var text = node.textContent;
+      text.split(/(\s+)/).forEach(function (part) {
+        if (!part) return;
+        var piece = node.nodeType === 3 ? document.createTextNode(part) : node.cloneNode(false);
+        if (node.nodeType !== 3) piece.textContent = part;
+        if (/^\s+$/.test(part)) { word = null; pre.appendChild(piece); return; }
+        if (!word) { word = document.createElement("span"); word.className = "rl-word"; pre.appendChild(word); }
+        word.appendChild(piece);
+      });
+    });
+    var st = getComputedStyle(pre);
+    var line = pre.clientWidth - parseFloat(st.paddingLeft) - parseFloat(st.paddingRight);
+    pre.querySelectorAll("span.rl-word").forEach(function (w) {  // longer than a line: may break
+      if (w.getBoundingClientRect().width > line) w.style.whiteSpace = "pre-wrap";
+    });
+  }
   function setup() {
     var article = document.querySelector("article.bd-article") || document.querySelector("main");
     if (!article) return;
@@ -34,6 +56,7 @@
     });
     wraps.forEach(mark);
     window.addEventListener("resize", function () { wraps.forEach(mark); });
+    article.querySelectorAll("div.cell_input div.highlight pre").forEach(words);
     article.querySelectorAll("figure img, div.cell_output img").forEach(function (img) {
       if (img.closest("a")) return;
       var a = document.createElement("a");
@@ -44,6 +67,17 @@
       a.appendChild(img);
     });
   }
+  // An inline formula wider than the column scrolls inside its own box, as display ones do.
+  function wideMath() {
+    var article = document.querySelector("article.bd-article");
+    if (!article) return;
+    article.querySelectorAll("mjx-container:not([display='true'])").forEach(function (m) {
+      if (m.getBoundingClientRect().width > article.clientWidth) m.classList.add("rl-wide-math");
+    });
+  }
+  window.addEventListener("load", function () {
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) MathJax.startup.promise.then(wideMath);
+  });
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", setup);
   else setup();
 })();

@@ -5,8 +5,7 @@ that no figure can show a reconstruction without saying so; ``OPTION_STYLES`` gi
 option the same colour, line style and marker in every chapter (a colour-blind-safe palette,
 Okabe & Ito 2008, whose series stay apart in grayscale by their line styles and markers),
 ``scheme_style(s)`` the keyword arguments of a scheme's line; ``use_book_style()`` sets the
-figure style (150 dpi, 7 in wide, every text at least :data:`MIN_TEXT_PT`, readable on a
-phone) and the pandas display options (no truncated table); ``band_plot`` draws a fast
+figure style (150 dpi, 7 in wide, every text :data:`BOOK_FONT_PT`, readable on a phone) and the pandas display options (no truncated table); ``band_plot`` draws a fast
 oscillation as its min-max band and its mean; ``book_table(df)`` renders a table that fits
 the content column; ``clip_noise`` shows exact zeros as zeros.
 """
@@ -17,7 +16,7 @@ import matplotlib
 from ..schemes import Scheme
 
 __all__ = ["OPTION_COLORS", "OPTION_STYLES", "OTHER_COLORS", "BOOK_DPI", "BOOK_FIG_WIDTH",
-           "MIN_TEXT_PT", "PHONE_COLUMN_PX", "MIN_PHONE_TEXT_PX", "scheme_label",
+           "MIN_TEXT_PT", "BOOK_FONT_PT", "PHONE_COLUMN_PX", "MIN_PHONE_TEXT_PX", "scheme_label",
            "scheme_color", "scheme_style", "use_book_style", "min_text_pt", "band_plot",
            "clip_noise", "book_table", "group_letters", "INDICATOR_SHORT_LABELS"]
 
@@ -115,9 +114,10 @@ BOOK_DPI = 150
 BOOK_FIG_WIDTH = 7.0
 """Width (in) of a full-column figure: the content column is about 750 px wide."""
 
-PHONE_COLUMN_PX = 358
+PHONE_COLUMN_PX = 374
 """Width (CSS px) of the content column at a 390 px wide phone window (measured in the built
-book: the page's padding takes the rest); a figure is shown at this width there."""
+book, whose narrow-screen style leaves 8 px on either side); a figure image is shown at this
+width there, whatever its width in pixels."""
 
 MIN_PHONE_TEXT_PX = 7.0
 """The smallest text height (CSS px) a figure may show at :data:`PHONE_COLUMN_PX`."""
@@ -145,14 +145,20 @@ def min_text_pt(width_in: float = BOOK_FIG_WIDTH) -> float:
 
 
 MIN_TEXT_PT = min_text_pt(BOOK_FIG_WIDTH)
-"""The smallest font size (pt) of a full-column figure (every text of the book's figures)."""
+"""The smallest font size (pt) that is still readable on a phone in a full-column figure."""
+
+BOOK_FONT_PT = max(10.0, MIN_TEXT_PT)
+"""The font size (pt) of every text of the book's figures (ticks, labels, legends, titles):
+at least :data:`MIN_TEXT_PT`, so that a figure whose saved image (tight bounding box) is up
+to ``BOOK_FONT_PT * PHONE_COLUMN_PX / (72 * MIN_PHONE_TEXT_PX)`` in wide is readable on a
+phone."""
 
 
 def use_book_style() -> None:
     """Set the book's figure and table style (matplotlib and pandas).
 
-    Matplotlib: 150 dpi, a 7 in wide default figure, every font at least
-    :data:`MIN_TEXT_PT` (readable on a phone), light grid, the colour-blind-safe colour
+    Matplotlib: 150 dpi, a 7 in wide default figure, every font :data:`BOOK_FONT_PT`
+    (readable on a phone), light grid, the colour-blind-safe colour
     cycle of :data:`OPTION_STYLES` with a line style each. Pandas: tables are never
     truncated (``display.max_rows``, ``display.max_columns`` and ``display.max_colwidth``
     set to ``None``).
@@ -165,7 +171,7 @@ def use_book_style() -> None:
     import pandas as pd
     from cycler import cycler
 
-    pt = MIN_TEXT_PT
+    pt = BOOK_FONT_PT
     styles = [OPTION_STYLES[o] for o in sorted(OPTION_STYLES)]
     matplotlib.rcParams.update({
         "figure.dpi": BOOK_DPI, "savefig.dpi": BOOK_DPI,

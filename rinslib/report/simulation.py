@@ -535,7 +535,7 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
         t = res.times / 3600.0
         mean = x.mean(axis=0)
         scheme = res.config.scheme
-        style = scheme_style(scheme)
+        style = {"color": scheme_color(scheme)}  # one scheme per panel: colour only
         axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}")
         for r, i in enumerate(rows):
             ax = axes[r, c]
