@@ -445,6 +445,9 @@ def print_pdf(root: Path, out: Path, page: str = "index.html") -> int:
     Chromium, after MathJax has typeset it and every image has loaded; returns the bytes."""
     from playwright.sync_api import sync_playwright
 
+    stub = re.search(r'http-equiv="refresh"[^>]*url=([^"\s]+)',
+                     (root / page).read_text(encoding="utf-8", errors="replace")[:600], re.I)
+    page = stub.group(1) if stub else page   # the root page, not its redirect stub
     server = _serve(root)
     base = f"http://127.0.0.1:{server.server_address[1]}/"
     try:
@@ -459,6 +462,9 @@ def print_pdf(root: Path, out: Path, page: str = "index.html") -> int:
                        " ? MathJax.startup.promise : null")
             p.evaluate("() => Promise.all([...document.images].map(i => i.complete ? null :"
                        " new Promise(r => { i.onload = i.onerror = r; })))")
+            # folded outputs (tables a chapter keeps closed) are printed open, folded code not
+            p.evaluate("() => document.querySelectorAll('details.below-input')"
+                       ".forEach(d => { d.open = true; })")
             p.emulate_media(media="print")
             out.parent.mkdir(parents=True, exist_ok=True)
             p.pdf(path=str(out), format="A4", print_background=True, outline=True,
