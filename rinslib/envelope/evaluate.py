@@ -46,6 +46,8 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
+from ..terms import N_TERMS
+from ..threads import one_blas_thread
 from ..turntable import Turntable
 from .signs import extremes
 
@@ -162,6 +164,7 @@ def _noise_grid(model, hours, arw, vrw):
     return t, noise_indicator_var(model, t, arw, vrw)
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _task(scheme, turntable, pvecs, noise_t, noise_v, hours, dt, model, best_terms, coarse):
     """All starts of one member at one timing: values (K, Q, 4, 7), gap (K, Q, 7), signs."""
     vals, gaps, wsig, bsig, starts = [], [], [], [], []
@@ -292,6 +295,7 @@ def configurations(options=OPTIONS, sample: int | None = None, seed: int = 0) ->
     return {o: option_members(o, sample, seed) for o in options}
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=TIMINGS,
                       cases=CASES, executor: Executor | None = None, progress=None,
                       hours: float = 24.0, dt: float = 10.0,
@@ -411,8 +415,8 @@ def _assemble(options, presets, timings, cases, fams, results, model, t0, worker
             K = s.positions
             v = np.full((K, P, G, 4, 7), np.nan)
             gp = np.full((K, P, G, 7), np.nan)
-            wsj = np.zeros((K, P, G, 7, 24), np.int8)
-            bsj = np.zeros((K, P, G, 7, 24), np.int8)
+            wsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
+            bsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
             for g in range(G):
                 r = results.get((o, j, g))
                 if r is None:
