@@ -270,3 +270,21 @@ def test_pdf_rule(tmp_path):
     pdf.write_bytes(b"%PDF-1.4\n" + b"<< /Type /Pages /Count 2 >>\n" + b"<< /Type /Page >>\n" * 2)
     assert cb.pdf_findings(pdf, 3) == [f"{pdf}: 2 page(s) for 3 chapters"]
     assert cb.pdf_findings(pdf, 2) == []
+
+
+def test_folded_table_and_findings_box():
+    import pandas as pd
+
+    from rinslib.report.plotting import book_table, findings_box
+
+    df = pd.DataFrame({"a": range(40), "b": 0.5})
+    plain, folded = book_table(df).data, book_table(df, fold=True).data
+    assert "<details" not in plain
+    assert folded.count('<details class="rl-fold"><summary>Show the table (40 rows × 2 columns)'
+                        '</summary>') == 1 and folded.rstrip().endswith("</details>")
+    assert plain.split("<table")[1] == folded.split("<table")[1].rsplit("</details>")[0].rstrip()
+    assert "<summary>Option 5: all 64 positions</summary>" in \
+        book_table(df, fold="Option 5: all 64 positions").data
+    box = findings_box(["Option 5 < Option 1 in 4 % of the envelope", "two"]).data
+    assert box.startswith('<div class="admonition rl-findings">')
+    assert "<li>Option 5 &lt; Option 1 in 4 % of the envelope</li><li>two</li>" in box

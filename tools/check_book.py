@@ -33,6 +33,10 @@ For the pages of a book (``--html``), besides:
   900 px of its page at 1400 x 900;
 * each chapter links at least one glossary term (``--require-glossary-links``; without it
   the chapters that do not are listed as a note, not a finding);
+* each chapter opens with its box of computed findings (``.rl-findings``, from
+  ``rinslib.report.plotting.findings_box``) above its first figure and table, and folds every
+  table taller than a screen (``book_table(..., fold=True)``) (``--require-layout``; without
+  it, notes);
 * the whole-book PDF (``book.pdf`` beside the HTML folder) is a PDF of at least one page per
   chapter, when it exists (``--require-pdf``: it must).
 
@@ -112,6 +116,25 @@ _PAGE_JS = r"""
   }
   out.glossary = [...document.querySelectorAll("article a[href*='glossary.html#term-'], article a.reference[href^='#term-']")].length;
   out.external = [...document.querySelectorAll("a[href^='http']")].map(a => a.href);
+  out.tall = [];                         // tables taller than a screen, not folded
+  for (const t of (article ? article.querySelectorAll("table") : [])) {
+    const h = t.getBoundingClientRect().height;
+    if (h > innerHeight && !t.closest("details:not([open])")) {
+      let e = t.closest(".cell") || t, cap = "";
+      for (let k = 0; k < 6 && e && !cap; k++) {
+        e = e.previousElementSibling;
+        const m = e && (e.textContent || "").match(/Table \d+\.\d+/);
+        if (m) cap = m[0];
+      }
+      out.tall.push(`${cap || "a table"} (${Math.round(h)} px)`);
+    }
+  }
+  const box = article && article.querySelector(".rl-findings");
+  const first = article && [...article.querySelectorAll("figure, table")]
+    .filter(e => !e.closest("details:not([open])") && !e.closest(".rl-findings"))
+    .map(e => e.getBoundingClientRect().top + scrollY).sort((a, b) => a - b)[0];
+  out.findings = box ? (first === undefined || box.getBoundingClientRect().top + scrollY < first
+                        ? "ok" : "below the first figure or table") : "missing";
   return out;
 }
 """
@@ -319,7 +342,7 @@ def pdf_findings(pdf: Path, chapters: int) -> list[str]:
 def check(root: Path, width: int = 1400, shots: Path | None = None,
           pages: list[Path] | None = None, *, book: bool | None = None, phone_width: int = 390,
           answer: str | None = DEFAULT_ANSWER, require_glossary: bool = False,
-          require_pdf: bool = False) -> dict:
+          require_pdf: bool = False, require_layout: bool = False) -> dict:
     """Every check of the module docstring; ``book`` (default: ``pages`` not given) adds the
     book's own. Returns ``{"pages": {page: {"weight_bytes", "findings", "notes"}},
     "findings": n, "notes": [...]}``."""
@@ -390,9 +413,15 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
                 more, repos = _repository_findings(rel, data["external"], repo_root)
                 found += more
                 all_repos |= repos
-                if rel.parts[0] == "notebooks" and not data["glossary"]:
-                    (found if require_glossary else notes).append("links no glossary term")
-                    unlinked.append(rel.as_posix())
+                if rel.parts[0] == "notebooks":
+                    if not data["glossary"]:
+                        (found if require_glossary else notes).append("links no glossary term")
+                        unlinked.append(rel.as_posix())
+                    if data["findings"] != "ok":
+                        (found if require_layout else notes).append(
+                            f"the box of findings (.rl-findings) is {data['findings']}")
+                    (found if require_layout else notes).extend(
+                        f"not folded, taller than a screen: {t}" for t in data["tall"])
                 if answer and rel.as_posix() == "intro.html":
                     box = page.evaluate("(sel) => { const e = document.querySelector(sel);"
                                         " if (!e) return null; const r = e.getBoundingClientRect();"
@@ -463,7 +492,7 @@ def print_pdf(root: Path, out: Path, page: str = "index.html") -> int:
             p.evaluate("() => Promise.all([...document.images].map(i => i.complete ? null :"
                        " new Promise(r => { i.onload = i.onerror = r; })))")
             # folded outputs (tables a chapter keeps closed) are printed open, folded code not
-            p.evaluate("() => document.querySelectorAll('details.below-input')"
+            p.evaluate("() => document.querySelectorAll('details.below-input, details.rl-fold')"
                        ".forEach(d => { d.open = true; })")
             p.emulate_media(media="print")
             out.parent.mkdir(parents=True, exist_ok=True)
@@ -488,6 +517,10 @@ def main(argv=None) -> int:
                          "first screen (default %(default)s; '' for none)")
     ap.add_argument("--require-glossary-links", action="store_true",
                     help="a chapter that links no glossary term is a finding")
+    ap.add_argument("--require-layout", action="store_true",
+                    help="a chapter without its box of findings (.rl-findings) above its first "
+                         "figure and table, or with a table taller than a screen not folded, "
+                         "is a finding (else a note)")
     ap.add_argument("--require-pdf", action="store_true",
                     help="book.pdf beside the HTML folder must exist (make pdf)")
     ap.add_argument("--print-pdf", metavar="OUT",
@@ -528,7 +561,8 @@ def main(argv=None) -> int:
         return 2
     rep = check(root.resolve(), args.width, Path(args.screenshots) if args.screenshots else None,
                 pages, phone_width=args.phone_width, answer=args.answer or None,
-                require_glossary=args.require_glossary_links, require_pdf=args.require_pdf)
+                require_glossary=args.require_glossary_links, require_pdf=args.require_pdf,
+                require_layout=args.require_layout)
     if args.json:
         print(json.dumps(rep, indent=2))
     else:

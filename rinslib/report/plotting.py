@@ -7,7 +7,8 @@ Okabe & Ito 2008, whose series stay apart in grayscale by their line styles and 
 ``scheme_style(s)`` the keyword arguments of a scheme's line; ``use_book_style()`` sets the
 figure style (150 dpi, 7 in wide, every text :data:`BOOK_FONT_PT`, readable on a phone) and the pandas display options (no truncated table); ``band_plot`` draws a fast
 oscillation as its min-max band and its mean; ``book_table(df)`` renders a table that fits
-the content column; ``clip_noise`` shows exact zeros as zeros.
+the content column (``fold=True``: folded when taller than a screen); ``findings_box`` the
+box of computed findings at the top of a chapter; ``clip_noise`` shows exact zeros as zeros.
 """
 from __future__ import annotations
 
@@ -18,7 +19,8 @@ from ..schemes import Scheme
 __all__ = ["OPTION_COLORS", "OPTION_STYLES", "OTHER_COLORS", "BOOK_DPI", "BOOK_FIG_WIDTH",
            "MIN_TEXT_PT", "BOOK_FONT_PT", "PHONE_COLUMN_PX", "MIN_PHONE_TEXT_PX", "scheme_label",
            "scheme_color", "scheme_style", "use_book_style", "min_text_pt", "band_plot",
-           "clip_noise", "book_table", "group_letters", "INDICATOR_SHORT_LABELS"]
+           "clip_noise", "book_table", "findings_box", "group_letters",
+           "INDICATOR_SHORT_LABELS"]
 
 OPTION_STYLES = {
     1: {"color": "#0072B2", "linestyle": "-", "marker": "o"},            # blue
@@ -344,7 +346,7 @@ def _fmt_number(v, digits: int | None, decimals: int | None = None, fmt=None,
 def book_table(df, index: bool = True, digits: int | None = 5, left=(),
                decimals: int | None = None, *, formats: dict | None = None,
                indicator_labels: bool = True, mono=(), group: int = 16,
-               na_rep: str = "—"):
+               na_rep: str = "—", fold: bool | str = False):
     """A table for the book's column: complete, wrapping long text, numbers rounded.
 
     The one table renderer of the book (every chapter): deterministic HTML
@@ -379,6 +381,10 @@ def book_table(df, index: bool = True, digits: int | None = 5, left=(),
         Moves per group of the ``mono`` columns.
     na_rep : str
         Text of a missing value (NaN).
+    fold : bool or str
+        A table taller than a screen is folded: ``True`` (or the text of its button) puts it
+        in a closed ``<details class="rl-fold">`` whose button names its size; the caption
+        above it stays visible, the printed book shows it open.
 
     Returns
     -------
@@ -428,7 +434,40 @@ def book_table(df, index: bool = True, digits: int | None = 5, left=(),
     extra = any(k != "rl-left" for m in marks.values() for _, k in m)
     if marks:
         body = _mark(body, marks, len(cols))
+    if fold:
+        import html
+
+        label = fold if isinstance(fold, str) else \
+            f"Show the table ({len(df)} rows × {len(df.columns)} columns)"
+        body = (f'<details class="rl-fold"><summary>{html.escape(label)}</summary>\n'
+                f"{body}\n</details>")
     return HTML(_TABLE_CSS + (_TABLE_CSS_EXTRA if extra else "") + body)
+
+
+def findings_box(lines, title: str = "What this chapter finds"):
+    """The box at the top of a chapter: its computed findings, one line each.
+
+    Parameters
+    ----------
+    lines : sequence of str
+        The findings (3-5), each a sentence computed by the library (the caller formats the
+        numbers; the text is escaped, so it shows as written).
+    title : str
+        The box's title.
+
+    Returns
+    -------
+    IPython.display.HTML
+        ``<div class="admonition rl-findings">`` with the title and a list of the lines
+        (styled by the book's CSS; ``tools/check_book.py`` looks for it).
+    """
+    import html
+
+    from IPython.display import HTML
+
+    items = "".join(f"<li>{html.escape(str(line))}</li>" for line in lines)
+    return HTML(f'<div class="admonition rl-findings"><p class="admonition-title">'
+                f"{html.escape(title)}</p><ul>{items}</ul></div>")
 
 
 def _mark(body: str, marks: dict, ncol: int) -> str:
