@@ -288,3 +288,21 @@ def test_folded_table_and_findings_box():
     box = findings_box(["Option 5 < Option 1 in 4 % of the envelope", "two"]).data
     assert box.startswith('<div class="admonition rl-findings">')
     assert "<li>Option 5 &lt; Option 1 in 4 % of the envelope</li><li>two</li>" in box
+
+
+def test_glossary_defines_the_terms_of_the_book():
+    text = (ROOT / "book" / "glossary.md").read_text("utf-8")
+    blocks = re.findall(r"```\{glossary\}\n(.*?)```", text, re.S)
+    terms = [l.strip() for b in blocks for l in b.splitlines() if l and not l.startswith(" ")]
+    assert len(terms) == len({t.lower() for t in terms}), "a term twice (Sphinx warns)"
+    for need in ("case a", "case b", "reading A", "reading B", "reading C", "envelope",
+                 "admissible reconstruction", "family", "start stop", "cycle-mean residual",
+                 "Schuler period", "Foucault split", "paper's setting", "axis assignment",
+                 "odd symmetry", "compensation period", "cumulative angle", "rotation modulation"):
+        assert need in terms, need
+    # every term has a definition (indented lines follow its name or its aliases)
+    for b in blocks:
+        entries = re.split(r"\n\s*\n", b.strip())
+        for e in entries:
+            assert re.search(r"^\s{2,}\S", e, re.M), f"no definition: {e.splitlines()[0]}"
+    assert "- file: glossary" in (ROOT / "book" / "_toc.yml").read_text()
