@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
-from .plotting import OTHER_COLORS, scheme_color, scheme_label
+from .plotting import OTHER_COLORS, scheme_label, scheme_style
 
 __all__ = ["DESIGNED_COLORS", "verification_frame", "pair_identity_frame", "floor_frame",
            "structure", "best_frame", "indicator_frame", "preset_frame", "margin_frame",
@@ -154,12 +154,11 @@ def timing_figure(sweep: dict, schemes):
     """
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), sharex=True)
     x = sweep["cycles"] / sweep["schuler_period"]
-    styles = ("-", "--", "-.", ":", (0, (5, 1)), (0, (3, 1, 1, 1)))
-    others = iter(DESIGNED_COLORS)
-    for k, s in enumerate(schemes):
+    others = iter(range(len(schemes)))     # the place of each designed scheme
+    for s in schemes:
         d = sweep[s.name]
-        kw = dict(color=scheme_color(s) if s.option else next(others),  # options: OPTION_STYLES
-                  ls=styles[k % len(styles)], lw=1.6, label=scheme_label(s, short=True))
+        st = scheme_style(s, 0 if s.option else next(others))   # the book's line of the scheme
+        kw = dict(color=st["color"], ls=st["linestyle"], lw=1.6, label=scheme_label(s, short=True))
         axes[0].plot(x, d["periodic"] / ARCSEC, **kw)
         axes[1].plot(x, d["b_lat"] / 1000.0, **kw)
     for ax in axes:
