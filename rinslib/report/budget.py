@@ -619,7 +619,6 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
     return fig
 
 
-_LINESTYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)))
 
 
 def verdict_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.0f}"),

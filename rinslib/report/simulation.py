@@ -584,7 +584,6 @@ def log_axis_labels(ax, decades: float = 1.5) -> None:
             axis.set_minor_formatter(NullFormatter())
 
 
-_MARKERS = ("o", "s", "^", "D", "v", "P", "X")
 
 
 def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = "option1",
