@@ -619,8 +619,6 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
     return fig
 
 
-
-
 def verdict_table(sens: dict, modes=(("dwell", "s", "{:.0f}"), ("cycle", "s", "{:.0f}"),
                                      ("rate", "deg/s", "{:.1f}"))) -> pd.DataFrame:
     """Where claim 6 holds along the timing sweeps, for both Monte Carlo cases.

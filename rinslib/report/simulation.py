@@ -584,8 +584,6 @@ def log_axis_labels(ax, decades: float = 1.5) -> None:
             axis.set_minor_formatter(NullFormatter())
 
 
-
-
 def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = "option1",
                            figsize=(7.0, 3.4)):
     """Summary of the Table-6 analog: each scheme's mean indicator relative to a reference.
