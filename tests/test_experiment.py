@@ -299,8 +299,8 @@ def test_experiment_command_refuses_bad_input_in_one_line(argv, option, capsys):
 
 
 def test_claim7_verdict_compares_with_the_null_hypothesis():
-    """The verdict states untestability and places the emulated chance against the null
-    variant's with its sampling error (two standard errors of the difference)."""
+    """The verdict says the data cannot be checked and places the emulated chance against
+    the null of the same dwell, pooled over its five slots (two-proportion z-test)."""
     from rinslib.experiment import Rankings
     from rinslib.report.experiment import claim7_verdict
 
@@ -308,7 +308,8 @@ def test_claim7_verdict_compares_with_the_null_hypothesis():
         j = np.array([0.05, 0.05, 0.05, 0.05, p5])
         return Rankings(n, 0, {}, {}, {"reconstructed": j, "null": np.full(5, p0)}, {}, {})
 
-    text = claim7_verdict(fake(0.0, 0.04))
-    assert "untestable for the paper's own sequence" in text and "below the null" in text
-    assert "within the sampling error" in claim7_verdict(fake(0.045, 0.04))
-    assert "above the null" in claim7_verdict(fake(0.08, 0.04))
+    text = claim7_verdict({60.0: fake(0.0, 0.04)})
+    assert "cannot be checked" in text and "less often than under the null" in text
+    assert "as often as under the null" in claim7_verdict({60.0: fake(0.045, 0.04)})
+    both = claim7_verdict({60.0: fake(0.08, 0.04), 10.0: fake(0.04, 0.04)})
+    assert "more often than under the null" in both and "10 s: 4.0 %" in both

@@ -1,34 +1,28 @@
 """Chapter 7 (the emulated laboratory experiment): its tables, figures and verdict.
 
-Built on :mod:`rinslib.experiment` (the runs, their linear counterpart, the rankings) and
-:mod:`rinslib.alignment`; no physics here. Every table and figure names the provenance of
-the schemes (Option 1 recovered, Options 2-5 reconstructed) and of the values (assumed
-unless the paper states them).
+Presentation only: the runs, their alignment and linear counterpart, the settings and the
+rankings are computed by :mod:`rinslib.studies.experiment`, the comparison with the null
+hypothesis by :func:`rinslib.claims.experiment.null_comparison`. Every table and figure
+names the provenance of the schemes (Option 1 recovered, Options 2-5 reconstructed) and of
+the values (assumed unless the paper states them).
 """
 from __future__ import annotations
-
-import math
 
 import numpy as np
 import pandas as pd
 
-from ..alignment import predicted_error
+from ..claims.experiment import null_comparison
 from ..earth import DEFAULT_SITE
-from ..errormodel import ErrorModel, unit_responses
-from ..experiment import (CLAIM_INDICATORS, linear_counterpart, rankings, run_campaign,
-                          run_model, run_statistics)
-from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors, provenance
+from ..studies.experiment import (claim_indicators, lab_setting, most_often_joint,
+                                  most_often_lowest, setting_ratios)
 from ..turntable import Turntable
-from .. import ties
 from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
-from .progress import progress_bar  # noqa: F401 (the chapters' bar, re-exported)
 
-__all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
-           "curves_figure", "setting_frame", "rankings_frame", "claim_line", "spread_figure",
-           "timing_rankings", "timing_frame", "claim7_verdict", "PROVENANCE_NOTE",
-           "progress_bar", "setting_summary", "rankings_reading"]
+__all__ = ["setup_table", "alignment_frame", "table7_frame", "curves_figure", "setting_frame",
+           "rankings_frame", "claim_line", "spread_figure", "timing_frame", "claim7_verdict",
+           "PROVENANCE_NOTE", "setting_summary", "rankings_reading"]
 
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
                    "except the FOG / 50 µg class; assumed turntable timing and site.")
@@ -44,7 +38,7 @@ def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes:
     errors : rinslib.sensors.SensorErrors or str
         The emulated IMU (default the ``lab`` preset).
     turntable : rinslib.turntable.Turntable, optional
-        Default :func:`rinslib.sensor_presets.lab_turntable`.
+        Default :func:`rinslib.studies.experiment.lab_setting`.
     align_minutes, hours : float
         Alignment (min) and navigation (h) per run.
     imu_rate : float
@@ -58,7 +52,7 @@ def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes:
         not modelled).
     """
     e = SensorErrors.from_json(errors)
-    turntable = turntable or lab_turntable()
+    turntable = lab_setting(turntable)
     prov = provenance(e) or {}
 
     def status(key):
@@ -99,33 +93,6 @@ def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes:
     return pd.DataFrame(rows, columns=["item", "the paper", "this emulation", "status"])
 
 
-def campaign(schemes, errors="lab", turntable: Turntable | None = None, seed: int = 0,
-             align_minutes: float = 15.0, hours: float = 24.0, progress=None) -> dict:
-    """The emulated experiment: each scheme once (:func:`rinslib.experiment.run_campaign`).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-    errors : rinslib.sensors.SensorErrors or str
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`rinslib.sensor_presets.lab_turntable`.
-    seed : int
-        The campaign's seed.
-    align_minutes, hours : float
-    progress : callable, optional
-        ``progress(done_schemes)``.
-
-    Returns
-    -------
-    dict
-        ``results`` (list of :class:`rinslib.experiment.ExperimentResult`), ``linear``
-        (list of (n_out, 7) noise-free linear counterparts, SI), ``seed``.
-    """
-    tt = turntable or lab_turntable()
-    res = run_campaign(schemes, errors, align_minutes, hours, seed, tt, progress=progress)
-    return {"results": res, "linear": [linear_counterpart(r)[0] for r in res], "seed": seed}
-
-
 def alignment_frame(schemes, camp: dict) -> pd.DataFrame:
     """The alignment of each run: its errors, the filter's sigma, and why.
 
@@ -133,7 +100,7 @@ def alignment_frame(schemes, camp: dict) -> pd.DataFrame:
     ----------
     schemes : sequence of rinslib.schemes.Scheme
     camp : dict
-        :func:`campaign`.
+        :func:`rinslib.studies.experiment.campaign`.
 
     Returns
     -------
@@ -146,12 +113,10 @@ def alignment_frame(schemes, camp: dict) -> pd.DataFrame:
         and the bias instability during the alignment).
     """
     rows = []
-    for s, r in zip(schemes, camp["results"]):
-        e, al = r.run_errors[0], r.alignments[0]
-        pred = predicted_error(s, e, turntable=r.navigation.config.turntable)
-        err = al.attitude_error / ARCSEC
-        rows.append([scheme_label(s), e.gyro_bias[0] / DPH, e.accel_bias[0] / UG,
-                     e.accel_bias[1] / UG, err[0], err[1], err[2], al.sigma[2] / ARCSEC,
+    for s, al in zip(schemes, camp["alignment"]):
+        err, pred = al["error"] / ARCSEC, al["predicted"]
+        rows.append([scheme_label(s), al["gyro_bias_e"] / DPH, al["accel_bias_e"] / UG,
+                     al["accel_bias_n"] / UG, err[0], err[1], err[2], al["sigma_yaw"] / ARCSEC,
                      pred[2] / ARCSEC, err[2] - pred[2] / ARCSEC])
     return pd.DataFrame(rows, columns=[
         "scheme", "east gyro bias (°/h)", "east accel. bias (µg)", "north accel. bias (µg)",
@@ -166,7 +131,7 @@ def table7_frame(schemes, camp: dict) -> pd.DataFrame:
     ----------
     schemes : sequence of rinslib.schemes.Scheme
     camp : dict
-        :func:`campaign`.
+        :func:`rinslib.studies.experiment.campaign`.
 
     Returns
     -------
@@ -177,9 +142,8 @@ def table7_frame(schemes, camp: dict) -> pd.DataFrame:
     """
     f = indicator_factors()
     rows, index = [], []
-    for s, r, lin in zip(schemes, camp["results"], camp["linear"]):
-        rows.append(r.indicators("max")[0])
-        rows.append(np.abs(lin).max(axis=0) * f)
+    for s, m in zip(schemes, camp["maxima"]):
+        rows += [m[0] * f, m[1] * f]
         index += [(scheme_label(s), "simulation"), (scheme_label(s), "linear, noise-free")]
     return pd.DataFrame(rows, columns=list(INDICATOR_NAMES),
                         index=pd.MultiIndex.from_tuples(index, names=["scheme", "run"]))
@@ -192,7 +156,7 @@ def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
     ----------
     schemes : sequence of rinslib.schemes.Scheme
     camp : dict
-        :func:`campaign`.
+        :func:`rinslib.studies.experiment.campaign`.
     show : sequence of int
         Indicator columns (default latitude, longitude, east and north velocity, yaw).
 
@@ -228,51 +192,38 @@ def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
     return fig
 
 
-def setting_frame(schemes, errors="lab", turntable: Turntable | None = None,
-                  align_minutes: float = 15.0, hours: float = 24.0) -> pd.DataFrame:
+def setting_frame(schemes, stats) -> pd.DataFrame:
     """What the laboratory setting changes against Section 6 (exact, linear model).
-
-    ``Section 6``: the IMU's errors fixed at their values, zero initial errors, white
-    noise. ``laboratory``: turn-on biases drawn per run and the alignment, whose error is
-    the initial attitude. Both: the maximum over the run of the exact RMS
-    (:func:`rinslib.experiment.run_statistics`; the bias instability, not in the closed
-    form, is left out of both).
 
     Parameters
     ----------
     schemes : sequence of rinslib.schemes.Scheme
-    errors : rinslib.sensors.SensorErrors or str
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`rinslib.sensor_presets.lab_turntable`.
-    align_minutes, hours : float
+    stats : numpy.ndarray
+        (S, 2, 7) :func:`rinslib.studies.experiment.setting_statistics`.
 
     Returns
     -------
     pandas.DataFrame
-        Rows (scheme, setting); columns the seven indicators (m, m/s, arcsec).
+        Rows (scheme, setting ``Section 6`` / ``laboratory``); columns the seven indicators
+        (m, m/s, arcsec): the maximum over the run of the exact RMS.
     """
     f = indicator_factors()
-    model = ErrorModel()
-    turntable = turntable or lab_turntable()
     rows, index = [], []
-    for s in schemes:
-        resp = unit_responses(s, turntable, hours, model)
-        for label, minutes, spread in (("Section 6", None, np.zeros(24)),
-                                       ("laboratory", align_minutes, None)):
-            st = run_statistics(resp, run_model(errors, s, minutes, turntable, model, spread))
-            rows.append(np.sqrt(st["mean"] ** 2 + st["var"]).max(axis=0) * f)
+    for s, st in zip(schemes, stats):
+        for label, row in zip(("Section 6", "laboratory"), st):
+            rows.append(row * f)
             index.append((scheme_label(s, short=True), label))
     return pd.DataFrame(rows, columns=list(INDICATOR_NAMES),
                         index=pd.MultiIndex.from_tuples(index, names=["scheme", "setting"]))
 
 
-def setting_summary(frame: pd.DataFrame) -> str:
-    """How far apart the schemes are in each setting of :func:`setting_frame`.
+def setting_summary(stats) -> str:
+    """How far apart the schemes are in each setting (:func:`setting_frame`).
 
     Parameters
     ----------
-    frame : pandas.DataFrame
-        :func:`setting_frame`.
+    stats : numpy.ndarray
+        (S, 2, 7) :func:`rinslib.studies.experiment.setting_statistics`.
 
     Returns
     -------
@@ -280,16 +231,14 @@ def setting_summary(frame: pd.DataFrame) -> str:
         Per setting, the ratio largest / smallest over the schemes of each indicator, and
         the range of the laboratory / Section 6 ratio over the schemes.
     """
-    lines = []
-    for setting in ("Section 6", "laboratory"):
-        sub = frame.xs(setting, level="setting")
-        ratio = sub.max(axis=0) / sub.min(axis=0)
-        lines.append(f"{setting}: largest / smallest over the schemes: " + ", ".join(
-            f"{INDICATOR_SHORT_LABELS[c].split(' (')[0]} {ratio[c]:.2f}" for c in frame.columns))
-    lab = frame.xs("laboratory", level="setting") / frame.xs("Section 6", level="setting")
+    r = setting_ratios(stats)
+    names = [INDICATOR_SHORT_LABELS[c].split(" (")[0] for c in INDICATOR_NAMES]
+    lines = [f"{setting}: largest / smallest over the schemes: " + ", ".join(
+        f"{n} {v:.2f}" for n, v in zip(names, r["spread"][k]))
+        for k, setting in enumerate(("Section 6", "laboratory"))]
+    lo, hi = r["lab_over_section6"]
     lines.append("laboratory / Section 6 over the schemes: " + ", ".join(
-        f"{INDICATOR_SHORT_LABELS[c].split(' (')[0]} {lab[c].min():.1f}-{lab[c].max():.1f}"
-        for c in frame.columns))
+        f"{n} {a:.1f}-{b:.1f}" for n, a, b in zip(names, lo, hi)))
     return "\n".join(lines)
 
 
@@ -304,14 +253,11 @@ def rankings_reading(r, variant: str = "reconstructed") -> str:
     Returns
     -------
     str
-        One clause per indicator of :data:`rinslib.experiment.CLAIM_INDICATORS`.
+        One clause per claim indicator (:func:`rinslib.studies.experiment.most_often_lowest`).
     """
-    parts = []
-    for name in CLAIM_INDICATORS:
-        p = r.lowest[variant][INDICATOR_NAMES.index(name)]
-        best = ties.argmax(p)
-        parts.append(f"{INDICATOR_SHORT_LABELS[name].split(' (')[0]}: most often Option "
-                     f"{best + 1} ({100 * p[best]:.1f} %), Option 5 {100 * p[4]:.1f} %")
+    parts = [f"{INDICATOR_SHORT_LABELS[d['indicator']].split(' (')[0]}: most often Option "
+             f"{d['option']} ({100 * d['p']:.1f} %), Option 5 {100 * d['p5']:.1f} %"
+             for d in most_often_lowest(r, variant)]
     return f"Lowest ({variant}, {r.experiments} experiments) - " + "; ".join(parts) + "."
 
 
@@ -374,8 +320,9 @@ def spread_figure(r, schemes):
 
     f = indicator_factors()
     m = r.maxima["reconstructed"] * f
-    fig, axes = plt.subplots(1, len(CLAIM_INDICATORS), figsize=(7.0, 2.8))
-    for ax, name in zip(axes, CLAIM_INDICATORS):
+    names = claim_indicators()
+    fig, axes = plt.subplots(1, len(names), figsize=(7.0, 2.8))
+    for ax, name in zip(axes, names):
         i = INDICATOR_NAMES.index(name)
         b = ax.boxplot([m[:, j, i] for j in range(5)], whis=(5, 95), showfliers=False,
                        patch_artist=True, widths=0.6)
@@ -391,110 +338,71 @@ def spread_figure(r, schemes):
     return fig
 
 
-def timing_rankings(dwells, errors="lab", experiments: int = 1000, seed: int = 0,
-                    base: Turntable | None = None) -> dict:
-    """The reconstructed rankings at other dwells (the paper's timing was lost).
-
-    Parameters
-    ----------
-    dwells : sequence of float
-        Dwell per stop (s).
-    errors : rinslib.sensors.SensorErrors or str
-    experiments : int
-        Experiments per dwell.
-    seed : int
-    base : rinslib.turntable.Turntable, optional
-        Rate, acceleration, rate resolution and positioning error (default
-        :func:`rinslib.sensor_presets.lab_turntable`).
-
-    Returns
-    -------
-    dict
-        dwell (s) -> :class:`rinslib.experiment.Rankings` (``reconstructed`` only).
-    """
-    base = base or lab_turntable()
-    out = {}
-    for d in dwells:
-        tt = Turntable(base.requested_rate, base.accel, float(d), base.rate_resolution,
-                       base.positioning_error, base.positioning_seed)
-        out[float(d)] = rankings(errors, experiments, seed, variants=("reconstructed",),
-                                 turntable=tt)
-    return out
-
-
-def timing_frame(timed: dict, r_default=None, default_dwell: float = 60.0) -> pd.DataFrame:
-    """Claim probability and each option's chance to be lowest in the four, per dwell.
+def timing_frame(timed: dict) -> pd.DataFrame:
+    """Claim probability, each option's chance to be lowest in the four, and the null, per dwell.
 
     Parameters
     ----------
     timed : dict
-        :func:`timing_rankings`.
-    r_default : rinslib.experiment.Rankings, optional
-        The rankings at ``default_dwell`` (added as a row).
-    default_dwell : float
-        Its dwell (s).
+        dwell (s) -> rankings with both variants
+        (:func:`rinslib.studies.experiment.claim7_rankings`).
 
     Returns
     -------
     pandas.DataFrame
         Rows dwell (s); columns the probability (%) that each option is lowest in all four
-        named indicators, and the experiments.
+        named indicators, the null hypothesis's chance per slot (pooled over its five slots)
+        at the same dwell, the p-value of Option 5 against it, and the experiments.
     """
-    items = dict(timed)
-    if r_default is not None:
-        items[float(default_dwell)] = r_default
     rows = []
-    for d in sorted(items):
-        r = items[d]
-        rows.append([d] + list(100 * r.joint["reconstructed"]) + [r.experiments])
+    for d in sorted(timed):
+        r = timed[d]
+        t = null_comparison(r)
+        rows.append([d] + list(100 * r.joint["reconstructed"]) + [100 * t["p0"], t["p_value"],
+                                                                  r.experiments])
     return pd.DataFrame(rows, columns=["dwell (s)"] + [f"Option {j}" for j in range(1, 6)]
-                        + ["experiments"]).set_index("dwell (s)")
+                        + ["null, per slot", "p (Option 5 vs null)", "experiments"]
+                        ).set_index("dwell (s)")
 
 
-def claim7_verdict(r, timed: dict | None = None, dwell: float = 60.0) -> str:
+def claim7_verdict(timed: dict, dwell: float = 60.0) -> str:
     """Claim 7's verdict as what the emulation can and cannot say.
 
     Parameters
     ----------
-    r : rinslib.experiment.Rankings
-        Both variants.
-    timed : dict, optional
-        :func:`timing_rankings`.
+    timed : dict
+        dwell (s) -> rankings with both variants
+        (:func:`rinslib.studies.experiment.claim7_rankings`); ``dwell`` among them.
     dwell : float
-        The dwell per stop of ``r`` (s).
+        The laboratory's dwell per stop (s): the verdict; the other dwells follow it.
 
     Returns
     -------
     str
-        The verdict sentence(s), with the probabilities of this build; an emulated chance
-        is "within the sampling error of the null hypothesis" when it differs from the null
-        variant's by at most two standard errors of the difference.
+        The verdict sentences: the measured data cannot be checked; at each dwell, the
+        emulated chance that Option 5 is lowest in all four named indicators against the
+        null hypothesis of the same dwell (pooled over its five slots), in the words of
+        :func:`rinslib.claims.verdicts.null_test` with the p-value and the likelihood ratio.
     """
-    p, p0 = r.claim["reconstructed"], r.claim["null"]
-    best = ties.argmax(r.joint["reconstructed"])
+    r = timed[dwell]
+    t = null_comparison(r)
+    best = most_often_joint(r)
 
-    def versus(q, n):
-        se = math.sqrt(max(p0 * (1 - p0), 1e-12) * (1 / n + 1 / r.experiments))
-        if abs(q - p0) <= 2 * se:
-            return "within the sampling error of the null hypothesis"
-        return "below the null hypothesis" if q < p0 else "above the null hypothesis"
+    def clause(tt):
+        lr = tt["likelihood_ratio"]
+        return (f"{100 * tt['p']:.1f} % (95 % interval {100 * tt['p_interval'][0]:.1f}-"
+                f"{100 * tt['p_interval'][1]:.1f} %), {tt['relation']} under the null hypothesis "
+                f"({100 * tt['p0']:.1f} %, p = {tt['p_value']:.2g}"
+                + ("" if lr is None else f", likelihood ratio {lr:.2f}") + ")")
 
     text = ("Claim 7 (Option 5 lowest in longitude, east and north velocity and yaw in the "
-            "24 h experiment): untestable for the paper's own sequence and data (the "
-            "measurements are not public).")
+            "24 h experiment): cannot be checked, the measured data are not public.")
     text += (f" In {r.experiments} emulated one-run-per-scheme experiments with the "
-             f"catalogue's schemes (Option 5 reconstructed), {dwell:g} s dwell, Option 5 comes "
-             f"out lowest in all four in {100 * p:.1f} % of them, {versus(p, r.experiments)}; "
-             f"the option most often lowest in all four is Option {best + 1} "
-             f"({100 * r.joint['reconstructed'][best]:.1f} %).")
-    if timed:
-        text += " At other dwells per stop (assumed timings): " + ", ".join(
-            f"{100 * t.claim['reconstructed']:.1f} % at {d:g} s "
-            f"({versus(t.claim['reconstructed'], t.experiments)})"
-            for d, t in sorted(timed.items())) + "."
-    text += (f" If all five schemes performed alike (the same scheme five times), Option 5 "
-             f"would come out lowest in all four in {100 * p0:.1f} % "
-             f"± {100 * float(r.stderr(p0)):.1f} % of the experiments")
-    text += (f": one run per scheme shows such a ranking by chance about once in "
-             f"{1 / p0:.0f} experiments." if p0 > 0 else ".")
+             f"catalogue's schemes (Options 2-5 reconstructed), {dwell:g} s dwell, Option 5 "
+             f"comes out lowest in all four in {clause(t)}; the option most often lowest in "
+             f"all four is Option {best + 1} ({100 * r.joint['reconstructed'][best]:.1f} %).")
+    others = [d for d in sorted(timed) if d != dwell]
+    if others:
+        text += " At other dwells per stop (assumed timings), each against its own null: " + \
+            "; ".join(f"{d:g} s: {clause(null_comparison(timed[d]))}" for d in others) + "."
     return text

@@ -46,7 +46,7 @@ def progress_bar(desc: str, total: int):
     ------
     callable
         ``to(done, total=None)``: move the bar to ``done`` steps (the ``progress`` callback
-        of :func:`rinslib.report.experiment.campaign`, :func:`rinslib.experiment.rankings`,
+        of :func:`rinslib.studies.experiment.campaign`, :func:`rinslib.experiment.rankings`,
         :func:`rinslib.envelope.evaluate_envelope`, ...); ``to.step(*args)`` advances it by
         one step (a callback called once per finished item). Without a terminal both do
         nothing and nothing is written.

@@ -27,12 +27,15 @@ from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
-           "reading_rankings", "most_often_lowest", "lab_setting", "DWELLS", "EXPERIMENTS"]
+           "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
+           "lab_setting", "DWELLS", "EXPERIMENTS", "READING_EXPERIMENTS"]
 
 DWELLS = (10.0, 30.0)
 """The other dwells per stop (s) of the emulation beside the laboratory's 60 s."""
-EXPERIMENTS = 500
-"""Emulated experiments per variant of the scorecard's claim 7."""
+EXPERIMENTS = 2000
+"""Emulated experiments per variant of claim 7 (the emulated-experiment chapter's number)."""
+READING_EXPERIMENTS = 500
+"""Emulated experiments per Option 5 representative of the readings' sensitivity."""
 
 
 def lab_setting(turntable: Turntable | None = None) -> Turntable:
@@ -189,7 +192,7 @@ def claim7_rankings(experiments: int = 2000, seed: int = 0, dwells=(60.0,), erro
     return out
 
 
-def reading_rankings(experiments: int = 500, seed: int = 0, errors="lab",
+def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, errors="lab",
                      turntable: Turntable | None = None) -> dict:
     """The rankings with Option 5's place taken by each reading's representative.
 
@@ -242,3 +245,13 @@ def most_often_lowest(r, variant: str = "reconstructed") -> list:
         j = int(argmax(p))
         out.append({"indicator": name, "option": j + 1, "p": float(p[j]), "p5": float(p[4])})
     return out
+
+
+def most_often_joint(r, variant: str = "reconstructed") -> int:
+    """The option (0-based) most often lowest in all four claim indicators (ties: lowest)."""
+    return int(argmax(r.joint[variant]))
+
+
+def claim_indicators() -> tuple:
+    """The four indicators in which the paper's Section 7 finds Option 5 lowest."""
+    return tuple(CLAIM_INDICATORS)

@@ -85,9 +85,9 @@ class Evidence:
     @cached_property
     def reading_rankings(self) -> dict:
         """Option 5's place taken by each reading's representative."""
-        from .experiment import reading_rankings
+        from .experiment import READING_EXPERIMENTS, reading_rankings
 
-        return reading_rankings(self.experiments, self.seed)
+        return reading_rankings(min(self.experiments, READING_EXPERIMENTS), self.seed)
 
 
 def _row(claim, verdict) -> dict:
