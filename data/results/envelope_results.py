@@ -15,7 +15,8 @@ recomputes it when its digest is stale, on local processes or a Dask cluster). W
   start, the presets ``default`` and ``calibrated``, the six timings of
   ``rinslib.envelope.TIMINGS``, case a with the given, the worst and the best sign pattern
   and case b, 24 h, 10 s output step): its minimum, weighted median and maximum per option
-  and setting (SI: m, m/s, rad), the largest error bound of the best sign pattern, and the
+  and setting (display units, ``units``: m, m/s, arcsec; :func:`rinslib.envelope.results.
+  envelope_record`), the largest error bound of the best sign pattern, and the
   share of the envelope in which each sub-claim of claim 6 holds
   (:func:`rinslib.envelope.claim_shares`, also per setting);
 * ``envelope_spot_checks.json``: the best and the worst case-a point of each option
@@ -59,75 +60,6 @@ def _provenance(command: str) -> dict:
                            "options 2-5 are reconstructions"}
 
 
-def catalogue_record() -> dict:
-    """The catalogue's sequence, axis assignment and status of each option.
-
-    Returns
-    -------
-    dict
-        ``{option: {"sequence", "inner_axis", "status"}}``.
-    """
-    from rinslib.catalogue import OPTIONS, get_scheme
-
-    return {o: {"sequence": get_scheme(o).sequence, "inner_axis": get_scheme(o).inner_axis,
-                "status": get_scheme(o).status} for o in OPTIONS}
-
-
-def _si(x) -> dict:
-    from rinslib.units import INDICATOR_NAMES
-
-    return {n: float(v) for n, v in zip(INDICATOR_NAMES, x)}
-
-
-def envelope_record(env, shares) -> dict:
-    """The stored form of an envelope and its shares (SI).
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    shares : dict
-        :func:`rinslib.envelope.claim_shares` of it.
-
-    Returns
-    -------
-    dict
-        ``configuration``, ``members``, ``configs``, ``seconds``, ``summary`` (option ->
-        preset -> "mode value" -> case -> min/median/max), ``best_gap_max`` (option -> preset
-        -> timing), ``shares``.
-    """
-    import numpy as np
-
-    summ = env.summary()
-    timing_keys = [f"{m} {v:g}" for m, v in env.timings]
-    out = {"summary": {}, "best_gap_max": {}}
-    for o in env.options:
-        out["summary"][o] = {pr: {tk: {c: {k: _si(summ[o][k][p, g, ci])
-                                           for k in ("min", "median", "max")}
-                                       for ci, c in enumerate(env.cases)}
-                                  for g, tk in enumerate(timing_keys)}
-                             for p, pr in enumerate(env.presets)}
-        out["best_gap_max"][o] = {pr: {tk: _si(np.nanmax(env.best_gap[o][:, p, g], axis=0))
-                                       for g, tk in enumerate(timing_keys)}
-                                  for p, pr in enumerate(env.presets)}
-    out["shares"] = {k: {"text": v["text"], "share": v["share"], "by_preset": v["by_preset"],
-                         "by_case": v["by_case"], "holds_everywhere": v["holds_everywhere"],
-                         "fails_everywhere": v["fails_everywhere"],
-                         "by_setting": {pr: {tk: {c: float(v["by_setting"][p, g, ci])
-                                                  for ci, c in enumerate(env.cases)}
-                                             for g, tk in enumerate(timing_keys)}
-                                        for p, pr in enumerate(env.presets)}}
-                     for k, v in shares.items()}
-    out["configuration"] = {"options": list(env.options), "presets": list(env.presets),
-                            "timings": [[m, v] for m, v in env.timings],
-                            "cases": list(env.cases), **env.settings}
-    out["members"] = {o: {name: {"sequence": s.sequence, "inner_axis": s.inner_axis,
-                                 "status": s.status} for name, s in env.schemes[o].items()}
-                      for o in env.options}
-    out["configs"] = env.n_configs
-    out["seconds"] = round(env.seconds, 1)
-    return out
-
-
 def _log(what: str, t0: float):
     """A progress callback printing ``what: done/total`` lines on stderr."""
     return lambda d, t: print(f"{what}: {d}/{t} tasks, {time.perf_counter() - t0:.0f} s",
@@ -153,6 +85,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     """
     sys.path.insert(0, str(ROOT))
     from rinslib.envelope import claim_shares, evaluate_envelope
+    from rinslib.envelope.results import catalogue_record, envelope_record, spot_record
     from rinslib.envelope.spot import spot_checks
 
     command = "python data/results/envelope_results.py"
@@ -166,19 +99,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
         return out
     res = spot_checks(env, runs=runs, hours=24.0, imu_rate=100.0, seed=0, executor=executor,
                       progress=_log("spot checks", t0))
-    points = []
-    for r in res:
-        s = env.schemes[r["option"]][r["scheme"]]
-        points.append({"option": r["option"], "which": r["which"], "family": r["family"],
-                       "scheme": r["scheme"], "sequence": s.sequence, "inner_axis": s.inner_axis,
-                       "start": r["start"], "preset": r["preset"], "timing": list(r["timing"]),
-                       "case": r["case"], "signs": [int(x) for x in r["signs"]],
-                       "envelope_value": r["value"], "linear": _si(r["linear"]),
-                       "nonlinear": _si(r["nonlinear"]),
-                       "nonlinear_stderr": _si(r["nonlinear_stderr"]),
-                       "rel_indicator": _si(r["rel_indicator"]), "rel_path": _si(r["rel_path"]),
-                       "rel_beyond_noise": _si(r["rel_beyond_noise"]),
-                       "confirmed": r["confirmed"], "wall_s": round(r["wall_s"], 1)})
+    points = spot_record(env, res)
     out["data/results/envelope_spot_checks.json"] = {
         "provenance": _provenance(command), "catalogue": catalogue_record(),
         "configuration": {"runs": runs, "hours": 24.0, "imu_rate": 100.0, "seed": 0,

@@ -1,7 +1,9 @@
 """Tables and figures of the chapter "Robust verdicts" (the envelope of the indicators).
 
-Built on :mod:`rinslib.envelope`; the models compute in SI and the display units (m, m/s,
-arcsec) are applied here (:func:`rinslib.units.indicator_factors`). Every table is a
+Presentation of :mod:`rinslib.envelope` results, of the paper's setting
+(:func:`rinslib.studies.envelope.paper_setting`) and of claim 6's rows of the scorecard; the
+models compute in SI and the display units (m, m/s, arcsec) are applied here
+(:func:`rinslib.units.indicator_factors`). Every table is a
 ``pandas.DataFrame`` for :func:`rinslib.report.plotting.book_table`; figures are returned,
 not shown.
 """
@@ -16,7 +18,7 @@ from .plotting import INDICATOR_SHORT_LABELS, scheme_style
 
 __all__ = ["CASE_LABELS", "families_frame", "identity_frame", "start_frame", "start_figure",
            "start_lines", "envelope_frame", "timing_frame", "shares_frame", "spot_frame",
-           "range_text", "share_lines"]
+           "range_text", "share_lines", "claim6_frame"]
 
 CASE_LABELS = {"a": "a, given signs", "a-worst": "a, worst signs", "a-best": "a, best signs",
                "b": "b"}
@@ -215,31 +217,69 @@ def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
     return pd.DataFrame(rows).set_index(["option", "case"])
 
 
-def shares_frame(shares: dict, presets, cases) -> pd.DataFrame:
-    """The share of the envelope in which each sub-claim holds (%).
+def shares_frame(shares: dict, presets, timings, cases) -> pd.DataFrame:
+    """The probability that each sub-claim of claim 6 holds, setting by setting (%).
+
+    Within one setting (preset, timing, case column) the probability is over one
+    configuration of each option drawn independently from the stored envelope's
+    configurations (uniform within a family's seeded sample, the families equal, every start
+    stop); the settings are never averaged. The paper's setting (default preset, 60 s dwell)
+    comes first.
 
     Parameters
     ----------
     shares : dict
-        :func:`rinslib.envelope.claim_shares`.
-    presets, cases : sequence of str
+        The stored ``shares`` (:func:`rinslib.envelope.claim_shares` per setting).
+    presets, timings, cases : sequence
+        The envelope's presets, ``(mode, value)`` timings and case columns.
 
     Returns
     -------
     pandas.DataFrame
-        One row per sub-claim: the statement, the share (%) over the whole envelope
-        (``all``), per preset and per case column (``a given``, ``a worst``, ``a best``:
-        case a with the given, worst and best signs; ``b``).
+        Rows (sub-claim, preset, timing); columns the case columns (``a given``, ``a worst``,
+        ``a best``, ``b``).
     """
+    order = sorted(((p, t) for p in presets for t in timings),
+                   key=lambda pt: (pt != ("default", ("dwell", 60.0)), presets.index(pt[0]),
+                                   list(timings).index(pt[1])))
     rows = []
-    for key, v in shares.items():
-        row = {"sub-claim": v["text"], "all": 100 * v["share"]}
-        for p in presets:
-            row[p] = 100 * v["by_preset"][p]
-        for c in cases:
-            row[_SHORT_CASE[c]] = 100 * v["by_case"][c]
-        rows.append(row)
-    return pd.DataFrame(rows)
+    for v in shares.values():
+        for p, (mode, value) in order:
+            row = {"sub-claim": v["text"], "preset": p, "timing": f"{mode} {value:g} s"}
+            for c in cases:
+                row[_SHORT_CASE[c]] = 100 * v["by_setting"][p][f"{mode} {value:g}"][c]
+            rows.append(row)
+    return pd.DataFrame(rows).set_index(["sub-claim", "preset", "timing"])
+
+
+def claim6_frame(rows) -> pd.DataFrame:
+    """Claim 6 at the paper's setting and over the stated distributions (the scorecard rows).
+
+    Parameters
+    ----------
+    rows : list of dict
+        Scorecard rows of the sub-claims 6a-6d (:func:`rinslib.studies.scorecard.scorecard`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per sub-claim: the verdict at the paper's setting, whether it holds in case b
+        and in case a with the given signs, its probability (%) over a start stop drawn
+        uniformly over each cycle (exact) in both cases, what the sign bounds decide, and
+        whether it holds with the calibrated sensors at the paper's setting.
+    """
+    out = []
+    for r in rows:
+        d = r["data"]
+        out.append({"sub-claim": r["statement"], "verdict": r["verdict"],
+                    "case b": "holds" if d["holds"]["b"] else "does not hold",
+                    "case a": "holds" if d["holds"]["a"] else "does not hold",
+                    "uniform start, b (%)": 100 * d["start_probability"]["b"],
+                    "uniform start, a (%)": 100 * d["start_probability"]["a"],
+                    "worst / best signs": d["sign_bounds"],
+                    "calibrated, b / a": " / ".join("holds" if d["calibrated"][c]
+                                                    else "does not hold" for c in ("b", "a"))})
+    return pd.DataFrame(out).set_index("sub-claim")
 
 
 def _first(x) -> float:
@@ -316,23 +356,31 @@ def start_lines(spans: dict, schemes: dict, what: str = "latitude") -> list:
 
 
 def share_lines(shares: dict) -> list:
-    """One sentence per sub-claim of claim 6: its share of the envelope and its extremes.
+    """One sentence per sub-claim of claim 6: at the paper's setting, and its range.
 
     Parameters
     ----------
     shares : dict
-        :func:`rinslib.envelope.claim_shares` (or the stored ``shares``).
+        The stored ``shares`` (per setting).
 
     Returns
     -------
     list of str
+        The probability over the stored configurations at the paper's setting (default
+        preset, 60 s dwell; case b and case a with the given signs), and the lowest and the
+        highest over every setting with where each occurs; never a mean over the settings.
     """
     out = []
     for v in shares.values():
-        by_p = ", ".join(f"{k} {100 * x:.1f} %" for k, x in v["by_preset"].items())
-        by_c = ", ".join(f"{_SHORT_CASE[k]} {100 * x:.1f} %" for k, x in v["by_case"].items())
-        every = ("in every setting" if v["holds_everywhere"] else
-                 "in no setting" if v["fails_everywhere"] else "in some settings, not all")
-        out.append(f"{v['text']}: holds in {100 * v['share']:.1f} % of the envelope "
-                   f"({by_p}; {by_c}); it holds {every}")
+        by = v["by_setting"]
+        cells = [(x, p, t, c) for p, pt in by.items() for t, tc in pt.items()
+                 for c, x in tc.items()]
+        lo = min(cells, key=lambda z: z[0])
+        hi = max(cells, key=lambda z: z[0])
+        here = by["default"]["dwell 60"]
+        out.append(f"{v['text']}: at the paper's setting {100 * here['b']:.1f} % in case b, "
+                   f"{100 * here['a']:.1f} % in case a with the given signs; over the "
+                   f"{len(cells)} settings from {100 * lo[0]:.1f} % ({lo[1]}, {lo[2]} s, "
+                   f"{_SHORT_CASE[lo[3]]}) to {100 * hi[0]:.1f} % ({hi[1]}, {hi[2]} s, "
+                   f"{_SHORT_CASE[hi[3]]})")
     return out

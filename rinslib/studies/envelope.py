@@ -18,8 +18,6 @@ setting (preset x timing x case column) and never averaged over the grid of sett
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
@@ -90,29 +88,32 @@ class PaperSetting:
         return dict(self.envelope.settings)
 
 
-@lru_cache(maxsize=2)
-def _paper_setting(presets: tuple) -> PaperSetting:
-    from ..envelope import evaluate_envelope
-
-    members = {o: [("catalogue", 1.0, get_scheme(o))] for o in OPTIONS}
-    env = evaluate_envelope(OPTIONS, families=members, presets=presets,
-                            timings=(("dwell", 60.0),), cases=("a", "b"), dt=PAPER_DT)
-    return PaperSetting(env)
+_SETTINGS: dict = {}
 
 
-def paper_setting(presets=PAPER_PRESETS) -> PaperSetting:
+def paper_setting(presets=PAPER_PRESETS, progress=None) -> PaperSetting:
     """The evaluation at the paper's setting, every start stop (module docstring; cached).
 
     Parameters
     ----------
     presets : sequence of str
         Sensor presets (default :data:`PAPER_PRESETS`).
+    progress : callable, optional
+        ``progress(done, total)`` in schemes, when it is computed (not from the cache).
 
     Returns
     -------
     PaperSetting
     """
-    return _paper_setting(tuple(presets))
+    from ..envelope import evaluate_envelope
+
+    key = tuple(presets)
+    if key not in _SETTINGS:
+        members = {o: [("catalogue", 1.0, get_scheme(o))] for o in OPTIONS}
+        _SETTINGS[key] = PaperSetting(evaluate_envelope(
+            OPTIONS, families=members, presets=key, timings=(("dwell", 60.0),),
+            cases=("a", "b"), dt=PAPER_DT, progress=progress))
+    return _SETTINGS[key]
 
 
 def stored_envelope():
@@ -136,4 +137,4 @@ def stored_envelope():
 
 def clear_envelope_cache() -> None:
     """Forget the evaluation at the paper's setting computed in this process."""
-    _paper_setting.cache_clear()
+    _SETTINGS.clear()
