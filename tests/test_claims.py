@@ -11,7 +11,7 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.claims import CLAIMS, VOCABULARY, Verdict, claim, own_frame, quote, verdict_ok, wilson
-from rinslib.claims.simulation import SUB_CLAIMS, sign_bounds, start_probability
+from rinslib.claims.simulation import COMPARISONS, sign_bounds, start_probability
 from rinslib.claims.verdicts import count_equal, count_smaller, null_test, tied_everywhere
 from rinslib.studies.members import MemberCensus
 
@@ -248,18 +248,18 @@ def test_start_probability_is_the_pair_count():
     rng = np.random.default_rng(1)
     v5, v1 = rng.uniform(1, 2, (8, 7)), rng.uniform(1, 2, (5, 7))
     ps = _Setting({"option5": {"b": v5}, "option1": {"b": v1}}, {})
-    spec = SUB_CLAIMS["6b"]
+    spec = COMPARISONS["6b"]
     pairs = [all(v5[i, q] < 0.4 * v1[j, q] for q in spec["indicators"])
              for i in range(8) for j in range(5)]
     assert start_probability(ps, spec, "b") == pytest.approx(np.mean(pairs))
-    spec = dict(SUB_CLAIMS["6b"], factor=1.0)
+    spec = dict(COMPARISONS["6b"], factor=1.0)
     pairs = [all(v5[i, q] < v1[j, q] for q in spec["indicators"]) for i in range(8)
              for j in range(5)]
     assert start_probability(ps, spec, "b") == pytest.approx(np.mean(pairs))
 
 
 def test_sign_bounds_decide_only_outside_the_bounds():
-    spec = dict(SUB_CLAIMS["6b"], factor=1.0)
+    spec = dict(COMPARISONS["6b"], factor=1.0)
     one = np.ones((1, 7))
 
     def ps(w5, b5, w1, b1):
@@ -288,3 +288,35 @@ def test_the_paper_setting_is_the_linear_model_at_stop_1():
                     SensorErrors.from_preset("default"), 24.0, model=ErrorModel(), dt=PAPER_DT)
         assert np.allclose(ps.at_start(option, "default", "b"), got["b_max_rms"][0], rtol=1e-6)
         assert np.allclose(ps.at_start(option, "default", "a"), got["a_max_rms"][0], rtol=1e-6)
+
+
+# -- units of the stored envelope files ------------------------------------------------------------
+def test_the_stored_envelope_files_hold_arcseconds_under_arcsec_keys():
+    """Every indicator of the stored files is at least the white-noise floor of the exact
+    linear model in its display unit (m, m/s, arcsec): radians under an ``_arcsec`` key
+    would be 2e5 times below it. The best sign points of the spot checks (chosen by
+    latitude) sit on it in latitude."""
+    from rinslib.envelope.results import SHARES_FILE, SPOT_FILE, UNITS, load_results
+    from rinslib.errormodel import ErrorModel, noise_indicator_var, noise_levels
+    from rinslib.units import INDICATOR_NAMES, indicator_factors
+
+    t = np.arange(0.0, 24 * 3600.0 + 10.0, 10.0)
+    floor = np.sqrt(noise_indicator_var(ErrorModel(), t, *noise_levels("default")).max(axis=0))
+    floor = dict(zip(INDICATOR_NAMES, floor * indicator_factors()))
+    assert UNITS["roll_arcsec"] == "arcsec" and UNITS["lat_m"] == "m"
+    spot = load_results(SPOT_FILE)
+    assert spot["units"] == UNITS
+    for p in spot["points"]:
+        for k, v in p["linear"].items():
+            assert v >= floor[k] * (1 - 1e-3), (p["option"], p["which"], k, v, floor[k])
+        if p["which"] == "best":  # chosen by latitude: the noise floor
+            assert p["linear"]["lat_m"] <= 1.05 * floor["lat_m"]
+        assert set(p["rel_path"]) == {"lat", "lon", "ve", "vn", "roll", "pitch", "yaw"}
+    shares = load_results(SHARES_FILE)
+    assert shares["units"] == UNITS
+    for per in shares["summary"].values():
+        for by_t in per.values():
+            for by_c in by_t.values():
+                for mm in by_c.values():
+                    for k, v in mm["min"].items():
+                        assert v >= floor[k] * (1 - 1e-3), (k, v, floor[k])

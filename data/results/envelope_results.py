@@ -16,7 +16,7 @@ recomputes it when its digest is stale, on local processes or a Dask cluster). W
   ``rinslib.envelope.TIMINGS``, case a with the given, the worst and the best sign pattern
   and case b, 24 h, 10 s output step): its minimum, weighted median and maximum per option
   and setting (display units, ``units``: m, m/s, arcsec; :func:`rinslib.envelope.results.
-  envelope_record`), the largest error bound of the best sign pattern, and the
+  shares_record`), the largest error bound of the best sign pattern, and the
   share of the envelope in which each sub-claim of claim 6 holds
   (:func:`rinslib.envelope.claim_shares`, also per setting);
 * ``envelope_spot_checks.json``: the best and the worst case-a point of each option
@@ -85,7 +85,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     """
     sys.path.insert(0, str(ROOT))
     from rinslib.envelope import claim_shares, evaluate_envelope
-    from rinslib.envelope.results import catalogue_record, envelope_record, spot_record
+    from rinslib.envelope.results import catalogue_record, shares_record, spot_record
     from rinslib.envelope.spot import spot_checks
 
     command = "python data/results/envelope_results.py"
@@ -93,7 +93,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     env = evaluate_envelope(executor=executor, progress=_log("envelope", t0))
     shares = claim_shares(env)
     rec = {"provenance": _provenance(command), "catalogue": catalogue_record(),
-           **envelope_record(env, shares)}
+           **shares_record(env, shares)}
     out = {"data/results/envelope_shares.json": rec}
     if not spot:
         return out

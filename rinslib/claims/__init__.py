@@ -24,7 +24,7 @@ answer       the introduction's answer and one plain sentence per claim
 """
 from __future__ import annotations
 
-from .claim import (CHAPTERS, CLAIM_TITLES, PAPER_SETTING, SCORECARD_CHAPTER, STATUSES, Claim,
+from .claim import (CHAPTERS, CLAIM_TITLES, PAPER_SETTING, SCORECARD_CHAPTER, CLAIM_STATUSES, Claim,
                     quote)
 from .experiment import CLAIMS_7
 from .properties import CLAIMS_1_3
@@ -56,5 +56,5 @@ def claim(claim_id: str) -> Claim:
 
 
 __all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "verdict_ok",
-           "wilson", "own_frame", "PAPER_SETTING", "STATUSES", "CHAPTERS",
+           "wilson", "own_frame", "PAPER_SETTING", "CLAIM_STATUSES", "CHAPTERS",
            "CLAIM_TITLES", "SCORECARD_CHAPTER"]

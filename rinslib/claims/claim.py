@@ -9,10 +9,10 @@ from typing import Callable
 
 from ..catalogue import data_dir
 
-__all__ = ["Claim", "quote", "STATUSES", "CHAPTERS", "CLAIM_TITLES", "PAPER_SETTING",
+__all__ = ["Claim", "quote", "CLAIM_STATUSES", "CHAPTERS", "CLAIM_TITLES", "PAPER_SETTING",
            "SCORECARD_CHAPTER"]
 
-STATUSES = {"stated": "the paper states it", "extension": "the book extends it"}
+CLAIM_STATUSES = {"stated": "the paper states it", "extension": "the book extends it"}
 """Whether the paper states a sub-claim or the book extends it (kept out of the paper's
 verdict)."""
 
@@ -72,7 +72,7 @@ class Claim:
     statement : str
         The statement tested, as formalised (short).
     status : {"stated", "extension"}
-        Whether the paper states it or the book extends it (:data:`STATUSES`).
+        Whether the paper states it or the book extends it (:data:`CLAIM_STATUSES`).
     quotes : tuple of str
         Keys of the paper's sentences behind it (:func:`quote`); empty for an extension
         whose words are the book's.
@@ -102,8 +102,8 @@ class Claim:
             raise ValueError(f"claim {self.id}: a short plain phrase is needed")
         if not re.fullmatch(r"[1-7][a-z]", self.id):
             raise ValueError(f"claim id must be a claim number and a letter, got {self.id!r}")
-        if self.status not in STATUSES:
-            raise ValueError(f"status must be one of {', '.join(STATUSES)}, got {self.status!r}")
+        if self.status not in CLAIM_STATUSES:
+            raise ValueError(f"status must be one of {', '.join(CLAIM_STATUSES)}, got {self.status!r}")
         if self.status == "stated" and not self.quotes:
             raise ValueError(f"claim {self.id}: a stated claim quotes the paper")
         for k in self.quotes:

@@ -11,7 +11,7 @@ averaged over its grid of settings).
 
 A sub-claim holds in one comparison when Option 5's indicator is below ``factor`` times
 the other option's, beyond the tie tolerance, in every indicator listed, against every
-option listed (:data:`SUB_CLAIMS`).
+option listed (:data:`COMPARISONS`).
 """
 from __future__ import annotations
 
@@ -21,10 +21,10 @@ from ..units import INDICATOR_NAMES, indicator_factors
 from .claim import PAPER_SETTING, Claim
 from .verdicts import Verdict, compare_axes
 
-__all__ = ["SUB_CLAIMS", "CLAIMS_6", "holds", "start_probability", "sign_bounds",
+__all__ = ["COMPARISONS", "CLAIMS_6", "holds", "start_probability", "sign_bounds",
            "setting_words"]
 
-SUB_CLAIMS = {
+COMPARISONS = {
     "6a": {"text": "Option 5 lowest of the five in every indicator",
            "others": ("option1", "option2", "option3", "option4"),
            "indicators": (0, 1, 2, 3, 4, 5, 6), "factor": 1.0, "key": "lowest"},
@@ -140,7 +140,7 @@ def _stored_line(ev, spec) -> str:
 
 
 def _test(cid: str):
-    spec = SUB_CLAIMS[cid]
+    spec = COMPARISONS[cid]
 
     def test(ev) -> Verdict:
         ps = ev.setting

@@ -1,46 +1,36 @@
-"""The share of the envelope in which each sub-claim of the paper's claim 6 holds.
+"""The probability that each sub-claim of the paper's claim 6 holds, setting by setting.
 
-Claim 6 (the conventions chapter, "Claims tested"): Option 5 is the lowest of the five in
-every indicator; its position and velocity errors are more than 60 % below Option 1's; its
-longitude, east-velocity and yaw errors are more than 30 % below Option 2's and below
-Option 4's (:data:`SUB_CLAIMS`).
+The sub-claims are those of :data:`rinslib.claims.simulation.COMPARISONS` (Option 5 lowest
+of the five in every indicator; position and velocity more than 60 % below Option 1;
+longitude, east velocity and yaw more than 30 % below Option 2, and below Option 4), keyed
+here by their stored names.
 
-Share (exact, no sampling). Within one setting (preset, timing, case column of
+Probability (exact, no sampling). Within one setting (preset, timing, case column of
 :class:`rinslib.envelope.evaluate.Envelope`), draw one configuration (family, member, start)
 of each option independently with the envelope's weights (uniform within a family, the
 option's families equal; configurations whose timing cannot be set are left out and the
 weights renormalised). The sub-claim's probability is, for a comparison with one other
 option ``o``, ``sum_{c5, co} w_c5 w_co [claim holds for (c5, co)]``; for "lowest in every
 indicator" the other options are independent given ``c5``, so it is
-``sum_c5 w_c5 prod_o sum_co w_co [x_c5,i < x_co,i for every i]``. The share over the
-envelope is the mean of these probabilities over the settings (each setting weighted
-equally); :func:`claim_shares` also gives them per setting, per preset and per case column.
+``sum_c5 w_c5 prod_o sum_co w_co [x_c5,i < x_co,i for every i]``. The settings are a grid
+the book chose, not a distribution: :func:`claim_shares` gives the probability per setting.
+Its ``share``, ``by_preset`` and ``by_case`` (the means over the grid, over one preset and
+over one case column) are kept for the ``envelope`` command only; no verdict uses them.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from ..claims.simulation import COMPARISONS as _CLAIM6
 from ..ties import tied
 
 __all__ = ["SUB_CLAIMS", "claim_shares", "setting_probability"]
 
-SUB_CLAIMS = {
-    "lowest": {"text": "Option 5 lowest of the five in every indicator",
-               "others": ("option1", "option2", "option3", "option4"),
-               "indicators": (0, 1, 2, 3, 4, 5, 6), "factor": 1.0},
-    "pv_60_below_option1": {"text": "position and velocity errors more than 60 % below "
-                                    "Option 1", "others": ("option1",),
-                            "indicators": (0, 1, 2, 3), "factor": 0.4},
-    "lon_ve_yaw_30_below_option2": {"text": "longitude, east velocity and yaw more than 30 % "
-                                            "below Option 2", "others": ("option2",),
-                                    "indicators": (1, 2, 6), "factor": 0.7},
-    "lon_ve_yaw_30_below_option4": {"text": "longitude, east velocity and yaw more than 30 % "
-                                            "below Option 4", "others": ("option4",),
-                                    "indicators": (1, 2, 6), "factor": 0.7},
-}
-"""The sub-claims of claim 6: the other options compared, the indicators (indices into
-:data:`rinslib.units.INDICATORS`) and the factor: the claim holds when ``x_5 < factor *
-x_other`` in every listed indicator, against every listed option."""
+SUB_CLAIMS = {spec["key"]: {k: spec[k] for k in ("text", "others", "indicators", "factor")}
+              for spec in _CLAIM6.values()}
+"""The sub-claims of claim 6 by stored name: the other options compared, the indicators
+(indices into :data:`rinslib.units.INDICATORS`) and the factor: the claim holds when ``x_5 <
+factor * x_other`` in every listed indicator, against every listed option."""
 
 
 def _finite(x, w):

@@ -1,7 +1,7 @@
 """The stored envelope results (``data/results/envelope_shares.json`` and
 ``envelope_spot_checks.json``, written by ``data/results/envelope_results.py``).
 
-:func:`envelope_record` and :func:`spot_record` build the stored form; every indicator value
+:func:`shares_record` and :func:`spot_record` build the stored form; every indicator value
 is written in its display unit (:data:`rinslib.units.INDICATORS`: m, m/s and arcsec, under
 the keys ``lat_m`` ... ``yaw_arcsec``, :func:`indicator_record`), relative values under the
 unit-free keys of :data:`RELATIVE_KEYS`, and the record says so (``units``).
@@ -24,7 +24,7 @@ from ..units import INDICATOR_NAMES, INDICATORS, indicator_factors
 
 __all__ = ["SHARES_FILE", "SPOT_FILE", "load_results", "stale", "StoredEnvelope", "UNITS",
            "RELATIVE_KEYS", "indicator_record", "relative_record", "catalogue_record",
-           "envelope_record", "spot_record"]
+           "shares_record", "spot_record"]
 
 UNITS = {i.name: i.unit for i in INDICATORS}
 """The unit of every indicator key of the stored files (``roll_arcsec``: arcsec)."""
@@ -49,7 +49,7 @@ def catalogue_record() -> dict:
                 "status": get_scheme(o).status} for o in OPTIONS}
 
 
-def envelope_record(env, shares) -> dict:
+def shares_record(env, shares) -> dict:
     """The stored form of an envelope and its shares (indicators in display units).
 
     Parameters
@@ -64,7 +64,8 @@ def envelope_record(env, shares) -> dict:
     dict
         ``units``, ``configuration``, ``members``, ``configs``, ``seconds``, ``summary``
         (option -> preset -> "mode value" -> case -> min/median/max), ``best_gap_max``
-        (option -> preset -> timing), ``shares`` (per setting and aggregated).
+        (option -> preset -> timing), ``shares`` (per setting only: the settings are a grid
+        the book chose, not a distribution, so they are never averaged).
     """
     summ = env.summary()
     timing_keys = [f"{m} {v:g}" for m, v in env.timings]
@@ -79,8 +80,7 @@ def envelope_record(env, shares) -> dict:
                                                                       axis=0))
                                        for g, tk in enumerate(timing_keys)}
                                   for p, pr in enumerate(env.presets)}
-    out["shares"] = {k: {"text": v["text"], "share": v["share"], "by_preset": v["by_preset"],
-                         "by_case": v["by_case"], "holds_everywhere": v["holds_everywhere"],
+    out["shares"] = {k: {"text": v["text"], "holds_everywhere": v["holds_everywhere"],
                          "fails_everywhere": v["fails_everywhere"],
                          "by_setting": {pr: {tk: {c: float(v["by_setting"][p, g, ci])
                                                   for ci, c in enumerate(env.cases)}

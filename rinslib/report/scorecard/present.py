@@ -6,7 +6,7 @@ import json
 import re
 from pathlib import Path
 
-from ...claims import CHAPTERS, SCORECARD_CHAPTER, STATUSES
+from ...claims import CHAPTERS, SCORECARD_CHAPTER, CLAIM_STATUSES
 from ...claims.answer import answer_figure_data, answer_sentences, finding_sentences
 from ...studies.scorecard import scorecard, stored_scorecard
 
@@ -92,7 +92,7 @@ def scorecard_frame(rows=None, columns: str = "verdicts"):
     rows = scorecard() if rows is None else rows
     if columns == "verdicts":
         data = [{"sub-claim": r["claim"], "section": r["section"],
-                 "status": STATUSES[r["status"]], "statement": r["statement"],
+                 "status": CLAIM_STATUSES[r["status"]], "statement": r["statement"],
                  "verdict": r["verdict"], "count": _count_text(r),
                  "chapter": chapter_title(r["chapter"])} for r in rows]
     elif columns == "evidence":
@@ -163,7 +163,7 @@ def verdict_lines(rows=None, claims=None, chapter: str | None = None) -> list:
         if chapter is not None and r["chapter"] != chapter:
             continue
         sec = "" if r["section"] == "—" else f"Section {r['section']}; "
-        line = (f"{r['claim']} ({sec}{STATUSES[r['status']]}): {r['statement']} -> "
+        line = (f"{r['claim']} ({sec}{CLAIM_STATUSES[r['status']]}): {r['statement']} -> "
                 f"{r['verdict']}. Compared: {r['over']}. Numbers: {r['evidence']}.")
         if r["sensitivity"]:
             line += f" Sensitivity: {r['sensitivity']}."
