@@ -72,37 +72,31 @@ def answer_sentences(rows) -> list:
     rank = 1 + sum(v < lat["option5"] for v in others.values())
     better = a["holds"]["b"] and a["holds"]["a"]
     place = {1: "the lowest", 5: "the highest"}.get(rank, f"number {rank} from the lowest")
-    s1 = (f"At the paper's setting (navigation from stop 1, 60 s dwell, default sensors, "
-          f"24 h) the reconstructed 64-position scheme is "
+    s1 = (f"At the paper's setting (stop 1, 60 s dwell, default sensors, 24 h) the "
+          f"reconstructed 64-position scheme is "
           + ("better than" if better else "not better than")
           + f" the other four: its 24 h latitude error is {_m(lat['option5'])} in case b, "
-          f"{place} of the five (Options 1–4: {_range_m(others.values())}), and it is the "
-          f"lowest in every indicator in "
+          f"{place} of the five (Options 1–4: {_range_m(others.values())}), and it is lowest "
+          f"in every indicator in "
           + ("both case b and case a." if better else
              "case b only." if a["holds"]["b"] else
              "case a only." if a["holds"]["a"] else "neither case b nor case a."))
     p = a["start_probability"]
     t = by["7b"]["data"]
     s2 = (f"Over the stated distributions it is lowest in every indicator with probability "
-          f"{_pct(p['b'])} % in case b and {_pct(p['a'])} % in case a when each scheme's "
-          f"start stop is drawn uniformly over its cycle, and in emulated laboratory "
-          f"experiments it comes out lowest in the four indicators the paper names in "
-          f"{_pct(t['p'])} % (95 % interval {_pct(t['p_interval'][0])}–"
-          f"{_pct(t['p_interval'][1])} %), {t['relation']} under the null hypothesis that "
-          f"all five perform alike ({_pct(t['p0'])} %).")
+          f"{_pct(p['b'])} % (case b) for a start stop drawn uniformly over each cycle, and "
+          f"lowest in the paper's four experiment indicators in {_pct(t['p'])} % of emulated "
+          f"laboratory runs (95 % interval {_pct(t['p_interval'][0])}–"
+          f"{_pct(t['p_interval'][1])} %), {t['relation']} if all five performed alike "
+          f"({_pct(t['p0'])} %).")
     st = a["lat_b_starts"]["option5"]
     cal = a["lat_b_calibrated"]
     sch = a["cycle_schuler"]
-    s16 = sorted({round(sch[o], 2) for o in ("option1", "option2", "option3")})
-    s16 = f"{s16[0]:.2f}" if len(s16) == 1 else f"{s16[0]:.2f}–{s16[-1]:.2f}"
-    s3 = (f"What sets the 24 h error is the cycle-mean attitude residual, which acts as an "
-          f"initial tilt and has a floor set by the installation errors that no scheme "
-          f"removes; the start stop (the 64-position scheme spans {_range_m(st)} over its "
-          f"64 start stops); calibration (with calibrated sensors the five lie within "
-          f"{_range_m(cal.values())} at the paper's setting); and the cycle time against the "
-          f"84.4 min Schuler "
-          f"period (at 60 s dwell the 64-position cycle lasts {sch['option5']:.2f} Schuler "
-          f"periods, the 16-position ones {s16}).")
+    s3 = (f"The 24 h error is set less by the scheme than by the cycle-mean attitude residual "
+          f"(its installation floor no scheme removes), the start stop ({_range_m(st)} for "
+          f"the 64-position scheme), calibration ({_range_m(cal.values())} for all five with "
+          f"calibrated sensors) and the cycle time against the 84.4 min Schuler period "
+          f"({sch['option5']:.2f} periods for the 64-position cycle at 60 s dwell).")
     return [s1, s2, s3]
 
 

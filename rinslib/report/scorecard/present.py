@@ -199,11 +199,9 @@ def findings_markdown(rows=None) -> str:
 def _figure_caption(data: dict) -> tuple:
     worst = max(data, key=lambda o: data[o]["start1"])
     best = min(data, key=lambda o: data[o]["start1"])
-    cap = ("The 24 h latitude error of each scheme at the paper's setting (case b, stop 1, "
-           "60 s dwell, default sensors; dot) and its range over the scheme's start stops "
-           f"(bar). At stop 1 {_OPT[worst]} is the highest and {_OPT[best]} the lowest; over "
-           "the start stops the ranges overlap. Option 1 recovered, Options 2-5 "
-           "reconstructed; assumed sensor errors, timing and site.")
+    cap = ("24 h latitude error (case b) at the paper's setting: dot at stop 1, bar over the "
+           f"start stops; at stop 1 {_OPT[worst]} is the highest, {_OPT[best]} the lowest. "
+           "Option 1 recovered, Options 2-5 reconstructed; assumed sensors, timing and site.")
     alt = ("Dot-and-bar chart, one row per option 1 to 5, latitude error in metres: " +
            "; ".join(f"{_OPT[o]} {v['start1']:,.0f} m at stop 1, {v['min']:,.0f} to "
                      f"{v['max']:,.0f} m over the start stops" for o, v in data.items()))
