@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from ..studies.envelope import setting_extremes
 from ..units import INDICATOR_NAMES, indicator_factors
 from .budget import sig_text
 from .plotting import INDICATOR_SHORT_LABELS, scheme_style
@@ -355,6 +356,14 @@ def start_lines(spans: dict, schemes: dict, what: str = "latitude") -> list:
     return out
 
 
+def _where(ext) -> str:
+    value, where = ext
+    if len(where) > 1:
+        return f"{100 * value:.1f} % (in {len(where)} settings)"
+    p, t, c = where[0]
+    return f"{100 * value:.1f} % ({p}, {t} s, {_SHORT_CASE[c]})"
+
+
 def share_lines(shares: dict) -> list:
     """One sentence per sub-claim of claim 6: at the paper's setting, and its range.
 
@@ -373,14 +382,10 @@ def share_lines(shares: dict) -> list:
     out = []
     for v in shares.values():
         by = v["by_setting"]
-        cells = [(x, p, t, c) for p, pt in by.items() for t, tc in pt.items()
-                 for c, x in tc.items()]
-        lo = min(cells, key=lambda z: z[0])
-        hi = max(cells, key=lambda z: z[0])
         here = by["default"]["dwell 60"]
+        ext = setting_extremes(by)
         out.append(f"{v['text']}: at the paper's setting {100 * here['b']:.1f} % in case b, "
                    f"{100 * here['a']:.1f} % in case a with the given signs; over the "
-                   f"{len(cells)} settings from {100 * lo[0]:.1f} % ({lo[1]}, {lo[2]} s, "
-                   f"{_SHORT_CASE[lo[3]]}) to {100 * hi[0]:.1f} % ({hi[1]}, {hi[2]} s, "
-                   f"{_SHORT_CASE[hi[3]]})")
+                   f"{ext['settings']} settings from {_where(ext['low'])} to "
+                   f"{_where(ext['high'])}")
     return out

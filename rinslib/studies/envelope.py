@@ -25,7 +25,7 @@ from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 
 __all__ = ["PAPER_DT", "PAPER_PRESETS", "PaperSetting", "paper_setting", "stored_envelope",
-           "cycle_schuler_ratio", "clear_envelope_cache"]
+           "cycle_schuler_ratio", "setting_extremes", "clear_envelope_cache"]
 
 PAPER_DT = 60.0
 """Output step (s) of the evaluation at the paper's setting (the maximum over 24 h differs
@@ -133,6 +133,31 @@ def stored_envelope():
     except (FileNotFoundError, ValueError):
         return None
     return {"record": rec, "stale": stale(rec), "envelope": StoredEnvelope(rec)}
+
+
+def setting_extremes(by_setting: dict) -> dict:
+    """The lowest and the highest per-setting probability of a stored sub-claim, and where.
+
+    Parameters
+    ----------
+    by_setting : dict
+        ``{preset: {"mode value": {case column: probability}}}`` (stored shares).
+
+    Returns
+    -------
+    dict
+        ``settings`` (count), ``low`` and ``high``: ``(value, [(preset, timing, case), ...])``
+        with every setting tied with the extreme (:func:`rinslib.ties.tied`).
+    """
+    from ..ties import tied
+
+    cells = [(x, (p, t, c)) for p, pt in by_setting.items() for t, tc in pt.items()
+             for c, x in tc.items()]
+    vals = [x for x, _ in cells]
+    out = {"settings": len(cells)}
+    for key, v in (("low", min(vals)), ("high", max(vals))):
+        out[key] = (v, [w for x, w in cells if tied(x, v, atol=1e-15)])
+    return out
 
 
 def clear_envelope_cache() -> None:
