@@ -284,20 +284,27 @@ def rankings_frame(r, variant: str = "reconstructed") -> pd.DataFrame:
 
 
 def claim_line(r) -> str:
-    """One sentence: the claim probability per variant with its standard error.
+    """One sentence: Option 5's chance to be lowest in the four, and the null's, per slot.
 
     Parameters
     ----------
     r : rinslib.experiment.Rankings
+        Both variants.
 
     Returns
     -------
     str
+        The reconstructions' chance and the null's chance per slot (pooled over its five
+        slots), each with its 95 % Wilson interval
+        (:func:`rinslib.claims.experiment.null_comparison`).
     """
-    parts = [f"{v}: {100 * p:.1f} % ± {100 * float(r.stderr(p)):.1f} %"
-             for v, p in r.claim.items()]
+    t = null_comparison(r)
     return (f"P(Option 5 lowest in longitude, east and north velocity and yaw), "
-            f"{r.experiments} emulated experiments per variant: " + "; ".join(parts))
+            f"{r.experiments} emulated experiments per variant: reconstructed "
+            f"{100 * t['p']:.1f} % ({100 * t['p_interval'][0]:.1f}-"
+            f"{100 * t['p_interval'][1]:.1f} %); null, per slot, pooled over the five slots, "
+            f"{100 * t['p0']:.1f} % ({100 * t['p0_interval'][0]:.1f}-"
+            f"{100 * t['p0_interval'][1]:.1f} %)")
 
 
 def spread_figure(r, schemes):
