@@ -9,6 +9,7 @@ from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTunin
                                coarse_alignment, coarse_error_map, level_design,
                                predicted_error)
 from rinslib.attitude import Attitude
+from rinslib.terms import BIAS_PARAMS
 from rinslib.catalogue import get_scheme
 from rinslib.earth import DEFAULT_SITE, WGS84
 from rinslib.errormodel.system import van_loan
@@ -100,6 +101,17 @@ def test_the_default_filter_is_the_default_datasheets_whatever_the_errors():
     assert sheet.gyro_bias > 10 * WGS84.omega_ie * math.cos(DEFAULT_SITE.lat) * B / G
     from_values = AlignmentTuning.from_datasheet(SensorErrors.from_preset("default"))
     assert from_values.gyro_bias == sheet.gyro_bias and from_values.datasheet == "given values"
+
+
+def test_the_alignment_study_uses_the_named_datasheet_or_the_default():
+    from rinslib.studies.runs import first_stop_alignment
+
+    s, errors = get_scheme("option5"), SensorErrors(accel_bias=[0.0, B, 0.0])
+    res, predicted, tuning = first_stop_alignment(s, errors, minutes=2.0)
+    assert res.tuning == tuning == AlignmentTuning.from_datasheet("default")
+    np.testing.assert_allclose(predicted, [0.0, B / G, 0.0], atol=1e-9 * B / G)
+    lab = first_stop_alignment(s, errors, minutes=2.0, datasheet="lab")[0]
+    assert lab.tuning == AlignmentTuning.from_datasheet("lab")
 
 
 def test_a_filter_told_the_gyros_are_perfect_separates_the_tilt():
@@ -329,7 +341,7 @@ def test_alignment_map_is_the_nonlinear_alignment(preset):
     a = align(s, errors, tuning=tuning)
     np.testing.assert_allclose(m.error(parameter_vector(errors)), a.attitude_error, rtol=0.01,
                                atol=0.05 * ARCSEC)
-    np.testing.assert_allclose(m.A_gm, m.A[:, [0, 1, 2, 12, 13, 14]])
+    np.testing.assert_allclose(m.A_gm, m.A[:, list(BIAS_PARAMS)])
 
 
 def test_alignment_map_noise_is_the_scatter_of_the_alignment():

@@ -22,6 +22,7 @@ from ..errormodel import ErrorModel, unit_responses
 from ..experiment import (CLAIM_INDICATORS, candidate_rankings, linear_counterpart, rankings,
                           run_campaign, run_model, run_statistics)
 from ..sensor_presets import lab_turntable
+from ..terms import N_TERMS
 from ..ties import argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
@@ -127,7 +128,7 @@ def setting_statistics(schemes, errors="lab", turntable: Turntable | None = None
     for s in schemes:
         resp = unit_responses(s, tt, hours, model)
         row = []
-        for minutes, spread in ((None, np.zeros(24)), (align_minutes, None)):
+        for minutes, spread in ((None, np.zeros(N_TERMS)), (align_minutes, None)):
             st = run_statistics(resp, run_model(errors, s, minutes, tt, model, spread))
             row.append(np.sqrt(st["mean"] ** 2 + st["var"]).max(axis=0))
         out.append(row)

@@ -15,6 +15,7 @@ from ..errormodel import (ErrorModel, estimate_output_grid, lab_indicator_var,
                           noise_indicator_var, noise_levels, parameter_vector, unit_responses)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 from ..validation import check_budget, positive_number
@@ -92,7 +93,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
     # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
     hours = positive_number(hours, "hours")
-    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, 24, False),
+    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, N_TERMS, False),
                  "the noise grid of the sweep", "hours", force)
     tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
     vn_grid = noise_indicator_var(model, tn, arw, vrw)
