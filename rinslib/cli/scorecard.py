@@ -1,4 +1,4 @@
-"""``scorecard [--sample N | --sample all] [--seed 0] [--experiments 500] [--findings FILE]
+"""``scorecard [--sample N | --sample all] [--seed 0] [--experiments 2000] [--findings FILE]
 [--json] [--quiet]``: one row per claim object of :mod:`rinslib.claims`
 (:func:`rinslib.studies.scorecard.scorecard`): the paper's words and section, whether the
 paper states it or the book extends it, the verdict, the count behind it (census or seeded
