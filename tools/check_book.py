@@ -29,8 +29,8 @@ For the pages of a book (``--html``), besides:
   text at least 7 px high (the figures' smallest font, ``rinslib.report.plotting``, at the
   displayed scale) and the code of a cell wraps at spaces, not inside a token that would
   fit on a line;
-* the introduction's answer (``--answer``, default ``#the-answer``) lies within the first
-  900 px of its page at 1400 x 900;
+* the introduction's answer (``--answer``: selectors, default ``#the-answer``) lies within
+  the first 900 px of its page at 1400 x 900;
 * each chapter links at least one glossary term (``--require-glossary-links``; without it
   the chapters that do not are listed as a note, not a finding);
 * each chapter opens with its box of computed findings (``.rl-findings``, from
@@ -422,14 +422,15 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
                             f"the box of findings (.rl-findings) is {data['findings']}")
                     (found if require_layout else notes).extend(
                         f"not folded, taller than a screen: {t}" for t in data["tall"])
-                if answer and rel.as_posix() == "intro.html":
+                for sel in (answer.split(",") if answer and rel.as_posix() == "intro.html" else ()):
+                    sel = sel.strip()
                     box = page.evaluate("(sel) => { const e = document.querySelector(sel);"
                                         " if (!e) return null; const r = e.getBoundingClientRect();"
-                                        " return [r.top + scrollY, r.bottom + scrollY]; }", answer)
+                                        " return [r.top + scrollY, r.bottom + scrollY]; }", sel)
                     if box is None:
-                        found.append(f"the answer ({answer}) is not on the page")
+                        found.append(f"the answer ({sel}) is not on the page")
                     elif box[0] < 0 or box[1] > FIRST_SCREEN[1]:
-                        found.append(f"the answer ({answer}) spans {box[0]:.0f}-{box[1]:.0f} px, "
+                        found.append(f"the answer ({sel}) spans {box[0]:.0f}-{box[1]:.0f} px, "
                                      f"not within the first screen ({FIRST_SCREEN[1]} px)")
             if shots is not None:
                 out = shots / (rel.as_posix().replace("/", "__").removesuffix(".html") + ".png")
@@ -513,8 +514,9 @@ def main(argv=None) -> int:
     ap.add_argument("--page", help="check this HTML file, or every HTML file of this folder, "
                                    "instead of a built book")
     ap.add_argument("--answer", default=DEFAULT_ANSWER,
-                    help="CSS selector of the introduction's answer, which must lie within its "
-                         "first screen (default %(default)s; '' for none)")
+                    help="CSS selectors (comma-separated) of the introduction's answer and its "
+                         "figure, each of which must lie within its first screen (default "
+                         "%(default)s; '' for none)")
     ap.add_argument("--require-glossary-links", action="store_true",
                     help="a chapter that links no glossary term is a finding")
     ap.add_argument("--require-layout", action="store_true",
