@@ -217,6 +217,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     """
     from . import errormodel, modulation, velocity
     from .properties import scheme_properties
+    from .studies.linear import analyse
 
     if not isinstance(scheme, Scheme):
         raise TypeError(f"scheme must be a rinslib Scheme (resolve names with "
@@ -247,13 +248,9 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
 
     model = errormodel.ErrorModel(site=site)
     resp = errormodel.unit_responses(scheme, turntable, hours, model=model, dt=dt, force=force)
-    p = errormodel.parameter_vector(errors)
-    arw, vrw = errormodel.noise_levels(errors)
     linear = {}
     for c in MC_CASE_DESCRIPTIONS:
-        st = (errormodel.statistics(resp, p, arw, vrw, "a", lab=errors) if c == "a" else
-              errormodel.statistics(resp, 0.0 * p, arw, vrw, "b", sigma=abs(p), lab=errors))
-        exp = errormodel.table6_expected(st)
+        exp = analyse(scheme, errors, case=c, responses=resp)["expected"]
         linear[c] = {"description": MC_CASE_DESCRIPTIONS[c],
                      "max_rms": _indicators(exp["max_rms"]),
                      "max_abs_mean": _indicators(exp["max_mean"]),

@@ -1,6 +1,10 @@
-"""The package's layout rules, checked on the source: no import circle, modules of a
-readable size, no private names across modules, presentation only in ``rinslib.report``,
-and a product that cites only what is in the repository."""
+"""The package's layout rules, checked on the source: no import circle, no private names
+across modules, presentation only in ``rinslib.report``, presentation and the command line
+importing only the studies and the value modules, one exporting module per name, and a
+product that cites only what is in the repository.
+
+A module holds one concept, whatever its length: split a module when it holds two concepts,
+not when it grows long (there is no line cap)."""
 import ast
 import re
 from pathlib import Path
@@ -9,7 +13,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PKG = ROOT / "rinslib"
-MAX_LINES = 700
 PRESENTATION = ("pandas", "matplotlib", "IPython")
 
 
@@ -90,12 +93,6 @@ def test_the_package_has_no_import_circle():
     assert not cycles, "import circles:\n" + "\n".join(cycles)
 
 
-def test_modules_are_of_a_readable_size():
-    long = {m: n for m, p in MODULES.items()
-            if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES}
-    assert not long, f"modules over {MAX_LINES} lines: {long}"
-
-
 def test_no_module_imports_private_names_of_another():
     bad = []
     for m in MODULES:
@@ -118,6 +115,135 @@ def test_presentation_libraries_only_in_report_and_cli():
             if target.split(".")[0] in PRESENTATION:
                 bad.append(f"{m}:{line} imports {target}")
     assert not bad, "physics modules import presentation libraries:\n" + "\n".join(bad)
+
+
+EDGE_PACKAGES = ("rinslib.report", "rinslib.cli")
+EDGE_MAY_IMPORT = {"rinslib", "rinslib.claims", "rinslib.units", "rinslib.validation",
+                   "rinslib.terms", "rinslib.schemes", "rinslib.catalogue", "rinslib.sensors",
+                   "rinslib.turntable", "rinslib.earth"}
+"""What presentation (``rinslib.report``) and the command line (``rinslib.cli``) may import
+besides the studies (``rinslib.studies.*``) and themselves: the package's top level, the
+claims and the value and base modules. Everything else is computed by a study."""
+
+# Imports from report/ and cli/ into compute modules that are still being moved into the
+# studies layer (module -> imported module). This list must only shrink: remove an entry when
+# its import is gone (test_edge_allow_list_holds_only_current_imports fails until you do);
+# never add one.
+EDGE_IMPORTS_BEING_MOVED = {
+    ("rinslib.cli.align", "rinslib.alignment"),
+    ("rinslib.cli.covariance", "rinslib.errormodel"),
+    ("rinslib.cli.design", "rinslib.design"),
+    ("rinslib.cli.design", "rinslib.design.navsearch"),
+    ("rinslib.cli.design", "rinslib.design.search"),
+    ("rinslib.cli.envelope", "rinslib.envelope"),
+    ("rinslib.cli.experiment", "rinslib.experiment"),
+    ("rinslib.cli.experiment", "rinslib.mcresult"),
+    ("rinslib.cli.rankings", "rinslib.experiment"),
+    ("rinslib.cli.rankings", "rinslib.sensor_presets"),
+    ("rinslib.cli.report", "rinslib.evaluate"),
+    ("rinslib.cli.residuals", "rinslib.modulation"),
+    ("rinslib.cli.residuals", "rinslib.velocity"),
+    ("rinslib.cli.schemes", "rinslib.properties"),
+    ("rinslib.cli.simulate", "rinslib.montecarlo"),
+    ("rinslib.report.experiment", "rinslib.alignment"),
+    ("rinslib.report.experiment", "rinslib.errormodel"),
+    ("rinslib.report.experiment", "rinslib.experiment"),
+    ("rinslib.report.experiment", "rinslib.sensor_presets"),
+    ("rinslib.report.navigation_design", "rinslib.design"),
+    ("rinslib.report.navigation_design", "rinslib.design.navigation"),
+    ("rinslib.report.navigation_design", "rinslib.design.navsearch"),
+    ("rinslib.report.navigation_design", "rinslib.errormodel"),
+    ("rinslib.report.navigation_design", "rinslib.experiment"),
+    ("rinslib.report.scorecard.claims", "rinslib.closed_forms"),
+    ("rinslib.report.scorecard.claims", "rinslib.curves"),
+    ("rinslib.report.scorecard.claims", "rinslib.design.families"),
+    ("rinslib.report.scorecard.claims", "rinslib.envelope.claims"),
+    ("rinslib.report.scorecard.claims", "rinslib.envelope.evaluate"),
+    ("rinslib.report.scorecard.claims", "rinslib.envelope.results"),
+    ("rinslib.report.scorecard.claims", "rinslib.experiment"),
+    ("rinslib.report.scorecard.claims", "rinslib.modulation"),
+    ("rinslib.report.scorecard.claims", "rinslib.properties"),
+    ("rinslib.report.scorecard.claims", "rinslib.sensor_presets"),
+    ("rinslib.report.scorecard.claims", "rinslib.velocity"),
+}
+
+
+def _edge_imports() -> set[tuple[str, str]]:
+    """(module, imported rinslib module) for every import of report/ and cli/ outside the rule."""
+    out = set()
+    for m in MODULES:
+        if not m.startswith(EDGE_PACKAGES):
+            continue
+        for target, _, _ in _imports(m):
+            if not target.startswith("rinslib") or target in EDGE_MAY_IMPORT:
+                continue
+            if target.startswith(("rinslib.studies",) + EDGE_PACKAGES):
+                continue
+            out.add((m, target))
+    return out
+
+
+def test_presentation_and_cli_import_only_studies_and_value_modules():
+    bad = sorted(_edge_imports() - EDGE_IMPORTS_BEING_MOVED)
+    assert not bad, ("report/ and cli/ import compute modules (call a study in rinslib.studies "
+                     "instead):\n" + "\n".join(f"{m} imports {t}" for m, t in bad))
+
+
+def test_edge_allow_list_holds_only_current_imports():
+    stale = sorted(EDGE_IMPORTS_BEING_MOVED - _edge_imports())
+    assert not stale, ("remove these entries of EDGE_IMPORTS_BEING_MOVED, the imports are "
+                       "gone:\n" + "\n".join(f"{m} -> {t}" for m, t in stale))
+
+
+def _exported() -> dict[str, list[str]]:
+    """Name -> the modules whose literal ``__all__`` lists it."""
+    out: dict[str, list[str]] = {}
+    for m, path in MODULES.items():
+        for node in ast.parse(path.read_text(encoding="utf-8")).body:
+            if isinstance(node, (ast.Assign, ast.AugAssign)):
+                targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+                if any(isinstance(t, ast.Name) and t.id == "__all__" for t in targets):
+                    for name in ast.literal_eval(node.value):
+                        out.setdefault(name, []).append(m)
+    return out
+
+
+def _exported_twice() -> dict[str, list[str]]:
+    """Names in the ``__all__`` of two modules, a package re-exporting its own submodule's name
+    aside (the package and the submodule are one import path)."""
+    out = {}
+    for name, mods in _exported().items():
+        owners = [m for m in mods if not any(o != m and o.startswith(m + ".") for o in mods)]
+        if len(owners) > 1:
+            out[name] = owners
+    return out
+
+
+# Names exported by two modules today (two import paths each). This list must only shrink:
+# give each name one owner, then remove it here; never add one.
+EXPORTED_TWICE = {
+    "AXES", "BIAS_PARAMS", "CALIBRATED_PROVENANCE", "COMBINES", "DEFAULT_PROVENANCE", "ERRORS",
+    "ERROR_COMPONENTS", "G0", "GimbalPath", "INNER_AXES", "LAB_PROVENANCE",
+    "LAB_TEMPERATURE_NOTE", "LANES", "LETTERS", "METRICS", "MonteCarloResult", "Move", "N_PAR",
+    "PRESETS", "PROVENANCE", "Progress", "READINGS", "SAMPLES", "STATUSES",
+    "abs_linear_integral", "add_arguments", "alignment_map", "build", "check_finite",
+    "check_out", "cli_message", "closed_fields", "combine_components", "compute_metrics",
+    "emit", "metric_summary", "move_corners", "move_duration", "move_integrals",
+    "navigate_lanes", "parse_sequence", "profile_distance", "reading_sign", "run",
+    "run_errors", "sequence_inner_axis", "short", "simpson", "splitmix_normals",
+    "timing_frame", "turn_on_generator", "write_json",
+}
+
+
+def test_no_name_is_exported_by_two_modules():
+    twice = {n: m for n, m in _exported_twice().items() if n not in EXPORTED_TWICE}
+    assert not twice, "names in the __all__ of two modules (one owner per name):\n" + "\n".join(
+        f"{n}: {', '.join(m)}" for n, m in sorted(twice.items()))
+
+
+def test_exported_twice_list_holds_only_current_names():
+    stale = sorted(EXPORTED_TWICE - set(_exported_twice()))
+    assert not stale, f"remove these names from EXPORTED_TWICE, they have one owner: {stale}"
 
 
 PRODUCT = [ROOT / "README.md", ROOT / "book", ROOT / "rinslib", ROOT / "data", ROOT / "notebooks"]

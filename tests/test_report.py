@@ -1,6 +1,7 @@
-"""Tests of the book's tables of chapters 1-3 (rinslib.report.schemes, .residuals,
-.velocity): claim tables computed from the catalogue, the two readings tables against the
-readings of the conventions chapter, and names resolved at this edge."""
+"""Presentation of chapters 1-3 (rinslib.report.schemes, .residuals, .velocity): what the
+tables and figures show of the studies' results (rinslib.studies.catalogue, .residuals,
+.velocity, tested in test_studies.py), the words of the claim verdicts, the units shown and
+names resolved at this edge."""
 from __future__ import annotations
 
 import math
@@ -10,12 +11,12 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
-from rinslib.modulation import rotation_angle
+from rinslib.report import residuals as RR
+from rinslib.report import velocity as RV
 from rinslib.report.plotting import scheme_color, scheme_label
-from rinslib.report.residuals import (catalogue_horizon, claim4_table, component_table,
-                                      readings_closed_form_table, residual_table)
-from rinslib.report.schemes import (catalogue_schemes, readings_cumulative_table,
-                                    schemes_by_option, sequence_table)
+from rinslib.report.residuals import (claim4_table, component_table, readings_closed_form_table,
+                                      residual_table)
+from rinslib.report.schemes import catalogue_schemes, readings_cumulative_table, sequence_table
 from rinslib.report.velocity import claim5_table, velocity_position_table, velocity_table
 
 SECTION1 = {
@@ -28,13 +29,46 @@ SECTION1 = {
 }
 
 
-def test_claim_tables_are_computed_from_the_catalogue():
-    c4 = claim4_table()
-    assert set(c4["error"]) == {"drift", "scale", "install"}
-    assert all(isinstance(v, str) and v for v in c4["verdict"])
-    c5 = claim5_table()
-    assert len(c5) == 3 and "Option 5" in c5.columns
-    assert c5.attrs["status"]["Option 1"] == get_scheme("option1").status
+def _claim4_result(equal, vs, smallest):
+    rec = {"max": {o: np.full(3, o * math.pi) for o in (1, 2, 4, 5)},
+           "mean": {o: np.zeros(3) for o in (1, 2, 4, 5)},
+           "area": {o: np.ones(3) for o in (1, 2, 4, 5)}, "equal_32_64": equal, "vs": vs,
+           "smallest": {"mean": smallest, "area": smallest},
+           "option5": {"mean": "alone", "area": "ties"}}
+    return {"options": [1, 2, 4, 5], "status": {o: f"s{o}" for o in (1, 2, 4, 5)},
+            "drift": rec, "scale": rec, "install": rec}
+
+
+def test_claim4_table_words_the_study_outcomes(monkeypatch):
+    monkeypatch.setattr(RR, "claim4", lambda schemes, dwell: _claim4_result(
+        True, {2: "smaller", 1: "mixed"}, [[5], [4, 5], [1]]))
+    t = claim4_table()
+    assert list(t.columns) == ["error", "statement", "Option 1", "Option 2", "Option 4",
+                               "Option 5", "verdict"] and len(t) == 12
+    first = t.iloc[0]
+    assert first["verdict"] == "holds" and first["Option 2"] == "2.000π / 2.000π / 2.000π"
+    assert t.iloc[1]["verdict"] == "vs Option 2: smaller; vs Option 1: mixed"
+    assert t.iloc[2]["verdict"] == ("holds (Option 5 alone smallest on every axis); smallest: "
+                                    "x: 5; y: 4,5; z: 1")
+    assert t.iloc[2]["Option 4"] == "0 / 0 / 0"                  # exact zeros shown as 0
+    assert t.iloc[3]["verdict"].startswith("partly (Option 5 ties for smallest")
+    assert t.attrs["status"] == {"Option 1": "s1", "Option 2": "s2", "Option 4": "s4",
+                                 "Option 5": "s5"}
+
+
+def test_claim5_table_words_the_study_outcomes(monkeypatch):
+    opts = [1, 4, 5]
+    monkeypatch.setattr(RV, "claim5", lambda schemes, dwell: {
+        "options": opts, "status": {o: "st" for o in opts},
+        "complete": {1: True, 4: True, 5: True}, "final": {o: 0.0 for o in opts},
+        "peak": {o: 1.5 for o in opts}, "mean": {o: np.array([o, 1.0]) for o in opts},
+        "smallest": [[1], [1, 4, 5]]})
+    t = claim5_table()
+    assert t.iloc[0]["verdict"] == "holds, but Options 1 modulate it completely too"
+    assert t.iloc[0]["Option 4"] == "final 0 to rounding (peak 1.5)"
+    assert t.iloc[1]["verdict"] == "does not hold; smallest: Option 1"
+    assert t.iloc[2]["verdict"] == "partly (Option 5 ties for smallest); smallest: Option 1, 4, 5"
+    assert t.iloc[1]["Option 5"] == "5" and t.attrs["status"]["Option 1"] == "st"
 
 
 @pytest.mark.parametrize("table", [readings_closed_form_table, readings_cumulative_table])
@@ -52,11 +86,9 @@ def test_tables_resolve_names_at_the_edge():
     b = residual_table("scale", schemes=[get_scheme(n) for n in names])
     assert a.equals(b)
     assert velocity_position_table("option4").equals(velocity_position_table(get_scheme("option4")))
-    assert set(schemes_by_option(catalogue_schemes())) == {1, 2, 3, 4, 5}
 
 
-def test_horizon_and_labels():
-    assert catalogue_horizon() == max(rotation_angle(get_scheme(n)) for n in OPTIONS)
+def test_labels():
     s = get_scheme("option2")
     assert scheme_label(s).startswith("Option 2 (") and s.status in scheme_label(s)
     assert scheme_label(s, short=True) == "Option 2"
@@ -67,9 +99,11 @@ def test_table_shapes():
     assert component_table().shape == (12, len(OPTIONS))
     assert len(velocity_table()) == 5 * len(OPTIONS)
     t = sequence_table(get_scheme("option1"))
-    assert len(t) == 16 and t["angle (deg)"].eq(180).all()
-    assert math.isclose(residual_table("scale").loc[scheme_label(get_scheme("option1")),
-                                                    "max z"], round(4 * math.pi, 4))
+    assert len(t) == 16 and t["angle (deg)"].eq(180).all()       # degrees at this edge
+    assert t.loc[1, "alpha (deg)"] == 180.0 and t.loc[1, "IMU axis north"] == "-y"
+    r = residual_table("scale")
+    assert list(r.columns[:4]) == ["positions", "max x", "max y", "max z"]
+    assert r.loc[scheme_label(get_scheme("option1")), "max z"] == round(4 * math.pi, 4)
 
 
 # -- the book's presentation (tables complete and flat, figures one per cell) ----------------

@@ -1,29 +1,24 @@
-"""Studies and tables of the chapter "Designing a rotation scheme" (rinslib.report.design)."""
+"""Presentation of the chapter "Designing a rotation scheme" (rinslib.report.design): the tables
+show the scheme-search studies (rinslib.studies.design, tested in test_studies.py) complete,
+deterministic and in display units."""
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from rinslib import get_scheme
-from rinslib.design import Constraints, candidate_metrics, search
+from rinslib.design import Constraints, search
 from rinslib.report import design as RD
-from rinslib.report.plotting import book_table
+from rinslib.report.plotting import book_table, group_letters
+from rinslib.units import ARCSEC
 
 
-def test_dominance_is_strict_pareto():
-    m = candidate_metrics(get_scheme("option2"))
-    assert not RD.dominates(m, m)
-    better = dict(m, mean_drift_x=m["mean_drift_x"] - 0.5)
-    assert RD.dominates(better, m) and not RD.dominates(m, better)
-
-
-def test_beyond_paper_counts_dominating_schemes():
-    spaces = {"16 x E-H": Constraints(16, "90")}
-    (row,) = RD.beyond_paper(get_scheme("option1"), spaces=spaces, top=2)
-    assert row["admissible"] == 8 and row["positions"] == 16
-    ref = candidate_metrics(get_scheme("option1"))
-    for b in row["best"]:
-        assert RD.dominates(b["metrics"], ref)
-    assert RD.beyond_table([row]).loc["16 x E-H", "admissible"] == 8
+def test_beyond_table_drops_the_best_sequences():
+    rows = [{"space": "16 x E-H", "positions": 16, "admissible": 8, "dominate the reference": 1,
+             "better objective": 2, "best": [{"sequence": "E F", "metrics": {}}]}]
+    t = RD.beyond_table(rows)
+    assert list(t.columns) == ["positions", "admissible", "dominate the reference",
+                               "better objective"] and t.loc["16 x E-H", "admissible"] == 8
+    assert RD.best_dominating(rows, "16 x E-H")["sequence"] == "E F"
 
 
 def test_strict_option3_is_infeasible_and_tables_show_the_ranking():
@@ -46,7 +41,7 @@ def test_strict_option3_is_infeasible_and_tables_show_the_ranking():
 
 def test_book_tables_are_complete_wrapping_and_without_a_default_index():
     seq = "E E G G F F H H H H F F G G E E " * 4
-    assert RD.group_letters(seq.strip()) == " ".join(["EEGGFFHHHHFFGGEE"] * 4)
+    assert group_letters(seq.strip()) == " ".join(["EEGGFFHHHHFFGGEE"] * 4)
     df = RD.ranking_table(search(Constraints(16, "90")), 8)
     html = book_table(df, **RD.TABLE).data
     assert html.count("<tr") == 1 + 1 + 8  # header, index name, 8 ranks: nothing cut
@@ -70,18 +65,25 @@ def test_metrics_comparison_and_spread_figure_for_the_column():
     assert list(t.columns) == [("max drift", "x"), ("max scale", "z")]
     assert t.index.name == "scheme"
     res = search(Constraints(16, "90"))
-    fig = RD.spread_figure({"A": res})
+    fig = RD.metric_spread_figure({"A": res})
     w, _ = fig.get_size_inches()
     assert w <= 7 and fig.dpi == 150 and len(fig.axes) == 3
     plt.close(fig)
 
 
-def test_linear_indicators_in_si_and_display_units():
-    ind = RD.candidate_indicators([get_scheme("option1")], {"x": [get_scheme("option2").letters]})
-    si = RD.linear_indicators(["option1"])
-    assert ind["catalogue"].shape == (1, 7) and ind["x"].shape == (1, 7)
-    assert np.allclose(ind["catalogue"][0, :4], si[0, :4])
-    assert np.allclose(ind["catalogue"][0, 4:], np.degrees(si[0, 4:]) * 3600)
+def test_candidate_tables_show_display_units_and_counts():
+    s4, s5 = get_scheme("option4"), get_scheme("option5")
+    si = np.array([1.0, 2.0, 0.5, 0.25, ARCSEC, 2 * ARCSEC, 3 * ARCSEC])
+    ind = {"catalogue": np.array([si, 2 * si]), "x": np.array([0.5 * si, 4 * si]),
+           "one": np.array([si])}
+    t = RD.candidate_indicator_table([s4, s5], ind, {"x": "x, {n}: {stat}", "one": "first"})
+    assert list(t.columns) == ["lat (m)", "lon (m)", "vE (m/s)", "vN (m/s)", "roll (arcsec)",
+                               "pitch (arcsec)", "yaw (arcsec)"]
+    assert t.loc["x, 2: min"].tolist() == [0.5, 1.0, 0.25, 0.125, 0.5, 1.0, 1.5]
+    assert t.loc["x, 2: max"].tolist() == [4.0, 8.0, 2.0, 1.0, 4.0, 8.0, 12.0]
+    assert t.loc["first"].tolist() == [1.0, 2.0, 0.5, 0.25, 1.0, 2.0, 3.0]
+    c = RD.indicator_comparison_table([s4, s5], ind, {"x": "reading x"})
+    assert c.loc["reading x"].tolist() == [2, 1, 1]
 
 
 def test_book_tables_align_text_left_and_numbers_right():

@@ -1,5 +1,6 @@
-"""Tables, claim checks and figures of the chapter "Navigation simulation"
-(rinslib.report.simulation): their content follows from the library's results."""
+"""Presentation of the chapter "Navigation simulation" (rinslib.report.simulation): the tables
+and figures show the studies of Monte Carlo results (rinslib.studies.simulation, tested in
+test_studies.py) with the chapter's words, digits and units."""
 import math
 
 import matplotlib
@@ -9,11 +10,12 @@ import pytest
 matplotlib.use("Agg")
 
 from rinslib import get_scheme  # noqa: E402
-from rinslib.montecarlo import MonteCarloResult, SimConfig, run_monte_carlo, simulate_run  # noqa: E402
+from rinslib.montecarlo import MonteCarloResult, SimConfig, run_monte_carlo  # noqa: E402
 from rinslib.report.plotting import scheme_label  # noqa: E402
 from rinslib.report import simulation as rs  # noqa: E402
 from rinslib.sensors import SensorErrors  # noqa: E402
-from rinslib.studies import ERROR_GROUPS, cross_validate, error_source_breakdown  # noqa: E402
+from rinslib.studies import ERROR_GROUPS  # noqa: E402
+from rinslib.studies.simulation import paired_reduction  # noqa: E402
 from rinslib.units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, indicator_factors  # noqa: E402
 
 PERFECT = SensorErrors.from_preset("perfect")
@@ -49,13 +51,12 @@ def test_claim6_table_verdicts():
 def test_claim6_reductions_display_and_verdict():
     res = _fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
     claims = rs.claim6_table(res)
-    red, se = rs.paired_reduction(res["option5"], res["option1"])
+    red, se = paired_reduction(res["option5"], res["option1"])
     i = INDICATOR_NAMES.index("lat_m")
     row = claims[(claims["sub-claim"] == "option5 > 60 % below option1")
                  & (claims["indicator"] == "lat_m")].iloc[0]
     assert row["reduction %"] == round(float(red[i]), 1) and row["± s.e. %"] == round(float(se[i]), 1)
-    ia, ib = res["option5"].indicators(), res["option1"].indicators()
-    assert np.allclose(red, 100 * (1 - ia.mean(0) / ib.mean(0)))
+    assert row["threshold %"] == 60.0 and row["value"] == ""
     shown = rs.claim6_display(claims)
     assert (shown.loc[claims["reduction %"].isna(), "reduction %"] == "—").all()
     n, lines = rs.claim6_verdict(claims, "statuses")
@@ -105,29 +106,28 @@ def test_assumptions_provenance_and_cases():
     assert all(r[2] == "user file" for r in other if r[0].startswith("sensor:"))
 
 
-def test_cycle_perfect_imu_and_cross_validation_tables():
+def test_cycle_perfect_imu_cross_validation_and_breakdown_tables(monkeypatch):
     configs = {n: SimConfig(get_scheme(n), hours=0.2, imu_rate=20) for n in ("option1", "option5")}
     cyc = rs.cycle_table(configs)
-    for c in configs.values():
-        row = cyc.loc[scheme_label(c.scheme)]
-        assert row["positions"] == c.scheme.positions
-        assert row["cycle (min)"] == round(c.trajectory().cycle_time / 60, 2)
+    assert cyc["positions"].tolist() == [16, 64]
+    assert cyc["cycle (min)"].tolist() == [round(c.trajectory().cycle_time / 60, 2)
+                                           for c in configs.values()]
+    monkeypatch.setattr(rs, "perfect_imu_errors", lambda c: [
+        {"horizontal": 0.00123, "velocity": 4.5e-7, "attitude": 0.0126}] * len(c))
     per = rs.perfect_imu_table(configs)
-    x = simulate_run(configs["option1"], PERFECT) * indicator_factors()
-    assert per.loc[scheme_label(configs["option1"].scheme), "max attitude error (arcsec)"] \
-        == f"{np.abs(x[:, 4:]).max():.2g}"
+    assert per.loc[scheme_label(configs["option1"].scheme)].tolist() == ["1.2", "4.5e-07", "0.013"]
+    monkeypatch.setattr(rs, "cross_validations", lambda schemes, *a, **k: {
+        s.name: {"rel": np.array([0.0123, 0.5, 0.001, 0, 0, 0, 0])} for s in schemes})
     xv = rs.cross_validation_table(configs, DEFAULT, hours=0.2, imu_rate=20.0)
-    r = cross_validate(get_scheme("option5"), DEFAULT, hours=0.2, imu_rate=20.0)
     assert list(xv.columns) == list(INDICATOR_NAMES)
-    assert xv.loc[scheme_label(get_scheme("option5"))].tolist() == [f"{100 * v:.1g} %" for v in r["rel"]]
+    assert xv.loc[scheme_label(get_scheme("option5"))].tolist()[:3] == ["1 %", "5e+01 %", "0.1 %"]
+    monkeypatch.setattr(rs, "breakdowns", lambda c, e: [dict.fromkeys(ERROR_GROUPS, 12.345)] * 2)
+    tab = rs.breakdown_table(configs, DEFAULT)
+    assert list(tab.columns) == list(ERROR_GROUPS) and (tab.to_numpy() == 12.3).all()
 
 
-def test_breakdown_table_and_error_curves():
+def test_error_curves_show_the_run_means_in_display_units():
     cfg = SimConfig(get_scheme("option2"), hours=0.2, imu_rate=20)
-    tab = rs.breakdown_table({"option2": cfg}, DEFAULT)
-    b = error_source_breakdown(cfg, DEFAULT)
-    assert list(tab.columns) == list(ERROR_GROUPS)
-    assert np.array_equal(tab.iloc[0].to_numpy(), np.round(np.array(list(b.values())), 1))
     res = {"option2": run_monte_carlo(cfg, DEFAULT, runs=2, seed=0)}
     fig = rs.plot_error_curves(res, band="std")
     axes = fig.get_axes()

@@ -8,7 +8,8 @@ import pytest
 
 import rinslib
 from rinslib import cli
-from rinslib.report.scheme_report import option_evaluations, scheme_report_html
+from rinslib.report.scheme_report import scheme_report_html
+from rinslib.studies.catalogue import option_evaluations
 
 INLINE = "A D A D D A D A B C B C C B C B"
 HOURS = 0.5  # the linear model's cost grows with the duration: a short run keeps this fast

@@ -17,11 +17,17 @@ import io
 
 import pandas as pd
 
+from ..sensors import PRESETS, SensorErrors
+from ..studies.budget import scheme_budget
+from ..studies.catalogue import option_evaluations
 from ..units import INDICATOR_NAMES
+from .budget import budget_frame, budgets_figure
 from .plotting import book_table, scheme_label, use_book_style
+from .residuals import residual_grid_figure
+from .schemes import cumulative_angle_figure, sequence_table
+from .velocity import velocity_horizon_figure
 
-__all__ = ["scheme_budget", "option_evaluations", "figure_img", "sensor_errors_source",
-           "scheme_report_html"]
+__all__ = ["figure_img", "sensor_errors_source", "scheme_report_html"]
 
 CITATION = ("Chen et al., dual-axis rotation modulation schemes for rotational INS, "
             "Sensors 2026, 26(6), 1796")
@@ -43,64 +49,6 @@ figcaption{font-size:.9em;color:#444}
 code{font-size:.9em;overflow-wrap:anywhere}
 footer{margin-top:3em;font-size:.85em;color:#555;border-top:1px solid #ddd;padding-top:.6em}
 """
-
-
-def scheme_budget(evaluation) -> dict:
-    """The error budget of the evaluated scheme (case a), in the evaluation's settings.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The evaluation (scheme, turntable, sensor errors, site, hours, output step).
-
-    Returns
-    -------
-    dict
-        :func:`rinslib.errormodel.budget`: ``terms``, ``share`` (26, 7), ``alone_max``,
-        ``rms_total`` (SI).
-    """
-    from .. import errormodel as em
-
-    model = em.ErrorModel(site=evaluation.site)
-    resp = em.unit_responses(evaluation.scheme, evaluation.turntable, evaluation.hours,
-                             model=model, dt=evaluation.settings.get("dt_s", 10.0))
-    arw, vrw = em.noise_levels(evaluation.errors)
-    return em.budget(resp, em.parameter_vector(evaluation.errors), arw, vrw,
-                     lab=evaluation.errors)
-
-
-def option_evaluations(evaluation, force: bool = False) -> list:
-    """The catalogue's Options 1-5 evaluated in the same settings as ``evaluation``.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The reference evaluation (its turntable, sensor errors, site, hours, output step
-        and Section 4/5 dwell are reused).
-    force : bool
-        Passed to :func:`rinslib.evaluate` (run beyond the resource budget).
-
-    Returns
-    -------
-    list of rinslib.evaluate.Evaluation
-        One per option, in option order (the evaluated scheme itself if it is one of them).
-    """
-    from ..evaluate import evaluate
-    from .schemes import catalogue_schemes, schemes_by_option
-
-    by = schemes_by_option(catalogue_schemes())
-    st = evaluation.settings
-    out = []
-    for opt in sorted(by):
-        s = by[opt]
-        if s.name == evaluation.scheme.name and s.sequence == evaluation.scheme.sequence:
-            out.append(evaluation)
-            continue
-        out.append(evaluate(s, turntable=evaluation.turntable, errors=evaluation.errors,
-                            site=evaluation.site, hours=evaluation.hours,
-                            section4_dwell_s=st.get("section4_dwell_s", 0.0),
-                            dt=st.get("dt_s", 10.0), force=force))
-    return out
 
 
 def figure_img(fig, alt: str, caption: str | None = None) -> str:
@@ -188,12 +136,6 @@ def _options_frame(evaluation, options) -> pd.DataFrame:
     return df
 
 
-def _budget_frame(b: dict) -> pd.DataFrame:
-    from .budget import budget_frame
-
-    return budget_frame(b)
-
-
 PRESET_TEXTS = {
     "default": "assumed inertial-grade values (the paper's 50 µg accelerometer bias; the "
                "other values are not given by the paper)",
@@ -220,8 +162,6 @@ def sensor_errors_source(errors) -> str:
         NAME``), described by :data:`PRESET_TEXTS`; else ``"given by the user
         (<code>--imu</code>)"``.
     """
-    from ..sensors import PRESETS, SensorErrors
-
     given = errors.to_dict()
     for name in PRESETS:
         if SensorErrors.from_preset(name).to_dict() == given:
@@ -267,9 +207,9 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
         The evaluated scheme (:func:`rinslib.evaluate`).
     options : list of rinslib.evaluate.Evaluation, optional
         The catalogue's Options 1-5 in the same settings (default computed here with
-        :func:`option_evaluations`; about a second per scheme at 24 h).
+        :func:`rinslib.studies.catalogue.option_evaluations`; about a second per scheme at 24 h).
     budget : dict, optional
-        The scheme's error budget (default :func:`scheme_budget`).
+        The scheme's error budget (default :func:`rinslib.studies.budget.scheme_budget`).
     title : str, optional
         Page title (default ``"Rotation scheme report: <label>"``).
 
@@ -279,11 +219,6 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
         One HTML document: inline CSS, figures as base64 PNG, no script and no external
         resource.
     """
-    from .budget import budgets_figure
-    from .residuals import residual_grid_figure
-    from .schemes import cumulative_angle_figure, sequence_table
-    from .velocity import velocity_horizon_figure
-
     use_book_style()
     s = evaluation.scheme
     label = scheme_label(s)
@@ -349,7 +284,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "indicator over the run, every constant term taken as an independent zero-mean "
               "error of the assumed size (so the total RMS, the last row, in m, m/s, arcsec, is "
               "case b's RMS).</p>",
-              _table(_budget_frame(budget), digits=3),
+              _table(budget_frame(budget), digits=3),
               figure_img(budgets_figure([s], {s.name: budget}),
                          f"Error budget heatmap of {label}: share of each of the 26 sensor-error "
                          "terms per indicator",

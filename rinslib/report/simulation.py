@@ -1,11 +1,7 @@
-"""Tables, claim checks and figures of the chapter "Navigation simulation".
-
-Built on the nonlinear Monte Carlo simulation (:mod:`rinslib.montecarlo`) and on the
-studies (:mod:`rinslib.studies`); the models compute in SI, the display units (m, m/s,
-arcsec) are applied here with :func:`rinslib.units.indicator_factors`. The functions take
-the dictionaries the chapter builds: ``configs`` ``{name: SimConfig}`` and ``results``
-``{name: MonteCarloResult}``. Claim 6 is the claim of the conventions chapter
-(book/conventions.md, "Claims tested").
+"""Tables, claim checks and figures of the chapter "Navigation simulation", from
+:mod:`rinslib.studies.simulation`. They take the chapter's ``configs`` ``{name: SimConfig}``
+and ``results`` ``{name: MonteCarloResult}``; display units m, m/s, arcsec. Claim 6 is the
+claim of the conventions chapter (book/conventions.md, "Claims tested").
 """
 from __future__ import annotations
 
@@ -15,35 +11,26 @@ import textwrap
 import numpy as np
 import pandas as pd
 
-from ..montecarlo import MonteCarloResult, SimConfig, case_name, simulate_run
+from ..sensors import DEFAULT_PROVENANCE
+from ..studies.crosscheck import cross_validations
+from ..studies.simulation import (breakdowns, claim6, cycle_times, error_bands, indicator_ratios,
+                                  perfect_imu_errors, run_summaries, simulation_settings)
+from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS
 from .plotting import INDICATOR_SHORT_LABELS, book_table, scheme_color, scheme_label
-from ..sensors import DEFAULT_PROVENANCE, SensorErrors
-from ..studies import cross_validate, error_source_breakdown
-from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS, indicator_factors
 
-__all__ = ["INDICATOR_LABELS", "wrap", "simulation_assumptions", "assumptions_table", "cycle_table",
-           "perfect_imu_table", "cross_validation_table", "scheme_statuses", "run_line",
-           "samples_total_line", "indicator_table",
-           "paired_reduction", "claim6_table", "claim6_display", "claim6_verdict",
-           "breakdown_table", "plot_error_curves", "table6_frame", "claim6_html",
-           "plot_indicator_summary", "SHORT_LABELS", "log_axis_labels"]
+__all__ = ["INDICATOR_LABELS", "wrap", "simulation_assumptions", "assumptions_table",
+           "cycle_table", "perfect_imu_table", "cross_validation_table", "scheme_statuses",
+           "run_line", "samples_total_line", "indicator_table", "claim6_table",
+           "claim6_display", "claim6_verdict", "breakdown_table", "table6_frame", "claim6_html",
+           "plot_error_curves", "log_axis_labels", "plot_indicator_summary"]
 
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
 INDICATORS`)."""
 
+
 def wrap(lines, width: int = 88) -> str:
-    """Printed lines wrapped to ``width`` characters (continuations indented by 2).
-
-    Parameters
-    ----------
-    lines : str or sequence of str
-    width : int
-
-    Returns
-    -------
-    str
-    """
+    """Printed lines wrapped to ``width`` characters (continuations indented by 2)."""
     if isinstance(lines, str):
         lines = [lines]
     return "\n".join(textwrap.fill(ln, width, subsequent_indent="  ") if ln else ""
@@ -54,213 +41,92 @@ _METRIC_TEXT = {"max": "max |x| over the run", "rms": "RMS over the run",
                 "final": "final value"}
 
 
-def simulation_assumptions(cfg: SimConfig, errors: SensorErrors, runs: int, seed: int,
-                           metric: str = "max", case: str = "a") -> list:
-    """Every parameter of a simulation with its value and provenance.
-
-    Parameters
-    ----------
-    cfg : rinslib.montecarlo.SimConfig
-        The simulation case (duration h, IMU rate Hz, turntable rad/s and rad/s^2 shown in
-        deg/s and deg/s^2, dwell s, site rad shown in deg).
-    errors : rinslib.sensors.SensorErrors
-        The sensor errors; shown in the engineering units of the JSON file format.
-    runs, seed : int
-        Monte Carlo runs and random seed.
-    metric : str
-        Per-run indicator (:data:`rinslib.montecarlo.METRICS`).
-    case : str
-        Monte Carlo case, ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`; the former
-        names ``"fixed"``/``"drawn"`` are accepted as deprecated aliases).
-
-    Returns
-    -------
-    list of tuple
-        ``(parameter, value, provenance)`` rows; provenance is ``paper``, ``assumed``
-        (with the reason) or ``project decision``; sensor rows ``user file`` unless the
-        errors are the ``default`` preset.
-    """
-    case = case_name(case)
-    tt = cfg.turntable
-    is_default = errors == SensorErrors.from_preset("default")
+def simulation_assumptions(cfg, errors, runs: int, seed: int, metric: str = "max",
+                           case: str = "a") -> list:
+    """``(parameter, value, provenance)`` of every setting of a simulation: ``paper``,
+    ``assumed`` (with the reason) or ``project decision``; sensor rows ``user file`` unless
+    the errors are the ``default`` preset."""
+    st = simulation_settings(cfg, errors, case)
+    lat, lon, h = st["site"]
     rows = [
         ("Monte Carlo runs", f"{runs}", "paper"),
         ("initial position, velocity, attitude errors", "0", "paper"),
-        ("duration", f"{cfg.hours:g} h", "paper (24 h experiment; simulation length assumed equal)"),
-        ("Monte Carlo case", MC_CASE_DESCRIPTIONS[case],
+        ("duration", f"{st['hours']:g} h", "paper (24 h experiment; simulation length assumed equal)"),
+        ("Monte Carlo case", MC_CASE_DESCRIPTIONS[st["case"]],
          "assumed (the paper's text suggests (a))"),
         ("random seed", f"{seed} (SeedSequence spawn per run; common random numbers across schemes)",
          "project decision"),
         ("indicator per run", _METRIC_TEXT[metric],
          "assumed (the paper's selection principle was lost)"),
-        ("IMU rate", f"{cfg.imu_rate:g} Hz", "assumed"),
-        ("turntable rate", f"{math.degrees(tt.rate):g} deg/s", "assumed"),
-        ("turntable angular acceleration", f"{math.degrees(tt.accel):g} deg/s^2", "assumed"),
-        ("dwell per position", f"{tt.dwell:g} s", "assumed"),
-        ("site", f"{math.degrees(cfg.site.lat):.4g} N, {math.degrees(cfg.site.lon):.4g} E, "
-                 f"{cfg.site.h:g} m", "assumed (Zhengzhou; the paper's coordinates were lost)"),
-        ("Earth model", cfg.earth.name, "project decision"),
+        ("IMU rate", f"{st['imu_rate']:g} Hz", "assumed"),
+        ("turntable rate", f"{math.degrees(st['rate']):g} deg/s", "assumed"),
+        ("turntable angular acceleration", f"{math.degrees(st['accel']):g} deg/s^2", "assumed"),
+        ("dwell per position", f"{st['dwell']:g} s", "assumed"),
+        ("site", f"{math.degrees(lat):.4g} N, {math.degrees(lon):.4g} E, {h:g} m",
+         "assumed (Zhengzhou; the paper's coordinates were lost)"),
+        ("Earth model", st["earth"], "project decision"),
         ("vertical channel", "held (height and vertical velocity fixed)", "project decision"),
-        ("output decimation", f"every {cfg.output_interval:g} s", "project decision"),
+        ("output decimation", f"every {st['output_interval']:g} s", "project decision"),
         ("IMU lever arm", "none (IMU at the centre of rotation)", "assumed"),
         ("encoder angles", "error free", "assumed"),
     ]
-    for key, val in errors.to_dict().items():
-        prov = DEFAULT_PROVENANCE[key] if is_default else "user file"
-        if isinstance(val, list):
-            text = ", ".join(f"{v:g}" for v in val)
-        else:
-            text = f"{val:g}"
-        rows.append((f"sensor: {key}", text, prov))
+    for key, val in st["sensor"].items():
+        text = ", ".join(f"{v:g}" for v in val) if isinstance(val, list) else f"{val:g}"
+        rows.append((f"sensor: {key}", text,
+                     DEFAULT_PROVENANCE[key] if st["default_preset"] else "user file"))
     return rows
 
 
-def assumptions_table(cfg: SimConfig, errors: SensorErrors, runs: int, seed: int,
-                      metric: str = "max", case: str = "a") -> pd.DataFrame:
-    """:func:`simulation_assumptions` as a DataFrame indexed by parameter.
-
-    Parameters
-    ----------
-    cfg, errors, runs, seed, metric, case
-        As for :func:`simulation_assumptions`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index ``parameter``, columns ``value`` and ``provenance``.
-    """
+def assumptions_table(cfg, errors, runs: int, seed: int, metric: str = "max",
+                      case: str = "a") -> pd.DataFrame:
+    """:func:`simulation_assumptions` indexed by parameter (columns value, provenance)."""
     return pd.DataFrame(simulation_assumptions(cfg, errors, runs, seed, metric, case),
                         columns=["parameter", "value", "provenance"]).set_index("parameter")
 
 
 def cycle_table(configs: dict) -> pd.DataFrame:
-    """Positions and cycle duration of each simulated scheme.
-
-    Parameters
-    ----------
-    configs : dict
-        ``{name: SimConfig}`` (each with a scheme).
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per scheme (labelled with its status): ``positions`` and ``cycle (min)``
-        (one cycle of the turntable trajectory, rounded to 0.01 min).
-    """
+    """Positions and cycle duration (min, 0.01) of each simulated scheme."""
     return pd.DataFrame({"positions": [c.scheme.positions for c in configs.values()],
-                         "cycle (min)": [round(c.trajectory().cycle_time / 60, 2)
-                                         for c in configs.values()]},
+                         "cycle (min)": [round(t / 60, 2) for t in cycle_times(configs)]},
                         index=[scheme_label(c.scheme) for c in configs.values()])
 
 
 def perfect_imu_table(configs: dict) -> pd.DataFrame:
-    """The simulator's own error: one run of a perfect IMU (all errors zero) per scheme.
-
-    Parameters
-    ----------
-    configs : dict
-        ``{name: SimConfig}``.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per scheme: the maximum over the run of the horizontal position error (mm),
-        of the east/north velocity errors (m/s) and of the roll/pitch/yaw errors (arcsec),
-        as text with two significant digits.
-    """
-    factors = indicator_factors()
-    rows = {}
-    for cfg in configs.values():
-        x = simulate_run(cfg, SensorErrors.from_preset("perfect")) * factors
-        rows[scheme_label(cfg.scheme)] = {
-            "max horizontal position error (mm)": f"{1e3 * np.hypot(x[:, 0], x[:, 1]).max():.2g}",
-            "max velocity error (m/s)": f"{np.abs(x[:, 2:4]).max():.2g}",
-            "max attitude error (arcsec)": f"{np.abs(x[:, 4:]).max():.2g}"}
-    return pd.DataFrame(rows).T
+    """The simulator's own error: max horizontal position (mm), velocity (m/s) and attitude
+    (arcsec) errors of one run of a perfect IMU per scheme, two significant digits."""
+    return pd.DataFrame({scheme_label(c.scheme): {
+        "max horizontal position error (mm)": f"{1e3 * e['horizontal']:.2g}",
+        "max velocity error (m/s)": f"{e['velocity']:.2g}",
+        "max attitude error (arcsec)": f"{e['attitude']:.2g}"}
+        for c, e in zip(configs.values(), perfect_imu_errors(configs))}).T
 
 
-def cross_validation_table(configs: dict, errors: SensorErrors, names=("option1", "option5"),
+def cross_validation_table(configs: dict, errors, names=("option1", "option5"),
                            hours: float = 24.0, imu_rate: float = 100.0,
                            turntable=None) -> pd.DataFrame:
-    """The linear error model against the nonlinear simulation (:func:`rinslib.studies.
-    cross_validate`), same constant errors, noise off.
-
-    Parameters
-    ----------
-    configs : dict
-        ``{name: SimConfig}``; the schemes ``names`` are taken from it.
-    errors : rinslib.sensors.SensorErrors
-        The constant errors (the noise is ignored).
-    names : sequence of str
-        The schemes compared.
-    hours, imu_rate : float
-        Duration (h) and IMU rate (Hz) of the nonlinear runs.
-    turntable : rinslib.turntable.Turntable, optional
-        Turntable limits and dwell (default :class:`~rinslib.turntable.Turntable`).
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per scheme, one column per indicator name: max_t |linear - nonlinear| /
-        max_t |nonlinear| as a percentage with one significant digit.
-    """
-    xv = {}
-    for name in names:
-        r = cross_validate(configs[name].scheme, errors, hours=hours, imu_rate=imu_rate,
-                           turntable=turntable)
-        xv[scheme_label(configs[name].scheme)] = {k: f"{100 * v:.1g} %"
-                                                  for k, v in zip(INDICATOR_NAMES, r["rel"])}
-    return pd.DataFrame(xv).T
+    """max_t |linear - nonlinear| / max_t |nonlinear| (%, one digit) per scheme ``names`` and
+    indicator, same constant errors, noise off (:func:`rinslib.studies.cross_validate`)."""
+    schemes = [configs[n].scheme for n in names]
+    xv = cross_validations(schemes, errors, hours=hours, imu_rate=imu_rate, turntable=turntable)
+    return pd.DataFrame({scheme_label(s): {k: f"{100 * v:.1g} %" for k, v in
+                                           zip(INDICATOR_NAMES, xv[s.name]["rel"])}
+                         for s in schemes}).T
 
 
 def scheme_statuses(configs: dict) -> str:
-    """The provenance status of every simulated scheme, as one line.
-
-    Parameters
-    ----------
-    configs : dict
-        ``{name: SimConfig}`` (each with a scheme).
-
-    Returns
-    -------
-    str
-        ``"Option 1 recovered, Option 2 reconstructed, ..."``.
-    """
+    """``"Option 1 recovered, Option 2 reconstructed, ..."`` for the simulated schemes."""
     return ", ".join(f"Option {c.scheme.option} {c.scheme.status}" for c in configs.values())
 
 
-def run_line(result: MonteCarloResult) -> str:
-    """The size of one Monte Carlo result.
-
-    Parameters
-    ----------
-    result : rinslib.montecarlo.MonteCarloResult
-
-    Returns
-    -------
-    str
-        ``"<scheme label>: <runs> runs x <hours> h x <rate> Hz = <n> samples"``.
-    """
+def run_line(result) -> str:
+    """``"<scheme label>: <runs> runs x <hours> h x <rate> Hz = <n> samples"``."""
     cfg = result.config
     return (f"{scheme_label(cfg.scheme)}: {result.runs} runs x {cfg.hours:g} h x "
             f"{cfg.imu_rate:g} Hz = {result.samples:.3g} samples")
 
 
 def samples_total_line(results: dict, per_option: bool = False) -> str:
-    """The number of IMU samples of several Monte Carlo results.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}``.
-    per_option : bool
-        ``False``: ``"total: <n> IMU samples"``; ``True``: ``"<n> IMU samples (<runs> runs x
-        <hours> h x <rate> Hz per option)"`` with the size of the first result.
-
-    Returns
-    -------
-    str
-    """
+    """The IMU samples of several results: the total, or with the size of the first result."""
     total = f"{sum(r.samples for r in results.values()):.3g} IMU samples"
     if not per_option:
         return f"total: {total}"
@@ -271,136 +137,39 @@ def samples_total_line(results: dict, per_option: bool = False) -> str:
 
 def indicator_table(results: dict, metric: str | None = None,
                     fmt: str = "{:.3g} ± {:.2g}") -> pd.DataFrame:
-    """The Table-6 analog: mean ± standard deviation over the runs of each indicator.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}``.
-    metric : str, optional
-        Per-run indicator (:data:`rinslib.montecarlo.METRICS`); default each result's own.
-    fmt : str
-        Format of one cell from (mean, std).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows: schemes (labelled with their status); columns: the seven indicators
-        (:data:`INDICATOR_LABELS`, display units m, m/s, arcsec).
-    """
-    rows = {}
-    for res in results.values():
-        s = res.summary(metric)
-        rows[scheme_label(res.config.scheme)] = {INDICATOR_LABELS[k]: fmt.format(v["mean"], v["std"])
-                                                 for k, v in s.items()}
-    return pd.DataFrame.from_dict(rows, orient="index")
-
-
-def paired_reduction(res_a: MonteCarloResult, res_b: MonteCarloResult, metric: str | None = None):
-    """Percentage reduction of the mean indicators of ``res_a`` relative to ``res_b``.
-
-    Parameters
-    ----------
-    res_a, res_b : rinslib.montecarlo.MonteCarloResult
-        Runs of two schemes with the same seed (common random numbers, so the runs pair).
-    metric : str, optional
-        Per-run indicator; default each result's own.
-
-    Returns
-    -------
-    reduction, standard_error : numpy.ndarray
-        ``100 (1 - mean_a / mean_b)`` per indicator (%, shape (7,)) and its paired standard
-        error (%, from the run-by-run differences; zeros for a single run).
-    """
-    ia, ib = res_a.indicators(metric), res_b.indicators(metric)
-    red = 100.0 * (1.0 - ia.mean(0) / ib.mean(0))
-    d = ia - ib
-    se = 100.0 * d.std(0, ddof=1) / math.sqrt(d.shape[0]) / ib.mean(0) if d.shape[0] > 1 \
-        else np.zeros(d.shape[1])
-    return red, se
+    """The Table-6 analog with schemes as rows: mean ± std over the runs per indicator."""
+    return pd.DataFrame.from_dict(
+        {scheme_label(r.config.scheme): {INDICATOR_LABELS[k]: fmt.format(v["mean"], v["std"])
+                                         for k, v in s.items()}
+         for r, s in zip(results.values(), run_summaries(results, metric))}, orient="index")
 
 
 def claim6_table(results: dict, metric: str | None = None) -> pd.DataFrame:
-    """Claim 6 (book/conventions.md, "Claims tested") checked on the simulation.
-
-    The 64-position scheme (option5) has the lowest value of every indicator; its position
-    and velocity errors are > 60 % below option1's; its longitude, east velocity and yaw
-    errors > 30 % below option2's and below option4's.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}`` holding at least option1, option2, option4 and option5.
-    metric : str, optional
-        Per-run indicator; default each result's own.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per sub-claim and indicator: ``sub-claim``, ``indicator``, ``reduction %``
-        and ``± s.e. %`` (:func:`paired_reduction`, NaN for the "lowest" rows),
-        ``threshold %``, ``value`` and ``verdict`` (``holds`` / ``does not hold``).
-    """
-    names = list(INDICATOR_NAMES)
-    o = {r.config.scheme.name: r for r in results.values()}
-    if not {"option1", "option2", "option4", "option5"} <= set(o):
-        raise ValueError("claim 6 needs option1, option2, option4 and option5")
+    """Claim 6 on the simulation (:func:`rinslib.studies.simulation.claim6`): one row per
+    sub-claim and indicator with the paired reduction (%) and its s.e., threshold and verdict."""
     rows = []
-    means = {n: o[n].indicators(metric).mean(0) for n in o}
-    for i, k in enumerate(names):
-        best = min(means, key=lambda n: means[n][i])
-        rows.append({"sub-claim": "option5 lowest of all options", "indicator": k,
-                     "reduction %": np.nan, "± s.e. %": np.nan, "threshold %": np.nan,
-                     "value": f"lowest: {best}",
-                     "verdict": "holds" if best == "option5" else "does not hold"})
-    checks = [("option1", ["lat_m", "lon_m", "ve_mps", "vn_mps"], 60.0),
-              ("option2", ["lon_m", "ve_mps", "yaw_arcsec"], 30.0),
-              ("option4", ["lon_m", "ve_mps", "yaw_arcsec"], 0.0)]
-    for ref, keys, thr in checks:
-        red, se = paired_reduction(o["option5"], o[ref], metric)
-        for k in keys:
-            i = names.index(k)
-            rows.append({"sub-claim": f"option5 > {thr:g} % below {ref}", "indicator": k,
-                         "reduction %": round(float(red[i]), 1), "± s.e. %": round(float(se[i]), 1),
-                         "threshold %": thr, "value": "",
-                         "verdict": "holds" if red[i] > thr else "does not hold"})
+    for r in claim6(results, metric):
+        verdict = "holds" if r["holds"] else "does not hold"
+        if "lowest" in r:
+            rows.append({"sub-claim": "option5 lowest of all options", "indicator": r["indicator"],
+                         "reduction %": np.nan, "± s.e. %": np.nan, "threshold %": np.nan,
+                         "value": f"lowest: {r['lowest']}", "verdict": verdict})
+        else:
+            rows.append({"sub-claim": f"option5 > {r['threshold']:g} % below {r['other']}",
+                         "indicator": r["indicator"], "reduction %": round(float(r["reduction"]), 1),
+                         "± s.e. %": round(float(r["se"]), 1), "threshold %": r["threshold"],
+                         "value": "", "verdict": verdict})
     return pd.DataFrame(rows)
 
 
 def claim6_display(claims: pd.DataFrame) -> pd.DataFrame:
-    """The claim-6 table for display: ``"—"`` where a sub-claim has no reduction.
-
-    Parameters
-    ----------
-    claims : pandas.DataFrame
-        A table of :func:`claim6_table`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        The same table as objects with the missing values shown as ``"—"``.
-    """
+    """A :func:`claim6_table` as objects, ``"—"`` where a sub-claim has no reduction."""
     return claims.astype(object).fillna("—")
 
 
 def claim6_verdict(claims: pd.DataFrame, statuses: str = "") -> tuple:
-    """Count of the claim-6 sub-checks that hold and the overall verdict.
-
-    Parameters
-    ----------
-    claims : pandas.DataFrame
-        A table of :func:`claim6_table`.
-    statuses : str
-        The schemes' provenance statuses, appended to the verdict line.
-
-    Returns
-    -------
-    n_hold : int
-        Sub-checks that hold.
-    lines : list of str
-        ``"claim 6 sub-checks that hold: n of N"`` and the overall verdict (``supported``
-        only if every sub-check holds) with ``statuses`` in brackets.
-    """
+    """``(n_hold, lines)``: the sub-checks of a :func:`claim6_table` that hold, and the lines
+    with that count and the overall verdict (``supported`` only if all hold) with ``statuses``."""
     n_hold = int((claims["verdict"] == "holds").sum())
     return n_hold, [f"claim 6 sub-checks that hold: {n_hold} of {len(claims)}",
                     "overall verdict in this simulation: "
@@ -408,26 +177,11 @@ def claim6_verdict(claims: pd.DataFrame, statuses: str = "") -> tuple:
                     + f" ({statuses})"]
 
 
-def breakdown_table(configs: dict, errors: SensorErrors, decimals: int = 1) -> pd.DataFrame:
-    """Maximum horizontal position error (m) with one group of constant errors at a time
-    (:func:`rinslib.studies.error_source_breakdown`, noise free), per scheme.
-
-    Parameters
-    ----------
-    configs : dict
-        ``{name: SimConfig}``.
-    errors : rinslib.sensors.SensorErrors
-        The error values of each group.
-    decimals : int
-        Rounding of the displayed values (m).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows: schemes; columns: the groups of :data:`rinslib.studies.ERROR_GROUPS`.
-    """
-    return pd.DataFrame({scheme_label(c.scheme): error_source_breakdown(c, errors)
-                         for c in configs.values()}).T.round(decimals)
+def breakdown_table(configs: dict, errors, decimals: int = 1) -> pd.DataFrame:
+    """Max horizontal position error (m) with one group of constant errors at a time, noise
+    free (:func:`rinslib.studies.error_source_breakdown`), schemes as rows."""
+    return pd.DataFrame({scheme_label(c.scheme): b for c, b in
+                         zip(configs.values(), breakdowns(configs, errors))}).T.round(decimals)
 
 
 def _num(x: float, n: int) -> str:
@@ -440,100 +194,36 @@ def _num(x: float, n: int) -> str:
 
 
 def table6_frame(results: dict, metric: str | None = None) -> pd.DataFrame:
-    """The Table-6 analog for display: indicators as rows, schemes as columns.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}``.
-    metric : str, optional
-        Per-run indicator (:data:`rinslib.montecarlo.METRICS`); default each result's own.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Index: the seven indicator labels (:data:`INDICATOR_LABELS`, m, m/s, arcsec);
-        columns: the schemes (labelled with their status); cells ``"mean ± std"`` over the
-        runs, the mean to 3 and the standard deviation to 2 significant digits.
-    """
-    cols = {}
-    for res in results.values():
-        s = res.summary(metric)
-        cols[scheme_label(res.config.scheme)] = {
-            INDICATOR_LABELS[k]: f"{_num(v['mean'], 3)} ± {_num(v['std'], 2)}"
-            for k, v in s.items()}
-    return pd.DataFrame(cols)
+    """The Table-6 analog with indicators as rows and schemes as columns: ``"mean ± std"``
+    over the runs, 3 and 2 significant digits."""
+    return pd.DataFrame({scheme_label(r.config.scheme): {
+        INDICATOR_LABELS[k]: f"{_num(v['mean'], 3)} ± {_num(v['std'], 2)}" for k, v in s.items()}
+        for r, s in zip(results.values(), run_summaries(results, metric))})
 
 
 def claim6_html(claims: pd.DataFrame):
-    """The claim-6 table for the book: no 0-based index, ``"—"`` where there is no value.
-
-    Parameters
-    ----------
-    claims : pandas.DataFrame
-        A table of :func:`claim6_table`.
-
-    Returns
-    -------
-    IPython.display.HTML
-        :func:`claim6_display` rendered by :func:`~rinslib.report.plotting.book_table`
-        without the index.
-    """
+    """A :func:`claim6_table` for the book: no index, ``"—"`` where there is no value."""
     shown = claim6_display(claims)
     shown["threshold %"] = [t if t == "—" else f"{t:g}" for t in shown["threshold %"]]
     return book_table(shown, index=False, left=("sub-claim", "indicator", "value", "verdict"),
                       digits=None)
 
 
-SHORT_LABELS = INDICATOR_SHORT_LABELS
-"""Indicator name -> short label with its display unit (figure axes; owned by
-:mod:`rinslib.report.plotting`)."""
-
-
 def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "minmax",
                       figsize=None):
-    """Figure 13 analog as small multiples: one row per indicator, one column per scheme.
-
-    Each panel shows one scheme's mean error over the runs (line, the scheme's colour) and
-    the run-to-run spread (band); the panels of a row share the y scale, so the schemes are
-    compared by reading along a row, and schemes whose curves nearly coincide (in this
-    simulation Options 1, 2 and 4) stay distinguishable.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}`` (the columns, in this order).
-    indicators : sequence of str
-        The indicator names of the rows (:data:`rinslib.units.INDICATOR_NAMES`).
-    band : str
-        Run-to-run spread shaded around the mean: ``"minmax"`` (envelope of the runs) or
-        ``"std"`` (±1 standard deviation).
-    figsize : tuple, optional
-        Figure size (inches); default 7 in wide, 1.45 in per row.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        ``len(indicators) x len(results)`` panels against time (h), display units (m, m/s,
-        arcsec); column titles name the option and its status, row labels the indicator.
-    """
+    """Figure 13 analog as small multiples: one row per indicator, one column per scheme, the
+    mean error over the runs and its run-to-run spread (``band``: ``"minmax"`` or ``"std"``)
+    against time (h); the rows share the y scale."""
     import matplotlib.pyplot as plt
 
-    factors = indicator_factors()
     rows = [INDICATOR_NAMES.index(k) for k in indicators]
     ncol = len(results)
     if figsize is None:
         figsize = (7.0, 0.9 + 1.45 * len(rows))
     fig, axes = plt.subplots(len(rows), ncol, figsize=figsize, sharex=True, sharey="row",
                              squeeze=False)
-    for c, res in enumerate(results.values()):
-        x = res.outputs * factors
-        t = res.times / 3600.0
-        mean = x.mean(axis=0)
-        if band == "std":
-            lo, hi = mean - x.std(axis=0), mean + x.std(axis=0)
-        else:
-            lo, hi = x.min(axis=0), x.max(axis=0)
+    for c, (res, b) in enumerate(zip(results.values(), error_bands(results, band))):
+        t, mean, lo, hi = b["t"], b["mean"], b["lo"], b["hi"]
         color = scheme_color(res.config.scheme)
         scheme = res.config.scheme
         axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}", fontsize=9)
@@ -543,7 +233,7 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
             ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.25, lw=0)
             ax.axhline(0.0, color="0.5", lw=0.5)
             if c == 0:
-                ax.set_ylabel(SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
+                ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
             ax.tick_params(labelsize=9)
     t_end = float(t[-1])
     for ax in axes[-1]:
@@ -557,15 +247,8 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
 
 
 def log_axis_labels(ax, decades: float = 1.5) -> None:
-    """Plain-number labels on the log axes of ``ax`` (``2000``, not ``2 x 10^3``).
-
-    Parameters
-    ----------
-    ax : matplotlib.axes.Axes
-        Axes with final limits.
-    decades : float
-        An axis spanning fewer decades also labels the minor ticks at 2 and 5.
-    """
+    """Plain-number labels on the log axes of ``ax`` (``2000``, not ``2 x 10^3``), with the
+    minor ticks at 2 and 5 labelled too on an axis spanning fewer than ``decades``."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
     plain = FuncFormatter(lambda v, _: f"{v:g}")
@@ -585,42 +268,22 @@ _MARKERS = ("o", "s", "^", "D", "v", "P", "X")
 
 def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = "option1",
                            figsize=(7.0, 3.4)):
-    """Summary of the Table-6 analog: each scheme's mean indicator relative to a reference.
-
-    Parameters
-    ----------
-    results : dict
-        ``{name: MonteCarloResult}`` including ``ref``.
-    metric : str, optional
-        Per-run indicator; default each result's own.
-    ref : str
-        The reference scheme (ratio 1).
-    figsize : tuple
-        Figure size (inches).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        One panel: for each of the seven indicators (x) the ratio of each scheme's mean over
-        the runs to the reference's (y), with ±1 standard deviation of the runs scaled the same
-        way; one colour and marker per scheme, side by side within an indicator; shared legend
-        below the panel.
-    """
+    """Each scheme's mean indicator over the runs relative to the reference ``ref``, with ±1
+    std scaled the same way, one marker per scheme side by side within an indicator."""
     import matplotlib.pyplot as plt
 
-    base = results[ref].indicators(metric).mean(axis=0)
     n = len(results)
     fig, ax = plt.subplots(figsize=figsize)
     xs = np.arange(len(INDICATOR_NAMES))
-    for j, res in enumerate(results.values()):
-        ind = res.indicators(metric)
+    for j, (res, (mean, std)) in enumerate(zip(results.values(),
+                                               indicator_ratios(results, metric, ref))):
         off = (j - (n - 1) / 2) * 0.13
-        ax.errorbar(xs + off, ind.mean(axis=0) / base, yerr=ind.std(axis=0, ddof=1) / base
-                    if ind.shape[0] > 1 else None, fmt=_MARKERS[j % len(_MARKERS)], ms=5,
+        ax.errorbar(xs + off, mean, yerr=std, fmt=_MARKERS[j % len(_MARKERS)], ms=5,
                     color=scheme_color(res.config.scheme), capsize=2, lw=1,
                     label=scheme_label(res.config.scheme))
     ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xticks(xs, [SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES], fontsize=9)
+    ax.set_xticks(xs, [INDICATOR_SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES],
+                  fontsize=9)
     ax.set_ylabel(f"mean / mean of {scheme_label(results[ref].config.scheme, short=True)}")
     ax.set_ylim(bottom=0)
     ax.grid(axis="x", visible=False)

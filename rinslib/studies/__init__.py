@@ -27,6 +27,7 @@ from .budget import budgets
 from .budget import cycle_residuals
 from .budget import error_source_breakdown
 from .crosscheck import cross_validate
+from .crosscheck import cross_validations
 from .crosscheck import indicator_estimates
 from .linear import analyse
 from .linear import linear_table6
@@ -42,6 +43,7 @@ __all__ = [
     "analyse",
     "budgets",
     "cross_validate",
+    "cross_validations",
     "cycle_residuals",
     "equal_cycle_turntable",
     "error_source_breakdown",

@@ -71,7 +71,23 @@ def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float 
 
 def cross_validations(schemes, errors, model: ErrorModel | None = None, hours: float = 24.0,
                       imu_rate: float = 100.0, turntable: Turntable | None = None) -> dict:
-    """``{scheme name: cross_validate(...)}`` for several schemes (:func:`cross_validate`)."""
+    """:func:`cross_validate` of several schemes.
+
+    Parameters
+    ----------
+    schemes : sequence of rinslib.schemes.Scheme
+    errors : rinslib.sensors.SensorErrors
+        The constant errors (noise off).
+    model : rinslib.errormodel.ErrorModel, optional
+    hours, imu_rate : float
+        Duration (h) and IMU rate (Hz) of the nonlinear runs.
+    turntable : rinslib.turntable.Turntable, optional
+
+    Returns
+    -------
+    dict
+        ``{scheme name: cross-validation dict}`` (SI curves, relative differences).
+    """
     return {s.name: cross_validate(s, errors, hours=hours, imu_rate=imu_rate, model=model,
                                    turntable=turntable) for s in schemes}
 
@@ -101,18 +117,19 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
     Returns
     -------
     dict
-        ``{scheme name: {"linear", "nonlinear": (mean, standard error)}}``, arrays (7,) in
+        ``estimates``: ``{scheme name: {"linear", "nonlinear": (mean, standard error)}}``, (7,) in
         the display units of the Monte Carlo indicators (m, m/s, arcsec,
         :func:`rinslib.mcresult.compute_metrics`); ``zmax`` (schemes, 7) the |nonlinear -
         linear| difference in combined standard errors, its ``median`` and ``largest``,
-        and the ``worst_indicator`` (name) and ``worst_scheme`` (index) of the largest.
+        the ``worst_indicator`` (name) and ``worst_scheme`` (index) of the largest, and the
+        ``linear_runs`` and ``mc_runs``.
     """
     from ..montecarlo import SimConfig, run_monte_carlo
 
     sc = indicator_factors()
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
-    out, zmax = {}, []
+    est, zmax = {}, []
     for s in schemes:
         r = stats[s.name, "a"]["responses"]
         lin = sampled_indicators(r, p, arw, vrw, "a", runs=linear_runs, seed=linear_seed)
@@ -122,9 +139,10 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
         nl_mean, nl_se = ind.mean(axis=0), ind.std(axis=0, ddof=1) / math.sqrt(mc_runs)
         li_mean, li_se = lin["max_mean"] * sc, lin["max_std"] * sc / math.sqrt(linear_runs)
         zmax.append(np.abs(nl_mean - li_mean) / np.hypot(nl_se, li_se))
-        out[s.name] = {"linear": (li_mean, li_se), "nonlinear": (nl_mean, nl_se)}
+        est[s.name] = {"linear": (li_mean, li_se), "nonlinear": (nl_mean, nl_se)}
     zmax = np.array(zmax)
-    out.update(zmax=zmax, median=float(np.median(zmax)), largest=float(zmax.max()),
-               worst_indicator=INDICATOR_NAMES[int(np.argmax(zmax.max(axis=0)))],
-               worst_scheme=int(np.argmax(zmax.max(axis=1))))
-    return out
+    return {"estimates": est, "zmax": zmax, "median": float(np.median(zmax)),
+            "largest": float(zmax.max()),
+            "worst_indicator": INDICATOR_NAMES[int(np.argmax(zmax.max(axis=0)))],
+            "worst_scheme": int(np.argmax(zmax.max(axis=1))), "linear_runs": linear_runs,
+            "mc_runs": mc_runs}
