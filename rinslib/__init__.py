@@ -37,7 +37,8 @@ strapdown    strapdown navigation (public wrapper of the private numba kernel ``
 montecarlo   Monte Carlo runner (cases a / b, any Executor), metrics max / rms / final
 errormodel   linear static-base error model (package: system, propagation): exact unit
              responses, Monte Carlo moments, budget
-studies      analyses built on the models: sweeps, rankings, cross-validation
+studies      the studies layer (package), one module per study: linear statistics, sweeps
+             and rankings, cross-checks, budgets, the chapters' numbers
 evaluate     ``evaluate(scheme, ...)``: one result object per scheme
 design       constrained exhaustive search over rotation schemes (package: movetable,
              constraints, blocks, search, objectives, reconstruct); reconstructions

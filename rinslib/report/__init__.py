@@ -1,8 +1,9 @@
-"""Presentation for the book and the reports: tables, claim checks, studies and figures.
+"""Presentation for the book and the reports: tables, claim checks and figures.
 
-Everything here is built on the models of :mod:`rinslib` and holds no physics of its own;
-pandas and matplotlib are imported here, never by the models. The notebooks of the book
-call these functions and hold no logic of their own. One module per chapter:
+Everything here turns the results of the studies (:mod:`rinslib.studies`) into frames, words
+and figures and computes nothing of its own (``tests/test_architecture.py`` checks what it
+imports); pandas and matplotlib are imported here, never by the models. The notebooks of the
+book call these functions and hold no logic of their own. One module per chapter:
 
 plotting     the shared figure style, scheme labels and colours, ``book_table`` (the one
              HTML table renderer of the book)
@@ -11,7 +12,7 @@ residuals    chapter 2: attitude residual tables and figures, claim 4
 velocity     chapter 3: velocity error tables and figures, claim 5
 simulation   chapter 4: Monte Carlo assumptions, Table 6 and Figure 13 analogs, claim 6
 budget       chapter 5: the linear model's budgets, sensitivities and verdicts
-design       chapter 6: the scheme-search studies and their tables
+design       chapter 6: the tables of the scheme-search studies
 families     chapter 6: the reconstruction families, the axis-assignment and period evidence
 experiment   chapter 7: the emulated laboratory experiment, the one-run-per-scheme rankings,
              claim 7

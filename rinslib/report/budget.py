@@ -37,7 +37,7 @@ def sig(x, n: int = 3) -> float:
 
 
 def sig_text(x, n: int = 3) -> str:
-    """``x`` as text to ``n`` significant digits without an exponent below 1e5 (``"—"`` if not finite)."""
+    """``x`` as text to ``n`` significant digits, no exponent below 1e5 (``"—"`` if not finite)."""
     if not np.isfinite(x):
         return "—"
     if x == 0 or abs(x) >= 1e5:
@@ -73,12 +73,13 @@ def linear_table6_frame(schemes, stats: dict) -> pd.DataFrame:
     the run of the exact RMS per (scheme, case), display units, 3 significant digits."""
     sc = indicator_factors()
     return pd.DataFrame([{"scheme": scheme_label(s, short=True), "case": case,
-                          **{k: sig(v) for k, v in zip(_IND, stats[s.name, case]["expected"]["max_rms"] * sc)}}
+                          **dict(zip(_IND, map(sig, stats[s.name, case]["expected"]["max_rms"] * sc)))}
                          for s in schemes for case in ("a", "b")]).set_index(["scheme", "case"])
 
 
 def estimates_summary(schemes, est: dict) -> str:
-    """The line comparing the linear and nonlinear runs of :func:`rinslib.studies.indicator_estimates`."""
+    """The line comparing the linear and nonlinear runs of :func:`rinslib.studies.
+    indicator_estimates`."""
     return (f"linear vs nonlinear runs: median |difference| {est['median']:.1f} standard "
             f"errors, largest {est['largest']:.1f} ({est['worst_indicator']}, "
             f"{scheme_label(schemes[est['worst_scheme']], short=True)})")
@@ -92,7 +93,7 @@ def estimates_table(schemes, stats: dict, est: dict) -> pd.DataFrame:
     for s in schemes:
         lab = scheme_label(s, short=True)
         rows.append({"scheme": lab, "estimate": "exact max_t RMS",
-                     **{k: sig(v) for k, v in zip(_IND, stats[s.name, "a"]["expected"]["max_rms"] * sc)}})
+                     **dict(zip(_IND, map(sig, stats[s.name, "a"]["expected"]["max_rms"] * sc)))})
         for name, runs in (("linear", est["linear_runs"]), ("nonlinear", est["mc_runs"])):
             m, e = est["estimates"][s.name][name]
             rows.append({"scheme": lab, "estimate": f"{name}, {runs} runs",

@@ -65,7 +65,7 @@ def period_table(rows: list[dict]) -> pd.DataFrame:
 
 
 def decision_table() -> pd.DataFrame:
-    """The adopted reading and axis assignment per option, with the reason (reconstruction decisions)."""
+    """The adopted reading and axis assignment per option with the reason (reconstruction decisions)."""
     return pd.DataFrame([{"option": d["option"], "adopted reading": d["adopted"] or "-",
                           "inner axis": d["inner_axis"], "reason": d["reason"]}
                          for d in reconstruction_decisions()])

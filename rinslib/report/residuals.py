@@ -11,12 +11,12 @@ import pandas as pd
 
 from ..studies.residuals import (claim4, component_maxima, drift_matrix_entries, horizon_curves,
                                  increment_expressions, profile_effect_percent, profile_effects,
-                                 reading_maxima, residual_metrics)
+                                 reading_maxima, residual_metrics, swept_angles)
 from ..units import DPS, DPS2
 from .plotting import BOOK_FIG_WIDTH, clip_noise, scheme_color, scheme_label
 from .schemes import catalogue_schemes
 
-__all__ = ["PROFILE_ACCELS_DPS2", "residual_table", "component_table",
+__all__ = ["PROFILE_ACCELS_DPS2", "swept_angle_lines", "residual_table", "component_table",
            "readings_closed_form_table", "profile_effect_table", "claim4_table",
            "EQUATION_WIDTH", "split_equation", "increment_equations", "drift_matrix_equations",
            "residual_grid_figure", "profile_effect_figure"]
@@ -27,6 +27,13 @@ PROFILE_ACCELS_DPS2 = (1, 2, 5, 10, 20, 50, 100)
 
 def _pi3(v, digits=3):
     return " / ".join(f"{abs(x) / math.pi:.{digits}f}π" if abs(x) > 5e-13 else "0" for x in v)
+
+
+def swept_angle_lines(schemes=None) -> str:
+    """One line per scheme: its label, positions and the angle its cycle sweeps (deg)."""
+    schemes = catalogue_schemes(schemes)
+    return "\n".join(f"{scheme_label(s)}: {s.positions} positions, {math.degrees(a):.0f} deg/cycle"
+                     for s, a in zip(schemes, swept_angles(schemes)))
 
 
 def residual_table(error: str, schemes=None, dwell=0.0, combine: str = "sum") -> pd.DataFrame:

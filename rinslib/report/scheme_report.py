@@ -52,22 +52,7 @@ footer{margin-top:3em;font-size:.85em;color:#555;border-top:1px solid #ddd;paddi
 
 
 def figure_img(fig, alt: str, caption: str | None = None) -> str:
-    """A matplotlib figure as an embedded PNG ``<figure>`` (base64), the figure closed.
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure.
-    alt : str
-        Alternative text (what the figure shows).
-    caption : str, optional
-        Caption below the image.
-
-    Returns
-    -------
-    str
-        ``<figure><img src="data:image/png;base64,..." alt="..."> ...</figure>``.
-    """
+    """A figure as an embedded base64 PNG ``<figure>`` with ``alt`` text and caption (figure closed)."""
     import matplotlib.pyplot as plt
 
     buf = io.BytesIO()
@@ -147,21 +132,8 @@ PRESET_TEXTS = {
 
 
 def sensor_errors_source(errors) -> str:
-    """Where the report's sensor errors come from, as HTML: the matching preset, or the user.
-
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors
-        The evaluated sensor errors (SI).
-
-    Returns
-    -------
-    str
-        ``"the <code>NAME</code> preset: ..."`` for the first preset of
-        :data:`rinslib.sensors.PRESETS` equal to ``errors`` (``--preset NAME`` or ``--imu
-        NAME``), described by :data:`PRESET_TEXTS`; else ``"given by the user
-        (<code>--imu</code>)"``.
-    """
+    """Where the report's sensor errors come from, as HTML: the first preset of
+    :data:`rinslib.sensors.PRESETS` equal to ``errors`` (:data:`PRESET_TEXTS`), else the user."""
     given = errors.to_dict()
     for name in PRESETS:
         if SensorErrors.from_preset(name).to_dict() == given:
@@ -199,26 +171,10 @@ those of the reconstructed sequences, not of the paper's.</p>
 
 def scheme_report_html(evaluation, options=None, budget: dict | None = None,
                        title: str | None = None) -> str:
-    """The self-contained offline HTML report of one evaluated scheme.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The evaluated scheme (:func:`rinslib.evaluate`).
-    options : list of rinslib.evaluate.Evaluation, optional
-        The catalogue's Options 1-5 in the same settings (default computed here with
-        :func:`rinslib.studies.catalogue.option_evaluations`; about a second per scheme at 24 h).
-    budget : dict, optional
-        The scheme's error budget (default :func:`rinslib.studies.budget.scheme_budget`).
-    title : str, optional
-        Page title (default ``"Rotation scheme report: <label>"``).
-
-    Returns
-    -------
-    str
-        One HTML document: inline CSS, figures as base64 PNG, no script and no external
-        resource.
-    """
+    """The self-contained offline HTML page of one :func:`rinslib.evaluate` result: inline CSS,
+    figures as base64 PNG, no script and no external resource. ``options`` (the paper's options
+    in the same settings) and ``budget`` default to their studies (:func:`rinslib.studies.
+    catalogue.option_evaluations`, :func:`rinslib.studies.budget.scheme_budget`)."""
     use_book_style()
     s = evaluation.scheme
     label = scheme_label(s)

@@ -23,7 +23,7 @@ __all__ = ["catalogue_schemes", "sequence_table", "catalogue_table", "readings_c
 
 
 def catalogue_schemes(schemes=None) -> list[Scheme]:
-    """The schemes a table shows: names, files or sequences resolved, default the paper's five options."""
+    """The schemes a table shows, names, files or sequences resolved (default the paper's options)."""
     return paper_options() if schemes is None else [resolve_scheme(s) for s in schemes]
 
 

@@ -45,7 +45,8 @@ def _signed_axis(row) -> str:
 
 def sequence_orientations(scheme: Scheme) -> dict:
     """After every move of the catalogued cycle: the listed running sums ``cum`` (N, 2) (z, inner)
-    and the gimbal angles ``alpha``, ``beta`` (N,) in rad, the IMU axes pointing ``up`` and ``north``."""
+    and the gimbal angles ``alpha``, ``beta`` (N,) in rad, and the IMU axes pointing ``up`` and
+    ``north``."""
     path = _require_scheme(scheme).catalogued_path()
     C = path.stop_dcm()
     return {"cum": scheme.listed_cumulative()[1:], "alpha": path.alpha[1:], "beta": path.beta[1:],

@@ -103,5 +103,5 @@ def linear_indicators(schemes, errors: SensorErrors | None = None, case: str = "
 
 
 def error_model_summary(model: ErrorModel) -> dict:
-    """The system matrix ``F`` (SI), its state names, the mode periods (s) and the site latitude (rad)."""
+    """The system matrix ``F`` (SI), its ``states``, the mode ``periods`` (s), the site ``lat`` (rad)."""
     return {"F": model.F, "states": list(STATES), "periods": model.periods(), "lat": model.site.lat}

@@ -18,14 +18,19 @@ from ..turntable import Turntable
 from ._checks import _require_scheme
 from .catalogue import schemes_by_option
 
-__all__ = ["common_horizon", "residual_metrics", "component_maxima", "reading_maxima",
+__all__ = ["swept_angles", "common_horizon", "residual_metrics", "component_maxima", "reading_maxima",
            "profile_effect_percent", "profile_effects", "claim4", "horizon_curves",
            "increment_expressions", "drift_matrix_entries"]
 
 
+def swept_angles(schemes) -> list[float]:
+    """The angle each scheme's cycle sweeps (rad, :func:`rinslib.modulation.rotation_angle`)."""
+    return [rotation_angle(s) for s in schemes]
+
+
 def common_horizon(schemes) -> float:
     """The longest cycle among ``schemes`` (rad of swept angle), the horizon of areas and curves."""
-    return max(rotation_angle(s) for s in schemes)
+    return max(swept_angles(schemes))
 
 
 def residual_metrics(schemes, error: str, dwell=0.0, combine: str = "sum") -> dict:
@@ -69,7 +74,7 @@ def reading_maxima(sequences=None) -> list[dict]:
 
 
 def profile_effect_percent(scheme: Scheme, accels, rate: float, dwell=0.0) -> np.ndarray:
-    """``100 max |phi_trapezoid - phi_constant| / max |phi_constant|`` per acceleration (rad/s^2), unit drift."""
+    """``100 max |phi_trapezoid - phi_constant| / max |phi_constant|`` (unit drift) per acceleration."""
     d, ref = profile_effect(_require_scheme(scheme), accels, rate, dwell)
     return 100 * d / ref
 
@@ -110,8 +115,9 @@ def claim4(schemes, dwell=0.0, tol: float = 1e-9) -> dict:
         rec = {k: {o: met[o][err][k] for o in opts} for k in ("max", "mean", "area")}
         mx = rec["max"]
         rec["equal_32_64"] = bool(np.allclose(mx[4], mx[5], rtol=1e-9, atol=tol))
-        rec["vs"] = {ref: _word([bool(mx[o][k] < mx[ref][k] - tol) for o in (4, 5) for k in (1, 2)],
-                                [bool(abs(mx[o][k] - mx[ref][k]) <= tol) for o in (4, 5) for k in (1, 2)])
+        yz = [(o, k) for o in (4, 5) for k in (1, 2)]
+        rec["vs"] = {ref: _word([bool(mx[o][k] < mx[ref][k] - tol) for o, k in yz],
+                                [bool(abs(mx[o][k] - mx[ref][k]) <= tol) for o, k in yz])
                      for ref in (2, 1)}
         rec["smallest"], rec["option5"] = {}, {}
         for key in ("mean", "area"):
@@ -128,13 +134,14 @@ def claim4(schemes, dwell=0.0, tol: float = 1e-9) -> dict:
 
 
 def horizon_curves(schemes, error: str) -> list:
-    """``(x, phi)`` of each scheme over the common horizon (:func:`rinslib.modulation.residual_over_horizon`)."""
+    """``(x, phi)`` of each scheme over the common horizon (:func:`rinslib.modulation.
+    residual_over_horizon`)."""
     h = common_horizon(schemes)
     return [residual_over_horizon(s, error, h) for s in schemes]
 
 
 def increment_expressions(kind: str, error: str) -> list:
-    """The sympy attitude increment (x, y, z) of one move of the ``kind`` gimbal for a unit ``error``."""
+    """The sympy attitude increment (x, y, z) of one move of the ``kind`` gimbal, unit ``error``."""
     v = unit_increment(kind, error)
     return [v[k] for k in range(3)]
 

@@ -3,8 +3,8 @@ simulation (:mod:`rinslib.montecarlo`): the simulator's own error, run summaries
 reductions and claim 6, the error curves' bands and the breakdown by error source.
 
 Configurations are ``{name: SimConfig}``, results ``{name: MonteCarloResult}``. Per-run
-indicators and curves are in the display units of the Monte Carlo indicators (m, m/s, arcsec,
-:func:`rinslib.mcresult.compute_metrics`); the perfect-IMU errors are SI.
+indicators, curves and the perfect-IMU errors are in the display units of the Monte Carlo
+indicators (m, m/s, arcsec, :func:`rinslib.mcresult.compute_metrics`).
 """
 from __future__ import annotations
 
@@ -124,5 +124,5 @@ def indicator_ratios(results: dict, metric: str | None = None, ref: str = "optio
 
 
 def breakdowns(configs: dict, errors: SensorErrors) -> list[dict]:
-    """:func:`rinslib.studies.error_source_breakdown` (max horizontal error, m) of each configuration."""
+    """:func:`rinslib.studies.error_source_breakdown` (max horizontal error, m) per configuration."""
     return [error_source_breakdown(c, errors) for c in configs.values()]

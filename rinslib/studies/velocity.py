@@ -60,6 +60,7 @@ def claim5(schemes, dwell=0.0) -> dict:
 
 
 def velocity_horizon_curves(schemes, source: str = "all") -> list:
-    """``(x, dv)`` of each scheme over the common horizon (:func:`rinslib.velocity.velocity_over_horizon`)."""
+    """``(x, dv)`` of each scheme over the common horizon (:func:`rinslib.velocity.
+    velocity_over_horizon`)."""
     h = common_horizon(schemes)
     return [velocity_over_horizon(s, source, h) for s in schemes]
