@@ -43,11 +43,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .attitude import Attitude
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
 from .sensors import SensorErrors
-from .rotations import rot_x, rot_y, rot_z
 from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_to_quat,
                         ensure_compiled, lane_parameters, navigate, run_errors,
                         turn_on_generator)
@@ -294,8 +294,7 @@ class SimConfig:
         traj = self.trajectory()
         cpn = np.eye(3) if traj is None else traj.dcm(np.zeros(1))[0]
         if self.initial_attitude_error is not None:
-            roll, pitch, yaw = self.initial_attitude_error
-            cpn = rot_z(yaw) @ rot_x(pitch) @ rot_y(roll) @ cpn
+            cpn = Attitude.from_euler(self.initial_attitude_error).dcm @ cpn
         return dcm_to_quat(cpn)
 
     def initial_velocity(self) -> np.ndarray:
@@ -472,8 +471,8 @@ def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0, force: bool = Fals
     Parameters
     ----------
     cfg : SimConfig
-    errors : rinslib.sensors.SensorErrors or dict
-        The sensor errors (a dict in the JSON format is accepted).
+    errors : rinslib.sensors.SensorErrors
+        The sensor errors (SI).
     key : int
         Noise key (uint64).
     force : bool
@@ -484,7 +483,7 @@ def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0, force: bool = Fals
     numpy.ndarray
         (n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad).
     """
-    return simulate_batch(cfg, [SensorErrors.from_json(errors)], [key], force)[0]
+    return simulate_batch(cfg, [SensorErrors.coerce(errors)], [key], force)[0]
 
 
 def _task(cfg: SimConfig, errors_list, keys):
@@ -551,9 +550,10 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     case = case_name(case)
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
-    errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.from_json(errors)
+    errors = (SensorErrors.from_preset("default") if errors is None
+              else SensorErrors.coerce(errors))
     if sigma is not None:
-        sigma = SensorErrors.from_json(sigma)
+        sigma = SensorErrors.coerce(sigma)
     if runs_per_task is not None:
         positive_integer(runs_per_task, "runs_per_task")
     check_budget(estimate_monte_carlo(cfg, runs, getattr(executor, "_max_workers", None)),

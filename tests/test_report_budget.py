@@ -127,7 +127,7 @@ def test_sweep_figures_and_small_multiples(stats, model):
     schemes = [O1, O2, O5]
     sens = S.timing_sweeps(schemes, DEFAULT, model, dwells=[10.0, 300.0], cycles=[1500.0, 6000.0],
                            rates=np.radians([5.0, 20.0]), hours=1.0)
-    assert B.sweep_summary(sens, schemes, hours=1.0) == \
+    assert B.sweep_size_line(sens, schemes, hours=1.0) == \
         "sweeps done: {'dwell': 2, 'cycle': 2, 'rate': 2} settings x 3 schemes, 1 h each"
     for mode in ("dwell", "cycle", "rate"):
         fig = B.sens_figure(sens, schemes, mode, "x", "log", "t")

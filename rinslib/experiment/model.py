@@ -39,12 +39,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..alignment import AlignmentMap
+from ..alignment import AlignmentMap, AlignmentTuning
 from ..alignment import alignment_map as _alignment_map
 from ..errormodel import (ErrorModel, Responses, encoder_indicators, markov_terms, noise_levels,
                           parameter_vector, repeat_sigma, statistics)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..validation import positive_number
 
@@ -162,8 +163,9 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     rinslib.alignment.AlignmentMap
     """
     model = model or ErrorModel()
-    return _alignment_map(scheme, _errors(errors), minutes, turntable, model.site,
-                          model.earth)
+    spec = _errors(errors)
+    return _alignment_map(scheme, spec, minutes, turntable, model.site, model.earth,
+                          AlignmentTuning.from_datasheet(spec, model.earth))
 
 
 @dataclass(frozen=True)
@@ -218,7 +220,7 @@ def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
     e = _errors(errors)
     arw, vrw = noise_levels(e)
     s = repeat_sigma(e) if spread is None else np.asarray(spread, dtype=float)
-    if s.shape != (24,) or not np.all(np.isfinite(s)) or np.any(s < 0):
+    if s.shape != (N_TERMS,) or not np.all(np.isfinite(s)) or np.any(s < 0):
         raise ValueError("the turn-on spread must be 24 finite values >= 0")
     align = None if align_minutes is None else alignment_map(scheme, e, align_minutes,
                                                               turntable, model)
@@ -298,7 +300,7 @@ def run_statistics(resp: Responses, rm: RunModel) -> dict:
     dict
         ``times`` (T,) s, ``mean``, ``var`` (T, 7) SI (m, m/s, rad and squares).
     """
-    st = statistics(resp, np.zeros(24), rm.arw, rm.vrw)      # the white-noise variance
+    st = statistics(resp, np.zeros(N_TERMS), rm.arw, rm.vrw)      # the white-noise variance
     Z = resp.Y
     var = st.var
     if rm.alignment is not None:

@@ -41,6 +41,7 @@ from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors
 from ..turntable import Turntable
 from ..units import ARCSEC
+from ..threads import one_blas_thread
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
 from .model import check_alignment, initial_response
 
@@ -186,6 +187,7 @@ def estimate_experiment(cfg: SimConfig, runs: int, align_minutes: float,
             "seconds": runs * (nav["seconds"] * 2 + al["seconds"]) / cores}
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _one_run(cfg: SimConfig, errors: SensorErrors, key, minutes: float,
              tuning: AlignmentTuning):
     """Align, then navigate from the aligned attitude (one worker task)."""
@@ -200,6 +202,7 @@ def _one_run(cfg: SimConfig, errors: SensorErrors, key, minutes: float,
     return al, e, out
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
                    hours: float = 24.0, runs: int = 1, seed: int = 0,
                    turntable: Turntable | None = None, site: Site | None = None,
@@ -259,7 +262,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     check_budget(estimate_experiment(cfg, runs, minutes, getattr(executor, "_max_workers", None)),
                  f"the experiment ({runs} run(s) of {minutes:g} min + {hours:g} h)",
                  "the runs, hours or IMU rate", force)
-    tuning = AlignmentTuning.from_errors(spec, cfg.earth)
+    tuning = AlignmentTuning.from_datasheet(spec, cfg.earth)  # the IMU class's specification
     keys, _ = run_keys(seed, runs)
     own = executor is None
     if own:

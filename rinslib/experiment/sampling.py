@@ -53,10 +53,13 @@ import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
 from ..gaussian import covariance_factor
-from ..errormodel import (BIAS_PARAMS, ErrorModel, Responses, encoder_indicators,
-                          input_noise_covariance, unit_responses, van_loan)
+from ..errormodel import (ErrorModel, Responses, encoder_indicators, input_noise_covariance,
+                          unit_responses, van_loan)
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
+from ..terms import BIAS_PARAMS, N_TERMS, draw_terms
+from ..threads import one_blas_thread
+from ..ties import tied
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 from ..validation import check_budget, nonnegative_integer, positive_integer, positive_number
@@ -146,7 +149,7 @@ class Sampler:
         """
         rm = self.rm
         rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=tuple(run_id) + (0,)))
-        delta = rng.standard_normal(24) * rm.spread
+        delta = draw_terms(rng, rm.spread)
         g0 = rng.standard_normal(6) * rm.gm.sigma
         e = rng.standard_normal(3) @ self.LaT if rm.alignment is not None else np.zeros(3)
         key = np.random.SeedSequence(seed, spawn_key=tuple(run_id) + (1,)).generate_state(
@@ -176,7 +179,7 @@ class Sampler:
         rm = self.rm
         n = len(run_ids)
         keys = np.empty(n, dtype=np.uint64)
-        delta, g0, s0 = np.zeros((n, 24)), np.zeros((n, 6)), np.zeros((n, 7))
+        delta, g0, s0 = np.zeros((n, N_TERMS)), np.zeros((n, 6)), np.zeros((n, 7))
         for i, rid in enumerate(run_ids):
             keys[i], delta[i], g0[i], s0[i, 4:7] = self.draws(seed, rid)
         if rm.alignment is not None:
@@ -206,7 +209,7 @@ def rank_maxima(maxima: np.ndarray) -> dict:
         :data:`CLAIM_INDICATORS`; ``all7`` (5,): lowest in all seven; ``experiments``.
     """
     m = np.asarray(maxima, dtype=float)
-    low = m == m.min(axis=1, keepdims=True)                             # (E, 5, 7)
+    low = tied(m, m.min(axis=1, keepdims=True))                         # (E, 5, 7)
     credit = low / low.sum(axis=1, keepdims=True)
     cols = [INDICATOR_NAMES.index(c) for c in CLAIM_INDICATORS]
     joint = low[:, :, cols].all(axis=2) / np.maximum(1, low[:, :, cols].all(axis=2).sum(
@@ -336,10 +339,11 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: float = 2
     runs = 5.0 * experiments * variants
     steps = hours * 3600.0 / dt + 1
     cores = min(int(workers or os.cpu_count() or 1), os.cpu_count() or 1)
-    return {"bytes": runs * 7 * 8 * 2 + 6 * steps * 7 * 40 * 24,
+    return {"bytes": runs * 7 * 8 * 2 + 6 * steps * 7 * 40 * N_TERMS,
             "seconds": runs * steps / (STEPS_PER_S * cores), "runs": int(runs)}
 
 
+@one_blas_thread  # the same bits in any executor (rinslib.threads)
 def _task(sampler: Sampler, seed: int, first: int, slot: int, n: int) -> np.ndarray:
     return sampler.run(seed, [(e, slot) for e in range(first, first + n)])[0]
 
@@ -381,6 +385,7 @@ def _run_slots(jobs, seed: int, experiments: int, executor, progress):
     return out, time.perf_counter() - t0
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
              null_scheme: Scheme | str = "option1", variants=VARIANTS,
              align_minutes: float | None = 15.0, hours: float = 24.0,
@@ -468,6 +473,7 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
                      "null_scheme": null.name}, seconds)
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def candidate_rankings(candidates, errors="lab", experiments: int = 500, seed: int = 0,
                        others=None, slot: int = 4, align_minutes: float | None = 15.0,
                        hours: float = 24.0, turntable: Turntable | None = None,

@@ -15,14 +15,15 @@ from ..studies.budget import mean_tilts
 from ..studies.linear import error_model_summary
 from ..studies.sweeps import near_schuler
 from ..units import ARCSEC, INDICATOR_NAMES, SCHULER_PERIOD_S, indicator_factors
-from .plotting import INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label
+from .plotting import (INDICATOR_SHORT_LABELS as _SHORT, book_table, scheme_color, scheme_label,
+                       scheme_style)
 from .simulation import log_axis_labels
 
 __all__ = ["sig", "sig_text", "POSVEL", "ATTITUDE", "scheme_table", "system_matrix_frame",
            "mode_periods_line", "linear_table6_frame", "estimates_summary", "estimates_table",
            "mean_std_figure", "budget_frame", "budgets_figure", "budget_tables",
            "mean_tilt_table", "cross_validation_frame", "cross_validation_figure",
-           "sweep_summary", "sens_figure", "verdict_table", "beats_table"]
+           "sweep_size_line", "sens_figure", "verdict_table", "beats_table"]
 
 _IND = list(INDICATOR_NAMES)
 POSVEL = _IND[:4]
@@ -104,7 +105,7 @@ def estimates_table(schemes, stats: dict, est: dict) -> pd.DataFrame:
 def _column_titles(axes, schemes):
     """Option and status as the title of each column of a small-multiples grid."""
     for ax, s in zip(axes[0], schemes):
-        ax.set_title(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+        ax.set_title(f"{scheme_label(s, short=True)}\n{s.status}")
 
 
 def _time_axis(axes, t_end: float):
@@ -113,7 +114,7 @@ def _time_axis(axes, t_end: float):
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
 
 
 def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
@@ -136,7 +137,7 @@ def mean_std_figure(schemes, stats: dict, show=(0, 1, 3, 6)):
             ax.axhline(0.0, color="0.5", lw=0.5)
     _column_titles(axes, schemes)
     for r, i in enumerate(show):
-        axes[r, 0].set_ylabel(_SHORT[_IND[i]], fontsize=9)
+        axes[r, 0].set_ylabel(_SHORT[_IND[i]])
     _time_axis(axes, float(t[-1]))
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.4, w_pad=0.3)
@@ -162,11 +163,11 @@ def budgets_figure(schemes, budgets_: dict):
     for ax, s in zip(axes, schemes):
         im = ax.imshow(100 * budgets_[s.name]["share"].T, aspect="auto", cmap="viridis",
                        vmin=0, vmax=60)
-        ax.set_yticks(range(7), [_SHORT[k].split(" (")[0] for k in _IND], fontsize=9)
+        ax.set_yticks(range(7), [_SHORT[k].split(" (")[0] for k in _IND])
         ax.grid(False)
-        ax.set_title(scheme_label(s), fontsize=9, loc="left")
+        ax.set_title(scheme_label(s), loc="left")
     terms = budgets_[schemes[0].name]["terms"]
-    axes[-1].set_xticks(range(len(terms)), terms, rotation=90, fontsize=9)
+    axes[-1].set_xticks(range(len(terms)), terms, rotation=90)
     fig.tight_layout(rect=(0, 0, 0.9, 1), h_pad=0.6)
     cax = fig.add_axes((0.915, 0.3, 0.02, 0.5))
     fig.colorbar(im, cax=cax, label="share (%)")
@@ -221,18 +222,18 @@ def cross_validation_figure(schemes, xval: dict, show=(0, 1, 3, 6)):
             ax.plot(t, x["linear"][:, i] * sc[i], color=scheme_color(s), lw=0.9,
                     label="linear (option colour)")
             if r_ == 0:
-                ax.set_title(_SHORT[_IND[i]], fontsize=9)
+                ax.set_title(_SHORT[_IND[i]])
             if c_ == 0:
-                ax.set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+                ax.set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}")
     _time_axis(axes, float(t[-1]))
     fig.align_ylabels(axes[:, 0])
     handles, labels = axes[0, 0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.legend(handles, labels, loc="lower center", ncol=2, frameon=False)
     fig.tight_layout(rect=(0, 0.04, 1, 1), h_pad=0.4, w_pad=0.3)
     return fig
 
 
-def sweep_summary(sens: dict, schemes, hours: float = 24.0) -> str:
+def sweep_size_line(sens: dict, schemes, hours: float = 24.0) -> str:
     """A line giving the size of the sweeps of :func:`rinslib.studies.timing_sweeps`."""
     return (f"sweeps done: {({k: len(v['values']) for k, v in sens.items()})} settings x "
             f"{len(schemes)} schemes, {hours:g} h each")
@@ -241,9 +242,6 @@ def sweep_summary(sens: dict, schemes, hours: float = 24.0) -> str:
 def _sweep_x(values, mode: str):
     """The sweep values in display units (s, or deg/s for the rate)."""
     return values if mode != "rate" else np.degrees(values)
-
-
-_LINESTYLES = ("-", "--", "-.", ":", (0, (5, 1, 1, 1, 1, 1)))
 
 
 def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
@@ -263,22 +261,22 @@ def sens_figure(sens: dict, schemes, mode: str, xlabel: str, xscale: str,
         near = near_schuler(r["cycle_s"])
         for i, ax in enumerate(flat[:7]):
             ax.plot(x, r[key][:, i] * sc[i], color=scheme_color(s), lw=1.3,
-                    ls=_LINESTYLES[j % len(_LINESTYLES)], label=scheme_label(s))
+                    ls=scheme_style(s, j)["linestyle"], label=scheme_label(s))
             ax.plot(x[near], r[key][near, i] * sc[i], "o", color=scheme_color(s), ms=4)
     for i, ax in enumerate(flat[:7]):
         ax.set_xscale(xscale)
         ax.set_yscale("log")
-        ax.set_title(_SHORT[_IND[i]], fontsize=9)
+        ax.set_title(_SHORT[_IND[i]])
         if mode == "cycle":
             ax.axvspan(0.85 * SCHULER_PERIOD_S, 1.15 * SCHULER_PERIOD_S, color="0.85", lw=0)
     ax = flat[7]
     ax.axis("off")
     handles, labels = flat[0].get_legend_handles_labels()
-    ax.legend(handles, labels, fontsize=9, loc="center", handlelength=2.5)
-    flat[6].set_xlabel(xlabel, fontsize=9)
-    flat[7].set_xlabel(xlabel, fontsize=9)
+    ax.legend(handles, labels, loc="center", handlelength=2.5)
+    flat[6].set_xlabel(xlabel)
+    flat[7].set_xlabel(xlabel)
     flat[5].tick_params(which="both", labelbottom=True)
-    flat[5].set_xlabel(xlabel, fontsize=9)
+    flat[5].set_xlabel(xlabel)
     for ax in flat[:7]:
         log_axis_labels(ax)
     if title:

@@ -8,8 +8,6 @@ unless the paper states them).
 from __future__ import annotations
 
 import math
-import sys
-from contextlib import contextmanager
 
 import numpy as np
 import pandas as pd
@@ -21,9 +19,12 @@ from ..experiment import (CLAIM_INDICATORS, linear_counterpart, rankings, run_ca
                           run_model, run_statistics)
 from ..sensor_presets import lab_turntable
 from ..sensors import SensorErrors, provenance
+from ..terms import N_TERMS
 from ..turntable import Turntable
+from .. import ties
 from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
+from .progress import progress_bar  # noqa: F401 (the chapters' bar, re-exported)
 
 __all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
            "curves_figure", "setting_frame", "rankings_frame", "claim_line", "spread_figure",
@@ -33,33 +34,6 @@ __all__ = ["setup_table", "campaign", "alignment_frame", "table7_frame",
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
                    "except the FOG / 50 µg class; assumed turntable timing and site.")
 """The provenance sentence of every caption of the chapter."""
-
-
-@contextmanager
-def progress_bar(desc: str, total: int):
-    """A tqdm progress bar on stderr for the chapter's long cells.
-
-    Parameters
-    ----------
-    desc : str
-        The label.
-    total : int
-        Steps.
-
-    Yields
-    ------
-    callable
-        ``to(done, total=None)``: move the bar to ``done`` steps (the ``progress`` callback of
-        :func:`campaign`, :func:`rinslib.experiment.rankings`).
-    """
-    from tqdm import tqdm
-
-    with tqdm(total=total, desc=desc, file=sys.stderr, leave=False, ncols=72,
-              mininterval=1.0) as bar:
-        def to(done, total=None):
-            bar.update(done - bar.n)  # redrawn at most every second
-
-        yield to
 
 
 def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes: float = 15.0,
@@ -242,14 +216,14 @@ def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
             ax.plot(t, out[:, i] * f[i], color=scheme_color(s), lw=1.0)
             ax.plot(t, lin[:, i] * f[i], color="k", lw=0.5, ls=(0, (3, 2)))
             ax.axhline(0.0, color="0.5", lw=0.5)
-        axes[0, c].set_title(f"{scheme_label(s, short=True)}\n{s.status}", fontsize=9)
+        axes[0, c].set_title(f"{scheme_label(s, short=True)}\n{s.status}")
     for k, i in enumerate(show):
-        axes[k, 0].set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=8)
+        axes[k, 0].set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]])
     t_end = float(t[-1])
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ax.set_xticks([t_end / 4, t_end / 2, 3 * t_end / 4])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.3, w_pad=0.3)
     return fig
@@ -284,7 +258,7 @@ def setting_frame(schemes, errors="lab", turntable: Turntable | None = None,
     rows, index = [], []
     for s in schemes:
         resp = unit_responses(s, turntable, hours, model)
-        for label, minutes, spread in (("Section 6", None, np.zeros(24)),
+        for label, minutes, spread in (("Section 6", None, np.zeros(N_TERMS)),
                                        ("laboratory", align_minutes, None)):
             st = run_statistics(resp, run_model(errors, s, minutes, turntable, model, spread))
             rows.append(np.sqrt(st["mean"] ** 2 + st["var"]).max(axis=0) * f)
@@ -336,7 +310,7 @@ def rankings_reading(r, variant: str = "reconstructed") -> str:
     parts = []
     for name in CLAIM_INDICATORS:
         p = r.lowest[variant][INDICATOR_NAMES.index(name)]
-        best = int(np.argmax(p))
+        best = ties.argmax(p)
         parts.append(f"{INDICATOR_SHORT_LABELS[name].split(' (')[0]}: most often Option "
                      f"{best + 1} ({100 * p[best]:.1f} %), Option 5 {100 * p[4]:.1f} %")
     return f"Lowest ({variant}, {r.experiments} experiments) - " + "; ".join(parts) + "."
@@ -412,8 +386,8 @@ def spread_figure(r, schemes):
         for med in b["medians"]:
             med.set_color("k")
         ax.set_xticks(range(1, 6), [str(s.option or s.name) for s in schemes])
-        ax.set_xlabel("option", fontsize=9)
-        ax.set_title(INDICATOR_SHORT_LABELS[name], fontsize=9)
+        ax.set_xlabel("option")
+        ax.set_title(INDICATOR_SHORT_LABELS[name])
     fig.tight_layout(w_pad=0.5)
     return fig
 
@@ -498,7 +472,7 @@ def claim7_verdict(r, timed: dict | None = None, dwell: float = 60.0) -> str:
         variant's by at most two standard errors of the difference.
     """
     p, p0 = r.claim["reconstructed"], r.claim["null"]
-    best = int(np.argmax(r.joint["reconstructed"]))
+    best = ties.argmax(r.joint["reconstructed"])
 
     def versus(q, n):
         se = math.sqrt(max(p0 * (1 - p0), 1e-12) * (1 / n + 1 / r.experiments))

@@ -13,7 +13,7 @@ from ..studies.residuals import (claim4, component_maxima, drift_matrix_entries,
                                  increment_expressions, profile_effect_percent, profile_effects,
                                  reading_maxima, residual_metrics, swept_angles)
 from ..units import DPS, DPS2
-from .plotting import BOOK_FIG_WIDTH, clip_noise, scheme_color, scheme_label
+from .plotting import BOOK_FIG_WIDTH, clip_noise, scheme_color, scheme_label, scheme_style
 from .schemes import catalogue_schemes
 
 __all__ = ["PROFILE_ACCELS_DPS2", "swept_angle_lines", "residual_table", "component_table",
@@ -194,14 +194,14 @@ def residual_grid_figure(error: str, unit: str, title: str | None = None, scheme
             if r == 0:
                 ax.set_title(f"{'xyz'[c]} axis")
         axes[r, 0].set_ylabel(f"{scheme_label(s, short=True)}\n{s.status}\n"
-                              f"{s.positions} pos.", fontsize=9)
+                              f"{s.positions} pos.")
     for c in range(3):
         if zero[c]:
             axes[0, c].set_ylim(-1, 1)
             axes[0, c].set_yticks([0])
             for r in range(len(schemes)):
                 axes[r, c].text(0.5, 0.5, "0 (cancels exactly)", transform=axes[r, c].transAxes,
-                                ha="center", va="bottom", fontsize=9, color="0.35")
+                                ha="center", va="bottom", color="0.35")
     for ax in axes[-1]:
         ax.set_xlabel("swept angle / 90°")
     fig.supylabel(f"attitude residual / π ({unit})", fontsize=10)
@@ -220,10 +220,10 @@ def profile_effect_figure(accels_dps2=PROFILE_ACCELS_DPS2, schemes=None,
     fig, ax = plt.subplots(figsize=(BOOK_FIG_WIDTH, 3.3))
     for s in catalogue_schemes(schemes):
         ax.loglog(accels_dps2, profile_effect_percent(s, [a * DPS2 for a in accels_dps2],
-                                                      rate_dps * DPS), "o-",
-                  color=scheme_color(s), label=f"{scheme_label(s, short=True)}\n({s.status})")
+                                                      rate_dps * DPS),
+                  **scheme_style(s), label=f"{scheme_label(s, short=True)}\n({s.status})")
     ax.set_xlabel(f"angular acceleration (deg/s²), rate {rate_dps:g} deg/s")
     ax.set_ylabel("change of drift residual (%)")
-    ax.legend(fontsize=9, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    ax.legend(loc="center left", bbox_to_anchor=(1.02, 0.5))
     fig.tight_layout()
     return fig

@@ -16,7 +16,8 @@ from ..studies.crosscheck import cross_validations
 from ..studies.simulation import (breakdowns, claim6, cycle_times, error_bands, indicator_ratios,
                                   perfect_imu_errors, run_summaries, simulation_settings)
 from ..units import INDICATOR_NAMES, INDICATORS, MC_CASE_DESCRIPTIONS
-from .plotting import INDICATOR_SHORT_LABELS, book_table, scheme_color, scheme_label
+from .plotting import (INDICATOR_SHORT_LABELS, band_plot, book_table, scheme_color, scheme_label,
+                       scheme_style)
 
 __all__ = ["INDICATOR_LABELS", "wrap", "simulation_assumptions", "assumptions_table",
            "cycle_table", "perfect_imu_table", "cross_validation_table", "scheme_statuses",
@@ -212,8 +213,9 @@ def claim6_html(claims: pd.DataFrame):
 def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "minmax",
                       figsize=None):
     """Figure 13 analog as small multiples: one row per indicator, one column per scheme, the
-    mean error over the runs and its run-to-run spread (``band``: ``"minmax"`` or ``"std"``)
-    against time (h); the rows share the y scale."""
+    errors over the runs in time bins of about a pixel (:func:`~rinslib.report.plotting.
+    band_plot`): the mean line and the band of every run's range in the bin (``"minmax"``) or
+    of the mean ± 1 std of the runs (``"std"``), against time (h); rows share the y scale."""
     import matplotlib.pyplot as plt
 
     rows = [INDICATOR_NAMES.index(k) for k in indicators]
@@ -223,24 +225,22 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
     fig, axes = plt.subplots(len(rows), ncol, figsize=figsize, sharex=True, sharey="row",
                              squeeze=False)
     for c, (res, b) in enumerate(zip(results.values(), error_bands(results, band))):
-        t, mean, lo, hi = b["t"], b["mean"], b["lo"], b["hi"]
-        color = scheme_color(res.config.scheme)
+        t, curves = b["t"], b["curves"]
         scheme = res.config.scheme
-        axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}", fontsize=9)
+        style = scheme_style(scheme)
+        axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}")
         for r, i in enumerate(rows):
             ax = axes[r, c]
-            ax.plot(t, mean[:, i], color=color, lw=0.9, label=scheme_label(scheme))
-            ax.fill_between(t, lo[:, i], hi[:, i], color=color, alpha=0.25, lw=0)
+            band_plot(ax, t, curves[:, :, i], lw=0.9, label=scheme_label(scheme), **style)
             ax.axhline(0.0, color="0.5", lw=0.5)
             if c == 0:
-                ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]], fontsize=9)
-            ax.tick_params(labelsize=9)
-    t_end = float(t[-1])
+                ax.set_ylabel(INDICATOR_SHORT_LABELS[INDICATOR_NAMES[i]])
+            t_end = float(t[-1])
     for ax in axes[-1]:
         ax.set_xlim(0.0, t_end)
         ticks = [t_end / 4, t_end / 2, 3 * t_end / 4]
         ax.set_xticks(ticks, [f"{v:.3g}" for v in ticks])
-        ax.set_xlabel("time (h)", fontsize=9)
+        ax.set_xlabel("time (h)")
     fig.align_ylabels(axes[:, 0])
     fig.tight_layout(h_pad=0.4, w_pad=0.3)
     return fig
@@ -263,9 +263,6 @@ def log_axis_labels(ax, decades: float = 1.5) -> None:
             axis.set_minor_formatter(NullFormatter())
 
 
-_MARKERS = ("o", "s", "^", "D", "v", "P", "X")
-
-
 def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = "option1",
                            figsize=(7.0, 3.4)):
     """Each scheme's mean indicator over the runs relative to the reference ``ref``, with ±1
@@ -278,16 +275,14 @@ def plot_indicator_summary(results: dict, metric: str | None = None, ref: str = 
     for j, (res, (mean, std)) in enumerate(zip(results.values(),
                                                indicator_ratios(results, metric, ref))):
         off = (j - (n - 1) / 2) * 0.13
-        ax.errorbar(xs + off, mean, yerr=std, fmt=_MARKERS[j % len(_MARKERS)], ms=5,
+        ax.errorbar(xs + off, mean, yerr=std, fmt=scheme_style(res.config.scheme)["marker"], ms=5,
                     color=scheme_color(res.config.scheme), capsize=2, lw=1,
                     label=scheme_label(res.config.scheme))
     ax.axhline(1.0, color="0.4", lw=0.8, ls="--")
-    ax.set_xticks(xs, [INDICATOR_SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES],
-                  fontsize=9)
+    ax.set_xticks(xs, [INDICATOR_SHORT_LABELS[k].split(" (")[0] for k in INDICATOR_NAMES])
     ax.set_ylabel(f"mean / mean of {scheme_label(results[ref].config.scheme, short=True)}")
     ax.set_ylim(bottom=0)
     ax.grid(axis="x", visible=False)
-    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=9,
-               frameon=False)
+    fig.legend(*ax.get_legend_handles_labels(), loc="lower center", ncol=2, frameon=False)
     fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig

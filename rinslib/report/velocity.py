@@ -9,7 +9,7 @@ import pandas as pd
 
 from ..studies.velocity import (claim5, position_velocities, scheme_velocity_metrics,
                                 velocity_horizon_curves)
-from .plotting import BOOK_FIG_WIDTH, scheme_color, scheme_label
+from .plotting import BOOK_FIG_WIDTH, scheme_label, scheme_style
 from .schemes import catalogue_schemes
 
 __all__ = ["TABLE_SOURCES", "velocity_table", "velocity_position_table", "claim5_table",
@@ -84,13 +84,12 @@ def velocity_horizon_figure(source: str = "all", schemes=None):
     fig, axes = plt.subplots(1, 2, figsize=(BOOK_FIG_WIDTH, 4.0), sharex=True)
     for s, (x, v) in zip(schemes, velocity_horizon_curves(schemes, source)):
         for k, ax in enumerate(axes):
-            ax.plot(x, v[:, k], ".-", ms=3, lw=1, color=scheme_color(s), label=scheme_label(s))
+            ax.plot(x, v[:, k], ms=3, lw=1, **scheme_style(s), label=scheme_label(s))
     for ax, name in zip(axes, ("east", "north")):
         ax.set_title(f"{name} velocity error")
         ax.set_xlabel("swept angle / 90°")
     axes[0].set_ylabel("δv (g/ω per unit error)")
     handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=2, fontsize=9,
-               bbox_to_anchor=(0.5, 0.0))
+    fig.legend(handles, labels, loc="lower center", ncol=2, bbox_to_anchor=(0.5, 0.0))
     fig.tight_layout(rect=(0, 0.2, 1, 1))
     return fig

@@ -16,6 +16,7 @@ from ..catalogue import data_dir, get_scheme, paper_options
 from ..properties import (ODD_SYMMETRY_KINDS, compensation_period, cyclic_compensation_period,
                           dwell_balance_period, odd_symmetries, odd_symmetry_count,
                           scale_factor_residual, scheme_properties)
+from .. import ties
 from ..schemes import Scheme
 from ._checks import _require_scheme
 
@@ -39,7 +40,7 @@ def schemes_by_option(schemes) -> dict[int, Scheme]:
 
 def _signed_axis(row) -> str:
     """The IMU axis (with its sign) along a base axis whose p-frame components are ``row``."""
-    i = int(np.argmax(np.abs(row)))
+    i = ties.argmax(np.abs(row))
     return ("+" if row[i] > 0 else "-") + _AXIS_NAMES[i]
 
 
@@ -114,10 +115,11 @@ def properties_records(schemes) -> list[dict]:
 
 
 def odd_symmetry_relations(scheme: Scheme) -> list[dict]:
-    """The odd-symmetric relations (project definition): ``axis_in``, ``axis_out``,
+    """The odd-symmetric relations (project definition): ``axis_in``, ``axis_out``, ``center``,
     ``half_width`` and the ``windows`` ((a0, a1), (b0, b1)) of positions."""
-    return [{"axis_in": r.axis_in, "axis_out": r.axis_out, "half_width": r.half_width,
-             "windows": r.windows()} for r in odd_symmetries(_require_scheme(scheme))]
+    return [{"axis_in": r.axis_in, "axis_out": r.axis_out, "center": r.center,
+             "half_width": r.half_width, "windows": r.windows()}
+            for r in odd_symmetries(_require_scheme(scheme))]
 
 
 def option_evaluations(evaluation, force: bool = False) -> list:

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (ErrorModel, noise_levels, parameter_vector, sampled_indicators,
                           unit_responses)
 from ..schemes import Scheme
@@ -143,6 +144,6 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
     zmax = np.array(zmax)
     return {"estimates": est, "zmax": zmax, "median": float(np.median(zmax)),
             "largest": float(zmax.max()),
-            "worst_indicator": INDICATOR_NAMES[int(np.argmax(zmax.max(axis=0)))],
-            "worst_scheme": int(np.argmax(zmax.max(axis=1))), "linear_runs": linear_runs,
+            "worst_indicator": INDICATOR_NAMES[ties.argmax(zmax.max(axis=0))],
+            "worst_scheme": ties.argmax(zmax.max(axis=1)), "linear_runs": linear_runs,
             "mc_runs": mc_runs}

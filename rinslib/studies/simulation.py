@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..montecarlo import case_name, simulate_run
 from ..sensors import SensorErrors
 from ..units import INDICATOR_NAMES, indicator_factors
@@ -84,7 +85,7 @@ def claim6(results: dict, metric: str | None = None) -> list[dict]:
     means = {n: o[n].indicators(metric).mean(0) for n in o}
     rows = []
     for i, k in enumerate(INDICATOR_NAMES):
-        best = min(means, key=lambda n: means[n][i])
+        best = list(means)[ties.argmin([means[n][i] for n in means])]
         rows.append({"indicator": k, "lowest": best, "holds": best == "option5"})
     for ref, keys, thr in CLAIM6_CHECKS:
         red, se = paired_reduction(o["option5"], o[ref], metric)
@@ -96,18 +97,15 @@ def claim6(results: dict, metric: str | None = None) -> list[dict]:
 
 
 def error_bands(results: dict, band: str = "minmax") -> list[dict]:
-    """Per result: ``t`` (h), the ``mean`` error curve over the runs and the spread ``lo``,
-    ``hi`` (``"minmax"``: the envelope of the runs; ``"std"``: mean ± 1 std), (T, 7) in
-    display units."""
+    """Per result: ``t`` (h) and the ``curves`` (k, T, 7) in display units whose range and
+    mean a band shows: every run (``"minmax"``) or the mean ± 1 std over the runs (``"std"``)."""
     out = []
     for res in results.values():
         x = res.outputs * indicator_factors()
-        mean = x.mean(axis=0)
         if band == "std":
-            lo, hi = mean - x.std(axis=0), mean + x.std(axis=0)
-        else:
-            lo, hi = x.min(axis=0), x.max(axis=0)
-        out.append({"t": res.times / 3600.0, "mean": mean, "lo": lo, "hi": hi})
+            mean, sd = x.mean(axis=0), x.std(axis=0)
+            x = np.stack([mean - sd, mean + sd])
+        out.append({"t": res.times / 3600.0, "curves": x})
     return out
 
 

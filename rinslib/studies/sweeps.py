@@ -10,10 +10,12 @@ import math
 
 import numpy as np
 
+from .. import ties
 from ..errormodel import (ErrorModel, estimate_output_grid, lab_indicator_var,
                           noise_indicator_var, noise_levels, parameter_vector, unit_responses)
 from ..schemes import Scheme
 from ..sensors import SensorErrors
+from ..terms import N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 from ..validation import check_budget, positive_number
@@ -91,7 +93,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     # the noise variance does not depend on the scheme: once, on a 10 s grid, interpolated
     # linearly (relative error ~ (10 s / 81 min)^2 ~ 1e-5)
     hours = positive_number(hours, "hours")
-    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, 24, False),
+    check_budget(estimate_output_grid(math.floor(hours * 360.0) + 2, N_TERMS, False),
                  "the noise grid of the sweep", "hours", force)
     tn = np.arange(0.0, hours * 3600.0 + 10.0, 10.0)
     vn_grid = noise_indicator_var(model, tn, arw, vrw)
@@ -198,12 +200,13 @@ def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
         raise ValueError(f"candidate {candidate!r} is not in the sweep ({', '.join(names)})")
     vals = np.stack([res[n][key] for n in names])                   # (S, V, 7)
     filled = np.where(np.isfinite(vals), vals, np.inf)
-    best_idx = np.argmin(filled, axis=0)                               # (V, 7)
+    best_idx = ties.argmin(filled, axis=0)                             # (V, 7)
     best = np.array(names, dtype=object)[best_idx]
     ci = names.index(candidate)
     best_all = np.all(best_idx == ci, axis=1) & np.all(np.isfinite(vals[ci]), axis=1)
     cand = vals[ci]
-    beats_pv = {n: np.all(cand[:, :4] < vals[k][:, :4], axis=1)
+    beats_pv = {n: np.all((cand[:, :4] < vals[k][:, :4])
+                          & ~ties.tied(cand[:, :4], vals[k][:, :4]), axis=1)
                 for k, n in enumerate(names) if k != ci}
     out = {"names": names, "best": best, "candidate_best_all": best_all, "beats_pv": beats_pv}
     for label, other in (("reduction_ref", reference), ("reduction_second", second)):
@@ -281,7 +284,7 @@ def sweep_verdicts(sens: dict) -> dict:
             out[mode][case] = {
                 "best_all": rk["candidate_best_all"],
                 "claim60": np.all(red[:, :4] > 0.6, axis=1) & rk["candidate_best_all"],
-                "worst_pv_reduction": worst, "best_setting": int(np.nanargmax(worst)),
+                "worst_pv_reduction": worst, "best_setting": ties.argmax(np.where(np.isfinite(worst), worst, -np.inf)),
                 "lowest_pv_counts": {k: int(np.sum(rk["best"][:, :4] == k)) for k in rk["names"]},
                 "beats_pv": rk["beats_pv"]}
     return out
