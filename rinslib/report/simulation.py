@@ -227,7 +227,7 @@ def plot_error_curves(results: dict, indicators=INDICATOR_NAMES, band: str = "mi
     for c, (res, b) in enumerate(zip(results.values(), error_bands(results, band))):
         t, curves = b["t"], b["curves"]
         scheme = res.config.scheme
-        style = scheme_style(scheme)
+        style = {"color": scheme_color(scheme)}  # one scheme per panel: colour only
         axes[0, c].set_title(f"{scheme_label(scheme, short=True)}\n{scheme.status}")
         for r, i in enumerate(rows):
             ax = axes[r, c]

@@ -6,7 +6,7 @@ import json
 import re
 from pathlib import Path
 
-from ...claims import CHAPTERS, SCORECARD_CHAPTER, STATUSES
+from ...claims import CHAPTERS, SCORECARD_CHAPTER, CLAIM_STATUSES
 from ...claims.answer import answer_figure_data, answer_sentences, finding_sentences
 from ...studies.scorecard import scorecard, stored_scorecard
 
@@ -92,7 +92,7 @@ def scorecard_frame(rows=None, columns: str = "verdicts"):
     rows = scorecard() if rows is None else rows
     if columns == "verdicts":
         data = [{"sub-claim": r["claim"], "section": r["section"],
-                 "status": STATUSES[r["status"]], "statement": r["statement"],
+                 "status": CLAIM_STATUSES[r["status"]], "statement": r["statement"],
                  "verdict": r["verdict"], "count": _count_text(r),
                  "chapter": chapter_title(r["chapter"])} for r in rows]
     elif columns == "evidence":
@@ -163,7 +163,7 @@ def verdict_lines(rows=None, claims=None, chapter: str | None = None) -> list:
         if chapter is not None and r["chapter"] != chapter:
             continue
         sec = "" if r["section"] == "—" else f"Section {r['section']}; "
-        line = (f"{r['claim']} ({sec}{STATUSES[r['status']]}): {r['statement']} -> "
+        line = (f"{r['claim']} ({sec}{CLAIM_STATUSES[r['status']]}): {r['statement']} -> "
                 f"{r['verdict']}. Compared: {r['over']}. Numbers: {r['evidence']}.")
         if r["sensitivity"]:
             line += f" Sensitivity: {r['sensitivity']}."
@@ -199,11 +199,9 @@ def findings_markdown(rows=None) -> str:
 def _figure_caption(data: dict) -> tuple:
     worst = max(data, key=lambda o: data[o]["start1"])
     best = min(data, key=lambda o: data[o]["start1"])
-    cap = ("The 24 h latitude error of each scheme at the paper's setting (case b, stop 1, "
-           "60 s dwell, default sensors; dot) and its range over the scheme's start stops "
-           f"(bar). At stop 1 {_OPT[worst]} is the highest and {_OPT[best]} the lowest; over "
-           "the start stops the ranges overlap. Option 1 recovered, Options 2-5 "
-           "reconstructed; assumed sensor errors, timing and site.")
+    cap = ("24 h latitude error (case b) at the paper's setting: dot at stop 1, bar over the "
+           f"start stops; at stop 1 {_OPT[worst]} is the highest, {_OPT[best]} the lowest. "
+           "Option 1 recovered, Options 2-5 reconstructed; assumed sensors, timing and site.")
     alt = ("Dot-and-bar chart, one row per option 1 to 5, latitude error in metres: " +
            "; ".join(f"{_OPT[o]} {v['start1']:,.0f} m at stop 1, {v['min']:,.0f} to "
                      f"{v['max']:,.0f} m over the start stops" for o, v in data.items()))
