@@ -132,11 +132,6 @@ else is computed by a study."""
 # never add one.
 EDGE_IMPORTS_BEING_MOVED = {
     ("rinslib.cli.schemes", "rinslib.properties"),
-    ("rinslib.report.experiment", "rinslib.alignment"),
-    ("rinslib.report.experiment", "rinslib.errormodel"),
-    ("rinslib.report.experiment", "rinslib.experiment"),
-    ("rinslib.report.experiment", "rinslib.sensor_presets"),
-    ("rinslib.report.experiment", "rinslib.ties"),
 }
 
 
@@ -197,12 +192,12 @@ EXPORTED_TWICE = {
     "AXES", "CALIBRATED_PROVENANCE", "COMBINES", "DEFAULT_PROVENANCE", "ERRORS",
     "ERROR_COMPONENTS", "G0", "GimbalPath", "INNER_AXES", "LAB_PROVENANCE",
     "LAB_TEMPERATURE_NOTE", "LANES", "LETTERS", "METRICS", "MonteCarloResult", "Move", "N_PAR",
-    "PRESETS", "PROVENANCE", "READINGS", "SAMPLES", "STAGES", "STATUSES", "SUB_CLAIMS",
-    "abs_linear_integral", "alignment_map", "campaign", "combine_components",
-    "compute_metrics", "experiment", "main", "metric_summary", "move_corners", "move_duration",
-    "move_integrals", "navigate_lanes", "output_step", "parse_sequence", "profile_distance",
-    "progress_bar", "rankings", "reading_sign", "run_errors", "sequence_inner_axis", "simpson",
-    "splitmix_normals", "stale", "timing_frame", "turn_on_generator",
+    "PRESETS", "PROVENANCE", "READINGS", "SAMPLES", "STAGES", "STATUSES",
+    "abs_linear_integral", "alignment_map", "combine_components", "compute_metrics",
+    "experiment", "main", "metric_summary", "move_corners", "move_duration", "move_integrals",
+    "navigate_lanes", "output_step", "parse_sequence", "profile_distance", "rankings",
+    "reading_sign", "run_errors", "sequence_inner_axis", "simpson", "splitmix_normals",
+    "stale", "timing_frame", "turn_on_generator",
 }
 
 

@@ -166,7 +166,7 @@ def _figures():
         "5.2 budgets": lambda: B.budgets_figure(OPTS, budgets),
         "5.3 cross-validation": lambda: B.cross_validation_figure(OPTS, xval),
         "5.4-5.6 sensitivity": lambda: B.sens_figure(sens, OPTS, "dwell", "dwell (s)", "log"),
-        "6.1 spread": lambda: RD.spread_figure(search),
+        "6.1 spread": lambda: RD.metric_spread_figure(search),
         "7.1 curves": lambda: X.curves_figure(OPTS, camp),
         "7.2 spread": lambda: X.spread_figure(ranks, OPTS),
         "8.1 start phase": lambda: RE.start_figure(spans, env_schemes),

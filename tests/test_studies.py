@@ -347,8 +347,12 @@ def test_perfect_imu_and_error_bands():
     res = _fake_results({1: 2.0})
     mm, = error_bands(res)
     sd, = error_bands(res, "std")
-    assert np.all(mm["lo"] <= mm["mean"]) and np.all(mm["mean"] <= mm["hi"])
-    assert np.allclose(sd["hi"] - sd["mean"], sd["mean"] - sd["lo"])
+    runs = res["option1"].outputs
+    assert mm["curves"].shape == runs.shape == (5,) + sd["curves"].shape[1:]
+    assert len(sd["curves"]) == 2 and np.all(sd["curves"][0] <= sd["curves"][1])
+    # the std band is centred on the mean over the runs, as wide as their spread
+    assert np.allclose(sd["curves"].mean(axis=0), mm["curves"].mean(axis=0))
+    assert np.allclose(np.diff(sd["curves"], axis=0)[0], 2 * mm["curves"].std(axis=0))
     assert np.isclose(mm["t"][-1], res["option1"].times[-1] / 3600)
 
 
