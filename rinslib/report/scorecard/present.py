@@ -219,17 +219,20 @@ def answer_markdown(rows=None) -> str:
     Returns
     -------
     str
-        MyST: the figure directive (``/_generated/answer.svg``, floated right, caption and
-        alt text from the data) and the paragraph of
-        :func:`rinslib.claims.answer.answer_sentences`; newline-terminated.
+        MyST: a container with the id ``the-answer`` (the book's check finds it on the first
+        screen) holding a two-column grid (one column on a phone): the paragraph of
+        :func:`rinslib.claims.answer.answer_sentences` and beside it the figure
+        (``/_generated/answer.svg``, caption and alt text from the data); newline-terminated.
     """
     rows = scorecard() if rows is None else rows
     cap, alt = _figure_caption(answer_figure_data(rows))
     return "\n".join([
-        _GENERATOR, "",
-        f"```{{figure}} /_generated/{ANSWER_FIGURE}", "---", "name: fig-intro-answer",
-        "align: right", "width: 46%", f"alt: {alt}", "---", cap, "```", "",
-        " ".join(answer_sentences(rows)), ""])
+        _GENERATOR, "", "::::::{container}", ":name: the-answer", "",
+        ":::::{grid} 1 1 2 2", ":gutter: 3", "", "::::{grid-item}", ":columns: 12 12 7 7",
+        " ".join(answer_sentences(rows)), "::::", "", "::::{grid-item}",
+        ":columns: 12 12 5 5", f"```{{figure}} /_generated/{ANSWER_FIGURE}", "---",
+        "name: fig-intro-answer", f"alt: {alt}", "---", cap, "```", "::::", ":::::",
+        "::::::", ""])
 
 
 def answer_figure(rows=None):
@@ -254,13 +257,13 @@ def answer_figure(rows=None):
     rows = scorecard() if rows is None else rows
     data = answer_figure_data(rows)
     use_book_style()
-    fig, ax = plt.subplots(figsize=(4.2, 2.6))
+    fig, ax = plt.subplots(figsize=(4.2, 3.0))
     opts = list(data)
     for y, o in enumerate(opts):
         v, c = data[o], scheme_color(get_scheme(o))
-        ax.plot([v["min"], v["max"]], [y, y], color=c, lw=5, alpha=0.35,
+        ax.plot([v["min"], v["max"]], [y, y], color=c, ls="-", lw=6, alpha=0.35,
                 solid_capstyle="butt")
-        ax.plot([v["start1"]], [y], "o", color=c, ms=7)
+        ax.plot([v["start1"]], [y], ls="none", marker="o", color=c, ms=8)
     ax.set_yticks(range(len(opts)), [_OPT[o] for o in opts])
     ax.invert_yaxis()
     ax.set_xlabel("24 h latitude error (m)")
