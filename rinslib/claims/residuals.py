@@ -16,7 +16,7 @@ import numpy as np
 from ..design.families import ADOPTED
 from ..ties import tied
 from .claim import Claim
-from .verdicts import Verdict, count_equal, count_smaller, count_words, wilson
+from .verdicts import Verdict, compare_axes, count_equal, count_smaller, count_words, wilson
 
 __all__ = ["CLAIMS_4_5", "ERROR_INDEX", "pi_range"]
 
@@ -76,11 +76,17 @@ def _equal_verdict(ev, err, cols, quote, statement) -> Verdict:
     for o in (4, 5):
         x = _res(ev, o, "adopted", "max", err)
         parts.append(f"Option {o} " + "/".join(pi_range(x[:, k]) for k in range(3)))
+    x4, x5 = (_res(ev, o, "adopted", "max", err) for o in (4, 5))
+    where = []
+    for k in c["differing"]:
+        s = compare_axes(x5[:, None, k], x4[None, :, k])      # Option 5 against Option 4
+        where.append(f"on {_AX[k]} Option 5's maximum is above Option 4's in "
+                     f"{int((s > 0).sum()):,} pairs, below in {int((s < 0).sum()):,}")
     ev_text = (f"maxima x/y/z: {'; '.join(parts)}; "
                + (f"{', '.join(_AX[k] for k in c['tied_columns'])} equal in every admissible "
                   f"sequence; " if c["tied_columns"] else "")
                + f"{c['equal']:,} of {c['total']:,} pairs equal on "
-               + ", ".join(_AX[k] for k in cols))
+               + ", ".join(_AX[k] for k in cols) + "".join(f"; {w}" for w in where))
     sens = (f"{_WHOLE}: " + ("equal in every admissible sequence" if whole["equal"] ==
                              whole["total"] else count_words(whole["equal"], whole["total"]))
             + f" ({whole['equal']:,} of {whole['total']:,} pairs)")
