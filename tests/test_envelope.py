@@ -344,17 +344,17 @@ def test_sweep_and_analyse_include_the_laboratory_terms():
 
 # -- the stored results ---------------------------------------------------------------------
 def test_stale_names_what_changed_in_a_records_catalogue():
-    """``stale`` lists each option whose sequence, axis assignment or status differs from the
+    """``catalogue_differences`` lists each option whose sequence, axis assignment or status differs from the
     current catalogue (whether the stored files are fresh: tests/test_freshness.py)."""
     from rinslib.catalogue import OPTIONS, get_scheme
-    from rinslib.envelope.results import stale
+    from rinslib.envelope.results import catalogue_differences
 
     now = {o: {"sequence": get_scheme(o).sequence, "inner_axis": get_scheme(o).inner_axis,
                "status": get_scheme(o).status} for o in OPTIONS}
-    assert stale({"catalogue": now}) == []
+    assert catalogue_differences({"catalogue": now}) == []
     changed = {"catalogue": {**now, "option3": {**now["option3"], "inner_axis": "z"}}}
-    assert stale(changed) == ["option3: inner_axis changed"]
-    assert stale({}) == ["the record names no catalogue"]
+    assert catalogue_differences(changed) == ["option3: inner_axis changed"]
+    assert catalogue_differences({}) == ["the record names no catalogue"]
 
 
 # -- the command line -----------------------------------------------------------------------

@@ -26,7 +26,8 @@ from __future__ import annotations
 
 from .claim import (CHAPTERS, CLAIM_TITLES, PAPER_SETTING, SCORECARD_CHAPTER, CLAIM_STATUSES, Claim,
                     quote)
-from .experiment import CLAIMS_7
+from .answer import answer_figure_data, answer_sentences, finding_sentences
+from .experiment import CLAIMS_7, null_comparison
 from .properties import CLAIMS_1_3
 from .residuals import CLAIMS_4_5
 from .simulation import CLAIMS_6
@@ -56,5 +57,6 @@ def claim(claim_id: str) -> Claim:
 
 
 __all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "verdict_ok",
-           "wilson", "own_frame", "PAPER_SETTING", "CLAIM_STATUSES", "CHAPTERS",
+           "wilson", "own_frame", "null_comparison", "answer_sentences", "finding_sentences",
+           "answer_figure_data", "PAPER_SETTING", "CLAIM_STATUSES", "CHAPTERS",
            "CLAIM_TITLES", "SCORECARD_CHAPTER"]

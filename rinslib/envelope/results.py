@@ -7,7 +7,7 @@ the keys ``lat_m`` ... ``yaw_arcsec``, :func:`indicator_record`), relative value
 unit-free keys of :data:`RELATIVE_KEYS`, and the record says so (``units``).
 :func:`load_results` reads a file; :class:`StoredEnvelope` gives the stored summary the
 interface of :class:`rinslib.envelope.Envelope` that the chapter's tables use (``options``,
-``presets``, ``timings``, ``cases``, :meth:`StoredEnvelope.summary`, SI); :func:`stale`
+``presets``, ``timings``, ``cases``, :meth:`StoredEnvelope.summary`, SI); :func:`catalogue_differences`
 lists the differences between the catalogue a file was computed for and the current one (a
 file is stale when the list is not empty).
 """
@@ -22,7 +22,7 @@ import numpy as np
 from ..catalogue import OPTIONS, data_dir, get_scheme
 from ..units import INDICATOR_NAMES, INDICATORS, indicator_factors
 
-__all__ = ["SHARES_FILE", "SPOT_FILE", "load_results", "stale", "StoredEnvelope", "UNITS",
+__all__ = ["SHARES_FILE", "SPOT_FILE", "load_results", "catalogue_differences", "StoredEnvelope", "UNITS",
            "RELATIVE_KEYS", "indicator_record", "relative_record", "catalogue_record",
            "shares_record", "spot_record"]
 
@@ -170,7 +170,7 @@ def load_results(name: str = SHARES_FILE, folder=None) -> dict:
     return rec
 
 
-def stale(record: dict) -> list:
+def catalogue_differences(record: dict) -> list:
     """The differences between a record's catalogue and the current catalogue.
 
     Parameters

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from ..claims.experiment import null_comparison
+from ..claims import null_comparison
 from ..earth import DEFAULT_SITE
 from ..sensors import SensorErrors, provenance
 from ..studies.experiment import (claim_indicators, lab_setting, most_often_joint,

@@ -126,13 +126,13 @@ def stored_envelope():
         of differences with the current catalogue; empty when current), ``envelope``
         (:class:`rinslib.envelope.results.StoredEnvelope`).
     """
-    from ..envelope.results import SHARES_FILE, StoredEnvelope, load_results, stale
+    from ..envelope.results import SHARES_FILE, StoredEnvelope, load_results, catalogue_differences
 
     try:
         rec = load_results(SHARES_FILE)
     except (FileNotFoundError, ValueError):
         return None
-    return {"record": rec, "stale": stale(rec), "envelope": StoredEnvelope(rec)}
+    return {"record": rec, "stale": catalogue_differences(rec), "envelope": StoredEnvelope(rec)}
 
 
 def setting_extremes(by_setting: dict) -> dict:

@@ -6,8 +6,8 @@ import json
 import re
 from pathlib import Path
 
-from ...claims import CHAPTERS, SCORECARD_CHAPTER, CLAIM_STATUSES
-from ...claims.answer import answer_figure_data, answer_sentences, finding_sentences
+from ...claims import (CHAPTERS, CLAIM_STATUSES, SCORECARD_CHAPTER, answer_figure_data,
+                      answer_sentences, finding_sentences)
 from ...studies.scorecard import scorecard, stored_scorecard
 
 __all__ = ["percent", "chapter_title", "scorecard_frame", "scorecard_table", "verdict_lines",
