@@ -106,7 +106,7 @@ _CACHE: dict = {}
 
 
 def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = EXPERIMENTS,
-              progress=None, claims=None) -> list[dict]:
+              progress=None, claims=None, evidence: Evidence | None = None) -> list[dict]:
     """The claims scorecard: one row per claim object.
 
     Parameters
@@ -123,6 +123,9 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
         end (not called when the rows come from the process cache).
     claims : sequence of rinslib.claims.Claim, optional
         Default :data:`rinslib.claims.CLAIMS`.
+    evidence : Evidence, optional
+        Evidence already computed (e.g. a chapter's own rankings set on it); then the rows
+        are not cached and ``sample``, ``seed`` and ``experiments`` are the evidence's.
 
     Returns
     -------
@@ -144,8 +147,8 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
     experiments = positive_integer(experiments, "experiments")
     claims = tuple(CLAIMS if claims is None else claims)
     key = (sample, seed, experiments, tuple(c.id for c in claims))
-    if key not in _CACHE:
-        ev = Evidence(sample, seed, experiments)
+    if evidence is not None or key not in _CACHE:
+        ev = evidence if evidence is not None else Evidence(sample, seed, experiments)
         stage_of = {1: 0, 2: 0, 3: 0, 4: 1, 5: 1, 6: 2, 7: 3}
         rows, done = [], -1
         for c in claims:
@@ -156,6 +159,8 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
             rows.append(_row(c, c.test(ev)))
         if progress is not None:
             progress(len(STAGES), len(STAGES))
+        if evidence is not None:
+            return rows
         _CACHE[key] = tuple(rows)
     return [dict(r) for r in _CACHE[key]]
 
