@@ -40,7 +40,11 @@ strapdown    strapdown navigation (public wrapper of the private numba kernel ``
 montecarlo   Monte Carlo runner (cases a / b, any Executor), metrics max / rms / final
 errormodel   linear static-base error model (package: system, propagation): exact unit
              responses, Monte Carlo moments, budget
-studies      analyses built on the models: sweeps, rankings, cross-validation
+studies      the studies layer: analyses built on the models, one module per study (sweeps,
+             rankings, cross-validation, the census of the families, the paper's setting,
+             the emulated experiment, the claims scorecard)
+claims       the paper's claims as objects (words, status, scope, test, verdict rule) and
+             the verdict vocabulary
 evaluate     ``evaluate(scheme, ...)``: one result object per scheme
 design       constrained exhaustive search over rotation schemes (package: movetable,
              constraints, blocks, search, objectives, reconstruct); reconstructions

@@ -15,11 +15,12 @@ design       chapter 6: the scheme-search studies and their tables
 families     chapter 6: the reconstruction families, the axis-assignment and period evidence
 experiment   chapter 7: the emulated laboratory experiment, the one-run-per-scheme rankings,
              claim 7
-envelope     chapter 8: the envelope of every claim over reconstructions, start positions,
-             error signs, presets and timings
+envelope     chapter 8: claim 6 at the paper's setting, and the envelope over reconstructions,
+             start positions, error signs, presets and timings, setting by setting
 navigation_design
              chapter 9: designing schemes for the navigation error
-scorecard    chapter 10: the claims scorecard and the intro's findings
+scorecard    chapter 10: the claims scorecard, the verdict cells, the intro's answer and
+             findings
 scheme_report
              the one-page HTML report of a scheme (``python -m rinslib report``)
 """
