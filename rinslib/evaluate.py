@@ -111,6 +111,21 @@ class Evaluation:
     monte_carlo: dict | None = None
     settings: dict = field(default_factory=dict)
 
+    @property
+    def dt(self) -> float | None:
+        """The output step asked for.
+
+        Returns
+        -------
+        float or None
+            ``settings["dt_s"]`` (s), or None when it is the default (the divisor of the cycle
+            nearest 10 s: pass it on, so that a later model of the same scheme adapts too).
+        """
+        from .errormodel import DEFAULT_STEP
+
+        step = self.settings.get("dt_s")
+        return None if step is None or step == DEFAULT_STEP else step
+
     def to_dict(self) -> dict:
         """The evaluation as plain JSON-ready data (floats, strings, lists, dicts).
 
@@ -160,7 +175,7 @@ class Evaluation:
 
 def evaluate(scheme: Scheme, turntable: Turntable | None = None,
              errors: SensorErrors | None = None, site: Site | None = None,
-             hours: float = 24.0, section4_dwell_s: float = 0.0, dt: float = 10.0,
+             hours: float = 24.0, section4_dwell_s: float = 0.0, dt: float | None = None,
              monte_carlo: bool = False, runs: int = 50, seed: int = 0, case: str = "a",
              imu_rate: float = 100.0, force: bool = False) -> Evaluation:
     """Evaluate one rotation scheme: properties, residuals, velocity errors, 24 h statistics.
@@ -183,8 +198,9 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     section4_dwell_s : float
         Dwell (s) entering the Section 4 and 5 figures (``residuals``, ``velocity``) as
         ``rate * dwell``; default 0 (rotation phases only, the paper's idealisation).
-    dt : float
-        Output step of the linear model (s), > 0.
+    dt : float or None
+        Output step of the linear model (s), > 0; None: the divisor of the cycle nearest
+        10 s (:data:`rinslib.errormodel.DEFAULT_STEP`), recorded as 10 s.
     monte_carlo : bool
         Also run the nonlinear Monte Carlo simulation (slow: about a minute for 50 runs of
         24 h at 100 Hz on two cores).
@@ -232,7 +248,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
         raise TypeError(f"site must be a rinslib Site, got {type(site).__name__}")
     hours = positive_number(hours, "hours")
     dwell4 = nonnegative_number(section4_dwell_s, "section4_dwell_s")
-    dt = positive_number(dt, "dt")
+    step = errormodel.DEFAULT_STEP if dt is None else positive_number(dt, "dt")
     if case not in MC_CASE_DESCRIPTIONS:
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: a, b")
 
@@ -272,7 +288,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
 
     settings = {"rate_dps": turntable.rate / DEG, "accel_dps2": turntable.accel / DEG,
                 "dwell_s": turntable.dwell, "section4_dwell_s": dwell4, "hours": hours,
-                "dt_s": dt, "site": {"lat_deg": site.lat / DEG, "lon_deg": site.lon / DEG,
+                "dt_s": step, "site": {"lat_deg": site.lat / DEG, "lon_deg": site.lon / DEG,
                                      "height_m": site.h}}
     return Evaluation(scheme, turntable, errors, site, hours, scheme_properties(scheme),
                       residuals, velocity_rec, linear, mc, settings)

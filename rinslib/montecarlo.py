@@ -54,7 +54,8 @@ from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_
 from .mcresult import METRICS, MonteCarloResult, compute_metrics
 from .turntable import Trajectory, Turntable
 from .units import MC_CASES
-from .validation import check_budget, nonnegative_integer, positive_integer, positive_number
+from .validation import (InputError, check_budget, nonnegative_integer, positive_integer,
+                         positive_number)
 
 __all__ = ["SimConfig", "MonteCarloResult", "run_monte_carlo", "simulate_run", "METRICS",
            "compute_metrics", "run_keys", "simulate_batch", "clear_caches", "case_name",
@@ -180,14 +181,16 @@ class SimConfig:
                            positive_number(self.output_interval, "output interval (s)"))
         dec = self.output_interval * self.imu_rate
         if abs(dec - round(dec)) > 1e-9 or round(dec) % 2 or round(dec) < 2:
-            raise ValueError(f"the output interval ({self.output_interval} s) must be an even "
-                             f"number of IMU samples at {self.imu_rate} Hz")
+            raise InputError("IMU rate (Hz)", f"{self.imu_rate:g}: the output interval "
+                             f"({self.output_interval:g} s) must be an even number of IMU "
+                             "samples")
         if self.scheme is not None and self.turntable.rate * 2.0 * self.dt > MAX_UPDATE_ANGLE:
-            raise ValueError(f"turntable rate too high for the IMU rate: more than "
-                             f"{MAX_UPDATE_ANGLE} rad per two-sample update")
+            raise InputError("turntable rate for the IMU rate",
+                             f"too high: more than {MAX_UPDATE_ANGLE} rad per two-sample "
+                             "update")
         if self.n_out < 1:
-            raise ValueError(f"the run ({self.hours} h) is shorter than one output interval "
-                             f"({self.output_interval} s)")
+            raise InputError("hours", f"{self.hours:g} is shorter than one output interval "
+                                      f"({self.output_interval:g} s)")
 
     @property
     def dt(self) -> float:

@@ -49,12 +49,17 @@ import numpy as np
 from .rotations import INNER_AXES, check_inner_axis, gimbal_dcm
 from .scheme_moves import (AXES, LETTERS, READINGS, STATUSES, GimbalPath, Move, parse_sequence,
                            reading_sign, sequence_inner_axis)
-from .validation import finite_number
+from .validation import finite_number, read_text
 
 __all__ = [
     "LETTERS", "READINGS", "STATUSES", "AXES", "INNER_AXES", "Move", "Scheme", "GimbalPath",
     "parse_sequence", "sequence_inner_axis", "load_scheme_csv", "scheme_to_csv", "reading_sign",
+    "MAX_FILE_MOVES",
 ]
+
+MAX_FILE_MOVES = 4096
+"""The most moves a scheme file (and an inline sequence at the command line) may hold: the
+largest schemes the resource estimates were measured on; longer ones are built in Python."""
 
 
 @dataclass(frozen=True)
@@ -527,12 +532,7 @@ def load_scheme_csv(path: str | Path) -> Scheme:
     if not isinstance(path, (str, Path)):
         raise TypeError(f"a scheme file path must be a str or Path, got {type(path).__name__}")
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8-sig")  # a leading byte-order mark is allowed
-    except UnicodeDecodeError as exc:
-        raise ValueError(f"scheme file {path}: not UTF-8 text (byte {exc.start})") from None
-    except OSError as exc:
-        raise ValueError(f"cannot read scheme file {path}: {exc.strerror or exc}") from None
+    text = read_text(path, "scheme file", encoding="utf-8-sig")  # a byte-order mark is allowed
     meta: dict[str, str] = {}
     body = []
     for line in text.splitlines():
@@ -544,6 +544,9 @@ def load_scheme_csv(path: str | Path) -> Scheme:
                 meta[key] = (meta[key] + " " if key in meta else "") + value.strip()
         elif s:
             body.append(line)
+    if len(body) > MAX_FILE_MOVES + 1:
+        raise ValueError(f"scheme file {path}: {len(body) - 1} table rows, more than the "
+                         f"{MAX_FILE_MOVES} moves a scheme file may hold")
     rows = list(csv.reader(io.StringIO("\n".join(body))))
     if not rows:
         raise ValueError(f"{path}: no table (expected a header 'position,axis,angle_deg')")

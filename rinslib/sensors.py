@@ -53,6 +53,7 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,6 +62,7 @@ import numpy as np
 from .sensor_presets import (CALIBRATED_PROVENANCE, DEFAULT_PROVENANCE, LAB_PROVENANCE,
                              LAB_TEMPERATURE_NOTE, PRESETS, PROVENANCE)
 from .units import ARCSEC, DPH, DPSH, PPM, UG, UGPSHZ
+from .validation import loads_json, read_text
 
 __all__ = ["SensorErrors", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "PRESETS",
            "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE", "LAB_PROVENANCE", "PROVENANCE",
@@ -235,9 +237,13 @@ class SensorErrors:
                         ("accel_bias", 3), ("accel_sf", 3), ("accel_misalignment", 6)):
             v = getattr(self, attr)
             try:
-                arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
+                arr = np.zeros(n) if v is None else np.array(v, dtype=float)
             except (TypeError, ValueError, OverflowError):
                 raise ValueError(f"{attr} must be {n} finite numbers, got {v!r}") from None
+            if arr.ndim > 1:
+                raise ValueError(f"{attr} must be a flat sequence of {n} values, got shape "
+                                 f"{arr.shape}")
+            arr = arr.reshape(-1)
             if arr.shape != (n,):
                 raise ValueError(f"{attr} must have {n} values, got shape {arr.shape}")
             if not np.all(np.isfinite(arr)):
@@ -454,16 +460,15 @@ class SensorErrors:
         if isinstance(source, str) and source in PRESETS:
             return cls.from_preset(source)
         text = str(source)
-        path = Path(text)
         if not text.lstrip().startswith("{"):
-            if not path.is_file():
+            if not os.path.lexists(text):
                 raise ValueError(f"sensor errors: {text!r} is neither a preset "
                                  f"({', '.join(PRESETS)}) nor an existing JSON file")
-            text = path.read_text()
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise ValueError(f"malformed sensor-error JSON ({source}): {exc}") from None
+            text = read_text(text, "sensor-error file")
+        data = loads_json(text, f"sensor-error JSON ({source})")
+        if not isinstance(data, dict):
+            raise ValueError(f"sensor-error JSON ({source}): expected an object of keys, got "
+                             f"{type(data).__name__}")
         return cls.from_dict(data)
 
     def to_dict(self) -> dict:

@@ -13,8 +13,10 @@ and every guarded call takes ``force=True`` to run anyway.
 from __future__ import annotations
 
 import math
+import os
+import stat
 
-__all__ = ["InputError", "finite_number", "positive_number", "nonnegative_number",
+__all__ = ["MAX_FILE_BYTES", "read_text", "loads_json", "InputError", "finite_number", "positive_number", "nonnegative_number",
            "positive_integer", "nonnegative_integer", "one_of", "ResourceLimitError",
            "check_budget", "MEMORY_BUDGET_BYTES", "TIME_BUDGET_S"]
 
@@ -175,6 +177,65 @@ def one_of(value, choices, what: str):
     if not isinstance(value, str) or value not in choices:
         raise InputError(what, f"must be one of {', '.join(choices)}; got {value!r}")
     return value
+
+
+# -- files given by a user -------------------------------------------------------------------
+MAX_FILE_BYTES = 1 << 20
+"""The largest input file read (bytes): 1 MiB, far above any scheme table or sensor file."""
+
+
+def read_text(path, what: str, max_bytes: int = MAX_FILE_BYTES,
+              encoding: str = "utf-8") -> str:
+    """The text of the file ``path``, bounded before it is read: a regular file (not a FIFO,
+    device or directory) of at most ``max_bytes``; ``ValueError`` naming ``what`` and the
+    file otherwise, or if it is not ``encoding`` text."""
+    p = os.fspath(path)
+    try:
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)  # a FIFO does not block the open
+    except OSError as exc:
+        raise ValueError(f"cannot read {what} {p}: {exc.strerror or exc}") from None
+    with os.fdopen(fd, "rb") as fh:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = ("a directory" if stat.S_ISDIR(st.st_mode) else "a FIFO"
+                    if stat.S_ISFIFO(st.st_mode) else "a device or special file")
+            raise ValueError(f"{what} {p}: {kind}, not a regular file")
+        try:
+            data = fh.read(max_bytes + 1) if st.st_size <= max_bytes else b""
+        except OSError as exc:
+            raise ValueError(f"cannot read {what} {p}: {exc.strerror or exc}") from None
+    if st.st_size > max_bytes or len(data) > max_bytes:
+        raise ValueError(f"{what} {p}: larger than {max_bytes} bytes (the largest file read)")
+    try:
+        return data.decode(encoding)
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{what} {p}: not UTF-8 text (byte {exc.start})") from None
+
+
+def _unique_keys(pairs):
+    keys = [k for k, _ in pairs]
+    dup = sorted({k for k in keys if keys.count(k) > 1})
+    if dup:
+        raise ValueError(f"duplicate key {dup[0]!r}")
+    return dict(pairs)
+
+
+def loads_json(text: str, what: str):
+    """``json.loads(text)`` refusing duplicate keys, non-finite constants and deep nesting
+    (``ValueError`` naming ``what``)."""
+    import json
+
+    def constant(name):
+        raise ValueError(f"{name} is not a number")
+
+    try:
+        return json.loads(text, object_pairs_hook=_unique_keys, parse_constant=constant)
+    except RecursionError:
+        raise ValueError(f"{what}: nested too deeply") from None
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{what}: malformed JSON: {exc}") from None
+    except ValueError as exc:
+        raise ValueError(f"{what}: {exc}") from None
 
 
 # -- resource budgets --------------------------------------------------------------------------

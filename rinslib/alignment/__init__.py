@@ -107,11 +107,17 @@ from ..strapdown import (dcm_to_quat, lane_parameters, measured_increments, navi
                          run_errors)
 from ..turntable import Trajectory, Turntable
 from ..units import ARCSEC, MINUTE
-from ..validation import check_budget, nonnegative_integer, nonnegative_number, positive_number
+from ..validation import (InputError, check_budget, nonnegative_integer, nonnegative_number,
+                          positive_number)
 from .coarse import coarse_alignment, coarse_error_map
 from .linear import AlignmentMap, alignment_map
 from .tuning import (DEFAULT_DATASHEET, FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning,
                      filter_gains, filter_model, initial_covariance, level_design, phase_steps)
+
+SMALL_ANGLE = np.radians(3.0)
+"""The largest attitude error (rad) inside the small-angle validity of the alignment filter
+(its error states are small rotations: at 3 deg the linearisation is off by about 0.1 %);
+sensor errors that would leave more are refused."""
 
 __all__ = ["align", "Alignment", "AlignmentTuning", "DEFAULT_DATASHEET", "AlignmentHistory", "InitialState",
            "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
@@ -306,6 +312,10 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
         ``bytes`` (the covariance and gain history and the coarse window's samples, B) and
         ``seconds`` (filter steps at 0.12 ms, kernel samples at 1.5e7 per second).
     """
+    minutes = positive_number(minutes, "alignment time (minutes)")
+    imu_rate = positive_number(imu_rate, "IMU rate (Hz)")
+    step = positive_number(step, "filter step (s)")
+    coarse_fraction = nonnegative_number(coarse_fraction, "coarse fraction")
     steps = minutes * MINUTE / step
     coarse_samples = coarse_fraction * minutes * MINUTE * imu_rate
     return {"bytes": steps * (144 + 24 + 20) * 8.0 + coarse_samples * 48.0,
@@ -459,6 +469,11 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     check_budget(estimate_alignment(minutes, imu_rate, tuning.step, tuning.coarse_fraction),
                  f"the alignment ({minutes:g} min at {imu_rate:g} Hz)",
                  "the alignment time or the IMU rate", force)
+    worst = float(np.max(np.abs(predicted_error(scheme, errors, site, turntable, earth))))
+    if not worst <= SMALL_ANGLE:
+        raise InputError("sensor errors", f"leave an attitude error of {np.degrees(worst):.3g} "
+                         f"deg after the alignment, beyond the small-angle validity of its "
+                         f"filter ({np.degrees(SMALL_ANGLE):g} deg)")
     coarse_s = n_coarse_steps * tuning.step
     n_c = n_coarse_steps * dec
 

@@ -111,6 +111,19 @@ def _chosen(argv: list[str]) -> str | None:
     return None
 
 
+def _options(parser, command: str) -> set:
+    """The option strings of ``command``'s sub-parser."""
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return {o for a in sub.choices[command]._actions for o in a.option_strings}
+
+
+def _release() -> None:
+    """Remove the ``--out`` files reserved by a run that did not finish."""
+    from .output import release
+
+    release()
+
+
 def _interrupted(hard_exit: bool) -> int:
     """Ctrl-C: one line, status 130; ``os._exit`` when worker threads are still running."""
     print("interrupted", file=sys.stderr)
@@ -147,14 +160,17 @@ def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else [str(a) for a in argv]
     debug = "--debug" in argv
     argv = [a for a in argv if a != "--debug"]
+    options = None
     try:
         parser, run = build_parser(_chosen(argv))
         args = parser.parse_args(argv)
+        options = _options(parser, args.command)
         with warnings.catch_warnings():
             if not debug:  # overflow warnings: the finite-output check names the input
                 warnings.simplefilter("ignore", RuntimeWarning)
             return run(args)
     except KeyboardInterrupt:
+        _release()
         return _interrupted(hard_exit)
     except ValueError as exc:
         from .inputs import named
@@ -163,7 +179,8 @@ def main(argv=None) -> int:
         if debug:
             import traceback
             traceback.print_exc()
-        print(f"error: {cli_message(named(exc))}", file=sys.stderr)
+        _release()
+        print(f"error: {cli_message(named(exc), options, argv)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader left (``... | head``): nothing more to say
         try:
@@ -174,6 +191,7 @@ def main(argv=None) -> int:
     except (SystemExit, GeneratorExit):
         raise
     except Exception as exc:  # a bug: one line unless --debug
+        _release()
         if debug:
             raise
         from .output import cli_message

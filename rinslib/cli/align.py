@@ -21,7 +21,7 @@ from ..units import ARCSEC
 from .inputs import build
 from .options import (add_force, add_imu, add_inner_axis, add_json, add_scheme, add_seed,
                       add_start)
-from .output import emit
+from .output import closed_fields, emit
 from .tables import format_table
 
 DEFAULT_SCHEME = "option5"
@@ -57,6 +57,8 @@ def run(args) -> int:
            "predicted_arcsec": {n: float(v / ARCSEC)
                                 for n, v in zip(("roll", "pitch", "yaw"), predicted)},
            **inputs.scheme_fields()}
+    extra, warning = closed_fields(s)
+    obj.update(extra)
     title = (f"{s.name} ({s.status}): alignment {inputs.minutes:g} min at {rate:g} Hz "
              f"(coarse {res.coarse_seconds:g} s, then the Kalman filter tuned for the "
              f"{tuning.datasheet!r} datasheet), {inputs.errors_option}, seed {inputs.seed}, "
@@ -69,5 +71,6 @@ def run(args) -> int:
     note = ("  predicted: the errors the run's equivalent biases leave (unobservable on a "
             "static base); arcsec")
     emit(obj, args.json, "\n".join([title, table, note]),
-         cause=f"{inputs.errors_option} (sensor errors too large for the alignment)")
+         cause=f"{inputs.errors_option} (sensor errors too large for the alignment)",
+         warning=warning)
     return 0

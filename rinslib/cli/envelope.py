@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from ..units import INDICATOR_NAMES
 from .inputs import build
-from .options import add_hours, add_json, add_quiet, add_seed
+from .options import add_force, add_hours, add_json, add_quiet, add_seed
 from .output import Progress, emit
 from .tables import INDICATOR_UNITS, format_table
 
@@ -35,6 +35,7 @@ def add_arguments(p) -> None:
                    help="members per reconstruction family (seeded; default 2)")
     add_seed(p, "seed of the family samples, default 0")
     add_hours(p)
+    add_force(p)
     add_quiet(p)
     add_json(p)
 
@@ -107,7 +108,7 @@ def run(args) -> int:
     with Progress(args, unit="task", desc=f"envelope {args.option}") as bar:
         env, shares, sample = option_envelope(args.option, args.preset, args.timing,
                                               args.sample, inputs.seed, inputs.hours,
-                                              progress=bar.callback)
+                                              progress=bar.callback, force=inputs.force)
     rec = record(env, shares, sample, inputs.seed, inputs.hours)
     emit(rec, args.json, _text(rec), cause="--hours or --preset")
     return 0

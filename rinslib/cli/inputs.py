@@ -23,6 +23,11 @@ OPTIONS = {"turntable rate (deg/s)": "--rate-dps (turntable rate, deg/s)",
            "turntable rate": "--rate-dps (turntable rate, in rad/s)",
            "turntable acceleration (deg/s^2)": "--accel-dps2 (turntable acceleration, deg/s^2)",
            "turntable dwell (s)": "--dwell-s (dwell per position, s)",
+           "turntable angular acceleration": "--accel-dps2 (turntable acceleration, in rad/s^2)",
+           "IMU rate (Hz)": "--imu-rate",
+           "turntable rate for the IMU rate": "--rate-dps (or a higher --imu-rate)", "alignment time (min)": "--align-min",
+           "alignment time (minutes)": "--minutes", "runs": "--runs",
+           "experiments": "--experiments", "sample": "--sample", "rerank": "--rerank",
            "dt": "--dt", "hours": "--hours", "metric": "--metric", "source": "--error",
            "option": "--option", "preset": "--preset", "timing": "--timing"}
 """The library's input names -> the options that give them (:func:`named`)."""
@@ -85,8 +90,14 @@ class Inputs:
 
         try:
             yield
-        except ValueError as exc:
+        except (ValueError, ArithmeticError) as exc:
             text = str(exc)
+            if isinstance(exc, InputError) and exc.what == "sensor errors":
+                raise ValueError(f"{self.errors_option}: these sensor errors {exc.problem}") from None
+            if type(exc).__name__ == "LinAlgError" or isinstance(exc, ArithmeticError) or \
+                    "did not converge" in text or "truth value" in text:
+                raise ValueError(f"{self.errors_option}: the model has no finite solution for "
+                                 "these sensor errors (too large)") from None
             if (isinstance(exc, ResourceLimitError) or "overflow" not in text
                     or text.startswith("--")):
                 raise
@@ -96,11 +107,19 @@ class Inputs:
 def scheme_of(value, reading: str = "base", option: str = "--scheme"):
     """The :class:`~rinslib.schemes.Scheme` of a ``--scheme`` value (name, CSV or sequence)."""
     from ..catalogue import resolve_scheme
+    from ..schemes import MAX_FILE_MOVES
 
+    if isinstance(value, str) and len(value) > 8 * MAX_FILE_MOVES:
+        raise ValueError(f"{option} {short(value)!r}: {len(value)} characters, longer than any "
+                         f"sequence of at most {MAX_FILE_MOVES} moves")
     try:
-        return resolve_scheme(value, reading)
+        scheme = resolve_scheme(value, reading)
     except ValueError as exc:
         raise ValueError(f"{option} {short(value)!r}: {exc}") from None
+    if len(scheme.moves) > MAX_FILE_MOVES:
+        raise ValueError(f"{option} {short(value)!r}: {len(scheme.moves)} moves, more than the "
+                         f"{MAX_FILE_MOVES} the command line takes")
+    return scheme
 
 
 def _starts(value, scheme, allow_all: bool):

@@ -11,31 +11,68 @@ from __future__ import annotations
 import json
 import math
 import os
+import re
 import sys
 import tempfile
 
 
-def check_out(path, force: bool = False):
-    """``path`` if ``--out`` can be written (None: no file), else ``ValueError`` naming it."""
+_RESERVED: set = set()
+"""``--out`` files created empty by :func:`check_out` and not yet written (removed on failure)."""
+_SPECIAL = ("/proc", "/sys", "/dev")
+"""Folders of the system's special files, never an output."""
+
+
+def check_out(path, force: bool = False, option: str = "--out"):
+    """``path`` if it can be written (None: no file), else ``ValueError`` naming ``option``.
+
+    Checked before the work: a file name (no trailing slash, not in /proc, /sys or /dev), a
+    writable folder, and no existing file unless ``force``. A new file is created empty at
+    once (exclusively), so that a second run writing the same file is refused before its work;
+    :func:`release` removes it if the run fails.
+    """
     if path is None:
         return None
     if not path.strip():
-        raise ValueError("--out: empty file name")
+        raise ValueError(f"{option}: empty file name")
     if "\0" in path:
-        raise ValueError("--out: the file name contains a NUL character")
-    if os.path.isdir(path):
-        raise ValueError(f"--out {path}: is a directory")
+        raise ValueError(f"{option}: the file name contains a NUL character")
+    if path.endswith(("/", os.sep)) or os.path.isdir(path):
+        raise ValueError(f"{option} {path}: is a directory")
+    real = os.path.realpath(path)
+    if any(real == d or real.startswith(d + "/") for d in _SPECIAL):
+        raise ValueError(f"{option} {path}: a system file ({real.split('/')[1]}), not an output")
     parent = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(parent):
-        raise ValueError(f"--out {path}: the directory {parent} does not exist")
+        raise ValueError(f"{option} {path}: the directory {parent} does not exist")
     if not os.access(parent, os.W_OK | os.X_OK):
-        raise ValueError(f"--out {path}: the directory {parent} is not writable")
+        raise ValueError(f"{option} {path}: the directory {parent} is not writable")
     if os.path.lexists(path):
+        if os.path.abspath(path) in _RESERVED:
+            return path
         if not force:
-            raise ValueError(f"--out {path}: the file exists (pass --force to overwrite it)")
+            raise ValueError(f"{option} {path}: the file exists (pass --force to overwrite it)")
         if not os.path.isfile(path):
-            raise ValueError(f"--out {path}: exists and is not a regular file")
+            raise ValueError(f"{option} {path}: exists and is not a regular file")
+        return path
+    try:
+        os.close(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644))
+    except FileExistsError:
+        raise ValueError(f"{option} {path}: another run is writing this file") from None
+    except OSError as exc:
+        raise ValueError(f"{option} {path}: cannot write: {exc.strerror or exc}") from None
+    _RESERVED.add(os.path.abspath(path))
     return path
+
+
+def release() -> None:
+    """Remove the files :func:`check_out` created and nothing wrote (a run that failed)."""
+    while _RESERVED:
+        path = _RESERVED.pop()
+        try:
+            if os.path.getsize(path) == 0:
+                os.unlink(path)
+        except OSError:
+            pass
 
 
 def _first_nonfinite(obj, where: str = ""):
@@ -69,6 +106,8 @@ _CLI_WORDS = (
     ("or force it (force=True)", "or pass --force"),
     ("(force=True)", "(--force)"),
     ("raise max_candidates", "raise --max-candidates"),
+    ("reduce the sample, the options or hours", "reduce --sample, --option or --hours"),
+    ("reduce the sample", "reduce --sample"), ("reduce rerank", "reduce --rerank"),
     ("more than max_candidates", "more than --max-candidates"),
     ("reduce the runs, hours or IMU rate", "reduce --runs, --hours or --imu-rate"),
     ("reduce the experiments or hours", "reduce --experiments or --hours"),
@@ -86,12 +125,21 @@ _CLI_WORDS = (
 """Library wording -> command-line wording (options instead of parameters) in messages."""
 
 
-def cli_message(message: str) -> str:
-    """A library error message in command-line words (:data:`_CLI_WORDS`), on one line."""
+def cli_message(message: str, options=None, given=()) -> str:
+    """A library error message in command-line words (:data:`_CLI_WORDS`), on one line;
+    with the command's ``options``, an option it lacks is not suggested; ``given`` are the
+    words the user typed."""
     for lib, cli in _CLI_WORDS:
         message = message.replace(lib, cli)
     if message.startswith("dwell too long"):
-        message = "--dwell-s: " + message
+        blamed = "--dwell-s" if "--dwell-s" in given or "--dwell" in given else "--scheme"
+        message = f"{blamed}: " + message
+    if options is not None:
+        for name in sorted(set(re.findall(r"--[a-z][a-z0-9-]*", message)) - set(options)):
+            word = re.escape(name)
+            message = re.sub(rf"(,? or pass {word}|\({word}\)|, {word}\b| or {word}\b)", "",
+                             message)
+            message = re.sub(rf"{word}(, | or )", "", message).replace(name, name[2:])
     lines = [line.strip() for line in str(message).splitlines() if line.strip()]
     return "; ".join(lines) if lines else "(no message)"
 
@@ -159,30 +207,30 @@ def dumps(obj) -> str:
 
 
 def write_text(text: str, path: str, force: bool = False, suffix: str = ".json",
-               mode: int | None = None) -> None:
-    """Write ``text`` (UTF-8) to the ``--out`` file ``path`` atomically (a temporary file in
-    the same directory, then a rename); ``mode`` sets its permissions."""
-    check_out(path, force)
+               option: str = "--out") -> None:
+    """Write ``text`` (UTF-8) to the file ``path`` checked by :func:`check_out`, atomically (a
+    temporary file in the same directory, then a rename), readable by all (mode 0644)."""
+    check_out(path, force, option)
     parent = os.path.dirname(os.path.abspath(path))
     try:
         fd, tmp = tempfile.mkstemp(prefix=".rinslib-", suffix=suffix + ".tmp", dir=parent)
     except OSError as exc:
-        raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
+        raise ValueError(f"{option} {path}: cannot write: {exc.strerror or exc}") from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as fh:
             fh.write(text)
             fh.flush()
             os.fsync(fh.fileno())
-        if mode is not None:
-            os.chmod(tmp, mode)
+        os.chmod(tmp, 0o644)
         os.replace(tmp, path)
+        _RESERVED.discard(os.path.abspath(path))
     except BaseException as exc:
         try:
             os.unlink(tmp)
         except OSError:
             pass
         if isinstance(exc, OSError):
-            raise ValueError(f"--out {path}: cannot write: {exc.strerror or exc}") from None
+            raise ValueError(f"{option} {path}: cannot write: {exc.strerror or exc}") from None
         raise
 
 

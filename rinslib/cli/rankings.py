@@ -18,7 +18,7 @@ from ..units import INDICATOR_NAMES
 from .inputs import build, scheme_of
 from .options import (add_align_min, add_force, add_hours, add_imu, add_json, add_out,
                       add_quiet, add_seed, add_turntable)
-from .output import Progress, emit
+from .output import Progress, closed_fields, emit
 from .tables import format_table
 
 
@@ -51,7 +51,8 @@ def run(args) -> int:
         res = experiment_rankings(inputs.errors, inputs.turntable, n, inputs.seed, null,
                                   inputs.minutes, inputs.hours, bar.callback, inputs.force)
     res.settings["errors"] = inputs.errors_name
-    obj = res.to_dict()
+    extra, warning = closed_fields(null)
+    obj = {**res.to_dict(), **extra}
     lines = [f"{n} emulated experiments per variant (five runs each, one per option; "
              f"{inputs.minutes:g} min alignment, {inputs.hours:g} h; sensor errors: "
              f"{inputs.errors_name}), seed {inputs.seed}: probability (%) that each option is "
@@ -68,5 +69,6 @@ def run(args) -> int:
                   f"{v} {100 * res.claim[v]:.1f} % +- {100 * float(res.stderr(res.claim[v])):.1f}"
                   for v in res.schemes)]
     emit(obj, args.json, "\n".join(lines), cause="--imu (the result overflows)",
+         warning=warning and warning.replace("warning: scheme", "warning: --null-scheme", 1),
          out=inputs.out, force=inputs.force)
     return 0

@@ -9,9 +9,11 @@ line, the file and its size.
 """
 from __future__ import annotations
 
+import sys
+
 from .inputs import build
 from .options import add_force, add_hours, add_imu, add_quiet, add_scheme, add_turntable
-from .output import Progress, write_text
+from .output import Progress, closed_fields, write_text
 
 HOURS = (1e4, "--hours must be at most 1e4, got {value!r}")
 """The longest run of the report's indicators (h) and its message."""
@@ -45,6 +47,9 @@ def run(args) -> int:
         options = option_evaluations(ev, force=inputs.force)
         bar.stage("figures and page")
         page = scheme_report_html(ev, options=options)
-    write_text(page, args.out, inputs.force, suffix=".html", mode=0o644)
+    write_text(page, args.out, inputs.force, suffix=".html")
+    warning = closed_fields(s)[1]
+    if warning:
+        print(warning, file=sys.stderr)
     print(f"{args.out}: {len(page.encode('utf-8')) / 1e6:.2f} MB, report of {s.name}")
     return 0

@@ -4,7 +4,8 @@ cumulative attitude residual per axis of one cycle for a unit gyro error
 
 ``--rate-dps`` (deg/s, default 10) and ``--dwell-s`` (s, default 0: rotation phases only, the
 paper's idealisation) enter only as omega * dwell, since the numbers are normalised (the
-``unit`` field says by what); ``--rate`` and ``--dwell`` are still accepted. ``--start K`` and
+``unit`` field says by what); a scheme file's ``dwell_s`` column gives the dwell at its
+positions, as in every command; ``--rate`` and ``--dwell`` are still accepted. ``--start K`` and
 ``--inner-axis y|x`` run the same scheme started elsewhere or with the other axis assignment
 (the record then has ``start`` / ``inner_axis``). A non-closed scheme gets a one-line warning
 and ``closed: false``; a result that is not finite is refused naming the options.
@@ -46,9 +47,14 @@ def cycle_inputs(args):
     inputs = build(args)
     cause = (f"--dwell-s {args.dwell_s:g} with --rate-dps {args.rate_dps:g} (omega * dwell "
              "too large for double precision)")
+    from ..studies.cycle import omega_dwells
+
     wd = inputs.turntable.rate * inputs.turntable.dwell
     if not math.isfinite(wd):
         raise ValueError(cause + ": omega * dwell is not finite")
+    if not all(math.isfinite(x) for x in omega_dwells(inputs.scheme, inputs.turntable)):
+        raise ValueError(f"--scheme {args.scheme}: the dwell_s of its table with --rate-dps "
+                         f"{args.rate_dps:g} is too large for double precision")
     return inputs, wd, cause
 
 
@@ -77,7 +83,7 @@ def run(args) -> int:
 
     inputs, wd, cause = cycle_inputs(args)
     s = inputs.scheme
-    m = attitude_residuals(s, args.error, wd, args.combine)
+    m = attitude_residuals(s, args.error, inputs.turntable, args.combine)
     extra, warning = closed_fields(s)
     r = {**head(args, inputs, wd), "error": args.error, "unit": ERROR_UNITS[args.error],
          "max": rounded(m["max"], "xyz"), "mean": rounded(m["mean"], "xyz"),

@@ -9,11 +9,9 @@ writes the book introduction's summary (:func:`rinslib.report.scorecard.findings
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 from .inputs import build
-from .options import add_json, add_quiet, add_seed
-from .output import Progress, emit
+from .options import add_force, add_json, add_quiet, add_seed
+from .output import Progress, check_out, emit, write_text
 from .tables import format_table
 
 
@@ -29,7 +27,9 @@ def add_arguments(p) -> None:
                    help=f"emulated experiments per variant for claim 7, default {EXPERIMENTS}")
     p.add_argument("--findings", metavar="FILE",
                    help="also write the introduction's generated summary (markdown) to FILE, "
-                        "e.g. book/_generated/findings.md (replaced)")
+                        "e.g. book/_generated/findings.md (checked before the work, written "
+                        "atomically; an existing file is kept unless --force)")
+    add_force(p, out=True)
     add_json(p)
     add_quiet(p)
 
@@ -48,35 +48,19 @@ def _sample(value) -> int | None:
     return n
 
 
-def _findings(path):
-    """The ``--findings`` file (None if not given), its folder checked before the work."""
-    if path is None:
-        return None
-    p = Path(path)
-    if p.is_dir():
-        raise ValueError(f"--findings {path}: is a folder, not a file")
-    if not p.resolve().parent.is_dir():
-        raise ValueError(f"--findings {path}: the folder {p.parent} does not exist")
-    return p
-
-
 def run(args) -> int:
     """Compute the scorecard and print it."""
-    from ..report.scorecard import KEYS, STAGES, scorecard, write_findings
+    from ..report.scorecard import KEYS, STAGES, findings_markdown, scorecard
 
     sample = _sample(args.sample)
     inputs = build(args)
-    findings = _findings(args.findings)
+    findings = check_out(args.findings, args.force, "--findings")
     with Progress(args, total=len(STAGES), unit="stage", desc="scorecard") as bar:
         rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
                          progress=(lambda k, n: bar.to(k, n, STAGES[k] if k < n else "done"))
                          if bar.active else None)
     if findings is not None:
-        try:
-            write_findings(findings, rows)
-        except OSError as exc:
-            raise ValueError(f"--findings {args.findings}: cannot write: "
-                             f"{exc.strerror or exc}") from None
+        write_text(findings_markdown(rows), findings, args.force, ".md", "--findings")
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": inputs.seed,
                         "experiments": inputs.runs}}

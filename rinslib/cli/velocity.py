@@ -31,7 +31,7 @@ def run(args) -> int:
     from ..studies.cycle import velocity_errors
 
     inputs, wd, cause = cycle_inputs(args)
-    m = velocity_errors(inputs.scheme, args.source, wd, args.combine)
+    m = velocity_errors(inputs.scheme, args.source, inputs.turntable, args.combine)
     en = ("east", "north")
     extra, warning = closed_fields(inputs.scheme)
     r = {**head(args, inputs, wd), "error": args.source, "unit": _unit(args.source),

@@ -20,14 +20,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import ties
-from ..errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                          parameter_vector)
+from ..errormodel import (PARAMS, ErrorModel, estimate_linear_model, noise_indicator_var,
+                          noise_levels, parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
 from ..schemes import Scheme
 from ..sensors import SensorErrors
 from ..turntable import Trajectory, Turntable
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
-from ..validation import MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget
+from ..validation import (MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget,
+                          positive_integer)
 from .constraints import Constraints
 from .movetable import codes_to_sequences, move_table
 from .navigation import NAV_OBJECTIVES, nav_objectives, nav_table
@@ -45,6 +46,10 @@ NAV_SEARCH_OBJECTIVES = tuple(NAV_OBJECTIVES) + (NAV_24H,)
 SAMPLE_DRAWS = 20000
 """Draws of the uniform sample when the admissible set is too large to enumerate."""
 MAX_ENUMERATED = 1_000_000
+DRAW_BYTES = 2400
+"""Peak bytes per sampled draw besides its codes (the objectives of the 24 error terms)."""
+DRAW_SECONDS = 5e-5
+"""Time per sampled draw (s), generous (20,000 draws take about a second)."""
 """Default ``max_candidates`` of the enumeration in :func:`nav_search` (beyond it the set is
 sampled): about a minute of navigation objectives and 1 GB of chained candidates."""
 
@@ -274,9 +279,13 @@ class NavSearchResult:
 
 
 def _admissible(cons, sample, seed, max_candidates, force, progress, source):
-    """All admissible codes, or a sample when the enumeration is refused."""
+    """All admissible codes, or a sample when the enumeration is refused (unless the caller
+    bounded it with ``max_candidates``)."""
     if isinstance(sample, (int, np.integer)) and not isinstance(sample, bool):
-        s = sample_chains(cons, int(sample), seed, source, _Budget(force))
+        n = positive_integer(sample, "sample")
+        check_budget({"bytes": n * (cons.positions + DRAW_BYTES), "seconds": n * DRAW_SECONDS},
+                     f"a sample of {n} draws", "the sample", force)
+        s = sample_chains(cons, n, seed, source, _Budget(force))
         return s.codes, s.chains, {"method": s.method, "seed": s.seed, "draws": s.draws,
                                    "distinct": s.distinct, "chains": s.chains}
     try:
@@ -285,7 +294,7 @@ def _admissible(cons, sample, seed, max_candidates, force, progress, source):
                      progress=progress, source=source)
         return np.asarray(res.codes), res.found, None
     except ResourceLimitError:
-        if sample != "auto":
+        if sample != "auto" or max_candidates is not None:
             raise
     return _admissible(cons, SAMPLE_DRAWS, seed, max_candidates, force, progress, source)
 
@@ -346,6 +355,16 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
                          f"{', '.join(NAV_SEARCH_OBJECTIVES)}")
     if isinstance(rerank, bool) or not isinstance(rerank, (int, np.integer)) or rerank < 0:
         raise ValueError(f"rerank must be an integer >= 0, got {rerank!r}")
+    if not isinstance(cons, Constraints):
+        raise TypeError(f"cons must be rinslib.design.Constraints, got {type(cons).__name__}")
+    if turntable is not None and not isinstance(turntable, Turntable):
+        raise TypeError(f"turntable must be a rinslib Turntable, got {type(turntable).__name__}")
+    if errors is not None and not isinstance(errors, (str, SensorErrors)):
+        raise TypeError(f"errors must be SensorErrors or a preset name, got "
+                        f"{type(errors).__name__}")
+    if sample is not None and sample != "auto" and (isinstance(sample, bool) or not isinstance(
+            sample, (int, np.integer))):
+        raise ValueError(f"sample must be 'auto', a positive integer or None, got {sample!r}")
     t0 = time.perf_counter()
     tt = turntable or Turntable()
     codes, space, sampled = _admissible(cons, sample, seed, max_candidates, force, progress,
@@ -359,6 +378,12 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
     nre = min(len(codes), max(rerank, 1 if objective == NAV_24H else 0))
     reranked = []
     letters = move_table(cons.moves).letters
+    if nre:
+        first_scheme = Scheme.from_sequence(codes_to_sequences(codes[:1], letters)[0],
+                                            reading=cons.reading)
+        one = estimate_linear_model(first_scheme, tt, hours, dt=dt)
+        check_budget({"bytes": one["bytes"], "seconds": 2 * nre * one["seconds"]},
+                     f"the 24 h model of {nre} candidates", "rerank", force)
     for k, seq in enumerate(codes_to_sequences(codes[:nre], letters)):
         s = Scheme.from_sequence(seq, reading=cons.reading)
         r = indicators_24h(s, tt, errors, hours, dt=dt)

@@ -10,12 +10,13 @@ from __future__ import annotations
 
 from .claims import SUB_CLAIMS, claim_shares, setting_probability
 from .evaluate import (CASES, DEFAULT_SAMPLE, PRESETS, SETTING_CASES, TIMINGS, Envelope,
-                       configurations, evaluate_envelope, option_members, timing_turntable)
+                       configurations, estimate_envelope, evaluate_envelope, option_members,
+                       timing_turntable)
 from .signs import (BEST_TERMS, CANDIDATES, COARSE, extremes, pattern_share, sign_extremes,
                     vary_mask)
 
 __all__ = ["sign_extremes", "pattern_share", "extremes", "vary_mask", "BEST_TERMS",
-           "COARSE", "CANDIDATES", "evaluate_envelope", "Envelope", "configurations",
+           "COARSE", "CANDIDATES", "evaluate_envelope", "estimate_envelope", "Envelope", "configurations",
            "option_members", "timing_turntable", "TIMINGS", "PRESETS", "CASES",
            "SETTING_CASES", "DEFAULT_SAMPLE", "claim_shares", "setting_probability",
            "SUB_CLAIMS"]

@@ -43,17 +43,21 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
-from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
+from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, output_step,
+                          parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
+from ..sensors import PRESETS as SENSOR_PRESETS
 from ..threads import one_blas_thread
 from ..turntable import Turntable
+from ..turntable import Trajectory
+from ..validation import check_budget, nonnegative_number, positive_integer, positive_number
 from .signs import extremes
 
 __all__ = ["TIMINGS", "PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
            "option_members", "evaluate_envelope", "configurations", "ENVELOPE_BEST_TERMS",
            "ENVELOPE_COARSE",
-           "DEFAULT_SAMPLE"]
+           "DEFAULT_SAMPLE", "estimate_envelope", "SECONDS_PER_OUTPUT"]
 
 TIMINGS = (("dwell", 10.0), ("dwell", 60.0), ("dwell", 600.0),
            ("cycle", 1280.0), ("cycle", 4480.0), ("cycle", 14400.0))
@@ -76,6 +80,10 @@ DEFAULT_SAMPLE = 2
 """Members per reconstruction family in the default envelope (the representative and one
 seeded draw; :func:`option_members`), so that the whole envelope stays within minutes."""
 _NOISE_STEP = 10.0
+SECONDS_PER_OUTPUT = 1.3e-5
+"""Measured CPU time (s) per start position and output time of one member at one preset:
+the catalogue's envelope (sample 2, both presets, the six timings, 24 h: 4.7e7 start-outputs)
+took 940 CPU s; each further preset adds about half."""
 
 
 def timing_turntable(scheme, mode: str, value: float, base: Turntable | None = None):
@@ -102,11 +110,12 @@ def timing_turntable(scheme, mode: str, value: float, base: Turntable | None = N
         For an unknown mode or a value that is not a finite number >= 0.
     """
     base = base or Turntable()
+    if mode not in ("dwell", "cycle"):
+        raise ValueError(f"timing mode must be 'dwell' or 'cycle', got {mode!r}")
+    value = nonnegative_number(value, f"the {mode} of a timing (s)")
     if mode == "dwell":
         return base.with_dwell(value)
-    if mode == "cycle":
-        return equal_cycle_turntable(scheme, value, base)
-    raise ValueError(f"timing mode must be 'dwell' or 'cycle', got {mode!r}")
+    return equal_cycle_turntable(scheme, value, base)
 
 
 def option_members(option: str, sample: int | None = None, seed: int = 0) -> list:
@@ -294,13 +303,63 @@ def configurations(options=OPTIONS, sample: int | None = None, seed: int = 0) ->
     return {o: option_members(o, sample, seed) for o in options}
 
 
+def _names(values, known, what: str) -> tuple:
+    """``values`` as a non-empty tuple of names of ``known`` (a string is refused, not split)."""
+    if isinstance(values, str) or not hasattr(values, "__iter__"):
+        raise ValueError(f"{what} must be a sequence of names ({', '.join(known)}), got "
+                         f"{values!r}")
+    values = tuple(values)
+    if not values or any(v not in known for v in values):
+        raise ValueError(f"{what} must be a non-empty selection of {', '.join(known)}, got "
+                         f"{values!r}")
+    return values
+
+
+def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: float = 24.0,
+                      dt: float | None = None, sample: int | None = DEFAULT_SAMPLE,
+                      seed: int = 0, families=None) -> dict:
+    """Memory and time of :func:`evaluate_envelope`, without running it.
+
+    Parameters
+    ----------
+    options, presets, timings, hours, dt, sample, seed, families
+        As :func:`evaluate_envelope`.
+
+    Returns
+    -------
+    dict
+        ``seconds`` (:data:`SECONDS_PER_OUTPUT` per start and output time, CPU s), ``bytes``
+        (the noise grids and two members' unit responses), ``tasks`` (member x timing) and
+        ``outputs`` (start positions x output times).
+    """
+    hours = positive_number(hours, "hours")
+    fams = families if families is not None else configurations(options, sample, seed)
+    outputs, tasks, peak = 0.0, 0, 0.0
+    for o in options:
+        for _, _, s in fams[o]:
+            seen = set()
+            for mode, value in timings:
+                tt = timing_turntable(s, mode, value)
+                if tt is None or tt in seen:
+                    continue
+                seen.add(tt)
+                tasks += 1
+                step = output_step(Trajectory(s, tt).cycle_time, dt)
+                n_t = hours * 3600.0 / step + 1
+                outputs += s.positions * n_t
+                peak = max(peak, 8.0 * 7 * 24 * 3 * n_t)
+    noise = (hours * 3600.0 / _NOISE_STEP + 1) * 7 * 8.0 * 4 * len(presets)
+    return {"seconds": SECONDS_PER_OUTPUT * outputs * (1 + 0.5 * (len(presets) - 1)),
+            "bytes": 2 * peak + noise, "tasks": tasks, "outputs": outputs}
+
+
 def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=TIMINGS,
                       cases=CASES, executor: Executor | None = None, progress=None,
                       hours: float = 24.0, dt: float = 10.0,
                       sample: int | None = DEFAULT_SAMPLE,
                       seed: int = 0, model: ErrorModel | None = None,
                       best_terms: int = ENVELOPE_BEST_TERMS,
-                      coarse: int = ENVELOPE_COARSE) -> Envelope:
+                      coarse: int = ENVELOPE_COARSE, force: bool = False) -> Envelope:
     """The envelope of the seven 24 h indicators (module docstring).
 
     Parameters
@@ -331,6 +390,8 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     model : rinslib.errormodel.ErrorModel, optional
     best_terms, coarse : int
         Settings of the best sign pattern (:func:`rinslib.envelope.signs.extremes`).
+    force : bool
+        Run even when the estimate (:func:`estimate_envelope`) exceeds the budget.
 
     Returns
     -------
@@ -339,16 +400,18 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     Raises
     ------
     ValueError
-        For an unknown option, preset, case or timing, or bad numbers.
+        For an unknown option, preset, case or timing, or bad numbers;
+        :class:`rinslib.validation.ResourceLimitError` when the estimate exceeds the budget.
     """
     t0 = time.perf_counter()
     cases = tuple(cases)
     if not cases or any(c not in CASES for c in cases) or len(set(cases)) != len(cases):
         raise ValueError(f"cases must be a selection of {', '.join(CASES)}, got {cases!r}")
-    options = tuple(options)
-    presets = tuple(presets)
-    if not presets:
-        raise ValueError("at least one preset is needed")
+    options = _names(options, OPTIONS, "options")
+    presets = _names(presets, tuple(SENSOR_PRESETS), "presets")
+    hours = positive_number(hours, "hours")
+    if sample is not None:
+        sample = positive_integer(sample, "sample")
     pvecs = np.stack([parameter_vector(p) for p in presets])
     noise = [noise_levels(p) for p in presets]
     timings = tuple((str(m), float(v)) for m, v in timings)
@@ -359,6 +422,9 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
         raise ValueError("at least one timing is needed")
     model = model or ErrorModel()
     fams = families if families is not None else configurations(options, sample, seed)
+    check_budget(estimate_envelope(options, presets, timings, hours, dt, sample, seed, fams),
+                 f"the envelope of {', '.join(options)}", "the sample, the options or hours",
+                 force)
     noise_t = None
     noise_v = []
     for arw, vrw in noise:

@@ -96,7 +96,8 @@ from ..gaussian import covariance_factor
 from ..sensors import SensorErrors
 from .markov import (BIAS_PARAMS, GM_CHANNELS, MarkovCovariance, lab_indicator_var,
                      markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
-from .propagation import (PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses, cycle_segments,
+from .propagation import (DEFAULT_STEP, PARAM_GROUPS, PARAMS, STEP_TOLERANCE, Responses,
+                          cycle_segments,
                           estimate_linear_model, estimate_output_grid,
                           forcing_period_cycles, output_step,
                           propagate_reference, unit_forcing, unit_responses)
@@ -111,7 +112,8 @@ __all__ = [
     "propagate_reference", "Responses", "input_noise_covariance", "noise_covariance",
     "noise_indicator_var", "parameter_vector", "noise_levels", "statistics", "Statistics",
     "expected_abs", "table6_expected", "budget", "sampled_indicators",
-    "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE",
+    "estimate_linear_model", "estimate_output_grid", "output_step", "DEFAULT_STEP",
+    "STEP_TOLERANCE",
     "error_statistics", "GM_CHANNELS", "BIAS_PARAMS", "MarkovCovariance", "markov_covariance",
     "markov_indicator_var", "lab_indicator_var", "markov_terms", "repeat_sigma",
     "LAB_TERMS", "encoder_indicators",

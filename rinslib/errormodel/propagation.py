@@ -319,6 +319,9 @@ class Responses:
         return np.moveaxis(self.Y @ p.T, -1, 0) if p.ndim > 1 else self.Y @ p
 
 
+DEFAULT_STEP = 10.0
+"""The output step (s) when none is given: the divisor of the cycle nearest to it, whatever
+the cycle (a default adapts; only a given step is held to :data:`STEP_TOLERANCE`)."""
 STEP_TOLERANCE = 0.01
 """Largest relative change of the output step ``dt`` made to divide the cycle: a step
 within 1 % of a divisor of the cycle becomes that divisor (the default 10 s on every
@@ -351,15 +354,16 @@ def _check_hours(hours) -> float:
     return float(hours)
 
 
-def output_step(period: float, dt: float) -> float:
+def output_step(period: float, dt: float | None = None) -> float:
     """The output step used for a requested ``dt``: the divisor of the period nearest to it.
 
     Parameters
     ----------
     period : float
         The cycle (or period) the step must divide (s).
-    dt : float
-        The requested step (s) > 0.
+    dt : float or None
+        The requested step (s) > 0; None: :data:`DEFAULT_STEP`, moved to the nearest divisor
+        of any period.
 
     Returns
     -------
@@ -372,6 +376,8 @@ def output_step(period: float, dt: float) -> float:
         If ``dt`` is not a finite number > 0, or the divisor differs from ``dt`` by more
         than :data:`STEP_TOLERANCE` (the message names the nearest dividing steps).
     """
+    if dt is None:
+        return period / max(1, round(period / DEFAULT_STEP))
     if isinstance(dt, (bool, np.bool_)):
         raise ValueError(f"output step dt must be a positive number, got {dt!r}")
     try:
@@ -393,7 +399,7 @@ def output_step(period: float, dt: float) -> float:
     return step
 
 
-def _times(hours: float, period_hint: float, dt: float, force: bool = False):
+def _times(hours: float, period_hint: float, dt: float | None, force: bool = False):
     hours = _check_hours(hours)
     step = output_step(period_hint, dt)
     if hours * 3600.0 * (1 + 1e-12) < step:
@@ -428,7 +434,7 @@ def estimate_output_grid(n_t: int, P: int = 24, keep_states: bool = True) -> dic
 
 
 def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
-                          hours: float = 24.0, dt: float = 10.0, times=None,
+                          hours: float = 24.0, dt: float | None = None, times=None,
                           keep_states: bool = True, pvec_columns: int = 24) -> dict:
     """Memory and time of :func:`unit_responses` (and the statistics on it), without running.
 
@@ -510,7 +516,7 @@ def _setup(scheme, turntable, model, hours, dt, times, pvec, keep_states, force)
 
 
 def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: float = 24.0,
-                   model: ErrorModel | None = None, dt: float = 10.0, times=None,
+                   model: ErrorModel | None = None, dt: float | None = None, times=None,
                    pvec=None, nodes: int = 8, keep_states: bool = True,
                    force: bool = False) -> Responses:
     """Exact responses of the error states to every unit sensor-error parameter.
@@ -528,11 +534,11 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     hours : float
         Duration (h) of the default time grid.
     model : ErrorModel, optional
-    dt : float
+    dt : float or None
         Output step (s) of the default grid ``0, step, 2 step, ... <= hours``: the divisor
         of the cycle nearest ``dt`` (:func:`output_step`), refused when that is more than
-        1 % away (:data:`STEP_TOLERANCE`; the default 10 s is within it for every catalogue
-        scheme).
+        1 % away (:data:`STEP_TOLERANCE`); None: the divisor nearest :data:`DEFAULT_STEP`,
+        for any cycle.
     times : array_like, optional
         Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
@@ -599,7 +605,7 @@ def _states(cyc: _Cycle, terms, M, free=None):
 
 def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None,
                               hours: float = 24.0, model: ErrorModel | None = None,
-                              dt: float = 10.0, starts=None, force: bool = False):
+                              dt: float | None = None, starts=None, force: bool = False):
     """Indicator responses for navigation started at every cyclic stop, one integration.
 
     Start ``K`` (``scheme.with_start(K)``) is the same trajectory with the clock shifted by

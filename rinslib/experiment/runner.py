@@ -254,6 +254,9 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     seed = nonnegative_integer(seed, "seed")
     hours = positive_number(hours, "hours")
     minutes = check_alignment(align_minutes, hours)
+    if minutes is None:
+        raise ValueError("align_minutes must be a number of minutes > 0: every emulated run "
+                         "starts with its alignment, got None")
     spec = SensorErrors.from_json(errors)
     cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate,
                     turntable=lab_turntable() if turntable is None else turntable,

@@ -63,7 +63,7 @@ def scheme_budget(evaluation) -> dict:
 
     model = em.ErrorModel(site=evaluation.site)
     resp = em.unit_responses(evaluation.scheme, evaluation.turntable, evaluation.hours,
-                             model=model, dt=evaluation.settings.get("dt_s", 10.0))
+                             model=model, dt=evaluation.dt)
     arw, vrw = em.noise_levels(evaluation.errors)
     return em.budget(resp, em.parameter_vector(evaluation.errors), arw, vrw,
                      lab=evaluation.errors)
@@ -99,7 +99,7 @@ def option_evaluations(evaluation, force: bool = False) -> list:
         out.append(evaluate(s, turntable=evaluation.turntable, errors=evaluation.errors,
                             site=evaluation.site, hours=evaluation.hours,
                             section4_dwell_s=st.get("section4_dwell_s", 0.0),
-                            dt=st.get("dt_s", 10.0), force=force))
+                            dt=evaluation.dt, force=force))
     return out
 
 
@@ -257,6 +257,19 @@ those of the reconstructed sequences, not of the paper's.</p>
 <ul>{prov}</ul></div>"""
 
 
+def _drawable(scheme):
+    """``scheme`` with a name the figures' fonts can draw: its ASCII letters (accents dropped),
+    or ``user scheme`` when none are left (the page's text keeps the name itself)."""
+    import dataclasses
+    import unicodedata
+
+    if scheme.name.isascii():
+        return scheme
+    name = " ".join(unicodedata.normalize("NFKD", scheme.name).encode("ascii", "ignore")
+                    .decode().split())
+    return dataclasses.replace(scheme, name=name or "user scheme")
+
+
 def scheme_report_html(evaluation, options=None, budget: dict | None = None,
                        title: str | None = None) -> str:
     """The self-contained offline HTML report of one evaluated scheme.
@@ -287,6 +300,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
     use_book_style()
     s = evaluation.scheme
     label = scheme_label(s)
+    drawn = _drawable(s)  # the scheme as the figures name it (their fonts are Latin only)
     options = option_evaluations(evaluation) if options is None else list(options)
     budget = scheme_budget(evaluation) if budget is None else budget
     title = title or f"Rotation scheme report: {label}"
@@ -304,7 +318,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "listed angles, and the orientation reached (physical gimbal angles modulo "
               "360°, the IMU axes pointing up and north).</p>",
               _table(sequence_table(s), digits=6, left="text"),
-              figure_img(cumulative_angle_figure([s]),
+              figure_img(cumulative_angle_figure([drawn]),
                          f"Cumulative angles of {label}: listed z and y sums and gimbal angles "
                          "alpha and beta against the position",
                          "Left: running sums of the listed z and y angles; right: physical "
@@ -320,7 +334,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
     for err, name in (("drift", "gyro drift"), ("scale", "gyro scale factor"),
                       ("install", "gyro installation error")):
         parts.append(figure_img(
-            residual_grid_figure(err, _UNITS[err], schemes=[s]),
+            residual_grid_figure(err, _UNITS[err], schemes=[drawn]),
             f"Attitude residual of {label} for a unit {name}, x, y and z axes, against the "
             "swept angle",
             f"Attitude residual / π for a unit {name} ({_UNITS[err]}), x, y, z axes."))
@@ -329,7 +343,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "<p>East and north velocity error in g/ω per unit error (scale factor 1, "
               "misalignment 1 rad), same normalisation.</p>",
               _table(_velocity_frame(evaluation.velocity), digits=4),
-              figure_img(velocity_horizon_figure("all", schemes=[s]),
+              figure_img(velocity_horizon_figure("all", schemes=[drawn]),
                          f"East and north velocity error of {label} after every position, all "
                          "sources together, against the swept angle",
                          "East and north velocity error after every position, all sources.")]
@@ -350,7 +364,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "error of the assumed size (so the total RMS, the last row, in m, m/s, arcsec, is "
               "case b's RMS).</p>",
               _table(_budget_frame(budget), digits=3),
-              figure_img(budgets_figure([s], {s.name: budget}),
+              figure_img(budgets_figure([drawn], {drawn.name: budget}),
                          f"Error budget heatmap of {label}: share of each of the 26 sensor-error "
                          "terms per indicator",
                          "Share (%) of each term per indicator.")]

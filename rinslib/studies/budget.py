@@ -102,7 +102,7 @@ def scheme_budget(evaluation) -> dict:
     """The error budget of an :class:`rinslib.Evaluation`'s scheme in its settings (SI)."""
     model = ErrorModel(site=evaluation.site)
     resp = unit_responses(evaluation.scheme, evaluation.turntable, evaluation.hours,
-                          model=model, dt=evaluation.settings.get("dt_s", 10.0))
+                          model=model, dt=evaluation.dt)
     arw, vrw = noise_levels(evaluation.errors)
     return budget(resp, parameter_vector(evaluation.errors), arw, vrw, lab=evaluation.errors)
 

@@ -14,11 +14,11 @@ __all__ = ["option_envelope"]
 
 def option_envelope(option: str, preset: str = "all", timing: str = "all",
                     sample: int | None = None, seed: int = 0, hours: float = 24.0,
-                    progress=None):
+                    progress=None, force: bool = False):
     """``(envelope, shares, sample)``: ``option`` one of option1..option5 or ``all``, ``preset``
     one of the envelope's presets or ``all``, ``timing`` ``all``, ``dwell`` or ``cycle``;
     ``sample`` members per family (default :data:`rinslib.envelope.DEFAULT_SAMPLE`); shares
-    only for ``all`` (else None)."""
+    only for ``all`` (else None); refused by its estimate unless ``force``."""
     one_of(option, OPTIONS + ("all",), "option")
     one_of(preset, PRESETS + ("all",), "preset")
     one_of(timing, ("all", "dwell", "cycle"), "timing")
@@ -26,5 +26,6 @@ def option_envelope(option: str, preset: str = "all", timing: str = "all",
     env = evaluate_envelope(options=OPTIONS if option == "all" else (option,),
                             presets=PRESETS if preset == "all" else (preset,),
                             timings=tuple(t for t in TIMINGS if timing in ("all", t[0])),
-                            sample=sample, seed=seed, hours=hours, progress=progress)
+                            sample=sample, seed=seed, hours=hours, progress=progress,
+                            force=force)
     return env, (claim_shares(env) if option == "all" else None), sample

@@ -1,9 +1,8 @@
 """The output grid of the linear model's statistics: the step and the output times of a run.
 
 A step the user gives is used exactly or refused (it must divide the scheme's cycle, so the
-grid takes a whole number of steps per cycle); without one the step is
-:data:`DEFAULT_STEP_S`, which the model moves to the nearest divisor of the cycle
-(:func:`rinslib.errormodel.output_step`). The run is used as given: the grid takes whole
+grid takes a whole number of steps per cycle); without one the step adapts: the divisor of the
+cycle nearest 10 s (:func:`rinslib.errormodel.output_step`), whatever the cycle. The run is used as given: the grid takes whole
 steps and ends on the end of the run itself, so the last output is the value at ``hours``.
 Times in s, durations in h.
 """
@@ -18,18 +17,15 @@ from ..errormodel import output_step as model_step
 from ..turntable import Trajectory, Turntable
 from ..validation import InputError, check_budget, positive_number
 
-__all__ = ["DEFAULT_STEP_S", "output_step", "output_times"]
-
-DEFAULT_STEP_S = 10.0
-"""The output step requested when none is given (s)."""
+__all__ = ["output_step", "output_times"]
 
 
-def output_step(scheme, turntable: Turntable, dt: float | None = None) -> float:
+def output_step(scheme, turntable: Turntable, dt: float | None = None) -> float | None:
     """The step to request for ``dt`` (s): exactly ``dt`` if it divides the cycle (relative
-    1e-9), :data:`DEFAULT_STEP_S` if None; :class:`InputError` on ``dt`` naming the nearest
-    dividing steps otherwise."""
+    1e-9), None (the default, adapted by the model) if None; :class:`InputError` on ``dt``
+    naming the nearest dividing steps otherwise."""
     if dt is None:
-        return DEFAULT_STEP_S
+        return None
     dt = positive_number(dt, "dt")
     cycle = Trajectory(scheme, turntable).cycle_time
     n = max(1, round(cycle / dt))
@@ -42,11 +38,11 @@ def output_step(scheme, turntable: Turntable, dt: float | None = None) -> float:
     return dt
 
 
-def output_times(scheme, turntable: Turntable | None, hours: float, dt: float,
+def output_times(scheme, turntable: Turntable | None, hours: float, dt: float | None = None,
                  force: bool = False) -> np.ndarray:
     """``0, step, 2 step, ...`` and the end ``hours * 3600`` itself (s) when it is not on a step.
 
-    The step is the divisor of the cycle nearest to ``dt``; refused (:class:`InputError` on
+    The step is the divisor of the cycle nearest to ``dt`` (to 10 s if None); refused (:class:`InputError` on
     ``hours``) for a run shorter than one step, and (``ResourceLimitError``) for a grid over
     the budget unless ``force``.
     """

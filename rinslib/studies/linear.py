@@ -18,7 +18,7 @@ __all__ = ["analyse", "linear_table6", "linear_indicators", "error_model_summary
 
 
 def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
-            case: str = "a", model: ErrorModel | None = None, dt: float = 10.0,
+            case: str = "a", model: ErrorModel | None = None, dt: float | None = None,
             responses: Responses | None = None, force: bool = False) -> dict:
     """Exact Monte Carlo statistics of one scheme (the linear model's Table 6).
 
@@ -37,7 +37,7 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     case : str
         ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
     model : rinslib.errormodel.ErrorModel, optional
-    dt : float
+    dt : float or None
         Output step (s).
     responses : rinslib.errormodel.Responses, optional
         Unit responses already computed for this scheme and turntable (reused).

@@ -50,7 +50,7 @@ def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable |
 
 
 def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
-          model: ErrorModel | None = None, dt: float = 10.0, force: bool = False) -> dict:
+          model: ErrorModel | None = None, dt: float | None = None, force: bool = False) -> dict:
     """Table-6 indicators of one scheme for each turntable setting.
 
     The noise variance does not depend on the scheme; it is computed once on a 10 s grid and
@@ -68,7 +68,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
     hours : float
         Duration (h).
     model : rinslib.errormodel.ErrorModel, optional
-    dt : float
+    dt : float or None
         Output step (s).
     force : bool
         Run even beyond the memory or time budget (per setting,
@@ -117,7 +117,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
 # -- sensitivity to the timing: when does 64 beat 16? ------------------------------------------
 def sensitivity(schemes, values, mode: str = "dwell", errors=None,
                 turntable: Turntable | None = None, hours: float = 24.0,
-                model: ErrorModel | None = None, dt: float = 10.0) -> dict:
+                model: ErrorModel | None = None, dt: float | None = None) -> dict:
     """Table-6 indicators of every scheme as a function of the turntable timing.
 
     Parameters
@@ -138,7 +138,7 @@ def sensitivity(schemes, values, mode: str = "dwell", errors=None,
     hours : float
         Duration (h).
     model : rinslib.errormodel.ErrorModel, optional
-    dt : float
+    dt : float or None
         Output step (s).
 
     Returns
