@@ -547,7 +547,10 @@ def load_scheme_csv(path: str | Path) -> Scheme:
     if len(body) > MAX_FILE_MOVES + 1:
         raise ValueError(f"scheme file {path}: {len(body) - 1} table rows, more than the "
                          f"{MAX_FILE_MOVES} moves a scheme file may hold")
-    rows = list(csv.reader(io.StringIO("\n".join(body))))
+    try:
+        rows = list(csv.reader(io.StringIO("\n".join(body))))
+    except csv.Error as exc:
+        raise ValueError(f"scheme file {path}: not a table ({exc})") from None
     if not rows:
         raise ValueError(f"{path}: no table (expected a header 'position,axis,angle_deg')")
     header = [h.strip().lower() for h in rows[0]]

@@ -45,7 +45,7 @@ from .rate_profile import move_corners, move_duration, profile_distance
 from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
 from .units import ARCSEC
-from .validation import nonnegative_integer, nonnegative_number, positive_number
+from .validation import InputError, nonnegative_integer, nonnegative_number, positive_number
 
 __all__ = ["Turntable", "Trajectory", "move_duration", "move_corners", "profile_distance"]
 
@@ -117,8 +117,8 @@ class Turntable:
         if res > 0:
             q = round(rate / res) * res
             if q <= 0:
-                raise ValueError(f"turntable rate {math.degrees(rate):.6g} deg/s quantises to 0 "
-                                 f"with a rate resolution of {math.degrees(res):.6g} deg/s")
+                raise InputError("turntable rate", f"{math.degrees(rate):.6g} deg/s quantises to "
+                                 f"0 with a rate resolution of {math.degrees(res):.6g} deg/s")
             rate = q
         object.__setattr__(self, "rate", rate)
 

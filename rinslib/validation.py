@@ -194,12 +194,13 @@ def read_text(path, what: str, max_bytes: int = MAX_FILE_BYTES,
         fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)  # a FIFO does not block the open
     except OSError as exc:
         raise ValueError(f"cannot read {what} {p}: {exc.strerror or exc}") from None
+    st = os.fstat(fd)
+    if not stat.S_ISREG(st.st_mode):
+        os.close(fd)
+        kind = ("a directory" if stat.S_ISDIR(st.st_mode) else "a FIFO"
+                if stat.S_ISFIFO(st.st_mode) else "a device or special file")
+        raise ValueError(f"{what} {p}: {kind}, not a regular file")
     with os.fdopen(fd, "rb") as fh:
-        st = os.fstat(fd)
-        if not stat.S_ISREG(st.st_mode):
-            kind = ("a directory" if stat.S_ISDIR(st.st_mode) else "a FIFO"
-                    if stat.S_ISFIFO(st.st_mode) else "a device or special file")
-            raise ValueError(f"{what} {p}: {kind}, not a regular file")
         try:
             data = fh.read(max_bytes + 1) if st.st_size <= max_bytes else b""
         except OSError as exc:

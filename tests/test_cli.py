@@ -515,7 +515,8 @@ def test_residuals_and_velocity_take_one_start_and_the_axis(capsys):
 
     base = ["velocity", "--scheme", "option5", "--error", "gyro_scale", "--json"]
     rec = _json(capsys, base + ["--start", "5"])
-    ref = velocity_errors(get_scheme("option5").with_start(5), "gyro_scale")
+    no_dwell = Turntable.from_degrees(10.0, 10.0, 0.0)  # the commands' default: no dwell
+    ref = velocity_errors(get_scheme("option5").with_start(5), "gyro_scale", no_dwell)
     for k in ("max", "mean", "final"):
         assert [rec[k]["east"], rec[k]["north"]] == [float(round(x, 12)) for x in ref[k]]
     assert rec["start"] == 5
@@ -525,7 +526,8 @@ def test_residuals_and_velocity_take_one_start_and_the_axis(capsys):
     assert abs(rec["final"]["east"]) > 1.0
     res = _json(capsys, ["residuals", "--scheme", "option2", "--error", "install",
                          "--inner-axis", "x", "--start", "3", "--json"])
-    ref = attitude_residuals(get_scheme("option2").with_inner_axis("x").with_start(3), "install")
+    ref = attitude_residuals(get_scheme("option2").with_inner_axis("x").with_start(3), "install",
+                             no_dwell)
     for k in ("max", "mean", "area"):
         assert [res[k][a] for a in "xyz"] == [float(round(x, 12)) for x in ref[k]]
     assert (res["start"], res["inner_axis"]) == (3, "x")

@@ -290,6 +290,16 @@ def test_default_step_kept(o1, o5):
     assert r5.times[1] == 10.0
 
 
+def test_default_step_adapts_to_any_cycle():
+    # a 158 s cycle: 10 s is 1.25 % from its nearest divisor, beyond the tolerance of a given
+    # step; the default is the divisor itself (16 steps of 9.875 s), a given 10 s is refused
+    short = Scheme.from_sequence("Z+180 Z-180", name="short")
+    r = em.unit_responses(short, hours=0.5, keep_states=False)
+    assert r.times[1] == pytest.approx(158.0 / 16, rel=1e-12)
+    with pytest.raises(ValueError, match="does not divide the 158 s cycle"):
+        em.unit_responses(short, hours=0.5, dt=10.0)
+
+
 @pytest.mark.parametrize("dt", [300.0, 1e9, 50.0])
 def test_non_dividing_step_refused_naming_the_divisors(o1, dt):
     with pytest.raises(ValueError, match=r"does not divide the 1264 s cycle.*e\.g\."):
@@ -307,7 +317,7 @@ def test_run_shorter_than_one_step_refused(o1, hours):
         em.unit_responses(o1, hours=hours)
 
 
-@pytest.mark.parametrize("kw", [{"dt": float("nan")}, {"dt": -1.0}, {"dt": None},
+@pytest.mark.parametrize("kw", [{"dt": float("nan")}, {"dt": -1.0}, {"dt": "ten"},
                                 {"dt": True}, {"hours": True}, {"hours": "24"},
                                 {"hours": float("inf")}])
 def test_bad_step_or_hours_named(o1, kw):

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 import os
 import signal
 import subprocess
@@ -842,3 +843,538 @@ def test_random_turntable_numbers(capsys, rate, dwell, command):
         argv += ["--error", "drift"]
     rc, out, err = run_cli(argv, capsys)
     _assert_answer_or_refusal(rc, out, err)
+
+
+# == round 2: defaults that adapt, bounded inputs, estimates, files, names ======================
+@pytest.fixture(scope="module")
+def files2(tmp_path_factory):
+    """Hostile files of the second round: bounds, duplicate keys, nesting, dwell columns."""
+    d = tmp_path_factory.mktemp("hostile2")
+    rows = "".join(f"{i + 1},z,{90 if i % 2 == 0 else -90}\n" for i in range(5000))
+    content = {
+        "big.csv": "position,axis,angle_deg\n" + rows,
+        "wide.csv": "position,axis,angle_deg\n1,z,90" + "0" * (2 << 20) + "\n",
+        "dwell.csv": "position,axis,angle_deg,dwell_s\n1,z,180,30\n2,z,-180,30\n",
+        "dwellbad.csv": "position,axis,angle_deg,dwell_s\n1,z,180,-1\n2,z,-180,30\n",
+        "dwellnan.csv": "position,axis,angle_deg,dwell_s\n1,z,180,nan\n2,z,-180,30\n",
+        "dwellhuge.csv": "position,axis,angle_deg,dwell_s\n1,z,180,1e300\n2,z,-180,30\n",
+        "cjk.csv": "# name: \u65cb\u8f6c\u65b9\u6848\nposition,axis,angle_deg\n1,z,180\n2,y,180\n"
+                   "3,z,-180\n4,y,-180\n",
+        "nested.json": "[" * 100000 + "]" * 100000,
+        "nested2.json": '{"arw_dpsh": ' + "[" * 50000 + "0" + "]" * 50000 + "}",
+        "dup.json": '{"gyro_bias_dph": [0.01, 0.01, 0.01], "gyro_bias_dph": [100, 100, 100]}',
+        "big.json": '{"arw_dpsh": 0.001, "x": "' + "a" * (2 << 20) + '"}',
+        "list.json": "[1, 2, 3]",
+        "findings.md": "keep\n",
+    }
+    for name, text in content.items():
+        (d / name).write_text(text, encoding="utf-8")
+    (d / "bin.json").write_bytes(b"\x00\xff\xfe{}")
+    os.mkfifo(d / "fifo.csv")
+    os.mkfifo(d / "fifo.json")
+    return d
+
+
+def G(name):
+    """A placeholder for the file ``name`` of the :func:`files2` fixture."""
+    return f"%{name}"
+
+
+def _expand2(argv, d):
+    return [str(d / a[1:]) if isinstance(a, str) and a.startswith("%") else a for a in argv]
+
+
+SHORT = "Z+180 Z-180"  # a 158 s cycle: 10 s is 1.25 % from its nearest divisor
+SQUARE = "Z+180 Y+180 Z-180 Y-180"
+EXP = ["--hours", "0.05", "--imu-rate", "20", "--align-min", "1"]
+RANK = ["--experiments", "3", "--hours", "1"]
+ALIGN = ["--minutes", "1"]
+slow = pytest.mark.slow
+CLI_CASES_2 = [
+    # -- 1. valid schemes at default settings: the default adapts, a given value may be refused
+    ("def-cov-short", ["covariance", "--scheme", SHORT, *LIN, "--json"], "ok", None),
+    ("def-bud-short", ["budget", "--scheme", SHORT, *LIN, "--json"], "ok", None),
+    ("def-cov-short-dwell", ["covariance", "--scheme", SHORT, "--dwell-s", "7", *LIN, "--json"],
+     "ok", None),
+    ("def-cov-short-all", ["covariance", "--scheme", SHORT, *LIN, "--start", "all", "--json"],
+     "ok", None),
+    ("def-bud-short-all", ["budget", "--scheme", SHORT, *LIN, "--start", "all", "--json"], "ok",
+     None),
+    ("def-cov-quarter", ["covariance", "--scheme", "Z+90 Z+90 Z-90 Z-90", *LIN, "--json"], "ok",
+     None),
+    ("def-cov-rate7", ["covariance", "--scheme", SQUARE, "--rate-dps", "7", *LIN, "--json"], "ok",
+     None),
+    ("def-cov-short-given-dt", ["covariance", "--scheme", SHORT, *LIN, "--dt", "10"], "refused",
+     "--dt"),
+    ("def-bud-short-given-dt", ["budget", "--scheme", SHORT, *LIN, "--dt", "10"], "refused",
+     "--dt"),
+    ("def-cov-short-dt-divisor", ["covariance", "--scheme", SHORT, *LIN, "--dt", "9.875",
+                                  "--json"], "ok", None),
+    ("def-sim-short", ["simulate", "--scheme", SHORT, *TINY, "--json"], "ok", None),
+    ("def-res-short", ["residuals", "--scheme", SHORT, "--error", "drift", "--json"], "ok", None),
+    ("def-vel-short", ["velocity", "--scheme", SHORT, "--dwell-s", "60", "--json"], "ok", None),
+    pytest.param("def-rank-null-square", ["rankings", "--null-scheme", SQUARE, *RANK, "--json"],
+                 "ok", None, marks=slow),
+    pytest.param("def-report-short", ["report", "--scheme", SHORT, "--hours", "1", "--out",
+                                      G("short.html"), "--quiet"], "ok", None, marks=slow),
+    # -- 2. unbounded input: a regular file, at most 1 MiB and 4096 moves, before it is read
+    *[(f"big-{cmd}-{what}", [cmd, "--scheme", G(f), *extra], "refused", needle)
+      for cmd, extra in (("schemes", []), ("residuals", ["--error", "drift"]),
+                         ("covariance", LIN), ("simulate", TINY))
+      for what, f, needle in (("rows", "big.csv", "big.csv"), ("fifo", "fifo.csv", "fifo"),
+                              ("wide", "wide.csv", "wide.csv"))],
+    *[(f"dev-{cmd}", [cmd, "--scheme", "/dev/zero", *extra], "refused", "/dev/zero")
+      for cmd, extra in (("schemes", []), ("velocity", []), ("budget", LIN))],
+    ("proc-mem-scheme", ["schemes", "--scheme", "/proc/self/mem"], "refused", "/proc/self/mem"),
+    ("inline-huge", ["schemes", "--scheme", "E F " * 5000], "refused", "--scheme"),
+    ("inline-long", ["residuals", "--scheme", "E F " * 2100, "--error", "drift"], "refused",
+     "4096"),
+    *[(f"imu-{what}-{cmd}", [cmd, *extra, "--imu", f], "refused", needle)
+      for cmd, extra in (("simulate", S5 + TINY), ("covariance", S5 + LIN), ("align", ALIGN),
+                         ("budget", S5 + LIN))
+      for what, f, needle in (("dev", "/dev/zero", "/dev/zero"), ("fifo", G("fifo.json"), "fifo"),
+                              ("big", G("big.json"), "big.json"))],
+    ("rank-null-dev", ["rankings", "--null-scheme", "/dev/zero", *RANK], "refused", "/dev/zero"),
+    ("rank-null-fifo", ["rankings", "--null-scheme", G("fifo.csv"), *RANK], "refused", "fifo"),
+    ("des-exclude-fifo", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                          "--exclude", G("fifo.csv")], "refused", "fifo"),
+    ("rep-scheme-fifo", ["report", "--scheme", G("fifo.csv"), "--out", G("fifo.html")],
+     "refused", "fifo"),
+    ("des-sample-huge", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                         "--objective", "nav-24h", "--sample", str(10**12)], "refused",
+     "--sample"),
+    ("des-sample-rss-huge", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                             "--objective", "mean-residual-rss", "--sample", str(10**9)],
+     "refused", "--sample"),
+    ("des-maxcand-1", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                       "--max-candidates", "1"], "refused", "--max-candidates"),
+    ("des-maxcand-1-nav", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                           "--objective", "nav-24h", "--max-candidates", "1"], "refused",
+     "--max-candidates"),
+    ("rank-huge", ["rankings", "--experiments", str(10**9)], "refused", "--force"),
+    ("exp-huge", ["experiment", *S5, "--runs", "10000", "--hours", "100"], "refused", "--force"),
+    ("bud-hours-huge", ["budget", *S5, "--hours", "20000"], "refused", "--force"),
+    pytest.param("env-sample-huge", ["envelope", "--option", "option5", "--sample", "1000000"],
+                 "refused", "--sample", marks=slow),
+    ("score-sample-huge", ["scorecard", "--sample", "1000000"], "refused", "--sample"),
+    ("score-experiments-huge", ["scorecard", "--sample", "1", "--experiments", str(10**8)],
+     "refused", "--experiments"),
+    # -- 3. no traceback: deep nesting, binary files, strings where lists belong
+    *[(f"nested-{f[:-5]}-{cmd}", [cmd, *extra, "--imu", G(f)], "refused", f)
+      for cmd, extra in (("simulate", S5 + TINY), ("covariance", S5 + LIN), ("align", ALIGN),
+                         ("rankings", RANK), ("experiment", S5 + EXP))
+      for f in ("nested.json", "nested2.json")],
+    *[(f"imu-{what}-{cmd}", [cmd, *extra, "--imu", f], "refused", needle)
+      for cmd, extra in (("simulate", S5 + TINY), ("budget", S5 + LIN))
+      for what, f, needle in (("bin", G("bin.json"), "bin.json"), ("list", G("list.json"), "list"),
+                              ("brackets", "[" * 5000, "--imu"))],
+    ("des-exclude-nested", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                            "--exclude", G("nested.json")], "refused", "nested.json"),
+    # -- 4. silent wrong output: small angles, duplicate keys, one dwell rule, warnings
+    ("align-gyro-1000", ["align", "--imu", '{"gyro_bias_dph": [1000, 1000, 1000]}', *ALIGN],
+     "refused", "small-angle"),
+    ("align-accel-1g", ["align", "--imu", '{"accel_bias_ug": [1e6, 0, 0]}', *ALIGN], "refused",
+     "--imu"),
+    ("align-small-ok", ["align", "--imu", '{"gyro_bias_dph": [0.01, 0.01, 0.01]}', *ALIGN,
+                        "--json"], "ok", None),
+    ("exp-gyro-1000", ["experiment", *S5, *EXP, "--imu", '{"gyro_bias_dph": [1000, 1000, 1000]}'],
+     "refused", "small-angle"),
+    *[(f"dup-{cmd}", [cmd, *extra, "--imu", G("dup.json")], "refused", "gyro_bias_dph")
+      for cmd, extra in (("simulate", S5 + TINY), ("covariance", S5 + LIN), ("align", ALIGN),
+                         ("budget", S5 + LIN))],
+    *[(f"dup-inline-{cmd}", [cmd, *extra, "--imu", '{"arw_dpsh": 0.001, "arw_dpsh": 5}'],
+       "refused", "duplicate") for cmd, extra in (("simulate", S5 + TINY), ("covariance", S5 + LIN))],
+    *[(f"dwell-{what}-{cmd}", [cmd, "--scheme", G(f), *extra, "--json"], outcome, needle)
+      for cmd, extra in (("residuals", ["--error", "drift"]), ("velocity", []),
+                         ("covariance", LIN), ("simulate", TINY), ("budget", LIN),
+                         ("schemes", []), ("align", ALIGN))
+      for what, f, outcome, needle in (("ok", "dwell.csv", "ok", None),
+                                       ("neg", "dwellbad.csv", "refused", "dwellbad.csv"),
+                                       ("nan", "dwellnan.csv", "refused", "dwellnan.csv"))],
+    ("dwell-huge-cov", ["covariance", "--scheme", G("dwellhuge.csv"), *LIN], "refused",
+     "--scheme"),
+    ("dwell-huge-res", ["residuals", "--scheme", G("dwellhuge.csv"), "--error", "drift"],
+     "refused", "--scheme"),
+    pytest.param("rank-null-open", ["rankings", "--null-scheme", "E E", *RANK, "--json"],
+                 "warned", "not closed", marks=slow),
+    ("exp-open", ["experiment", "--scheme", "E E", *EXP, "--json"], "warned", "not closed"),
+    ("align-open", ["align", "--scheme", "E E", *ALIGN, "--json"], "warned", "not closed"),
+    # -- 5. messages name the options the user typed, of the command that runs
+    ("sim-imu-rate-odd", ["simulate", *S5, "--imu-rate", "3", "--hours", "0.02", "--runs", "2"],
+     "refused", "--imu-rate"),
+    ("sim-imu-rate-frac", ["simulate", *S5, "--imu-rate", "33.3", "--hours", "0.02", "--runs",
+                           "2"], "refused", "--imu-rate"),
+    ("sim-rate-too-fast", ["simulate", *S5, "--rate-dps", "1000", *TINY], "refused",
+     "--rate-dps"),
+    ("sim-hours-tiny", ["simulate", *S5, "--hours", "0.0001", "--runs", "2"], "refused",
+     "--hours"),
+    ("exp-align-long", ["experiment", *S5, "--align-min", "2000", "--hours", "1"], "refused",
+     "--align-min"),
+    ("exp-align-zero", ["experiment", *S5, "--align-min", "0"], "refused", "--align-min"),
+    ("exp-imu-rate-odd", ["experiment", *S5, "--imu-rate", "7", "--hours", "0.05",
+                          "--align-min", "1"], "refused", "--imu-rate"),
+    ("rank-align-zero", ["rankings", "--align-min", "0"], "refused", "--align-min"),
+    ("rank-rate-tiny", ["rankings", "--rate-dps", "1e-9", *RANK], "refused", "--rate-dps"),
+    ("res-rate-underflow", ["residuals", *S5, "--error", "drift", "--rate-dps", "1e-323"],
+     "refused", "--rate-dps"),
+    ("align-imu-rate-odd", ["align", "--imu-rate", "3"], "refused", "--imu-rate"),
+    ("align-minutes-short", ["align", "--minutes", "0.01"], "refused", "--minutes"),
+    ("des-timing-neg-dwell", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                              "--objective", "nav-24h", "--timing", "10,10,-60"], "refused",
+     "--timing"),
+    ("des-timing-text", ["design", "--positions", "16", "--moves", "180", "--block", "16",
+                         "--objective", "nav-24h", "--timing", "a,b,c"], "refused", "--timing"),
+    ("env-preset-lab", ["envelope", "--option", "option5", "--preset", "lab"], "refused",
+     "--preset"),
+    ("env-hours-zero", ["envelope", "--option", "option5", "--hours", "0"], "refused", "--hours"),
+    ("env-option-typo", ["envelope", "--option", "option55"], "refused", "--option"),
+    ("vel-error-empty", ["velocity", *S5, "--error", ""], "refused", "--error"),
+    ("cov-open-one-move", ["covariance", "--scheme", "Z+180", *LIN, "--json"], "warned",
+     "not closed"),
+    ("cov-half-turn", ["covariance", "--scheme", "Z+45 Z-45", *LIN, "--json"], "ok", None),
+    # -- 6. output files: checked before the work, no system files, one writer
+    *[(f"out-{what}-{cmd}", [cmd, *extra, "--out", path], "refused", "--out")
+      for cmd, extra in (("simulate", S5 + TINY), ("experiment", S5 + EXP), ("rankings", RANK))
+      for what, path in (("proc", "/proc/version"), ("proc-new", "/proc/self/new.json"),
+                         ("sys", "/sys/kernel/x.json"), ("slash", "/tmp/new.json/"),
+                         ("devnull", "/dev/null"))],
+    ("out-rep-proc", ["report", *S5, "--out", "/proc/version"], "refused", "--out"),
+    ("out-rep-slash", ["report", *S5, "--out", "/tmp/x.html/"], "refused", "--out"),
+    ("out-rep-sys", ["report", *S5, "--out", "/sys/x.html"], "refused", "--out"),
+    ("findings-exists", ["scorecard", "--findings", G("findings.md"), "--sample", "1"],
+     "refused", "--force"),
+    ("findings-proc", ["scorecard", "--findings", "/proc/version", "--sample", "1"], "refused",
+     "--findings"),
+    ("findings-slash", ["scorecard", "--findings", "/tmp/f.md/", "--sample", "1"], "refused",
+     "--findings"),
+    # -- 7. non-ASCII scheme names
+    ("cjk-schemes", ["schemes", "--scheme", G("cjk.csv"), "--json"], "ok", None),
+    ("cjk-covariance", ["covariance", "--scheme", G("cjk.csv"), *LIN, "--json"], "ok", None),
+]
+
+
+def _case_id(case):
+    return case.values[0] if hasattr(case, "values") else case[0]
+
+
+@pytest.mark.parametrize("cid,argv,outcome,needle", CLI_CASES_2,
+                         ids=[_case_id(c) for c in CLI_CASES_2])
+def test_cli_hostile_round2(cid, argv, outcome, needle, files2, capsys):
+    rc, out, err = run_cli(_expand2(argv, files2), capsys)
+    got = classify(rc, out, err)
+    assert got == outcome, (got, rc, err, out[:300])
+    if needle is not None:
+        assert needle.lower() in err[0].lower(), err
+    if outcome == "refused":  # a refusal names only options of the command that runs
+        from rinslib.cli import build_parser
+
+        parser, _ = build_parser(argv[0])
+        sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
+        known = {o for a in sub.choices[argv[0]]._actions for o in a.option_strings}
+        named = set(re.findall(r"--[a-z][a-z0-9-]*", err[0]))
+        assert named <= known, (named - known, err[0])
+        for leak in ("did not converge", "truth value", "Traceback", "object has no attribute",
+                     "Recursion", "MemoryError"):
+            assert leak not in err[0], err[0]
+
+
+def test_round2_case_count():
+    """At least 120 new hostile inputs of the second round, most in the fast tier."""
+    slow_n = sum(1 for c in CLI_CASES_2 if hasattr(c, "marks") and c.marks)
+    assert len(CLI_CASES_2) + len(API_CASES_2) >= 120
+    assert slow_n < len(CLI_CASES_2) / 10
+    ids = [_case_id(c) for c in CLI_CASES_2]
+    assert len(set(ids)) == len(ids)
+
+
+def _nav(**kw):
+    from rinslib.design.navsearch import nav_search
+
+    return nav_search(_cons(positions=16, moves="180", block=16), kw.pop("objective", "nav_24h"),
+                      **kw)
+
+
+def _envelope(**kw):
+    from rinslib.envelope import evaluate_envelope
+
+    return evaluate_envelope(**{"options": ("option1",), "sample": 1, "hours": 1.0, **kw})
+
+
+def _timing(mode, value):
+    from rinslib.envelope import timing_turntable
+
+    return timing_turntable(_o1(), mode, value)
+
+
+def _o1():
+    from rinslib import get_scheme
+
+    return get_scheme("option1")
+
+
+def _fifo(tmp_path, name):
+    p = tmp_path / name
+    os.mkfifo(p)
+    return p
+
+
+def _experiment(**kw):
+    from rinslib.experiment import run_experiment
+
+    return run_experiment(_o1(), **{"hours": 0.01, "imu_rate": 20.0, **kw})
+
+
+def _estimate(name, *a, **kw):
+    import importlib
+
+    module, func = name.rsplit(".", 1)
+    return getattr(importlib.import_module(module), func)(*a, **kw)
+
+
+def _checked_estimate(name, *a, **kw):
+    est = _estimate(name, *a, **kw)
+    assert _finite_estimate(est), est
+    return est
+
+
+API_CASES_2 = [
+    # unbounded work or input
+    ("env-hours-1e5", lambda t: _envelope(hours=1e5), "api-refused", "budget"),
+    ("env-sample-all-estimated", lambda t: _estimate("rinslib.envelope.estimate_envelope",
+                                                     ("option5",), ("default",), sample=None),
+     "api-ok", None),
+    ("nav-sample-huge", lambda t: _nav(sample=10**12), "api-refused", "sample"),
+    ("nav-sample-bool", lambda t: _nav(sample=True), "api-refused", "sample"),
+    ("nav-sample-text", lambda t: _nav(sample="many"), "api-refused", "sample"),
+    ("scheme-dev-zero", lambda t: _evaluate_spec("/dev/zero"), "api-refused", "/dev/zero"),
+    ("scheme-fifo", lambda t: _evaluate_spec(str(_fifo(t, "s.csv"))), "api-refused", "FIFO"),
+    ("scheme-dir", lambda t: _evaluate_spec(str(t) + "/"), "api-refused", "directory"),
+    ("errors-fifo", lambda t: _se(str(_fifo(t, "e.json"))), "api-refused", "FIFO"),
+    ("errors-dev-zero", lambda t: _se("/dev/zero"), "api-refused", "/dev/zero"),
+    ("rankings-huge", lambda t: _estimate("rinslib.experiment.rankings", experiments=10**9),
+     "api-refused", "budget"),
+    # tracebacks
+    ("nav-turntable-text", lambda t: _nav(turntable="fast"), "api-refused", "turntable"),
+    ("nav-errors-number", lambda t: _nav(errors=42), "api-refused", "errors"),
+    ("nav-cons-dict", lambda t: _estimate("rinslib.design.navsearch.nav_search",
+                                          {"positions": 16}), "api-refused", "cons"),
+    ("nav-objective", lambda t: _nav(objective="bogus"), "api-refused", "objective"),
+    ("exp-align-none", lambda t: _experiment(align_minutes=None), "api-refused", "align_minutes"),
+    ("errors-nested", lambda t: _se('{"arw_dpsh": ' + "[" * 50000 + "]" * 50000 + "}"),
+     "api-refused", "nested"),
+    ("errors-duplicate", lambda t: _se('{"arw_dpsh": 0, "arw_dpsh": 1}'), "api-refused",
+     "duplicate"),
+    ("errors-nan-constant", lambda t: _se('{"arw_dpsh": NaN}'), "api-refused", "NaN"),
+    ("errors-list", lambda t: _se("[1, 2]"), "api-refused", "sensor"),
+    # silent wrong output
+    ("misalignment-2x3", lambda t: _estimate("rinslib.sensors.SensorErrors",
+                                             gyro_misalignment=np.zeros((2, 3))),
+     "api-refused", "gyro_misalignment"),
+    ("bias-3x1", lambda t: _estimate("rinslib.sensors.SensorErrors", gyro_bias=np.zeros((3, 1))),
+     "api-refused", "gyro_bias"),
+    ("accel-1x3", lambda t: _estimate("rinslib.sensors.SensorErrors", accel_bias=[[1, 2, 3]]),
+     "api-refused", "accel_bias"),
+    *[(f"align-estimate-{name}", lambda t, v=v: _checked_estimate(
+        "rinslib.alignment.estimate_alignment", v), "api-refused", "alignment time")
+      for name, v in (("neg", -5), ("nan", float("nan")), ("inf", float("inf")), ("zero", 0),
+                      ("bool", True), ("list", [5]))],
+    ("align-estimate-rate", lambda t: _checked_estimate("rinslib.alignment.estimate_alignment",
+                                                        5, imu_rate=-100), "api-refused",
+     "IMU rate"),
+    ("rank-estimate-neg", lambda t: _checked_estimate("rinslib.experiment.estimate_rankings",
+                                                      -10), "api-refused", "experiments"),
+    ("rank-estimate-nan", lambda t: _checked_estimate("rinslib.experiment.estimate_rankings",
+                                                      10, hours=float("nan")), "api-refused",
+     "hours"),
+    ("env-options-empty", lambda t: _envelope(options=[]), "api-refused", "options"),
+    ("env-options-text", lambda t: _envelope(options="option1"), "api-refused", "options"),
+    ("env-presets-text", lambda t: _envelope(presets="default"), "api-refused", "presets"),
+    ("env-presets-empty", lambda t: _envelope(presets=()), "api-refused", "presets"),
+    ("env-timings-empty", lambda t: _envelope(timings=()), "api-refused", "timing"),
+    ("env-cases-empty", lambda t: _envelope(cases=()), "api-refused", "cases"),
+    ("env-sample-zero", lambda t: _envelope(sample=0), "api-refused", "sample"),
+    ("timing-cycle-neg", lambda t: _timing("cycle", -5), "api-refused", "cycle"),
+    ("timing-cycle-nan", lambda t: _timing("cycle", float("nan")), "api-refused", "cycle"),
+    ("timing-dwell-neg", lambda t: _timing("dwell", -1), "api-refused", "dwell"),
+    ("timing-mode", lambda t: _timing("bogus", 10), "api-refused", "mode"),
+    ("align-gyro-1000", lambda t: _estimate("rinslib.alignment.align", _o1(),
+                                            {"gyro_bias_dph": [1000, 1000, 1000]}, minutes=2),
+     "api-refused", "small-angle"),
+    ("output-step-default-adapts", lambda t: _estimate("rinslib.errormodel.output_step", 158.0),
+     "api-ok", None),
+]
+
+
+def _evaluate_spec(spec):
+    from rinslib.catalogue import resolve_scheme
+
+    return resolve_scheme(spec)
+
+
+@pytest.mark.parametrize("thunk,outcome,needle", [c[1:] for c in API_CASES_2],
+                         ids=[c[0] for c in API_CASES_2])
+def test_api_hostile_round2(thunk, outcome, needle, tmp_path):
+    test_api_hostile(thunk, outcome, needle, tmp_path)
+
+
+def test_default_step_adapts_in_the_reports_and_rankings_models():
+    from rinslib import Scheme
+    from rinslib.errormodel import output_step
+
+    assert output_step(158.0) == 158.0 / 16 and output_step(1264.0) == 1264.0 / 126
+    ev = _evaluate(Scheme.from_sequence(SHORT, name="short"), hours=0.5)
+    assert ev.dt is None and ev.settings["dt_s"] == 10.0  # recorded as requested
+
+
+def test_one_dwell_rule_for_every_command(files2, capsys):
+    """A scheme file's dwell_s column is the dwell at its positions in every command: the
+    residuals of the file equal those of the same moves with that dwell given as --dwell-s."""
+    base = ["--error", "drift", "--json"]
+    rc, out, _ = run_cli(["residuals", "--scheme", str(files2 / "dwell.csv"), *base], capsys)
+    rc2, out2, _ = run_cli(["residuals", "--scheme", "Z+180 Z-180", "--dwell-s", "30", *base],
+                           capsys)
+    rc3, out3, _ = run_cli(["residuals", "--scheme", "Z+180 Z-180", *base], capsys)
+    a, b, c = (_strict(o) for o in (out, out2, out3))
+    assert rc == rc2 == rc3 == 0
+    assert a["max"] == b["max"] and a["mean"] == b["mean"] and a["max"] != c["max"]
+
+
+def test_out_files_are_readable_by_all_and_reserved_at_once(tmp_path, capsys):
+    target = tmp_path / "r.json"
+    rc, out, err = run_cli(["simulate", *S5, *TINY, "--out", str(target), "--json"], capsys)
+    assert rc == 0 and (target.stat().st_mode & 0o777) == 0o644
+    from rinslib.cli.output import check_out, release
+
+    new = tmp_path / "new.json"
+    assert check_out(str(new)) == str(new) and new.exists()  # reserved before the work
+    release()
+    assert not new.exists()  # a run that failed leaves no empty file
+
+
+def test_refused_run_leaves_no_reserved_file(tmp_path, capsys):
+    target = tmp_path / "r.json"
+    rc, out, err = run_cli(["simulate", *S5, "--runs", str(10**9), "--out", str(target)], capsys)
+    assert rc == 2 and "--force" in err[0] and not target.exists()
+
+
+def test_two_writers_of_one_out_the_second_refused_before_its_work(tmp_path):
+    target = tmp_path / "r.json"
+    code = ("import sys, time; from rinslib.cli import output; output.check_out(sys.argv[1]); "
+            "print('reserved', flush=True); time.sleep(30)")
+    first = subprocess.Popen([sys.executable, "-c", code, str(target)], stdout=subprocess.PIPE,
+                             text=True, cwd=ROOT)
+    try:
+        assert first.stdout.readline().strip() == "reserved"
+        t0 = time.monotonic()
+        p = subprocess.run([sys.executable, "-m", "rinslib", "simulate", *S5, *TINY, "--out",
+                            str(target)], capture_output=True, text=True, cwd=ROOT, timeout=120)
+        assert p.returncode == 2 and "--out" in p.stderr and p.stderr.count("\n") == 1
+        assert time.monotonic() - t0 < 30
+    finally:
+        first.kill()
+        first.communicate()
+
+
+def test_scorecard_findings_needs_force_and_is_replaced_atomically(files2, capsys):
+    path = files2 / "findings.md"
+    rc, out, err = run_cli(["scorecard", "--findings", str(path), "--sample", "1"], capsys)
+    assert rc == 2 and "--force" in err[0] and path.read_text() == "keep\n"
+
+
+@pytest.mark.slow
+def test_report_of_a_cjk_named_scheme_draws_no_missing_glyphs(files2, tmp_path, capsys):
+    import warnings
+
+    out = tmp_path / "cjk.html"
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a missing glyph is a matplotlib UserWarning
+        rc, _, err = run_cli(["report", "--scheme", str(files2 / "cjk.csv"), "--hours", "1",
+                              "--out", str(out), "--quiet"], capsys)
+    assert rc == 0 and not [e for e in err if "glyph" in e.lower()], err
+    assert "\u65cb\u8f6c\u65b9\u6848" in out.read_text(encoding="utf-8")  # the page keeps it
+
+
+# -- round 2 properties: the API's numeric arguments (finite, sign, shape) -------------------
+NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True),
+                    st.integers(-10**12, 10**12), st.booleans(),
+                    st.sampled_from([0, -0.0, 1e-320, 1e300, "1", None]))
+
+
+def _answer_or_refusal(call):
+    """The call's answer, or None when it refuses with a ValueError or TypeError."""
+    try:
+        return call()
+    except (ValueError, TypeError):
+        return None
+
+
+def _finite_estimate(est):
+    """No NaN and no negative figure (an overflow to infinity is an honest 'too large')."""
+    return est is None or all(not math.isnan(v) and v >= 0 for v in est.values()
+                              if isinstance(v, float))
+
+
+@PROPS
+@given(NUMBERS, NUMBERS)
+def test_alignment_estimate_finite_and_signed(minutes, rate):
+    from rinslib.alignment import estimate_alignment
+
+    assert _finite_estimate(_answer_or_refusal(lambda: estimate_alignment(minutes, rate)))
+
+
+@PROPS
+@given(NUMBERS, NUMBERS)
+def test_rankings_estimate_finite_and_signed(experiments, hours):
+    from rinslib.experiment import estimate_rankings
+
+    assert _finite_estimate(_answer_or_refusal(lambda: estimate_rankings(experiments, hours)))
+
+
+@PROPS
+@given(NUMBERS, NUMBERS)
+def test_output_step_divides_or_refuses(period, dt):
+    from rinslib.errormodel import output_step
+
+    step = _answer_or_refusal(lambda: output_step(float(period), dt)) \
+        if isinstance(period, (int, float)) and not isinstance(period, bool) \
+        and math.isfinite(float(period)) and float(period) > 0 else None
+    if step is not None:
+        n = float(period) / step
+        assert math.isfinite(step) and step > 0 and abs(n - round(n)) < 1e-6 * max(1.0, n)
+
+
+@PROPS
+@given(NUMBERS, NUMBERS, NUMBERS)
+def test_turntable_finite_and_signed(rate, accel, dwell):
+    from rinslib.turntable import Turntable
+
+    tt = _answer_or_refusal(lambda: Turntable.from_degrees(rate, accel, dwell))
+    if tt is not None:
+        assert tt.rate > 0 and tt.accel > 0 and tt.dwell >= 0
+        assert all(math.isfinite(x) for x in (tt.rate, tt.accel, tt.dwell))
+
+
+@PROPS
+@given(st.sampled_from(["gyro_bias", "gyro_misalignment", "accel_sf"]),
+       st.lists(st.integers(0, 7), min_size=0, max_size=3), NUMBERS)
+def test_sensor_error_shapes(attr, shape, fill):
+    from rinslib.sensors import SensorErrors
+
+    n = 6 if attr.endswith("misalignment") else 3
+    value = np.full(tuple(shape), fill if isinstance(fill, (int, float)) else np.nan, dtype=float) \
+        if not isinstance(fill, (str, type(None))) else fill
+    e = _answer_or_refusal(lambda: SensorErrors(**{attr: value}))
+    if e is not None:  # only a flat vector of n finite numbers (or None/zeros) is accepted
+        v = getattr(e, attr)
+        assert v.shape == (n,) and np.all(np.isfinite(v))
+        assert value is None or np.shape(value) == (n,)
+
+
+@PROPS
+@given(NUMBERS)
+def test_envelope_hours_refused_or_bounded(hours):
+    from rinslib.envelope import estimate_envelope
+
+    est = _answer_or_refusal(lambda: estimate_envelope(("option1",), ("default",),
+                                                       (("dwell", 60.0),), hours, sample=1))
+    assert _finite_estimate(est)

@@ -16,7 +16,7 @@ from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel.system import input_matrix, system_matrix, van_loan
 from ..sensors import SensorErrors
 from ..units import DPH, DPSH, MINUTE, UG, UGPSHZ
-from ..validation import positive_number
+from ..validation import InputError, positive_number
 from .coarse import coarse_error_map
 
 __all__ = ["AlignmentTuning", "DEFAULT_DATASHEET", "level_design", "filter_model",
@@ -290,8 +290,8 @@ def phase_steps(minutes: float, imu_rate: float, tuning: AlignmentTuning):
     """
     dec = tuning.step * imu_rate
     if abs(dec - round(dec)) > 1e-9 * max(1.0, dec) or round(dec) < 2 or round(dec) % 2:
-        raise ValueError(f"the filter step ({tuning.step:g} s) must be an even number of IMU "
-                         f"samples at {imu_rate:g} Hz")
+        raise InputError("IMU rate (Hz)", f"{imu_rate:g}: the filter step ({tuning.step:g} s) "
+                         "must be an even number of IMU samples")
     total = minutes * MINUTE / tuning.step
     if abs(total - round(total)) > 1e-9 * max(1.0, total):
         raise ValueError(f"alignment time {minutes:g} min is not a whole number of "

@@ -20,7 +20,7 @@ from .output import check_out, short
 
 
 OPTIONS = {"turntable rate (deg/s)": "--rate-dps (turntable rate, deg/s)",
-           "turntable rate": "--rate-dps (turntable rate, in rad/s)",
+           "turntable rate": "--rate-dps (turntable rate)",
            "turntable acceleration (deg/s^2)": "--accel-dps2 (turntable acceleration, deg/s^2)",
            "turntable dwell (s)": "--dwell-s (dwell per position, s)",
            "turntable angular acceleration": "--accel-dps2 (turntable acceleration, in rad/s^2)",

@@ -45,8 +45,9 @@ def add_cycle_options(p) -> None:
 def cycle_inputs(args):
     """``(inputs, omega * dwell (rad), the options blamed for a non-finite record)``."""
     inputs = build(args)
-    cause = (f"--dwell-s {args.dwell_s:g} with --rate-dps {args.rate_dps:g} (omega * dwell "
-             "too large for double precision)")
+    own = any(m.dwell is not None for m in inputs.scheme.moves)  # a table's dwell_s column
+    cause = (f"{f'--scheme {args.scheme} (its dwell_s)' if own else f'--dwell-s {args.dwell_s:g}'}"
+             f" with --rate-dps {args.rate_dps:g} (omega * dwell too large for double precision)")
     from ..studies.cycle import omega_dwells
 
     wd = inputs.turntable.rate * inputs.turntable.dwell

@@ -10,7 +10,7 @@ writes the book introduction's summary (:func:`rinslib.report.scorecard.findings
 from __future__ import annotations
 
 from .inputs import build
-from .options import add_force, add_json, add_quiet, add_seed
+from .options import add_json, add_quiet, add_seed
 from .output import Progress, check_out, emit, write_text
 from .tables import format_table
 
@@ -29,7 +29,8 @@ def add_arguments(p) -> None:
                    help="also write the introduction's generated summary (markdown) to FILE, "
                         "e.g. book/_generated/findings.md (checked before the work, written "
                         "atomically; an existing file is kept unless --force)")
-    add_force(p, out=True)
+    p.add_argument("--force", action="store_true",
+                   help="overwrite an existing --findings file")
     add_json(p)
     add_quiet(p)
 
@@ -52,13 +53,23 @@ def run(args) -> int:
     """Compute the scorecard and print it."""
     from ..report.scorecard import KEYS, STAGES, findings_markdown, scorecard
 
+    from ..studies.envelopes import largest_family
+
     sample = _sample(args.sample)
+    if sample is not None and sample > largest_family():
+        raise ValueError(f"--sample {sample} is more than the {largest_family()} members of the "
+                         "largest reconstruction family: give --sample all for every member")
     inputs = build(args)
     findings = check_out(args.findings, args.force, "--findings")
+    from ..validation import ResourceLimitError
+
     with Progress(args, total=len(STAGES), unit="stage", desc="scorecard") as bar:
-        rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
-                         progress=(lambda k, n: bar.to(k, n, STAGES[k] if k < n else "done"))
-                         if bar.active else None)
+        try:
+            rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
+                             progress=(lambda k, n: bar.to(k, n, STAGES[k] if k < n else "done"))
+                             if bar.active else None)
+        except ResourceLimitError as exc:  # the scorecard runs within the budget only
+            raise ValueError(str(exc).replace(", or force it (force=True)", "")) from None
     if findings is not None:
         write_text(findings_markdown(rows), findings, args.force, ".md", "--findings")
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],

@@ -335,6 +335,10 @@ def estimate_rankings(experiments: int, hours: float = 24.0, variants: float = 2
         ``bytes`` (the maxima and the per-scheme responses, B), ``seconds`` (at
         :data:`STEPS_PER_S` per core), ``runs``.
     """
+    experiments = positive_integer(experiments, "experiments")
+    hours = positive_number(hours, "hours")
+    variants = positive_number(variants, "variants")
+    dt = positive_number(dt, "dt")
     runs = 5.0 * experiments * variants
     steps = hours * 3600.0 / dt + 1
     cores = min(int(workers or os.cpu_count() or 1), os.cpu_count() or 1)

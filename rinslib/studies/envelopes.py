@@ -6,10 +6,17 @@ reconstructions, start positions, error signs, presets and timings
 from __future__ import annotations
 
 from ..catalogue import OPTIONS
-from ..envelope import DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope
+from ..envelope import (DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope,
+                        option_members)
 from ..validation import one_of
 
-__all__ = ["option_envelope"]
+__all__ = ["option_envelope", "largest_family"]
+
+
+def largest_family() -> int:
+    """The members of the largest reconstruction family of the paper's options (a sample of
+    more is every member)."""
+    return max(len(option_members(o)) for o in OPTIONS)
 
 
 def option_envelope(option: str, preset: str = "all", timing: str = "all",
