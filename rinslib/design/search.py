@@ -334,6 +334,9 @@ def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool
     """The search without diagnosis: from the bounded cache, by filtering a cached looser
     result (the extra constraints only filter complete sequences), or afresh."""
     key = (cons, objective, int(limit), bool(symmetry), source)
+    if guard is not None and guard.max_candidates is not None and not guard.force:
+        res = _search(cons, objective, symmetry, source, guard)  # the bound holds every time
+        return _remember(key, _best(res, limit))
     if key in _RESULTS:
         _RESULTS.move_to_end(key)
         return _RESULTS[key]
