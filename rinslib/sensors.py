@@ -241,8 +241,7 @@ class SensorErrors:
             except (TypeError, ValueError, OverflowError):
                 raise ValueError(f"{attr} must be {n} finite numbers, got {v!r}") from None
             if arr.ndim > 1:
-                raise ValueError(f"{attr} must be a flat sequence of {n} values, got shape "
-                                 f"{arr.shape}")
+                raise ValueError(f"{attr} must be a flat sequence of {n} values, got {arr.shape}")
             arr = arr.reshape(-1)
             if arr.shape != (n,):
                 raise ValueError(f"{attr} must have {n} values, got shape {arr.shape}")
@@ -465,11 +464,7 @@ class SensorErrors:
                 raise ValueError(f"sensor errors: {text!r} is neither a preset "
                                  f"({', '.join(PRESETS)}) nor an existing JSON file")
             text = read_text(text, "sensor-error file")
-        data = loads_json(text, f"sensor-error JSON ({source})")
-        if not isinstance(data, dict):
-            raise ValueError(f"sensor-error JSON ({source}): expected an object of keys, got "
-                             f"{type(data).__name__}")
-        return cls.from_dict(data)
+        return cls.from_dict(loads_json(text, f"sensor-error JSON ({source})"))
 
     def to_dict(self) -> dict:
         """The JSON dict (engineering units, every key present).

@@ -227,7 +227,7 @@ def loads_json(text: str, what: str):
     import json
 
     def constant(name):
-        raise ValueError(f"{name} is not a number")
+        raise ValueError(f"non-finite constant {name} (not a number)")
 
     try:
         return json.loads(text, object_pairs_hook=_unique_keys, parse_constant=constant)

@@ -320,13 +320,10 @@ class Responses:
 
 
 DEFAULT_STEP = 10.0
-"""The output step (s) when none is given: the divisor of the cycle nearest to it, whatever
-the cycle (a default adapts; only a given step is held to :data:`STEP_TOLERANCE`)."""
+"""The output step (s) when none is given: the divisor of any cycle nearest to it."""
 STEP_TOLERANCE = 0.01
-"""Largest relative change of the output step ``dt`` made to divide the cycle: a step
-within 1 % of a divisor of the cycle becomes that divisor (the default 10 s on every
-catalogue scheme: 10 s or 10.0317 s for the 1264 s cycles); any other step is refused,
-naming the nearest dividing steps (pass ``times=`` for an arbitrary grid)."""
+"""Largest relative change of a given output step ``dt`` made to divide the cycle (any other
+step is refused, naming the nearest dividing steps; ``times=`` gives an arbitrary grid)."""
 BYTES_PER_OUTPUT = 7 * 40
 """Peak bytes per output time, parameter column and kept array (``Y``, and ``X`` with
 ``keep_states``) of :func:`unit_responses` (complex intermediates); plus
@@ -362,8 +359,7 @@ def output_step(period: float, dt: float | None = None) -> float:
     period : float
         The cycle (or period) the step must divide (s).
     dt : float or None
-        The requested step (s) > 0; None: :data:`DEFAULT_STEP`, moved to the nearest divisor
-        of any period.
+        The requested step (s) > 0; None: the divisor nearest :data:`DEFAULT_STEP`.
 
     Returns
     -------
@@ -376,7 +372,7 @@ def output_step(period: float, dt: float | None = None) -> float:
         If ``dt`` is not a finite number > 0, or the divisor differs from ``dt`` by more
         than :data:`STEP_TOLERANCE` (the message names the nearest dividing steps).
     """
-    if dt is None:
+    if dt is None:  # the default adapts to any period
         return period / max(1, round(period / DEFAULT_STEP))
     if isinstance(dt, (bool, np.bool_)):
         raise ValueError(f"output step dt must be a positive number, got {dt!r}")
@@ -535,10 +531,8 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
         Duration (h) of the default time grid.
     model : ErrorModel, optional
     dt : float or None
-        Output step (s) of the default grid ``0, step, 2 step, ... <= hours``: the divisor
-        of the cycle nearest ``dt`` (:func:`output_step`), refused when that is more than
-        1 % away (:data:`STEP_TOLERANCE`); None: the divisor nearest :data:`DEFAULT_STEP`,
-        for any cycle.
+        Output step (s) of the default grid ``0, step, ... <= hours``: the cycle's divisor
+        nearest ``dt`` (:func:`output_step`; None: nearest :data:`DEFAULT_STEP`).
     times : array_like, optional
         Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
