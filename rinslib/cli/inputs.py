@@ -14,6 +14,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 
 from ..earth import DEFAULT_SITE, Site
+from ..units import DAY, MINUTE
 from ..validation import (InputError, nonnegative_integer, positive_integer,
                           positive_number)
 from .output import check_out, short
@@ -171,7 +172,7 @@ def _errors(args, default: str):
         return SensorErrors.from_preset(preset), f"--preset {short(preset)}", preset
     source = default if imu is None else imu
     try:
-        errors = SensorErrors.from_json(source)
+        errors = SensorErrors.coerce(source)
     except ValueError as exc:
         raise ValueError(f"--imu {short(imu)}: {exc}") from None
     return errors, f"--imu {short(source)}", source if source in PRESETS else "custom"
@@ -208,7 +209,7 @@ def _imu_rate(value, most: str, even: bool) -> float:
 def _alignment_minutes(value) -> float:
     """``--minutes`` of ``align``: positive, at most a day, whole seconds, at least 2 s."""
     minutes = positive_number(value, "--minutes")
-    if minutes > 24 * 60.0:
+    if minutes > DAY / MINUTE:
         raise ValueError(f"--minutes must be at most 1440 (one day), got {value!r}")
     if abs(minutes * 60.0 - round(minutes * 60.0)) > 1e-9 * max(1.0, minutes * 60.0):
         raise ValueError(f"--minutes {value!r}: the alignment takes whole seconds (its "

@@ -1,13 +1,18 @@
 """``scorecard [--sample N | --sample all] [--seed 0] [--experiments 500] [--findings FILE]
-[--json] [--quiet]``: every sub-claim of the paper's seven claims with its verdict
-(:func:`rinslib.report.scorecard.scorecard`): the paper's statement, the verdict, how often it
-holds and out of what, one line of evidence and the book chapter with the details.
-``--sample`` is the number of members drawn per reconstruction family (seeded by ``--seed``;
-``all``: every member, minutes), ``--experiments`` the emulated experiments of claim 7.
-``--json`` prints ``{"claims": [row, ...], "settings": {...}}``; ``--findings FILE`` also
-writes the book introduction's summary (:func:`rinslib.report.scorecard.findings_markdown`).
+[--json] [--quiet]``: one row per claim object of :mod:`rinslib.claims`
+(:func:`rinslib.studies.scorecard.scorecard`): the paper's words and section, whether the
+paper states it or the book extends it, the verdict, the count behind it (census or seeded
+sample, with its interval), what was compared over what, and the book chapter with the
+details. ``--sample`` is the number of members drawn per option for the velocity claims
+(seeded by ``--seed``; ``all``: every member, minutes), ``--experiments`` the emulated
+experiments of claim 7. ``--json`` prints ``{"claims": [row, ...], "settings": {...}}``;
+``--findings FILE`` also writes the introduction's generated files into FILE's folder (FILE,
+``answer.md`` and the figure: :func:`rinslib.report.scorecard.generated_files`), each checked
+before the work, written atomically, and an existing one kept unless ``--force``.
 """
 from __future__ import annotations
+
+import os
 
 from .inputs import build
 from .options import add_json, add_quiet, add_seed
@@ -17,20 +22,20 @@ from .tables import format_table
 
 def add_arguments(p) -> None:
     """The options of ``scorecard``."""
-    from ..report.scorecard import EXPERIMENTS, SAMPLE
+    from ..studies.experiment import EXPERIMENTS
+    from ..studies.members import SAMPLE
 
     p.add_argument("--sample", default=str(SAMPLE),
-                   help=f"members drawn per reconstruction family (seeded), default {SAMPLE}; "
-                        "'all' = every member (minutes)")
+                   help=f"members drawn per option for the velocity claims (seeded), default "
+                        f"{SAMPLE}; 'all' = every member (minutes)")
     add_seed(p)
     p.add_argument("--experiments", type=int, default=EXPERIMENTS,
                    help=f"emulated experiments per variant for claim 7, default {EXPERIMENTS}")
     p.add_argument("--findings", metavar="FILE",
                    help="also write the introduction's generated summary (markdown) to FILE, "
-                        "e.g. book/_generated/findings.md (checked before the work, written "
-                        "atomically; an existing file is kept unless --force)")
+                        "e.g. book/_generated/findings.md, and its answer files beside it")
     p.add_argument("--force", action="store_true",
-                   help="overwrite an existing --findings file")
+                   help="overwrite existing --findings files")
     add_json(p)
     add_quiet(p)
 
@@ -49,20 +54,28 @@ def _sample(value) -> int | None:
     return n
 
 
+def _findings(path, force: bool) -> list:
+    """The files of ``--findings`` (FILE and the answer files beside it), checked before the
+    work; empty when not given."""
+    from ..report.scorecard import ANSWER_FIGURE
+
+    if path is None:
+        return []
+    check_out(path, force, "--findings")
+    folder = os.path.dirname(path)
+    return [path] + [check_out(os.path.join(folder, name), force, "--findings")
+                     for name in ("answer.md", ANSWER_FIGURE)]
+
+
 def run(args) -> int:
     """Compute the scorecard and print it."""
-    from ..report.scorecard import KEYS, STAGES, findings_markdown, scorecard
-
-    from ..studies.envelopes import largest_family
-
-    sample = _sample(args.sample)
-    if sample is not None and sample > largest_family():
-        raise ValueError(f"--sample {sample} is more than the {largest_family()} members of the "
-                         "largest reconstruction family: give --sample all for every member")
-    inputs = build(args)
-    findings = check_out(args.findings, args.force, "--findings")
+    from ..report.scorecard import generated_files
+    from ..studies.scorecard import KEYS, STAGES, scorecard
     from ..validation import ResourceLimitError
 
+    sample = _sample(args.sample)
+    inputs = build(args)
+    findings = _findings(args.findings, args.force)
     with Progress(args, total=len(STAGES), unit="stage", desc="scorecard") as bar:
         try:
             rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
@@ -70,13 +83,13 @@ def run(args) -> int:
                              if bar.active else None)
         except ResourceLimitError as exc:  # the scorecard runs within the budget only
             raise ValueError(str(exc).replace(", or force it (force=True)", "")) from None
-    if findings is not None:
-        write_text(findings_markdown(rows), findings, args.force, ".md", "--findings")
+    for path, text in zip(findings, generated_files(rows).values()):
+        write_text(text, path, args.force, os.path.splitext(path)[1], "--findings")
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": inputs.seed,
                         "experiments": inputs.runs}}
-    table = format_table([[r["claim"], r["verdict"], r["of"]] for r in rows],
-                         ["claim", "verdict", "out of"])
+    table = format_table([[r["claim"], r["status"], r["verdict"]] for r in rows],
+                         ["claim", "status", "verdict"])
     emit(obj, args.json, "\n".join(["The paper's claims, one row per sub-claim (details: "
                                     "--json; the book's chapter 'Claims scorecard')", "",
                                     table]))

@@ -48,9 +48,9 @@ from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, output_
 from ..errormodel.propagation import unit_responses_all_starts
 from ..studies import equal_cycle_turntable
 from ..sensors import PRESETS as SENSOR_PRESETS
+from ..terms import N_TERMS
 from ..threads import one_blas_thread
-from ..turntable import Turntable
-from ..turntable import Trajectory
+from ..turntable import Trajectory, Turntable
 from ..validation import check_budget, nonnegative_number, positive_integer, positive_number
 from .signs import extremes
 
@@ -347,12 +347,13 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
                 step = output_step(Trajectory(s, tt).cycle_time, dt)
                 n_t = hours * 3600.0 / step + 1
                 outputs += s.positions * n_t
-                peak = max(peak, 8.0 * 7 * 24 * 3 * n_t)
+                peak = max(peak, 8.0 * 7 * N_TERMS * 3 * n_t)
     noise = (hours * 3600.0 / _NOISE_STEP + 1) * 7 * 8.0 * 4 * len(presets)
     return {"seconds": SECONDS_PER_OUTPUT * outputs * (1 + 0.5 * (len(presets) - 1)),
             "bytes": 2 * peak + noise, "tasks": tasks, "outputs": outputs}
 
 
+@one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
 def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=TIMINGS,
                       cases=CASES, executor: Executor | None = None, progress=None,
                       hours: float = 24.0, dt: float = 10.0,
@@ -479,8 +480,8 @@ def _assemble(options, presets, timings, cases, fams, results, model, t0, worker
             K = s.positions
             v = np.full((K, P, G, 4, 7), np.nan)
             gp = np.full((K, P, G, 7), np.nan)
-            wsj = np.zeros((K, P, G, 7, 24), np.int8)
-            bsj = np.zeros((K, P, G, 7, 24), np.int8)
+            wsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
+            bsj = np.zeros((K, P, G, 7, N_TERMS), np.int8)
             for g in range(G):
                 r = results.get((o, j, g))
                 if r is None:

@@ -22,6 +22,9 @@ runs         simulated runs: the Monte Carlo of one case, the first-stop alignme
              experiment and its rankings
 search       the constrained scheme search, by a residual or a navigation objective
 envelopes    the envelope of one option (or all five) and the shares of claim 6
+navigation_design
+             designing for the navigation error: searches by the cycle-mean residual, the
+             designed schemes against Options 1-5 and the model's agreement, start stops
 
 The models themselves are :mod:`rinslib.errormodel` (the exact linear error model) and
 :mod:`rinslib.montecarlo` (the nonlinear Monte Carlo simulation). The nonlinear simulation is

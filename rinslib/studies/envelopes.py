@@ -6,17 +6,11 @@ reconstructions, start positions, error signs, presets and timings
 from __future__ import annotations
 
 from ..catalogue import OPTIONS
-from ..envelope import (DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope,
-                        option_members)
+from ..envelope import DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope
 from ..validation import one_of
 
-__all__ = ["option_envelope", "largest_family"]
+__all__ = ["option_envelope"]
 
-
-def largest_family() -> int:
-    """The members of the largest reconstruction family of the paper's options (a sample of
-    more is every member)."""
-    return max(len(option_members(o)) for o in OPTIONS)
 
 
 def option_envelope(option: str, preset: str = "all", timing: str = "all",
