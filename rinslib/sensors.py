@@ -40,6 +40,7 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -406,7 +407,7 @@ class SensorErrors:
                              f"got {type(source).__name__}")
         text = str(source)
         if not text.lstrip().startswith("{"):
-            if not Path(text).exists() and not Path(text).is_symlink():
+            if not os.path.lexists(text):
                 raise ValueError(f"sensor errors: {text!r} is neither a preset "
                                  f"({', '.join(PRESETS)}) nor an existing JSON file")
             text = read_text(text, "sensor-error file")  # a regular file of at most 1 MiB

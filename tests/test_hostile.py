@@ -956,7 +956,7 @@ CLI_CASES_2 = [
     ("bud-hours-huge", ["budget", *S5, "--hours", "20000"], "refused", "--force"),
     pytest.param("env-sample-huge", ["envelope", "--option", "option5", "--sample", "1000000"],
                  "refused", "--sample", marks=slow),
-    ("score-sample-huge", ["scorecard", "--sample", "1000000"], "refused", "--sample"),
+    ("score-sample-zero", ["scorecard", "--sample", "0"], "refused", "--sample"),
     ("score-experiments-huge", ["scorecard", "--sample", "1", "--experiments", str(10**8)],
      "refused", "--experiments"),
     # -- 3. no traceback: deep nesting, binary files, strings where lists belong
