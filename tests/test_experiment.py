@@ -130,6 +130,7 @@ def test_null_hypothesis_probabilities_are_one_fifth():
     assert r.claim["null"] == pytest.approx(j[4])
 
 
+@pytest.mark.slow
 def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch):
     kw = dict(experiments=40, seed=5, hours=1.0)
     a = rankings("lab", **kw, executor=ThreadPoolExecutor(max_workers=1))
@@ -143,6 +144,7 @@ def test_rankings_are_deterministic_whatever_the_workers_and_blocks(monkeypatch)
     assert not np.array_equal(a.maxima["null"], d.maxima["null"])
 
 
+@pytest.mark.slow
 def test_candidate_rankings_reproduce_the_rankings_for_the_catalogue_scheme():
     """A candidate in Option 5's place shares the other slots' runs: the catalogue's own
     Option 5 as a candidate gives exactly the rankings' numbers; another candidate differs."""
@@ -299,8 +301,8 @@ def test_experiment_command_refuses_bad_input_in_one_line(argv, option, capsys):
 
 
 def test_claim7_verdict_compares_with_the_null_hypothesis():
-    """The verdict states untestability and places the emulated chance against the null
-    variant's with its sampling error (two standard errors of the difference)."""
+    """The verdict says the data cannot be checked and places the emulated chance against
+    the null of the same dwell, pooled over its five slots (two-proportion z-test)."""
     from rinslib.experiment import Rankings
     from rinslib.report.experiment import claim7_verdict
 
@@ -308,7 +310,8 @@ def test_claim7_verdict_compares_with_the_null_hypothesis():
         j = np.array([0.05, 0.05, 0.05, 0.05, p5])
         return Rankings(n, 0, {}, {}, {"reconstructed": j, "null": np.full(5, p0)}, {}, {})
 
-    text = claim7_verdict(fake(0.0, 0.04))
-    assert "untestable for the paper's own sequence" in text and "below the null" in text
-    assert "within the sampling error" in claim7_verdict(fake(0.045, 0.04))
-    assert "above the null" in claim7_verdict(fake(0.08, 0.04))
+    text = claim7_verdict({60.0: fake(0.0, 0.04)})
+    assert "cannot be checked" in text and "less often than under the null" in text
+    assert "as often as under the null" in claim7_verdict({60.0: fake(0.045, 0.04)})
+    both = claim7_verdict({60.0: fake(0.08, 0.04), 10.0: fake(0.04, 0.04)})
+    assert "more often than under the null" in both and "10 s: 4.0 %" in both

@@ -35,7 +35,8 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """Build the report and write it to ``--out``."""
     import rinslib
-    from ..report.scheme_report import option_evaluations, scheme_report_html
+    from ..report.scheme_report import scheme_report_html
+    from ..studies.catalogue import option_evaluations
 
     inputs = build(args, hours_most=HOURS)
     s = inputs.scheme

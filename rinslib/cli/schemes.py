@@ -1,5 +1,5 @@
 """``schemes [--scheme S ...] [--reading R] [--json]``: one row per scheme (the catalogue by
-default) with its properties (:func:`rinslib.properties.scheme_properties`): positions,
+default) with its properties (:func:`rinslib.studies.catalogue.properties_records`): positions,
 maximum cumulative listed angle per axis (deg), closure, compensation period, odd-symmetry
 count and provenance status; the JSON is the list of those records. A non-closed scheme also
 gets a one-line warning on stderr.
@@ -21,11 +21,11 @@ def add_arguments(p) -> None:
 def run(args) -> int:
     """Print the catalogue, or the ``--scheme`` schemes."""
     from ..catalogue import catalogue
-    from ..properties import scheme_properties
+    from ..studies.catalogue import properties_records
 
     schemes = ([scheme_of(s, args.reading) for s in args.scheme] if args.scheme
                else list(catalogue().values()))
-    rows = [scheme_properties(s) for s in schemes]
+    rows = properties_records(schemes)
     open_ = [r["name"] for r in rows if r["closed"] is False]
     warning = (f"warning: not closed (one cycle does not return the IMU to its start "
                f"orientation): {', '.join(repr(n) for n in open_)}") if open_ else None
