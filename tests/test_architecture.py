@@ -130,9 +130,7 @@ else is computed by a study."""
 # studies layer (module -> imported module). This list must only shrink: remove an entry when
 # its import is gone (test_edge_allow_list_holds_only_current_imports fails until you do);
 # never add one.
-EDGE_IMPORTS_BEING_MOVED = {
-    ("rinslib.cli.schemes", "rinslib.properties"),
-}
+EDGE_IMPORTS_BEING_MOVED: set = set()
 
 
 def _edge_imports() -> set[tuple[str, str]]:
