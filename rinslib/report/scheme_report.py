@@ -255,7 +255,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "error of the assumed size (so the total RMS, the last row, in m, m/s, arcsec, is "
               "case b's RMS).</p>",
               _table(budget_frame(budget), digits=3),
-              figure_img(budgets_figure([s], {s.name: budget}),
+              figure_img(budgets_figure([drawn], {drawn.name: budget}),
                          f"Error budget heatmap of {label}: share of each of the 26 sensor-error "
                          "terms per indicator",
                          "Share (%) of each term per indicator.")]
