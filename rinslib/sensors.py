@@ -40,6 +40,7 @@ from __future__ import annotations
 import json
 import math
 import numbers
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -49,6 +50,7 @@ from .sensor_presets import (CALIBRATED_PROVENANCE, DEFAULT_PROVENANCE, LAB_PROV
                              LAB_TEMPERATURE_NOTE, PRESETS, PROVENANCE)
 from .terms import (JSON_FIELDS, MISALIGNMENT_INDEX, MISALIGNMENT_ORDER, N_TERMS, RANDOM_TERMS,
                     TERMS)
+from .validation import loads_json, read_text
 
 __all__ = ["SensorErrors", "PRESETS", "DEFAULT_PROVENANCE", "CALIBRATED_PROVENANCE",
            "LAB_PROVENANCE", "PROVENANCE", "LAB_TEMPERATURE_NOTE", "LAB_KEYS",
@@ -187,9 +189,12 @@ class SensorErrors:
         for attr in _VECTORS:
             v, n = getattr(self, attr), _SIZE[attr]
             try:
-                arr = np.zeros(n) if v is None else np.array(v, dtype=float).reshape(-1)
+                arr = np.zeros(n) if v is None else np.array(v, dtype=float)
             except (TypeError, ValueError, OverflowError):
                 raise ValueError(f"{attr} must be {n} finite numbers, got {v!r}") from None
+            if arr.ndim > 1:
+                raise ValueError(f"{attr} must be a flat sequence of {n} values, got {arr.shape}")
+            arr = arr.reshape(-1)
             if arr.shape != (n,):
                 raise ValueError(f"{attr} must have {n} values, got shape {arr.shape}")
             if not np.all(np.isfinite(arr)):
@@ -402,15 +407,11 @@ class SensorErrors:
                              f"got {type(source).__name__}")
         text = str(source)
         if not text.lstrip().startswith("{"):
-            if not Path(text).is_file():
+            if not os.path.lexists(text):
                 raise ValueError(f"sensor errors: {text!r} is neither a preset "
                                  f"({', '.join(PRESETS)}) nor an existing JSON file")
-            text = Path(text).read_text()
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise ValueError(f"malformed sensor-error JSON ({source}): {exc}") from None
-        return cls.from_dict(data)
+            text = read_text(text, "sensor-error file")  # a regular file of at most 1 MiB
+        return cls.from_dict(loads_json(text, f"sensor-error JSON ({source})"))
 
     @classmethod
     def coerce(cls, source) -> "SensorErrors":

@@ -313,11 +313,11 @@ class Responses:
         return np.moveaxis(self.Y @ p.T, -1, 0) if p.ndim > 1 else self.Y @ p
 
 
+DEFAULT_STEP = 10.0
+"""The output step (s) when none is given: the divisor of any cycle nearest to it."""
 STEP_TOLERANCE = 0.01
-"""Largest relative change of the output step ``dt`` made to divide the cycle: a step
-within 1 % of a divisor of the cycle becomes that divisor (the default 10 s on every
-catalogue scheme: 10 s or 10.0317 s for the 1264 s cycles); any other step is refused,
-naming the nearest dividing steps (pass ``times=`` for an arbitrary grid)."""
+"""Largest relative change of a given output step ``dt`` made to divide the cycle (any other
+step is refused, naming the nearest dividing steps; ``times=`` gives an arbitrary grid)."""
 BYTES_PER_OUTPUT = 7 * 40
 """Peak bytes per output time, parameter column and kept array (``Y``, and ``X`` with
 ``keep_states``) of :func:`unit_responses` (complex intermediates); plus
@@ -346,15 +346,15 @@ def _check_hours(hours) -> float:
     return float(hours)
 
 
-def output_step(period: float, dt: float) -> float:
+def output_step(period: float, dt: float | None = None) -> float:
     """The output step used for a requested ``dt``: the divisor of the period nearest to it.
 
     Parameters
     ----------
     period : float
         The cycle (or period) the step must divide (s).
-    dt : float
-        The requested step (s) > 0.
+    dt : float or None
+        The requested step (s) > 0; None: the divisor nearest :data:`DEFAULT_STEP`.
 
     Returns
     -------
@@ -367,6 +367,8 @@ def output_step(period: float, dt: float) -> float:
         If ``dt`` is not a finite number > 0, or the divisor differs from ``dt`` by more
         than :data:`STEP_TOLERANCE` (the message names the nearest dividing steps).
     """
+    if dt is None:  # the default adapts to any period
+        return period / max(1, round(period / DEFAULT_STEP))
     if isinstance(dt, (bool, np.bool_)):
         raise ValueError(f"output step dt must be a positive number, got {dt!r}")
     try:
@@ -388,7 +390,7 @@ def output_step(period: float, dt: float) -> float:
     return step
 
 
-def _times(hours: float, period_hint: float, dt: float, force: bool = False):
+def _times(hours: float, period_hint: float, dt: float | None, force: bool = False):
     hours = _check_hours(hours)
     step = output_step(period_hint, dt)
     if hours * 3600.0 * (1 + 1e-12) < step:
@@ -423,7 +425,7 @@ def estimate_output_grid(n_t: int, P: int = N_TERMS, keep_states: bool = True) -
 
 
 def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
-                          hours: float = 24.0, dt: float = 10.0, times=None,
+                          hours: float = 24.0, dt: float | None = None, times=None,
                           keep_states: bool = True, pvec_columns: int = N_TERMS) -> dict:
     """Memory and time of :func:`unit_responses` (and the statistics on it), without running.
 
@@ -505,7 +507,7 @@ def _setup(scheme, turntable, model, hours, dt, times, pvec, keep_states, force)
 
 
 def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: float = 24.0,
-                   model: ErrorModel | None = None, dt: float = 10.0, times=None,
+                   model: ErrorModel | None = None, dt: float | None = None, times=None,
                    pvec=None, nodes: int = 8, keep_states: bool = True,
                    force: bool = False) -> Responses:
     """Exact responses of the error states to every unit sensor-error parameter.
@@ -523,11 +525,9 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     hours : float
         Duration (h) of the default time grid.
     model : ErrorModel, optional
-    dt : float
-        Output step (s) of the default grid ``0, step, 2 step, ... <= hours``: the divisor
-        of the cycle nearest ``dt`` (:func:`output_step`), refused when that is more than
-        1 % away (:data:`STEP_TOLERANCE`; the default 10 s is within it for every catalogue
-        scheme).
+    dt : float or None
+        Output step (s) of the default grid ``0, step, ... <= hours``: the cycle's divisor
+        nearest ``dt`` (:func:`output_step`; None: nearest :data:`DEFAULT_STEP`).
     times : array_like, optional
         Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
@@ -594,7 +594,7 @@ def _states(cyc: _Cycle, terms, M, free=None):
 
 def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None,
                               hours: float = 24.0, model: ErrorModel | None = None,
-                              dt: float = 10.0, starts=None, force: bool = False):
+                              dt: float | None = None, starts=None, force: bool = False):
     """Indicator responses for navigation started at every cyclic stop, one integration.
 
     Start ``K`` (``scheme.with_start(K)``) is the same trajectory with the clock shifted by

@@ -138,5 +138,5 @@ def option_evaluations(evaluation, force: bool = False) -> list:
         out.append(evaluate(s, turntable=evaluation.turntable, errors=evaluation.errors,
                             site=evaluation.site, hours=evaluation.hours,
                             section4_dwell_s=st.get("section4_dwell_s", 0.0),
-                            dt=st.get("dt_s", 10.0), force=force))
+                            dt=evaluation.dt, force=force))
     return out
