@@ -17,11 +17,17 @@ import io
 
 import pandas as pd
 
+from ..sensors import PRESETS, SensorErrors
+from ..studies.budget import scheme_budget
+from ..studies.catalogue import option_evaluations
 from ..units import INDICATOR_NAMES
+from .budget import budget_frame, budgets_figure
 from .plotting import book_table, scheme_label, use_book_style
+from .residuals import residual_grid_figure
+from .schemes import cumulative_angle_figure, sequence_table
+from .velocity import velocity_horizon_figure
 
-__all__ = ["scheme_budget", "option_evaluations", "figure_img", "sensor_errors_source",
-           "scheme_report_html"]
+__all__ = ["figure_img", "sensor_errors_source", "scheme_report_html"]
 
 CITATION = ("Chen et al., dual-axis rotation modulation schemes for rotational INS, "
             "Sensors 2026, 26(6), 1796")
@@ -45,81 +51,8 @@ footer{margin-top:3em;font-size:.85em;color:#555;border-top:1px solid #ddd;paddi
 """
 
 
-def scheme_budget(evaluation) -> dict:
-    """The error budget of the evaluated scheme (case a), in the evaluation's settings.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The evaluation (scheme, turntable, sensor errors, site, hours, output step).
-
-    Returns
-    -------
-    dict
-        :func:`rinslib.errormodel.budget`: ``terms``, ``share`` (26, 7), ``alone_max``,
-        ``rms_total`` (SI).
-    """
-    from .. import errormodel as em
-
-    model = em.ErrorModel(site=evaluation.site)
-    resp = em.unit_responses(evaluation.scheme, evaluation.turntable, evaluation.hours,
-                             model=model, dt=evaluation.settings.get("dt_s", 10.0))
-    arw, vrw = em.noise_levels(evaluation.errors)
-    return em.budget(resp, em.parameter_vector(evaluation.errors), arw, vrw,
-                     lab=evaluation.errors)
-
-
-def option_evaluations(evaluation, force: bool = False) -> list:
-    """The catalogue's Options 1-5 evaluated in the same settings as ``evaluation``.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The reference evaluation (its turntable, sensor errors, site, hours, output step
-        and Section 4/5 dwell are reused).
-    force : bool
-        Passed to :func:`rinslib.evaluate` (run beyond the resource budget).
-
-    Returns
-    -------
-    list of rinslib.evaluate.Evaluation
-        One per option, in option order (the evaluated scheme itself if it is one of them).
-    """
-    from ..evaluate import evaluate
-    from .schemes import catalogue_schemes, schemes_by_option
-
-    by = schemes_by_option(catalogue_schemes())
-    st = evaluation.settings
-    out = []
-    for opt in sorted(by):
-        s = by[opt]
-        if s.name == evaluation.scheme.name and s.sequence == evaluation.scheme.sequence:
-            out.append(evaluation)
-            continue
-        out.append(evaluate(s, turntable=evaluation.turntable, errors=evaluation.errors,
-                            site=evaluation.site, hours=evaluation.hours,
-                            section4_dwell_s=st.get("section4_dwell_s", 0.0),
-                            dt=st.get("dt_s", 10.0), force=force))
-    return out
-
-
 def figure_img(fig, alt: str, caption: str | None = None) -> str:
-    """A matplotlib figure as an embedded PNG ``<figure>`` (base64), the figure closed.
-
-    Parameters
-    ----------
-    fig : matplotlib.figure.Figure
-        The figure.
-    alt : str
-        Alternative text (what the figure shows).
-    caption : str, optional
-        Caption below the image.
-
-    Returns
-    -------
-    str
-        ``<figure><img src="data:image/png;base64,..." alt="..."> ...</figure>``.
-    """
+    """A figure as an embedded base64 PNG ``<figure>`` with ``alt`` text and caption (figure closed)."""
     import matplotlib.pyplot as plt
 
     buf = io.BytesIO()
@@ -188,12 +121,6 @@ def _options_frame(evaluation, options) -> pd.DataFrame:
     return df
 
 
-def _budget_frame(b: dict) -> pd.DataFrame:
-    from .budget import budget_frame
-
-    return budget_frame(b)
-
-
 PRESET_TEXTS = {
     "default": "assumed inertial-grade values (the paper's 50 µg accelerometer bias; the "
                "other values are not given by the paper)",
@@ -205,23 +132,8 @@ PRESET_TEXTS = {
 
 
 def sensor_errors_source(errors) -> str:
-    """Where the report's sensor errors come from, as HTML: the matching preset, or the user.
-
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors
-        The evaluated sensor errors (SI).
-
-    Returns
-    -------
-    str
-        ``"the <code>NAME</code> preset: ..."`` for the first preset of
-        :data:`rinslib.sensors.PRESETS` equal to ``errors`` (``--preset NAME`` or ``--imu
-        NAME``), described by :data:`PRESET_TEXTS`; else ``"given by the user
-        (<code>--imu</code>)"``.
-    """
-    from ..sensors import PRESETS, SensorErrors
-
+    """Where the report's sensor errors come from, as HTML: the first preset of
+    :data:`rinslib.sensors.PRESETS` equal to ``errors`` (:data:`PRESET_TEXTS`), else the user."""
     given = errors.to_dict()
     for name in PRESETS:
         if SensorErrors.from_preset(name).to_dict() == given:
@@ -257,36 +169,29 @@ those of the reconstructed sequences, not of the paper's.</p>
 <ul>{prov}</ul></div>"""
 
 
+def _drawable(scheme):
+    """``scheme`` with a name the figures' fonts can draw: its ASCII letters (accents dropped),
+    or ``user scheme`` when none are left (the page's text keeps the name itself)."""
+    import dataclasses
+    import unicodedata
+
+    if scheme.name.isascii():
+        return scheme
+    name = " ".join(unicodedata.normalize("NFKD", scheme.name).encode("ascii", "ignore")
+                    .decode().split())
+    return dataclasses.replace(scheme, name=name or "user scheme")
+
+
 def scheme_report_html(evaluation, options=None, budget: dict | None = None,
                        title: str | None = None) -> str:
-    """The self-contained offline HTML report of one evaluated scheme.
-
-    Parameters
-    ----------
-    evaluation : rinslib.evaluate.Evaluation
-        The evaluated scheme (:func:`rinslib.evaluate`).
-    options : list of rinslib.evaluate.Evaluation, optional
-        The catalogue's Options 1-5 in the same settings (default computed here with
-        :func:`option_evaluations`; about a second per scheme at 24 h).
-    budget : dict, optional
-        The scheme's error budget (default :func:`scheme_budget`).
-    title : str, optional
-        Page title (default ``"Rotation scheme report: <label>"``).
-
-    Returns
-    -------
-    str
-        One HTML document: inline CSS, figures as base64 PNG, no script and no external
-        resource.
-    """
-    from .budget import budgets_figure
-    from .residuals import residual_grid_figure
-    from .schemes import cumulative_angle_figure, sequence_table
-    from .velocity import velocity_horizon_figure
-
+    """The self-contained offline HTML page of one :func:`rinslib.evaluate` result: inline CSS,
+    figures as base64 PNG, no script and no external resource. ``options`` (the paper's options
+    in the same settings) and ``budget`` default to their studies (:func:`rinslib.studies.
+    catalogue.option_evaluations`, :func:`rinslib.studies.budget.scheme_budget`)."""
     use_book_style()
     s = evaluation.scheme
     label = scheme_label(s)
+    drawn = _drawable(s)  # the scheme as the figures name it (their fonts are Latin only)
     options = option_evaluations(evaluation) if options is None else list(options)
     budget = scheme_budget(evaluation) if budget is None else budget
     title = title or f"Rotation scheme report: {label}"
@@ -304,7 +209,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "listed angles, and the orientation reached (physical gimbal angles modulo "
               "360°, the IMU axes pointing up and north).</p>",
               _table(sequence_table(s), digits=6, left="text"),
-              figure_img(cumulative_angle_figure([s]),
+              figure_img(cumulative_angle_figure([drawn]),
                          f"Cumulative angles of {label}: listed z and y sums and gimbal angles "
                          "alpha and beta against the position",
                          "Left: running sums of the listed z and y angles; right: physical "
@@ -320,7 +225,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
     for err, name in (("drift", "gyro drift"), ("scale", "gyro scale factor"),
                       ("install", "gyro installation error")):
         parts.append(figure_img(
-            residual_grid_figure(err, _UNITS[err], schemes=[s]),
+            residual_grid_figure(err, _UNITS[err], schemes=[drawn]),
             f"Attitude residual of {label} for a unit {name}, x, y and z axes, against the "
             "swept angle",
             f"Attitude residual / π for a unit {name} ({_UNITS[err]}), x, y, z axes."))
@@ -329,7 +234,7 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "<p>East and north velocity error in g/ω per unit error (scale factor 1, "
               "misalignment 1 rad), same normalisation.</p>",
               _table(_velocity_frame(evaluation.velocity), digits=4),
-              figure_img(velocity_horizon_figure("all", schemes=[s]),
+              figure_img(velocity_horizon_figure("all", schemes=[drawn]),
                          f"East and north velocity error of {label} after every position, all "
                          "sources together, against the swept angle",
                          "East and north velocity error after every position, all sources.")]
@@ -349,8 +254,8 @@ def scheme_report_html(evaluation, options=None, budget: dict | None = None,
               "indicator over the run, every constant term taken as an independent zero-mean "
               "error of the assumed size (so the total RMS, the last row, in m, m/s, arcsec, is "
               "case b's RMS).</p>",
-              _table(_budget_frame(budget), digits=3),
-              figure_img(budgets_figure([s], {s.name: budget}),
+              _table(budget_frame(budget), digits=3),
+              figure_img(budgets_figure([drawn], {drawn.name: budget}),
                          f"Error budget heatmap of {label}: share of each of the 26 sensor-error "
                          "terms per indicator",
                          "Share (%) of each term per indicator.")]

@@ -18,8 +18,6 @@ setting (preset x timing x case column) and never averaged over the grid of sett
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
@@ -27,7 +25,7 @@ from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 
 __all__ = ["PAPER_DT", "PAPER_PRESETS", "PaperSetting", "paper_setting", "stored_envelope",
-           "cycle_schuler_ratio", "clear_envelope_cache"]
+           "cycle_schuler_ratio", "setting_extremes", "clear_envelope_cache"]
 
 PAPER_DT = 60.0
 """Output step (s) of the evaluation at the paper's setting (the maximum over 24 h differs
@@ -90,29 +88,32 @@ class PaperSetting:
         return dict(self.envelope.settings)
 
 
-@lru_cache(maxsize=2)
-def _paper_setting(presets: tuple) -> PaperSetting:
-    from ..envelope import evaluate_envelope
-
-    members = {o: [("catalogue", 1.0, get_scheme(o))] for o in OPTIONS}
-    env = evaluate_envelope(OPTIONS, families=members, presets=presets,
-                            timings=(("dwell", 60.0),), cases=("a", "b"), dt=PAPER_DT)
-    return PaperSetting(env)
+_SETTINGS: dict = {}
 
 
-def paper_setting(presets=PAPER_PRESETS) -> PaperSetting:
+def paper_setting(presets=PAPER_PRESETS, progress=None) -> PaperSetting:
     """The evaluation at the paper's setting, every start stop (module docstring; cached).
 
     Parameters
     ----------
     presets : sequence of str
         Sensor presets (default :data:`PAPER_PRESETS`).
+    progress : callable, optional
+        ``progress(done, total)`` in schemes, when it is computed (not from the cache).
 
     Returns
     -------
     PaperSetting
     """
-    return _paper_setting(tuple(presets))
+    from ..envelope import evaluate_envelope
+
+    key = tuple(presets)
+    if key not in _SETTINGS:
+        members = {o: [("catalogue", 1.0, get_scheme(o))] for o in OPTIONS}
+        _SETTINGS[key] = PaperSetting(evaluate_envelope(
+            OPTIONS, families=members, presets=key, timings=(("dwell", 60.0),),
+            cases=("a", "b"), dt=PAPER_DT, progress=progress))
+    return _SETTINGS[key]
 
 
 def stored_envelope():
@@ -125,15 +126,40 @@ def stored_envelope():
         of differences with the current catalogue; empty when current), ``envelope``
         (:class:`rinslib.envelope.results.StoredEnvelope`).
     """
-    from ..envelope.results import SHARES_FILE, StoredEnvelope, load_results, stale
+    from ..envelope.results import SHARES_FILE, StoredEnvelope, load_results, catalogue_differences
 
     try:
         rec = load_results(SHARES_FILE)
     except (FileNotFoundError, ValueError):
         return None
-    return {"record": rec, "stale": stale(rec), "envelope": StoredEnvelope(rec)}
+    return {"record": rec, "stale": catalogue_differences(rec), "envelope": StoredEnvelope(rec)}
+
+
+def setting_extremes(by_setting: dict) -> dict:
+    """The lowest and the highest per-setting probability of a stored sub-claim, and where.
+
+    Parameters
+    ----------
+    by_setting : dict
+        ``{preset: {"mode value": {case column: probability}}}`` (stored shares).
+
+    Returns
+    -------
+    dict
+        ``settings`` (count), ``low`` and ``high``: ``(value, [(preset, timing, case), ...])``
+        with every setting tied with the extreme (:func:`rinslib.ties.tied`).
+    """
+    from ..ties import tied
+
+    cells = [(x, (p, t, c)) for p, pt in by_setting.items() for t, tc in pt.items()
+             for c, x in tc.items()]
+    vals = [x for x, _ in cells]
+    out = {"settings": len(cells)}
+    for key, v in (("low", min(vals)), ("high", max(vals))):
+        out[key] = (v, [w for x, w in cells if tied(x, v, atol=1e-15)])
+    return out
 
 
 def clear_envelope_cache() -> None:
     """Forget the evaluation at the paper's setting computed in this process."""
-    _paper_setting.cache_clear()
+    _SETTINGS.clear()

@@ -6,8 +6,8 @@ import json
 import re
 from pathlib import Path
 
-from ...claims import CHAPTERS, SCORECARD_CHAPTER, STATUSES
-from ...claims.answer import answer_figure_data, answer_sentences, finding_sentences
+from ...claims import (CHAPTERS, CLAIM_STATUSES, SCORECARD_CHAPTER, answer_figure_data,
+                      answer_sentences, finding_sentences)
 from ...studies.scorecard import scorecard, stored_scorecard
 
 __all__ = ["percent", "chapter_title", "scorecard_frame", "scorecard_table", "verdict_lines",
@@ -92,7 +92,7 @@ def scorecard_frame(rows=None, columns: str = "verdicts"):
     rows = scorecard() if rows is None else rows
     if columns == "verdicts":
         data = [{"sub-claim": r["claim"], "section": r["section"],
-                 "status": STATUSES[r["status"]], "statement": r["statement"],
+                 "status": CLAIM_STATUSES[r["status"]], "statement": r["statement"],
                  "verdict": r["verdict"], "count": _count_text(r),
                  "chapter": chapter_title(r["chapter"])} for r in rows]
     elif columns == "evidence":
@@ -163,7 +163,7 @@ def verdict_lines(rows=None, claims=None, chapter: str | None = None) -> list:
         if chapter is not None and r["chapter"] != chapter:
             continue
         sec = "" if r["section"] == "—" else f"Section {r['section']}; "
-        line = (f"{r['claim']} ({sec}{STATUSES[r['status']]}): {r['statement']} -> "
+        line = (f"{r['claim']} ({sec}{CLAIM_STATUSES[r['status']]}): {r['statement']} -> "
                 f"{r['verdict']}. Compared: {r['over']}. Numbers: {r['evidence']}.")
         if r["sensitivity"]:
             line += f" Sensitivity: {r['sensitivity']}."
@@ -199,11 +199,9 @@ def findings_markdown(rows=None) -> str:
 def _figure_caption(data: dict) -> tuple:
     worst = max(data, key=lambda o: data[o]["start1"])
     best = min(data, key=lambda o: data[o]["start1"])
-    cap = ("The 24 h latitude error of each scheme at the paper's setting (case b, stop 1, "
-           "60 s dwell, default sensors; dot) and its range over the scheme's start stops "
-           f"(bar). At stop 1 {_OPT[worst]} is the highest and {_OPT[best]} the lowest; over "
-           "the start stops the ranges overlap. Option 1 recovered, Options 2-5 "
-           "reconstructed; assumed sensor errors, timing and site.")
+    cap = ("24 h latitude error (case b) at the paper's setting: dot at stop 1, bar over the "
+           f"start stops; at stop 1 {_OPT[worst]} is the highest, {_OPT[best]} the lowest. "
+           "Option 1 recovered, Options 2-5 reconstructed; assumed sensors, timing and site.")
     alt = ("Dot-and-bar chart, one row per option 1 to 5, latitude error in metres: " +
            "; ".join(f"{_OPT[o]} {v['start1']:,.0f} m at stop 1, {v['min']:,.0f} to "
                      f"{v['max']:,.0f} m over the start stops" for o, v in data.items()))
@@ -221,17 +219,20 @@ def answer_markdown(rows=None) -> str:
     Returns
     -------
     str
-        MyST: the figure directive (``/_generated/answer.svg``, floated right, caption and
-        alt text from the data) and the paragraph of
-        :func:`rinslib.claims.answer.answer_sentences`; newline-terminated.
+        MyST: a container with the id ``the-answer`` (the book's check finds it on the first
+        screen) holding a two-column grid (one column on a phone): the paragraph of
+        :func:`rinslib.claims.answer.answer_sentences` and beside it the figure
+        (``/_generated/answer.svg``, caption and alt text from the data); newline-terminated.
     """
     rows = scorecard() if rows is None else rows
     cap, alt = _figure_caption(answer_figure_data(rows))
     return "\n".join([
-        _GENERATOR, "",
-        f"```{{figure}} /_generated/{ANSWER_FIGURE}", "---", "name: fig-intro-answer",
-        "align: right", "width: 46%", f"alt: {alt}", "---", cap, "```", "",
-        " ".join(answer_sentences(rows)), ""])
+        _GENERATOR, "", "::::::{container}", ":name: the-answer", "",
+        ":::::{grid} 1 1 2 2", ":gutter: 3", "", "::::{grid-item}", ":columns: 12 12 7 7",
+        " ".join(answer_sentences(rows)), "::::", "", "::::{grid-item}",
+        ":columns: 12 12 5 5", f"```{{figure}} /_generated/{ANSWER_FIGURE}", "---",
+        "name: fig-intro-answer", f"alt: {alt}", "---", cap, "```", "::::", ":::::",
+        "::::::", ""])
 
 
 def answer_figure(rows=None):
@@ -256,13 +257,13 @@ def answer_figure(rows=None):
     rows = scorecard() if rows is None else rows
     data = answer_figure_data(rows)
     use_book_style()
-    fig, ax = plt.subplots(figsize=(4.2, 2.6))
+    fig, ax = plt.subplots(figsize=(4.2, 3.0))
     opts = list(data)
     for y, o in enumerate(opts):
         v, c = data[o], scheme_color(get_scheme(o))
-        ax.plot([v["min"], v["max"]], [y, y], color=c, lw=5, alpha=0.35,
+        ax.plot([v["min"], v["max"]], [y, y], color=c, ls="-", lw=6, alpha=0.35,
                 solid_capstyle="butt")
-        ax.plot([v["start1"]], [y], "o", color=c, ms=7)
+        ax.plot([v["start1"]], [y], ls="none", marker="o", color=c, ms=8)
     ax.set_yticks(range(len(opts)), [_OPT[o] for o in opts])
     ax.invert_yaxis()
     ax.set_xlabel("24 h latitude error (m)")
