@@ -23,7 +23,7 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.nb)
 
 
-def representative(cases, every=4, key=None, slow=None, one_arg=False):
+def representative(cases, every=4, key=None, slow=None, one_arg=False, ids=None):
     """The cases of a broad table, a representative subset of them in the fast tier.
 
     The fast tier runs every ``every``-th case and the first case of each class of input
@@ -42,12 +42,14 @@ def representative(cases, every=4, key=None, slow=None, one_arg=False):
     key : callable, optional
         The class of a case, given the case as the table holds it (the values of a
         ``pytest.param``); each class keeps its first case in the fast tier.
-    slow : callable, optional
-        True for a case that takes more than about 2 s: marked ``slow`` whatever ``every``
-        and ``key`` say. Called like ``key``.
+    slow : callable or collection of str, optional
+        The cases that take more than about 2 s, marked ``slow`` whatever ``every`` and
+        ``key`` say: a predicate called like ``key``, or the ids of those cases.
     one_arg : bool
         True when ``parametrize`` has one argument name: each case is one value, even a
         tuple.
+    ids : sequence of str, optional
+        The ids of the cases (instead of ``parametrize``'s ``ids=``).
 
     Returns
     -------
@@ -56,6 +58,9 @@ def representative(cases, every=4, key=None, slow=None, one_arg=False):
     """
     if not isinstance(every, int) or every < 1:
         raise ValueError(f"representative: every={every!r} must be a positive integer")
+    if ids is not None and len(ids) != len(cases):
+        raise ValueError(f"representative: {len(ids)} ids for {len(cases)} cases")
+    slow_ids = None if slow is None or callable(slow) else set(slow)
     seen = set()
     out = []
     for index, case in enumerate(cases):
@@ -65,11 +70,15 @@ def representative(cases, every=4, key=None, slow=None, one_arg=False):
         else:
             values = case if isinstance(case, tuple) and not one_arg else (case,)
             marks, case_id, arg = [], None, case
+        if ids is not None:
+            case_id = ids[index]
         kept = index % every == 0
         if key is not None and key(arg) not in seen:
             seen.add(key(arg))
             kept = True
-        if not kept or (slow is not None and slow(arg)):
+        expensive = (case_id in slow_ids) if slow_ids is not None else \
+            (slow is not None and slow(arg))
+        if not kept or expensive:
             marks.append(pytest.mark.slow)
         out.append(pytest.param(*values, marks=marks, id=case_id))
     return out

@@ -113,6 +113,7 @@ def test_period_statement():
     assert by["twice/A"]["representative"] is True
 
 
+@pytest.mark.slow
 def test_book_tables():
     from rinslib.report import families as RF
     ft = RF.family_table()

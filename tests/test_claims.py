@@ -211,6 +211,7 @@ def test_no_member_has_the_four_figure5_relations(census):
     assert len(o5) == 12 and all(r.axis_in == r.axis_out for r in o5)
 
 
+@pytest.mark.slow
 def test_by_construction_agrees_with_the_members(census):
     """What the verdicts call 'holds by construction' holds for every member (properties)."""
     from rinslib.properties import compensation_period, odd_symmetry_count

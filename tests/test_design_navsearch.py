@@ -46,6 +46,7 @@ def test_sample_draws_uniformly_over_the_chains():
     assert abs(np.mean(d) - 64 * (1 - (63 / 64) ** 40)) < 3
 
 
+@pytest.mark.slow
 def test_nav_search_ranks_by_the_objective_and_reranks_by_the_24h_model():
     cons = Constraints(16, "180")
     r = nav_search(cons, "mean_residual_rss_starts", rerank=0)
@@ -129,6 +130,7 @@ def test_cli_navigation_bad_input(capsys, argv, word):
     assert len(err) == 1 and word in err[0]
 
 
+@pytest.mark.slow
 def test_catalogue_designed_schemes_are_the_rule_recomputed():
     from rinslib.catalogue import catalogue, get_scheme
     from rinslib.design.navsearch import DESIGN_SPACES, designed_scheme

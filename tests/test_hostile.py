@@ -1075,8 +1075,9 @@ def _case_id(case):
     return case.values[0] if hasattr(case, "values") else case[0]
 
 
-@pytest.mark.parametrize("cid,argv,outcome,needle", CLI_CASES_2,
-                         ids=[_case_id(c) for c in CLI_CASES_2])
+@pytest.mark.parametrize("cid,argv,outcome,needle", representative(
+    CLI_CASES_2, every=1, ids=[_case_id(c) for c in CLI_CASES_2],
+    slow={"score-experiments-huge"}))
 def test_cli_hostile_round2(cid, argv, outcome, needle, files2, capsys):
     rc, out, err = run_cli(_expand2(argv, files2), capsys)
     got = classify(rc, out, err)
@@ -1229,8 +1230,9 @@ def _evaluate_spec(spec):
     return resolve_scheme(spec)
 
 
-@pytest.mark.parametrize("thunk,outcome,needle", [c[1:] for c in API_CASES_2],
-                         ids=[c[0] for c in API_CASES_2])
+@pytest.mark.parametrize("thunk,outcome,needle", representative(
+    [c[1:] for c in API_CASES_2], every=1, ids=[c[0] for c in API_CASES_2],
+    slow={"env-sample-all-estimated"}))
 def test_api_hostile_round2(thunk, outcome, needle, tmp_path):
     test_api_hostile(thunk, outcome, needle, tmp_path)
 

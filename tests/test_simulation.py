@@ -42,6 +42,7 @@ def test_truth_increments_match_fine_quadrature():
 
 
 # ---- physics ---------------------------------------------------------------------------------
+@pytest.mark.slow
 def test_perfect_imu_turning_24h():
     """Perfect IMU on the turning turntable, 24 h at 100 Hz (option 5, 90-degree moves).
     Measured: position 4.8 mm, velocity 1.7e-6 m/s, attitude 7.8e-5 arcsec."""

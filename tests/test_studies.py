@@ -405,6 +405,7 @@ def test_candidate_indicators_are_the_linear_model_in_si():
     assert np.allclose(b[[1, 0, 3, 2, 5, 4, 6]], a, rtol=0.1)
 
 
+@pytest.mark.slow
 def test_family_census_and_decisions():
     from rinslib.studies.census import family_census, reconstruction_decisions
 
