@@ -6,12 +6,15 @@ themselves, the emulated experiments and their rankings, a Monte Carlo, the samp
 indicators, an envelope sample with its sign patterns, start spans and extremes, the design
 ranks and the chosen stops, the claims scorecard) is rerun small but real in one process
 per *variant* of the environment: OpenBLAS core types (``OPENBLAS_CORETYPE``) and thread
-counts (``OPENBLAS_NUM_THREADS``, ``OMP_NUM_THREADS``, ``NUMBA_NUM_THREADS``). The reference
-variant also runs the rankings through a process pool, which must give the same bits as its
-thread pool. The results are compared with the first variant's: seeded draws and discrete
-outcomes (ranks, stops, signs, verdicts, printed text) exactly, other floating-point
-results to ``1e-9`` relative (plus ``1e-12`` of the largest value of the same array, for
-entries that are zero up to rounding). Each difference is printed with the command that
+counts (``OPENBLAS_NUM_THREADS``, ``OMP_NUM_THREADS``, ``NUMBA_NUM_THREADS``); by default
+Haswell and Sandybridge kernels on two threads and on one, the last also with AVX and FMA
+hidden from numpy's SIMD loops and from glibc's libm (``:oldcpu``, :data:`OLD_CPU`). The
+kernel each variant really ran is printed (threadpoolctl). The reference variant also runs
+the rankings through a process pool, which must give the same bits as its thread pool.
+The results are compared with the first variant's: seeded draws and discrete outcomes
+(ranks, stops, signs, verdicts, printed text) exactly, other floating-point results to
+``1e-9`` relative (plus ``1e-12`` of the largest value of the same array, for entries that
+are zero up to rounding). Each difference is printed with the command that
 shows it; the exit status is 1 when there is one.
 
 Usage::
@@ -36,7 +39,7 @@ RTOL = 1e-9
 """Relative tolerance of floating-point results."""
 SCALE_TOL = 1e-12
 """Absolute tolerance as a fraction of the largest magnitude of the same array."""
-DEFAULT_VARIANTS = "Haswell:2,Sandybridge:2,Haswell:1"
+DEFAULT_VARIANTS = "Haswell:2,Sandybridge:2,Haswell:1,Sandybridge:1:oldcpu"
 """Core type and thread count of each variant; the first is the reference."""
 THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "NUMBA_NUM_THREADS", "MKL_NUM_THREADS")
 

@@ -284,7 +284,8 @@ def sweep_verdicts(sens: dict) -> dict:
             out[mode][case] = {
                 "best_all": rk["candidate_best_all"],
                 "claim60": np.all(red[:, :4] > 0.6, axis=1) & rk["candidate_best_all"],
-                "worst_pv_reduction": worst, "best_setting": ties.argmax(np.where(np.isfinite(worst), worst, -np.inf)),
+                "worst_pv_reduction": worst,
+                "best_setting": ties.argmax(np.where(np.isfinite(worst), worst, -np.inf)),
                 "lowest_pv_counts": {k: int(np.sum(rk["best"][:, :4] == k)) for k in rk["names"]},
                 "beats_pv": rk["beats_pv"]}
     return out
