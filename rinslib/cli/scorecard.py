@@ -1,11 +1,13 @@
-"""``scorecard [--sample N | --sample all] [--seed 0] [--experiments 500] [--findings FILE]
-[--json] [--quiet]``: every sub-claim of the paper's seven claims with its verdict
-(:func:`rinslib.report.scorecard.scorecard`): the paper's statement, the verdict, how often it
-holds and out of what, one line of evidence and the book chapter with the details.
-``--sample`` is the number of members drawn per reconstruction family (seeded by ``--seed``;
-``all``: every member, minutes), ``--experiments`` the emulated experiments of claim 7.
-``--json`` prints ``{"claims": [row, ...], "settings": {...}}``; ``--findings FILE`` also
-writes the book introduction's summary (:func:`rinslib.report.scorecard.findings_markdown`).
+"""``scorecard [--sample N | --sample all] [--seed 0] [--experiments 2000] [--findings FILE]
+[--json] [--quiet]``: one row per claim object of :mod:`rinslib.claims`
+(:func:`rinslib.studies.scorecard.scorecard`): the paper's words and section, whether the
+paper states it or the book extends it, the verdict, the count behind it (census or seeded
+sample, with its interval), what was compared over what, and the book chapter with the
+details. ``--sample`` is the number of members drawn per option for the velocity claims
+(seeded by ``--seed``; ``all``: every member, minutes), ``--experiments`` the emulated
+experiments of claim 7. ``--json`` prints ``{"claims": [row, ...], "settings": {...}}``;
+``--findings FILE`` also writes the introduction's generated files into FILE's folder (FILE,
+``answer.md`` and ``answer.svg``: :func:`rinslib.report.scorecard.write_generated`).
 """
 from __future__ import annotations
 
@@ -19,11 +21,12 @@ from .tables import format_table
 
 def add_arguments(p) -> None:
     """The options of ``scorecard``."""
-    from ..report.scorecard import EXPERIMENTS, SAMPLE
+    from ..studies.experiment import EXPERIMENTS
+    from ..studies.members import SAMPLE
 
     p.add_argument("--sample", default=str(SAMPLE),
-                   help=f"members drawn per reconstruction family (seeded), default {SAMPLE}; "
-                        "'all' = every member (minutes)")
+                   help=f"members drawn per option for the velocity claims (seeded), default "
+                        f"{SAMPLE}; 'all' = every member (minutes)")
     add_seed(p)
     p.add_argument("--experiments", type=int, default=EXPERIMENTS,
                    help=f"emulated experiments per variant for claim 7, default {EXPERIMENTS}")
@@ -62,7 +65,8 @@ def _findings(path):
 
 def run(args) -> int:
     """Compute the scorecard and print it."""
-    from ..report.scorecard import KEYS, STAGES, scorecard, write_findings
+    from ..report.scorecard import write_generated
+    from ..studies.scorecard import KEYS, STAGES, scorecard
 
     sample = _sample(args.sample)
     inputs = build(args)
@@ -73,15 +77,15 @@ def run(args) -> int:
                          if bar.active else None)
     if findings is not None:
         try:
-            write_findings(findings, rows)
+            write_generated(findings.parent, rows, findings.name)
         except OSError as exc:
             raise ValueError(f"--findings {args.findings}: cannot write: "
                              f"{exc.strerror or exc}") from None
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": inputs.seed,
                         "experiments": inputs.runs}}
-    table = format_table([[r["claim"], r["verdict"], r["of"]] for r in rows],
-                         ["claim", "verdict", "out of"])
+    table = format_table([[r["claim"], r["status"], r["verdict"]] for r in rows],
+                         ["claim", "status", "verdict"])
     emit(obj, args.json, "\n".join(["The paper's claims, one row per sub-claim (details: "
                                     "--json; the book's chapter 'Claims scorecard')", "",
                                     table]))

@@ -358,7 +358,7 @@ def term_means(codes, table: NavTable, dwell=None, offsets: bool = False) -> dic
         ``offsets``, ``R`` (n, N, 5, 24): the residual before move K (``R[:, 0] = 0``);
         ``t0`` (n, N) the start time of each move (s).
     """
-    sh = table.G.shape[:3] + (120,)
+    sh = table.G.shape[:3] + (5 * N_TERMS,)
     out = _cycle_sums(codes, table, table.G.reshape(sh), table.M.reshape(sh),
                       table.U.reshape(sh), table.ud.reshape(sh), dwell, offsets)
     if offsets:
@@ -471,9 +471,9 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
     """
     codes = np.asarray(codes, dtype=np.int64)
     w = term_weights(errors)
-    sh = table.G.shape[:3] + (72,)
+    sh = table.G.shape[:3] + (3 * N_TERMS,)
 
-    def tilt(x):  # per-move arrays in weighted equivalent-tilt space, (4, 4, nm, 3 * 24)
+    def tilt(x):  # per-move arrays in weighted equivalent-tilt space, (4, 4, nm, 3 P)
         return (equivalent_tilt(x, table) * w).reshape(sh)
 
     arrs = [tilt(x) for x in (table.G, table.M, table.U, table.ud)]
@@ -489,7 +489,7 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
         out["mean_residual_worst"][sl] = e1.max(axis=1)
         out["worst_term"][sl] = ties.argmax(e1, axis=1)
         out["mean_residual_rss"][sl] = np.sqrt((e1 ** 2).sum(axis=1))
-        dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 72)
+        dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 3 P)
               + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
         eK2 = (dK.reshape(dK.shape[:2] + (3, N_TERMS)) ** 2).sum(axis=2)       # (N, k, P)
         worstK = np.sqrt(eK2.max(axis=2))
@@ -528,7 +528,7 @@ def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
         tilt per rad/s, per unit, per rad, per m/s^2).
     """
     codes = np.asarray(codes, dtype=np.int64)
-    sh = table.G.shape[:3] + (72,)
+    sh = table.G.shape[:3] + (3 * N_TERMS,)
     arrs = [equivalent_tilt(x, table).reshape(sh) for x in (table.G, table.M, table.U, table.ud)]
     n = len(codes)
     s1, sk = np.zeros((n, N_TERMS)), np.zeros((n, N_TERMS))
