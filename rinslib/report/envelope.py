@@ -80,7 +80,8 @@ def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
         Per start: t_K (s), the cycle-mean residual from start K and ``rbar - r(t_K)``
         (arcsec per arcsec of the unit installation error), the case-b latitude (m) from
         the one integration and from the started scheme, and the largest relative
-        difference of the two models' responses.
+        difference of the two models' responses (``"< 1e-9"`` below 1e-9: rounding, whose
+        digits differ between machines).
     """
     a = "ENU".index(axis)
     rows = []
@@ -90,7 +91,8 @@ def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
                      f"rbar - r(t_K) ({axis})": float(ident["rbar_minus_r"][i, a]),
                      "lat, one integration (m)": float(ident["lat_all_starts"][i]),
                      "lat, started scheme (m)": float(ident["lat_started"][i]),
-                     "max rel. diff.": float(ident["max_rel_diff"][i])})
+                     "max rel. diff.": ("< 1e-9" if ident["max_rel_diff"][i] < 1e-9  # rounding
+                                        else float(ident["max_rel_diff"][i]))})
     return pd.DataFrame(rows)
 
 
