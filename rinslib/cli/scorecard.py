@@ -7,15 +7,16 @@ details. ``--sample`` is the number of members drawn per option for the velocity
 (seeded by ``--seed``; ``all``: every member, minutes), ``--experiments`` the emulated
 experiments of claim 7. ``--json`` prints ``{"claims": [row, ...], "settings": {...}}``;
 ``--findings FILE`` also writes the introduction's generated files into FILE's folder (FILE,
-``answer.md`` and ``answer.svg``: :func:`rinslib.report.scorecard.write_generated`).
+``answer.md`` and the figure: :func:`rinslib.report.scorecard.generated_files`), each checked
+before the work, written atomically, and an existing one kept unless ``--force``.
 """
 from __future__ import annotations
 
-from pathlib import Path
+import os
 
 from .inputs import build
 from .options import add_json, add_quiet, add_seed
-from .output import Progress, emit
+from .output import Progress, check_out, emit, write_text
 from .tables import format_table
 
 
@@ -32,7 +33,9 @@ def add_arguments(p) -> None:
                    help=f"emulated experiments per variant for claim 7, default {EXPERIMENTS}")
     p.add_argument("--findings", metavar="FILE",
                    help="also write the introduction's generated summary (markdown) to FILE, "
-                        "e.g. book/_generated/findings.md (replaced)")
+                        "e.g. book/_generated/findings.md, and its answer files beside it")
+    p.add_argument("--force", action="store_true",
+                   help="overwrite existing --findings files")
     add_json(p)
     add_quiet(p)
 
@@ -51,36 +54,37 @@ def _sample(value) -> int | None:
     return n
 
 
-def _findings(path):
-    """The ``--findings`` file (None if not given), its folder checked before the work."""
+def _findings(path, force: bool) -> list:
+    """The files of ``--findings`` (FILE and the answer files beside it), checked before the
+    work; empty when not given."""
+    from ..report.scorecard import ANSWER_FIGURE
+
     if path is None:
-        return None
-    p = Path(path)
-    if p.is_dir():
-        raise ValueError(f"--findings {path}: is a folder, not a file")
-    if not p.resolve().parent.is_dir():
-        raise ValueError(f"--findings {path}: the folder {p.parent} does not exist")
-    return p
+        return []
+    check_out(path, force, "--findings")
+    folder = os.path.dirname(path)
+    return [path] + [check_out(os.path.join(folder, name), force, "--findings")
+                     for name in ("answer.md", ANSWER_FIGURE)]
 
 
 def run(args) -> int:
     """Compute the scorecard and print it."""
-    from ..report.scorecard import write_generated
+    from ..report.scorecard import generated_files
     from ..studies.scorecard import KEYS, STAGES, scorecard
+    from ..validation import ResourceLimitError
 
     sample = _sample(args.sample)
     inputs = build(args)
-    findings = _findings(args.findings)
+    findings = _findings(args.findings, args.force)
     with Progress(args, total=len(STAGES), unit="stage", desc="scorecard") as bar:
-        rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
-                         progress=(lambda k, n: bar.to(k, n, STAGES[k] if k < n else "done"))
-                         if bar.active else None)
-    if findings is not None:
         try:
-            write_generated(findings.parent, rows, findings.name)
-        except OSError as exc:
-            raise ValueError(f"--findings {args.findings}: cannot write: "
-                             f"{exc.strerror or exc}") from None
+            rows = scorecard(sample=sample, seed=inputs.seed, experiments=inputs.runs,
+                             progress=(lambda k, n: bar.to(k, n, STAGES[k] if k < n else "done"))
+                             if bar.active else None)
+        except ResourceLimitError as exc:  # the scorecard runs within the budget only
+            raise ValueError(str(exc).replace(", or force it (force=True)", "")) from None
+    for path, text in zip(findings, generated_files(rows).values()):
+        write_text(text, path, args.force, os.path.splitext(path)[1], "--findings")
     obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": inputs.seed,
                         "experiments": inputs.runs}}
