@@ -179,7 +179,7 @@ def main(argv=None) -> int:
             import traceback
             traceback.print_exc()
         _release()
-        print(f"error: {cli_message(named(exc), options, argv)}", file=sys.stderr)
+        print(f"error: {cli_message(named(exc, given=argv), options, argv)}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader left (``... | head``): nothing more to say
         try:

@@ -34,9 +34,13 @@ OPTIONS = {"turntable rate (deg/s)": "--rate-dps (turntable rate, deg/s)",
 """The library's input names -> the options that give them (:func:`named`)."""
 
 
-def named(exc: ValueError, options: dict = OPTIONS) -> str:
+def named(exc: ValueError, options: dict = OPTIONS, given=()) -> str:
     """The message of ``exc``, an :class:`~rinslib.validation.InputError` of an input in
-    ``options`` naming its option instead."""
+    ``options`` naming its option instead (of two, the one the user typed, ``given``)."""
+    if isinstance(exc, InputError) and exc.what == "turntable rate for the IMU rate":
+        option = "--imu-rate" if "--imu-rate" in given and "--rate-dps" not in given else \
+            "--rate-dps"
+        return f"{option} (turntable rate against the IMU rate) {exc.problem}"
     if isinstance(exc, InputError) and exc.what in options:
         return f"{options[exc.what]} {exc.problem}"
     return str(exc)
@@ -99,8 +103,10 @@ class Inputs:
                     "did not converge" in text or "truth value" in text:
                 raise ValueError(f"{self.errors_option}: the model has no finite solution for "
                                  "these sensor errors (too large)") from None
-            if (isinstance(exc, ResourceLimitError) or "overflow" not in text
-                    or text.startswith("--")):
+            sensor = any(w in text for w in ("gyro_", "accel_", "arw", "vrw"))
+            if (isinstance(exc, ResourceLimitError) or text.startswith("--")
+                    or not ("overflow" in text or (sensor and ("finite" in text
+                                                               or "too large" in text)))):
                 raise
             raise ValueError(f"{self.errors_option}: {text}") from None
 
@@ -185,6 +191,8 @@ def _seed(value) -> int:
     return seed
 
 
+DEFAULT_ALIGN_MIN = 15.0
+"""The alignment before a run without ``--align-min`` (min): the paper's."""
 HOURS_MOST = (1e5, "--hours must be at most 1e5 (about 11 years), got {value!r}")
 """The longest run (h) and the message of a longer one (``value``: as given, ``hours``: float)."""
 
@@ -243,10 +251,15 @@ def build(args, errors: str = "default", hours_most=HOURS_MOST, imu_rate_most: s
     if "hours" in has:
         given["hours"] = _hours(args.hours, hours_most)
     if "align_min" in has:
-        minutes = given["minutes"] = positive_number(args.align_min, "--align-min")
+        own = args.align_min is not None
+        minutes = given["minutes"] = (positive_number(args.align_min, "--align-min") if own
+                                      else DEFAULT_ALIGN_MIN)
         if "hours" in given and minutes > 60.0 * given["hours"]:
-            raise ValueError(f"--align-min {minutes:g}: the alignment is longer than the run "
-                             f"(--hours {given['hours']:g})")
+            if own:
+                raise ValueError(f"--align-min {minutes:g}: the alignment is longer than the "
+                                 f"run (--hours {given['hours']:g})")
+            raise ValueError(f"--hours {given['hours']:g}: the run is shorter than the "
+                             f"{minutes:g} min alignment before it (give a shorter --align-min)")
     if "minutes" in has:
         given["minutes"] = _alignment_minutes(args.minutes)
     if "imu_rate" in has:

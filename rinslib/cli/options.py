@@ -100,7 +100,7 @@ def add_case(p, imu_rate_help: str = "IMU rate (Hz), default 100",
 
 def add_align_min(p, help: str) -> None:
     """``--align-min`` (min, default 15)."""
-    p.add_argument("--align-min", dest="align_min", type=float, default=15.0, help=help)
+    p.add_argument("--align-min", dest="align_min", type=float, default=None, help=help)
 
 
 def add_metric(p) -> None:

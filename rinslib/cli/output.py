@@ -50,7 +50,10 @@ def check_out(path, force: bool = False, option: str = "--out"):
         if os.path.abspath(path) in _RESERVED:
             return path
         if not force:
-            raise ValueError(f"{option} {path}: the file exists (pass --force to overwrite it)")
+            busy = os.path.isfile(path) and os.path.getsize(path) == 0
+            raise ValueError(f"{option} {path}: the file exists"
+                             + (" (empty: another run may be writing it)" if busy else "")
+                             + " (pass --force to overwrite it)")
         if not os.path.isfile(path):
             raise ValueError(f"{option} {path}: exists and is not a regular file")
         return path
@@ -107,7 +110,9 @@ _CLI_WORDS = (
     ("(force=True)", "(--force)"),
     ("raise max_candidates", "raise --max-candidates"),
     ("reduce the sample, the options or hours", "reduce --sample, --option or --hours"),
-    ("reduce the sample", "reduce --sample"), ("reduce rerank", "reduce --rerank"),
+    ("reduce the sample", "reduce --sample"),
+    ("reduce rerank or raise the turntable rate", "reduce --rerank or raise the --timing rate"),
+    ("reduce rerank", "reduce --rerank"),
     ("more than max_candidates", "more than --max-candidates"),
     ("reduce the runs, hours or IMU rate", "reduce --runs, --hours or --imu-rate"),
     ("reduce the experiments or hours", "reduce --experiments or --hours"),

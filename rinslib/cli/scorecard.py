@@ -71,10 +71,17 @@ def run(args) -> int:
     """Compute the scorecard and print it."""
     from ..report.scorecard import generated_files
     from ..studies.scorecard import KEYS, STAGES, scorecard
-    from ..validation import ResourceLimitError
+
+    from ..studies.runs import rankings_estimate
+    from ..validation import ResourceLimitError, check_budget
 
     sample = _sample(args.sample)
     inputs = build(args)
+    try:  # the scorecard runs within the budget only: no --force for the work
+        check_budget(rankings_estimate(inputs.runs), f"the rankings of claim 7 ({inputs.runs} "
+                     "experiments x 2 variants)", "--experiments")
+    except ResourceLimitError as exc:
+        raise ValueError(str(exc).replace(", or force it (force=True)", "")) from None
     findings = _findings(args.findings, args.force)
     with Progress(args, total=len(STAGES), unit="stage", desc="scorecard") as bar:
         try:

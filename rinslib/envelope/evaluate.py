@@ -51,7 +51,8 @@ from ..sensors import PRESETS as SENSOR_PRESETS
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
 from ..turntable import Trajectory, Turntable
-from ..validation import check_budget, nonnegative_number, positive_integer, positive_number
+from ..validation import (TIME_BUDGET_S, check_budget, nonnegative_number, positive_integer,
+                          positive_number)
 from .signs import extremes
 
 __all__ = ["TIMINGS", "PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
@@ -348,6 +349,9 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
                 n_t = hours * 3600.0 / step + 1
                 outputs += s.positions * n_t
                 peak = max(peak, 8.0 * 7 * N_TERMS * 3 * n_t)
+            if SECONDS_PER_OUTPUT * outputs > 100 * TIME_BUDGET_S:  # far beyond: stop counting
+                return {"seconds": SECONDS_PER_OUTPUT * outputs, "bytes": 2 * peak,
+                        "tasks": tasks, "outputs": outputs, "complete": False}
     noise = (hours * 3600.0 / _NOISE_STEP + 1) * 7 * 8.0 * 4 * len(presets)
     return {"seconds": SECONDS_PER_OUTPUT * outputs * (1 + 0.5 * (len(presets) - 1)),
             "bytes": 2 * peak + noise, "tasks": tasks, "outputs": outputs}

@@ -13,13 +13,13 @@ from __future__ import annotations
 from dataclasses import replace
 
 from ..alignment import DEFAULT_DATASHEET, AlignmentTuning, align, predicted_error
-from ..experiment import rankings, run_experiment
+from ..experiment import estimate_rankings, rankings, run_experiment
 from ..montecarlo import METRICS, SimConfig, run_monte_carlo
 from ..sensor_presets import lab_turntable
 from ..validation import one_of
 
 __all__ = ["monte_carlo", "first_stop_alignment", "laboratory", "experiment",
-           "experiment_rankings"]
+           "experiment_rankings", "rankings_estimate"]
 
 
 def monte_carlo(scheme, turntable, errors, hours: float = 24.0, imu_rate: float = 100.0,
@@ -70,3 +70,9 @@ def experiment_rankings(errors, turntable, experiments: int = 2000, seed: int = 
     return rankings(errors, experiments=experiments, seed=seed, null_scheme=null_scheme,
                     align_minutes=align_minutes, hours=hours, turntable=laboratory(turntable),
                     progress=progress, force=force)
+
+
+def rankings_estimate(experiments: int, hours: float = 24.0, variants: int = 2) -> dict:
+    """Memory and time of :func:`experiment_rankings` (:func:`rinslib.experiment.
+    estimate_rankings`), without running it."""
+    return estimate_rankings(experiments, hours, variants)
