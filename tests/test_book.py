@@ -270,3 +270,39 @@ def test_pdf_rule(tmp_path):
     pdf.write_bytes(b"%PDF-1.4\n" + b"<< /Type /Pages /Count 2 >>\n" + b"<< /Type /Page >>\n" * 2)
     assert cb.pdf_findings(pdf, 3) == [f"{pdf}: 2 page(s) for 3 chapters"]
     assert cb.pdf_findings(pdf, 2) == []
+
+
+def test_folded_table_and_findings_box():
+    import pandas as pd
+
+    from rinslib.report.plotting import book_table, findings_box
+
+    df = pd.DataFrame({"a": range(40), "b": 0.5})
+    plain, folded = book_table(df).data, book_table(df, fold=True).data
+    assert "<details" not in plain
+    assert folded.count('<details class="rl-fold"><summary>Show the table (40 rows × 2 columns)'
+                        '</summary>') == 1 and folded.rstrip().endswith("</details>")
+    assert plain.split("<table")[1] == folded.split("<table")[1].rsplit("</details>")[0].rstrip()
+    assert "<summary>Option 5: all 64 positions</summary>" in \
+        book_table(df, fold="Option 5: all 64 positions").data
+    box = findings_box(["Option 5 < Option 1 in 4 % of the envelope", "two"]).data
+    assert box.startswith('<div class="admonition rl-findings">')
+    assert "<li>Option 5 &lt; Option 1 in 4 % of the envelope</li><li>two</li>" in box
+
+
+def test_glossary_defines_the_terms_of_the_book():
+    text = (ROOT / "book" / "glossary.md").read_text("utf-8")
+    blocks = re.findall(r"```\{glossary\}\n(.*?)```", text, re.S)
+    terms = [l.strip() for b in blocks for l in b.splitlines() if l and not l.startswith(" ")]
+    assert len(terms) == len({t.lower() for t in terms}), "a term twice (Sphinx warns)"
+    for need in ("case a", "case b", "reading A", "reading B", "reading C", "envelope",
+                 "admissible reconstruction", "family", "start stop", "cycle-mean residual",
+                 "Schuler period", "Foucault split", "paper's setting", "axis assignment",
+                 "odd symmetry", "compensation period", "cumulative angle", "rotation modulation"):
+        assert need in terms, need
+    # every term has a definition (indented lines follow its name or its aliases)
+    for b in blocks:
+        entries = re.split(r"\n\s*\n", b.strip())
+        for e in entries:
+            assert re.search(r"^\s{2,}\S", e, re.M), f"no definition: {e.splitlines()[0]}"
+    assert "- file: glossary" in (ROOT / "book" / "_toc.yml").read_text()
