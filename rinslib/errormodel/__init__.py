@@ -93,7 +93,7 @@ from scipy.special import erf
 
 from ..gaussian import covariance_factor
 from ..sensors import SensorErrors
-from ..terms import N_TERMS, PARAMS, draw_terms
+from ..terms import N_TERMS, PARAMS, RANDOM_TERMS, TERMS, draw_terms
 from .markov import (GM_CHANNELS, MarkovCovariance, lab_indicator_var,
                      markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
 from .propagation import (STEP_TOLERANCE, Responses, cycle_segments,
@@ -117,7 +117,8 @@ __all__ = [
     "LAB_TERMS", "encoder_indicators",
 ]
 
-LAB_TERMS = ("gyro_gm", "accel_gm", "gyro_bias_repeat", "accel_bias_repeat")
+_LAB = tuple(t for t in RANDOM_TERMS if t.kind == "per-run random" or t.time_attr)
+LAB_TERMS = tuple(t.name for t in _LAB)
 """The extra terms of :func:`budget` with laboratory errors (Gauss-Markov bias instability
 of the gyros and of the accelerometers, turn-on spreads)."""
 
@@ -408,7 +409,8 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, lab=None) 
     Returns
     -------
     dict
-        ``terms`` (the :data:`rinslib.terms.PARAMS`, ``arw``, ``vrw``; then the four
+        ``terms`` (the :data:`rinslib.terms.PARAMS`, an optional one only when nonzero,
+        ``arw``, ``vrw``; then the four
         :data:`LAB_TERMS` when ``lab`` has laboratory terms), ``share`` (terms, 7) summing
         to 1 per indicator, ``alone_max`` (terms, 7): max_t |y_i| with that term alone at its
         value (the RMS curve's maximum for the random terms), ``rms_total`` (7,); SI.
@@ -424,19 +426,16 @@ def budget(resp: Responses, pvec, arw: float = 0.0, vrw: float = 0.0, lab=None) 
         lab = _lab(lab, "budget")
         terms = list(PARAMS) + ["arw", "vrw"]
         if lab is not None and (lab.has_markov or lab.has_repeat):
-            zero = dict(gyro_gm_sigma=0.0, accel_gm_sigma=0.0, gyro_bias_repeat=0.0,
-                        accel_bias_repeat=0.0)
-            for name, attrs in (("gyro_gm", ("gyro_gm_sigma",)),
-                                ("accel_gm", ("accel_gm_sigma",)),
-                                ("gyro_bias_repeat", ("gyro_bias_repeat",)),
-                                ("accel_bias_repeat", ("accel_bias_repeat",))):
-                only = SensorErrors(**dict(zero, **{a: getattr(lab, a) for a in attrs}),
-                                    gyro_gm_tau=lab.gyro_gm_tau, accel_gm_tau=lab.accel_gm_tau)
+            taus = {t.time_attr: getattr(lab, t.time_attr) for t in _LAB if t.time_attr}
+            for t in _LAB:
+                only = SensorErrors(**{t.attr: getattr(lab, t.attr)}, **taus)
                 extra.append(lab_indicator_var(resp, only))
             terms += list(LAB_TERMS)
         for var in extra:
             extra_ms.append(var.mean(axis=0))
             extra_max.append(np.sqrt(var.max(axis=0)))
+        keep = [k for k, t in enumerate(TERMS) if not t.optional or p[k] != 0]
+        ms, alone, terms = ms[keep], alone[keep], [terms[k] for k in keep] + terms[N_TERMS:]
         ms = np.vstack([ms, extra_ms])
         total = ms.sum(axis=0)
         share = ms / np.where(total > 0, total, 1.0)

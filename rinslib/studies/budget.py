@@ -17,7 +17,7 @@ from ..errormodel import (ErrorModel, budget, cycle_segments, forcing_period_cyc
 from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..sensors import SensorErrors
-from ..terms import N_TERMS, PARAMS
+from ..terms import N_TERMS, PARAM_GROUPS, PARAMS, TERMS
 from ..turntable import Trajectory, Turntable
 from ..units import INDICATOR_NAMES
 from ._checks import _require_scheme
@@ -127,15 +127,13 @@ def mean_tilts(schemes, errors, model: ErrorModel | None = None) -> list[dict]:
     return out
 
 
-ERROR_GROUPS = {
-    "gyro bias": ("gyro_bias",), "gyro scale factor": ("gyro_sf",),
-    "gyro installation": ("gyro_misalignment",), "accel bias": ("accel_bias",),
-    "accel scale factor": ("accel_sf",), "accel installation": ("accel_misalignment",),
-    "all constant errors": ("gyro_bias", "gyro_sf", "gyro_misalignment", "accel_bias",
-                            "accel_sf", "accel_misalignment"),
-}
-"""The groups of constant sensor errors of :func:`error_source_breakdown`: group name ->
-the :class:`~rinslib.sensors.SensorErrors` attributes switched on together."""
+ERROR_GROUPS = {g: tuple(dict.fromkeys(t.attr for t in TERMS[sl]))
+                for g, sl in PARAM_GROUPS.items()}
+ERROR_GROUPS["all constant errors"] = tuple(dict.fromkeys(t.attr for t in TERMS))
+"""The groups of constant sensor errors of :func:`error_source_breakdown` (those of
+:data:`rinslib.terms.PARAM_GROUPS`, then all together): group name -> the
+:class:`~rinslib.sensors.SensorErrors` attributes switched on together."""
+_OPTIONAL_GROUPS = {t.group for t in TERMS if t.optional}
 
 
 def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizontal_m",
@@ -159,17 +157,18 @@ def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizont
     Returns
     -------
     dict
-        ``{group name: value}`` in the order of :data:`ERROR_GROUPS`.
+        ``{group name: value}`` in the order of :data:`ERROR_GROUPS`; the group of an
+        optional term (:mod:`rinslib.terms`) only when ``errors`` has it.
     """
     from ..montecarlo import compute_metrics, simulate_batch
 
-    errs = []
-    for attrs in ERROR_GROUPS.values():
-        errs.append(SensorErrors(**{a: getattr(errors, a) for a in attrs}))
+    groups = {g: attrs for g, attrs in ERROR_GROUPS.items() if g not in _OPTIONAL_GROUPS
+              or any(np.any(getattr(errors, a)) for a in attrs)}
+    errs = [SensorErrors(**{a: getattr(errors, a) for a in attrs}) for attrs in groups.values()]
     out = simulate_batch(cfg, errs, np.zeros(len(errs), dtype=np.uint64))
     if indicator == "horizontal_m":
         h = np.hypot(out[:, :, 0], out[:, :, 1])
         vals = {"max": h.max(1), "rms": np.sqrt((h * h).mean(1)), "final": h[:, -1]}[metric]
     else:
         vals = compute_metrics(out, metric)[:, INDICATOR_NAMES.index(indicator)]
-    return dict(zip(ERROR_GROUPS, (float(v) for v in vals)))
+    return dict(zip(groups, (float(v) for v in vals)))
