@@ -358,7 +358,7 @@ def term_means(codes, table: NavTable, dwell=None, offsets: bool = False) -> dic
         ``offsets``, ``R`` (n, N, 5, 24): the residual before move K (``R[:, 0] = 0``);
         ``t0`` (n, N) the start time of each move (s).
     """
-    sh = table.G.shape[:3] + (120,)
+    sh = table.G.shape[:3] + (5 * N_TERMS,)
     out = _cycle_sums(codes, table, table.G.reshape(sh), table.M.reshape(sh),
                       table.U.reshape(sh), table.ud.reshape(sh), dwell, offsets)
     if offsets:
@@ -471,7 +471,7 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
     """
     codes = np.asarray(codes, dtype=np.int64)
     w = term_weights(errors)
-    sh = table.G.shape[:3] + (72,)
+    sh = table.G.shape[:3] + (3 * N_TERMS,)
 
     def tilt(x):  # per-move arrays in weighted equivalent-tilt space, (4, 4, nm, 3 * 24)
         return (equivalent_tilt(x, table) * w).reshape(sh)
@@ -528,7 +528,7 @@ def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
         tilt per rad/s, per unit, per rad, per m/s^2).
     """
     codes = np.asarray(codes, dtype=np.int64)
-    sh = table.G.shape[:3] + (72,)
+    sh = table.G.shape[:3] + (3 * N_TERMS,)
     arrs = [equivalent_tilt(x, table).reshape(sh) for x in (table.G, table.M, table.U, table.ud)]
     n = len(codes)
     s1, sk = np.zeros((n, N_TERMS)), np.zeros((n, N_TERMS))

@@ -249,7 +249,7 @@ def markov_covariance(resp: Responses, sigma, tau, h_max: float = 2.0,
     sg = sig[list(chan)]
 
     def coupling_of(t):
-        B = unit_forcing(traj, model, t)[:, :, cols]                    # (S, 5, r)
+        B = unit_forcing(traj, model, t, cols)                         # (S, 5, r)
         return np.einsum("ij,sjr->sir", Gs, B) * sg[None, None, :]
 
     # output offsets within the period and the segment bounds

@@ -28,9 +28,21 @@ __all__ = ["unit_forcing", "forcing_period_cycles",
            "propagate_reference",
            "estimate_linear_model", "estimate_output_grid", "output_step", "STEP_TOLERANCE"]
 
-_SENSORS = tuple((rows, n_rows, [k for k, t in enumerate(TERMS) if t.sensor == sensor])
-                 for sensor, rows, n_rows in (("gyro", slice(0, 3), 3), ("accel", slice(3, 5), 2)))
-"""Per sensor: its rows of ``u``, how many navigation axes (E, N(, U)) and its terms."""
+_CORE = [k for k, t in enumerate(TERMS) if not t.optional]
+_OPTIONAL = [k for k, t in enumerate(TERMS) if t.optional]
+
+
+def _blocks(pvec):
+    """The column blocks of a computation: the core terms, then the optional ones (when used).
+
+    Each block is computed on its own, the core one exactly as without optional terms in
+    the table (same shapes, so the same floating-point operations); with ``pvec`` (rows =
+    terms) one block of the core rows and the optional rows it uses.
+    """
+    if pvec is None:
+        return [(_CORE, None)] + ([(_OPTIONAL, None)] if _OPTIONAL else [])
+    rows = _CORE + [k for k in _OPTIONAL if np.any(pvec[k])]
+    return [(rows, np.ascontiguousarray(pvec[rows]))]
 
 
 def _require_scheme(scheme) -> Scheme:
@@ -43,7 +55,7 @@ def _require_scheme(scheme) -> Scheme:
 
 
 # -- forcing along the turntable trajectory --------------------------------------------------
-def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
+def unit_forcing(traj: Trajectory, model: ErrorModel, t, columns=None) -> np.ndarray:
     """The input ``u`` of every unit sensor-error parameter along the trajectory.
 
     ``u = (C_p^n dw^p, (C_p^n df^p)_E, (C_p^n df^p)_N)`` for a unit value of each constant
@@ -60,24 +72,31 @@ def unit_forcing(traj: Trajectory, model: ErrorModel, t) -> np.ndarray:
         Site, gravity and Earth rate.
     t : array_like
         Times (s, >= 0).
+    columns : sequence of int, optional
+        Only these terms (indices into :data:`rinslib.terms.TERMS`), in this order.
 
     Returns
     -------
     numpy.ndarray
-        ``U`` (len(t), 5, N_TERMS): rows ``(gyro E, N, U (rad/s), accel E, N (m/s^2))`` in
-        n, per unit SI parameter.
+        ``U`` (len(t), 5, N_TERMS) (or len(columns)): rows ``(gyro E, N, U (rad/s), accel
+        E, N (m/s^2))`` in n, per unit SI parameter.
     """
     t = np.asarray(t, dtype=float).ravel()
     C = traj.dcm(t)                                         # C_p^n = C_p^b (b = n)
     w = np.einsum("qji,j->qi", C, model.omega_ie_n) + traj.omega_p(t)
     f = C[:, 2, :] * model.gravity                          # C_n^p (0, 0, g)
     inputs = {"rate": w, "specific force": f}
-    U = np.zeros((t.size, 5, N_TERMS))
-    for rows, n_rows, ks in _SENSORS:
-        X = C[:, :n_rows, [TERMS[k].axis for k in ks]]                     # C_p^n e_axis
-        x = np.stack([np.ones(t.size) if TERMS[k].input == "1"
-                      else inputs[TERMS[k].input][:, TERMS[k].input_axis] for k in ks], axis=1)
-        U[:, rows, ks] = X * x[:, None, :]
+    cols = list(range(N_TERMS)) if columns is None else list(columns)
+    U = np.zeros((t.size, 5, len(cols)))
+    for sensor, rows in (("gyro", slice(0, 3)), ("accel", slice(3, 5))):
+        at = [c for c, k in enumerate(cols) if TERMS[k].sensor == sensor]
+        if not at:
+            continue
+        ts = [TERMS[cols[c]] for c in at]
+        X = C[:, :rows.stop - rows.start, [tm.axis for tm in ts]]           # C_p^n e_axis
+        x = np.stack([np.ones(t.size) if tm.input == "1"
+                      else inputs[tm.input][:, tm.input_axis] for tm in ts], axis=1)
+        U[:, rows, at] = X * x[:, None, :]
     return U
 
 
@@ -185,7 +204,8 @@ _PIECE_CHUNK = 4096
 """Move pieces integrated at once by the cycle integration (long schemes in chunks)."""
 
 
-def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> _Cycle:
+def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2,
+                 columns=None) -> _Cycle:
     lam, _, Vinv = model.modal
     W = Vinv @ model.G                                                  # (7, 5)
     k = forcing_period_cycles(traj)
@@ -194,12 +214,12 @@ def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2) -> 
     s, w = gauss_nodes(nodes)
 
     def modal_forcing(times):
-        U = unit_forcing(traj, model, times)
+        U = unit_forcing(traj, model, times, columns)
         if pvec is not None:
             U = U @ pvec
         return np.moveaxis(np.tensordot(W, U, axes=(1, 1)), 0, 1)
 
-    P = N_TERMS if pvec is None else pvec.shape[-1]
+    P = (N_TERMS if columns is None else len(columns)) if pvec is None else pvec.shape[-1]
     L = pieces[:, 1] - pieces[:, 0]                                     # move pieces: Gauss
     tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
 
@@ -556,12 +576,16 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     """
     turntable, model, traj, pvec, times = _setup(scheme, turntable, model, hours, dt, times,
                                                  pvec, keep_states, force)
-    cyc = _build_cycle(traj, model, pvec, nodes=nodes)
     lam, V, _ = model.modal
-    terms = _modal_terms(cyc, lam, times)
-    X = _states(cyc, terms, V) if keep_states else None
+    Xs, Ys = [], []
+    for cols, pv in _blocks(pvec):
+        cyc = _build_cycle(traj, model, pv, nodes=nodes, columns=cols)
+        terms = _modal_terms(cyc, lam, times)
+        Xs.append(_states(cyc, terms, V) if keep_states else None)
+        Ys.append(_states(cyc, terms, model.H @ V))
+    X = None if not keep_states else Xs[0] if len(Xs) == 1 else np.concatenate(Xs, axis=-1)
     resp = Responses(scheme, turntable, model, times, X, cyc.period)
-    resp.__dict__["Y"] = _states(cyc, terms, model.H @ V)
+    resp.__dict__["Y"] = Ys[0] if len(Ys) == 1 else np.concatenate(Ys, axis=-1)
     return resp
 
 
@@ -632,17 +656,21 @@ def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None
         raise ValueError(f"starts must be integers in 1..{scheme.positions}, got {starts!r}")
     turntable, model, traj, _, times = _setup(scheme, turntable, model, hours, dt, None,
                                               None, False, force)
-    cyc = _build_cycle(traj, model)
+    cycles = [_build_cycle(traj, model, columns=cols) for cols, _ in _blocks(None)]
     lam, V, _ = model.modal
     HV, b = model.H @ V, np.exp(lam[None, :] * times[:, None])
 
-    def one(k):
-        tk = float(traj.move_start[k - 1])
+    def block(cyc, tk):
         a0, zt0, inv0 = _modal_terms(cyc, lam, np.array([tk]))
         z0 = a0[0][:, None] * cyc.Icum[-1] + zt0[inv0[0]]              # z_1(t_K) (7, P)
+        return _states(cyc, _modal_terms(cyc, lam, tk + times), HV, (b, z0))
+
+    def one(k):
+        tk = float(traj.move_start[k - 1])
         resp = Responses(scheme.with_start(k) if hasattr(scheme, "with_start") else scheme,
-                         turntable, model, times, None, cyc.period)
-        resp.__dict__["Y"] = _states(cyc, _modal_terms(cyc, lam, tk + times), HV, (b, z0))
+                         turntable, model, times, None, cycles[0].period)
+        Y = [block(cyc, tk) for cyc in cycles]
+        resp.__dict__["Y"] = Y[0] if len(Y) == 1 else np.concatenate(Y, axis=-1)
         return k, resp
 
     return (one(k) for k in starts)
