@@ -30,6 +30,11 @@ in the sample's increment), drawn from a second stream of the same generator key
 ``3 + 6 s .. 8 + 6 s`` the twelve innovations of update s (sample 1 gyro, sample 1
 accelerometer, sample 2 gyro, sample 2 accelerometer). Without it the kernel performs
 exactly the operations it performs without the laboratory terms.
+
+g-sensitive gyro bias (when a lane's ``G`` is nonzero): ``G dv`` of each sample, ``dv`` the
+true velocity increment in p, added to that sample's gyro bias increment (``G f dt``, the
+specific force held over the sample); without it the kernel performs exactly the
+operations it performs without the term.
 """
 from __future__ import annotations
 
@@ -63,13 +68,13 @@ _BSCALE = 1.0 / math.sqrt(4.0 * (256.0 ** 2 - 1.0) / 12.0)  # 1 / sd of a sum of
 # rinslib.terms.KERNEL_BLOCKS, written out here so that a change of the table fails at
 # import until this module (and so numba's cache of it) follows.
 _BLOCKS = (("gyro_matrix", 9), ("gyro_bias", 3), ("accel_matrix", 9), ("accel_bias", 3),
-           ("arw", 1), ("vrw", 1), ("gyro_gm", 3), ("accel_gm", 3))
+           ("arw", 1), ("vrw", 1), ("gyro_gm", 3), ("accel_gm", 3), ("gyro_gsens", 9))
 if _BLOCKS != tuple((name, n) for name, n, _ in KERNEL_BLOCKS):
     raise ImportError("rinslib._kernel: the parameter rows differ from rinslib.terms."
                       "KERNEL_BLOCKS; update the kernel's injection for the new layout")
-_P_GM, _P_GB, _P_AM, _P_AB, _P_ARW, _P_VRW, _P_GGM, _P_AGM = np.cumsum(
+_P_GM, _P_GB, _P_AM, _P_AB, _P_ARW, _P_VRW, _P_GGM, _P_AGM, _P_GS = np.cumsum(
     [0] + [n for _, n in _BLOCKS[:-1]]).tolist()
-N_PAR = _P_AGM + 3
+N_PAR = _P_GS + 9
 """Rows of the per-lane parameter block of :func:`navigate_lanes`."""
 # rows of the per-lane state block ST of navigate_lanes (its comment): 0-11 the navigation
 # state, then par rows up to the Gauss-Markov block, 1/cos L, the Gauss-Markov rows, the
@@ -168,6 +173,20 @@ def _gm_update(ST, l, par, kz):
                    (b0, b1, b2))
 
 
+@njit(inline="always", nogil=True, cache=True)
+def _gs_update(ST, l, par, u1x, u1y, u1z, u2x, u2y, u2z):
+    """The g-sensitive gyro bias ``G dv`` of both samples of an update (``G`` row-major in
+    ``par`` rows ``_P_GS..``, ``dv`` the true increments) added to the bias increments (the
+    constant ones, or this update's Gauss-Markov values) in rows ``_S_GB1`` and ``_S_GB2``."""
+    gm = par[_P_GGM + 2, l] != 0.0
+    for ax in range(3):
+        g0, g1, g2 = par[_P_GS + 3 * ax, l], par[_P_GS + 3 * ax + 1, l], par[_P_GS + 3 * ax + 2, l]
+        b1 = ST[(_S_GB1 + ax) * LANES + l] if gm else par[_P_GB + ax, l]
+        b2 = ST[(_S_GB2 + ax) * LANES + l] if gm else par[_P_GB + ax, l]
+        ST[(_S_GB1 + ax) * LANES + l] = b1 + (g0 * u1x + g1 * u1y + g2 * u1z)
+        ST[(_S_GB2 + ax) * LANES + l] = b2 + (g0 * u2x + g1 * u2y + g2 * u2z)
+
+
 @njit(nogil=True, cache=True, error_model="numpy")
 def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0, h, q0, v0,
                    earth, dec, cbp_out, out):
@@ -234,6 +253,7 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
     # accelerometer x y z; increment units).
     ST = np.empty(_NST * LANES)
     gm_on = False
+    gs_on = False
     for l in range(W):
         ST[0 * LANES + l] = q0[0]
         ST[1 * LANES + l] = q0[1]
@@ -258,6 +278,9 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
             ST[(_S_AB2 + r) * LANES + l] = par[_P_AB + r, l]
         if par[_P_GGM + 2, l] != 0.0 or par[_P_AGM + 2, l] != 0.0:
             gm_on = True
+        for r in range(9):
+            if par[_P_GS + r, l] != 0.0:
+                gs_on = True
     if gm_on:  # stationary initial states
         for l in range(W):
             kz = gm_keys[l]
@@ -295,6 +318,9 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
         if gm_on:
             for l in range(W):
                 _gm_update(ST, l, par, gm_keys[l] + (c0 + np.uint64(3)) * _GOLDEN)
+        if gs_on:
+            for l in range(W):
+                _gs_update(ST, l, par, u1x, u1y, u1z, u2x, u2y, u2z)
         for l in range(W):
             kz = keys[l] + c0 * _GOLDEN
             n0, n1 = _normal_pair(kz)
@@ -473,6 +499,10 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
     sg, sa = par[_P_ARW], par[_P_VRW]
     gm = np.zeros(6)
     on_g, on_a = par[_P_GGM + 2] != 0.0, par[_P_AGM + 2] != 0.0
+    on_s = False
+    for r9 in range(9):
+        if par[_P_GS + r9] != 0.0:
+            on_s = True
     w = np.empty(6)
     w[0], w[1] = _normal_pair(kg)
     w[2], w[3] = _normal_pair(kg + _G1)
@@ -505,6 +535,10 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
                     bias[3 + ax] = par[_P_AB + ax] + gm[3 + ax]
         tx, ty, tz = dth_tab[r, 0], dth_tab[r, 1], dth_tab[r, 2]
         ux, uy, uz = dv_tab[r, 0], dv_tab[r, 1], dv_tab[r, 2]
+        if on_s:
+            for ax in range(3):
+                bias[ax] = bias[ax] + (par[_P_GS + 3 * ax] * ux + par[_P_GS + 3 * ax + 1] * uy
+                                       + par[_P_GS + 3 * ax + 2] * uz)
         for ax in range(3):
             dth_out[j, ax] = (dth_tab[r, ax] + par[_P_GM + 3 * ax] * tx
                               + par[_P_GM + 3 * ax + 1] * ty + par[_P_GM + 3 * ax + 2] * tz

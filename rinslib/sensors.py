@@ -2,11 +2,12 @@
 
 Error model (both triads, in the IMU frame p)::
 
-    omega_meas = (I + dK_g + dA_g) omega_true + b_g + n_g,     n_g: ARW, white
-    f_meas     = (I + dK_a + dA_a) f_true     + b_a + n_a,     n_a: VRW, white
+    omega_meas = (I + dK_g + dA_g) omega_true + b_g + G f_true + n_g,   n_g: ARW, white
+    f_meas     = (I + dK_a + dA_a) f_true     + b_a + n_a,              n_a: VRW, white
 
 ``dK = diag(sf_x, sf_y, sf_z)`` (scale-factor errors) and ``dA`` is the off-diagonal
-installation (misalignment) matrix. Six misalignment values are given in the order
+installation (misalignment) matrix; ``G`` is the g-sensitive gyro bias (a full 3x3 matrix,
+zero unless given). Six misalignment values are given in the order
 
     (yz, zy, zx, xz, xy, yx)  ->  dA[1,2], dA[2,1], dA[2,0], dA[0,2], dA[0,1], dA[1,0]
 
@@ -22,7 +23,9 @@ the start); the same for the accelerometers.
 JSON keys (the only place engineering units appear; the key's suffix is its unit; one
 key per attribute of :class:`SensorErrors`, from the term table :mod:`rinslib.terms`):
 ``gyro_bias_dph``, ``gyro_sf_ppm`` (3 values, x y z), ``gyro_misalignment_arcsec`` (6, the
-order above), ``accel_bias_ug``, ``accel_sf_ppm``, ``accel_misalignment_arcsec``; one value
+order above), ``accel_bias_ug``, ``accel_sf_ppm``, ``accel_misalignment_arcsec``, ``gyro_gsens_dphpg``
+(9 values, deg/h per g, row-major: ``G[i, j]`` the bias of gyro i per g of specific force
+along j; listed only when nonzero); one value
 each: ``arw_dpsh`` (deg/sqrt(h)), ``vrw_ugpshz`` (ug/sqrt(Hz)), ``gyro_gm_sigma_dph`` and
 ``gyro_gm_tau_s`` (bias instability sigma and its correlation time, > 0 when the sigma is),
 ``accel_gm_sigma_ug``, ``accel_gm_tau_s``, ``gyro_bias_repeat_dph`` and
@@ -145,6 +148,10 @@ class SensorErrors:
         Accelerometer scale-factor errors (dimensionless).
     accel_misalignment : array_like, shape (6,)
         Accelerometer installation terms (rad), order :data:`MISALIGNMENT_ORDER`.
+    gyro_gsens : array_like, shape (9,)
+        Gyro g-sensitivity ``G`` (rad/s per m/s^2), row-major: ``omega_meas += G f``, ``f``
+        the specific force in p; zero in every preset (an optional term, listed only when
+        nonzero).
     arw : float or None
         Angle random walk (rad/sqrt(s)), >= 0: per-sample angle noise sigma
         ``arw sqrt(dt)`` (``None`` means zero).
@@ -174,6 +181,7 @@ class SensorErrors:
     accel_bias: np.ndarray = None
     accel_sf: np.ndarray = None
     accel_misalignment: np.ndarray = None
+    gyro_gsens: np.ndarray = None
     arw: float = 0.0
     vrw: float = 0.0
     gyro_gm_sigma: float = 0.0

@@ -11,10 +11,11 @@ batching, the thread count and the run order.
 
 Error injection (p frame, per sample of length dt; ``M = dK + dA``)::
 
-    dtheta_meas = (I + M_g) dtheta + (b_g + m_g) dt + arw sqrt(dt) n1,    n1 ~ N(0, I)
-    dv_meas     = (I + M_a) dv     + (b_a + m_a) dt + vrw sqrt(dt) n2,    n2 ~ N(0, I)
+    dtheta_meas = (I + M_g) dtheta + (b_g + m_g) dt + G dv + arw sqrt(dt) n1,   n1 ~ N(0, I)
+    dv_meas     = (I + M_a) dv     + (b_a + m_a) dt        + vrw sqrt(dt) n2,   n2 ~ N(0, I)
 
-with ``m`` the first-order Gauss-Markov bias instability of :mod:`rinslib.sensors` (zero
+with ``G`` the g-sensitive gyro bias (zero unless given) and ``m`` the first-order
+Gauss-Markov bias instability of :mod:`rinslib.sensors` (zero
 when absent), discretised exactly per sample (``m_{k+1} = e m_k + sigma sqrt(1 - e^2) w``,
 ``e = exp(-dt/tau)``, stationary start; the private kernel module ``rinslib._kernel``)
 from its own stream keyed by :func:`markov_keys`. The turn-on biases are drawn per run from

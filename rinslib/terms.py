@@ -33,7 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .units import ARCSEC, DPH, DPSH, PPM, UG, UGPSHZ
+from .units import ARCSEC, DPH, DPHPG, DPSH, PPM, UG, UGPSHZ
 
 __all__ = ["Term", "TERMS", "N_TERMS", "RANDOM_TERMS", "KINDS", "PARAMS", "PARAM_GROUPS",
            "BIAS_PARAMS", "MISALIGNMENT_ORDER", "MISALIGNMENT_INDEX", "JSON_FIELDS",
@@ -51,7 +51,8 @@ MISALIGNMENT_INDEX = ((1, 2), (2, 1), (2, 0), (0, 2), (0, 1), (1, 0))
 
 KERNEL_BLOCKS = (("gyro_matrix", 9, "1"), ("gyro_bias", 3, "dt"), ("accel_matrix", 9, "1"),
                  ("accel_bias", 3, "dt"), ("arw", 1, "sqrt(dt)"), ("vrw", 1, "sqrt(dt)"),
-                 ("gyro_gm", 3, "gauss-markov"), ("accel_gm", 3, "gauss-markov"))
+                 ("gyro_gm", 3, "gauss-markov"), ("accel_gm", 3, "gauss-markov"),
+                 ("gyro_gsens", 9, "1"))
 """The per-lane parameter block of the numba kernel (:func:`rinslib.strapdown.
 lane_parameters`), in row order: name, rows, per-sample scaling of the SI value (``1``:
 a matrix entry, row-major ``3 axis + input_axis``; ``dt``: a rate times the sample
@@ -168,7 +169,16 @@ def _triad(sensor: str) -> list:
     return out
 
 
-TERMS: tuple[Term, ...] = tuple(_triad("gyro") + _triad("accel"))
+_GS = "gyro g-sensitivity"
+_GSENS = [Term(f"gyro_gsens_{a}{b}", _GS, "constant", "gyro_gsens", 3 * i + j, "gyro_gsens_dphpg",
+               "rad/s/(m/s^2)", "deg/h/g", DPHPG, "gyro", i, "specific force", j,
+               ("gyro_gsens", 3 * i + j), None, f"{_GS} {a}{b}", optional=True)
+          for i, a in enumerate(_AXES) for j, b in enumerate(_AXES)]
+"""The g-sensitive gyro bias ``G f``: ``G[i, j]`` (row-major, 9 values) is the bias of gyro i
+per unit specific force along j, frame p (the 3x3 g-dependent bias matrix of Groves, 2nd
+ed., eq. 4.17; IEEE Std 952 D_I, D_O, D_S per gyro); zero in every preset."""
+
+TERMS: tuple[Term, ...] = tuple(_triad("gyro") + _triad("accel") + _GSENS)
 """The constant sensor-error terms, in the order of every parameter vector (SI)."""
 N_TERMS = len(TERMS)
 """Number of constant terms: the length of a parameter vector."""

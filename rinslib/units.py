@@ -22,7 +22,7 @@ from typing import NamedTuple
 import numpy as np
 
 __all__ = ["DEG", "ARCSEC", "ARCMIN", "HOUR", "DAY", "MINUTE", "DPH", "DPS", "DPS2", "PPM", "G0",
-           "UG", "DPSH", "UGPSHZ", "Indicator", "INDICATORS", "INDICATOR_NAMES",
+           "UG", "DPSH", "UGPSHZ", "DPHPG", "Indicator", "INDICATORS", "INDICATOR_NAMES",
            "indicator_factors", "indicator", "MC_CASES", "MC_CASE_DESCRIPTIONS",
            "SCHULER_PERIOD_S"]
 
@@ -45,6 +45,7 @@ PPM = 1e-6                       # part per million -> 1 (scale factor)
 G0 = 9.80665                     # standard gravity (m/s^2): only for ug <-> m/s^2
 UG = 1e-6 * G0                   # micro-g -> m/s^2 (accelerometer bias)
 UGPSHZ = UG                      # ug/sqrt(Hz) -> (m/s^2)/sqrt(Hz) = m/s/sqrt(s) (VRW)
+DPHPG = DPH / G0                 # deg/h per g -> rad/s per m/s^2 (gyro g-sensitivity)
 
 # -- the Schuler period ------------------------------------------------------------------------
 SCHULER_PERIOD_S = 84.4 * MINUTE
