@@ -2,7 +2,7 @@
 
 Usage: ``python benchmarks/bench_errormodel.py [--json] [--xval]``.
 
-* ``covariance_all_s``: unit responses of all 24 sensor-error parameters and the exact
+* ``covariance_all_s``: unit responses of all constant sensor-error terms and the exact
   covariance (cases a and b, noise included) for all five options over 24 h. Target <= 5 s.
 * ``sweep_s``: the sensitivity sweep, 5 options x 30 dwell values (10 s .. 600 s), 24 h
   each, Table-6 indicators with noise. Target <= 60 s.
@@ -40,7 +40,7 @@ def run(xval: bool = False) -> dict:
     for s in schemes:
         r = unit_responses(s, hours=24.0, model=model)
         statistics(r, p, arw, vrw, "a")
-        statistics(r, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+        statistics(r, np.zeros(len(p)), arw, vrw, "b", sigma=np.abs(p))
     t_cov, c_cov = time.perf_counter() - t0, time.process_time() - c0
 
     dwells = np.geomspace(10.0, 600.0, 30)

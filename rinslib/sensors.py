@@ -234,11 +234,12 @@ class SensorErrors:
 
     @property
     def has_repeat(self) -> bool:
-        """Whether a turn-on bias spread is present (a repeatability > 0).
+        """Whether a turn-on bias spread is present.
 
         Returns
         -------
         bool
+            True if a repeatability is > 0.
         """
         return self.gyro_bias_repeat > 0 or self.accel_bias_repeat > 0
 
@@ -551,12 +552,8 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            ``like`` (or zero random terms) with the constant terms of ``p``.
-
-        Raises
-        ------
-        ValueError
-            If ``p`` does not have N_TERMS finite values.
+            ``like`` (or zero random terms) with the constant terms of ``p``; ValueError if
+            ``p`` is not N_TERMS finite values.
         """
         v = np.asarray(p, dtype=float)
         if v.shape != (N_TERMS,) or not np.all(np.isfinite(v)):
@@ -580,14 +577,8 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            The copy.
-
-        Raises
-        ------
-        TypeError
-            If a name is not an attribute.
-        ValueError
-            If a new value is invalid (see :class:`SensorErrors`).
+            The copy (TypeError for a name that is not an attribute, ValueError for an
+            invalid value).
         """
         d = {a: getattr(self, a) for a in _VECTORS + _SCALARS}
         d.update(kw)

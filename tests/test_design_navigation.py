@@ -11,7 +11,7 @@ from rinslib.design.navigation import (NAV_OBJECTIVES, equivalent_tilt, mean_res
                                        nav_objectives, nav_table, scheme_term_means,
                                        schuler_gain, term_means, term_weights)
 from rinslib.errormodel import ErrorModel, unit_responses
-from rinslib.terms import PARAM_GROUPS
+from rinslib.terms import PARAM_GROUPS, TERMS
 from rinslib.schemes import Scheme
 from rinslib.studies import cycle_residuals
 from rinslib.turntable import Turntable
@@ -79,7 +79,9 @@ def test_start_phase_shifts_the_mean_by_the_residual_at_the_start():
     for k in (2, 7, 16):
         sk = s.with_start(k)
         mine = scheme_term_means(sk)["mean"]
-        assert np.allclose(mine, full["mean_stop1"] - full["R"][k - 1], atol=1e-12)
+        closing = [j for j, t in enumerate(TERMS) if not t.optional]  # r(T) = 0 for these
+        assert np.allclose(mine[:, closing], (full["mean_stop1"] - full["R"][k - 1])[:, closing],
+                           atol=1e-12)
         # against the quadrature along the time-shifted trajectory (Earth rate included)
         ref = cycle_residuals(sk, Turntable())["mean_residual"]
         assert _group_error(scheme_term_means(sk, earth_rate=True)["mean"], ref) < 1e-9

@@ -17,6 +17,7 @@ from rinslib.sensors import SensorErrors
 from rinslib.turntable import Turntable
 from rinslib.units import ARCSEC
 from rinslib.validation import ResourceLimitError
+from rinslib.terms import N_TERMS
 
 
 def test_sample_covers_a_small_space_and_stays_inside_it():
@@ -71,7 +72,7 @@ def test_indicators_24h_are_the_envelope_and_case_b_statistics_at_start_1():
     arw, vrw = noise_levels(err)
     assert np.allclose(ind["a_worst_start1"], sign_extremes(resp, p, arw, vrw)["worst"],
                        rtol=1e-9)
-    st = statistics(resp, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+    st = statistics(resp, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p))
     assert np.allclose(ind["b_start1"], st.rms.max(axis=0), rtol=1e-9)
     assert np.all(ind["a_worst"] >= ind["a_worst_start1"])
     assert np.all(ind["b"] >= ind["b_start1"])

@@ -12,6 +12,7 @@ from rinslib import get_scheme
 from rinslib.envelope import extremes, pattern_share, sign_extremes, vary_mask
 from rinslib.errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
                                 parameter_vector, unit_responses)
+from rinslib.terms import N_TERMS
 
 MODEL = ErrorModel()
 P_DEFAULT = parameter_vector("default")
@@ -210,7 +211,7 @@ def test_envelope_values_are_the_models_at_each_start(small_env):
             r = unit_responses(s.with_start(k), tt, hours=1.0, model=MODEL, keep_states=False)
             vn = noise_indicator_var(MODEL, r.times, arw, vrw)
             e = sign_extremes(r, p, noise_var=vn, best_terms=8, coarse=6)
-            b = np.sqrt(statistics(r, np.zeros(24), arw, vrw, "b", sigma=np.abs(p)).var)
+            b = np.sqrt(statistics(r, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p)).var)
             got = env.values["option1"][row, q, 1]                      # (4, 7)
             np.testing.assert_allclose(got[1], e["worst"], rtol=1e-4)
             np.testing.assert_allclose(got[3], b.max(axis=0), rtol=1e-4)
@@ -315,7 +316,7 @@ def test_spot_check_of_a_short_case():
     assert r["confirmed"] and np.all(r["rel_beyond_noise"] < TOLERANCE), r["rel_beyond_noise"]
     assert r["linear"][0] == pytest.approx(worst["value"], rel=0.01)
     with pytest.raises(ValueError, match="signs"):
-        signed_errors("default", np.zeros(24))
+        signed_errors("default", np.zeros(N_TERMS))
 
 
 # -- the laboratory terms in the studies ----------------------------------------------------

@@ -14,6 +14,7 @@ from rinslib.errormodel import (PARAMS, ErrorModel, budget, expected_abs,
                                 table6_expected, unit_responses, van_loan)
 from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
+from rinslib.terms import N_TERMS
 
 DEFAULT = SensorErrors.from_preset("default")
 P_DEFAULT = parameter_vector(DEFAULT)
@@ -97,7 +98,7 @@ def test_closed_form_north_accel_bias():
     tt = Turntable(dwell=1e6)
     t0 = tt.move_duration(math.pi)
     t = t0 + np.arange(0, 3 * 3600.0, 30.0)
-    p = np.zeros(24)
+    p = np.zeros(N_TERMS)
     b = 50e-6 * 9.8
     p[PARAMS.index("accel_bias_y")] = b
     y = unit_responses(s, tt, times=t, model=m, pvec=p).Y[:, 0, 0]
@@ -117,7 +118,7 @@ def test_closed_form_east_gyro_bias():
     t0 = tt.move_duration(math.pi)
     t = t0 + np.arange(0, 3 * 3600.0, 30.0)
     eps = math.radians(0.01) / 3600
-    p = np.zeros(24)
+    p = np.zeros(N_TERMS)
     p[PARAMS.index("gyro_bias_x")] = eps
     Y = unit_responses(s, tt, times=t, model=m, pvec=p).Y[:, :, 0]
     rm = float(m.earth.radii(m.site.lat)[0]) + m.site.h
@@ -133,7 +134,7 @@ def test_closed_form_east_gyro_bias():
 # -- linearity -----------------------------------------------------------------------------
 def test_superposition(resp1):
     rng = np.random.default_rng(1)
-    p1, p2 = rng.normal(size=24) * P_DEFAULT, rng.normal(size=24) * P_DEFAULT
+    p1, p2 = rng.normal(size=N_TERMS) * P_DEFAULT, rng.normal(size=N_TERMS) * P_DEFAULT
     y12 = resp1.response(p1 + p2)
     assert np.allclose(y12, resp1.response(p1) + resp1.response(p2),
                        atol=1e-12 * np.abs(y12).max())
@@ -188,9 +189,9 @@ def test_covariance_against_sampled_monte_carlo_of_same_model(resp1, model):
     rng = np.random.default_rng(7)
     n = 800
     sig = np.abs(P_DEFAULT)
-    draws = rng.normal(size=(n, 24)) * sig
+    draws = rng.normal(size=(n, N_TERMS)) * sig
     y = resp1.response(draws)                               # (n, T, 7)
-    st = statistics(resp1, np.zeros(24), 0.0, 0.0, "b", sigma=sig)
+    st = statistics(resp1, np.zeros(N_TERMS), 0.0, 0.0, "b", sigma=sig)
     k = len(resp1.times) - 1
     sv = y[:, k, :].var(axis=0, ddof=1)
     assert np.all(np.abs(sv / st.var[k] - 1) < 5 * math.sqrt(2 / n))

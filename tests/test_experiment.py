@@ -17,6 +17,7 @@ from rinslib.sensor_presets import lab_turntable
 from rinslib.experiment import sampling
 from rinslib.sensors import SensorErrors
 from rinslib.units import INDICATOR_NAMES
+from rinslib.terms import N_TERMS
 
 HOURS = 2.0  # short runs keep the file fast; the physics does not need 24 h
 
@@ -33,10 +34,10 @@ def test_alignment_map_puts_the_east_gyro_bias_into_the_heading():
     -nabla_E / g; the white-noise part shrinks with a longer alignment."""
     s, model = get_scheme("option1"), ErrorModel()
     m = alignment_map(s, "lab", 15.0, model=model)
-    p = np.zeros(24)
+    p = np.zeros(N_TERMS)
     p[0] = 1e-8                                        # x gyro = east at the first stop
     assert m.error(p)[2] == pytest.approx(1e-8 / model.omega_ie_n[1], rel=0.01)
-    p = np.zeros(24)
+    p = np.zeros(N_TERMS)
     p[12] = 1e-4
     assert m.error(p)[0] == pytest.approx(-1e-4 / model.gravity, rel=0.01)
     m30 = alignment_map(s, "lab", 30.0, model=model)

@@ -27,6 +27,7 @@ from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
 from rinslib.turntable import Trajectory, Turntable
 from rinslib.validation import (MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget)
+from rinslib.terms import N_TERMS
 
 TINY_H = 0.01  # 36 s: three 10 s outputs
 
@@ -317,7 +318,7 @@ def test_bad_step_or_hours_named(o1, kw):
 
 @pytest.mark.parametrize("kw", [{"dt": 1e-6}, {"hours": 1e6}, {"hours": 1e300}])
 def test_linear_model_refuses_huge_grid_by_estimate(o1, monkeypatch, kw):
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError, match="linear model.*force=True"):
         em.unit_responses(o1, **kw)
 
@@ -326,7 +327,7 @@ def test_estimate_linear_model_against_measured(o1):
     est = em.estimate_linear_model(o1, hours=2.0)
     tracemalloc.start()
     r = em.unit_responses(o1, hours=2.0)
-    st = em.statistics(r, np.zeros(24), 1e-6, 1e-5)
+    st = em.statistics(r, np.zeros(N_TERMS), 1e-6, 1e-5)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     assert est["outputs"] == len(r.times)
@@ -455,7 +456,7 @@ def test_long_closed_scheme_is_closed_and_periodic(o5, monkeypatch):
     assert s.closed() and s.closure_tolerance() < 1e-5
     assert Trajectory(s).period_cycles(4) is not None
     assert get_scheme("option5").closure_tolerance() < 1.01e-9
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError, match="linear model"):
         em.unit_responses(s, hours=0.1, keep_states=False)
     est = em.estimate_linear_model(s, hours=0.1, keep_states=False)
@@ -468,7 +469,7 @@ def test_studies_guards(o1, monkeypatch):
         studies.sweep(o1, [Turntable()], "default", hours=1e6)
     with pytest.raises(ValueError, match="hours"):
         studies.sweep(o1, [Turntable()], "default", hours=float("nan"))
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError):
         studies.analyse(o1, SensorErrors.from_preset("default"), hours=1e6)
 

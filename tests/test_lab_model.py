@@ -18,7 +18,7 @@ import pytest
 from rinslib import errormodel as em
 from rinslib import get_scheme
 from rinslib.errormodel.markov import markov_covariance
-from rinslib.terms import BIAS_PARAMS
+from rinslib.terms import N_TERMS, BIAS_PARAMS
 from rinslib.evaluate import evaluate
 from rinslib.montecarlo import SimConfig, run_monte_carlo
 from rinslib.sensors import SensorErrors
@@ -87,7 +87,7 @@ def test_statistics_budget_and_absent_terms(resp1):
     assert np.all(rep[-1] > 0)
     # the case b of error_statistics: |p| as sigma, the lab terms on top
     b = em.error_statistics(resp1, lab, "b")
-    ref = em.statistics(resp1, np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+    ref = em.statistics(resp1, np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p))
     assert np.allclose(b.var, ref.var + extra)
     # errors without lab terms: exactly the former results
     cal = SensorErrors.from_preset("calibrated")
@@ -147,10 +147,10 @@ def test_sampled_indicators_with_lab_terms(resp1):
     standard errors), and the runs without lab terms are unchanged."""
     sig = 0.02 * DPH
     gm = SensorErrors(gyro_gm_sigma=sig, gyro_gm_tau=1e9)
-    sd = np.zeros(24)
+    sd = np.zeros(N_TERMS)
     sd[:3] = sig
-    a = em.sampled_indicators(resp1, np.zeros(24), runs=3000, seed=1, lab=gm)
-    b = em.sampled_indicators(resp1, np.zeros(24), case="b", sigma=sd, runs=3000, seed=2)
+    a = em.sampled_indicators(resp1, np.zeros(N_TERMS), runs=3000, seed=1, lab=gm)
+    b = em.sampled_indicators(resp1, np.zeros(N_TERMS), case="b", sigma=sd, runs=3000, seed=2)
     se = np.hypot(a["max_std"], b["max_std"]) / math.sqrt(3000)
     assert np.all(np.abs(a["max_mean"] - b["max_mean"]) < 4 * se)
     base = em.sampled_indicators(resp1, em.parameter_vector("default"), 1e-7, 1e-5, runs=50)

@@ -26,6 +26,7 @@ from rinslib.sensors import MISALIGNMENT_INDEX, SensorErrors
 from rinslib.studies import cross_validate, cycle_residuals
 from rinslib.turntable import Trajectory, Turntable
 from rinslib.velocity import velocity_curves
+from rinslib.terms import N_TERMS
 
 RATE = math.radians(10.0)
 T_X = inner_axis_transform("x")
@@ -128,7 +129,7 @@ def test_linear_model_of_start_k_is_the_shifted_start_1_response(name):
     m = ErrorModel()
     tt = Turntable()
     k = PARAMS.index("gyro_bias_x")
-    pvec = np.eye(24)[k]
+    pvec = np.eye(N_TERMS)[k]
     for K in (2, s.positions // 2 + 1, s.positions):
         trk = Trajectory(s.with_start(K), tt)
         t = np.arange(0.0, 24 * 3600.0, 10.0)
@@ -154,7 +155,7 @@ def test_first_cycle_mean_tilt_of_the_linear_model_is_the_closed_form_mean(name)
     m = ErrorModel()
     tt = Turntable(RATE, 1000.0, 0.0)
     k = PARAMS.index("gyro_bias_x")
-    pvec = np.eye(24)[k]
+    pvec = np.eye(N_TERMS)[k]
     R1 = residual_components(s, tt.rate, 0.0)[:, :, 0]
     rbar = cycle_mean_residual(s, tt.rate, 0.0)[:, 0]
     w_s2 = m.gravity / 6.371e6
@@ -391,7 +392,7 @@ def test_velocity_from_start_k_is_the_shifted_start_1_velocity(name):
         VK, _ = velocity_components(s.with_start(K), RATE, dwell)
         j = np.arange(s.positions - K + 2)                     # positions before the wrap
         tau = t1[K - 1 + j] - t1[K - 1]
-        coupling = np.zeros((2, 24))
+        coupling = np.zeros((2, V1.shape[-1]))
         coupling[0, :12], coupling[1, :12] = -P1[K - 1, 1], P1[K - 1, 0]
         expect = V1[K - 1 + j] - V1[K - 1] - coupling[None] * tau[:, None, None]
         assert np.allclose(VK[j], expect, atol=1e-9 * np.abs(V1).max()), K

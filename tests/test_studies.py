@@ -16,6 +16,7 @@ from rinslib.studies import (ERROR_GROUPS, analyse, cross_validate, cycle_residu
                              sensitivity, sweep)
 from rinslib.turntable import Trajectory
 from rinslib.units import INDICATOR_NAMES as INDICATORS
+from rinslib.terms import N_TERMS
 
 DEFAULT = SensorErrors.from_preset("default")
 PERFECT = SensorErrors.from_preset("perfect")
@@ -105,7 +106,7 @@ def test_analyse_matches_statistics(model):
     st = statistics(ra["responses"], p, arw, vrw, "a")
     assert np.array_equal(ra["stats"].mean, st.mean) and np.array_equal(ra["stats"].var, st.var)
     rb = analyse(s, DEFAULT, hours=1.0, case="b", model=model, responses=ra["responses"])
-    stb = statistics(ra["responses"], np.zeros(24), arw, vrw, "b", sigma=np.abs(p))
+    stb = statistics(ra["responses"], np.zeros(N_TERMS), arw, vrw, "b", sigma=np.abs(p))
     assert np.array_equal(rb["expected"]["max_rms"], table6_expected(stb)["max_rms"])
     with pytest.raises(ValueError, match="case"):
         analyse(s, DEFAULT, hours=1.0, case="c", model=model)

@@ -33,12 +33,8 @@ _OPTIONAL = [k for k, t in enumerate(TERMS) if t.optional]
 
 
 def _blocks(pvec):
-    """The column blocks of a computation: the core terms, then the optional ones (when used).
-
-    Each block is computed on its own, the core one exactly as without optional terms in
-    the table (same shapes, so the same floating-point operations); with ``pvec`` (rows =
-    terms) one block of the core rows and the optional rows it uses.
-    """
+    """The column blocks, each integrated as if alone (the core terms exactly as without
+    optional terms in the table): core, optional; with ``pvec`` one of the rows it uses."""
     if pvec is None:
         return [(_CORE, None)] + ([(_OPTIONAL, None)] if _OPTIONAL else [])
     rows = _CORE + [k for k in _OPTIONAL if np.any(pvec[k])]
@@ -204,72 +200,87 @@ _PIECE_CHUNK = 4096
 """Move pieces integrated at once by the cycle integration (long schemes in chunks)."""
 
 
-def _build_cycle(traj, model, pvec=None, nodes=8, h_max=2.0, dtheta_max=0.2,
-                 columns=None) -> _Cycle:
+def _build_cycles(traj, model, blocks, nodes=8, h_max=2.0, dtheta_max=0.2) -> list:
+    """The cycle integrals of every column block (:func:`_blocks`), the forcing evaluated once."""
     lam, _, Vinv = model.modal
     W = Vinv @ model.G                                                  # (7, 5)
     k = forcing_period_cycles(traj)
     period = k * traj.cycle_time
     pieces, dwells = cycle_segments(traj, k, h_max, dtheta_max)
     s, w = gauss_nodes(nodes)
+    used = sorted({c for cols, _ in blocks for c in cols})
+    at = [[used.index(c) for c in cols] for cols, _ in blocks]
 
     def modal_forcing(times):
-        U = unit_forcing(traj, model, times, columns)
-        if pvec is not None:
-            U = U @ pvec
-        return np.moveaxis(np.tensordot(W, U, axes=(1, 1)), 0, 1)
+        U = unit_forcing(traj, model, times, used)
+        out = []
+        for ix, (_, pv) in zip(at, blocks):
+            Ub = np.ascontiguousarray(U[..., ix])
+            if pv is not None:
+                Ub = Ub @ pv
+            out.append(np.moveaxis(np.tensordot(W, Ub, axes=(1, 1)), 0, 1))
+        return out
 
-    P = (N_TERMS if columns is None else len(columns)) if pvec is None else pvec.shape[-1]
+    Ps = [len(cols) if pv is None else pv.shape[-1] for cols, pv in blocks]
     L = pieces[:, 1] - pieces[:, 0]                                     # move pieces: Gauss
     tq = pieces[:, :1] + L[:, None] * s[None, :]                        # (Np, q)
 
     def integrate(sl):
-        B = modal_forcing(tq[sl].ravel()).reshape(tq[sl].shape + (7, P))
+        Bs = modal_forcing(tq[sl].ravel())
         ex = (np.exp(-lam[None, None, :] * tq[sl][..., None])
               * (L[sl, None] * w[None, :])[..., None])
-        return np.einsum("pqm,pqm...->pm...", ex, B)
+        return [np.einsum("pqm,pqm...->pm...", ex, B.reshape(tq[sl].shape + (7, P)))
+                for B, P in zip(Bs, Ps)]
 
     if len(pieces) <= _PIECE_CHUNK:  # every catalogue scheme: one pass
-        piece_int = integrate(slice(None))
+        piece_ints = integrate(slice(None))
     else:  # long schemes: bounded intermediates (the forcing is (pieces, nodes, 7, P))
-        piece_int = np.concatenate([integrate(slice(i, i + _PIECE_CHUNK))
-                                    for i in range(0, len(pieces), _PIECE_CHUNK)])
-    Bd = modal_forcing(dwells.mean(axis=1)) if len(dwells) else np.zeros((0, 7, P))
-    dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd    # analytic
+        parts = [integrate(slice(i, i + _PIECE_CHUNK))
+                 for i in range(0, len(pieces), _PIECE_CHUNK)]
+        piece_ints = [np.concatenate([pt[b] for pt in parts]) for b in range(len(blocks))]
+    Bds = (modal_forcing(dwells.mean(axis=1)) if len(dwells)
+           else [np.zeros((0, 7, P)) for P in Ps])
     starts = np.concatenate([pieces[:, 0], dwells[:, 0]])
     ends = np.concatenate([pieces[:, 1], dwells[:, 1]])
     kind = np.concatenate([np.zeros(len(pieces), int), np.ones(len(dwells), int)])
-    ints = np.concatenate([piece_int, dwell_int])
-    dB = np.concatenate([np.zeros((len(pieces), 7, P), complex), Bd.astype(complex)])
     o = np.argsort(starts, kind="stable")
-    starts, ends, kind, ints, dB = starts[o], ends[o], kind[o], ints[o], dB[o]
-    Icum = np.concatenate([np.zeros((1, 7, P), complex), np.cumsum(ints, axis=0)])
-    cyc = _Cycle(period, starts, kind, Icum, dB, ends)
-    cyc.traj, cyc.model, cyc.pvec, cyc.nodes = traj, model, pvec, (s, w)
-    cyc.modal_forcing = modal_forcing
-    return cyc
+    cycles = []
+    for piece_int, Bd, P in zip(piece_ints, Bds, Ps):
+        dwell_int = _int_exp(lam, dwells[:, 0], dwells[:, 1])[..., None] * Bd  # analytic
+        ints = np.concatenate([piece_int, dwell_int])[o]
+        dB = np.concatenate([np.zeros((len(pieces), 7, P), complex), Bd.astype(complex)])[o]
+        Icum = np.concatenate([np.zeros((1, 7, P), complex), np.cumsum(ints, axis=0)])
+        cyc = _Cycle(period, starts[o], kind[o], Icum, dB, ends[o])
+        cyc.model, cyc.nodes = model, (s, w)
+        cycles.append(cyc)
+    cycles[0].modal_forcing = modal_forcing
+    return cycles
 
 
-def _partial(cyc: _Cycle, tau: np.ndarray) -> np.ndarray:
-    """``int_0^tau exp(-lam s) W u(s) ds`` for tau in [0, period], shape (len, 7, P)."""
-    lam = cyc.model.modal[0]
-    j = np.clip(np.searchsorted(cyc.starts, tau, side="right") - 1, 0, len(cyc.starts) - 1)
-    out = cyc.Icum[j].copy()
-    a = cyc.starts[j]
-    tau_c = np.minimum(tau, cyc.ends[j])
-    dw = cyc.kind[j] == 1
+def _partials(cycles, tau: np.ndarray) -> list:
+    """``int_0^tau exp(-lam s) W u(s) ds`` for tau in [0, period], (len, 7, P) per block."""
+    c0 = cycles[0]
+    lam = c0.model.modal[0]
+    j = np.clip(np.searchsorted(c0.starts, tau, side="right") - 1, 0, len(c0.starts) - 1)
+    outs = [cyc.Icum[j].copy() for cyc in cycles]
+    a = c0.starts[j]
+    tau_c = np.minimum(tau, c0.ends[j])
+    dw = c0.kind[j] == 1
     if dw.any():
-        out[dw] += _int_exp(lam, a[dw], tau_c[dw])[..., None] * cyc.dwell_B[j[dw]]
+        e = _int_exp(lam, a[dw], tau_c[dw])[..., None]
+        for out, cyc in zip(outs, cycles):
+            out[dw] += e * cyc.dwell_B[j[dw]]
     mv = (~dw) & (tau_c > a)
     if mv.any():
-        s, w = cyc.nodes
+        s, w = c0.nodes
         L = tau_c[mv] - a[mv]
         tq = a[mv][:, None] + L[:, None] * s[None, :]
-        B = cyc.modal_forcing(tq.ravel()).reshape(tq.shape + out.shape[1:])
         ex = np.exp(-lam[None, None, :] * tq[..., None]) * (L[:, None] * w[None, :])[..., None]
-        out[mv] += np.einsum("pqm,pqm...->pm...", ex, B)
-    out[tau >= cyc.period] = cyc.Icum[-1]  # beyond the last segment (not for a closed cycle)
-    return out
+        for out, B in zip(outs, c0.modal_forcing(tq.ravel())):
+            out[mv] += np.einsum("pqm,pqm...->pm...", ex, B.reshape(tq.shape + out.shape[1:]))
+    for out, cyc in zip(outs, cycles):
+        out[tau >= cyc.period] = cyc.Icum[-1]  # beyond the last segment (not a closed cycle)
+    return outs
 
 
 @dataclass
@@ -278,9 +289,8 @@ class Responses:
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-    turntable : rinslib.turntable.Turntable
-    model : ErrorModel
+    scheme, turntable, model
+        The inputs of :func:`unit_responses`.
     times : numpy.ndarray
         Output times (s).
     X : numpy.ndarray or None
@@ -339,23 +349,18 @@ within 1 % of a divisor of the cycle becomes that divisor (the default 10 s on e
 catalogue scheme: 10 s or 10.0317 s for the 1264 s cycles); any other step is refused,
 naming the nearest dividing steps (pass ``times=`` for an arbitrary grid)."""
 BYTES_PER_OUTPUT = 7 * 40
-"""Peak bytes per output time, parameter column and kept array (``Y``, and ``X`` with
-``keep_states``) of :func:`unit_responses` (complex intermediates); plus
-:data:`NOISE_BYTES_PER_OUTPUT`."""
+"""Peak bytes per output time, parameter column and kept array (``Y``, ``X``)."""
 NOISE_BYTES_PER_OUTPUT = 4000
-"""Peak bytes per output time of the noise covariance (T, 7, 7) complex intermediates of
-:func:`rinslib.errormodel.statistics`."""
+"""Peak bytes per output time of the noise covariance's complex intermediates."""
 BYTES_PER_PIECE = 7 * 16 * 4
-"""Peak bytes per move piece and parameter column of the cycle integration kept for the
-whole period (7 modes, complex, about 4 arrays: the integrals, their cumulative sum and
-the dwell forcing); the 8-node forcing intermediates are bounded by chunks of 4096 pieces."""
+"""Peak bytes per move piece and parameter column of the cycle integration (7 complex
+modes, about 4 arrays; the node intermediates bounded by chunks of 4096 pieces)."""
 PIECE_COLUMNS_PER_S = 2.4e5
-"""Assumed rate of the cycle integration, in move pieces times parameter columns per
-second (measured 1.1e4 to 1.3e4 pieces per second with 24 columns for 1024- to 4096-move
-schemes)."""
+"""Assumed rate of the cycle integration, pieces times columns per second (measured 1.1e4
+to 1.3e4 pieces per second with 24 columns)."""
 OUTPUT_COLUMNS_PER_S = 1.2e6
-"""Assumed rate of the geometric sums, in output times times parameter columns per second
-with the states kept (measured 6e4 outputs per second with 24 columns)."""
+"""Assumed rate of the geometric sums, outputs times columns per second (measured 6e4
+outputs per second with 24 columns)."""
 
 
 def _check_hours(hours) -> float:
@@ -445,21 +450,13 @@ def estimate_output_grid(n_t: int, P: int = N_TERMS, keep_states: bool = True) -
 def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
                           hours: float = 24.0, dt: float = 10.0, times=None,
                           keep_states: bool = True, pvec_columns: int = N_TERMS) -> dict:
-    """Memory and time of :func:`unit_responses` (and the statistics on it), without running.
-
-    Counts the move pieces of one forcing period (the cycle integration) and the output
-    times (the geometric sums and the noise covariance).
+    """Memory and time of :func:`unit_responses` (and the statistics on it), without running:
+    the move pieces of one forcing period and the output times.
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-    turntable : rinslib.turntable.Turntable, optional
-    hours, dt : float
+    scheme, turntable, hours, dt, times, keep_states
         As for :func:`unit_responses` (the step rule of :func:`output_step`).
-    times : array_like, optional
-        Output times instead of the default grid.
-    keep_states : bool
-        As for :func:`unit_responses`.
     pvec_columns : int
         Parameter columns P (N_TERMS without ``pvec``).
 
@@ -528,16 +525,13 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
                    model: ErrorModel | None = None, dt: float = 10.0, times=None,
                    pvec=None, nodes: int = 8, keep_states: bool = True,
                    force: bool = False) -> Responses:
-    """Exact responses of the error states to every unit sensor-error parameter.
-
-    Modal coordinates, the forcing integrated over one period along the turntable profile
-    and a geometric sum over the periods (module docstring). Zero initial errors.
+    """Exact responses of the error states to every unit sensor-error parameter (modal
+    coordinates, one period integrated, a geometric sum; zero initial errors).
 
     Parameters
     ----------
     scheme : rinslib.schemes.Scheme
-        The rotation scheme (a Scheme object; resolve names with
-        :func:`rinslib.catalogue.resolve_scheme` first).
+        The rotation scheme (resolve names with :func:`rinslib.catalogue.resolve_scheme`).
     turntable : rinslib.turntable.Turntable, optional
         Rate (rad/s), acceleration (rad/s^2), dwell (s); default :class:`Turntable`.
     hours : float
@@ -545,21 +539,17 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     model : ErrorModel, optional
     dt : float
         Output step (s) of the default grid ``0, step, 2 step, ... <= hours``: the divisor
-        of the cycle nearest ``dt`` (:func:`output_step`), refused when that is more than
-        1 % away (:data:`STEP_TOLERANCE`; the default 10 s is within it for every catalogue
-        scheme).
+        of the cycle nearest ``dt``, refused beyond :data:`STEP_TOLERANCE` (:func:`output_step`).
     times : array_like, optional
         Output times (s) instead of the default grid (used as given).
     pvec : array_like, optional
-        ``(N_TERMS, P)``: combine the parameters into P columns first (faster when only a few
-        error vectors are needed).
+        ``(N_TERMS, P)``: combine the parameters into P columns first (faster).
     nodes : int
         Gauss-Legendre nodes per move piece.
     keep_states : bool
         ``False`` computes the indicators ``Y`` only (``X`` is then ``None``).
     force : bool
-        Run even if :func:`estimate_linear_model` exceeds the memory or time budget
-        (:func:`rinslib.validation.check_budget`: 8 GiB, 1 h).
+        Run even beyond the budget of :func:`rinslib.validation.check_budget` (8 GiB, 1 h).
 
     Returns
     -------
@@ -569,39 +559,37 @@ def unit_responses(scheme: Scheme, turntable: Turntable | None = None, hours: fl
     Raises
     ------
     ValueError
-        For a bad ``hours``, a ``dt`` that does not divide the cycle (:func:`output_step`),
-        a run shorter than one output step, or bad ``times``.
+        For a bad ``hours``, a ``dt`` that does not divide the cycle, a run shorter than one
+        output step, or bad ``times``.
     rinslib.validation.ResourceLimitError
         Before the work, if the estimate exceeds the budget and not ``force``.
     """
     turntable, model, traj, pvec, times = _setup(scheme, turntable, model, hours, dt, times,
                                                  pvec, keep_states, force)
     lam, V, _ = model.modal
-    Xs, Ys = [], []
-    for cols, pv in _blocks(pvec):
-        cyc = _build_cycle(traj, model, pv, nodes=nodes, columns=cols)
-        terms = _modal_terms(cyc, lam, times)
-        Xs.append(_states(cyc, terms, V) if keep_states else None)
-        Ys.append(_states(cyc, terms, model.H @ V))
-    X = None if not keep_states else Xs[0] if len(Xs) == 1 else np.concatenate(Xs, axis=-1)
+    cycles = _build_cycles(traj, model, _blocks(pvec), nodes=nodes)
+    terms = _modal_terms(cycles, lam, times)
+    X = _block_states(cycles, terms, V) if keep_states else None
+    Y = _block_states(cycles, terms, model.H @ V)
+    cyc = cycles[0]
     resp = Responses(scheme, turntable, model, times, X, cyc.period)
-    resp.__dict__["Y"] = Ys[0] if len(Ys) == 1 else np.concatenate(Ys, axis=-1)
+    resp.__dict__["Y"] = Y
     return resp
 
 
-def _modal_terms(cyc: _Cycle, lam, times):
-    """Modal ``z(t) = a(t) I_cycle + zt[inv]``: a = exp(lam t) S_n, zt = exp(lam tau) I(tau)."""
-    Tc = cyc.period
+def _modal_terms(cycles, lam, times) -> list:
+    """Per block, modal ``z(t) = a(t) I_cycle + zt[inv]``: a = exp(lam t) S_n,
+    zt = exp(lam tau) I(tau)."""
+    Tc = cycles[0].period
     n = np.floor(times / Tc).astype(int)
     tau = times - n * Tc
     ut, inv = np.unique(np.round(tau, 9), return_inverse=True)
-    Itau = _partial(cyc, ut)                                            # (U, 7, P)
     r = np.exp(-lam * Tc)
     powers = np.vstack([np.ones(7), np.cumprod(np.tile(r, (n.max() + 1, 1)), axis=0)])
     S = np.vstack([np.zeros(7), np.cumsum(powers[:-1], axis=0)])        # S_n = sum_{m<n} r^m
     a = np.exp(lam[None, :] * times[:, None]) * S[n]                   # (T, 7)
-    zt = np.exp(lam[None, :] * ut[:, None])[..., None] * Itau            # (U, 7, P)
-    return a, zt, inv
+    e = np.exp(lam[None, :] * ut[:, None])[..., None]
+    return [(a, e * Itau, inv) for Itau in _partials(cycles, ut)]      # zt (U, 7, P)
 
 
 def _states(cyc: _Cycle, terms, M, free=None):
@@ -616,37 +604,30 @@ def _states(cyc: _Cycle, terms, M, free=None):
     return first.reshape((len(a),) + second.shape[1:]) + second[inv]
 
 
+def _block_states(cycles, terms, M, free=None):
+    """:func:`_states` of the blocks side by side, in the memory layout of the first block's
+    (so that sums over the parameters run as without the other blocks)."""
+    first = _states(cycles[0], terms[0], M, free[0] if free else None)
+    if len(cycles) == 1:
+        return first
+    P = [c.Icum.shape[-1] for c in cycles]
+    shape = first.shape[:-1] + (sum(P),)
+    order = np.argsort(first.strides)[::-1]                       # slowest axis first
+    out = np.empty([shape[a] for a in order]).transpose(np.argsort(order))
+    out[..., :P[0]] = first
+    at = np.cumsum(P)
+    for b in range(1, len(cycles)):
+        out[..., at[b - 1]:at[b]] = _states(cycles[b], terms[b], M, free[b] if free else None)
+    return out
+
+
 def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None,
                               hours: float = 24.0, model: ErrorModel | None = None,
                               dt: float = 10.0, starts=None, force: bool = False):
-    """Indicator responses for navigation started at every cyclic stop, one integration.
-
-    Start ``K`` (``scheme.with_start(K)``) is the same trajectory with the clock shifted by
-    ``t_K``, the start of move ``K``. ``F`` is constant, so with zero errors at ``t_K``:
-    ``x_K(t) = x_1(t_K + t) - exp(F t) x_1(t_K)``; modal ``z_K(t) = exp(lam t) exp(lam t_K)
-    (I(t_K + t) - I(t_K))``, ``I(tau) = int_0^tau exp(-lam s) W u(s) ds`` of start 1.
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-        The scheme at its catalogued start (``start`` 1).
-    turntable, hours, model, dt, force
-        As for :func:`unit_responses` (the output grid ``0, step, ...`` from each start).
-    starts : sequence of int, optional
-        Cyclic start positions 1..N (default all N).
-
-    Returns
-    -------
-    iterator of (int, Responses)
-        ``(K, responses)`` in the order of ``starts``, each computed when reached: ``Y``
-        (T, 7, N_TERMS) SI, ``X`` None, ``scheme`` the scheme started at ``K``.
-
-    Raises
-    ------
-    ValueError
-        Before any work: a scheme not at start 1, a start outside 1..N, or as
-        :func:`unit_responses` (also its ResourceLimitError, per start).
-    """
+    """``(K, Responses)`` for navigation started at each cyclic stop ``K`` of ``starts``
+    (default all; ``Y`` only), from one integration of the scheme at start 1: with ``F``
+    constant, ``x_K(t) = x_1(t_K + t) - exp(F t) x_1(t_K)``, ``t_K`` the start of move K.
+    Other arguments as :func:`unit_responses`."""
     if getattr(_require_scheme(scheme), "start", 1) != 1:
         raise ValueError(f"scheme {scheme.name!r} starts at stop {scheme.start}: give the "
                          "scheme at its catalogued start (start 1)")
@@ -656,21 +637,18 @@ def unit_responses_all_starts(scheme: Scheme, turntable: Turntable | None = None
         raise ValueError(f"starts must be integers in 1..{scheme.positions}, got {starts!r}")
     turntable, model, traj, _, times = _setup(scheme, turntable, model, hours, dt, None,
                                               None, False, force)
-    cycles = [_build_cycle(traj, model, columns=cols) for cols, _ in _blocks(None)]
+    cycles = _build_cycles(traj, model, _blocks(None))
     lam, V, _ = model.modal
     HV, b = model.H @ V, np.exp(lam[None, :] * times[:, None])
-
-    def block(cyc, tk):
-        a0, zt0, inv0 = _modal_terms(cyc, lam, np.array([tk]))
-        z0 = a0[0][:, None] * cyc.Icum[-1] + zt0[inv0[0]]              # z_1(t_K) (7, P)
-        return _states(cyc, _modal_terms(cyc, lam, tk + times), HV, (b, z0))
 
     def one(k):
         tk = float(traj.move_start[k - 1])
         resp = Responses(scheme.with_start(k) if hasattr(scheme, "with_start") else scheme,
                          turntable, model, times, None, cycles[0].period)
-        Y = [block(cyc, tk) for cyc in cycles]
-        resp.__dict__["Y"] = Y[0] if len(Y) == 1 else np.concatenate(Y, axis=-1)
+        free = [(b, a0[0][:, None] * cyc.Icum[-1] + zt0[inv0[0]])      # z_1(t_K) (7, P)
+                for cyc, (a0, zt0, inv0) in zip(cycles, _modal_terms(cycles, lam, np.array([tk])))]
+        resp.__dict__["Y"] = _block_states(cycles, _modal_terms(cycles, lam, tk + times), HV,
+                                           free)
         return k, resp
 
     return (one(k) for k in starts)
@@ -686,11 +664,10 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-    turntable : rinslib.turntable.Turntable, optional
+    scheme, turntable, model
+        As for :func:`unit_responses`.
     hours : float
         Duration (h).
-    model : ErrorModel, optional
     step : float
         Step h (s).
     pvec : array_like, optional

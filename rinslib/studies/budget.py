@@ -127,13 +127,13 @@ def mean_tilts(schemes, errors, model: ErrorModel | None = None) -> list[dict]:
     return out
 
 
-ERROR_GROUPS = {g: tuple(dict.fromkeys(t.attr for t in TERMS[sl]))
-                for g, sl in PARAM_GROUPS.items()}
+_GROUPS = {g: tuple(dict.fromkeys(t.attr for t in TERMS[sl])) for g, sl in PARAM_GROUPS.items()}
+_OPTIONAL_GROUPS = {t.group: _GROUPS[t.group] for t in TERMS if t.optional}
+ERROR_GROUPS = {g: a for g, a in _GROUPS.items() if g not in _OPTIONAL_GROUPS}
 ERROR_GROUPS["all constant errors"] = tuple(dict.fromkeys(t.attr for t in TERMS))
 """The groups of constant sensor errors of :func:`error_source_breakdown` (those of
-:data:`rinslib.terms.PARAM_GROUPS`, then all together): group name -> the
-:class:`~rinslib.sensors.SensorErrors` attributes switched on together."""
-_OPTIONAL_GROUPS = {t.group for t in TERMS if t.optional}
+:data:`rinslib.terms.PARAM_GROUPS` but the optional terms', then all together): group name
+-> the :class:`~rinslib.sensors.SensorErrors` attributes switched on together."""
 
 
 def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizontal_m",
@@ -157,13 +157,15 @@ def error_source_breakdown(cfg, errors: SensorErrors, indicator: str = "horizont
     Returns
     -------
     dict
-        ``{group name: value}`` in the order of :data:`ERROR_GROUPS`; the group of an
-        optional term (:mod:`rinslib.terms`) only when ``errors`` has it.
+        ``{group name: value}`` in the order of :data:`ERROR_GROUPS`, with the group of an
+        optional term (:mod:`rinslib.terms`) before the last when ``errors`` has it.
     """
     from ..montecarlo import compute_metrics, simulate_batch
 
-    groups = {g: attrs for g, attrs in ERROR_GROUPS.items() if g not in _OPTIONAL_GROUPS
-              or any(np.any(getattr(errors, a)) for a in attrs)}
+    extra = {g: attrs for g, attrs in _OPTIONAL_GROUPS.items()
+             if any(np.any(getattr(errors, a)) for a in attrs)}
+    *single, (last, every) = ERROR_GROUPS.items()
+    groups = {**dict(single), **extra, last: every}
     errs = [SensorErrors(**{a: getattr(errors, a) for a in attrs}) for attrs in groups.values()]
     out = simulate_batch(cfg, errs, np.zeros(len(errs), dtype=np.uint64))
     if indicator == "horizontal_m":
