@@ -15,7 +15,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
 .PHONY: env book test check-book check-report lab notebooks findings clean pdf
-.PHONY: results test-fast check-workflows
+.PHONY: results test-fast check-workflows check-repro
 
 $(STAMP): environment.txt pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info[:2] < (3, 11))' || \
@@ -34,6 +34,11 @@ book: $(STAMP)
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
+# The test tiers (markers slow and nb, tests/conftest.py): make test runs every test, the
+# notebooks under nbval included; make test-fast the unit tier, in JOBS=2 (default) pytest
+# workers (pytest-xdist), each test file on one worker in its order; JOBS=1: one process.
+JOBS ?= 2
+XDIST = $(if $(filter-out 1,$(JOBS)),-n $(JOBS) --dist loadfile)
 test: $(STAMP)
 	$(PY) -m pytest tests notebooks --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
@@ -64,10 +69,11 @@ notebooks: $(STAMP)
 	$(PY) -m pytest $(NOTEBOOKS) --nbval -p no:cacheprovider \
 		--nbval-sanitize-with tests/nbval_sanitize.cfg
 
-# The introduction's "Findings at a glance", generated from the claims scorecard (the stored
-# study "findings"; tests/test_freshness.py fails when its digest is stale: run this, or
-# make results, then make notebooks NB=10).
+# The introduction's answer, figure and "Findings at a glance", generated from the claims
+# scorecard (the stored studies "scorecard" and "findings"; tests/test_freshness.py fails
+# when a digest is stale: run this, or make results, then make notebooks NB=10).
 findings: $(STAMP)
+	$(PY) -m rinslib.store --all --only scorecard
 	$(PY) -m rinslib.store --all --only findings
 
 # The stored results (rinslib.store): every registered study whose digest is stale, on local
@@ -78,9 +84,10 @@ ONLY ?=
 results: $(STAMP)
 	$(PY) -m rinslib.store $(if $(ALL),--all) $(foreach n,$(ONLY),--only '$(n)')
 
-# The fast tier (pull requests, the edit-test loop): the tests not marked slow or nb.
+# The fast tier (pull requests, the edit-test loop): the tests not marked slow or nb
+# (nbval not even loaded).
 test-fast: $(STAMP)
-	$(PY) -m pytest tests -m "not slow and not nb" -p no:cacheprovider
+	$(PY) -m pytest tests -m "not slow and not nb" -p no:cacheprovider -p no:nbval $(XDIST)
 
 # The GitHub workflows against their schema (offline: the validator's vendored schemas).
 CHECK_JSONSCHEMA := check-jsonschema==0.40.0
@@ -100,6 +107,12 @@ check-report: $(STAMP)
 	mkdir -p build
 	$(PY) -m rinslib report --scheme option5 --hours 2 --out build/report.html --force
 	$(PY) tools/check_book.py --page build/report.html --screenshots ''
+
+# The seeded and discrete results of the chapters, rerun small under two OpenBLAS core types
+# and two thread counts and compared (seeded draws and discrete outcomes bitwise, other values
+# to 1e-9 relative); prints each difference with the command that shows it (about 3 min).
+check-repro: $(STAMP)
+	$(PY) tools/check_repro.py
 
 clean:
 	rm -rf book/_build

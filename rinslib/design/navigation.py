@@ -473,7 +473,7 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
     w = term_weights(errors)
     sh = table.G.shape[:3] + (3 * N_TERMS,)
 
-    def tilt(x):  # per-move arrays in weighted equivalent-tilt space, (4, 4, nm, 3 * 24)
+    def tilt(x):  # per-move arrays in weighted equivalent-tilt space, (4, 4, nm, 3 P)
         return (equivalent_tilt(x, table) * w).reshape(sh)
 
     arrs = [tilt(x) for x in (table.G, table.M, table.U, table.ud)]
@@ -489,7 +489,7 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
         out["mean_residual_worst"][sl] = e1.max(axis=1)
         out["worst_term"][sl] = ties.argmax(e1, axis=1)
         out["mean_residual_rss"][sl] = np.sqrt((e1 ** 2).sum(axis=1))
-        dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 72)
+        dK = (tm["mean"][None] - tm["R"]                                         # (N, k, 3 P)
               + (tm["t0"] / tm["cycle"][:, None]).T[..., None] * tm["end"][None])
         eK2 = (dK.reshape(dK.shape[:2] + (3, N_TERMS)) ** 2).sum(axis=2)       # (N, k, P)
         worstK = np.sqrt(eK2.max(axis=2))
