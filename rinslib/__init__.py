@@ -34,6 +34,7 @@ closed_forms sympy closed forms of the per-move modulation integrals
 modulation   attitude residuals of a scheme from the closed forms (Section 4)
 velocity     east/north velocity errors of rotation modulation (static base, Section 5)
 earth        WGS-84 Earth model value object, PSINS variant, Site
+terms        the one table of sensor-error terms (names, groups, units, kernel rows, kinds)
 sensors      SensorErrors value object (JSON keys, presets, SI inside)
 imu_truth    true IMU inputs and periodic increment tables on the turning turntable
 strapdown    strapdown navigation (public wrapper of the private numba kernel ``_kernel``)

@@ -159,7 +159,7 @@ class Evaluation:
 
 
 def evaluate(scheme: Scheme, turntable: Turntable | None = None,
-             errors: SensorErrors | None = None, site: Site | None = None,
+             errors=None, site: Site | None = None,
              hours: float = 24.0, section4_dwell_s: float = 0.0, dt: float = 10.0,
              monte_carlo: bool = False, runs: int = 50, seed: int = 0, case: str = "a",
              imu_rate: float = 100.0, force: bool = False) -> Evaluation:
@@ -173,9 +173,10 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     turntable : Turntable, optional
         Rate (rad/s), angular acceleration (rad/s^2) and dwell (s); default the assumed
         10 deg/s, 10 deg/s^2, 60 s.
-    errors : SensorErrors, optional
-        Sensor errors; default the ``default`` preset (assumed inertial-grade values, the
-        paper's 50 ug accelerometer bias).
+    errors : SensorErrors, str, dict or pathlib.Path, optional
+        Sensor errors, or a preset name, JSON text, dict or JSON file
+        (:meth:`~rinslib.sensors.SensorErrors.coerce`); default the ``default`` preset
+        (assumed inertial-grade values, the paper's 50 ug accelerometer bias).
     site : Site, optional
         Static site; default :data:`rinslib.earth.DEFAULT_SITE`.
     hours : float
@@ -207,13 +208,12 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     Raises
     ------
     TypeError
-        If ``scheme``, ``turntable``, ``errors`` or ``site`` is not a rinslib
-        :class:`~rinslib.schemes.Scheme`, :class:`~rinslib.turntable.Turntable`,
-        :class:`~rinslib.sensors.SensorErrors` or :class:`~rinslib.earth.Site` (names are
-        not resolved here).
+        If ``scheme``, ``turntable`` or ``site`` is not a rinslib
+        :class:`~rinslib.schemes.Scheme`, :class:`~rinslib.turntable.Turntable` or
+        :class:`~rinslib.earth.Site` (scheme names are not resolved here).
     ValueError
         If ``hours`` or ``dt`` is not a finite number > 0, ``section4_dwell_s`` not one
-        >= 0, or ``case`` is not ``"a"`` or ``"b"``.
+        >= 0, ``case`` is not ``"a"`` or ``"b"``, or ``errors`` cannot be converted.
     """
     from . import errormodel, modulation, velocity
     from .properties import scheme_properties
@@ -224,9 +224,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     turntable = Turntable() if turntable is None else turntable
     if not isinstance(turntable, Turntable):
         raise TypeError(f"turntable must be a rinslib Turntable, got {type(turntable).__name__}")
-    errors = SensorErrors.from_preset("default") if errors is None else errors
-    if not isinstance(errors, SensorErrors):
-        raise TypeError(f"errors must be a rinslib SensorErrors, got {type(errors).__name__}")
+    errors = SensorErrors.from_preset("default") if errors is None else SensorErrors.coerce(errors)
     site = DEFAULT_SITE if site is None else site
     if not isinstance(site, Site):
         raise TypeError(f"site must be a rinslib Site, got {type(site).__name__}")

@@ -47,7 +47,7 @@ from .attitude import Attitude
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .imu_truth import cached_truth_table, truth_table_samples
 from .schemes import Scheme
-from .sensors import SensorErrors
+from .sensors import SensorErrors, require_errors
 from .strapdown import (LANES, MAX_UPDATE_ANGLE, SIMD_LANES, check_outputs, dcm_to_quat,
                         ensure_compiled, lane_parameters, navigate, run_errors,
                         turn_on_generator)
@@ -483,7 +483,7 @@ def simulate_run(cfg: SimConfig, errors: SensorErrors, key=0, force: bool = Fals
     numpy.ndarray
         (n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad).
     """
-    return simulate_batch(cfg, [SensorErrors.coerce(errors)], [key], force)[0]
+    return simulate_batch(cfg, [require_errors(errors, "simulate_run")], [key], force)[0]
 
 
 def _task(cfg: SimConfig, errors_list, keys):
@@ -551,9 +551,9 @@ def run_monte_carlo(cfg: SimConfig, errors: SensorErrors | None = None, runs: in
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; known: {', '.join(METRICS)}")
     errors = (SensorErrors.from_preset("default") if errors is None
-              else SensorErrors.coerce(errors))
+              else require_errors(errors, "run_monte_carlo"))
     if sigma is not None:
-        sigma = SensorErrors.coerce(sigma)
+        sigma = require_errors(sigma, "run_monte_carlo (sigma)")
     if runs_per_task is not None:
         positive_integer(runs_per_task, "runs_per_task")
     check_budget(estimate_monte_carlo(cfg, runs, getattr(executor, "_max_workers", None)),

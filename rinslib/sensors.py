@@ -72,12 +72,15 @@ _ATTR_KEY = {attr: key for key, (attr, _, _) in _KEYS.items()}
 _SIZE = {attr: n for attr, n, _ in _KEYS.values()}
 
 
-def require_errors(errors, where: str) -> "SensorErrors":
-    """``errors`` if it is a :class:`SensorErrors`, else a TypeError naming the function ``where``."""
+def require_errors(errors, where: str, names: bool = False) -> "SensorErrors":
+    """``errors`` if it is a :class:`SensorErrors` (or, with ``names``, a preset's name), else a
+    TypeError naming the function ``where``."""
+    if names and isinstance(errors, str):
+        return SensorErrors.from_preset(errors)
     if not isinstance(errors, SensorErrors):
-        raise TypeError(f"{where}: errors must be a rinslib.sensors.SensorErrors, got "
-                        f"{type(errors).__name__} (convert presets, JSON and files with "
-                        "rinslib.SensorErrors.coerce)")
+        raise TypeError(f"{where}: errors must be a rinslib.sensors.SensorErrors"
+                        f"{' or a preset name' if names else ''}, got {type(errors).__name__} "
+                        "(convert JSON and files with rinslib.SensorErrors.coerce)")
     return errors
 
 
@@ -402,12 +405,10 @@ class SensorErrors:
             If ``source`` is of another type, a path is not an existing file, the JSON is
             malformed, or its content is invalid (:meth:`from_dict`).
         """
-        if isinstance(source, SensorErrors) or isinstance(source, str) and source in PRESETS:
-            return cls.coerce(source)
         if isinstance(source, dict):
             return cls.from_dict(source)
         if not isinstance(source, (str, Path)):
-            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
+            raise ValueError(f"sensor errors: expected a JSON text, file or dict, "
                              f"got {type(source).__name__}")
         text = str(source)
         if not text.lstrip().startswith("{"):

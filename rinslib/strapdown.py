@@ -66,7 +66,7 @@ import threading
 import numpy as np
 
 from ._kernel import LANES, N_PAR, measured_lane, navigate_lanes, splitmix_normals
-from .sensors import SensorErrors
+from .sensors import SensorErrors, require_errors
 from .terms import KERNEL_BLOCKS, RANDOM_TERMS, TERMS
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
@@ -298,7 +298,7 @@ def run_errors(errors: SensorErrors, key) -> SensorErrors:
         ``errors`` itself without a turn-on spread; else a copy with the run's biases
         (``b + repeat N(0, I)``, SI) and the repeatabilities set to 0.
     """
-    if not errors.has_repeat:
+    if not require_errors(errors, "run_errors").has_repeat:
         return errors
     return errors.turn_on(turn_on_generator(key))
 
@@ -382,7 +382,7 @@ def lane_parameters(errors_list, dt):
     par = np.zeros((N_PAR, len(errors_list)))
     with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below
         for i, e in enumerate(errors_list):
-            _lane(par, i, e, dt)
+            _lane(par, i, require_errors(e, "lane_parameters"), dt)
     return par
 
 

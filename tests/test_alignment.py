@@ -142,10 +142,10 @@ def test_coarse_error_map_matches_the_coarse_alignment():
 
 
 def test_perfect_imu_aligns_exactly():
-    a = align(get_scheme("option5"), "perfect")
+    a = align(get_scheme("option5"), SensorErrors.from_preset("perfect"))
     assert np.all(np.abs(a.attitude_error[:2]) < 0.01 * ARCSEC)
     assert abs(a.attitude_error[2]) < 1.0 * ARCSEC
-    b = align(get_scheme("option5"), "perfect", tuning=SPEC)
+    b = align(get_scheme("option5"), SensorErrors.from_preset("perfect"), tuning=SPEC)
     assert np.all(np.abs(b.attitude_error[:2]) < 0.01 * ARCSEC)
     assert abs(b.attitude_error[2]) < 1.0 * ARCSEC
 
@@ -174,7 +174,7 @@ def test_level_convergence_matches_the_design(velocity_noise):
     tuning = AlignmentTuning(velocity_noise=velocity_noise, gyro_bias=1e-6 * DPH,
                              coarse_fraction=1.0 / 900.0)
     design = level_design(tuning)
-    a = align(None, "perfect", tuning=tuning)
+    a = align(None, SensorErrors.from_preset("perfect"), tuning=tuning)
     e = np.eye(len(FILTER_STATES))
     av = e[FILTER_STATES.index("phi_N")] - e[FILTER_STATES.index("nabla_E")] / G
     var = np.einsum("i,kij,j->k", av, a.history.covariance, av)
@@ -191,7 +191,7 @@ def test_level_convergence_matches_the_design(velocity_noise):
 
 
 def test_heading_sigma_shrinks_and_history_is_consistent():
-    a = align(get_scheme("option5"), "default")
+    a = align(get_scheme("option5"), SensorErrors.from_preset("default"))
     h = a.history
     assert h.times[-1] == pytest.approx(a.minutes * 60.0)
     np.testing.assert_allclose(h.sigma[-1], a.sigma)
@@ -209,11 +209,11 @@ def test_heading_sigma_shrinks_and_history_is_consistent():
 
 def test_same_seed_same_result():
     s = get_scheme("option5")
-    a, b = align(s, "lab", seed=7), align(s, "lab", seed=7)
+    a, b = align(s, SensorErrors.from_preset("lab"), seed=7), align(s, SensorErrors.from_preset("lab"), seed=7)
     np.testing.assert_array_equal(a.attitude_error, b.attitude_error)
     np.testing.assert_array_equal(a.initial_state.quaternion, b.initial_state.quaternion)
     assert a.errors == b.errors
-    c = align(s, "lab", seed=8)
+    c = align(s, SensorErrors.from_preset("lab"), seed=8)
     assert not np.array_equal(a.attitude_error, c.attitude_error)
 
 
@@ -236,7 +236,7 @@ def test_noise_scatter_matches_the_filter_covariance():
                                 dict(disturbance=-1.0), dict(disturbance=float("nan"))])
 def test_bad_input_is_refused(kw):
     with pytest.raises(ValueError):
-        align(get_scheme("option5"), "default", **kw)
+        align(get_scheme("option5"), SensorErrors.from_preset("default"), **kw)
 
 
 @pytest.mark.parametrize("kw", [dict(velocity_noise=0.0), dict(arw=-1.0),
@@ -279,7 +279,7 @@ def test_cli_align_json_is_the_library(capsys, monkeypatch):
                         monkeypatch)
     assert rc == 0 and err == ""
     rec = json.loads(out)
-    a = align(get_scheme("option5"), "lab", minutes=5.0, seed=3,
+    a = align(get_scheme("option5"), SensorErrors.from_preset("lab"), minutes=5.0, seed=3,
               tuning=AlignmentTuning.from_datasheet("lab"))
     for i, name in enumerate(("roll", "pitch", "yaw")):
         assert rec[f"{name}_arcsec"] == pytest.approx(a.attitude_error[i] / ARCSEC, abs=1e-9)
@@ -365,7 +365,7 @@ def test_cli_align_start_and_axis_are_the_started_scheme(capsys, monkeypatch):
     rc, out, _ = _cli(["--minutes", "3", "--scheme", "option4", "--start", "5", "--inner-axis",
                        "x", "--json"], capsys, monkeypatch)
     rec = json.loads(out)
-    a = align(get_scheme("option4").with_inner_axis("x").with_start(5), "default", minutes=3.0)
+    a = align(get_scheme("option4").with_inner_axis("x").with_start(5), SensorErrors.from_preset("default"), minutes=3.0)
     assert rc == 0 and rec["start"] == 5 and rec["inner_axis"] == "x"
     assert rec["yaw_arcsec"] == pytest.approx(a.attitude_error[2] / ARCSEC, abs=1e-9)
     rc, _, err = _cli(["--scheme", "option4", "--start", "33"], capsys, monkeypatch)
@@ -388,9 +388,9 @@ def test_turntable_positioning_error_enters_through_the_encoder():
     traj = Trajectory(s, tt)
     expected = Attitude(traj.dcm(0.0) @ traj.encoder_dcm(0.0).T).euler
     assert np.abs(expected).max() > 1.0 * ARCSEC
-    a = align(s, "perfect", turntable=tt)
+    a = align(s, SensorErrors.from_preset("perfect"), turntable=tt)
     np.testing.assert_allclose(a.attitude_error, expected, atol=0.01 * ARCSEC)
     np.testing.assert_allclose(a.initial_state.dcm, traj.dcm(0.0), atol=0.01 * ARCSEC)
     # at stop 1 (the encoder zero) nothing changes
-    b = align(get_scheme("option5"), "perfect", turntable=tt)
+    b = align(get_scheme("option5"), SensorErrors.from_preset("perfect"), turntable=tt)
     assert np.all(np.abs(b.attitude_error) < 0.01 * ARCSEC)

@@ -11,6 +11,7 @@ from rinslib.errormodel.system import output_matrix
 from rinslib.montecarlo import SimConfig, simulate_run
 from rinslib.rotations import skew
 from rinslib.units import ARCSEC
+from rinslib.sensors import SensorErrors
 
 RNG = np.random.default_rng(11)
 RPY = np.column_stack([RNG.uniform(-math.pi, math.pi, 200),
@@ -65,7 +66,7 @@ def test_the_kernel_reports_the_attitude_it_starts_from():
     kernel's first output (after 0.02 s) gives the same Euler angles back."""
     rpy = (math.radians(2.0), math.radians(-3.0), math.radians(40.0))
     cfg = SimConfig(None, hours=0.02 / 3600, output_interval=0.02, initial_attitude_error=rpy)
-    out = simulate_run(cfg, "perfect")
+    out = simulate_run(cfg, SensorErrors.from_preset("perfect"))
     np.testing.assert_allclose(out[0, 4:7], rpy, atol=1e-6)  # 0.2" of 20 ms of Earth rate
 
 

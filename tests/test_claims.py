@@ -298,10 +298,12 @@ def test_the_stored_envelope_files_hold_arcseconds_under_arcsec_keys():
     latitude) sit on it in latitude."""
     from rinslib.envelope.results import SHARES_FILE, SPOT_FILE, UNITS, load_results
     from rinslib.errormodel import ErrorModel, noise_indicator_var, noise_levels
+    from rinslib.sensors import SensorErrors
     from rinslib.units import INDICATOR_NAMES, indicator_factors
 
     t = np.arange(0.0, 24 * 3600.0 + 10.0, 10.0)
-    floor = np.sqrt(noise_indicator_var(ErrorModel(), t, *noise_levels("default")).max(axis=0))
+    floor = np.sqrt(noise_indicator_var(ErrorModel(), t, *noise_levels(
+        SensorErrors.from_preset("default"))).max(axis=0))
     floor = dict(zip(INDICATOR_NAMES, floor * indicator_factors()))
     assert UNITS["roll_arcsec"] == "arcsec" and UNITS["lat_m"] == "m"
     spot = load_results(SPOT_FILE)

@@ -12,11 +12,12 @@ from rinslib import get_scheme
 from rinslib.envelope import extremes, pattern_share, sign_extremes, vary_mask
 from rinslib.errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
                                 parameter_vector, unit_responses)
+from rinslib.sensors import SensorErrors
 from rinslib.terms import N_TERMS
 
 MODEL = ErrorModel()
-P_DEFAULT = parameter_vector("default")
-ARW, VRW = noise_levels("default")
+P_DEFAULT = parameter_vector(SensorErrors.from_preset("default"))
+ARW, VRW = noise_levels(SensorErrors.from_preset("default"))
 SMALL = ["gyro_mis_yz", "gyro_mis_zy", "gyro_bias_x", "accel_bias_y", "gyro_sf_z",
          "accel_mis_xz", "gyro_bias_z", "accel_sf_x", "gyro_mis_xy", "accel_bias_x"]
 
@@ -88,7 +89,7 @@ def test_all_terms_noise_free_worst_is_the_sum_of_magnitudes(resp3):
 
 
 def test_several_parameter_vectors_at_once_equal_one_at_a_time(resp3, noise3):
-    p2 = parameter_vector("calibrated")
+    p2 = parameter_vector(SensorErrors.from_preset("calibrated"))
     both = extremes(resp3.Y, np.stack([P_DEFAULT, p2]), noise3)
     one = extremes(resp3.Y, p2, noise3)
     for k in ("default", "worst", "best", "best_lower"):
@@ -208,8 +209,8 @@ def test_envelope_values_are_the_models_at_each_start(small_env):
     for k in (1, 7):
         row = cfg.index(("catalogue", "option1", k))
         for q, preset in enumerate(env.presets):
-            p = parameter_vector(preset)
-            arw, vrw = noise_levels(preset)
+            p = parameter_vector(SensorErrors.from_preset(preset))
+            arw, vrw = noise_levels(SensorErrors.from_preset(preset))
             r = unit_responses(s.with_start(k), tt, hours=1.0, model=MODEL, keep_states=False)
             vn = noise_indicator_var(MODEL, r.times, arw, vrw)
             e = sign_extremes(r, p, noise_var=vn, best_terms=8, coarse=6)
@@ -219,7 +220,7 @@ def test_envelope_values_are_the_models_at_each_start(small_env):
             np.testing.assert_allclose(got[3], b.max(axis=0), rtol=1e-4)
             assert np.all(got[2] <= got[0] * (1 + 1e-12)) and np.all(got[0] <= got[1])
             if k == 1:
-                sw = sweep(s, [tt], preset, hours=1.0, model=MODEL)
+                sw = sweep(s, [tt], SensorErrors.from_preset(preset), hours=1.0, model=MODEL)
                 np.testing.assert_allclose(got[0], sw["a_max_rms"][0], rtol=1e-9)
                 np.testing.assert_allclose(got[3], sw["b_max_rms"][0], rtol=1e-9)
 

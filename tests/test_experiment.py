@@ -63,7 +63,7 @@ def test_sampled_runs_have_the_exact_mean_and_variance():
     variance within sampling error."""
     s = get_scheme("option5")
     resp = unit_responses(s, lab_turntable(), hours=HOURS)
-    spread = repeat_sigma("lab")
+    spread = repeat_sigma(SensorErrors.from_preset("lab"))
     spread[5] = 3e-6                                   # a z gyro scale-factor spread
     rm = run_model(SensorErrors.from_preset("lab").replace(gyro_gm_sigma=0.0,
                                                            accel_gm_sigma=0.0),

@@ -126,7 +126,7 @@ def test_simulate_run_refuses_huge_case(o5, monkeypatch):
     monkeypatch.setattr(mc, "navigate", _no_kernel)
     monkeypatch.setattr(mc, "_prepared", _no_kernel)
     with pytest.raises(ResourceLimitError, match="simulation"):
-        mc.simulate_run(SimConfig(o5, hours=1e6), "default")
+        mc.simulate_run(SimConfig(o5, hours=1e6), SensorErrors.from_preset("default"))
 
 
 def test_long_dwell_uses_a_run_sized_truth(o5):
@@ -273,11 +273,11 @@ def test_sensor_errors_bad_named(kw):
 ])
 def test_overflowing_errors_refused_naming_the_input(o5, errors, key):
     with pytest.raises(ValueError, match=key):
-        run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=errors, runs=1)
+        run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=SensorErrors.from_dict(errors), runs=1)
 
 
 def test_finite_outputs_for_large_but_sane_errors(o5):
-    res = run_monte_carlo(SimConfig(o5, hours=TINY_H), errors={"accel_bias_ug": [1e4] * 3},
+    res = run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=SensorErrors.from_dict({"accel_bias_ug": [1e4] * 3}),
                           runs=1)
     assert all(math.isfinite(v["mean"]) for v in res.summary().values())
 
@@ -439,6 +439,7 @@ def test_design_bad_constraints_object():
                                     {"gyro_bias_dph": [1e160] * 3}])
 def test_linear_model_overflow_refused(o5, errors):
     r = em.unit_responses(o5, hours=0.5, keep_states=False)
+    errors = SensorErrors.from_dict(errors)
     with pytest.raises(ValueError, match="too large"):
         em.statistics(r, em.parameter_vector(errors), *em.noise_levels(errors))
     with pytest.raises(ValueError, match="too large"):
@@ -447,7 +448,7 @@ def test_linear_model_overflow_refused(o5, errors):
 
 def test_linear_model_accepts_presets(o5):
     r = em.unit_responses(o5, hours=0.5, keep_states=False)
-    st = em.statistics(r, em.parameter_vector("default"), *em.noise_levels("default"))
+    st = em.statistics(r, em.parameter_vector(SensorErrors.from_preset("default")), *em.noise_levels(SensorErrors.from_preset("default")))
     assert np.all(np.isfinite(st.mean)) and np.all(np.isfinite(st.var))
 
 
@@ -466,9 +467,9 @@ def test_long_closed_scheme_is_closed_and_periodic(o5, monkeypatch):
 def test_studies_guards(o1, monkeypatch):
     from rinslib import studies
     with pytest.raises(ResourceLimitError, match="noise grid"):
-        studies.sweep(o1, [Turntable()], "default", hours=1e6)
+        studies.sweep(o1, [Turntable()], SensorErrors.from_preset("default"), hours=1e6)
     with pytest.raises(ValueError, match="hours"):
-        studies.sweep(o1, [Turntable()], "default", hours=float("nan"))
+        studies.sweep(o1, [Turntable()], SensorErrors.from_preset("default"), hours=float("nan"))
     monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError):
         studies.analyse(o1, SensorErrors.from_preset("default"), hours=1e6)

@@ -601,9 +601,10 @@ def _cfg(**kw):
 
 def _mc(**kw):
     from rinslib.montecarlo import run_monte_carlo
+    from rinslib.sensors import SensorErrors
 
     kw.setdefault("runs", 1)
-    return run_monte_carlo(_cfg(), kw.pop("errors", "perfect"), **kw)
+    return run_monte_carlo(_cfg(), kw.pop("errors", SensorErrors.from_preset("perfect")), **kw)
 
 
 def _scheme(s):
@@ -706,7 +707,7 @@ API_CASES = [
     ("mc-runs-1e9", lambda t: _mc(runs=10**9), "api-refused", "memory"),
     ("mc-metric", lambda t: _mc(metric="foo"), "api-refused", "metric"),
     ("mc-case", lambda t: _mc(case="c"), "api-refused", "case"),
-    ("mc-huge-bias", lambda t: _mc(errors={"gyro_bias_dph": [1e12, 0, 0]}), "api-refused",
+    ("mc-huge-bias", lambda t: _mc(errors=_se({"gyro_bias_dph": [1e12, 0, 0]})), "api-refused",
      "gyro_bias_dph"),
     ("mc-np-int", lambda t: _mc(runs=np.int64(1), seed=np.int64(3)), "api-ok", None),
     ("cfg-turntable-none", lambda t: _cfg(turntable=None), "api-ok", None),

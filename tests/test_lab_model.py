@@ -154,8 +154,8 @@ def test_sampled_indicators_with_lab_terms(resp1):
     b = em.sampled_indicators(resp1, np.zeros(N_TERMS), case="b", sigma=sd, runs=3000, seed=2)
     se = np.hypot(a["max_std"], b["max_std"]) / math.sqrt(3000)
     assert np.all(np.abs(a["max_mean"] - b["max_mean"]) < 4 * se)
-    base = em.sampled_indicators(resp1, em.parameter_vector("default"), 1e-7, 1e-5, runs=50)
-    same = em.sampled_indicators(resp1, em.parameter_vector("default"), 1e-7, 1e-5, runs=50,
+    base = em.sampled_indicators(resp1, em.parameter_vector(SensorErrors.from_preset("default")), 1e-7, 1e-5, runs=50)
+    same = em.sampled_indicators(resp1, em.parameter_vector(SensorErrors.from_preset("default")), 1e-7, 1e-5, runs=50,
                                  lab=SensorErrors.from_preset("calibrated"))
     assert np.array_equal(base["max_mean"], same["max_mean"])
 

@@ -9,6 +9,7 @@ from rinslib.design.navigation import scheme_term_means
 from rinslib.design.navsearch import indicators_24h, repeated_block
 from rinslib.schemes import Scheme
 from rinslib.studies import navigation_design as study
+from rinslib.terms import TERMS
 from rinslib.turntable import Trajectory, Turntable
 
 
@@ -37,7 +38,9 @@ def test_a_block_run_twice_is_the_same_motion_as_the_block():
     s16 = get_scheme("designed-16")
     s8 = Scheme.from_sequence(repeated_block(s16.letters)[0])
     m16, m8 = scheme_term_means(s16)["mean_stop1"], scheme_term_means(s8)["mean_stop1"]
-    np.testing.assert_allclose(m16, m8, rtol=1e-9, atol=1e-12 * np.abs(m8).max())
+    closing = [j for j, t in enumerate(TERMS) if not t.optional]   # r(T) = 0 for these
+    np.testing.assert_allclose(m16[:, closing], m8[:, closing], rtol=1e-9,
+                               atol=1e-12 * np.abs(m8[:, closing]).max())
     tt = Turntable()
     dt = Trajectory(s8, tt).cycle_time / 10   # the same output instants for both
     a = indicators_24h(s16, tt, "default", hours=4.0, starts=[1, 4], dt=dt)

@@ -267,3 +267,60 @@ def test_the_nonlinear_simulation_follows_the_linear_model_with_a_full_g_sensiti
         lin = unit_responses(get_scheme(name), times=times, pvec=parameter_vector(e)).Y[..., 0]
         err = np.abs(nl - lin).max(axis=0) / np.abs(lin).max(axis=0)
         assert np.all(err < 0.005), (name, err)
+
+
+# -- sensor errors: one conversion at the edge, SensorErrors inside ------------------------
+def test_library_functions_take_sensor_errors_and_name_themselves_otherwise():
+    from rinslib.errormodel import error_statistics, noise_levels, repeat_sigma
+    from rinslib.montecarlo import SimConfig, run_monte_carlo
+
+    resp = unit_responses(get_scheme("option1"), hours=0.5)
+    for call, name in ((lambda e: parameter_vector(e), "parameter_vector"),
+                       (lambda e: noise_levels(e), "noise_levels"),
+                       (lambda e: repeat_sigma(e), "repeat_sigma"),
+                       (lambda e: error_statistics(resp, e), "error_statistics"),
+                       (lambda e: lane_parameters([e], 0.01), "lane_parameters"),
+                       (lambda e: run_monte_carlo(SimConfig(get_scheme("option1"), hours=0.1), e,
+                                                  runs=1), "run_monte_carlo")):
+        for given in ("default", {"gyro_bias_dph": [0.01] * 3}):
+            with pytest.raises(TypeError, match=name):
+                call(given)
+
+
+def test_coerce_is_the_one_conversion_and_evaluate_uses_it(tmp_path):
+    import rinslib
+
+    e = SensorErrors.from_preset("lab")
+    path = tmp_path / "lab.json"
+    e.to_json(path)
+    for source in (e, "lab", e.to_json(), str(path), path, e.to_dict()):
+        assert SensorErrors.coerce(source) == e
+    with pytest.raises(ValueError, match="neither a preset"):
+        SensorErrors.coerce("no_such_preset")
+    with pytest.raises(ValueError, match="expected a JSON text"):
+        SensorErrors.from_json(3)
+    s = get_scheme("option1")
+    a = rinslib.evaluate(s, errors="calibrated", hours=0.5).linear["b"]["max_rms"]
+    b = rinslib.evaluate(s, errors=SensorErrors.from_preset("calibrated"), hours=0.5)
+    assert a == b.linear["b"]["max_rms"]
+
+
+def test_the_kernel_injects_the_g_sensitivity_per_lane_as_measured():
+    """Static, non-rotating, 10 s, with a Gauss-Markov bias too: the yaw error is the
+    integral of the z-gyro error that measured_increments gives (Earth-rate coupling below
+    1 %); a lane without the term is bitwise the same alone and beside lanes with it."""
+    from rinslib.montecarlo import SimConfig, run_keys, simulate_batch
+
+    e = SensorErrors(gyro_gsens=(20 * G_ANISO).ravel(), gyro_gm_sigma=0.5 * DPHPG * 9.80665,
+                     gyro_gm_tau=100.0)
+    plain = SensorErrors.from_preset("default")
+    cfg = SimConfig(None, hours=10 / 3600, imu_rate=100)
+    keys, _ = run_keys(0, 3)
+    out = simulate_batch(cfg, [e, plain, e], keys)
+    assert np.array_equal(out[1], simulate_batch(cfg, [plain], keys[1:2])[0])
+    tab = cfg.truth()
+    for j in (0, 2):
+        dth, _ = measured_increments(e, tab.dtheta, tab.dv, cfg.dt, 1000, keys[j])
+        dz = (dth - tab.dtheta[0])[:, 2].sum()
+        assert abs(dz) > 0.5 * 20 * 0.08 * DPHPG * 9.8 * 10.0
+        assert abs(out[j, 0, 6] - dz) < 0.01 * abs(dz)

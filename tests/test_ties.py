@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from rinslib import ties
+from rinslib.sensors import SensorErrors
 
 
 def test_a_rounding_difference_does_not_flip_the_winner():
@@ -128,10 +129,10 @@ def test_best_sign_pattern_is_the_same_under_rounding():
     from rinslib.errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
     from rinslib.errormodel.propagation import unit_responses_all_starts
 
-    p = parameter_vector("default")
+    p = parameter_vector(SensorErrors.from_preset("default"))
     for k, r in unit_responses_all_starts(get_scheme("option1"), None, 2.0, model=ErrorModel(),
                                           starts=[7, 15]):
-        vn = noise_indicator_var(r.model, r.times, *noise_levels("default"))
+        vn = noise_indicator_var(r.model, r.times, *noise_levels(SensorErrors.from_preset("default")))
         ref = extremes(r.Y, p, vn, best_terms=6, coarse=8)
         for seed in range(4):
             e = extremes(_wobble(r.Y, seed), p, vn, best_terms=6, coarse=8)

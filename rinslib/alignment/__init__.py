@@ -102,7 +102,7 @@ from ..attitude import Attitude
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..imu_truth import true_inputs
 from ..schemes import Scheme
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..strapdown import (dcm_to_quat, lane_parameters, measured_increments, navigate,
                          run_errors)
 from ..turntable import Trajectory, Turntable
@@ -339,7 +339,7 @@ def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
         (5,) ``eps_E, eps_N, eps_U`` (rad/s), ``nabla_E, nabla_N`` (m/s^2), frame n.
     """
     site = DEFAULT_SITE if site is None else site
-    errors = SensorErrors.from_json(errors)
+    errors = require_errors(errors, "equivalent_biases")
     traj = None if scheme is None else Trajectory(scheme, turntable)
     w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
     c_pn = np.eye(3) if traj is None else traj.dcm(0.0)
@@ -449,7 +449,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
                              f"{type(value).__name__}")
     if scheme is not None and not isinstance(scheme, Scheme):
         raise ValueError(f"scheme must be a Scheme or None, got {type(scheme).__name__}")
-    errors = SensorErrors.from_json(errors)
+    errors = require_errors(errors, "align")
     if tuning is None:
         tuning = AlignmentTuning.from_datasheet(DEFAULT_DATASHEET, earth)
     if not isinstance(tuning, AlignmentTuning):

@@ -26,7 +26,7 @@ import numpy as np
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel import ErrorModel, noise_levels, unit_forcing
 from ..schemes import Scheme
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..terms import BIAS_PARAMS, N_TERMS
 from ..turntable import Trajectory, Turntable
 from ..validation import nonnegative_number, positive_number
@@ -122,7 +122,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     minutes = positive_number(minutes, "alignment time (minutes)")
     disturbance = nonnegative_number(disturbance, "velocity disturbance (m/s)")
     site = DEFAULT_SITE if site is None else site
-    errors = SensorErrors.from_json(errors)
+    errors = require_errors(errors, "alignment_map")
     tuning = AlignmentTuning.from_datasheet(DEFAULT_DATASHEET, earth) if tuning is None else tuning
     n_coarse, n_fine, _ = phase_steps(minutes, 2.0 / tuning.step, tuning)
     coarse_s = n_coarse * tuning.step

@@ -14,7 +14,7 @@ from scipy.linalg import solve_continuous_are
 
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel.system import input_matrix, system_matrix, van_loan
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..units import DPH, DPSH, MINUTE, UG, UGPSHZ
 from ..validation import positive_number
 from .coarse import coarse_error_map
@@ -116,7 +116,8 @@ class AlignmentTuning:
             With ``datasheet`` the preset name, or ``"given values"``.
         """
         name = datasheet if isinstance(datasheet, str) else "given values"
-        errors = SensorErrors.from_json(datasheet)
+        errors = (SensorErrors.from_preset(datasheet) if isinstance(datasheet, str)
+                  else require_errors(datasheet, "AlignmentTuning.from_datasheet"))
         g = float(earth.gravity(0.0, 0.0))
 
         def prior(bias, matrix, level, extra):

@@ -45,6 +45,7 @@ import numpy as np
 from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, parameter_vector
 from ..errormodel.propagation import unit_responses_all_starts
+from ..sensors import SensorErrors
 from ..studies import equal_cycle_turntable
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
@@ -351,8 +352,8 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     presets = tuple(presets)
     if not presets:
         raise ValueError("at least one preset is needed")
-    pvecs = np.stack([parameter_vector(p) for p in presets])
-    noise = [noise_levels(p) for p in presets]
+    pvecs = np.stack([parameter_vector(SensorErrors.from_preset(p)) for p in presets])
+    noise = [noise_levels(SensorErrors.from_preset(p)) for p in presets]
     timings = tuple((str(m), float(v)) for m, v in timings)
     for m, v in timings:
         if m not in ("dwell", "cycle") or not math.isfinite(v) or v < 0:

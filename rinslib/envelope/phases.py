@@ -22,6 +22,7 @@ from ..errormodel import ErrorModel, noise_indicator_var, noise_levels, paramete
 from ..errormodel import unit_responses
 from ..errormodel.propagation import unit_responses_all_starts
 from ..modulation import cycle_mean_residual, residual_components
+from ..sensors import SensorErrors
 from ..turntable import Trajectory, Turntable
 from .evaluate import DEFAULT_SAMPLE
 
@@ -121,8 +122,9 @@ def start_phase_identity(scheme, component: str = "dA_yz", preset: str = "defaul
     traj = Trajectory(scheme, tt)
     rbar = cycle_mean_residual(scheme, tt.rate, tt.dwell)[:, j]
     r = residual_components(scheme, tt.rate, tt.dwell)[:, :, j]          # (N+1, 3)
-    p = parameter_vector(preset)
-    arw, vrw = noise_levels(preset)
+    errors = SensorErrors.from_preset(preset)
+    p = parameter_vector(errors)
+    arw, vrw = noise_levels(errors)
     N = scheme.positions
     out = {k: [] for k in ("mean_from_start", "rbar_minus_r", "lat_all_starts",
                            "lat_started", "max_rel_diff")}

@@ -92,7 +92,7 @@ import numpy as np
 from scipy.special import erf
 
 from ..gaussian import covariance_factor
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..terms import N_TERMS, PARAMS, RANDOM_TERMS, TERMS, draw_terms
 from .markov import (GM_CHANNELS, MarkovCovariance, lab_indicator_var,
                      markov_covariance, markov_indicator_var, markov_terms, repeat_sigma)
@@ -155,8 +155,8 @@ def encoder_indicators(resp: Responses) -> np.ndarray:
 
 
 def _lab(lab, where: str):
-    """``lab`` as SensorErrors (None stays None; a preset, JSON or dict is converted)."""
-    return lab if lab is None else SensorErrors.coerce(lab)
+    """``lab`` itself: None or SensorErrors (a TypeError naming ``where`` otherwise)."""
+    return lab if lab is None else require_errors(lab, where)
 
 
 # -- sensor errors and statistics ---------------------------------------------------------------
@@ -178,7 +178,7 @@ def parameter_vector(errors: SensorErrors) -> np.ndarray:
     TypeError
         If ``errors`` is not a SensorErrors.
     """
-    return SensorErrors.coerce(errors).vector()
+    return require_errors(errors, "parameter_vector").vector()
 
 
 def noise_levels(errors) -> tuple[float, float]:
@@ -194,7 +194,7 @@ def noise_levels(errors) -> tuple[float, float]:
         Angle random walk (rad/sqrt(s)) and velocity random walk (m/s/sqrt(s)), the mean
         over the axes when given per axis.
     """
-    errors = SensorErrors.coerce(errors)
+    errors = require_errors(errors, "noise_levels")
     arw = float(np.mean(np.atleast_1d(errors.arw)))
     vrw = float(np.mean(np.atleast_1d(errors.vrw)))
     if arw < 0 or vrw < 0 or not (math.isfinite(arw) and math.isfinite(vrw)):
@@ -324,7 +324,7 @@ def error_statistics(resp: Responses, errors, case: str = "a") -> Statistics:
     Statistics
         Mean and variance (T, 7), SI.
     """
-    errors = SensorErrors.coerce(errors)
+    errors = require_errors(errors, "error_statistics")
     p = parameter_vector(errors)
     arw, vrw = noise_levels(errors)
     if case == "b":

@@ -52,7 +52,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..sensors import SensorErrors
+from ..sensors import require_errors
 from ..terms import BIAS_PARAMS, N_TERMS
 from ..turntable import Trajectory
 from .propagation import Responses, cycle_segments, forcing_period_cycles, unit_forcing
@@ -78,7 +78,7 @@ def markov_terms(errors) -> tuple[np.ndarray, np.ndarray]:
         (6,) each in the order of :data:`GM_CHANNELS`: steady-state standard deviations
         (rad/s, m/s^2) and correlation times (s; 0 where the sigma is 0).
     """
-    return SensorErrors.coerce(errors).markov()
+    return require_errors(errors, "markov_terms").markov()
 
 
 def repeat_sigma(errors) -> np.ndarray:
@@ -95,7 +95,7 @@ def repeat_sigma(errors) -> np.ndarray:
         at the accelerometer-bias entries (:data:`rinslib.terms.BIAS_PARAMS`), zero
         elsewhere.
     """
-    e = SensorErrors.coerce(errors)
+    e = require_errors(errors, "repeat_sigma")
     out = np.zeros(N_TERMS)
     out[list(BIAS_PARAMS[:3])] = e.gyro_bias_repeat
     out[list(BIAS_PARAMS[3:])] = e.accel_bias_repeat
@@ -319,7 +319,7 @@ def markov_indicator_var(resp: Responses, errors) -> np.ndarray:
     numpy.ndarray
         (T, 7) variance (m^2, m^2/s^2, rad^2); zeros without Gauss-Markov terms.
     """
-    sig, tau = SensorErrors.coerce(errors).markov()
+    sig, tau = require_errors(errors, "markov_indicator_var").markov()
     if not np.any(sig > 0):
         return np.zeros((len(resp.times), 7))
     cache = resp.__dict__.setdefault("_markov_var", {})
@@ -346,7 +346,7 @@ def lab_indicator_var(resp: Responses, errors) -> np.ndarray:
         (T, 7): :func:`markov_indicator_var` plus ``sum_k r_k^2 Y_k^2`` of
         :func:`repeat_sigma` (m^2, m^2/s^2, rad^2); zeros without laboratory terms.
     """
-    e = SensorErrors.coerce(errors)
+    e = require_errors(errors, "lab_indicator_var")
     var = markov_indicator_var(resp, e)
     if e.has_repeat:
         rs = repeat_sigma(e)

@@ -44,7 +44,7 @@ from ..alignment import alignment_map as _alignment_map
 from ..errormodel import (ErrorModel, Responses, encoder_indicators, markov_terms, noise_levels,
                           parameter_vector, repeat_sigma, statistics)
 from ..schemes import Scheme
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..validation import positive_number
@@ -53,7 +53,8 @@ __all__ = ["GaussMarkov", "RunModel", "gauss_markov", "alignment_map", "run_mode
            "attitude_to_phi", "check_alignment"]
 
 def _errors(errors) -> SensorErrors:
-    return SensorErrors.from_json("lab" if errors is None else errors)
+    return (SensorErrors.from_preset("lab") if errors is None
+            else require_errors(errors, "rinslib.experiment.model", names=True))
 
 
 @dataclass(frozen=True)

@@ -38,7 +38,7 @@ from ..mcresult import METRICS, MonteCarloResult
 from ..montecarlo import SimConfig, estimate_monte_carlo, run_errors, run_keys, simulate_batch
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..turntable import Turntable
 from ..units import ARCSEC
 from ..threads import one_blas_thread
@@ -255,7 +255,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     seed = nonnegative_integer(seed, "seed")
     hours = positive_number(hours, "hours")
     minutes = check_alignment(align_minutes, hours)
-    spec = SensorErrors.from_json(errors)
+    spec = require_errors(errors, "run_experiment", names=True)
     cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate,
                     turntable=lab_turntable() if turntable is None else turntable,
                     site=DEFAULT_SITE if site is None else site)

@@ -23,7 +23,7 @@ from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, Constraint
                       objective_value, search)
 from ..properties import odd_symmetry_count
 from ..schemes import Scheme
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..studies import analyse
 from ..units import INDICATORS, indicator_factors
 from .plotting import group_letters, scheme_label
@@ -205,7 +205,7 @@ def linear_indicators(schemes, errors="default", case: str = "b", metric: str = 
         (n, 7) in the order of :data:`rinslib.units.INDICATOR_NAMES`, SI units (m, m/s,
         rad).
     """
-    se = SensorErrors.from_json(errors)
+    se = require_errors(errors, "linear_indicators", names=True)
     out = []
     for s in schemes:
         r = analyse(resolve_scheme(s), se, turntable=turntable, hours=hours, case=case)

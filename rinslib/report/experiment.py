@@ -13,7 +13,7 @@ import pandas as pd
 
 from ..claims.experiment import null_comparison
 from ..earth import DEFAULT_SITE
-from ..sensors import SensorErrors, provenance
+from ..sensors import SensorErrors, provenance, require_errors
 from ..studies.experiment import (claim_indicators, lab_setting, most_often_joint,
                                   most_often_lowest, setting_ratios)
 from ..turntable import Turntable
@@ -51,7 +51,7 @@ def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes:
         Columns ``item``, ``the paper``, ``this emulation``, ``status`` (paper / assumed /
         not modelled).
     """
-    e = SensorErrors.from_json(errors)
+    e = require_errors(errors, "setup_table", names=True)
     turntable = lab_setting(turntable)
     prov = provenance(e) or {}
 
