@@ -334,7 +334,7 @@ def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
     ----------
     scheme : rinslib.schemes.Scheme or None
         The scheme (``None``: p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors.
     site : rinslib.earth.Site, optional
         The site (default :data:`rinslib.earth.DEFAULT_SITE`).
@@ -371,7 +371,7 @@ def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
     ----------
     scheme : rinslib.schemes.Scheme or None
         The scheme (``None``: p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors (drawn, without turn-on spread).
     site : rinslib.earth.Site, optional
         The site.
@@ -406,7 +406,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     scheme : rinslib.schemes.Scheme or None
         The scheme whose start orientation (``t = 0`` of its trajectory) the IMU holds;
         ``None``: a non-rotating IMU (p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors (SI).
     minutes : float
         Alignment duration (min), > 0, a whole number of filter steps and at least two.

@@ -91,7 +91,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
     ----------
     scheme : rinslib.schemes.Scheme
         The scheme: the alignment is at its start orientation (``t = 0``).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors: their noise densities drive ``e_noise``.
     minutes : float
         Alignment duration (min), a whole number of filter steps, at least two.
