@@ -222,6 +222,7 @@ def _stop_mean_closed_form(scheme, turntable, k):
     return total / traj.cycle_time
 
 
+@pytest.mark.slow
 def test_an_anisotropic_g_sensitivity_is_partly_modulated():
     """``G = diag(k)``: the vertical rate error ``g sum_i k_i C_{Ui}^2`` changes with the
     orientation (modulated) but keeps a nonzero cycle mean, which the closed form of the
@@ -254,6 +255,7 @@ def test_an_anisotropic_g_sensitivity_is_partly_modulated():
     np.testing.assert_allclose(rate_n[2], want, rtol=1e-4)
 
 
+@pytest.mark.slow
 def test_the_nonlinear_simulation_follows_the_linear_model_with_a_full_g_sensitivity():
     from rinslib.montecarlo import SimConfig, simulate_run
 
@@ -287,6 +289,7 @@ def test_library_functions_take_sensor_errors_and_name_themselves_otherwise():
                 call(given)
 
 
+@pytest.mark.slow
 def test_coerce_is_the_one_conversion_and_evaluate_uses_it(tmp_path):
     import rinslib
 
