@@ -2,11 +2,12 @@
 
 Error model (both triads, in the IMU frame p)::
 
-    omega_meas = (I + dK_g + dA_g) omega_true + b_g + n_g,     n_g: ARW, white
-    f_meas     = (I + dK_a + dA_a) f_true     + b_a + n_a,     n_a: VRW, white
+    omega_meas = (I + dK_g + dA_g) omega_true + b_g + G f_true + n_g,   n_g: ARW, white
+    f_meas     = (I + dK_a + dA_a) f_true     + b_a + n_a,              n_a: VRW, white
 
 ``dK = diag(sf_x, sf_y, sf_z)`` (scale-factor errors) and ``dA`` is the off-diagonal
-installation (misalignment) matrix. Six misalignment values are given in the order
+installation (misalignment) matrix; ``G`` is the g-sensitive gyro bias (a full 3x3 matrix,
+zero unless given). Six misalignment values are given in the order
 
     (yz, zy, zx, xz, xy, yx)  ->  dA[1,2], dA[2,1], dA[2,0], dA[0,2], dA[0,1], dA[1,0]
 
@@ -22,7 +23,9 @@ the start); the same for the accelerometers.
 JSON keys (the only place engineering units appear; the key's suffix is its unit; one
 key per attribute of :class:`SensorErrors`, from the term table :mod:`rinslib.terms`):
 ``gyro_bias_dph``, ``gyro_sf_ppm`` (3 values, x y z), ``gyro_misalignment_arcsec`` (6, the
-order above), ``accel_bias_ug``, ``accel_sf_ppm``, ``accel_misalignment_arcsec``; one value
+order above), ``accel_bias_ug``, ``accel_sf_ppm``, ``accel_misalignment_arcsec``, ``gyro_gsens_dphpg``
+(9 values, deg/h per g, row-major: ``G[i, j]`` the bias of gyro i per g of specific force
+along j; listed only when nonzero); one value
 each: ``arw_dpsh`` (deg/sqrt(h)), ``vrw_ugpshz`` (ug/sqrt(Hz)), ``gyro_gm_sigma_dph`` and
 ``gyro_gm_tau_s`` (bias instability sigma and its correlation time, > 0 when the sigma is),
 ``accel_gm_sigma_ug``, ``accel_gm_tau_s``, ``gyro_bias_repeat_dph`` and
@@ -71,12 +74,15 @@ _ATTR_KEY = {attr: key for key, (attr, _, _) in _KEYS.items()}
 _SIZE = {attr: n for attr, n, _ in _KEYS.values()}
 
 
-def require_errors(errors, where: str) -> "SensorErrors":
-    """``errors`` if it is a :class:`SensorErrors`, else a TypeError naming the function ``where``."""
+def require_errors(errors, where: str, names: bool = False) -> "SensorErrors":
+    """``errors`` if it is a :class:`SensorErrors` (or, with ``names``, a preset's name), else a
+    TypeError naming the function ``where``."""
+    if names and isinstance(errors, str):
+        return SensorErrors.from_preset(errors)
     if not isinstance(errors, SensorErrors):
-        raise TypeError(f"{where}: errors must be a rinslib.sensors.SensorErrors, got "
-                        f"{type(errors).__name__} (convert presets, JSON and files with "
-                        "rinslib.SensorErrors.coerce)")
+        raise TypeError(f"{where}: errors must be a rinslib.sensors.SensorErrors"
+                        f"{' or a preset name' if names else ''}, got {type(errors).__name__} "
+                        "(convert JSON and files with rinslib.SensorErrors.coerce)")
     return errors
 
 
@@ -147,6 +153,10 @@ class SensorErrors:
         Accelerometer scale-factor errors (dimensionless).
     accel_misalignment : array_like, shape (6,)
         Accelerometer installation terms (rad), order :data:`MISALIGNMENT_ORDER`.
+    gyro_gsens : array_like, shape (9,)
+        Gyro g-sensitivity ``G`` (rad/s per m/s^2), row-major: ``omega_meas += G f``, ``f``
+        the specific force in p; zero in every preset (an optional term, listed only when
+        nonzero).
     arw : float or None
         Angle random walk (rad/sqrt(s)), >= 0: per-sample angle noise sigma
         ``arw sqrt(dt)`` (``None`` means zero).
@@ -176,6 +186,7 @@ class SensorErrors:
     accel_bias: np.ndarray = None
     accel_sf: np.ndarray = None
     accel_misalignment: np.ndarray = None
+    gyro_gsens: np.ndarray = None
     arw: float = 0.0
     vrw: float = 0.0
     gyro_gm_sigma: float = 0.0
@@ -231,11 +242,12 @@ class SensorErrors:
 
     @property
     def has_repeat(self) -> bool:
-        """Whether a turn-on bias spread is present (a repeatability > 0).
+        """Whether a turn-on bias spread is present.
 
         Returns
         -------
         bool
+            True if a repeatability is > 0.
         """
         return self.gyro_bias_repeat > 0 or self.accel_bias_repeat > 0
 
@@ -398,12 +410,10 @@ class SensorErrors:
             If ``source`` is of another type, a path is not an existing file, the JSON is
             malformed, or its content is invalid (:meth:`from_dict`).
         """
-        if isinstance(source, SensorErrors) or isinstance(source, str) and source in PRESETS:
-            return cls.coerce(source)
         if isinstance(source, dict):
             return cls.from_dict(source)
         if not isinstance(source, (str, Path)):
-            raise ValueError(f"sensor errors: expected a preset, path, JSON text or dict, "
+            raise ValueError(f"sensor errors: expected a JSON text, file or dict, "
                              f"got {type(source).__name__}")
         text = str(source)
         if not text.lstrip().startswith("{"):
@@ -544,12 +554,8 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            ``like`` (or zero random terms) with the constant terms of ``p``.
-
-        Raises
-        ------
-        ValueError
-            If ``p`` does not have N_TERMS finite values.
+            ``like`` (or zero random terms) with the constant terms of ``p``; ValueError if
+            ``p`` is not N_TERMS finite values.
         """
         v = np.asarray(p, dtype=float)
         if v.shape != (N_TERMS,) or not np.all(np.isfinite(v)):
@@ -573,14 +579,8 @@ class SensorErrors:
         Returns
         -------
         SensorErrors
-            The copy.
-
-        Raises
-        ------
-        TypeError
-            If a name is not an attribute.
-        ValueError
-            If a new value is invalid (see :class:`SensorErrors`).
+            The copy (TypeError for a name that is not an attribute, ValueError for an
+            invalid value).
         """
         d = {a: getattr(self, a) for a in _VECTORS + _SCALARS}
         d.update(kw)

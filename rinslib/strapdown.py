@@ -11,10 +11,11 @@ batching, the thread count and the run order.
 
 Error injection (p frame, per sample of length dt; ``M = dK + dA``)::
 
-    dtheta_meas = (I + M_g) dtheta + (b_g + m_g) dt + arw sqrt(dt) n1,    n1 ~ N(0, I)
-    dv_meas     = (I + M_a) dv     + (b_a + m_a) dt + vrw sqrt(dt) n2,    n2 ~ N(0, I)
+    dtheta_meas = (I + M_g) dtheta + (b_g + m_g) dt + G dv + arw sqrt(dt) n1,   n1 ~ N(0, I)
+    dv_meas     = (I + M_a) dv     + (b_a + m_a) dt        + vrw sqrt(dt) n2,   n2 ~ N(0, I)
 
-with ``m`` the first-order Gauss-Markov bias instability of :mod:`rinslib.sensors` (zero
+with ``G`` the g-sensitive gyro bias (zero unless given) and ``m`` the first-order
+Gauss-Markov bias instability of :mod:`rinslib.sensors` (zero
 when absent), discretised exactly per sample (``m_{k+1} = e m_k + sigma sqrt(1 - e^2) w``,
 ``e = exp(-dt/tau)``, stationary start; the private kernel module ``rinslib._kernel``)
 from its own stream keyed by :func:`markov_keys`. The turn-on biases are drawn per run from
@@ -65,7 +66,7 @@ import threading
 import numpy as np
 
 from ._kernel import LANES, N_PAR, measured_lane, navigate_lanes, splitmix_normals
-from .sensors import SensorErrors
+from .sensors import SensorErrors, require_errors
 from .terms import KERNEL_BLOCKS, RANDOM_TERMS, TERMS
 
 __all__ = ["navigate", "navigate_lanes", "lane_parameters", "ensure_compiled", "OUTPUT_COLUMNS",
@@ -297,7 +298,7 @@ def run_errors(errors: SensorErrors, key) -> SensorErrors:
         ``errors`` itself without a turn-on spread; else a copy with the run's biases
         (``b + repeat N(0, I)``, SI) and the repeatabilities set to 0.
     """
-    if not errors.has_repeat:
+    if not require_errors(errors, "run_errors").has_repeat:
         return errors
     return errors.turn_on(turn_on_generator(key))
 
@@ -381,7 +382,7 @@ def lane_parameters(errors_list, dt):
     par = np.zeros((N_PAR, len(errors_list)))
     with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below
         for i, e in enumerate(errors_list):
-            _lane(par, i, e, dt)
+            _lane(par, i, require_errors(e, "lane_parameters"), dt)
     return par
 
 

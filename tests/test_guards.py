@@ -27,6 +27,7 @@ from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
 from rinslib.turntable import Trajectory, Turntable
 from rinslib.validation import (MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget)
+from rinslib.terms import N_TERMS
 
 TINY_H = 0.01  # 36 s: three 10 s outputs
 
@@ -125,7 +126,7 @@ def test_simulate_run_refuses_huge_case(o5, monkeypatch):
     monkeypatch.setattr(mc, "navigate", _no_kernel)
     monkeypatch.setattr(mc, "_prepared", _no_kernel)
     with pytest.raises(ResourceLimitError, match="simulation"):
-        mc.simulate_run(SimConfig(o5, hours=1e6), "default")
+        mc.simulate_run(SimConfig(o5, hours=1e6), SensorErrors.from_preset("default"))
 
 
 def test_long_dwell_uses_a_run_sized_truth(o5):
@@ -272,11 +273,11 @@ def test_sensor_errors_bad_named(kw):
 ])
 def test_overflowing_errors_refused_naming_the_input(o5, errors, key):
     with pytest.raises(ValueError, match=key):
-        run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=errors, runs=1)
+        run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=SensorErrors.from_dict(errors), runs=1)
 
 
 def test_finite_outputs_for_large_but_sane_errors(o5):
-    res = run_monte_carlo(SimConfig(o5, hours=TINY_H), errors={"accel_bias_ug": [1e4] * 3},
+    res = run_monte_carlo(SimConfig(o5, hours=TINY_H), errors=SensorErrors.from_dict({"accel_bias_ug": [1e4] * 3}),
                           runs=1)
     assert all(math.isfinite(v["mean"]) for v in res.summary().values())
 
@@ -327,7 +328,7 @@ def test_bad_step_or_hours_named(o1, kw):
 
 @pytest.mark.parametrize("kw", [{"dt": 1e-6}, {"hours": 1e6}, {"hours": 1e300}])
 def test_linear_model_refuses_huge_grid_by_estimate(o1, monkeypatch, kw):
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError, match="linear model.*force=True"):
         em.unit_responses(o1, **kw)
 
@@ -336,7 +337,7 @@ def test_estimate_linear_model_against_measured(o1):
     est = em.estimate_linear_model(o1, hours=2.0)
     tracemalloc.start()
     r = em.unit_responses(o1, hours=2.0)
-    st = em.statistics(r, np.zeros(24), 1e-6, 1e-5)
+    st = em.statistics(r, np.zeros(N_TERMS), 1e-6, 1e-5)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     assert est["outputs"] == len(r.times)
@@ -448,6 +449,7 @@ def test_design_bad_constraints_object():
                                     {"gyro_bias_dph": [1e160] * 3}])
 def test_linear_model_overflow_refused(o5, errors):
     r = em.unit_responses(o5, hours=0.5, keep_states=False)
+    errors = SensorErrors.from_dict(errors)
     with pytest.raises(ValueError, match="too large"):
         em.statistics(r, em.parameter_vector(errors), *em.noise_levels(errors))
     with pytest.raises(ValueError, match="too large"):
@@ -456,7 +458,7 @@ def test_linear_model_overflow_refused(o5, errors):
 
 def test_linear_model_accepts_presets(o5):
     r = em.unit_responses(o5, hours=0.5, keep_states=False)
-    st = em.statistics(r, em.parameter_vector("default"), *em.noise_levels("default"))
+    st = em.statistics(r, em.parameter_vector(SensorErrors.from_preset("default")), *em.noise_levels(SensorErrors.from_preset("default")))
     assert np.all(np.isfinite(st.mean)) and np.all(np.isfinite(st.var))
 
 
@@ -465,7 +467,7 @@ def test_long_closed_scheme_is_closed_and_periodic(o5, monkeypatch):
     assert s.closed() and s.closure_tolerance() < 1e-5
     assert Trajectory(s).period_cycles(4) is not None
     assert get_scheme("option5").closure_tolerance() < 1.01e-9
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError, match="linear model"):
         em.unit_responses(s, hours=0.1, keep_states=False)
     est = em.estimate_linear_model(s, hours=0.1, keep_states=False)
@@ -475,10 +477,10 @@ def test_long_closed_scheme_is_closed_and_periodic(o5, monkeypatch):
 def test_studies_guards(o1, monkeypatch):
     from rinslib import studies
     with pytest.raises(ResourceLimitError, match="noise grid"):
-        studies.sweep(o1, [Turntable()], "default", hours=1e6)
+        studies.sweep(o1, [Turntable()], SensorErrors.from_preset("default"), hours=1e6)
     with pytest.raises(ValueError, match="hours"):
-        studies.sweep(o1, [Turntable()], "default", hours=float("nan"))
-    monkeypatch.setattr(propagation, "_build_cycle", _no_kernel)
+        studies.sweep(o1, [Turntable()], SensorErrors.from_preset("default"), hours=float("nan"))
+    monkeypatch.setattr(propagation, "_build_cycles", _no_kernel)
     with pytest.raises(ResourceLimitError):
         studies.analyse(o1, SensorErrors.from_preset("default"), hours=1e6)
 

@@ -102,7 +102,7 @@ from ..attitude import Attitude
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..imu_truth import true_inputs
 from ..schemes import Scheme
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..strapdown import (dcm_to_quat, lane_parameters, measured_increments, navigate,
                          run_errors)
 from ..turntable import Trajectory, Turntable
@@ -334,7 +334,7 @@ def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
     ----------
     scheme : rinslib.schemes.Scheme or None
         The scheme (``None``: p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors.
     site : rinslib.earth.Site, optional
         The site (default :data:`rinslib.earth.DEFAULT_SITE`).
@@ -349,7 +349,7 @@ def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
         (5,) ``eps_E, eps_N, eps_U`` (rad/s), ``nabla_E, nabla_N`` (m/s^2), frame n.
     """
     site = DEFAULT_SITE if site is None else site
-    errors = SensorErrors.from_json(errors)
+    errors = require_errors(errors, "equivalent_biases")
     traj = None if scheme is None else Trajectory(scheme, turntable)
     w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
     c_pn = np.eye(3) if traj is None else traj.dcm(0.0)
@@ -371,7 +371,7 @@ def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
     ----------
     scheme : rinslib.schemes.Scheme or None
         The scheme (``None``: p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
+    errors : rinslib.sensors.SensorErrors
         The IMU errors (drawn, without turn-on spread).
     site : rinslib.earth.Site, optional
         The site.
@@ -406,8 +406,8 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     scheme : rinslib.schemes.Scheme or None
         The scheme whose start orientation (``t = 0`` of its trajectory) the IMU holds;
         ``None``: a non-rotating IMU (p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
-        The IMU errors (a preset name, JSON or dict accepted, :meth:`SensorErrors.from_json`).
+    errors : rinslib.sensors.SensorErrors
+        The IMU errors (SI).
     minutes : float
         Alignment duration (min), > 0, a whole number of filter steps and at least two.
     site : rinslib.earth.Site, optional
@@ -459,7 +459,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
                              f"{type(value).__name__}")
     if scheme is not None and not isinstance(scheme, Scheme):
         raise ValueError(f"scheme must be a Scheme or None, got {type(scheme).__name__}")
-    errors = SensorErrors.from_json(errors)
+    errors = require_errors(errors, "align")
     if tuning is None:
         tuning = AlignmentTuning.from_datasheet(DEFAULT_DATASHEET, earth)
     if not isinstance(tuning, AlignmentTuning):

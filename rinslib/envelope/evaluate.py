@@ -46,6 +46,7 @@ from ..catalogue import OPTIONS, get_scheme
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, output_step,
                           parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
+from ..sensors import SensorErrors
 from ..studies import equal_cycle_turntable
 from ..sensors import PRESETS as SENSOR_PRESETS
 from ..terms import N_TERMS
@@ -417,8 +418,8 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     hours = positive_number(hours, "hours")
     if sample is not None:
         sample = positive_integer(sample, "sample")
-    pvecs = np.stack([parameter_vector(p) for p in presets])
-    noise = [noise_levels(p) for p in presets]
+    pvecs = np.stack([parameter_vector(SensorErrors.from_preset(p)) for p in presets])
+    noise = [noise_levels(SensorErrors.from_preset(p)) for p in presets]
     timings = tuple((str(m), float(v)) for m, v in timings)
     for m, v in timings:
         if m not in ("dwell", "cycle") or not math.isfinite(v) or v < 0:

@@ -38,7 +38,7 @@ from ..mcresult import METRICS, MonteCarloResult
 from ..montecarlo import SimConfig, estimate_monte_carlo, run_errors, run_keys, simulate_batch
 from ..schemes import Scheme
 from ..sensor_presets import lab_turntable
-from ..sensors import SensorErrors
+from ..sensors import SensorErrors, require_errors
 from ..turntable import Turntable
 from ..units import ARCSEC
 from ..threads import one_blas_thread
@@ -258,7 +258,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     if minutes is None:
         raise ValueError("align_minutes must be a number of minutes > 0: every emulated run "
                          "starts with its alignment, got None")
-    spec = SensorErrors.from_json(errors)
+    spec = require_errors(errors, "run_experiment", names=True)
     cfg = SimConfig(scheme, hours=hours, imu_rate=imu_rate,
                     turntable=lab_turntable() if turntable is None else turntable,
                     site=DEFAULT_SITE if site is None else site)
