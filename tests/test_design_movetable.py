@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from rinslib.design import (MoveTable, listed_sums, move_table, quarter_turn_sign,
-                            sequences_to_codes, walk)
+from rinslib.design import MoveTable, listed_sums, move_table, sequences_to_codes, walk
+from rinslib.design.movetable import quarter_turn_sign
 from rinslib.quadrature import move_integrals
 from rinslib.schemes import READINGS, Scheme, reading_sign
 

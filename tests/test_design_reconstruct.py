@@ -3,7 +3,8 @@ import pytest
 
 from rinslib.catalogue import catalogue as load_catalogue
 from rinslib.catalogue import data_dir, get_scheme
-from rinslib.design import catalogue_csv, reconstruct, reconstructed_scheme, save_to_catalogue
+from rinslib.design import reconstruct, save_to_catalogue
+from rinslib.design.reconstruct import catalogue_csv, reconstructed_scheme
 from rinslib.schemes import load_scheme_csv
 
 

@@ -11,7 +11,8 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.design import (Constraints, Infeasible, clear_search_cache,
-                            offset_block_sequences, search, space_size)
+                            offset_block_sequences, search)
+from rinslib.design.search import space_size
 from rinslib.properties import (compensation_period, cyclic_compensation_period,
                                 dwell_balance_period, odd_symmetry_count)
 from rinslib.schemes import Scheme

@@ -16,9 +16,9 @@ import pytest
 from rinslib import errormodel as em
 from rinslib import montecarlo as mc
 from rinslib.catalogue import get_scheme
-from rinslib.design import Constraints, estimate_search, path_counts, search
+from rinslib.design import Constraints, estimate_search, search
 from rinslib.design import blocks as design_blocks
-from rinslib.design.blocks import EnumerationStats, _enumerate
+from rinslib.design.blocks import EnumerationStats, _enumerate, path_counts
 from rinslib.design.movetable import move_table
 from rinslib.errormodel import propagation
 from rinslib.imu_truth import truth_table, truth_table_samples

@@ -1,12 +1,11 @@
-"""Enumeration of admissible blocks by meet in the middle, and blocks cut at an offset.
+"""Admissible blocks by meet in the middle, and blocks cut at an offset.
 
-A block of ``L`` moves is enumerated as all half-blocks from the block's start state and
-all half-blocks from every middle state, joined on ``h_first + h_second = 0`` of the linear
-hashes of :mod:`rinslib.design.movetable` (the cancellation of the block); exactness is then
-re-checked on the integers. A search state is ``(a, b, cz, cy)``: gimbal alpha, beta in
-quarter turns mod 4 and the listed running sums in quarter turns. With ``canonical`` the
-first z move and the first y move have the positive listed sense (the sign-symmetry
-reduction of :func:`rinslib.design.search`).
+A block of ``L`` moves is the join of all half-blocks from its start state with all
+half-blocks from every middle state on ``h_first + h_second = 0`` of the linear hashes of
+:mod:`rinslib.design.movetable` (the block cancels); exactness is re-checked on the integers.
+A search state is ``(a, b, cz, cy)``: gimbal alpha, beta in quarter turns mod 4 and the listed
+running sums in quarter turns. ``canonical`` keeps the first z and the first y move of positive
+listed sense (the sign-symmetry reduction of :func:`rinslib.design.search`).
 """
 from __future__ import annotations
 
@@ -18,16 +17,14 @@ from .constraints import Constraints, check_constraints, local_rules_ok
 from .movetable import MoveTable, codes_to_sequences, listed_sums, move_table, walk
 
 __all__ = ["EnumerationStats", "state_key", "blocks_from", "offset_block_sequences",
-           "path_counts", "estimate_blocks", "PATH_BYTES", "PAIR_BYTES", "PATHS_PER_S"]
+           "path_counts", "estimate_blocks"]
 
-PATH_BYTES = 100
-"""Bytes per partial path of the enumeration, plus one per move (ten int64/uint64 arrays,
-the sign and seen flags and the codes)."""
-PAIR_BYTES = 48
-"""Bytes per joined pair of half-blocks, plus two per move (indices, keys, the joined
-codes and their checks)."""
-PATHS_PER_S = 2e6
-"""Assumed enumeration rate of this machine (partial paths per second)."""
+_PATH_BYTES = 100
+"""Bytes per partial path, plus one per move."""
+_PAIR_BYTES = 48
+"""Bytes per joined pair of half-blocks, plus two per move."""
+_PATHS_PER_S = 2e6
+"""Assumed enumeration rate (partial paths per second)."""
 
 
 @dataclass
@@ -46,13 +43,7 @@ class _Paths:
 
 
 class EnumerationStats:
-    """A counter of the partial sequences an enumeration produced (attribute ``generated``).
-
-    Returns
-    -------
-    EnumerationStats
-        A counter starting at 0.
-    """
+    """A counter of the partial sequences an enumeration produced (``generated``)."""
 
     def __init__(self):
         self.generated = 0
@@ -60,11 +51,8 @@ class EnumerationStats:
 
 def _enumerate(table: MoveTable, starts, length: int, cons: Constraints, which: str,
                stats: EnumerationStats, canonical: bool = False) -> _Paths:
-    """All admissible paths of ``length`` moves from each start state (a, b, cz, cy).
-
-    Prunes on validity, the listed bound, the local alternation rules, distinct stops,
-    and (``canonical``) the sign-symmetry reduction: the first z move and the first y move
-    have positive listed sense.
+    """All admissible paths of ``length`` moves from each start state (a, b, cz, cy), pruned
+    on validity, the bound, the local rules, distinct stops and (``canonical``) the sign symmetry.
     """
     st = np.asarray(starts, dtype=np.int64).reshape(-1, 4)
     n0 = len(st)
@@ -131,31 +119,8 @@ def _enumerate(table: MoveTable, starts, length: int, cons: Constraints, which: 
 
 def path_counts(table: MoveTable, start_states, length: int, B: int,
                 stop_above: float | None = None):
-    """How many paths of 1..length moves the enumeration produces, without enumerating.
-
-    A dynamic programme over the search states ``(a, b, cz, cy)`` (valid moves and the
-    listed bound ``B`` only: an upper bound of :func:`blocks_from`'s half-block counts,
-    which also prune on the local rules, distinct stops and the sign symmetry).
-
-    Parameters
-    ----------
-    table : MoveTable
-    start_states : array_like
-        Rows ``(a, b, cz, cy)``; each starts one path.
-    length : int
-        Moves.
-    B : int
-        Listed-sum bound (quarter turns).
-    stop_above : float, optional
-        Stop early once a step produces more paths than this (the estimate is then known
-        to exceed it).
-
-    Returns
-    -------
-    counts : list of float
-        Paths after each move (float: they may exceed 2**63).
-    ends : numpy.ndarray
-        (n, 4) distinct end states (of the last step computed).
+    """Paths after each of 1..length moves and the distinct end states, by a dynamic
+    programme over ``(a, b, cz, cy)`` (an upper bound of :func:`blocks_from`'s counts).
     """
     st = np.asarray(start_states, dtype=np.int64).reshape(-1, 4)
     W = 2 * B + 1
@@ -194,35 +159,18 @@ def _peak_bytes(counts) -> float:
     """Peak memory of an enumeration with these per-step path counts (old + parts + new)."""
     peak, prev = 0.0, 1.0
     for k, n in enumerate(counts, 1):
-        peak = max(peak, (prev + 2.0 * n) * (PATH_BYTES + k))
+        peak = max(peak, (prev + 2.0 * n) * (_PATH_BYTES + k))
         prev = n
     return peak
 
 
 def estimate_blocks(table: MoveTable, start_states, L: int, B: int,
                     stop_above_bytes: float | None = None) -> dict:
-    """Memory and time of the half-block enumerations of :func:`blocks_from` (no work).
-
-    Parameters
-    ----------
-    table : MoveTable
-    start_states : array_like
-        Rows ``(a, b, cz, cy)``.
-    L : int
-        Block length.
-    B : int
-        Listed-sum bound (quarter turns).
-    stop_above_bytes : float, optional
-        Stop counting once the estimate exceeds this (the result is then a lower bound).
-
-    Returns
-    -------
-    dict
-        ``bytes`` (peak, B), ``seconds``, ``first_paths`` and ``second_paths`` (paths of
-        the two halves, upper bounds), ``complete`` (False when stopped early).
+    """Peak memory (``bytes``), ``seconds`` and path counts of :func:`blocks_from`'s
+    enumerations, without enumerating (``complete`` False when stopped early).
     """
     l1 = L // 2
-    stop = None if stop_above_bytes is None else stop_above_bytes / PATH_BYTES
+    stop = None if stop_above_bytes is None else stop_above_bytes / _PATH_BYTES
     c1, mids = path_counts(table, start_states, l1, B, stop)
     complete = len(c1) == l1 or (bool(c1) and c1[-1] == 0)
     c2 = []
@@ -233,28 +181,13 @@ def estimate_blocks(table: MoveTable, start_states, L: int, B: int,
         c2, _ = path_counts(table, start_states, L, B, stop)
     peak = max(_peak_bytes(c1), _peak_bytes(c2))
     generated = sum(c1) + sum(c2)
-    return {"bytes": peak, "seconds": generated / PATHS_PER_S,
+    return {"bytes": peak, "seconds": generated / _PATHS_PER_S,
             "first_paths": c1[-1] if c1 else 0.0, "second_paths": c2[-1] if c2 else 0.0,
             "generated": generated, "complete": complete}
 
 
 def state_key(a, b, cz, cy, B):
-    """A unique integer key of search states.
-
-    Parameters
-    ----------
-    a, b : array_like
-        Gimbal alpha, beta in quarter turns mod 4.
-    cz, cy : array_like
-        Listed running sums in quarter turns, within ``[-B, B]``.
-    B : int
-        The listed-sum bound in quarter turns.
-
-    Returns
-    -------
-    numpy.ndarray
-        int64 keys ``((a * 4 + b) * W + cz + B) * W + cy + B`` with ``W = 2 B + 1``.
-    """
+    """Unique int64 key ``((a * 4 + b) W + cz + B) W + cy + B`` of search states, ``W = 2B + 1``."""
     W = 2 * B + 1
     return ((np.asarray(a) * 4 + np.asarray(b)) * W + (np.asarray(cz) + B)) * W + (
         np.asarray(cy) + B)
@@ -278,8 +211,8 @@ def _join(left: _Paths, right: _Paths, B: int, cancel: bool, budget=None, L: int
     cnt = hi - lo
     if budget is not None:
         pairs = float(cnt.sum())
-        budget({"bytes": pairs * (PAIR_BYTES + 2 * L), "pairs": pairs,
-                "seconds": pairs / PATHS_PER_S}, f"the join of {L}-move half-blocks")
+        budget({"bytes": pairs * (_PAIR_BYTES + 2 * L), "pairs": pairs,
+                "seconds": pairs / _PATHS_PER_S}, f"the join of {L}-move half-blocks")
     li = np.repeat(np.arange(len(left)), cnt)
     offs = np.arange(cnt.sum()) - np.repeat(np.cumsum(cnt) - cnt, cnt)
     ri = order[np.repeat(lo, cnt) + offs]
@@ -289,37 +222,8 @@ def _join(left: _Paths, right: _Paths, B: int, cancel: bool, budget=None, L: int
 def blocks_from(table: MoveTable, start_states, L: int, cons: Constraints, which: str,
                 stats: EnumerationStats, canonical: bool, cancel: bool = True,
                 distinct: bool = False, budget=None):
-    """All admissible L-blocks from the given start states (meet in the middle).
-
-    Parameters
-    ----------
-    table : MoveTable
-        The move table.
-    start_states : array_like
-        Rows ``(a, b, cz, cy)`` in quarter turns.
-    L : int
-        Block length in moves.
-    cons : Constraints
-        Bound and alternation rules applied within the block.
-    which : str
-        ``"full"`` or ``"dwell"``: the terms the block must cancel.
-    stats : EnumerationStats
-        Counter of the partial sequences produced (updated).
-    canonical : bool
-        Keep only blocks whose first z and first y moves have positive listed sense.
-    cancel : bool
-        Require the block to cancel ``which`` (exact integers).
-    distinct : bool
-        Require the block's 16 stops to be distinct orientations.
-    budget : callable, optional
-        ``budget(estimate, what)``, called with :func:`estimate_blocks` before the
-        enumeration and with the joined-pair count (``{"bytes": .., "pairs": ..}``) before
-        the join; it raises to refuse (:func:`rinslib.design.search` passes its guard).
-
-    Returns
-    -------
-    tuple
-        ``(start index (n,), end states (n, 4) a, b, cz, cy, codes (n, L) uint8)``.
+    """All admissible L-blocks from the start states ``(a, b, cz, cy)``: (start index, end
+    states, codes (n, L)); ``budget(estimate, what)`` may refuse before enumeration and join.
     """
     B = cons.bound
     l1 = L // 2
@@ -451,7 +355,7 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
             if budget is not None:
                 n_ch = float(len(c)) ** nblk
                 budget({"bytes": n_ch * (4 * positions + 64), "chains": n_ch,
-                        "seconds": n_ch * block / PATHS_PER_S},
+                        "seconds": n_ch * block / _PATHS_PER_S},
                        f"the chains of {nblk} blocks cut at an offset")
             idx = np.array(np.meshgrid(*[np.arange(len(c))] * nblk, indexing="ij")).reshape(
                 nblk, -1).T

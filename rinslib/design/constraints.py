@@ -1,11 +1,8 @@
 """Constraint sets of the scheme-design search and their vectorised checks.
 
-:class:`Constraints` states what an admissible sequence must meet (the package docstring
-lists each constraint); :func:`check_constraints` is the search's own fast verdict on many
-sequences at once, built from the local checks of this module (cross-checked against the
-independent code of :mod:`rinslib.properties` in the tests). :func:`forbidden_blocks` is the
-family of reference blocks an ``exclude_blocks_of`` constraint rules out, and
-:func:`cancelling_offsets` says at which cuts of the repeated cycle the blocks cancel.
+:class:`Constraints` states what an admissible sequence meets (each constraint in the package
+docstring); :func:`check_constraints` is the search's own fast verdict on many sequences,
+cross-checked in the tests against the independent code of :mod:`rinslib.properties`.
 """
 from __future__ import annotations
 
@@ -22,7 +19,7 @@ from .movetable import (QUARTER, MoveTable, gimbal_codes, letters_of, listed_sum
 __all__ = ["Constraints", "check_constraints", "forbidden_blocks", "odd_counts",
            "local_rules_ok", "cancelling_offsets"]
 
-CHECK_CHUNK = 20000
+_CHECK_CHUNK = 20000
 """Sequences per batch of :func:`check_constraints` (memory only)."""
 
 
@@ -261,22 +258,7 @@ def odd_counts(theta: np.ndarray, h: int, cross_only: bool) -> np.ndarray:
 
 
 def local_rules_ok(table: MoveTable, codes: np.ndarray, cons: Constraints) -> np.ndarray:
-    """The alternation rules ``no_reversal``, ``max_run`` and ``reciprocating``.
-
-    Parameters
-    ----------
-    table : MoveTable
-        The move table.
-    codes : numpy.ndarray
-        Letter codes (n, N).
-    cons : Constraints
-        The constraint set (only its alternation rules are used).
-
-    Returns
-    -------
-    numpy.ndarray
-        bool (n,): which sequences meet the rules.
-    """
+    """Which sequences (n,) meet the alternation rules no_reversal, max_run and reciprocating."""
     codes = np.asarray(codes, dtype=np.int64)
     n, N = codes.shape
     ok = np.ones(n, bool)
@@ -332,26 +314,9 @@ def _distinct_ok(table: MoveTable, codes: np.ndarray, L: int) -> np.ndarray:
 
 
 def forbidden_blocks(refs, L: int, table: MoveTable, axis_swap: bool = True) -> set[bytes]:
-    """Gimbal-increment codes of every L-block of the reference schemes and their variants.
-
-    Parameters
-    ----------
-    refs : iterable of Scheme or str
-        Reference schemes (catalogue names, CSV paths or sequences read as ``base``).
-    L : int
-        Block length in positions; every reference must be a whole number of blocks.
-    table : MoveTable
-        Unused except for symmetry with the other checks (the blocks are compared as
-        physical gimbal increments, independent of the move set).
-    axis_swap : bool
-        Also include the letter relabelling z <-> y (E<->G, F<->H, A<->C, B<->D).
-
-    Returns
-    -------
-    set of bytes
-        The uint8 codes ``gimbal axis * 16 + quarter turns + 8`` of every block and of its
-        variants: z sense reversed, y sense reversed, both; each also time-reversed (moves
-        in reverse order with reversed senses).
+    """Gimbal-increment codes (:func:`~rinslib.design.movetable.gimbal_codes`) of every
+    L-block of the reference schemes, of their z<->y relabelling (``axis_swap``) and of their
+    mirror images: z sense, y sense or both reversed, each also time-reversed.
     """
     out: set[bytes] = set()
     swap = str.maketrans("EFGHABCD", "GHEFCDAB")
@@ -467,12 +432,12 @@ def check_constraints(scheme_or_codes, cons: Constraints, table: MoveTable | Non
     n, N = codes.shape
     if N != cons.positions:
         return np.zeros(n, bool)
-    if n > CHECK_CHUNK:   # bounded memory: the cancellation checks hold ~90 ints per move
+    if n > _CHECK_CHUNK:   # bounded memory: the cancellation checks hold ~90 ints per move
         fb = forbidden
         if cons.exclude_blocks_of and fb is None:
             fb = forbidden_blocks(cons.exclude_blocks_of, cons.block, table)
-        return np.concatenate([check_constraints(codes[s:s + CHECK_CHUNK], cons, table, fb)
-                               for s in range(0, n, CHECK_CHUNK)])
+        return np.concatenate([check_constraints(codes[s:s + _CHECK_CHUNK], cons, table, fb)
+                               for s in range(0, n, _CHECK_CHUNK)])
     codes = codes.astype(np.int64)
     A, B, aN, bN = walk(table, codes)
     theta = listed_sums(table, codes)

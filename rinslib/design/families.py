@@ -1,72 +1,41 @@
 """Reconstruction families: every admissible sequence of each option, per reading.
 
 Only Option 1's sequence is recovered; Options 2-5 are reconstructions from the properties
-the paper states. A single reconstruction hides how much the verdicts depend on the choice,
-so each option is carried here as its **admissible set** per reading of each stated
+the paper states. Each option is carried as its **admissible set** per reading of each stated
 property (a :class:`Family`), with one representative chosen by a rule stated before any
-navigation result was looked at (:data:`RULE`); the catalogue (``data/schemes``) holds the
-representative of the adopted family of each option (:data:`ADOPTED`; the axis
-assignment is the catalogue's, decided in :data:`rinslib.statements.AXIS_DECISIONS`).
+navigation result was looked at (:data:`RULE`); the catalogue holds the representative of the
+adopted family (:data:`ADOPTED`; axis decisions in :data:`rinslib.statements.AXIS_DECISIONS`).
 
-Families (constraint sets in :func:`family_constraints`, the move letters read as ``base``
-rotations, the project default of the conventions chapter, book/conventions.md)
-------------------------------------------------------------------------------------------
-* Option 1 (ref [20]): one family of one scheme, the recovered sequence (reading ``None``).
-* Option 2 (ref [24], reading ``None``): 16 half-turn moves A-D; |listed cumulative| <=
-  180 deg; closed; drift, scale-factor and installation terms cancel over the 16 positions;
-  odd-symmetry count (:func:`rinslib.properties.odd_symmetry_count`, h = N/8 = 2) = 8.
-* Option 3 (ref [25], reading ``None``): :data:`rinslib.design.OPTION3` (its exclusion of
-  Option 1 and of the first 16-position Option 2 candidate is frozen as letters,
-  :data:`OPTION3_EXCLUDED`, so that the family does not move with the catalogue).
-* Option 4 (ref [30], readings ``"free"`` and ``"twice"``): 32 quarter-turn moves built as
-  16 half turns each split into two quarter turns of the same sense with a stop between
-  (A -> E E, B -> F F, C -> G G, D -> H H; the construction the paper attributes to Sun et
-  al., ref [28]; that [30] uses it is an **assumption**: the general space of 32 E-H moves
-  within the bound has 3.7e13 closed sequences and is not enumerated); |listed
-  cumulative| <= 180 deg; closed; full cancellation over the 32 positions; odd-symmetry
-  count (h = 4) = 4. ``"twice"`` adds the Section 5 statement "the rotation period of the
-  32-position scheme is twice that of the 64-position one", formalised as: the smallest
-  compensation period over every cut of the repeated cycle
-  (:func:`rinslib.properties.cyclic_compensation_period`) is 32 positions, twice the 16
-  positions of the 64-position scheme's stated "full error compensation every 16
-  positions" (in time too: both schemes move in quarter turns). ``"free"`` leaves the
-  period unconstrained (the project's earlier Option 4, Option 2's candidate split, is a
-  member of ``"free"``: its 16-blocks cancel, so it is not one of ``"twice"``).
-* Option 5 (the paper's Table 2, readings ``"A"``, ``"B"``, ``"C"`` of "full error
-  compensation every 16 positions"): 64 quarter-turn moves; |listed cumulative| <= 180 deg;
-  closed; full cancellation over the cycle; odd-symmetry count (h = 8) = 12, and
-  **A** every aligned 16-block (from position 1) cancels drift, scale-factor and
-  installation terms; **B** every 16 consecutive positions cancel them for some cut of the
-  repeated cycle (:data:`rinslib.design.OPTION5`); **C** every aligned 16-block balances
-  the dwell orientations, the whole cycle cancels the rest
-  (:data:`rinslib.design.OPTION5_DWELL`). B and C keep "not merely a permutation of the
-  16- or 32-position sequences" as the design chapter formalised it (no 16-block is a
-  block of the first Option 4 candidate, Option 2's first candidate split, frozen in
-  :data:`OPTION5_EXCLUDED`, or of a mirror / z<->y relabelling of it). A has no such
-  exclusion: its only cancelling 16-blocks are exactly those blocks, which are no blocks
-  of the adopted Option 4 (reading ``"twice"``: no 16 positions of it cancel), so with
-  the adopted Option 4 the statement holds for every member of A (tested).
+Families (:func:`family_constraints`; letters read as ``base`` rotations, book/conventions.md):
 
-Axis assignment: every family of Options 2-5 exists for the inner axis along base y and
-along base x (:attr:`rinslib.schemes.Scheme.inner_axis`). The admissible sets are the same
-sequences (the cancellation sums transform by ``T = Rz(-90 deg)`` and vanish together, the
-odd symmetries use the listed angles), so the x family holds the y family's letters with
-``inner_axis = "x"``; the tests confirm every property on both.
+* Option 1 (ref [20]): the recovered sequence alone.
+* Option 2 (ref [24]): 16 half turns A-D; |listed cumulative| <= 180 deg; closed; drift,
+  scale-factor and installation terms cancel over the cycle; odd-symmetry count
+  (:func:`rinslib.properties.odd_symmetry_count`, h = N/8 = 2) = 8.
+* Option 3 (ref [25]): :data:`rinslib.design.OPTION3`, its exclusions frozen as letters
+  (:data:`OPTION3_EXCLUDED`) so that the family does not move with the catalogue.
+* Option 4 (ref [30], readings ``"free"``, ``"twice"``): 16 half turns each split into two
+  quarter turns of the same sense with a stop between (A -> E E, ...; the construction the
+  paper attributes to ref [28]; that [30] uses it is an **assumption**: the general space of
+  32 E-H moves has 3.7e13 closed sequences); bound 180 deg; closed; full cancellation;
+  odd-symmetry count (h = 4) = 4. ``"twice"`` adds Section 5's "the rotation period of the
+  32-position scheme is twice that of the 64-position one": the smallest compensation period
+  over every cut (:func:`rinslib.properties.cyclic_compensation_period`) is 32 positions.
+* Option 5 (Table 2, readings of "full error compensation every 16 positions"): 64 quarter
+  turns; bound 180 deg; closed; full cancellation over the cycle; odd-symmetry count (h = 8)
+  = 12; **A** every aligned 16-block cancels the full set; **B** every 16 consecutive
+  positions cancel it for some cut (:data:`rinslib.design.OPTION5`); **C** aligned 16-blocks
+  balance the dwell orientations (:data:`rinslib.design.OPTION5_DWELL`). B and C exclude the
+  16-blocks of the first Option 4 candidate and its mirrors (:data:`OPTION5_EXCLUDED`, "not
+  merely a permutation"); A needs no exclusion: its only cancelling 16-blocks are no blocks
+  of the adopted Option 4 (tested).
 
-Symmetry: **nothing is identified**. The sense-reversed mirrors (E<->F, A<->B; G<->H,
-C<->D; both), the time-reversed and the z<->y relabelled sequences are physically different
-motions with different residual axes, and each that meets the constraints is a member in
-its own right (the search's sign-symmetry reduction is expanded before counting).
-
-Members are ranked by the 'paper' objective of the representative rule (:data:`RULE`)
-and named ``option<N>-<reading>[-x]-<rank:03d>`` (e.g. ``option5-B-007``), status
-``reconstructed``; the representative is the first in that order that meets the paper's
-Section 4 axis patterns for the scheme (:mod:`rinslib.statements`). The admissible sets are built once (about 20 s for all of
-them on one core; Option 5 B and C take most of it), then read from a disk cache keyed by
-the code that decides them (:func:`cache_dir`) and kept in memory for the process
-(:func:`clear_family_cache`); ``sample=k`` gives a documented, seeded subset: the
-representative plus ``k - 1`` of the other members drawn uniformly without replacement by
-``numpy.random.default_rng(seed)``, in rank order.
+Every family of Options 2-5 exists for the inner axis along base y and along base x: the
+same sequences (the cancellation sums transform by ``T = Rz(-90 deg)`` and vanish together).
+Nothing is identified by symmetry: mirrors, time-reversed and z<->y relabelled sequences are
+different motions, each a member in its own right. Members are ranked by :data:`RULE` and
+named ``option<N>-<reading>[-x]-<rank:03d>``; the sets are built once (about 20 s on one
+core), then read from a disk cache keyed by the code that decides them (:func:`cache_dir`).
 """
 from __future__ import annotations
 
@@ -91,19 +60,19 @@ from .reconstruct import EXCLUDED_16, EXCLUDED_32, OPTION3, OPTION5, OPTION5_DWE
 from .search import search
 
 __all__ = ["Family", "family", "families", "family_constraints", "readings_of",
-           "clear_family_cache", "cache_dir", "split_half_turns", "ADOPTED", "RULE", "SYMMETRY",
+           "clear_family_cache", "cache_dir", "split_half_turns", "ADOPTED", "RULE",
            "OPTION3_EXCLUDED", "OPTION5_EXCLUDED", "PERIOD_TWICE", "INNER_AXES_OF"]
 
 OPTION3_EXCLUDED = EXCLUDED_16
-"""The sequences whose blocks Option 3 excludes (:data:`rinslib.design.reconstruct.EXCLUDED_16`)."""
+"""The sequences whose blocks Option 3 excludes."""
 
 OPTION5_EXCLUDED = EXCLUDED_32
-"""The sequence whose 16-blocks Option 5's readings B and C exclude
-(:data:`rinslib.design.reconstruct.EXCLUDED_32`)."""
+"""The sequence whose 16-blocks Option 5's readings B and C exclude."""
 
 PERIOD_TWICE = 32
-"""The ``"twice"`` reading of Option 4: its smallest compensation period over all cuts of
-the repeated cycle, in positions (2 x the 64-position scheme's stated 16)."""
+"""The smallest compensation period over all cuts of the ``"twice"`` Option 4 (positions;
+2 x the 64-position scheme's stated 16).
+"""
 
 RULE = ("Representative rule (stated before any navigation result was looked at): among "
         "the members of a family, ranked by the 'paper' objective of "
@@ -117,7 +86,7 @@ RULE = ("Representative rule (stated before any navigation result was looked at)
         "if none meets them. The catalogue holds the representative of the adopted family "
         "of each option (rinslib.design.families.ADOPTED and the catalogue's inner axis).")
 
-SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H, C<->D), "
+_SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H, C<->D), "
             "time-reversed and z<->y relabelled sequences are different physical motions and "
             "each that meets the constraints is a member.")
 
@@ -139,23 +108,8 @@ _SPLIT = {"A": "E E", "B": "F F", "C": "G G", "D": "H H"}
 
 
 def readings_of(option: int) -> tuple:
-    """The readings of an option's stated properties.
-
-    Parameters
-    ----------
-    option : int
-        1..5.
-
-    Returns
-    -------
-    tuple
-        ``(None,)`` for Options 1-3, ``("free", "twice")`` for Option 4,
-        ``("A", "B", "C")`` for Option 5.
-
-    Raises
-    ------
-    ValueError
-        If ``option`` is not 1..5.
+    """The readings of an option's stated properties: ``(None,)`` for Options 1-3,
+    ``("free", "twice")`` for 4, ``("A", "B", "C")`` for 5.
     """
     if isinstance(option, bool) or option not in _READINGS:
         raise ValueError(f"option must be 1..5, got {option!r}")
@@ -173,27 +127,8 @@ def _check_reading(option: int, reading):
 
 
 def family_constraints(option: int, reading: str | None = None) -> Constraints:
-    """The constraint set of a family (the design search's form).
-
-    Parameters
-    ----------
-    option : int
-        2..5 (Option 1 is recovered, not constrained).
-    reading : str or None
-        A reading of :func:`readings_of` (``None``: the adopted one). For Option 4 the
-        constraints are those of the 32-position split sequence; the split construction
-        and the ``"twice"`` period are checked separately (:func:`split_half_turns`,
-        :data:`PERIOD_TWICE`).
-
-    Returns
-    -------
-    Constraints
-        The constraint set; ``describe()`` gives its text.
-
-    Raises
-    ------
-    ValueError
-        For Option 1 or an unknown option or reading.
+    """The constraint set of the family of ``option`` 2..5 in ``reading`` (None: adopted); for
+    Option 4 that of the split sequence (split and period are checked separately).
     """
     reading = _check_reading(option, reading)
     if option == 1:
@@ -210,23 +145,7 @@ def family_constraints(option: int, reading: str | None = None) -> Constraints:
 
 
 def split_half_turns(sequence: str) -> str:
-    """Split every half turn of a letter sequence into two quarter turns of the same sense.
-
-    Parameters
-    ----------
-    sequence : str
-        Letters A-D (spaces ignored).
-
-    Returns
-    -------
-    str
-        The quarter-turn letters (A -> E E, B -> F F, C -> G G, D -> H H), space separated.
-
-    Raises
-    ------
-    ValueError
-        If a letter is not A-D.
-    """
+    """Split every half turn A-D into two quarter turns of the same sense (A -> E E, ...)."""
     s = "".join(str(sequence).split())
     bad = sorted(set(s) - set(_SPLIT))
     if bad or not s:
@@ -256,11 +175,8 @@ def _pair_walk(table, rows, a, b, cz, cy, h, steps: int, bound: int):
 
 @lru_cache(maxsize=1)
 def _split_cycles() -> np.ndarray:
-    """Codes (n, 32) of every closed, fully cancelling split sequence of 16 half turns.
-
-    Meet in the middle on the linear cancellation hash of :func:`rinslib.design.move_table`
-    (8 split half turns from the start, 8 from every middle state back to it), then the
-    exact integer check of :func:`rinslib.design.check_constraints`.
+    """Codes (n, 32) of every closed, fully cancelling split sequence of 16 half turns (meet
+    in the middle on the cancellation hash, then the exact integer check).
     """
     table = move_table("90", "base")
     z = np.zeros(1, np.int64)
@@ -312,16 +228,8 @@ _KEY_MODULES = ("design/families.py", "design/constraints.py", "design/search.py
 
 
 def cache_dir() -> Path | None:
-    """The folder of the families' disk cache.
-
-    Returns
-    -------
-    pathlib.Path or None
-        ``$RINSLIB_CACHE/families`` if the environment variable is set (``off``: no disk
-        cache, ``None``), else ``$XDG_CACHE_HOME/rinslib/families`` (default
-        ``~/.cache``). The entries are keyed by the option, the reading and a SHA-256 of
-        the code of the modules that decide the members, so a change of that code
-        invalidates them; a cache that cannot be written is skipped.
+    """The families' disk cache: ``$RINSLIB_CACHE/families`` (``off``: None, no disk cache),
+    else ``$XDG_CACHE_HOME/rinslib/families`` (default ``~/.cache``).
     """
     env = os.environ.get("RINSLIB_CACHE")
     if env is not None:
@@ -412,42 +320,10 @@ def _build(option: int, reading) -> tuple:
 class Family:
     """The admissible reconstructions of one option under one reading and axis assignment.
 
-    Attributes
-    ----------
-    option : int
-        The paper's option number 1..5.
-    reading : str or None
-        The reading of the stated properties (:func:`readings_of`).
-    inner_axis : str
-        ``"y"`` or ``"x"``: the axis assignment of every member.
-    schemes : tuple of Scheme
-        The members (all, or the seeded sample), in rank order of :data:`RULE`; status
-        ``reconstructed`` (Option 1: the recovered catalogue scheme).
-    size : int
-        The admissible count (the whole family, also when ``schemes`` is a sample).
-    sampled : bool
-        Whether ``schemes`` is a sample.
-    seed : int
-        The seed of the sample.
-    representative : Scheme
-        The rule's pick (:data:`RULE`). For the adopted family whose pick is the catalogue's
-        scheme, the catalogue object itself (``catalogued`` True).
-    catalogued : bool
-        Whether the representative is the catalogue's scheme of the option.
-    adopted : bool
-        Whether this is the adopted reading and axis assignment (:data:`ADOPTED` and the
-        catalogue's ``inner_axis``).
-    rule : str
-        The representative rule (:data:`RULE`).
-    constraints : str
-        The stated properties as formalised (text).
-    symmetry : str
-        What is kept of mirror / relabelled sequences (:data:`SYMMETRY`).
-    seconds : float
-        Time this process took to obtain the admissible set (s): the build, or the read
-        of the disk cache (:func:`cache_dir`); 0-cost afterwards (cached in memory).
-    from_cache : bool
-        Whether the set was read from the disk cache.
+    ``schemes`` are the members (all, or a seeded sample: ``sampled``, ``seed``) in rank order of
+    :data:`RULE`; ``size`` counts the whole family. ``representative`` is the rule's pick, the
+    catalogue object itself when ``catalogued``; ``adopted`` marks the adopted reading and axis;
+    ``seconds`` is the time this process took to build or read the set.
     """
 
     option: int
@@ -468,37 +344,19 @@ class Family:
 
     @property
     def sequences(self) -> list[str]:
-        """The members' letter strings.
-
-        Returns
-        -------
-        list of str
-            One per member of :attr:`schemes`, in their order.
-        """
+        """The members' letter strings, in order."""
         return [s.letters for s in self.schemes]
 
     @property
     def label(self) -> str:
-        """A short label of the family.
-
-        Returns
-        -------
-        str
-            ``"option5 B (inner axis y)"``.
-        """
+        """A short label, e.g. ``"option5 B (inner axis y)"``."""
         r = "" if self.reading is None else f" {self.reading}"
         return f"option{self.option}{r} (inner axis {self.inner_axis})"
 
 
 def clear_family_cache() -> None:
-    """Forget the admissible sets cached in memory.
-
-    The next :func:`family` reads them from the disk cache (:func:`cache_dir`), or
-    rebuilds them when there is none (``RINSLIB_CACHE=off`` always rebuilds).
-
-    Returns
-    -------
-    None
+    """Forget the admissible sets cached in memory (the next :func:`family` reads the disk
+    cache or rebuilds).
     """
     _members.cache_clear()
     _split_cycles.cache_clear()
@@ -538,7 +396,7 @@ def _schemes(option: int, reading, axis: str) -> tuple:
 
 @lru_cache(maxsize=64)
 def _representative_index(option: int, reading, axis: str) -> int:
-    """Index in rank order of the rule's pick (:data:`RULE`; disk-cached like the members)."""
+    """Rank index of the rule's pick (:data:`RULE`), disk-cached like the members."""
     if option == 1:
         return 0
     path = _cache_path(option, reading)
@@ -560,34 +418,9 @@ def _catalogue_axis(option: int) -> str:
 
 def family(option: int, reading: str | None = None, inner_axis: str | None = None,
            sample: int | None = None, seed: int = 0) -> Family:
-    """The admissible reconstructions of an option (contract 5 of the team brief).
-
-    Parameters
-    ----------
-    option : int
-        The paper's option 1..5.
-    reading : str or None
-        A reading of :func:`readings_of`; ``None`` = the adopted one (:data:`ADOPTED`).
-    inner_axis : {"y", "x"} or None
-        The axis assignment; ``None`` = the catalogue scheme's.
-    sample : int or None
-        Return a seeded sample of this many members (>= 1): the representative plus
-        ``sample - 1`` drawn uniformly without replacement from the others by
-        ``numpy.random.default_rng(seed)``, in rank order; ``None`` (or a value >= the
-        family size) = every member.
-    seed : int
-        Seed of the sample (>= 0).
-
-    Returns
-    -------
-    Family
-        The family; ``size`` is the admissible count.
-
-    Raises
-    ------
-    ValueError
-        For an unknown option, reading or axis, a ``sample`` < 1, a negative ``seed``, or
-        an empty family.
+    """The admissible reconstructions of an option 1..5 in ``reading`` (None: adopted) and
+    ``inner_axis`` (None: the catalogue's); ``sample=k``: the representative plus ``k - 1`` other
+    members drawn without replacement by ``numpy.random.default_rng(seed)``, in rank order.
     """
     reading = _check_reading(option, reading)
     axis = _catalogue_axis(option) if inner_axis is None else inner_axis
@@ -624,25 +457,11 @@ def family(option: int, reading: str | None = None, inner_axis: str | None = Non
                   size=size, sampled=sampled, seed=int(seed), representative=rep,
                   catalogued=catalogued, adopted=adopted,
                   rule=RULE if option != 1 else "the recovered sequence (the only member)",
-                  constraints=text, symmetry=SYMMETRY, seconds=seconds,
+                  constraints=text, symmetry=_SYMMETRY, seconds=seconds,
                   from_cache=from_cache)
 
 
 def families(option: int, sample: int | None = None, seed: int = 0) -> tuple[Family, ...]:
-    """Every family of an option: each reading under each axis assignment.
-
-    Parameters
-    ----------
-    option : int
-        The paper's option 1..5.
-    sample, seed : int or None, int
-        As in :func:`family`.
-
-    Returns
-    -------
-    tuple of Family
-        Readings in the order of :func:`readings_of`, for each the axis assignments of
-        :data:`INNER_AXES_OF` (y first); Option 1: one family of one scheme.
-    """
+    """Every family of an option: each reading (in order), each axis assignment (y first)."""
     return tuple(family(option, r, ax, sample, seed) for r in readings_of(option)
                  for ax in INNER_AXES_OF[option])

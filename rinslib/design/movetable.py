@@ -1,18 +1,13 @@
 """The per-``(a, b, letter)`` move table of the scheme-design search.
 
-Every move of the search is a multiple of a quarter turn, so the gimbal state is
-``(a, b)`` = (alpha, beta) in quarter turns mod 4 and each move's contribution depends only
-on that state and the letter. :func:`move_table` tabulates it once per move set and
-reading: the stop orientation, the drift integral ``J`` and the scale-factor/installation
-tensor ``K`` (:func:`rinslib.quadrature.move_integrals`, or the closed forms of the
-modulation model, :func:`rinslib.closed_forms.move_integrals`, with ``source="modulation"``), the exact integer
-form ``p + q pi/2`` of every entry, a random 64-bit *linear* hash of the term vectors, and
-the residual increments the metrics sample within each move.
-
-Which letters the gimbal can perform where, and with which gimbal sign, is the reading
-rule of :func:`rinslib.schemes.reading_sign` (the conventions chapter, book/conventions.md,
-"Frames, letters and readings"), evaluated once per quarter-turn state by
-:func:`quarter_turn_sign`.
+Every move is a multiple of a quarter turn, so the gimbal state is ``(a, b)`` = (alpha, beta)
+in quarter turns mod 4 and a move's contribution depends only on that state and the letter:
+the stop orientation ``C_p^b``, the drift integral ``J`` (rad per rad/s of rate) and the
+scale-factor/installation tensor ``K`` (rad), from :func:`rinslib.quadrature.move_integrals`
+or the closed forms (``source="modulation"``). Each entry is exactly ``p + q pi/2`` with small
+integers; the table stores them and a random 64-bit linear hash of the term vectors. Which
+letters the gimbal can perform where is :func:`rinslib.schemes.reading_sign`
+(book/conventions.md, "Frames, letters and readings").
 """
 from __future__ import annotations
 
@@ -26,63 +21,36 @@ from ..closed_forms import move_integrals as closed_form_move_integrals
 from ..quadrature import move_integrals
 from ..schemes import LETTERS, READINGS, GimbalPath, reading_sign
 
-__all__ = ["QUARTER", "MOVE_SETS", "ERROR_TYPES", "AXES3", "SAMPLES", "letters_of",
-           "quarter_turn_sign", "MoveTable", "move_table", "sequences_to_codes",
-           "codes_to_sequences", "walk", "listed_sums", "gimbal_codes"]
+__all__ = ["QUARTER", "ERROR_TYPES", "AXES3", "letters_of", "quarter_turn_sign", "MoveTable",
+           "move_table", "sequences_to_codes", "codes_to_sequences", "walk", "listed_sums",
+           "gimbal_codes"]
 
 QUARTER = math.pi / 2
 """A quarter turn (rad)."""
-MOVE_SETS = {"90": "EFGH", "180": "ABCD", "both": "ABCDEFGH"}
+_MOVE_SETS = {"90": "EFGH", "180": "ABCD", "both": "ABCDEFGH"}
 """Named move sets: quarter turns E-H, half turns A-D, or both."""
 ERROR_TYPES = ("drift", "scale", "install", "dwell")
 """The residual types of the metrics, in the order of the metric arrays."""
 AXES3 = ("x", "y", "z")
 """The IMU axes of the metric arrays."""
-SAMPLES = 8
-"""Samples per move for the ``max`` metrics (fractions 1/8 .. 1 of the move)."""
+_SAMPLES = 8
+"""Samples per move of the ``max`` metrics (fractions 1/8 .. 1 of the move)."""
 
 
 def letters_of(moves: str) -> str:
-    """The letters of a move set.
-
-    Parameters
-    ----------
-    moves : str
-        A key of :data:`MOVE_SETS` (``"90"``, ``"180"``, ``"both"``) or distinct letters
-        A-H (spaces ignored).
-
-    Returns
-    -------
-    str
-        The letters, e.g. ``"EFGH"``; ``ValueError`` for anything else.
-    """
-    if moves in MOVE_SETS:
-        return MOVE_SETS[moves]
+    """Letters of a move set: ``"90"`` (E-H), ``"180"`` (A-D), ``"both"`` or distinct letters."""
+    if moves in _MOVE_SETS:
+        return _MOVE_SETS[moves]
     letters = "".join(moves.split()).upper()
     if not letters or any(c not in LETTERS for c in letters) or len(set(letters)) != len(letters):
-        raise ValueError(f"move set must be one of {', '.join(MOVE_SETS)} or distinct letters "
+        raise ValueError(f"move set must be one of {', '.join(_MOVE_SETS)} or distinct letters "
                          f"A-H, got {moves!r}")
     return letters
 
 
 def quarter_turn_sign(reading: str, axis: str, a: int, b: int) -> int | None:
-    """The reading rule at a quarter-turn gimbal state.
-
-    Parameters
-    ----------
-    reading : str
-        ``"base"``, ``"imu"`` or ``"gimbal"``.
-    axis : str
-        ``"z"`` or ``"y"``, the letter's axis in the reading.
-    a, b : int
-        Gimbal angles alpha, beta in quarter turns (any integers; rad = quarter * pi/2).
-
-    Returns
-    -------
-    int or None
-        The sign s (+1 or -1) with which the letter turns its gimbal (gimbal increment
-        = s * listed angle), ``None`` where the gimbal cannot perform it: exactly
-        :func:`rinslib.schemes.reading_sign` at ``alpha = a pi/2, beta = b pi/2``.
+    """Gimbal sign (+1/-1) of an ``axis`` letter at alpha = a pi/2, beta = b pi/2 in a
+    reading, None where the gimbal cannot perform it (:func:`rinslib.schemes.reading_sign`).
     """
     return reading_sign(reading, axis, (a % 4) * QUARTER, (b % 4) * QUARTER)
 
@@ -134,7 +102,7 @@ class MoveTable:
     h_full, h_dwell : numpy.ndarray
         uint64 (4, 4, nm): linear 64-bit hashes of those term vectors.
     resid : numpy.ndarray
-        (4, 4, nm, :data:`SAMPLES`, 4, 3): residual increments within the move at fractions
+        (4, 4, nm, 8, 4, 3): residual increments within the move at fractions
         1/8 .. 1 for the error types of :data:`ERROR_TYPES` (``dwell`` only at the end).
     """
 
@@ -230,7 +198,7 @@ def move_table(moves: str = "90", reading: str = "base", source: str = "quadratu
     stop = np.zeros((4, 4, nm, 3, 3))
     J = np.zeros((4, 4, nm, 3, 3))
     K = np.zeros((4, 4, nm, 3, 3, 3))
-    resid = np.zeros((4, 4, nm, SAMPLES, 4, 3))
+    resid = np.zeros((4, 4, nm, _SAMPLES, 4, 3))
     ones, A = np.ones(3), np.ones((3, 3)) - np.eye(3)   # all six misalignments = 1
     for a in range(4):
         for b in range(4):
@@ -245,8 +213,8 @@ def move_table(moves: str = "90", reading: str = "base", source: str = "quadratu
                 na[a, b, m] = (a + q) % 4 if ax == 0 else a
                 nb[a, b, m] = (b + q) % 4 if ax == 1 else b
                 stop[a, b, m], J[a, b, m], K[a, b, m] = _move_terms(a, b, ax, q, source)
-                for k in range(SAMPLES):
-                    _, j, kk = _move_terms(a, b, ax, q, source, (k + 1) / SAMPLES)
+                for k in range(_SAMPLES):
+                    _, j, kk = _move_terms(a, b, ax, q, source, (k + 1) / _SAMPLES)
                     resid[a, b, m, k, 0] = j @ ones
                     resid[a, b, m, k, 1] = np.einsum("ijj->i", kk)
                     resid[a, b, m, k, 2] = np.einsum("ijl,jl->i", kk, A)
@@ -382,22 +350,8 @@ def listed_sums(table: MoveTable, codes: np.ndarray) -> np.ndarray:
 
 def gimbal_codes(table: MoveTable, codes: np.ndarray,
                  starts: np.ndarray | None = None) -> np.ndarray:
-    """Physical gimbal increment of every move, encoded for block comparisons.
-
-    Parameters
-    ----------
-    table : MoveTable
-        The move table.
-    codes : numpy.ndarray
-        Letter codes (n, N).
-    starts : numpy.ndarray, optional
-        Start states (n, >= 2) in quarter turns (default zero), as in :func:`walk`.
-
-    Returns
-    -------
-    numpy.ndarray
-        int64 (n, N): ``gimbal axis * 16 + gimbal quarter turns + 8`` (axis 0 = z/alpha,
-        1 = y/beta).
+    """Physical gimbal increment of every move (n, N): ``axis * 16 + quarter turns + 8``
+    (axis 0 = alpha, 1 = beta), for block comparisons.
     """
     A, B, _, _ = walk(table, codes, starts)
     codes = np.asarray(codes, dtype=np.int64)

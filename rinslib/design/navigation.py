@@ -2,10 +2,9 @@
 
 After the forcing of a constant sensor error cancels over the cycle, what sets the 24 h
 error of a rotating INS on a static base is the **time mean of the residual over the
-cycle** and, near the Schuler resonance, the periodic remainder. This module computes
-both for every one of the 24 constant error terms (:data:`rinslib.errormodel.PARAMS`:
-3 gyro biases, 3 gyro scale factors, 6 gyro installation angles, the same for the
-accelerometers), for many letter sequences at once, from a per-``(a, b, letter)`` table.
+cycle** and, near the Schuler resonance, the periodic remainder. Both are computed here for
+every constant error term (:data:`rinslib.terms.PARAMS`) and many letter sequences at once,
+from a per-``(a, b, letter)`` table.
 
 The residual and its mean
 -------------------------
@@ -19,19 +18,16 @@ SI unit of the term) and its cycle mean
 
 Over a cycle of moves k = 1..N (duration ``T_k``, then a dwell ``D_k``) the forcing of a
 move depends only on the gimbal state before it and the letter, so with the per-move
-integrals ``G = int_0^{T_k} u``, the first moment ``M = int_0^{T_k} (T_k - s) u ds`` and the
-constant dwell forcing ``u_d`` (bias and, for the accelerometers, the gravity terms; the
-Earth-rate terms when included), all tabulated once per move set and timing
-(:func:`nav_table`: Gauss-Legendre per phase of the trapezoidal rate profile, exact to
-rounding for these smooth integrands), the closed form is
+integrals ``G = int_0^{T_k} u``, ``M = int_0^{T_k} (T_k - s) u ds`` and the constant dwell
+forcing ``u_d``, tabulated once per move set and timing (:func:`nav_table`: Gauss-Legendre
+per phase of the trapezoidal rate profile, exact to rounding for these smooth integrands),
 
     R_k = sum_{j<k} (G_j + u_d,j D_j)                         (residual before move k)
     T rbar = sum_k [R_k T_k + M_k + (R_k + G_k) D_k + u_d,k D_k^2 / 2].
 
-Starting the navigation at stop K of the same physical cycle (contract of
-:attr:`rinslib.schemes.Scheme.start`) shifts the time origin to ``t_K``: the mean becomes
-``rbar - R_K`` (plus ``(t_K / T) r(T)`` for a term that does not cancel over the cycle,
-``r(t + T) = r(t) + r(T)``).
+Starting at stop K (:attr:`rinslib.schemes.Scheme.start`) shifts the time origin to ``t_K``:
+the mean becomes ``rbar - R_K`` (plus ``(t_K / T) r(T)`` for a term that does not cancel over
+the cycle, ``r(t + T) = r(t) + r(T)``).
 
 What the mean does (the static-base model, exact)
 -------------------------------------------------
@@ -41,44 +37,29 @@ p(t)``, integrating by parts,
     x(t) = (exp(F t) - I) G rbar + G r(t) + int_0^t F exp(F (t - s)) G p(s) ds.
 
 The position rows have no input (``H_pos G = 0``), so the position error is **exactly**
-the free response of the model to the initial error ``x0 = G rbar`` (attitude ``-rbar``,
-velocity ``+rbar_v``) plus the response to the zero-mean periodic part
-(:func:`mean_residual_response`). In ``F`` a tilt excites the Schuler pair
-``omega_s +- W_U`` (``W_U = w_ie sin L``, the Foucault split): the horizontal position
-error is ``R |rbar_EN| (1 - cos omega_s t)`` with the plane of the oscillation turning at
-``W_U`` (latitude and longitude errors exchange over ``2 pi / W_U``), plus the 24 h
-Earth-rate mode that a heading mean excites with an amplitude of about
-``R cos L |rbar_U|``; a velocity mean ``rbar_v`` gives ``|rbar_v| / omega_s``. Hence the
-**equivalent tilt** of a term (rad; times R it is the Schuler amplitude in m):
+the free response of the model to the initial error ``x0 = G rbar`` plus the response to the
+zero-mean periodic part (:func:`mean_residual_response`). A tilt excites the Schuler pair
+``omega_s +- W_U`` (``W_U = w_ie sin L``): the horizontal position error is
+``R |rbar_EN| (1 - cos omega_s t)`` with the plane of the oscillation turning at ``W_U``,
+plus the 24 h Earth-rate mode of amplitude about ``R cos L |rbar_U|``; a velocity mean
+gives ``|rbar_v| / omega_s``. Hence the **equivalent tilt** of a term (rad; times R it is the
+Schuler amplitude in m):
 
     e = (rbar_E, rbar_N, cos L rbar_U)             gyro terms
     e = (rbar_vN, -rbar_vE, 0) omega_s / g         accelerometer terms.
 
 The periodic part near the Schuler frequency
 --------------------------------------------
-Reduced to the Schuler loop (``psi_dd + omega_s^2 psi = omega_s^2 r`` for a tilt), the
-periodic part excites the oscillation by ``omega_s Z`` per cycle with
-``Z = int_0^T exp(-i omega_s t) p(t) dt`` (its spectral content at ``omega_s``; from
-``U(omega) = int exp(-i omega t) u dt`` by parts), and the cycles add up with the phase
-``theta = omega_s T``: after m cycles the amplitude is ``omega_s |Z| |sin(m theta / 2) /
-sin(theta / 2)|``, which grows linearly when the cycle time is a multiple of the Schuler
-period (:func:`schuler_gain`, maximised over the cycles in the horizon). The
-equivalent-tilt conversion is that of the mean (horizontal rows only).
+Reduced to the Schuler loop (``psi_dd + omega_s^2 psi = omega_s^2 r``), the periodic part
+excites the oscillation by ``omega_s Z`` per cycle with ``Z = int_0^T exp(-i omega_s t) p(t)
+dt``, and the cycles add with the phase ``theta = omega_s T``: after m cycles the amplitude is
+``omega_s |Z| |sin(m theta / 2) / sin(theta / 2)|``, which grows linearly when the cycle time
+is a multiple of the Schuler period (:func:`schuler_gain`).
 
-Objectives (rad of equivalent tilt, lower is better; each term weighted by its size in a
-sensor-error set, :func:`rinslib.errormodel.parameter_vector`, sign ignored)
------------------------------------------------------------------------------------------
-``mean_residual_worst``: ``max_k |e_k|`` at the navigation start (stop 1; the largest
-per-term mean, whatever the signs); ``mean_residual_rss``: ``sqrt(sum_k |e_k|^2)`` (the
-expected ``|e|`` of independent zero-mean terms, case b); the ``_starts`` variants: the
-worst over the N cyclic start stops; ``schuler_periodic``: the RSS over the terms of the
-periodic part's 24 h Schuler amplitude (rad of tilt); ``schuler_periodic_worst``: its
-largest term.
-
-Idealisation: the Earth rate in the gyro forcing is left out by default (the paper's
-modulation analysis; ``earth_rate=True`` includes it, as the linear model does): it adds
-``C dM C^T w_ie`` to the scale-factor and installation forcing, about 0.5 % of the mean
-residual at 60 s dwells. The forcing of the linear model is otherwise the same.
+The objectives (:data:`NAV_OBJECTIVES`) are in rad of equivalent tilt, each term weighted by
+its size in a sensor-error set (sign ignored). Idealisation: the Earth rate in the gyro
+forcing is left out by default (the paper's modulation analysis; ``earth_rate=True`` includes
+it, as the linear model does): about 0.5 % of the mean residual at 60 s dwells.
 """
 from __future__ import annotations
 
@@ -100,7 +81,7 @@ from .movetable import QUARTER, move_table, sequences_to_codes, walk
 
 __all__ = ["NAV_OBJECTIVES", "NavTable", "nav_table", "term_means", "term_tilts",
            "equivalent_tilt", "term_weights", "nav_objectives", "scheme_codes", "schuler_gain",
-           "scheme_term_means", "mean_residual_response", "HORIZON_H"]
+           "scheme_term_means", "mean_residual_response"]
 
 NAV_OBJECTIVES = {
     "mean_residual_worst": "largest per-term equivalent tilt of the cycle-mean residual at "
@@ -115,7 +96,7 @@ NAV_OBJECTIVES = {
                               "rad of tilt",
 }
 """The navigation objectives of :func:`nav_objectives` (lower is better)."""
-HORIZON_H = 24.0
+_HORIZON_H = 24.0
 """Default horizon of the Schuler amplification (h)."""
 _NODES = 16
 
@@ -145,28 +126,10 @@ class _Site:
 class NavTable:
     """Per-``(a, b, letter)`` navigation integrals for one timing (arrays read-only).
 
-    Attributes
-    ----------
-    letters, reading, inner_axis : str
-        Move set, reading, axis assignment.
-    turntable : rinslib.turntable.Turntable
-        Rate (rad/s), acceleration (rad/s^2), dwell (s) of the table.
-    earth_rate : bool
-        Whether the Earth rate is in the gyro forcing.
-    valid, next_a, next_b : numpy.ndarray
-        As :class:`rinslib.design.MoveTable` (4, 4, nm).
-    dur : numpy.ndarray
-        (4, 4, nm) move durations (s).
-    G, M : numpy.ndarray
-        (4, 4, nm, 5, 24): ``int u`` and ``int (T_k - s) u ds`` over the move (rows gyro
-        E, N, U, accel E, N; per SI unit of each term of :data:`PARAMS`; rad, rad s,
-        m/s, m).
-    U : numpy.ndarray
-        (4, 4, nm, 5, 24) complex: ``int_0^{T_k} exp(-i omega_s s) u ds``.
-    ud : numpy.ndarray
-        (4, 4, nm, 5, 24): the constant forcing during the dwell after the move.
-    omega_s, gravity, coslat : float
-        Schuler frequency ``sqrt(g / R_M)`` (rad/s), gravity (m/s^2), cos of the latitude.
+    ``G``, ``M``, ``ud`` (4, 4, nm, 5, P): ``int u``, ``int (T_k - s) u ds`` over the move and the
+    dwell forcing after it (rows gyro E, N, U, accel E, N; per SI unit of each term; rad, rad s,
+    m/s, m); ``U`` complex ``int_0^{T_k} exp(-i omega_s s) u ds``; ``dur`` move durations (s);
+    ``omega_s = sqrt(g / R_M)`` (rad/s).
     """
 
     letters: str
@@ -219,29 +182,9 @@ def _move_nodes(a0, b0, ax, delta, tt: Turntable, T: np.ndarray):
 def nav_table(moves: str = "90", reading: str = "base", turntable: Turntable | None = None,
               inner_axis: str = "y", earth_rate: bool = False,
               model: ErrorModel | None = None) -> NavTable:
-    """The navigation integrals of every move of a move set, for one timing (cached).
-
-    Parameters
-    ----------
-    moves : str
-        Move set (:func:`rinslib.design.letters_of`).
-    reading : str
-        ``"base"``, ``"imu"`` or ``"gimbal"``.
-    turntable : rinslib.turntable.Turntable, optional
-        Rate (rad/s), acceleration (rad/s^2) and dwell (s); default ``Turntable()``.
-    inner_axis : {"y", "x"}
-        Axis assignment (``C_p^b,x = T C_p^b,y T^T``, ``omega_x = T omega_y``,
-        :func:`rinslib.rotations.inner_axis_transform`).
-    earth_rate : bool
-        Include the Earth rate in the gyro forcing (module docstring).
-    model : rinslib.errormodel.ErrorModel, optional
-        Site (gravity, Earth rate, radius); default ``ErrorModel()``.
-
-    Returns
-    -------
-    NavTable
-        The table (module docstring for the integrals), cached per rate and acceleration
-        (the dwell only enters :func:`term_means`).
+    """The navigation integrals of every move of a move set for one timing, cached per rate and
+    acceleration (the dwell enters only :func:`term_means`); ``inner_axis`` x is
+    ``C_x = T C_y T^T`` (:func:`rinslib.rotations.inner_axis_transform`).
     """
     tt = turntable or Turntable()
     core = _nav_table(moves, reading, Turntable(tt.rate, tt.accel, 0.0), inner_axis,
@@ -284,12 +227,7 @@ def _nav_table(moves, reading, tt, inner_axis, earth_rate, model) -> NavTable:
 
 
 def _cycle_sums(codes, table: NavTable, G, M, U, ud, dwell, offsets: bool) -> dict:
-    """The closed form of the module docstring on per-move arrays (4, 4, nm, C) of any C.
-
-    The dwell terms are folded into the per-move arrays first (one dwell per position),
-    and the arrays are gathered with one flat index per move (memory-bound: about
-    ``N C`` doubles per sequence).
-    """
+    """The closed form of the module docstring on per-move arrays (4, 4, nm, C) of any C."""
     codes = np.asarray(codes, dtype=np.int64)
     n, N = codes.shape
     D = np.broadcast_to(np.asarray(table.turntable.dwell if dwell is None else dwell, float),
@@ -336,27 +274,9 @@ def _cycle_sums(codes, table: NavTable, G, M, U, ud, dwell, offsets: bool) -> di
 
 
 def term_means(codes, table: NavTable, dwell=None, offsets: bool = False) -> dict:
-    """Cycle-mean residual of every error term for many sequences (the closed form).
-
-    Parameters
-    ----------
-    codes : numpy.ndarray
-        Letter codes (n, N) of ``table.letters``.
-    table : NavTable
-        The navigation table of the move set and timing.
-    dwell : float or array (N,), optional
-        Dwell after each move (s); default the table's turntable dwell.
-    offsets : bool
-        Also return the residual before every move (for the start phases).
-
-    Returns
-    -------
-    dict
-        ``mean`` (n, 5, 24) ``rbar`` (rad or m/s per SI unit of the term); ``end`` (n, 5,
-        24) ``r(T)`` (zero for a cancelling cycle); ``cycle`` (n,) T (s); ``Z`` (n, 5, 24)
-        complex ``int_0^T exp(-i omega_s t) (r - rbar) dt`` (rad s or m); with
-        ``offsets``, ``R`` (n, N, 5, 24): the residual before move K (``R[:, 0] = 0``);
-        ``t0`` (n, N) the start time of each move (s).
+    """Cycle-mean residual of every term for many sequences: ``mean`` (n, 5, P) ``rbar`` (rad or
+    m/s per SI unit), ``end`` ``r(T)``, ``cycle`` T (s), complex ``Z`` (rad s or m); with
+    ``offsets`` the residual ``R`` (n, N, 5, P) before each move and move start times ``t0`` (s).
     """
     sh = table.G.shape[:3] + (5 * N_TERMS,)
     out = _cycle_sums(codes, table, table.G.reshape(sh), table.M.reshape(sh),
@@ -370,22 +290,8 @@ def term_means(codes, table: NavTable, dwell=None, offsets: bool = False) -> dic
 
 
 def equivalent_tilt(vec5: np.ndarray, table: NavTable, horizontal: bool = False) -> np.ndarray:
-    """The equivalent tilt of residual vectors (module docstring).
-
-    Parameters
-    ----------
-    vec5 : numpy.ndarray
-        (..., 5, P): rows gyro E, N, U (rad), accel E, N (m/s); may be complex.
-    table : NavTable
-        Supplies ``omega_s``, ``g`` and ``cos L``.
-    horizontal : bool
-        Drop the heading row (the periodic part's Schuler excitation).
-
-    Returns
-    -------
-    numpy.ndarray
-        (..., 3, P) rad: ``(r_E + k v_N, r_N - k v_E, cos L r_U)``, ``k = omega_s / g`` (each
-        term has either gyro or accelerometer rows, never both).
+    """Equivalent tilt (..., 3, P) rad of residual vectors (..., 5, P): ``(r_E + k v_N,
+    r_N - k v_E, cos L r_U)``, ``k = omega_s / g`` (no heading row if ``horizontal``).
     """
     k = table.omega_s / table.gravity
     e = np.stack([vec5[..., 0, :] + k * vec5[..., 4, :], vec5[..., 1, :] - k * vec5[..., 3, :],
@@ -394,40 +300,15 @@ def equivalent_tilt(vec5: np.ndarray, table: NavTable, horizontal: bool = False)
 
 
 def term_weights(errors=None) -> np.ndarray:
-    """Size of each error term (the weights of the objectives).
-
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors, str or None
-        A sensor-error set or preset name; default the ``default`` preset.
-
-    Returns
-    -------
-    numpy.ndarray
-        (24,) ``|parameter_vector(errors)|`` (SI units of :data:`PARAMS`).
-    """
+    """Size of each term, ``|parameter_vector(errors)|`` (SI; default the ``default`` preset)."""
     if errors is None or isinstance(errors, str):
         errors = SensorErrors.from_preset(errors or "default")
     return np.abs(parameter_vector(errors))
 
 
-def schuler_gain(cycle, omega_s: float, horizon_h: float = HORIZON_H) -> np.ndarray:
-    """Largest ``|sum_{m<M} exp(-i m omega_s T)|`` over the whole cycles in the horizon.
-
-    Parameters
-    ----------
-    cycle : float or array
-        Cycle time T (s), > 0.
-    omega_s : float
-        Schuler frequency (rad/s).
-    horizon_h : float
-        Horizon (h).
-
-    Returns
-    -------
-    numpy.ndarray
-        ``max_{1 <= M <= horizon/T} |sin(M theta / 2) / sin(theta / 2)|``, ``theta = omega_s
-        T`` (M itself where ``sin(theta / 2) = 0``); shape of ``cycle``.
+def schuler_gain(cycle, omega_s: float, horizon_h: float = _HORIZON_H) -> np.ndarray:
+    """``max_{1 <= M <= horizon/T} |sin(M theta / 2) / sin(theta / 2)|``, ``theta = omega_s T``
+    (M where ``sin(theta / 2) = 0``): the Schuler amplification of a cycle time T (s).
     """
     T = np.atleast_1d(np.asarray(cycle, float))
     mmax = np.maximum(1, np.floor(horizon_h * 3600.0 / T)).astype(int)
@@ -441,33 +322,11 @@ def schuler_gain(cycle, omega_s: float, horizon_h: float = HORIZON_H) -> np.ndar
     return g.reshape(np.shape(cycle))
 
 
-def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZON_H,
+def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = _HORIZON_H,
                    chunk: int = 2000, dwell=None) -> dict:
-    """The navigation objectives of many sequences (vectorised, chunked).
-
-    Parameters
-    ----------
-    codes : numpy.ndarray
-        Letter codes (n, N) of ``table.letters``.
-    table : NavTable
-        Navigation table of the move set and timing.
-    errors : rinslib.sensors.SensorErrors, str or None
-        Term sizes (:func:`term_weights`); default the ``default`` preset.
-    horizon_h : float
-        Horizon of the Schuler amplification (h).
-    chunk : int
-        Sequences per batch (memory only).
-    dwell : float or array (N,), optional
-        Dwell after each move (s); default the table's.
-
-    Returns
-    -------
-    dict
-        Each key of :data:`NAV_OBJECTIVES`: (n,) rad of equivalent tilt; plus
-        ``worst_term`` (n,) index into :data:`rinslib.errormodel.PARAMS` of the largest term
-        at stop 1, ``worst_start`` (n,) the start stop (1..N) of ``mean_residual_worst_starts``,
-        ``cycle`` (n,) s and ``closure`` (n,) the largest weighted ``|r(T)|`` (rad or m/s:
-        zero when every term cancels over the cycle).
+    """The objectives of :data:`NAV_OBJECTIVES` (n,) rad of many sequences, plus ``worst_term``
+    (index into :data:`rinslib.terms.PARAMS`), ``worst_start`` (1..N), ``cycle`` (s) and
+    ``closure`` (largest weighted ``|r(T)|``, zero when every term cancels).
     """
     codes = np.asarray(codes, dtype=np.int64)
     w = term_weights(errors)
@@ -507,25 +366,8 @@ def nav_objectives(codes, table: NavTable, errors=None, horizon_h: float = HORIZ
 
 
 def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
-    """Unweighted per-term equivalent tilt of many sequences, at stop 1 and over the starts.
-
-    Parameters
-    ----------
-    codes : numpy.ndarray
-        Letter codes (n, N) of ``table.letters``.
-    table : NavTable
-        Navigation table of the move set and timing.
-    chunk : int
-        Sequences per batch (memory only).
-    dwell : float or array (N,), optional
-        Dwell after each move (s); default the table's.
-
-    Returns
-    -------
-    dict
-        ``stop1`` (n, 24) and ``starts`` (n, 24, the maximum over the start stops):
-        ``|e_k|`` per SI unit of each term of :data:`rinslib.errormodel.PARAMS` (rad of
-        tilt per rad/s, per unit, per rad, per m/s^2).
+    """Unweighted per-term equivalent tilt ``|e_k|`` (rad per SI unit) at stop 1 (``stop1``, (n, P))
+    and the maximum over the start stops (``starts``).
     """
     codes = np.asarray(codes, dtype=np.int64)
     sh = table.G.shape[:3] + (3 * N_TERMS,)
@@ -543,19 +385,7 @@ def term_tilts(codes, table: NavTable, chunk: int = 1000, dwell=None) -> dict:
 
 
 def scheme_codes(scheme: Scheme):
-    """The move set and letter codes of a scheme whose moves are quarter turns.
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-        A scheme whose moves are multiples of 90 deg.
-
-    Returns
-    -------
-    tuple
-        ``(moves, codes)``: the move set (``"90"``, ``"180"`` or ``"both"``) and the codes
-        (1, N) of its letters in that set's move table.
-    """
+    """``(moves, codes)``: the move set and the letter codes (1, N) of a quarter-turn scheme."""
     if not isinstance(scheme, Scheme):
         raise TypeError(f"expected a rinslib Scheme, got {type(scheme).__name__}; resolve "
                         "names with rinslib.catalogue.resolve_scheme")
@@ -570,26 +400,8 @@ def scheme_codes(scheme: Scheme):
 
 def scheme_term_means(scheme: Scheme, turntable: Turntable | None = None,
                       earth_rate: bool = False, model: ErrorModel | None = None) -> dict:
-    """The closed-form cycle-mean residual of one scheme, at its start stop.
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-        A scheme whose moves are multiples of 90 deg; its ``inner_axis`` and ``start``
-        (contract of :class:`rinslib.schemes.Scheme`; defaults ``"y"`` and 1) are honoured.
-    turntable : rinslib.turntable.Turntable, optional
-        Timing; a move's own dwell overrides the turntable's.
-    earth_rate : bool
-        Include the Earth rate in the gyro forcing.
-    model : rinslib.errormodel.ErrorModel, optional
-        Site.
-
-    Returns
-    -------
-    dict
-        ``mean`` (5, 24) at the scheme's start (``rbar - R_K``), ``mean_stop1`` (5, 24),
-        ``R`` (N, 5, 24), ``end`` (5, 24), ``cycle`` (s), ``Z`` (5, 24) and ``table``
-        (:class:`NavTable`); units of :func:`term_means`.
+    """The closed-form cycle-mean residual of one scheme at its start stop: ``mean`` (5, P)
+    (``rbar - R_K``), ``mean_stop1``, ``R``, ``end``, ``cycle`` (s), ``Z`` and the ``table``.
     """
     moves, codes = scheme_codes(scheme)
     tt = turntable or Turntable()
@@ -605,24 +417,8 @@ def scheme_term_means(scheme: Scheme, turntable: Turntable | None = None,
 
 
 def mean_residual_response(mean5, times, model: ErrorModel | None = None) -> np.ndarray:
-    """The model's free response to the initial error ``x0 = G rbar`` (module docstring).
-
-    Parameters
-    ----------
-    mean5 : array_like
-        (5,) or (5, P) cycle-mean residual (rows gyro E, N, U in rad, accel E, N in m/s).
-    times : array_like
-        Times (s).
-    model : rinslib.errormodel.ErrorModel, optional
-        Site.
-
-    Returns
-    -------
-    numpy.ndarray
-        (T, 7, P) indicators (m, m, m/s, m/s, rad, rad, rad; :data:`rinslib.units.INDICATORS`)
-        ``H exp(F t) G rbar``: exactly the position error the mean causes (the periodic
-        part's response and the bounded attitude and velocity offsets ``G (r(t) - rbar)``
-        aside).
+    """Indicators (T, 7, P) ``H exp(F t) G rbar`` (:data:`rinslib.units.INDICATORS`): exactly
+    the position error the cycle-mean residual causes (module docstring).
     """
     model = model or ErrorModel()
     r = np.asarray(mean5, float).reshape(5, -1)

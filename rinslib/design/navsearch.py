@@ -1,16 +1,14 @@
 """The design search ranked by the navigation error: per-term objectives, then the 24 h model.
 
 :func:`nav_search` takes the admissible set of a constraint set (every sequence, from
-:func:`rinslib.design.search`; when that is refused by the work budget, a seeded uniform
-sample of the chained space, :func:`rinslib.design.sampling.sample_chains`, and the result
-says so), ranks it by a per-term navigation objective of
-:mod:`rinslib.design.navigation` at a turntable timing, and re-ranks the best few by the
-exact 24 h linear model (:func:`indicators_24h`): the seven indicators of case a with the
-worst sign pattern of the 24 constant terms (:func:`rinslib.envelope.signs.extremes`,
-exact) and of case b, each the worst over the cyclic start stops
-(:func:`rinslib.errormodel.propagation.unit_responses_all_starts`). The re-ranking score
-``nav_24h`` is the larger of the latitude and longitude indicators (m) of the worst sign
-pattern at the worst start.
+:func:`rinslib.design.search`; when the work budget refuses that, a seeded uniform sample of
+the chained space, :func:`rinslib.design.sampling.sample_chains`, and the result says so),
+ranks it by a per-term navigation objective of :mod:`rinslib.design.navigation` at a
+turntable timing, and re-ranks the best few by the exact 24 h linear model
+(:func:`indicators_24h`): the seven indicators of case a with the worst sign pattern of the
+constant terms (:func:`rinslib.envelope.signs.extremes`, exact) and of case b, each the worst
+over the cyclic start stops. The re-ranking score ``nav_24h`` is the larger of the latitude
+and longitude indicators (m) of the worst sign pattern at the worst start.
 """
 from __future__ import annotations
 
@@ -35,13 +33,12 @@ from .objectives import metrics_array, metrics_dict, rank_order
 from .sampling import sample_chains
 from .search import search
 
-__all__ = ["NAV_SEARCH_OBJECTIVES", "SAMPLE_DRAWS", "NavSearchResult", "nav_search",
-           "indicators_24h", "NAV_24H", "DESIGN_SPACES", "DESIGN_RULE", "designed_scheme",
-           "repeated_block"]
+__all__ = ["SAMPLE_DRAWS", "NavSearchResult", "nav_search", "indicators_24h", "NAV_24H",
+           "DESIGN_SPACES", "designed_scheme", "repeated_block"]
 
 NAV_24H = "nav_24h"
 """The re-ranking objective: max(latitude, longitude) of case a, worst signs, worst start (m)."""
-NAV_SEARCH_OBJECTIVES = tuple(NAV_OBJECTIVES) + (NAV_24H,)
+_NAV_SEARCH_OBJECTIVES = tuple(NAV_OBJECTIVES) + (NAV_24H,)
 """Objectives of :func:`nav_search`."""
 SAMPLE_DRAWS = 20000
 """Draws of the uniform sample when the admissible set is too large to enumerate."""
@@ -72,36 +69,11 @@ def _errors(errors) -> SensorErrors:
 def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=None,
                    hours: float = 24.0, starts=None, model: ErrorModel | None = None,
                    dt: float = 10.0) -> dict:
-    """The seven 24 h indicators of case a (worst signs) and case b, worst over the starts.
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-        The scheme at its catalogued start (start 1).
-    turntable : rinslib.turntable.Turntable, optional
-        Timing (rate rad/s, acceleration rad/s^2, dwell s).
-    errors : rinslib.sensors.SensorErrors, str or list of them, optional
-        Sensor errors or preset (default ``"default"``): case a fixes the values with the
-        worst sign pattern, case b draws them with these magnitudes as standard deviations.
-        A list evaluates each on the same unit responses (one dict per entry).
-    hours : float
-        Duration (h).
-    starts : sequence of int, optional
-        Cyclic start stops (default all).
-    model : rinslib.errormodel.ErrorModel, optional
-    dt : float
-        Output step (s): the divisor of the cycle nearest it is used.
-
-    Returns
-    -------
-    dict
-        ``a_worst``, ``b`` (7,) SI (:data:`rinslib.units.INDICATORS`): the maximum over the
-        starts of ``max_t`` RMS; ``a_worst_start1``, ``b_start1`` (7,) at start 1;
-        ``a_worst_min_start``, ``b_min_start`` (7,) the minimum over the starts;
-        ``worst_start_a``, ``worst_start_b``, ``best_start_a``, ``best_start_b`` (7,) the
-        start stop of each maximum and minimum (ties to the earliest, :mod:`rinslib.ties`);
-        ``nav_24h`` (m) = max of the two position entries of ``a_worst``; a list of them
-        for a list of ``errors``.
+    """The seven 24 h indicators (SI, :data:`rinslib.units.INDICATORS`) of case a (worst signs)
+    and case b, each the maximum over the start stops of ``max_t`` RMS (``a_worst``, ``b``), at
+    start 1 (``*_start1``), the minimum over the starts (``*_min_start``), the starts of each
+    (``worst_start_*``, ``best_start_*``; ties by :mod:`rinslib.ties`) and ``nav_24h`` (m); one
+    dict per entry when ``errors`` is a list (on the same unit responses).
     """
     from ..envelope.signs import extremes
 
@@ -138,32 +110,10 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
 
 @dataclass(frozen=True)
 class NavSearchResult:
-    """Outcome of :func:`nav_search`.
-
-    Attributes
-    ----------
-    constraints : Constraints
-    objective : str
-        A name of :data:`NAV_SEARCH_OBJECTIVES`.
-    turntable : rinslib.turntable.Turntable
-        The timing of the objectives.
-    codes : numpy.ndarray
-        uint8 (m, N): the ranked candidates (best first; with ``nav_24h`` the re-ranked
-        ones first).
-    values : dict
-        The arrays of :func:`rinslib.design.navigation.nav_objectives`, ranked.
-    found : int
-        Admissible sequences evaluated (all of them, or the admissible part of the sample).
-    space : int
-        Admissible set size when exhaustive; the size of the chained space when sampled.
-    sampled : dict or None
-        ``{"method", "seed", "draws", "distinct", "chains"}`` when the set was sampled.
-    seconds : float
-    reranked : list of dict
-        :func:`indicators_24h` of the re-ranked candidates (in the final order), with
-        ``rank_by_objective`` (1-based, before the re-ranking).
-    rank_objective : str
-        The objective of the first ranking (for ``nav_24h``: ``mean_residual_rss_starts``).
+    """Outcome of :func:`nav_search`: ``codes`` (m, N) ranked best first (re-ranked ones first
+    for ``nav_24h``), their objective ``values``, ``found`` admissible evaluated, ``space``,
+    ``sampled`` (the sampling, or None when exhaustive), ``reranked`` (:func:`indicators_24h` of
+    the re-ranked, with ``rank_by_objective``) and ``rank_objective`` of the first ranking.
     """
 
     constraints: Constraints
@@ -180,31 +130,12 @@ class NavSearchResult:
 
     @property
     def sequences(self) -> list[str]:
-        """The ranked sequences (letter strings, best first).
-
-        Returns
-        -------
-        list of str
-        """
+        """The ranked sequences (letter strings, best first)."""
         return codes_to_sequences(self.codes, move_table(self.constraints.moves).letters)
 
     def scheme(self, k: int = 0, name: str | None = None, status: str = "user",
                source: str | None = None, **kw) -> Scheme:
-        """The k-th ranked candidate as a scheme.
-
-        Parameters
-        ----------
-        k : int
-            Rank, 0 = best.
-        name, status, source : str, optional
-            Scheme fields (default source: the constraints, the objective and the rank).
-        **kw
-            Further :meth:`rinslib.schemes.Scheme.from_sequence` fields.
-
-        Returns
-        -------
-        Scheme
-        """
+        """The k-th ranked candidate (0 = best) as a scheme."""
         if not len(self.codes):
             raise ValueError("the search found no scheme")
         src = source or (f"rinslib.design nav_search: {self.constraints.describe()}; rank "
@@ -214,19 +145,9 @@ class NavSearchResult:
                                     source=src, **kw)
 
     def objectives_of(self, k: int) -> dict:
-        """The navigation objective values of the k-th candidate.
-
-        Parameters
-        ----------
-        k : int
-            Rank, 0 = best.
-
-        Returns
-        -------
-        dict
-            Each key of :data:`rinslib.design.navigation.NAV_OBJECTIVES` in arcsec of
-            equivalent tilt (rounded to 1e-4), plus ``worst_term``, ``worst_start``,
-            ``cycle_s`` and, for re-ranked candidates, ``nav_24h_m`` and the indicators.
+        """The navigation objectives of the k-th candidate in arcsec of equivalent tilt, plus
+        ``worst_term``, ``worst_start``, ``cycle_s`` and, when re-ranked, ``nav_24h_m`` and the
+        indicators.
         """
         out = {key: round(float(self.values[key][k]) / ARCSEC, 4) for key in NAV_OBJECTIVES}
         out["worst_term"] = PARAMS[int(self.values["worst_term"][k])]
@@ -242,20 +163,7 @@ class NavSearchResult:
         return out
 
     def to_json(self, n: int = 5) -> dict:
-        """A JSON-ready summary (the CLI's output).
-
-        Parameters
-        ----------
-        n : int
-            How many best candidates to list.
-
-        Returns
-        -------
-        dict
-            ``found``, ``found_is``, ``searched``, ``space``, ``seconds``, ``objective``,
-            ``constraints``, ``counts``, ``sampled``, ``timing``, ``best`` (each
-            ``{"sequence", "metrics", "objectives"}``).
-        """
+        """A JSON-ready summary of the ``n`` best (the CLI's output)."""
         table = move_table(self.constraints.moves, self.constraints.reading)
         top = self.codes[:n]
         m = metrics_array(top, table) if len(top) else None
@@ -301,53 +209,16 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
                hours: float = 24.0, dt: float = 10.0) -> NavSearchResult:
     """Rank the admissible set of ``cons`` by a navigation objective (module docstring).
 
-    Parameters
-    ----------
-    cons : Constraints
-        The constraint set.
-    objective : str
-        A name of :data:`NAV_SEARCH_OBJECTIVES` (lower is better). ``nav_24h`` ranks by
-        ``mean_residual_rss_starts`` first and re-ranks the best ``rerank`` by the 24 h model.
-    turntable : rinslib.turntable.Turntable, optional
-        Timing of the objectives and of the 24 h model (default ``Turntable()``).
-    errors : rinslib.sensors.SensorErrors or str, optional
-        Term sizes and the 24 h model's errors (default preset ``"default"``).
-    rerank : int
-        How many of the best are evaluated by the 24 h model (0: none, except that
-        ``nav_24h`` needs at least 1).
-    sample : "auto", int or None
-        ``"auto"``: enumerate, and when that is refused by the work budget draw
-        :data:`SAMPLE_DRAWS` chains (:func:`rinslib.design.sampling.sample_chains`); an
-        integer: always sample that many draws; ``None``: refuse.
-    seed : int
-        Seed of the sample.
-    max_candidates : int, optional
-        Largest number of chained candidates enumerated (default :data:`MAX_ENUMERATED`);
-        beyond it the set is sampled (``sample="auto"``) or refused.
-    force, progress, source
-        As for :func:`rinslib.design.search`.
-    hours : float
-        Horizon of the 24 h model (h).
-    dt : float
-        Output step of the 24 h model (s; the divisor of the cycle nearest it).
-
-    Returns
-    -------
-    NavSearchResult
-
-    Raises
-    ------
-    ValueError
-        For an unknown objective or a bad ``rerank``.
-    rinslib.validation.ResourceLimitError
-        When the enumeration is refused and ``sample`` is ``None``, or the sample's block
-        enumeration itself exceeds the budget.
-    rinslib.design.Infeasible
-        When nothing meets the constraints.
+    ``objective`` ``nav_24h`` ranks by ``mean_residual_rss_starts`` and re-ranks the best
+    ``rerank`` by the 24 h model (``hours``, output step ``dt`` s: the divisor of the cycle
+    nearest it). ``sample``: ``"auto"`` enumerates and samples :data:`SAMPLE_DRAWS` chains when
+    the enumeration (at most ``max_candidates`` chained candidates) is refused; an integer always
+    samples that many draws; None refuses. ``force``, ``progress``, ``source`` as for
+    :func:`rinslib.design.search`.
     """
-    if objective not in NAV_SEARCH_OBJECTIVES:
+    if objective not in _NAV_SEARCH_OBJECTIVES:
         raise ValueError(f"unknown navigation objective {objective!r}; known: "
-                         f"{', '.join(NAV_SEARCH_OBJECTIVES)}")
+                         f"{', '.join(_NAV_SEARCH_OBJECTIVES)}")
     if isinstance(rerank, bool) or not isinstance(rerank, (int, np.integer)) or rerank < 0:
         raise ValueError(f"rerank must be an integer >= 0, got {rerank!r}")
     t0 = time.perf_counter()
@@ -385,9 +256,10 @@ DESIGN_SPACES = {
     "designed-32": Constraints(32, "180", block=16),
     "designed-64": Constraints(64, "90", block=16),
 }
-"""The search spaces of the catalogue's designed schemes (every constraint besides the
-defaults: closed cycle, cancellation over the cycle, |listed cumulative| <= 180 deg)."""
-DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS over the 24 "
+"""The search spaces of the catalogue's designed schemes (besides the defaults: closed,
+cancelling over the cycle, |listed cumulative| <= 180 deg).
+"""
+_DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS over the 24 "
                "error terms of the cycle-mean residual's equivalent tilt, worst over the start "
                "stops, default sensor preset), re-rank the best 5 by nav_24h (24 h linear "
                "model, case a with the worst sign pattern, worst start; 10 deg/s, 10 deg/s^2, "
@@ -396,21 +268,8 @@ DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS ove
 
 
 def repeated_block(sequence: str, reading: str = "base") -> tuple[str, int]:
-    """The shortest block whose repetition is the whole cycle.
-
-    Parameters
-    ----------
-    sequence : str
-        Space-separated moves (letters or tokens) of one cycle.
-    reading : str
-        Its reading: a block repeats the same motion only when it returns the IMU to its
-        start orientation (:meth:`rinslib.schemes.Scheme.closed`).
-
-    Returns
-    -------
-    tuple
-        ``(block, repeats)``: the block's moves (space-separated) and how often it runs per
-        cycle (1 when the cycle is no repetition).
+    """``(block, repeats)``: the shortest block whose repetition is the cycle and that returns
+    the IMU to its start orientation in ``reading`` (the whole cycle, 1 when none).
     """
     moves = sequence.split()
     n = len(moves)
@@ -423,25 +282,8 @@ def repeated_block(sequence: str, reading: str = "base") -> tuple[str, int]:
 
 
 def designed_scheme(name: str, seed: int = 0) -> Scheme:
-    """Recompute a designed catalogue scheme by :data:`DESIGN_RULE` over its space.
-
-    Parameters
-    ----------
-    name : str
-        A key of :data:`DESIGN_SPACES`.
-    seed : int
-        Seed of the sample where the space is sampled.
-
-    Returns
-    -------
-    Scheme
-        Status ``designed``, with the space, the rule and (when sampled) the sampling in its
-        ``source`` and ``notes``.
-
-    Raises
-    ------
-    ValueError
-        For an unknown name.
+    """Recompute the designed catalogue scheme ``name`` (a key of :data:`DESIGN_SPACES`) by
+    :data:`_DESIGN_RULE`, status ``designed``.
     """
     if name not in DESIGN_SPACES:
         raise ValueError(f"unknown designed scheme {name!r}; known: {', '.join(DESIGN_SPACES)}")
@@ -456,7 +298,7 @@ def designed_scheme(name: str, seed: int = 0) -> Scheme:
     shape = (f"the {len(block.split())}-position block {block.replace(' ', '')} run {times}"
              if reps > 1 else "no repeated block")
     source = (f"DESIGNED by rinslib.design.navsearch (not from the paper): {cons.describe()}; "
-              f"{how}; rule: {DESIGN_RULE}")
+              f"{how}; rule: {_DESIGN_RULE}")
     notes = (f"designed for the navigation error, not a paper scheme; {shape}; at design time: "
              f"mean_residual_worst_starts {obj['mean_residual_worst_starts']} arcsec, "
              f"mean_residual_rss_starts {obj['mean_residual_rss_starts']} arcsec (equivalent "

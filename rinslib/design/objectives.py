@@ -9,10 +9,8 @@ dropped, Earth rate ignored; unit errors on all three gyros): ``drift``
 whole curve (each move sampled at the stop exactly and at 7 interior points in single
 precision: a quarter-turn sinusoid is resolved to < 0.5 %), ``mean`` the average of
 |residual| over the stops (positions), as in the paper's position-indexed figures.
-
-These are the search's own metrics of candidate sequences (:func:`candidate_metrics`),
-not :func:`rinslib.modulation.scheme_metrics` (the closed-form residual summaries of one
-scheme at a turntable rate), although the means agree (tested).
+These are the search's own metrics, not :func:`rinslib.modulation.scheme_metrics` (the
+closed-form summaries of one scheme at a turntable rate), although the means agree (tested).
 """
 from __future__ import annotations
 
@@ -138,24 +136,9 @@ VELOCITY_OBJECTIVES = ("mean_velocity", "max_velocity")
 
 
 def velocity_array(codes: np.ndarray, table: MoveTable, reading: str) -> dict:
-    """Section-5 velocity metrics of each sequence.
-
-    Parameters
-    ----------
-    codes : numpy.ndarray
-        Letter codes (n, N) of ``table``.
-    table : MoveTable
-        The move table.
-    reading : str
-        The reading of the sequences.
-
-    Returns
-    -------
-    dict
-        ``{"vmax", "vmean"}``, each (n, 2) east/north: |max| and |mean| of
-        :func:`rinslib.velocity.velocity_metrics` (source ``all``, unit errors summed,
-        g = 1, unit rate; m/s per unit error). A loop over the sequences (about 5 ms
-        each): used only to rank the admissible set for a velocity objective.
+    """Section-5 velocity metrics ``{"vmax", "vmean"}`` (n, 2) east/north of each sequence
+    (:func:`rinslib.velocity.velocity_metrics`, source ``all``, unit errors, g = 1, unit rate;
+    m/s per unit error); a loop of about 5 ms per sequence.
     """
     vmax, vmean = np.zeros((len(codes), 2)), np.zeros((len(codes), 2))
     for k, seq in enumerate(codes_to_sequences(codes, table.letters)):

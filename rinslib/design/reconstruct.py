@@ -2,10 +2,8 @@
 
 The paper's 64-position sequence (its Table 2) and the 16-position sequence of its ref [25]
 (Option 3) are not public. :data:`OPTION3` and :data:`OPTION5` formalise the properties the
-paper states (the conventions chapter, book/conventions.md, "Statements a reconstruction
-must meet"); :func:`reconstruct` runs the search, :func:`reconstructed_scheme` makes the
-catalogue entry of its rank 1 (status ``reconstructed``), and :func:`save_to_catalogue`
-writes any found scheme into the catalogue.
+paper states (book/conventions.md, "Statements a reconstruction must meet"); the rank 1 of
+each search is the catalogue's entry, status ``reconstructed``.
 """
 from __future__ import annotations
 
@@ -22,10 +20,8 @@ from .constraints import Constraints, cancelling_offsets
 from .objectives import OBJECTIVES
 from .search import SearchResult, search
 
-__all__ = ["OPTION3", "OPTION5", "OPTION5_DWELL", "RECONSTRUCTION_OBJECTIVE",
-           "EXCLUDED_16", "EXCLUDED_32",
-           "FIG5_RELATIONS", "reconstruct", "reconstructed_scheme", "catalogue_csv",
-           "save_to_catalogue"]
+__all__ = ["OPTION3", "OPTION5", "OPTION5_DWELL", "EXCLUDED_16", "EXCLUDED_32", "FIG5_RELATIONS",
+           "reconstruct", "reconstructed_scheme", "catalogue_csv", "save_to_catalogue"]
 
 
 #: The sequences whose blocks :data:`OPTION3` excludes, frozen as letters (``base``):
@@ -67,14 +63,14 @@ OPTION5 = Constraints(64, "90", block=16, block_offset="any", odd_min=12, odd_ma
 OPTION5_DWELL = Constraints(64, "90", block=16, block_cancels="dwell", odd_min=12, odd_max=12,
                             exclude_blocks_of=EXCLUDED_32)
 
-RECONSTRUCTION_OBJECTIVE = "paper"
-"""The ranking objective of the reconstructions (a key of :data:`OBJECTIVES`)."""
+_RECONSTRUCTION_OBJECTIVE = "paper"
+"""The ranking objective of the reconstructions."""
 
 #: the four relations the paper quotes from its Fig. 5 (axis in, axis out, center)
 FIG5_RELATIONS = (("z", "y", 18), ("z", "y", 17), ("y", "z", 18), ("y", "z", 17))
 
 
-def reconstruct(option: int, objective: str = RECONSTRUCTION_OBJECTIVE,
+def reconstruct(option: int, objective: str = _RECONSTRUCTION_OBJECTIVE,
                 **kw) -> SearchResult:
     """Run the documented search for Option 3 or 5.
 
@@ -83,7 +79,7 @@ def reconstruct(option: int, objective: str = RECONSTRUCTION_OBJECTIVE,
     option : int
         3 (:data:`OPTION3`) or 5 (:data:`OPTION5`).
     objective : str
-        Ranking objective (default :data:`RECONSTRUCTION_OBJECTIVE`).
+        Ranking objective (a key of :data:`rinslib.design.OBJECTIVES`).
     **kw
         Further arguments of :func:`rinslib.design.search` (``limit``, ``symmetry``,
         ``source``, ``raise_empty``).
@@ -100,20 +96,8 @@ def reconstruct(option: int, objective: str = RECONSTRUCTION_OBJECTIVE,
 
 
 def reconstructed_scheme(result: SearchResult, option: int) -> Scheme:
-    """The catalogue entry of a reconstruction.
-
-    Parameters
-    ----------
-    result : SearchResult
-        The result of :func:`reconstruct` for ``option``.
-    option : int
-        3 or 5.
-
-    Returns
-    -------
-    Scheme
-        Rank 1 of ``result``, status ``reconstructed``, with the source naming the
-        criterion and the number of alternatives.
+    """Rank 1 of a :func:`reconstruct` result as the catalogue entry of ``option`` (status
+    ``reconstructed``, the source naming the criterion and the number of alternatives).
     """
     names = {3: ("option3", ("redundant-16", "option-3", "o3"),
                  "Chen et al. 2026 ref [25] (Micromachines 2023 14(2) 351, "
@@ -149,19 +133,7 @@ def reconstructed_scheme(result: SearchResult, option: int) -> Scheme:
 def catalogue_csv(scheme: Scheme, name: str | None = None, status: str | None = None,
                   source: str | None = None, option: int | None = None,
                   aliases: tuple[str, ...] | None = None, notes: str | None = None) -> str:
-    """The catalogue CSV text of a scheme, with optional overrides of its fields.
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme.
-    name, status, source, option, aliases, notes : optional
-        Overrides of the scheme's name and provenance fields (``None`` keeps them).
-
-    Returns
-    -------
-    str
-        The text of :func:`rinslib.schemes.scheme_to_csv` (angles in deg, dwell in s).
+    """The catalogue CSV text of a scheme (:func:`rinslib.schemes.scheme_to_csv`), fields overridden where given.
     """
     kw = {k: v for k, v in dict(name=name, status=status, source=source, option=option,
                                 aliases=aliases, notes=notes).items() if v is not None}

@@ -1,17 +1,12 @@
 """A seeded, uniform sample of the chained search space, for spaces too large to enumerate.
 
-:func:`rinslib.design.search` forms every chain of admissible blocks; when the product is
-beyond the budget, :func:`sample_chains` draws chains **uniformly** from the same chained
-space instead: the admissible ``L``-blocks from every reachable state are enumerated exactly
-(:func:`rinslib.design.blocks.blocks_from`, meet in the middle, all sign variants), the
-number of completions ``n_k(s)`` of a state ``s`` with ``k`` blocks to go is counted
-backwards (``n_0(s) = 1``, or only the start state for a closed cycle; ``n_k(s) = sum over
-the blocks b from s of n_{k-1}(end(b))``), and each chain is drawn block by block with
-probability ``n_{k-1}(end(b)) / n_k(s)``, which makes every chain equally likely. The
-draws are made with ``numpy.random.default_rng(seed)`` (same seed, same sample), with
-replacement; duplicates are removed and the whole-sequence constraints
-(:func:`rinslib.design.check_constraints`) are applied to what is left. The result states
-the size of the chained space (exact, from the counts), the draws and the survivors.
+The admissible ``L``-blocks from every reachable state are enumerated exactly
+(:func:`rinslib.design.blocks.blocks_from`), the completions ``n_k(s)`` of a state ``s`` with
+``k`` blocks to go are counted backwards (``n_0(s) = 1``, or only the start state for a closed
+cycle; ``n_k(s) = sum_b n_{k-1}(end(b))`` over the blocks b from s), and each chain is drawn
+block by block with probability ``n_{k-1}(end(b)) / n_k(s)``, so that every chain is equally
+likely. Draws by ``numpy.random.default_rng(seed)``, with replacement; duplicates are removed
+and the whole-sequence constraints applied to what is left.
 """
 from __future__ import annotations
 
@@ -23,32 +18,19 @@ from .blocks import EnumerationStats, blocks_from
 from .constraints import Constraints, check_constraints
 from .movetable import move_table
 
-__all__ = ["ChainSample", "sample_chains", "SAMPLING_METHOD"]
+__all__ = ["ChainSample", "sample_chains"]
 
-SAMPLING_METHOD = ("uniform over the chains of admissible blocks (exact backward completion "
+_SAMPLING_METHOD = ("uniform over the chains of admissible blocks (exact backward completion "
                    "counts), numpy default_rng(seed), with replacement, duplicates removed, "
                    "then every whole-sequence constraint")
-"""The stated sampling method (:func:`sample_chains`)."""
+"""The stated sampling method."""
 
 
 @dataclass(frozen=True)
 class ChainSample:
-    """A uniform sample of the chained space.
-
-    Attributes
-    ----------
-    codes : numpy.ndarray
-        uint8 (m, N): the distinct drawn sequences that meet every constraint.
-    chains : int
-        Size of the chained space sampled (exact count of block chains).
-    draws : int
-        Chains drawn (with replacement).
-    distinct : int
-        Distinct chains among them.
-    seed : int
-        The seed of the draws.
-    method : str
-        :data:`SAMPLING_METHOD`.
+    """A uniform sample of the chained space: the distinct admissible drawn ``codes`` (m, N), the
+    exact size ``chains`` of the chained space, the ``draws``, the ``distinct`` among them, the
+    ``seed`` and the ``method``.
     """
 
     codes: np.ndarray
@@ -56,35 +38,13 @@ class ChainSample:
     draws: int
     distinct: int
     seed: int
-    method: str = SAMPLING_METHOD
+    method: str = _SAMPLING_METHOD
 
 
 def sample_chains(cons: Constraints, n: int, seed: int = 0, source: str = "quadrature",
                   budget=None) -> ChainSample:
-    """Draw ``n`` chains of admissible blocks uniformly and keep the admissible ones.
-
-    Parameters
-    ----------
-    cons : Constraints
-        The constraint set (aligned blocks: ``block_offset`` 0).
-    n : int
-        Number of draws (> 0).
-    seed : int
-        Seed of ``numpy.random.default_rng``.
-    source : str
-        Contribution source of the move table.
-    budget : callable, optional
-        ``budget(estimate, what)`` passed to the block enumeration (it raises to refuse).
-
-    Returns
-    -------
-    ChainSample
-        The admissible distinct sequences of the sample and its bookkeeping.
-
-    Raises
-    ------
-    ValueError
-        For ``n < 1`` or blocks cut at an offset (``block_offset="any"``).
+    """Draw ``n`` chains of admissible blocks (aligned blocks only) uniformly and keep the
+    admissible ones; ``budget(estimate, what)`` guards the block enumeration.
     """
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise ValueError(f"the number of draws must be a positive integer, got {n!r}")

@@ -1,13 +1,10 @@
 """The exhaustive search: chaining of admissible blocks, constraints, ranking.
 
-Blocks of ``block`` moves come from :func:`rinslib.design.blocks.blocks_from` (meet in the
-middle on the cancellation hash); they are chained state by state, and the
-space is reduced by the sign symmetries (z-sense reversal E<->F, A<->B; y-sense reversal
-G<->H, C<->D): the search keeps only sequences whose first z move and first y move have the
-positive sense and expands the orbits (:func:`orbit`) before the constraints that are not
-invariant under a single-axis flip (odd symmetries). :func:`search` ranks the admissible
-sequences by an objective of :mod:`rinslib.design.objectives` and returns a
-:class:`SearchResult`; :class:`Infeasible` names the first constraint that leaves nothing.
+Blocks from :func:`rinslib.design.blocks.blocks_from` are chained state by state. The space is
+reduced by the sign symmetries (z-sense reversal E<->F, A<->B; y-sense reversal G<->H, C<->D):
+only sequences whose first z and first y moves have the positive sense are kept, and the
+orbits are expanded (:func:`orbit`) before the constraints that a single-axis flip changes
+(odd symmetries).
 """
 from __future__ import annotations
 
@@ -29,11 +26,10 @@ from .objectives import (OBJECTIVES, VELOCITY_OBJECTIVES, metrics_array, metrics
                          objective_value, rank_order, velocity_array)
 
 __all__ = ["SearchResult", "Infeasible", "search", "clear_search_cache", "space_size",
-           "orbit", "check_closed", "estimate_search", "CANDIDATE_BYTES"]
+           "orbit", "check_closed", "estimate_search"]
 
-CANDIDATE_BYTES = 16
-"""Bytes per chained candidate sequence, plus three per move (the joined codes and the
-repeated prefixes and tiled blocks they are formed from)."""
+_CANDIDATE_BYTES = 16
+"""Bytes per chained candidate sequence, plus three per move."""
 
 
 class _Guard:
@@ -57,8 +53,8 @@ class _Guard:
                 f"the design search ({what}) would chain about {n:.3g} candidate sequences, "
                 f"more than max_candidates = {self.max_candidates}: tighten the constraints "
                 "or raise max_candidates, or force it (force=True)",
-                {"candidates": n, "bytes": n * (CANDIDATE_BYTES + 3 * positions)})
-        self({"bytes": n * (CANDIDATE_BYTES + 3 * positions), "candidates": n}, what)
+                {"candidates": n, "bytes": n * (_CANDIDATE_BYTES + 3 * positions)})
+        self({"bytes": n * (_CANDIDATE_BYTES + 3 * positions), "candidates": n}, what)
 
     def report(self, stage: str, done: int, total: int, candidates: int) -> None:
         if self.progress is not None:
@@ -69,27 +65,23 @@ class _Guard:
 def estimate_search(cons: Constraints, source: str = "quadrature") -> dict:
     """Memory and time of the first block enumeration of :func:`search`, without running it.
 
-    The half-block path counts from the start state by a dynamic programme
-    (:func:`rinslib.design.blocks.estimate_blocks`; an upper bound: the local rules, the
-    distinct stops and the sign symmetry prune further). The later stages (the join, the
-    chaining of the blocks, the blocks cut at an offset) are bounded while the search runs
-    (the same budget and ``max_candidates``). The whole space size is
-    :func:`space_size`.
+    An upper bound by a dynamic programme over the half-block paths
+    (:func:`rinslib.design.blocks.estimate_blocks`); the later stages are bounded while the search
+    runs.
 
     Parameters
     ----------
     cons : Constraints
         The constraint set.
     source : str
-        Contribution source of the move table.
+        Contribution source of the move table (``"quadrature"`` or ``"modulation"``).
 
     Returns
     -------
     dict
-        ``bytes`` (peak memory of the enumeration, B), ``seconds``, ``first_paths``,
-        ``second_paths`` (half-block paths, upper bounds), ``generated``, ``complete``
-        (False when the count stopped early because it already exceeded 64 times the
-        memory budget: ``bytes`` is then a lower bound), ``block_length``.
+        ``bytes`` (peak memory, B), ``seconds``, ``first_paths``, ``second_paths``,
+        ``generated``, ``complete`` (False when the count stopped beyond 64 times the memory
+        budget: ``bytes`` is then a lower bound), ``block_length``.
     """
     if not isinstance(cons, Constraints):
         raise ValueError(f"cons must be a rinslib.design Constraints, got {type(cons).__name__}")
@@ -103,25 +95,8 @@ def estimate_search(cons: Constraints, source: str = "quadrature") -> dict:
 @lru_cache(maxsize=128)
 def space_size(positions: int, moves: str = "90", reading: str = "base",
                max_angle_deg: float | None = 180.0, closed: bool = False) -> int:
-    """The raw search space: how many letter sequences the gimbal can perform in the bound.
-
-    Parameters
-    ----------
-    positions : int
-        Number of moves.
-    moves : str
-        Move set (``"90"``, ``"180"``, ``"both"`` or letters).
-    reading : str
-        ``"base"``, ``"imu"`` or ``"gimbal"``.
-    max_angle_deg : float or None
-        Bound on |listed running sum| per axis (deg).
-    closed : bool
-        Count only the closed sequences.
-
-    Returns
-    -------
-    int
-        Exact count (a dynamic programme over the states; bounded cache).
+    """The raw search space: the number of letter sequences the gimbal can perform within the
+    bound (closed ones only with ``closed``), by a dynamic programme over the states.
     """
     cons = Constraints(positions, moves, reading, max_angle_deg)
     table = move_table(moves, reading)
@@ -292,8 +267,8 @@ class SearchResult:
         Returns
         -------
         dict
-            ``found``, ``found_is``, ``searched``, ``space``, ``seconds`` (s),
-            ``objective``, ``constraints``, ``counts``, ``best``.
+            ``found``, ``found_is``, ``searched``, ``space``, ``seconds`` (s), ``objective``,
+            ``constraints``, ``counts``, ``best``.
         """
         return {"found": self.found,
                 "found_is": "exact" if self.found_exact else "lower bound",
@@ -312,12 +287,7 @@ _RESULTS: OrderedDict = OrderedDict()
 
 
 def clear_search_cache() -> None:
-    """Forget the cached search results (each later search runs afresh).
-
-    Returns
-    -------
-    None
-    """
+    """Forget the cached search results (each later search runs afresh)."""
     _RESULTS.clear()
 
 
@@ -331,8 +301,7 @@ def _remember(key, res: SearchResult) -> SearchResult:
 
 def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool,
                    source: str, guard: _Guard | None = None) -> SearchResult:
-    """The search without diagnosis: from the bounded cache, by filtering a cached looser
-    result (the extra constraints only filter complete sequences), or afresh."""
+    """The search without diagnosis: cached, filtered from a cached looser result, or afresh."""
     key = (cons, objective, int(limit), bool(symmetry), source)
     if key in _RESULTS:
         _RESULTS.move_to_end(key)
@@ -381,40 +350,34 @@ def search(cons: Constraints, objective: str = "paper", limit: int = 2_000_000,
     objective : str
         A key of :data:`rinslib.design.OBJECTIVES` (lower is better).
     limit : int
-        How many of the best sequences are returned (``codes``, ``metrics``); ``found``
-        counts all of them. It does not bound the work: ``max_candidates`` and the memory
-        and time budgets do.
+        How many of the best sequences are returned; ``found`` counts all (the work is bounded by
+        ``max_candidates`` and the budgets, not by ``limit``).
     symmetry : bool
         Use the sign-symmetry reduction (exact; ignored in the ``imu`` reading).
     source : str
         Contribution source of the move table (``"quadrature"`` or ``"modulation"``).
     raise_empty : bool
-        Raise :class:`Infeasible` when nothing is found (else return the empty result,
-        whose ``message`` names the failing constraint).
+        Raise :class:`Infeasible` when nothing is found (else return the empty result, whose
+        ``message`` names the failing constraint).
     max_candidates : int, optional
-        Refuse (:class:`~rinslib.validation.ResourceLimitError`) when the chaining of the
-        blocks would form more candidate sequences than this (before they are formed);
-        default: only the memory budget.
+        Refuse when the chaining would form more candidate sequences than this; default only the
+        memory budget.
     force : bool
-        Run even beyond the budgets: no estimate is checked (the memory budget of
-        :data:`rinslib.validation.MEMORY_BUDGET_BYTES` and the time budget otherwise refuse
-        before each enumeration, join and chaining step, by its estimate:
-        :func:`estimate_search` for the first).
+        Run even beyond the budgets (otherwise each enumeration, join and chaining step is
+        checked by its estimate, :func:`rinslib.validation.check_budget`).
     progress : callable, optional
-        ``progress(info)`` with ``info = {"stage", "done", "total", "candidates"}``, called
-        at the start and after each chained block.
+        ``progress(info)``, ``info = {"stage", "done", "total", "candidates"}``, at the start and
+        after each chained block.
 
     Returns
     -------
     SearchResult
-        The ranked admissible set (results are cached in a bounded cache; the same
-        arguments give the same object).
+        The ranked admissible set (bounded cache: the same arguments give the same object).
 
     Raises
     ------
     rinslib.validation.ResourceLimitError
-        When an estimate exceeds the budget (or ``max_candidates``) and not ``force``; the
-        message names the estimate.
+        When an estimate exceeds the budget (or ``max_candidates``) and not ``force``.
     Infeasible
         When nothing is found and ``raise_empty``.
     """
@@ -555,40 +518,15 @@ def _search(cons, objective, symmetry, source, guard: _Guard):
 
 
 def check_closed(table: MoveTable, codes: np.ndarray) -> np.ndarray:
-    """Which sequences are closed cycles.
-
-    Parameters
-    ----------
-    table : MoveTable
-        The move table.
-    codes : numpy.ndarray
-        Letter codes (n, N).
-
-    Returns
-    -------
-    numpy.ndarray
-        bool (n,): the gimbal returns to alpha = beta = 0 and the listed sums to 0.
-    """
+    """Which sequences (n,) return the gimbal to alpha = beta = 0 and the listed sums to 0."""
     _, _, a, b = walk(table, codes)
     theta = listed_sums(table, codes)
     return (a == 0) & (b == 0) & np.all(theta[:, -1] == 0, axis=1)
 
 
 def orbit(codes: np.ndarray, table: MoveTable) -> np.ndarray:
-    """Expand sequences by the sign symmetries.
-
-    Parameters
-    ----------
-    codes : numpy.ndarray
-        Letter codes (n, N) of ``table``.
-    table : MoveTable
-        The move table (its move set must be closed under sense reversal).
-
-    Returns
-    -------
-    numpy.ndarray
-        uint8 (m, N): the sequences with z senses reversed, y senses reversed, both;
-        duplicates removed, order: the inputs first.
+    """The sequences with z senses, y senses or both reversed, uint8 (m, N), duplicates removed,
+    inputs first.
     """
     codes = np.asarray(codes, dtype=np.uint8)
     letters = table.letters
@@ -610,8 +548,7 @@ def orbit(codes: np.ndarray, table: MoveTable) -> np.ndarray:
 
 
 def _diagnose_walk(cons: Constraints, limit: int, guard: _Guard | None = None) -> str:
-    """Add the constraints one at a time (bound+closure+cancellation first) and report the
-    first one after which nothing is left."""
+    """The first constraint (added one at a time) after which nothing is left."""
     steps = []
     c = Constraints(cons.positions, cons.moves, cons.reading, cons.max_angle_deg,
                     closed=cons.closed, block=cons.block, block_cancels=cons.block_cancels,
