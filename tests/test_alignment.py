@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from rinslib.alignment import (FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning, align,
-                               coarse_alignment, coarse_error_map, level_design,
-                               predicted_error)
+from rinslib.alignment import AlignmentTuning, align, predicted_error
+from rinslib.alignment.coarse import coarse_alignment, coarse_error_map
+from rinslib.alignment.tuning import FILTER_STATES, INDICATOR_FROM_PHI, level_design
 from rinslib.attitude import Attitude
 from rinslib.terms import BIAS_PARAMS
 from rinslib.catalogue import get_scheme

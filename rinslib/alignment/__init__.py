@@ -2,94 +2,61 @@
 filter with zero-velocity measurements, with the turntable still at the scheme's first stop.
 
 Setting (frames of :mod:`rinslib.imu_truth`): the carrier is static, level and heading north
-(``C_b^n = I``); the IMU frame p sits on the turntable at the orientation where the
-navigation starts (``t = 0`` of :class:`rinslib.turntable.Trajectory`, which honours the
-scheme's start position and axis assignment), and the turntable does not move during the
-alignment. The true inputs are then constant: ``omega^p = C_n^p omega_ie^n`` and
-``f^p = C_n^p (0, 0, g)``. With a turntable positioning error the IMU holds the true stop
-orientation (:meth:`rinslib.turntable.Trajectory.dcm`), which the alignment estimates; the
-carrier attitude it reports uses the encoder's ``C_b^p``
-(:meth:`~rinslib.turntable.Trajectory.encoder_dcm`), as the navigation does, so the encoder
-error of that stop is part of the attitude error (zero at stop 1, the encoder zero).
+(``C_b^n = I``); the IMU frame p holds the orientation where the navigation starts (``t = 0``
+of :class:`rinslib.turntable.Trajectory`: the scheme's start position and axis assignment).
+The true inputs are constant, ``omega^p = C_n^p omega_ie^n`` and ``f^p = C_n^p (0, 0, g)``.
+With a turntable positioning error the IMU holds the true stop orientation, while the
+reported carrier attitude uses the encoder's ``C_b^p``, as the navigation does (the encoder
+error of that stop is part of the attitude error; zero at stop 1). The IMU outputs are the
+erroneous increments of the navigation kernel (:mod:`rinslib.strapdown`): the coarse phase
+sums them (:func:`rinslib.strapdown.measured_increments`, bitwise the kernel's injection),
+the fine phase runs the kernel itself, whose east and north velocity are the measurements.
 
-IMU outputs: the erroneous increments of the navigation kernel (:mod:`rinslib.strapdown`:
-scale factors, misalignments, biases, Gauss-Markov bias instability and white noise of
-:func:`rinslib.strapdown.lane_parameters`, counter-based noise keyed per run). The coarse
-phase sums them over its window (:func:`rinslib.strapdown.measured_increments`, bitwise the
-kernel's injection); the fine phase runs the kernel itself (:func:`rinslib.strapdown.navigate`
-on a one-row periodic truth table, initial attitude from the coarse phase), whose east and
-north velocity at every filter step are the zero-velocity measurements.
-
-Coarse alignment (analytic double-vector method, TRIAD; Titterton & Weston 2004, 2nd ed.,
-ch. 10, strapdown system alignment; Groves 2013, 2nd ed., sec. 5.6, initialisation and
-alignment): from the mean specific force
-``f`` and angular rate ``w`` over the coarse window, with ``v1 = f/|f|``,
-``v2 = f x w/|f x w|``, ``v3 = v1 x v2`` in p and the same construction on
+Coarse alignment (double-vector method, TRIAD; Titterton & Weston 2004, 2nd ed., ch. 10;
+Groves 2013, 2nd ed., sec. 5.6): from the mean specific force ``f`` and angular rate ``w``,
+with ``v1 = f/|f|``, ``v2 = f x w/|f x w|``, ``v3 = v1 x v2`` in p and the same on
 ``(0, 0, g)`` and ``omega_ie^n`` in n::
 
     C_p^n = [v1^n v2^n v3^n] [v1^p v2^p v3^p]^T
 
-Its errors (the psi-angle convention of :mod:`rinslib.errormodel`,
-``C_computed = (I - [phi x]) C_true``; ``eps^n = C_p^n (M_g omega^p + b_g)`` and
-``nabla^n = C_p^n (M_a f^p + b_a)`` the equivalent static biases in n; ``w_N = omega_ie cos L``,
-``w_U = omega_ie sin L``) follow from the levelled ``f^n`` having no horizontal component and
-the computed Earth rate no east component::
+Its errors (psi-angle convention of :mod:`rinslib.errormodel`, ``C_computed = (I - [phi x])
+C_true``; ``eps^n = C_p^n (M_g omega^p + b_g)`` and ``nabla^n = C_p^n (M_a f^p + b_a)`` the
+equivalent static biases in n; ``w_N = omega_ie cos L``) follow from the levelled ``f^n``
+having no horizontal component and the computed Earth rate no east component::
 
     phi_E = -nabla_N / g,   phi_N = nabla_E / g,   phi_U = -eps_E / w_N + tan L phi_N
 
-(plus the same expressions of the mean noise over the window). In the indicator convention
-(roll ``= -phi_N``, pitch ``= -phi_E``, yaw ``= -phi_U``, :func:`rinslib.errormodel.output_matrix`):
+In the indicator convention (roll ``= -phi_N``, pitch ``= -phi_E``, yaw ``= -phi_U``):
 roll ``= -nabla_E/g``, pitch ``= +nabla_N/g``, yaw ``= eps_E/(omega_ie cos L) - tan L nabla_E/g``.
 
-Fine alignment: a 12-state Kalman filter at a fixed step (default 1 s) on the static-base error
-model of :mod:`rinslib.errormodel.system` -- all seven :data:`~rinslib.errormodel.STATES`
-(phi_E, phi_N, phi_U, dv_E, dv_N, dL, dlon: the kernel integrates position, so dL and dlon
-are kept) -- augmented with the equivalent biases in n, ``eps_E, eps_N, eps_U, nabla_E,
-nabla_N``, as random constants entering through :func:`~rinslib.errormodel.input_matrix`
-(``x_dot = F x + G (eps, nabla)``), discretised with :func:`~rinslib.errormodel.van_loan`
-(process noise from the tuning's ARW and VRW). Measurement: the navigation's east and north
-velocity (the true velocity is zero), ``z = (dv_E, dv_N) + noise``. Observability on a static
-base (Bar-Itzhack & Berman 1988, J. Guidance 11(3)): ``nabla_E`` is not separable from the
-tilt phi_N and ``eps_E`` not from the heading; ``nabla_N`` is separable from phi_E only
-through the elevation of the Earth-rate vector: the tilt ``phi_E = -nabla_N / g`` turns the
-horizontal Earth rate into a vertical rate error ``omega_ie cos L phi_E``, which the filter
-can tell from ``eps_U`` only when its gyro-bias prior is below
-``omega_ie cos L nabla_N / g`` (6.2e-4 deg/h for 50 ug at 34.8 deg: 7.29e-5 rad/s x 0.821 x
-5.0e-5 rad = 3.0e-9 rad/s). The filter's priors therefore come from a datasheet, never from
-the run's errors (:meth:`AlignmentTuning.from_datasheet`; :data:`DEFAULT_DATASHEET` when the
-user names no sensor class): told that the gyros are perfect, it would split an
-accelerometer bias from the tilt, which no real alignment can. The filter carries all five
-biases, with their priors, so that its covariance keeps the floors ``sigma_nabla / g``
-(tilt) and ``sigma_eps / (omega_ie cos L)`` (heading) instead of claiming to remove them; its initial
-covariance is the linearised coarse error above (correlated with the biases,
-:func:`initial_covariance`). The filter runs open loop on the kernel's free navigation
-(its errors stay at arc-minutes, well inside the linear model); the estimate of phi at the
-end corrects the final attitude, ``C_p^n = exp([phi_hat x]) C_p^n,INS``. The navigation
-afterwards starts from :attr:`Alignment.initial_state` with zero velocity at the surveyed
-site; the bias estimates are reported, not fed back (the observable ``eps_N``, ``eps_U`` do
-not set the heading).
+Fine alignment: a 12-state Kalman filter at a fixed step (default 1 s) on the static-base model
+of :mod:`rinslib.errormodel.system` (the seven error states, position kept since the kernel
+integrates it) augmented with the equivalent biases ``eps_E, eps_N, eps_U, nabla_E, nabla_N``
+as random constants (``x_dot = F x + G (eps, nabla)``), discretised by Van Loan; measurement
+``z = (dv_E, dv_N) + noise`` (the true velocity is zero). Observability on a static base
+(Bar-Itzhack & Berman 1988, J. Guidance 11(3)): ``nabla_E`` is not separable from the tilt
+phi_N, nor ``eps_E`` from the heading; ``nabla_N`` is separable from phi_E only through the
+elevation of the Earth rate (the tilt turns the horizontal Earth rate into a vertical rate
+error ``omega_ie cos L phi_E``), which the filter can tell from ``eps_U`` only when its
+gyro-bias prior is below ``omega_ie cos L nabla_N / g`` (6.2e-4 deg/h for 50 ug at 34.8 deg).
+The priors therefore come from a datasheet, never from the run's errors
+(:meth:`AlignmentTuning.from_datasheet`, :data:`DEFAULT_DATASHEET`): told that the gyros are
+perfect, the filter would split an accelerometer bias from the tilt, which no real alignment
+can. Carrying all five biases keeps the covariance floors ``sigma_nabla / g`` (tilt) and
+``sigma_eps / (omega_ie cos L)`` (heading); the initial covariance is the linearised coarse
+error. The filter runs open loop on the kernel's free navigation; its final estimate corrects
+the attitude, ``C_p^n = exp([phi_hat x]) C_p^n,INS``; the bias estimates are reported, not fed
+back. The errors left are the unobservable biases at the first stop
+(:func:`predicted_error`): absorbed into the initial attitude, where the rotation that starts
+afterwards cannot modulate them. The same filter as an exact linear map of the constant errors
+is :func:`alignment_map`.
 
-Turn-on biases and bias instability (:class:`rinslib.sensors.SensorErrors` lab terms): the
-run's turn-on biases are drawn once, :func:`rinslib.strapdown.run_errors` with the coarse
-key; :attr:`Alignment.errors` holds the drawn values, so a navigation with them continues
-the same power-on (pass already drawn errors to use a run's own draw). The Gauss-Markov
-instability is injected by the kernel in each phase from that phase's key (a stationary
-start in each; the filter treats it as part of the bias prior, not as extra states).
-
-Random streams: ``numpy.random.SeedSequence(seed, spawn_key=(ALIGNMENT_SPAWN,))`` spawns the
-coarse key (noise, bias instability and turn-on draw of the coarse window), the fine key (the
-kernel's streams of the fine window) and a generator for the optional base disturbance
-(:func:`alignment_keys`); the navigation's own streams (:func:`rinslib.montecarlo.run_keys`,
-children ``(i,)`` of the same seed) never coincide with them. Same seed, same result.
-
-The same filter as an exact linear map of the still IMU's 24 constant errors, with the
-covariance of its noise part, is :func:`alignment_map` (:mod:`rinslib.alignment.linear`), for
-the linear-model experiments; :func:`predicted_error` is the converged limit (the
-unobservable biases alone).
-
-The errors left by the alignment follow from the equivalent biases at the first stop: they
-are absorbed into the initial attitude, where the rotation that starts afterwards cannot
-modulate them. SI inside: rad, m/s, s.
+Turn-on biases are drawn once (:func:`rinslib.strapdown.run_errors` with the coarse key) and
+kept in :attr:`Alignment.errors`, so a navigation with them continues the same power-on; the
+Gauss-Markov instability is injected by the kernel in each phase from that phase's key.
+Random streams: ``numpy.random.SeedSequence(seed, spawn_key=(2**32 - 1,))`` spawns the coarse
+key, the fine key and the generator of the optional base disturbance; the navigation's own
+streams (children ``(i,)`` of the same seed) never coincide with them. SI inside: rad, m/s, s.
 """
 from __future__ import annotations
 
@@ -99,6 +66,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..attitude import Attitude
+from ..docparams import shared_parameters
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..imu_truth import true_inputs
 from ..schemes import Scheme
@@ -110,17 +78,14 @@ from ..units import ARCSEC, MINUTE
 from ..validation import check_budget, nonnegative_integer, nonnegative_number, positive_number
 from .coarse import coarse_alignment, coarse_error_map
 from .linear import AlignmentMap, alignment_map
-from .tuning import (DEFAULT_DATASHEET, FILTER_STATES, INDICATOR_FROM_PHI, AlignmentTuning,
-                     filter_gains, filter_model, initial_covariance, level_design, phase_steps)
+from .tuning import (DEFAULT_DATASHEET, INDICATOR_FROM_PHI, AlignmentTuning, filter_gains,
+                     phase_steps)
 
-__all__ = ["align", "Alignment", "AlignmentTuning", "DEFAULT_DATASHEET", "AlignmentHistory", "InitialState",
-           "coarse_alignment", "coarse_error_map", "level_design", "alignment_keys",
-           "filter_model", "initial_covariance", "FILTER_STATES",
-           "ALIGNMENT_SPAWN", "INDICATOR_FROM_PHI", "estimate_alignment", "equivalent_biases",
-           "predicted_error", "phase_steps", "filter_gains", "alignment_map",
+__all__ = ["align", "Alignment", "InitialState", "AlignmentHistory", "AlignmentTuning",
+           "DEFAULT_DATASHEET", "estimate_alignment", "predicted_error", "alignment_map",
            "AlignmentMap"]
 
-ALIGNMENT_SPAWN = 2 ** 32 - 1
+_ALIGNMENT_SPAWN = 2 ** 32 - 1
 """First spawn-key word of the alignment's random streams (never a run index)."""
 _SECONDS_PER_STEP = 1.2e-4      # measured cost of one filter step (12 states), for the budget
 _SAMPLES_PER_S = 1.5e7          # kernel throughput (as rinslib.montecarlo assumes)
@@ -165,7 +130,8 @@ class AlignmentHistory:
     sigma : numpy.ndarray
         (K, 3) the filter's 1-sigma of the same errors (rad).
     covariance : numpy.ndarray
-        (K, 12, 12) the filter's state covariance after each update (SI, :data:`FILTER_STATES`).
+        (K, 12, 12) the filter's state covariance after each update (SI; states
+        :data:`rinslib.alignment.tuning.FILTER_STATES`).
     """
 
     times: np.ndarray
@@ -197,7 +163,7 @@ class Alignment:
         (5,) the filter's estimate of ``eps_E, eps_N, eps_U`` (rad/s) and ``nabla_E, nabla_N``
         (m/s^2); only ``eps_N`` and ``eps_U`` are observable.
     state_covariance : numpy.ndarray
-        (12, 12) final covariance of :data:`FILTER_STATES`.
+        (12, 12) final covariance of :data:`rinslib.alignment.tuning.FILTER_STATES`.
     history : AlignmentHistory or None
         The time history (``None`` when not requested).
     errors : rinslib.sensors.SensorErrors
@@ -263,23 +229,10 @@ class Alignment:
         return out
 
 
-def alignment_keys(seed: int):
-    """The random streams of one alignment.
-
-    Parameters
-    ----------
-    seed : int
-        Seed (>= 0).
-
-    Returns
-    -------
-    coarse_key, fine_key : int
-        uint64 keys of the kernel's noise generator for the coarse and the fine phase.
-    rng : numpy.random.Generator
-        Generator of the base disturbance.
-    """
+def _alignment_keys(seed: int):
+    """The coarse and fine uint64 kernel keys and the disturbance generator of one alignment."""
     seed = nonnegative_integer(seed, "seed")
-    kids = np.random.SeedSequence(seed, spawn_key=(ALIGNMENT_SPAWN,)).spawn(3)
+    kids = np.random.SeedSequence(seed, spawn_key=(_ALIGNMENT_SPAWN,)).spawn(3)
     k0, k1 = (int(c.generate_state(1, dtype=np.uint64)[0]) for c in kids[:2])
     return k0, k1, np.random.default_rng(kids[2])
 
@@ -303,8 +256,7 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
     Returns
     -------
     dict
-        ``bytes`` (the covariance and gain history and the coarse window's samples, B) and
-        ``seconds`` (filter steps at 0.12 ms, kernel samples at 1.5e7 per second).
+        ``bytes`` (B) and ``seconds`` (filter steps at 0.12 ms, kernel samples at 1.5e7 per s).
     """
     steps = minutes * MINUTE / step
     coarse_samples = coarse_fraction * minutes * MINUTE * imu_rate
@@ -312,31 +264,10 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
             "seconds": steps * _SECONDS_PER_STEP + minutes * MINUTE * imu_rate / _SAMPLES_PER_S}
 
 
-def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
+def _equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
                       turntable: Turntable | None = None, earth: Earth = WGS84) -> np.ndarray:
-    """The equivalent static biases in n at the scheme's first stop.
-
-    ``eps^n = C_p^n (M_g omega^p + b_g)``, ``nabla^n = C_p^n (M_a f^p + b_a)`` with the true
-    static inputs of :func:`rinslib.imu_truth.true_inputs` at ``t = 0`` and the errors' matrices
-    (turn-on spread and noise not included: pass drawn errors, e.g. :attr:`Alignment.errors`).
-
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme or None
-        The scheme (``None``: p = b).
-    errors : rinslib.sensors.SensorErrors, dict or str
-        The IMU errors.
-    site : rinslib.earth.Site, optional
-        The site (default :data:`rinslib.earth.DEFAULT_SITE`).
-    turntable : rinslib.turntable.Turntable, optional
-        The turntable (default :class:`Turntable`).
-    earth : rinslib.earth.Earth
-        Earth model.
-
-    Returns
-    -------
-    numpy.ndarray
-        (5,) ``eps_E, eps_N, eps_U`` (rad/s), ``nabla_E, nabla_N`` (m/s^2), frame n.
+    """(5,) equivalent static biases in n at the scheme's first stop: ``eps^n = C_p^n (M_g
+    omega^p + b_g)`` (rad/s, E N U), ``nabla^n = C_p^n (M_a f^p + b_a)`` (m/s^2, E N).
     """
     site = DEFAULT_SITE if site is None else site
     errors = SensorErrors.from_json(errors)
@@ -348,14 +279,14 @@ def equivalent_biases(scheme: Scheme | None, errors, site: Site | None = None,
     return np.r_[eps, nab[:2]]
 
 
+@shared_parameters
 def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
                     turntable: Turntable | None = None, earth: Earth = WGS84) -> np.ndarray:
     """The attitude errors a static alignment is left with by the unobservable biases.
 
-    ``(roll, pitch, yaw) = INDICATOR_FROM_PHI @ coarse_error_map @ equivalent_biases``:
-    roll ``= -nabla_E/g``, pitch ``= nabla_N/g``, yaw ``= eps_E/(omega_ie cos L) - tan L
-    nabla_E/g`` (module docstring; no noise). The fine filter keeps these (they are not
-    observable); only the noise part of the coarse error is reduced.
+    Roll ``= -nabla_E/g``, pitch ``= nabla_N/g``, yaw ``= eps_E/(omega_ie cos L) - tan L
+    nabla_E/g`` (no noise): the fine filter keeps these; it reduces only the noise part of the
+    coarse error.
 
     Parameters
     ----------
@@ -363,10 +294,9 @@ def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
         The scheme (``None``: p = b).
     errors : rinslib.sensors.SensorErrors, dict or str
         The IMU errors (drawn, without turn-on spread).
-    site : rinslib.earth.Site, optional
-        The site.
+    {site}
     turntable : rinslib.turntable.Turntable, optional
-        The turntable.
+        The turntable (start orientation only).
     earth : rinslib.earth.Earth
         Earth model.
 
@@ -376,66 +306,58 @@ def predicted_error(scheme: Scheme | None, errors, site: Site | None = None,
         (3,) roll, pitch, yaw errors (rad).
     """
     site = DEFAULT_SITE if site is None else site
-    z = equivalent_biases(scheme, errors, site, turntable, earth)
+    z = _equivalent_biases(scheme, errors, site, turntable, earth)
     return INDICATOR_FROM_PHI @ coarse_error_map(site, earth) @ z
 
 
 # -- the alignment ------------------------------------------------------------------------------
+@shared_parameters
 def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | None = None,
           turntable: Turntable | None = None, seed: int = 0, imu_rate: float = 100.0, *,
           earth: Earth = WGS84, tuning: AlignmentTuning | None = None,
           disturbance: float = 0.0, history: bool = True, force: bool = False) -> Alignment:
     """Static alignment at the scheme's first stop: coarse (analytic), then a Kalman filter.
 
-    Method, models and conventions in the module docstring. The duration is split into a
-    coarse phase (``tuning.coarse_fraction`` of it, whole filter steps) and a fine phase;
-    the filter processes the kernel's velocity every ``tuning.step`` seconds.
+    The duration is split into a coarse phase (``tuning.coarse_fraction`` of it, whole filter
+    steps) and a fine phase; method and conventions in the module docstring.
 
     Parameters
     ----------
     scheme : rinslib.schemes.Scheme or None
-        The scheme whose start orientation (``t = 0`` of its trajectory) the IMU holds;
-        ``None``: a non-rotating IMU (p = b).
+        The scheme whose start orientation the IMU holds; ``None``: a non-rotating IMU (p = b).
     errors : rinslib.sensors.SensorErrors, dict or str
-        The IMU errors (a preset name, JSON or dict accepted, :meth:`SensorErrors.from_json`).
+        The IMU errors (:meth:`rinslib.sensors.SensorErrors.from_json`).
     minutes : float
         Alignment duration (min), > 0, a whole number of filter steps and at least two.
-    site : rinslib.earth.Site, optional
-        The surveyed site (default :data:`rinslib.earth.DEFAULT_SITE`).
+    {site}
     turntable : rinslib.turntable.Turntable, optional
-        The turntable (its start orientation only; default :class:`Turntable`).
-    seed : int
-        Seed of the noise (>= 0; :func:`alignment_keys`).
+        The turntable (its start orientation only).
+    {seed}
     imu_rate : float
         IMU rate (Hz) > 0; a filter step must be an even number of samples.
     earth : rinslib.earth.Earth
         Earth model (the same for the truth, the kernel and the filter).
     tuning : AlignmentTuning, optional
-        The filter's design, from the datasheet of the IMU class
-        (:meth:`AlignmentTuning.from_datasheet`); default that of :data:`DEFAULT_DATASHEET`.
-        Never derived from ``errors``, which are what this IMU has.
+        The filter's design from a datasheet; default that of :data:`DEFAULT_DATASHEET`. Never
+        derived from ``errors``, which are what this IMU has.
     disturbance : float
-        1-sigma white velocity disturbance added to each zero-velocity measurement (m/s),
-        >= 0 (default 0: a quiet base).
+        1-sigma white velocity disturbance added to each zero-velocity measurement (m/s), >= 0.
     history : bool
         Keep the filter's time history (:class:`AlignmentHistory`).
-    force : bool
-        Run even beyond the resource budget.
+    {force}
 
     Returns
     -------
     Alignment
-        Errors after the alignment, the initial state of the navigation, the filter's
-        covariance and history.
+        Errors after the alignment, the navigation's initial state, the filter's covariance and
+        history.
 
     Raises
     ------
     ValueError
-        For a non-positive, non-finite or too short ``minutes``, a duration that is not a
-        whole number of filter steps, a bad ``imu_rate``, ``seed``, ``disturbance``, site,
-        turntable or errors, or a step that is not an even number of IMU samples.
+        For a bad duration, rate, seed, disturbance, site, turntable or errors.
     rinslib.validation.ResourceLimitError
-        If the estimate (:func:`estimate_alignment`) exceeds the budget and not ``force``.
+        If the estimate exceeds the budget and not ``force``.
     """
     t_start = time.perf_counter()
     minutes = positive_number(minutes, "alignment time (minutes)")
@@ -466,7 +388,7 @@ def align(scheme: Scheme | None, errors, minutes: float = 15.0, site: Site | Non
     traj = None if scheme is None else Trajectory(scheme, turntable)
     w_p, f_p = (x[0] for x in true_inputs(traj, np.zeros(1), site, earth))
     c_pb = np.eye(3) if traj is None else traj.encoder_dcm(0.0)  # the encoder's C_p^b
-    key_c, key_f, rng = alignment_keys(seed)
+    key_c, key_f, rng = _alignment_keys(seed)
     errors = run_errors(errors, np.uint64(key_c))
     par = lane_parameters([errors], dt)
 

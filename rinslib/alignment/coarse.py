@@ -15,33 +15,8 @@ __all__ = ["coarse_alignment", "coarse_error_map"]
 
 
 def coarse_alignment(f_p, w_p, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> np.ndarray:
-    """Analytic coarse alignment (double-vector method, TRIAD) from mean IMU outputs.
-
-    Levelling on the specific force, gyrocompassing on the horizontal Earth rate: with
-    ``v1 = f/|f|``, ``v2 = (f x w)/|f x w|``, ``v3 = v1 x v2`` in p and in n (on
-    ``(0, 0, g)`` and ``omega_ie^n``), ``C_p^n = V_n V_p^T`` (Titterton & Weston 2004,
-    ch. 10; Groves 2013, sec. 5.6). The error is given by :func:`coarse_error_map`.
-
-    Parameters
-    ----------
-    f_p : array_like
-        (3,) mean specific force in p (m/s^2).
-    w_p : array_like
-        (3,) mean angular rate in p (rad/s).
-    site : rinslib.earth.Site
-        The site (latitude, rad).
-    earth : rinslib.earth.Earth
-        Earth model (Earth rate).
-
-    Returns
-    -------
-    numpy.ndarray
-        (3, 3) the estimated ``C_p^n`` (orthonormal).
-
-    Raises
-    ------
-    ValueError
-        If ``f`` and ``w`` are parallel or zero (no heading information).
+    """Estimated ``C_p^n`` (3, 3) by TRIAD from the mean specific force ``f_p`` (m/s^2) and angular
+    rate ``w_p`` (rad/s) in p (the package docstring).
     """
     def triad(f, w):
         v1 = f / np.linalg.norm(f)
@@ -59,24 +34,9 @@ def coarse_alignment(f_p, w_p, site: Site = DEFAULT_SITE, earth: Earth = WGS84) 
 
 
 def coarse_error_map(site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> np.ndarray:
-    """The linearised error of :func:`coarse_alignment`: phi = A (eps^n, nabla^n_E, nabla^n_N).
-
-    ``phi_E = -nabla_N/g``, ``phi_N = nabla_E/g``, ``phi_U = -eps_E/(omega_ie cos L) +
-    tan L phi_N`` (module docstring; psi-angle convention of :mod:`rinslib.errormodel`);
-    ``eps_N``, ``eps_U`` do not enter. The mean noise of the window enters the same way.
-
-    Parameters
-    ----------
-    site : rinslib.earth.Site
-        The site (latitude, height).
-    earth : rinslib.earth.Earth
-        Earth model (gravity, Earth rate).
-
-    Returns
-    -------
-    numpy.ndarray
-        (3, 5) from (eps_E, eps_N, eps_U (rad/s), nabla_E, nabla_N (m/s^2)) to
-        (phi_E, phi_N, phi_U) (rad).
+    """(3, 5) map from (eps_E, eps_N, eps_U (rad/s), nabla_E, nabla_N (m/s^2)) to (phi_E, phi_N,
+    phi_U) (rad) of :func:`coarse_alignment`: ``phi_E = -nabla_N/g``, ``phi_N = nabla_E/g``,
+    ``phi_U = -eps_E/(omega_ie cos L) + tan L phi_N``.
     """
     g = float(earth.gravity(site.lat, site.h))
     wn = earth.omega_ie * math.cos(site.lat)

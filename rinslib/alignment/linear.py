@@ -23,6 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..docparams import shared_parameters
 from ..earth import DEFAULT_SITE, WGS84, Earth, Site
 from ..errormodel import ErrorModel, noise_levels, unit_forcing
 from ..schemes import Scheme
@@ -81,6 +82,7 @@ class AlignmentMap:
         return e if g is None else e + np.asarray(g, dtype=float) @ self.A_gm.T
 
 
+@shared_parameters
 def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
                   turntable: Turntable | None = None, site: Site | None = None,
                   earth: Earth = WGS84, tuning: AlignmentTuning | None = None,
@@ -97,8 +99,7 @@ def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
         Alignment duration (min), a whole number of filter steps, at least two.
     turntable : rinslib.turntable.Turntable, optional
         The turntable (start orientation only).
-    site : rinslib.earth.Site, optional
-        The site (default :data:`rinslib.earth.DEFAULT_SITE`).
+    {site}
     earth : rinslib.earth.Earth
         Earth model.
     tuning : AlignmentTuning, optional

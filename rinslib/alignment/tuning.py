@@ -1,8 +1,5 @@
 """The fine alignment filter's design: its tuning, model matrices, initial covariance and the
-steady state of its levelling loop.
-
-The filter is described in :mod:`rinslib.alignment`; SI units, states
-:data:`FILTER_STATES`.
+steady state of its levelling loop (the filter is described in :mod:`rinslib.alignment`; SI).
 """
 from __future__ import annotations
 
@@ -24,7 +21,8 @@ __all__ = ["AlignmentTuning", "DEFAULT_DATASHEET", "level_design", "filter_model
 
 DEFAULT_DATASHEET = "default"
 """The datasheet the filter is designed for when the user names no sensor class: the
-``default`` preset (inertial grade, the book's assumed IMU; ``book/conventions.md``)."""
+``default`` preset (inertial grade, the book's assumed IMU).
+"""
 FILTER_STATES = ("phi_E", "phi_N", "phi_U", "dv_E", "dv_N", "dL", "dlon",
                  "eps_E", "eps_N", "eps_U", "nabla_E", "nabla_N")
 """The fine filter's states: the seven error states of :mod:`rinslib.errormodel` (SI) and the
@@ -90,23 +88,20 @@ class AlignmentTuning:
                        **overrides) -> "AlignmentTuning":
         """A filter designed for an IMU class from its datasheet (1-sigma specification).
 
-        The datasheet is the class the user names (a preset) or the stated default
-        (:data:`DEFAULT_DATASHEET`), never the errors of the run being aligned: a filter told
-        the run's true errors (say, no gyro bias) separates what no static alignment can
-        (module docstring of :mod:`rinslib.alignment`). The prior of each equivalent bias is
-        ``sqrt(b_rms^2 + r^2 + s^2 + |x|^2 m^2 / 3)`` with ``b_rms`` the RMS of the three
-        biases, ``r`` and ``s`` the turn-on repeatability and Gauss-Markov sigma, ``m^2`` the
-        mean squared row of ``M = dK + dA`` and ``|x|`` the static input (``omega_ie`` or
-        ``g``); the random walks are the datasheet's. Floors keep the filter well posed for a
-        perfect class: 1e-4 deg/h, 0.1 ug, 1e-5 deg/sqrt(h), 0.01 ug/sqrt(Hz).
+        The datasheet is the class the user names or :data:`DEFAULT_DATASHEET`, never the errors of
+        the run being aligned. The prior of each equivalent bias is ``sqrt(b_rms^2 + r^2 + s^2 +
+        |x|^2 m^2 / 3)``: ``b_rms`` the RMS of the three biases, ``r`` and ``s`` the turn-on
+        repeatability and Gauss-Markov sigma, ``m^2`` the mean squared row of ``M = dK + dA`` and
+        ``|x|`` the static input (``omega_ie`` or ``g``); the random walks are the datasheet's.
+        Floors keep the filter well posed for a perfect class: 1e-4 deg/h, 0.1 ug, 1e-5
+        deg/sqrt(h), 0.01 ug/sqrt(Hz).
 
         Parameters
         ----------
         datasheet : rinslib.sensors.SensorErrors or str
-            The class's specification: a preset name (:data:`rinslib.sensors.PRESETS`) or
-            its values (SI).
+            The class's specification: a preset name or its values (SI).
         earth : rinslib.earth.Earth
-            Earth model (Earth rate, standard gravity level for ``|x|``).
+            Earth model (Earth rate, gravity for ``|x|``).
         **overrides
             Other fields of :class:`AlignmentTuning` (``velocity_noise``, ``step``, ...).
 
@@ -152,29 +147,10 @@ class AlignmentTuning:
 
 def level_design(tuning: AlignmentTuning, site: Site = DEFAULT_SITE,
                  earth: Earth = WGS84) -> dict:
-    """The steady state of one levelling channel of the fine filter (its design figures).
-
-    The east channel reduced to ``dv_E_dot = -g psi + w_v``, ``psi_dot = w_a`` (``psi = phi_N
-    - nabla_E/g``, the observable tilt; Earth-rate and Schuler couplings dropped, valid when
-    the loop is much faster than the Schuler frequency), measured ``dv_E`` with noise density
-    ``velocity_noise^2 step``; the continuous algebraic Riccati equation gives the
-    steady-state covariance and gain, and the closed-loop poles ``-zeta w0 +- i w0 sqrt(1 -
-    zeta^2)`` (Gelb 1974, ch. 4, steady-state Kalman filter).
-
-    Parameters
-    ----------
-    tuning : AlignmentTuning
-        The filter's design.
-    site : rinslib.earth.Site
-        The site (gravity).
-    earth : rinslib.earth.Earth
-        Earth model (gravity).
-
-    Returns
-    -------
-    dict
-        ``time_constant_s`` (``1/(zeta w0)``, s), ``omega0`` (rad/s), ``damping``,
-        ``tilt_sigma`` (steady-state 1-sigma of ``psi``, rad), ``velocity_sigma`` (m/s).
+    """Steady state of one levelling channel: ``dv_E_dot = -g psi + w_v``, ``psi_dot = w_a``
+    (``psi = phi_N - nabla_E/g``), by the algebraic Riccati equation (Gelb 1974, ch. 4):
+    ``time_constant_s`` (s), ``omega0`` (rad/s), ``damping``, ``tilt_sigma`` (rad),
+    ``velocity_sigma``.
     """
     g = float(earth.gravity(site.lat, site.h))
     A = np.array([[0.0, -g], [0.0, 0.0]])
@@ -192,28 +168,8 @@ def level_design(tuning: AlignmentTuning, site: Site = DEFAULT_SITE,
 
 def filter_model(site: Site, earth: Earth, tuning: AlignmentTuning, arw: float | None = None,
                  vrw: float | None = None):
-    """One step of the fine filter's model (12 states, :data:`FILTER_STATES`).
-
-    ``x_dot = [[F, G], [0, 0]] x + w``: ``F`` of :func:`rinslib.errormodel.system_matrix`,
-    the equivalent biases through :func:`rinslib.errormodel.input_matrix`, white noise of the
-    ARW (phi) and VRW (dv); discretised by :func:`rinslib.errormodel.van_loan`.
-
-    Parameters
-    ----------
-    site : rinslib.earth.Site
-        The site.
-    earth : rinslib.earth.Earth
-        Earth model.
-    tuning : AlignmentTuning
-        The filter's design (random walks and step).
-    arw, vrw : float, optional
-        Random walks (rad/sqrt(s), m/s/sqrt(s)) in place of the tuning's, >= 0 (the true
-        noise, for the error analysis of :func:`rinslib.alignment.alignment_map`).
-
-    Returns
-    -------
-    Phi, Qd : numpy.ndarray
-        (12, 12) transition matrix and process-noise covariance of one ``tuning.step`` (SI).
+    """``(Phi, Qd)`` (12, 12) of one filter step: ``x_dot = [[F, G], [0, 0]] x + w`` with the ARW
+    and VRW (the tuning's, or the true ``arw``, ``vrw``), discretised by Van Loan.
     """
     arw = tuning.arw if arw is None else arw
     vrw = tuning.vrw if vrw is None else vrw
@@ -228,28 +184,8 @@ def filter_model(site: Site, earth: Earth, tuning: AlignmentTuning, arw: float |
 
 def initial_covariance(site: Site, earth: Earth, tuning: AlignmentTuning,
                        coarse_s: float) -> np.ndarray:
-    """The fine filter's initial covariance: the linearised coarse-alignment error.
-
-    ``x0 = B z`` with ``z`` the equivalent biases (priors of the tuning) and the coarse
-    window's mean noise (``arw / sqrt(T_c)``, ``vrw / sqrt(T_c)``), ``phi0`` by
-    :func:`rinslib.alignment.coarse.coarse_error_map`, the biases themselves, zero velocity
-    and position errors: ``P0 = B diag(sigma_z^2) B^T`` (correlated tilt, heading and biases).
-
-    Parameters
-    ----------
-    site : rinslib.earth.Site
-        The site.
-    earth : rinslib.earth.Earth
-        Earth model.
-    tuning : AlignmentTuning
-        The filter's design.
-    coarse_s : float
-        Duration of the coarse window ``T_c`` (s).
-
-    Returns
-    -------
-    numpy.ndarray
-        (12, 12) ``P0`` (SI).
+    """``P0 = B diag(sigma_z^2) B^T`` (12, 12): the linearised coarse error of the bias priors and
+    the coarse window's mean noise (``arw / sqrt(T_c)``, ``vrw / sqrt(T_c)``).
     """
     A = coarse_error_map(site, earth)
     B = np.zeros((12, 10))
@@ -265,28 +201,8 @@ def initial_covariance(site: Site, earth: Earth, tuning: AlignmentTuning,
 
 
 def phase_steps(minutes: float, imu_rate: float, tuning: AlignmentTuning):
-    """The split of an alignment into its coarse and fine phases.
-
-    Parameters
-    ----------
-    minutes : float
-        Alignment duration (min): a whole number of filter steps, at least two.
-    imu_rate : float
-        IMU rate (Hz): a filter step must be an even number of samples.
-    tuning : AlignmentTuning
-        The filter's step and coarse fraction.
-
-    Returns
-    -------
-    n_coarse, n_fine, dec : int
-        Filter steps of the coarse phase (``round(coarse_fraction * total)``, at least one and
-        at most ``total - 1``) and of the fine phase, and IMU samples per step.
-
-    Raises
-    ------
-    ValueError
-        If the step is not an even number of samples, or the duration not a whole number of
-        steps or shorter than two.
+    """``(n_coarse, n_fine, dec)``: filter steps of the coarse and fine phases and IMU samples per
+    step (``ValueError`` for an odd step, a fractional or too short duration).
     """
     dec = tuning.step * imu_rate
     if abs(dec - round(dec)) > 1e-9 * max(1.0, dec) or round(dec) < 2 or round(dec) % 2:
@@ -306,36 +222,9 @@ def phase_steps(minutes: float, imu_rate: float, tuning: AlignmentTuning):
 
 def filter_gains(site: Site, earth: Earth, tuning: AlignmentTuning, coarse_s: float,
                  n_fine: int, keep: bool = False):
-    """The fine filter's covariance recursion and gains (they do not depend on the data).
-
-    Time update ``P = Phi P Phi^T + Qd`` (:func:`filter_model`), measurement update with
-    ``H`` selecting ``dv_E, dv_N`` and ``R = velocity_noise^2 I`` in Joseph form, from
-    :func:`initial_covariance`.
-
-    Parameters
-    ----------
-    site : rinslib.earth.Site
-        The site.
-    earth : rinslib.earth.Earth
-        Earth model.
-    tuning : AlignmentTuning
-        The filter's design.
-    coarse_s : float
-        Duration of the coarse phase (s).
-    n_fine : int
-        Filter steps.
-    keep : bool
-        Return the covariance after every step as well.
-
-    Returns
-    -------
-    Phi : numpy.ndarray
-        (12, 12) one-step transition.
-    gains : numpy.ndarray
-        (n_fine, 12, 2) Kalman gains (SI per m/s).
-    P : numpy.ndarray
-        (12, 12) covariance after the last update, or (n_fine, 12, 12) after every update
-        with ``keep``.
+    """``(Phi, gains (n_fine, 12, 2), P)`` of the fine filter (independent of the data): time update
+    ``Phi P Phi^T + Qd``, Joseph measurement update on ``dv_E, dv_N``; ``keep``: P after every
+    step.
     """
     Phi, Qd = filter_model(site, earth, tuning)
     P = initial_covariance(site, earth, tuning, coarse_s)
