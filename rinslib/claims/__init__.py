@@ -11,16 +11,6 @@ paper's verdict, counts are over the readings and axis assignments the project a
 at the paper's setting (:data:`PAPER_SETTING`). The scorecard (:func:`rinslib.studies.
 scorecard.scorecard`), the chapters' verdict cells and the introduction's findings iterate
 :data:`CLAIMS`; adding a claim is one entry in the module of its kind plus its test.
-
-Modules
--------
-verdicts     the vocabulary, :class:`Verdict`, ties, own frames, counts, intervals, the null
-claim        :class:`Claim`, the paper's quotes, the paper's setting, chapters and titles
-properties   claims 1-3 (cumulative angle, compensation every 16 positions, odd symmetry)
-residuals    claims 4-5 (attitude residuals, velocity errors)
-simulation   claim 6 (the simulation, at the paper's setting first)
-experiment   claim 7 (the laboratory experiment and its emulation against the null)
-answer       the introduction's answer and one plain sentence per claim
 """
 from __future__ import annotations
 

@@ -243,17 +243,8 @@ def count_words(n: int, m: int, census: bool = True) -> str:
 
 
 def tied_everywhere(*arrays) -> np.ndarray:
-    """Columns whose values are all equal within the tie tolerance, over every array.
-
-    Parameters
-    ----------
-    *arrays : array_like
-        (n_i, k) values of the members of each option compared (same columns).
-
-    Returns
-    -------
-    numpy.ndarray of bool
-        (k,): True where every value of every array is tied with the first one.
+    """Columns (k,) whose values are tied with the first one in every member (n_i, k) of every
+    array.
     """
     allv = np.concatenate([np.asarray(a, float).reshape(-1, np.shape(a)[-1]) for a in arrays])
     return tied(allv, allv[:1]).all(axis=0)
@@ -266,26 +257,13 @@ def compare_axes(a, b) -> np.ndarray:
 
 
 def count_smaller(smaller, larger, columns) -> dict:
-    """Combinations in which every option of ``smaller`` is below every option of ``larger``.
+    """Combinations (one member of each option) in which every option of ``smaller`` is below
+    every option of ``larger`` on ``columns``.
 
-    A combination is one member of each option compared. Columns tied in every member of
-    every option are left out (and returned); on the rest, a combination *reproduces* the
-    statement when each option of ``smaller`` is below each of ``larger`` beyond the
-    tolerance on every column, is *tied* when it is nowhere above but tied somewhere, and
-    *contradicts* it when it is above somewhere. One of the two groups has one option.
-
-    Parameters
-    ----------
-    smaller, larger : sequence of array_like
-        (n_o, k) the members of each option of the two groups.
-    columns : sequence of int
-        The columns compared.
-
-    Returns
-    -------
-    dict
-        ``reproduced``, ``tied``, ``contradicted``, ``total`` (combinations; ints),
-        ``tied_columns`` (the columns tied everywhere), ``compared`` (the rest).
+    Columns tied in every member are left out (``tied_columns``); on the rest (``compared``) a
+    combination is ``reproduced`` when below beyond the tolerance on every column, ``tied`` when
+    nowhere above but tied somewhere, ``contradicted`` when above somewhere (of ``total``). One
+    of the two groups holds one option.
     """
     cols = list(columns)
     lo = [np.asarray(a, float)[:, cols] for a in smaller]
@@ -316,20 +294,8 @@ def count_smaller(smaller, larger, columns) -> dict:
 
 
 def count_equal(a, b, columns) -> dict:
-    """Pairs (one member of each option) with equal values in every listed column.
-
-    Parameters
-    ----------
-    a, b : array_like
-        (n_a, k), (n_b, k) the members of the two options.
-    columns : sequence of int
-        The columns compared.
-
-    Returns
-    -------
-    dict
-        ``equal`` (pairs tied in every column), ``total``, ``tied_columns`` (columns tied
-        in every member of both), ``differing`` (the rest).
+    """Pairs (one member of each option) tied in every column: ``equal`` of ``total``, with
+    ``tied_columns`` (tied in every member of both) and ``differing``.
     """
     a = np.asarray(a, float)[:, list(columns)]
     b = np.asarray(b, float)[:, list(columns)]
@@ -341,38 +307,18 @@ def count_equal(a, b, columns) -> dict:
 
 
 def null_test(k: float, n: int, pooled: float, n_null: int, slots: int = 5) -> dict:
-    """A one-run-per-scheme probability against the null hypothesis that all perform alike.
+    """A one-run-per-scheme probability against the null hypothesis that all schemes perform
+    alike.
 
-    Under the null (one scheme in every slot) the chance ``p0`` that a given slot is
-    lowest in every claim indicator is pooled over the ``slots`` exchangeable slots:
-    ``p0 = q / slots`` with ``q`` the chance that some slot is (at most one slot can be),
-    estimated from ``n_null`` experiments, ``Var(p0_hat) = q (1 - q) / (slots^2 n_null)``.
-    The test is the two-proportion z-test with the two variances under the null added
-    (the variants share their random streams, a positive correlation, which makes it
-    conservative); the
-    likelihood ratio ``p / p0`` is the factor by which one experiment showing the stated
-    ranking moves the odds of the candidate's own performance against the null.
-
-    Parameters
-    ----------
-    k : float
-        Experiments in which the candidate was lowest (shared credit of ties).
-    n : int
-        Experiments of the candidate.
-    pooled : float
-        ``p0_hat``: the null's chance per slot, pooled over the slots.
-    n_null : int
-        Experiments of the null.
-    slots : int
-        Exchangeable slots of the null.
-
-    Returns
-    -------
-    dict
-        ``p``, ``p_interval`` (Wilson), ``p0``, ``p0_interval`` (Wilson on ``q``, divided
-        by ``slots``), ``z``, ``p_value`` (two-sided), ``likelihood_ratio`` (``p / p0``,
-        None when ``p0 == 0``), ``relation`` (``"as often as"``, ``"more often than"``,
-        ``"less often than"``; at :data:`NULL_LEVEL`).
+    Under the null (one scheme in every slot) the chance ``p0`` that a given slot is lowest in
+    every claim indicator is pooled over the ``slots`` exchangeable slots: ``p0 = q / slots`` with
+    ``q`` the chance that some slot is (at most one can be), estimated from ``n_null``
+    experiments, ``Var(p0_hat) = q (1 - q) / (slots^2 n_null)``. The test is the two-proportion
+    z-test with the two variances under the null added (the variants share their random streams,
+    a positive correlation, which makes it conservative); the likelihood ratio ``p / p0`` is the
+    factor by which one experiment showing the stated ranking moves the odds against the null.
+    ``k`` of ``n`` experiments lowest (ties share credit); returns ``p``, ``p0`` with Wilson
+    intervals, ``z``, ``p_value``, ``likelihood_ratio`` and ``relation`` at :data:`NULL_LEVEL`.
     """
     p = float(k) / n
     p0 = float(pooled)
