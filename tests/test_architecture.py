@@ -197,7 +197,7 @@ EXPORTED_TWICE = {
     "experiment", "main", "metric_summary", "move_corners", "move_duration", "move_integrals",
     "navigate_lanes", "output_step", "parse_sequence", "profile_distance", "rankings",
     "reading_sign", "run_errors", "sequence_inner_axis", "simpson", "splitmix_normals",
-    "timing_frame", "turn_on_generator",
+    "turn_on_generator",
 }
 
 

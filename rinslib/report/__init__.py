@@ -7,6 +7,7 @@ book call these functions and hold no logic of their own. One module per chapter
 
 plotting     the shared figure style, scheme labels and colours, ``book_table`` (the one
              HTML table renderer of the book)
+progress     the progress bar of the chapters' long cells (on a terminal only)
 schemes      chapter 1: catalogue, sequence tables, readings, odd symmetry, claims 1-3
 residuals    chapter 2: attitude residual tables and figures, claim 4
 velocity     chapter 3: velocity error tables and figures, claim 5

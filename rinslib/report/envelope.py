@@ -1,11 +1,8 @@
 """Tables and figures of the chapter "Robust verdicts" (the envelope of the indicators).
 
 Presentation of :mod:`rinslib.envelope` results, of the paper's setting
-(:func:`rinslib.studies.envelope.paper_setting`) and of claim 6's rows of the scorecard; the
-models compute in SI and the display units (m, m/s, arcsec) are applied here
-(:func:`rinslib.units.indicator_factors`). Every table is a
-``pandas.DataFrame`` for :func:`rinslib.report.plotting.book_table`; figures are returned,
-not shown.
+(:func:`rinslib.studies.envelope.paper_setting`) and of claim 6's scorecard rows; the models
+compute in SI, the display units (m, m/s, arcsec) are applied here.
 """
 from __future__ import annotations
 
@@ -30,35 +27,15 @@ _OPT = {f"option{i}": f"Option {i}" for i in range(1, 6)}
 
 
 def range_text(lo, med, hi, n: int = 3) -> str:
-    """``"median [min – max]"`` to ``n`` significant digits.
-
-    Parameters
-    ----------
-    lo, med, hi : float
-        The values (display units).
-    n : int
-
-    Returns
-    -------
-    str
-    """
+    """``"median [min – max]"`` to ``n`` significant digits (display units)."""
     if np.isclose(lo, hi, rtol=1e-9, atol=0):
         return sig_text(med, n)
     return f"{sig_text(med, n)} [{sig_text(lo, n)} – {sig_text(hi, n)}]"
 
 
 def families_frame(rows) -> pd.DataFrame:
-    """The reconstruction families (:func:`rinslib.envelope.phases.family_summary`).
-
-    Parameters
-    ----------
-    rows : list of dict
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per family: option, reading, inner axis, admissible count, members in the
-        envelope (names).
+    """The reconstruction families, one row each: option, reading, inner axis, admissible count,
+    members.
     """
     return pd.DataFrame([{"option": _OPT[r["option"]], "reading": r["reading"] or "—",
                           "inner axis": r["inner_axis"], "admissible": r["size"],
@@ -66,21 +43,10 @@ def families_frame(rows) -> pd.DataFrame:
 
 
 def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
-    """The start-phase identity (:func:`rinslib.envelope.phases.start_phase_identity`).
-
-    Parameters
-    ----------
-    ident : dict
-    axis : str
-        ``"E"``, ``"N"`` or ``"U"``: the component of the cycle-mean residual shown.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Per start: t_K (s), the cycle-mean residual from start K and ``rbar - r(t_K)``
-        (arcsec per arcsec of the unit installation error), the case-b latitude (m) from
-        the one integration and from the started scheme, and the largest relative
-        difference of the two models' responses.
+    """The start-phase identity per start K: t_K (s), the cycle-mean residual from K and ``rbar -
+    r(t_K)`` of one ``axis`` (arcsec per arcsec of unit installation error), the case-b latitude
+    (m) from the one integration and from the started scheme, and their largest relative
+    difference.
     """
     a = "ENU".index(axis)
     rows = []
@@ -95,22 +61,8 @@ def identity_frame(ident: dict, axis: str = "U") -> pd.DataFrame:
 
 
 def start_frame(spans_by_preset: dict, schemes: dict, unit_factor: float = 1.0) -> pd.DataFrame:
-    """The spread of an indicator over the start positions of each scheme, per preset.
-
-    Parameters
-    ----------
-    spans_by_preset : dict
-        ``{preset: start_spans(...)}`` (:func:`rinslib.envelope.phases.start_spans`).
-    schemes : dict
-        ``{option: {name: Scheme}}`` (:attr:`rinslib.envelope.Envelope.schemes`).
-    unit_factor : float
-        SI value of one display unit of the indicator.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Per preset and scheme: option, status, the value at the catalogued start 1, the
-        lowest and its start, the highest and its start (display units).
+    """Per preset and scheme the spread of an indicator over the start positions: the value at
+    start 1, the lowest and highest and their starts (display units: divided by ``unit_factor``).
     """
     rows = []
     for preset, spans in spans_by_preset.items():
@@ -125,22 +77,7 @@ def start_frame(spans_by_preset: dict, schemes: dict, unit_factor: float = 1.0) 
 
 
 def start_figure(spans: dict, schemes: dict, indicator: int = 0, title: str | None = None):
-    """An indicator against the start position, one line per scheme (catalogue options).
-
-    Parameters
-    ----------
-    spans : dict
-        :func:`rinslib.envelope.phases.start_spans`.
-    schemes : dict
-        ``{option: {name: Scheme}}``.
-    indicator : int
-        Index into :data:`rinslib.units.INDICATORS`.
-    title : str, optional
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
+    """An indicator against the start phase (K - 1) / N, one line per catalogue scheme."""
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(6.4, 3.9))
@@ -162,20 +99,8 @@ def start_figure(spans: dict, schemes: dict, indicator: int = 0, title: str | No
 
 
 def envelope_frame(env, preset: str, timing) -> pd.DataFrame:
-    """Median [min – max] of the seven indicators per option and case, one setting.
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    preset : str
-    timing : tuple
-        ``(mode, value s)``.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows (option, case), columns the seven indicators (m, m/s, arcsec): text cells
-        ``"median [min – max]"`` over the option's configurations.
+    """Rows (option, case), columns the seven indicators: ``"median [min – max]"`` over the
+    option's configurations at one preset and timing.
     """
     summ = env.summary()
     p, g = env.presets.index(preset), env.timings.index(tuple(timing))
@@ -191,19 +116,7 @@ def envelope_frame(env, preset: str, timing) -> pd.DataFrame:
 
 
 def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
-    """Median [min – max] of one indicator per option and case, for every timing.
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    preset : str
-    indicator : int
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows (option, case), one column per timing (``dwell 60 s``, ``cycle 4480 s``, ...).
-    """
+    """Rows (option, case), one column per timing: ``"median [min – max]"`` of one indicator."""
     summ = env.summary()
     p = env.presets.index(preset)
     rows = []
@@ -219,26 +132,11 @@ def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
 
 
 def shares_frame(shares: dict, presets, timings, cases) -> pd.DataFrame:
-    """The probability that each sub-claim of claim 6 holds, setting by setting (%).
-
-    Within one setting (preset, timing, case column) the probability is over one
-    configuration of each option drawn independently from the stored envelope's
-    configurations (uniform within a family's seeded sample, the families equal, every start
-    stop); the settings are never averaged. The paper's setting (default preset, 60 s dwell)
-    comes first.
-
-    Parameters
-    ----------
-    shares : dict
-        The stored ``shares`` (:func:`rinslib.envelope.claim_shares` per setting).
-    presets, timings, cases : sequence
-        The envelope's presets, ``(mode, value)`` timings and case columns.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows (sub-claim, preset, timing); columns the case columns (``a given``, ``a worst``,
-        ``a best``, ``b``).
+    """The probability (%) that each sub-claim of claim 6 holds, rows (sub-claim, preset, timing),
+    columns the case columns. Within one setting the probability is over one configuration of
+    each option drawn independently from the stored configurations (uniform within a family's
+    seeded sample, the families equal, every start stop); settings are never averaged; the
+    paper's setting comes first.
     """
     order = sorted(((p, t) for p in presets for t in timings),
                    key=lambda pt: (pt != ("default", ("dwell", 60.0)), presets.index(pt[0]),
@@ -254,20 +152,8 @@ def shares_frame(shares: dict, presets, timings, cases) -> pd.DataFrame:
 
 
 def claim6_frame(rows) -> pd.DataFrame:
-    """Claim 6 at the paper's setting and over the stated distributions (the scorecard rows).
-
-    Parameters
-    ----------
-    rows : list of dict
-        Scorecard rows of the sub-claims 6a-6d (:func:`rinslib.studies.scorecard.scorecard`).
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per sub-claim: the verdict at the paper's setting, whether it holds in case b
-        and in case a with the given signs, its probability (%) over a start stop drawn
-        uniformly over each cycle (exact) in both cases, what the sign bounds decide, and
-        whether it holds with the calibrated sensors at the paper's setting.
+    """Claim 6's scorecard rows: the verdict at the paper's setting, case b and case a, the
+    probability (%) over a uniform start stop, the sign bounds, and the calibrated sensors.
     """
     out = []
     for r in rows:
@@ -293,21 +179,9 @@ def _largest(x) -> float:
 
 
 def spot_frame(results) -> pd.DataFrame:
-    """The nonlinear spot checks (:func:`rinslib.envelope.spot.spot_checks`, or the
-    ``points`` of the stored file).
-
-    Parameters
-    ----------
-    results : list of dict
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per point: option, best/worst, scheme, start, preset, timing, case, linear
-        and nonlinear latitude (m; the nonlinear value the mean over the runs of the
-        maximum over 24 h), the largest path difference beyond three standard errors of the
-        noise over the seven indicators (% of the linear envelope) and whether it is within
-        the 2 % tolerance.
+    """The nonlinear spot checks, one row per point: linear and nonlinear latitude (m), the
+    largest path difference beyond three noise standard errors (% of the linear envelope),
+    confirmed.
     """
     rows = []
     for r in results:
@@ -325,23 +199,7 @@ def spot_frame(results) -> pd.DataFrame:
 
 
 def start_lines(spans: dict, schemes: dict, what: str = "latitude") -> list:
-    """One sentence per catalogue scheme: the spread of an indicator over its starts.
-
-    Parameters
-    ----------
-    spans : dict
-        :func:`rinslib.envelope.phases.start_spans` of a catalogue envelope (m).
-    schemes : dict
-        ``{option: {name: Scheme}}``.
-    what : str
-        The indicator's name in the sentence.
-
-    Returns
-    -------
-    list of str
-        E.g. ``"Option 1 (recovered): 820-1,900 m over its 16 starts, the catalogued start
-        1,900 m (the highest)"``.
-    """
+    """One sentence per catalogue scheme: the spread of an indicator (m) over its starts."""
     out = []
     for o, per in spans.items():
         for name, d in per.items():
@@ -365,19 +223,8 @@ def _where(ext) -> str:
 
 
 def share_lines(shares: dict) -> list:
-    """One sentence per sub-claim of claim 6: at the paper's setting, and its range.
-
-    Parameters
-    ----------
-    shares : dict
-        The stored ``shares`` (per setting).
-
-    Returns
-    -------
-    list of str
-        The probability over the stored configurations at the paper's setting (default
-        preset, 60 s dwell; case b and case a with the given signs), and the lowest and the
-        highest over every setting with where each occurs; never a mean over the settings.
+    """One sentence per sub-claim of claim 6: the probability at the paper's setting (cases b and
+    a with given signs) and the lowest and highest over every setting, never a mean over settings.
     """
     out = []
     for v in shares.values():

@@ -21,7 +21,7 @@ from ..units import ARCSEC, DPH, INDICATOR_NAMES, UG, indicator_factors
 from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
 
 __all__ = ["setup_table", "alignment_frame", "table7_frame", "curves_figure", "setting_frame",
-           "rankings_frame", "claim_line", "spread_figure", "timing_frame", "claim7_verdict",
+           "rankings_frame", "claim_line", "spread_figure", "dwell_frame", "claim7_verdict",
            "PROVENANCE_NOTE", "setting_summary", "rankings_reading"]
 
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
@@ -31,25 +31,8 @@ PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor er
 
 def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes: float = 15.0,
                 hours: float = 24.0, imu_rate: float = 100.0, site=DEFAULT_SITE) -> pd.DataFrame:
-    """What the paper states about its experiment, and what the emulation uses.
-
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors or str
-        The emulated IMU (default the ``lab`` preset).
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`rinslib.studies.experiment.lab_setting`.
-    align_minutes, hours : float
-        Alignment (min) and navigation (h) per run.
-    imu_rate : float
-        IMU rate (Hz).
-    site : rinslib.earth.Site
-
-    Returns
-    -------
-    pandas.DataFrame
-        Columns ``item``, ``the paper``, ``this emulation``, ``status`` (paper / assumed /
-        not modelled).
+    """What the paper states about its experiment and what the emulation uses: columns ``item``,
+    ``the paper``, ``this emulation``, ``status`` (paper / assumed / not modelled).
     """
     e = SensorErrors.from_json(errors)
     turntable = lab_setting(turntable)
@@ -94,23 +77,10 @@ def setup_table(errors="lab", turntable: Turntable | None = None, align_minutes:
 
 
 def alignment_frame(schemes, camp: dict) -> pd.DataFrame:
-    """The alignment of each run: its errors, the filter's sigma, and why.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-    camp : dict
-        :func:`rinslib.studies.experiment.campaign`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Per scheme: the run's turn-on-drawn east gyro bias (°/h) and east / north
-        accelerometer biases (µg) at the first stop (p = b there: x east, y north), the roll,
-        pitch and yaw errors after the alignment (arcsec), the filter's 1σ of the yaw, and
-        the yaw the unobservable biases alone leave (``eps_E / (w_ie cos L) - tan L
-        nabla_E / g``, :func:`rinslib.alignment.predicted_error`) and the rest (the noise
-        and the bias instability during the alignment).
+    """The alignment of each run: the turn-on-drawn east gyro bias (°/h) and east / north
+    accelerometer biases (µg) at the first stop, the roll, pitch, yaw errors after it (arcsec), the
+    filter's 1σ of the yaw, and the yaw the unobservable biases leave (``eps_E / (w_ie cos L) -
+    tan L nabla_E / g``) against the rest (noise and bias instability).
     """
     rows = []
     for s, al in zip(schemes, camp["alignment"]):
@@ -125,20 +95,8 @@ def alignment_frame(schemes, camp: dict) -> pd.DataFrame:
 
 
 def table7_frame(schemes, camp: dict) -> pd.DataFrame:
-    """The Table 7 analog: the seven indicators of each scheme's one run.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-    camp : dict
-        :func:`rinslib.studies.experiment.campaign`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows (scheme, ``simulation`` / ``linear, noise-free``): the nonlinear run's max |x|
-        over the run and its noise-free linear counterpart's (m, m/s, arcsec); columns
-        :data:`rinslib.units.INDICATOR_NAMES`.
+    """The Table 7 analog: per scheme the one run's max |x| of the seven indicators and its
+    noise-free linear counterpart's (m, m/s, arcsec).
     """
     f = indicator_factors()
     rows, index = [], []
@@ -150,21 +108,8 @@ def table7_frame(schemes, camp: dict) -> pd.DataFrame:
 
 
 def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
-    """The Figure 15/17 analog: each scheme's error curves over the run, small multiples.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-    camp : dict
-        :func:`rinslib.studies.experiment.campaign`.
-    show : sequence of int
-        Indicator columns (default latitude, longitude, east and north velocity, yaw).
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        ``len(show)`` rows x one column per scheme, shared y scale per row: the nonlinear
-        run (option colour) and its linear counterpart (thin black dashes).
+    """The Figure 15/17 analog: per scheme (columns) and indicator of ``show`` (rows, shared y
+    scale) the nonlinear run and its linear counterpart (dashed).
     """
     import matplotlib.pyplot as plt
 
@@ -193,19 +138,8 @@ def curves_figure(schemes, camp: dict, show=(0, 1, 2, 3, 6)):
 
 
 def setting_frame(schemes, stats) -> pd.DataFrame:
-    """What the laboratory setting changes against Section 6 (exact, linear model).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-    stats : numpy.ndarray
-        (S, 2, 7) :func:`rinslib.studies.experiment.setting_statistics`.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows (scheme, setting ``Section 6`` / ``laboratory``); columns the seven indicators
-        (m, m/s, arcsec): the maximum over the run of the exact RMS.
+    """Rows (scheme, ``Section 6`` / ``laboratory``), columns the seven indicators (m, m/s,
+    arcsec): the maximum over the run of the exact RMS.
     """
     f = indicator_factors()
     rows, index = [], []
@@ -218,18 +152,8 @@ def setting_frame(schemes, stats) -> pd.DataFrame:
 
 
 def setting_summary(stats) -> str:
-    """How far apart the schemes are in each setting (:func:`setting_frame`).
-
-    Parameters
-    ----------
-    stats : numpy.ndarray
-        (S, 2, 7) :func:`rinslib.studies.experiment.setting_statistics`.
-
-    Returns
-    -------
-    str
-        Per setting, the ratio largest / smallest over the schemes of each indicator, and
-        the range of the laboratory / Section 6 ratio over the schemes.
+    """Per setting the ratio largest / smallest over the schemes of each indicator, and the
+    range of the laboratory / Section 6 ratio.
     """
     r = setting_ratios(stats)
     names = [INDICATOR_SHORT_LABELS[c].split(" (")[0] for c in INDICATOR_NAMES]
@@ -243,18 +167,7 @@ def setting_summary(stats) -> str:
 
 
 def rankings_reading(r, variant: str = "reconstructed") -> str:
-    """Which option is most often lowest in each claim indicator, and Option 5's chance.
-
-    Parameters
-    ----------
-    r : rinslib.experiment.Rankings
-    variant : str
-
-    Returns
-    -------
-    str
-        One clause per claim indicator (:func:`rinslib.studies.experiment.most_often_lowest`).
-    """
+    """One clause per claim indicator: the option most often lowest, and Option 5's chance."""
     parts = [f"{INDICATOR_SHORT_LABELS[d['indicator']].split(' (')[0]}: most often Option "
              f"{d['option']} ({100 * d['p']:.1f} %), Option 5 {100 * d['p5']:.1f} %"
              for d in most_often_lowest(r, variant)]
@@ -262,20 +175,8 @@ def rankings_reading(r, variant: str = "reconstructed") -> str:
 
 
 def rankings_frame(r, variant: str = "reconstructed") -> pd.DataFrame:
-    """The ranking probabilities of one variant, in %.
-
-    Parameters
-    ----------
-    r : rinslib.experiment.Rankings
-    variant : str
-        ``"reconstructed"`` or ``"null"``.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows: the seven indicators and ``all four`` (lowest in every one of
-        :data:`rinslib.experiment.CLAIM_INDICATORS`); columns Option 1..5; probabilities
-        in % (binomial standard error ``sqrt(p (1 - p) / E)``).
+    """Ranking probabilities (%) of one variant: rows the seven indicators and ``all four``,
+    columns Option 1..5 (binomial standard error ``sqrt(p (1 - p) / E)``).
     """
     low = r.lowest[variant] * 100
     rows = [INDICATOR_SHORT_LABELS[n] for n in INDICATOR_NAMES] + ["all four named"]
@@ -284,19 +185,8 @@ def rankings_frame(r, variant: str = "reconstructed") -> pd.DataFrame:
 
 
 def claim_line(r) -> str:
-    """One sentence: Option 5's chance to be lowest in the four, and the null's, per slot.
-
-    Parameters
-    ----------
-    r : rinslib.experiment.Rankings
-        Both variants.
-
-    Returns
-    -------
-    str
-        The reconstructions' chance and the null's chance per slot (pooled over its five
-        slots), each with its 95 % Wilson interval
-        (:func:`rinslib.claims.experiment.null_comparison`).
+    """One sentence: Option 5's chance to be lowest in the four and the null's per slot (pooled),
+    each with its 95 % Wilson interval.
     """
     t = null_comparison(r)
     return (f"P(Option 5 lowest in longitude, east and north velocity and yaw), "
@@ -308,20 +198,8 @@ def claim_line(r) -> str:
 
 
 def spread_figure(r, schemes):
-    """How far apart one run per scheme can land: the one-run indicators' distributions.
-
-    Parameters
-    ----------
-    r : rinslib.experiment.Rankings
-        With the ``reconstructed`` variant.
-    schemes : sequence of rinslib.schemes.Scheme
-        The five schemes of that variant.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        One panel per claim indicator: a box (quartiles, whiskers 5-95 %) per option of the
-        indicator of one run, over the emulated experiments.
+    """Per claim indicator a box (quartiles, whiskers 5-95 %) per option of one run's value over
+    the emulated experiments.
     """
     import matplotlib.pyplot as plt
 
@@ -345,21 +223,9 @@ def spread_figure(r, schemes):
     return fig
 
 
-def timing_frame(timed: dict) -> pd.DataFrame:
-    """Claim probability, each option's chance to be lowest in the four, and the null, per dwell.
-
-    Parameters
-    ----------
-    timed : dict
-        dwell (s) -> rankings with both variants
-        (:func:`rinslib.studies.experiment.claim7_rankings`).
-
-    Returns
-    -------
-    pandas.DataFrame
-        Rows dwell (s); columns the probability (%) that each option is lowest in all four
-        named indicators, the null hypothesis's chance per slot (pooled over its five slots)
-        at the same dwell, the p-value of Option 5 against it, and the experiments.
+def dwell_frame(timed: dict) -> pd.DataFrame:
+    """Rows dwell (s): each option's probability (%) to be lowest in all four named indicators,
+    the null's chance per slot at the same dwell, the p-value of Option 5 against it, experiments.
     """
     rows = []
     for d in sorted(timed):
@@ -373,23 +239,9 @@ def timing_frame(timed: dict) -> pd.DataFrame:
 
 
 def claim7_verdict(timed: dict, dwell: float = 60.0) -> str:
-    """Claim 7's verdict as what the emulation can and cannot say.
-
-    Parameters
-    ----------
-    timed : dict
-        dwell (s) -> rankings with both variants
-        (:func:`rinslib.studies.experiment.claim7_rankings`); ``dwell`` among them.
-    dwell : float
-        The laboratory's dwell per stop (s): the verdict; the other dwells follow it.
-
-    Returns
-    -------
-    str
-        The verdict sentences: the measured data cannot be checked; at each dwell, the
-        emulated chance that Option 5 is lowest in all four named indicators against the
-        null hypothesis of the same dwell (pooled over its five slots), in the words of
-        :func:`rinslib.claims.verdicts.null_test` with the p-value and the likelihood ratio.
+    """Claim 7's verdict: the measured data cannot be checked; at each dwell, the emulated chance
+    that Option 5 is lowest in the four against the null of the same dwell, with the p-value and
+    the likelihood ratio (the verdict at ``dwell``, the other dwells after it).
     """
     r = timed[dwell]
     t = null_comparison(r)

@@ -84,19 +84,9 @@ def best_frame(best: list) -> pd.DataFrame:
 
 
 def indicator_frame(raw: dict) -> dict:
-    """The seven 24 h indicators per scheme, case a (worst signs) and case b.
-
-    Parameters
-    ----------
-    raw : dict
-        :func:`rinslib.studies.navigation_design.indicators`.
-
-    Returns
-    -------
-    dict
-        ``{preset: DataFrame}``: rows scheme x case, the seven indicators (m, m/s, arcsec)
-        at the worst start (the criterion), then the latitude from stop 1 and from the best
-        start stop, and that stop.
+    """``{preset: DataFrame}``: rows scheme x case (a worst signs, b), the seven 24 h indicators
+    (m, m/s, arcsec) at the worst start, then the latitude from stop 1 and from the best start, and
+    that stop.
     """
     f = indicator_factors()
     out = {}
@@ -117,17 +107,7 @@ def indicator_frame(raw: dict) -> dict:
 
 
 def preset_frame(raw: dict) -> pd.DataFrame:
-    """Latitude and longitude (m, worst start) of case a (worst signs) and b per preset.
-
-    Parameters
-    ----------
-    raw : dict
-        :func:`rinslib.studies.navigation_design.indicators`.
-
-    Returns
-    -------
-    pandas.DataFrame
-    """
+    """Latitude and longitude (m, worst start) of case a (worst signs) and b, per preset."""
     rows = []
     for p in [k for k in raw if k not in ("schemes", "setting")]:
         for s in raw["schemes"]:
@@ -139,18 +119,8 @@ def preset_frame(raw: dict) -> pd.DataFrame:
 
 
 def timing_figure(sweep: dict, schemes):
-    """Two panels against the cycle time in Schuler periods: the periodic part's 24 h
-    Schuler excitation and the 24 h case-b latitude error.
-
-    Parameters
-    ----------
-    sweep : dict
-        :func:`rinslib.studies.navigation_design.timing_sweep`.
-    schemes : sequence of rinslib.schemes.Scheme
-
-    Returns
-    -------
-    matplotlib.figure.Figure
+    """Two panels against the cycle time in Schuler periods: the periodic part's 24 h Schuler
+    excitation and the 24 h case-b latitude error.
     """
     fig, axes = plt.subplots(2, 1, figsize=(7.0, 6.0), sharex=True)
     x = sweep["cycles"] / sweep["schuler_period"]
@@ -182,18 +152,8 @@ _SETTING = {"dwell": "equal dwell", "cycle": "equal cycle"}
 
 
 def margin_frame(rows: list) -> pd.DataFrame:
-    """Table of :func:`rinslib.studies.navigation_design.comparison` (latitude, m and %).
-
-    Parameters
-    ----------
-    rows : list of dict
-        The study's rows.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Per setting, case and start: the best of Options 1-5 and each designed scheme's
-        latitude with its margin and whether the margin exceeds the model's agreement.
+    """Per setting, case and start: the best of Options 1-5 and each designed scheme's latitude
+    (m) with its margin (%) and whether it exceeds the model's agreement.
     """
     out = []
     for r in rows:
@@ -209,19 +169,7 @@ def margin_frame(rows: list) -> pd.DataFrame:
 
 
 def margin_lines(rows: list, agreement: float) -> list:
-    """The comparison in sentences: which margins exceed the model's agreement.
-
-    Parameters
-    ----------
-    rows : list of dict
-        :func:`rinslib.studies.navigation_design.comparison`.
-    agreement : float
-        The model's agreement (%).
-
-    Returns
-    -------
-    list of str
-    """
+    """The comparison in sentences: which margins exceed the model's ``agreement`` (%)."""
     out = [f"Resolved means a margin larger than the model's own agreement, {agreement:.1f} %."]
     for r in rows:
         d = r["designed"]
@@ -239,18 +187,8 @@ def margin_lines(rows: list, agreement: float) -> list:
 
 
 def experiment_frame(exp) -> pd.DataFrame | None:
-    """Table of :func:`rinslib.studies.navigation_design.experiment` (%, m, m/s).
-
-    Parameters
-    ----------
-    exp : dict or None
-        The study's record.
-
-    Returns
-    -------
-    pandas.DataFrame or None
-        Per scheme: the share of experiments in which it is lowest in each indicator and
-        the median of its 24 h maxima; ``None`` without the emulated experiment.
+    """Per scheme the share (%) of emulated experiments in which it is lowest in each indicator
+    and the median of its 24 h maxima; None without the emulated experiment.
     """
     if exp is None:
         return None
@@ -273,17 +211,7 @@ _CASE = {"a": "case a worst signs", "b": "case b"}
 
 
 def findings(verif: list, floor: list, rankings: list) -> list:
-    """The chapter's answers as computed sentences.
-
-    Parameters
-    ----------
-    verif, floor, rankings : list
-        :func:`rinslib.studies.navigation_design.verification`, ``floor`` and ``rankings``.
-
-    Returns
-    -------
-    list of str
-    """
+    """The chapter's answers as computed sentences."""
     d = np.abs([r["free_vs_model"] for r in verif])
     tilt = np.nanmax(np.abs([r["tilt_vs_model"] for r in verif]))
     out = [f"Mean residual -> 24 h position error: the free response to the mean matches the "
