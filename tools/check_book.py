@@ -29,10 +29,14 @@ For the pages of a book (``--html``), besides:
   text at least 7 px high (the figures' smallest font, ``rinslib.report.plotting``, at the
   displayed scale) and the code of a cell wraps at spaces, not inside a token that would
   fit on a line;
-* the introduction's answer (``--answer``, default ``#the-answer``) lies within the first
-  900 px of its page at 1400 x 900;
+* the introduction's answer (``--answer``: selectors, default ``#the-answer``) lies within
+  the first 900 px of its page at 1400 x 900;
 * each chapter links at least one glossary term (``--require-glossary-links``; without it
   the chapters that do not are listed as a note, not a finding);
+* each chapter opens with its box of computed findings (``.rl-findings``, from
+  ``rinslib.report.plotting.findings_box``) above its first figure and table, and folds every
+  table taller than a screen (``book_table(..., fold=True)``) (``--require-layout``; without
+  it, notes);
 * the whole-book PDF (``book.pdf`` beside the HTML folder) is a PDF of at least one page per
   chapter, when it exists (``--require-pdf``: it must).
 
@@ -112,6 +116,25 @@ _PAGE_JS = r"""
   }
   out.glossary = [...document.querySelectorAll("article a[href*='glossary.html#term-'], article a.reference[href^='#term-']")].length;
   out.external = [...document.querySelectorAll("a[href^='http']")].map(a => a.href);
+  out.tall = [];                         // tables taller than a screen, not folded
+  for (const t of (article ? article.querySelectorAll("table") : [])) {
+    const h = t.getBoundingClientRect().height;
+    if (h > innerHeight && !t.closest("details:not([open])")) {
+      let e = t.closest(".cell") || t, cap = "";
+      for (let k = 0; k < 6 && e && !cap; k++) {
+        e = e.previousElementSibling;
+        const m = e && (e.textContent || "").match(/Table \d+\.\d+/);
+        if (m) cap = m[0];
+      }
+      out.tall.push(`${cap || "a table"} (${Math.round(h)} px)`);
+    }
+  }
+  const box = article && article.querySelector(".rl-findings");
+  const first = article && [...article.querySelectorAll("figure, table")]
+    .filter(e => !e.closest("details:not([open])") && !e.closest(".rl-findings"))
+    .map(e => e.getBoundingClientRect().top + scrollY).sort((a, b) => a - b)[0];
+  out.findings = box ? (first === undefined || box.getBoundingClientRect().top + scrollY < first
+                        ? "ok" : "below the first figure or table") : "missing";
   return out;
 }
 """
@@ -319,7 +342,7 @@ def pdf_findings(pdf: Path, chapters: int) -> list[str]:
 def check(root: Path, width: int = 1400, shots: Path | None = None,
           pages: list[Path] | None = None, *, book: bool | None = None, phone_width: int = 390,
           answer: str | None = DEFAULT_ANSWER, require_glossary: bool = False,
-          require_pdf: bool = False) -> dict:
+          require_pdf: bool = False, require_layout: bool = False) -> dict:
     """Every check of the module docstring; ``book`` (default: ``pages`` not given) adds the
     book's own. Returns ``{"pages": {page: {"weight_bytes", "findings", "notes"}},
     "findings": n, "notes": [...]}``."""
@@ -390,17 +413,24 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
                 more, repos = _repository_findings(rel, data["external"], repo_root)
                 found += more
                 all_repos |= repos
-                if rel.parts[0] == "notebooks" and not data["glossary"]:
-                    (found if require_glossary else notes).append("links no glossary term")
-                    unlinked.append(rel.as_posix())
-                if answer and rel.as_posix() == "intro.html":
+                if rel.parts[0] == "notebooks":
+                    if not data["glossary"]:
+                        (found if require_glossary else notes).append("links no glossary term")
+                        unlinked.append(rel.as_posix())
+                    if data["findings"] != "ok":
+                        (found if require_layout else notes).append(
+                            f"the box of findings (.rl-findings) is {data['findings']}")
+                    (found if require_layout else notes).extend(
+                        f"not folded, taller than a screen: {t}" for t in data["tall"])
+                for sel in (answer.split(",") if answer and rel.as_posix() == "intro.html" else ()):
+                    sel = sel.strip()
                     box = page.evaluate("(sel) => { const e = document.querySelector(sel);"
                                         " if (!e) return null; const r = e.getBoundingClientRect();"
-                                        " return [r.top + scrollY, r.bottom + scrollY]; }", answer)
+                                        " return [r.top + scrollY, r.bottom + scrollY]; }", sel)
                     if box is None:
-                        found.append(f"the answer ({answer}) is not on the page")
+                        found.append(f"the answer ({sel}) is not on the page")
                     elif box[0] < 0 or box[1] > FIRST_SCREEN[1]:
-                        found.append(f"the answer ({answer}) spans {box[0]:.0f}-{box[1]:.0f} px, "
+                        found.append(f"the answer ({sel}) spans {box[0]:.0f}-{box[1]:.0f} px, "
                                      f"not within the first screen ({FIRST_SCREEN[1]} px)")
             if shots is not None:
                 out = shots / (rel.as_posix().replace("/", "__").removesuffix(".html") + ".png")
@@ -463,7 +493,7 @@ def print_pdf(root: Path, out: Path, page: str = "index.html") -> int:
             p.evaluate("() => Promise.all([...document.images].map(i => i.complete ? null :"
                        " new Promise(r => { i.onload = i.onerror = r; })))")
             # folded outputs (tables a chapter keeps closed) are printed open, folded code not
-            p.evaluate("() => document.querySelectorAll('details.below-input')"
+            p.evaluate("() => document.querySelectorAll('details.below-input, details.rl-fold')"
                        ".forEach(d => { d.open = true; })")
             p.emulate_media(media="print")
             out.parent.mkdir(parents=True, exist_ok=True)
@@ -484,10 +514,15 @@ def main(argv=None) -> int:
     ap.add_argument("--page", help="check this HTML file, or every HTML file of this folder, "
                                    "instead of a built book")
     ap.add_argument("--answer", default=DEFAULT_ANSWER,
-                    help="CSS selector of the introduction's answer, which must lie within its "
-                         "first screen (default %(default)s; '' for none)")
+                    help="CSS selectors (comma-separated) of the introduction's answer and its "
+                         "figure, each of which must lie within its first screen (default "
+                         "%(default)s; '' for none)")
     ap.add_argument("--require-glossary-links", action="store_true",
                     help="a chapter that links no glossary term is a finding")
+    ap.add_argument("--require-layout", action="store_true",
+                    help="a chapter without its box of findings (.rl-findings) above its first "
+                         "figure and table, or with a table taller than a screen not folded, "
+                         "is a finding (else a note)")
     ap.add_argument("--require-pdf", action="store_true",
                     help="book.pdf beside the HTML folder must exist (make pdf)")
     ap.add_argument("--print-pdf", metavar="OUT",
@@ -528,7 +563,8 @@ def main(argv=None) -> int:
         return 2
     rep = check(root.resolve(), args.width, Path(args.screenshots) if args.screenshots else None,
                 pages, phone_width=args.phone_width, answer=args.answer or None,
-                require_glossary=args.require_glossary_links, require_pdf=args.require_pdf)
+                require_glossary=args.require_glossary_links, require_pdf=args.require_pdf,
+                require_layout=args.require_layout)
     if args.json:
         print(json.dumps(rep, indent=2))
     else:

@@ -303,6 +303,9 @@ def _cached_search(cons: Constraints, objective: str, limit: int, symmetry: bool
                    source: str, guard: _Guard | None = None) -> SearchResult:
     """The search without diagnosis: cached, filtered from a cached looser result, or afresh."""
     key = (cons, objective, int(limit), bool(symmetry), source)
+    if guard is not None and guard.max_candidates is not None and not guard.force:
+        res = _search(cons, objective, symmetry, source, guard)  # the bound holds every time
+        return _remember(key, _best(res, limit))
     if key in _RESULTS:
         _RESULTS.move_to_end(key)
         return _RESULTS[key]
