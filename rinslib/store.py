@@ -61,7 +61,7 @@ from .stored import STUDIES
 
 __all__ = ["ROOT", "MANIFEST", "Study", "Store", "StaleResultError", "REGISTRY", "register",
            "save", "load", "stale", "stored_files", "run", "encode", "decode", "cli_json",
-           "cli_text", "main"]
+           "cli_text"]
 
 ROOT = Path(__file__).resolve().parent.parent
 """The repository (stored paths are relative to it)."""

@@ -190,10 +190,10 @@ EXPORTED_TWICE = {
     "AXES", "CALIBRATED_PROVENANCE", "COMBINES", "DEFAULT_PROVENANCE", "ERRORS",
     "ERROR_COMPONENTS", "G0", "GimbalPath", "INNER_AXES", "LAB_PROVENANCE",
     "LAB_TEMPERATURE_NOTE", "LANES", "LETTERS", "METRICS", "MonteCarloResult", "Move", "N_PAR",
-    "PRESETS", "PROVENANCE", "READINGS", "STAGES", "STATUSES",
+    "PRESETS", "PROVENANCE", "READINGS", "STATUSES",
     "abs_linear_integral", "alignment_map", "combine_components", "compute_metrics",
-    "experiment", "main", "metric_summary", "move_corners", "move_duration", "move_integrals",
-    "navigate_lanes", "output_step", "parse_sequence", "profile_distance", "rankings",
+    "metric_summary", "move_corners", "move_duration", "move_integrals",
+    "navigate_lanes", "parse_sequence", "profile_distance",
     "reading_sign", "run_errors", "sequence_inner_axis", "simpson", "splitmix_normals",
     "turn_on_generator",
 }

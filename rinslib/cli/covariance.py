@@ -54,11 +54,11 @@ def display(values) -> dict:
 def linear_study(args, study, **options):
     """``(inputs, records per start)`` of ``study`` (a function of :mod:`rinslib.studies.
     starts`) on the options, one start or every start, under a progress bar."""
-    from ..studies.starts import STAGES
+    from ..studies.starts import LINEAR_STAGES
 
     inputs = build(args, allow_all=True)
     n = 1 if inputs.starts is None else len(inputs.starts)
-    with Progress(args, total=len(STAGES) * n, unit="stage", desc=inputs.scheme.name) as bar, \
+    with Progress(args, total=len(LINEAR_STAGES) * n, unit="stage", desc=inputs.scheme.name) as bar, \
             inputs.blamed():
         return inputs, study(inputs.scheme, inputs.turntable, inputs.errors, inputs.hours,
                              dt=args.dt, starts=inputs.starts, force=inputs.force,

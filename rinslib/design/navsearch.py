@@ -309,7 +309,7 @@ def repeated_block(sequence: str, reading: str = "base") -> tuple[str, int]:
 
 def designed_scheme(name: str, seed: int = 0) -> Scheme:
     """Recompute the designed catalogue scheme ``name`` (a key of :data:`DESIGN_SPACES`) by
-    :data:`_DESIGN_RULE`, status ``designed``.
+    the module's selection rule (fixed before the results), status ``designed``.
     """
     if name not in DESIGN_SPACES:
         raise ValueError(f"unknown designed scheme {name!r}; known: {', '.join(DESIGN_SPACES)}")

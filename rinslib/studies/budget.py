@@ -21,28 +21,27 @@ from ..terms import N_TERMS, PARAMS
 from ..turntable import Trajectory, Turntable
 from ..units import INDICATOR_NAMES
 from ._checks import _require_scheme
+from ..docparams import shared_parameters
 
 __all__ = ["cycle_residuals", "budgets", "scheme_budget", "EARTH_RADIUS_M", "mean_tilts",
            "ERROR_GROUPS", "error_source_breakdown"]
 
+@shared_parameters
 def cycle_residuals(scheme: Scheme, turntable: Turntable | None = None,
                     model: ErrorModel | None = None, nodes: int = 8) -> dict:
     """Why a scheme wins: the cycle averages of the modulated forcing and of its integral.
 
-    For a forcing ``u(t)`` periodic with the period ``T``, ``r(t) = int_0^t u ds`` is the
-    cumulative residual (attitude for the gyro rows, rad per unit parameter; velocity for
-    the accelerometer rows). Writing ``r = r_mean + r_periodic``, the system responds to
-    ``u = dr/dt`` as to an *initial error* ``-r_mean`` in attitude (``+r_mean`` in velocity)
-    plus the periodic part: a mean heading residual couples with the Earth rate into a
-    bounded 24 h position error of about ``R cos L |r_mean,U|``, a mean tilt into a Schuler
-    oscillation of about ``R |r_mean,EN|``; the periodic part resonates when the cycle is
-    near the Schuler period.
+    ``r(t) = int_0^t u ds`` is the cumulative residual of the periodic forcing; the model
+    responds to its cycle mean as to an *initial error* ``-r_mean`` in attitude (``+r_mean``
+    in velocity): a mean heading residual gives a 24 h position error of about
+    ``R cos L |r_mean,U|``, a mean tilt a Schuler oscillation of about ``R |r_mean,EN|``
+    (derivation in :mod:`rinslib.design.navigation`).
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-    turntable : rinslib.turntable.Turntable, optional
-    model : rinslib.errormodel.ErrorModel, optional
+    {scheme}
+    {turntable}
+    {model}
     nodes : int
         Gauss-Legendre nodes per move piece.
 
@@ -77,12 +76,13 @@ EARTH_RADIUS_M = 6.37e6
 """Round mean Earth radius of the ``R |mean tilt|`` estimate of the Schuler amplitude (m)."""
 
 
+@shared_parameters
 def budgets(schemes, stats: dict, errors) -> dict:
     """The error budget (:func:`rinslib.errormodel.budget`) of every scheme.
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     stats : dict
         :func:`rinslib.studies.linear_table6` of the schemes (its case-a responses are reused).
     errors : rinslib.sensors.SensorErrors

@@ -1,17 +1,12 @@
 """The census of the reconstruction families and the evidence of the paper's axis-pattern and
 period statements over them.
 
-:func:`family_census` lists every family of every option (size, adoption, representative) and
-:func:`reconstruction_decisions` the adopted reading and axis assignment per option;
-:func:`axis_evidence` evaluates every Section 4 statement of :data:`rinslib.statements.
-AXIS_STATEMENTS` on every member (or a seeded sample) of every reconstruction family
-(:mod:`rinslib.design.families`) under both axis assignments and the letter readings
-``base``, ``imu`` and ``gimbal``; :func:`period_evidence` does the same for the Section 5
-period statement (:data:`rinslib.statements.PERIOD_STATEMENT`); :func:`evidence_summary`
-sums the decisive statements of one option per axis assignment, and :func:`axis_decision`
-returns the adopted assignment with its reason (:data:`rinslib.statements.AXIS_DECISIONS`).
-The maxima are those of :func:`rinslib.statements.letter_maxima` (the modulation model's
-residual curves, unit errors, rate 1 rad/s, no dwell, per ENU axis).
+Every Section 4 statement of :data:`rinslib.statements.AXIS_STATEMENTS` and the Section 5
+period statement are evaluated on every member (or a seeded sample) of every reconstruction
+family under both axis assignments and the letter readings ``base``, ``imu`` and ``gimbal``;
+the adopted assignment per option follows (:data:`rinslib.statements.AXIS_DECISIONS`). The
+maxima are those of :func:`rinslib.statements.letter_maxima` (the modulation model's residual
+curves, unit errors, rate 1 rad/s, no dwell, per ENU axis).
 """
 from __future__ import annotations
 
@@ -48,29 +43,10 @@ def _members(option: int, reading, axis: str, sample, seed):
 
 def axis_evidence(letter_readings=READINGS, sample: int | None = None,
                   seed: int = 0) -> list[dict]:
-    """The evidence table of the Section 4 axis statements over the families.
-
-    Parameters
-    ----------
-    letter_readings : tuple of str
-        Readings of the letters to test (default all three).
-    sample : int or None
-        Evaluate a seeded sample of each family (:func:`rinslib.design.families.family`);
-        ``None`` = every member.
-    seed : int
-        Seed of the sample.
-
-    Returns
-    -------
-    list of dict
-        One row per statement, family reading(s), axis assignment and letter reading:
-        ``statement`` (id), ``section``, ``text``, ``decisive``, ``option`` (e.g. ``"4"``
-        or ``"4+5"``), ``family`` (the family reading(s), e.g. ``"B"`` or ``"twice/B"``,
-        ``"-"`` for none), ``inner_axis``, ``reading``, ``holds_in`` (members, or member
-        pairs for the two-option statements, for which it holds), ``of`` (members or pairs
-        realisable in the reading), ``unrealisable`` (members that cannot be performed in
-        the reading), ``representative`` (the verdict for the family representative(s),
-        ``None`` if unrealisable).
+    """The Section 4 axis statements over the families, one row per statement, family
+    reading(s), axis assignment and letter reading: ``holds_in`` members (or member pairs for
+    the two-option statements) of ``of`` realisable in the reading, ``unrealisable``, and the
+    ``representative``'s verdict (None if unrealisable); ``sample`` members per family (seeded).
     """
     rows = []
     for st in AXIS_STATEMENTS:
@@ -120,26 +96,10 @@ def _pair_count(st: dict, a, b) -> tuple[int, int]:
 
 def period_evidence(letter_readings=READINGS, sample: int | None = None,
                     seed: int = 0) -> list[dict]:
-    """The Section 5 period statement over the Option 4 and Option 5 families.
-
-    Parameters
-    ----------
-    letter_readings : tuple of str
-        Readings of the letters.
-    sample : int or None
-        Seeded sample of each family (``None`` = every member).
-    seed : int
-        Seed of the sample.
-
-    Returns
-    -------
-    list of dict
-        One row per (Option 4 reading, Option 5 reading, letter reading): ``family``
-        (``"twice/B"``), ``reading``, ``holds_in`` (member pairs whose smallest cyclic
-        compensation periods are in the ratio 2), ``of`` (realisable pairs),
-        ``periods_4`` and ``periods_5`` (``{period: count}``; ``None`` = no cut cancels),
-        ``representative`` (the verdict for the two representatives). The axis assignment
-        does not enter (module docstring); the y families are used.
+    """The Section 5 period statement over the Option 4 and 5 families, one row per (Option 4
+    reading, Option 5 reading, letter reading): ``holds_in`` member pairs whose smallest cyclic
+    compensation periods are in the ratio 2, of ``of``; ``periods_4``, ``periods_5``
+    ``{period: count}`` (None: no cut cancels) and the representatives' verdict.
     """
     rows = []
     for lr in letter_readings:
@@ -186,23 +146,8 @@ def _period_of(letters: str, reading: str):
 
 
 def axis_decision(option: int) -> dict:
-    """The adopted axis assignment of an option and the evidence behind it.
-
-    Parameters
-    ----------
-    option : int
-        1..5.
-
-    Returns
-    -------
-    dict
-        ``inner_axis`` (``"y"``/``"x"``), ``reason`` (text), ``status``
-        (``"reconstruction decision"``).
-
-    Raises
-    ------
-    ValueError
-        If ``option`` is not 1..5.
+    """The adopted axis assignment of option 1..5: ``inner_axis``, ``reason`` and ``status``
+    (``"reconstruction decision"``).
     """
     if option not in AXIS_DECISIONS:
         raise ValueError(f"option must be 1..5, got {option!r}")
@@ -211,22 +156,8 @@ def axis_decision(option: int) -> dict:
 
 
 def evidence_summary(rows: list[dict], option: int, reading: str = "base") -> dict:
-    """Share of the decisive statements of one option that hold, per axis assignment.
-
-    Parameters
-    ----------
-    rows : list of dict
-        :func:`axis_evidence` rows.
-    option : int
-        2, 4 or 5.
-    reading : str
-        The letter reading.
-
-    Returns
-    -------
-    dict
-        ``{"y": (holds_in, of), "x": (holds_in, of)}`` summed over the decisive
-        statements of the option and over its family readings (member-statement pairs).
+    """``{"y": (holds_in, of), "x": ...}``: the decisive statements of one option that hold,
+    summed over its family readings, per axis assignment.
     """
     out = {}
     for axis in ("y", "x"):

@@ -18,10 +18,12 @@ from ..schemes import Scheme
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES, indicator_factors
 from ._checks import _require_scheme
+from ..docparams import shared_parameters
 
 __all__ = ["cross_validate", "cross_validations", "indicator_estimates"]
 
 
+@shared_parameters
 def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float = 100.0,
                    turntable: Turntable | None = None, model: ErrorModel | None = None,
                    output_interval: float = 10.0) -> dict:
@@ -31,14 +33,13 @@ def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float 
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
+    {scheme}
     errors : rinslib.sensors.SensorErrors
         Only the constant errors are used (``errors.deterministic()``).
-    hours : float
-        Duration (h).
+    {hours}
     imu_rate : float
         IMU rate of the simulation (Hz).
-    turntable : rinslib.turntable.Turntable, optional
+    {turntable}
     model : rinslib.errormodel.ErrorModel, optional
         Also gives the site and Earth model of the simulation.
     output_interval : float
@@ -70,19 +71,20 @@ def cross_validate(scheme: Scheme, errors, hours: float = 24.0, imu_rate: float 
             "max_diff": diff, "rel": diff / np.where(env > 0, env, 1.0)}
 
 
+@shared_parameters
 def cross_validations(schemes, errors, model: ErrorModel | None = None, hours: float = 24.0,
                       imu_rate: float = 100.0, turntable: Turntable | None = None) -> dict:
     """:func:`cross_validate` of several schemes.
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     errors : rinslib.sensors.SensorErrors
         The constant errors (noise off).
-    model : rinslib.errormodel.ErrorModel, optional
+    {model}
     hours, imu_rate : float
         Duration (h) and IMU rate (Hz) of the nonlinear runs.
-    turntable : rinslib.turntable.Turntable, optional
+    {turntable}
 
     Returns
     -------
@@ -93,6 +95,7 @@ def cross_validations(schemes, errors, model: ErrorModel | None = None, hours: f
                                    turntable=turntable) for s in schemes}
 
 
+@shared_parameters
 def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
                         linear_seed: int = 1, mc_runs: int = 50, mc_seed: int = 0,
                         hours: float = 24.0, imu_rate: float = 100.0) -> dict:
@@ -104,7 +107,7 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     stats : dict
         :func:`rinslib.studies.linear_table6` of the schemes (its case-a responses are reused).
     errors : rinslib.sensors.SensorErrors

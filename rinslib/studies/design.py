@@ -17,13 +17,12 @@ from ..properties import odd_symmetry_count
 from ..schemes import Scheme
 from .linear import linear_indicators
 
-__all__ = ["SIZE_SPACES", "BEYOND_SPACES", "READINGS_OF_OPTION5", "interpretation_counts",
-           "dominates", "beyond_paper", "space_sizes", "strict_option3", "search_summary",
-           "ranked_metrics", "option5_facts", "summed_metrics", "metric_spreads",
-           "max_drift_counts", "residual_metric_records", "candidate_scheme",
+__all__ = ["BEYOND_SPACES", "interpretation_counts", "dominates", "beyond_paper", "space_sizes",
+           "strict_option3", "search_summary", "ranked_metrics", "option5_facts", "summed_metrics",
+           "metric_spreads", "max_drift_counts", "residual_metric_records", "candidate_scheme",
            "candidate_indicators", "candidates_beating"]
 
-SIZE_SPACES = {
+_SIZE_SPACES = {
     "16 x A-D, cycle cancels": Constraints(16, "180"),
     "16 x E-H, cycle cancels": Constraints(16, "90"),
     "32 x E-H, 16-blocks cancel": Constraints(32, "90", block=16),
@@ -46,7 +45,7 @@ BEYOND_SPACES = {
 }
 """The spaces searched for schemes beyond the paper (:func:`beyond_paper`)."""
 
-READINGS_OF_OPTION5 = {
+_READINGS_OF_OPTION5 = {
     "A: aligned 16-blocks cancel everything": dict(block=16),
     "B: 16-blocks cancel everything at some cut of the cycle": dict(block=16, block_offset="any"),
     "C: aligned 16-blocks balance the dwell orientations, the 64-cycle cancels the rest":
@@ -63,11 +62,11 @@ _NARROWINGS = (("not a permutation", {"exclude_blocks_of": ("option4",)}),
 
 
 def interpretation_counts(limit: int = 5_000_000) -> dict:
-    """Per reading of :data:`READINGS_OF_OPTION5`: the ``admissible`` 64-position E-H schemes and
+    """Per reading of Option 5: the ``admissible`` 64-position E-H schemes and
     how many remain after excluding option4's blocks, with odd-symmetry count 12 too, and with
     the four Fig. 5 relations (``limit``: sequences materialised per search)."""
     out = {}
-    for name, kw in READINGS_OF_OPTION5.items():
+    for name, kw in _READINGS_OF_OPTION5.items():
         base = search(Constraints(64, "90", **kw), limit=limit, raise_empty=False)
         row = {"admissible": base.found}
         for label, extra in _NARROWINGS:
@@ -87,25 +86,9 @@ def dominates(m1: dict, m2: dict, types=("drift", "scale", "install"), tol=1e-9)
 
 def beyond_paper(reference: Scheme | str = "option5", spaces: dict | None = None,
                  objective: str = "paper", top: int = 3) -> list[dict]:
-    """Schemes that Pareto-dominate a reference on the residual metrics.
-
-    Parameters
-    ----------
-    reference : Scheme or str
-        The reference scheme (a catalogue name is resolved).
-    spaces : dict, optional
-        ``{name: Constraints}``; default :data:`BEYOND_SPACES`.
-    objective : str
-        Objective of the "better objective" count (a key of :data:`rinslib.design.OBJECTIVES`).
-    top : int
-        How many dominating schemes to list per space.
-
-    Returns
-    -------
-    list of dict
-        Per space: ``space``, ``positions``, ``admissible``, ``dominate the reference``,
-        ``better objective`` and ``best`` (the first ``top`` dominating sequences with their
-        metrics).
+    """Per space (default :data:`BEYOND_SPACES`) the schemes that Pareto-dominate ``reference`` on
+    the residual metrics: ``admissible``, ``dominate the reference``, ``better objective`` and
+    the ``top`` dominating sequences with their metrics.
     """
     ref = resolve_scheme(reference)
     mref = candidate_metrics(ref)
@@ -130,10 +113,10 @@ def beyond_paper(reference: Scheme | str = "option5", spaces: dict | None = None
 
 
 def space_sizes(spaces: dict | None = None) -> dict:
-    """Per space (default :data:`SIZE_SPACES`): the raw ``space`` size within the bound, the
+    """Per space (default the chapter's four): the raw ``space`` size within the bound, the
     partial sequences ``generated`` and the ``admissible`` count."""
     out = {}
-    for name, cons in (spaces or SIZE_SPACES).items():
+    for name, cons in (spaces or _SIZE_SPACES).items():
         r = search(cons, raise_empty=False)
         out[name] = {"space": r.space, "generated": r.generated, "admissible": r.found}
     return out

@@ -24,31 +24,27 @@ from ..catalogue import OPTIONS, get_scheme
 from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 
-__all__ = ["PAPER_DT", "PAPER_PRESETS", "PaperSetting", "paper_setting", "stored_envelope",
-           "cycle_schuler_ratio", "setting_extremes", "clear_envelope_cache"]
+__all__ = ["PAPER_DT", "PaperSetting", "paper_setting", "stored_envelope", "setting_extremes",
+           "clear_envelope_cache"]
 
 PAPER_DT = 60.0
 """Output step (s) of the evaluation at the paper's setting (the maximum over 24 h differs
 from a 10 s step by less than 0.05 %)."""
-PAPER_PRESETS = ("default", "calibrated")
+_PAPER_PRESETS = ("default", "calibrated")
 """The sensor presets evaluated: the paper's setting (``default``) and the calibrated
 sensitivity."""
 
 
-def cycle_schuler_ratio(scheme, dwell: float = 60.0) -> float:
+def _cycle_schuler_ratio(scheme, dwell: float = 60.0) -> float:
     """The cycle time of a scheme at a dwell, in Schuler periods (84.4 min)."""
     return Trajectory(scheme, Turntable().with_dwell(dwell)).cycle_time / SCHULER_PERIOD_S
 
 
 @dataclass(frozen=True)
 class PaperSetting:
-    """The indicators of the catalogue's schemes at the paper's setting, every start stop.
-
-    Parameters
-    ----------
-    envelope : rinslib.envelope.Envelope
-        The evaluation (one timing: 60 s dwell; presets :data:`PAPER_PRESETS`; case
-        columns ``a``, ``a-worst``, ``a-best``, ``b``).
+    """The indicators of the catalogue's schemes at the paper's setting, every start stop, from
+    one ``envelope`` evaluation (60 s dwell; presets ``default``, ``calibrated``; case columns
+    ``a``, ``a-worst``, ``a-best``, ``b``).
     """
 
     envelope: object
@@ -80,7 +76,7 @@ class PaperSetting:
 
     def cycle_schuler(self, option: str) -> float:
         """The cycle time of an option's scheme at the 60 s dwell, in Schuler periods."""
-        return cycle_schuler_ratio(self.scheme(option), 60.0)
+        return _cycle_schuler_ratio(self.scheme(option), 60.0)
 
     @property
     def settings(self) -> dict:
@@ -91,19 +87,9 @@ class PaperSetting:
 _SETTINGS: dict = {}
 
 
-def paper_setting(presets=PAPER_PRESETS, progress=None) -> PaperSetting:
-    """The evaluation at the paper's setting, every start stop (module docstring; cached).
-
-    Parameters
-    ----------
-    presets : sequence of str
-        Sensor presets (default :data:`PAPER_PRESETS`).
-    progress : callable, optional
-        ``progress(done, total)`` in schemes, when it is computed (not from the cache).
-
-    Returns
-    -------
-    PaperSetting
+def paper_setting(presets=_PAPER_PRESETS, progress=None) -> PaperSetting:
+    """The evaluation at the paper's setting, every start stop (module docstring; cached for the
+    process; ``progress(done, total)`` in schemes when computed).
     """
     from ..envelope import evaluate_envelope
 
@@ -117,14 +103,8 @@ def paper_setting(presets=PAPER_PRESETS, progress=None) -> PaperSetting:
 
 
 def stored_envelope():
-    """The stored envelope record and its staleness, or None when there is none.
-
-    Returns
-    -------
-    dict or None
-        ``record`` (the JSON of ``data/results/envelope_shares.json``), ``stale`` (list
-        of differences with the current catalogue; empty when current), ``envelope``
-        (:class:`rinslib.envelope.results.StoredEnvelope`).
+    """The stored envelope: ``record`` (the JSON), ``stale`` (differences with the current
+    catalogue; empty when current) and ``envelope``; None when there is none.
     """
     from ..envelope.results import SHARES_FILE, StoredEnvelope, load_results, catalogue_differences
 
@@ -136,18 +116,8 @@ def stored_envelope():
 
 
 def setting_extremes(by_setting: dict) -> dict:
-    """The lowest and the highest per-setting probability of a stored sub-claim, and where.
-
-    Parameters
-    ----------
-    by_setting : dict
-        ``{preset: {"mode value": {case column: probability}}}`` (stored shares).
-
-    Returns
-    -------
-    dict
-        ``settings`` (count), ``low`` and ``high``: ``(value, [(preset, timing, case), ...])``
-        with every setting tied with the extreme (:func:`rinslib.ties.tied`).
+    """The lowest and highest per-setting probability of a stored sub-claim: ``settings`` (count),
+    ``low``, ``high`` as ``(value, [(preset, timing, case), ...])`` with every tied setting.
     """
     from ..ties import tied
 

@@ -4,15 +4,8 @@ Built on :mod:`rinslib.experiment` (the runs, their linear counterpart, the rank
 :mod:`rinslib.alignment`. Every default is the laboratory's setting: the ``lab`` sensor
 preset, the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the paper's
 rate resolution, an assumed encoder error and timing: 10 deg/s, 10 deg/s^2, 60 s dwell),
-a 15 min alignment at stop 1, then 24 h. Results are SI (m, m/s, rad).
-
-* :func:`campaign`: the emulated experiment, each scheme once, with the alignment of each
-  run and its noise-free linear counterpart;
-* :func:`setting_statistics`: the Section 6 setting against the laboratory one, exactly;
-* :func:`claim7_rankings`: many one-run-per-scheme experiments, the catalogue's schemes and
-  the null hypothesis (one scheme five times) at each dwell, so that every verdict against
-  the null uses the null of its own setting;
-* :func:`reading_rankings`: the representative of each reading of Option 5 in its place.
+a 15 min alignment at stop 1, then 24 h. Every verdict against the null hypothesis (one
+scheme in every slot) uses the null of its own setting. Results are SI (m, m/s, rad).
 """
 from __future__ import annotations
 
@@ -29,9 +22,9 @@ from ..units import INDICATOR_NAMES
 
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
            "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
-           "lab_setting", "DWELLS", "EXPERIMENTS", "READING_EXPERIMENTS"]
+           "lab_setting", "EXPERIMENTS", "READING_EXPERIMENTS"]
 
-DWELLS = (10.0, 30.0)
+_DWELLS = (10.0, 30.0)
 """The other dwells per stop (s) of the emulation beside the laboratory's 60 s."""
 EXPERIMENTS = 2000
 """Emulated experiments per variant of claim 7 (the emulated-experiment chapter's number)."""
@@ -46,32 +39,10 @@ def lab_setting(turntable: Turntable | None = None) -> Turntable:
 
 def campaign(schemes, errors="lab", turntable: Turntable | None = None, seed: int = 0,
              align_minutes: float = 15.0, hours: float = 24.0, progress=None) -> dict:
-    """The emulated experiment: each scheme once (:func:`rinslib.experiment.run_campaign`).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes, one run each.
-    errors : rinslib.sensors.SensorErrors or str
-        The IMU (default the ``lab`` preset).
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`lab_setting`.
-    seed : int
-        The campaign's seed.
-    align_minutes, hours : float
-        Alignment (min) and navigation (h) per run.
-    progress : callable, optional
-        ``progress(done_schemes)``.
-
-    Returns
-    -------
-    dict
-        ``results`` (list of :class:`rinslib.experiment.ExperimentResult`), ``linear``
-        (list of (n_out, 7) noise-free linear counterparts, SI), ``maxima`` (S, 2, 7): the
-        maximum over the run of |x| of the simulation and of its linear counterpart (SI),
-        ``alignment`` (list of dict per run: ``gyro_bias_e``, ``accel_bias_e``,
-        ``accel_bias_n`` (SI), ``error`` (3,) roll, pitch, yaw (rad), ``sigma_yaw``,
-        ``predicted`` (3,) what the unobservable biases alone leave, rad), ``seed``.
+    """The emulated experiment, each scheme once: ``results``, their noise-free linear
+    counterparts ``linear``, ``maxima`` (S, 2, 7) of |x| of both, the ``alignment`` of each run
+    (drawn east gyro and east/north accelerometer biases, the error and its 1σ, what the
+    unobservable biases alone leave; SI) and the ``seed``.
     """
     from ..alignment import predicted_error
 
@@ -97,30 +68,12 @@ def campaign(schemes, errors="lab", turntable: Turntable | None = None, seed: in
 
 def setting_statistics(schemes, errors="lab", turntable: Turntable | None = None,
                        align_minutes: float = 15.0, hours: float = 24.0) -> np.ndarray:
-    """What the laboratory setting changes against Section 6 (exact, linear model).
+    """What the laboratory setting changes against Section 6 (exact, linear model): (S, 2, 7).
 
-    ``Section 6``: the IMU's errors fixed at their values, zero initial errors, white
-    noise. ``laboratory``: turn-on biases drawn per run and the alignment, whose error is the
-    initial attitude. Both: the maximum over the run of the exact RMS
-    (:func:`rinslib.experiment.run_statistics`; the bias instability, not in the closed form,
-    is left out of both).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes.
-    errors : rinslib.sensors.SensorErrors or str
-        The IMU.
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`lab_setting`.
-    align_minutes, hours : float
-        Alignment (min) and navigation (h).
-
-    Returns
-    -------
-    numpy.ndarray
-        (S, 2, 7) SI: per scheme, the Section 6 and the laboratory setting, the seven
-        indicators.
+    ``Section 6``: the IMU's errors fixed at their values, zero initial errors, white noise.
+    ``laboratory``: turn-on biases drawn per run and the alignment, whose error is the initial
+    attitude. Both: the maximum over the run of the exact RMS (the bias instability, not in the
+    closed form, left out of both).
     """
     model = ErrorModel()
     tt = lab_setting(turntable)
@@ -136,19 +89,8 @@ def setting_statistics(schemes, errors="lab", turntable: Turntable | None = None
 
 
 def setting_ratios(stats: np.ndarray) -> dict:
-    """How far apart the schemes are in each setting of :func:`setting_statistics`.
-
-    Parameters
-    ----------
-    stats : numpy.ndarray
-        (S, 2, 7) of :func:`setting_statistics`.
-
-    Returns
-    -------
-    dict
-        ``spread`` (2, 7): largest / smallest over the schemes per setting and indicator;
-        ``lab_over_section6`` (2, 7): the smallest and the largest ratio laboratory /
-        Section 6 over the schemes.
+    """``spread`` (2, 7): largest / smallest over the schemes per setting and indicator;
+    ``lab_over_section6`` (2, 7): the least and largest laboratory / Section 6 ratio.
     """
     st = np.asarray(stats, float)
     ratio = st[:, 1] / st[:, 0]
@@ -158,28 +100,9 @@ def setting_ratios(stats: np.ndarray) -> dict:
 
 def claim7_rankings(experiments: int = 2000, seed: int = 0, dwells=(60.0,), errors="lab",
                     turntable: Turntable | None = None, progress=None) -> dict:
-    """The one-run-per-scheme rankings, reconstructions and null, at each dwell per stop.
-
-    Parameters
-    ----------
-    experiments : int
-        Experiments per variant and dwell.
-    seed : int
-        Seed of the random streams.
-    dwells : sequence of float
-        Dwells per stop (s); the laboratory turntable's other values are kept.
-    errors : rinslib.sensors.SensorErrors or str
-        The IMU.
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`lab_setting`.
-    progress : callable, optional
-        ``progress(done, total)`` in runs, over all dwells.
-
-    Returns
-    -------
-    dict
-        dwell (s) -> :class:`rinslib.experiment.Rankings` with both variants
-        (``reconstructed``: the catalogue's Options 1-5; ``null``: Option 1 five times).
+    """The one-run-per-scheme rankings at each dwell: dwell (s) ->
+    :class:`rinslib.experiment.Rankings` of ``experiments`` experiments, variants ``reconstructed``
+    (the catalogue's Options 1-5) and ``null`` (Option 1 five times).
     """
     base = lab_setting(turntable)
     dwells = [float(d) for d in dwells]
@@ -195,24 +118,8 @@ def claim7_rankings(experiments: int = 2000, seed: int = 0, dwells=(60.0,), erro
 
 def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, errors="lab",
                      turntable: Turntable | None = None) -> dict:
-    """The rankings with Option 5's place taken by each reading's representative.
-
-    Parameters
-    ----------
-    experiments : int
-        Experiments per representative.
-    seed : int
-        Seed of the random streams (the others' runs shared, as in :func:`claim7_rankings`).
-    errors : rinslib.sensors.SensorErrors or str
-        The IMU.
-    turntable : rinslib.turntable.Turntable, optional
-        Default :func:`lab_setting`.
-
-    Returns
-    -------
-    dict
-        ``readings`` (the Option 5 readings, catalogue axis), ``joint`` (probability that
-        each representative is lowest in all of the claim indicators), ``experiments``.
+    """The chance that each Option 5 reading's representative, in Option 5's place, is lowest in
+    all claim indicators (the others' runs shared as in :func:`claim7_rankings`).
     """
     from ..catalogue import get_scheme
     from ..design.families import families
@@ -226,19 +133,8 @@ def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, erro
 
 
 def most_often_lowest(r, variant: str = "reconstructed") -> list:
-    """Per claim indicator: the option most often lowest, its chance, and Option 5's.
-
-    Parameters
-    ----------
-    r : rinslib.experiment.Rankings
-        The rankings.
-    variant : str
-        ``"reconstructed"`` or ``"null"``.
-
-    Returns
-    -------
-    list of dict
-        ``indicator`` (name), ``option`` (1-5; ties to the lowest option), ``p``, ``p5``.
+    """Per claim indicator: the option most often lowest (ties to the lowest option), its chance
+    ``p`` and Option 5's ``p5``.
     """
     out = []
     for name in CLAIM_INDICATORS:

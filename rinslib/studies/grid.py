@@ -2,8 +2,9 @@
 
 A step the user gives is used exactly or refused (it must divide the scheme's cycle, so the
 grid takes a whole number of steps per cycle); without one the step adapts: the divisor of the
-cycle nearest 10 s (:func:`rinslib.errormodel.output_step`), whatever the cycle. The run is used as given: the grid takes whole
-steps and ends on the end of the run itself, so the last output is the value at ``hours``.
+cycle nearest 10 s (:func:`rinslib.errormodel.output_step`), whatever the cycle. The grid
+takes whole steps and ends on the end of the run itself, so the last output is the value at
+``hours``.
 Times in s, durations in h.
 """
 from __future__ import annotations
@@ -17,10 +18,10 @@ from ..errormodel import output_step as model_step
 from ..turntable import Trajectory, Turntable
 from ..validation import InputError, check_budget, positive_number
 
-__all__ = ["output_step", "output_times"]
+__all__ = ["requested_step", "output_times"]
 
 
-def output_step(scheme, turntable: Turntable, dt: float | None = None) -> float | None:
+def requested_step(scheme, turntable: Turntable, dt: float | None = None) -> float | None:
     """The step to request for ``dt`` (s): exactly ``dt`` if it divides the cycle (relative
     1e-9), None (the default, adapted by the model) if None; :class:`InputError` on ``dt``
     naming the nearest dividing steps otherwise."""
@@ -42,9 +43,9 @@ def output_times(scheme, turntable: Turntable | None, hours: float, dt: float | 
                  force: bool = False) -> np.ndarray:
     """``0, step, 2 step, ...`` and the end ``hours * 3600`` itself (s) when it is not on a step.
 
-    The step is the divisor of the cycle nearest to ``dt`` (to 10 s if None); refused (:class:`InputError` on
-    ``hours``) for a run shorter than one step, and (``ResourceLimitError``) for a grid over
-    the budget unless ``force``.
+    The step is the divisor of the cycle nearest to ``dt`` (to 10 s if None); refused
+    (:class:`InputError` on ``hours``) for a run shorter than one step, and
+    (``ResourceLimitError``) for a grid over the budget unless ``force``.
     """
     step = model_step(Trajectory(scheme, turntable or Turntable()).cycle_time, dt)
     end = hours * 3600.0

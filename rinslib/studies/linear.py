@@ -14,10 +14,12 @@ from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..units import MC_CASES
 from ._checks import _require_scheme
+from ..docparams import shared_parameters
 
 __all__ = ["analyse", "linear_table6", "linear_indicators", "error_model_summary"]
 
 
+@shared_parameters
 def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: float = 24.0,
             case: str = "a", model: ErrorModel | None = None, dt: float | None = None,
             responses: Responses | None = None, force: bool = False) -> dict:
@@ -25,26 +27,21 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
-        The rotation scheme (a Scheme object).
+    {scheme}
     errors : rinslib.sensors.SensorErrors
         Case ``"a"``: the constant errors, fixed in every run, noise per run; case ``"b"``:
         the standard deviations of constant errors drawn per run with zero mean
         (``SensorErrors.draw``), plus noise; plus the laboratory terms (Gauss-Markov bias
         states, turn-on bias spread: ``statistics(..., lab=errors)``) when it has them.
-    turntable : rinslib.turntable.Turntable, optional
-    hours : float
-        Duration (h).
-    case : str
-        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`).
-    model : rinslib.errormodel.ErrorModel, optional
+    {turntable}
+    {hours}
+    {case}
+    {model}
     dt : float or None
         Output step (s).
     responses : rinslib.errormodel.Responses, optional
         Unit responses already computed for this scheme and turntable (reused).
-    force : bool
-        Run even beyond the memory or time budget
-        (:func:`rinslib.errormodel.estimate_linear_model`).
+    {force}
 
     Returns
     -------
@@ -67,17 +64,17 @@ def analyse(scheme: Scheme, errors, turntable: Turntable | None = None, hours: f
     return {"responses": resp, "stats": st, "expected": table6_expected(st)}
 
 
+@shared_parameters
 def linear_table6(schemes, errors, model: ErrorModel | None = None, hours: float = 24.0) -> dict:
     """The Table-6 analogue of the linear model for several schemes, both Monte Carlo cases.
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     errors : rinslib.sensors.SensorErrors
         Case a: the fixed error values; case b: the standard deviations of the draws.
-    model : rinslib.errormodel.ErrorModel, optional
-    hours : float
-        Duration (h).
+    {model}
+    {hours}
 
     Returns
     -------

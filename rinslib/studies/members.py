@@ -40,17 +40,17 @@ from ..design.movetable import move_table, sequences_to_codes, walk
 from ..properties import compensation_period, cyclic_compensation_period
 from ..validation import nonnegative_integer, positive_integer
 
-__all__ = ["MemberCensus", "SAMPLE", "SEED", "select_readings", "MOVES_OF"]
+__all__ = ["MemberCensus", "SAMPLE", "SEED"]
 
 SAMPLE = 128
 """Members per option drawn for the velocity numbers (seeded); ``None``: every member."""
 SEED = 0
 """Seed of the velocity samples."""
-MOVES_OF = {1: "180", 2: "180", 3: "180", 4: "90", 5: "90"}
+_MOVES_OF = {1: "180", 2: "180", 3: "180", 4: "90", 5: "90"}
 """The move set of each option's letters (half turns A-D or quarter turns E-H)."""
 
 
-def select_readings(option: int, readings="adopted") -> tuple:
+def _select_readings(option: int, readings="adopted") -> tuple:
     """The readings of an option selected by ``"adopted"``, ``"all"`` or a tuple."""
     known = readings_of(option)
     if readings == "adopted":
@@ -73,7 +73,7 @@ def _members(option: int, reading) -> tuple:
 @lru_cache(maxsize=32)
 def _residuals(option: int, reading) -> tuple:
     seqs = [s.letters for s in _members(option, reading)]
-    table = move_table(MOVES_OF[option], "base")
+    table = move_table(_MOVES_OF[option], "base")
     codes = sequences_to_codes(seqs, table.letters).astype(np.int64)
     a, b, _, _ = walk(table, codes)
     end = table.resid[a, b, codes, -1][:, :, :3]          # (n, N, 3 errors, 3 axes)
@@ -96,14 +96,8 @@ def _velocity_of(scheme) -> tuple:
 
 
 class MemberCensus:
-    """The Section 4 and 5 numbers of the family members (module docstring).
-
-    Parameters
-    ----------
-    sample : int or None
-        Members per option drawn for the velocity numbers (>= 1); ``None``: every member.
-    seed : int
-        Seed of the velocity samples (>= 0).
+    """The Section 4 and 5 numbers of the family members (module docstring); ``sample`` members
+    per option (seeded by ``seed``) for the velocity numbers, None for every member.
     """
 
     def __init__(self, sample: int | None = SAMPLE, seed: int = SEED):
@@ -112,31 +106,18 @@ class MemberCensus:
 
     def members(self, option: int, readings="adopted") -> list:
         """``(reading, scheme)`` of every member of the readings (own frame)."""
-        return [(r, s) for r in select_readings(option, readings) for s in _members(option, r)]
+        return [(r, s) for r in _select_readings(option, readings) for s in _members(option, r)]
 
     def size(self, option: int, readings="adopted") -> int:
         """The admissible count of the readings."""
-        return sum(len(_members(option, r)) for r in select_readings(option, readings))
+        return sum(len(_members(option, r)) for r in _select_readings(option, readings))
 
     def residuals(self, option: int, readings="adopted") -> dict:
-        """Residual maxima and means of every member (a census).
-
-        Parameters
-        ----------
-        option : int
-            2, 4 or 5 (any option with a family).
-        readings : str or tuple
-            ``"adopted"``, ``"all"`` or readings of the option.
-
-        Returns
-        -------
-        dict
-            ``max`` and ``mean`` (n, 3, 3): errors drift, scale, install x axes x, y, z
-            (rad; drift per rad/s of rate at rate 1), ``readings`` (n,), ``count``
-            ``"census"``, ``n``.
+        """Residual maxima and means of every member (a census): ``max``, ``mean`` (n, 3, 3)
+        error types drift, scale, install x axes x, y, z (rad; drift per rad/s at rate 1).
         """
         mx, mn, rd = [], [], []
-        for r in select_readings(option, readings):
+        for r in _select_readings(option, readings):
             a, b = _residuals(option, r)
             mx.append(a)
             mn.append(b)
@@ -146,21 +127,8 @@ class MemberCensus:
                 "count": "census", "n": len(mx)}
 
     def velocity(self, option: int, readings="adopted") -> dict:
-        """Velocity means and scale-factor completeness of the members (census or sample).
-
-        Parameters
-        ----------
-        option : int
-            An option with a family.
-        readings : str or tuple
-            As :meth:`residuals`.
-
-        Returns
-        -------
-        dict
-            ``mean`` (n, 2) east, north (m/s per unit error with g = 1, rate 1),
-            ``sf_complete`` (n,) bool, ``readings`` (n,), ``count`` (``"census"`` or
-            ``"seeded sample"``), ``n`` (members evaluated), ``size`` (admissible count).
+        """Velocity means ``mean`` (n, 2) east, north (m/s per unit error, g = 1, rate 1) and
+        scale-factor completeness ``sf_complete`` of the members (census or seeded sample).
         """
         mem = self.members(option, readings)
         size = len(mem)
@@ -181,7 +149,7 @@ class MemberCensus:
         from ..design.movetable import listed_sums
 
         mem = self.members(option, readings)
-        table = move_table(MOVES_OF[option], "base")
+        table = move_table(_MOVES_OF[option], "base")
         codes = sequences_to_codes([s.letters for _, s in mem], table.letters)
         return 90.0 * float(np.abs(listed_sums(table, codes)).max())
 
@@ -196,25 +164,13 @@ class MemberCensus:
                         dtype=object)
 
     def relations(self, option: int, relations, readings="adopted") -> np.ndarray:
-        """Whether each member has every listed odd-symmetric relation (a census).
-
-        Parameters
-        ----------
-        option : int
-        relations : sequence of (str, str, int)
-            ``(axis in, axis out, center)`` (:func:`rinslib.properties.odd_symmetries`,
-            half-width N/8, the point reading).
-        readings : str or tuple
-
-        Returns
-        -------
-        numpy.ndarray of bool
-            (n,) in the order of :meth:`members`.
+        """Whether each member (n,) has every listed odd-symmetric relation ``(axis in, axis out,
+        center)`` (half-width N/8, the point reading; a census).
         """
         mem = self.members(option, readings)
-        table = move_table(MOVES_OF[option], "base")
+        table = move_table(_MOVES_OF[option], "base")
         codes = sequences_to_codes([s.letters for _, s in mem], table.letters)
-        cons = Constraints(mem[0][1].positions, MOVES_OF[option],
+        cons = Constraints(mem[0][1].positions, _MOVES_OF[option],
                            odd_relations=tuple(relations))
         return np.asarray(check_constraints(codes, cons, table), bool)
 
@@ -224,7 +180,7 @@ class MemberCensus:
         from ..design.movetable import listed_sums
 
         mem = self.members(option, readings)
-        table = move_table(MOVES_OF[option], "base")
+        table = move_table(_MOVES_OF[option], "base")
         codes = sequences_to_codes([s.letters for _, s in mem], table.letters)
         n = codes.shape[1]
         return np.asarray(odd_counts(listed_sums(table, codes), max(1, n // 8), True))

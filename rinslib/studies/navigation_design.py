@@ -2,9 +2,8 @@
 
 Built on :mod:`rinslib.design.navigation` (the closed-form per-term cycle-mean residual),
 :mod:`rinslib.design.navsearch` (the search ranked by it and re-ranked by the 24 h linear
-model), :mod:`rinslib.errormodel` and the emulated experiment. Each function returns plain
-records (dicts of numbers, arrays, names); :mod:`rinslib.report.navigation_design` turns
-them into frames, figures and sentences. Discrete outcomes (best and worst stop, term,
+model), :mod:`rinslib.errormodel` and the emulated experiment; plain records for
+:mod:`rinslib.report.navigation_design`. Discrete outcomes (best and worst stop, term,
 ranking) go through :mod:`rinslib.ties`. SI inside (rad, m, m/s, s).
 """
 from __future__ import annotations
@@ -29,10 +28,10 @@ from ..turntable import Turntable
 from ..units import DAY
 from .sweeps import equal_cycle_turntable
 
-__all__ = ["SPACES", "SAMPLES", "PAIRS", "verification", "model_agreement",
-           "compared_schemes", "pair_identity", "run_spaces", "floor", "best",
-           "designed_schemes", "indicators", "rank_by", "rankings", "margins", "comparison",
-           "start_phase", "timing_sweep", "sweep_summary", "objective_summary", "experiment"]
+__all__ = ["SPACES", "verification", "model_agreement", "compared_schemes", "pair_identity",
+           "run_spaces", "floor", "best", "designed_schemes", "indicators", "rank_by",
+           "latitude_rankings", "margins", "comparison", "start_phase", "timing_sweep",
+           "sweep_summary", "objective_summary", "design_experiment"]
 
 SPACES = (
     ("8, 90/180", Constraints(8, "both")),
@@ -45,12 +44,12 @@ SPACES = (
     ("64, 180, 16-blocks", Constraints(64, "180", block=16)),
 )
 """The search spaces of the chapter: (label: positions, move angles in deg, block
-cancellation) and the constraint set (closed, cancelling over the cycle, |listed cumulative|
-<= 180 deg on each axis besides)."""
-SAMPLES = {"64, 180, 16-blocks": 4000}
-"""Draws of the sampled spaces that are not designed-scheme spaces (the others: the default
-:data:`rinslib.design.navsearch.SAMPLE_DRAWS` when the enumeration is refused)."""
-PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
+cancellation) and the constraint set (besides: closed, cancelling over the cycle, |listed
+cumulative| <= 180 deg on each axis).
+"""
+_SAMPLES = {"64, 180, 16-blocks": 4000}
+"""Draws of the sampled spaces that are not designed-scheme spaces."""
+_PAIRS = (("yz", "zy"), ("zx", "xz"), ("xy", "yx"))
 """The installation-angle pairs (i sees j, j sees i) of the pair identity."""
 _INSTALL = PARAM_GROUPS["gyro installation"]
 _GYRO = PARAM_GROUPS["gyro installation"].stop   # the gyro terms are PARAMS[:_GYRO]
@@ -62,29 +61,13 @@ def _gyro_mis(name: str) -> int:
 
 def verification(names=("option1", "option3"), dwells=(60.0, 10.0),
                  model: ErrorModel | None = None) -> list:
-    """The mean residual's 24 h position error against the linear model, single terms.
+    """The mean residual's 24 h position error against the linear model, one term at a time.
 
-    For each scheme, timing and gyro term that cancels over the cycle and whose periodic
-    part is small (its Schuler excitation below 10 % of the mean's): the 24 h maximum of the
-    horizontal position error of the exact free response to the mean
-    (:func:`rinslib.design.navigation.mean_residual_response`), of ``2 R |rbar_EN|`` (pure
-    tilts) and of the full linear model (:func:`rinslib.errormodel.unit_responses`).
-
-    Parameters
-    ----------
-    names : sequence of str
-        Catalogue schemes.
-    dwells : sequence of float
-        Dwells (s) of the default turntable.
-    model : rinslib.errormodel.ErrorModel, optional
-        Site and Earth.
-
-    Returns
-    -------
-    list of dict
-        ``scheme``, ``dwell`` (s), ``term`` (a name of :data:`rinslib.errormodel.PARAMS`),
-        ``mean`` (3,) ENU (rad per SI unit), ``free``, ``tilt_form`` (NaN unless a pure
-        tilt), ``linear`` (m per SI unit), ``free_vs_model``, ``tilt_vs_model`` (%).
+    For each scheme, dwell and gyro term that cancels over the cycle and whose periodic part is
+    small (Schuler excitation below 10 % of the mean's): the 24 h maximum horizontal position
+    error of the exact free response to the mean (``free``), of ``2 R |rbar_EN|``
+    (``tilt_form``, pure tilts) and of the full linear model (``linear``, m per SI unit), and
+    the differences ``free_vs_model``, ``tilt_vs_model`` (%).
     """
     model = model or ErrorModel()
     R = float(model.earth.radii(model.site.lat)[0])
@@ -117,55 +100,28 @@ def verification(names=("option1", "option3"), dwells=(60.0, 10.0),
 
 
 def model_agreement(verif: list) -> float:
-    """How closely the cycle-mean model and the full linear model agree (%).
-
-    Parameters
-    ----------
-    verif : list of dict
-        :func:`verification`.
-
-    Returns
-    -------
-    float
-        The largest ``|free_vs_model|`` (%): a margin between two schemes below it is not
-        resolved by the model the designed schemes were chosen with.
+    """The largest ``|free_vs_model|`` (%) of :func:`verification`: a margin between two schemes
+    below it is not resolved by the model the designed schemes were chosen with.
     """
     return float(max(abs(r["free_vs_model"]) for r in verif))
 
 
 def compared_schemes() -> list:
-    """Options 1-5 and the designed catalogue schemes (recomputed when not catalogued).
-
-    Returns
-    -------
-    list of rinslib.schemes.Scheme
-    """
+    """Options 1-5 and the designed catalogue schemes (recomputed when not catalogued)."""
     cat = catalogue()
     return [get_scheme(o) for o in OPTIONS] + [
         cat[n] if n in cat else designed_scheme(n) for n in DESIGN_SPACES]
 
 
 def pair_identity(schemes, turntable: Turntable | None = None) -> list:
-    """The mean residual of the installation-angle pairs, at stop 1 (Earth rate excluded).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes.
-    turntable : rinslib.turntable.Turntable, optional
-        Timing.
-
-    Returns
-    -------
-    list of dict
-        Per scheme and pair ``(i, j)`` of :data:`PAIRS`: ``scheme``, ``pair``, ``mean_i``,
-        ``mean_j`` and ``difference`` (3,) ENU (rad per rad).
+    """Per scheme and installation pair ``(i, j)`` (yz/zy, zx/xz, xy/yx) the cycle-mean residuals
+    ``mean_i``, ``mean_j`` and their ``difference`` (3,) ENU (rad per rad), at stop 1.
     """
     rows = []
     for s in schemes:
         m = scheme_term_means(s.with_start(1) if getattr(s, "start", 1) != 1 else s,
                               turntable)["mean_stop1"]
-        for a, b in PAIRS:
+        for a, b in _PAIRS:
             ra, rb = m[:3, _gyro_mis(a)], m[:3, _gyro_mis(b)]
             rows.append({"scheme": s, "pair": (a, b), "mean_i": ra, "mean_j": rb,
                          "difference": ra - rb})
@@ -173,33 +129,17 @@ def pair_identity(schemes, turntable: Turntable | None = None) -> list:
 
 
 def run_spaces(spaces=SPACES, progress=None) -> list:
-    """Rank every space of the chapter by the navigation objectives.
-
-    The designed-scheme spaces (:data:`rinslib.design.navsearch.DESIGN_SPACES`) are ranked
-    by ``nav_24h`` (re-ranking of the best 5 by the 24 h model, 60 s output step); the
-    others by ``mean_residual_rss_starts``. Spaces beyond the enumeration budget are
-    sampled (seed 0; :data:`SAMPLES` draws where given).
-
-    Parameters
-    ----------
-    spaces : sequence of (str, Constraints)
-        Labelled constraint sets.
-    progress : callable, optional
-        ``progress(label)`` after each space.
-
-    Returns
-    -------
-    list of dict
-        ``label``, ``result`` (:class:`rinslib.design.navsearch.NavSearchResult`), ``tilts``
-        (:func:`rinslib.design.navigation.term_tilts` of every candidate), ``designed``
-        (the catalogue name or None).
+    """Rank every space by the navigation objectives: the designed-scheme spaces by ``nav_24h``
+    (best 5 re-ranked, 60 s step), the others by ``mean_residual_rss_starts``; spaces beyond the
+    enumeration budget are sampled (seed 0). Per space ``label``, ``result``, ``tilts`` and
+    ``designed``.
     """
     out = []
     design = {c: n for n, c in DESIGN_SPACES.items()}
     for label, cons in spaces:
         name = design.get(cons)
         r = nav_search(cons, NAV_24H if name else "mean_residual_rss_starts",
-                       rerank=5 if name else 0, dt=60.0, sample=SAMPLES.get(label, "auto"))
+                       rerank=5 if name else 0, dt=60.0, sample=_SAMPLES.get(label, "auto"))
         tilts = term_tilts(r.codes, nav_table(cons.moves, cons.reading))
         out.append({"label": label, "result": r, "tilts": tilts, "designed": name})
         if progress is not None:
@@ -208,22 +148,9 @@ def run_spaces(spaces=SPACES, progress=None) -> list:
 
 
 def floor(results) -> list:
-    """The least achievable worst-case installation term per space.
-
-    Parameters
-    ----------
-    results : list of dict
-        :func:`run_spaces`.
-
-    Returns
-    -------
-    list of dict
-        ``space``, ``found``, ``sampled`` (bool), ``install_stop1`` and
-        ``install_starts`` (the least over the space of the largest gyro-installation
-        term's equivalent tilt, rad per rad, at stop 1 and worst over the starts),
-        ``set_by`` (the installation pair name of that term), ``worst_stop1``,
-        ``worst_starts``, ``rss_starts`` (the least ``mean_residual_worst``,
-        ``mean_residual_worst_starts``, ``mean_residual_rss_starts``, rad; default preset).
+    """The least achievable worst-case terms per space: the least largest gyro-installation
+    equivalent tilt (rad per rad) at stop 1 and over the starts, the pair that sets it, and the
+    least of the three mean-residual objectives (rad; default preset).
     """
     rows = []
     for res in results:
@@ -242,20 +169,8 @@ def floor(results) -> list:
 
 
 def best(results) -> list:
-    """The best sequence of each space, its repeated-block structure and its objectives.
-
-    Parameters
-    ----------
-    results : list of dict
-        :func:`run_spaces`.
-
-    Returns
-    -------
-    list of dict
-        ``space``, ``designed`` (catalogue name or ""), ``sequence``, ``block`` and
-        ``repeats`` (:func:`rinslib.design.navsearch.repeated_block`) and ``objectives``
-        (:meth:`rinslib.design.navsearch.NavSearchResult.objectives_of`, arcsec; ``nav_24h_m``
-        where re-ranked).
+    """The best sequence of each space, its repeated block and its objectives (arcsec;
+    ``nav_24h_m`` where re-ranked).
     """
     rows = []
     for res in results:
@@ -269,19 +184,8 @@ def best(results) -> list:
 
 
 def designed_schemes(results) -> list:
-    """The designed schemes of the searches (rank 1 of each designed space).
-
-    Parameters
-    ----------
-    results : list of dict
-        :func:`run_spaces`.
-
-    Returns
-    -------
-    list of rinslib.schemes.Scheme
-        In the order of :data:`rinslib.design.navsearch.DESIGN_SPACES`; each the catalogue's
-        entry when it is there and equal (``ValueError`` when it differs), else the
-        search's rank 1 with status ``designed``.
+    """The designed schemes (rank 1 of each designed space): the catalogue's entry when equal
+    (``ValueError`` when it differs), else the search's rank 1.
     """
     cat = catalogue()
     by = {res["designed"]: res["result"] for res in results if res["designed"]}
@@ -298,30 +202,9 @@ def designed_schemes(results) -> list:
 
 def indicators(schemes, mode: str = "dwell", value: float = 60.0, presets=("default",),
                dt: float = 60.0, progress=None) -> dict:
-    """The seven 24 h indicators of every scheme at the worst, the first and the best start.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes.
-    mode : {"dwell", "cycle"}
-        Equal dwell per stop or equal cycle time (:func:`rinslib.studies.
-        equal_cycle_turntable`).
-    value : float
-        The dwell or the cycle (s).
-    presets : sequence of str
-        Sensor presets evaluated on the same responses.
-    dt : float
-        Output step (s).
-    progress : callable, optional
-        ``progress(name)`` after each scheme.
-
-    Returns
-    -------
-    dict
-        ``{preset: {scheme name: indicators_24h dict}}`` (SI,
-        :func:`rinslib.design.navsearch.indicators_24h`), plus ``"schemes"`` (the schemes)
-        and ``"setting"`` (``mode``, ``value``).
+    """The seven 24 h indicators of every scheme at the worst, the first and the best start, per
+    preset on the same responses: ``{preset: {name: indicators_24h dict}}`` (SI), ``schemes``,
+    ``setting`` (``mode`` "dwell" or "cycle", ``value`` s).
     """
     raw = {p: {} for p in presets}
     for s in schemes:
@@ -348,44 +231,16 @@ def _values(raw: dict, preset: str, case: str, start: str, column: int = 0) -> n
 
 def rank_by(raw: dict, preset: str = "default", case: str = "a", start: str = "worst",
             column: int = 0) -> list:
-    """The schemes in ascending order of one 24 h indicator (ties by the listed order).
-
-    Parameters
-    ----------
-    raw : dict
-        :func:`indicators`.
-    preset : str
-        One of its presets.
-    case : {"a", "b"}
-        Case a with the worst sign pattern, or case b.
-    start : {"worst", "start 1", "best"}
-        The worst start stop, stop 1, or each scheme's best start stop.
-    column : int
-        The indicator (0: latitude, :data:`rinslib.units.INDICATORS`).
-
-    Returns
-    -------
-    list of (rinslib.schemes.Scheme, float)
-        Ascending (SI), by :func:`rinslib.ties.order`.
+    """The schemes in ascending order (SI) of one 24 h indicator for a preset, case and start
+    criterion (``"worst"``, ``"start 1"``, ``"best"``), ties by :func:`rinslib.ties.order`.
     """
     v = _values(raw, preset, case, start, column)
     return [(raw["schemes"][i], float(v[i])) for i in ties.order(v)]
 
 
-def rankings(dwell: dict, cycle: dict) -> list:
-    """The latitude rankings of the chapter: both timings for the default preset (cases a
-    and b, at the worst and at the best start), then every preset of the equal-dwell run.
-
-    Parameters
-    ----------
-    dwell, cycle : dict
-        :func:`indicators` at equal dwell (with its presets) and at equal cycle.
-
-    Returns
-    -------
-    list of dict
-        ``across`` (``"timings"`` or ``"presets"``), ``timing`` (``"dwell"`` or
-        ``"cycle"``), ``preset``, ``case``, ``start`` and ``order`` (:func:`rank_by`).
+def latitude_rankings(dwell: dict, cycle: dict) -> list:
+    """The chapter's latitude rankings: both timings for the default preset (cases a and b, worst
+    and best start), then every preset of the equal-dwell run.
     """
     out = [{"across": "timings", "timing": raw["setting"][0], "preset": "default",
             "case": case, "start": start, "order": rank_by(raw, "default", case, start)}
@@ -404,26 +259,8 @@ def margins(raw: dict, agreement: float, preset: str = "default", column: int = 
     """The designed schemes against the best of Options 1-5, per case and start criterion.
 
     A margin is ``100 (designed / best option - 1)`` (%); it is resolved only when its size
-    exceeds the model's agreement (:func:`model_agreement`): ``"lower"`` or ``"higher"``
-    beyond it, ``"within"`` otherwise (equal at the model's resolution).
-
-    Parameters
-    ----------
-    raw : dict
-        :func:`indicators` (Options 1-5 have an option number, the designed ones none).
-    agreement : float
-        The model's agreement (%).
-    preset : str
-        One of its presets.
-    column : int
-        The indicator (0: latitude).
-
-    Returns
-    -------
-    list of dict
-        Per case (``"a"``, ``"b"``) and start (``"worst"``, ``"start 1"``, ``"best"``):
-        ``timing``, ``preset``, ``case``, ``start``, ``best_option`` (scheme),
-        ``best_value`` (SI), ``designed``: a list of ``(scheme, value, margin %, verdict)``.
+    exceeds the model's ``agreement``: ``"lower"`` or ``"higher"`` beyond it, ``"within"``
+    otherwise (equal at the model's resolution).
     """
     schemes = raw["schemes"]
     opt = [i for i, s in enumerate(schemes) if s.option]
@@ -445,40 +282,16 @@ def margins(raw: dict, agreement: float, preset: str = "default", column: int = 
 
 
 def comparison(dwell: dict, cycle: dict, agreement: float) -> list:
-    """:func:`margins` of the chapter: default preset at equal dwell and at equal cycle,
-    then the calibrated preset at equal dwell.
-
-    Parameters
-    ----------
-    dwell, cycle : dict
-        :func:`indicators` at equal dwell (with the ``calibrated`` preset) and equal cycle.
-    agreement : float
-        The model's agreement (%, :func:`model_agreement`).
-
-    Returns
-    -------
-    list of dict
-        The rows of :func:`margins`, in that order.
+    """:func:`margins` of the chapter: default preset at equal dwell and at equal cycle, then the
+    calibrated preset at equal dwell.
     """
     return (margins(dwell, agreement) + margins(cycle, agreement)
             + margins(dwell, agreement, "calibrated"))
 
 
 def start_phase(raw: dict, preset: str = "default") -> dict:
-    """How much the start stop changes case b's latitude.
-
-    Parameters
-    ----------
-    raw : dict
-        :func:`indicators`.
-    preset : str
-        One of its presets.
-
-    Returns
-    -------
-    dict
-        ``ratio`` (min, max) of best-start over worst-start latitude, ``worst`` and ``best``
-        (min, max) latitudes (m), ``schemes`` (count).
+    """How much the start stop changes case b's latitude: the range of the best-start over
+    worst-start ratio, the worst and best latitudes (m), the number of schemes.
     """
     worst, bst = _values(raw, preset, "b", "worst"), _values(raw, preset, "b", "best")
     ratio = bst / worst
@@ -487,26 +300,8 @@ def start_phase(raw: dict, preset: str = "default") -> dict:
 
 
 def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = None) -> dict:
-    """The Schuler resonance: objectives and the 24 h case-b error against the cycle time.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes.
-    cycles : sequence of float
-        Cycle times (s), reached by the uniform dwell of
-        :func:`rinslib.studies.equal_cycle_turntable` (``NaN`` where the moves are longer).
-    errors : str or rinslib.sensors.SensorErrors
-        Sensor errors or a preset name.
-    model : rinslib.errormodel.ErrorModel, optional
-        Site and Earth.
-
-    Returns
-    -------
-    dict
-        ``cycles`` (s), ``schuler_period`` (s), per scheme name ``periodic`` (rad of tilt,
-        the ``schuler_periodic`` objective), ``mean`` (rad, ``mean_residual_rss``) and
-        ``b_lat`` (m, the 24 h case-b latitude indicator at start 1).
+    """The Schuler resonance against the cycle time (s, reached by a uniform dwell): per scheme
+    ``periodic`` (rad of tilt), ``mean`` (rad) and ``b_lat`` (m, 24 h case b at start 1).
     """
     model = model or ErrorModel()
     err = SensorErrors.from_preset(errors) if isinstance(errors, str) else errors
@@ -537,21 +332,8 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
 
 
 def sweep_summary(sweep: dict, schemes) -> list:
-    """The range of each swept quantity per scheme and where the latitude peaks.
-
-    Parameters
-    ----------
-    sweep : dict
-        :func:`timing_sweep`.
-    schemes : sequence of rinslib.schemes.Scheme
-        Its schemes.
-
-    Returns
-    -------
-    list of dict
-        Per scheme: ``scheme``, ``mean`` and ``periodic`` (min, max; rad), ``b_lat``
-        (min, max; m), ``peak`` (cycle of the largest latitude in Schuler periods) and
-        ``count`` (cycle times evaluated).
+    """Per scheme the range of each swept quantity and the cycle of the largest latitude (in
+    Schuler periods).
     """
     out = []
     x = sweep["cycles"] / sweep["schuler_period"]
@@ -568,23 +350,8 @@ def sweep_summary(sweep: dict, schemes) -> list:
 
 
 def objective_summary(schemes, turntable: Turntable | None = None, errors="default") -> list:
-    """The navigation objectives of each compared scheme.
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        The schemes.
-    turntable : rinslib.turntable.Turntable, optional
-        Timing (default 10 deg/s, 10 deg/s^2, 60 s).
-    errors : str or rinslib.sensors.SensorErrors
-        Term sizes.
-
-    Returns
-    -------
-    list of dict
-        Per scheme: ``scheme``, ``mean_residual_worst``, ``mean_residual_rss`` and their
-        ``_starts`` variants (rad of equivalent tilt), ``worst_term`` (a name of
-        :data:`rinslib.errormodel.PARAMS`) and ``worst_start`` (stop).
+    """The navigation objectives (rad of equivalent tilt), ``worst_term`` and ``worst_start``
+    of each scheme.
     """
     tt = turntable or Turntable()
     out = []
@@ -599,26 +366,10 @@ def objective_summary(schemes, turntable: Turntable | None = None, errors="defau
     return out
 
 
-def experiment(schemes, experiments: int = 200, seed: int = 0, progress=None):
-    """The emulated experiment (lab IMU, 15 min alignment, one run per scheme).
-
-    Parameters
-    ----------
-    schemes : sequence of rinslib.schemes.Scheme
-        Exactly five schemes (one experiment runs each once).
-    experiments : int
-        Emulated experiments.
-    seed : int
-        Seed of the draws.
-    progress : callable, optional
-        ``progress(done, total)``.
-
-    Returns
-    -------
-    dict or None
-        ``schemes``, ``lowest`` (7, 5): the share of experiments in which each scheme is
-        lowest in each indicator, ``median`` (5, 7): the median of its 24 h maxima (SI);
-        ``None`` when the emulated experiment is not available.
+def design_experiment(schemes, experiments: int = 200, seed: int = 0, progress=None):
+    """The emulated experiment of five schemes (lab IMU, 15 min alignment, one run each):
+    ``lowest`` (7, 5) the share of experiments in which each is lowest per indicator, ``median``
+    (5, 7) of its 24 h maxima (SI); None when the emulation is not available.
     """
     try:
         from ..experiment import rankings

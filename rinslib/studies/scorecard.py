@@ -30,16 +30,9 @@ STAGES = ("claims 1-3: scheme properties", "claims 4-5: residuals and velocity e
 
 
 class Evidence:
-    """What the claims' tests read, computed on first use.
-
-    Parameters
-    ----------
-    sample : int or None
-        Members per option drawn for the velocity numbers (seeded); None: every member.
-    seed : int
-        Seed of the samples and of the emulated experiments.
-    experiments : int
-        Emulated one-run-per-scheme experiments per variant (claim 7).
+    """What the claims' tests read, computed on first use: the family census (``sample`` members
+    per option for the velocity numbers, None: every member), the paper's setting, the stored
+    envelope and ``experiments`` emulated experiments per variant (seeded by ``seed``).
     """
 
     lab_dwell = 60.0
@@ -107,37 +100,12 @@ _CACHE: dict = {}
 
 def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = EXPERIMENTS,
               progress=None, claims=None, evidence: Evidence | None = None) -> list[dict]:
-    """The claims scorecard: one row per claim object.
+    """The claims scorecard: one row per claim object (default :data:`rinslib.claims.CLAIMS`).
 
-    Parameters
-    ----------
-    sample : int or None
-        Members per option drawn for the velocity numbers (seeded, >= 1); ``None``: every
-        member (minutes).
-    seed : int
-        Seed (>= 0) of the samples and of the emulated experiments.
-    experiments : int
-        Emulated one-run-per-scheme experiments per variant (claim 7, >= 1).
-    progress : callable, optional
-        ``progress(done, total)`` in stages (:data:`STAGES`), before each stage and at the
-        end (not called when the rows come from the process cache).
-    claims : sequence of rinslib.claims.Claim, optional
-        Default :data:`rinslib.claims.CLAIMS`.
-    evidence : Evidence, optional
-        Evidence already computed (e.g. a chapter's own rankings set on it); then the rows
-        are not cached and ``sample``, ``seed`` and ``experiments`` are the evidence's.
-
-    Returns
-    -------
-    list of dict
-        One row per sub-claim, the keys of :data:`KEYS` and ``share``, ``kind`` (of the
-        verdict), ``in_paper_verdict`` and ``data`` (the verdict's structured numbers).
-        Copies: changing them does not change the cache.
-
-    Raises
-    ------
-    ValueError
-        For a ``sample`` < 1, a negative ``seed`` or ``experiments`` < 1.
+    Rows hold the keys of :data:`KEYS` and ``share``, ``kind``, ``in_paper_verdict`` and
+    ``data``; copies of a process cache (not used when ``evidence`` is given, whose ``sample``,
+    ``seed`` and ``experiments`` then apply). ``progress(done, total)`` is called per stage of
+    :data:`STAGES` when computed.
     """
     from ..claims import CLAIMS
 
@@ -166,19 +134,8 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
 
 
 def stored_scorecard(progress=None) -> tuple:
-    """The default scorecard: the stored one when current, otherwise computed here.
-
-    Parameters
-    ----------
-    progress : callable, optional
-        As :func:`scorecard`, when it is computed.
-
-    Returns
-    -------
-    tuple
-        ``(rows, source)``: the rows of :func:`scorecard` with its defaults and
-        ``"stored"`` (``data/results/scorecard.json``, :mod:`rinslib.store`, current for
-        the code, the catalogue and its inputs) or ``"computed"``.
+    """``(rows, source)``: the stored scorecard (``data/results/scorecard.json``) when current for
+    the code, the catalogue and its inputs (``"stored"``), else computed here (``"computed"``).
     """
     from ..store import StaleResultError, load
 

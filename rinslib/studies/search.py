@@ -9,12 +9,11 @@ from __future__ import annotations
 from ..design import OBJECTIVES, OPTION3, OPTION5, Constraints, search
 from ..design.navsearch import nav_search
 
-__all__ = ["RECONSTRUCTIONS", "NAVIGATION_OBJECTIVES", "residual_objectives", "constraints",
-           "scheme_search"]
+__all__ = ["residual_objectives", "constraints", "scheme_search"]
 
-RECONSTRUCTIONS = {"option3": OPTION3, "option5": OPTION5}
+_RECONSTRUCTIONS = {"option3": OPTION3, "option5": OPTION5}
 """The documented constraint sets of the reconstructed options."""
-NAVIGATION_OBJECTIVES = ("mean_residual_worst", "mean_residual_rss", "schuler_periodic",
+_NAVIGATION_OBJECTIVES = ("mean_residual_worst", "mean_residual_rss", "schuler_periodic",
                          "nav_24h")
 """The navigation objectives (the others are :func:`residual_objectives`)."""
 
@@ -25,9 +24,9 @@ def residual_objectives() -> dict:
 
 
 def constraints(preset: str | None = None, **given) -> Constraints:
-    """The constraint set of ``preset`` (a key of :data:`RECONSTRUCTIONS`), else
+    """The constraint set of ``preset`` (``"option3"`` or ``"option5"``), else
     ``Constraints(**given)``."""
-    return RECONSTRUCTIONS[preset] if preset else Constraints(**given)
+    return _RECONSTRUCTIONS[preset] if preset else Constraints(**given)
 
 
 def scheme_search(cons: Constraints, objective: str = "paper", *, limit: int = 2_000_000,
@@ -38,7 +37,7 @@ def scheme_search(cons: Constraints, objective: str = "paper", *, limit: int = 2
     :func:`rinslib.design.navsearch.nav_search` for a navigation one (the cycle-mean objectives
     worst over the start stops when ``every_start``; ``sample`` None samples only when the
     enumeration exceeds the budget). Returns ``(result, objective as ranked)``."""
-    if objective not in NAVIGATION_OBJECTIVES:
+    if objective not in _NAVIGATION_OBJECTIVES:
         return search(cons, objective=objective, limit=limit, max_candidates=max_candidates,
                       force=force, progress=progress), objective
     if every_start and objective in ("mean_residual_worst", "mean_residual_rss"):

@@ -21,7 +21,7 @@ from .budget import error_source_breakdown
 __all__ = ["simulation_settings", "cycle_times", "perfect_imu_errors", "run_summaries",
            "paired_reduction", "claim6", "error_bands", "indicator_ratios", "breakdowns"]
 
-CLAIM6_CHECKS = (("option1", ("lat_m", "lon_m", "ve_mps", "vn_mps"), 60.0),
+_CLAIM6_CHECKS = (("option1", ("lat_m", "lon_m", "ve_mps", "vn_mps"), 60.0),
                  ("option2", ("lon_m", "ve_mps", "yaw_arcsec"), 30.0),
                  ("option4", ("lon_m", "ve_mps", "yaw_arcsec"), 0.0))
 """Claim 6's reductions of option5: (other scheme, indicators, threshold %)."""
@@ -74,7 +74,7 @@ def paired_reduction(res_a, res_b, metric: str | None = None):
 
 def claim6(results: dict, metric: str | None = None) -> list[dict]:
     """Claim 6 on the simulation: option5 lowest of all in every indicator, and the reductions
-    of :data:`CLAIM6_CHECKS` (:func:`paired_reduction`).
+    against Options 1, 2, 4 (:func:`paired_reduction`).
 
     One record per sub-claim and indicator: ``indicator``, ``lowest`` (scheme name) or
     ``other``, ``reduction`` and ``se`` (%) and ``threshold`` (%), and ``holds``.
@@ -87,7 +87,7 @@ def claim6(results: dict, metric: str | None = None) -> list[dict]:
     for i, k in enumerate(INDICATOR_NAMES):
         best = list(means)[ties.argmin([means[n][i] for n in means])]
         rows.append({"indicator": k, "lowest": best, "holds": best == "option5"})
-    for ref, keys, thr in CLAIM6_CHECKS:
+    for ref, keys, thr in _CLAIM6_CHECKS:
         red, se = paired_reduction(o["option5"], o[ref], metric)
         for k in keys:
             i = INDICATOR_NAMES.index(k)

@@ -13,17 +13,17 @@ from ..errormodel import (budget, estimate_linear_model, noise_levels, parameter
                           unit_responses)
 from ..validation import check_budget
 from .linear import analyse
-from .grid import output_step, output_times
+from .grid import output_times, requested_step
 
-__all__ = ["STAGES", "linear_statistics", "error_budget"]
+__all__ = ["LINEAR_STAGES", "linear_statistics", "error_budget"]
 
-STAGES = ("unit responses", "statistics")
+LINEAR_STAGES = ("unit responses", "statistics")
 """The stages of one start reported to ``progress``."""
 
 
 def _by_start(scheme, turntable, hours, dt, starts, force, keep_states, progress, one):
     """``one(scheme at a start, step, say)`` for each start, after the estimate of them all."""
-    step = output_step(scheme, turntable, dt)
+    step = requested_step(scheme, turntable, dt)
     schemes = [scheme] if starts is None else [scheme.with_start(k) for k in starts]
     if len(schemes) > 1:
         est = estimate_linear_model(scheme, turntable, keep_states=keep_states,
@@ -43,10 +43,10 @@ def linear_statistics(scheme, turntable, errors, hours: float = 24.0, case: str 
     """Per start: ``{"scheme", "period" (s), "expected"}`` (:func:`rinslib.errormodel.
     table6_expected` of case ``a`` or ``b``, SI); ``progress(stage name)`` as each starts."""
     def one(s, step, say):
-        say(STAGES[0])
+        say(LINEAR_STAGES[0])
         resp = unit_responses(s, turntable, hours, times=output_times(s, turntable, hours,
                                                                       step, force), force=force)
-        say(STAGES[1])
+        say(LINEAR_STAGES[1])
         res = analyse(s, errors, turntable, hours, case=case, responses=resp, force=force)
         return {"scheme": s, "period": res["responses"].period, "expected": res["expected"]}
 
@@ -58,10 +58,10 @@ def error_budget(scheme, turntable, errors, hours: float = 24.0, dt: float | Non
     """Per start: ``{"scheme", "budget"}`` (:func:`rinslib.errormodel.budget` with the
     laboratory terms of ``errors``, SI); ``progress(stage name)`` as each stage starts."""
     def one(s, step, say):
-        say(STAGES[0])
+        say(LINEAR_STAGES[0])
         resp = unit_responses(s, turntable, hours, keep_states=False, force=force,
                               times=output_times(s, turntable, hours, step, force))
-        say(STAGES[1])
+        say(LINEAR_STAGES[1])
         return {"scheme": s, "budget": budget(resp, parameter_vector(errors),
                                               *noise_levels(errors), lab=errors)}
 

@@ -20,17 +20,19 @@ from ..turntable import Trajectory, Turntable
 from ..units import SCHULER_PERIOD_S
 from ..validation import check_budget, positive_number
 from ._checks import _has_lab, _require_scheme
+from ..docparams import shared_parameters
 
-__all__ = ["equal_cycle_turntable", "sweep", "sensitivity", "ranking", "DWELLS_S", "CYCLES_S",
-           "RATES", "timing_sweeps", "near_schuler", "sweep_verdicts"]
+__all__ = ["equal_cycle_turntable", "sweep", "sensitivity", "ranking", "timing_sweeps",
+           "near_schuler", "sweep_verdicts"]
 
 
+@shared_parameters
 def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable | None = None):
     """The turntable whose uniform dwell makes the scheme's cycle last ``cycle_s``.
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
+    {scheme}
     cycle_s : float
         Cycle duration wanted (s).
     turntable : rinslib.turntable.Turntable, optional
@@ -50,6 +52,7 @@ def equal_cycle_turntable(scheme: Scheme, cycle_s: float, turntable: Turntable |
     return tt.with_dwell(dwell)
 
 
+@shared_parameters
 def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
           model: ErrorModel | None = None, dt: float | None = None, force: bool = False) -> dict:
     """Table-6 indicators of one scheme for each turntable setting.
@@ -59,16 +62,15 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
 
     Parameters
     ----------
-    scheme : rinslib.schemes.Scheme
+    {scheme}
     turntables : sequence of rinslib.turntable.Turntable or None
         The settings; ``None`` entries give NaN rows.
     errors : rinslib.sensors.SensorErrors
         Case a: the fixed values; case b: the standard deviations of the draws. Laboratory
         terms, if any, add their variance per setting (:func:`rinslib.errormodel.
         lab_indicator_var`) to that of the noise.
-    hours : float
-        Duration (h).
-    model : rinslib.errormodel.ErrorModel, optional
+    {hours}
+    {model}
     dt : float or None
         Output step (s).
     force : bool
@@ -116,6 +118,7 @@ def sweep(scheme: Scheme, turntables, errors, hours: float = 24.0,
 
 
 # -- sensitivity to the timing: when does 64 beat 16? ------------------------------------------
+@shared_parameters
 def sensitivity(schemes, values, mode: str = "dwell", errors=None,
                 turntable: Turntable | None = None, hours: float = 24.0,
                 model: ErrorModel | None = None, dt: float | None = None) -> dict:
@@ -123,7 +126,7 @@ def sensitivity(schemes, values, mode: str = "dwell", errors=None,
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     values : array_like
         1-D, finite, >= 0: the swept quantity.
     mode : str
@@ -136,9 +139,8 @@ def sensitivity(schemes, values, mode: str = "dwell", errors=None,
         Default: the ``default`` preset.
     turntable : rinslib.turntable.Turntable, optional
         The base setting.
-    hours : float
-        Duration (h).
-    model : rinslib.errormodel.ErrorModel, optional
+    {hours}
+    {model}
     dt : float or None
         Output step (s).
 
@@ -215,29 +217,29 @@ def ranking(sens: dict, key: str = "a_max_rms", candidate: str = "option5",
     return out
 
 
-DWELLS_S = np.geomspace(10.0, 600.0, 30)
+_DWELLS_S = np.geomspace(10.0, 600.0, 30)
 """Dwells per stop of the book's equal-dwell sweep (s)."""
-CYCLES_S = np.geomspace(700.0, 4 * 3600.0, 30)
+_CYCLES_S = np.geomspace(700.0, 4 * 3600.0, 30)
 """Cycle durations of the book's equal-cycle sweep (s)."""
-RATES = np.radians(np.geomspace(2.0, 40.0, 12))
+_RATES = np.radians(np.geomspace(2.0, 40.0, 12))
 """Turntable rates of the book's rate sweep (rad/s)."""
 
 
-def timing_sweeps(schemes, errors, model: ErrorModel | None = None, dwells=DWELLS_S,
-                  cycles=CYCLES_S, rates=RATES, hours: float = 24.0) -> dict:
+@shared_parameters
+def timing_sweeps(schemes, errors, model: ErrorModel | None = None, dwells=_DWELLS_S,
+                  cycles=_CYCLES_S, rates=_RATES, hours: float = 24.0) -> dict:
     """The three timing sweeps of the error-budget chapter (:func:`sensitivity`).
 
     Parameters
     ----------
-    schemes : sequence of rinslib.schemes.Scheme
+    {schemes}
     errors : rinslib.sensors.SensorErrors
-    model : rinslib.errormodel.ErrorModel, optional
+    {model}
     dwells, cycles : array_like
         Dwell per stop and cycle duration (s).
     rates : array_like
         Turntable rates (rad/s).
-    hours : float
-        Duration of each setting (h).
+    {hours}
 
     Returns
     -------
