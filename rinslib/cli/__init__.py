@@ -9,20 +9,16 @@ A command parses its options (:mod:`rinslib.cli.options`), builds its validated 
 it accepts a catalogue name or alias, a CSV path, or an inline sequence string.
 
 Errors, one path (:func:`main`): a ``ValueError`` raised anywhere by a command (bad input,
-infeasible constraints, a :class:`rinslib.validation.ResourceLimitError` refusal by the
-resource estimate, a non-finite result) prints ONE line ``error: <option or file>:
-<problem>`` on stderr and exits with status 2; so do argparse's usage errors (one line,
-``error: argument --x: ...``). Any other exception is a bug: one line ``error: internal
-error (<type>: <message>); rerun with --debug for the traceback`` and status 1
-(``--debug``, anywhere on the line, shows the traceback instead; without it numpy's
-``RuntimeWarning`` lines are not shown: a non-finite result is refused by name instead). Ctrl-C
-(``KeyboardInterrupt``) prints ``interrupted`` and exits with status 130 at once; when the
-program runs as ``python -m rinslib`` it leaves with ``os._exit(130)`` after flushing stdout
-and stderr: worker threads still inside the compiled kernel cannot be stopped (waiting for
-them is what made Ctrl-C slow), and the interpreter's own exit after an interrupt can end
-by the signal itself (status -2 instead of 130, seen when the interrupt arrives while a
-command's modules are being imported). Every JSON printed or
-written is finite and strict (``allow_nan=False``, after a check naming the input).
+infeasible constraints, a :class:`rinslib.validation.ResourceLimitError` refusal, a
+non-finite result) and argparse's usage errors print ONE line ``error: <option or file>:
+<problem>`` on stderr, status 2. Any other exception is a bug: one line ``error: internal
+error (<type>: <message>); rerun with --debug for the traceback``, status 1 (``--debug``,
+anywhere on the line, shows the traceback; without it numpy's ``RuntimeWarning`` lines are
+hidden). Ctrl-C prints ``interrupted``, status 130; as
+``python -m rinslib`` the program leaves by ``os._exit(130)`` after flushing, since worker
+threads inside the compiled kernel cannot be stopped and the interpreter's own exit after an
+interrupt can end by the signal (status -2). Every JSON printed or written is finite and
+strict (``allow_nan=False``, after a check naming the input).
 """
 from __future__ import annotations
 
@@ -56,8 +52,8 @@ COMMANDS: dict[str, str] = {
 }
 """Command name (also its module in ``rinslib.cli``) -> one-line help."""
 
-DESCRIPTION = ("rinslib: dual-axis rotation modulation schemes for rotational INS, "
-               "the companion to Chen et al., Sensors 2026, 26(6), 1796.")
+_DESCRIPTION = ("rinslib: dual-axis rotation modulation schemes for rotational INS, "
+                "the companion to Chen et al., Sensors 2026, 26(6), 1796.")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -88,7 +84,7 @@ def build_parser(command: str | None = None):
         ``(parser, run)``: the ``argparse.ArgumentParser`` and the chosen command's
         ``run(args) -> int`` (None without a command).
     """
-    parser = _Parser(prog="python -m rinslib", description=DESCRIPTION)
+    parser = _Parser(prog="python -m rinslib", description=_DESCRIPTION)
     parser.add_argument("--debug", action="store_true",
                         help="show the traceback of an unexpected error (accepted anywhere "
                              "on the line)")

@@ -24,7 +24,7 @@ from .options import (add_force, add_imu, add_inner_axis, add_json, add_scheme, 
 from .output import closed_fields, emit
 from .tables import format_table
 
-DEFAULT_SCHEME = "option5"
+_DEFAULT_SCHEME = "option5"
 """The scheme of ``align`` without ``--scheme``."""
 
 
@@ -47,7 +47,7 @@ def run(args) -> int:
     """Run the alignment and print its errors."""
     from ..studies.runs import first_stop_alignment
 
-    inputs = build(args, imu_rate_most="1e5", even_imu_rate=True, scheme=DEFAULT_SCHEME)
+    inputs = build(args, imu_rate_most="1e5", even_imu_rate=True, scheme=_DEFAULT_SCHEME)
     s, rate = inputs.scheme, inputs.imu_rate
     named = None if inputs.errors_name == "custom" else inputs.errors_name
     with inputs.blamed():

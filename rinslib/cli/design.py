@@ -23,15 +23,15 @@ from .options import add_force, add_json, add_quiet, add_reading
 from .output import Progress, emit
 from .tables import format_table
 
-NAV_CHOICES = ("mean-residual-worst", "mean-residual-rss", "schuler-periodic", "nav-24h")
+_NAV_CHOICES = ("mean-residual-worst", "mean-residual-rss", "schuler-periodic", "nav-24h")
 """The navigation objectives of ``--objective`` (the others are the residual objectives)."""
-NAV_DEFAULTS = (("--timing", "timing", None), ("--sample", "sample", None),
-                ("--nav-start", "nav_start", "all"), ("--errors", "errors", "default"),
-                ("--rerank", "rerank", 5), ("--seed", "seed", 0))
+_NAV_DEFAULTS = (("--timing", "timing", None), ("--sample", "sample", None),
+                 ("--nav-start", "nav_start", "all"), ("--errors", "errors", "default"),
+                 ("--rerank", "rerank", 5), ("--seed", "seed", 0))
 """The options of the navigation objectives only, with their defaults."""
-TIMING = {"turntable rate (deg/s)": "--timing rate (deg/s)",
-          "turntable acceleration (deg/s^2)": "--timing accel (deg/s^2)",
-          "turntable dwell (s)": "--timing dwell (s)"}
+_TIMING = {"turntable rate (deg/s)": "--timing rate (deg/s)",
+           "turntable acceleration (deg/s^2)": "--timing accel (deg/s^2)",
+           "turntable dwell (s)": "--timing dwell (s)"}
 """The turntable's input names -> the parts of ``--timing``."""
 _OPTION_WORDS = (("max_angle_deg", "--max-angle"), ("exclude_blocks_of", "--exclude"),
                  ("block length", "--block"), ("move set", "--moves"),
@@ -149,17 +149,17 @@ def _timing(text: str | None):
         rate, accel, dwell = (float(t) for t in parts)
     except ValueError:
         raise ValueError(f"--timing must be three numbers rate,accel,dwell, got {text!r}") from None
-    with renamed(TIMING):
+    with renamed(_TIMING):
         return Turntable.from_degrees(rate, accel, dwell)
 
 
 def _checked(args, nav: bool) -> None:
     """The checks of the counts and bounds (the constraints check the rest)."""
     if not nav:
-        for opt, name, default in NAV_DEFAULTS:
+        for opt, name, default in _NAV_DEFAULTS:
             if getattr(args, name) != default:
                 raise ValueError(f"{opt} applies to the navigation objectives only "
-                                 f"({', '.join(NAV_CHOICES)}), not to --objective "
+                                 f"({', '.join(_NAV_CHOICES)}), not to --objective "
                                  f"{args.objective}")
     positive_integer(args.top, "--top")
     positive_integer(args.limit, "--limit")
@@ -178,11 +178,11 @@ def run(args) -> int:
     from ..studies.search import residual_objectives, scheme_search
 
     objectives = residual_objectives()
-    if args.objective not in objectives and args.objective not in NAV_CHOICES:
+    if args.objective not in objectives and args.objective not in _NAV_CHOICES:
         raise ValueError(f"--objective must be one of "
-                         f"{', '.join(sorted(objectives) + list(NAV_CHOICES))}; got "
+                         f"{', '.join(sorted(objectives) + list(_NAV_CHOICES))}; got "
                          f"{args.objective!r}")
-    nav = args.objective in NAV_CHOICES
+    nav = args.objective in _NAV_CHOICES
     _checked(args, nav)
     cons = _constraints(args)
     if nav:

@@ -15,7 +15,7 @@ READINGS = ("base", "imu", "gimbal")
 """The readings of a listed sequence (see :mod:`rinslib.schemes`)."""
 INNER_AXES = ("y", "x")
 """The values of ``--inner-axis`` (:attr:`rinslib.schemes.Scheme.inner_axis`)."""
-SCHEME_HELP = "catalogue name or alias, CSV file, or inline sequence ('E G F H ...')"
+_SCHEME_HELP = "catalogue name or alias, CSV file, or inline sequence ('E G F H ...')"
 
 
 def add_reading(p, help: str = "reading of an inline sequence (default: base)") -> None:
@@ -27,9 +27,9 @@ def add_scheme(p, required: bool = True, repeatable: bool = False) -> None:
     """``--scheme`` (once, or repeatable into a list) and ``--reading``."""
     if repeatable:
         p.add_argument("--scheme", action="append", required=required,
-                       help=SCHEME_HELP + "; repeatable (default: the whole catalogue)")
+                       help=_SCHEME_HELP + "; repeatable (default: the whole catalogue)")
     else:
-        p.add_argument("--scheme", required=required, help=SCHEME_HELP)
+        p.add_argument("--scheme", required=required, help=_SCHEME_HELP)
     add_reading(p)
 
 

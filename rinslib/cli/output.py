@@ -1,10 +1,8 @@
 """What the commands write: records, files, messages, progress, each defined once.
 
-:func:`emit` prints the JSON record or the text table (checked finite first by
-:func:`check_finite`); :func:`check_out` checks an ``--out`` path before the work and
-:func:`write_text` writes it atomically; :func:`cli_message` puts a library message in
-command-line words on one line; :class:`Progress` is the tqdm bar on a terminal stderr;
-:func:`closed_fields` the warning of a non-closed scheme. Nothing heavy is imported here.
+A record is checked finite before it is printed; an ``--out`` path is checked before the work
+and written atomically; a library message is put in command-line words on one line. Nothing
+heavy is imported here.
 """
 from __future__ import annotations
 
@@ -92,7 +90,7 @@ def _first_nonfinite(obj, where: str = ""):
     return None
 
 
-def check_finite(obj, cause: str | None = None):
+def _check_finite(obj, cause: str | None = None):
     """``obj`` if every float in it is finite, else ``ValueError`` naming the field and cause."""
     hit = _first_nonfinite(obj)
     if hit:
@@ -238,7 +236,7 @@ def emit(obj, as_json: bool, text: str | None = None, cause: str | None = None,
          warning: str | None = None, out: str | None = None, force: bool = False) -> None:
     """Check ``obj`` finite (naming ``cause``), write it to ``out`` if given, print the
     ``warning`` line on stderr, then ``obj`` as JSON (``as_json`` or no ``text``) or ``text``."""
-    payload = dumps(check_finite(obj, cause))
+    payload = dumps(_check_finite(obj, cause))
     if out:
         write_text(payload, out, force)
     if warning:

@@ -19,7 +19,7 @@ from .options import add_inner_axis, add_json, add_scheme, add_start, add_turnta
 from .output import closed_fields, emit
 from .tables import format_table, variant_label
 
-ERROR_UNITS = {
+_ERROR_UNITS = {
     "drift": "eps/omega: rad of attitude per (rad/s of drift on each gyro / rad/s turntable rate)",
     "scale": "rad of attitude per unit gyro scale factor (dKg = I)",
     "install": "rad of attitude per rad of gyro installation error (all six dAg angles = 1)",
@@ -75,7 +75,7 @@ def rounded(values, keys) -> dict:
 def add_arguments(p) -> None:
     """The options of ``residuals``."""
     add_cycle_options(p)
-    p.add_argument("--error", required=True, choices=list(ERROR_UNITS), help="gyro error type")
+    p.add_argument("--error", required=True, choices=list(_ERROR_UNITS), help="gyro error type")
 
 
 def run(args) -> int:
@@ -86,7 +86,7 @@ def run(args) -> int:
     s = inputs.scheme
     m = attitude_residuals(s, args.error, inputs.turntable, args.combine)
     extra, warning = closed_fields(s)
-    r = {**head(args, inputs, wd), "error": args.error, "unit": ERROR_UNITS[args.error],
+    r = {**head(args, inputs, wd), "error": args.error, "unit": _ERROR_UNITS[args.error],
          "max": rounded(m["max"], "xyz"), "mean": rounded(m["mean"], "xyz"),
          "area": rounded(m["area"], "xyz"), "area_repeats": m["repeats"],
          "area_note": ("time integral of |phi| (units of the residual times 1/omega) over the "

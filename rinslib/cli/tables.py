@@ -1,7 +1,7 @@
 """The one renderer of the human-readable tables of ``python -m rinslib`` (not ``--json``).
 
 Every command that prints a table builds it with :func:`format_table`: aligned columns, at
-least :data:`GAP` spaces between two columns whatever the values, numbers right-aligned and
+least :data:`_GAP` spaces between two columns whatever the values, numbers right-aligned and
 text left-aligned, and one number format per unit (:data:`FORMATS`). A column has a unit (or
 None for text); a single cell can carry its own with :func:`cell` (e.g. the ``rms total`` row
 of ``budget`` under columns of shares in %). This module imports nothing heavy.
@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import numbers
 
-GAP = 2
+_GAP = 2
 """Spaces between two columns (at least)."""
 
 FORMATS: dict[str, tuple[int, bool]] = {
@@ -37,7 +37,7 @@ INDICATOR_UNITS: dict[str, str] = {
 """The unit of each navigation indicator (the names of :data:`rinslib.units.INDICATOR_NAMES`,
 listed here so that this module imports nothing heavy; a test checks they agree)."""
 
-LARGE = 1e7
+_LARGE = 1e7
 """From this magnitude on, numbers are printed in the scientific format."""
 
 
@@ -58,7 +58,7 @@ def format_number(value, unit: str) -> str:
     if not math.isfinite(x):
         return str(x)
     ax = abs(x)
-    if ax >= LARGE or (tiny_sci and 0 < ax < 10.0 ** -decimals):
+    if ax >= _LARGE or (tiny_sci and 0 < ax < 10.0 ** -decimals):
         return f"{x:.3e}"
     if unit == "count" and isinstance(value, numbers.Integral):
         return str(int(value))
@@ -81,7 +81,7 @@ def format_table(rows, columns, units=None, indent: str = "") -> str:
     """A plain-text table: a header line and one line per row, columns aligned.
 
     A row holds one value per column: a number (formatted by its column's unit), a string, None
-    (``-``) or a :class:`cell`; numbers right-aligned, text left-aligned, at least :data:`GAP`
+    (``-``) or a :class:`cell`; numbers right-aligned, text left-aligned, at least :data:`_GAP`
     spaces between columns, so that every line splits on runs of two spaces into the same
     number of fields as the header.
     """
@@ -104,7 +104,7 @@ def format_table(rows, columns, units=None, indent: str = "") -> str:
         parts = []
         for j, (text, is_num) in enumerate(cells):
             parts.append(text.rjust(widths[j]) if is_num else text.ljust(widths[j]))
-        return (indent + (" " * GAP).join(parts)).rstrip()
+        return (indent + (" " * _GAP).join(parts)).rstrip()
 
     head = line([(h, numeric[j]) for j, h in enumerate(columns)])
     return "\n".join([head] + [line(r) for r in body])

@@ -87,8 +87,8 @@ RULE = ("Representative rule (stated before any navigation result was looked at)
         "of each option (rinslib.design.families.ADOPTED and the catalogue's inner axis).")
 
 _SYMMETRY = ("Nothing is identified: sense-reversed mirrors (E<->F, A<->B; G<->H, C<->D), "
-            "time-reversed and z<->y relabelled sequences are different physical motions and "
-            "each that meets the constraints is a member.")
+             "time-reversed and z<->y relabelled sequences are different physical motions and "
+             "each that meets the constraints is a member.")
 
 #: The adopted reading of each option (a reconstruction decision, from the text's
 #: statements; the evidence is rinslib.studies.census): Option 4 "twice" (the Section 5

@@ -286,10 +286,10 @@ DESIGN_SPACES = {
 cancelling over the cycle, |listed cumulative| <= 180 deg).
 """
 _DESIGN_RULE = ("rank the admissible set by mean_residual_rss_starts (the RSS over the 24 "
-               "error terms of the cycle-mean residual's equivalent tilt, worst over the start "
-               "stops, default sensor preset), re-rank the best 5 by nav_24h (24 h linear "
-               "model, case a with the worst sign pattern, worst start; 10 deg/s, 10 deg/s^2, "
-               "60 s dwell, 60 s output step) and take rank 1")
+                "error terms of the cycle-mean residual's equivalent tilt, worst over the start "
+                "stops, default sensor preset), re-rank the best 5 by nav_24h (24 h linear "
+                "model, case a with the worst sign pattern, worst start; 10 deg/s, 10 deg/s^2, "
+                "60 s dwell, 60 s output step) and take rank 1")
 """The selection rule of the designed schemes, fixed before their navigation results."""
 
 

@@ -21,8 +21,8 @@ from .movetable import move_table
 __all__ = ["ChainSample", "sample_chains"]
 
 _SAMPLING_METHOD = ("uniform over the chains of admissible blocks (exact backward completion "
-                   "counts), numpy default_rng(seed), with replacement, duplicates removed, "
-                   "then every whole-sequence constraint")
+                    "counts), numpy default_rng(seed), with replacement, duplicates removed, "
+                    "then every whole-sequence constraint")
 """The stated sampling method."""
 
 

@@ -14,7 +14,7 @@ __all__ = ["residual_objectives", "constraints", "scheme_search"]
 _RECONSTRUCTIONS = {"option3": OPTION3, "option5": OPTION5}
 """The documented constraint sets of the reconstructed options."""
 _NAVIGATION_OBJECTIVES = ("mean_residual_worst", "mean_residual_rss", "schuler_periodic",
-                         "nav_24h")
+                          "nav_24h")
 """The navigation objectives (the others are :func:`residual_objectives`)."""
 
 

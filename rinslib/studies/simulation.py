@@ -22,8 +22,8 @@ __all__ = ["simulation_settings", "cycle_times", "perfect_imu_errors", "run_summ
            "paired_reduction", "claim6", "error_bands", "indicator_ratios", "breakdowns"]
 
 _CLAIM6_CHECKS = (("option1", ("lat_m", "lon_m", "ve_mps", "vn_mps"), 60.0),
-                 ("option2", ("lon_m", "ve_mps", "yaw_arcsec"), 30.0),
-                 ("option4", ("lon_m", "ve_mps", "yaw_arcsec"), 0.0))
+                  ("option2", ("lon_m", "ve_mps", "yaw_arcsec"), 30.0),
+                  ("option4", ("lon_m", "ve_mps", "yaw_arcsec"), 0.0))
 """Claim 6's reductions of option5: (other scheme, indicators, threshold %)."""
 
 
