@@ -27,18 +27,8 @@ __all__ = ["Attitude"]
 
 @dataclass(frozen=True, eq=False)
 class Attitude:
-    """One attitude ``C_b^n`` or a stack of them (module docstring for the convention).
-
-    Parameters
-    ----------
-    dcm : array_like
-        (..., 3, 3) ``C_b^n``: maps carrier (right-forward-up) coordinates to ENU. Stored
-        read-only, as given (not re-orthonormalised).
-
-    Raises
-    ------
-    ValueError
-        If the shape is not (..., 3, 3) or a value is not finite.
+    """One attitude ``C_b^n`` (carrier right-forward-up to ENU) or a stack (..., 3, 3), stored
+    read-only as given (not re-orthonormalised); module docstring for the convention.
     """
 
     dcm: np.ndarray
@@ -53,17 +43,8 @@ class Attitude:
 
     @classmethod
     def from_euler(cls, rpy) -> "Attitude":
-        """The attitude of (roll, pitch, yaw) angles.
-
-        Parameters
-        ----------
-        rpy : array_like
-            (..., 3) roll, pitch, yaw (rad).
-
-        Returns
-        -------
-        Attitude
-            ``C_b^n = Rz(yaw) Rx(pitch) Ry(roll)``.
+        """The attitude of (..., 3) roll, pitch, yaw (rad): ``C_b^n = Rz(yaw) Rx(pitch)
+        Ry(roll)``.
         """
         rpy = np.asarray(rpy, dtype=float)
         if rpy.shape[-1:] != (3,):
@@ -72,17 +53,7 @@ class Attitude:
 
     @classmethod
     def from_rotation(cls, rotation: Rotation) -> "Attitude":
-        """The attitude of a scipy rotation (active, b to n).
-
-        Parameters
-        ----------
-        rotation : scipy.spatial.transform.Rotation
-            One rotation or a stack.
-
-        Returns
-        -------
-        Attitude
-        """
+        """The attitude of a scipy rotation (active, b to n), one or a stack."""
         return cls(rotation.as_matrix())
 
     @property
@@ -99,17 +70,7 @@ class Attitude:
         return Rotation.from_matrix(self.dcm)
 
     def rotated(self, rotvec) -> "Attitude":
-        """The attitude turned in n by a rotation vector: ``exp([rotvec x]) C_b^n``.
-
-        Parameters
-        ----------
-        rotvec : array_like
-            (..., 3) rotation vector in n (rad), broadcast against the stack.
-
-        Returns
-        -------
-        Attitude
-        """
+        """The attitude turned in n by a rotation vector (rad): ``exp([rotvec x]) C_b^n``."""
         return Attitude(Rotation.from_rotvec(np.asarray(rotvec, float)).as_matrix() @ self.dcm)
 
     def __eq__(self, other) -> bool:

@@ -1,21 +1,11 @@
 """One call that evaluates a rotation scheme: :func:`evaluate` and its :class:`Evaluation`.
 
 The evaluation gathers, for one scheme, turntable, set of sensor errors and site, what the
-book's chapters compute for the paper's five options:
-
-* ``properties`` -- cumulative angles (listed sums and physical gimbal angles), closure,
-  compensation period, dwell balance, odd symmetry (:mod:`rinslib.properties`; the paper's
-  Sections 2-3);
-* ``residuals`` -- maximum and mean attitude residual of one cycle per gyro error type and
-  axis (:mod:`rinslib.modulation`; the paper's Section 4), in the paper's normalisation;
-* ``velocity`` -- maximum and mean east/north velocity error of one cycle per error source
-  (:mod:`rinslib.velocity`; Section 5), in the same normalisation;
-* ``linear`` -- the exact 24 h statistics of the seven indicators for the two Monte Carlo
-  cases of the linear error model (:mod:`rinslib.errormodel`; Section 6), including the
-  laboratory terms of the sensor errors (Gauss-Markov bias instability, turn-on spread)
-  when they have any;
-* ``monte_carlo`` -- on request, the nonlinear Monte Carlo simulation
-  (:mod:`rinslib.montecarlo`; Section 6), which takes seconds to minutes.
+book's chapters compute for the paper's five options: the properties (Sections 2-3), the
+attitude residuals (Section 4) and velocity errors (Section 5) of one cycle, the exact 24 h
+statistics of the linear error model for both Monte Carlo cases (Section 6, with the
+laboratory terms of the sensor errors when they have any) and, on request, the nonlinear
+Monte Carlo simulation.
 
 Normalisation of ``residuals`` and ``velocity`` (as the ``residuals`` and ``velocity``
 commands): unit turntable rate, every error component equal to one, the dwell entering as
@@ -33,17 +23,18 @@ from .sensors import SensorErrors
 from .turntable import Turntable
 from .units import DEG, INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, indicator_factors
 from .validation import positive_number, nonnegative_number
+from .docparams import shared_parameters
 
-__all__ = ["evaluate", "Evaluation", "RESIDUAL_UNITS", "VELOCITY_SOURCES"]
+__all__ = ["evaluate", "Evaluation"]
 
-RESIDUAL_UNITS = {
+_RESIDUAL_UNITS = {
     "drift": "rad of attitude per (rad/s of drift on each gyro / rad/s of turntable rate)",
     "scale": "rad of attitude per unit gyro scale factor on each gyro",
     "install": "rad of attitude per rad of each of the six gyro installation angles",
 }
 """Units of the ``residuals`` record per gyro error type (unit turntable rate)."""
 
-VELOCITY_SOURCES = ("gyro_scale", "gyro_install", "accel_scale", "accel_install", "all")
+_VELOCITY_SOURCES = ("gyro_scale", "gyro_install", "accel_scale", "accel_install", "all")
 """The velocity-error sources of the ``velocity`` record (the paper's Section 5 sources)."""
 
 _VELOCITY_UNIT = "g/omega per unit error (scale factor 1, misalignment 1 rad)"
@@ -84,7 +75,8 @@ class Evaluation:
         ``scale``, ``install`` (attitude residual of one cycle, see the module docstring).
     velocity : dict
         ``{source: {"max": {east, north}, "mean": {east, north}, "final": {east, north},
-        "unit": str}}`` for :data:`VELOCITY_SOURCES`.
+        "unit": str}}`` for ``gyro_scale``, ``gyro_install``, ``accel_scale``,
+        ``accel_install`` and ``all`` (the paper's Section 5 sources).
     linear : dict
         ``{case: {"description", "max_rms", "max_abs_mean", "max_lower_bound", "final",
         "rms"}}`` for cases ``"a"`` and ``"b"``; each figure ``{indicator: value}`` in the
@@ -173,6 +165,7 @@ class Evaluation:
         return pd.DataFrame(rows, columns=["section", "quantity", "component", "value", "unit"])
 
 
+@shared_parameters
 def evaluate(scheme: Scheme, turntable: Turntable | None = None,
              errors: SensorErrors | None = None, site: Site | None = None,
              hours: float = 24.0, section4_dwell_s: float = 0.0, dt: float | None = None,
@@ -191,8 +184,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     errors : SensorErrors, optional
         Sensor errors; default the ``default`` preset (assumed inertial-grade values, the
         paper's 50 ug accelerometer bias).
-    site : Site, optional
-        Static site; default :data:`rinslib.earth.DEFAULT_SITE`.
+    {site}
     hours : float
         Duration of the linear-model statistics and of the Monte Carlo (h), > 0.
     section4_dwell_s : float
@@ -210,9 +202,7 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
         Monte Carlo case (:data:`rinslib.units.MC_CASES`); the linear model always gives both.
     imu_rate : float
         IMU sample rate of the Monte Carlo (Hz).
-    force : bool
-        Run even when the estimated memory or time exceeds the default budget
-        (:class:`rinslib.validation.ResourceLimitError` otherwise, before any heavy work).
+    {force}
 
     Returns
     -------
@@ -254,10 +244,10 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: a, b")
 
     wd = turntable.rate * dwell4
-    res = modulation.scheme_metrics(scheme, errors=tuple(RESIDUAL_UNITS), rate=1.0, dwell=wd)
+    res = modulation.scheme_metrics(scheme, errors=tuple(_RESIDUAL_UNITS), rate=1.0, dwell=wd)
     residuals = {err: {"max": _xyz(m["max"]), "mean": _xyz(m["mean"]),
-                       "unit": RESIDUAL_UNITS[err]} for err, m in res.items()}
-    vel = velocity.velocity_metrics(scheme, sources=VELOCITY_SOURCES, rate=1.0, dwell=wd, g=1.0)
+                       "unit": _RESIDUAL_UNITS[err]} for err, m in res.items()}
+    vel = velocity.velocity_metrics(scheme, sources=_VELOCITY_SOURCES, rate=1.0, dwell=wd, g=1.0)
     velocity_rec = {src: {"max": _en(m["max"]), "mean": _en(m["mean"]),
                           "final": _en(m["final"]), "unit": _VELOCITY_UNIT}
                     for src, m in vel.items()}

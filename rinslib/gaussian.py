@@ -14,40 +14,21 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["covariance_factor", "FACTOR_RTOL"]
+__all__ = ["covariance_factor"]
 
-FACTOR_RTOL = 1e-12
+_FACTOR_RTOL = 1e-12
 """A pivot whose remaining variance is at most this fraction of its diagonal entry is zero
 (the state is, within rounding, a combination of the earlier ones)."""
 
 
-def covariance_factor(Q, rtol: float = FACTOR_RTOL) -> np.ndarray:
-    """Lower-triangular ``L`` with ``L L^T = Q`` (Cholesky), for positive semidefinite ``Q``.
+def covariance_factor(Q, rtol: float = _FACTOR_RTOL) -> np.ndarray:
+    """Lower-triangular ``L`` (..., n, n) with ``L L^T = Q`` (Cholesky) of positive semidefinite
+    ``Q``.
 
-    Column ``j`` of ``L`` is ``(Q[:, j] - L[:, :j] L[j, :j]) / L[j, j]`` with ``L[j, j] =
-    sqrt(Q[j, j] - |L[j, :j]|^2)`` (Golub and Van Loan, *Matrix Computations*, 4th ed.,
-    Algorithm 4.2.2), the sums taken in index order. A pivot whose remaining variance is
-    at most ``rtol * Q[j, j]`` (or not positive) gives a zero column: a zero matrix has the
-    zero factor, a state without noise of its own draws none. Only the lower triangle of
-    ``Q`` is read.
-
-    Parameters
-    ----------
-    Q : array_like
-        (..., n, n) covariance matrices (any unit; symmetric positive semidefinite).
-    rtol : float
-        Relative pivot tolerance (:data:`FACTOR_RTOL`).
-
-    Returns
-    -------
-    numpy.ndarray
-        (..., n, n) the lower-triangular factors, in the square root of the unit of ``Q``.
-
-    Raises
-    ------
-    ValueError
-        If ``Q`` is not a stack of square matrices, is not finite, or has a negative
-        diagonal entry.
+    Column ``j`` is ``(Q[:, j] - L[:, :j] L[j, :j]) / L[j, j]`` with ``L[j, j] = sqrt(Q[j, j] -
+    |L[j, :j]|^2)`` (Golub and Van Loan, *Matrix Computations*, 4th ed., Algorithm 4.2.2), the
+    sums in index order; a pivot whose remaining variance is at most ``rtol * Q[j, j]`` gives a
+    zero column (a state without noise of its own draws none). Only the lower triangle is read.
     """
     Q = np.asarray(Q, dtype=float)
     if Q.ndim < 2 or Q.shape[-1] != Q.shape[-2]:

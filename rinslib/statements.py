@@ -46,14 +46,14 @@ from .modulation import combine_components, residual_components
 from .schemes import READINGS, Scheme
 
 __all__ = ["AXIS_STATEMENTS", "PERIOD_STATEMENT", "AXIS_DECISIONS", "axis_maxima",
-           "statement_holds", "letter_maxima", "decisive_statements", "meets_patterns", "RELATIVE_TOLERANCE"]
+           "statement_holds", "letter_maxima", "meets_patterns"]
 
-RELATIVE_TOLERANCE = 1e-6
+_RELATIVE_TOLERANCE = 1e-6
 """Relative tolerance of "equal" between two maxima."""
 
 
 def _eq(a: float, b: float) -> bool:
-    return abs(a - b) <= RELATIVE_TOLERANCE * max(1.0, abs(a), abs(b))
+    return abs(a - b) <= _RELATIVE_TOLERANCE * max(1.0, abs(a), abs(b))
 
 
 def _pattern_24_drift(m):
@@ -155,22 +155,8 @@ def _maxima_of(letters: str, reading: str, axis: str):
 
 
 def letter_maxima(letters: str, reading: str = "base", inner_axis: str = "y") -> dict | None:
-    """:func:`axis_maxima` of a letter string (cached per letters, reading and axis).
-
-    Parameters
-    ----------
-    letters : str
-        Letters A-H.
-    reading : {"base", "imu", "gimbal"}
-        The reading of the letters.
-    inner_axis : {"y", "x"}
-        The axis assignment.
-
-    Returns
-    -------
-    dict or None
-        As :func:`axis_maxima`; ``None`` when the letters are not realisable in
-        ``reading``.
+    """:func:`axis_maxima` of a letter string in ``reading`` and ``inner_axis`` (cached; None when
+    not realisable in the reading).
     """
     if reading not in READINGS:
         raise ValueError(f"unknown reading {reading!r}; known: {', '.join(READINGS)}")
@@ -182,27 +168,10 @@ def axis_maxima(scheme: Scheme, reading: str | None = None,
                 inner_axis: str | None = None) -> dict | None:
     """Maximum |cumulative attitude residual| per ENU axis for the three unit errors.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        A scheme with letters (its letters are re-read in ``reading``).
-    reading : {"base", "imu", "gimbal"} or None
-        The reading of the letters; default the scheme's.
-    inner_axis : {"y", "x"} or None
-        The axis assignment; default the scheme's.
-
-    Returns
-    -------
-    dict or None
-        ``{"drift", "scale", "install"}`` -> (3,) maxima over positions 0..N of
-        :func:`rinslib.modulation.residual_curves` (rate 1 rad/s, no dwell; drift in
-        eps/omega, scale factor per unit, installation per rad), x, y, z; ``None`` when the
-        letters are not realisable by the gimbal in ``reading``.
-
-    Raises
-    ------
-    ValueError
-        If the scheme has no letter form or the reading is unknown.
+    ``{"drift", "scale", "install"}`` -> (3,) maxima x, y, z over positions 0..N of
+    :func:`rinslib.modulation.residual_curves` (rate 1 rad/s, no dwell; drift in eps/omega,
+    scale factor per unit, installation per rad) of the scheme's letters re-read in ``reading``
+    with ``inner_axis`` (defaults the scheme's); None when the gimbal cannot perform them.
     """
     if scheme.letters is None:
         raise ValueError(f"scheme {scheme.name!r} has moves without a letter")
@@ -213,21 +182,8 @@ def axis_maxima(scheme: Scheme, reading: str | None = None,
 
 
 def statement_holds(statement: dict, maxima, other=None) -> bool:
-    """Whether one Section 4 statement holds.
-
-    Parameters
-    ----------
-    statement : dict
-        An entry of :data:`AXIS_STATEMENTS`.
-    maxima : dict
-        :func:`axis_maxima` of the statement's (first) option.
-    other : dict, optional
-        :func:`axis_maxima` of the second option (the "same maxima" statements).
-
-    Returns
-    -------
-    bool
-        The verdict (equality to :data:`RELATIVE_TOLERANCE`).
+    """Whether one Section 4 statement holds on :func:`axis_maxima` of its option (and of the
+    second option, ``other``, for the "same maxima" statements).
     """
     m = maxima[statement["error"]]
     if len(statement["options"]) == 1:
@@ -236,43 +192,17 @@ def statement_holds(statement: dict, maxima, other=None) -> bool:
     return all(_eq(m[i], o[i]) for i in statement["axes"])
 
 
-def decisive_statements(option: int) -> tuple:
-    """The decisive Section 4 pattern statements of one option.
-
-    Parameters
-    ----------
-    option : int
-        1..5 (only 2, 4 and 5 have statements).
-
-    Returns
-    -------
-    tuple of dict
-        The entries of :data:`AXIS_STATEMENTS` about that option alone.
-    """
+def _decisive_statements(option: int) -> tuple:
+    """The decisive Section 4 pattern statements about one option alone."""
     return tuple(s for s in AXIS_STATEMENTS if s["decisive"] and s["options"] == (option,))
 
 
 def meets_patterns(scheme: Scheme, option: int, reading: str = "base",
                    inner_axis: str | None = None) -> bool | None:
-    """Whether a scheme meets every decisive Section 4 pattern statement of an option.
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme (letters).
-    option : int
-        The option whose statements apply (2, 4, 5; others have none: True).
-    reading : str
-        The reading of the letters.
-    inner_axis : {"y", "x"} or None
-        The axis assignment; default the scheme's.
-
-    Returns
-    -------
-    bool or None
-        The verdict; ``None`` if the letters are not realisable in ``reading``.
+    """Whether a scheme meets every decisive Section 4 pattern statement of ``option`` (True for
+    options without any; None when the letters are not realisable in ``reading``).
     """
     m = axis_maxima(scheme, reading, inner_axis)
     if m is None:
         return None
-    return all(statement_holds(st, m) for st in decisive_statements(option))
+    return all(statement_holds(st, m) for st in _decisive_statements(option))

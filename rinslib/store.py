@@ -59,16 +59,15 @@ import numpy as np
 from .catalogue import data_dir
 from .stored import STUDIES
 
-__all__ = ["ROOT", "MANIFEST", "Study", "Store", "StaleResultError", "REGISTRY", "register",
-           "save", "load", "stale", "stored_files", "run", "encode", "decode", "cli_json",
-           "cli_text"]
+__all__ = ["ROOT", "Study", "Store", "StaleResultError", "REGISTRY", "register", "save", "load",
+           "stale", "stored_files", "run", "encode", "decode", "cli_json", "cli_text"]
 
 ROOT = Path(__file__).resolve().parent.parent
 """The repository (stored paths are relative to it)."""
-PACKAGE = Path(__file__).resolve().parent
-MANIFEST = "data/results/provenance.json"
+_PACKAGE = Path(__file__).resolve().parent
+_MANIFEST = "data/results/provenance.json"
 """The manifest of digests, relative to the store's root."""
-TEXT_SUFFIXES = (".md", ".txt", ".svg")
+_TEXT_SUFFIXES = (".md", ".txt", ".svg")
 
 
 class StaleResultError(RuntimeError):
@@ -127,7 +126,7 @@ def _dump(node) -> str:
 
 def _rinslib_file(name: str) -> Path | None:
     """The source file of module ``rinslib...`` (None if there is none)."""
-    base = PACKAGE.joinpath(*name.split(".")[1:])
+    base = _PACKAGE.joinpath(*name.split(".")[1:])
     for path in (base.with_suffix(".py"), base / "__init__.py"):
         if path.is_file() and path.name != "rinslib.py":
             return path
@@ -240,7 +239,7 @@ class Store:
     # -- freshness ----------------------------------------------------------------------------
     def manifest(self) -> dict:
         """The manifest's entries, by stored path (empty when absent or of an older format)."""
-        path = self.root / MANIFEST
+        path = self.root / _MANIFEST
         try:
             files = json.loads(path.read_text(encoding="utf-8")).get("files")
         except (OSError, ValueError):
@@ -254,7 +253,7 @@ class Store:
             return ["the file does not exist"]
         entry = (self.manifest() if entries is None else entries).get(path)
         if not entry or "digest" not in entry:
-            return [f"no digest recorded in {MANIFEST}"]
+            return [f"no digest recorded in {_MANIFEST}"]
         why = []
         if entry.get("sha256") != _sha(_text_bytes(self.root / path)):
             why.append("the file was changed after its digest was recorded")
@@ -295,7 +294,7 @@ class Store:
 
     def _write(self, s: Study, result, digest_parts, params) -> list:
         """Write the files of study ``s`` and their manifest entries."""
-        outputs = {p: serialize(p, obj) for p, obj in self._split(s, result).items()}
+        outputs = {p: _serialize(p, obj) for p, obj in self._split(s, result).items()}
         digest, parts = digest_parts
         entries = self.manifest()
         info = _environment()
@@ -308,7 +307,7 @@ class Store:
         doc = {"about": "Provenance digests of the stored results (rinslib.store; see "
                         "CONTRIBUTING.md, 'Stored results').", "format": 2,
                "files": dict(sorted(entries.items()))}
-        _atomic_write(self.root / MANIFEST, json.dumps(doc, indent=1) + "\n")
+        _atomic_write(self.root / _MANIFEST, json.dumps(doc, indent=1) + "\n")
         return [self.root / p for p in outputs]
 
     def save(self, name: str, result, params=None) -> list:
@@ -331,7 +330,7 @@ class Store:
                 if why:
                     raise StaleResultError(f"{p} is stale ({'; '.join(why)}): regenerate it "
                                            f"with {s.regenerate}")
-        out = {p: deserialize(p, (self.root / p).read_text(encoding="utf-8"))
+        out = {p: _deserialize(p, (self.root / p).read_text(encoding="utf-8"))
                for p in s.outputs}
         return out[s.outputs[0]] if len(out) == 1 else out
 
@@ -510,18 +509,18 @@ def decode(obj):
     return obj
 
 
-def serialize(path: str, obj) -> str:
+def _serialize(path: str, obj) -> str:
     """The text of stored file ``path`` holding ``obj``."""
-    if path.endswith(TEXT_SUFFIXES):
+    if path.endswith(_TEXT_SUFFIXES):
         if not isinstance(obj, str):
             raise TypeError(f"{path}: a text result must be a str, got {type(obj).__name__}")
         return obj
     return json.dumps(encode(obj, path), indent=1, allow_nan=False) + "\n"
 
 
-def deserialize(path: str, text: str):
+def _deserialize(path: str, text: str):
     """The content of stored file ``path`` from its text."""
-    return text if path.endswith(TEXT_SUFFIXES) else decode(json.loads(text))
+    return text if path.endswith(_TEXT_SUFFIXES) else decode(json.loads(text))
 
 
 def _atomic_write(path: Path, text: str) -> None:

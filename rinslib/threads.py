@@ -29,15 +29,8 @@ _LIMITER = None
 
 @contextlib.contextmanager
 def single_blas_thread():
-    """Run the block with one BLAS thread (every BLAS library loaded in the process).
-
-    The limit is process-wide (BLAS has no per-thread setting): the first of overlapping
-    blocks (tasks in a thread pool) sets it, the last one to leave restores the previous
-    count.
-
-    Yields
-    ------
-    None
+    """Run the block with one BLAS thread (process-wide: the first of overlapping blocks sets
+    it, the last one to leave restores the previous count).
     """
     global _DEPTH, _LIMITER
     with _LOCK:
@@ -57,17 +50,7 @@ def single_blas_thread():
 
 
 def one_blas_thread(func):
-    """Decorator: ``func`` runs inside :func:`single_blas_thread` (studies and their tasks).
-
-    Parameters
-    ----------
-    func : callable
-        A module-level function (tasks are pickled by name for process pools).
-
-    Returns
-    -------
-    callable
-        The wrapped function.
+    """Decorator: ``func`` (module level, pickled by name) runs inside :func:`single_blas_thread`.
     """
     @functools.wraps(func)
     def wrapper(*args, **kwargs):

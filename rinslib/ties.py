@@ -20,19 +20,7 @@ TIE_ATOL = 0.0
 
 
 def tied(a, b, rtol: float = TIE_RTOL, atol: float = TIE_ATOL) -> np.ndarray:
-    """Whether ``a`` and ``b`` are equal within the tie tolerance (elementwise).
-
-    Parameters
-    ----------
-    a, b : array_like
-        Values of the same unit, broadcast against each other.
-    rtol, atol : float
-        Relative and absolute tolerance: ``|a - b| <= rtol * max(|a|, |b|) + atol``.
-
-    Returns
-    -------
-    numpy.ndarray of bool
-        True where the two are a tie.
+    """Whether ``a`` and ``b`` are a tie, elementwise: ``|a - b| <= rtol * max(|a|, |b|) + atol``.
     """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     with np.errstate(invalid="ignore"):  # inf - inf: equal infinities are a tie, below
@@ -56,63 +44,24 @@ def _extreme(values, axis, rtol, atol, lowest: bool):
 
 def argmin(values, axis: int | None = None, rtol: float = TIE_RTOL,
            atol: float = TIE_ATOL):
-    """Index of the smallest value; among values tied with it, the lowest index.
-
-    Parameters
-    ----------
-    values : array_like
-        Finite values (NaN refused).
-    axis : int, optional
-        Axis to reduce; None (default) for the flat index of the whole array.
-    rtol, atol : float
-        Tie tolerance (:func:`tied`).
-
-    Returns
-    -------
-    int or numpy.ndarray
-        The flat index (``axis=None``) or the indices along ``axis``.
+    """Index of the smallest value (flat, or along ``axis``); among values tied with it, the
+    lowest index (NaN refused).
     """
     return _extreme(values, axis, rtol, atol, lowest=True)
 
 
 def argmax(values, axis: int | None = None, rtol: float = TIE_RTOL,
            atol: float = TIE_ATOL):
-    """Index of the largest value; among values tied with it, the lowest index.
-
-    Parameters
-    ----------
-    values : array_like
-        Finite values (NaN refused).
-    axis : int, optional
-        Axis to reduce; None (default) for the flat index of the whole array.
-    rtol, atol : float
-        Tie tolerance (:func:`tied`).
-
-    Returns
-    -------
-    int or numpy.ndarray
-        The flat index (``axis=None``) or the indices along ``axis``.
+    """Index of the largest value (flat, or along ``axis``); among values tied with it, the lowest
+    index (NaN refused).
     """
     return _extreme(values, axis, rtol, atol, lowest=False)
 
 
 def winners(values, lowest: bool = True, rtol: float = TIE_RTOL,
             atol: float = TIE_ATOL) -> np.ndarray:
-    """Every index tied with the best value of a 1-D array (ascending).
-
-    Parameters
-    ----------
-    values : array_like
-        (n,) finite values.
-    lowest : bool
-        True: the best is the smallest value; False: the largest.
-    rtol, atol : float
-        Tie tolerance (:func:`tied`).
-
-    Returns
-    -------
-    numpy.ndarray of int
-        The indices whose value ties the best one; length 1 when there is no tie.
+    """Every index (ascending) of a 1-D array tied with its best value (the smallest if
+    ``lowest``).
     """
     v = np.asarray(values, dtype=float).ravel()
     if v.size == 0 or np.isnan(v).any():
@@ -122,27 +71,8 @@ def winners(values, lowest: bool = True, rtol: float = TIE_RTOL,
 
 def classes(values, axis: int | None = None, descending: bool = False,
             rtol: float = TIE_RTOL, atol: float = TIE_ATOL) -> np.ndarray:
-    """Tie class of each value: 0 for the best, +1 at every gap beyond the tie tolerance.
-
-    The values are sorted; a value within the tie tolerance of its predecessor in sorted
-    order shares its class, so values that differ by rounding only always share one.
-
-    Parameters
-    ----------
-    values : array_like
-        Finite values (NaN refused).
-    axis : int, optional
-        Axis along which to classify (each slice on its own); None (default): the flattened
-        array.
-    descending : bool
-        Class 0 for the largest values when True.
-    rtol, atol : float
-        Tie tolerance (:func:`tied`), applied between neighbours in sorted order.
-
-    Returns
-    -------
-    numpy.ndarray of int
-        The classes, the shape of ``values`` (flat for ``axis=None``).
+    """Tie class of each value: 0 for the best, +1 at every gap beyond the tie tolerance between
+    neighbours in sorted order (values that differ by rounding only share one).
     """
     v = np.asarray(values, dtype=float)
     if axis is None:
@@ -163,24 +93,8 @@ def classes(values, axis: int | None = None, descending: bool = False,
 
 def order(values, descending: bool = False, rtol: float = TIE_RTOL,
           atol: float = TIE_ATOL, axis: int | None = None) -> np.ndarray:
-    """Indices that sort values, values within the tie tolerance of the previous one kept
-    in index order (a stable sort of values rounded to their tie classes).
-
-    Parameters
-    ----------
-    values : array_like
-        (n,) finite values, or an array with ``axis``.
-    descending : bool
-        Largest first when True.
-    rtol, atol : float
-        Tie tolerance (:func:`tied`), applied between neighbours in sorted order.
-    axis : int, optional
-        Sort each slice along this axis; None (default): the flattened array.
-
-    Returns
-    -------
-    numpy.ndarray of int
-        (n,) the permutation, or the permutations along ``axis``.
+    """Indices that sort values (flat or along ``axis``), values within the tie tolerance of the
+    previous one kept in index order (a stable sort of their tie classes).
     """
     v = np.asarray(values, dtype=float)
     if axis is None:
