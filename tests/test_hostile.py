@@ -1132,6 +1132,12 @@ def _o1():
     return get_scheme("option1")
 
 
+def _errors(spec):
+    from rinslib.sensors import SensorErrors
+
+    return SensorErrors.coerce(spec)
+
+
 def _fifo(tmp_path, name):
     p = tmp_path / name
     os.mkfifo(p)
@@ -1218,7 +1224,8 @@ API_CASES_2 = [
     ("timing-dwell-neg", lambda t: _timing("dwell", -1), "api-refused", "dwell"),
     ("timing-mode", lambda t: _timing("bogus", 10), "api-refused", "mode"),
     ("align-gyro-1000", lambda t: _estimate("rinslib.alignment.align", _o1(),
-                                            {"gyro_bias_dph": [1000, 1000, 1000]}, minutes=2),
+                                            _errors({"gyro_bias_dph": [1000, 1000, 1000]}),
+                                            minutes=2),
      "api-refused", "small-angle"),
     ("output-step-default-adapts", lambda t: _estimate("rinslib.errormodel.output_step", 158.0),
      "api-ok", None),
