@@ -72,6 +72,7 @@ def _notebook():
 def test_colab_cell_goes_first_among_code_cells_and_is_idempotent():
     cc = _tool("colab_cell")
     nb = _notebook()
+    nb["cells"] = [c for c in nb["cells"] if c.get("id") != cc.CELL_ID]   # a chapter without it
     before = copy.deepcopy(nb)
     assert cc.apply(nb, "https://github.com/me/fork") is True
     first_code = next(c for c in nb["cells"] if c["cell_type"] == "code")
@@ -121,7 +122,9 @@ def test_colab_cell_installs_when_rinslib_is_missing(monkeypatch, tmp_path):
 def test_colab_cell_tool_check_and_bad_input(tmp_path, capsys):
     cc = _tool("colab_cell")
     nb_path = tmp_path / "n.ipynb"
-    raw = (ROOT / "notebooks" / "01_rotation_schemes.ipynb").read_text("utf-8")
+    nb = _notebook()
+    nb["cells"] = [c for c in nb["cells"] if c.get("id") != cc.CELL_ID]   # a chapter without it
+    raw = json.dumps(nb, indent=1, ensure_ascii=False) + "\n"
     nb_path.write_text(raw, encoding="utf-8")
     assert cc.main(["--check", str(nb_path)]) == 1 and nb_path.read_text("utf-8") == raw
     assert cc.main([str(nb_path)]) == 0
@@ -130,6 +133,20 @@ def test_colab_cell_tool_check_and_bad_input(tmp_path, capsys):
     assert "error: --repository" in capsys.readouterr().err
     assert cc.repository_url() == re.search(r"^  url: (\S+)", (ROOT / "book" / "_config.yml")
                                             .read_text(), re.M).group(1)
+
+
+def test_every_chapter_carries_the_current_colab_cell():
+    """"Run online" needs no manual step: each chapter's first code cell installs rinslib
+    from the book's repository when it is missing (tools/colab_cell.py applied)."""
+    cc = _tool("colab_cell")
+    url = cc.repository_url()
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        nb = json.loads(path.read_text("utf-8"))
+        first = next(c for c in nb["cells"] if c["cell_type"] == "code")
+        assert first.get("id") == cc.CELL_ID, f"{path.name}: run python tools/colab_cell.py"
+        assert "".join(first["source"]) == cc.cell_source(url), f"{path.name}: stale cell"
+        assert "remove-cell" in first["metadata"]["tags"] and first["outputs"] == []
+    assert cc.main(["--check"]) == 0
 
 
 # --- the progress bar ---------------------------------------------------------------------
