@@ -46,7 +46,9 @@ test: $(STAMP)
 
 # The built book in headless Chromium (system package; see tools/check_book.py).
 check-book: $(STAMP)
-	$(PY) tools/check_book.py --html book/_build/html
+	test book/_build/book.pdf -nt book/_build/html/index.html || $(MAKE) pdf
+	$(PY) tools/check_book.py --html book/_build/html --require-glossary-links \
+		--require-layout --require-pdf
 
 # JupyterLab on notebooks/ with the kernel python3 of .venv (installed above), local only.
 # LAB_ARGS adds options, e.g. make lab LAB_ARGS="--no-browser --port 8899".

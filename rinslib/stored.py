@@ -19,6 +19,12 @@ __all__ = ["STUDIES"]
 _ASSUMED = ("default sensor errors (rinslib.sensors preset 'default': assumed values, except "
             "the paper's 50 ug accelerometer bias), turntable 10 deg/s, 10 deg/s^2, 60 s dwell, "
             "100 Hz, site 34.8 N 113.6 E (all assumed)")
+_CHAPTERS = ("01_rotation_schemes", "02_attitude_residuals", "03_velocity_errors",
+             "04_navigation_simulation", "05_error_budget", "06_scheme_design",
+             "07_emulated_experiment", "08_robust_verdicts", "09_designing_for_navigation_error",
+             "10_claims_scorecard")
+"""The chapters whose box of findings the study ``findings`` writes (book/_generated/chapters/;
+rinslib.report.scorecard.CHAPTER_FINDINGS says what each holds)."""
 _CLI = (("simulate", "simulate", None,
          ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
         ("covariance", "covariance", None, ["--hours", "24"]),
@@ -50,7 +56,8 @@ STUDIES = [
               "reconstructions; assumed sensor errors, timing and site"),
     dict(name="findings", producer="rinslib.report.scorecard.present:generated_files",
          outputs=("book/_generated/findings.md", "book/_generated/answer.md",
-                  "book/_generated/answer.svg"),
+                  "book/_generated/answer.svg",
+                  *(f"book/_generated/chapters/{n}.md" for n in _CHAPTERS)),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
 ]

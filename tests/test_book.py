@@ -323,3 +323,74 @@ def test_glossary_defines_the_terms_of_the_book():
         for e in entries:
             assert re.search(r"^\s{2,}\S", e, re.M), f"no definition: {e.splitlines()[0]}"
     assert "- file: glossary" in (ROOT / "book" / "_toc.yml").read_text()
+
+
+# --- glossary links and the chapters' boxes of findings -----------------------------------
+
+def _glossary_terms():
+    text = (ROOT / "book" / "glossary.md").read_text("utf-8")
+    blocks = re.findall(r"```\{glossary\}\n(.*?)```", text, re.S)
+    return [l.strip() for b in blocks for l in b.splitlines() if l and not l.startswith(" ")]
+
+
+def test_linked_words_are_glossary_terms_and_match_as_words():
+    from rinslib.report.glossary import GLOSSARY_TERMS, link_terms, term_pattern
+
+    terms = _glossary_terms()
+    for pattern, term in GLOSSARY_TERMS:
+        assert term in terms, f"{term!r} is not a term of book/glossary.md"
+        assert re.search(term_pattern(pattern), term), f"{pattern!r} does not match {term!r}"
+    text = ("In case (b) the start\nstops spread; case a differs; the envelopes, the "
+            "family's members, reading A and reading Ax; a casebook; reading B.")
+    out = link_terms(text)
+    assert "{term}`case (b) <case b>`" in out and "{term}`case a`" in out
+    assert "{term}`start stops <start stop>`" in out            # across a line break
+    assert "{term}`envelopes <envelope>`" in out and "{term}`family`'s" in out
+    assert "{term}`reading A` and reading Ax" in out and "{term}`reading B`" in out
+    assert out.count("{term}") == 7                               # each word once
+    seen = {"case b"}
+    assert "{term}`case (b)" not in link_terms(text, seen) and "case a" in seen
+
+
+def test_chapters_link_the_first_use_of_each_glossary_word():
+    """In each chapter's markdown (not its code, formulas, headings, tables or other links),
+    the first use of each glossary word is a {term} link (the box of findings is generated
+    linked)."""
+    from rinslib.report.glossary import GLOSSARY_TERMS, term_pattern
+
+    masks = re.compile("|".join([r"(?s:```.*?```)", r"(?s:\$\$.*?\$\$)", r"(?<!\\)\$[^$\n]+?\$",
+                                 r"\{\w+\}`[^`]*`", r"`[^`]*`", r"\[[^\]]*\]\([^)]*\)",
+                                 r"^\s*#.*$", r"^\s*\|.*$"]), re.M)
+    roles = re.compile(r"\{term\}`(?:[^`<]*<)?([^`>]+)>?`")
+    bad = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        cells = json.loads(path.read_text("utf-8"))["cells"]
+        text = "\n\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
+        plain = masks.sub(lambda m: "\0" * len(m.group(0)), text)
+        for pattern, term in GLOSSARY_TERMS:
+            m = re.search(term_pattern(pattern), plain)
+            linked = [r.start() for r in roles.finditer(text) if r.group(1).strip() == term]
+            if m and not (linked and linked[0] < m.start()):
+                bad.append(f"{path.name}: {term!r} at ...{text[max(0, m.start() - 30):m.end()]}")
+    assert not bad, "\n".join(bad)
+
+
+def test_every_chapter_includes_its_generated_box_of_findings():
+    from rinslib.report.scorecard import CHAPTER_FINDINGS, chapter_findings_path
+
+    toc = re.findall(r"- file: (notebooks/\S+)", (ROOT / "book" / "_toc.yml").read_text())
+    assert sorted(CHAPTER_FINDINGS) == sorted(toc)
+    for doc in toc:
+        cells = json.loads((ROOT / f"{doc}.ipynb").read_text("utf-8"))["cells"]
+        first = "".join(cells[0]["source"])
+        target = chapter_findings_path(doc).removeprefix("book")
+        assert re.match(rf"# .+\n\n```{{include}} {re.escape(target)}\n```\n", first), doc
+        assert (ROOT / chapter_findings_path(doc)).is_file(), doc
+
+
+def test_the_store_writes_every_chapter_box():
+    from rinslib.report.scorecard import CHAPTER_FINDINGS, chapter_findings_path
+    from rinslib.stored import STUDIES
+
+    outputs = next(s["outputs"] for s in STUDIES if s["name"] == "findings")
+    assert {chapter_findings_path(d) for d in CHAPTER_FINDINGS} <= set(outputs)

@@ -31,14 +31,19 @@ For the pages of a book (``--html``), besides:
   fit on a line;
 * the introduction's answer (``--answer``: selectors, default ``#the-answer``) lies within
   the first 900 px of its page at 1400 x 900;
-* each chapter links at least one glossary term (``--require-glossary-links``; without it
-  the chapters that do not are listed as a note, not a finding);
-* each chapter opens with its box of computed findings (``.rl-findings``, from
+* each chapter links at least one glossary term, and the first use in its prose of each
+  word of ``rinslib.report.glossary.GLOSSARY_TERMS`` (outside code, outputs, formulas,
+  headings, tables, figure captions and other links) is a link to its glossary entry
+  (``--require-glossary-links``, as ``make check-book`` runs it; without it, notes);
+* each chapter opens with its box of computed findings (``.rl-findings``: the generated
+  ``book/_generated/chapters/<chapter>.md`` of ``rinslib.report.scorecard``, or
   ``rinslib.report.plotting.findings_box``) above its first figure and table, and folds every
-  table taller than a screen (``book_table(..., fold=True)``) (``--require-layout``; without
-  it, notes);
+  table taller than a screen (the book's script ``rinslib.js`` folds a computed table taller
+  than the window; ``book_table(..., fold=True)`` folds one everywhere) (``--require-layout``; without
+  it, notes; ``make check-book`` requires it);
 * the whole-book PDF (``book.pdf`` beside the HTML folder) is a PDF of at least one page per
-  chapter, when it exists (``--require-pdf``: it must).
+  chapter, when it exists (``--require-pdf``: it must; ``make check-book`` builds it with
+  ``make pdf`` when it is missing).
 
 Screenshots of each page go to ``book/_build/screenshots/`` (``phone/`` for the narrow
 window). The exit code is 1 when any finding is reported (each names the page and the
@@ -202,6 +207,42 @@ _PHONE_JS = r"""
 """
 
 
+# The first use of each glossary word in a chapter's prose (not its code, outputs, formulas,
+# headings, captions of figures or tables, or the text of another link) is a glossary link.
+_GLOSSARY_JS = r"""
+(terms) => {
+  const article = document.querySelector("article.bd-article") || document.querySelector("main");
+  if (!article) return [];
+  const skip = "pre, code, script, style, mjx-container, .MathJax, h1, h2, h3, h4, h5, h6, "
+             + "figcaption, table, .cell_output, .headerlink, nav, a:not([href*='#term-'])";
+  const starts = [], nodes = [];
+  let text = "";
+  const walker = document.createTreeWalker(article, NodeFilter.SHOW_TEXT, {acceptNode: n =>
+    n.parentElement && n.parentElement.closest(skip) ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT});
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) { starts.push(text.length); nodes.push(n); text += n.data; }
+  const out = [];
+  for (const [pattern, term] of terms) {
+    const m = new RegExp(pattern).exec(text);
+    if (!m) continue;
+    let k = 0;
+    while (k + 1 < starts.length && starts[k + 1] <= m.index) k++;
+    if (!nodes[k].parentElement.closest("a[href*='#term-']"))
+      out.push(`first use of "${term}" not linked to the glossary: "...${text.slice(Math.max(0, m.index - 40), m.index + m[0].length + 20).replace(/\s+/g, " ")}..."`);
+  }
+  return out;
+}
+"""
+
+
+def _glossary_terms() -> list:
+    """``[[JavaScript pattern, term], ...]`` of the words a chapter links at first use."""
+    try:
+        from rinslib.report.glossary import GLOSSARY_TERMS, term_pattern
+    except ImportError:                      # run outside the project's environment
+        return []
+    return [[term_pattern(p), t] for p, t in GLOSSARY_TERMS]
+
+
 class _Quiet(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):
         pass
@@ -355,6 +396,7 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
     repo_root = root.parents[2] if book and len(root.parents) > 2 and \
         (root.parents[2] / "notebooks").is_dir() else None
     min_pt, dpi = _figure_scale()
+    terms = _glossary_terms()
 
     def anchors_of(target: Path) -> set:
         if target not in anchors_cache:
@@ -417,6 +459,10 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
                     if not data["glossary"]:
                         (found if require_glossary else notes).append("links no glossary term")
                         unlinked.append(rel.as_posix())
+                    first = page.evaluate(_GLOSSARY_JS, terms)
+                    (found if require_glossary else notes).extend(first)
+                    if first and data["glossary"]:
+                        unlinked.append(rel.as_posix())
                     if data["findings"] != "ok":
                         (found if require_layout else notes).append(
                             f"the box of findings (.rl-findings) is {data['findings']}")
@@ -465,8 +511,12 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
         else:
             report["notes"].append(f"{pdf.name} not built (make pdf), not checked")
         if unlinked and not require_glossary:
-            report["notes"].append(f"{len(unlinked)} chapter(s) link no glossary term (a finding "
-                                   f"with --require-glossary-links): {', '.join(unlinked)}")
+            report["notes"].append(f"{len(unlinked)} chapter(s) link no glossary term or not "
+                                   f"each word's first use (findings with "
+                                   f"--require-glossary-links): {', '.join(unlinked)}")
+        if not terms:
+            report["notes"].append("the glossary words (rinslib.report.glossary) could not be "
+                                   "imported: their first uses were not checked")
     return report
 
 
@@ -518,7 +568,8 @@ def main(argv=None) -> int:
                          "figure, each of which must lie within its first screen (default "
                          "%(default)s; '' for none)")
     ap.add_argument("--require-glossary-links", action="store_true",
-                    help="a chapter that links no glossary term is a finding")
+                    help="a chapter that links no glossary term, or does not link the first "
+                         "use of each glossary word, is a finding (else a note)")
     ap.add_argument("--require-layout", action="store_true",
                     help="a chapter without its box of findings (.rl-findings) above its first "
                          "figure and table, or with a table taller than a screen not folded, "

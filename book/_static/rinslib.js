@@ -1,6 +1,7 @@
 // The rinslib book on every screen (see rinslib.css): each table of a page in its own
-// horizontal scroll box, marked when it has columns beyond the edge; each figure a link to
-// its image, so that a tap opens it full size.
+// horizontal scroll box, marked when it has columns beyond the edge, and folded when it is
+// a computed table taller than the window; each figure a link to its image, so that a tap
+// opens it full size.
 (function () {
   "use strict";
   function mark(wrap) {
@@ -29,6 +30,31 @@
       if (w.getBoundingClientRect().width > line) w.style.whiteSpace = "pre-wrap";
     });
   }
+  // A computed table taller than the window is folded: a button names it (the "Table N.M"
+  // of its caption, which stays visible above it, and its rows); print shows it open.
+  function label(el) {
+    var e = el.closest(".cell") || el;
+    for (var k = 0; k < 6 && e; k++) {
+      e = e.previousElementSibling;
+      var m = e && (e.textContent || "").match(/Table \d+\.\d+/);
+      if (m) return m[0];
+    }
+    return "the table";
+  }
+  function fold(wrap) {
+    var table = wrap.querySelector("table");
+    if (!table || !wrap.closest("div.cell_output") || wrap.closest("details")) return;
+    if (table.getBoundingClientRect().height <= window.innerHeight) return;
+    var body = table.tBodies.length ? table.tBodies[0] : table;
+    var details = document.createElement("details");
+    var summary = document.createElement("summary");
+    details.className = "rl-fold";
+    summary.textContent = "Show " + label(wrap) + " (" + body.rows.length + " rows)";
+    wrap.parentNode.insertBefore(details, wrap);
+    details.appendChild(summary);
+    details.appendChild(wrap);
+    details.addEventListener("toggle", function () { mark(wrap); });
+  }
   function setup() {
     var article = document.querySelector("article.bd-article") || document.querySelector("main");
     if (!article) return;
@@ -55,6 +81,7 @@
       wraps.push(outer);
     });
     wraps.forEach(mark);
+    wraps.forEach(fold);
     window.addEventListener("resize", function () { wraps.forEach(mark); });
     article.querySelectorAll("div.cell_input div.highlight pre").forEach(words);
     article.querySelectorAll("figure img, div.cell_output img").forEach(function (img) {

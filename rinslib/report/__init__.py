@@ -8,6 +8,7 @@ book call these functions and hold no logic of their own. One module per chapter
 plotting     the shared figure style, scheme labels and colours, ``book_table`` (the one
              HTML table renderer of the book)
 progress     the progress bar of the chapters' long cells (on a terminal only)
+glossary     the words of art linked to the glossary at their first use in a chapter
 schemes      chapter 1: catalogue, sequence tables, readings, odd symmetry, claims 1-3
 residuals    chapter 2: attitude residual tables and figures, claim 4
 velocity     chapter 3: velocity error tables and figures, claim 5
@@ -22,7 +23,7 @@ envelope     chapter 8: claim 6 at the paper's setting, and the envelope over re
 navigation_design
              chapter 9: designing schemes for the navigation error
 scorecard    chapter 10: the claims scorecard, the verdict cells, the intro's answer and
-             findings
+             findings, each chapter's box of findings
 scheme_report
              the one-page HTML report of a scheme (``python -m rinslib report``)
 """

@@ -9,10 +9,12 @@ from pathlib import Path
 from ...claims import (CHAPTERS, CLAIM_STATUSES, SCORECARD_CHAPTER, answer_figure_data,
                       answer_sentences, finding_sentences)
 from ...studies.scorecard import scorecard, stored_scorecard
+from ..glossary import link_terms
 
 __all__ = ["percent", "chapter_title", "scorecard_frame", "scorecard_table", "verdict_lines",
            "findings_markdown", "answer_markdown", "answer_figure", "generated_dir",
-           "generated_files", "write_generated", "ANSWER_FIGURE"]
+           "generated_files", "write_generated", "ANSWER_FIGURE", "CHAPTER_FINDINGS",
+           "chapter_findings", "chapter_findings_markdown", "chapter_findings_path"]
 
 ANSWER_FIGURE = "answer.svg"
 """The file name of the introduction's figure in ``book/_generated``."""
@@ -183,17 +185,102 @@ def findings_markdown(rows=None) -> str:
     -------
     str
         A comment naming the generator, one sentence per claim with a link to the chapter
-        of its evidence, and a link to the scorecard chapter (which keeps the codes of the
-        sub-claims); newline-terminated.
+        of its evidence (glossary terms linked at their first use,
+        :func:`rinslib.report.glossary.link_terms`), and a link to the scorecard chapter
+        (which keeps the codes of the sub-claims); newline-terminated.
     """
     rows = scorecard() if rows is None else rows
-    lines = [_GENERATOR, ""]
+    lines, seen = [_GENERATOR, ""], set()
     for k, (title, sentence) in finding_sentences(rows).items():
-        lines.append(f"- **{title}.** {sentence} ({{doc}}`{chapter_title(CHAPTERS[k])} "
-                     f"</{CHAPTERS[k]}>`)")
+        lines.append(f"- **{title}.** {link_terms(sentence, seen)} "
+                     f"({{doc}}`{chapter_title(CHAPTERS[k])} </{CHAPTERS[k]}>`)")
     lines += ["", f"Every sub-claim, with what it was compared over, the numbers and the "
                   f"sensitivity: {{doc}}`/{SCORECARD_CHAPTER}`."]
     return "\n".join(lines) + "\n"
+
+
+CHAPTER_FINDINGS = {
+    "notebooks/01_rotation_schemes": (("claim", 1), ("claim", 2), ("claim", 3)),
+    "notebooks/02_attitude_residuals": (("clauses", 4),),
+    "notebooks/03_velocity_errors": (("clauses", 5),),
+    "notebooks/04_navigation_simulation": (("claim", 6), ("answer", 0)),
+    "notebooks/05_error_budget": (("claim", 6), ("answer", 2)),
+    "notebooks/06_scheme_design": (("claim", 1), ("claim", 2), ("claim", 3)),
+    "notebooks/07_emulated_experiment": (("clauses", 7),),
+    "notebooks/08_robust_verdicts": (("claim", 6), ("answer", 0), ("answer", 1)),
+    "notebooks/09_designing_for_navigation_error": (("answer", 2), ("claim", 6)),
+    "notebooks/10_claims_scorecard": (("answer", 0), ("answer", 1), ("answer", 2)),
+}
+"""What each chapter's box of findings says, in order: ``("claim", k)`` the plain sentence of
+claim k (:func:`rinslib.claims.finding_sentences`), ``("clauses", k)`` the same sentence
+one verdict a line, ``("answer", i)`` sentence i of the introduction's answer
+(:func:`rinslib.claims.answer_sentences`: 0 the verdict at the paper's setting, 1 the
+probabilities over the stated distributions, 2 what sets the 24 h error)."""
+
+
+def chapter_findings(doc: str, rows=None) -> list:
+    """The lines of a chapter's box of findings, from the verdicts of the claim objects.
+
+    Parameters
+    ----------
+    doc : str
+        The chapter (book doc name, a key of :data:`CHAPTER_FINDINGS`).
+    rows : list of dict, optional
+        The scorecard.
+
+    Returns
+    -------
+    list of str
+        Markdown lines (one verdict or sentence each).
+
+    Raises
+    ------
+    ValueError
+        For a chapter without findings.
+    """
+    if doc not in CHAPTER_FINDINGS:
+        raise ValueError(f"no findings for the chapter {doc!r}; one of {sorted(CHAPTER_FINDINGS)}")
+    rows = scorecard() if rows is None else rows
+    claims = finding_sentences(rows)
+    answer = answer_sentences(rows)
+    out = []
+    for kind, k in CHAPTER_FINDINGS[doc]:
+        if kind == "answer":
+            out.append(answer[k])
+            continue
+        title, sentence = claims[k]
+        if kind == "claim":
+            out.append(f"**{title}.** {sentence}")
+        else:
+            for clause in sentence.removesuffix(".").split("; "):
+                out.append(clause[0].upper() + clause[1:] + ".")
+    return out
+
+
+def chapter_findings_markdown(doc: str, rows=None) -> str:
+    """A chapter's box of findings as MyST: an admonition of class ``rl-findings``.
+
+    Parameters
+    ----------
+    doc : str
+        The chapter (book doc name).
+    rows : list of dict, optional
+        The scorecard.
+
+    Returns
+    -------
+    str
+        A comment naming the generator, then the box (title "What this chapter finds", one
+        bullet per line of :func:`chapter_findings`, glossary terms linked at their first
+        use, a link to the scorecard); newline-terminated. The chapter includes it from
+        ``book/_generated/chapters/``.
+    """
+    seen: set = set()
+    lines = [_GENERATOR, "", ":::{admonition} What this chapter finds", ":class: rl-findings", ""]
+    lines += [f"- {link_terms(line, seen)}" for line in chapter_findings(doc, rows)]
+    if doc != SCORECARD_CHAPTER:
+        lines += ["", f"Every verdict with what it compared: {{doc}}`/{SCORECARD_CHAPTER}`."]
+    return "\n".join(lines + [":::", ""])
 
 
 def _figure_caption(data: dict) -> tuple:
@@ -229,7 +316,7 @@ def answer_markdown(rows=None) -> str:
     return "\n".join([
         _GENERATOR, "", "::::::{container}", ":name: the-answer", "",
         ":::::{grid} 1 1 2 2", ":gutter: 3", "", "::::{grid-item}", ":columns: 12 12 7 7",
-        " ".join(answer_sentences(rows)), "::::", "", "::::{grid-item}",
+        link_terms(" ".join(answer_sentences(rows))), "::::", "", "::::{grid-item}",
         ":columns: 12 12 5 5", f"```{{figure}} /_generated/{ANSWER_FIGURE}", "---",
         "name: fig-intro-answer", f"alt: {alt}", "---", cap, "```", "::::", ":::::",
         "::::::", ""])
@@ -313,16 +400,27 @@ def generated_files(rows=None) -> dict:
     -------
     dict
         ``{"book/_generated/findings.md": text, ".../answer.md": text, ".../answer.svg":
-        text}`` (paths relative to the repository).
+        text}``, then each chapter's box of findings (:func:`chapter_findings_path`); paths
+        relative to the repository.
     """
     rows = stored_scorecard()[0] if rows is None else rows
-    return {"book/_generated/findings.md": findings_markdown(rows),
-            "book/_generated/answer.md": answer_markdown(rows),
-            f"book/_generated/{ANSWER_FIGURE}": _svg(rows)}
+    out = {"book/_generated/findings.md": findings_markdown(rows),
+           "book/_generated/answer.md": answer_markdown(rows),
+           f"book/_generated/{ANSWER_FIGURE}": _svg(rows)}
+    for doc in CHAPTER_FINDINGS:
+        out[chapter_findings_path(doc)] = chapter_findings_markdown(doc, rows)
+    return out
+
+
+def chapter_findings_path(doc: str) -> str:
+    """``book/_generated/chapters/01_rotation_schemes.md``: where a chapter's box is written
+    (relative to the repository)."""
+    return f"book/_generated/chapters/{Path(doc).name}.md"
 
 
 def write_generated(folder=None, rows=None, findings: str = "findings.md") -> list:
-    """Write the introduction's generated files: ``findings.md``, ``answer.md``, the figure.
+    """Write the book's generated files: ``findings.md``, ``answer.md``, the figure and the
+    chapters' boxes of findings (``chapters/``).
 
     Parameters
     ----------
@@ -343,8 +441,11 @@ def write_generated(folder=None, rows=None, findings: str = "findings.md") -> li
     folder.mkdir(parents=True, exist_ok=True)
     out = []
     files = generated_files(rows)
-    for name, text in zip((findings, "answer.md", ANSWER_FIGURE), files.values()):
+    names = [findings, "answer.md", ANSWER_FIGURE] + [
+        str(Path(k).relative_to("book/_generated")) for k in list(files)[3:]]
+    for name, text in zip(names, files.values()):
         p = folder / name
+        p.parent.mkdir(parents=True, exist_ok=True)
         p.write_text(text, encoding="utf-8")
         out.append(p)
     return out
