@@ -57,7 +57,7 @@ STUDIES = [
     dict(name="findings", producer="rinslib.report.scorecard.present:generated_files",
          outputs=("book/_generated/findings.md", "book/_generated/answer.md",
                   "book/_generated/answer.svg",
-                  *(f"book/_generated/chapters/{n}.md" for n in _CHAPTERS)),
+                  *(f"book/_generated/chapters/{n[:2]}.md" for n in _CHAPTERS)),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
 ]

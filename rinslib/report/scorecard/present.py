@@ -413,9 +413,19 @@ def generated_files(rows=None) -> dict:
 
 
 def chapter_findings_path(doc: str) -> str:
-    """``book/_generated/chapters/01_rotation_schemes.md``: where a chapter's box is written
-    (relative to the repository)."""
-    return f"book/_generated/chapters/{Path(doc).name}.md"
+    """Where a chapter's box of findings is written.
+
+    Parameters
+    ----------
+    doc : str
+        The chapter (book doc name, ``notebooks/01_rotation_schemes``).
+
+    Returns
+    -------
+    str
+        ``book/_generated/chapters/01.md`` for chapter 1 (relative to the repository).
+    """
+    return f"book/_generated/chapters/{Path(doc).name.split('_')[0]}.md"
 
 
 def write_generated(folder=None, rows=None, findings: str = "findings.md") -> list:
