@@ -136,6 +136,10 @@ def test_the_generated_files_are_current(rows, tmp_path):
                        ("answer.md", sc.answer_markdown(rows))):
         assert (gen / name).read_text(encoding="utf-8") == text, (
             f"book/_generated/{name} is stale: run make findings")
+    for doc in sc.CHAPTER_FINDINGS:                # each chapter's box of findings
+        path = ROOT / sc.chapter_findings_path(doc)
+        assert path.read_text(encoding="utf-8") == sc.chapter_findings_markdown(doc, rows), (
+            f"{sc.chapter_findings_path(doc)} is stale: run make findings")
     svg = (gen / sc.ANSWER_FIGURE).read_text(encoding="utf-8")
     data = json.loads(re.search(r"<!-- rinslib-data: (.*?) -->", svg)[1])
     assert data == json.loads(json.dumps(answer_figure_data(rows))), (
