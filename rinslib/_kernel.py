@@ -45,7 +45,7 @@ from numba import njit
 
 from .terms import KERNEL_BLOCKS
 
-__all__ = ["navigate_lanes", "splitmix_normals", "measured_lane", "LANES", "N_PAR"]
+# A private module: its names are exported by rinslib.strapdown (one import path each).
 
 _GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 _M1 = np.uint64(0xBF58476D1CE4E5B9)

@@ -80,7 +80,7 @@ from .terms import TERMS  # the one table of terms (and of the dA convention)
 __all__ = [
     "ERRORS", "ERROR_COMPONENTS", "check_error", "unit_error_vector", "ClosedForms", "derive",
     "numeric_forms", "MoveContributions", "gyro_columns", "move_contributions", "GRID_MOVES",
-    "grid_contributions", "move_integrals", "unit_increment", "component_transform",
+    "grid_contributions", "closed_move_integrals", "unit_increment", "component_transform",
     "to_inner_axis",
 ]
 
@@ -486,7 +486,7 @@ def grid_contributions(rate: float = 1.0, moves=GRID_MOVES):
     return ang, tuple(moves), move_contributions(A, B, ax[M], d[M], rate)
 
 
-def move_integrals(path, rate: float = 1.0):
+def closed_move_integrals(path, rate: float = 1.0):
     """Closed-form drop-in for :func:`rinslib.quadrature.move_integrals`.
 
     Parameters

@@ -22,7 +22,7 @@ import numpy as np
 
 from .units import G0  # standard gravity (m/s^2), used only for ug <-> m/s^2 conversions
 
-__all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE", "G0"]
+__all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE"]
 
 
 @dataclass(frozen=True)

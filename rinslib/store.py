@@ -21,7 +21,7 @@ sources, default the producer's module, and every ``rinslib`` module they import
 or inside functions, transitively; each hashed on its syntax tree without docstrings, so
 that a docstring or comment edit keeps a result fresh and any change of code stales it),
 the *catalogue* (the CSV files of ``data_dir() / "schemes"``), the sensor *presets*
-(:data:`rinslib.sensor_presets.PRESETS`), the *params* and the content of the stored files
+(:data:`rinslib.sensors.PRESETS`), the *params* and the content of the stored files
 the study reads (*inputs*). Machine, versions, commit and date are recorded, not digested.
 All digests live in the manifest ``data/results/provenance.json`` (one entry per file, with
 the parts of its digest, to say what changed, and the sha256 of its content: a file edited
@@ -221,7 +221,7 @@ class Store:
     def digest(self, name: str, params=None) -> tuple:
         """(digest, parts) of study ``name`` as the code, data and its inputs are now."""
         s = self.study(name)
-        from .sensor_presets import PRESETS
+        from .sensors import PRESETS
 
         folder = data_dir() / "schemes"
         cat = hashlib.sha256()

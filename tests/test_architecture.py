@@ -184,30 +184,10 @@ def _exported_twice() -> dict[str, list[str]]:
     return out
 
 
-# Names exported by two modules today (two import paths each). This list must only shrink:
-# give each name one owner, then remove it here; never add one.
-EXPORTED_TWICE = {
-    "AXES", "CALIBRATED_PROVENANCE", "COMBINES", "DEFAULT_PROVENANCE", "ERRORS",
-    "ERROR_COMPONENTS", "G0", "GimbalPath", "INNER_AXES", "LAB_PROVENANCE",
-    "LAB_TEMPERATURE_NOTE", "LANES", "LETTERS", "METRICS", "MonteCarloResult", "Move", "N_PAR",
-    "PRESETS", "PROVENANCE", "READINGS", "STATUSES",
-    "abs_linear_integral", "alignment_map", "combine_components", "compute_metrics",
-    "metric_summary", "move_corners", "move_duration", "move_integrals",
-    "navigate_lanes", "parse_sequence", "profile_distance",
-    "reading_sign", "run_errors", "sequence_inner_axis", "simpson", "splitmix_normals",
-    "turn_on_generator",
-}
-
-
 def test_no_name_is_exported_by_two_modules():
-    twice = {n: m for n, m in _exported_twice().items() if n not in EXPORTED_TWICE}
+    twice = _exported_twice()
     assert not twice, "names in the __all__ of two modules (one owner per name):\n" + "\n".join(
         f"{n}: {', '.join(m)}" for n, m in sorted(twice.items()))
-
-
-def test_exported_twice_list_holds_only_current_names():
-    stale = sorted(EXPORTED_TWICE - set(_exported_twice()))
-    assert not stale, f"remove these names from EXPORTED_TWICE, they have one owner: {stale}"
 
 
 PRODUCT = [ROOT / "README.md", ROOT / "book", ROOT / "rinslib", ROOT / "data", ROOT / "notebooks"]

@@ -105,7 +105,7 @@ def test_count_smaller_is_the_brute_force_count_and_ties_are_never_failures():
 def test_own_frame_is_the_x_assigned_scheme_relabelled(census):
     """With the inner axis along x the residual maxima are those along y with x and y
     swapped: the census (computed along y) is the own frame of both assignments."""
-    from rinslib.curves import combine_components, metric_summary
+    from rinslib.modulation import combine_components, metric_summary
     from rinslib.closed_forms import ERRORS, unit_error_vector
     from rinslib.modulation import residual_components
 
@@ -125,7 +125,7 @@ def test_own_frame_is_the_x_assigned_scheme_relabelled(census):
 
 def test_census_residuals_are_the_closed_form_residuals(census):
     """The move-table census against :func:`rinslib.modulation.residual_components`."""
-    from rinslib.curves import combine_components, metric_summary
+    from rinslib.modulation import combine_components, metric_summary
     from rinslib.closed_forms import ERRORS, unit_error_vector
     from rinslib.modulation import residual_components
 

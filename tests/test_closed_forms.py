@@ -12,7 +12,7 @@ from scipy.integrate import quad_vec
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
 from rinslib.closed_forms import derive, grid_contributions, move_contributions
-from rinslib.closed_forms import move_integrals as closed_form_move_integrals
+from rinslib.closed_forms import closed_move_integrals
 from rinslib.modulation import component_matrix
 from rinslib.quadrature import move_integrals
 from rinslib.schemes import Move, Scheme
@@ -86,7 +86,7 @@ def test_quadrature_of_an_x_assigned_path_is_the_conjugate_and_matches_closed_fo
     T = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])  # Rz(-90 deg)
     assert np.allclose(Jx, np.einsum("ia,nab,jb->nij", T, Jy, T), atol=1e-12)
     assert np.allclose(Kx, np.einsum("ia,jb,lc,nabc->nijl", T, T, T, Ky), atol=1e-12)
-    J1, K1 = closed_form_move_integrals(x.gimbal_path())
+    J1, K1 = closed_move_integrals(x.gimbal_path())
     assert np.abs(J1 - Jx).max() < 1e-12 and np.abs(K1 - Kx).max() < 1e-12
     assert not np.allclose(Jx, Jy)  # the assignment matters
 
@@ -153,5 +153,5 @@ def test_move_integrals_drop_in_matches_quadrature_module():
     for name in OPTIONS:
         p = get_scheme(name).gimbal_path()
         J0, K0 = move_integrals(p)
-        J1, K1 = closed_form_move_integrals(p, rate=0.3)
+        J1, K1 = closed_move_integrals(p, rate=0.3)
         assert np.allclose(J1, J0, atol=1e-12) and np.allclose(K1, K0, atol=1e-12)

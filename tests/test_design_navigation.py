@@ -172,7 +172,7 @@ PAIR_DIFFERENCES = {("yz", "zy"): (-1.0, 0.0, 0.0), ("zx", "xz"): (0.0, -1.0, 0.
 
 
 def _mis(name):
-    from rinslib.sensors import MISALIGNMENT_ORDER
+    from rinslib.terms import MISALIGNMENT_ORDER
     return 6 + MISALIGNMENT_ORDER.index(name)
 
 

@@ -10,10 +10,10 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.envelope import extremes, pattern_share, sign_extremes, vary_mask
-from rinslib.errormodel import (PARAMS, ErrorModel, noise_indicator_var, noise_levels,
-                                parameter_vector, unit_responses)
+from rinslib.errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
+                                unit_responses)
 from rinslib.sensors import SensorErrors
-from rinslib.terms import N_TERMS
+from rinslib.terms import N_TERMS, PARAMS
 
 MODEL = ErrorModel()
 P_DEFAULT = parameter_vector(SensorErrors.from_preset("default"))

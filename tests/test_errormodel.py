@@ -8,13 +8,13 @@ import pytest
 
 from rinslib import Turntable, get_scheme
 from rinslib.earth import WGS84, Earth, Site
-from rinslib.errormodel import (PARAMS, ErrorModel, budget, expected_abs,
+from rinslib.errormodel import (ErrorModel, budget, expected_abs,
                                 input_noise_covariance, noise_covariance, noise_indicator_var,
                                 parameter_vector, propagate_reference, statistics,
                                 table6_expected, unit_responses, van_loan)
 from rinslib.schemes import Scheme
 from rinslib.sensors import SensorErrors
-from rinslib.terms import N_TERMS
+from rinslib.terms import N_TERMS, PARAMS
 
 DEFAULT = SensorErrors.from_preset("default")
 P_DEFAULT = parameter_vector(DEFAULT)

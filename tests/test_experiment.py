@@ -10,10 +10,10 @@ import pytest
 from rinslib import get_scheme
 from rinslib.errormodel import ErrorModel, unit_responses
 from rinslib.errormodel import markov_indicator_var, repeat_sigma
-from rinslib.experiment import (Sampler, alignment_map, initial_response, linear_counterpart,
-                                rank_maxima, rankings, run_experiment, run_model,
+from rinslib.experiment import (Sampler, initial_response, linear_counterpart, rank_maxima,
+                                rankings, run_alignment_map, run_experiment, run_model,
                                 run_statistics)
-from rinslib.sensor_presets import lab_turntable
+from rinslib.sensors import lab_turntable
 from rinslib.experiment import sampling
 from rinslib.sensors import SensorErrors
 from rinslib.units import INDICATOR_NAMES
@@ -33,14 +33,14 @@ def test_alignment_map_puts_the_east_gyro_bias_into_the_heading():
     heading error eps_E / (w_ie cos L) within 1 %, an east accelerometer bias a roll error
     -nabla_E / g; the white-noise part shrinks with a longer alignment."""
     s, model = get_scheme("option1"), ErrorModel()
-    m = alignment_map(s, "lab", 15.0, model=model)
+    m = run_alignment_map(s, "lab", 15.0, model=model)
     p = np.zeros(N_TERMS)
     p[0] = 1e-8                                        # x gyro = east at the first stop
     assert m.error(p)[2] == pytest.approx(1e-8 / model.omega_ie_n[1], rel=0.01)
     p = np.zeros(N_TERMS)
     p[12] = 1e-4
     assert m.error(p)[0] == pytest.approx(-1e-4 / model.gravity, rel=0.01)
-    m30 = alignment_map(s, "lab", 30.0, model=model)
+    m30 = run_alignment_map(s, "lab", 30.0, model=model)
     assert m30.noise_cov[2, 2] < 0.75 * m.noise_cov[2, 2]
 
 
@@ -191,7 +191,7 @@ def test_runner_agrees_with_the_linear_model():
     res = run_experiment(s, quiet, align_minutes=15.0, hours=1.5, runs=2, seed=4,
                          turntable=lab_turntable())
     from rinslib.errormodel import parameter_vector
-    m = alignment_map(s, quiet, 15.0)
+    m = run_alignment_map(s, quiet, 15.0)
     for al, e in zip(res.alignments, res.run_errors):
         assert not e.has_repeat and not np.allclose(e.gyro_bias, lab.gyro_bias)
         pred = m.error(parameter_vector(e))

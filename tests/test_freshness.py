@@ -52,7 +52,7 @@ def test_the_code_digest_follows_imports_inside_functions():
     digest of the simulate results, the design search is not."""
     code = store.DEFAULT.code(["rinslib.cli.simulate"])
     assert {"rinslib.cli.simulate", "rinslib.montecarlo", "rinslib._kernel",
-            "rinslib.sensor_presets"} <= set(code)
+            "rinslib.sensors"} <= set(code)
     assert "rinslib.design.search" not in code
 
 

@@ -167,7 +167,7 @@ def test_lab_turntable_encoder_error_in_both_models():
     constant errors the nonlinear simulation and the linear model agree within 0.1 % of the
     error envelope (measured 0.02 %)."""
     from rinslib.montecarlo import simulate_run
-    from rinslib.sensor_presets import LAB_TURNTABLE_PROVENANCE, lab_turntable
+    from rinslib.sensors import LAB_TURNTABLE_PROVENANCE, lab_turntable
     from rinslib.units import ARCSEC
     assert LAB_TURNTABLE_PROVENANCE["rate_resolution_dps"].startswith("paper")
     assert math.isclose(math.degrees(lab_turntable().rate_resolution), 1e-4)

@@ -16,7 +16,8 @@ from rinslib.modulation import (abs_linear_integral, profile_residual_curves,
                                 residual_dense, residual_over_horizon, residual_timeline,
                                 rotation_angle, scheme_metrics, simpson, time_area)
 from rinslib.schemes import Scheme
-from rinslib.sensors import MISALIGNMENT_ORDER, misalignment_matrix
+from rinslib.sensors import misalignment_matrix
+from rinslib.terms import MISALIGNMENT_ORDER
 from rinslib.turntable import Turntable
 from rinslib.velocity import VELOCITY_COMPONENTS
 

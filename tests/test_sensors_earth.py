@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from rinslib.earth import PSINS, WGS84, Earth, Site
-from rinslib.sensors import MISALIGNMENT_INDEX, SensorErrors, misalignment_matrix
+from rinslib.sensors import SensorErrors, misalignment_matrix
+from rinslib.terms import MISALIGNMENT_INDEX
 from rinslib.units import ARCSEC, DPH, UG
 
 

@@ -257,7 +257,7 @@ def test_gauss_markov_process_statistics():
 
 
 def test_turn_on_biases_drawn_per_run_from_the_key():
-    from rinslib.montecarlo import run_errors
+    from rinslib.strapdown import run_errors
     e = SensorErrors(gyro_bias=[0.01 * DPH] * 3, gyro_bias_repeat=0.005 * DPH,
                      accel_bias_repeat=20 * UG)
     keys, _ = run_keys(5, 2000)

@@ -13,7 +13,7 @@ import pytest
 from rinslib import get_scheme
 from rinslib.catalogue import OPTIONS
 from rinslib.closed_forms import ERROR_COMPONENTS, component_transform
-from rinslib.errormodel import PARAMS, ErrorModel, unit_responses
+from rinslib.errormodel import ErrorModel, unit_responses
 from rinslib.modulation import (cycle_mean_residual, residual_components, residual_curves,
                                 scheme_metrics, time_area)
 from rinslib.properties import (compensation_period, cyclic_compensation_period,
@@ -22,11 +22,11 @@ from rinslib.properties import (compensation_period, cyclic_compensation_period,
 from rinslib.quadrature import gauss_nodes
 from rinslib.rotations import gimbal_dcm, gimbal_rate, inner_axis_transform, rot_x, rot_z
 from rinslib.schemes import Scheme, load_scheme_csv, scheme_to_csv
-from rinslib.sensors import MISALIGNMENT_INDEX, SensorErrors
+from rinslib.sensors import SensorErrors
 from rinslib.studies import cross_validate, cycle_residuals
 from rinslib.turntable import Trajectory, Turntable
 from rinslib.velocity import velocity_curves
-from rinslib.terms import N_TERMS
+from rinslib.terms import MISALIGNMENT_INDEX, N_TERMS, PARAMS
 
 RATE = math.radians(10.0)
 T_X = inner_axis_transform("x")

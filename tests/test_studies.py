@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from rinslib import Turntable, get_scheme
-from rinslib.errormodel import (PARAMS, ErrorModel, noise_levels, parameter_vector, statistics,
+from rinslib.errormodel import (ErrorModel, noise_levels, parameter_vector, statistics,
                                 table6_expected, unit_forcing, unit_responses)
 from rinslib.montecarlo import SimConfig, simulate_run
 from rinslib.sensors import SensorErrors
@@ -18,7 +18,7 @@ from rinslib.studies import (ERROR_GROUPS, analyse, cross_validate, cycle_residu
                              sensitivity, sweep)
 from rinslib.turntable import Trajectory
 from rinslib.units import INDICATOR_NAMES as INDICATORS
-from rinslib.terms import N_TERMS
+from rinslib.terms import N_TERMS, PARAMS
 
 DEFAULT = SensorErrors.from_preset("default")
 PERFECT = SensorErrors.from_preset("perfect")

@@ -73,7 +73,7 @@ def _draws():
     from rinslib.errormodel import unit_responses
     from rinslib.experiment import Sampler, run_model
     from rinslib.montecarlo import run_keys
-    from rinslib.sensor_presets import lab_turntable
+    from rinslib.sensors import lab_turntable
     from rinslib.sensors import SensorErrors
     from rinslib.strapdown import run_errors, splitmix_normals
 
@@ -98,7 +98,7 @@ def _draws():
 
 def _rankings_record(executor=None):
     from rinslib.experiment import rankings
-    from rinslib.sensor_presets import lab_turntable
+    from rinslib.sensors import lab_turntable
 
     r = rankings("lab", experiments=40, seed=0, turntable=lab_turntable(), executor=executor)
     d = r.to_dict()
@@ -211,7 +211,7 @@ def _design():
     from rinslib.catalogue import OPTIONS
     from rinslib.design.navigation import nav_objectives, nav_table, scheme_codes
     from rinslib.design.navsearch import NAV_24H, nav_search
-    from rinslib.errormodel import PARAMS
+    from rinslib.terms import PARAMS
     from rinslib.turntable import Turntable
 
     r3 = D.reconstruct(3)

@@ -223,7 +223,7 @@ def _ranked(codes: np.ndarray, table) -> np.ndarray:
 _KEY_MODULES = ("design/families.py", "design/constraints.py", "design/search.py",
                 "design/blocks.py", "design/movetable.py", "design/objectives.py",
                 "design/reconstruct.py", "properties.py", "quadrature.py", "schemes.py",
-                "scheme_moves.py", "rotations.py", "statements.py", "modulation.py",
+                "rotations.py", "statements.py", "modulation.py",
                 "closed_forms.py")
 
 

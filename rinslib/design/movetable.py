@@ -17,7 +17,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..closed_forms import move_integrals as closed_form_move_integrals
+from ..closed_forms import closed_move_integrals
 from ..quadrature import move_integrals
 from ..schemes import LETTERS, READINGS, GimbalPath, reading_sign
 
@@ -156,7 +156,7 @@ def _move_terms(a: int, b: int, gaxis: int, gq: int, source: str, fraction: floa
     if source == "quadrature":
         J, K = move_integrals(path)
     elif source == "modulation":
-        J, K = closed_form_move_integrals(path)
+        J, K = closed_move_integrals(path)
     else:
         raise ValueError(f"unknown contribution source {source!r}; use 'quadrature' or "
                          "'modulation'")
@@ -176,7 +176,7 @@ def move_table(moves: str = "90", reading: str = "base", source: str = "quadratu
         ``"base"``, ``"imu"`` or ``"gimbal"``.
     source : str
         ``"quadrature"`` (:func:`rinslib.quadrature.move_integrals`) or ``"modulation"``
-        (the closed forms, :func:`rinslib.closed_forms.move_integrals`), unit rate (1 rad/s).
+        (the closed forms, :func:`rinslib.closed_forms.closed_move_integrals`), unit rate (1 rad/s).
     seed : int
         Seed of the random odd 64-bit weights of the linear hashes.
 

@@ -9,7 +9,7 @@ each sub-claim of claim 6 holds (:mod:`rinslib.envelope.claims`).
 from __future__ import annotations
 
 from .claims import SUB_CLAIMS, claim_shares, setting_probability
-from .evaluate import (CASES, DEFAULT_SAMPLE, PRESETS, SETTING_CASES, TIMINGS, Envelope,
+from .evaluate import (CASES, DEFAULT_SAMPLE, ENVELOPE_PRESETS, SETTING_CASES, TIMINGS, Envelope,
                        configurations, estimate_envelope, evaluate_envelope, option_members,
                        timing_turntable)
 from .signs import (BEST_TERMS, CANDIDATES, COARSE, extremes, pattern_share, sign_extremes,
@@ -17,6 +17,6 @@ from .signs import (BEST_TERMS, CANDIDATES, COARSE, extremes, pattern_share, sig
 
 __all__ = ["sign_extremes", "pattern_share", "extremes", "vary_mask", "BEST_TERMS",
            "COARSE", "CANDIDATES", "evaluate_envelope", "estimate_envelope", "Envelope", "configurations",
-           "option_members", "timing_turntable", "TIMINGS", "PRESETS", "CASES",
+           "option_members", "timing_turntable", "TIMINGS", "ENVELOPE_PRESETS", "CASES",
            "SETTING_CASES", "DEFAULT_SAMPLE", "claim_shares", "setting_probability",
            "SUB_CLAIMS"]

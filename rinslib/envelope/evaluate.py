@@ -56,7 +56,7 @@ from ..validation import (TIME_BUDGET_S, check_budget, nonnegative_number, posit
                           positive_number)
 from .signs import extremes
 
-__all__ = ["TIMINGS", "PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
+__all__ = ["TIMINGS", "ENVELOPE_PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
            "option_members", "evaluate_envelope", "configurations", "ENVELOPE_BEST_TERMS",
            "ENVELOPE_COARSE",
            "DEFAULT_SAMPLE", "estimate_envelope", "SECONDS_PER_OUTPUT"]
@@ -67,7 +67,7 @@ TIMINGS = (("dwell", 10.0), ("dwell", 60.0), ("dwell", 600.0),
 the ends and the default of the chapter's equal-dwell sweep; equal cycle 1280 s (about the
 16-position cycle at 60 s), 4480 s (the 64-position cycle at 60 s) and 4 h (the sweep's
 end). Rate 10 deg/s and acceleration 10 deg/s^2 (the default turntable)."""
-PRESETS = ("default", "calibrated")
+ENVELOPE_PRESETS = ("default", "calibrated")
 """The sensor presets (:meth:`rinslib.sensors.SensorErrors.from_preset`)."""
 CASES = ("a", "b")
 """The Monte Carlo cases (:data:`rinslib.units.MC_CASES`)."""
@@ -317,7 +317,7 @@ def _names(values, known, what: str) -> tuple:
     return values
 
 
-def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: float = 24.0,
+def estimate_envelope(options=OPTIONS, presets=ENVELOPE_PRESETS, timings=TIMINGS, hours: float = 24.0,
                       dt: float | None = None, sample: int | None = DEFAULT_SAMPLE,
                       seed: int = 0, families=None) -> dict:
     """Memory and time of :func:`evaluate_envelope`, without running it.
@@ -359,7 +359,7 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
 
 
 @one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
-def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=TIMINGS,
+def evaluate_envelope(options=OPTIONS, families=None, presets=ENVELOPE_PRESETS, timings=TIMINGS,
                       cases=CASES, executor: Executor | None = None, progress=None,
                       hours: float = 24.0, dt: float = 10.0,
                       sample: int | None = DEFAULT_SAMPLE,

@@ -20,15 +20,16 @@ runner     the nonlinear runs (:func:`run_experiment`: alignment, then navigatio
 """
 from __future__ import annotations
 
-from .model import (GaussMarkov, RunModel, alignment_map, attitude_to_phi, check_alignment,
-                    gauss_markov, initial_response, run_model, run_statistics)
+from .model import (GaussMarkov, RunModel, attitude_to_phi, check_alignment,
+                    gauss_markov, initial_response, run_alignment_map, run_model,
+                    run_statistics)
 from .runner import (ATTITUDE_NAMES, ExperimentResult, campaign_seed, estimate_experiment,
                      linear_counterpart, run_campaign, run_experiment)
 from .sampling import (BLOCK_EXPERIMENTS, CLAIM_INDICATORS, STEPS_PER_S, VARIANTS, Rankings,
                        Sampler, candidate_rankings, estimate_rankings, rank_maxima, rankings)
 
-__all__ = ["GaussMarkov", "RunModel", "alignment_map", "attitude_to_phi", "check_alignment",
-           "gauss_markov", "initial_response", "run_model", "run_statistics", "BLOCK_EXPERIMENTS", "CLAIM_INDICATORS",
+__all__ = ["GaussMarkov", "RunModel", "attitude_to_phi", "check_alignment",
+           "gauss_markov", "initial_response", "run_alignment_map", "run_model", "run_statistics", "BLOCK_EXPERIMENTS", "CLAIM_INDICATORS",
            "STEPS_PER_S", "VARIANTS", "Rankings", "Sampler", "estimate_rankings",
            "rank_maxima", "rankings", "ATTITUDE_NAMES", "ExperimentResult",
            "estimate_experiment", "linear_counterpart", "run_experiment", "run_campaign",

@@ -49,7 +49,7 @@ from ..terms import N_TERMS
 from ..turntable import Turntable
 from ..validation import positive_number
 
-__all__ = ["GaussMarkov", "RunModel", "gauss_markov", "alignment_map", "run_model", "initial_response", "run_statistics",
+__all__ = ["GaussMarkov", "RunModel", "gauss_markov", "run_alignment_map", "run_model", "initial_response", "run_statistics",
            "attitude_to_phi", "check_alignment"]
 
 def _errors(errors) -> SensorErrors:
@@ -138,7 +138,7 @@ def attitude_to_phi(e) -> np.ndarray:
     return -e[..., [1, 0, 2]]
 
 
-def alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
+def run_alignment_map(scheme: Scheme, errors, minutes: float = 15.0,
                   turntable: Turntable | None = None,
                   model: ErrorModel | None = None) -> AlignmentMap:
     """The alignment error of a run as a linear map of the still IMU's errors.
@@ -223,8 +223,8 @@ def run_model(errors, scheme: Scheme, align_minutes: float | None = 15.0,
     s = repeat_sigma(e) if spread is None else np.asarray(spread, dtype=float)
     if s.shape != (N_TERMS,) or not np.all(np.isfinite(s)) or np.any(s < 0):
         raise ValueError("the turn-on spread must be 24 finite values >= 0")
-    align = None if align_minutes is None else alignment_map(scheme, e, align_minutes,
-                                                              turntable, model)
+    align = None if align_minutes is None else run_alignment_map(scheme, e, align_minutes,
+                                                                  turntable, model)
     return RunModel(parameter_vector(e), s, arw, vrw, gauss_markov(e), align)
 
 

@@ -34,11 +34,11 @@ import numpy as np
 from ..alignment import Alignment, AlignmentTuning, align, estimate_alignment
 from ..earth import DEFAULT_SITE, Site
 from ..errormodel import ErrorModel, encoder_indicators, parameter_vector, unit_responses
-from ..mcresult import METRICS, MonteCarloResult
-from ..montecarlo import SimConfig, estimate_monte_carlo, run_errors, run_keys, simulate_batch
+from ..montecarlo import (METRICS, MonteCarloResult, SimConfig, estimate_monte_carlo, run_keys,
+                          simulate_batch)
 from ..schemes import Scheme
-from ..sensor_presets import lab_turntable
-from ..sensors import SensorErrors, require_errors
+from ..sensors import SensorErrors, lab_turntable, require_errors
+from ..strapdown import run_errors
 from ..turntable import Turntable
 from ..units import ARCSEC
 from ..threads import one_blas_thread
@@ -66,7 +66,7 @@ class ExperimentResult:
         Alignment time (min).
     alignments : tuple of rinslib.alignment.Alignment
         One per run.
-    navigation : rinslib.mcresult.MonteCarloResult
+    navigation : rinslib.montecarlo.MonteCarloResult
         The navigation outputs of every run, ``(runs, n_out, 7)`` SI (its ``config`` is the
         case without the per-run initial attitude errors).
     run_errors : tuple of rinslib.sensors.SensorErrors
@@ -224,7 +224,7 @@ def run_experiment(scheme: Scheme, errors="lab", align_minutes: float = 15.0,
     seed : int
         Seed (>= 0) of the runs' keys.
     turntable : rinslib.turntable.Turntable, optional
-        Default the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the
+        Default the laboratory turntable (:func:`rinslib.sensors.lab_turntable`: the
         paper's rate resolution, an assumed encoder error, the assumed timing).
     site : rinslib.earth.Site, optional
         Default :data:`rinslib.earth.DEFAULT_SITE` (assumed).

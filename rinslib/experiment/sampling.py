@@ -56,7 +56,7 @@ from ..gaussian import covariance_factor
 from ..errormodel import (ErrorModel, Responses, encoder_indicators, input_noise_covariance,
                           unit_responses, van_loan)
 from ..schemes import Scheme
-from ..sensor_presets import lab_turntable
+from ..sensors import lab_turntable
 from ..terms import BIAS_PARAMS, N_TERMS, draw_terms
 from ..threads import one_blas_thread
 from ..ties import tied
@@ -417,7 +417,7 @@ def rankings(errors="lab", experiments: int = 2000, seed: int = 0, schemes=None,
     hours : float
         Navigation time per run (h).
     turntable : rinslib.turntable.Turntable, optional
-        Default the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the
+        Default the laboratory turntable (:func:`rinslib.sensors.lab_turntable`: the
         paper's rate resolution, an assumed encoder error, the assumed timing).
     model : rinslib.errormodel.ErrorModel, optional
     executor : concurrent.futures.Executor, optional

@@ -123,7 +123,7 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
     dict
         ``estimates``: ``{scheme name: {"linear", "nonlinear": (mean, standard error)}}``, (7,) in
         the display units of the Monte Carlo indicators (m, m/s, arcsec,
-        :func:`rinslib.mcresult.compute_metrics`); ``zmax`` (schemes, 7) the |nonlinear -
+        :func:`rinslib.montecarlo.compute_metrics`); ``zmax`` (schemes, 7) the |nonlinear -
         linear| difference in combined standard errors, its ``median`` and ``largest``,
         the ``worst_indicator`` (name) and ``worst_scheme`` (index) of the largest, and the
         ``linear_runs`` and ``mc_runs``.

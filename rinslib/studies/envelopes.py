@@ -6,7 +6,7 @@ reconstructions, start positions, error signs, presets and timings
 from __future__ import annotations
 
 from ..catalogue import OPTIONS
-from ..envelope import DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope
+from ..envelope import DEFAULT_SAMPLE, ENVELOPE_PRESETS, TIMINGS, claim_shares, evaluate_envelope
 from ..validation import one_of
 
 __all__ = ["option_envelope"]
@@ -21,11 +21,11 @@ def option_envelope(option: str, preset: str = "all", timing: str = "all",
     ``sample`` members per family (default :data:`rinslib.envelope.DEFAULT_SAMPLE`); shares
     only for ``all`` (else None); refused by its estimate unless ``force``."""
     one_of(option, OPTIONS + ("all",), "option")
-    one_of(preset, PRESETS + ("all",), "preset")
+    one_of(preset, ENVELOPE_PRESETS + ("all",), "preset")
     one_of(timing, ("all", "dwell", "cycle"), "timing")
     sample = DEFAULT_SAMPLE if sample is None else sample
     env = evaluate_envelope(options=OPTIONS if option == "all" else (option,),
-                            presets=PRESETS if preset == "all" else (preset,),
+                            presets=ENVELOPE_PRESETS if preset == "all" else (preset,),
                             timings=tuple(t for t in TIMINGS if timing in ("all", t[0])),
                             sample=sample, seed=seed, hours=hours, progress=progress,
                             force=force)

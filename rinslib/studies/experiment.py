@@ -2,7 +2,7 @@
 
 Built on :mod:`rinslib.experiment` (the runs, their linear counterpart, the rankings) and
 :mod:`rinslib.alignment`. Every default is the laboratory's setting: the ``lab`` sensor
-preset, the laboratory turntable (:func:`rinslib.sensor_presets.lab_turntable`: the paper's
+preset, the laboratory turntable (:func:`rinslib.sensors.lab_turntable`: the paper's
 rate resolution, an assumed encoder error and timing: 10 deg/s, 10 deg/s^2, 60 s dwell),
 a 15 min alignment at stop 1, then 24 h. Every verdict against the null hypothesis (one
 scheme in every slot) uses the null of its own setting. Results are SI (m, m/s, rad).
@@ -14,7 +14,7 @@ import numpy as np
 from ..errormodel import ErrorModel, unit_responses
 from ..experiment import (CLAIM_INDICATORS, candidate_rankings, linear_counterpart, rankings,
                           run_campaign, run_model, run_statistics)
-from ..sensor_presets import lab_turntable
+from ..sensors import lab_turntable
 from ..terms import N_TERMS
 from ..ties import argmax
 from ..turntable import Turntable
@@ -33,7 +33,7 @@ READING_EXPERIMENTS = 500
 
 
 def lab_setting(turntable: Turntable | None = None) -> Turntable:
-    """The laboratory turntable (default :func:`rinslib.sensor_presets.lab_turntable`)."""
+    """The laboratory turntable (default :func:`rinslib.sensors.lab_turntable`)."""
     return turntable if turntable is not None else lab_turntable()
 
 

@@ -84,7 +84,7 @@ def _residuals(option: int, reading) -> tuple:
 
 @lru_cache(maxsize=4096)
 def _velocity_of(scheme) -> tuple:
-    from ..curves import combine_components, metric_summary
+    from ..modulation import combine_components, metric_summary
     from ..velocity import source_vector, velocity_components
 
     V, _ = velocity_components(scheme, 1.0, 0.0, 1.0)

@@ -4,7 +4,7 @@ emulated one-run-per-scheme experiments.
 
 Each takes value objects (:class:`~rinslib.schemes.Scheme`, :class:`~rinslib.turntable.
 Turntable`, :class:`~rinslib.sensors.SensorErrors`) in SI and returns the model's result;
-the laboratory studies run on the laboratory turntable (:func:`rinslib.sensor_presets.
+the laboratory studies run on the laboratory turntable (:func:`rinslib.sensors.
 lab_turntable`: the paper's rate resolution, an assumed encoder error) with the timing of the
 given turntable.
 """
@@ -15,7 +15,7 @@ from dataclasses import replace
 from ..alignment import DEFAULT_DATASHEET, AlignmentTuning, align, predicted_error
 from ..experiment import estimate_rankings, rankings, run_experiment
 from ..montecarlo import METRICS, SimConfig, run_monte_carlo
-from ..sensor_presets import lab_turntable
+from ..sensors import lab_turntable
 from ..validation import one_of
 
 __all__ = ["monte_carlo", "first_stop_alignment", "laboratory", "experiment",

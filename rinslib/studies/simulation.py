@@ -4,7 +4,7 @@ reductions and claim 6, the error curves' bands and the breakdown by error sourc
 
 Configurations are ``{name: SimConfig}``, results ``{name: MonteCarloResult}``. Per-run
 indicators, curves and the perfect-IMU errors are in the display units of the Monte Carlo
-indicators (m, m/s, arcsec, :func:`rinslib.mcresult.compute_metrics`).
+indicators (m, m/s, arcsec, :func:`rinslib.montecarlo.compute_metrics`).
 """
 from __future__ import annotations
 
