@@ -13,11 +13,11 @@ errors default to the ``lab`` preset. The JSON has the shape of ``simulate`` plu
 """
 from __future__ import annotations
 
-from ..report.simulation import indicator_table
 from .inputs import build
 from .options import (add_align_min, add_case, add_force, add_json, add_metric, add_out,
                       add_quiet, add_seed)
 from .output import Progress, closed_fields, emit
+from .simulate import indicator_table
 from .tables import format_table
 
 

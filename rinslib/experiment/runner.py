@@ -2,7 +2,7 @@
 
 One run (:func:`run_experiment`, ``runs`` of them per call) is what the paper's Section 7
 does per scheme: the IMU is switched on (its turn-on biases drawn from the run's key,
-:func:`rinslib.montecarlo.run_errors`), aligned for ``align_minutes`` at the scheme's first
+:func:`rinslib.strapdown.run_errors`), aligned for ``align_minutes`` at the scheme's first
 stop with the turntable still (:func:`rinslib.alignment.align`: coarse alignment and a
 zero-velocity Kalman filter on the kernel's own erroneous increments), and then navigates
 for ``hours`` from the aligned attitude while the turntable runs the scheme
