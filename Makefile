@@ -29,8 +29,11 @@ $(STAMP): environment.txt pyproject.toml
 
 env: $(STAMP)
 
-# Warnings and cell errors fail the build (-W -n --keep-going), as in CI.
+# Warnings and cell errors fail the build (-W -n --keep-going), as in CI. The chapters are
+# executed first into the build's cache, one kernel per CPU (tools/execute_book.py); a chapter
+# that fails there runs again in the build, which shows its traceback.
 book: $(STAMP)
+	-$(PY) tools/execute_book.py book
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
