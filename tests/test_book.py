@@ -394,3 +394,26 @@ def test_the_store_writes_every_chapter_box():
 
     outputs = next(s["outputs"] for s in STUDIES if s["name"] == "findings")
     assert {chapter_findings_path(d) for d in CHAPTER_FINDINGS} <= set(outputs)
+
+
+@pytest.mark.slow
+def test_first_use_and_plain_reference_rules_in_the_browser():
+    cb = _tool("check_book")
+    if not Path(cb.CHROMIUM).is_file():
+        pytest.skip("no system Chromium")
+    from playwright.sync_api import sync_playwright
+
+    html = ('<article class="bd-article"><p>See chapter 3, the chapter "Robust verdicts" and '
+            'Table 4.5; <a href="#">Table 4.6</a>.</p><p><strong>Table 4.7.</strong> Its '
+            'caption: case (b), <a href="glossary.html#term-envelope">the envelope</a>, an '
+            'envelope.</p><figure><figcaption>Table 5.7, case a</figcaption></figure>'
+            '<div class="cell_output">chapter 9, case a</div><pre>case a</pre></article>')
+    with sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=cb.CHROMIUM, args=cb.LAUNCH_ARGS)
+        page = browser.new_page()
+        page.set_content(html)
+        plain = page.evaluate(cb._PLAIN_REFS_JS)
+        first = page.evaluate(cb._GLOSSARY_JS, cb._glossary_terms())
+        browser.close()
+    assert plain == ["chapter 3", 'chapter "Robust verdicts"', "Table 4.5"]
+    assert len(first) == 1 and 'first use of "case b" not linked' in first[0]

@@ -41,6 +41,8 @@ For the pages of a book (``--html``), besides:
   table taller than a screen (the book's script ``rinslib.js`` folds a computed table taller
   than the window; ``book_table(..., fold=True)`` folds one everywhere) (``--require-layout``; without
   it, notes; ``make check-book`` requires it);
+* every reference in prose to another chapter (``chapter 3``, ``chapter "Robust verdicts"``)
+  or to a table (``Table 4.5``) is a link (``--require-layout``; without it, notes);
 * the whole-book PDF (``book.pdf`` beside the HTML folder) is a PDF of at least one page per
   chapter, when it exists (``--require-pdf``: it must; ``make check-book`` builds it with
   ``make pdf`` when it is missing).
@@ -228,6 +230,28 @@ _GLOSSARY_JS = r"""
     while (k + 1 < starts.length && starts[k + 1] <= m.index) k++;
     if (!nodes[k].parentElement.closest("a[href*='#term-']"))
       out.push(`first use of "${term}" not linked to the glossary: "...${text.slice(Math.max(0, m.index - 40), m.index + m[0].length + 20).replace(/\s+/g, " ")}..."`);
+  }
+  return out;
+}
+"""
+
+
+# A reference to another chapter or to a table, in prose, that is not a link (a table's own
+# caption label, the text of links, code, outputs, tables and figure captions aside).
+_PLAIN_REFS_JS = r"""
+() => {
+  const article = document.querySelector("article.bd-article") || document.querySelector("main");
+  if (!article) return [];
+  const skip = "pre, code, script, style, mjx-container, .MathJax, h1, h2, h3, h4, h5, h6, "
+             + "figcaption, table, .cell_output, .headerlink, nav, a";
+  const out = [];
+  const rx = /\bchapters? "[^"]+"|\bchapter \d+\b(?!\.\d)|\bTables? \d+\.\d+\b/g;
+  const walker = document.createTreeWalker(article, NodeFilter.SHOW_TEXT, {acceptNode: n =>
+    n.parentElement && n.parentElement.closest(skip) ? NodeFilter.FILTER_REJECT : NodeFilter.FILTER_ACCEPT});
+  for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+    const strong = n.parentElement.closest("strong");
+    if (strong && /^Table \d+\.\d+\.?$/.test(strong.textContent.trim())) continue;  // a caption's label
+    for (const m of n.data.replace(/\s+/g, " ").matchAll(rx)) out.push(m[0]);
   }
   return out;
 }
@@ -468,6 +492,9 @@ def check(root: Path, width: int = 1400, shots: Path | None = None,
                             f"the box of findings (.rl-findings) is {data['findings']}")
                     (found if require_layout else notes).extend(
                         f"not folded, taller than a screen: {t}" for t in data["tall"])
+                plain = page.evaluate(_PLAIN_REFS_JS)
+                (found if require_layout else notes).extend(
+                    f"a reference that is not a link: {r!r}" for r in dict.fromkeys(plain))
                 for sel in (answer.split(",") if answer and rel.as_posix() == "intro.html" else ()):
                     sel = sel.strip()
                     box = page.evaluate("(sel) => { const e = document.querySelector(sel);"
