@@ -115,20 +115,6 @@ def splitmix_normals(key, start, n):
 
     Variates ``2 w`` and ``2 w + 1`` come from word ``w``; sample k of a run uses variates
     ``6 k .. 6 k + 5`` (gyro x y z, accelerometer x y z).
-
-    Parameters
-    ----------
-    key : int
-        The run's uint64 key.
-    start : int
-        First variate index (even).
-    n : int
-        Number of variates.
-
-    Returns
-    -------
-    numpy.ndarray
-        (n,) variates, mean 0 and variance 1 (discrete, bounded at 3.45 sigma).
     """
     out = np.empty(n)
     k = np.uint64(key)
@@ -196,42 +182,8 @@ def navigate_lanes(dth_tab, dv_tab, n_steps, dt, par, keys, gm_keys, lat0, lon0,
     exactly the same operations on its own data (same random numbers, same rounding), so a
     run's result does not depend on its lane or on the other runs of the batch.
 
-    Parameters
-    ----------
-    dth_tab, dv_tab : numpy.ndarray
-        (n_tab, 3) error-free IMU increments in p (rad, m/s), read cyclically
-        (:class:`rinslib.imu_truth.TruthTable`).
-    n_steps : int
-        Two-sample updates per run.
-    dt : float
-        IMU sample interval (s).
-    par : numpy.ndarray
-        (N_PAR, W) per-lane parameters (:func:`rinslib.strapdown.lane_parameters`, rows
-        as :data:`rinslib.terms.KERNEL_BLOCKS`).
-    keys : numpy.ndarray
-        (W,) uint64 noise keys.
-    gm_keys : numpy.ndarray
-        (W,) uint64 keys of the Gauss-Markov stream (used only when a lane has one).
-    lat0, lon0, h : float
-        Site latitude, longitude (rad) and height (m).
-    q0 : numpy.ndarray
-        Initial quaternion (w, x, y, z) of ``C_p^n``.
-    v0 : numpy.ndarray
-        Initial velocity ``(v_E, v_N)`` (m/s).
-    earth : numpy.ndarray
-        ``(a (m), e^2, omega_ie (rad/s))``.
-    dec : int
-        IMU samples per output (even).
-    cbp_out : numpy.ndarray
-        (>= n_out, 3, 3) encoder ``C_b^p`` at the output times.
-    out : numpy.ndarray
-        (W, n_out, 7) float64, C-contiguous, written in place: latitude, longitude error (m),
-        east, north velocity error (m/s), roll, pitch, yaw error (rad).
-
-    Returns
-    -------
-    int
-        The number of IMU samples per run (``2 n_steps``).
+    Units: ``dth_tab, dv_tab`` (rad), ``dt`` (s), ``lat0, lon0, h`` (rad; m), ``v0`` (m/s),
+    ``earth`` (m; rad/s), ``out`` (m; m/s; rad).
     """
     a_e, e2, wie = earth[0], earth[1], earth[2]
     n_tab = dth_tab.shape[0]
@@ -474,24 +426,7 @@ def measured_lane(dth_tab, dv_tab, n, par, key, gm_key, dth_out, dv_out):
     innovations of sample j of the run's two streams (module docstring), with the same
     floating-point operations in the same order as the kernel (bitwise the same values).
 
-    Parameters
-    ----------
-    dth_tab, dv_tab : numpy.ndarray
-        (n_tab, 3) error-free increments in p (rad, m/s), read cyclically.
-    n : int
-        Number of samples (from the start of the run).
-    par : numpy.ndarray
-        (N_PAR,) the run's parameters (one column of
-        :func:`rinslib.strapdown.lane_parameters`).
-    key, gm_key : int
-        The run's uint64 noise key and Gauss-Markov key.
-    dth_out, dv_out : numpy.ndarray
-        (n, 3) written in place: the measured increments (rad, m/s).
-
-    Returns
-    -------
-    int
-        ``n``.
+    Units: ``dth_tab, dv_tab`` (rad), ``dth_out, dv_out`` (rad).
     """
     n_tab = dth_tab.shape[0]
     k = np.uint64(key)

@@ -28,14 +28,7 @@ OPTIONS = ("option1", "option2", "option3", "option4", "option5")
 
 
 def data_dir() -> Path:
-    """The project's ``data/`` folder.
-
-    Returns
-    -------
-    pathlib.Path
-        The folder named by the environment variable ``RINSLIB_DATA`` if it is set, else
-        ``data/`` next to the package folder.
-    """
+    """The project's ``data/`` folder."""
     env = os.environ.get("RINSLIB_DATA")
     return Path(env) if env else Path(__file__).resolve().parent.parent / "data"
 
@@ -81,13 +74,7 @@ def paper_options() -> list[Scheme]:
 
 
 def scheme_names() -> list[str]:
-    """The names of the catalogue schemes.
-
-    Returns
-    -------
-    list of str
-        The keys of :func:`catalogue`, in option order.
-    """
+    """The names of the catalogue schemes."""
     return list(catalogue())
 
 

@@ -100,19 +100,7 @@ _AXIS_NAMES = ("outer", "inner")
 
 
 def unit_error_vector(error: str) -> np.ndarray:
-    """The 12-component unit error of one of :data:`ERRORS`.
-
-    Parameters
-    ----------
-    error : {"drift", "scale", "install"}
-        The error type.
-
-    Returns
-    -------
-    numpy.ndarray, shape (12,)
-        Ones on the components of ``error`` (columns :data:`ERROR_COMPONENTS`: 1 rad/s of
-        drift, scale factor 1, 1 rad of misalignment), zeros elsewhere.
-    """
+    """The 12-component unit error of one of :data:`ERRORS`."""
     check_error(error)
     e = np.zeros(len(ERROR_COMPONENTS))
     e[_SLICES[error]] = 1.0
@@ -120,18 +108,7 @@ def unit_error_vector(error: str) -> np.ndarray:
 
 
 def check_error(error: str) -> str:
-    """Check the name of a unit gyro error.
-
-    Parameters
-    ----------
-    error : str
-        One of :data:`ERRORS`.
-
-    Returns
-    -------
-    str
-        ``error`` (``ValueError`` naming the known error types otherwise).
-    """
+    """Check the name of a unit gyro error."""
     if error not in ERRORS:
         raise ValueError(f"unknown error type {error!r}; known: {', '.join(ERRORS)}")
     return error
@@ -157,22 +134,7 @@ class ClosedForms:
     forms: dict
 
     def latex(self, axis: str, name: str, component=None) -> str:
-        """LaTeX of one closed form, or of one entry/slice of it.
-
-        Parameters
-        ----------
-        axis : {"outer", "inner"}
-            The moving gimbal.
-        name : {"J", "K", "J2", "K2", "L", "C", "u"}
-            The closed form.
-        component : tuple of int, optional
-            Index path into the form (e.g. ``(0, 0, 0)`` for ``L[0][0][0]``).
-
-        Returns
-        -------
-        str
-            The simplified expression in LaTeX.
-        """
+        """LaTeX of one closed form, or of one entry/slice of it."""
         f = self.forms[axis][name]
         if component is not None:
             f = _index(f, component)
@@ -214,12 +176,6 @@ def derive() -> ClosedForms:
     ``int_0^T int_0^t f dtau dt = int_0^T (T - tau) f dtau
     = omega**-2 int (s theta - (x - x_0)) f dx``; ``w dt = u dx``, so the rate terms
     ``int_0^T (T - tau) C w dtau = (s / omega) int (s theta - (x - x_0)) C u dx``.
-
-    Returns
-    -------
-    ClosedForms
-        The symbols and the forms J, K, J2, K2, L of an outer and an inner move (units in
-        the module docstring; ``C = C_p^b = Rz(alpha) Ry(beta)``, ENU base frame b).
     """
     a0, b0 = sp.symbols("alpha_0 beta_0", real=True)
     th = sp.Symbol("theta", positive=True)
@@ -268,13 +224,7 @@ def _flatten(f):
 def numeric_forms() -> dict:
     """The closed forms of :func:`derive` lambdified to numpy (cached).
 
-    Returns
-    -------
-    dict
-        ``fns[axis][name](a0, b0, th, s, w) -> array (..., shape)`` for axis ``"outer"`` /
-        ``"inner"`` and name in J, K, J2, K2, L: start angles (rad), swept angle (rad),
-        sense (+-1), rate (rad/s); the arguments broadcast and the form's shape is appended.
-        ``numeric_forms.cache_clear()`` forces a new lambdification (the benchmark times it).
+    Units: returns (rad; rad/s).
     """
     cf = derive()
     fns = {}
@@ -332,23 +282,14 @@ class MoveContributions:
 
     @property
     def drift(self):
-        """The attitude increment per rad/s of drift on all three gyros.
-
-        Returns
-        -------
-        numpy.ndarray, shape (M, 3)
-            ENU attitude increment (rad per rad/s).
-        """
+        """The attitude increment per rad/s of drift on all three gyros."""
         return self.G[..., 0:3].sum(axis=-1)
 
     @property
     def scale(self):
         """The attitude increment for a unit scale factor on all three gyros.
 
-        Returns
-        -------
-        numpy.ndarray, shape (M, 3)
-            ENU attitude increment (rad).
+        Units: returns (rad).
         """
         return self.G[..., 3:6].sum(axis=-1)
 
@@ -356,10 +297,7 @@ class MoveContributions:
     def install(self):
         """The attitude increment for all six installation angles equal to 1 rad.
 
-        Returns
-        -------
-        numpy.ndarray, shape (M, 3)
-            ENU attitude increment (rad).
+        Units: returns (rad).
         """
         return self.G[..., 6:12].sum(axis=-1)
 
@@ -367,20 +305,7 @@ class MoveContributions:
 def gyro_columns(J, K) -> np.ndarray:
     """Attitude increment per unit gyro error component from the integrals J and K.
 
-    Parameters
-    ----------
-    J : array (..., 3, 3)
-        ``int C_p^b dt`` (s) (or a double integral J2, s^2).
-    K : array (..., 3, 3, 3)
-        ``int C_ij w_l dt`` (1) (or K2, s).
-
-    Returns
-    -------
-    numpy.ndarray, shape (..., 3, 12)
-        Columns :data:`ERROR_COMPONENTS`: ``-J e_j`` for the drift (rad per rad/s; with
-        J2: rad s per rad/s), ``-K[:, j, j]`` for the scale factors and ``-K[:, i, j]`` for
-        the installation angles in ``MISALIGNMENT_ORDER`` (rad; with K2: rad s). Rows are
-        the ENU attitude-error axes.
+    Units: ``J`` (s); returns (rad).
     """
     cols = [-J[..., :, t.axis] if t.input == "1" else -K[..., :, t.axis, t.input_axis]
             for t in _GYRO_TERMS]
@@ -397,24 +322,7 @@ def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0,
     This is the contribution table the scheme design search uses: the increments of every
     residual for a gimbal state and a move. Arguments broadcast.
 
-    Parameters
-    ----------
-    alpha0, beta0 : float or array
-        Gimbal angles at the start of the move (rad; outer about base z, inner).
-    axis : int, str or array
-        0 / ``"z"`` / ``"outer"`` (alpha moves) or 1 / ``"y"`` / ``"inner"`` (beta moves).
-    delta : float or array
-        Signed gimbal increment (rad, non-zero).
-    rate : float
-        Constant turntable rate (rad/s, > 0).
-    parts : tuple of str
-        Closed forms to evaluate among J, K, J2, K2, L (J and K are always computed; the
-        others are zero-filled when left out), for speed.
-
-    Returns
-    -------
-    MoveContributions
-        The integrals, the stop attitude, the durations (s) and the increments ``G``.
+    Units: ``alpha0, beta0`` (rad), ``delta`` (rad), ``rate`` (rad/s); returns (s).
     """
     a0, b0, d = (np.asarray(v, dtype=float) for v in (alpha0, beta0, delta))
     ax = np.asarray(axis)
@@ -462,22 +370,7 @@ def grid_contributions(rate: float = 1.0, moves=GRID_MOVES):
     Contributions depend on the gimbal angles modulo 360 deg only, so this table serves any
     search on the 90-degree grid.
 
-    Parameters
-    ----------
-    rate : float
-        Constant turntable rate (rad/s).
-    moves : tuple of (int, float)
-        (axis, signed increment in rad) of each move; default :data:`GRID_MOVES`.
-
-    Returns
-    -------
-    angles : numpy.ndarray, shape (4,)
-        The grid angles 0, 90, 180, 270 deg in rad.
-    moves : tuple
-        The moves, as given.
-    mc : MoveContributions
-        Arrays with leading shape (4, 4, len(moves)): ``mc.G[ia, ib, m]`` is the attitude
-        increment (3, 12) of move m from ``alpha = angles[ia]``, ``beta = angles[ib]``.
+    Units: ``rate`` (rad/s).
     """
     ang = np.arange(4) * 0.5 * math.pi
     ax = np.array([m[0] for m in moves])
@@ -489,20 +382,7 @@ def grid_contributions(rate: float = 1.0, moves=GRID_MOVES):
 def closed_move_integrals(path, rate: float = 1.0):
     """Closed-form drop-in for :func:`rinslib.quadrature.move_integrals`.
 
-    Parameters
-    ----------
-    path : rinslib.schemes.GimbalPath
-        The gimbal path of a scheme.
-    rate : float
-        Constant turntable rate (rad/s); it cancels in the returned J.
-
-    Returns
-    -------
-    J : numpy.ndarray, shape (N, 3, 3)
-        ``int C_p^b d|theta|`` (rad; the time integral times the rate).
-    K : numpy.ndarray, shape (N, 3, 3, 3)
-        ``int C_ij w_l dt`` (1), same conventions as the quadrature module; both in the
-        path's axis assignment (:func:`rinslib.rotations.conjugate`).
+    Units: ``rate`` (rad/s); returns ``J`` (rad).
     """
     mc = move_contributions(path.alpha[:-1], path.beta[:-1], path.axis, path.delta, rate,
                             parts=())
@@ -513,21 +393,7 @@ def closed_move_integrals(path, rate: float = 1.0):
 # -- symbolic unit increments ---------------------------------------------------------------
 @lru_cache(maxsize=None)
 def unit_increment(axis: str, error: str):
-    """The attitude increment of one move for a unit error, simplified (sympy).
-
-    Parameters
-    ----------
-    axis : {"outer", "inner"}
-        The moving gimbal.
-    error : {"drift", "scale", "install"}
-        The unit error (drift: per unit drift on each gyro).
-
-    Returns
-    -------
-    sympy.Matrix, shape (3, 1)
-        ENU attitude increment in the symbols of :func:`derive` (drift in s per unit drift,
-        scale factor and installation in rad).
-    """
+    """The attitude increment of one move for a unit error, simplified (sympy)."""
     check_error(error)
     if axis not in _AXIS_NAMES:
         raise ValueError(f"axis must be 'outer' or 'inner', got {axis!r}")
@@ -549,22 +415,6 @@ def component_transform(inner_axis: str = "y") -> np.ndarray:
     For ``T`` = :func:`rinslib.rotations.inner_axis_transform`, the error of an x-assigned
     scheme, drift ``eps`` and ``M = dKg + dAg``, acts as the drift ``T^T eps`` and the matrix
     ``T^T M T`` of the y assignment (the module docstring).
-
-    Parameters
-    ----------
-    inner_axis : {"y", "x"}
-        The axis assignment.
-
-    Returns
-    -------
-    numpy.ndarray, shape (12, 12)
-        ``Q`` with ``e_y = Q e`` (columns and rows :data:`ERROR_COMPONENTS`); the identity for
-        ``"y"``, a signed permutation (exact) for ``"x"``.
-
-    Raises
-    ------
-    ValueError
-        If ``inner_axis`` is unknown.
     """
     T = inner_axis_transform(inner_axis)
     n = len(_GYRO_TERMS)
@@ -582,27 +432,7 @@ def component_transform(inner_axis: str = "y") -> np.ndarray:
 
 
 def to_inner_axis(G, inner_axis: str = "y") -> np.ndarray:
-    """Per-component attitude terms of the y assignment mapped to an axis assignment.
-
-    Parameters
-    ----------
-    G : array (..., 3, 12)
-        ENU attitude terms per unit gyro error component (any unit; e.g. :attr:`MoveContributions.G`
-        or cumulative residuals) computed with the y-assignment closed forms.
-    inner_axis : {"y", "x"}
-        The axis assignment wanted.
-
-    Returns
-    -------
-    numpy.ndarray, shape (..., 3, 12)
-        ``T G Q`` (:func:`component_transform`): ``G`` itself for ``"y"`` (no copy), else
-        the terms of the x assignment (exact: ``T`` and ``Q`` are signed permutations).
-
-    Raises
-    ------
-    ValueError
-        If ``inner_axis`` is unknown.
-    """
+    """Per-component attitude terms of the y assignment mapped to an axis assignment."""
     if inner_axis == "y":
         return G
     T, Q = inner_axis_transform(inner_axis), component_transform(inner_axis)

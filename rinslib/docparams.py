@@ -70,18 +70,7 @@ _PLACEHOLDER = re.compile(r"^(?P<indent>[ \t]*)\{(?P<name>\w+)\}[ \t]*$", re.MUL
 
 
 def shared_parameters(obj):
-    """Replace each ``{name}`` line of ``obj``'s docstring by ``PARAMETERS[name]``.
-
-    Parameters
-    ----------
-    obj : function or class
-        The object whose ``__doc__`` holds placeholder lines.
-
-    Returns
-    -------
-    function or class
-        ``obj`` itself, its docstring filled in (a KeyError names an unknown placeholder).
-    """
+    """Replace each ``{name}`` line of ``obj``'s docstring by ``PARAMETERS[name]``."""
     doc = obj.__doc__
     if doc:
         def fill(m):

@@ -72,21 +72,7 @@ def true_inputs(trajectory: Trajectory | None, t, site: Site = DEFAULT_SITE,
     ``omega_ip^p = C_b^p omega_ie^n + omega_bp^p`` and ``f^p = C_b^p (0, 0, g)`` on the
     static, level, north-heading base (``C_b^n = I``).
 
-    Parameters
-    ----------
-    trajectory : rinslib.turntable.Trajectory or None
-        The turntable trajectory; ``None`` means a non-rotating IMU (p = b = n).
-    t : array_like
-        Times (s, >= 0).
-    site : rinslib.earth.Site
-        Static site (latitude, longitude rad; height m).
-    earth : rinslib.earth.Earth
-        Earth model (Earth rate, normal gravity).
-
-    Returns
-    -------
-    omega_ip_p, f_p : numpy.ndarray
-        Each ``t.shape + (3,)``: angular rate (rad/s) and specific force (m/s^2) in p.
+    Units: ``t`` (s); returns ``omega_ip_p`` (rad/s), ``f_p`` (m/s^2).
     """
     t = np.asarray(t, dtype=float)
     flat = t.reshape(-1)
@@ -133,12 +119,7 @@ class TruthTable:
 
     @property
     def n(self) -> int:
-        """Number of samples of the table.
-
-        Returns
-        -------
-        int
-        """
+        """Number of samples of the table."""
         return len(self.dtheta)
 
 
@@ -199,24 +180,7 @@ def truth_table_samples(trajectory: Trajectory | None, dt: float,
     than the run needs (a run shorter than its period reads each sample once, so the
     navigation sees exactly the same increments either way).
 
-    Parameters
-    ----------
-    trajectory : rinslib.turntable.Trajectory or None
-        ``None``: a non-rotating IMU (one sample).
-    dt : float
-        Sample interval (s) > 0.
-    n_samples : int, optional
-        Samples of the run (required when the truth is not periodic).
-
-    Returns
-    -------
-    int
-        Rows of the table (each 48 bytes: two float64 3-vectors).
-
-    Raises
-    ------
-    ValueError
-        If the truth is not periodic and ``n_samples`` is not given.
+    Units: ``dt`` (s).
     """
     if trajectory is None:
         return 1
@@ -283,19 +247,7 @@ def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_S
 def static_truth_table(dt: float, site: Site = DEFAULT_SITE, earth: Earth = WGS84) -> TruthTable:
     """Increments of a non-rotating IMU (p = b = n): constant, a one-sample table.
 
-    Parameters
-    ----------
-    dt : float
-        Sample interval (s).
-    site : rinslib.earth.Site
-        Static site (latitude, longitude rad; height m).
-    earth : rinslib.earth.Earth
-        Earth model (Earth rate, normal gravity).
-
-    Returns
-    -------
-    TruthTable
-        One periodic sample: ``omega_ie^n dt`` (rad) and ``(0, 0, g) dt`` (m/s).
+    Units: ``dt`` (s); returns (rad; m/s).
     """
     w, f = true_inputs(None, np.zeros(1), site, earth)
     return TruthTable(w * dt, f * dt, float(dt), True)
@@ -308,29 +260,7 @@ def cached_truth_table(scheme, rate, accel, dwell, dt, site, earth, n_samples=No
 
     The threads of one process then build each table once.
 
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme or None
-        The scheme (``None``: non-rotating IMU); its start and axis assignment are part of
-        the key.
-    rate, accel, dwell : float
-        Turntable rate (rad/s), acceleration (rad/s^2) and default dwell (s); ignored when
-        ``turntable`` is given.
-    dt : float
-        Sample interval (s).
-    site : rinslib.earth.Site
-        Static site (latitude, longitude rad; height m).
-    earth : rinslib.earth.Earth
-        Earth model (Earth rate, normal gravity).
-    n_samples : int, optional
-        As for :func:`truth_table`.
-    turntable : rinslib.turntable.Turntable, optional
-        The whole turntable (with its rate resolution and positioning error); default
-        ``Turntable(rate, accel, dwell)``.
-
-    Returns
-    -------
-    TruthTable
+    Units: ``rate`` (rad/s), ``accel`` (rad/s^2), ``dwell`` (s), ``dt`` (s).
     """
     tt = turntable if turntable is not None else Turntable(rate, accel, dwell)
     traj = None if scheme is None else Trajectory(scheme, tt)

@@ -85,19 +85,7 @@ def combine_components(R: np.ndarray, e: np.ndarray, combine: str = "sum") -> np
 
 
 def metric_summary(curve: np.ndarray) -> dict:
-    """Max and mean of ``|curve|`` per column.
-
-    Parameters
-    ----------
-    curve : array (N+1, ...)
-        A curve after positions 0..N (any unit).
-
-    Returns
-    -------
-    dict
-        ``max`` of ``|curve|`` over positions 0..N and ``mean`` over 1..N, each of shape
-        ``curve.shape[1:]``, in the unit of ``curve``.
-    """
+    """Max and mean of ``|curve|`` per column."""
     a = np.abs(np.asarray(curve, dtype=float))
     return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0)}
 
@@ -105,17 +93,7 @@ def metric_summary(curve: np.ndarray) -> dict:
 def simpson(t, y):
     """Composite Simpson rule on a uniform grid with an even number of intervals.
 
-    Parameters
-    ----------
-    t : array (m,)
-        Uniform sample times (s), ``m - 1`` even.
-    y : array (m, ...)
-        Samples (any unit) along the first axis.
-
-    Returns
-    -------
-    numpy.ndarray, shape y.shape[1:]
-        ``int y dt`` (unit of y times s).
+    Units: ``t`` (s).
     """
     h = (t[-1] - t[0]) / (len(t) - 1)
     w = np.ones(len(t))
@@ -126,17 +104,7 @@ def simpson(t, y):
 def abs_linear_integral(a, b, T):
     """Exact ``int_0^T |a + (b - a) t / T| dt`` of a linear segment, elementwise.
 
-    Parameters
-    ----------
-    a, b : float or array
-        Values at the start and the end of the segment (any unit).
-    T : float or array
-        Length of the segment (s).
-
-    Returns
-    -------
-    numpy.ndarray
-        The integral (unit of a times s); a sign change inside the segment is handled.
+    Units: ``T`` (s).
     """
     a, b = np.asarray(a, float), np.asarray(b, float)
     same = a * b >= 0
@@ -145,24 +113,7 @@ def abs_linear_integral(a, b, T):
     return T * np.where(same, 0.5 * (np.abs(a) + np.abs(b)), np.nan_to_num(cross))
 
 def require_scheme(scheme) -> Scheme:
-    """Check that ``scheme`` is a :class:`~rinslib.schemes.Scheme` (the models take no names).
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-
-    Returns
-    -------
-    Scheme
-        ``scheme`` itself.
-
-    Raises
-    ------
-    TypeError
-        For anything else (a name such as ``"option5"``: resolve it with
-        :func:`rinslib.get_scheme` or :func:`rinslib.resolve_scheme` first).
-    """
+    """Check that ``scheme`` is a :class:`~rinslib.schemes.Scheme` (the models take no names)."""
     if not isinstance(scheme, Scheme):
         raise TypeError(f"expected a rinslib Scheme, got {type(scheme).__name__} {scheme!r}; "
                         "resolve names with rinslib.get_scheme(name) or "
@@ -203,20 +154,7 @@ def dwell_vector(scheme: Scheme, dwell) -> np.ndarray:
 def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
     """Per-position attitude increments per unit error component.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N, 3, 12)
-        Row k: the ENU attitude increment (rad) of move k plus the dwell after it; columns
-        :data:`ERROR_COMPONENTS` (the drift columns per rad/s of drift).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     require_scheme(scheme)
     p = scheme.gimbal_path()
@@ -229,20 +167,7 @@ def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray
 def residual_components(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
     """Cumulative attitude residual after positions 0..N per unit error component.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N+1, 3, 12)
-        ENU attitude residual (rad) per unit component of :data:`ERROR_COMPONENTS`, row 0 =
-        0; ``residual @ e`` gives the residual of an error vector ``e`` (12,).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     G = component_matrix(scheme, rate, dwell)
     return np.concatenate([np.zeros((1, 3, 12)), np.cumsum(G, axis=0)])
@@ -255,24 +180,7 @@ def residual_integrals(scheme: Scheme, rate: float = 1.0, dwell=0.0):
     int_0^T int_0^t phi_dot`` (the closed forms J2, K2) ``+ phi_end dwell_k - C_stop eps
     dwell_k**2 / 2`` (the drift grows linearly during the dwell).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions, from its start, in its axis assignment).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    phi : numpy.ndarray, shape (N+1, 3, 12)
-        ENU attitude residual (rad) per unit component after each position (after the
-        dwell), row 0 = 0 (as :func:`residual_components`).
-    psi : numpy.ndarray, shape (N, 3, 12)
-        ``int phi dt`` over each position (rad s).
-    durations : numpy.ndarray, shape (N,)
-        Move plus dwell time of each position (s).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns ``phi`` (rad), ``durations`` (s).
     """
     require_scheme(scheme)
     p = scheme.gimbal_path()
@@ -302,20 +210,7 @@ def cycle_mean_residual(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndar
     when move K begins (row K-1 of :func:`residual_components`); a mean residual acts on the
     navigation as an initial attitude error ``-rbar`` (:func:`rinslib.studies.cycle_residuals`).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (from its start, in its axis assignment).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (3, 12)
-        ENU mean residual (rad) per unit component of :data:`ERROR_COMPONENTS` (the drift
-        columns per rad/s of drift).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     _, psi, dur = residual_integrals(scheme, rate, dwell)
     return psi.sum(axis=0) / dur.sum()
@@ -353,25 +248,7 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
                    dwell=0.0):
     """The residual of a unit error inside the moves too (the dwell lumped at the positions).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    error : {"drift", "scale", "install"}
-        The unit error.
-    samples : int
-        Points per move (>= 1).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    x : numpy.ndarray, shape (N samples + 1,)
-        Fractional position 0..N (move k spans k-1..k).
-    phi : numpy.ndarray, shape (len(x), 3)
-        ENU attitude residual (rad).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns ``phi`` (rad).
     """
     check_error(error)
     require_scheme(scheme)
@@ -393,15 +270,7 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
 def rotation_angle(scheme: Scheme) -> float:
     """Total swept gimbal angle of one cycle.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-
-    Returns
-    -------
-    float
-        ``sum |delta_k|`` (rad): the cycle's rotation time times the rate.
+    Units: returns (rad).
     """
     return float(np.abs(require_scheme(scheme).gimbal_path().delta).sum())
 
@@ -409,22 +278,7 @@ def rotation_angle(scheme: Scheme) -> float:
 def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int = 32):
     """The residual per error component as a function of time, move by move, dwell by dwell.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-    samples : int
-        Intervals per move (even, >= 2); a dwell gets 2 (the drift is linear there).
-
-    Returns
-    -------
-    list of (t, R)
-        One segment per move and per non-zero dwell: ``t`` (m,) time from the cycle start
-        (s), ``R`` (m, 3, 12) the ENU attitude residual (rad) per unit error component.
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (m; s; rad).
     """
     require_scheme(scheme)
     m = int(samples)
@@ -528,26 +382,7 @@ def time_area(scheme: Scheme, error: str = "drift", rate: float = 1.0, dwell=0.0
               combine: str = "sum", samples: int = 64) -> np.ndarray:
     """Time integral of ``|phi_i(t)|`` over one cycle, per axis.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    error : {"drift", "scale", "install"}
-        The unit error.
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-    combine : {"sum", "rss"}
-        ``sum``: exact (closed-form antiderivative between the zero crossings); ``rss``:
-        Simpson's rule on :func:`residual_timeline` with ``samples`` intervals per move.
-    samples : int
-        Intervals per move for ``rss`` (even).
-
-    Returns
-    -------
-    numpy.ndarray, shape (3,)
-        ``int |phi| dt`` per ENU axis (rad s; with ``rate = 1``, rad times rad of swept angle).
+    Units: ``rate`` (rad/s), ``dwell`` (s).
     """
     check_error(error)
     require_scheme(scheme)
@@ -610,24 +445,7 @@ def profile_residual_curves(scheme: Scheme, turntable, error: str = "drift", nod
     acceleration, cruise, deceleration). Scale-factor and installation terms do not depend
     on the profile (w dt = u d angle); they are computed here as a check.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    turntable : rinslib.turntable.Turntable
-        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the profile.
-    error : {"drift", "scale", "install"}
-        The unit error; the drift is per rad/s of drift in absolute time (compare with
-        :func:`residual_curves` at ``rate = turntable.rate``).
-    nodes : int
-        Gauss-Legendre nodes per phase.
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N+1, 3)
-        ENU attitude residual (rad) after each position, row 0 = 0.
+    Units: ``turntable`` (rad/s; rad/s^2), ``dwell`` (s); returns (rad).
     """
     check_error(error)
     require_scheme(scheme)
@@ -667,24 +485,7 @@ def profile_residual_curves(scheme: Scheme, turntable, error: str = "drift", nod
 def profile_effect(scheme: Scheme, accels, rate: float, dwell=0.0):
     """How much the trapezoidal profile changes the drift residual, per acceleration.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    accels : sequence of float
-        Angular accelerations of the turntable (rad/s^2).
-    rate : float
-        Maximum (cruise) rate of the turntable (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    diff : numpy.ndarray, shape (len(accels),)
-        Max over positions and axes of ``|phi_trapezoid - phi_constant_rate|`` for a unit
-        drift (rad per rad/s of drift, i.e. s).
-    ref : float
-        The constant-rate maximum of ``|phi|`` (s), for reference.
+    Units: ``accels`` (rad/s^2), ``rate`` (rad/s), ``dwell`` (s); returns ``ref`` (s).
     """
     from .turntable import Turntable
 
@@ -702,18 +503,7 @@ def profile_effect(scheme: Scheme, accels, rate: float, dwell=0.0):
 def repeat_to_horizon(scheme: Scheme, horizon: float) -> Scheme:
     """The cycle repeated (continuing from the gimbal state it ends in) to a rotation horizon.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-    horizon : float
-        Common rotation horizon (rad of swept angle).
-
-    Returns
-    -------
-    Scheme
-        The same scheme with its moves repeated ``max(1, round(horizon / rotation_angle))``
-        times (same name, reading, status, option, axis assignment and start position).
+    Units: ``horizon`` (rad).
     """
     require_scheme(scheme)
     reps = max(1, int(round(float(horizon) / rotation_angle(scheme))))
@@ -730,28 +520,7 @@ def residual_over_horizon(scheme: Scheme, error: str, horizon: float, samples: i
     also the time. Dwell time is not on the x axis (its contribution, if any, is lumped at
     the positions; the ``rss`` curve is computed without dwells).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-    error : {"drift", "scale", "install"}
-        The unit error.
-    horizon : float
-        Common rotation horizon (rad of swept angle), e.g. the longest cycle of the schemes
-        compared.
-    samples : int
-        Points per move (even for ``rss``).
-    dwell : float or None
-        Dwell after each move (s; ``sum`` only), see :func:`dwell_vector`.
-    combine : {"sum", "rss"}
-        See :func:`combine_components`.
-
-    Returns
-    -------
-    x : numpy.ndarray
-        Swept angle in units of 90 deg (one unit is one move of a 90-degree scheme).
-    phi : numpy.ndarray, shape (len(x), 3)
-        ENU attitude residual (rad; drift in eps/omega).
+    Units: ``horizon`` (rad), ``dwell`` (s); returns ``phi`` (rad).
     """
     big = repeat_to_horizon(scheme, horizon)
     if combine != "sum":

@@ -208,24 +208,7 @@ DEPRECATED_CASE_NAMES = {"fixed": "a", "drawn": "b"}
 
 
 def case_name(case: str) -> str:
-    """The Monte Carlo case ``"a"`` or ``"b"`` of a case name.
-
-    Parameters
-    ----------
-    case : str
-        ``"a"`` or ``"b"`` (:data:`rinslib.units.MC_CASES`), or a deprecated alias of
-        :data:`DEPRECATED_CASE_NAMES` (``"fixed"`` -> ``"a"``, ``"drawn"`` -> ``"b"``).
-
-    Returns
-    -------
-    str
-        ``"a"`` or ``"b"``.
-
-    Raises
-    ------
-    ValueError
-        For any other name.
-    """
+    """The Monte Carlo case ``"a"`` or ``"b"`` of a case name."""
     case = DEPRECATED_CASE_NAMES.get(case, case)
     if case not in MC_CASES:
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: {', '.join(MC_CASES)}")
@@ -463,27 +446,6 @@ def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None =
 
     The truth rows of :func:`rinslib.imu_truth.truth_table_samples` (one period or the run,
     whichever is shorter), the outputs and the kernel at :data:`KERNEL_SAMPLES_PER_S`.
-
-    Parameters
-    ----------
-    cfg : SimConfig
-        The case.
-    runs : int
-        Number of runs (>= 1).
-    n_workers : int, optional
-        Parallel workers (default ``os.cpu_count()``; more than the cores do not count).
-
-    Returns
-    -------
-    dict
-        ``bytes`` (peak memory, B), ``seconds`` (wall time, s), ``truth_samples`` (rows of
-        the truth table), ``samples`` (IMU samples of all runs), ``output_bytes`` (the
-        (runs, n_out, 7) outputs).
-
-    Raises
-    ------
-    ValueError
-        If ``runs`` is not a positive integer.
     """
     runs = positive_integer(runs, "runs")
     rows = truth_table_samples(cfg.trajectory(), cfg.dt, cfg.n_samples)
@@ -499,22 +461,7 @@ def estimate_monte_carlo(cfg: SimConfig, runs: int = 50, n_workers: int | None =
 
 
 def run_keys(seed: int, runs: int) -> tuple[np.ndarray, list]:
-    """Per-run noise keys and random streams from one seed.
-
-    Parameters
-    ----------
-    seed : int
-        Seed of ``numpy.random.SeedSequence``.
-    runs : int
-        Number of runs.
-
-    Returns
-    -------
-    keys : numpy.ndarray
-        (runs,) uint64: the first 64-bit word of each spawned child (the kernel's noise key).
-    children : list of numpy.random.SeedSequence
-        The spawned children (case b draws its constants from them).
-    """
+    """Per-run noise keys and random streams from one seed."""
     children = np.random.SeedSequence(nonnegative_integer(seed, "seed")).spawn(positive_integer(runs, "runs"))
     keys = np.array([c.generate_state(1, dtype=np.uint64)[0] for c in children], dtype=np.uint64)
     return keys, children
@@ -524,14 +471,7 @@ _PREP_CACHE: dict = {}
 
 
 def clear_caches() -> None:
-    """Forget the truth tables and prepared cases of this process (for timings).
-
-    Returns
-    -------
-    None
-        The next run of any case rebuilds its truth table
-        (:func:`rinslib.imu_truth.cached_truth_table`) and its encoder table.
-    """
+    """Forget the truth tables and prepared cases of this process (for timings)."""
     cached_truth_table.cache_clear()
     _PREP_CACHE.clear()
 
@@ -556,26 +496,7 @@ def simulate_batch(cfg: SimConfig, errors_list, keys, force: bool = False) -> np
     from its key (:func:`run_errors`); its Gauss-Markov bias instability, if any, from its
     key's second stream in the kernel.
 
-    Parameters
-    ----------
-    cfg : SimConfig
-    errors_list : sequence of rinslib.sensors.SensorErrors
-        One per run, SI (turn-on repeatabilities are drawn here, per key).
-    keys : array_like
-        (runs,) uint64 noise keys (:func:`run_keys`).
-    force : bool
-        Run even if :func:`estimate_monte_carlo` exceeds the budget (``check_budget``).
-
-    Returns
-    -------
-    numpy.ndarray
-        (runs, n_out, 7) navigation errors in SI (m, m, m/s, m/s, rad, rad, rad; columns
-        :data:`rinslib.strapdown.OUTPUT_COLUMNS`).
-
-    Raises
-    ------
-    rinslib.validation.ResourceLimitError
-        If the estimate exceeds the memory or time budget and not ``force``.
+    Units: returns (m).
     """
     keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
     if len(errors_list) != len(keys):

@@ -74,27 +74,6 @@ def dwell_balance_period(scheme: Scheme, cut: int = 0) -> int | None:
 
     The smallest n dividing the number of positions N such that every aligned block of n
     positions has ``sum over its stops of C_p^b = 0`` (to 1e-9, absolute).
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme (any reading; its physical gimbal path is used).
-    cut : int
-        The blocks are aligned after position ``cut`` of the repeated cycle (a closed
-        scheme repeats identically, so the cycle may be cut anywhere); 0 = from the
-        scheme's start (position 1 for start 1), counted in the cycle from the start.
-        An integer 0..N-1; a non-zero cut needs a closed scheme.
-
-    Returns
-    -------
-    int or None
-        The period n (positions), or ``None`` if even the whole cycle does not balance.
-
-    Raises
-    ------
-    ValueError
-        If ``cut`` is not an integer 0..N-1, or is non-zero for a scheme that is not closed
-        (:meth:`rinslib.schemes.Scheme.closed`).
     """
     return _smallest_period(scheme, _terms(scheme, True), cut)
 
@@ -177,17 +156,6 @@ def scale_factor_residual(scheme: Scheme) -> np.ndarray:
     Unit scale-factor error on all three gyros, Earth rate ignored: the residual is
     ``int C_p^b omega_bp^p dt`` over the moves (the sign of ``-int`` dropped; only
     magnitudes are compared), the stops adding nothing.
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme (any reading).
-
-    Returns
-    -------
-    numpy.ndarray
-        Shape (N+1, 3), rad per unit scale factor, frame b (x, y, z); row 0 = 0 (the
-        scheme's start), row k = after the k-th move from the start.
     """
     _, K = move_integrals(scheme.gimbal_path())
     per_move = np.einsum("nijj->ni", K)
@@ -221,13 +189,7 @@ class OddSymmetry:
     kind: str = "point"
 
     def windows(self) -> tuple[tuple[int, int], tuple[int, int]]:
-        """The two position windows of the relation.
-
-        Returns
-        -------
-        tuple of two (int, int)
-            ``(c - h, c)`` on ``axis_in`` and ``(c, c + h)`` on ``axis_out`` (positions).
-        """
+        """The two position windows of the relation."""
         c, h = self.center, self.half_width
         return (c - h, c), (c, c + h)
 
@@ -329,24 +291,7 @@ def odd_symmetry_count(scheme: Scheme, half_width: int | None = None,
 
 
 def scheme_properties(scheme: Scheme) -> dict:
-    """The catalogue's property record of a scheme (degrees at this edge).
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme (any reading).
-
-    Returns
-    -------
-    dict
-        JSON-ready record: ``name``, ``aliases``, ``option``, ``positions``, ``reading``,
-        ``sequence``, ``max_cumulative_deg`` (``{"z", "y"}``, listed sums, deg),
-        ``max_gimbal_deg`` (``{"alpha", "beta"}``, maximum ``|gimbal angle|``, deg), ``closed``,
-        ``compensation_period``, ``cyclic_compensation_period`` (``{"period", "cut"}``),
-        ``dwell_balance_period``, ``odd_symmetry`` (:func:`odd_symmetry_count` with its
-        defaults), ``status``, ``source``, ``inner_axis`` and ``start``; angles rounded to
-        9 decimals (the gimbal angles of the catalogued cycle, the same for every start).
-    """
+    """The catalogue's property record of a scheme (degrees at this edge)."""
     path = scheme.catalogued_path()
     mc = scheme.max_cumulative()
     return {

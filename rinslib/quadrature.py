@@ -32,44 +32,13 @@ GAUSS_NODES = 24
 
 
 def gauss_nodes(n: int = GAUSS_NODES):
-    """Gauss-Legendre nodes and weights on [0, 1].
-
-    Parameters
-    ----------
-    n : int
-        Number of nodes (the rule integrates polynomials up to degree ``2 n - 1`` exactly).
-
-    Returns
-    -------
-    nodes, weights : numpy.ndarray
-        Shape (n,) each; nodes in (0, 1), weights summing to 1 (the Legendre rule on
-        [-1, 1] mapped by ``s = (x + 1) / 2``).
-    """
+    """Gauss-Legendre nodes and weights on [0, 1]."""
     x, w = np.polynomial.legendre.leggauss(n)
     return 0.5 * (x + 1.0), 0.5 * w
 
 
 def move_integrals(path: GimbalPath, nodes: int = GAUSS_NODES):
-    """Per-move modulation integrals ``J`` and ``K`` of a gimbal path (module docstring).
-
-    Parameters
-    ----------
-    path : GimbalPath
-        The physical gimbal motion of one cycle (:meth:`rinslib.schemes.Scheme.gimbal_path`),
-        N moves.
-    nodes : int
-        Number of Gauss-Legendre nodes per move in the swept angle.
-
-    Returns
-    -------
-    J : numpy.ndarray
-        Shape (N, 3, 3), rad: ``J_k = int C_p^b d|theta|`` over move k (the drift term; its
-        time integral at constant rate is ``J_k / rate``).
-    K : numpy.ndarray
-        Shape (N, 3, 3, 3), dimensionless: ``K_k[i, j, l] = int C_ij omega_l dt`` over move k,
-        ``omega = theta_dot u`` the turntable rate in p (scale-factor and installation
-        terms; independent of the rate profile).
-    """
+    """Per-move modulation integrals ``J`` and ``K`` of a gimbal path (module docstring)."""
     s, w = gauss_nodes(nodes)
     n = path.positions
     a0, b0 = path.alpha[:-1, None], path.beta[:-1, None]

@@ -37,15 +37,7 @@ def _stack(rows, shape):
 def rot_x(angle):
     """Active right-handed rotation about x by ``angle``: [[1,0,0],[0,c,-s],[0,s,c]].
 
-    Parameters
-    ----------
-    angle : float or array_like
-        Rotation angle (rad); any shape.
-
-    Returns
-    -------
-    numpy.ndarray
-        The rotation matrix, shape ``numpy.shape(angle) + (3, 3)`` ((3, 3) for a scalar).
+    Units: ``angle`` (rad).
     """
     a = np.asarray(angle, dtype=float)
     c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
@@ -55,15 +47,7 @@ def rot_x(angle):
 def rot_y(angle):
     """Active right-handed rotation about y by ``angle``: [[c,0,s],[0,1,0],[-s,0,c]].
 
-    Parameters
-    ----------
-    angle : float or array_like
-        Rotation angle (rad); any shape.
-
-    Returns
-    -------
-    numpy.ndarray
-        The rotation matrix, shape ``numpy.shape(angle) + (3, 3)`` ((3, 3) for a scalar).
+    Units: ``angle`` (rad).
     """
     a = np.asarray(angle, dtype=float)
     c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
@@ -73,15 +57,7 @@ def rot_y(angle):
 def rot_z(angle):
     """Active right-handed rotation about z by ``angle``: [[c,-s,0],[s,c,0],[0,0,1]].
 
-    Parameters
-    ----------
-    angle : float or array_like
-        Rotation angle (rad); any shape.
-
-    Returns
-    -------
-    numpy.ndarray
-        The rotation matrix, shape ``numpy.shape(angle) + (3, 3)`` ((3, 3) for a scalar).
+    Units: ``angle`` (rad).
     """
     a = np.asarray(angle, dtype=float)
     c, s, o, z = np.cos(a), np.sin(a), np.ones_like(a), np.zeros_like(a)
@@ -89,23 +65,7 @@ def rot_z(angle):
 
 
 def check_inner_axis(inner_axis) -> str:
-    """Check an axis assignment name.
-
-    Parameters
-    ----------
-    inner_axis : str
-        ``"y"`` or ``"x"`` (:data:`INNER_AXES`).
-
-    Returns
-    -------
-    str
-        ``inner_axis``.
-
-    Raises
-    ------
-    ValueError
-        For anything else, naming the known assignments.
-    """
+    """Check an axis assignment name."""
     if not isinstance(inner_axis, str) or inner_axis not in INNER_AXES:
         raise ValueError(f"unknown inner axis {inner_axis!r}; known: y, x (the base axis "
                          "along which the inner gimbal axis lies at outer angle 0)")
@@ -113,25 +73,7 @@ def check_inner_axis(inner_axis) -> str:
 
 
 def inner_axis_transform(inner_axis: str = "y") -> np.ndarray:
-    """The conjugation ``T`` of an axis assignment: I for ``"y"``, ``Rz(-90 deg)`` for ``"x"``.
-
-    Parameters
-    ----------
-    inner_axis : {"y", "x"}
-        The axis assignment (:data:`INNER_AXES`).
-
-    Returns
-    -------
-    numpy.ndarray, shape (3, 3)
-        ``T`` (a fresh copy), exact signed permutation: ``T = [[0, 1, 0], [-1, 0, 0],
-        [0, 0, 1]]`` for ``"x"``; ``C_p^b,x = T C_p^b,y T^T`` and ``omega^p_x = T
-        omega^p_y`` (the module docstring).
-
-    Raises
-    ------
-    ValueError
-        If ``inner_axis`` is unknown.
-    """
+    """The conjugation ``T`` of an axis assignment: I for ``"y"``, ``Rz(-90 deg)`` for ``"x"``."""
     return _T_X.copy() if check_inner_axis(inner_axis) == "x" else np.eye(3)
 
 
@@ -175,26 +117,7 @@ def gimbal_rate(alpha_dot, beta, beta_dot, inner_axis: str = "y"):
     ``T`` of :func:`inner_axis_transform` (for ``"x"``: ``alpha_dot (0, sin beta, cos beta)
     + beta_dot (1, 0, 0)``).
 
-    Parameters
-    ----------
-    alpha_dot : float or array_like
-        Outer gimbal rate (rad/s).
-    beta : float or array_like
-        Inner gimbal angle (rad).
-    beta_dot : float or array_like
-        Inner gimbal rate (rad/s); the three broadcast.
-    inner_axis : {"y", "x"}
-        The axis assignment.
-
-    Returns
-    -------
-    numpy.ndarray
-        ``omega_bp^p`` (rad/s, frame p), shape ``broadcast.shape + (3,)``.
-
-    Raises
-    ------
-    ValueError
-        If ``inner_axis`` is unknown.
+    Units: ``alpha_dot`` (rad/s), ``beta`` (rad), ``beta_dot`` (rad/s); returns (rad/s).
     """
     ad, b, bd = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (alpha_dot, beta, beta_dot)))
     w = np.stack([-ad * np.sin(b), bd, ad * np.cos(b)], axis=-1)
@@ -209,26 +132,6 @@ def conjugate(A, inner_axis: str = "y", rank: int = 2):
     ``rank=1``: ``T v``; ``rank=2``: ``T A T^T`` (e.g. ``int C_p^b dt``); ``rank=3``:
     ``A'_ijl = T_ia T_jb T_lc A_abc`` (e.g. ``int C_ij w_l dt``), with ``T`` of
     :func:`inner_axis_transform`.
-
-    Parameters
-    ----------
-    A : array_like
-        Shape (..., 3, ..., 3) with ``rank`` trailing axes of length 3 (any unit).
-    inner_axis : {"y", "x"}
-        The axis assignment.
-    rank : int
-        Number of trailing frame indices (1, 2 or 3).
-
-    Returns
-    -------
-    numpy.ndarray
-        ``A`` itself for ``"y"``, else the transformed tensor (exact: ``T`` is a signed
-        permutation), same shape and unit.
-
-    Raises
-    ------
-    ValueError
-        If ``inner_axis`` is unknown or ``rank`` is not 1, 2 or 3.
     """
     if rank not in (1, 2, 3):
         raise ValueError(f"rank must be 1, 2 or 3, got {rank!r}")
@@ -239,19 +142,7 @@ def conjugate(A, inner_axis: str = "y", rank: int = 2):
 
 
 def skew(v):
-    """Cross-product matrix ``[v x]`` of a 3-vector, so that ``[v x] u = v x u``.
-
-    Parameters
-    ----------
-    v : array_like
-        A 3-vector or a stack of them, shape (..., 3) (any unit, any frame).
-
-    Returns
-    -------
-    numpy.ndarray
-        ``[[0, -v_z, v_y], [v_z, 0, -v_x], [-v_y, v_x, 0]]``, shape (..., 3, 3), in the unit
-        and frame of ``v``.
-    """
+    """Cross-product matrix ``[v x]`` of a 3-vector, so that ``[v x] u = v x u``."""
     v = np.asarray(v, dtype=float)
     z = np.zeros_like(v[..., 0])
     return _stack([[z, -v[..., 2], v[..., 1]], [v[..., 2], z, -v[..., 0]],

@@ -194,25 +194,7 @@ def parse_sequence(text: str) -> list[Move]:
 
 
 def sequence_inner_axis(text: str) -> str | None:
-    """The inner axis a sequence names by its axis tokens.
-
-    Parameters
-    ----------
-    text : str
-        A sequence as :func:`parse_sequence` reads it.
-
-    Returns
-    -------
-    str or None
-        ``"x"`` if it has ``X`` tokens, ``"y"`` if it has ``Y`` tokens, ``None`` if it has
-        neither (letters and ``Z`` tokens name no inner axis).
-
-    Raises
-    ------
-    ValueError
-        If ``text`` is not a string or has both ``X`` and ``Y`` tokens (the first token of
-        the second kind is named).
-    """
+    """The inner axis a sequence names by its axis tokens."""
     if not isinstance(text, str):
         raise ValueError(f"a scheme sequence must be a string, got {type(text).__name__}")
     seen = None
@@ -265,24 +247,11 @@ class GimbalPath:
 
     @property
     def positions(self) -> int:
-        """The number of moves (positions) N of the cycle.
-
-        Returns
-        -------
-        int
-            ``len(delta)``.
-        """
+        """The number of moves (positions) N of the cycle."""
         return len(self.delta)
 
     def stop_dcm(self) -> np.ndarray:
-        """The attitude ``C_p^b`` at the stops j = 1..N of the cycle.
-
-        Returns
-        -------
-        numpy.ndarray
-            Shape (N, 3, 3); maps vectors from the IMU frame p to the carrier frame b
-            (:func:`rinslib.rotations.gimbal_dcm` with the path's ``inner_axis``).
-        """
+        """The attitude ``C_p^b`` at the stops j = 1..N of the cycle."""
         return gimbal_dcm(self.alpha[1:], self.beta[1:], self.inner_axis)
 
     def phased(self, start: int) -> "GimbalPath":
@@ -292,22 +261,6 @@ class GimbalPath:
         does), so the moves ``1..start-1`` of the phased cycle are those of the next
         catalogued cycle: their angles are the catalogued ones plus the cycle increment
         ``(alpha_N - alpha_0, beta_N - beta_0)``.
-
-        Parameters
-        ----------
-        start : int
-            The move (1..N) at which the cycle begins; 1 returns the path itself.
-
-        Returns
-        -------
-        GimbalPath
-            Rolled axes and increments, angles from ``alpha_{start-1}``, ``order``
-            composed with this path's.
-
-        Raises
-        ------
-        ValueError
-            If ``start`` is not an integer 1..N.
         """
         n = self.positions
         if isinstance(start, bool) or not isinstance(start, (int, np.integer)) or not 1 <= start <= n:
@@ -925,21 +878,7 @@ def load_scheme_csv(path: str | Path) -> Scheme:
 
 
 def scheme_to_csv(scheme: Scheme) -> str:
-    """Serialise a scheme in the format read by :func:`load_scheme_csv`.
-
-    Parameters
-    ----------
-    scheme : Scheme
-        The scheme to write.
-
-    Returns
-    -------
-    str
-        The CSV text: header lines (``# inner_axis:`` and ``# start:`` only when they
-        are not the defaults y and 1), then ``position,axis,angle_deg,dwell_s`` rows in
-        the catalogued order (axis z or the inner axis; angles in deg, up to 10
-        significant digits; dwell in s, empty for the default dwell).
-    """
+    """Serialise a scheme in the format read by :func:`load_scheme_csv`."""
     out = [f"# name: {scheme.name}"]
     if scheme.option is not None:
         out.append(f"# option: {scheme.option}")

@@ -165,26 +165,7 @@ paper's."""
 
 
 def lab_turntable(**overrides) -> Turntable:
-    """The turntable of the laboratory test (:data:`LAB_TURNTABLE`).
-
-    Parameters
-    ----------
-    **overrides
-        Keys of :data:`LAB_TURNTABLE` to change (same units), e.g. ``positioning_seed``.
-
-    Returns
-    -------
-    rinslib.turntable.Turntable
-        Rate 10 deg/s, acceleration 10 deg/s^2, dwell 60 s (assumed), rate resolution
-        0.0001 deg/s (the paper's), positioning error 2 arcsec (assumed), in SI.
-
-    Raises
-    ------
-    TypeError
-        For a key that is not in :data:`LAB_TURNTABLE`.
-    ValueError
-        For a value out of its range (:class:`rinslib.turntable.Turntable`).
-    """
+    """The turntable of the laboratory test (:data:`LAB_TURNTABLE`)."""
     unknown = set(overrides) - set(LAB_TURNTABLE)
     if unknown:
         raise TypeError(f"unknown lab turntable key(s) {sorted(unknown)}; known: "

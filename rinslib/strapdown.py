@@ -85,18 +85,7 @@ kernel is exact to 1e-17 below it."""
 
 
 def dcm_to_quat(c):
-    """Unit quaternion of a direction cosine matrix (Shepperd's method).
-
-    Parameters
-    ----------
-    c : array_like
-        (3, 3) rotation matrix ``C_p^n`` (maps p coordinates to n).
-
-    Returns
-    -------
-    numpy.ndarray
-        (w, x, y, z), unit norm, ``w >= 0``.
-    """
+    """Unit quaternion of a direction cosine matrix (Shepperd's method)."""
     c = np.asarray(c, dtype=float)
     tr = np.trace(c)
     if tr > 0:
@@ -152,10 +141,6 @@ def ensure_compiled():
     re-measured by ``benchmarks/bench_simulation.py``; results are bitwise the same, IEEE
     operations only). The option is process-global in LLVM, so it is set only around this
     compilation, under a lock.
-
-    Returns
-    -------
-    None
     """
     global _COMPILED
     if _COMPILED:
@@ -244,38 +229,14 @@ def navigate(dth_tab, dv_tab, n_steps, dt, par, keys, lat0, lon0, h, q0, earth, 
 
 
 def markov_keys(keys) -> np.ndarray:
-    """The keys of the Gauss-Markov streams of runs with given noise keys.
-
-    Parameters
-    ----------
-    keys : array_like
-        (W,) uint64 noise keys of the runs.
-
-    Returns
-    -------
-    numpy.ndarray
-        (W,) uint64: the first 64-bit word of ``numpy.random.SeedSequence([key, 0x474D])``
-        for each key (a stream unrelated to the noise stream, a function of the key only).
-    """
+    """The keys of the Gauss-Markov streams of runs with given noise keys."""
     keys = np.asarray(keys, dtype=np.uint64).reshape(-1)
     return np.array([np.random.SeedSequence([int(k), 0x474D]).generate_state(1, np.uint64)[0]
                      for k in keys], dtype=np.uint64)
 
 
 def turn_on_generator(key) -> np.random.Generator:
-    """The generator of a run's turn-on biases.
-
-    Parameters
-    ----------
-    key : int
-        The run's uint64 noise key (:func:`rinslib.montecarlo.run_keys`).
-
-    Returns
-    -------
-    numpy.random.Generator
-        ``numpy.random.default_rng(numpy.random.SeedSequence([key, 0x544F]))``: a stream
-        that depends on the key only (not on the batch, the thread or the case).
-    """
+    """The generator of a run's turn-on biases."""
     return np.random.default_rng(np.random.SeedSequence([int(np.uint64(key)), 0x544F]))
 
 
@@ -285,18 +246,7 @@ def run_errors(errors: SensorErrors, key) -> SensorErrors:
     What :func:`rinslib.montecarlo.simulate_batch` navigates with (and what an alignment before the same run
     must see): :meth:`rinslib.sensors.SensorErrors.turn_on` with :func:`turn_on_generator`.
 
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors
-        The errors (SI); ``gyro_bias_repeat`` and ``accel_bias_repeat`` give the spread.
-    key : int
-        The run's uint64 noise key.
-
-    Returns
-    -------
-    rinslib.sensors.SensorErrors
-        ``errors`` itself without a turn-on spread; else a copy with the run's biases
-        (``b + repeat N(0, I)``, SI) and the repeatabilities set to 0.
+    Units: ``errors`` (SI).
     """
     if not require_errors(errors, "run_errors").has_repeat:
         return errors
@@ -312,31 +262,8 @@ def measured_increments(errors, dtheta, dv, dt, n, key, block: int = 1):
     to the error-free increments with the same operations as :func:`navigate` (bitwise the
     same per-sample values; the private kernel module ``rinslib._kernel``).
 
-    Parameters
-    ----------
-    errors : rinslib.sensors.SensorErrors
-        The sensor errors (SI; with their turn-on spread).
-    dtheta, dv : array_like
-        (n_tab, 3) error-free increments in p (rad, m/s), read cyclically (e.g. one row
-        for a static base).
-    dt : float
-        IMU sample interval (s).
-    n : int
-        Number of samples from the start of the run (a multiple of ``block``).
-    key : int
-        The run's uint64 noise key (:func:`rinslib.montecarlo.run_keys`).
-    block : int
-        Sum the increments over blocks of this many samples (1 = every sample).
-
-    Returns
-    -------
-    dth_meas, dv_meas : numpy.ndarray
-        (n // block, 3) measured angle (rad) and velocity (m/s) increments in p.
-
-    Raises
-    ------
-    ValueError
-        If ``n`` is not a positive multiple of ``block`` or the tables are not (n_tab, 3).
+    Units: ``errors`` (SI), ``dtheta, dv`` (rad), ``dt`` (s); returns ``dth_meas`` (rad),
+    ``dv_meas`` (m/s).
     """
     n, block = int(n), int(block)
     if n < 1 or block < 1 or n % block:
@@ -356,28 +283,7 @@ def measured_increments(errors, dtheta, dv, dt, n, key, block: int = 1):
 def lane_parameters(errors_list, dt):
     """The per-lane parameter block of the kernel for a list of sensor errors.
 
-    Parameters
-    ----------
-    errors_list : sequence of rinslib.sensors.SensorErrors
-        One per lane, SI, in the IMU frame p.
-    dt : float
-        IMU sample interval (s).
-
-    Returns
-    -------
-    numpy.ndarray
-        (N_PAR, W): each term of :data:`rinslib.terms.TERMS` and :data:`rinslib.terms.
-        RANDOM_TERMS` at its kernel row, scaled per sample as its block of
-        :data:`rinslib.terms.KERNEL_BLOCKS` says: matrix entries ``M = dK + dA`` (row-major),
-        ``b dt`` (rad, m/s), ``arw sqrt(dt)`` (rad), ``vrw sqrt(dt)`` (m/s), and per
-        Gauss-Markov sensor ``e = exp(-dt/tau)``, ``sigma dt sqrt(1 - e^2)``, ``sigma dt``
-        (zeros without it).
-
-    Raises
-    ------
-    ValueError
-        If a value overflows a float (sensor errors far too large; the message names the
-        largest).
+    Units: ``dt`` (s); returns (rad; m/s).
     """
     par = np.zeros((N_PAR, len(errors_list)))
     with np.errstate(over="ignore", invalid="ignore"):  # overflow is refused below
@@ -413,25 +319,7 @@ def _lane(par, i, e, dt):
 
 
 def check_outputs(outputs: np.ndarray, errors) -> None:
-    """Refuse navigation outputs that are not finite (or overflow in the display units).
-
-    Parameters
-    ----------
-    outputs : numpy.ndarray
-        (runs, n_out, 7) navigation errors, SI (:data:`OUTPUT_COLUMNS`).
-    errors : rinslib.sensors.SensorErrors
-        The sensor errors of the runs (named in the message).
-
-    Returns
-    -------
-    None
-
-    Raises
-    ------
-    ValueError
-        If a value is NaN or infinite, naming the largest sensor errors (relative to the
-        ``default`` preset).
-    """
+    """Refuse navigation outputs that are not finite (or overflow in the display units)."""
     from .units import indicator_factors
     with np.errstate(over="ignore", invalid="ignore"):
         if not (np.isfinite(outputs).all() and np.isfinite(

@@ -249,23 +249,7 @@ optional)``, in the order of :meth:`rinslib.sensors.SensorErrors.to_dict`."""
 
 
 def term(name: str) -> Term:
-    """The row of a term by name.
-
-    Parameters
-    ----------
-    name : str
-        A name of :data:`TERMS` or :data:`RANDOM_TERMS`.
-
-    Returns
-    -------
-    Term
-        Its row.
-
-    Raises
-    ------
-    ValueError
-        If no term has that name (the message lists the groups).
-    """
+    """The row of a term by name."""
     for t in TERMS + RANDOM_TERMS:
         if t.name == name:
             return t
@@ -274,23 +258,7 @@ def term(name: str) -> Term:
 
 
 def group_indices(group: str) -> list[int]:
-    """Indices in the parameter vector of the constant terms of one group.
-
-    Parameters
-    ----------
-    group : str
-        A group of :data:`PARAM_GROUPS`.
-
-    Returns
-    -------
-    list of int
-        In parameter-vector order.
-
-    Raises
-    ------
-    ValueError
-        If no constant term has that group.
-    """
+    """Indices in the parameter vector of the constant terms of one group."""
     ix = _groups(TERMS).get(group)
     if ix is None:
         raise ValueError(f"unknown term group {group!r}; known: {', '.join(PARAM_GROUPS)}")
@@ -308,20 +276,6 @@ def draw_terms(rng: np.random.Generator, sigma, n: int | None = None) -> np.ndar
     The standard normals of the terms that are not optional are drawn first, in one call;
     those of the optional terms after them and only when one of their sigmas is nonzero,
     so that draws without them are those of a table without them.
-
-    Parameters
-    ----------
-    rng : numpy.random.Generator
-        The source of the draws.
-    sigma : array_like
-        (N_TERMS,) standard deviations, SI, in parameter-vector order.
-    n : int or None
-        Number of draws; ``None`` for one.
-
-    Returns
-    -------
-    numpy.ndarray
-        (N_TERMS,) or (n, N_TERMS), SI.
     """
     sig = np.asarray(sigma, dtype=float)
     shape = (N_TERMS,) if n is None else (n, N_TERMS)

@@ -58,20 +58,8 @@ def move_corners(angle, rate, accel):
     ``duration = |angle| / rate + rate / accel``. Triangle (shorter moves):
     ``peak = sqrt(|angle| accel)``, ``t_accel = peak / accel``, ``duration = 2 t_accel``.
 
-    Parameters
-    ----------
-    angle : float or array
-        Signed move angle (rad); only its magnitude matters.
-    rate, accel : float
-        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
-
-    Returns
-    -------
-    peak, t_accel, duration : float or array
-        The highest rate reached (rad/s; ``rate`` for a trapezoid, ``sqrt(|angle| accel)``
-        for a triangle), the end of the acceleration phase (s; the deceleration starts at
-        ``duration - t_accel``) and the move's duration (s). Floats for a scalar
-        ``angle``, arrays of its shape otherwise.
+    Units: ``angle`` (rad), ``rate`` (rad/s), ``accel`` (rad/s^2); returns ``peak`` (rad/s),
+    ``t_accel`` (s), ``duration`` (s).
     """
     th = np.abs(np.asarray(angle, dtype=float))
     peak = np.minimum(rate, np.sqrt(th * accel))
@@ -88,17 +76,7 @@ def move_duration(angle, rate, accel):
     Trapezoid: ``|angle|/rate + rate/accel``; triangle (``|angle| < rate**2/accel``):
     ``2 sqrt(|angle|/accel)``.
 
-    Parameters
-    ----------
-    angle : float or array_like
-        Signed move angle (rad); only its magnitude matters.
-    rate, accel : float
-        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
-
-    Returns
-    -------
-    float or numpy.ndarray
-        The duration (s); a float for a scalar ``angle``, an array of its shape otherwise.
+    Units: ``angle`` (rad), ``rate`` (rad/s), ``accel`` (rad/s^2); returns (s).
     """
     th = np.abs(np.asarray(angle, dtype=float))
     trap = th >= rate * rate / accel
@@ -114,21 +92,8 @@ def profile_distance(tau, angle, rate, accel):
     ``s = peak t1 / 2 + peak (tau - t1)``, ``w = peak``; deceleration (``tau > T - t1``)
     ``s = |angle| - accel (T - tau)**2 / 2``, ``w = accel (T - tau)``.
 
-    Parameters
-    ----------
-    tau : float or array_like
-        Time since the start of the move (s); clipped to ``[0, T]``.
-    angle : float or array_like
-        Signed move angle (rad); only its magnitude matters. Broadcast against ``tau``.
-    rate, accel : float
-        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the turntable.
-
-    Returns
-    -------
-    s, w, acc : numpy.ndarray
-        Angle travelled (rad, >= 0), rate (rad/s, >= 0) and acceleration (rad/s^2:
-        ``accel``, 0 or ``-accel``; 0 at and outside the ends of the move), all unsigned
-        (in the sense of the move), shape ``broadcast(tau, angle).shape``.
+    Units: ``tau`` (s), ``angle`` (rad), ``rate`` (rad/s), ``accel`` (rad/s^2); returns ``s``
+    (rad), ``w`` (rad/s), ``acc`` (rad/s^2).
     """
     th = np.abs(np.asarray(angle, dtype=float))
     tau = np.asarray(tau, dtype=float)

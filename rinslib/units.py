@@ -104,23 +104,7 @@ def indicator_factors() -> np.ndarray:
 
 
 def indicator(name: str) -> Indicator:
-    """The :class:`Indicator` called ``name``.
-
-    Parameters
-    ----------
-    name : str
-        JSON name of the indicator, one of :data:`INDICATOR_NAMES` (e.g. ``"lat_m"``).
-
-    Returns
-    -------
-    Indicator
-        The row of :data:`INDICATORS` with that name.
-
-    Raises
-    ------
-    ValueError
-        If ``name`` is not an indicator name; the message lists the known ones.
-    """
+    """The :class:`Indicator` called ``name``."""
     for ind in INDICATORS:
         if ind.name == name:
             return ind

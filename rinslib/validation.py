@@ -68,25 +68,7 @@ def finite_number(value, what: str) -> float:
 
 
 def positive_number(value, what: str) -> float:
-    """``float(value)``, checked to be a finite number > 0.
-
-    Parameters
-    ----------
-    value : object
-        The input, as for :func:`finite_number`.
-    what : str
-        What the value is, for the error message.
-
-    Returns
-    -------
-    float
-        ``float(value)``, > 0.
-
-    Raises
-    ------
-    ValueError
-        If ``value`` is not a finite number (:func:`finite_number`) or is <= 0.
-    """
+    """``float(value)``, checked to be a finite number > 0."""
     v = finite_number(value, what)
     if v <= 0:
         raise InputError(what, f"must be positive, got {value!r}")
@@ -94,25 +76,7 @@ def positive_number(value, what: str) -> float:
 
 
 def nonnegative_number(value, what: str) -> float:
-    """``float(value)``, checked to be a finite number >= 0.
-
-    Parameters
-    ----------
-    value : object
-        The input, as for :func:`finite_number`.
-    what : str
-        What the value is, for the error message.
-
-    Returns
-    -------
-    float
-        ``float(value)``, >= 0.
-
-    Raises
-    ------
-    ValueError
-        If ``value`` is not a finite number (:func:`finite_number`) or is < 0.
-    """
+    """``float(value)``, checked to be a finite number >= 0."""
     v = finite_number(value, what)
     if v < 0:
         raise InputError(what, f"must be >= 0, got {value!r}")
@@ -120,24 +84,7 @@ def nonnegative_number(value, what: str) -> float:
 
 
 def nonnegative_integer(value, what: str) -> int:
-    """``int(value)``, checked to be an integer >= 0 (Python or numpy; not a bool or float).
-
-    Parameters
-    ----------
-    value : object
-        The input.
-    what : str
-        What the value is, for the error message (e.g. ``"seed"``).
-
-    Returns
-    -------
-    int
-
-    Raises
-    ------
-    ValueError
-        Naming ``what``, for a bool, a float (no silent truncation), None or a value < 0.
-    """
+    """``int(value)``, checked to be an integer >= 0 (Python or numpy; not a bool or float)."""
     import numbers
     if isinstance(value, bool) or type(value).__name__ == "bool_" \
             or not isinstance(value, numbers.Integral) or value < 0:
@@ -146,24 +93,7 @@ def nonnegative_integer(value, what: str) -> int:
 
 
 def positive_integer(value, what: str) -> int:
-    """``int(value)``, checked to be an integer >= 1 (as :func:`nonnegative_integer`).
-
-    Parameters
-    ----------
-    value : object
-        The input.
-    what : str
-        What the value is, for the error message (e.g. ``"runs"``).
-
-    Returns
-    -------
-    int
-
-    Raises
-    ------
-    ValueError
-        Naming ``what``, for anything but an integer >= 1.
-    """
+    """``int(value)``, checked to be an integer >= 1 (as :func:`nonnegative_integer`)."""
     import numbers
     if isinstance(value, bool) or type(value).__name__ == "bool_" \
             or not isinstance(value, numbers.Integral) or value < 1:
@@ -294,27 +224,7 @@ def check_budget(estimate: dict, what: str, change: str, force: bool = False,
                  memory_budget: float | None = None, time_budget: float | None = None) -> None:
     """Refuse a heavy call whose estimate exceeds the memory or the time budget.
 
-    Parameters
-    ----------
-    estimate : dict
-        ``{"bytes": peak memory (B), "seconds": wall time (s), ...}``.
-    what : str
-        The call, for the message (e.g. ``"Monte Carlo"``).
-    change : str
-        The inputs to change, for the message (e.g. ``"runs, hours or imu_rate"``).
-    force : bool
-        Run anyway (no check).
-    memory_budget, time_budget : float, optional
-        Default :data:`MEMORY_BUDGET_BYTES` and :data:`TIME_BUDGET_S`.
-
-    Returns
-    -------
-    None
-
-    Raises
-    ------
-    ResourceLimitError
-        If not ``force`` and the estimate exceeds a budget; the message names the estimate.
+    Units: ``estimate`` (s).
     """
     if force:
         return

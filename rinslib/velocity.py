@@ -77,18 +77,7 @@ _COMBINED = {"scale": ("gyro_scale", "accel_scale"), "install": ("gyro_install",
 
 
 def source_vector(source: str) -> np.ndarray:
-    """The 24-component unit error vector of an error source.
-
-    Parameters
-    ----------
-    source : str
-        One of :data:`SOURCES`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (24,)
-        Ones on the components of ``source`` (columns :data:`VELOCITY_COMPONENTS`).
-    """
+    """The 24-component unit error vector of an error source."""
     if source not in SOURCES:
         raise ValueError(f"unknown velocity error source {source!r}; known: {', '.join(SOURCES)}")
     e = np.zeros(_N)
@@ -109,24 +98,7 @@ def _accel_columns(J, L, C_end, dwell):
 def velocity_components(scheme: Scheme, rate: float = 1.0, dwell=0.0, g: float = 1.0):
     """Cumulative east/north velocity error after positions 0..N per unit error component.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`rinslib.modulation.dwell_vector`.
-    g : float
-        Gravity (m/s^2); 1 gives velocities in units of g.
-
-    Returns
-    -------
-    V : numpy.ndarray, shape (N+1, 2, 24)
-        Velocity error (m/s per unit error; rows east, north of the ENU frame; columns
-        :data:`VELOCITY_COMPONENTS`), row 0 = 0.
-    Phi : numpy.ndarray, shape (N+1, 3, 12)
-        The ENU attitude residual (rad) per unit gyro component used.
+    Units: ``rate`` (rad/s), ``dwell`` (s), ``g`` (m/s^2); returns ``V`` (m/s), ``Phi`` (rad).
     """
     require_scheme(scheme)
     p = scheme.gimbal_path()
@@ -218,25 +190,7 @@ def velocity_over_horizon(scheme: Scheme, source: str, horizon: float, dwell=0.0
     The cycle is repeated (continuing from its end state) by
     :func:`rinslib.modulation.repeat_to_horizon`; unit rate and g.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-    source : str
-        One of :data:`SOURCES`.
-    horizon : float
-        Common rotation horizon (rad of swept angle), e.g. the longest cycle compared.
-    dwell : float or None
-        Dwell after each move (s; with unit rate, rad of ``omega T_dwell``).
-    combine : {"sum", "rss"}
-        See :func:`velocity_curves`.
-
-    Returns
-    -------
-    x : numpy.ndarray
-        Swept angle at each position in units of 90 deg.
-    v : numpy.ndarray, shape (len(x), 2)
-        East, north velocity error (g/omega per unit error).
+    Units: ``horizon`` (rad), ``dwell`` (s).
     """
     big = repeat_to_horizon(scheme, horizon)
     v = velocity_curves(big, source, 1.0, dwell, 1.0, combine)

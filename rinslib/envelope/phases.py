@@ -32,36 +32,12 @@ __all__ = ["catalogue_families", "family_summary", "start_phase_identity", "star
 def catalogue_families(options=OPTIONS) -> dict:
     """The catalogue's scheme of each option as a one-member family (for
     :func:`rinslib.envelope.evaluate_envelope`'s ``families``).
-
-    Parameters
-    ----------
-    options : sequence of str
-
-    Returns
-    -------
-    dict
-        ``{option: [("catalogue", 1.0, scheme)]}``.
     """
     return {o: [("catalogue", 1.0, get_scheme(o))] for o in options}
 
 
 def family_summary(options=OPTIONS, sample: int | None = DEFAULT_SAMPLE, seed: int = 0) -> list:
-    """The reconstruction families behind the envelope, one row per family.
-
-    Parameters
-    ----------
-    options : sequence of str
-    sample : int or None
-        Members per family in the envelope (:func:`rinslib.envelope.option_members`).
-    seed : int
-
-    Returns
-    -------
-    list of dict
-        ``option``, ``reading``, ``inner_axis``, ``size`` (admissible count), ``evaluated``
-        (members in the envelope), ``members`` (their names), ``representative`` (name),
-        ``rule``. Empty when :mod:`rinslib.design.families` is absent.
-    """
+    """The reconstruction families behind the envelope, one row per family."""
     try:
         from ..design.families import families
     except ImportError:
@@ -83,35 +59,7 @@ def start_phase_identity(scheme, component: str = "dA_yz", preset: str = "defaul
                          model: ErrorModel | None = None) -> dict:
     """The start-phase identity on one scheme (module docstring).
 
-    Parameters
-    ----------
-    scheme : rinslib.schemes.Scheme
-        At its catalogued start.
-    component : str
-        The gyro error component of the residual (:data:`rinslib.closed_forms.
-        ERROR_COMPONENTS`).
-    preset : str
-        Sensor preset of the case-b latitude indicator.
-    turntable : rinslib.turntable.Turntable, optional
-        Rate (rad/s), acceleration, dwell (s).
-    hours : float
-        Duration (h).
-    model : rinslib.errormodel.ErrorModel, optional
-
-    Returns
-    -------
-    dict
-        Arrays over the starts K = 1..N: ``starts``, ``t_start`` (s), ``mean_from_start``
-        (N, 3) ENU cycle-mean residual from start K (rad per unit component, closed form,
-        constant rate), ``rbar_minus_r`` (N, 3) the same as ``rbar - r(t_K)`` from start 1,
-        ``lat_all_starts`` and ``lat_started`` (N,) the case-b 24 h latitude indicator (m)
-        from the one integration and from the started scheme, ``max_rel_diff`` (N,) the
-        largest relative difference of the two models' responses over all indicators.
-
-    Raises
-    ------
-    ValueError
-        For an unknown component.
+    Units: ``turntable`` (rad/s; s), ``hours`` (h); returns (s; rad; m).
     """
     if component not in ERROR_COMPONENTS:
         raise ValueError(f"unknown error component {component!r}; known: "
@@ -149,30 +97,7 @@ def start_phase_identity(scheme, component: str = "dA_yz", preset: str = "defaul
 
 def start_spans(env, preset: str = "default", timing=("dwell", 60.0), case: str = "b",
                 indicator: int = 0) -> dict:
-    """The spread of one indicator over the start positions, per option and member.
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    preset : str
-    timing : tuple
-        ``(mode, value s)`` of the envelope.
-    case : str
-        A case column of the envelope.
-    indicator : int
-        Index into :data:`rinslib.units.INDICATORS`.
-
-    Returns
-    -------
-    dict
-        ``{option: {scheme name: {"values" (N,) SI over the starts 1..N, "catalogued"
-        (start 1), "min", "argmin", "max", "argmax" (start numbers)}}}``.
-
-    Raises
-    ------
-    ValueError
-        For a preset, timing or case not in the envelope.
-    """
+    """The spread of one indicator over the start positions, per option and member."""
     for name, val, axis in (("preset", preset, env.presets), ("timing", tuple(timing),
                                                                env.timings),
                             ("case", case, env.cases)):

@@ -50,23 +50,7 @@ def catalogue_record() -> dict:
 
 
 def shares_record(env, shares) -> dict:
-    """The stored form of an envelope and its shares (indicators in display units).
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-        The envelope.
-    shares : dict
-        :func:`rinslib.envelope.claim_shares` of it.
-
-    Returns
-    -------
-    dict
-        ``units``, ``configuration``, ``members``, ``configs``, ``seconds``, ``summary``
-        (option -> preset -> "mode value" -> case -> min/median/max), ``best_gap_max``
-        (option -> preset -> timing), ``shares`` (per setting only: the settings are a grid
-        the book chose, not a distribution, so they are never averaged).
-    """
+    """The stored form of an envelope and its shares (indicators in display units)."""
     summ = env.summary()
     timing_keys = [f"{m} {v:g}" for m, v in env.timings]
     out = {"units": dict(UNITS), "summary": {}, "best_gap_max": {}}
@@ -101,20 +85,7 @@ def shares_record(env, shares) -> dict:
 def spot_record(env, results) -> list:
     """The stored form of the nonlinear spot checks (:func:`rinslib.envelope.spot.spot_checks`).
 
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-        The envelope the points come from.
-    results : list of dict
-        The spot checks.
-
-    Returns
-    -------
-    list of dict
-        One per point: where it is, its signs, ``envelope_value`` (m, latitude), ``linear``,
-        ``nonlinear`` and ``nonlinear_stderr`` (:func:`indicator_record`: m, m/s, arcsec),
-        ``rel_indicator``, ``rel_path``, ``rel_beyond_noise`` (:func:`relative_record`),
-        ``confirmed``, ``wall_s``.
+    Units: returns (m).
     """
     points = []
     for r in results:
@@ -139,25 +110,7 @@ SPOT_FILE = "envelope_spot_checks.json"
 
 
 def load_results(name: str = SHARES_FILE, folder=None) -> dict:
-    """A stored envelope result.
-
-    Parameters
-    ----------
-    name : str
-        :data:`SHARES_FILE` or :data:`SPOT_FILE`.
-    folder : str or pathlib.Path, optional
-        Default ``data_dir() / "results"``.
-
-    Returns
-    -------
-    dict
-        The JSON record.
-
-    Raises
-    ------
-    FileNotFoundError
-        If the file does not exist (run ``data/results/envelope_results.py``).
-    """
+    """A stored envelope result."""
     path = Path(folder) if folder is not None else data_dir() / "results"
     path = path / name
     if not path.is_file():
@@ -171,19 +124,7 @@ def load_results(name: str = SHARES_FILE, folder=None) -> dict:
 
 
 def catalogue_differences(record: dict) -> list:
-    """The differences between a record's catalogue and the current catalogue.
-
-    Parameters
-    ----------
-    record : dict
-        A stored record (its ``catalogue``: option -> sequence, inner axis, status).
-
-    Returns
-    -------
-    list of str
-        One line per option whose sequence, axis assignment or status differs; empty when
-        the record is current.
-    """
+    """The differences between a record's catalogue and the current catalogue."""
     out = []
     for option, stored in record.get("catalogue", {}).items():
         s = get_scheme(option)
@@ -221,14 +162,7 @@ class StoredEnvelope:
         self.cases = tuple(cfg["cases"])
 
     def summary(self) -> dict:
-        """Minimum, weighted median and maximum per option and setting.
-
-        Returns
-        -------
-        dict
-            ``{option: {"min", "median", "max": (P, G, K, 7)}}`` SI (the stored display
-            units divided out), as :meth:`rinslib.envelope.Envelope.summary`.
-        """
+        """Minimum, weighted median and maximum per option and setting."""
         out = {}
         keys = [f"{m} {v:g}" for m, v in self.timings]
         for o in self.options:

@@ -42,23 +42,7 @@ _CASE_A = ("a", "a-worst", "a-best")
 def signed_errors(preset: str, signs) -> SensorErrors:
     """A preset's sensor errors with the signs of a pattern applied to its constant terms.
 
-    Parameters
-    ----------
-    preset : str
-        Preset name (:meth:`rinslib.sensors.SensorErrors.from_preset`).
-    signs : array_like
-        (N_TERMS,) +-1 in the order of :data:`rinslib.terms.PARAMS`.
-
-    Returns
-    -------
-    rinslib.sensors.SensorErrors
-        The preset with ``value_k * sign_k`` for the constant terms (SI), the noise and
-        every other field unchanged.
-
-    Raises
-    ------
-    ValueError
-        If ``signs`` is not N_TERMS values of +-1.
+    Units: returns (SI).
     """
     s = np.asarray(signs, dtype=float)
     if s.shape != (N_TERMS,) or not np.all(np.abs(s) == 1):
@@ -70,23 +54,7 @@ def signed_errors(preset: str, signs) -> SensorErrors:
 def envelope_extremes(env, indicator: int = 0) -> list:
     """The best and the worst case-a point of each option for one indicator.
 
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    indicator : int
-        Index into :data:`rinslib.units.INDICATORS` (0: latitude).
-
-    Returns
-    -------
-    list of dict
-        Per option, ``"best"`` then ``"worst"``: ``option``, ``which``, ``family``,
-        ``scheme`` (name), ``start``, ``preset``, ``timing`` (mode, s), ``case``,
-        ``value`` (SI), ``signs`` (N_TERMS,) the sign pattern of that point.
-
-    Raises
-    ------
-    ValueError
-        For an indicator outside 0..6 or an envelope without case a.
+    Units: returns (SI).
     """
     if not (isinstance(indicator, (int, np.integer)) and 0 <= indicator < 7):
         raise ValueError(f"indicator must be an index 0..6, got {indicator!r}")
@@ -184,25 +152,7 @@ def spot_check(env, point: dict, runs: int = 50, hours: float = 24.0, imu_rate: 
 def spot_checks(env, runs: int = 50, hours: float = 24.0, imu_rate: float = 100.0,
                 seed: int = 0, indicator: int = 0, executor=None, progress=None,
                 model: ErrorModel | None = None) -> list:
-    """:func:`spot_check` of every point of :func:`envelope_extremes`.
-
-    Parameters
-    ----------
-    env : rinslib.envelope.Envelope
-    runs, hours, imu_rate, seed
-        As for :func:`spot_check`.
-    indicator : int
-        The indicator that picks the extreme points.
-    executor : concurrent.futures.Executor, optional
-    progress : callable, optional
-        ``progress(points_done, points)``.
-    model : rinslib.errormodel.ErrorModel, optional
-
-    Returns
-    -------
-    list of dict
-        One :func:`spot_check` result per point, in the order of :func:`envelope_extremes`.
-    """
+    """:func:`spot_check` of every point of :func:`envelope_extremes`."""
     points = envelope_extremes(env, indicator)
     out = []
     for i, pt in enumerate(points):

@@ -25,36 +25,7 @@ CHUNK_STEPS = 512
 
 @njit(nogil=True, cache=True)
 def run_steps(keys, AT, LT, BT, D, YoT, ga, gb, s0, g0, bias, do, noisy, gm, mx, paths):
-    """The recursion for every run; writes the running maxima and, if asked, the paths.
-
-    Parameters
-    ----------
-    keys : numpy.ndarray
-        (n,) uint64 run keys.
-    AT, LT : numpy.ndarray
-        (7, 7) transposed transition and white-noise factor (indicator coordinates).
-    BT : numpy.ndarray
-        (T - 1, 6, 7) transposed bias responses per step.
-    D : numpy.ndarray
-        (T, 7) response to the fixed errors.
-    YoT : numpy.ndarray
-        (T, q, 7) unit responses of the q non-bias turn-on terms.
-    ga, gb : numpy.ndarray
-        (6,) Gauss-Markov AR(1) coefficients.
-    s0, g0, bias, do : numpy.ndarray
-        (n, 7) initial states, (n, 6) Gauss-Markov starts, (n, 6) turn-on biases, (n, q)
-        non-bias turn-on errors.
-    noisy, gm : bool
-        White noise present; Gauss-Markov present.
-    mx : numpy.ndarray
-        (n, 7) output: max over the grid of ``|y|``.
-    paths : numpy.ndarray
-        (n, T, 7) output paths, or an array with a first dimension 0 (not kept).
-
-    Returns
-    -------
-    None
-    """
+    """The recursion for every run; writes the running maxima and, if asked, the paths."""
     n = keys.shape[0]
     T = D.shape[0]
     q = do.shape[1]
