@@ -17,41 +17,63 @@ provenance): the book's conventions chapter, ``book/conventions.md``.
 
 Modules
 -------
-units        units, the seven indicators, the Monte Carlo case names (one owner each)
-validation   shared input checks (clear ValueError messages)
-gaussian     covariance factors of correlated draws (Cholesky, the same on every machine)
-ties         discrete outcomes (lowest, highest, order) with a tie tolerance
-threads      one BLAS thread per executor task (the same bits in any executor)
-rotations    elementary rotation matrices, ``C_p^b = Rz(alpha) Ry(beta)``
-attitude     the Attitude value object: ``C_b^n`` and its Euler angles (one convention)
-schemes      schemes as data: moves, readings (base / imu / gimbal), parsing, CSV
-catalogue    the scheme catalogue with provenance: the paper's five compared schemes
-             (option1..option5, :func:`paper_options`) and the project's designed ones
-properties   cumulative angle, closure, compensation period, odd symmetry
-quadrature   numerical modulation integrals along a gimbal path
-turntable    trapezoidal turntable motion (sole owner of the profile and the cycle period)
-closed_forms sympy closed forms of the per-move modulation integrals
-modulation   attitude residuals of a scheme from the closed forms (Section 4)
-velocity     east/north velocity errors of rotation modulation (static base, Section 5)
-earth        WGS-84 Earth model value object, PSINS variant, Site
-terms        the one table of sensor-error terms (names, groups, units, kernel rows, kinds)
-sensors      SensorErrors value object (JSON keys, presets, SI inside)
-imu_truth    true IMU inputs and periodic increment tables on the turning turntable
-strapdown    strapdown navigation (public wrapper of the private numba kernel ``_kernel``)
-montecarlo   Monte Carlo runner (cases a / b, any Executor), metrics max / rms / final
-errormodel   linear static-base error model (package: system, propagation): exact unit
-             responses, Monte Carlo moments, budget
-studies      the studies layer (package), one module per study: linear statistics, sweeps
-             and rankings, cross-checks, budgets, the census of the families, the paper's
-             setting, the emulated experiment, the claims scorecard, the chapters' numbers
-claims       the paper's claims as objects (words, status, scope, test, verdict rule) and
-             the verdict vocabulary
-evaluate     ``evaluate(scheme, ...)``: one result object per scheme
-design       constrained exhaustive search over rotation schemes (package: movetable,
-             constraints, blocks, search, objectives, reconstruct); reconstructions
-report       tables, claim checks, studies and figures of the book, one module per chapter
-             (schemes, residuals, velocity, simulation, budget, design, plotting)
-cli          ``python -m rinslib`` (explicit command table, lazy imports)
+Generated from each module's docstring by ``python tools/layout.py``; base modules
+first (each after the modules it imports).
+
+docparams    Parameter descriptions that many public functions share, written once.
+gaussian     Correlated Gaussian draws that do not depend on the machine: the covariance factor.
+rotations    Elementary rotation matrices and small frame helpers.
+attitude     The carrier attitude as a value object: ``C_b^n`` and its Euler angles, one
+             convention.
+threads      The BLAS thread count of the library's parallel studies: one, whatever the
+             executor.
+ties         Discrete outcomes that rounding cannot flip: the lowest, the highest and the order
+             of computed values, with a stated tie tolerance and the lowest index as the
+             tie-break.
+units        Units and the navigation indicators, defined once for the whole library.
+earth        Earth model as a value object: WGS-84 (default) and the PSINS-truncated variant.
+terms        The sensor-error terms: one table, from which every vocabulary of the library
+             derives.
+closed_forms Closed forms of one turntable move: sympy integrals of the modulated gyro errors.
+validation   Input checks shared by the library: clear ``ValueError`` messages that name the
+             input.
+schemes      Rotation schemes as data: a cycle of moves in a reading, its axis assignment and
+             start.
+catalogue    The catalogue of the paper's five compared schemes (``data/schemes/option*.csv``).
+quadrature   Numerical quadrature of the modulation integrals along a scheme's gimbal path.
+properties   Properties of a scheme computed from its physical gimbal motion.
+stored       The repository's stored results: one entry per study of :mod:`rinslib.store`.
+turntable    Dual-axis turntable motion: trapezoidal rate profiles and the gimbal trajectory.
+imu_truth    IMU truth on a static, level base (heading north) with the IMU on the turntable.
+modulation   Rotation modulation of gyro errors: the attitude residuals of a scheme, per unit
+             error.
+sensors      IMU sensor errors as one value object, SI inside, engineering units at the edge.
+errormodel   Linear error-state model of a static-base rotating SINS, propagated exactly
+             (package).
+statements   The paper's axis-pattern and period statements, tested on every reconstruction.
+store        Stored results: their registry, provenance digests, freshness check and
+             recomputation.
+strapdown    Strapdown navigation in ENU (numba kernel) with sensor-error injection.
+alignment    Static initial alignment before the navigation: analytic coarse alignment, then a
+             Kalman filter with zero-velocity measurements, with the turntable still at the
+             scheme's first stop (package).
+montecarlo   Monte Carlo runner of the nonlinear navigation simulation (the paper's Section 6).
+experiment   The emulated laboratory experiment (the paper's Section 7, Table 7, Figures 15/17)
+             (package).
+velocity     Horizontal velocity errors of rotation modulation, per move and cumulative (Section
+             5).
+claims       The paper's claims as objects: one :class:`Claim` per sub-claim, and the verdict
+             logic (package).
+design       Scheme design: a constrained, exhaustive search over dual-axis rotation schemes
+             (package).
+envelope     Envelope evaluation: the paper's claims judged over what the paper does not state
+             (package).
+evaluate     One call that evaluates a rotation scheme: :func:`evaluate` and its
+             :class:`Evaluation`.
+studies      The studies layer: analyses built on the models, one module per study (package).
+report       Presentation for the book and the reports: tables, claim checks and figures
+             (package).
+cli          Command line: ``python -m rinslib COMMAND ...`` (package).
 """
 from .catalogue import catalogue, get_scheme, paper_options, resolve_scheme
 from .earth import DEFAULT_SITE, PSINS, WGS84, Earth, Site

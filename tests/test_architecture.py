@@ -190,6 +190,21 @@ def test_no_name_is_exported_by_two_modules():
         f"{n}: {', '.join(m)}" for n, m in sorted(twice.items()))
 
 
+def test_the_layout_descriptions_are_generated_from_the_docstrings():
+    """The module list of ``rinslib/__init__.py`` and CONTRIBUTING's table are those that
+    ``tools/layout.py`` writes from the modules' docstrings (one entry per module and package)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("layout", ROOT / "tools" / "layout.py")
+    layout = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(layout)
+    names = [n for n, _, _ in layout.ordered()]
+    on_disk = {p.stem for p in PKG.glob("*.py")} | {p.name for p in PKG.iterdir()
+                                                   if (p / "__init__.py").is_file()}
+    assert sorted(names) == sorted(n for n in on_disk if not n.startswith("_"))
+    stale = [str(p.relative_to(ROOT)) for p in layout.stale()]
+    assert not stale, f"out of date (run python tools/layout.py): {', '.join(stale)}"
+
+
 PRODUCT = [ROOT / "README.md", ROOT / "book", ROOT / "rinslib", ROOT / "data", ROOT / "notebooks"]
 FORBIDDEN = re.compile(r"schemes\.md|shared/research|shared/paper|\bissue #?\d+\b", re.I)
 
