@@ -44,7 +44,8 @@ STUDIES = [
          note="sensor presets 'default' and 'calibrated' (assumed values), turntable 10 deg/s, "
               "10 deg/s^2, site 34.8 N 113.6 E (assumed); options 2-5 are reconstructions"),
     dict(name="scorecard", producer="rinslib.studies.scorecard:scorecard",
-         inputs=("data/results/envelope_shares.json", "data/paper_facts.json"),
+         inputs=("data/results/envelope_shares.json", "data/paper_facts.json",
+                 "data/results/claim7_rankings.json"),
          command="python -m rinslib scorecard --json",
          note="the verdict of every claim object (rinslib.claims); options 2-5 are "
               "reconstructions; assumed sensor errors, timing and site"),
@@ -53,5 +54,24 @@ STUDIES = [
                   "book/_generated/answer.svg"),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+    # chapters 7 to 9
+    dict(name="claim7_rankings", producer="rinslib.studies.experiment:rankings_record",
+         params={"experiments": 2000, "seed": 0, "dwells": [60.0], "errors": "lab"},
+         note="emulated one-run-per-scheme experiments (linear model): sensor preset 'lab' "
+              "(assumed values except the FOG / 50 ug class), laboratory turntable (assumed "
+              "encoder error and timing), 15 min alignment, 24 h; options 2-5 are "
+              "reconstructions"),
+    dict(name="claim7_dwell_rankings", producer="rinslib.studies.experiment:rankings_record",
+         params={"experiments": 1000, "seed": 0, "dwells": [10.0, 30.0], "errors": "lab"},
+         note="as claim7_rankings at the other dwells per stop (10 s, 30 s; assumed)"),
+    dict(name="design_spaces", producer="rinslib.studies.navigation_design:spaces_record",
+         note="the navigation-design chapter's search spaces ranked by the navigation "
+              "objectives (default sensor preset, 10 deg/s, 10 deg/s^2, 60 s dwell: assumed); "
+              "the largest space sampled with seed 0"),
+    dict(name="design_indicators",
+         producer="rinslib.studies.navigation_design:indicators_record",
+         note="the 24 h linear model of Options 1-5 (2-5 reconstructions) and the designed "
+              "schemes, every start stop; sensor presets 'default', 'calibrated', 'lab' and "
+              "timing assumed"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

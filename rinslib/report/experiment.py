@@ -22,7 +22,8 @@ from .plotting import INDICATOR_SHORT_LABELS, scheme_color, scheme_label
 
 __all__ = ["setup_table", "alignment_frame", "table7_frame", "curves_figure", "setting_frame",
            "rankings_frame", "claim_line", "spread_figure", "dwell_frame", "claim7_verdict",
-           "PROVENANCE_NOTE", "setting_summary", "rankings_reading"]
+           "PROVENANCE_NOTE", "setting_summary", "rankings_reading", "stored_line",
+           "rankings_stored_line"]
 
 PROVENANCE_NOTE = ("Option 1 recovered, Options 2-5 reconstructed; lab sensor errors assumed "
                    "except the FOG / 50 µg class; assumed turntable timing and site.")
@@ -265,3 +266,27 @@ def claim7_verdict(timed: dict, dwell: float = 60.0) -> str:
         text += " At other dwells per stop (assumed timings), each against its own null: " + \
             "; ".join(f"{d:g} s: {clause(null_comparison(timed[d]))}" for d in others) + "."
     return text
+
+
+def stored_line(what: str, study: str, source: str, check: dict, sample: str) -> str:
+    """One sentence: where ``what`` comes from (``source`` ``"stored"``: the stored study
+    ``study``; else computed here because it is stale) and whether the live recomputation of
+    ``sample`` (the spot check's ``check``: ``agree``, ``largest``, ``tolerance``) agrees.
+    """
+    where = (f"read from data/results/{study}.json (make results ONLY={study})"
+             if source == "stored" else
+             f"computed here (data/results/{study}.json is absent or stale)")
+    verdict = (f"agree within a relative {check['tolerance']:.0e}" if check["agree"] else
+               f"DISAGREE: largest relative difference {check['largest']:.3g} > "
+               f"{check['tolerance']:.0e}")
+    return f"{what}: {where}; spot check, {sample} recomputed live: {verdict}."
+
+
+def rankings_stored_line(stored, check: dict) -> str:
+    """:func:`stored_line` of stored rankings (:func:`rinslib.studies.experiment.stored_rankings`)
+    and their spot check (:func:`rinslib.studies.experiment.rankings_spot_check`)."""
+    n = len(check["runs"])
+    dwells = ", ".join(f"{d:g}" for d in sorted({r[0] for r in check["runs"]}))
+    return stored_line(f"The rankings at {dwells} s dwell", stored.study, stored.source, check,
+                       f"{n} seed-drawn runs (experiment, slot) of both variants")
+

@@ -9,12 +9,14 @@ import numpy as np
 import pandas as pd
 
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
+from .experiment import stored_line
 from .plotting import OTHER_COLORS, scheme_label, scheme_style
 
 __all__ = ["DESIGNED_COLORS", "verification_frame", "pair_identity_frame", "floor_frame",
            "structure", "best_frame", "indicator_frame", "preset_frame", "margin_frame",
            "margin_lines", "timing_figure", "experiment_frame", "findings",
-           "start_phase_line", "sweep_lines", "objective_lines"]
+           "start_phase_line", "sweep_lines", "objective_lines", "spaces_stored_line",
+           "indicators_stored_line"]
 
 DESIGNED_COLORS = OTHER_COLORS  # colour-blind-safe, apart from the options' in grayscale
 """Figure colours of the schemes without an option number (designed), in order."""
@@ -264,3 +266,24 @@ def objective_lines(summary: list) -> list:
                    f"{r['worst_start']}); RSS {v['mean_residual_rss']:.1f}\" at stop 1, "
                    f"{v['mean_residual_rss_starts']:.1f}\" at the worst start")
     return out
+
+
+def spaces_stored_line(source: str, check: dict) -> str:
+    """Where the searched spaces come from and the spot check of their rank-1 objectives
+    (:func:`rinslib.studies.navigation_design.spaces_spot_check`)."""
+    from ..studies.navigation_design import SPACES_STUDY
+
+    return stored_line("The searched spaces", SPACES_STUDY, source, check,
+                       "the navigation objectives of rank 1 of the spaces "
+                       + ", ".join(check["spaces"]))
+
+
+def indicators_stored_line(source: str, check: dict) -> str:
+    """Where the 24 h indicators come from and their spot check from stop 1
+    (:func:`rinslib.studies.navigation_design.indicators_spot_check`)."""
+    from ..studies.navigation_design import INDICATORS_STUDY
+
+    names = "; ".join(f"{n} ({m})" for m, n in check["checked"])
+    return stored_line("The 24 h indicators", INDICATORS_STUDY, source, check,
+                       f"stop 1 of {names}, cases a and b, every preset")
+

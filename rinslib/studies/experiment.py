@@ -9,20 +9,26 @@ scheme in every slot) uses the null of its own setting. Results are SI (m, m/s, 
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..errormodel import ErrorModel, unit_responses
-from ..experiment import (CLAIM_INDICATORS, candidate_rankings, linear_counterpart, rankings,
-                          run_campaign, run_model, run_statistics)
+from ..experiment import (CLAIM_INDICATORS, Rankings, Sampler, candidate_rankings,
+                          linear_counterpart, rank_maxima, rankings, run_campaign, run_model,
+                          run_statistics)
 from ..sensor_presets import lab_turntable
 from ..terms import N_TERMS
-from ..ties import argmax
+from ..threads import one_blas_thread
+from ..ties import TIE_RTOL, argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
            "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
-           "lab_setting", "EXPERIMENTS", "READING_EXPERIMENTS"]
+           "lab_setting", "EXPERIMENTS", "READING_EXPERIMENTS", "RANKINGS_STUDY",
+           "DWELL_RANKINGS_STUDY", "StoredRankings", "rankings_record", "rankings_from_record",
+           "stored_rankings", "rankings_spot_check"]
 
 _DWELLS = (10.0, 30.0)
 """The other dwells per stop (s) of the emulation beside the laboratory's 60 s."""
@@ -30,6 +36,13 @@ EXPERIMENTS = 2000
 """Emulated experiments per variant of claim 7 (the emulated-experiment chapter's number)."""
 READING_EXPERIMENTS = 500
 """Emulated experiments per Option 5 representative of the readings' sensitivity."""
+RANKINGS_STUDY = "claim7_rankings"
+"""The stored study of the :data:`EXPERIMENTS` experiments at the laboratory's 60 s dwell
+(``data/results/claim7_rankings.json``, :mod:`rinslib.stored`)."""
+DWELL_RANKINGS_STUDY = "claim7_dwell_rankings"
+"""The stored study of the rankings at the other dwells (1000 experiments each)."""
+SPOT_RUNS = 2
+"""Runs per dwell and variant that a spot check recomputes live."""
 
 
 def lab_setting(turntable: Turntable | None = None) -> Turntable:
@@ -98,22 +111,128 @@ def setting_ratios(stats: np.ndarray) -> dict:
             "lab_over_section6": np.stack([ratio.min(axis=0), ratio.max(axis=0)])}
 
 
+def _dwell_turntable(base: Turntable, dwell: float) -> Turntable:
+    return base if dwell == base.dwell else base.with_dwell(dwell)
+
+
 def claim7_rankings(experiments: int = 2000, seed: int = 0, dwells=(60.0,), errors="lab",
-                    turntable: Turntable | None = None, progress=None) -> dict:
+                    turntable: Turntable | None = None, progress=None, executor=None) -> dict:
     """The one-run-per-scheme rankings at each dwell: dwell (s) ->
     :class:`rinslib.experiment.Rankings` of ``experiments`` experiments, variants ``reconstructed``
-    (the catalogue's Options 1-5) and ``null`` (Option 1 five times).
+    (the catalogue's Options 1-5) and ``null`` (Option 1 five times); the runs spread over
+    ``executor`` (default a thread pool; the same numbers whatever the executor).
     """
     base = lab_setting(turntable)
     dwells = [float(d) for d in dwells]
     per = 2 * 5 * int(experiments)
     out = {}
     for i, d in enumerate(dwells):
-        tt = base if d == base.dwell else base.with_dwell(d)
         step = None if progress is None else (lambda done, total, i=i: progress(
             i * per + done, per * len(dwells)))
-        out[d] = rankings(errors, experiments, seed, turntable=tt, progress=step)
+        out[d] = rankings(errors, experiments, seed, turntable=_dwell_turntable(base, d),
+                          progress=step, executor=executor)
     return out
+
+
+def rankings_record(experiments: int = 2000, seed: int = 0, dwells=(60.0,), errors: str = "lab",
+                    executor=None) -> dict:
+    """The stored form of :func:`claim7_rankings` (laboratory turntable): ``experiments``,
+    ``seed``, ``errors`` and per dwell (key ``repr`` of the dwell in s) the ``schemes`` and
+    the ``maxima`` (E, 5, 7) SI of each variant and the run ``settings``; the probabilities are
+    derived from the maxima when read (:func:`rankings_from_record`).
+    """
+    ranked = claim7_rankings(experiments, seed, dwells, errors, executor=executor)
+    return {"experiments": int(experiments), "seed": int(seed), "errors": errors,
+            "dwells": {repr(float(d)): {"schemes": {v: list(n) for v, n in r.schemes.items()},
+                                        "maxima": dict(r.maxima), "settings": dict(r.settings)}
+                       for d, r in ranked.items()}}
+
+
+def rankings_from_record(record: dict) -> dict:
+    """dwell (s) -> :class:`rinslib.experiment.Rankings` of a :func:`rankings_record` (the
+    probabilities ranked from the stored maxima, as :func:`rinslib.experiment.rankings` does).
+    """
+    out = {}
+    for key, rec in record["dwells"].items():
+        maxima = {v: np.asarray(m, float) for v, m in rec["maxima"].items()}
+        ranked = {v: rank_maxima(m) for v, m in maxima.items()}
+        out[float(key)] = Rankings(
+            int(record["experiments"]), int(record["seed"]),
+            {v: tuple(n) for v, n in rec["schemes"].items()},
+            {v: r["lowest"] for v, r in ranked.items()},
+            {v: r["joint"] for v, r in ranked.items()},
+            {v: r["all7"] for v, r in ranked.items()}, maxima, dict(rec["settings"]))
+    return out
+
+
+@dataclass(frozen=True)
+class StoredRankings:
+    """Rankings read from the store: ``rankings`` (dwell s -> Rankings), ``source``
+    (``"stored"``, or ``"computed"`` when the stored file is absent or stale), ``study``."""
+
+    rankings: dict
+    source: str
+    study: str
+
+
+def stored_rankings(study: str = RANKINGS_STUDY, progress=None) -> StoredRankings:
+    """The stored rankings of ``study`` (:data:`RANKINGS_STUDY` or :data:`DWELL_RANKINGS_STUDY`)
+    when current for the code and the catalogue, else computed here with the study's
+    parameters (``progress(done, total)`` in runs).
+    """
+    from ..store import DEFAULT, StaleResultError, load
+
+    try:
+        return StoredRankings(rankings_from_record(load(study)), "stored", study)
+    except (StaleResultError, FileNotFoundError, KeyError):
+        p = DEFAULT.study(study).params
+        return StoredRankings(claim7_rankings(p["experiments"], p["seed"], p["dwells"],
+                                              p["errors"], progress=progress), "computed", study)
+
+
+@one_blas_thread  # the same bits as the stored runs (rinslib.threads)
+def _spot_runs(scheme, settings: dict, turntable: Turntable, seed: int, ids: list) -> np.ndarray:
+    model = ErrorModel()
+    sampler = Sampler(unit_responses(scheme, turntable, settings["hours"], model),
+                      run_model(settings["errors"], scheme, settings["align_minutes"],
+                                turntable, model, None))
+    return sampler.run(seed, ids)[0]
+
+
+def rankings_spot_check(ranked: dict, runs: int = SPOT_RUNS, spot_seed: int = 0,
+                        turntable: Turntable | None = None) -> dict:
+    """Recompute a seeded sample of the runs behind ``ranked`` (dwell -> Rankings, e.g. the
+    stored ones) live and compare their 24 h maxima with the given ones.
+
+    Per dwell and variant, ``runs`` run ids ``(experiment, slot)`` are drawn uniformly
+    (``numpy`` generator seeded by ``spot_seed``) and run again through
+    :meth:`rinslib.experiment.Sampler.run` with the rankings' seed, sensor preset, alignment
+    and duration on the laboratory turntable at that dwell. Returns ``runs`` (the
+    ``(dwell, variant, experiment, slot)`` checked), ``largest`` (the largest relative
+    difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
+    """
+    from ..catalogue import get_scheme
+
+    base = lab_setting(turntable)
+    rng = np.random.default_rng(spot_seed)
+    checked, largest = [], 0.0
+    for d in sorted(ranked):
+        r = ranked[d]
+        tt = _dwell_turntable(base, float(d))
+        by_scheme = {}
+        for v in sorted(r.maxima):
+            for _ in range(runs):
+                e, j = int(rng.integers(r.experiments)), int(rng.integers(5))
+                by_scheme.setdefault(r.schemes[v][j], []).append((v, e, j))
+        for name, picks in by_scheme.items():
+            got = _spot_runs(get_scheme(name), r.settings, tt, r.seed,
+                             [(e, j) for _, e, j in picks])
+            for (v, e, j), x in zip(picks, got):
+                ref = np.asarray(r.maxima[v][e, j], float)
+                largest = max(largest, float(np.max(np.abs(x - ref) / np.abs(ref))))
+                checked.append((float(d), v, e, j))
+    return {"runs": checked, "largest": largest, "tolerance": TIE_RTOL,
+            "agree": bool(largest <= TIE_RTOL)}
 
 
 def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, errors="lab",

@@ -15,9 +15,9 @@ import numpy as np
 from .. import ties
 from ..catalogue import OPTIONS, catalogue, get_scheme
 from ..design import Constraints
-from ..design.navigation import (equivalent_tilt, mean_residual_response, nav_objectives,
-                                 nav_table, scheme_codes, scheme_term_means, schuler_gain,
-                                 term_tilts)
+from ..design.navigation import (NAV_OBJECTIVES, equivalent_tilt, mean_residual_response,
+                                 nav_objectives, nav_table, scheme_codes, scheme_term_means,
+                                 schuler_gain, term_tilts)
 from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicators_24h,
                                 nav_search, repeated_block)
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
@@ -29,7 +29,10 @@ from ..units import DAY
 from .sweeps import equal_cycle_turntable
 
 __all__ = ["SPACES", "verification", "model_agreement", "compared_schemes", "pair_identity",
-           "run_spaces", "floor", "best", "designed_schemes", "indicators", "rank_by",
+           "run_spaces", "spaces_record", "stored_spaces", "spaces_spot_check", "SPACES_STUDY",
+           "INDICATOR_SETTINGS", "INDICATORS_STUDY", "indicators_record", "stored_indicators",
+           "indicators_spot_check",
+           "floor", "best", "designed_schemes", "indicators", "rank_by",
            "latitude_rankings", "margins", "comparison", "start_phase", "timing_sweep",
            "sweep_summary", "objective_summary", "design_experiment"]
 
@@ -128,70 +131,135 @@ def pair_identity(schemes, turntable: Turntable | None = None) -> list:
     return rows
 
 
-def run_spaces(spaces=SPACES, progress=None) -> list:
+def _space_summary(label: str, cons: Constraints, name: str | None) -> dict:
+    """One space searched (:func:`run_spaces`) as plain values: ``label``, ``designed``, the
+    ``floor`` and ``best`` rows and the rank-1 ``objectives_rad`` (unrounded, rad)."""
+    r = nav_search(cons, NAV_24H if name else "mean_residual_rss_starts",
+                   rerank=5 if name else 0, dt=60.0, sample=_SAMPLES.get(label, "auto"))
+    t = term_tilts(r.codes, nav_table(cons.moves, cons.reading))
+    w1 = t["stop1"][:, _INSTALL].max(axis=1)
+    wk = t["starts"][:, _INSTALL].max(axis=1)
+    k = ties.argmin(w1)
+    term = PARAMS[_INSTALL.start + ties.argmax(t["stop1"][k, _INSTALL])].replace("gyro_mis_", "")
+    v = r.values
+    floor_row = {"space": label, "found": int(r.found), "sampled": bool(r.sampled),
+                 "install_stop1": float(w1.min()), "set_by": term,
+                 "install_starts": float(wk.min()),
+                 "worst_stop1": float(v["mean_residual_worst"].min()),
+                 "worst_starts": float(v["mean_residual_worst_starts"].min()),
+                 "rss_starts": float(v["mean_residual_rss_starts"].min())}
+    seq = r.sequences[0]
+    block, reps = repeated_block(seq)
+    best_row = {"space": label, "designed": name or "", "sequence": seq, "block": block,
+                "repeats": int(reps), "objectives": r.objectives_of(0)}
+    return {"label": label, "designed": name, "floor": floor_row, "best": best_row,
+            "objective": r.objective,
+            "objectives_rad": {key: float(v[key][0]) for key in NAV_OBJECTIVES}}
+
+
+def run_spaces(spaces=SPACES, progress=None, executor=None) -> list:
     """Rank every space by the navigation objectives: the designed-scheme spaces by ``nav_24h``
     (best 5 re-ranked, 60 s step), the others by ``mean_residual_rss_starts``; spaces beyond the
-    enumeration budget are sampled (seed 0). Per space ``label``, ``result``, ``tilts`` and
-    ``designed``.
+    enumeration budget are sampled (seed 0). Per space ``label``, ``designed``, the rows of
+    :func:`floor` and :func:`best`, the ``objective`` ranked by and the rank-1 objectives
+    ``objectives_rad`` (rad); one task per space on ``executor`` (default here, in order;
+    ``progress(label)`` per space done).
     """
-    out = []
     design = {c: n for n, c in DESIGN_SPACES.items()}
-    for label, cons in spaces:
-        name = design.get(cons)
-        r = nav_search(cons, NAV_24H if name else "mean_residual_rss_starts",
-                       rerank=5 if name else 0, dt=60.0, sample=_SAMPLES.get(label, "auto"))
-        tilts = term_tilts(r.codes, nav_table(cons.moves, cons.reading))
-        out.append({"label": label, "result": r, "tilts": tilts, "designed": name})
+    jobs = [(label, cons, design.get(cons)) for label, cons in spaces]
+    if executor is None:
+        out = []
+        for job in jobs:
+            out.append(_space_summary(*job))
+            if progress is not None:
+                progress(job[0])
+        return out
+    futures = [executor.submit(_space_summary, *job) for job in jobs]
+    out = []
+    for job, fut in zip(jobs, futures):
+        out.append(fut.result())
         if progress is not None:
-            progress(label)
+            progress(job[0])
     return out
 
 
-def floor(results) -> list:
-    """The least achievable worst-case terms per space: the least largest gyro-installation
-    equivalent tilt (rad per rad) at stop 1 and over the starts, the pair that sets it, and the
-    least of the three mean-residual objectives (rad; default preset).
+def spaces_record(executor=None) -> dict:
+    """The stored form of :func:`run_spaces` over :data:`SPACES` (``spaces``: its list)."""
+    return {"spaces": run_spaces(executor=executor)}
+
+
+SPACES_STUDY = "design_spaces"
+"""The stored study of :func:`spaces_record` (``data/results/design_spaces.json``)."""
+
+
+def stored_spaces(progress=None) -> tuple:
+    """``(spaces, source)``: the stored :func:`run_spaces` (``"stored"``) when current for the
+    code and the catalogue, else computed here (``"computed"``)."""
+    from ..store import StaleResultError, load
+
+    try:
+        return load(SPACES_STUDY)["spaces"], "stored"
+    except (StaleResultError, FileNotFoundError, KeyError):
+        return run_spaces(progress=progress), "computed"
+
+
+def spaces_spot_check(spaces: list, count: int = 3, spot_seed: int = 0) -> dict:
+    """Recompute the navigation objectives of the rank-1 sequence of ``count`` spaces drawn
+    without replacement (``numpy`` generator seeded by ``spot_seed``) from ``spaces`` (e.g. the
+    stored ones) with :func:`rinslib.design.navigation.nav_objectives`, and compare them with
+    the given ``objectives_rad``. Returns ``spaces`` (labels checked), ``largest`` (the largest
+    relative difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
     """
-    rows = []
-    for res in results:
-        r, t = res["result"], res["tilts"]
-        w1 = t["stop1"][:, _INSTALL].max(axis=1)
-        wk = t["starts"][:, _INSTALL].max(axis=1)
-        k = ties.argmin(w1)
-        term = PARAMS[_INSTALL.start + ties.argmax(t["stop1"][k, _INSTALL])].replace("gyro_mis_", "")
-        v = r.values
-        rows.append({"space": res["label"], "found": r.found, "sampled": bool(r.sampled),
-                     "install_stop1": w1.min(), "set_by": term, "install_starts": wk.min(),
-                     "worst_stop1": v["mean_residual_worst"].min(),
-                     "worst_starts": v["mean_residual_worst_starts"].min(),
-                     "rss_starts": v["mean_residual_rss_starts"].min()})
-    return rows
+    from ..design.movetable import move_table, sequences_to_codes
+
+    by_label = dict(SPACES)
+    rng = np.random.default_rng(spot_seed)
+    picks = sorted(rng.choice(len(spaces), size=min(count, len(spaces)), replace=False))
+    largest, labels = 0.0, []
+    for i in picks:
+        sp = spaces[int(i)]
+        cons = by_label[sp["label"]]
+        codes = sequences_to_codes([sp["best"]["sequence"]],
+                                   move_table(cons.moves, cons.reading).letters)
+        o = nav_objectives(codes, nav_table(cons.moves, cons.reading))
+        for key, ref in sp["objectives_rad"].items():
+            x = float(o[key][0])
+            largest = max(largest, abs(x - ref) / max(abs(ref), 1e-300))
+        labels.append(sp["label"])
+    return {"spaces": labels, "largest": largest, "tolerance": ties.TIE_RTOL,
+            "agree": bool(largest <= ties.TIE_RTOL)}
+
+
+def floor(results) -> list:
+    """The least achievable worst-case terms per space (rows of :func:`run_spaces`): the least
+    largest gyro-installation equivalent tilt (rad per rad) at stop 1 and over the starts, the
+    pair that sets it, and the least of the three mean-residual objectives (rad; default preset).
+    """
+    return [dict(res["floor"]) for res in results]
 
 
 def best(results) -> list:
-    """The best sequence of each space, its repeated block and its objectives (arcsec;
-    ``nav_24h_m`` where re-ranked).
+    """The best sequence of each space (rows of :func:`run_spaces`), its repeated block and its
+    objectives (arcsec; ``nav_24h_m`` where re-ranked).
     """
-    rows = []
-    for res in results:
-        r = res["result"]
-        seq = r.sequences[0]
-        block, reps = repeated_block(seq)
-        rows.append({"space": res["label"], "designed": res["designed"] or "",
-                     "sequence": seq, "block": block, "repeats": reps,
-                     "objectives": r.objectives_of(0)})
-    return rows
+    return [dict(res["best"]) for res in results]
 
 
 def designed_schemes(results) -> list:
     """The designed schemes (rank 1 of each designed space): the catalogue's entry when equal
     (``ValueError`` when it differs), else the search's rank 1.
     """
+    from ..schemes import Scheme
+
     cat = catalogue()
-    by = {res["designed"]: res["result"] for res in results if res["designed"]}
+    by = {res["designed"]: res for res in results if res["designed"]}
     out = []
-    for name in DESIGN_SPACES:
-        s = by[name].scheme(0, name=name, status="designed")
+    for name, cons in DESIGN_SPACES.items():
+        res = by[name]
+        s = Scheme.from_sequence(
+            res["best"]["sequence"], name=name, reading=cons.reading, status="designed",
+            source=f"rinslib.design nav_search: {cons.describe()}; rank 1 of "
+                   f"{res['floor']['found']} by objective {res['objective']!r}")
         if name in cat:
             if cat[name].moves != s.moves:
                 raise ValueError(f"the catalogue's {name} is not rank 1 of its search")
@@ -200,23 +268,104 @@ def designed_schemes(results) -> list:
     return out
 
 
+def _scheme_indicators(scheme, mode: str, value: float, presets, dt: float) -> list:
+    tt = Turntable(dwell=value) if mode == "dwell" else equal_cycle_turntable(scheme, value)
+    return indicators_24h(scheme, tt, list(presets), dt=dt)
+
+
 def indicators(schemes, mode: str = "dwell", value: float = 60.0, presets=("default",),
-               dt: float = 60.0, progress=None) -> dict:
+               dt: float = 60.0, progress=None, executor=None) -> dict:
     """The seven 24 h indicators of every scheme at the worst, the first and the best start, per
     preset on the same responses: ``{preset: {name: indicators_24h dict}}`` (SI), ``schemes``,
-    ``setting`` (``mode`` "dwell" or "cycle", ``value`` s).
+    ``setting`` (``mode`` "dwell" or "cycle", ``value`` s); one task per scheme on ``executor``
+    (default here, in order; ``progress(name)`` per scheme done).
     """
+    schemes = list(schemes)
     raw = {p: {} for p in presets}
-    for s in schemes:
-        tt = Turntable(dwell=value) if mode == "dwell" else equal_cycle_turntable(s, value)
-        res = indicators_24h(s, tt, list(presets), dt=dt)
+    futures = (None if executor is None else
+               [executor.submit(_scheme_indicators, s, mode, value, presets, dt) for s in schemes])
+    for i, s in enumerate(schemes):
+        res = (_scheme_indicators(s, mode, value, presets, dt) if futures is None
+               else futures[i].result())
         for p, r in zip(presets, res):
             raw[p][s.name] = r
         if progress is not None:
             progress(s.name)
-    raw["schemes"] = list(schemes)
+    raw["schemes"] = schemes
     raw["setting"] = (mode, value)
     return raw
+
+
+INDICATOR_SETTINGS = (("dwell", 60.0, ("default", "calibrated", "lab")),
+                      ("cycle", 4480.0, ("default",)))
+"""The chapter's two timings of :func:`indicators`: (mode, value s, presets)."""
+INDICATORS_STUDY = "design_indicators"
+"""The stored study of :func:`indicators_record` (``data/results/design_indicators.json``)."""
+
+
+def indicators_record(executor=None) -> dict:
+    """The stored form of :func:`indicators` of :func:`compared_schemes` at each timing of
+    :data:`INDICATOR_SETTINGS`: ``names`` and per mode ``setting`` and ``presets``
+    (``{preset: {name: indicators_24h dict}}``).
+    """
+    schemes = compared_schemes()
+    out = {"names": [s.name for s in schemes]}
+    for mode, value, presets in INDICATOR_SETTINGS:
+        raw = indicators(schemes, mode, value, presets=presets, executor=executor)
+        out[mode] = {"setting": [mode, value], "presets": {p: raw[p] for p in presets}}
+    return out
+
+
+def stored_indicators(schemes, progress=None) -> tuple:
+    """``(dwell, cycle, source)``: :func:`indicators` of ``schemes`` at the two timings of
+    :data:`INDICATOR_SETTINGS`, read from the store (``"stored"``) when current and of the
+    same schemes, else computed here (``"computed"``; ``progress(name)`` per scheme).
+    """
+    from ..store import StaleResultError, load
+
+    schemes = list(schemes)
+    try:
+        rec = load(INDICATORS_STUDY)
+        if rec["names"] != [s.name for s in schemes]:
+            raise KeyError("names")
+    except (StaleResultError, FileNotFoundError, KeyError):
+        return (*(indicators(schemes, m, v, presets=p, progress=progress)
+                  for m, v, p in INDICATOR_SETTINGS), "computed")
+    out = []
+    for mode, value, presets in INDICATOR_SETTINGS:
+        r = rec[mode]
+        raw = {p: r["presets"][p] for p in presets}
+        raw["schemes"] = schemes
+        raw["setting"] = (mode, value)
+        out.append(raw)
+    return (*out, "stored")
+
+
+def indicators_spot_check(raws, count: int = 2, spot_seed: int = 0) -> dict:
+    """Recompute ``count`` schemes drawn from each of ``raws`` (results of :func:`indicators`,
+    e.g. the stored ones; ``numpy`` generator seeded by ``spot_seed``) from stop 1 only with
+    :func:`rinslib.design.navsearch.indicators_24h` (``starts=[1]``) and compare case a (worst
+    signs) and case b at stop 1 for every preset. Returns ``checked`` (``(mode, scheme)``),
+    ``largest`` (relative difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`), ``agree``.
+    """
+    rng = np.random.default_rng(spot_seed)
+    largest, checked = 0.0, []
+    for raw in raws:
+        mode, value = raw["setting"]
+        presets = _presets(raw)
+        picks = sorted(rng.choice(len(raw["schemes"]), size=min(count, len(raw["schemes"])),
+                                  replace=False))
+        for i in picks:
+            s = raw["schemes"][int(i)]
+            tt = Turntable(dwell=value) if mode == "dwell" else equal_cycle_turntable(s, value)
+            got = indicators_24h(s, tt, list(presets), dt=60.0, starts=[1])
+            for p, g in zip(presets, got):
+                for key, ref_key in (("a_worst", "a_worst_start1"), ("b", "b_start1")):
+                    ref = np.asarray(raw[p][s.name][ref_key], float)
+                    largest = max(largest, float(np.max(np.abs(g[key] - ref) / np.abs(ref))))
+            checked.append((mode, s.name))
+    return {"checked": checked, "largest": largest, "tolerance": ties.TIE_RTOL,
+            "agree": bool(largest <= ties.TIE_RTOL)}
 
 
 _START_KEYS = {"worst": ("a_worst", "b"), "start 1": ("a_worst_start1", "b_start1"),

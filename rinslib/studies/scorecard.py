@@ -70,9 +70,16 @@ class Evidence:
 
     @cached_property
     def rankings(self):
-        """The rankings at the laboratory's setting (60 s dwell), both variants."""
-        from .experiment import claim7_rankings
+        """The rankings at the laboratory's setting (60 s dwell), both variants: the stored ones
+        (:data:`rinslib.studies.experiment.RANKINGS_STUDY`) when ``experiments`` and ``seed``
+        are theirs, else computed here."""
+        from .experiment import RANKINGS_STUDY, claim7_rankings, stored_rankings
+        from ..store import DEFAULT
 
+        p = DEFAULT.study(RANKINGS_STUDY).params
+        if (self.experiments, self.seed, [self.lab_dwell]) == (p["experiments"], p["seed"],
+                                                               p["dwells"]):
+            return stored_rankings(RANKINGS_STUDY).rankings[self.lab_dwell]
         return claim7_rankings(self.experiments, self.seed, (self.lab_dwell,))[self.lab_dwell]
 
     @cached_property
