@@ -275,7 +275,7 @@ def spaces_stored_line(source: str, check: dict) -> str:
 
     return stored_line("The searched spaces", SPACES_STUDY, source, check,
                        "the navigation objectives of rank 1 of the spaces "
-                       + ", ".join(check["spaces"]))
+                       + "; ".join(check["spaces"]))
 
 
 def indicators_stored_line(source: str, check: dict) -> str:
