@@ -8,7 +8,7 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.experiment import rankings
-from rinslib.sensor_presets import lab_turntable
+from rinslib.sensors import lab_turntable
 from rinslib.store import decode, encode
 from rinslib.studies import experiment as XS
 from rinslib.studies import navigation_design as ND
