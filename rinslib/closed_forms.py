@@ -72,10 +72,21 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-import sympy as sp
 
 from .rotations import conjugate, gimbal_dcm, inner_axis_transform
 from .terms import TERMS  # the one table of terms (and of the dA convention)
+
+
+class _Sympy:
+    """sympy, imported on first use (the derivation needs it; importing rinslib does not)."""
+
+    def __getattr__(self, name):
+        import sympy
+
+        return getattr(sympy, name)
+
+
+sp = _Sympy()
 
 __all__ = [
     "ERRORS", "ERROR_COMPONENTS", "check_error", "unit_error_vector", "ClosedForms", "derive",

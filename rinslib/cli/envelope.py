@@ -1,15 +1,20 @@
 """``envelope --option option5 [--preset default|calibrated|all] [--timing all|dwell|cycle]
-[--sample K] [--seed N] [--hours 24] [--quiet] [--json]``: the seven 24 h indicators of an
-option (or ``all``) over its envelope (:func:`rinslib.studies.envelopes.option_envelope`):
-every member of its reconstruction families (a seeded sample of ``--sample`` per family),
-every cyclic start, the presets and timings, case a with the given, the worst and the best
-sign pattern of the constant errors, and case b; the minimum, weighted median and maximum of
-each indicator per preset, timing and case (m, m/s, arcsec). With ``--option all`` also the
-share of the envelope in which each sub-claim of claim 6 holds.
+[--sample K] [--seed N] [--hours 24] [--force] [--quiet] [--json]``: the seven 24 h
+indicators of an option (or ``all``) over its envelope
+(:func:`rinslib.studies.envelopes.option_envelope`): every member of its reconstruction
+families (a seeded sample of ``--sample`` per family), every cyclic start, the presets and
+timings, case a with the given, the worst and the best sign pattern of the constant errors,
+and case b; the minimum, weighted median and maximum of each indicator per preset, timing and
+case (m, m/s, arcsec). With ``--option all`` also claim 6: first its verdict at the paper's
+setting (the claim objects of :mod:`rinslib.claims`), then, setting by setting, the
+probability that each sub-claim holds over the stated distribution of configurations
+(:data:`rinslib.studies.envelopes.SETTING_DISTRIBUTION`); never a mean over the settings.
 
 JSON: ``{"option", "presets", "timings": [{"mode", "value_s"}], "cases", "members",
 "configs", "sample", "seed", "hours", "rows": [{"option", "preset", "timing_mode",
-"timing_s", "case", "min", "median", "max", ["best_gap_max"]}], ["shares"]}``.
+"timing_s", "case", "min", "median", "max", ["best_gap_max"]}], ["claim6": {sub-claim:
+{"text", "paper_setting", "over", "evidence", "by_setting": {preset: {"mode value": {case:
+probability}}}, "extremes", "holds_everywhere", "fails_everywhere"}}, "distribution"]}``.
 """
 from __future__ import annotations
 
@@ -48,7 +53,7 @@ def _display(values) -> dict:
                                                         indicator_factors())}
 
 
-def record(env, shares, sample, seed: int, hours: float) -> dict:
+def record(env, claim6, sample, seed: int, hours: float) -> dict:
     """The JSON record of an envelope (module docstring)."""
     summ = env.summary()
     rows = []
@@ -70,11 +75,44 @@ def record(env, shares, sample, seed: int, hours: float) -> dict:
            "members": {o: sorted(env.schemes[o]) for o in env.options},
            "configs": env.n_configs, "sample": sample, "seed": seed, "hours": hours,
            "rows": rows}
-    if shares is not None:
-        rec["shares"] = {k: {key: v[key] for key in ("text", "share", "by_preset", "by_case",
-                                                     "holds_everywhere")}
-                         for k, v in shares.items()}
+    if claim6 is not None:
+        from ..studies.envelopes import SETTING_DISTRIBUTION
+
+        rec["claim6"] = claim6
+        rec["distribution"] = SETTING_DISTRIBUTION
     return rec
+
+
+def _pct(x: float) -> str:
+    return "-" if x != x else f"{100 * x:.1f} %"
+
+
+def _claim6_text(rec: dict) -> str:
+    """Claim 6: the verdicts at the paper's setting first, then the per-setting table."""
+    from ..claims import PAPER_SETTING
+
+    c6 = rec["claim6"]
+    first = next(iter(c6.values()))
+    lines = ["claim 6, judged first at the paper's setting; compared: " + first["over"],
+             format_table([[k, v["text"], v["paper_setting"]] for k, v in c6.items()],
+                          ["sub-claim", "statement", "verdict"])]
+    lines += [f"  {k}: {v['evidence']}" for k, v in c6.items()]
+    cases = rec["cases"]
+    rows = [[k, preset, timing] + [_pct(by_case[c]) for c in cases]
+            for k, v in c6.items() for preset, by_timing in v["by_setting"].items()
+            for timing, by_case in by_timing.items()]
+    lines += ["", f"then per setting of this envelope ({rec['hours']:g} h; the paper's setting "
+              f"is {PAPER_SETTING['preset']}, dwell {PAPER_SETTING['dwell_s']:g}, case b and a): "
+              "the probability that each sub-claim holds",
+              format_table(rows, ["sub-claim", "preset", "timing"] + list(cases)),
+              "over: " + rec["distribution"]]
+    for k, v in c6.items():
+        ex = v["extremes"]
+        lines.append(f"  {k}: from {_pct(ex['low'][0])} to {_pct(ex['high'][0])} over "
+                     f"{ex['settings']} settings"
+                     + ("; holds in every setting" if v["holds_everywhere"] else "")
+                     + ("; fails in every setting" if v["fails_everywhere"] else ""))
+    return "\n".join(lines)
 
 
 def _text(rec: dict) -> str:
@@ -88,13 +126,8 @@ def _text(rec: dict) -> str:
            f"(members per family: {rec['sample']}, seed {rec['seed']})",
            format_table(rows, ["option", "preset", "timing", "case", "stat", *INDICATOR_NAMES],
                         [None] * 5 + [INDICATOR_UNITS[n] for n in INDICATOR_NAMES])]
-    if "shares" in rec:
-        out += ["", "share of the envelope in which each sub-claim of claim 6 holds:",
-                format_table([[k, v["text"], 100 * v["share"],
-                               "yes" if v["holds_everywhere"] else "no"]
-                              for k, v in rec["shares"].items()],
-                             ["sub-claim", "statement", "share", "everywhere"],
-                             [None, None, "%", None])]
+    if "claim6" in rec:
+        out += ["", _claim6_text(rec)]
     return "\n".join(out)
 
 
@@ -106,9 +139,9 @@ def run(args) -> int:
     if args.sample is not None and args.sample < 1:
         raise ValueError(f"--sample must be an integer >= 1, got {args.sample!r}")
     with Progress(args, unit="task", desc=f"envelope {args.option}") as bar:
-        env, shares, sample = option_envelope(args.option, args.preset, args.timing,
+        env, claim6, sample = option_envelope(args.option, args.preset, args.timing,
                                               args.sample, inputs.seed, inputs.hours,
                                               progress=bar.callback, force=inputs.force)
-    rec = record(env, shares, sample, inputs.seed, inputs.hours)
+    rec = record(env, claim6, sample, inputs.seed, inputs.hours)
     emit(rec, args.json, _text(rec), cause="--hours or --preset")
     return 0

@@ -13,9 +13,10 @@ weights renormalised). The sub-claim's probability is, for a comparison with one
 option ``o``, ``sum_{c5, co} w_c5 w_co [claim holds for (c5, co)]``; for "lowest in every
 indicator" the other options are independent given ``c5``, so it is
 ``sum_c5 w_c5 prod_o sum_co w_co [x_c5,i < x_co,i for every i]``. The settings are a grid
-the book chose, not a distribution: :func:`claim_shares` gives the probability per setting.
-Its ``share``, ``by_preset`` and ``by_case`` (the means over the grid, over one preset and
-over one case column) are kept for the ``envelope`` command only; no verdict uses them.
+the book chose, not a distribution: :func:`claim_shares` gives the probability per setting
+and never a mean over the grid. The case columns ``a-worst`` and ``a-best`` put each scheme's
+worst or best sign pattern (chosen per scheme and indicator) into the same draws: a
+sensitivity, not a distribution of sensors.
 """
 from __future__ import annotations
 
@@ -90,10 +91,11 @@ def claim_shares(env, candidate: str = "option5") -> dict:
     Returns
     -------
     dict
-        ``{sub-claim: {"text", "share" (mean over the settings), "by_setting" (P, G, K)
-        array, "by_preset" {preset: share}, "by_case" {case column: share},
-        "holds_everywhere" (bool: probability 1 in every setting), "fails_everywhere"}}``
-        for the sub-claims of :data:`SUB_CLAIMS` whose options are all in the envelope.
+        ``{sub-claim: {"text", "by_setting" (P, G, K) array of probabilities (preset,
+        timing, case column), "holds_everywhere" (bool: probability 1 in every setting, within
+        :data:`rinslib.ties.TIE_RTOL`), "fails_everywhere" (probability 0 in every
+        setting)}}`` for the sub-claims of :data:`SUB_CLAIMS` whose options are all in the
+        envelope.
 
     Raises
     ------
@@ -116,12 +118,7 @@ def claim_shares(env, candidate: str = "option5") -> dict:
                         vc[:, p, g, k], wc,
                         [(env.values[o][:, p, g, k], env.weights[o]) for o in spec["others"]],
                         spec["indicators"], spec["factor"])
-        out[key] = {"text": spec["text"], "share": float(np.nanmean(grid)),
-                    "by_setting": grid,
-                    "by_preset": {pr: float(np.nanmean(grid[i])) for i, pr in
-                                  enumerate(env.presets)},
-                    "by_case": {c: float(np.nanmean(grid[:, :, i])) for i, c in
-                                enumerate(env.cases)},
-                    "holds_everywhere": bool(np.nanmin(grid) == 1.0),
-                    "fails_everywhere": bool(np.nanmax(grid) == 0.0)}
+        out[key] = {"text": spec["text"], "by_setting": grid,
+                    "holds_everywhere": bool(tied(np.nanmin(grid), 1.0)),
+                    "fails_everywhere": bool(tied(np.nanmax(grid), 0.0))}
     return out

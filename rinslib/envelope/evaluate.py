@@ -25,8 +25,8 @@ start). Within a setting, an option's configurations are weighted uniformly with
 and the option's families equally (:attr:`Envelope.weights`). The share of a sub-claim
 (:func:`claim_shares`) is, per setting, the probability that it holds when one
 configuration of each option is drawn independently with these weights (computed exactly:
-pairs, and products over the other options for "lowest in every indicator"), then averaged
-over the settings with equal weight.
+pairs, and products over the other options for "lowest in every indicator"); the settings
+are a grid, not a distribution, and are never averaged.
 
 Parallel: one task per (member, timing) through a ``concurrent.futures.Executor`` (default a
 thread pool; ``dask.distributed.Client.get_executor()`` works unchanged); the results are

@@ -1,0 +1,92 @@
+"""``python -m rinslib envelope --option all``: claim 6 judged first at the paper's setting,
+then per setting of the envelope as a probability over a stated distribution, never a mean
+over the settings; a probability of one within rounding is "holds in every setting"."""
+import json
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from rinslib.cli import main
+
+
+@pytest.fixture(scope="module")
+def setting():
+    """The evaluation at the paper's setting (catalogue schemes, every start stop, 60 s dwell,
+    default and calibrated sensors): a real envelope with one timing, small enough to run."""
+    from rinslib.studies.envelope import paper_setting
+
+    return paper_setting()
+
+
+def _run(monkeypatch, capsys, setting, *extra):
+    """The envelope command on the paper's-setting envelope (instead of the full grid)."""
+    import rinslib.studies.envelopes as study
+
+    monkeypatch.setattr(study, "evaluate_envelope", lambda **kw: setting.envelope)
+    assert main(["envelope", "--option", "all", "--quiet", *extra]) == 0
+    return capsys.readouterr().out
+
+
+def _below_everywhere(x5, xo, idx, factor):
+    return bool(np.all(np.asarray(x5)[idx] < factor * np.asarray(xo)[idx]))
+
+
+SPECS = {"6a": (("option1", "option2", "option3", "option4"), [0, 1, 2, 3, 4, 5, 6], 1.0),
+         "6b": (("option1",), [0, 1, 2, 3], 0.4),
+         "6c": (("option2",), [1, 2, 6], 0.7),
+         "6d": (("option4",), [1, 2, 6], 0.7)}
+"""The paper's sub-claims of claim 6 as Section 6 states them (the other options, the
+indicators lat, lon, ve, vn, roll, pitch, yaw by index, the factor)."""
+
+
+@pytest.mark.slow
+def test_envelope_judges_claim6_at_the_paper_setting_first(monkeypatch, capsys, setting):
+    rec = json.loads(_run(monkeypatch, capsys, setting, "--json"))
+    assert "shares" not in rec and set(rec["claim6"]) == set(SPECS)
+    assert "no mean over them" in rec["distribution"]
+    for cid, (others, idx, factor) in SPECS.items():
+        c = rec["claim6"][cid]
+        # the verdict at stop 1 from the indicators themselves (values here are not ties)
+        ok = {case: all(_below_everywhere(setting.at_start("option5", "default", case),
+                                          setting.at_start(o, "default", case), idx, factor)
+                        for o in others) for case in ("a", "b")}
+        words = c["paper_setting"]
+        assert ("does not hold" in words) == (not ok["a"] and not ok["b"])
+        assert (words == "holds at the paper's setting") == (ok["a"] and ok["b"])
+        # per setting: the probability over a start stop uniform over each cycle
+        for case in ("a", "b"):
+            x5 = setting.values("option5", "default", case)
+            p = np.ones(len(x5))
+            for o in others:
+                xo = setting.values(o, "default", case)
+                p *= np.mean([[_below_everywhere(a, b, idx, factor) for b in xo] for a in x5],
+                             axis=1)
+            assert c["by_setting"]["default"]["dwell 60"][case] == pytest.approx(p.mean(),
+                                                                                 abs=1e-12)
+        vals = [v for t in c["by_setting"].values() for cs in t.values() for v in cs.values()]
+        assert c["extremes"]["low"][0] == min(vals) and c["extremes"]["high"][0] == max(vals)
+        assert c["extremes"]["settings"] == len(vals) == 8
+    text = _run(monkeypatch, capsys, setting)
+    first = text.index("judged first at the paper's setting")
+    assert first < text.index("then per setting") < text.index("over: within one setting")
+    assert "share" not in text[first:]
+
+
+def test_a_probability_of_one_within_rounding_holds_in_every_setting():
+    """Ten configurations of weight 1/10 sum to 0.9999999999999999: still every draw."""
+    from rinslib.envelope import claim_shares
+
+    rng = np.random.default_rng(3)
+    x = rng.lognormal(size=(10, 1, 1, 1, 7))
+    w = np.full(10, 0.1)
+    opts = ("option1", "option2", "option3", "option4", "option5")
+    env = SimpleNamespace(options=opts, presets=("default",), timings=(("dwell", 60.0),),
+                          cases=("b",), weights={o: w for o in opts},
+                          values={o: x * (0.1 if o == "option5" else 1e3) for o in opts})
+    shares = claim_shares(env)
+    p = shares["lowest"]["by_setting"].item()
+    assert p != 1.0 and p == pytest.approx(1.0, abs=1e-15)  # the rounding this is about
+    assert all(v["holds_everywhere"] and not v["fails_everywhere"] for v in shares.values())
+    assert all(set(v) == {"text", "by_setting", "holds_everywhere", "fails_everywhere"}
+               for v in shares.values())
