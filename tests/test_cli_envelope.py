@@ -90,3 +90,52 @@ def test_a_probability_of_one_within_rounding_holds_in_every_setting():
     assert all(v["holds_everywhere"] and not v["fails_everywhere"] for v in shares.values())
     assert all(set(v) == {"text", "by_setting", "holds_everywhere", "fails_everywhere"}
                for v in shares.values())
+
+
+def test_rankings_shows_the_null_pooled_over_its_slots_with_a_test(capsys):
+    """Option 5's all-four probability stands against the null pooled over its five slots
+    (not against the null's fifth slot alone), with intervals, a test and a ratio."""
+    argv = ["rankings", "--experiments", "10", "--hours", "0.5", "--quiet"]
+    rec = json.loads(_main(capsys, argv + ["--json"]))
+    t, null = rec["null_test"], rec["null"]["joint"]
+    assert t["p"] == rec["reconstructed"]["claim"]
+    assert t["p0"] == pytest.approx(sum(null.values()) / 5, abs=1e-15)
+    assert t["p_interval"][0] <= t["p"] <= t["p_interval"][1]
+    assert (t["relation"] == "as often as") == (t["p_value"] >= 0.05)
+    text = _main(capsys, argv)
+    line = text.splitlines()[-1]
+    assert "pooled over its five slots" in line and f"{100 * t['p0']:.1f} %" in line
+    assert t["relation"] in line and "p-value" in line
+
+
+def _main(capsys, argv):
+    assert main(argv) == 0
+    return capsys.readouterr().out
+
+
+def test_scorecard_shares_only_for_counts_ties_are_ties(monkeypatch, capsys):
+    """The scorecard command on the stored scorecard's rows: a tie, a construction or a
+    verdict at the paper's setting has no share; a count's share is its count over its set;
+    extensions are named as outside the paper's verdict."""
+    import rinslib.studies.scorecard as study
+    from rinslib.catalogue import data_dir
+
+    rows = json.loads((data_dir() / "results" / "scorecard.json").read_text(encoding="utf-8"))
+    rows = rows if isinstance(rows, list) else rows.get("rows") or rows["claims"]
+    monkeypatch.setattr(study, "scorecard", lambda **kw: [dict(r) for r in rows])
+    argv = ["scorecard", "--sample", "1", "--experiments", "2", "--quiet"]
+    out = {r["claim"]: r for r in json.loads(_main(capsys, argv + ["--json"]))["claims"]}
+    assert set(out) == {r["claim"] for r in rows}
+    kinds = {r["kind"] for r in out.values()}
+    assert {"tie", "construction", "count", "setting"} <= kinds
+    for r in out.values():
+        if r["kind"] == "count":
+            assert r["share"] == r["holds_in"] / r["of"]
+        elif r["kind"] != "null":
+            assert r["share"] is None, r["claim"]
+    lines = {ln.split()[0]: ln for ln in _main(capsys, argv).splitlines()[3:] if ln.strip()}
+    for cid, r in out.items():
+        if r["kind"] == "tie":
+            assert "tied in all" in lines[cid] and "0.0 %" not in lines[cid]
+        if not r["in_paper_verdict"]:
+            assert "outside the paper's verdict" in lines[cid]

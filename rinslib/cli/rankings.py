@@ -8,8 +8,12 @@ instability, noise and alignment, on the laboratory turntable with the given tim
 indicator (the 24 h maximum of ``|x|``) and option, the probability of being lowest, for
 ``reconstructed`` (Options 1-5) and ``null`` (``--null-scheme`` five times: every probability
 1/5 by exchangeability), and the probability that Option 5 is lowest in the four indicators of
-the paper's Section 7. The sensor errors default to the ``lab`` preset. The JSON is
-:meth:`rinslib.experiment.Rankings.to_dict` (probabilities in 0..1); the table shows %.
+the paper's Section 7, against the null pooled over its five slots (a test and a likelihood
+ratio: :func:`rinslib.claims.null_comparison`). The probabilities are over the stated
+distribution of the sensor errors' random terms (turn-on biases, bias instability, noise),
+estimated from the experiments (ties share credit). The sensor errors default to the ``lab``
+preset. The JSON is :meth:`rinslib.experiment.Rankings.to_dict` (probabilities in 0..1) plus
+``null_test`` (:func:`rinslib.claims.null_comparison`); the table shows %.
 """
 from __future__ import annotations
 
@@ -50,13 +54,17 @@ def run(args) -> int:
             inputs.blamed():
         res = experiment_rankings(inputs.errors, inputs.turntable, n, inputs.seed, null,
                                   inputs.minutes, inputs.hours, bar.callback, inputs.force)
+    from ..claims import null_comparison
+
     res.settings["errors"] = inputs.errors_name
     extra, warning = closed_fields(null)
-    obj = {**res.to_dict(), **extra}
+    test = null_comparison(res)
+    obj = {**res.to_dict(), "null_test": test, **extra}
     lines = [f"{n} emulated experiments per variant (five runs each, one per option; "
              f"{inputs.minutes:g} min alignment, {inputs.hours:g} h; sensor errors: "
              f"{inputs.errors_name}), seed {inputs.seed}: probability (%) that each option is "
-             "lowest"]
+             "lowest, over the sensor errors' random terms (estimated from the experiments; "
+             "ties share credit)"]
     for v in res.schemes:
         rows = [[name] + [100 * res.lowest[v][i, j] for j in range(5)]
                 for i, name in enumerate(INDICATOR_NAMES)]
@@ -64,10 +72,15 @@ def run(args) -> int:
         lines += ["", f"{v}: " + ", ".join(res.schemes[v]),
                   format_table(rows, ["indicator"] + list(OPTIONS), [None] + ["%"] * 5,
                                indent="  ")]
+    (lo, hi), (lo0, hi0) = test["p_interval"], test["p0_interval"]
+    ratio = test["likelihood_ratio"]
     lines += ["", "* lowest in all of " + ", ".join(obj["claim_indicators"])
-              + " (the paper's Section 7): Option 5 " + "; ".join(
-                  f"{v} {100 * res.claim[v]:.1f} % +- {100 * float(res.stderr(res.claim[v])):.1f}"
-                  for v in res.schemes)]
+              + f" (the paper's Section 7): Option 5 in {100 * test['p']:.1f} % of the "
+              f"experiments (95 % interval {100 * lo:.1f}-{100 * hi:.1f} %), {test['relation']} "
+              f"the null, pooled over its five slots: {100 * test['p0']:.1f} % "
+              f"({100 * lo0:.1f}-{100 * hi0:.1f} %); z = {test['z']:.2f}, p-value "
+              f"{test['p_value']:.3g}, likelihood ratio "
+              + ("undefined (the null never lowest)" if ratio is None else f"{ratio:.2f}")]
     emit(obj, args.json, "\n".join(lines), cause="--imu (the result overflows)",
          warning=warning and warning.replace("warning: scheme", "warning: --null-scheme", 1),
          out=inputs.out, force=inputs.force)

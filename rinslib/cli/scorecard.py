@@ -5,7 +5,12 @@ paper states it or the book extends it, the verdict, the count behind it (census
 sample, with its interval), what was compared over what, and the book chapter with the
 details. ``--sample`` is the number of members drawn per option for the velocity claims
 (seeded by ``--seed``; ``all``: every member, minutes), ``--experiments`` the emulated
-experiments of claim 7. ``--json`` prints ``{"claims": [row, ...], "settings": {...}}``;
+experiments of claim 7. ``--json`` prints ``{"claims": [row, ...], "settings": {...}}``, each
+row with the keys of :data:`rinslib.studies.scorecard.KEYS`, ``kind`` (:data:`rinslib.claims.
+VOCABULARY`), ``in_paper_verdict`` (False for the book's extensions) and ``share``: the count
+as a fraction only where the verdict is a count over a stated set (the admissible
+reconstructions, the emulated experiments), else null (a tie, what holds by construction, a
+verdict at the paper's setting is not a share);
 ``--findings FILE`` also writes the introduction's generated files into FILE's folder (FILE,
 ``answer.md`` and the figure: :func:`rinslib.report.scorecard.generated_files`), each checked
 before the work, written atomically, and an existing one kept unless ``--force``.
@@ -67,6 +72,27 @@ def _findings(path, force: bool) -> list:
                      for name in ("answer.md", ANSWER_FIGURE)]
 
 
+SHARE_KINDS = ("count", "null")
+"""The verdict kinds whose ``share`` is a proportion over a stated set."""
+
+
+def _count(r) -> str:
+    """The count behind a verdict, in words (the table's last column)."""
+    if r["kind"] == "tie":
+        return f"tied in all {r['of']:,} (census)" if r["of"] else "tied"
+    if r["kind"] not in SHARE_KINDS or r["share"] is None:
+        return f"{r['holds_in']:,} of {r['of']:,} ({r['count']})" if r["of"] else \
+            (r["count"] or "-")
+    n = f"{r['holds_in']:,} of {r['of']:,}, " if r["of"] else ""
+    ci = "" if r["interval"] is None else \
+        f", 95 % interval {100 * r['interval'][0]:.1f}-{100 * r['interval'][1]:.1f} %"
+    return f"{n}{100 * r['share']:.1f} % ({r['count']}{ci})"
+
+
+def _status(r) -> str:
+    return "stated" if r["in_paper_verdict"] else f"{r['status']}: outside the paper's verdict"
+
+
 def run(args) -> int:
     """Compute the scorecard and print it."""
     from ..report.scorecard import generated_files
@@ -92,12 +118,16 @@ def run(args) -> int:
             raise ValueError(str(exc).replace(", or force it (force=True)", "")) from None
     for path, text in zip(findings, generated_files(rows).values()):
         write_text(text, path, args.force, os.path.splitext(path)[1], "--findings")
-    obj = {"claims": [{k: r[k] for k in (*KEYS, "share")} for r in rows],
+    obj = {"claims": [{**{k: r[k] for k in (*KEYS, "kind", "in_paper_verdict")},
+                       "share": r["share"] if r["kind"] in SHARE_KINDS else None}
+                      for r in rows],
            "settings": {"sample": "all" if sample is None else sample, "seed": inputs.seed,
                         "experiments": inputs.runs}}
-    table = format_table([[r["claim"], r["status"], r["verdict"]] for r in rows],
-                         ["claim", "status", "verdict"])
-    emit(obj, args.json, "\n".join(["The paper's claims, one row per sub-claim (details: "
+    table = format_table([[r["claim"], _status(r), r["verdict"], _count(r)] for r in rows],
+                         ["claim", "status", "verdict", "count"])
+    emit(obj, args.json, "\n".join(["The paper's claims, one row per sub-claim; simulation "
+                                    "verdicts judged first at the paper's setting, ties are "
+                                    "ties, extensions outside the paper's verdict (details: "
                                     "--json; the book's chapter 'Claims scorecard')", "",
                                     table]))
     return 0
