@@ -187,8 +187,8 @@ MAX_FILE_BYTES = 1 << 20
 def read_text(path, what: str, max_bytes: int = MAX_FILE_BYTES,
               encoding: str = "utf-8") -> str:
     """The text of the file ``path``, bounded before it is read: a regular file (not a FIFO,
-    device or directory) of at most ``max_bytes``; ``ValueError`` naming ``what`` and the
-    file otherwise, or if it is not ``encoding`` text."""
+    device or directory) of at most ``max_bytes``, without a leading UTF-8 byte-order mark;
+    ``ValueError`` naming ``what`` and the file otherwise, or if it is not ``encoding`` text."""
     p = os.fspath(path)
     try:
         fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)  # a FIFO does not block the open
@@ -207,8 +207,8 @@ def read_text(path, what: str, max_bytes: int = MAX_FILE_BYTES,
             raise ValueError(f"cannot read {what} {p}: {exc.strerror or exc}") from None
     if st.st_size > max_bytes or len(data) > max_bytes:
         raise ValueError(f"{what} {p}: larger than {max_bytes} bytes (the largest file read)")
-    try:
-        return data.decode(encoding)
+    try:  # a UTF-8 byte-order mark (as some editors write) is not part of the text
+        return data.decode("utf-8-sig" if encoding.lower() in ("utf-8", "utf8") else encoding)
     except UnicodeDecodeError as exc:
         raise ValueError(f"{what} {p}: not UTF-8 text (byte {exc.start})") from None
 

@@ -153,7 +153,7 @@ def _starts(value, scheme, allow_all: bool):
 
 def _scheme(args, allow_all: bool, default: str | None):
     """``(scheme with --inner-axis and one --start K, every start for --start all)``."""
-    scheme = scheme_of(args.scheme or default, args.reading)
+    scheme = scheme_of(default if args.scheme is None else args.scheme, args.reading)
     axis = getattr(args, "inner_axis", None)
     if axis is not None:
         try:

@@ -140,8 +140,8 @@ def cli_message(message: str, options=None, given=()) -> str:
     if options is not None:
         for name in sorted(set(re.findall(r"--[a-z][a-z0-9-]*", message)) - set(options)):
             word = re.escape(name)
-            message = re.sub(rf"(,? or pass {word}|\({word}\)|, {word}\b| or {word}\b)", "",
-                             message)
+            message = re.sub(rf"(,? or pass {word}|,? or [a-z]+ {word}\b|\({word}\)|, {word}\b"
+                             rf"| or {word}\b)", "", message)
             message = re.sub(rf"{word}(, | or )", "", message).replace(name, name[2:])
     lines = [line.strip() for line in str(message).splitlines() if line.strip()]
     return "; ".join(lines) if lines else "(no message)"

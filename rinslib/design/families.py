@@ -59,7 +59,7 @@ from .objectives import metrics_array, objective_value, rank_order
 from .reconstruct import EXCLUDED_16, EXCLUDED_32, OPTION3, OPTION5, OPTION5_DWELL
 from .search import search
 
-__all__ = ["Family", "family", "families", "family_constraints", "readings_of",
+__all__ = ["Family", "family", "families", "family_sizes", "family_constraints", "readings_of",
            "clear_family_cache", "cache_dir", "split_half_turns", "ADOPTED", "RULE",
            "OPTION3_EXCLUDED", "OPTION5_EXCLUDED", "PERIOD_TWICE", "INNER_AXES_OF"]
 
@@ -459,6 +459,13 @@ def family(option: int, reading: str | None = None, inner_axis: str | None = Non
                   rule=RULE if option != 1 else "the recovered sequence (the only member)",
                   constraints=text, symmetry=_SYMMETRY, seconds=seconds,
                   from_cache=from_cache)
+
+
+def family_sizes(option: int) -> dict:
+    """The number of members of every family of an option, ``{(reading, inner axis): n}``
+    (the order of :func:`families`), without building the members' schemes."""
+    return {(r, ax): 1 if option == 1 else len(_members(option, r)[0])
+            for r in readings_of(option) for ax in INNER_AXES_OF[option]}
 
 
 def families(option: int, sample: int | None = None, seed: int = 0) -> tuple[Family, ...]:

@@ -43,8 +43,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
-from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, output_step,
-                          parameter_vector)
+from ..errormodel import (DEFAULT_STEP, ErrorModel, noise_indicator_var, noise_levels,
+                          output_step, parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
 from ..sensors import SensorErrors
 from ..studies import equal_cycle_turntable
@@ -335,6 +335,12 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
         ``outputs`` (start positions x output times).
     """
     hours = positive_number(hours, "hours")
+    options = _names(options, OPTIONS, "options")
+    if families is None:  # far beyond the budget: known before the members are built
+        low = _seconds_at_least(options, timings, hours, dt, sample)
+        if low > TIME_BUDGET_S:
+            return {"seconds": low, "bytes": 0.0, "tasks": None, "outputs": None,
+                    "complete": False}
     fams = families if families is not None else configurations(options, sample, seed)
     outputs, tasks, peak = 0.0, 0, 0.0
     for o in options:
@@ -356,6 +362,23 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
     noise = (hours * 3600.0 / _NOISE_STEP + 1) * 7 * 8.0 * 4 * len(presets)
     return {"seconds": SECONDS_PER_OUTPUT * outputs * (1 + 0.5 * (len(presets) - 1)),
             "bytes": 2 * peak + noise, "tasks": tasks, "outputs": outputs}
+
+
+def _seconds_at_least(options, timings, hours: float, dt, sample) -> float:
+    """A lower bound of the envelope's time from the families' sizes alone: every member at
+    every equal-dwell timing (always feasible), an output step at most 1.5 times the
+    requested one (:func:`rinslib.errormodel.output_step`: the divisor of the cycle nearest
+    it)."""
+    from ..design.families import family_sizes
+
+    dwells = sum(1 for mode, _ in timings if mode == "dwell")
+    step = 1.5 * (DEFAULT_STEP if dt is None else float(dt))
+    outputs = 0.0
+    for o in options:
+        members = sum(n if sample is None else min(n, sample)
+                      for n in family_sizes(OPTIONS.index(o) + 1).values())
+        outputs += members * get_scheme(o).positions * dwells * (hours * 3600.0 / step + 1)
+    return SECONDS_PER_OUTPUT * outputs
 
 
 @one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
@@ -427,10 +450,13 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
     if not timings:
         raise ValueError("at least one timing is needed")
     model = model or ErrorModel()
+    what, change = f"the envelope of {', '.join(options)}", "the sample, the options or hours"
+    if families is None:  # a lower bound refuses before the members are built
+        check_budget({"seconds": _seconds_at_least(options, timings, hours, dt, sample)}, what,
+                     change, force)
     fams = families if families is not None else configurations(options, sample, seed)
     check_budget(estimate_envelope(options, presets, timings, hours, dt, sample, seed, fams),
-                 f"the envelope of {', '.join(options)}", "the sample, the options or hours",
-                 force)
+                 what, change, force)
     noise_t = None
     noise_v = []
     for arw, vrw in noise:
