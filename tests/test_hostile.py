@@ -885,9 +885,15 @@ def files2(tmp_path_factory):
         "big.json": '{"arw_dpsh": 0.001, "x": "' + "a" * (2 << 20) + '"}',
         "list.json": "[1, 2, 3]",
         "findings.md": "keep\n",
+        "hdr.csv": "position,axis,angle_deg\n",
+        "deepdict.json": '{"a":' * 3000 + "1" + "}" * 3000,
+        "imustr.json": '{"gyro_bias_dph": "big"}',
     }
     for name, text in content.items():
         (d / name).write_text(text, encoding="utf-8")
+    (d / "bom.json").write_bytes(b"\xef\xbb\xbf" + b'{"arw_dpsh": 0.001}')
+    (d / "bom.csv").write_bytes(b"\xef\xbb\xbfposition,axis,angle_deg\n1,z,180\n2,z,-180\n")
+    (d / "out").mkdir()
     (d / "bin.json").write_bytes(b"\x00\xff\xfe{}")
     os.mkfifo(d / "fifo.csv")
     os.mkfifo(d / "fifo.json")
@@ -903,6 +909,8 @@ def _expand2(argv, d):
     return [str(d / a[1:]) if isinstance(a, str) and a.startswith("%") else a for a in argv]
 
 
+DES = ["design", "--positions", "16", "--moves", "180", "--block", "16"]
+NAV = [*DES, "--objective", "nav-24h"]
 SHORT = "Z+180 Z-180"  # a 158 s cycle: 10 s is 1.25 % from its nearest divisor
 SQUARE = "Z+180 Y+180 Z-180 Y-180"
 EXP = ["--hours", "0.05", "--imu-rate", "20", "--align-min", "1"]
@@ -1069,6 +1077,133 @@ CLI_CASES_2 = [
     # -- 7. non-ASCII scheme names
     ("cjk-schemes", ["schemes", "--scheme", G("cjk.csv"), "--json"], "ok", None),
     ("cjk-covariance", ["covariance", "--scheme", G("cjk.csv"), *LIN, "--json"], "ok", None),
+    # -- the newer commands, every option: one line naming it, before any work
+    *[(f"env-{name}", ["envelope", "--option", opt, *extra], "refused", needle)
+      for name, opt, extra, needle in (
+          ("sample-neg", "option5", ["--sample", "-3"], "--sample"),
+          ("sample-text", "option5", ["--sample", "two"], "--sample"),
+          ("hours-nan", "option5", ["--hours", "nan"], "--hours"),
+          ("hours-inf", "option5", ["--hours", "inf"], "--hours"),
+          ("hours-49", "option5", ["--hours", "49"], "--hours"),
+          ("hours-tiny", "option5", ["--hours", "1e-9"], "--hours"),
+          ("timing-both", "option5", ["--timing", "both"], "--timing"),
+          ("preset-empty", "option5", ["--preset", ""], "--preset"),
+          ("option-empty", "", [], "--option"),
+          ("seed-neg", "option5", ["--seed", "-1"], "--seed"),
+          ("seed-frac", "option5", ["--seed", "1.5"], "--seed"),
+          ("sample-huge-all", "all", ["--sample", "100000"], "--sample"),
+          ("sample-huge-one", "option5", ["--sample", str(10**9)], "--sample"),
+          ("cycle-48h", "option5", ["--sample", "10", "--timing", "cycle", "--hours", "48"],
+           "--force"))],
+    ("env-option-missing", ["envelope"], "refused", "--option"),
+    *[(f"score-{name}", ["scorecard", *extra], "refused", needle)
+      for name, extra, needle in (
+          ("sample-neg", ["--sample", "-1"], "--sample"),
+          ("sample-frac", ["--sample", "1.5"], "--sample"),
+          ("sample-empty", ["--sample", ""], "--sample"),
+          ("experiments-zero", ["--experiments", "0"], "--experiments"),
+          ("experiments-neg", ["--experiments", "-5"], "--experiments"),
+          ("experiments-1e7", ["--experiments", str(10**7)], "--experiments"),
+          ("seed-neg", ["--seed", "-1"], "--seed"),
+          ("findings-empty", ["--findings", "", "--sample", "1"], "--findings"),
+          ("findings-devnull", ["--findings", "/dev/null", "--sample", "1"], "--findings"),
+          ("findings-nodir", ["--findings", "/nonexistent/dir/f.md", "--sample", "1"],
+           "--findings"),
+          ("findings-dir", ["--findings", G("out"), "--sample", "1"], "--findings"))],
+    *[(f"rank-{name}", ["rankings", *extra], "refused", needle)
+      for name, extra, needle in (
+          ("experiments-zero", ["--experiments", "0"], "--experiments"),
+          ("experiments-neg", ["--experiments", "-1"], "--experiments"),
+          ("experiments-float", ["--experiments", "1e3"], "--experiments"),
+          ("hours-zero", ["--hours", "0"], "--hours"),
+          ("hours-nan", ["--hours", "nan"], "--hours"),
+          ("hours-1e6", ["--hours", "1e6"], "--hours"),
+          ("align-nan", ["--align-min", "nan"], "--align-min"),
+          ("align-neg", ["--align-min", "-1"], "--align-min"),
+          ("null-empty", ["--null-scheme", "", *RANK], "--null-scheme"),
+          ("null-unknown", ["--null-scheme", "option9", *RANK], "--null-scheme"),
+          ("null-no-moves", ["--null-scheme", G("hdr.csv"), *RANK], "hdr.csv"),
+          ("dwell-neg", ["--dwell-s", "-60", *RANK], "--dwell-s"),
+          ("accel-zero", ["--accel-dps2", "0", *RANK], "--accel-dps2"),
+          ("rate-inf", ["--rate-dps", "inf", *RANK], "--rate-dps"),
+          ("preset-unknown", ["--preset", "nope", *RANK], "--preset"),
+          ("imu-text", ["--imu", G("imustr.json"), *RANK], "imustr.json"),
+          ("imu-overflow", ["--imu", '{"gyro_bias_dph": [1e308, 1, 1]}', *RANK], "--imu"),
+          ("imu-deep-dict", ["--imu", G("deepdict.json"), *RANK], "deepdict.json"),
+          ("out-dir", ["--out", G("out"), *RANK], "--out"))],
+    *[(f"exp-{name}", ["experiment", *extra], "refused", needle)
+      for name, extra, needle in (
+          ("runs-zero", [*S5, "--runs", "0", *EXP], "--runs"),
+          ("runs-neg", [*S5, "--runs", "-1", *EXP], "--runs"),
+          ("align-nan", [*S5, "--hours", "0.05", "--imu-rate", "20", "--align-min", "nan"],
+           "--align-min"),
+          ("rate-zero", [*S5, "--hours", "0.05", "--imu-rate", "0", "--align-min", "1"],
+           "--imu-rate"),
+          ("rate-nan", [*S5, "--hours", "0.05", "--imu-rate", "nan", "--align-min", "1"],
+           "--imu-rate"),
+          ("rate-neg", [*S5, "--hours", "0.05", "--imu-rate", "-100", "--align-min", "1"],
+           "--imu-rate"),
+          ("hours-inf", [*S5, "--hours", "inf", "--imu-rate", "20", "--align-min", "1"],
+           "--hours"),
+          ("scheme-empty", ["--scheme", "", *EXP], "--scheme ''"),
+          ("scheme-no-moves", ["--scheme", G("hdr.csv"), *EXP], "hdr.csv"),
+          ("scheme-fifo", ["--scheme", G("fifo.csv"), *EXP], "fifo"),
+          ("seed-neg", [*S5, *EXP, "--seed", "-1"], "--seed"),
+          ("accel-1e9", [*S5, *EXP, "--imu", '{"accel_bias_ug": [1e9, 0, 0]}'], "--imu"),
+          ("arw-neg", [*S5, *EXP, "--imu", '{"arw_dpsh": -1}'], "--imu"),
+          ("out-dir", [*S5, *EXP, "--out", G("out")], "--out"))],
+    ("exp-imu-bom", ["experiment", *S5, *EXP, "--imu", G("bom.json"), "--json"], "ok", None),
+    ("schemes-csv-bom", ["schemes", "--scheme", G("bom.csv"), "--json"], "ok", None),
+    *[(f"align-{name}", ["align", *extra], "refused", needle)
+      for name, extra, needle in (
+          ("minutes-nan", ["--minutes", "nan"], "--minutes"),
+          ("minutes-inf", ["--minutes", "inf"], "--minutes"),
+          ("minutes-neg", ["--minutes", "-1"], "--minutes"),
+          ("minutes-1e7", ["--minutes", "1e7"], "--minutes"),
+          ("rate-1e9", [*ALIGN, "--imu-rate", "1e9"], "--imu-rate"),
+          ("rate-zero", [*ALIGN, "--imu-rate", "0"], "--imu-rate"),
+          ("scheme-unknown", ["--scheme", "option9", *ALIGN], "--scheme"),
+          ("scheme-bad-move", ["--scheme", "Q+90", *ALIGN], "--scheme"),
+          ("imu-nan", [*ALIGN, "--imu", '{"accel_bias_ug": [NaN, 0, 0]}'], "--imu"),
+          ("imu-unknown-key", [*ALIGN, "--imu", '{"unknown_key": 1}'], "--imu"),
+          ("start-zero", [*ALIGN, "--start", "0"], "--start"),
+          ("start-65", [*ALIGN, "--start", "65"], "--start"),
+          ("axis-z", [*ALIGN, "--inner-axis", "z"], "--inner-axis"),
+          ("gyro-300", [*ALIGN, "--imu", '{"gyro_bias_dph": [300, 300, 300]}'], "small-angle"),
+          ("seed-text", [*ALIGN, "--seed", "x"], "--seed"))],
+    ("align-tiny-bias", ["align", *ALIGN, "--imu", '{"gyro_bias_dph": [1e-300, 0, 0]}',
+                         "--json"], "ok", None),
+    ("align-empty-imu", ["align", *ALIGN, "--imu", "{}", "--json"], "ok", None),
+    *[(f"des-{name}", [*extra], "refused", needle)
+      for name, extra, needle in (
+          ("positions-zero", ["design", "--positions", "0"], "--positions"),
+          ("positions-neg", ["design", "--positions", "-16"], "--positions"),
+          ("moves-unknown", ["design", "--positions", "16", "--moves", "ZZ"], "--moves"),
+          ("block-zero", [*DES, "--block", "0"], "--block"),
+          ("block-odd", [*DES, "--block", "5"], "--block"),
+          ("objective-unknown", [*DES, "--objective", "nope"], "--objective"),
+          ("timing-empty", [*NAV, "--timing", ""], "--timing"),
+          ("timing-two", [*NAV, "--timing", "10,10"], "--timing"),
+          ("timing-nan", [*NAV, "--timing", "nan,10,60"], "--timing"),
+          ("timing-inf", [*NAV, "--timing", "10,10,inf"], "--timing"),
+          ("sample-zero", [*NAV, "--sample", "0"], "--sample"),
+          ("sample-neg", [*NAV, "--sample", "-1"], "--sample"),
+          ("rerank-zero", [*NAV, "--rerank", "0"], "--rerank"),
+          ("errors-unknown", [*NAV, "--errors", "nope"], "--errors"),
+          ("errors-deep", [*NAV, "--errors", G("deepdict.json")], "deepdict.json"),
+          ("nav-start-2", [*NAV, "--nav-start", "2"], "--nav-start"),
+          ("maxcand-zero", [*DES, "--max-candidates", "0"], "--max-candidates"),
+          ("maxcand-neg", [*DES, "--max-candidates", "-1"], "--max-candidates"),
+          ("limit-zero", [*DES, "--limit", "0"], "--limit"),
+          ("top-neg", [*DES, "--top", "-1"], "--top"),
+          ("seed-neg", [*DES, "--seed", "-1"], "--seed"),
+          ("positions-4096", ["design", "--positions", "4096", "--moves", "180"], "--positions"),
+          ("exclude-dev", [*DES, "--exclude", "/dev/zero"], "/dev/zero"),
+          ("exclude-missing", [*DES, "--exclude", G("missing.csv")], "missing.csv"),
+          ("exclude-dir", [*DES, "--exclude", G("out")], "out"),
+          ("odd-neg", [*DES, "--odd", "-1"], "--odd"),
+          ("max-angle-nan", [*DES, "--max-angle", "nan"], "--max-angle"),
+          ("max-run-zero", [*DES, "--max-run", "0"], "--max-run"))],
 ]
 
 
@@ -1078,7 +1213,7 @@ def _case_id(case):
 
 @pytest.mark.parametrize("cid,argv,outcome,needle", representative(
     CLI_CASES_2, every=1, ids=[_case_id(c) for c in CLI_CASES_2],
-    slow={"score-experiments-huge"}))
+    slow=set()))
 def test_cli_hostile_round2(cid, argv, outcome, needle, files2, capsys):
     rc, out, err = run_cli(_expand2(argv, files2), capsys)
     got = classify(rc, out, err)
@@ -1229,6 +1364,65 @@ API_CASES_2 = [
      "api-refused", "small-angle"),
     ("output-step-default-adapts", lambda t: _estimate("rinslib.errormodel.output_step", 158.0),
      "api-ok", None),
+    # the newer entry points, every argument checked before the work
+    ("env-dt-zero", lambda t: _envelope(dt=0), "api-refused", "dt"),
+    ("env-dt-nan", lambda t: _envelope(dt=float("nan")), "api-refused", "dt"),
+    ("env-timings-text", lambda t: _envelope(timings="dwell"), "api-refused", "timings"),
+    ("env-timing-not-pair", lambda t: _envelope(timings=("dwell",)), "api-refused", "timing"),
+    ("env-timing-value-text", lambda t: _envelope(timings=(("dwell", "60"),)), "api-refused",
+     "timing"),
+    ("env-timing-value-nan", lambda t: _envelope(timings=(("dwell", float("nan")),)),
+     "api-refused", "timing"),
+    ("env-estimate-dt-zero", lambda t: _estimate("rinslib.envelope.estimate_envelope",
+                                                 ("option5",), dt=0), "api-refused", "dt"),
+    ("env-estimate-option", lambda t: _estimate("rinslib.envelope.estimate_envelope",
+                                                ("option9",)), "api-refused", "options"),
+    ("env-estimate-huge-fast", lambda t: _estimate("rinslib.envelope.estimate_envelope",
+                                                   sample=None), "api-ok", None),
+    ("nav-seed-neg", lambda t: _nav(seed=-1), "api-refused", "seed"),
+    ("nav-seed-float", lambda t: _nav(seed=1.5), "api-refused", "seed"),
+    ("nav-rerank-zero-24h", lambda t: _nav(rerank=0), "api-refused", "rerank"),
+    ("nav-rerank-neg", lambda t: _nav(rerank=-1), "api-refused", "rerank"),
+    ("nav-hours-nan", lambda t: _nav(hours=float("nan")), "api-refused", "hours"),
+    ("nav-dt-zero", lambda t: _nav(dt=0), "api-refused", "dt"),
+    ("nav-max-candidates-zero", lambda t: _nav(max_candidates=0), "api-refused",
+     "max_candidates"),
+    ("nav-source", lambda t: _nav(source="bogus"), "api-refused", "source"),
+    ("nav-objective-list", lambda t: _nav(objective=["nav_24h"]), "api-refused", "objective"),
+    ("align-estimate-coarse-2", lambda t: _checked_estimate(
+        "rinslib.alignment.estimate_alignment", 5, coarse_fraction=2), "api-refused", "coarse"),
+    ("align-estimate-step-zero", lambda t: _checked_estimate(
+        "rinslib.alignment.estimate_alignment", 5, step=0), "api-refused", "step"),
+    ("align-disturbance-neg", lambda t: _estimate("rinslib.alignment.align", _o1(),
+                                                  _errors("default"), minutes=1,
+                                                  disturbance=-1), "api-refused", "disturbance"),
+    ("align-errors-text", lambda t: _estimate("rinslib.alignment.align", _o1(), "default",
+                                              minutes=1), "api-refused", "SensorErrors"),
+    ("exp-runs-frac", lambda t: _experiment(runs=2.5, align_minutes=0.1), "api-refused", "runs"),
+    ("exp-scheme-text", lambda t: _estimate("rinslib.experiment.run_experiment", "option1",
+                                            hours=0.01, imu_rate=20.0), "api-refused", "Scheme"),
+    ("rank-variants-empty", lambda t: _estimate("rinslib.experiment.rankings", experiments=3,
+                                                hours=1, variants=()), "api-refused", "variants"),
+    ("rank-schemes-one", lambda t: _estimate("rinslib.experiment.rankings", experiments=3,
+                                             hours=1, schemes=["option1"]), "api-refused",
+     "five"),
+    ("rank-estimate-dt-zero", lambda t: _checked_estimate(
+        "rinslib.experiment.estimate_rankings", 10, dt=0), "api-refused", "dt"),
+    ("study-scorecard-sample", lambda t: _estimate("rinslib.studies.scorecard.scorecard",
+                                                   sample=0), "api-refused", "sample"),
+    ("study-scorecard-seed", lambda t: _estimate("rinslib.studies.scorecard.scorecard",
+                                                 seed=-1), "api-refused", "seed"),
+    ("study-envelope-option", lambda t: _estimate("rinslib.studies.envelopes.option_envelope",
+                                                  "option9"), "api-refused", "option"),
+    ("study-envelope-sample", lambda t: _estimate("rinslib.studies.envelopes.option_envelope",
+                                                  "option5", sample=0), "api-refused",
+     "sample"),
+    ("study-claim7-experiments", lambda t: _estimate(
+        "rinslib.studies.experiment.claim7_rankings", 0), "api-refused", "experiments"),
+    ("study-claim7-dwell", lambda t: _estimate("rinslib.studies.experiment.claim7_rankings", 3,
+                                               dwells=(-60.0,)), "api-refused", "dwell"),
+    ("study-paper-setting-presets", lambda t: _estimate(
+        "rinslib.studies.envelope.paper_setting", presets=()), "api-refused", "presets"),
 ]
 
 
@@ -1243,6 +1437,29 @@ def _evaluate_spec(spec):
     slow={"env-sample-all-estimated"}))
 def test_api_hostile_round2(thunk, outcome, needle, tmp_path):
     test_api_hostile(thunk, outcome, needle, tmp_path)
+
+
+def test_the_envelope_is_refused_before_its_members_are_built(monkeypatch, capsys):
+    """A huge --sample is refused from the families' sizes: no member is built first."""
+    import rinslib.envelope.evaluate as ev
+
+    def built(*a, **kw):
+        raise AssertionError("the members were built before the refusal")
+
+    monkeypatch.setattr(ev, "configurations", built)
+    rc, out, err = run_cli(["envelope", "--option", "all", "--sample", "100000"], capsys)
+    assert classify(rc, out, err) == "refused" and "--sample" in err[0] and "--force" in err[0]
+    est = ev.estimate_envelope(sample=None)
+    assert est["complete"] is False and est["seconds"] > 3600
+
+
+def test_a_suggestion_the_command_lacks_is_dropped_with_its_verb():
+    """The envelope has --hours but no --dt: 'or shorten dt' is not suggested."""
+    from rinslib.cli.output import cli_message
+
+    lib = "the run is shorter than one output step (10 s): lengthen hours or shorten dt"
+    assert cli_message(lib, {"--hours", "--option"}).endswith("lengthen --hours")
+    assert cli_message(lib, {"--hours", "--dt"}).endswith("lengthen --hours or shorten --dt")
 
 
 def test_default_step_adapts_in_the_reports_and_rankings_models():

@@ -268,6 +268,9 @@ def estimate_alignment(minutes: float, imu_rate: float = 100.0, step: float = 1.
     imu_rate = positive_number(imu_rate, "IMU rate (Hz)")
     step = positive_number(step, "filter step (s)")
     coarse_fraction = nonnegative_number(coarse_fraction, "coarse fraction")
+    if coarse_fraction > 1:
+        raise ValueError(f"coarse fraction (of the alignment time) must be at most 1, got "
+                         f"{coarse_fraction!r}")
     steps = minutes * MINUTE / step
     coarse_samples = coarse_fraction * minutes * MINUTE * imu_rate
     return {"bytes": steps * (144 + 12 * 2 + 20) * 8.0 + coarse_samples * 48.0,

@@ -170,6 +170,9 @@ def _checked(args, nav: bool) -> None:
     for name in ("odd", "odd_min", "odd_max", "rerank", "seed"):
         if getattr(args, name) is not None:
             nonnegative_integer(getattr(args, name), "--" + name.replace("_", "-"))
+    if args.objective == "nav-24h" and args.rerank == 0:
+        raise ValueError("--rerank must be at least 1 with --objective nav-24h (it ranks the "
+                         "best candidates by the 24 h model), got 0")
 
 
 def run(args) -> int:

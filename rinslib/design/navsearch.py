@@ -231,6 +231,11 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
                          f"{', '.join(_NAV_SEARCH_OBJECTIVES)}")
     if isinstance(rerank, bool) or not isinstance(rerank, (int, np.integer)) or rerank < 0:
         raise ValueError(f"rerank must be an integer >= 0, got {rerank!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    if objective == NAV_24H and rerank < 1:  # this objective is the 24 h model's ranking
+        raise ValueError(f"rerank must be at least 1 with the objective {NAV_24H} (it ranks "
+                         f"the best candidates by the 24 h model), got {rerank!r}")
     if not isinstance(cons, Constraints):
         raise TypeError(f"cons must be rinslib.design.Constraints, got {type(cons).__name__}")
     if turntable is not None and not isinstance(turntable, Turntable):
@@ -251,7 +256,7 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
     order = rank_order(vals[first] / ARCSEC, codes)   # ties below 1e-9 arcsec: by the codes
     codes = codes[order]
     vals = {k: v[order] for k, v in vals.items()}
-    nre = min(len(codes), max(rerank, 1 if objective == NAV_24H else 0))
+    nre = min(len(codes), rerank)
     reranked = []
     letters = move_table(cons.moves).letters
     if nre:

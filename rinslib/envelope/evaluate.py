@@ -52,8 +52,8 @@ from ..sensors import PRESETS as SENSOR_PRESETS
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
 from ..turntable import Trajectory, Turntable
-from ..validation import (TIME_BUDGET_S, check_budget, nonnegative_number, positive_integer,
-                          positive_number)
+from ..validation import (TIME_BUDGET_S, check_budget, finite_number, nonnegative_number,
+                          positive_integer, positive_number)
 from .signs import extremes
 
 __all__ = ["TIMINGS", "PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
@@ -317,6 +317,24 @@ def _names(values, known, what: str) -> tuple:
     return values
 
 
+def _timings(timings) -> tuple:
+    """``timings`` as ``((mode, value s), ...)``, checked (a non-empty sequence of pairs)."""
+    if isinstance(timings, str) or not hasattr(timings, "__iter__"):
+        raise ValueError(f"timings must be a sequence of (mode, value) pairs, got {timings!r}")
+    out = []
+    for t in timings:
+        if isinstance(t, str) or not hasattr(t, "__len__") or len(t) != 2:
+            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {t!r}")
+        m, v = t
+        v = finite_number(v, "the value of a timing (s)") if not isinstance(v, str) else v
+        if m not in ("dwell", "cycle") or isinstance(v, str) or v < 0:
+            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {(m, v)!r}")
+        out.append((str(m), float(v)))
+    if not out:
+        raise ValueError("at least one timing is needed")
+    return tuple(out)
+
+
 def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: float = 24.0,
                       dt: float | None = None, sample: int | None = DEFAULT_SAMPLE,
                       seed: int = 0, families=None) -> dict:
@@ -336,6 +354,9 @@ def estimate_envelope(options=OPTIONS, presets=PRESETS, timings=TIMINGS, hours: 
     """
     hours = positive_number(hours, "hours")
     options = _names(options, OPTIONS, "options")
+    timings = _timings(timings)
+    if dt is not None:
+        dt = positive_number(dt, "output step dt (s)")
     if families is None:  # far beyond the budget: known before the members are built
         low = _seconds_at_least(options, timings, hours, dt, sample)
         if low > TIME_BUDGET_S:
@@ -443,12 +464,9 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=PRESETS, timings=T
         sample = positive_integer(sample, "sample")
     pvecs = np.stack([parameter_vector(SensorErrors.from_preset(p)) for p in presets])
     noise = [noise_levels(SensorErrors.from_preset(p)) for p in presets]
-    timings = tuple((str(m), float(v)) for m, v in timings)
-    for m, v in timings:
-        if m not in ("dwell", "cycle") or not math.isfinite(v) or v < 0:
-            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {(m, v)!r}")
-    if not timings:
-        raise ValueError("at least one timing is needed")
+    timings = _timings(timings)
+    if dt is not None:
+        dt = positive_number(dt, "output step dt (s)")
     model = model or ErrorModel()
     what, change = f"the envelope of {', '.join(options)}", "the sample, the options or hours"
     if families is None:  # a lower bound refuses before the members are built
