@@ -7,7 +7,7 @@ the envelope (:func:`rinslib.envelope.claim_shares`, never averaged over the set
 from __future__ import annotations
 
 from ..catalogue import OPTIONS
-from ..envelope import DEFAULT_SAMPLE, PRESETS, TIMINGS, claim_shares, evaluate_envelope
+from ..envelope import DEFAULT_SAMPLE, ENVELOPE_PRESETS, TIMINGS, claim_shares, evaluate_envelope
 from ..validation import one_of
 
 __all__ = ["option_envelope", "SETTING_DISTRIBUTION"]
@@ -19,7 +19,8 @@ SETTING_DISTRIBUTION = (
     "sample, a start stop uniform over the cycle; exact over that distribution. The "
     "columns a-worst and a-best put each scheme's worst or best sign pattern (chosen per "
     "scheme and indicator, so no sensor has them) into the same draws: a sensitivity, "
-    "not a probability over sensors. The settings are a grid, not a distribution: no mean over them.")
+    "not a probability over sensors. The settings are a grid, not a distribution: no mean "
+    "over them.")
 """The distribution over which the per-setting probabilities of claim 6 are exact."""
 
 
@@ -57,11 +58,11 @@ def option_envelope(option: str, preset: str = "all", timing: str = "all",
     :data:`SETTING_DISTRIBUTION`), ``extremes`` (:func:`rinslib.studies.envelope.
     setting_extremes`), ``holds_everywhere`` and ``fails_everywhere``."""
     one_of(option, OPTIONS + ("all",), "option")
-    one_of(preset, PRESETS + ("all",), "preset")
+    one_of(preset, ENVELOPE_PRESETS + ("all",), "preset")
     one_of(timing, ("all", "dwell", "cycle"), "timing")
     sample = DEFAULT_SAMPLE if sample is None else sample
     env = evaluate_envelope(options=OPTIONS if option == "all" else (option,),
-                            presets=PRESETS if preset == "all" else (preset,),
+                            presets=ENVELOPE_PRESETS if preset == "all" else (preset,),
                             timings=tuple(t for t in TIMINGS if timing in ("all", t[0])),
                             sample=sample, seed=seed, hours=hours, progress=progress,
                             force=force)
