@@ -25,8 +25,8 @@ start). Within a setting, an option's configurations are weighted uniformly with
 and the option's families equally (:attr:`Envelope.weights`). The share of a sub-claim
 (:func:`claim_shares`) is, per setting, the probability that it holds when one
 configuration of each option is drawn independently with these weights (computed exactly:
-pairs, and products over the other options for "lowest in every indicator"), then averaged
-over the settings with equal weight.
+pairs, and products over the other options for "lowest in every indicator"); the settings
+are a grid, not a distribution, and are never averaged.
 
 Parallel: one task per (member, timing) through a ``concurrent.futures.Executor`` (default a
 thread pool; ``dask.distributed.Client.get_executor()`` works unchanged); the results are
@@ -43,8 +43,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..catalogue import OPTIONS, get_scheme
-from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, output_step,
-                          parameter_vector)
+from ..errormodel import (DEFAULT_STEP, ErrorModel, noise_indicator_var, noise_levels,
+                          output_step, parameter_vector)
 from ..errormodel.propagation import unit_responses_all_starts
 from ..sensors import SensorErrors
 from ..studies import equal_cycle_turntable
@@ -52,8 +52,8 @@ from ..sensors import PRESETS as SENSOR_PRESETS
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
 from ..turntable import Trajectory, Turntable
-from ..validation import (TIME_BUDGET_S, check_budget, nonnegative_number, positive_integer,
-                          positive_number)
+from ..validation import (TIME_BUDGET_S, check_budget, finite_number, nonnegative_number,
+                          positive_integer, positive_number)
 from .signs import extremes
 
 __all__ = ["TIMINGS", "ENVELOPE_PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
@@ -317,6 +317,24 @@ def _names(values, known, what: str) -> tuple:
     return values
 
 
+def _timings(timings) -> tuple:
+    """``timings`` as ``((mode, value s), ...)``, checked (a non-empty sequence of pairs)."""
+    if isinstance(timings, str) or not hasattr(timings, "__iter__"):
+        raise ValueError(f"timings must be a sequence of (mode, value) pairs, got {timings!r}")
+    out = []
+    for t in timings:
+        if isinstance(t, str) or not hasattr(t, "__len__") or len(t) != 2:
+            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {t!r}")
+        m, v = t
+        v = finite_number(v, "the value of a timing (s)") if not isinstance(v, str) else v
+        if m not in ("dwell", "cycle") or isinstance(v, str) or v < 0:
+            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {(m, v)!r}")
+        out.append((str(m), float(v)))
+    if not out:
+        raise ValueError("at least one timing is needed")
+    return tuple(out)
+
+
 def estimate_envelope(options=OPTIONS, presets=ENVELOPE_PRESETS, timings=TIMINGS, hours: float = 24.0,
                       dt: float | None = None, sample: int | None = DEFAULT_SAMPLE,
                       seed: int = 0, families=None) -> dict:
@@ -335,6 +353,15 @@ def estimate_envelope(options=OPTIONS, presets=ENVELOPE_PRESETS, timings=TIMINGS
         ``outputs`` (start positions x output times).
     """
     hours = positive_number(hours, "hours")
+    options = _names(options, OPTIONS, "options")
+    timings = _timings(timings)
+    if dt is not None:
+        dt = positive_number(dt, "output step dt (s)")
+    if families is None:  # far beyond the budget: known before the members are built
+        low = _seconds_at_least(options, timings, hours, dt, sample)
+        if low > TIME_BUDGET_S:
+            return {"seconds": low, "bytes": 0.0, "tasks": None, "outputs": None,
+                    "complete": False}
     fams = families if families is not None else configurations(options, sample, seed)
     outputs, tasks, peak = 0.0, 0, 0.0
     for o in options:
@@ -356,6 +383,23 @@ def estimate_envelope(options=OPTIONS, presets=ENVELOPE_PRESETS, timings=TIMINGS
     noise = (hours * 3600.0 / _NOISE_STEP + 1) * 7 * 8.0 * 4 * len(presets)
     return {"seconds": SECONDS_PER_OUTPUT * outputs * (1 + 0.5 * (len(presets) - 1)),
             "bytes": 2 * peak + noise, "tasks": tasks, "outputs": outputs}
+
+
+def _seconds_at_least(options, timings, hours: float, dt, sample) -> float:
+    """A lower bound of the envelope's time from the families' sizes alone: every member at
+    every equal-dwell timing (always feasible), an output step at most 1.5 times the
+    requested one (:func:`rinslib.errormodel.output_step`: the divisor of the cycle nearest
+    it)."""
+    from ..design.families import family_sizes
+
+    dwells = sum(1 for mode, _ in timings if mode == "dwell")
+    step = 1.5 * (DEFAULT_STEP if dt is None else float(dt))
+    outputs = 0.0
+    for o in options:
+        members = sum(n if sample is None else min(n, sample)
+                      for n in family_sizes(OPTIONS.index(o) + 1).values())
+        outputs += members * get_scheme(o).positions * dwells * (hours * 3600.0 / step + 1)
+    return SECONDS_PER_OUTPUT * outputs
 
 
 @one_blas_thread  # the caller's thread sets the count for the pool (rinslib.threads)
@@ -420,17 +464,17 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=ENVELOPE_PRESETS, 
         sample = positive_integer(sample, "sample")
     pvecs = np.stack([parameter_vector(SensorErrors.from_preset(p)) for p in presets])
     noise = [noise_levels(SensorErrors.from_preset(p)) for p in presets]
-    timings = tuple((str(m), float(v)) for m, v in timings)
-    for m, v in timings:
-        if m not in ("dwell", "cycle") or not math.isfinite(v) or v < 0:
-            raise ValueError(f"a timing is ('dwell' or 'cycle', value >= 0 s), got {(m, v)!r}")
-    if not timings:
-        raise ValueError("at least one timing is needed")
+    timings = _timings(timings)
+    if dt is not None:
+        dt = positive_number(dt, "output step dt (s)")
     model = model or ErrorModel()
+    what, change = f"the envelope of {', '.join(options)}", "the sample, the options or hours"
+    if families is None:  # a lower bound refuses before the members are built
+        check_budget({"seconds": _seconds_at_least(options, timings, hours, dt, sample)}, what,
+                     change, force)
     fams = families if families is not None else configurations(options, sample, seed)
     check_budget(estimate_envelope(options, presets, timings, hours, dt, sample, seed, fams),
-                 f"the envelope of {', '.join(options)}", "the sample, the options or hours",
-                 force)
+                 what, change, force)
     noise_t = None
     noise_v = []
     for arw, vrw in noise:
