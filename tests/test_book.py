@@ -417,3 +417,28 @@ def test_first_use_and_plain_reference_rules_in_the_browser():
         browser.close()
     assert plain == ["chapter 3", 'chapter "Robust verdicts"', "Table 4.5"]
     assert len(first) == 1 and 'first use of "case b" not linked' in first[0]
+
+
+@pytest.mark.slow
+def test_chapter_boxes_say_the_claims_verdicts_and_the_answer():
+    """A chapter's box holds the verdict sentences of its claims and the answer's sentences,
+    word for word (no number of its own), each glossary word linked once."""
+    from rinslib.claims import answer_sentences, finding_sentences
+    from rinslib.report import scorecard as sc
+    from rinslib.studies.scorecard import stored_scorecard
+
+    rows = stored_scorecard()[0]
+    claims, answer = finding_sentences(rows), answer_sentences(rows)
+    assert sc.chapter_findings("notebooks/01_rotation_schemes", rows) == [
+        f"**{claims[k][0]}.** {claims[k][1]}" for k in (1, 2, 3)]
+    lines = sc.chapter_findings("notebooks/02_attitude_residuals", rows)
+    assert "; ".join(l[0].lower() + l[1:-1] for l in lines) + "." == \
+        claims[4][1][0].lower() + claims[4][1][1:]
+    assert sc.chapter_findings("notebooks/10_claims_scorecard", rows) == answer
+    for doc in sc.CHAPTER_FINDINGS:
+        text = sc.chapter_findings_markdown(doc, rows)
+        assert ":class: rl-findings" in text and 1 <= text.count("\n- ") <= 5, doc
+        targets = re.findall(r"\{term\}`(?:[^`<]*<)?([^`>]+)>?`", text)
+        assert len(targets) == len(set(targets)), doc
+    with pytest.raises(ValueError, match="no findings for the chapter"):
+        sc.chapter_findings("notebooks/99_none", rows)
