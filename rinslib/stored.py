@@ -53,5 +53,25 @@ STUDIES = [
                   "book/_generated/answer.svg"),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+    # chapters 4 and 5
+    dict(name="simulation_biases_noise",
+         producer="rinslib.studies.simulation:biases_noise_study",
+         params={"runs": 50, "seed": 0, "hours": 24.0, "imu_rate": 100.0, "rate_dps": 10.0,
+                 "accel_dps2": 10.0, "dwell_s": 60.0},
+         note="the navigation-simulation chapter's full-scale Monte Carlo (case a) without "
+              "installation and scale-factor errors: " + _ASSUMED + "; per-run indicators of "
+              "every metric; options 2-5 are reconstructions"),
+    dict(name="timing_sweeps", producer="rinslib.studies.sweeps:timing_sweeps_study",
+         params={"hours": 24.0},
+         note="the error-budget chapter's timing sweeps of the linear model (equal dwell, "
+              "equal cycle, turntable rate): " + _ASSUMED + "; options 2-5 are "
+              "reconstructions"),
+    dict(name="indicator_estimates",
+         producer="rinslib.studies.crosscheck:indicator_estimates_study",
+         params={"linear_runs": 1000, "linear_seed": 1, "mc_runs": 50, "mc_seed": 0,
+                 "hours": 24.0, "imu_rate": 100.0},
+         note="the error-budget chapter's estimates of E[max_t |x|], case a: 1,000 runs of "
+              "the linear model and 50 of the nonlinear simulation: " + _ASSUMED
+              + "; options 2-5 are reconstructions"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

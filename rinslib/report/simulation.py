@@ -23,7 +23,8 @@ __all__ = ["INDICATOR_LABELS", "wrap", "simulation_assumptions", "assumptions_ta
            "cycle_table", "perfect_imu_table", "cross_validation_table", "scheme_statuses",
            "run_line", "samples_total_line", "indicator_table", "claim6_table",
            "claim6_display", "claim6_verdict", "breakdown_table", "table6_frame", "claim6_html",
-           "plot_error_curves", "log_axis_labels", "plot_indicator_summary"]
+           "plot_error_curves", "log_axis_labels", "plot_indicator_summary",
+           "spot_check_line"]
 
 INDICATOR_LABELS = {i.name: i.label for i in INDICATORS}
 """Indicator name -> plain-language label with its display unit (:data:`rinslib.units.
@@ -112,6 +113,18 @@ def cross_validation_table(configs: dict, errors, names=("option1", "option5"),
     return pd.DataFrame({scheme_label(s): {k: f"{100 * v:.1g} %" for k, v in
                                            zip(INDICATOR_NAMES, xv[s.name]["rel"])}
                          for s in schemes}).T
+
+
+def spot_check_line(check: dict) -> str:
+    """One line saying what a spot check of a stored study recomputed and whether it agrees
+    (:func:`rinslib.studies.spotcheck.compare`); differences below 1e-12 read ``< 1e-12``
+    (rounding, which differs between machines)."""
+    x = check["largest"]
+    text = "< 1e-12" if x < 1e-12 else f"{x:.1g}"
+    verdict = ("agrees" if check["agree"] else
+               "DISAGREES with the stored study: regenerate it with make results")
+    return (f"spot check: {check['subject']} recomputed live: largest relative difference "
+            f"{text} (tolerance {check['tolerance']:g}), {verdict}")
 
 
 def scheme_statuses(configs: dict) -> str:

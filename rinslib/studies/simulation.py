@@ -9,17 +9,24 @@ indicators (m, m/s, arcsec, :func:`rinslib.mcresult.compute_metrics`).
 from __future__ import annotations
 
 import math
+import os
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .. import ties
-from ..montecarlo import case_name, simulate_run
+from ..mcresult import METRICS, MonteCarloResult, compute_metrics
+from ..montecarlo import (SimConfig, case_name, run_keys, run_monte_carlo, simulate_batch,
+                          simulate_run)
 from ..sensors import SensorErrors
 from ..units import INDICATOR_NAMES, indicator_factors
 from .budget import error_source_breakdown
 
 __all__ = ["simulation_settings", "cycle_times", "perfect_imu_errors", "run_summaries",
-           "paired_reduction", "claim6", "error_bands", "indicator_ratios", "breakdowns"]
+           "paired_reduction", "claim6", "error_bands", "indicator_ratios", "breakdowns",
+           "monte_carlo_indicators", "RunIndicators", "book_configs", "BIASES_NOISE_ZEROED",
+           "biases_noise_errors", "biases_noise_study"]
 
 _CLAIM6_CHECKS = (("option1", ("lat_m", "lon_m", "ve_mps", "vn_mps"), 60.0),
                   ("option2", ("lon_m", "ve_mps", "yaw_arcsec"), 30.0),
@@ -47,13 +54,24 @@ def cycle_times(configs: dict) -> list[float]:
 def perfect_imu_errors(configs: dict) -> list[dict]:
     """Max over one run of a perfect IMU (all errors zero) per configuration: ``horizontal``
     position (m), ``velocity`` (m/s) and ``attitude`` (display unit arcsec) errors."""
-    f = indicator_factors()
-    out = []
-    for cfg in configs.values():
-        x = simulate_run(cfg, SensorErrors.from_preset("perfect")) * f
-        out.append({"horizontal": np.hypot(x[:, 0], x[:, 1]).max(),
-                    "velocity": np.abs(x[:, 2:4]).max(), "attitude": np.abs(x[:, 4:]).max()})
-    return out
+    return _per_config(_perfect_imu_error, configs.values())
+
+
+def _perfect_imu_error(cfg) -> dict:
+    x = simulate_run(cfg, SensorErrors.from_preset("perfect")) * indicator_factors()
+    return {"horizontal": np.hypot(x[:, 0], x[:, 1]).max(),
+            "velocity": np.abs(x[:, 2:4]).max(), "attitude": np.abs(x[:, 4:]).max()}
+
+
+def _per_config(func, configs) -> list:
+    """``[func(cfg) for cfg in configs]`` on a thread per core (the simulation kernel runs
+    without the interpreter lock; each result is independent of the others)."""
+    configs = list(configs)
+    workers = min(len(configs), os.cpu_count() or 1)
+    if workers <= 1:
+        return [func(c) for c in configs]
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        return list(pool.map(func, configs))
 
 
 def run_summaries(results: dict, metric: str | None = None) -> list[dict]:
@@ -123,4 +141,130 @@ def indicator_ratios(results: dict, metric: str | None = None, ref: str = "optio
 
 def breakdowns(configs: dict, errors: SensorErrors) -> list[dict]:
     """:func:`rinslib.studies.error_source_breakdown` (max horizontal error, m) per configuration."""
-    return [error_source_breakdown(c, errors) for c in configs.values()]
+    return _per_config(lambda c: error_source_breakdown(c, errors), configs.values())
+
+
+# -- per-run indicators: the stored form of a Monte Carlo --------------------------------------
+def monte_carlo_indicators(configs: dict, errors: SensorErrors, runs: int = 50, seed: int = 0,
+                           subset: dict | None = None, executor=None) -> dict:
+    """Per-run indicators of a case-a Monte Carlo of each configuration, every metric.
+
+    Parameters
+    ----------
+    configs : dict
+        ``{name: SimConfig}``.
+    errors : rinslib.sensors.SensorErrors
+        The constant errors (fixed in every run) and the noise densities, SI.
+    runs, seed : int
+        The Monte Carlo's runs and seed (:func:`rinslib.montecarlo.run_monte_carlo`).
+    subset : dict, optional
+        ``{name: run indices}``: only those runs of only those configurations, each the same
+        run as in the full Monte Carlo (its noise key of :func:`rinslib.montecarlo.run_keys`;
+        a run does not depend on the others of its batch). Default every run of every
+        configuration, through :func:`rinslib.montecarlo.run_monte_carlo`.
+    executor : concurrent.futures.Executor, optional
+        Spreads the runs of the full Monte Carlo (same numbers).
+
+    Returns
+    -------
+    dict
+        ``{name: {"runs": run indices (k,), metric: (k, 7) indicators}}`` for each metric of
+        :data:`rinslib.mcresult.METRICS`, in m, m/s, arcsec.
+    """
+    out = {}
+    keys = run_keys(seed, runs)[0]
+    for name, cfg in configs.items():
+        if subset is None:
+            idx = np.arange(runs)
+            x = run_monte_carlo(cfg, errors, runs=runs, seed=seed, executor=executor).outputs
+        elif name in subset:
+            idx = np.asarray(subset[name], dtype=int)
+            if idx.ndim != 1 or np.any((idx < 0) | (idx >= runs)):
+                raise ValueError(f"subset of {name}: run indices in 0..{runs - 1}, got "
+                                 f"{subset[name]!r}")
+            x = simulate_batch(cfg, [errors] * len(idx), keys[idx])
+        else:
+            continue
+        out[name] = {"runs": idx, **{m: compute_metrics(x, m) for m in METRICS}}
+    return out
+
+
+@dataclass
+class RunIndicators(MonteCarloResult):
+    """A Monte Carlo result that holds the per-run indicators, not the curves.
+
+    :meth:`indicators`, :meth:`summary`, ``runs`` and ``samples`` are those of the
+    :class:`~rinslib.mcresult.MonteCarloResult` it was computed as; ``outputs`` and ``times``
+    are ``None``.
+
+    Parameters
+    ----------
+    per_run : dict
+        ``{metric: (runs, 7) indicators}`` in m, m/s, arcsec (:func:`monte_carlo_indicators`).
+    """
+
+    per_run: dict = field(default_factory=dict)
+
+    @property
+    def runs(self) -> int:
+        """Number of runs."""
+        return int(np.shape(self.per_run[self.metric])[0])
+
+    def indicators(self, metric: str | None = None) -> np.ndarray:
+        """Per-run indicators (runs, 7), m, m/s, arcsec."""
+        return self.per_run[metric or self.metric]
+
+
+def book_configs(hours: float = 24.0, imu_rate: float = 100.0, rate_dps: float = 10.0,
+                 accel_dps2: float = 10.0, dwell_s: float = 60.0) -> dict:
+    """``{name: SimConfig}`` of the catalogue's options with one turntable timing (deg/s,
+    deg/s^2, s), ``hours`` (h) at ``imu_rate`` (Hz): the navigation-simulation chapter's."""
+    from ..catalogue import OPTIONS, get_scheme
+    from ..turntable import Turntable
+
+    tt = Turntable.from_degrees(rate_dps=rate_dps, accel_dps2=accel_dps2, dwell_s=dwell_s)
+    return {n: SimConfig(get_scheme(n), hours=hours, imu_rate=imu_rate, turntable=tt)
+            for n in OPTIONS}
+
+
+BIASES_NOISE_ZEROED = ("gyro_sf", "gyro_misalignment", "accel_sf", "accel_misalignment")
+"""The sensor-error attributes set to zero in the "biases and noise only" simulation."""
+
+
+def biases_noise_errors(errors: SensorErrors | None = None) -> SensorErrors:
+    """``errors`` (default the ``default`` preset) without installation and scale-factor
+    errors (:data:`BIASES_NOISE_ZEROED` set to zero): biases and noise only."""
+    errors = SensorErrors.from_preset("default") if errors is None else errors
+    return errors.replace(**{a: np.zeros_like(getattr(errors, a)) for a in BIASES_NOISE_ZEROED})
+
+
+def biases_noise_study(runs: int = 50, seed: int = 0, hours: float = 24.0,
+                       imu_rate: float = 100.0, rate_dps: float = 10.0, accel_dps2: float = 10.0,
+                       dwell_s: float = 60.0, executor=None) -> dict:
+    """The stored "biases and noise only" Monte Carlo of the navigation-simulation chapter.
+
+    Case a of :func:`book_configs` with :func:`biases_noise_errors` of the ``default`` preset.
+
+    Parameters
+    ----------
+    runs, seed : int
+        Runs and seed of the Monte Carlo.
+    hours, imu_rate : float
+        Duration (h) and IMU rate (Hz).
+    rate_dps, accel_dps2, dwell_s : float
+        Turntable rate (deg/s), acceleration (deg/s^2) and dwell (s).
+    executor : concurrent.futures.Executor, optional
+        Spreads the runs (same numbers).
+
+    Returns
+    -------
+    dict
+        ``runs``, ``seed``, ``settings`` ``{name: simulation_settings}`` (SI) and
+        ``indicators`` ``{name: {metric: (runs, 7)}}`` (:func:`monte_carlo_indicators`).
+    """
+    configs = book_configs(hours, imu_rate, rate_dps, accel_dps2, dwell_s)
+    errors = biases_noise_errors()
+    ind = monte_carlo_indicators(configs, errors, runs, seed, executor=executor)
+    return {"runs": runs, "seed": seed,
+            "settings": {n: simulation_settings(c, errors) for n, c in configs.items()},
+            "indicators": {n: {m: v[m] for m in METRICS} for n, v in ind.items()}}

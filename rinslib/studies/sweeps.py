@@ -23,7 +23,8 @@ from ._checks import _has_lab, _require_scheme
 from ..docparams import shared_parameters
 
 __all__ = ["equal_cycle_turntable", "sweep", "sensitivity", "ranking", "timing_sweeps",
-           "near_schuler", "sweep_verdicts"]
+           "near_schuler", "sweep_verdicts", "timing_sweeps_study", "sweeps_record",
+           "sweeps_from_record"]
 
 
 @shared_parameters
@@ -227,7 +228,7 @@ _RATES = np.radians(np.geomspace(2.0, 40.0, 12))
 
 @shared_parameters
 def timing_sweeps(schemes, errors, model: ErrorModel | None = None, dwells=_DWELLS_S,
-                  cycles=_CYCLES_S, rates=_RATES, hours: float = 24.0) -> dict:
+                  cycles=_CYCLES_S, rates=_RATES, hours: float = 24.0, executor=None) -> dict:
     """The three timing sweeps of the error-budget chapter (:func:`sensitivity`).
 
     Parameters
@@ -240,15 +241,117 @@ def timing_sweeps(schemes, errors, model: ErrorModel | None = None, dwells=_DWEL
     rates : array_like
         Turntable rates (rad/s).
     {hours}
+    executor : concurrent.futures.Executor, optional
+        Runs one task per (sweep, scheme); the same numbers as without (each task is
+        independent of the others).
 
     Returns
     -------
     dict
         ``{"dwell", "cycle", "rate": sensitivity dict}`` (SI).
     """
-    return {"dwell": sensitivity(schemes, dwells, "dwell", errors, hours=hours, model=model),
-            "cycle": sensitivity(schemes, cycles, "cycle", errors, hours=hours, model=model),
-            "rate": sensitivity(schemes, rates, "rate", errors, hours=hours, model=model)}
+    schemes = [_require_scheme(s) for s in schemes]
+    sweeps = {"dwell": dwells, "cycle": cycles, "rate": rates}
+    if executor is None:
+        return {mode: sensitivity(schemes, values, mode, errors, hours=hours, model=model)
+                for mode, values in sweeps.items()}
+    model = model or ErrorModel()
+    futures = {(mode, s.name): executor.submit(sensitivity, [s], values, mode, errors, None,
+                                               hours, model)
+               for mode, values in sweeps.items() for s in schemes}
+    out = {}
+    for mode, values in sweeps.items():
+        parts = [futures[mode, s.name].result() for s in schemes]
+        out[mode] = {"mode": mode, "values": parts[0]["values"],
+                     "results": {s.name: p["results"][s.name] for s, p in zip(schemes, parts)}}
+    return out
+
+
+_SWEEP_KEYS = ("a_max_mean", "a_max_rms", "b_max_rms", "cycle_s")
+
+
+def sweeps_record(sens: dict) -> dict:
+    """:func:`timing_sweeps` as storable values: per sweep and scheme, the ``computed`` (V,)
+    settings (False where the scheme's moves alone outlast the cycle) and only their rows.
+
+    Parameters
+    ----------
+    sens : dict
+        ``{mode: sensitivity dict}`` (:func:`timing_sweeps`, SI).
+
+    Returns
+    -------
+    dict
+        ``{mode: {"values", "results": {scheme name: {"computed", key: rows}}}}`` with no NaN
+        (:func:`sweeps_from_record` restores the sweeps).
+    """
+    out = {}
+    for mode, sw in sens.items():
+        res = {}
+        for name, r in sw["results"].items():
+            ok = np.isfinite(r["cycle_s"])
+            res[name] = {"computed": ok, **{k: r[k][ok] for k in _SWEEP_KEYS}}
+        out[mode] = {"values": np.asarray(sw["values"], dtype=float), "results": res}
+    return out
+
+
+def sweeps_from_record(record: dict) -> dict:
+    """The sweeps of a :func:`sweeps_record` (NaN rows where a setting was not computed).
+
+    Parameters
+    ----------
+    record : dict
+        The stored form (:func:`sweeps_record`).
+
+    Returns
+    -------
+    dict
+        ``{mode: sensitivity dict}`` as :func:`timing_sweeps` returns it (SI).
+    """
+    out = {}
+    for mode, rec in record.items():
+        res = {}
+        for name, r in rec["results"].items():
+            ok = np.asarray(r["computed"], dtype=bool)
+            res[name] = {}
+            for k in _SWEEP_KEYS:
+                rows = np.asarray(r[k], dtype=float)
+                full = np.full((len(ok), *rows.shape[1:]), np.nan)
+                full[ok] = rows
+                res[name][k] = full
+        out[mode] = {"mode": mode, "values": np.asarray(rec["values"], dtype=float),
+                     "results": res}
+    return out
+
+
+def timing_sweeps_study(hours: float = 24.0, executor=None) -> dict:
+    """The stored timing sweeps of the error-budget chapter: :func:`timing_sweeps` of the
+    catalogue's options with the ``default`` sensor errors, the default error model and the
+    book's sweep values.
+
+    Parameters
+    ----------
+    hours : float
+        Duration of each run (h).
+    executor : concurrent.futures.Executor, optional
+        As for :func:`timing_sweeps`.
+
+    Returns
+    -------
+    dict
+        ``schemes`` (names), ``errors`` (``SensorErrors.to_dict``), ``hours``, ``model``
+        (``F``, SI, and the site latitude ``lat``, rad) and ``sweeps``
+        (:func:`sweeps_record`).
+    """
+    from ..catalogue import OPTIONS, get_scheme
+
+    schemes = [get_scheme(o) for o in OPTIONS]
+    errors = SensorErrors.from_preset("default")
+    model = ErrorModel()
+    sens = timing_sweeps(schemes, errors, model, hours=hours, executor=executor)
+    return {"schemes": list(OPTIONS), "errors": errors.to_dict(), "hours": float(hours),
+            "model": {"F": np.asarray(model.F, dtype=float), "lat": float(model.site.lat)},
+            "sweeps": sweeps_record(sens)}
 
 
 def near_schuler(cycle_s, tol: float = 0.1, multiples: int = 4) -> np.ndarray:
