@@ -187,7 +187,7 @@ def test_estimates_spot_check_agrees_and_reports_a_perturbed_value(model):
 def test_spot_check_line():
     ok = SP.compare([([1.0, 2.0], [1.0, 2.0])], "2 of the 9 stored things (a, b)")
     assert spot_check_line(ok) == ("spot check: 2 of the 9 stored things (a, b) recomputed live: "
-                                   "largest relative difference < 1e-12 (tolerance 1e-09), agrees")
+                                   "largest relative difference < 1e-12 (tolerance 1e-9), agrees")
     bad = SP.compare([([1.0], [1.0 + 3e-6])], "1 of the 9 stored things (a)")
-    assert "largest relative difference 3e-06" in spot_check_line(bad)
+    assert "largest relative difference 3e-6 (tolerance 1e-9)" in spot_check_line(bad)
     assert "DISAGREES" in spot_check_line(bad) and not bad["agree"]

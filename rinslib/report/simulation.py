@@ -119,12 +119,15 @@ def spot_check_line(check: dict) -> str:
     """One line saying what a spot check of a stored study recomputed and whether it agrees
     (:func:`rinslib.studies.spotcheck.compare`); differences below 1e-12 read ``< 1e-12``
     (rounding, which differs between machines)."""
+    def power(v: float) -> str:
+        return f"{v:.0e}".replace("e-0", "e-").replace("e+0", "e+")
+
     x = check["largest"]
-    text = "< 1e-12" if x < 1e-12 else f"{x:.1g}"
+    text = "< 1e-12" if x < 1e-12 else power(x)
     verdict = ("agrees" if check["agree"] else
                "DISAGREES with the stored study: regenerate it with make results")
     return (f"spot check: {check['subject']} recomputed live: largest relative difference "
-            f"{text} (tolerance {check['tolerance']:g}), {verdict}")
+            f"{text} (tolerance {power(check['tolerance'])}), {verdict}")
 
 
 def scheme_statuses(configs: dict) -> str:
