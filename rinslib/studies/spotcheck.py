@@ -85,10 +85,6 @@ def _model_record(model) -> dict:
     return {"F": np.asarray(model.F, dtype=float), "lat": float(model.site.lat)}
 
 
-def _rng(seed: int) -> np.random.Generator:
-    return np.random.default_rng(seed)
-
-
 # -- the timing sweeps --------------------------------------------------------------------------
 def check_timing_sweeps(sens: dict, schemes, errors, model=None, hours: float = 24.0,
                         spot: int = 4, seed: int = 0) -> dict:
@@ -121,7 +117,8 @@ def check_timing_sweeps(sens: dict, schemes, errors, model=None, hours: float = 
     by_name = {s.name: s for s in schemes}
     points = [(mode, name, i) for mode, sw in sens.items() for name, r in sw["results"].items()
               for i in np.flatnonzero(np.isfinite(r["cycle_s"]))]
-    pick = sorted(_rng(seed).choice(len(points), size=min(spot, len(points)), replace=False))
+    rng = np.random.default_rng(seed)
+    pick = sorted(rng.choice(len(points), size=min(spot, len(points)), replace=False))
     pairs, where = [], []
     for j in pick:
         mode, name, i = points[j]
@@ -209,7 +206,7 @@ def check_indicator_estimates(est: dict, schemes, stats: dict, errors, linear_se
     """
     from .crosscheck import linear_estimates, nonlinear_runs
 
-    rng = _rng(seed)
+    rng = np.random.default_rng(seed)
     names = [s.name for s in schemes]
     if len(names) < 2:
         raise ValueError("the spot check of the estimates needs two schemes or more")
@@ -303,7 +300,7 @@ def check_monte_carlo(results: dict, configs: dict, errors: SensorErrors, runs: 
     from ..mcresult import METRICS
     from .simulation import monte_carlo_indicators
 
-    rng = _rng(spot_seed)
+    rng = np.random.default_rng(spot_seed)
     name = list(configs)[int(rng.integers(len(configs)))]
     idx = sorted(rng.choice(runs, size=min(spot, runs), replace=False).tolist())
     live = monte_carlo_indicators({name: configs[name]}, errors, runs, seed,
