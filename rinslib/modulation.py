@@ -7,7 +7,9 @@ holds physics only: the tables, claim checks and figures of the book built on it
 
 The sensor model, the attitude-error equation and the per-move closed forms (J, K, J2,
 K2, L) are described and derived in :mod:`rinslib.closed_forms`; this module sums them
-over the moves and dwells of a scheme.
+over the moves and dwells of a scheme. The generic operations on curves (combining
+components, summaries, integrals: :func:`combine_components`, :func:`metric_summary`,
+:func:`simpson`, :func:`abs_linear_integral`) are here too; :mod:`rinslib.velocity` uses them.
 
 Start and axis assignment. Every function follows the scheme's cycle from its ``start``
 (:meth:`rinslib.schemes.Scheme.gimbal_path`: positions 0..N are counted from the start,
@@ -37,14 +39,13 @@ import numpy as np
 
 from .closed_forms import (ERROR_COMPONENTS, ERRORS, check_error, gyro_columns,
                            move_contributions, to_inner_axis, unit_error_vector)
-from .curves import COMBINES, abs_linear_integral, combine_components, metric_summary, simpson
 from .quadrature import gauss_nodes
 from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
 from .turntable import move_corners, profile_distance
 
 __all__ = [
-    "ERRORS", "ERROR_COMPONENTS", "require_scheme", "dwell_vector", "component_matrix",
+    "require_scheme", "dwell_vector", "component_matrix",
     "residual_components", "residual_curves", "residual_dense", "scheme_metrics",
     "profile_residual_curves", "profile_effect", "rotation_angle", "metric_summary",
     "combine_components", "COMBINES", "residual_timeline", "time_area", "simpson",
@@ -52,26 +53,67 @@ __all__ = [
     "cycle_mean_residual",
 ]
 
+COMBINES = ("sum", "rss")
+"""Ways to combine error components: ``sum`` (all equal to 1) or ``rss`` (independent)."""
 
-def require_scheme(scheme) -> Scheme:
-    """Check that ``scheme`` is a :class:`~rinslib.schemes.Scheme` (the models take no names).
+
+def combine_components(R: np.ndarray, e: np.ndarray, combine: str = "sum") -> np.ndarray:
+    """Combine per-component curves with a unit error vector.
 
     Parameters
     ----------
-    scheme : Scheme
-        The rotation scheme.
+    R : array (..., c)
+        Curves per error component (any unit; last axis the components).
+    e : array (c,)
+        Unit error vector: which components are switched on (and, for ``sum``, by how much).
+    combine : {"sum", "rss"}
+        ``sum``: all selected components equal to 1 at once (the paper's "let all be
+        equal"), ``R @ e``; ``rss``: root-sum-square over the selected components, i.e. the
+        standard deviation of the curve for independent zero-mean errors of unit standard
+        deviation (no sign).
 
     Returns
     -------
-    Scheme
-        ``scheme`` itself.
-
-    Raises
-    ------
-    TypeError
-        For anything else (a name such as ``"option5"``: resolve it with
-        :func:`rinslib.get_scheme` or :func:`rinslib.resolve_scheme` first).
+    numpy.ndarray, shape (...)
+        The combined curve, in the unit of ``R``.
     """
+    if combine == "sum":
+        return R @ e
+    if combine == "rss":
+        return np.sqrt((R[..., e != 0] ** 2).sum(axis=-1))
+    raise ValueError(f"unknown combine {combine!r}; known: {', '.join(COMBINES)}")
+
+
+def metric_summary(curve: np.ndarray) -> dict:
+    """Max and mean of ``|curve|`` per column."""
+    a = np.abs(np.asarray(curve, dtype=float))
+    return {"max": a.max(axis=0), "mean": a[1:].mean(axis=0)}
+
+
+def simpson(t, y):
+    """Composite Simpson rule on a uniform grid with an even number of intervals.
+
+    Units: ``t`` (s).
+    """
+    h = (t[-1] - t[0]) / (len(t) - 1)
+    w = np.ones(len(t))
+    w[1:-1:2], w[2:-1:2] = 4.0, 2.0
+    return h / 3.0 * np.tensordot(w, y, axes=(0, 0))
+
+
+def abs_linear_integral(a, b, T):
+    """Exact ``int_0^T |a + (b - a) t / T| dt`` of a linear segment, elementwise.
+
+    Units: ``T`` (s).
+    """
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    same = a * b >= 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cross = (a * a + b * b) / (2.0 * np.abs(a - b))
+    return T * np.where(same, 0.5 * (np.abs(a) + np.abs(b)), np.nan_to_num(cross))
+
+def require_scheme(scheme) -> Scheme:
+    """Check that ``scheme`` is a :class:`~rinslib.schemes.Scheme` (the models take no names)."""
     if not isinstance(scheme, Scheme):
         raise TypeError(f"expected a rinslib Scheme, got {type(scheme).__name__} {scheme!r}; "
                         "resolve names with rinslib.get_scheme(name) or "
@@ -112,20 +154,7 @@ def dwell_vector(scheme: Scheme, dwell) -> np.ndarray:
 def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
     """Per-position attitude increments per unit error component.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N, 3, 12)
-        Row k: the ENU attitude increment (rad) of move k plus the dwell after it; columns
-        :data:`ERROR_COMPONENTS` (the drift columns per rad/s of drift).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     require_scheme(scheme)
     p = scheme.gimbal_path()
@@ -138,20 +167,7 @@ def component_matrix(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray
 def residual_components(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndarray:
     """Cumulative attitude residual after positions 0..N per unit error component.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N+1, 3, 12)
-        ENU attitude residual (rad) per unit component of :data:`ERROR_COMPONENTS`, row 0 =
-        0; ``residual @ e`` gives the residual of an error vector ``e`` (12,).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     G = component_matrix(scheme, rate, dwell)
     return np.concatenate([np.zeros((1, 3, 12)), np.cumsum(G, axis=0)])
@@ -164,24 +180,7 @@ def residual_integrals(scheme: Scheme, rate: float = 1.0, dwell=0.0):
     int_0^T int_0^t phi_dot`` (the closed forms J2, K2) ``+ phi_end dwell_k - C_stop eps
     dwell_k**2 / 2`` (the drift grows linearly during the dwell).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions, from its start, in its axis assignment).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    phi : numpy.ndarray, shape (N+1, 3, 12)
-        ENU attitude residual (rad) per unit component after each position (after the
-        dwell), row 0 = 0 (as :func:`residual_components`).
-    psi : numpy.ndarray, shape (N, 3, 12)
-        ``int phi dt`` over each position (rad s).
-    durations : numpy.ndarray, shape (N,)
-        Move plus dwell time of each position (s).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns ``phi`` (rad), ``durations`` (s).
     """
     require_scheme(scheme)
     p = scheme.gimbal_path()
@@ -211,20 +210,7 @@ def cycle_mean_residual(scheme: Scheme, rate: float = 1.0, dwell=0.0) -> np.ndar
     when move K begins (row K-1 of :func:`residual_components`); a mean residual acts on the
     navigation as an initial attitude error ``-rbar`` (:func:`rinslib.studies.cycle_residuals`).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (from its start, in its axis assignment).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (3, 12)
-        ENU mean residual (rad) per unit component of :data:`ERROR_COMPONENTS` (the drift
-        columns per rad/s of drift).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (rad).
     """
     _, psi, dur = residual_integrals(scheme, rate, dwell)
     return psi.sum(axis=0) / dur.sum()
@@ -262,25 +248,7 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
                    dwell=0.0):
     """The residual of a unit error inside the moves too (the dwell lumped at the positions).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    error : {"drift", "scale", "install"}
-        The unit error.
-    samples : int
-        Points per move (>= 1).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    x : numpy.ndarray, shape (N samples + 1,)
-        Fractional position 0..N (move k spans k-1..k).
-    phi : numpy.ndarray, shape (len(x), 3)
-        ENU attitude residual (rad).
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns ``phi`` (rad).
     """
     check_error(error)
     require_scheme(scheme)
@@ -302,15 +270,7 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
 def rotation_angle(scheme: Scheme) -> float:
     """Total swept gimbal angle of one cycle.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-
-    Returns
-    -------
-    float
-        ``sum |delta_k|`` (rad): the cycle's rotation time times the rate.
+    Units: returns (rad).
     """
     return float(np.abs(require_scheme(scheme).gimbal_path().delta).sum())
 
@@ -318,22 +278,7 @@ def rotation_angle(scheme: Scheme) -> float:
 def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int = 32):
     """The residual per error component as a function of time, move by move, dwell by dwell.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-    samples : int
-        Intervals per move (even, >= 2); a dwell gets 2 (the drift is linear there).
-
-    Returns
-    -------
-    list of (t, R)
-        One segment per move and per non-zero dwell: ``t`` (m,) time from the cycle start
-        (s), ``R`` (m, 3, 12) the ENU attitude residual (rad) per unit error component.
+    Units: ``rate`` (rad/s), ``dwell`` (s); returns (m; s; rad).
     """
     require_scheme(scheme)
     m = int(samples)
@@ -437,26 +382,7 @@ def time_area(scheme: Scheme, error: str = "drift", rate: float = 1.0, dwell=0.0
               combine: str = "sum", samples: int = 64) -> np.ndarray:
     """Time integral of ``|phi_i(t)|`` over one cycle, per axis.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    error : {"drift", "scale", "install"}
-        The unit error.
-    rate : float
-        Constant turntable rate (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-    combine : {"sum", "rss"}
-        ``sum``: exact (closed-form antiderivative between the zero crossings); ``rss``:
-        Simpson's rule on :func:`residual_timeline` with ``samples`` intervals per move.
-    samples : int
-        Intervals per move for ``rss`` (even).
-
-    Returns
-    -------
-    numpy.ndarray, shape (3,)
-        ``int |phi| dt`` per ENU axis (rad s; with ``rate = 1``, rad times rad of swept angle).
+    Units: ``rate`` (rad/s), ``dwell`` (s).
     """
     check_error(error)
     require_scheme(scheme)
@@ -519,24 +445,7 @@ def profile_residual_curves(scheme: Scheme, turntable, error: str = "drift", nod
     acceleration, cruise, deceleration). Scale-factor and installation terms do not depend
     on the profile (w dt = u d angle); they are computed here as a check.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    turntable : rinslib.turntable.Turntable
-        Maximum rate (rad/s) and angular acceleration (rad/s^2) of the profile.
-    error : {"drift", "scale", "install"}
-        The unit error; the drift is per rad/s of drift in absolute time (compare with
-        :func:`residual_curves` at ``rate = turntable.rate``).
-    nodes : int
-        Gauss-Legendre nodes per phase.
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    numpy.ndarray, shape (N+1, 3)
-        ENU attitude residual (rad) after each position, row 0 = 0.
+    Units: ``turntable`` (rad/s; rad/s^2), ``dwell`` (s); returns (rad).
     """
     check_error(error)
     require_scheme(scheme)
@@ -576,24 +485,7 @@ def profile_residual_curves(scheme: Scheme, turntable, error: str = "drift", nod
 def profile_effect(scheme: Scheme, accels, rate: float, dwell=0.0):
     """How much the trapezoidal profile changes the drift residual, per acceleration.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme (N positions).
-    accels : sequence of float
-        Angular accelerations of the turntable (rad/s^2).
-    rate : float
-        Maximum (cruise) rate of the turntable (rad/s).
-    dwell : float, array (N,) or None
-        Dwell after each move (s), see :func:`dwell_vector`.
-
-    Returns
-    -------
-    diff : numpy.ndarray, shape (len(accels),)
-        Max over positions and axes of ``|phi_trapezoid - phi_constant_rate|`` for a unit
-        drift (rad per rad/s of drift, i.e. s).
-    ref : float
-        The constant-rate maximum of ``|phi|`` (s), for reference.
+    Units: ``accels`` (rad/s^2), ``rate`` (rad/s), ``dwell`` (s); returns ``ref`` (s).
     """
     from .turntable import Turntable
 
@@ -611,18 +503,7 @@ def profile_effect(scheme: Scheme, accels, rate: float, dwell=0.0):
 def repeat_to_horizon(scheme: Scheme, horizon: float) -> Scheme:
     """The cycle repeated (continuing from the gimbal state it ends in) to a rotation horizon.
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-    horizon : float
-        Common rotation horizon (rad of swept angle).
-
-    Returns
-    -------
-    Scheme
-        The same scheme with its moves repeated ``max(1, round(horizon / rotation_angle))``
-        times (same name, reading, status, option, axis assignment and start position).
+    Units: ``horizon`` (rad).
     """
     require_scheme(scheme)
     reps = max(1, int(round(float(horizon) / rotation_angle(scheme))))
@@ -639,28 +520,7 @@ def residual_over_horizon(scheme: Scheme, error: str, horizon: float, samples: i
     also the time. Dwell time is not on the x axis (its contribution, if any, is lumped at
     the positions; the ``rss`` curve is computed without dwells).
 
-    Parameters
-    ----------
-    scheme : Scheme
-        The rotation scheme.
-    error : {"drift", "scale", "install"}
-        The unit error.
-    horizon : float
-        Common rotation horizon (rad of swept angle), e.g. the longest cycle of the schemes
-        compared.
-    samples : int
-        Points per move (even for ``rss``).
-    dwell : float or None
-        Dwell after each move (s; ``sum`` only), see :func:`dwell_vector`.
-    combine : {"sum", "rss"}
-        See :func:`combine_components`.
-
-    Returns
-    -------
-    x : numpy.ndarray
-        Swept angle in units of 90 deg (one unit is one move of a 90-degree scheme).
-    phi : numpy.ndarray, shape (len(x), 3)
-        ENU attitude residual (rad; drift in eps/omega).
+    Units: ``horizon`` (rad), ``dwell`` (s); returns ``phi`` (rad).
     """
     big = repeat_to_horizon(scheme, horizon)
     if combine != "sum":

@@ -19,6 +19,12 @@ __all__ = ["STUDIES"]
 _ASSUMED = ("default sensor errors (rinslib.sensors preset 'default': assumed values, except "
             "the paper's 50 ug accelerometer bias), turntable 10 deg/s, 10 deg/s^2, 60 s dwell, "
             "100 Hz, site 34.8 N 113.6 E (all assumed)")
+_CHAPTERS = ("01_rotation_schemes", "02_attitude_residuals", "03_velocity_errors",
+             "04_navigation_simulation", "05_error_budget", "06_scheme_design",
+             "07_emulated_experiment", "08_robust_verdicts", "09_designing_for_navigation_error",
+             "10_claims_scorecard")
+"""The chapters whose box of findings the study ``findings`` writes (book/_generated/chapters/;
+rinslib.report.scorecard.CHAPTER_FINDINGS says what each holds)."""
 _CLI = (("simulate", "simulate", None,
          ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
         ("covariance", "covariance", None, ["--hours", "24"]),
@@ -44,13 +50,15 @@ STUDIES = [
          note="sensor presets 'default' and 'calibrated' (assumed values), turntable 10 deg/s, "
               "10 deg/s^2, site 34.8 N 113.6 E (assumed); options 2-5 are reconstructions"),
     dict(name="scorecard", producer="rinslib.studies.scorecard:scorecard",
-         inputs=("data/results/envelope_shares.json", "data/paper_facts.json"),
+         inputs=("data/results/envelope_shares.json", "data/paper_facts.json",
+                 "data/results/claim7_rankings.json"),
          command="python -m rinslib scorecard --json",
          note="the verdict of every claim object (rinslib.claims); options 2-5 are "
               "reconstructions; assumed sensor errors, timing and site"),
     dict(name="findings", producer="rinslib.report.scorecard.present:generated_files",
          outputs=("book/_generated/findings.md", "book/_generated/answer.md",
-                  "book/_generated/answer.svg"),
+                  "book/_generated/answer.svg",
+                  *(f"book/_generated/chapters/{n[:2]}.md" for n in _CHAPTERS)),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
     # chapters 4 and 5
@@ -73,5 +81,24 @@ STUDIES = [
          note="the error-budget chapter's estimates of E[max_t |x|], case a: 1,000 runs of "
               "the linear model and 50 of the nonlinear simulation: " + _ASSUMED
               + "; options 2-5 are reconstructions"),
+    # chapters 7 to 9
+    dict(name="claim7_rankings", producer="rinslib.studies.experiment:rankings_record",
+         params={"experiments": 2000, "seed": 0, "dwells": [60.0], "errors": "lab"},
+         note="emulated one-run-per-scheme experiments (linear model): sensor preset 'lab' "
+              "(assumed values except the FOG / 50 ug class), laboratory turntable (assumed "
+              "encoder error and timing), 15 min alignment, 24 h; options 2-5 are "
+              "reconstructions"),
+    dict(name="claim7_dwell_rankings", producer="rinslib.studies.experiment:rankings_record",
+         params={"experiments": 1000, "seed": 0, "dwells": [10.0, 30.0], "errors": "lab"},
+         note="as claim7_rankings at the other dwells per stop (10 s, 30 s; assumed)"),
+    dict(name="design_spaces", producer="rinslib.studies.navigation_design:spaces_record",
+         note="the navigation-design chapter's search spaces ranked by the navigation "
+              "objectives (default sensor preset, 10 deg/s, 10 deg/s^2, 60 s dwell: assumed); "
+              "the largest space sampled with seed 0"),
+    dict(name="design_indicators",
+         producer="rinslib.studies.navigation_design:indicators_record",
+         note="the 24 h linear model of Options 1-5 (2-5 reconstructions) and the designed "
+              "schemes, every start stop; sensor presets 'default', 'calibrated', 'lab' and "
+              "timing assumed"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

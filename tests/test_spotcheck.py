@@ -10,7 +10,7 @@ import pytest
 
 from rinslib import get_scheme
 from rinslib.errormodel import ErrorModel
-from rinslib.mcresult import METRICS
+from rinslib.montecarlo import METRICS
 from rinslib.montecarlo import run_monte_carlo
 from rinslib.report.simulation import spot_check_line
 from rinslib.sensors import SensorErrors

@@ -114,7 +114,7 @@ def linear_estimates(schemes, stats: dict, errors, runs: int = 1000, seed: int =
     -------
     dict
         ``{scheme name: (mean, standard error)}``, (7,) each in the display units of the
-        Monte Carlo indicators (m, m/s, arcsec, :func:`rinslib.mcresult.compute_metrics`).
+        Monte Carlo indicators (m, m/s, arcsec, :func:`rinslib.montecarlo.compute_metrics`).
     """
     sc = indicator_factors()
     p = parameter_vector(errors)
@@ -189,7 +189,7 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
     dict
         ``estimates``: ``{scheme name: {"linear", "nonlinear": (mean, standard error)}}``, (7,) in
         the display units of the Monte Carlo indicators (m, m/s, arcsec,
-        :func:`rinslib.mcresult.compute_metrics`); ``nonlinear_runs`` ``{scheme name:
+        :func:`rinslib.montecarlo.compute_metrics`); ``nonlinear_runs`` ``{scheme name:
         (mc_runs, 7)}`` the per-run indicators; ``zmax`` (schemes, 7) the |nonlinear -
         linear| difference in combined standard errors, its ``median`` and ``largest``,
         the ``worst_indicator`` (name) and ``worst_scheme`` (index) of the largest, and the

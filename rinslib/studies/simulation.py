@@ -4,7 +4,7 @@ reductions and claim 6, the error curves' bands and the breakdown by error sourc
 
 Configurations are ``{name: SimConfig}``, results ``{name: MonteCarloResult}``. Per-run
 indicators, curves and the perfect-IMU errors are in the display units of the Monte Carlo
-indicators (m, m/s, arcsec, :func:`rinslib.mcresult.compute_metrics`).
+indicators (m, m/s, arcsec, :func:`rinslib.montecarlo.compute_metrics`).
 """
 from __future__ import annotations
 
@@ -16,9 +16,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import ties
-from ..mcresult import METRICS, MonteCarloResult, compute_metrics
-from ..montecarlo import (SimConfig, case_name, run_keys, run_monte_carlo, simulate_batch,
-                          simulate_run)
+from ..montecarlo import (METRICS, MonteCarloResult, SimConfig, case_name, compute_metrics,
+                          run_keys, run_monte_carlo, simulate_batch, simulate_run)
 from ..sensors import SensorErrors
 from ..units import INDICATOR_NAMES, indicator_factors
 from .budget import error_source_breakdown
@@ -169,7 +168,7 @@ def monte_carlo_indicators(configs: dict, errors: SensorErrors, runs: int = 50, 
     -------
     dict
         ``{name: {"runs": run indices (k,), metric: (k, 7) indicators}}`` for each metric of
-        :data:`rinslib.mcresult.METRICS`, in m, m/s, arcsec.
+        :data:`rinslib.montecarlo.METRICS`, in m, m/s, arcsec.
     """
     out = {}
     keys = run_keys(seed, runs)[0]
@@ -194,7 +193,7 @@ class RunIndicators(MonteCarloResult):
     """A Monte Carlo result that holds the per-run indicators, not the curves.
 
     :meth:`indicators`, :meth:`summary`, ``runs`` and ``samples`` are those of the
-    :class:`~rinslib.mcresult.MonteCarloResult` it was computed as; ``outputs`` and ``times``
+    :class:`~rinslib.montecarlo.MonteCarloResult` it was computed as; ``outputs`` and ``times``
     are ``None``.
 
     Parameters

@@ -297,7 +297,7 @@ def check_monte_carlo(results: dict, configs: dict, errors: SensorErrors, runs: 
     dict
         :func:`compare` of the runs' indicators.
     """
-    from ..mcresult import METRICS
+    from ..montecarlo import METRICS
     from .simulation import monte_carlo_indicators
 
     rng = np.random.default_rng(spot_seed)
