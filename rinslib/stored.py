@@ -53,5 +53,21 @@ STUDIES = [
                   "book/_generated/answer.svg"),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+    # chapter 6
+    dict(name="design_interpretations", producer="rinslib.studies.design:interpretation_record",
+         params={"limit": 5_000_000, "spot": 8, "seed": 0},
+         command="rinslib.studies.design.interpretation_record()",
+         note="readings of Option 5's 'full error compensation every 16 positions' (64 E-H "
+              "moves); Option 5 is a reconstruction"),
+    dict(name="family_census", producer="rinslib.studies.census:census_record",
+         command="rinslib.studies.census.census_record()",
+         note="the reconstruction families of options 2-5 (reconstructions, not the paper's "
+              "tables), maxima of the modulation model's residuals (unit errors, 1 rad/s, no "
+              "dwell) per letter reading and axis assignment"),
+    dict(name="design_candidate_indicators",
+         producer="rinslib.studies.design:candidate_indicator_record",
+         command="rinslib.studies.design.candidate_indicator_record()",
+         note="24 h indicators of the linear error model, case b, " + _ASSUMED
+              + "; the Option 5 candidates are reconstructions"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

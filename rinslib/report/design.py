@@ -21,7 +21,7 @@ TABLE = {"left": "text", "decimals": 3, "mono": ("sequence",)}
 """Options of :func:`~rinslib.report.plotting.book_table` for the chapter's tables: text
 columns aligned left, floats to 3 decimals, letter sequences in monospace groups of 16."""
 
-__all__ = ["TABLE", "interpretations_table", "space_table", "strict_option3_table",
+__all__ = ["TABLE", "interpretations_table", "interpretation_check_line", "indicator_check_line", "space_table", "strict_option3_table",
            "search_table", "ranking_table", "blocks_per_state_table", "offset_cut_line",
            "option5_table", "metric_spread_figure", "spread_table", "max_drift_table", "beyond_table",
            "best_dominating", "metrics_comparison_table", "candidate_indicator_table",
@@ -32,11 +32,34 @@ _INDICATOR_COLUMNS = [f"{short} ({ind.unit})" for short, ind in zip(
 """Short column headers of the seven indicators of :data:`rinslib.units.INDICATORS`."""
 
 
-def interpretations_table(limit: int = 5_000_000) -> pd.DataFrame:
+def interpretations_table(counts: dict | None = None, limit: int = 5_000_000) -> pd.DataFrame:
     """How many 64-position E-H schemes meet each reading of Option 5's compensation claim,
-    and how many after each narrowing (:func:`rinslib.studies.design.interpretation_counts`)."""
-    return pd.DataFrame([{"reading": k, **v} for k, v in interpretation_counts(limit).items()]
-                        ).set_index("reading")
+    and how many after each narrowing: ``counts`` (e.g. the stored ``counts`` of
+    :func:`rinslib.studies.design.interpretation_record`), default computed here by
+    :func:`rinslib.studies.design.interpretation_counts` (``limit``)."""
+    counts = interpretation_counts(limit) if counts is None else counts
+    return pd.DataFrame([{"reading": k, **v} for k, v in counts.items()]).set_index("reading")
+
+
+def _agreement(check: dict) -> str:
+    return "agree with it" if check["agree"] else "DISAGREE with it: regenerate it"
+
+
+def interpretation_check_line(check: dict) -> str:
+    """One line: the stored reading counts' sample rechecked live
+    (:func:`rinslib.studies.design.interpretation_spot_check`)."""
+    return (f"Stored counts (data/results/design_interpretations.json): the verdicts of "
+            f"{check['sequences']} sampled admissible sequences, rechecked live, "
+            f"{_agreement(check)}.")
+
+
+def indicator_check_line(check: dict) -> str:
+    """One line: stored candidate indicators recomputed live
+    (:func:`rinslib.studies.design.indicator_spot_check`)."""
+    rows = ", ".join(f"{lab} #{i + 1}" for lab, i in check["rows"])
+    return (f"Stored indicators (data/results/design_candidate_indicators.json): {len(check['rows'])} "
+            f"rows recomputed live ({rows}) {_agreement(check)} (relative tolerance "
+            f"{check['tolerance']:.0e}).")
 
 
 def space_table(spaces: dict | None = None) -> pd.DataFrame:

@@ -8,17 +8,28 @@ import pandas as pd
 
 from ..studies.census import family_census, reconstruction_decisions
 
-__all__ = ["family_table", "axis_evidence_table", "period_table", "decision_table"]
+__all__ = ["family_table", "axis_evidence_table", "period_table", "decision_table",
+           "census_check_line"]
 
 
-def family_table() -> pd.DataFrame:
+def family_table(rows: list[dict] | None = None) -> pd.DataFrame:
     """Every reconstruction family per option, reading and axis assignment: admissible count,
-    adoption, representative and the formalised statements."""
+    adoption, representative and the formalised statements (``rows``: e.g. the stored census's
+    ``families``; default :func:`rinslib.studies.census.family_census` computed here)."""
     return pd.DataFrame([{"option": f["option"], "reading": f["reading"] or "-",
                           "inner axis": f["inner_axis"], "admissible": f["size"],
                           "adopted": "yes" if f["adopted"] else "no",
                           "representative": f["representative"], "properties": f["constraints"]}
-                         for f in family_census()])
+                         for f in (family_census() if rows is None else rows)])
+
+
+def census_check_line(check: dict) -> str:
+    """One line: members of the stored census recomputed live
+    (:func:`rinslib.studies.census.census_spot_check`)."""
+    verdict = "agree with it" if check["agree"] else "DISAGREE with it: regenerate it"
+    return (f"Stored census (data/results/family_census.json): the maxima of {check['maxima']} "
+            f"and the periods of {check['periods']} sampled members, recomputed live, "
+            f"{verdict}.")
 
 
 def _share(r: dict) -> str:

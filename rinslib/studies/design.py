@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..catalogue import resolve_scheme
-from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, Constraints, Infeasible,
-                      cancelling_offsets, candidate_metrics, check_constraints,
-                      objective_value, search)
+from ..catalogue import paper_options, resolve_scheme
+from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, OPTION5_DWELL,
+                      Constraints, Infeasible, cancelling_offsets, candidate_metrics,
+                      check_constraints, move_table, objective_value, reconstruct,
+                      search, sequences_to_codes)
+from ..design.families import family_constraints
 from ..properties import odd_symmetry_count
 from ..schemes import Scheme
 from .linear import linear_indicators
@@ -20,7 +22,19 @@ from .linear import linear_indicators
 __all__ = ["BEYOND_SPACES", "interpretation_counts", "dominates", "beyond_paper", "space_sizes",
            "strict_option3", "search_summary", "ranked_metrics", "option5_facts", "summed_metrics",
            "metric_spreads", "max_drift_counts", "residual_metric_records", "candidate_scheme",
-           "candidate_indicators", "candidates_beating"]
+           "candidate_indicators", "candidates_beating", "INTERPRETATIONS_STUDY",
+           "interpretation_record", "stored_interpretations", "interpretation_spot_check",
+           "CANDIDATES_STUDY", "chapter_candidates", "candidate_indicator_record",
+           "stored_candidate_indicators", "indicator_spot_check"]
+
+INTERPRETATIONS_STUDY = "design_interpretations"
+"""The stored study of :func:`interpretation_counts` (``data/results/design_interpretations.json``,
+:mod:`rinslib.stored`)."""
+CANDIDATES_STUDY = "design_candidate_indicators"
+"""The stored study of the chapter's :func:`candidate_indicators`."""
+SPOT_RTOL = 1e-9
+"""Largest relative difference between a stored indicator and its live recomputation that
+counts as agreement (the rounding of another CPU or BLAS kernel is about 1e-15)."""
 
 _SIZE_SPACES = {
     "16 x A-D, cycle cancels": Constraints(16, "180"),
@@ -211,3 +225,173 @@ def candidates_beating(schemes, ind: dict, labels) -> dict:
     o4, o5 = by_option[4], by_option[5]
     return {k: (len(ind[k]), int(np.all(ind[k][:, :4] < o4[:4], axis=1).sum()),
                 int(np.all(ind[k][:, :4] < o5[:4], axis=1).sum())) for k in labels}
+
+
+# -- the stored studies of the chapter ------------------------------------------------------------
+def _narrowed(kw: dict) -> list:
+    """The base constraints of one reading of Option 5, then each narrowing's."""
+    return [Constraints(64, "90", **kw)] + [Constraints(64, "90", **kw, **extra)
+                                            for _, extra in _NARROWINGS]
+
+
+def interpretation_record(limit: int = 5_000_000, spot: int = 8, seed: int = 0) -> dict:
+    """:func:`interpretation_counts` as stored, with a seeded sample to check it by.
+
+    Parameters
+    ----------
+    limit : int
+        Sequences materialised per search.
+    spot : int
+        Admissible sequences per reading kept with their verdicts (drawn without replacement
+        by ``numpy.random.default_rng(seed)``).
+    seed : int
+        Seed of the draw.
+
+    Returns
+    -------
+    dict
+        ``counts`` (:func:`interpretation_counts`), ``narrowings`` (their labels) and
+        ``sample``: per reading, ``sequences`` and ``verdicts`` (one row per sequence: meets
+        the reading, then each narrowing; :func:`rinslib.design.check_constraints`).
+    """
+    counts = interpretation_counts(limit)
+    rng = np.random.default_rng(seed)
+    sample = {}
+    for name, kw in _READINGS_OF_OPTION5.items():
+        base = search(Constraints(64, "90", **kw), limit=limit, raise_empty=False)
+        pick = np.sort(rng.choice(len(base.codes), size=min(spot, len(base.codes)),
+                                  replace=False)) if len(base.codes) else np.zeros(0, int)
+        codes = base.codes[pick]
+        verdicts = np.stack([check_constraints(codes, c, base.table) for c in _narrowed(kw)],
+                            axis=1) if len(codes) else np.zeros((0, 1 + len(_NARROWINGS)), bool)
+        sample[name] = {"sequences": [base.sequences[int(k)] for k in pick],
+                        "verdicts": verdicts}
+    return {"counts": counts, "narrowings": [label for label, _ in _NARROWINGS],
+            "sample": sample}
+
+
+def stored_interpretations() -> dict:
+    """The stored :func:`interpretation_record` (:func:`rinslib.store.load`, which refuses a
+    stale file and names the command that regenerates it)."""
+    from ..store import load
+
+    return load(INTERPRETATIONS_STUDY)
+
+
+def interpretation_spot_check(record: dict) -> dict:
+    """The stored sample's verdicts recomputed live (:func:`rinslib.design.check_constraints`).
+
+    Parameters
+    ----------
+    record : dict
+        :func:`interpretation_record`, e.g. stored.
+
+    Returns
+    -------
+    dict
+        ``sequences`` (how many were checked), ``mismatched`` (verdicts that differ, or
+        stored sequences that do not meet their reading or whose count exceeds the reading's
+        ``admissible``) and ``agree``.
+    """
+    checked = bad = 0
+    for name, kw in _READINGS_OF_OPTION5.items():
+        rec = record["sample"][name]
+        if not rec["sequences"]:
+            continue
+        cons = _narrowed(kw)
+        table = move_table(cons[0].moves, cons[0].reading)
+        codes = sequences_to_codes(rec["sequences"], table.letters)
+        live = np.stack([check_constraints(codes, c, table) for c in cons], axis=1)
+        stored = np.asarray(rec["verdicts"], bool)
+        checked += len(codes)
+        bad += int((live != stored).sum()) + int((~live[:, 0]).sum())
+        bad += int(len(codes) > record["counts"][name]["admissible"])
+    return {"sequences": checked, "mismatched": bad, "agree": bad == 0}
+
+
+def chapter_candidates() -> dict:
+    """The chapter's Option 5 candidate sets: the first 30 members of reading A
+    (:func:`rinslib.design.families.family_constraints`), every one of reading B
+    (:func:`rinslib.design.reconstruct`), the first 30 of reading C
+    (:data:`rinslib.design.OPTION5_DWELL`) and the best 16-position A-D scheme that dominates
+    the reconstructed Option 5 (:func:`beyond_paper`), ``{label: letter strings}``."""
+    ra = search(family_constraints(5, "A"))
+    r5 = reconstruct(5)
+    rc = search(OPTION5_DWELL, raise_empty=False)
+    bp = beyond_paper("option5")
+    best16 = next(r for r in bp if r["space"] == "16 x A-D, cycle cancels")["best"][0]
+    return {"A": ra.sequences[:30], "B": r5.sequences, "C": rc.sequences[:30],
+            "design-16": [best16["sequence"]]}
+
+
+def candidate_indicator_record(schemes=None) -> dict:
+    """:func:`candidate_indicators` of the catalogue's options 1-5 (default) and of
+    :func:`chapter_candidates` as stored: ``catalogue`` (names and letters of ``schemes``),
+    ``candidates`` (``{label: letter strings}``) and ``indicators`` (``{"catalogue" or label:
+    (n, 7) SI}``)."""
+    schemes = list(paper_options() if schemes is None else schemes)
+    cand = chapter_candidates()
+    return {"catalogue": {"names": [s.name for s in schemes],
+                          "letters": [s.letters for s in schemes]},
+            "candidates": cand, "indicators": candidate_indicators(schemes, cand)}
+
+
+def _same_inputs(record: dict, schemes, candidates: dict) -> None:
+    if (record["catalogue"]["names"] != [s.name for s in schemes]
+            or record["catalogue"]["letters"] != [s.letters for s in schemes]
+            or record["candidates"] != {k: list(v) for k, v in candidates.items()}):
+        raise ValueError(f"data/results/{CANDIDATES_STUDY}.json was computed for other schemes "
+                         f"or candidates than these: regenerate it with make results "
+                         f"ONLY={CANDIDATES_STUDY}")
+
+
+def stored_candidate_indicators(schemes, candidates: dict) -> dict:
+    """The stored :func:`candidate_indicators` of ``schemes`` and ``candidates`` (ValueError
+    unless the store holds exactly these; :func:`rinslib.store.load` refuses a stale file)."""
+    from ..store import load
+
+    record = load(CANDIDATES_STUDY)
+    _same_inputs(record, list(schemes), candidates)
+    return record["indicators"]
+
+
+def indicator_spot_check(schemes, candidates: dict, ind: dict, count: int = 3,
+                         seed: int = 0) -> dict:
+    """Recompute ``count`` seeded rows of :func:`candidate_indicators` live and compare.
+
+    Parameters
+    ----------
+    schemes : sequence of Scheme
+        The catalogue schemes of ``ind``.
+    candidates : dict
+        ``{label: letter strings}`` of ``ind``.
+    ind : dict
+        :func:`candidate_indicators` result, e.g. stored.
+    count : int
+        Rows recomputed, drawn without replacement among every row (``"catalogue"`` and the
+        labels) by ``numpy.random.default_rng(seed)``.
+    seed : int
+        Seed of the draw.
+
+    Returns
+    -------
+    dict
+        ``rows`` (``(label, index)`` recomputed), ``largest`` (largest relative difference),
+        ``tolerance`` (:data:`SPOT_RTOL`) and ``agree``.
+    """
+    schemes = list(schemes)
+    rows = [("catalogue", i) for i in range(len(schemes))] + [
+        (k, i) for k, seqs in candidates.items() for i in range(len(seqs))]
+    pick = np.sort(np.random.default_rng(seed).choice(len(rows), size=min(count, len(rows)),
+                                                      replace=False))
+    largest = 0.0
+    chosen = [rows[int(p)] for p in pick]
+    for lab, i in chosen:
+        s = schemes[i] if lab == "catalogue" else resolve_scheme(candidates[lab][i])
+        live = linear_indicators([s])[0]
+        stored = np.asarray(ind[lab][i], float)
+        scale = np.maximum(np.abs(live), np.abs(stored))
+        rel = np.where(scale > 0, np.abs(live - stored) / np.where(scale > 0, scale, 1), 0)
+        largest = max(largest, float(rel.max()) if stored.shape == live.shape else np.inf)
+    return {"rows": chosen, "largest": largest, "tolerance": SPOT_RTOL,
+            "agree": bool(largest <= SPOT_RTOL)}
