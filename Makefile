@@ -29,8 +29,11 @@ $(STAMP): environment.txt pyproject.toml
 
 env: $(STAMP)
 
-# Warnings and cell errors fail the build (-W -n --keep-going), as in CI.
+# Warnings and cell errors fail the build (-W -n --keep-going), as in CI. The chapters are
+# executed first into the build's cache, one kernel per CPU (tools/execute_book.py); a chapter
+# that fails there runs again in the build, which shows its traceback.
 book: $(STAMP)
+	-$(PY) tools/execute_book.py book
 	$(VENV)/bin/jupyter-book build book -W -n --keep-going
 	@echo "The book is at $(CURDIR)/book/_build/html/index.html"
 
@@ -46,7 +49,9 @@ test: $(STAMP)
 
 # The built book in headless Chromium (system package; see tools/check_book.py).
 check-book: $(STAMP)
-	$(PY) tools/check_book.py --html book/_build/html
+	test book/_build/book.pdf -nt book/_build/html/index.html || $(MAKE) pdf
+	$(PY) tools/check_book.py --html book/_build/html --require-glossary-links \
+		--require-layout --require-pdf
 
 # JupyterLab on notebooks/ with the kernel python3 of .venv (installed above), local only.
 # LAB_ARGS adds options, e.g. make lab LAB_ARGS="--no-browser --port 8899".
