@@ -81,6 +81,22 @@ STUDIES = [
          note="the error-budget chapter's estimates of E[max_t |x|], case a: 1,000 runs of "
               "the linear model and 50 of the nonlinear simulation: " + _ASSUMED
               + "; options 2-5 are reconstructions"),
+    # chapter 6
+    dict(name="design_interpretations", producer="rinslib.studies.design:interpretation_record",
+         params={"limit": 5_000_000, "spot": 8, "seed": 0},
+         command="rinslib.studies.design.interpretation_record()",
+         note="readings of Option 5's 'full error compensation every 16 positions' (64 E-H "
+              "moves); Option 5 is a reconstruction"),
+    dict(name="family_census", producer="rinslib.studies.census:census_record",
+         command="rinslib.studies.census.census_record()",
+         note="the reconstruction families of options 2-5 (reconstructions, not the paper's "
+              "tables), maxima of the modulation model's residuals (unit errors, 1 rad/s, no "
+              "dwell) per letter reading and axis assignment"),
+    dict(name="design_candidate_indicators",
+         producer="rinslib.studies.design:candidate_indicator_record",
+         command="rinslib.studies.design.candidate_indicator_record()",
+         note="24 h indicators of the linear error model, case b, " + _ASSUMED
+              + "; the Option 5 candidates are reconstructions"),
     # chapters 7 to 9
     dict(name="claim7_rankings", producer="rinslib.studies.experiment:rankings_record",
          params={"experiments": 2000, "seed": 0, "dwells": [60.0], "errors": "lab"},
