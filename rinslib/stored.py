@@ -61,6 +61,42 @@ STUDIES = [
                   *(f"book/_generated/chapters/{n[:2]}.md" for n in _CHAPTERS)),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+    # chapters 4 and 5
+    dict(name="simulation_biases_noise",
+         producer="rinslib.studies.simulation:biases_noise_study",
+         params={"runs": 50, "seed": 0, "hours": 24.0, "imu_rate": 100.0, "rate_dps": 10.0,
+                 "accel_dps2": 10.0, "dwell_s": 60.0},
+         note="the navigation-simulation chapter's full-scale Monte Carlo (case a) without "
+              "installation and scale-factor errors: " + _ASSUMED + "; per-run indicators of "
+              "every metric; options 2-5 are reconstructions"),
+    dict(name="timing_sweeps", producer="rinslib.studies.sweeps:timing_sweeps_study",
+         params={"hours": 24.0},
+         note="the error-budget chapter's timing sweeps of the linear model (equal dwell, "
+              "equal cycle, turntable rate): " + _ASSUMED + "; options 2-5 are "
+              "reconstructions"),
+    dict(name="indicator_estimates",
+         producer="rinslib.studies.crosscheck:indicator_estimates_study",
+         params={"linear_runs": 1000, "linear_seed": 1, "mc_runs": 50, "mc_seed": 0,
+                 "hours": 24.0, "imu_rate": 100.0},
+         note="the error-budget chapter's estimates of E[max_t |x|], case a: 1,000 runs of "
+              "the linear model and 50 of the nonlinear simulation: " + _ASSUMED
+              + "; options 2-5 are reconstructions"),
+    # chapter 6
+    dict(name="design_interpretations", producer="rinslib.studies.design:interpretation_record",
+         params={"limit": 5_000_000, "spot": 8, "seed": 0},
+         command="rinslib.studies.design.interpretation_record()",
+         note="readings of Option 5's 'full error compensation every 16 positions' (64 E-H "
+              "moves); Option 5 is a reconstruction"),
+    dict(name="family_census", producer="rinslib.studies.census:census_record",
+         command="rinslib.studies.census.census_record()",
+         note="the reconstruction families of options 2-5 (reconstructions, not the paper's "
+              "tables), maxima of the modulation model's residuals (unit errors, 1 rad/s, no "
+              "dwell) per letter reading and axis assignment"),
+    dict(name="design_candidate_indicators",
+         producer="rinslib.studies.design:candidate_indicator_record",
+         command="rinslib.studies.design.candidate_indicator_record()",
+         note="24 h indicators of the linear error model, case b, " + _ASSUMED
+              + "; the Option 5 candidates are reconstructions"),
     # chapters 7 to 9
     dict(name="claim7_rankings", producer="rinslib.studies.experiment:rankings_record",
          params={"experiments": 2000, "seed": 0, "dwells": [60.0], "errors": "lab"},
