@@ -73,5 +73,9 @@ STUDIES = [
          note="the 24 h linear model of Options 1-5 (2-5 reconstructions) and the designed "
               "schemes, every start stop; sensor presets 'default', 'calibrated', 'lab' and "
               "timing assumed"),
+    dict(name="design_sweep", producer="rinslib.studies.navigation_design:sweep_record",
+         note="the Schuler resonance against the cycle time (uniform dwell), default sensor "
+              "preset and turntable rates assumed; Options 1, 3, 5 (3 and 5 reconstructions) "
+              "and two designed schemes"),
 ]
 """Every stored study of the repository (keyword arguments of :func:`rinslib.store.register`)."""

@@ -79,3 +79,15 @@ def test_indicators_spot_check_agrees_and_catches_a_perturbed_value():
     assert check["agree"] and check["checked"] == [("dwell", "option1")]
     stored["lab"]["option1"]["b_start1"][6] *= 1 - 1e-6
     assert not ND.indicators_spot_check([stored], count=1)["agree"]
+
+
+def test_sweep_record_and_spot_check_round_trip_and_catch_a_perturbed_point():
+    s = [get_scheme("option1")]
+    cycles = [1300.0, 4480.0]
+    live = ND.timing_sweep(s, cycles)
+    ok = ND.sweep_spot_check(live, s, count=2)
+    assert ok["agree"] and len(ok["checked"]) == 2
+    bad = copy.deepcopy(live)
+    bad["option1"]["b_lat"][1] *= 1 + 1e-6
+    out = ND.sweep_spot_check(bad, s, count=2)
+    assert not out["agree"] and out["largest"] == pytest.approx(1e-6, rel=1e-3)

@@ -16,7 +16,7 @@ __all__ = ["DESIGNED_COLORS", "verification_frame", "pair_identity_frame", "floo
            "structure", "best_frame", "indicator_frame", "preset_frame", "margin_frame",
            "margin_lines", "timing_figure", "experiment_frame", "findings",
            "start_phase_line", "sweep_lines", "objective_lines", "spaces_stored_line",
-           "indicators_stored_line"]
+           "indicators_stored_line", "sweep_stored_line"]
 
 DESIGNED_COLORS = OTHER_COLORS  # colour-blind-safe, apart from the options' in grayscale
 """Figure colours of the schemes without an option number (designed), in order."""
@@ -286,4 +286,14 @@ def indicators_stored_line(source: str, check: dict) -> str:
     names = "; ".join(f"{n} ({m})" for m, n in check["checked"])
     return stored_line("The 24 h indicators", INDICATORS_STUDY, source, check,
                        f"stop 1 of {names}, cases a and b, every preset")
+
+
+def sweep_stored_line(source: str, check: dict) -> str:
+    """Where the timing sweep comes from and its spot check
+    (:func:`rinslib.studies.navigation_design.sweep_spot_check`)."""
+    from ..studies.navigation_design import SWEEP_STUDY
+
+    pts = "; ".join(f"{n} at {c:.0f} s" for n, c in check["checked"])
+    return stored_line("The timing sweep", SWEEP_STUDY, source, check,
+                       f"the points {pts} (cycle time)")
 

@@ -31,7 +31,8 @@ from .sweeps import equal_cycle_turntable
 __all__ = ["SPACES", "verification", "model_agreement", "compared_schemes", "pair_identity",
            "run_spaces", "spaces_record", "stored_spaces", "spaces_spot_check", "SPACES_STUDY",
            "INDICATOR_SETTINGS", "INDICATORS_STUDY", "indicators_record", "stored_indicators",
-           "indicators_spot_check",
+           "indicators_spot_check", "SWEEP_STUDY", "SWEEP_SCHEMES", "SWEEP_CYCLES",
+           "sweep_record", "stored_sweep", "sweep_spot_check",
            "floor", "best", "designed_schemes", "indicators", "rank_by",
            "latitude_rankings", "margins", "comparison", "start_phase", "timing_sweep",
            "sweep_summary", "objective_summary", "design_experiment"]
@@ -478,6 +479,83 @@ def timing_sweep(schemes, cycles, errors="default", model: ErrorModel | None = N
         out[s.name] = {"periodic": per, "mean": mean, "b_lat": blat}
     out["schuler_period"] = 2 * math.pi / nav_table().omega_s
     return out
+
+
+SWEEP_STUDY = "design_sweep"
+"""The stored study of :func:`sweep_record` (``data/results/design_sweep.json``)."""
+SWEEP_SCHEMES = ("option1", "option3", "option5", "designed-16", "designed-64")
+"""The schemes of the chapter's timing sweep."""
+SWEEP_CYCLES = (1300.0, 11000.0, 25)
+"""The chapter's sweep of the cycle time: ``numpy.linspace`` arguments (s, s, count)."""
+_SWEPT = ("periodic", "mean", "b_lat")
+
+
+def sweep_record(executor=None) -> dict:
+    """The stored form of :func:`timing_sweep` of :data:`SWEEP_SCHEMES` over
+    :data:`SWEEP_CYCLES`: ``cycles``, ``schuler_period``, ``names`` and per scheme the swept
+    quantities with NaN (no such timing) stored as 0 beside the mask ``valid``; one task per
+    scheme on ``executor`` (default here).
+    """
+    schemes = [get_scheme(n) for n in SWEEP_SCHEMES]
+    cycles = np.linspace(*SWEEP_CYCLES)
+    if executor is None:
+        parts = [timing_sweep([s], cycles) for s in schemes]
+    else:
+        parts = [f.result() for f in [executor.submit(timing_sweep, [s], cycles)
+                                      for s in schemes]]
+    out = {"cycles": cycles, "schuler_period": parts[0]["schuler_period"],
+           "names": list(SWEEP_SCHEMES)}
+    for s, part in zip(schemes, parts):
+        d = part[s.name]
+        valid = np.isfinite(d["mean"])
+        out[s.name] = {"valid": valid, **{k: np.where(valid, d[k], 0.0) for k in _SWEPT}}
+    return out
+
+
+def stored_sweep(schemes, cycles) -> tuple:
+    """``(sweep, source)``: :func:`timing_sweep` of ``schemes`` over ``cycles`` read from the
+    store (``"stored"``) when current and of the same schemes and cycles, else computed here
+    (``"computed"``)."""
+    from ..store import StaleResultError, load
+
+    schemes, cycles = list(schemes), np.asarray(cycles, float)
+    try:
+        rec = load(SWEEP_STUDY)
+        if rec["names"] != [s.name for s in schemes] or not np.array_equal(rec["cycles"], cycles):
+            raise KeyError("schemes")
+    except (StaleResultError, FileNotFoundError, KeyError):
+        return timing_sweep(schemes, cycles), "computed"
+    out = {"cycles": rec["cycles"]}
+    for s in schemes:
+        d = rec[s.name]
+        valid = np.asarray(d["valid"], bool)
+        out[s.name] = {k: np.where(valid, d[k], np.nan) for k in _SWEPT}
+    out["schuler_period"] = rec["schuler_period"]
+    return out, "stored"
+
+
+def sweep_spot_check(sweep: dict, schemes, count: int = 3, spot_seed: int = 0) -> dict:
+    """Recompute ``count`` points (scheme, cycle) of ``sweep`` (e.g. the stored one) drawn
+    uniformly among its valid points (``numpy`` generator seeded by ``spot_seed``) with
+    :func:`timing_sweep` on that scheme and cycle alone, and compare every swept quantity.
+    Returns ``checked`` (``(scheme, cycle s)``), ``largest`` (relative difference),
+    ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
+    """
+    schemes = list(schemes)
+    points = [(s, i) for s in schemes for i in np.flatnonzero(np.isfinite(sweep[s.name]["mean"]))]
+    rng = np.random.default_rng(spot_seed)
+    picks = sorted(rng.choice(len(points), size=min(count, len(points)), replace=False))
+    largest, checked = 0.0, []
+    for k in picks:
+        s, i = points[int(k)]
+        c = float(sweep["cycles"][i])
+        got = timing_sweep([s], [c])[s.name]
+        for key in _SWEPT:
+            ref = float(sweep[s.name][key][i])
+            largest = max(largest, abs(float(got[key][0]) - ref) / max(abs(ref), 1e-300))
+        checked.append((s.name, c))
+    return {"checked": checked, "largest": largest, "tolerance": ties.TIE_RTOL,
+            "agree": bool(largest <= ties.TIE_RTOL)}
 
 
 def sweep_summary(sweep: dict, schemes) -> list:
