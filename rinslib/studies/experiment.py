@@ -9,8 +9,6 @@ scheme in every slot) uses the null of its own setting. Results are SI (m, m/s, 
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
 from ..errormodel import ErrorModel, unit_responses
@@ -27,8 +25,8 @@ from ..units import INDICATOR_NAMES
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
            "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
            "lab_setting", "EXPERIMENTS", "READING_EXPERIMENTS", "RANKINGS_STUDY",
-           "DWELL_RANKINGS_STUDY", "StoredRankings", "rankings_record", "rankings_from_record",
-           "stored_rankings", "rankings_spot_check"]
+           "DWELL_RANKINGS_STUDY", "rankings_record", "rankings_from_record",
+           "rankings_spot_check"]
 
 _DWELLS = (10.0, 30.0)
 """The other dwells per stop (s) of the emulation beside the laboratory's 60 s."""
@@ -163,31 +161,6 @@ def rankings_from_record(record: dict) -> dict:
             {v: r["joint"] for v, r in ranked.items()},
             {v: r["all7"] for v, r in ranked.items()}, maxima, dict(rec["settings"]))
     return out
-
-
-@dataclass(frozen=True)
-class StoredRankings:
-    """Rankings read from the store: ``rankings`` (dwell s -> Rankings), ``source``
-    (``"stored"``, or ``"computed"`` when the stored file is absent or stale), ``study``."""
-
-    rankings: dict
-    source: str
-    study: str
-
-
-def stored_rankings(study: str = RANKINGS_STUDY, progress=None) -> StoredRankings:
-    """The stored rankings of ``study`` (:data:`RANKINGS_STUDY` or :data:`DWELL_RANKINGS_STUDY`)
-    when current for the code and the catalogue, else computed here with the study's
-    parameters (``progress(done, total)`` in runs).
-    """
-    from ..store import DEFAULT, StaleResultError, load
-
-    try:
-        return StoredRankings(rankings_from_record(load(study)), "stored", study)
-    except (StaleResultError, FileNotFoundError, KeyError):
-        p = DEFAULT.study(study).params
-        return StoredRankings(claim7_rankings(p["experiments"], p["seed"], p["dwells"],
-                                              p["errors"], progress=progress), "computed", study)
 
 
 @one_blas_thread  # the same bits as the stored runs (rinslib.threads)

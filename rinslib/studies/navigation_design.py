@@ -29,10 +29,10 @@ from ..units import DAY
 from .sweeps import equal_cycle_turntable
 
 __all__ = ["SPACES", "verification", "model_agreement", "compared_schemes", "pair_identity",
-           "run_spaces", "spaces_record", "stored_spaces", "spaces_spot_check", "SPACES_STUDY",
-           "INDICATOR_SETTINGS", "INDICATORS_STUDY", "indicators_record", "stored_indicators",
+           "run_spaces", "spaces_record", "spaces_spot_check", "SPACES_STUDY",
+           "INDICATOR_SETTINGS", "INDICATORS_STUDY", "indicators_record",
            "indicators_spot_check", "SWEEP_STUDY", "SWEEP_SCHEMES", "SWEEP_CYCLES",
-           "sweep_record", "stored_sweep", "sweep_spot_check",
+           "sweep_record", "sweep_spot_check",
            "floor", "best", "designed_schemes", "indicators", "rank_by",
            "latitude_rankings", "margins", "comparison", "start_phase", "timing_sweep",
            "sweep_summary", "objective_summary", "design_experiment"]
@@ -193,17 +193,6 @@ SPACES_STUDY = "design_spaces"
 """The stored study of :func:`spaces_record` (``data/results/design_spaces.json``)."""
 
 
-def stored_spaces(progress=None) -> tuple:
-    """``(spaces, source)``: the stored :func:`run_spaces` (``"stored"``) when current for the
-    code and the catalogue, else computed here (``"computed"``)."""
-    from ..store import StaleResultError, load
-
-    try:
-        return load(SPACES_STUDY)["spaces"], "stored"
-    except (StaleResultError, FileNotFoundError, KeyError):
-        return run_spaces(progress=progress), "computed"
-
-
 def spaces_spot_check(spaces: list, count: int = 3, spot_seed: int = 0) -> dict:
     """Recompute the navigation objectives of the rank-1 sequence of ``count`` spaces drawn
     without replacement (``numpy`` generator seeded by ``spot_seed``) from ``spaces`` (e.g. the
@@ -315,31 +304,6 @@ def indicators_record(executor=None) -> dict:
         raw = indicators(schemes, mode, value, presets=presets, executor=executor)
         out[mode] = {"setting": [mode, value], "presets": {p: raw[p] for p in presets}}
     return out
-
-
-def stored_indicators(schemes, progress=None) -> tuple:
-    """``(dwell, cycle, source)``: :func:`indicators` of ``schemes`` at the two timings of
-    :data:`INDICATOR_SETTINGS`, read from the store (``"stored"``) when current and of the
-    same schemes, else computed here (``"computed"``; ``progress(name)`` per scheme).
-    """
-    from ..store import StaleResultError, load
-
-    schemes = list(schemes)
-    try:
-        rec = load(INDICATORS_STUDY)
-        if rec["names"] != [s.name for s in schemes]:
-            raise KeyError("names")
-    except (StaleResultError, FileNotFoundError, KeyError):
-        return (*(indicators(schemes, m, v, presets=p, progress=progress)
-                  for m, v, p in INDICATOR_SETTINGS), "computed")
-    out = []
-    for mode, value, presets in INDICATOR_SETTINGS:
-        r = rec[mode]
-        raw = {p: r["presets"][p] for p in presets}
-        raw["schemes"] = schemes
-        raw["setting"] = (mode, value)
-        out.append(raw)
-    return (*out, "stored")
 
 
 def indicators_spot_check(raws, count: int = 2, spot_seed: int = 0) -> dict:
@@ -510,28 +474,6 @@ def sweep_record(executor=None) -> dict:
         valid = np.isfinite(d["mean"])
         out[s.name] = {"valid": valid, **{k: np.where(valid, d[k], 0.0) for k in _SWEPT}}
     return out
-
-
-def stored_sweep(schemes, cycles) -> tuple:
-    """``(sweep, source)``: :func:`timing_sweep` of ``schemes`` over ``cycles`` read from the
-    store (``"stored"``) when current and of the same schemes and cycles, else computed here
-    (``"computed"``)."""
-    from ..store import StaleResultError, load
-
-    schemes, cycles = list(schemes), np.asarray(cycles, float)
-    try:
-        rec = load(SWEEP_STUDY)
-        if rec["names"] != [s.name for s in schemes] or not np.array_equal(rec["cycles"], cycles):
-            raise KeyError("schemes")
-    except (StaleResultError, FileNotFoundError, KeyError):
-        return timing_sweep(schemes, cycles), "computed"
-    out = {"cycles": rec["cycles"]}
-    for s in schemes:
-        d = rec[s.name]
-        valid = np.asarray(d["valid"], bool)
-        out[s.name] = {k: np.where(valid, d[k], np.nan) for k in _SWEPT}
-    out["schuler_period"] = rec["schuler_period"]
-    return out, "stored"
 
 
 def sweep_spot_check(sweep: dict, schemes, count: int = 3, spot_seed: int = 0) -> dict:

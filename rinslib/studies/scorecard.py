@@ -73,7 +73,8 @@ class Evidence:
         """The rankings at the laboratory's setting (60 s dwell), both variants: the stored ones
         (:data:`rinslib.studies.experiment.RANKINGS_STUDY`) when ``experiments`` and ``seed``
         are theirs, else computed here."""
-        from .experiment import RANKINGS_STUDY, claim7_rankings, stored_rankings
+        from .experiment import RANKINGS_STUDY, claim7_rankings
+        from .readback import stored_rankings
         from ..store import DEFAULT
 
         p = DEFAULT.study(RANKINGS_STUDY).params
