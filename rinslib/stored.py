@@ -19,6 +19,12 @@ __all__ = ["STUDIES"]
 _ASSUMED = ("default sensor errors (rinslib.sensors preset 'default': assumed values, except "
             "the paper's 50 ug accelerometer bias), turntable 10 deg/s, 10 deg/s^2, 60 s dwell, "
             "100 Hz, site 34.8 N 113.6 E (all assumed)")
+_CHAPTERS = ("01_rotation_schemes", "02_attitude_residuals", "03_velocity_errors",
+             "04_navigation_simulation", "05_error_budget", "06_scheme_design",
+             "07_emulated_experiment", "08_robust_verdicts", "09_designing_for_navigation_error",
+             "10_claims_scorecard")
+"""The chapters whose box of findings the study ``findings`` writes (book/_generated/chapters/;
+rinslib.report.scorecard.CHAPTER_FINDINGS says what each holds)."""
 _CLI = (("simulate", "simulate", None,
          ["--hours", "24", "--runs", "50", "--seed", "0", "--quiet"]),
         ("covariance", "covariance", None, ["--hours", "24"]),
@@ -51,9 +57,46 @@ STUDIES = [
               "reconstructions; assumed sensor errors, timing and site"),
     dict(name="findings", producer="rinslib.report.scorecard.present:generated_files",
          outputs=("book/_generated/findings.md", "book/_generated/answer.md",
-                  "book/_generated/answer.svg"),
+                  "book/_generated/answer.svg",
+                  *(f"book/_generated/chapters/{n[:2]}.md" for n in _CHAPTERS)),
          inputs=("data/results/scorecard.json",),
          command="python -m rinslib scorecard --findings book/_generated/findings.md --quiet"),
+    # chapters 4 and 5
+    dict(name="simulation_biases_noise",
+         producer="rinslib.studies.simulation:biases_noise_study",
+         params={"runs": 50, "seed": 0, "hours": 24.0, "imu_rate": 100.0, "rate_dps": 10.0,
+                 "accel_dps2": 10.0, "dwell_s": 60.0},
+         note="the navigation-simulation chapter's full-scale Monte Carlo (case a) without "
+              "installation and scale-factor errors: " + _ASSUMED + "; per-run indicators of "
+              "every metric; options 2-5 are reconstructions"),
+    dict(name="timing_sweeps", producer="rinslib.studies.sweeps:timing_sweeps_study",
+         params={"hours": 24.0},
+         note="the error-budget chapter's timing sweeps of the linear model (equal dwell, "
+              "equal cycle, turntable rate): " + _ASSUMED + "; options 2-5 are "
+              "reconstructions"),
+    dict(name="indicator_estimates",
+         producer="rinslib.studies.crosscheck:indicator_estimates_study",
+         params={"linear_runs": 1000, "linear_seed": 1, "mc_runs": 50, "mc_seed": 0,
+                 "hours": 24.0, "imu_rate": 100.0},
+         note="the error-budget chapter's estimates of E[max_t |x|], case a: 1,000 runs of "
+              "the linear model and 50 of the nonlinear simulation: " + _ASSUMED
+              + "; options 2-5 are reconstructions"),
+    # chapter 6
+    dict(name="design_interpretations", producer="rinslib.studies.design:interpretation_record",
+         params={"limit": 5_000_000, "spot": 8, "seed": 0},
+         command="rinslib.studies.design.interpretation_record()",
+         note="readings of Option 5's 'full error compensation every 16 positions' (64 E-H "
+              "moves); Option 5 is a reconstruction"),
+    dict(name="family_census", producer="rinslib.studies.census:census_record",
+         command="rinslib.studies.census.census_record()",
+         note="the reconstruction families of options 2-5 (reconstructions, not the paper's "
+              "tables), maxima of the modulation model's residuals (unit errors, 1 rad/s, no "
+              "dwell) per letter reading and axis assignment"),
+    dict(name="design_candidate_indicators",
+         producer="rinslib.studies.design:candidate_indicator_record",
+         command="rinslib.studies.design.candidate_indicator_record()",
+         note="24 h indicators of the linear error model, case b, " + _ASSUMED
+              + "; the Option 5 candidates are reconstructions"),
     # chapters 7 to 9
     dict(name="claim7_rankings", producer="rinslib.studies.experiment:rankings_record",
          params={"experiments": 2000, "seed": 0, "dwells": [60.0], "errors": "lab"},
