@@ -22,7 +22,8 @@ or inside functions, transitively; each hashed on its syntax tree without docstr
 that a docstring or comment edit keeps a result fresh and any change of code stales it),
 the *catalogue* (the CSV files of ``data_dir() / "schemes"``), the sensor *presets*
 (:data:`rinslib.sensors.PRESETS`), the *params* and the content of the stored files
-the study reads (*inputs*). Machine, versions, commit and date are recorded, not digested.
+the study reads (*inputs*); the store's own modules (``rinslib.store``, ``rinslib.stored``)
+are not followed. Machine, versions, commit and date are recorded, not digested.
 All digests live in the manifest ``data/results/provenance.json`` (one entry per file, with
 the parts of its digest, to say what changed, and the sha256 of its content: a file edited
 by hand is stale); every file keeps its own format. A JSON result holds numpy arrays as
@@ -133,6 +134,12 @@ def _rinslib_file(name: str) -> Path | None:
     return None
 
 
+_MACHINERY = frozenset({"rinslib.store", "rinslib.stored"})
+"""The store itself: a study that reads stored results imports it, but its code and registry
+do not compute the study (each study's own entry enters its digest as its params), so adding
+a study to the registry leaves the others fresh."""
+
+
 def _is_rinslib(name: str) -> bool:
     return name == "rinslib" or name.startswith("rinslib.")
 
@@ -157,7 +164,8 @@ def _imported(tree, package: str) -> set:
         for n in filter(_is_rinslib, names):
             while n != "rinslib" and _rinslib_file(n) is None:
                 n = n.rpartition(".")[0]
-            out.add(n)
+            if n not in _MACHINERY:
+                out.add(n)
     return out
 
 

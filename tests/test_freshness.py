@@ -56,6 +56,15 @@ def test_the_code_digest_follows_imports_inside_functions():
     assert "rinslib.design.search" not in code
 
 
+def test_the_registry_is_not_part_of_a_study_code():
+    """A study that reads the store (the chapter-4/5 loaders import rinslib.store) does not
+    digest the store's registry: adding a study to rinslib/stored.py leaves the others
+    fresh. The loaders' own code is still followed."""
+    code = set(store.DEFAULT.code(["rinslib.studies.spotcheck"]))
+    assert "rinslib.studies.spotcheck" in code and "rinslib.errormodel" in code
+    assert not code & {"rinslib.store", "rinslib.stored"}
+
+
 # -- the mechanism, on tiny studies -------------------------------------------------------------
 TINY = '''\
 """A tiny study."""
