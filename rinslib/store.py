@@ -61,7 +61,7 @@ from .catalogue import data_dir
 from .stored import STUDIES
 
 __all__ = ["ROOT", "Study", "Store", "StaleResultError", "REGISTRY", "register", "save", "load",
-           "stale", "stored_files", "run", "encode", "decode", "cli_json", "cli_text"]
+           "stale", "stored_files", "run", "encode", "decode", "serialize", "cli_json", "cli_text"]
 
 ROOT = Path(__file__).resolve().parent.parent
 """The repository (stored paths are relative to it)."""
@@ -302,7 +302,7 @@ class Store:
 
     def _write(self, s: Study, result, digest_parts, params) -> list:
         """Write the files of study ``s`` and their manifest entries."""
-        outputs = {p: _serialize(p, obj) for p, obj in self._split(s, result).items()}
+        outputs = {p: serialize(p, obj) for p, obj in self._split(s, result).items()}
         digest, parts = digest_parts
         entries = self.manifest()
         info = _environment()
@@ -517,7 +517,7 @@ def decode(obj):
     return obj
 
 
-def _serialize(path: str, obj) -> str:
+def serialize(path: str, obj) -> str:
     """The text of stored file ``path`` holding ``obj``."""
     if path.endswith(_TEXT_SUFFIXES):
         if not isinstance(obj, str):
