@@ -442,3 +442,17 @@ def test_chapter_boxes_say_the_claims_verdicts_and_the_answer():
         assert len(targets) == len(set(targets)), doc
     with pytest.raises(ValueError, match="no findings for the chapter"):
         sc.chapter_findings("notebooks/99_none", rows)
+
+
+def test_chapters_refer_to_chapters_and_tables_by_links():
+    masks = re.compile("|".join([r"(?s:```.*?```)", r"(?s:\$\$.*?\$\$)", r"(?<!\\)\$[^$\n]+?\$",
+                                 r"\{\w+\}`[^`]*`", r"`[^`]*`", r"\[[^\]]*\]\([^)]*\)",
+                                 r"^\s*#.*$", r"^\s*\|.*$", r"\*\*Table \d+\.\d+\.\*\*"]), re.M)
+    plain = re.compile(r'\bchapters?\s+"[^"]+"|\bchapter\s+\d+\b(?!\.\d)|\bTables?\s+\d+\.\d+\b')
+    bad = []
+    for path in sorted((ROOT / "notebooks").glob("*.ipynb")):
+        for c in json.loads(path.read_text("utf-8"))["cells"]:
+            if c["cell_type"] == "markdown":
+                text = masks.sub(lambda m: "\0" * len(m.group(0)), "".join(c["source"]))
+                bad += [f"{path.name}: {m.group(0)!r}" for m in plain.finditer(text)]
+    assert not bad, "\n".join(bad)
