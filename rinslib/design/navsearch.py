@@ -264,8 +264,8 @@ def nav_search(cons: Constraints, objective: str = "mean_residual_rss_starts",
                                             reading=cons.reading)
         one = estimate_linear_model(first_scheme, tt, hours, dt=dt)
         check_budget({"bytes": one["bytes"], "seconds": 2 * nre * one["seconds"]},
-                     f"the 24 h model of {nre} candidates", "rerank or raise the turntable rate",
-                     force)
+                     f"the {hours:g} h model of {nre} candidates",
+                     "rerank or hours, or raise the turntable rate", force)
     for k, seq in enumerate(codes_to_sequences(codes[:nre], letters)):
         s = Scheme.from_sequence(seq, reading=cons.reading)
         r = indicators_24h(s, tt, errors, hours, dt=dt)
