@@ -85,7 +85,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     """
     sys.path.insert(0, str(ROOT))
     from rinslib.envelope import claim_shares, evaluate_envelope
-    from rinslib.envelope.results import catalogue_record, shares_record, spot_record
+    from rinslib.envelope.results import UNITS, catalogue_record, shares_record, spot_record
     from rinslib.envelope.spot import spot_checks
 
     command = "python data/results/envelope_results.py"
@@ -102,7 +102,7 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     points = spot_record(env, res)
     out["data/results/envelope_spot_checks.json"] = {
         "provenance": _provenance(command), "catalogue": catalogue_record(),
-        "configuration": {"runs": runs, "hours": 24.0, "imu_rate": 100.0, "seed": 0,
+        "units": dict(UNITS), "configuration": {"runs": runs, "hours": 24.0, "imu_rate": 100.0, "seed": 0,
                           "indicator": "lat_m", "tolerance": 0.02,
                           "envelope": rec["configuration"]},
         "points": points}
