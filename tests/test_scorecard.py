@@ -55,6 +55,19 @@ def test_tied_rows_are_ties_not_failures(rows):
     assert by["4i"]["data"]["tied_columns"] == [1, 2]  # counted on x only
 
 
+def test_the_book_table_shows_ties_as_ties_and_shares_only_over_counts(rows):
+    """The count column of the chapters' scorecard table: a tie reads "tied in all N", a
+    by-construction row a plain count, and a percentage stands only beside a count over the
+    admissible reconstructions or the emulated experiments."""
+    frame = sc.scorecard_frame(rows, "verdicts")
+    by = _by(rows)
+    for cid in ("4b", "4e", "4f"):
+        assert frame.loc[cid, "count"].startswith("tied"), frame.loc[cid, "count"]
+    for cid, text in frame["count"].items():
+        if "%" in text:
+            assert by[cid]["kind"] in ("count", "null"), (cid, text)
+
+
 def test_by_construction_rows(rows):
     by = _by(rows)
     for cid in ("1b", "1c", "1d", "2a", "2b", "2c", "3a", "3b", "3c"):

@@ -21,7 +21,7 @@ from .experiment import CLAIMS_7, null_comparison
 from .properties import CLAIMS_1_3
 from .residuals import CLAIMS_4_5
 from .simulation import CLAIMS_6
-from .verdicts import VOCABULARY, Verdict, own_frame, verdict_ok, wilson
+from .verdicts import SHARE_KINDS, VOCABULARY, Verdict, own_frame, verdict_ok, wilson
 
 CLAIMS = CLAIMS_1_3 + CLAIMS_4_5 + CLAIMS_6 + CLAIMS_7
 """Every sub-claim, in order."""
@@ -46,7 +46,7 @@ def claim(claim_id: str) -> Claim:
     raise KeyError(f"no claim {claim_id!r}; known: {', '.join(c.id for c in CLAIMS)}")
 
 
-__all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "verdict_ok",
+__all__ = ["Claim", "CLAIMS", "claim", "quote", "Verdict", "VOCABULARY", "SHARE_KINDS", "verdict_ok",
            "wilson", "own_frame", "null_comparison", "answer_sentences", "finding_sentences",
            "answer_figure_data", "PAPER_SETTING", "CLAIM_STATUSES", "CHAPTERS",
            "CLAIM_TITLES", "SCORECARD_CHAPTER"]

@@ -40,7 +40,7 @@ import numpy as np
 
 from ..ties import TIE_ATOL, TIE_RTOL, tied
 
-__all__ = ["VOCABULARY", "Verdict", "verdict_ok", "verdict_kind", "wilson", "own_frame",
+__all__ = ["VOCABULARY", "SHARE_KINDS", "Verdict", "verdict_ok", "verdict_kind", "wilson", "own_frame",
            "count_words", "tied_everywhere", "compare_axes", "count_smaller",
            "count_equal", "null_test", "Z95", "NULL_LEVEL"]
 
@@ -74,6 +74,12 @@ VOCABULARY = {
 test of the recovered sequence), ``construction``, ``tie``, ``count`` (over admissible
 reconstructions), ``setting`` (the simulation at the paper's setting), ``null`` (the
 emulated experiments against the null hypothesis), ``untestable``."""
+
+
+SHARE_KINDS = ("count", "null")
+"""The verdict kinds whose share is a proportion over a stated set (the admissible
+reconstructions, the emulated experiments); for the others (a tie, what holds by
+construction, a verdict at the paper's setting) a share would be no probability."""
 
 
 def verdict_kind(words: str) -> str | None:

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import os
 
+from ..claims import SHARE_KINDS
 from .inputs import build
 from .options import add_json, add_quiet, add_seed
 from .output import Progress, check_out, emit, write_text
@@ -70,10 +71,6 @@ def _findings(path, force: bool) -> list:
     folder = os.path.dirname(path)
     return [path] + [check_out(os.path.join(folder, name), force, "--findings")
                      for name in ("answer.md", ANSWER_FIGURE)]
-
-
-SHARE_KINDS = ("count", "null")
-"""The verdict kinds whose ``share`` is a proportion over a stated set."""
 
 
 def _count(r) -> str:

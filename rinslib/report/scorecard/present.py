@@ -6,8 +6,8 @@ import json
 import re
 from pathlib import Path
 
-from ...claims import (CHAPTERS, CLAIM_STATUSES, SCORECARD_CHAPTER, answer_figure_data,
-                      answer_sentences, finding_sentences)
+from ...claims import (CHAPTERS, CLAIM_STATUSES, SCORECARD_CHAPTER, SHARE_KINDS,
+                       answer_figure_data, answer_sentences, finding_sentences)
 from ...studies.scorecard import scorecard, stored_scorecard
 from ..glossary import link_terms
 
@@ -53,6 +53,11 @@ def chapter_title(doc: str) -> str:
 
 
 def _count_text(r) -> str:
+    kind = r.get("kind")
+    if kind == "tie":
+        return f"tied in all {r['of']:,} (census)" if r.get("of") else "tied"
+    if kind is not None and kind not in SHARE_KINDS and r.get("of"):
+        return f"{r['holds_in']:,} of {r['of']:,} ({r['count'] or 'census'})"
     if r["count"] in (None, "exact") or r["holds_in"] is None:
         return "—" if r["count"] is None else "exact"
     lead = ("census" if r["count"] == "census" else "seeded sample")
