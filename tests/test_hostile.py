@@ -1623,3 +1623,15 @@ def test_envelope_hours_refused_or_bounded(hours):
     est = _answer_or_refusal(lambda: estimate_envelope(("option1",), ("default",),
                                                        (("dwell", 60.0),), hours, sample=1))
     assert _finite_estimate(est)
+
+
+def test_a_long_file_name_in_a_message_keeps_its_end():
+    """A path longer than a message's limit is cut in the middle, so the user still reads the
+    file name they gave."""
+    from rinslib.cli.output import short
+
+    path = "/a/very/long/temporary/directory/of/some/machine/and/user/imu_errors.json"
+    cut = short(path)
+    assert len(cut) == 60 and "..." in cut
+    assert cut.endswith("imu_errors.json") and cut.startswith("/a/very")
+    assert short("imu.json") == "imu.json"

@@ -207,7 +207,8 @@ def test_cli_table_and_generated_files(rows, capsys, tmp_path):
     rc, out, _ = _cli(["--findings", str(out_file)], capsys)
     assert rc == 0
     for r in rows:
-        assert re.search(rf"^{r['claim']}\s+{r['status']}\s+{re.escape(r['verdict'])}", out, re.M)
+        assert re.search(rf"^{r['claim']}\s+{r['status']}(: outside the paper's verdict)?\s+"
+                         rf"{re.escape(r['verdict'])}", out, re.M)
     assert out_file.read_text(encoding="utf-8") == sc.findings_markdown(rows)
     assert (tmp_path / "answer.md").read_text(encoding="utf-8") == sc.answer_markdown(rows)
     assert (tmp_path / sc.ANSWER_FIGURE).is_file()

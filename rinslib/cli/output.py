@@ -200,9 +200,13 @@ def closed_fields(scheme) -> tuple[dict, str | None]:
 
 
 def short(value, n: int = 60) -> str:
-    """``str(value)`` on one line, cut to ``n`` characters (ending in ``...`` when cut)."""
+    """``str(value)`` on one line, cut to ``n`` characters in the middle when longer (``...``
+    between its first third and its end, so that a long path keeps its file name)."""
     text = " ".join(str(value).split())
-    return text if len(text) <= n else text[:n - 3] + "..."
+    if len(text) <= n:
+        return text
+    head = (n - 3) // 3
+    return text[:head] + "..." + text[len(text) - (n - 3 - head):]
 
 
 def dumps(obj) -> str:
