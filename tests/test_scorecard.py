@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from rinslib.claims import CHAPTERS, CLAIMS, verdict_ok
+from rinslib.ties import TIE_RTOL
 from rinslib.claims.answer import answer_figure_data, answer_sentences, finding_sentences
 from rinslib.report import scorecard as sc
 from rinslib.studies.members import SAMPLE, SEED, MemberCensus
@@ -155,8 +156,15 @@ def test_the_generated_files_are_current(rows, tmp_path):
             f"{sc.chapter_findings_path(doc)} is stale: run make findings")
     svg = (gen / sc.ANSWER_FIGURE).read_text(encoding="utf-8")
     data = json.loads(re.search(r"<!-- rinslib-data: (.*?) -->", svg)[1])
-    assert data == json.loads(json.dumps(answer_figure_data(rows))), (
-        "book/_generated/answer.svg is stale: run make findings")
+    # the figure's numbers agree to the reproducibility promise (1e-9 relative), not to the
+    # last digit: another BLAS kernel rounds the linear model's sums differently
+    want = json.loads(json.dumps(answer_figure_data(rows)))
+    assert data.keys() == want.keys(), "book/_generated/answer.svg is stale: run make findings"
+    for option, values in want.items():
+        assert data[option].keys() == values.keys(), option
+        for key, value in values.items():
+            assert data[option][key] == pytest.approx(value, rel=TIE_RTOL), (
+                f"book/_generated/answer.svg is stale ({option} {key}): run make findings")
     intro = (ROOT / "book" / "intro.md").read_text(encoding="utf-8")
     head = intro.split("\n## ", 1)[0]
     assert re.search(r"```\{include\} _generated/answer\.md\s*```", head)
