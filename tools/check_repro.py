@@ -142,9 +142,10 @@ def _monte_carlo():
     """Chapter 4: a case-b Monte Carlo (drawn errors, noise)."""
     from rinslib import get_scheme
     from rinslib.montecarlo import SimConfig, run_monte_carlo
+    from rinslib.sensors import SensorErrors
 
-    r = run_monte_carlo(SimConfig(get_scheme("option1"), hours=0.2), "default", runs=4,
-                        seed=0, case="b")
+    r = run_monte_carlo(SimConfig(get_scheme("option1"), hours=0.2),
+                        SensorErrors.from_preset("default"), runs=4, seed=0, case="b")
     return {"exact": {}, "float": {"max": _arr(r.indicators("max")),
                                    "final": _arr(r.indicators("final"))}}
 
@@ -169,6 +170,8 @@ def _sampled():
                    "2 h, default and calibrated)")
 def _envelope():
     """Chapter 8: an envelope sample (values, sign patterns, start spans, extremes, shares)."""
+    import numpy as np
+
     from rinslib.envelope import evaluate_envelope
     from rinslib.envelope.claims import claim_shares
     from rinslib.envelope.evaluate import configurations
@@ -196,7 +199,8 @@ def _envelope():
                           if k != "value"} for e in ext]
     floats["extreme values"] = [e["value"] for e in ext]
     shares = claim_shares(env)
-    floats["shares"] = {k: v["share"] for k, v in shares.items()}
+    floats["shares per setting"] = {k: _arr(np.nan_to_num(v["by_setting"], nan=-1.0))
+                                    for k, v in shares.items()}  # -1: no such setting
     exact["shares everywhere"] = {k: [v["holds_everywhere"], v["fails_everywhere"]]
                                   for k, v in shares.items()}
     return {"exact": exact, "float": floats}
