@@ -85,6 +85,10 @@ def test_truth_table_sized_by_the_run(o5):
 
 def test_estimate_monte_carlo_against_measured(o5):
     cfg = SimConfig(o5, hours=TINY_H)
+    # The estimate is of the job's data. The first call in a process also loads (or, on a
+    # fresh clone, compiles) the numba kernel, tens of MB that a second call never allocates:
+    # run once untraced, then measure a cold-cache run of the data.
+    run_monte_carlo(cfg, runs=1, seed=0)
     mc.clear_caches()
     est = estimate_monte_carlo(cfg, 3)
     tracemalloc.start()
