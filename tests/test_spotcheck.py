@@ -14,6 +14,7 @@ from rinslib.montecarlo import METRICS
 from rinslib.montecarlo import run_monte_carlo
 from rinslib.report.simulation import spot_check_line
 from rinslib.sensors import SensorErrors
+from rinslib import stored as ST
 from rinslib.store import decode, encode
 from rinslib.studies import linear_table6
 from rinslib.studies import crosscheck as X
@@ -53,11 +54,11 @@ def _copy(sens):
 
 
 def test_relative_difference():
-    assert SP.relative_difference([1.0, 0.0, np.nan], [1.0, 0.0, np.nan]) == 0.0
-    assert SP.relative_difference([2.0], [2.0 * (1 + 1e-6)]) == pytest.approx(1e-6, rel=1e-5)
-    assert SP.relative_difference([-1.0], [1.0]) == 2.0
-    assert SP.relative_difference([1.0, np.nan], [1.0, 1.0]) == np.inf
-    assert SP.relative_difference([1.0], [1.0, 1.0]) == np.inf
+    assert ST.relative_difference([1.0, 0.0, np.nan], [1.0, 0.0, np.nan]) == 0.0
+    assert ST.relative_difference([2.0], [2.0 * (1 + 1e-6)]) == pytest.approx(1e-6, rel=1e-5)
+    assert ST.relative_difference([-1.0], [1.0]) == 2.0
+    assert ST.relative_difference([1.0, np.nan], [1.0, 1.0]) == np.inf
+    assert ST.relative_difference([1.0], [1.0, 1.0]) == np.inf
 
 
 def test_sweeps_stored_form_gives_the_sweeps_back_bit_for_bit(sens):
@@ -84,7 +85,7 @@ def test_timing_sweeps_on_an_executor_give_the_same_numbers(sens, schemes, model
 @pytest.mark.slow
 def test_sweeps_spot_check_agrees_and_reports_a_perturbed_value(sens, schemes, model):
     ok = SP.check_timing_sweeps(sens, schemes, DEFAULT, model, hours=1.0, spot=4, seed=3)
-    assert ok["agree"] and ok["largest"] <= SP.SPOT_RTOL
+    assert ok["agree"] and ok["largest"] <= ST.SPOT_RTOL
     assert ok["subject"].startswith("4 of the 12 stored sweep settings (")
     # every computed setting checked: one perturbed value is found
     n_points = sum(int(np.isfinite(r["cycle_s"]).sum()) for sw in sens.values()
@@ -101,7 +102,7 @@ def test_stored_sweeps_refuse_other_inputs(sens, schemes, model, monkeypatch):
     record = {"schemes": [s.name for s in schemes], "errors": DEFAULT.to_dict(), "hours": 1.0,
               "model": {"F": np.asarray(model.F, dtype=float), "lat": float(model.site.lat)},
               "sweeps": W.sweeps_record(sens)}
-    monkeypatch.setattr(SP, "_load", lambda name: _roundtrip(record))
+    monkeypatch.setattr(SP, "load_study", lambda name: (_roundtrip(record), "stored"))
     got, check = SP.stored_timing_sweeps(schemes, DEFAULT, model, hours=1.0, spot=2)
     assert check["agree"]
     assert np.array_equal(got["dwell"]["results"]["option5"]["a_max_rms"],
@@ -185,9 +186,9 @@ def test_estimates_spot_check_agrees_and_reports_a_perturbed_value(model):
 
 
 def test_spot_check_line():
-    ok = SP.compare([([1.0, 2.0], [1.0, 2.0])], "2 of the 9 stored things (a, b)")
+    ok = ST.compare([([1.0, 2.0], [1.0, 2.0])], "2 of the 9 stored things (a, b)")
     assert spot_check_line(ok) == ("spot check: 2 of the 9 stored things (a, b) recomputed live: "
                                    "largest relative difference < 1e-12 (tolerance 1e-9), agrees")
-    bad = SP.compare([([1.0], [1.0 + 3e-6])], "1 of the 9 stored things (a)")
+    bad = ST.compare([([1.0], [1.0 + 3e-6])], "1 of the 9 stored things (a)")
     assert "largest relative difference 3e-6 (tolerance 1e-9)" in spot_check_line(bad)
     assert "DISAGREES" in spot_check_line(bad) and not bad["agree"]

@@ -55,7 +55,7 @@ def test_census_spot_check_catches_a_perturbed_period(small_census):
     bad = copy.deepcopy(small_census.record)
     bad["periods"]["base"][0] = 7      # no cyclic compensation period of 32 or 64 moves is 7
     out = C.census_spot_check(C.StoredCensus(bad), count=10 ** 6)
-    assert not out["agree"] and out["mismatched_periods"] == 1
+    assert not out["agree"] and out["mismatched"] == 1
 
 
 def test_census_spot_check_draws_a_seeded_sample(small_census):
@@ -79,10 +79,11 @@ def test_interpretation_spot_check_rechecks_the_verdicts():
     record["sample"].update({k: {"sequences": [], "verdicts": np.zeros((0, 4), bool)}
                              for k in readings[1:]})
     check = SD.interpretation_spot_check(record)
-    assert check == {"sequences": 1, "mismatched": 0, "agree": True}
+    assert (check["sequences"], check["mismatched"], check["agree"]) == (1, 0, True)
     bad = copy.deepcopy(record)
     bad["sample"][name]["verdicts"][0, 3] = True
-    assert not SD.interpretation_spot_check(bad)["agree"]
+    out = SD.interpretation_spot_check(bad)
+    assert not out["agree"] and out["mismatched"] == 1
     assert "DISAGREE" in RD.interpretation_check_line(SD.interpretation_spot_check(bad))
 
 

@@ -20,6 +20,7 @@ from ..properties import cyclic_compensation_period
 from ..schemes import READINGS, Scheme
 from ..statements import (AXIS_DECISIONS, AXIS_STATEMENTS, PERIOD_STATEMENT, letter_maxima,
                           statement_holds)
+from ..stored import compare, load_study
 
 __all__ = ["family_census", "reconstruction_decisions", "axis_evidence", "period_evidence",
            "evidence_summary", "axis_decision", "CENSUS_STUDY", "census_record", "StoredCensus",
@@ -27,9 +28,6 @@ __all__ = ["family_census", "reconstruction_decisions", "axis_evidence", "period
 
 CENSUS_STUDY = "family_census"
 """The stored study of the census (``data/results/family_census.json``, :mod:`rinslib.stored`)."""
-SPOT_RTOL = 1e-9
-"""Largest relative difference between a stored maximum and its live recomputation that counts
-as agreement (the rounding of another CPU or BLAS kernel is about 1e-15)."""
 
 
 def family_census() -> list[dict]:
@@ -318,18 +316,11 @@ class StoredCensus:
         return self.record["periods"][reading][self._period_index[self._index[letters]]]
 
 
-def stored_census() -> StoredCensus:
-    """The stored census (:func:`rinslib.store.load` of :data:`CENSUS_STUDY`, which refuses a
-    stale file and names the command that regenerates it)."""
-    from ..store import load
-
-    return StoredCensus(load(CENSUS_STUDY))
-
-
-def _relative(a, b) -> float:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = np.maximum(np.abs(a), np.abs(b))
-    return float(np.max(np.where(scale > 0, np.abs(a - b) / np.where(scale > 0, scale, 1), 0)))
+def stored_census(compute_if_stale: bool = False) -> StoredCensus:
+    """The stored census (:func:`rinslib.stored.load_study` of :data:`CENSUS_STUDY`, which
+    refuses an absent or stale file and names the command that regenerates it, unless
+    ``compute_if_stale``)."""
+    return StoredCensus(load_study(CENSUS_STUDY, compute_if_stale=compute_if_stale)[0])
 
 
 def census_spot_check(census: StoredCensus, count: int = 6, seed: int = 0) -> dict:
@@ -348,32 +339,30 @@ def census_spot_check(census: StoredCensus, count: int = 6, seed: int = 0) -> di
     Returns
     -------
     dict
-        ``maxima`` and ``periods`` (how many were recomputed), ``largest`` (the largest
-        relative difference of a maximum; infinity where realisability differs),
-        ``mismatched_periods``, ``tolerance`` (:data:`SPOT_RTOL`) and ``agree``.
+        :func:`rinslib.stored.compare` of the maxima (``largest``: their largest relative
+        difference; ``mismatched``: members whose realisability or period differs), with
+        ``maxima`` and ``periods`` (how many were recomputed).
     """
     rng = np.random.default_rng(seed)
     keys = list(census.record["maxima"])
     n = len(census.letters)
     picks = rng.choice(n * len(keys), size=min(count, n * len(keys)), replace=False)
-    largest = 0.0
+    pairs, bad = [], 0
     for p in sorted(int(v) for v in picks):
         letters, key = census.letters[p // len(keys)], keys[p % len(keys)]
         reading, axis = key.split("/")
         live, stored = letter_maxima(letters, reading, axis), census.maxima(letters, reading, axis)
         if (live is None) != (stored is None):
-            largest = float("inf")
+            bad += 1
         elif live is not None:
-            largest = max(largest, _relative([stored[e] for e in ERRORS],
-                                             [live[e] for e in ERRORS]))
+            pairs.append(([stored[e] for e in ERRORS], [live[e] for e in ERRORS]))
     per = census.record["period_letters"]
     readings = list(census.record["periods"])
     m = len(per) * len(readings)
     ppicks = rng.choice(m, size=min(count, m), replace=False)
-    bad = 0
     for p in sorted(int(v) for v in ppicks):
         letters, reading = census.letters[int(per[p // len(readings)])], readings[p % len(readings)]
         bad += census.period(letters, reading) != _period_of(letters, reading)
-    return {"maxima": len(picks), "periods": len(ppicks), "largest": largest,
-            "mismatched_periods": int(bad), "tolerance": SPOT_RTOL,
-            "agree": bool(largest <= SPOT_RTOL and bad == 0)}
+    return compare(pairs, f"the maxima of {len(picks)} and the periods of {len(ppicks)} sampled "
+                          f"members of the census", mismatched=bad, maxima=len(picks),
+                   periods=len(ppicks))

@@ -17,6 +17,7 @@ from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, OPTION5_DW
 from ..design.families import family_constraints
 from ..properties import odd_symmetry_count
 from ..schemes import Scheme
+from ..stored import compare, load_study, same_inputs
 from .linear import linear_indicators
 
 __all__ = ["BEYOND_SPACES", "interpretation_counts", "dominates", "beyond_paper", "space_sizes",
@@ -32,9 +33,6 @@ INTERPRETATIONS_STUDY = "design_interpretations"
 :mod:`rinslib.stored`)."""
 CANDIDATES_STUDY = "design_candidate_indicators"
 """The stored study of the chapter's :func:`candidate_indicators`."""
-SPOT_RTOL = 1e-9
-"""Largest relative difference between a stored indicator and its live recomputation that
-counts as agreement (the rounding of another CPU or BLAS kernel is about 1e-15)."""
 
 _SIZE_SPACES = {
     "16 x A-D, cycle cancels": Constraints(16, "180"),
@@ -270,12 +268,11 @@ def interpretation_record(limit: int = 5_000_000, spot: int = 8, seed: int = 0) 
             "sample": sample}
 
 
-def stored_interpretations() -> dict:
-    """The stored :func:`interpretation_record` (:func:`rinslib.store.load`, which refuses a
-    stale file and names the command that regenerates it)."""
-    from ..store import load
-
-    return load(INTERPRETATIONS_STUDY)
+def stored_interpretations(compute_if_stale: bool = False) -> dict:
+    """The stored :func:`interpretation_record` (:func:`rinslib.stored.load_study`, which
+    refuses an absent or stale file and names the command that regenerates it, unless
+    ``compute_if_stale``)."""
+    return load_study(INTERPRETATIONS_STUDY, compute_if_stale=compute_if_stale)[0]
 
 
 def interpretation_spot_check(record: dict) -> dict:
@@ -289,9 +286,9 @@ def interpretation_spot_check(record: dict) -> dict:
     Returns
     -------
     dict
-        ``sequences`` (how many were checked), ``mismatched`` (verdicts that differ, or
-        stored sequences that do not meet their reading or whose count exceeds the reading's
-        ``admissible``) and ``agree``.
+        :func:`rinslib.stored.compare` with ``mismatched`` the verdicts that differ, the stored
+        sequences that do not meet their reading and the readings whose sample exceeds their
+        ``admissible`` count, and ``sequences`` (how many were checked).
     """
     checked = bad = 0
     for name, kw in _READINGS_OF_OPTION5.items():
@@ -306,7 +303,8 @@ def interpretation_spot_check(record: dict) -> dict:
         checked += len(codes)
         bad += int((live != stored).sum()) + int((~live[:, 0]).sum())
         bad += int(len(codes) > record["counts"][name]["admissible"])
-    return {"sequences": checked, "mismatched": bad, "agree": bad == 0}
+    return compare((), f"the verdicts of {checked} sampled admissible sequences", mismatched=bad,
+                   sequences=checked)
 
 
 def chapter_candidates() -> dict:
@@ -336,22 +334,16 @@ def candidate_indicator_record(schemes=None) -> dict:
             "candidates": cand, "indicators": candidate_indicators(schemes, cand)}
 
 
-def _same_inputs(record: dict, schemes, candidates: dict) -> None:
-    if (record["catalogue"]["names"] != [s.name for s in schemes]
-            or record["catalogue"]["letters"] != [s.letters for s in schemes]
-            or record["candidates"] != {k: list(v) for k, v in candidates.items()}):
-        raise ValueError(f"data/results/{CANDIDATES_STUDY}.json was computed for other schemes "
-                         f"or candidates than these: regenerate it with make results "
-                         f"ONLY={CANDIDATES_STUDY}")
-
-
-def stored_candidate_indicators(schemes, candidates: dict) -> dict:
-    """The stored :func:`candidate_indicators` of ``schemes`` and ``candidates`` (ValueError
-    unless the store holds exactly these; :func:`rinslib.store.load` refuses a stale file)."""
-    from ..store import load
-
-    record = load(CANDIDATES_STUDY)
-    _same_inputs(record, list(schemes), candidates)
+def stored_candidate_indicators(schemes, candidates: dict,
+                                compute_if_stale: bool = False) -> dict:
+    """The stored :func:`candidate_indicators` of ``schemes`` and ``candidates``
+    (:func:`rinslib.stored.load_study`, which refuses an absent or stale file unless
+    ``compute_if_stale``; ValueError unless the store holds exactly these)."""
+    schemes = list(schemes)
+    record = load_study(CANDIDATES_STUDY, compute_if_stale=compute_if_stale)[0]
+    same_inputs(CANDIDATES_STUDY, [record["catalogue"], record["candidates"]],
+                [{"names": [s.name for s in schemes], "letters": [s.letters for s in schemes]},
+                 {k: list(v) for k, v in candidates.items()}], "schemes or candidates")
     return record["indicators"]
 
 
@@ -376,22 +368,16 @@ def indicator_spot_check(schemes, candidates: dict, ind: dict, count: int = 3,
     Returns
     -------
     dict
-        ``rows`` (``(label, index)`` recomputed), ``largest`` (largest relative difference),
-        ``tolerance`` (:data:`SPOT_RTOL`) and ``agree``.
+        :func:`rinslib.stored.compare` of the rows, with ``rows`` (``(label, index)``
+        recomputed).
     """
     schemes = list(schemes)
     rows = [("catalogue", i) for i in range(len(schemes))] + [
         (k, i) for k, seqs in candidates.items() for i in range(len(seqs))]
     pick = np.sort(np.random.default_rng(seed).choice(len(rows), size=min(count, len(rows)),
                                                       replace=False))
-    largest = 0.0
     chosen = [rows[int(p)] for p in pick]
-    for lab, i in chosen:
-        s = schemes[i] if lab == "catalogue" else resolve_scheme(candidates[lab][i])
-        live = linear_indicators([s])[0]
-        stored = np.asarray(ind[lab][i], float)
-        scale = np.maximum(np.abs(live), np.abs(stored))
-        rel = np.where(scale > 0, np.abs(live - stored) / np.where(scale > 0, scale, 1), 0)
-        largest = max(largest, float(rel.max()) if stored.shape == live.shape else np.inf)
-    return {"rows": chosen, "largest": largest, "tolerance": SPOT_RTOL,
-            "agree": bool(largest <= SPOT_RTOL)}
+    pairs = [(ind[lab][i], linear_indicators([schemes[i] if lab == "catalogue" else
+                                              resolve_scheme(candidates[lab][i])])[0])
+             for lab, i in chosen]
+    return compare(pairs, f"{len(chosen)} rows of the candidate indicators", rows=chosen)

@@ -18,7 +18,8 @@ from ..experiment import (CLAIM_INDICATORS, Rankings, Sampler, candidate_ranking
 from ..sensors import lab_turntable
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
-from ..ties import TIE_RTOL, argmax
+from ..stored import compare
+from ..ties import argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
 
@@ -180,15 +181,15 @@ def rankings_spot_check(ranked: dict, runs: int = SPOT_RUNS, spot_seed: int = 0,
     Per dwell and variant, ``runs`` run ids ``(experiment, slot)`` are drawn uniformly
     (``numpy`` generator seeded by ``spot_seed``) and run again through
     :meth:`rinslib.experiment.Sampler.run` with the rankings' seed, sensor preset, alignment
-    and duration on the laboratory turntable at that dwell. Returns ``runs`` (the
-    ``(dwell, variant, experiment, slot)`` checked), ``largest`` (the largest relative
-    difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
+    and duration on the laboratory turntable at that dwell. Returns
+    :func:`rinslib.stored.compare` of their maxima, with ``runs`` (the
+    ``(dwell, variant, experiment, slot)`` checked).
     """
     from ..catalogue import get_scheme
 
     base = lab_setting(turntable)
     rng = np.random.default_rng(spot_seed)
-    checked, largest = [], 0.0
+    checked, pairs = [], []
     for d in sorted(ranked):
         r = ranked[d]
         tt = _dwell_turntable(base, float(d))
@@ -201,11 +202,9 @@ def rankings_spot_check(ranked: dict, runs: int = SPOT_RUNS, spot_seed: int = 0,
             got = _spot_runs(get_scheme(name), r.settings, tt, r.seed,
                              [(e, j) for _, e, j in picks])
             for (v, e, j), x in zip(picks, got):
-                ref = np.asarray(r.maxima[v][e, j], float)
-                largest = max(largest, float(np.max(np.abs(x - ref) / np.abs(ref))))
+                pairs.append((r.maxima[v][e, j], x))
                 checked.append((float(d), v, e, j))
-    return {"runs": checked, "largest": largest, "tolerance": TIE_RTOL,
-            "agree": bool(largest <= TIE_RTOL)}
+    return compare(pairs, f"{len(checked)} seed-drawn runs (experiment, slot)", runs=checked)
 
 
 def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, errors="lab",

@@ -23,6 +23,7 @@ from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicat
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
                           unit_responses)
 from ..sensors import SensorErrors
+from ..stored import compare
 from ..terms import MISALIGNMENT_ORDER, PARAM_GROUPS, PARAMS
 from ..turntable import Turntable
 from ..units import DAY
@@ -197,27 +198,25 @@ def spaces_spot_check(spaces: list, count: int = 3, spot_seed: int = 0) -> dict:
     """Recompute the navigation objectives of the rank-1 sequence of ``count`` spaces drawn
     without replacement (``numpy`` generator seeded by ``spot_seed``) from ``spaces`` (e.g. the
     stored ones) with :func:`rinslib.design.navigation.nav_objectives`, and compare them with
-    the given ``objectives_rad``. Returns ``spaces`` (labels checked), ``largest`` (the largest
-    relative difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
+    the given ``objectives_rad``. Returns :func:`rinslib.stored.compare` of the objectives,
+    with ``spaces`` (labels checked).
     """
     from ..design.movetable import move_table, sequences_to_codes
 
     by_label = dict(SPACES)
     rng = np.random.default_rng(spot_seed)
     picks = sorted(rng.choice(len(spaces), size=min(count, len(spaces)), replace=False))
-    largest, labels = 0.0, []
+    pairs, labels = [], []
     for i in picks:
         sp = spaces[int(i)]
         cons = by_label[sp["label"]]
         codes = sequences_to_codes([sp["best"]["sequence"]],
                                    move_table(cons.moves, cons.reading).letters)
         o = nav_objectives(codes, nav_table(cons.moves, cons.reading))
-        for key, ref in sp["objectives_rad"].items():
-            x = float(o[key][0])
-            largest = max(largest, abs(x - ref) / max(abs(ref), 1e-300))
+        pairs += [(ref, float(o[key][0])) for key, ref in sp["objectives_rad"].items()]
         labels.append(sp["label"])
-    return {"spaces": labels, "largest": largest, "tolerance": ties.TIE_RTOL,
-            "agree": bool(largest <= ties.TIE_RTOL)}
+    return compare(pairs, f"the navigation objectives of rank 1 of {len(labels)} spaces",
+                   spaces=labels)
 
 
 def floor(results) -> list:
@@ -310,11 +309,11 @@ def indicators_spot_check(raws, count: int = 2, spot_seed: int = 0) -> dict:
     """Recompute ``count`` schemes drawn from each of ``raws`` (results of :func:`indicators`,
     e.g. the stored ones; ``numpy`` generator seeded by ``spot_seed``) from stop 1 only with
     :func:`rinslib.design.navsearch.indicators_24h` (``starts=[1]``) and compare case a (worst
-    signs) and case b at stop 1 for every preset. Returns ``checked`` (``(mode, scheme)``),
-    ``largest`` (relative difference), ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`), ``agree``.
+    signs) and case b at stop 1 for every preset. Returns :func:`rinslib.stored.compare` of
+    them, with ``checked`` (``(mode, scheme)``).
     """
     rng = np.random.default_rng(spot_seed)
-    largest, checked = 0.0, []
+    pairs, checked = [], []
     for raw in raws:
         mode, value = raw["setting"]
         presets = _presets(raw)
@@ -324,13 +323,10 @@ def indicators_spot_check(raws, count: int = 2, spot_seed: int = 0) -> dict:
             s = raw["schemes"][int(i)]
             tt = Turntable(dwell=value) if mode == "dwell" else equal_cycle_turntable(s, value)
             got = indicators_24h(s, tt, list(presets), dt=60.0, starts=[1])
-            for p, g in zip(presets, got):
-                for key, ref_key in (("a_worst", "a_worst_start1"), ("b", "b_start1")):
-                    ref = np.asarray(raw[p][s.name][ref_key], float)
-                    largest = max(largest, float(np.max(np.abs(g[key] - ref) / np.abs(ref))))
+            pairs += [(raw[p][s.name][ref_key], g[key]) for p, g in zip(presets, got)
+                      for key, ref_key in (("a_worst", "a_worst_start1"), ("b", "b_start1"))]
             checked.append((mode, s.name))
-    return {"checked": checked, "largest": largest, "tolerance": ties.TIE_RTOL,
-            "agree": bool(largest <= ties.TIE_RTOL)}
+    return compare(pairs, f"stop 1 of {len(checked)} schemes' 24 h indicators", checked=checked)
 
 
 _START_KEYS = {"worst": ("a_worst", "b"), "start 1": ("a_worst_start1", "b_start1"),
@@ -480,24 +476,20 @@ def sweep_spot_check(sweep: dict, schemes, count: int = 3, spot_seed: int = 0) -
     """Recompute ``count`` points (scheme, cycle) of ``sweep`` (e.g. the stored one) drawn
     uniformly among its valid points (``numpy`` generator seeded by ``spot_seed``) with
     :func:`timing_sweep` on that scheme and cycle alone, and compare every swept quantity.
-    Returns ``checked`` (``(scheme, cycle s)``), ``largest`` (relative difference),
-    ``tolerance`` (:data:`rinslib.ties.TIE_RTOL`) and ``agree``.
+    Returns :func:`rinslib.stored.compare` of them, with ``checked`` (``(scheme, cycle s)``).
     """
     schemes = list(schemes)
     points = [(s, i) for s in schemes for i in np.flatnonzero(np.isfinite(sweep[s.name]["mean"]))]
     rng = np.random.default_rng(spot_seed)
     picks = sorted(rng.choice(len(points), size=min(count, len(points)), replace=False))
-    largest, checked = 0.0, []
+    pairs, checked = [], []
     for k in picks:
         s, i = points[int(k)]
         c = float(sweep["cycles"][i])
         got = timing_sweep([s], [c])[s.name]
-        for key in _SWEPT:
-            ref = float(sweep[s.name][key][i])
-            largest = max(largest, abs(float(got[key][0]) - ref) / max(abs(ref), 1e-300))
+        pairs += [(sweep[s.name][key][i], got[key][0]) for key in _SWEPT]
         checked.append((s.name, c))
-    return {"checked": checked, "largest": largest, "tolerance": ties.TIE_RTOL,
-            "agree": bool(largest <= ties.TIE_RTOL)}
+    return compare(pairs, f"{len(checked)} points of the timing sweep", checked=checked)
 
 
 def sweep_summary(sweep: dict, schemes) -> list:

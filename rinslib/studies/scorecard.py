@@ -141,16 +141,17 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
     return [dict(r) for r in _CACHE[key]]
 
 
-def stored_scorecard(progress=None) -> tuple:
-    """``(rows, source)``: the stored scorecard (``data/results/scorecard.json``) when current for
-    the code, the catalogue and its inputs (``"stored"``), else computed here (``"computed"``).
+def stored_scorecard(progress=None, compute_if_stale: bool = False) -> tuple:
+    """``(rows, source)``: the stored scorecard (``data/results/scorecard.json``,
+    :func:`rinslib.stored.load_study`: ``"stored"``; an absent or stale file raises
+    :class:`rinslib.store.StaleResultError` naming ``make results ONLY=scorecard`` unless
+    ``compute_if_stale``, then computed here, ``"computed"``). ``progress`` is accepted for
+    the chapter's progress bar and never called: reading takes no time.
     """
-    from ..store import StaleResultError, load
+    from ..stored import load_study
 
-    try:
-        return list(load("scorecard")), "stored"
-    except (StaleResultError, FileNotFoundError, KeyError):
-        return scorecard(progress=progress), "computed"
+    rows, source = load_study("scorecard", compute_if_stale=compute_if_stale)
+    return list(rows), source
 
 
 def clear_scorecard_cache() -> None:

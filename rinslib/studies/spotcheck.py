@@ -3,82 +3,23 @@ with a live spot check.
 
 ``make results`` computes the studies (:mod:`rinslib.stored`: ``timing_sweeps``,
 ``indicator_estimates``, ``simulation_biases_noise``) into ``data/results/``; each function
-here loads one (:func:`rinslib.store.load`, which refuses a stale file and names the command
-that regenerates it), checks that it was computed for the inputs the chapter gives (else
-ValueError), recomputes a small seeded sample of it live through the same library function
-and compares (:func:`compare`). Values are those of the studies (SI, or the display units of
-the Monte Carlo indicators: m, m/s, arcsec).
+here reads one (:func:`rinslib.stored.load_study`, which refuses an absent or stale file and
+names the command that regenerates it), checks that it was computed for the inputs the
+chapter gives (:func:`rinslib.stored.same_inputs`, else ValueError), recomputes a small seeded
+sample of it live through the same library function and compares
+(:func:`rinslib.stored.compare`). Values are those of the studies (SI, or the display units
+of the Monte Carlo indicators: m, m/s, arcsec).
 """
 from __future__ import annotations
-
-import json
 
 import numpy as np
 
 from ..errormodel import ErrorModel
 from ..sensors import SensorErrors
+from ..stored import compare, load_study, same_inputs
 
-__all__ = ["SPOT_RTOL", "relative_difference", "compare", "check_timing_sweeps",
-           "stored_timing_sweeps", "check_indicator_estimates", "stored_indicator_estimates",
-           "check_monte_carlo", "stored_monte_carlo"]
-
-SPOT_RTOL = 1e-9
-"""Largest relative difference between a stored value and its live recomputation that counts
-as agreement (rounding of another CPU or BLAS kernel is ~1e-15)."""
-
-
-def relative_difference(stored, live) -> float:
-    """Largest ``|stored - live| / max(|stored|, |live|)`` over the elements (0 where both are
-    0 or both NaN; infinity where one is NaN or the shapes differ)."""
-    a, b = np.asarray(stored, dtype=float), np.asarray(live, dtype=float)
-    if a.shape != b.shape:
-        return float("inf")
-    nan_a, nan_b = np.isnan(a), np.isnan(b)
-    if np.any(nan_a != nan_b):
-        return float("inf")
-    ok = ~nan_a
-    a, b = a[ok], b[ok]
-    scale = np.maximum(np.abs(a), np.abs(b))
-    diff = np.abs(a - b)
-    rel = np.where(scale > 0, diff / np.where(scale > 0, scale, 1.0), 0.0)
-    return float(rel.max()) if rel.size else 0.0
-
-
-def compare(pairs, subject: str) -> dict:
-    """The spot check of a stored study: its values against their live recomputation.
-
-    Parameters
-    ----------
-    pairs : sequence of (stored, live)
-        Array-likes of equal shape, one pair per recomputed quantity.
-    subject : str
-        What was recomputed, for the reader (e.g. ``"4 of the 250 stored runs (runs 1, 5,
-        9, 30 of option2)"``).
-
-    Returns
-    -------
-    dict
-        ``subject``, ``largest`` (the largest :func:`relative_difference` over the pairs),
-        ``tolerance`` (:data:`SPOT_RTOL`) and ``agree`` (``largest <= tolerance``).
-    """
-    largest = max((relative_difference(s, v) for s, v in pairs), default=0.0)
-    return {"subject": subject, "largest": largest, "tolerance": SPOT_RTOL,
-            "agree": bool(largest <= SPOT_RTOL)}
-
-
-def _load(name: str):
-    from ..store import load
-
-    return load(name)
-
-
-def _same(stored, given, what: str, name: str) -> None:
-    """ValueError unless the stored inputs equal the given ones (compared as JSON)."""
-    from ..store import encode
-
-    if json.dumps(encode(stored), sort_keys=True) != json.dumps(encode(given), sort_keys=True):
-        raise ValueError(f"data/results/{name}.json was computed for other {what} than the "
-                         f"chapter's: regenerate it with make results ONLY={name}")
+__all__ = ["check_timing_sweeps", "stored_timing_sweeps", "check_indicator_estimates",
+           "stored_indicator_estimates", "check_monte_carlo", "stored_monte_carlo"]
 
 
 def _model_record(model) -> dict:
@@ -109,7 +50,8 @@ def check_timing_sweeps(sens: dict, schemes, errors, model=None, hours: float = 
     Returns
     -------
     dict
-        :func:`compare` of every quantity of :func:`rinslib.studies.sweep` at those settings.
+        :func:`rinslib.stored.compare` of every quantity of :func:`rinslib.studies.sweep` at
+        those settings.
     """
     from .sweeps import sensitivity
 
@@ -165,11 +107,11 @@ def stored_timing_sweeps(schemes, errors, model=None, hours: float = 24.0, spot:
     from .sweeps import sweeps_from_record
 
     name = "timing_sweeps"
-    rec = _load(name)
+    rec = load_study(name)[0]
     model = model or ErrorModel()
-    _same([rec["schemes"], rec["errors"], rec["hours"], rec["model"]],
-          [[s.name for s in schemes], errors.to_dict(), float(hours), _model_record(model)],
-          "schemes, sensor errors, duration or error model", name)
+    same_inputs(name, [rec["schemes"], rec["errors"], rec["hours"], rec["model"]],
+                [[s.name for s in schemes], errors.to_dict(), float(hours), _model_record(model)],
+                "schemes, sensor errors, duration or error model")
     sens = sweeps_from_record(rec["sweeps"])
     return sens, check_timing_sweeps(sens, schemes, errors, model, hours, spot, seed)
 
@@ -202,7 +144,7 @@ def check_indicator_estimates(est: dict, schemes, stats: dict, errors, linear_se
     Returns
     -------
     dict
-        :func:`compare` over the recomputed linear estimate and nonlinear runs.
+        :func:`rinslib.stored.compare` over the recomputed linear estimate and nonlinear runs.
     """
     from .crosscheck import linear_estimates, nonlinear_runs
 
@@ -262,13 +204,13 @@ def stored_indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 
         If it was computed for other inputs.
     """
     name = "indicator_estimates"
-    est = _load(name)
+    est = load_study(name)[0]
     settings = {"linear_runs": linear_runs, "linear_seed": linear_seed, "mc_runs": mc_runs,
                 "mc_seed": mc_seed, "hours": float(hours), "imu_rate": float(imu_rate)}
-    _same([est["schemes"], est["errors"], est["settings"], est["model"]],
-          [[s.name for s in schemes], errors.to_dict(), settings,
-           _model_record(model or ErrorModel())],
-          "schemes, sensor errors, runs, seeds, duration or error model", name)
+    same_inputs(name, [est["schemes"], est["errors"], est["settings"], est["model"]],
+                [[s.name for s in schemes], errors.to_dict(), settings,
+                 _model_record(model or ErrorModel())],
+                "schemes, sensor errors, runs, seeds, duration or error model")
     check = check_indicator_estimates(est, schemes, stats, errors, linear_seed, mc_seed, hours,
                                       imu_rate, spot, seed)
     return est, check
@@ -295,7 +237,7 @@ def check_monte_carlo(results: dict, configs: dict, errors: SensorErrors, runs: 
     Returns
     -------
     dict
-        :func:`compare` of the runs' indicators.
+        :func:`rinslib.stored.compare` of the runs' indicators.
     """
     from ..montecarlo import METRICS
     from .simulation import monte_carlo_indicators
@@ -344,10 +286,10 @@ def stored_monte_carlo(name: str, configs: dict, errors: SensorErrors, runs: int
     """
     from .simulation import RunIndicators, simulation_settings
 
-    rec = _load(name)
-    _same([rec["runs"], rec["seed"], rec["settings"]],
-          [runs, seed, {n: simulation_settings(c, errors) for n, c in configs.items()}],
-          "runs, seed, schemes, timing, site or sensor errors", name)
+    rec = load_study(name)[0]
+    same_inputs(name, [rec["runs"], rec["seed"], rec["settings"]],
+                [runs, seed, {n: simulation_settings(c, errors) for n, c in configs.items()}],
+                "runs, seed, schemes, timing, site or sensor errors")
     results = {n: RunIndicators(c, errors, "a", seed, None, None, metric,
                                 per_run=rec["indicators"][n]) for n, c in configs.items()}
     return results, check_monte_carlo(results, configs, errors, runs, seed, spot, spot_seed)
