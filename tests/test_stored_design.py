@@ -34,7 +34,7 @@ def test_stored_census_gives_the_live_rows(small_census):
 
 def test_stored_census_rows_are_the_family_census(small_census):
     assert RF.family_table(small_census.families).equals(RF.family_table())
-    # the Option 2 family has 212 members whatever the sample (Table 6.15)
+    # the Option 2 family has 212 members whatever the sample (Table 6.9)
     assert {(f["option"], f["size"]) for f in small_census.families} >= {(2, 212)}
 
 
