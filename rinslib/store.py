@@ -134,10 +134,13 @@ def _rinslib_file(name: str) -> Path | None:
     return None
 
 
-_MACHINERY = frozenset({"rinslib.store", "rinslib.stored"})
-"""The store itself: a study that reads stored results imports it, but its code and registry
-do not compute the study (each study's own entry enters its digest as its params), so adding
-a study to the registry leaves the others fresh."""
+_MACHINERY = frozenset({"rinslib.store", "rinslib.stored", "rinslib.docparams"})
+"""Modules that never compute a study, left out of every code digest. The store itself: a
+study that reads stored results imports it, but its code and registry do not compute the
+study (each study's own entry enters its digest as its params), so adding a study to the
+registry leaves the others fresh. And :mod:`rinslib.docparams`, which only writes docstrings
+(themselves dropped by the canonical dump), so rewording a shared parameter leaves every
+result fresh."""
 
 
 def _is_rinslib(name: str) -> bool:

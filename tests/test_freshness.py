@@ -65,6 +65,14 @@ def test_the_registry_is_not_part_of_a_study_code():
     assert not code & {"rinslib.store", "rinslib.stored"}
 
 
+def test_shared_parameter_text_is_not_part_of_a_study_code():
+    """rinslib.docparams writes docstrings only; the modules that use it are still followed."""
+    users = [m for m in store.DEFAULT.code(["rinslib.studies.spotcheck"])
+             if "shared_parameters" in (store._rinslib_file(m).read_text(encoding="utf-8"))]
+    assert users, "no digested module uses rinslib.docparams: the test lost its subject"
+    assert "rinslib.docparams" not in store.DEFAULT.code(users)
+
+
 # -- the mechanism, on tiny studies -------------------------------------------------------------
 TINY = '''\
 """A tiny study."""
