@@ -44,16 +44,18 @@ def test_ranking_is_total_and_lexicographic():
     assert all(tuple(np.round(a, 9)) <= tuple(np.round(b, 9)) for a, b in zip(val, val[1:]))
 
 
-@pytest.mark.slow
 def test_mean_velocity_objective_ranks_by_the_independent_velocity_metrics():
-    cons = Constraints(16, "180", block=16)
+    # 16 positions of 8-blocks: 64 members with 15 distinct mean velocities (the 16-block
+    # space has 6,168 members and takes half a minute)
+    cons = Constraints(16, "180", block=8)
     res = search(cons, objective="mean_velocity", limit=200)
-    assert res.found > 1
+    assert res.found == len(res.sequences) > 1
     values = []
     for seq in res.sequences:
         m = velocity_metrics(Scheme.from_sequence(seq, reading=cons.reading))["all"]
         values.append(np.abs(m["mean"]).sum())
     assert np.all(np.diff(values) >= -1e-9)  # ascending: best first
+    assert len(set(np.round(values, 9))) > 2  # the ranking has something to order
     best = res.best(1)[0]["metrics"]
     assert np.isclose(best["mean_velocity_east"] + best["mean_velocity_north"], values[0], atol=1e-5)
 
