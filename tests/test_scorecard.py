@@ -13,7 +13,7 @@ from rinslib.claims.answer import answer_figure_data, answer_sentences, finding_
 from rinslib.report import scorecard as sc
 from rinslib.studies.members import SAMPLE, SEED, MemberCensus
 from rinslib.studies.experiment import EXPERIMENTS
-from rinslib.studies.scorecard import KEYS, scorecard
+from rinslib.studies.scorecard import KEYS, stored_scorecard
 
 ROOT = Path(__file__).resolve().parents[1]
 pytestmark = pytest.mark.slow
@@ -21,7 +21,9 @@ pytestmark = pytest.mark.slow
 
 @pytest.fixture(scope="module")
 def rows():
-    return scorecard()
+    """The scorecard of this code: the stored one while its digest is current for the code,
+    the catalogue and the inputs (tests/test_freshness.py checks that), else computed here."""
+    return stored_scorecard()[0]
 
 
 def _by(rows):
