@@ -385,3 +385,16 @@ def test_envelope_command_json_and_bad_input(capsys):
         code = main(["envelope", *argv, "--quiet"])
         err = capsys.readouterr().err.strip().splitlines()
         assert code == 2 and len(err) == 1 and word in err[0], err
+
+
+def test_family_labels_say_recovered_only_for_option_1():
+    """Options 2-5 are reconstructions: no family of theirs is labelled as recovered."""
+    from rinslib.envelope.evaluate import option_members
+
+    for option in ("option1", "option2", "option3", "option4", "option5"):
+        members = option_members(option, sample=1)
+        labels = {label for label, _, _ in members}
+        assert all(s.status == ("recovered" if option == "option1" else "reconstructed")
+                   for _, _, s in members), option
+        assert all(lab.startswith("recovered-") == (option == "option1") for lab in labels), labels
+        assert sum(w for _, w, _ in members) == pytest.approx(1.0)

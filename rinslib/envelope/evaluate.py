@@ -126,7 +126,9 @@ def option_members(option: str, sample: int | None = None, seed: int = 0) -> lis
     From :func:`rinslib.design.families.families` (one family per reading and axis
     assignment; a family larger than ``sample`` is its seeded sample: the representative
     plus ``sample - 1`` members drawn uniformly); while that module is absent, the
-    catalogue's scheme as a one-member family labelled ``"catalogue"``.
+    catalogue's scheme as a one-member family labelled ``"catalogue"``. A family's label is
+    its reading and inner axis, ``"A-y"``; an option with one reading is labelled by its
+    status, ``"recovered-y"`` (Option 1) or ``"reconstructed-x"`` (Options 2 and 3).
 
     Parameters
     ----------
@@ -158,8 +160,8 @@ def option_members(option: str, sample: int | None = None, seed: int = 0) -> lis
     if _families is not None:
         for f in _families(OPTIONS.index(option) + 1, sample=sample, seed=seed):
             axis = getattr(f, "inner_axis", None)
-            groups.append(("-".join(x for x in (f.reading or "recovered", axis) if x),
-                           tuple(f.schemes)))
+            kind = f.reading or ("recovered" if option == "option1" else "reconstructed")
+            groups.append(("-".join(x for x in (kind, axis) if x), tuple(f.schemes)))
     if not groups:
         groups = [("catalogue", (get_scheme(option),))]
     out = []
