@@ -75,6 +75,7 @@ import numpy as np
 
 from .rotations import conjugate, gimbal_dcm, inner_axis_transform
 from .terms import TERMS  # the one table of terms (and of the dA convention)
+from .validation import positive_number
 
 
 class _Sympy:
@@ -347,9 +348,7 @@ def move_contributions(alpha0, beta0, axis, delta, rate: float = 1.0,
         raise ValueError("gimbal angles and move increments must be finite")
     if np.any(d == 0):
         raise ValueError("move increments must be non-zero")
-    rate = float(rate)
-    if not math.isfinite(rate) or rate <= 0:
-        raise ValueError(f"turntable rate must be a positive finite number (rad/s), got {rate}")
+    rate = positive_number(rate, "turntable rate (rad/s)")
     fns = numeric_forms()
     th, s = np.abs(d), np.sign(d)
     shape = d.shape

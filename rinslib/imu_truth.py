@@ -40,6 +40,7 @@ import numpy as np
 from .earth import DEFAULT_SITE, WGS84, Earth, Site
 from .rotations import inner_axis_transform
 from .turntable import Trajectory, Turntable
+from .validation import positive_number
 
 __all__ = ["true_inputs", "TruthTable", "truth_table", "static_truth_table",
            "cached_truth_table", "truth_table_samples"]
@@ -222,9 +223,7 @@ def truth_table(trajectory: Trajectory | None, dt: float, site: Site = DEFAULT_S
     TruthTable
         Increments in p (rad, m/s); ``periodic`` is False for a table of ``n_samples``.
     """
-    dt = float(dt)
-    if not math.isfinite(dt) or dt <= 0:
-        raise ValueError(f"IMU sample interval must be positive, got {dt!r}")
+    dt = positive_number(dt, "IMU sample interval (s)")
     if trajectory is None:
         return static_truth_table(dt, site, earth)
     if n_samples is not None:

@@ -840,10 +840,10 @@ def load_scheme_csv(path: str | Path) -> Scheme:
                                  "(the inner axis lies along y or x, not both)")
             inner, axis = axis, "y"
         try:
-            deg = finite_number(rec["angle_deg"], "angle_deg")
+            deg = finite_number(rec["angle_deg"], "angle_deg", text=True)
             dwell = rec.get("dwell_s") or None
             moves.append(Move(axis, math.radians(deg), None if dwell is None else
-                              finite_number(dwell, "dwell_s")))
+                              finite_number(dwell, "dwell_s", text=True)))
         except ValueError as exc:
             raise ValueError(f"{path}, table row {r}: {exc}") from None
     if not moves:

@@ -33,15 +33,20 @@ class InputError(ValueError):
         self.what, self.problem = what, problem
 
 
-def finite_number(value, what: str) -> float:
+def finite_number(value, what: str, text: bool = False) -> float:
     """``float(value)``, checked to be a finite number.
 
     Parameters
     ----------
     value : object
-        The input; anything ``float()`` accepts except ``bool``.
+        The input: a number (Python or numpy, anything ``float()`` converts) except a
+        ``bool`` (Python or numpy); a number written as text (``str``, ``bytes``, a numpy string) only with
+        ``text=True``.
     what : str
         What the value is, for the error message (e.g. ``"turntable rate"``).
+    text : bool
+        Accept a number written as text: for fields read from a file. The library's
+        arguments take numbers, so ``"15"`` given for one is refused, not converted.
 
     Returns
     -------
@@ -51,11 +56,14 @@ def finite_number(value, what: str) -> float:
     Raises
     ------
     ValueError
-        If ``value`` is a ``bool``, cannot be converted by ``float()``, or is not finite
-        (NaN, +-inf); the message names ``what``.
+        If ``value`` is a ``bool``, text (without ``text=True``), cannot be converted by
+        ``float()``, or is not finite (NaN, +-inf); the message names ``what``.
     """
-    if isinstance(value, bool):
+    kind = getattr(getattr(value, "dtype", None), "kind", None)  # numpy scalars and arrays
+    if isinstance(value, bool) or kind == "b":
         raise InputError(what, f"must be a number, got {value!r}")
+    if not text and (isinstance(value, (str, bytes, bytearray)) or kind in ("U", "S")):
+        raise InputError(what, f"must be a number, not text: got {value!r}")
     try:
         v = float(value)
     except OverflowError:

@@ -1635,3 +1635,151 @@ def test_a_long_file_name_in_a_message_keeps_its_end():
     assert len(cut) == 60 and "..." in cut
     assert cut.endswith("imu_errors.json") and cut.startswith("/a/very")
     assert short("imu.json") == "imu.json"
+
+
+# -- round 3: a number written as text, an empty selection -----------------------------------
+# The library's arguments take numbers: "15" given for one is refused (it is not converted);
+# only the fields of a file (a scheme table) are read from text.
+def _align_estimate(**kw):
+    from rinslib.alignment import estimate_alignment
+
+    return estimate_alignment(**{"minutes": 5, **kw})
+
+
+def _claim7(**kw):
+    from rinslib.studies.experiment import claim7_rankings
+
+    return claim7_rankings(**{"experiments": 3, **kw})
+
+
+API_CASES_3 = [
+    ("exp-align-text", lambda t: _experiment(align_minutes="15"), "api-refused",
+     "alignment time"),
+    ("exp-imu-rate-text", lambda t: _experiment(imu_rate="20", align_minutes=0.1),
+     "api-refused", "IMU rate"),
+    ("exp-hours-text", lambda t: _experiment(hours="0.01"), "api-refused", "hours"),
+    ("timing-dwell-text", lambda t: _timing("dwell", "60"), "api-refused", "dwell"),
+    ("timing-cycle-text", lambda t: _timing("cycle", "600"), "api-refused", "cycle"),
+    ("timing-dwell-bytes", lambda t: _timing("dwell", b"60"), "api-refused", "dwell"),
+    ("timing-dwell-np-str", lambda t: _timing("dwell", np.str_("60")), "api-refused", "dwell"),
+    ("timing-dwell-np-bool", lambda t: _timing("dwell", np.True_), "api-refused", "dwell"),
+    ("align-estimate-text", lambda t: _align_estimate(minutes="5"), "api-refused",
+     "alignment time"),
+    ("align-estimate-rate-text", lambda t: _align_estimate(imu_rate="100"), "api-refused",
+     "IMU rate"),
+    ("align-estimate-text-array", lambda t: _align_estimate(minutes=np.array("5")),
+     "api-refused", "alignment time"),
+    ("align-minutes-text", lambda t: _estimate("rinslib.alignment.align", _o1(),
+                                               _errors("default"), minutes="1"), "api-refused",
+     "alignment time"),
+    ("env-hours-text", lambda t: _envelope(hours="1"), "api-refused", "hours"),
+    ("env-dt-text", lambda t: _envelope(dt="10"), "api-refused", "dt"),
+    ("nav-hours-text", lambda t: _nav(hours="24"), "api-refused", "hours"),
+    ("rank-estimate-hours-text", lambda t: _checked_estimate(
+        "rinslib.experiment.estimate_rankings", 10, hours="24"), "api-refused", "hours"),
+    ("rank-align-text", lambda t: _estimate("rinslib.experiment.rankings", experiments=3,
+                                            hours=1, align_minutes="15"), "api-refused",
+     "alignment time"),
+    ("tt-rate-text", lambda t: _tt("10", 10, 60), "api-refused", "rate"),
+    ("tt-dwell-text", lambda t: _tt(10, 10, "60"), "api-refused", "dwell"),
+    ("cfg-hours-text", lambda t: _cfg(hours="0.02"), "api-refused", "hours"),
+    ("evaluate-hours-text", lambda t: _evaluate(_scheme_cat("option5"), hours="24"),
+     "api-refused", "hours"),
+    ("output-step-text", lambda t: _estimate("rinslib.errormodel.output_step", 160.0, "10"),
+     "api-refused", "dt"),
+    ("truth-dt-text", lambda t: _estimate("rinslib.imu_truth.truth_table", None, "0.01"),
+     "api-refused", "sample interval"),
+    ("move-rate-text", lambda t: _estimate("rinslib.closed_forms.move_contributions", 0.0, 0.0,
+                                           0, 1.0, rate="1"), "api-refused", "rate"),
+    ("lin-dt-text", lambda t: _resp(hours=0.5, dt="10"), "api-refused", "dt"),
+    ("claim7-dwells-empty", lambda t: _claim7(dwells=()), "api-refused", "dwells"),
+    ("claim7-dwells-empty-list", lambda t: _claim7(dwells=[]), "api-refused", "dwells"),
+    ("claim7-dwells-scalar", lambda t: _claim7(dwells=60.0), "api-refused", "dwells"),
+    ("claim7-dwells-text", lambda t: _claim7(dwells="60"), "api-refused", "dwells"),
+    ("claim7-dwell-text", lambda t: _claim7(dwells=("60",)), "api-refused", "dwells"),
+    ("claim7-dwell-nan", lambda t: _claim7(dwells=(float("nan"),)), "api-refused", "dwells"),
+    ("claim7-dwells-repeated", lambda t: _claim7(dwells=(60.0, 60)), "api-refused", "dwells"),
+    ("claim7-empty-before-experiments", lambda t: _claim7(experiments=0, dwells=()),
+     "api-refused", "experiments"),
+]
+
+
+@pytest.mark.parametrize("thunk,outcome,needle", representative(
+    [c[1:] for c in API_CASES_3], every=3, key=lambda c: c[2], ids=[c[0] for c in API_CASES_3]))
+def test_api_hostile_round3(thunk, outcome, needle, tmp_path):
+    test_api_hostile(thunk, outcome, needle, tmp_path)
+
+
+def test_round3_case_count():
+    assert len(API_CASES_3) >= 30
+    assert len({c[0] for c in API_CASES_3}) == len(API_CASES_3)
+
+
+def test_a_number_as_text_is_refused_in_one_line_that_names_it_and_the_text():
+    from rinslib.experiment import run_experiment
+    from rinslib.validation import InputError
+
+    for call, what in ((lambda: run_experiment(_o1(), hours=1, imu_rate=20.0,
+                                               align_minutes="15"), "alignment time (min)"),
+                       (lambda: _timing("dwell", "60"), "the dwell of a timing (s)"),
+                       (lambda: _align_estimate(minutes="5"), "alignment time (minutes)")):
+        with pytest.raises(InputError) as info:
+            call()
+        message = str(info.value)
+        assert "\n" not in message and message.startswith(what), message
+        assert info.value.what == what and "text" in info.value.problem, message
+
+
+def test_the_same_numbers_of_any_numeric_type_give_the_same_answer():
+    """Refusing text does not refuse numbers: Python and numpy ints and floats of one value
+    give the same turntable and the same alignment estimate."""
+    tt = [_timing("dwell", v) for v in (60, 60.0, np.int64(60), np.float32(60.0))]
+    assert all(t.dwell == 60.0 and t == tt[0] for t in tt)
+    cyc = [_timing("cycle", v) for v in (1200, np.float64(1200.0))]
+    assert cyc[0] == cyc[1] and cyc[0].dwell > 0
+    est = [_align_estimate(minutes=v) for v in (5, 5.0, np.int32(5), np.float64(5.0))]
+    assert all(e == est[0] for e in est) and _finite_estimate(est[0])
+
+
+def test_the_scheme_table_still_reads_its_numbers_from_text(tmp_path):
+    """A scheme file's fields are text: their numbers are read (and checked) as before."""
+    import math
+
+    s = _csv("position,axis,angle_deg,dwell_s\n1,z,90,30\n2,z,-90,\n", tmp_path)
+    assert [m.angle for m in s.moves] == [math.pi / 2, -math.pi / 2]
+    assert s.moves[0].dwell == 30.0 and s.moves[1].dwell is None
+    with pytest.raises(ValueError, match="angle_deg"):
+        _csv("position,axis,angle_deg\n1,z,ninety\n", tmp_path)
+
+
+def test_claim7_rankings_refuses_before_any_run(monkeypatch):
+    """An empty, scalar or repeated ``dwells`` is refused before a single ranking is run; a
+    valid sequence of numbers of any numeric type reaches the rankings once per dwell."""
+    import rinslib.studies.experiment as ex
+
+    calls = []
+    monkeypatch.setattr(ex, "rankings", lambda *a, **kw: calls.append(kw["turntable"].dwell)
+                        or "ranked")
+    for bad in ((), [], 60.0, "60", ("60",), (60.0, 60)):
+        with pytest.raises(ValueError, match="dwells"):
+            ex.claim7_rankings(3, dwells=bad)
+    assert calls == []
+    assert ex.claim7_rankings(3, dwells=(10, np.float64(30.0))) == {10.0: "ranked",
+                                                                     30.0: "ranked"}
+    assert calls == [10.0, 30.0]
+
+
+@pytest.mark.parametrize("argv,needle", [
+    (["experiment", *S5, "--align-min", "15min"], "--align-min"),
+    (["rankings", "--align-min", "fifteen"], "--align-min"),
+    (["align", "--minutes", "five"], "--minutes"),
+    (["envelope", "--option", "option5", "--hours", "1h"], "--hours"),
+    (["rankings", "--dwell-s", "60s"], "--dwell-s"),
+    ([*NAV, "--timing", "10,10,sixty"], "--timing"),
+])
+def test_cli_text_that_is_not_a_number_is_one_line(argv, needle, capsys):
+    """On the command line every value is text: a number is read, anything else refused in
+    one line naming the option, exit 2."""
+    rc, out, err = run_cli(argv, capsys)
+    assert classify(rc, out, err) == "refused", (rc, err)
+    assert needle in err[0], err

@@ -21,6 +21,7 @@ from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..terms import N_TERMS, TERMS
 from ..turntable import Trajectory, Turntable, move_corners
+from ..validation import positive_number
 from .system import ErrorModel
 
 __all__ = ["unit_forcing", "forcing_period_cycles",
@@ -394,14 +395,7 @@ def output_step(period: float, dt: float | None = None) -> float:
     """
     if dt is None:  # the default adapts to any period
         return period / max(1, round(period / DEFAULT_STEP))
-    if isinstance(dt, (bool, np.bool_)):
-        raise ValueError(f"output step dt must be a positive number, got {dt!r}")
-    try:
-        dt = float(dt)
-    except (TypeError, ValueError, OverflowError):
-        raise ValueError(f"output step dt must be a positive number, got {dt!r}") from None
-    if not (math.isfinite(dt) and dt > 0):
-        raise ValueError(f"output step dt must be a positive finite number, got {dt!r}")
+    dt = positive_number(dt, "output step dt (s)")
     n = max(1, round(period / dt))
     step = period / n  # a whole number of output steps per cycle
     if abs(step - dt) > STEP_TOLERANCE * dt:

@@ -21,6 +21,7 @@ from ..threads import one_blas_thread
 from ..ties import TIE_RTOL, argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
+from ..validation import InputError, nonnegative_number, positive_integer
 
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
            "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
@@ -113,16 +114,32 @@ def _dwell_turntable(base: Turntable, dwell: float) -> Turntable:
     return base if dwell == base.dwell else base.with_dwell(dwell)
 
 
+def _dwells(dwells) -> list:
+    """``dwells`` as a list of distinct dwells per stop (s), checked: a non-empty sequence of
+    numbers >= 0 (``ValueError`` naming ``dwells`` otherwise)."""
+    if isinstance(dwells, (str, bytes)) or not hasattr(dwells, "__iter__"):
+        raise InputError("dwells", f"must be a sequence of dwells per stop (s), got {dwells!r}")
+    out = [nonnegative_number(d, "dwells (dwell per stop, s)") for d in dwells]
+    if not out:
+        raise InputError("dwells", "must hold at least one dwell per stop (s), got an empty "
+                                   "sequence")
+    if len(set(out)) != len(out):
+        raise InputError("dwells", f"must be distinct (one ranking per dwell), got {dwells!r}")
+    return out
+
+
 def claim7_rankings(experiments: int = 2000, seed: int = 0, dwells=(60.0,), errors="lab",
                     turntable: Turntable | None = None, progress=None, executor=None) -> dict:
     """The one-run-per-scheme rankings at each dwell: dwell (s) ->
     :class:`rinslib.experiment.Rankings` of ``experiments`` experiments, variants ``reconstructed``
     (the catalogue's Options 1-5) and ``null`` (Option 1 five times); the runs spread over
-    ``executor`` (default a thread pool; the same numbers whatever the executor).
+    ``executor`` (default a thread pool; the same numbers whatever the executor). ``dwells``
+    is a non-empty sequence of distinct dwells per stop (s), checked before any run.
     """
+    experiments = positive_integer(experiments, "experiments")
+    dwells = _dwells(dwells)
     base = lab_setting(turntable)
-    dwells = [float(d) for d in dwells]
-    per = 2 * 5 * int(experiments)
+    per = 2 * 5 * experiments
     out = {}
     for i, d in enumerate(dwells):
         step = None if progress is None else (lambda done, total, i=i: progress(
