@@ -22,8 +22,9 @@ pytestmark = pytest.mark.slow
 @pytest.fixture(scope="module")
 def rows():
     """The scorecard of this code: the stored one while its digest is current for the code,
-    the catalogue and the inputs (tests/test_freshness.py checks that), else computed here."""
-    return stored_scorecard()[0]
+    the catalogue and the inputs (tests/test_freshness.py checks that), else computed here
+    (asked for explicitly: a chapter's reader raises instead)."""
+    return stored_scorecard(compute_if_stale=True)[0]
 
 
 def _by(rows):

@@ -72,7 +72,10 @@ class Evidence:
     def rankings(self):
         """The rankings at the laboratory's setting (60 s dwell), both variants: the stored ones
         (:data:`rinslib.studies.experiment.RANKINGS_STUDY`) when ``experiments`` and ``seed``
-        are theirs, else computed here."""
+        are theirs, else computed here. Part of a scorecard computed here (``make results``
+        runs it after the rankings), so a stale stored file is computed here too, as the
+        study's producer would (``compute_if_stale``); no chapter reads this: chapter 7 gives
+        its own rankings and chapter 10 reads the stored scorecard."""
         from .experiment import RANKINGS_STUDY, claim7_rankings
         from .readback import stored_rankings
         from ..store import DEFAULT
@@ -80,7 +83,8 @@ class Evidence:
         p = DEFAULT.study(RANKINGS_STUDY).params
         if (self.experiments, self.seed, [self.lab_dwell]) == (p["experiments"], p["seed"],
                                                                p["dwells"]):
-            return stored_rankings(RANKINGS_STUDY).rankings[self.lab_dwell]
+            return stored_rankings(RANKINGS_STUDY,
+                                   compute_if_stale=True).rankings[self.lab_dwell]
         return claim7_rankings(self.experiments, self.seed, (self.lab_dwell,))[self.lab_dwell]
 
     @cached_property
