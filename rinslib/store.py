@@ -29,6 +29,15 @@ the parts of its digest, to say what changed, and the sha256 of its content: a f
 by hand is stale); every file keeps its own format. A JSON result holds numpy arrays as
 ``{"__ndarray__": dtype, "shape", "data": flat list}`` with floats written by ``repr``, so
 that :func:`load` returns them bit for bit; non-finite numbers are refused, naming the key.
+
+A chapter reads a stored study back through the one loader :func:`load_study`: the stored
+payload when it is fresh, else one :class:`StaleResultError` line naming the study and
+``make results ONLY=<name>`` (computed here only when the caller says
+``compute_if_stale=True``, which no chapter does); :func:`same_inputs` refuses a record
+computed for other inputs than the reader's, and :func:`compare` is the one comparison of a
+live spot check with the stored values. They live here because no digest follows this module:
+a producer's module (which holds its chapter's reader and spot check) imports them without
+their code entering its digest, and a change to them stales no stored result.
 Details: CONTRIBUTING.md, "Stored results".
 """
 from __future__ import annotations
@@ -61,7 +70,8 @@ from .catalogue import data_dir
 from .stored import STUDIES
 
 __all__ = ["ROOT", "Study", "Store", "StaleResultError", "REGISTRY", "register", "save", "load",
-           "stale", "stored_files", "run", "encode", "decode", "serialize", "cli_json", "cli_text"]
+           "stale", "stored_files", "run", "encode", "decode", "serialize", "cli_json", "cli_text",
+           "load_study", "same_inputs", "SPOT_RTOL", "relative_difference", "compare"]
 
 ROOT = Path(__file__).resolve().parent.parent
 """The repository (stored paths are relative to it)."""
@@ -552,6 +562,121 @@ def _environment() -> dict:
             "rinslib": importlib.import_module("rinslib").__version__,
             "python": platform.python_version(),
             "numpy": np.__version__, "machine": platform.machine()}
+
+
+# -- reading a stored study back -----------------------------------------------------------------
+def load_study(name: str, *, compute_if_stale: bool = False, store=None) -> tuple:
+    """A stored study read back: its payload when the stored files are fresh.
+
+    Parameters
+    ----------
+    name : str
+        The study (an entry of :data:`rinslib.stored.STUDIES`).
+    compute_if_stale : bool
+        When the stored files are absent or stale, compute the study here with its registered
+        producer and parameters (the content ``make results`` would store, in its stored
+        form) instead of raising.
+        No chapter does: a chapter reads the store or says why it cannot.
+    store : rinslib.store.Store, optional
+        The store (default :data:`DEFAULT`, the repository's).
+
+    Returns
+    -------
+    tuple
+        ``(payload, source)``: what :meth:`Store.load` returns (arrays bit for bit;
+        ``{path: content}`` for a study of several files) and ``"stored"``, or ``"computed"``
+        when computed here.
+
+    Raises
+    ------
+    StaleResultError
+        One line naming the study, why its file is stale (absent, code or data changed) and
+        ``make results ONLY=<name>``, unless ``compute_if_stale``.
+    ValueError
+        If no study ``name`` is registered.
+    """
+    store = store or DEFAULT
+    try:
+        return store.load(name), "stored"
+    except StaleResultError as exc:
+        if not compute_if_stale:
+            raise StaleResultError(f"stored study {name!r}: {exc}") from None
+    # in the stored form (what load would return once stored: JSON lists, arrays restored)
+    out = {p: _deserialize(p, serialize(p, obj)) for p, obj in store.compute(name).items()}
+    return (next(iter(out.values())) if len(out) == 1 else out), "computed"
+
+
+def same_inputs(name: str, stored, given, what: str) -> None:
+    """Refuse a stored record computed for other inputs than the reader's.
+
+    Parameters
+    ----------
+    name : str
+        The study.
+    stored, given
+        The inputs the record holds and those the reader gives, compared as JSON
+        (:func:`encode`: arrays by dtype, shape and every value).
+    what : str
+        What the inputs are, for the message (e.g. ``"schemes or cycles"``).
+
+    Raises
+    ------
+    ValueError
+        One line naming the study, ``what`` and ``make results ONLY=<name>``.
+    """
+    if json.dumps(encode(stored), sort_keys=True) != json.dumps(encode(given), sort_keys=True):
+        raise ValueError(f"stored study {name!r} was computed for other {what} than the "
+                         f"given ones: regenerate it with make results ONLY={name}")
+
+
+# -- the spot check: live values against the stored ones -----------------------------------------
+SPOT_RTOL = 1e-9
+"""Largest relative difference between a stored value and its live recomputation that counts
+as agreement (the rounding of another CPU or BLAS kernel is about 1e-15)."""
+
+
+def relative_difference(stored, live) -> float:
+    """Largest ``|stored - live| / max(|stored|, |live|)`` over the elements (0 where both are
+    0 or both NaN; infinity where one is NaN or the shapes differ)."""
+    a, b = np.asarray(stored, dtype=float), np.asarray(live, dtype=float)
+    if a.shape != b.shape:
+        return float("inf")
+    nan_a, nan_b = np.isnan(a), np.isnan(b)
+    if np.any(nan_a != nan_b):
+        return float("inf")
+    a, b = a[~nan_a], b[~nan_a]
+    scale = np.maximum(np.abs(a), np.abs(b))
+    rel = np.where(scale > 0, np.abs(a - b) / np.where(scale > 0, scale, 1.0), 0.0)
+    return float(rel.max()) if rel.size else 0.0
+
+
+def compare(pairs, subject: str, mismatched: int = 0, **details) -> dict:
+    """The spot check of a stored study: its values against their live recomputation.
+
+    Parameters
+    ----------
+    pairs : iterable of (stored, live)
+        Array-likes of equal shape, one pair per recomputed quantity.
+    subject : str
+        What was recomputed, for the reader (e.g. ``"4 of the 250 stored runs (runs 1, 5,
+        9, 30 of option2)"``).
+    mismatched : int
+        Discrete stored values (verdicts, periods, realisability) that differ from their live
+        recomputation, counted by the caller.
+    **details
+        Further keys of the result (what was drawn, for the chapter's sentence).
+
+    Returns
+    -------
+    dict
+        ``subject``, ``largest`` (the largest :func:`relative_difference` over the pairs, 0
+        without pairs), ``tolerance`` (:data:`SPOT_RTOL`), ``mismatched``, ``agree``
+        (``largest <= tolerance`` and nothing mismatched) and ``details``.
+    """
+    largest = max((relative_difference(s, v) for s, v in pairs), default=0.0)
+    return {"subject": subject, "largest": largest, "tolerance": SPOT_RTOL,
+            "mismatched": int(mismatched),
+            "agree": bool(largest <= SPOT_RTOL and mismatched == 0), **details}
 
 
 # -- the registry -----------------------------------------------------------------------------

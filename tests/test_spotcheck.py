@@ -14,7 +14,7 @@ from rinslib.montecarlo import METRICS
 from rinslib.montecarlo import run_monte_carlo
 from rinslib.report.simulation import spot_check_line
 from rinslib.sensors import SensorErrors
-from rinslib import stored as ST
+from rinslib import store as ST
 from rinslib.store import decode, encode
 from rinslib.studies import linear_table6
 from rinslib.studies import crosscheck as X

@@ -1,4 +1,4 @@
-"""The one reader of the stored studies (rinslib.stored.load_study) on a temporary store: a
+"""The one reader of the stored studies (rinslib.store.load_study) on a temporary store: a
 fresh study gives back its stored payload bit for bit; an absent or stale one is one line
 naming the study and the command that regenerates it; only an explicit compute_if_stale
 computes it here. Also the refusal of a record of other inputs, the spot-check comparison,
@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from rinslib import stored as ST
+from rinslib import store as ST
 from rinslib.store import StaleResultError, Store, Study
 
 PRODUCER = '''\

@@ -117,7 +117,7 @@ def cross_validation_table(configs: dict, errors, names=("option1", "option5"),
 
 def spot_check_line(check: dict) -> str:
     """One line saying what a spot check of a stored study recomputed and whether it agrees
-    (:func:`rinslib.stored.compare`); differences below 1e-12 read ``< 1e-12``
+    (:func:`rinslib.store.compare`); differences below 1e-12 read ``< 1e-12``
     (rounding, which differs between machines)."""
     def power(v: float) -> str:
         return f"{v:.0e}".replace("e-0", "e-").replace("e+0", "e+")

@@ -20,7 +20,7 @@ from ..properties import cyclic_compensation_period
 from ..schemes import READINGS, Scheme
 from ..statements import (AXIS_DECISIONS, AXIS_STATEMENTS, PERIOD_STATEMENT, letter_maxima,
                           statement_holds)
-from ..stored import compare, load_study
+from ..store import compare, load_study
 
 __all__ = ["family_census", "reconstruction_decisions", "axis_evidence", "period_evidence",
            "evidence_summary", "axis_decision", "CENSUS_STUDY", "census_record", "StoredCensus",
@@ -317,7 +317,7 @@ class StoredCensus:
 
 
 def stored_census(compute_if_stale: bool = False) -> StoredCensus:
-    """The stored census (:func:`rinslib.stored.load_study` of :data:`CENSUS_STUDY`, which
+    """The stored census (:func:`rinslib.store.load_study` of :data:`CENSUS_STUDY`, which
     refuses an absent or stale file and names the command that regenerates it, unless
     ``compute_if_stale``)."""
     return StoredCensus(load_study(CENSUS_STUDY, compute_if_stale=compute_if_stale)[0])
@@ -339,7 +339,7 @@ def census_spot_check(census: StoredCensus, count: int = 6, seed: int = 0) -> di
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` of the maxima (``largest``: their largest relative
+        :func:`rinslib.store.compare` of the maxima (``largest``: their largest relative
         difference; ``mismatched``: members whose realisability or period differs), with
         ``maxima`` and ``periods`` (how many were recomputed).
     """

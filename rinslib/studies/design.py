@@ -17,7 +17,7 @@ from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, OPTION5_DW
 from ..design.families import family_constraints
 from ..properties import odd_symmetry_count
 from ..schemes import Scheme
-from ..stored import compare, load_study, same_inputs
+from ..store import compare, load_study, same_inputs
 from .linear import linear_indicators
 
 __all__ = ["BEYOND_SPACES", "interpretation_counts", "dominates", "beyond_paper", "space_sizes",
@@ -269,7 +269,7 @@ def interpretation_record(limit: int = 5_000_000, spot: int = 8, seed: int = 0) 
 
 
 def stored_interpretations(compute_if_stale: bool = False) -> dict:
-    """The stored :func:`interpretation_record` (:func:`rinslib.stored.load_study`, which
+    """The stored :func:`interpretation_record` (:func:`rinslib.store.load_study`, which
     refuses an absent or stale file and names the command that regenerates it, unless
     ``compute_if_stale``)."""
     return load_study(INTERPRETATIONS_STUDY, compute_if_stale=compute_if_stale)[0]
@@ -286,7 +286,7 @@ def interpretation_spot_check(record: dict) -> dict:
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` with ``mismatched`` the verdicts that differ, the stored
+        :func:`rinslib.store.compare` with ``mismatched`` the verdicts that differ, the stored
         sequences that do not meet their reading and the readings whose sample exceeds their
         ``admissible`` count, and ``sequences`` (how many were checked).
     """
@@ -337,7 +337,7 @@ def candidate_indicator_record(schemes=None) -> dict:
 def stored_candidate_indicators(schemes, candidates: dict,
                                 compute_if_stale: bool = False) -> dict:
     """The stored :func:`candidate_indicators` of ``schemes`` and ``candidates``
-    (:func:`rinslib.stored.load_study`, which refuses an absent or stale file unless
+    (:func:`rinslib.store.load_study`, which refuses an absent or stale file unless
     ``compute_if_stale``; ValueError unless the store holds exactly these)."""
     schemes = list(schemes)
     record = load_study(CANDIDATES_STUDY, compute_if_stale=compute_if_stale)[0]
@@ -368,7 +368,7 @@ def indicator_spot_check(schemes, candidates: dict, ind: dict, count: int = 3,
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` of the rows, with ``rows`` (``(label, index)``
+        :func:`rinslib.store.compare` of the rows, with ``rows`` (``(label, index)``
         recomputed).
     """
     schemes = list(schemes)

@@ -18,7 +18,7 @@ from ..experiment import (CLAIM_INDICATORS, Rankings, Sampler, candidate_ranking
 from ..sensors import lab_turntable
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
-from ..stored import compare
+from ..store import compare
 from ..ties import argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
@@ -199,7 +199,7 @@ def rankings_spot_check(ranked: dict, runs: int = SPOT_RUNS, spot_seed: int = 0,
     (``numpy`` generator seeded by ``spot_seed``) and run again through
     :meth:`rinslib.experiment.Sampler.run` with the rankings' seed, sensor preset, alignment
     and duration on the laboratory turntable at that dwell. Returns
-    :func:`rinslib.stored.compare` of their maxima, with ``runs`` (the
+    :func:`rinslib.store.compare` of their maxima, with ``runs`` (the
     ``(dwell, variant, experiment, slot)`` checked).
     """
     from ..catalogue import get_scheme

@@ -23,7 +23,7 @@ from ..design.navsearch import (DESIGN_SPACES, NAV_24H, designed_scheme, indicat
 from ..errormodel import (ErrorModel, noise_indicator_var, noise_levels, parameter_vector,
                           unit_responses)
 from ..sensors import SensorErrors
-from ..stored import compare
+from ..store import compare
 from ..terms import MISALIGNMENT_ORDER, PARAM_GROUPS, PARAMS
 from ..turntable import Turntable
 from ..units import DAY
@@ -198,7 +198,7 @@ def spaces_spot_check(spaces: list, count: int = 3, spot_seed: int = 0) -> dict:
     """Recompute the navigation objectives of the rank-1 sequence of ``count`` spaces drawn
     without replacement (``numpy`` generator seeded by ``spot_seed``) from ``spaces`` (e.g. the
     stored ones) with :func:`rinslib.design.navigation.nav_objectives`, and compare them with
-    the given ``objectives_rad``. Returns :func:`rinslib.stored.compare` of the objectives,
+    the given ``objectives_rad``. Returns :func:`rinslib.store.compare` of the objectives,
     with ``spaces`` (labels checked).
     """
     from ..design.movetable import move_table, sequences_to_codes
@@ -309,7 +309,7 @@ def indicators_spot_check(raws, count: int = 2, spot_seed: int = 0) -> dict:
     """Recompute ``count`` schemes drawn from each of ``raws`` (results of :func:`indicators`,
     e.g. the stored ones; ``numpy`` generator seeded by ``spot_seed``) from stop 1 only with
     :func:`rinslib.design.navsearch.indicators_24h` (``starts=[1]``) and compare case a (worst
-    signs) and case b at stop 1 for every preset. Returns :func:`rinslib.stored.compare` of
+    signs) and case b at stop 1 for every preset. Returns :func:`rinslib.store.compare` of
     them, with ``checked`` (``(mode, scheme)``).
     """
     rng = np.random.default_rng(spot_seed)
@@ -476,7 +476,7 @@ def sweep_spot_check(sweep: dict, schemes, count: int = 3, spot_seed: int = 0) -
     """Recompute ``count`` points (scheme, cycle) of ``sweep`` (e.g. the stored one) drawn
     uniformly among its valid points (``numpy`` generator seeded by ``spot_seed``) with
     :func:`timing_sweep` on that scheme and cycle alone, and compare every swept quantity.
-    Returns :func:`rinslib.stored.compare` of them, with ``checked`` (``(scheme, cycle s)``).
+    Returns :func:`rinslib.store.compare` of them, with ``checked`` (``(scheme, cycle s)``).
     """
     schemes = list(schemes)
     points = [(s, i) for s in schemes for i in np.flatnonzero(np.isfinite(sweep[s.name]["mean"]))]

@@ -1,12 +1,12 @@
 """The stored studies of the emulated-experiment and navigation-design chapters read back.
 
-Each reader returns the stored result (:func:`rinslib.stored.load_study`, arrays bit for bit)
+Each reader returns the stored result (:func:`rinslib.store.load_study`, arrays bit for bit)
 in the form of the live study, with its ``source``: ``"stored"``. An absent or stale stored
 file raises :class:`rinslib.store.StaleResultError` naming the study and
 ``make results ONLY=<name>``; only ``compute_if_stale=True`` computes it here instead (with
 the study's registered producer and parameters; ``source`` then ``"computed"``), which no
 chapter asks for. A record of other schemes or cycles than the reader's is refused
-(:func:`rinslib.stored.same_inputs`). The producers live in
+(:func:`rinslib.store.same_inputs`). The producers live in
 :mod:`rinslib.studies.experiment` and :mod:`rinslib.studies.navigation_design`; each chapter
 shows a live spot check beside what it reads (the ``*_spot_check`` functions of the
 producers' modules).
@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..stored import load_study, same_inputs
+from ..store import load_study, same_inputs
 from . import experiment
 from . import navigation_design as design
 
@@ -38,7 +38,7 @@ class StoredRankings:
 def stored_rankings(study: str = experiment.RANKINGS_STUDY, progress=None,
                     compute_if_stale: bool = False) -> StoredRankings:
     """The stored rankings of ``study`` (:data:`rinslib.studies.experiment.RANKINGS_STUDY` or
-    ``DWELL_RANKINGS_STUDY``): :func:`rinslib.stored.load_study` (``compute_if_stale``: as
+    ``DWELL_RANKINGS_STUDY``): :func:`rinslib.store.load_study` (``compute_if_stale``: as
     there) ranked by :func:`rinslib.studies.experiment.rankings_from_record`. ``progress`` is
     accepted for the chapter's progress bar and never called: reading takes no time, and the
     registered producer reports no progress.

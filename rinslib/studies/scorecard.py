@@ -147,12 +147,12 @@ def scorecard(sample: int | None = SAMPLE, seed: int = SEED, experiments: int = 
 
 def stored_scorecard(progress=None, compute_if_stale: bool = False) -> tuple:
     """``(rows, source)``: the stored scorecard (``data/results/scorecard.json``,
-    :func:`rinslib.stored.load_study`: ``"stored"``; an absent or stale file raises
+    :func:`rinslib.store.load_study`: ``"stored"``; an absent or stale file raises
     :class:`rinslib.store.StaleResultError` naming ``make results ONLY=scorecard`` unless
     ``compute_if_stale``, then computed here, ``"computed"``). ``progress`` is accepted for
     the chapter's progress bar and never called: reading takes no time.
     """
-    from ..stored import load_study
+    from ..store import load_study
 
     rows, source = load_study("scorecard", compute_if_stale=compute_if_stale)
     return list(rows), source

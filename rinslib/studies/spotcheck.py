@@ -3,11 +3,11 @@ with a live spot check.
 
 ``make results`` computes the studies (:mod:`rinslib.stored`: ``timing_sweeps``,
 ``indicator_estimates``, ``simulation_biases_noise``) into ``data/results/``; each function
-here reads one (:func:`rinslib.stored.load_study`, which refuses an absent or stale file and
+here reads one (:func:`rinslib.store.load_study`, which refuses an absent or stale file and
 names the command that regenerates it), checks that it was computed for the inputs the
-chapter gives (:func:`rinslib.stored.same_inputs`, else ValueError), recomputes a small seeded
+chapter gives (:func:`rinslib.store.same_inputs`, else ValueError), recomputes a small seeded
 sample of it live through the same library function and compares
-(:func:`rinslib.stored.compare`). Values are those of the studies (SI, or the display units
+(:func:`rinslib.store.compare`). Values are those of the studies (SI, or the display units
 of the Monte Carlo indicators: m, m/s, arcsec).
 """
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 
 from ..errormodel import ErrorModel
 from ..sensors import SensorErrors
-from ..stored import compare, load_study, same_inputs
+from ..store import compare, load_study, same_inputs
 
 __all__ = ["check_timing_sweeps", "stored_timing_sweeps", "check_indicator_estimates",
            "stored_indicator_estimates", "check_monte_carlo", "stored_monte_carlo"]
@@ -50,7 +50,7 @@ def check_timing_sweeps(sens: dict, schemes, errors, model=None, hours: float = 
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` of every quantity of :func:`rinslib.studies.sweep` at
+        :func:`rinslib.store.compare` of every quantity of :func:`rinslib.studies.sweep` at
         those settings.
     """
     from .sweeps import sensitivity
@@ -144,7 +144,7 @@ def check_indicator_estimates(est: dict, schemes, stats: dict, errors, linear_se
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` over the recomputed linear estimate and nonlinear runs.
+        :func:`rinslib.store.compare` over the recomputed linear estimate and nonlinear runs.
     """
     from .crosscheck import linear_estimates, nonlinear_runs
 
@@ -237,7 +237,7 @@ def check_monte_carlo(results: dict, configs: dict, errors: SensorErrors, runs: 
     Returns
     -------
     dict
-        :func:`rinslib.stored.compare` of the runs' indicators.
+        :func:`rinslib.store.compare` of the runs' indicators.
     """
     from ..montecarlo import METRICS
     from .simulation import monte_carlo_indicators
