@@ -88,7 +88,8 @@ def test_a_probability_of_one_within_rounding_holds_in_every_setting():
     p = shares["lowest"]["by_setting"].item()
     assert p != 1.0 and p == pytest.approx(1.0, abs=1e-15)  # the rounding this is about
     assert all(v["holds_everywhere"] and not v["fails_everywhere"] for v in shares.values())
-    assert all(set(v) == {"text", "by_setting", "holds_everywhere", "fails_everywhere"}
+    assert all(set(v) == {"text", "families", "by_setting", "holds_everywhere",
+                          "fails_everywhere"} and v["families"] == "all"  # no adopted family
                for v in shares.values())
 
 
@@ -139,3 +140,33 @@ def test_scorecard_shares_only_for_counts_ties_are_ties(monkeypatch, capsys):
             assert "tied in all" in lines[cid] and "0.0 %" not in lines[cid]
         if not r["in_paper_verdict"]:
             assert "outside the paper's verdict" in lines[cid]
+
+
+def test_claim_shares_draw_from_the_adopted_family_and_all_families_as_the_sensitivity():
+    """Option 5 with two families of one configuration each: its adopted family (reading A,
+    inner axis y) far below Option 1, the other far above. Over the adopted family the
+    sub-claim holds in every draw; with both families equally likely in half of them."""
+    from rinslib.envelope import adopted_family, claim_shares, configuration_weights
+
+    assert adopted_family("option5") == "A-y" and adopted_family("option1") == "recovered-y"
+    x1 = np.ones((1, 1, 1, 1, 7))
+    x5 = np.concatenate([0.1 * x1, 10.0 * x1])           # (adopted, the other reading)
+    env = SimpleNamespace(options=("option1", "option5"), presets=("default",),
+                          timings=(("dwell", 60.0),), cases=("b",),
+                          values={"option1": x1, "option5": x5},
+                          weights={"option1": np.ones(1), "option5": np.full(2, 0.5)},
+                          configs={"option1": [("recovered-y", "option1", 1)],
+                                   "option5": [("A-y", "m1", 1), ("B-y", "m2", 1)]})
+    assert configuration_weights(env, "option5").tolist() == [1.0, 0.0]
+    assert configuration_weights(env, "option5", "all").tolist() == [0.5, 0.5]
+    adopted, every = claim_shares(env), claim_shares(env, families="all")
+    key = "pv_60_below_option1"
+    assert adopted[key]["families"] == "adopted" and every[key]["families"] == "all"
+    assert adopted[key]["by_setting"].item() == 1.0 and adopted[key]["holds_everywhere"]
+    assert every[key]["by_setting"].item() == 0.5 and not every[key]["holds_everywhere"]
+    with pytest.raises(ValueError, match="families"):
+        claim_shares(env, families="rejected")
+    env.configs["option5"] = [("B-y", "m2", 1), ("C-y", "m3", 1)]
+    with pytest.raises(ValueError, match="adopted family 'A-y'"):
+        claim_shares(env, families="adopted")
+    assert claim_shares(env)[key]["families"] == "all"  # the default adapts to given families

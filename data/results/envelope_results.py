@@ -17,8 +17,9 @@ recomputes it when its digest is stale, on local processes or a Dask cluster). W
   and case b, 24 h, 10 s output step): its minimum, weighted median and maximum per option
   and setting (display units, ``units``: m, m/s, arcsec; :func:`rinslib.envelope.results.
   shares_record`), the largest error bound of the best sign pattern, and the
-  share of the envelope in which each sub-claim of claim 6 holds
-  (:func:`rinslib.envelope.claim_shares`, also per setting);
+  probability, per setting, that each sub-claim of claim 6 holds
+  (:func:`rinslib.envelope.claim_shares`): over the adopted families (``shares``) and, the
+  sensitivity, over every family equally (``shares_all_families``);
 * ``envelope_spot_checks.json``: the best and the worst case-a point of each option
   (latitude) in the nonlinear Monte Carlo, 50 runs x 24 h x 100 Hz, seed 0
   (:func:`rinslib.envelope.spot.spot_checks`).
@@ -91,9 +92,8 @@ def compute(runs: int = 50, spot: bool = True, executor=None) -> dict:
     command = "python data/results/envelope_results.py"
     t0 = time.perf_counter()
     env = evaluate_envelope(executor=executor, progress=_log("envelope", t0))
-    shares = claim_shares(env)
     rec = {"provenance": _provenance(command), "catalogue": catalogue_record(),
-           **shares_record(env, shares)}
+           **shares_record(env, claim_shares(env), claim_shares(env, families="all"))}
     out = {"data/results/envelope_shares.json": rec}
     if not spot:
         return out

@@ -127,15 +127,23 @@ def _stored_line(ev, spec) -> str:
     st = ev.stored
     if st is None or st["stale"] or spec["key"] not in st["record"].get("shares", {}):
         return "the stored envelope is missing or stale for the current catalogue"
-    by = st["record"]["shares"][spec["key"]]["by_setting"]
-    vals = [v for p in by.values() for t in p.values() for v in t.values()]
-    here = by.get("default", {}).get("dwell 60", {}).get("b")
     cfg = st["record"]["configuration"]
-    return (f"over the stored envelope's configurations (each family's seeded sample of "
-            f"{cfg.get('sample')} members x every start stop), per setting "
-            f"({len(vals)} settings: presets x {len(cfg['timings'])} timings x case columns) "
-            f"from {100 * min(vals):.1f} % to {100 * max(vals):.1f} %"
-            + ("" if here is None else f", {100 * here:.1f} % at the paper's setting")
+
+    def spread(by):
+        vals = [v for p in by.values() for t in p.values() for v in t.values()]
+        here = by.get("default", {}).get("dwell 60", {}).get("b")
+        return (f"from {100 * min(vals):.1f} % to {100 * max(vals):.1f} %"
+                + ("" if here is None else f", {100 * here:.1f} % at the paper's setting"))
+
+    by = st["record"]["shares"][spec["key"]]["by_setting"]
+    every = st["record"].get("shares_all_families", {}).get(spec["key"])
+    n = sum(len(t) for p in by.values() for t in p.values())
+    return (f"over the stored envelope, one configuration per option drawn from its adopted "
+            f"family (seeded sample of {cfg.get('sample')} members x every start stop), per "
+            f"setting ({n} settings: presets x {len(cfg['timings'])} timings x case columns) "
+            f"{spread(by)}"
+            + ("" if every is None else
+               f"; with every family equally likely: {spread(every['by_setting'])}")
             + "; per-setting tables: the envelope chapter")
 
 

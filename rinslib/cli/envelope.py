@@ -14,7 +14,9 @@ JSON: ``{"option", "presets", "timings": [{"mode", "value_s"}], "cases", "member
 "configs", "sample", "seed", "hours", "rows": [{"option", "preset", "timing_mode",
 "timing_s", "case", "min", "median", "max", ["best_gap_max"]}], ["claim6": {sub-claim:
 {"text", "paper_setting", "over", "evidence", "by_setting": {preset: {"mode value": {case:
-probability}}}, "extremes", "holds_everywhere", "fails_everywhere"}}, "distribution"]}``.
+probability}}}, "extremes", "holds_everywhere", "fails_everywhere", "all_families": {"by_setting",
+"extremes", "holds_everywhere", "fails_everywhere"}}}, "distribution"]}``: ``by_setting`` over
+the adopted families, ``all_families`` over every family (the sensitivity).
 """
 from __future__ import annotations
 
@@ -107,11 +109,13 @@ def _claim6_text(rec: dict) -> str:
               format_table(rows, ["sub-claim", "preset", "timing"] + list(cases)),
               "over: " + rec["distribution"]]
     for k, v in c6.items():
-        ex = v["extremes"]
-        lines.append(f"  {k}: from {_pct(ex['low'][0])} to {_pct(ex['high'][0])} over "
-                     f"{ex['settings']} settings"
-                     + ("; holds in every setting" if v["holds_everywhere"] else "")
-                     + ("; fails in every setting" if v["fails_everywhere"] else ""))
+        for words, x in (("", v), (" (sensitivity: every family equally likely)",
+                                    v["all_families"])):
+            ex = x["extremes"]
+            lines.append(f"  {k}{words}: from {_pct(ex['low'][0])} to {_pct(ex['high'][0])} "
+                         f"over {ex['settings']} settings"
+                         + ("; holds in every setting" if x["holds_everywhere"] else "")
+                         + ("; fails in every setting" if x["fails_everywhere"] else ""))
     return "\n".join(lines)
 
 

@@ -8,8 +8,8 @@ each sub-claim of claim 6 holds (:mod:`rinslib.envelope.claims`).
 """
 from __future__ import annotations
 
-from .claims import SUB_CLAIMS, claim_shares, setting_probability
-from .evaluate import (CASES, DEFAULT_SAMPLE, ENVELOPE_PRESETS, SETTING_CASES, TIMINGS, Envelope,
+from .claims import FAMILY_WEIGHTS, SUB_CLAIMS, claim_shares, configuration_weights, setting_probability
+from .evaluate import (CASES, adopted_family, DEFAULT_SAMPLE, ENVELOPE_PRESETS, SETTING_CASES, TIMINGS, Envelope,
                        configurations, estimate_envelope, evaluate_envelope, option_members,
                        timing_turntable)
 from .signs import (BEST_TERMS, CANDIDATES, COARSE, extremes, pattern_share, sign_extremes,
@@ -19,4 +19,4 @@ __all__ = ["sign_extremes", "pattern_share", "extremes", "vary_mask", "BEST_TERM
            "COARSE", "CANDIDATES", "evaluate_envelope", "estimate_envelope", "Envelope", "configurations",
            "option_members", "timing_turntable", "TIMINGS", "ENVELOPE_PRESETS", "CASES",
            "SETTING_CASES", "DEFAULT_SAMPLE", "claim_shares", "setting_probability",
-           "SUB_CLAIMS"]
+           "SUB_CLAIMS", "FAMILY_WEIGHTS", "configuration_weights", "adopted_family"]

@@ -7,9 +7,11 @@ here by their stored names.
 
 Probability (exact, no sampling). Within one setting (preset, timing, case column of
 :class:`rinslib.envelope.evaluate.Envelope`), draw one configuration (family, member, start)
-of each option independently with the envelope's weights (uniform within a family, the
-option's families equal; configurations whose timing cannot be set are left out and the
-weights renormalised). The sub-claim's probability is, for a comparison with one other
+of each option independently (:func:`configuration_weights`): by default from the family the
+project adopted (:func:`rinslib.envelope.evaluate.adopted_family`), uniform over its members
+and start stops; with ``families="all"``, the sensitivity, over every family of the option,
+equally likely, uniform within each (the envelope's weights). Configurations whose timing
+cannot be set are left out and the weights renormalised. The sub-claim's probability is, for a comparison with one other
 option ``o``, ``sum_{c5, co} w_c5 w_co [claim holds for (c5, co)]``; for "lowest in every
 indicator" the other options are independent given ``c5``, so it is
 ``sum_c5 w_c5 prod_o sum_co w_co [x_c5,i < x_co,i for every i]``. The settings are a grid
@@ -25,13 +27,59 @@ import numpy as np
 from ..claims.simulation import COMPARISONS as _CLAIM6
 from ..ties import tied
 
-__all__ = ["SUB_CLAIMS", "claim_shares", "setting_probability"]
+__all__ = ["FAMILY_WEIGHTS", "SUB_CLAIMS", "claim_shares", "configuration_weights",
+           "setting_probability"]
 
 SUB_CLAIMS = {spec["key"]: {k: spec[k] for k in ("text", "others", "indicators", "factor")}
               for spec in _CLAIM6.values()}
 """The sub-claims of claim 6 by stored name: the other options compared, the indicators
 (indices into :data:`rinslib.units.INDICATORS`) and the factor: the claim holds when ``x_5 <
 factor * x_other`` in every listed indicator, against every listed option."""
+
+
+FAMILY_WEIGHTS = ("adopted", "all")
+"""Which reconstruction families a configuration is drawn from (:func:`configuration_weights`):
+the adopted family only, or every family equally (the sensitivity)."""
+
+
+def configuration_weights(env, option: str, families: str = "adopted") -> np.ndarray:
+    """The weights of ``option``'s configurations in a draw of one configuration.
+
+    Parameters
+    ----------
+    env : rinslib.envelope.evaluate.Envelope
+    option : str
+        An option of the envelope.
+    families : {"adopted", "all"}
+        ``"adopted"``: uniform over the configurations of the adopted family
+        (:func:`rinslib.envelope.evaluate.adopted_family`); ``"all"``: the envelope's weights
+        (every family equally likely, uniform within each).
+
+    Returns
+    -------
+    numpy.ndarray
+        (C,) weights summing to 1.
+
+    Raises
+    ------
+    ValueError
+        For another ``families``, or an envelope that holds no configuration of the adopted
+        family.
+    """
+    from .evaluate import adopted_family
+    from ..validation import one_of
+
+    one_of(families, FAMILY_WEIGHTS, "families")
+    w = np.asarray(env.weights[option], float)
+    if families == "all":
+        return w
+    label = adopted_family(option)
+    keep = np.array([c[0] == label for c in env.configs[option]])
+    if not keep.any():
+        raise ValueError(f"the envelope holds no configuration of {option}'s adopted family "
+                         f"{label!r}")
+    w = np.where(keep, w, 0.0)
+    return w / w.sum()
 
 
 def _finite(x, w):
@@ -79,19 +127,33 @@ def setting_probability(cand, cand_w, others, indicators, factor: float = 1.0) -
     return float(w @ prob)
 
 
-def claim_shares(env, candidate: str = "option5") -> dict:
-    """The share of the envelope in which each sub-claim of claim 6 holds (module docstring).
+def _has_adopted(env) -> bool:
+    from .evaluate import adopted_family
+
+    configs = getattr(env, "configs", None)
+    return configs is not None and all(
+        o in configs and any(c[0] == adopted_family(o) for c in configs[o]) for o in env.options)
+
+
+def claim_shares(env, candidate: str = "option5", families: str | None = None) -> dict:
+    """The probability, per setting, that each sub-claim of claim 6 holds (module docstring).
 
     Parameters
     ----------
     env : rinslib.envelope.evaluate.Envelope
     candidate : str
         The option claimed best.
+    families : {"adopted", "all"}, optional
+        The families the configurations are drawn from (:func:`configuration_weights`).
+        Default: ``"adopted"`` when every option of the envelope holds its adopted family
+        (the project's families, :func:`rinslib.envelope.evaluate.option_members`), else
+        ``"all"`` (families given by the caller: the envelope's own weights); each result
+        names the one used.
 
     Returns
     -------
     dict
-        ``{sub-claim: {"text", "by_setting" (P, G, K) array of probabilities (preset,
+        ``{sub-claim: {"text", "families", "by_setting" (P, G, K) array of probabilities (preset,
         timing, case column), "holds_everywhere" (bool: probability 1 in every setting, within
         :data:`rinslib.ties.TIE_RTOL`), "fails_everywhere" (probability 0 in every
         setting)}}`` for the sub-claims of :data:`SUB_CLAIMS` whose options are all in the
@@ -104,7 +166,10 @@ def claim_shares(env, candidate: str = "option5") -> dict:
     """
     if candidate not in env.options:
         raise ValueError(f"the candidate {candidate!r} is not in the envelope")
-    vc, wc = env.values[candidate], env.weights[candidate]
+    if families is None:
+        families = "adopted" if _has_adopted(env) else "all"
+    w = {o: configuration_weights(env, o, families) for o in env.options}
+    vc, wc = env.values[candidate], w[candidate]
     P, G, K = vc.shape[1:4]
     out = {}
     for key, spec in SUB_CLAIMS.items():
@@ -116,9 +181,9 @@ def claim_shares(env, candidate: str = "option5") -> dict:
                 for k in range(K):
                     grid[p, g, k] = setting_probability(
                         vc[:, p, g, k], wc,
-                        [(env.values[o][:, p, g, k], env.weights[o]) for o in spec["others"]],
+                        [(env.values[o][:, p, g, k], w[o]) for o in spec["others"]],
                         spec["indicators"], spec["factor"])
-        out[key] = {"text": spec["text"], "by_setting": grid,
+        out[key] = {"text": spec["text"], "families": families, "by_setting": grid,
                     "holds_everywhere": bool(tied(np.nanmin(grid), 1.0)),
                     "fails_everywhere": bool(tied(np.nanmax(grid), 0.0))}
     return out

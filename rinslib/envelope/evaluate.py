@@ -22,11 +22,13 @@ tilt, not for the indicators.
 
 A *setting* is (preset, timing, case); a *configuration* of an option is (family, member,
 start). Within a setting, an option's configurations are weighted uniformly within a family
-and the option's families equally (:attr:`Envelope.weights`). The share of a sub-claim
+and the option's families equally (:attr:`Envelope.weights`). The probability of a sub-claim
 (:func:`claim_shares`) is, per setting, the probability that it holds when one
-configuration of each option is drawn independently with these weights (computed exactly:
-pairs, and products over the other options for "lowest in every indicator"); the settings
-are a grid, not a distribution, and are never averaged.
+configuration of each option is drawn independently: from the adopted family
+(:func:`adopted_family`), or, the sensitivity, with these weights over every family
+(:func:`rinslib.envelope.claims.configuration_weights`; computed exactly: pairs, and
+products over the other options for "lowest in every indicator"); the settings are a grid,
+not a distribution, and are never averaged.
 
 Parallel: one task per (member, timing) through a ``concurrent.futures.Executor`` (default a
 thread pool; ``dask.distributed.Client.get_executor()`` works unchanged); the results are
@@ -56,7 +58,7 @@ from ..validation import (TIME_BUDGET_S, check_budget, finite_number, nonnegativ
                           positive_integer, positive_number)
 from .signs import extremes
 
-__all__ = ["TIMINGS", "ENVELOPE_PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
+__all__ = ["adopted_family", "TIMINGS", "ENVELOPE_PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
            "option_members", "evaluate_envelope", "configurations", "ENVELOPE_BEST_TERMS",
            "ENVELOPE_COARSE",
            "DEFAULT_SAMPLE", "estimate_envelope", "SECONDS_PER_OUTPUT"]
@@ -120,6 +122,25 @@ def timing_turntable(scheme, mode: str, value: float, base: Turntable | None = N
     return equal_cycle_turntable(scheme, value, base)
 
 
+def _family_label(option: str, reading, axis) -> str:
+    kind = reading or ("recovered" if option == "option1" else "reconstructed")
+    return "-".join(x for x in (kind, axis) if x)
+
+
+def adopted_family(option: str) -> str:
+    """The label (:func:`option_members`) of the family the project adopted for ``option``.
+
+    The adopted reading (:data:`rinslib.design.families.ADOPTED`) with the catalogue's inner
+    axis (:data:`rinslib.statements.AXIS_DECISIONS`): a reconstruction decision, for Options
+    2-5; Option 1's only family is its recovered sequence.
+    """
+    if option not in OPTIONS:
+        raise ValueError(f"unknown option {option!r}; known: {', '.join(OPTIONS)}")
+    from ..design.families import ADOPTED
+
+    return _family_label(option, ADOPTED[OPTIONS.index(option) + 1], get_scheme(option).inner_axis)
+
+
 def option_members(option: str, sample: int | None = None, seed: int = 0) -> list:
     """The reconstruction families of an option, as ``(family label, weight, scheme)``.
 
@@ -160,8 +181,7 @@ def option_members(option: str, sample: int | None = None, seed: int = 0) -> lis
     if _families is not None:
         for f in _families(OPTIONS.index(option) + 1, sample=sample, seed=seed):
             axis = getattr(f, "inner_axis", None)
-            kind = f.reading or ("recovered" if option == "option1" else "reconstructed")
-            groups.append(("-".join(x for x in (kind, axis) if x), tuple(f.schemes)))
+            groups.append((_family_label(option, f.reading, axis), tuple(f.schemes)))
     if not groups:
         groups = [("catalogue", (get_scheme(option),))]
     out = []

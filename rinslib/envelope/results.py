@@ -49,8 +49,24 @@ def catalogue_record() -> dict:
                 "status": get_scheme(o).status} for o in OPTIONS}
 
 
-def shares_record(env, shares) -> dict:
-    """The stored form of an envelope and its shares (indicators in display units)."""
+def _shares_entries(env, shares, timing_keys) -> dict:
+    return {k: {"text": v["text"], "families": v.get("families", "adopted"),
+                "holds_everywhere": v["holds_everywhere"],
+                "fails_everywhere": v["fails_everywhere"],
+                "by_setting": {pr: {tk: {c: float(v["by_setting"][p, g, ci])
+                                         for ci, c in enumerate(env.cases)}
+                                    for g, tk in enumerate(timing_keys)}
+                               for p, pr in enumerate(env.presets)}}
+            for k, v in shares.items()}
+
+
+def shares_record(env, shares, shares_all_families=None) -> dict:
+    """The stored form of an envelope and its shares (indicators in display units).
+
+    ``shares``: :func:`rinslib.envelope.claim_shares` over the adopted families (stored as
+    ``"shares"``); ``shares_all_families``, if given, the same over every family (the
+    sensitivity, stored as ``"shares_all_families"``).
+    """
     summ = env.summary()
     timing_keys = [f"{m} {v:g}" for m, v in env.timings]
     out = {"units": dict(UNITS), "summary": {}, "best_gap_max": {}}
@@ -64,13 +80,9 @@ def shares_record(env, shares) -> dict:
                                                                       axis=0))
                                        for g, tk in enumerate(timing_keys)}
                                   for p, pr in enumerate(env.presets)}
-    out["shares"] = {k: {"text": v["text"], "holds_everywhere": v["holds_everywhere"],
-                         "fails_everywhere": v["fails_everywhere"],
-                         "by_setting": {pr: {tk: {c: float(v["by_setting"][p, g, ci])
-                                                  for ci, c in enumerate(env.cases)}
-                                             for g, tk in enumerate(timing_keys)}
-                                        for p, pr in enumerate(env.presets)}}
-                     for k, v in shares.items()}
+    out["shares"] = _shares_entries(env, shares, timing_keys)
+    if shares_all_families is not None:
+        out["shares_all_families"] = _shares_entries(env, shares_all_families, timing_keys)
     out["configuration"] = {"options": list(env.options), "presets": list(env.presets),
                             "timings": [[m, v] for m, v in env.timings],
                             "cases": list(env.cases), **env.settings}

@@ -135,9 +135,10 @@ def timing_frame(env, preset: str, indicator: int = 0) -> pd.DataFrame:
 def shares_frame(shares: dict, presets, timings, cases) -> pd.DataFrame:
     """The probability (%) that each sub-claim of claim 6 holds, rows (sub-claim, preset, timing),
     columns the case columns. Within one setting the probability is over one configuration of
-    each option drawn independently from the stored configurations (uniform within a family's
-    seeded sample, the families equal, every start stop); settings are never averaged; the
-    paper's setting comes first.
+    each option drawn independently from the stored configurations: of the adopted family for
+    the stored ``shares``, of every family equally likely for ``shares_all_families``
+    (uniform over a family's seeded sample and every start stop); settings are never
+    averaged; the paper's setting comes first.
     """
     order = sorted(((p, t) for p in presets for t in timings),
                    key=lambda pt: (pt != ("default", ("dwell", 60.0)), presets.index(pt[0]),
@@ -223,17 +224,23 @@ def _where(ext) -> str:
     return f"{100 * value:.1f} % ({p}, {t} s, {_SHORT_CASE[c]})"
 
 
-def share_lines(shares: dict) -> list:
+def share_lines(shares: dict, all_families: dict | None = None) -> list:
     """One sentence per sub-claim of claim 6: the probability at the paper's setting (cases b and
-    a with given signs) and the lowest and highest over every setting, never a mean over settings.
+    a with given signs) and the lowest and highest over every setting, never a mean over settings;
+    ``shares`` over the adopted families, ``all_families`` (stored ``shares_all_families``), if
+    given, the same over every family, as the sensitivity.
     """
-    out = []
-    for v in shares.values():
+    def clause(v):
         by = v["by_setting"]
-        here = by["default"]["dwell 60"]
-        ext = setting_extremes(by)
-        out.append(f"{v['text']}: at the paper's setting {100 * here['b']:.1f} % in case b, "
-                   f"{100 * here['a']:.1f} % in case a with the given signs; over the "
-                   f"{ext['settings']} settings from {_where(ext['low'])} to "
-                   f"{_where(ext['high'])}")
+        here, ext = by["default"]["dwell 60"], setting_extremes(by)
+        return (f"at the paper's setting {100 * here['b']:.1f} % in case b, "
+                f"{100 * here['a']:.1f} % in case a with the given signs; over the "
+                f"{ext['settings']} settings from {_where(ext['low'])} to {_where(ext['high'])}")
+
+    out = []
+    for key, v in shares.items():
+        line = f"{v['text']}: {clause(v)}"
+        if all_families is not None:
+            line += f". Every family equally likely (sensitivity): {clause(all_families[key])}"
+        out.append(line)
     return out

@@ -14,13 +14,14 @@ __all__ = ["option_envelope", "SETTING_DISTRIBUTION"]
 
 SETTING_DISTRIBUTION = (
     "within one setting (preset, timing, case column), one configuration of each option drawn "
-    "independently: its reconstruction families (reading x inner-axis assignment, the "
-    "adopted and the others) equally likely, a member uniform over the family's seeded "
-    "sample, a start stop uniform over the cycle; exact over that distribution. The "
-    "columns a-worst and a-best put each scheme's worst or best sign pattern (chosen per "
-    "scheme and indicator, so no sensor has them) into the same draws: a sensitivity, "
-    "not a probability over sensors. The settings are a grid, not a distribution: no mean "
-    "over them.")
+    "independently from the reconstruction family the project adopted (its reading and "
+    "inner-axis assignment; Option 1's recovered sequence): a member uniform over the "
+    "family's seeded sample, a start stop uniform over the cycle; exact over that "
+    "distribution. The sensitivity (all_families) draws the family too, every reading and "
+    "assignment equally likely, the rejected ones included. The columns a-worst and a-best "
+    "put each scheme's worst or best sign pattern (chosen per scheme and indicator, so no "
+    "sensor has them) into the same draws: a sensitivity, not a probability over sensors. "
+    "The settings are a grid, not a distribution: no mean over them.")
 """The distribution over which the per-setting probabilities of claim 6 are exact."""
 
 
@@ -32,17 +33,23 @@ def _claim6(env) -> dict:
     from .envelope import setting_extremes
     from .scorecard import scorecard
 
-    per_setting = shares_record(env, claim_shares(env))["shares"]
+    record = shares_record(env, claim_shares(env), claim_shares(env, families="all"))
     rows = scorecard(claims=[c for c in CLAIMS if c.id in COMPARISONS])
     out = {}
     for r in rows:
-        stored = per_setting[COMPARISONS[r["claim"]]["key"]]
+        key = COMPARISONS[r["claim"]]["key"]
+        stored, every = record["shares"][key], record["shares_all_families"][key]
         out[r["claim"]] = {"text": r["short"], "paper_setting": r["verdict"],
                            "over": r["over"], "evidence": r["evidence"],
                            "by_setting": stored["by_setting"],
                            "extremes": setting_extremes(stored["by_setting"]),
                            "holds_everywhere": stored["holds_everywhere"],
-                           "fails_everywhere": stored["fails_everywhere"]}
+                           "fails_everywhere": stored["fails_everywhere"],
+                           "all_families": {
+                               "by_setting": every["by_setting"],
+                               "extremes": setting_extremes(every["by_setting"]),
+                               "holds_everywhere": every["holds_everywhere"],
+                               "fails_everywhere": every["fails_everywhere"]}}
     return out
 
 
@@ -56,7 +63,8 @@ def option_envelope(option: str, preset: str = "all", timing: str = "all",
     ``text``, ``paper_setting`` (the verdict at the paper's setting), ``over``,
     ``evidence``, ``by_setting`` (preset -> "mode value" -> case column -> probability over
     :data:`SETTING_DISTRIBUTION`), ``extremes`` (:func:`rinslib.studies.envelope.
-    setting_extremes`), ``holds_everywhere`` and ``fails_everywhere``."""
+    setting_extremes`), ``holds_everywhere``, ``fails_everywhere``, and ``all_families`` (the
+    same four over every family, the sensitivity)."""
     one_of(option, OPTIONS + ("all",), "option")
     one_of(preset, ENVELOPE_PRESETS + ("all",), "preset")
     one_of(timing, ("all", "dwell", "cycle"), "timing")
