@@ -31,12 +31,12 @@ ties         Discrete outcomes that rounding cannot flip: the lowest, the highes
              of computed values, with a stated tie tolerance and the lowest index as the
              tie-break.
 units        Units and the navigation indicators, defined once for the whole library.
-earth        Earth model as a value object: WGS-84 (default) and the PSINS-truncated variant.
 terms        The sensor-error terms: one table, from which every vocabulary of the library
              derives.
 validation   Input checks shared by the library: clear ``ValueError`` messages that name the
              input.
 closed_forms Closed forms of one turntable move: sympy integrals of the modulated gyro errors.
+earth        Earth model as a value object: WGS-84 (default) and the PSINS-truncated variant.
 schemes      Rotation schemes as data: a cycle of moves in a reading, its axis assignment and
              start.
 catalogue    The catalogue of the paper's five compared schemes (``data/schemes/option*.csv``).

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .units import G0  # standard gravity (m/s^2), used only for ug <-> m/s^2 conversions
+from .validation import finite_number, positive_number
 
 __all__ = ["Earth", "WGS84", "PSINS", "Site", "DEFAULT_SITE"]
 
@@ -65,11 +66,9 @@ class Earth:
 
     def __post_init__(self):
         for key in ("a", "omega_ie", "ge", "gp", "gm"):
-            v = float(getattr(self, key))
-            if not math.isfinite(v) or v <= 0:
-                raise ValueError(f"Earth parameter {key} must be positive and finite, got {v!r}")
-            object.__setattr__(self, key, v)
-        f = float(self.f)
+            object.__setattr__(self, key, positive_number(getattr(self, key),
+                                                          f"Earth parameter {key}"))
+        f = finite_number(self.f, "Earth flattening")
         if not (0.0 <= f < 1.0):
             raise ValueError(f"Earth flattening must be in [0, 1), got {f!r}")
         object.__setattr__(self, "f", f)
@@ -242,10 +241,7 @@ class Site:
 
     def __post_init__(self):
         for key in ("lat", "lon", "h"):
-            v = float(getattr(self, key))
-            if not math.isfinite(v):
-                raise ValueError(f"site {key} must be finite, got {v!r}")
-            object.__setattr__(self, key, v)
+            object.__setattr__(self, key, finite_number(getattr(self, key), f"site {key}"))
         if abs(self.lat) >= math.radians(89.0):
             raise ValueError("site latitude must be within +-89 deg (the ENU mechanisation "
                              "is singular at the poles)")
@@ -271,7 +267,8 @@ class Site:
         ValueError
             As :class:`Site`.
         """
-        return cls(math.radians(lat_deg), math.radians(lon_deg), h)
+        return cls(math.radians(finite_number(lat_deg, "site latitude (deg)")),
+                   math.radians(finite_number(lon_deg, "site longitude (deg)")), h)
 
 
 DEFAULT_SITE = Site()

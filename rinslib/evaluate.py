@@ -22,7 +22,7 @@ from .schemes import Scheme
 from .sensors import SensorErrors
 from .turntable import Turntable
 from .units import DEG, INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, indicator_factors
-from .validation import positive_number, nonnegative_number
+from .validation import nonnegative_integer, nonnegative_number, positive_integer, positive_number
 from .docparams import shared_parameters
 
 __all__ = ["evaluate", "Evaluation"]
@@ -240,6 +240,10 @@ def evaluate(scheme: Scheme, turntable: Turntable | None = None,
     step = errormodel.DEFAULT_STEP if dt is None else positive_number(dt, "dt")
     if case not in MC_CASE_DESCRIPTIONS:
         raise ValueError(f"unknown Monte Carlo case {case!r}; known: a, b")
+    # the Monte Carlo's own inputs are checked even without it (a value given is a number)
+    runs = positive_integer(runs, "runs")
+    seed = nonnegative_integer(seed, "seed")
+    imu_rate = positive_number(imu_rate, "IMU rate (Hz)")
 
     wd = turntable.rate * dwell4
     res = modulation.scheme_metrics(scheme, errors=tuple(_RESIDUAL_UNITS), rate=1.0, dwell=wd)

@@ -43,6 +43,7 @@ from .quadrature import gauss_nodes
 from .rotations import gimbal_dcm, gimbal_rate
 from .schemes import Scheme
 from .turntable import move_corners, profile_distance
+from .validation import positive_integer
 
 __all__ = [
     "require_scheme", "dwell_vector", "component_matrix",
@@ -145,7 +146,11 @@ def dwell_vector(scheme: Scheme, dwell) -> np.ndarray:
     if dwell is None:
         d = np.array([0.0 if m.dwell is None else m.dwell for m in scheme.moves])
     else:
-        d = np.broadcast_to(np.asarray(dwell, dtype=float), (n,)).copy()
+        given = np.asarray(dwell)
+        if given.dtype.kind not in "iuf" or given.shape not in ((), (1,), (n,)):
+            raise ValueError(f"dwell must be a number or {n} numbers (s, one per position), "
+                             f"got {dwell!r}")
+        d = np.broadcast_to(given.astype(float), (n,)).copy()
         if not np.all(np.isfinite(d)) or np.any(d < 0):
             raise ValueError(f"dwell must be finite and >= 0 s, got {dwell!r}")
     return d if scheme.start == 1 else d[scheme.cycle_order()]
@@ -252,11 +257,10 @@ def residual_dense(scheme: Scheme, error: str = "drift", samples: int = 16, rate
     """
     check_error(error)
     require_scheme(scheme)
-    if int(samples) < 1:
-        raise ValueError("samples must be >= 1")
+    samples = positive_integer(samples, "samples")
     p = scheme.gimbal_path()
     base = residual_curves(scheme, error, rate, dwell)
-    f = np.arange(1, int(samples) + 1) / int(samples)
+    f = np.arange(1, samples + 1) / samples
     e = unit_error_vector(error)
     xs, ph = [np.array([0.0])], [base[:1]]
     for k in range(scheme.positions):
@@ -281,7 +285,7 @@ def residual_timeline(scheme: Scheme, rate: float = 1.0, dwell=0.0, samples: int
     Units: ``rate`` (rad/s), ``dwell`` (s); returns (m; s; rad).
     """
     require_scheme(scheme)
-    m = int(samples)
+    m = positive_integer(samples, "samples")
     if m < 2 or m % 2:
         raise ValueError(f"samples must be an even number >= 2, got {samples}")
     p = scheme.gimbal_path()
@@ -387,6 +391,7 @@ def time_area(scheme: Scheme, error: str = "drift", rate: float = 1.0, dwell=0.0
     check_error(error)
     require_scheme(scheme)
     e = unit_error_vector(error)
+    positive_integer(samples, "samples")  # checked even where the exact area needs none
     if combine == "sum":
         return _exact_area(scheme, e, rate, dwell)
     return sum(simpson(t, np.abs(combine_components(R, e, combine)))

@@ -24,6 +24,7 @@ import numpy as np
 
 from .rotations import conjugate, gimbal_dcm
 from .schemes import GimbalPath
+from .validation import positive_integer
 
 __all__ = ["move_integrals", "gauss_nodes", "GAUSS_NODES"]
 
@@ -32,8 +33,8 @@ GAUSS_NODES = 24
 
 
 def gauss_nodes(n: int = GAUSS_NODES):
-    """Gauss-Legendre nodes and weights on [0, 1]."""
-    x, w = np.polynomial.legendre.leggauss(n)
+    """Gauss-Legendre nodes and weights on [0, 1] (``n``, the nodes, a positive integer)."""
+    x, w = np.polynomial.legendre.leggauss(positive_integer(n, "nodes (Gauss-Legendre)"))
     return 0.5 * (x + 1.0), 0.5 * w
 
 

@@ -51,6 +51,7 @@ from .modulation import (combine_components, dwell_vector, metric_summary, repea
 from .rotations import inner_axis_transform
 from .schemes import Scheme
 from .terms import TERMS
+from .validation import finite_number
 
 __all__ = ["VELOCITY_COMPONENTS", "SOURCES", "velocity_components", "velocity_curves",
            "velocity_metrics", "source_vector", "velocity_over_horizon"]
@@ -101,6 +102,7 @@ def velocity_components(scheme: Scheme, rate: float = 1.0, dwell=0.0, g: float =
     Units: ``rate`` (rad/s), ``dwell`` (s), ``g`` (m/s^2); returns ``V`` (m/s), ``Phi`` (rad).
     """
     require_scheme(scheme)
+    g = finite_number(g, "gravity g (m/s^2)")
     p = scheme.gimbal_path()
     n = scheme.positions
     dw = dwell_vector(scheme, dwell)

@@ -1701,6 +1701,86 @@ API_CASES_3 = [
     ("claim7-dwells-repeated", lambda t: _claim7(dwells=(60.0, 60)), "api-refused", "dwells"),
     ("claim7-empty-before-experiments", lambda t: _claim7(experiments=0, dwells=()),
      "api-refused", "experiments"),
+    # the other public entry points with a number argument (every default given as text)
+    ("earth-a-text", lambda t: _estimate("rinslib.earth.Earth", a="6378137"), "api-refused",
+     "Earth parameter a"),
+    ("earth-f-text", lambda t: _estimate("rinslib.earth.Earth", f="0.003"), "api-refused",
+     "flattening"),
+    ("site-lat-text", lambda t: _estimate("rinslib.earth.Site", lat="0.6"), "api-refused",
+     "site lat"),
+    ("site-degrees-text", lambda t: __import__("rinslib.earth", fromlist=["x"])
+     .Site.from_degrees("34.8"), "api-refused", "latitude"),
+    ("residuals-dwell-text", lambda t: _estimate("rinslib.modulation.residual_curves", _o1(),
+                                                 dwell="0.0"), "api-refused", "dwell"),
+    ("residuals-dwell-bool", lambda t: _estimate("rinslib.modulation.residual_curves", _o1(),
+                                                 dwell=True), "api-refused", "dwell"),
+    ("residuals-dwell-length", lambda t: _estimate("rinslib.modulation.residual_curves", _o1(),
+                                                   dwell=[1.0, 2.0]), "api-refused", "dwell"),
+    ("residuals-samples-text", lambda t: _estimate("rinslib.modulation.residual_dense", _o1(),
+                                                   samples="16"), "api-refused", "samples"),
+    ("residuals-samples-float", lambda t: _estimate("rinslib.modulation.residual_dense", _o1(),
+                                                    samples=16.7), "api-refused", "samples"),
+    ("time-area-samples-text", lambda t: _estimate("rinslib.modulation.time_area", _o1(),
+                                                   samples="64"), "api-refused", "samples"),
+    ("velocity-dwell-text", lambda t: _estimate("rinslib.velocity.velocity_metrics", _o1(),
+                                                dwell="0.0"), "api-refused", "dwell"),
+    ("velocity-g-text", lambda t: _estimate("rinslib.velocity.velocity_components", _o1(),
+                                            g="1.0"), "api-refused", "gravity"),
+    ("evaluate-runs-text", lambda t: _evaluate(_scheme_cat("option5"), runs="50"),
+     "api-refused", "runs"),
+    ("evaluate-imu-rate-text", lambda t: _evaluate(_scheme_cat("option5"), imu_rate="100"),
+     "api-refused", "IMU rate"),
+    ("lin-estimate-columns-text", lambda t: _estimate(
+        "rinslib.errormodel.estimate_linear_model", _o1(), pvec_columns="33"), "api-refused",
+     "pvec_columns"),
+    ("nodes-text", lambda t: _resp(hours=0.5, nodes="8"), "api-refused", "nodes"),
+    ("reference-hours-text", lambda t: _estimate("rinslib.errormodel.propagate_reference",
+                                                 _o1(), hours="1.0"), "api-refused", "hours"),
+    ("reference-step-text", lambda t: _estimate("rinslib.errormodel.propagate_reference",
+                                                _o1(), step="1.0"), "api-refused", "step"),
+    ("evidence-experiments-text", lambda t: _estimate("rinslib.studies.scorecard.Evidence",
+                                                      experiments="2000"), "api-refused",
+     "experiments"),
+    ("env-seed-text", lambda t: _envelope(seed="0"), "api-refused", "seed"),
+    ("env-best-terms-text", lambda t: _envelope(best_terms="6"), "api-refused", "best_terms"),
+    ("env-coarse-text", lambda t: _envelope(coarse="8"), "api-refused", "coarse"),
+    ("env-estimate-sample-text", lambda t: _estimate("rinslib.envelope.estimate_envelope",
+                                                     ("option5",), sample="2"), "api-refused",
+     "sample"),
+    ("env-members-seed-text", lambda t: _estimate("rinslib.envelope.option_members",
+                                                  "option5", sample=2, seed="0"),
+     "api-refused", "seed"),
+    ("study-envelope-seed-text", lambda t: _estimate(
+        "rinslib.studies.envelopes.option_envelope", "option5", seed="0"), "api-refused",
+     "seed"),
+    ("estimates-mc-runs-text", lambda t: _estimate(
+        "rinslib.studies.crosscheck.indicator_estimates_study", mc_runs="50"), "api-refused",
+     "mc_runs"),
+    ("estimates-mc-runs-one", lambda t: _estimate(
+        "rinslib.studies.crosscheck.indicator_estimates_study", mc_runs=1), "api-refused",
+     "mc_runs"),
+    ("estimates-linear-seed-text", lambda t: _estimate(
+        "rinslib.studies.crosscheck.indicator_estimates_study", linear_seed="1"),
+     "api-refused", "linear_seed"),
+    ("interpretations-seed-text", lambda t: _estimate(
+        "rinslib.studies.design.interpretation_record", seed="0"), "api-refused", "seed"),
+    ("readings-experiments-text", lambda t: _estimate(
+        "rinslib.studies.experiment.reading_rankings", experiments="500"), "api-refused",
+     "experiments"),
+    ("beyond-top-text", lambda t: _estimate("rinslib.studies.design.beyond_paper", top="3"),
+     "api-refused", "top"),
+    ("offset-blocks-positions-text", lambda t: _estimate(
+        "rinslib.design.offset_block_sequences", positions="64"), "api-refused", "positions"),
+    ("offset-blocks-angle-text", lambda t: _estimate(
+        "rinslib.design.offset_block_sequences", max_angle_deg="180"), "api-refused",
+     "max_angle_deg"),
+    ("cons-angle-text", lambda t: _cons(positions=16, max_angle_deg="180"), "api-refused",
+     "max_angle_deg"),
+    ("nav-indicators-dt-text", lambda t: _estimate("rinslib.design.navsearch.indicators_24h",
+                                                   _o1(), dt="10"), "api-refused", "dt"),
+    ("starts-hours-text", lambda t: _estimate("rinslib.studies.starts.linear_statistics",
+                                              _o1(), None, _errors("default"), hours="24"),
+     "api-refused", "hours"),
 ]
 
 
@@ -1711,7 +1791,7 @@ def test_api_hostile_round3(thunk, outcome, needle, tmp_path):
 
 
 def test_round3_case_count():
-    assert len(API_CASES_3) >= 30
+    assert len(API_CASES_3) >= 60
     assert len({c[0] for c in API_CASES_3}) == len(API_CASES_3)
 
 
@@ -1739,6 +1819,22 @@ def test_the_same_numbers_of_any_numeric_type_give_the_same_answer():
     assert cyc[0] == cyc[1] and cyc[0].dwell > 0
     est = [_align_estimate(minutes=v) for v in (5, 5.0, np.int32(5), np.float64(5.0))]
     assert all(e == est[0] for e in est) and _finite_estimate(est[0])
+
+
+def test_a_dwell_of_any_numeric_form_gives_the_same_residuals():
+    """One dwell per scheme as an int, a float, a numpy scalar or one per position: the same
+    residual curves; the same numbers as text are refused."""
+    from rinslib.modulation import residual_curves
+
+    o1 = _o1()
+    n = o1.positions
+    ref = residual_curves(o1, dwell=30.0)
+    for d in (30, np.int64(30), np.float32(30.0), [30.0], [30] * n, np.full(n, 30.0)):
+        assert np.array_equal(residual_curves(o1, dwell=d), ref), d
+    assert not np.array_equal(residual_curves(o1, dwell=0.0), ref)
+    for d in ("30", ["30"] * n, np.array(["30"] * n)):
+        with pytest.raises(ValueError, match="dwell"):
+            residual_curves(o1, dwell=d)
 
 
 def test_the_scheme_table_still_reads_its_numbers_from_text(tmp_path):

@@ -335,6 +335,8 @@ def offset_block_sequences(positions: int = 64, block: int = 16, moves: str = "9
         ``sequences`` (letter strings), ``offsets`` ``{o: n}`` (cut position: count),
         ``generated`` (partial sequences produced).
     """
+    Constraints(positions, moves, reading, max_angle_deg, closed=False, block=block,
+                block_cancels=block_cancels, cycle_cancels=False)  # the inputs, checked
     table = move_table(moves, reading)
     B = round(max_angle_deg / 90)
     cons = Constraints(block, moves, reading, max_angle_deg, closed=False, block=block,

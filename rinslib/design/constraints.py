@@ -6,13 +6,13 @@ cross-checked in the tests against the independent code of :mod:`rinslib.propert
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..catalogue import resolve_scheme
 from ..schemes import READINGS, Scheme
+from ..validation import finite_number
 from .movetable import (QUARTER, MoveTable, gimbal_codes, letters_of, listed_sums, move_table,
                         sequences_to_codes, walk)
 
@@ -96,8 +96,8 @@ class Constraints:
         if self.reading not in READINGS:
             raise ValueError(f"unknown reading {self.reading!r}; known: {', '.join(READINGS)}")
         if self.max_angle_deg is not None:
-            m = float(self.max_angle_deg)
-            if not math.isfinite(m) or m < 90 or abs(m / 90 - round(m / 90)) > 1e-9:
+            m = finite_number(self.max_angle_deg, "max_angle_deg")
+            if m < 90 or abs(m / 90 - round(m / 90)) > 1e-9:
                 raise ValueError(f"max_angle_deg must be a positive multiple of 90 deg, got "
                                  f"{self.max_angle_deg!r}")
         if self.block is not None:

@@ -27,7 +27,7 @@ from ..sensors import SensorErrors
 from ..turntable import Trajectory, Turntable
 from ..units import ARCSEC, INDICATOR_NAMES, indicator_factors
 from ..validation import (MEMORY_BUDGET_BYTES, ResourceLimitError, check_budget,
-                          positive_integer)
+                          positive_integer, positive_number)
 from .constraints import Constraints
 from .movetable import codes_to_sequences, move_table
 from .navigation import NAV_OBJECTIVES, nav_objectives, nav_table
@@ -89,6 +89,7 @@ def indicators_24h(scheme: Scheme, turntable: Turntable | None = None, errors=No
     noise = [noise_levels(e) for e in errs]
     model = model or ErrorModel()
     cycle = Trajectory(scheme, turntable).cycle_time
+    dt = positive_number(dt, "output step dt (s)")
     step = cycle / max(1, round(cycle / dt))              # the divisor of the cycle nearest dt
     a_all, b_all, ks, vn = [[] for _ in errs], [[] for _ in errs], [], None
     for k, r in unit_responses_all_starts(scheme, turntable, hours, model=model, dt=step,

@@ -52,8 +52,8 @@ from ..sensors import PRESETS as SENSOR_PRESETS
 from ..terms import N_TERMS
 from ..threads import one_blas_thread
 from ..turntable import Trajectory, Turntable
-from ..validation import (TIME_BUDGET_S, check_budget, finite_number, nonnegative_number,
-                          positive_integer, positive_number)
+from ..validation import (TIME_BUDGET_S, check_budget, finite_number, nonnegative_integer,
+                          nonnegative_number, positive_integer, positive_number)
 from .signs import extremes
 
 __all__ = ["TIMINGS", "ENVELOPE_PRESETS", "CASES", "SETTING_CASES", "Envelope", "timing_turntable",
@@ -120,6 +120,12 @@ def timing_turntable(scheme, mode: str, value: float, base: Turntable | None = N
     return equal_cycle_turntable(scheme, value, base)
 
 
+def _sample_seed(sample, seed) -> tuple:
+    """``sample`` (None or a positive integer) and ``seed`` (an integer >= 0), checked."""
+    return (None if sample is None else positive_integer(sample, "sample"),
+            nonnegative_integer(seed, "seed"))
+
+
 def option_members(option: str, sample: int | None = None, seed: int = 0) -> list:
     """The reconstruction families of an option, as ``(family label, weight, scheme)``.
 
@@ -150,6 +156,7 @@ def option_members(option: str, sample: int | None = None, seed: int = 0) -> lis
     """
     if option not in OPTIONS:
         raise ValueError(f"unknown option {option!r}; known: {', '.join(OPTIONS)}")
+    sample, seed = _sample_seed(sample, seed)
     try:
         from ..design.families import families as _families
     except ImportError:  # before the families module: the catalogue scheme alone
@@ -355,6 +362,7 @@ def estimate_envelope(options=OPTIONS, presets=ENVELOPE_PRESETS, timings=TIMINGS
     hours = positive_number(hours, "hours")
     options = _names(options, OPTIONS, "options")
     timings = _timings(timings)
+    sample, seed = _sample_seed(sample, seed)
     if dt is not None:
         dt = positive_number(dt, "output step dt (s)")
     if families is None:  # far beyond the budget: known before the members are built
@@ -460,8 +468,9 @@ def evaluate_envelope(options=OPTIONS, families=None, presets=ENVELOPE_PRESETS, 
     options = _names(options, OPTIONS, "options")
     presets = _names(presets, tuple(SENSOR_PRESETS), "presets")
     hours = positive_number(hours, "hours")
-    if sample is not None:
-        sample = positive_integer(sample, "sample")
+    sample, seed = _sample_seed(sample, seed)
+    best_terms = positive_integer(best_terms, "best_terms")  # its upper bound: in extremes
+    coarse = positive_integer(coarse, "coarse")
     pvecs = np.stack([parameter_vector(SensorErrors.from_preset(p)) for p in presets])
     noise = [noise_levels(SensorErrors.from_preset(p)) for p in presets]
     timings = _timings(timings)

@@ -21,7 +21,7 @@ from ..quadrature import gauss_nodes
 from ..schemes import Scheme
 from ..terms import N_TERMS, TERMS
 from ..turntable import Trajectory, Turntable, move_corners
-from ..validation import positive_number
+from ..validation import positive_integer, positive_number
 from .system import ErrorModel
 
 __all__ = ["unit_forcing", "forcing_period_cycles",
@@ -476,7 +476,7 @@ def estimate_linear_model(scheme: Scheme, turntable: Turntable | None = None,
         n_t = math.floor(hours * 3600.0 * (1 + 1e-12) / step) + 1
     else:
         n_t = int(np.size(times))
-    P = int(pvec_columns)
+    P = positive_integer(pvec_columns, "pvec_columns")
     est = estimate_output_grid(n_t, P, keep_states)
     est["bytes"] += pieces * BYTES_PER_PIECE * P
     est["seconds"] += pieces * P / PIECE_COLUMNS_PER_S
@@ -679,6 +679,7 @@ def propagate_reference(scheme: Scheme, turntable: Turntable | None = None,
     turntable = turntable or Turntable()
     model = model or ErrorModel()
     traj = Trajectory(_require_scheme(scheme), turntable)
+    hours, step = _check_hours(hours), positive_number(step, "step (s)")
     s, w = gauss_nodes(nodes)
     Phi = expm(model.F * step)
     E = np.stack([expm(model.F * step * (1 - sq)) @ model.G * (wq * step)

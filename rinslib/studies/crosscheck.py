@@ -17,6 +17,7 @@ from ..errormodel import (ErrorModel, noise_levels, parameter_vector, sampled_in
 from ..schemes import Scheme
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES, indicator_factors
+from ..validation import InputError, nonnegative_integer, positive_integer, positive_number
 from ._checks import _require_scheme
 from ..docparams import shared_parameters
 
@@ -159,6 +160,20 @@ def nonlinear_runs(schemes, errors, runs: int = 50, seed: int = 0, hours: float 
     return {n: v["max"] for n, v in ind.items()}
 
 
+def _estimate_settings(linear_runs, linear_seed, mc_runs, mc_seed, hours, imu_rate) -> tuple:
+    """The settings of :func:`indicator_estimates`, checked before any run: runs integers
+    >= 2 (a standard error needs two), seeds integers >= 0, ``hours`` and ``imu_rate`` > 0."""
+    runs = []
+    for value, what in ((linear_runs, "linear_runs"), (mc_runs, "mc_runs")):
+        if positive_integer(value, what) < 2:
+            raise InputError(what, f"must be at least 2 (a standard error needs two runs), "
+                                   f"got {value!r}")
+        runs.append(int(value))
+    return (runs[0], nonnegative_integer(linear_seed, "linear_seed"), runs[1],
+            nonnegative_integer(mc_seed, "mc_seed"), positive_number(hours, "hours"),
+            positive_number(imu_rate, "IMU rate (Hz)"))
+
+
 @shared_parameters
 def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
                         linear_seed: int = 1, mc_runs: int = 50, mc_seed: int = 0,
@@ -195,6 +210,8 @@ def indicator_estimates(schemes, stats: dict, errors, linear_runs: int = 1000,
         the ``worst_indicator`` (name) and ``worst_scheme`` (index) of the largest, and the
         ``linear_runs`` and ``mc_runs``.
     """
+    linear_runs, linear_seed, mc_runs, mc_seed, hours, imu_rate = _estimate_settings(
+        linear_runs, linear_seed, mc_runs, mc_seed, hours, imu_rate)
     lin = linear_estimates(schemes, stats, errors, linear_runs, linear_seed)
     runs = nonlinear_runs(schemes, errors, mc_runs, mc_seed, hours, imu_rate, executor=executor)
     est, zmax = {}, []
@@ -238,6 +255,7 @@ def indicator_estimates_study(linear_runs: int = 1000, linear_seed: int = 1, mc_
     from ..sensors import SensorErrors
     from .linear import linear_table6
 
+    _estimate_settings(linear_runs, linear_seed, mc_runs, mc_seed, hours, imu_rate)  # first
     schemes = [get_scheme(o) for o in OPTIONS]
     errors = SensorErrors.from_preset("default")
     model = ErrorModel()

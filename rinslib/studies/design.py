@@ -17,6 +17,7 @@ from ..design import (AXES3, ERROR_TYPES, FIG5_RELATIONS, OBJECTIVES, OPTION5_DW
 from ..design.families import family_constraints
 from ..properties import odd_symmetry_count
 from ..schemes import Scheme
+from ..validation import nonnegative_integer, positive_integer
 from .linear import linear_indicators
 
 __all__ = ["BEYOND_SPACES", "interpretation_counts", "dominates", "beyond_paper", "space_sizes",
@@ -104,6 +105,7 @@ def beyond_paper(reference: Scheme | str = "option5", spaces: dict | None = None
     the residual metrics: ``admissible``, ``dominate the reference``, ``better objective`` and
     the ``top`` dominating sequences with their metrics.
     """
+    top = nonnegative_integer(top, "top")
     ref = resolve_scheme(reference)
     mref = candidate_metrics(ref)
     vref = objective_value({"max": np.array([[[mref[f"max_{t}_{a}"] for a in AXES3]
@@ -254,6 +256,8 @@ def interpretation_record(limit: int = 5_000_000, spot: int = 8, seed: int = 0) 
         ``sample``: per reading, ``sequences`` and ``verdicts`` (one row per sequence: meets
         the reading, then each narrowing; :func:`rinslib.design.check_constraints`).
     """
+    limit, spot = positive_integer(limit, "limit"), nonnegative_integer(spot, "spot")
+    seed = nonnegative_integer(seed, "seed")
     counts = interpretation_counts(limit)
     rng = np.random.default_rng(seed)
     sample = {}

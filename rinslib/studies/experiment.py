@@ -21,7 +21,7 @@ from ..threads import one_blas_thread
 from ..ties import TIE_RTOL, argmax
 from ..turntable import Turntable
 from ..units import INDICATOR_NAMES
-from ..validation import InputError, nonnegative_number, positive_integer
+from ..validation import InputError, nonnegative_integer, nonnegative_number, positive_integer
 
 __all__ = ["campaign", "setting_statistics", "setting_ratios", "claim7_rankings",
            "reading_rankings", "most_often_lowest", "most_often_joint", "claim_indicators",
@@ -233,6 +233,8 @@ def reading_rankings(experiments: int = READING_EXPERIMENTS, seed: int = 0, erro
     from ..catalogue import get_scheme
     from ..design.families import families
 
+    experiments = positive_integer(experiments, "experiments")
+    seed = nonnegative_integer(seed, "seed")
     axis = get_scheme("option5").inner_axis
     fams = [f for f in families(5, sample=1) if f.inner_axis == axis]
     c = candidate_rankings([f.representative for f in fams], errors, experiments=experiments,

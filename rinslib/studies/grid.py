@@ -47,6 +47,7 @@ def output_times(scheme, turntable: Turntable | None, hours: float, dt: float | 
     (:class:`InputError` on ``hours``) for a run shorter than one step, and
     (``ResourceLimitError``) for a grid over the budget unless ``force``.
     """
+    hours = positive_number(hours, "hours")
     step = model_step(Trajectory(scheme, turntable or Turntable()).cycle_time, dt)
     end = hours * 3600.0
     if end * (1 + 1e-12) < step:

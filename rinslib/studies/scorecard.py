@@ -40,9 +40,9 @@ class Evidence:
 
     def __init__(self, sample: int | None = SAMPLE, seed: int = SEED,
                  experiments: int = EXPERIMENTS):
-        self.sample = sample
-        self.seed = seed
-        self.experiments = experiments
+        self.sample = None if sample is None else positive_integer(sample, "sample")
+        self.seed = nonnegative_integer(seed, "seed")
+        self.experiments = positive_integer(experiments, "experiments")
 
     @cached_property
     def facts(self) -> dict:
