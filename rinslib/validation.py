@@ -1,7 +1,9 @@
 """Input checks shared by the library: clear ``ValueError`` messages that name the input.
 
 Every public entry point validates its numbers with these before any numerical kernel sees
-them, so that bad input never ends as a crash inside numba or a silent NaN.
+them, so that bad input never ends as a crash inside numba or a silent NaN. A number argument
+takes a number: ``"15"`` given for one is refused, not converted (only the fields of a file a
+user gave, read as text, pass ``text=True`` to :func:`finite_number`).
 
 Resource guards: :class:`ResourceLimitError` (a ``ValueError``) is the one error of a heavy
 call refused by its estimate before the work (:func:`check_budget`, default budgets

@@ -1675,6 +1675,7 @@ API_CASES_3 = [
     ("env-hours-text", lambda t: _envelope(hours="1"), "api-refused", "hours"),
     ("env-dt-text", lambda t: _envelope(dt="10"), "api-refused", "dt"),
     ("nav-hours-text", lambda t: _nav(hours="24"), "api-refused", "hours"),
+    ("nav-hours-huge", lambda t: _nav(hours=1e6), "api-refused", "hours"),  # by its estimate
     ("rank-estimate-hours-text", lambda t: _checked_estimate(
         "rinslib.experiment.estimate_rankings", 10, hours="24"), "api-refused", "hours"),
     ("rank-align-text", lambda t: _estimate("rinslib.experiment.rankings", experiments=3,
@@ -1785,7 +1786,8 @@ API_CASES_3 = [
 
 
 @pytest.mark.parametrize("thunk,outcome,needle", representative(
-    [c[1:] for c in API_CASES_3], every=3, key=lambda c: c[2], ids=[c[0] for c in API_CASES_3]))
+    [c[1:] for c in API_CASES_3], every=3, key=lambda c: c[2], ids=[c[0] for c in API_CASES_3],
+    slow={"nav-hours-huge"}))
 def test_api_hostile_round3(thunk, outcome, needle, tmp_path):
     test_api_hostile(thunk, outcome, needle, tmp_path)
 
