@@ -111,9 +111,10 @@ def test_compare_agrees_within_the_tolerance_and_counts_discrete_mismatches():
 
 
 def test_every_reader_of_the_store_goes_through_load_study():
-    """No module of rinslib but the store's own reads a stored file itself: no import of
-    ``load`` or ``Store`` from rinslib.store, no ``DEFAULT.load`` (the registry, ``DEFAULT.study``,
-    may be read)."""
+    """No module of rinslib but the store's own reads a stored study with the store's
+    low-level reader: no import of ``load`` or ``Store`` from rinslib.store, no
+    ``DEFAULT.load`` (the registry, ``DEFAULT.study``, may be read). The envelope's two files
+    are still read as JSON by rinslib.envelope.results.load_results, outside this check."""
     package = Path(ST.__file__).parent
     offenders = []
     for path in sorted(package.rglob("*.py")):
