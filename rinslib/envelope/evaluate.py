@@ -133,6 +133,21 @@ def adopted_family(option: str) -> str:
     The adopted reading (:data:`rinslib.design.families.ADOPTED`) with the catalogue's inner
     axis (:data:`rinslib.statements.AXIS_DECISIONS`): a reconstruction decision, for Options
     2-5; Option 1's only family is its recovered sequence.
+
+    Parameters
+    ----------
+    option : str
+        ``"option1"`` .. ``"option5"``.
+
+    Returns
+    -------
+    str
+        The family label, e.g. ``"A-y"`` (Option 5) or ``"recovered-y"`` (Option 1).
+
+    Raises
+    ------
+    ValueError
+        For an unknown option.
     """
     if option not in OPTIONS:
         raise ValueError(f"unknown option {option!r}; known: {', '.join(OPTIONS)}")
