@@ -82,3 +82,28 @@ def representative(cases, every=4, key=None, slow=None, one_arg=False, ids=None)
             marks.append(pytest.mark.slow)
         out.append(pytest.param(*values, marks=marks, id=case_id))
     return out
+
+
+def _synthetic_monte_carlo(scale):
+    """``{"optionK": MonteCarloResult}`` with synthetic outputs: option k's errors are
+    ``scale[k] * (1 + 1 % noise)`` (5 runs, 0.01 h at 20 Hz, perfect sensors, seed 0)."""
+    import numpy as np
+
+    from rinslib.catalogue import get_scheme
+    from rinslib.montecarlo import MonteCarloResult, SimConfig
+    from rinslib.sensors import SensorErrors
+
+    perfect = SensorErrors.from_preset("perfect")
+    res = {}
+    rng = np.random.default_rng(0)
+    for k, f in scale.items():
+        cfg = SimConfig(get_scheme(f"option{k}"), hours=0.01, imu_rate=20)
+        out = f * (1 + 0.01 * rng.standard_normal((5, cfg.n_out, 7)))
+        res[f"option{k}"] = MonteCarloResult(cfg, perfect, "a", 0, out, cfg.times)
+    return res
+
+
+@pytest.fixture
+def synthetic_monte_carlo():
+    """A factory of synthetic Monte Carlo results per option (:func:`_synthetic_monte_carlo`)."""
+    return _synthetic_monte_carlo

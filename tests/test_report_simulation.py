@@ -10,7 +10,7 @@ import pytest
 matplotlib.use("Agg")
 
 from rinslib import get_scheme  # noqa: E402
-from rinslib.montecarlo import MonteCarloResult, SimConfig, run_monte_carlo  # noqa: E402
+from rinslib.montecarlo import SimConfig, run_monte_carlo  # noqa: E402
 from rinslib.report.plotting import scheme_label  # noqa: E402
 from rinslib.report import simulation as rs  # noqa: E402
 from rinslib.sensors import SensorErrors  # noqa: E402
@@ -18,38 +18,26 @@ from rinslib.studies import ERROR_GROUPS  # noqa: E402
 from rinslib.studies.simulation import paired_reduction  # noqa: E402
 from rinslib.units import INDICATOR_NAMES, MC_CASE_DESCRIPTIONS, indicator_factors  # noqa: E402
 
-PERFECT = SensorErrors.from_preset("perfect")
 DEFAULT = SensorErrors.from_preset("default")
 
 
-def _fake_results(scale):
-    """MonteCarloResult objects with synthetic outputs: option k's errors = scale[k] * ones."""
-    res = {}
-    rng = np.random.default_rng(0)
-    for k, f in scale.items():
-        cfg = SimConfig(get_scheme(f"option{k}"), hours=0.01, imu_rate=20)
-        out = f * (1 + 0.01 * rng.standard_normal((5, cfg.n_out, 7)))
-        res[f"option{k}"] = MonteCarloResult(cfg, PERFECT, "a", 0, out, cfg.times)
-    return res
-
-
-def test_claim6_table_verdicts():
-    good = rs.claim6_table(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
+def test_claim6_table_verdicts(synthetic_monte_carlo):
+    good = rs.claim6_table(synthetic_monte_carlo({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
     assert (good["verdict"] == "holds").all() and len(good) == 17
     red = good.loc[good["sub-claim"] == "option5 > 60 % below option1", "reduction %"]
     assert np.allclose(red, 90.0, atol=0.5)
-    bad = rs.claim6_table(_fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
+    bad = rs.claim6_table(synthetic_monte_carlo({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
     assert (bad.loc[bad["sub-claim"] == "option5 > 60 % below option1", "verdict"]
             == "does not hold").all()
     assert (bad.loc[bad["sub-claim"] == "option5 lowest of all options", "verdict"] == "holds").all()
-    tab = rs.indicator_table(_fake_results({1: 1.0, 5: 2.0}))
+    tab = rs.indicator_table(synthetic_monte_carlo({1: 1.0, 5: 2.0}))
     assert tab.shape == (2, 7) and all("Option" in i for i in tab.index)
     with pytest.raises(ValueError, match="claim 6 needs"):
-        rs.claim6_table(_fake_results({1: 1.0, 5: 2.0}))
+        rs.claim6_table(synthetic_monte_carlo({1: 1.0, 5: 2.0}))
 
 
-def test_claim6_reductions_display_and_verdict():
-    res = _fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
+def test_claim6_reductions_display_and_verdict(synthetic_monte_carlo):
+    res = synthetic_monte_carlo({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
     claims = rs.claim6_table(res)
     red, se = paired_reduction(res["option5"], res["option1"])
     i = INDICATOR_NAMES.index("lat_m")
@@ -63,12 +51,12 @@ def test_claim6_reductions_display_and_verdict():
     assert n == int((claims["verdict"] == "holds").sum()) and 0 < n < len(claims)
     assert lines[0] == f"claim 6 sub-checks that hold: {n} of {len(claims)}"
     assert lines[1] == "overall verdict in this simulation: not supported (statuses)"
-    good = rs.claim6_table(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
+    good = rs.claim6_table(synthetic_monte_carlo({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
     assert "supported (" in rs.claim6_verdict(good)[1][1] and "not" not in rs.claim6_verdict(good)[1][1]
 
 
-def test_indicator_table_is_the_summary():
-    res = _fake_results({1: 1.0, 5: 2.0})
+def test_indicator_table_is_the_summary(synthetic_monte_carlo):
+    res = synthetic_monte_carlo({1: 1.0, 5: 2.0})
     tab = rs.indicator_table(res, "rms")
     for r in res.values():
         s = r.summary("rms")
@@ -140,8 +128,8 @@ def test_error_curves_show_the_run_means_in_display_units():
     assert math.isclose(float(np.max(line.get_xdata())), 0.2, rel_tol=1e-9)
 
 
-def test_small_multiples_summary_and_display_tables():
-    res = _fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
+def test_small_multiples_summary_and_display_tables(synthetic_monte_carlo):
+    res = synthetic_monte_carlo({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0})
     fig = rs.plot_error_curves(res, ("lat_m", "yaw_arcsec"))
     axes = fig.get_axes()
     assert len(axes) == 2 * 5 and fig.get_figwidth() <= 7.0

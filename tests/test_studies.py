@@ -305,28 +305,15 @@ def test_claims_4_and_5_verdicts_follow_their_numbers():
 
 
 # -- chapter 4: studies on Monte Carlo results ----------------------------------------------------
-def _fake_results(scale):
-    """Monte Carlo results with synthetic outputs: option k's errors = scale[k] * (1 + noise)."""
-    from rinslib.montecarlo import MonteCarloResult
-
-    res = {}
-    rng = np.random.default_rng(0)
-    for k, f in scale.items():
-        cfg = SimConfig(get_scheme(f"option{k}"), hours=0.01, imu_rate=20)
-        out = f * (1 + 0.01 * rng.standard_normal((5, cfg.n_out, 7)))
-        res[f"option{k}"] = MonteCarloResult(cfg, PERFECT, "a", 0, out, cfg.times)
-    return res
-
-
-def test_claim6_and_paired_reductions_on_synthetic_runs():
+def test_claim6_and_paired_reductions_on_synthetic_runs(synthetic_monte_carlo):
     from rinslib.studies.simulation import claim6, indicator_ratios, paired_reduction
 
-    good = claim6(_fake_results({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
+    good = claim6(synthetic_monte_carlo({1: 10.0, 2: 5.0, 3: 4.0, 4: 3.0, 5: 1.0}))
     assert len(good) == 17 and all(r["holds"] for r in good)
     assert all(r["lowest"] == "option5" for r in good[:7])
-    bad = claim6(_fake_results({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
+    bad = claim6(synthetic_monte_carlo({1: 2.0, 2: 1.2, 3: 4.0, 4: 3.0, 5: 1.0}))
     assert not any(r["holds"] for r in bad if r.get("other") == "option1")   # 50 % < 60 %
-    res = _fake_results({1: 2.0, 5: 1.0})
+    res = synthetic_monte_carlo({1: 2.0, 5: 1.0})
     red, se = paired_reduction(res["option5"], res["option1"])
     assert np.allclose(red, 50.0, atol=1.0) and np.all(se > 0) and np.all(se < 1.0)
     (m1, s1), (m5, _) = indicator_ratios(res)
@@ -335,7 +322,7 @@ def test_claim6_and_paired_reductions_on_synthetic_runs():
         claim6(res)
 
 
-def test_perfect_imu_and_error_bands():
+def test_perfect_imu_and_error_bands(synthetic_monte_carlo):
     from rinslib.studies.simulation import cycle_times, error_bands, perfect_imu_errors
 
     cfg = SimConfig(get_scheme("option1"), hours=0.1, imu_rate=100)
@@ -345,7 +332,7 @@ def test_perfect_imu_and_error_bands():
     assert fast["horizontal"] < 1e-3 and fast["velocity"] < 1e-5 and fast["attitude"] < 1e-3
     assert all(slow[k] > 25 * fast[k] for k in fast)
     assert cycle_times({"option1": cfg}) == [Trajectory(get_scheme("option1"), cfg.turntable).cycle_time]
-    res = _fake_results({1: 2.0})
+    res = synthetic_monte_carlo({1: 2.0})
     mm, = error_bands(res)
     sd, = error_bands(res, "std")
     runs = res["option1"].outputs
