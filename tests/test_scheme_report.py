@@ -157,20 +157,20 @@ def test_the_command_writes_the_page(report_cli, tmp_path, capsys):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("quiet", [False, True])
+@pytest.mark.parametrize("terminal, quiet", [(True, False), (True, True), (False, False)])
 def test_progress_over_the_stages_on_a_terminal_only(report_cli, tmp_path, capsys, monkeypatch,
-                                                      quiet):
+                                                      terminal, quiet):
+    """The bar on a terminal's stderr unless --quiet; nothing at all on a pipe."""
     import sys
 
     f = tmp_path / "r.html"
-    monkeypatch.setattr(sys.stderr, "isatty", lambda: True, raising=False)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: terminal, raising=False)
     argv = ["report", "--scheme", INLINE, "--hours", str(HOURS), "--out", str(f), "--force"]
     assert report_cli(argv + (["--quiet"] if quiet else [])) == 0
     out, err = capsys.readouterr()
-    assert ("stage/s" in err) is not quiet and "\r" not in out  # the bar on stderr only
-    monkeypatch.setattr(sys.stderr, "isatty", lambda: False, raising=False)
-    assert report_cli(argv) == 0
-    assert capsys.readouterr().err == ""
+    assert ("stage/s" in err) is (terminal and not quiet) and "\r" not in out
+    if not terminal:
+        assert err == ""
 
 
 def test_the_assumptions_name_the_matching_sensor_preset():
