@@ -569,19 +569,22 @@ def test_ctrl_c_subprocess_prompt():
     imports, the kernel (cached) and the truth table cost about 1.5 s. The signal is sent
     once the process has used 4 s of CPU time, so that it lands inside the Monte Carlo
     however busy the machine is (a fixed wall-clock delay lands in the imports on a loaded
-    machine, or after the end on a fast one). On a loaded machine this test's own polling
-    can be held up while the run goes on; a signal sent after 10 s of CPU time may land in
-    the interpreter's exit, which is not what is tested, so that attempt is repeated (at
-    most three).
+    machine, or after the end on a fast one).
+
+    Under the full parallel test run (notebooks executing beside it) a run has twice been
+    seen to finish with status 0 and nothing on stderr although the signal was sent at
+    4 s of CPU time: the signal was not acted on. The cause is not found (not reproduced
+    alone, under a CPU load, under pytest-xdist, or after nbval in the same worker), so
+    such an attempt is repeated, at most three times; three in a row fail the test.
     """
     psutil = pytest.importorskip("psutil")
+    attempts = []
     for _ in range(3):
         status, out, err, elapsed, cpu = _interrupt_a_monte_carlo(psutil)
-        if cpu < 10.0:
+        attempts.append((status, round(cpu, 1), err.strip()))
+        if not (status == 0 and not err):
             break
-    else:
-        pytest.skip(f"the signal never landed inside the run (CPU {cpu:.1f} s when sent)")
-    assert status == 130, (cpu, err)
+    assert status == 130, attempts
     assert not out and "Traceback" not in err and err.strip().splitlines() == ["interrupted"]
     assert elapsed < 30  # generous bound
 
