@@ -530,6 +530,21 @@ def test_keyboard_interrupt_in_process(monkeypatch, capsys):
     assert rc == 130 and err == ["interrupted"] and not out
 
 
+def _signal_masks(pid) -> str:
+    """The SIGINT state of each thread of ``pid`` (Blocked, Ignored, Caught), for a failure."""
+    bit = 1 << (signal.SIGINT - 1)
+    out = []
+    try:
+        for task in sorted(os.listdir(f"/proc/{pid}/task")):
+            st = dict(ln.split(":", 1) for ln in open(f"/proc/{pid}/task/{task}/status")
+                      if ":" in ln)
+            out.append(f"{task}:" + "".join(k[3] for k in ("SigBlk", "SigIgn", "SigCgt")
+                                           if int(st[k], 16) & bit))
+    except OSError:
+        return ""
+    return " ".join(out)
+
+
 def _interrupt_a_monte_carlo(psutil):
     """Start the run, send SIGINT once it has used 4 s of CPU time: ``(status, out, err,
     seconds from the signal to the exit, CPU seconds of the run when the signal was sent)``."""
@@ -551,10 +566,11 @@ def _interrupt_a_monte_carlo(psutil):
             time.sleep(0.05)
         if p.poll() is not None:
             pytest.fail(f"the run ended before the signal (status {p.returncode})")
+        masks = _signal_masks(p.pid)
         t0 = time.monotonic()
         p.send_signal(signal.SIGINT)
         out, err = p.communicate(timeout=60)
-        return p.returncode, out, err, time.monotonic() - t0, cpu
+        return p.returncode, out, err, time.monotonic() - t0, cpu, masks
     finally:
         if p.poll() is None:
             p.kill()
@@ -580,8 +596,8 @@ def test_ctrl_c_subprocess_prompt():
     psutil = pytest.importorskip("psutil")
     attempts = []
     for _ in range(3):
-        status, out, err, elapsed, cpu = _interrupt_a_monte_carlo(psutil)
-        attempts.append((status, round(cpu, 1), err.strip()))
+        status, out, err, elapsed, cpu, masks = _interrupt_a_monte_carlo(psutil)
+        attempts.append((status, round(cpu, 1), err.strip(), masks, out[-200:]))
         if not (status == 0 and not err):
             break
     assert status == 130, attempts
