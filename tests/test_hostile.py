@@ -550,8 +550,11 @@ def _interrupt_a_monte_carlo(psutil):
     seconds from the signal to the exit, CPU seconds of the run when the signal was sent)``."""
     cmd = [sys.executable, "-m", "rinslib", "simulate", "--scheme", "option5", "--hours", "100",
            "--runs", "32", "--imu-rate", "100", "--quiet"]
+    # as from a shell: SIGINT at its default (a test runner may hand its children SIGINT
+    # ignored, which Python then keeps: seen under the full parallel run)
     p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True)
+                         text=True, preexec_fn=lambda: signal.signal(signal.SIGINT,
+                                                                     signal.SIG_DFL))
     try:
         proc, deadline = psutil.Process(p.pid), time.monotonic() + 300
         cpu = 0.0
@@ -585,22 +588,12 @@ def test_ctrl_c_subprocess_prompt():
     imports, the kernel (cached) and the truth table cost about 1.5 s. The signal is sent
     once the process has used 4 s of CPU time, so that it lands inside the Monte Carlo
     however busy the machine is (a fixed wall-clock delay lands in the imports on a loaded
-    machine, or after the end on a fast one).
-
-    Under the full parallel test run (notebooks executing beside it) a run has twice been
-    seen to finish with status 0 and nothing on stderr although the signal was sent at
-    4 s of CPU time: the signal was not acted on. The cause is not found (not reproduced
-    alone, under a CPU load, under pytest-xdist, or after nbval in the same worker), so
-    such an attempt is repeated, at most three times; three in a row fail the test.
+    machine, or after the end on a fast one). The run starts with SIGINT at its default,
+    as from a shell.
     """
     psutil = pytest.importorskip("psutil")
-    attempts = []
-    for _ in range(3):
-        status, out, err, elapsed, cpu, masks = _interrupt_a_monte_carlo(psutil)
-        attempts.append((status, round(cpu, 1), err.strip(), masks, out[-200:]))
-        if not (status == 0 and not err):
-            break
-    assert status == 130, attempts
+    status, out, err, elapsed, cpu, masks = _interrupt_a_monte_carlo(psutil)
+    assert status == 130, (status, cpu, err, masks, out[-200:])
     assert not out and "Traceback" not in err and err.strip().splitlines() == ["interrupted"]
     assert elapsed < 30  # generous bound
 
