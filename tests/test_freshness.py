@@ -252,10 +252,8 @@ def test_make_results_on_a_dask_cluster(tiny, tmp_path, monkeypatch):
     tiny.run(["tiny", "spread"], executor=ThreadPoolExecutor(1), log=_quiet)
     local = {p: (tmp_path / p).read_bytes() for p in ("data/results/tiny.json",
                                                       "data/results/spread.json")}
-    # a TCP address, as a user's cluster has (the in-process "inproc://" address once failed
-    # to connect in the full parallel run, cause not found)
-    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=False,
-                                  protocol="tcp://", host="127.0.0.1",
+    # worker processes and a TCP address, as a user's cluster has
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=2, processes=True,
                                   dashboard_address=None) as cluster:
         monkeypatch.setenv("DASK_SCHEDULER_ADDRESS", cluster.scheduler_address)
         assert store.main(["--all", "--only", "tiny", "--only", "spread"], tiny) == 0
